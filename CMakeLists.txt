@@ -1,0 +1,80 @@
+cmake_minimum_required(VERSION 3.22)
+project(swarmbox VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(SWARMBOX_WERROR "Treat warnings as errors (CI turns this on)" OFF)
+option(SWARMBOX_TESTS "Build the tests" ON)
+
+# Every dependency comes from a Debian package (scripts/setup.sh); nothing is downloaded.
+find_package(box2d REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+
+function(swarmbox_warnings target)
+  # -Wno-restrict: g++ 12 reports false positives in std::string concatenation (GCC bug 105329)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+                                           -Wno-restrict)
+  if(SWARMBOX_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()
+
+# ---- the library: simulation, controllers, world files, outputs --------------------------------
+add_library(swarmbox STATIC
+  src/world.cpp
+  src/state.cpp
+  src/dynamics.cpp
+  src/potential.cpp
+  src/random.cpp
+  src/spatial_grid.cpp
+  src/collision.cpp
+  src/metrics.cpp
+  src/control/controller.cpp
+  src/control/navigation.cpp
+  src/backend.cpp
+  src/backend_euler.cpp
+  src/backend_box2d.cpp
+  src/simulation.cpp
+  src/io/suggest.cpp
+  src/io/yaml_reader.cpp
+  src/io/override.cpp
+  src/io/initial_conditions.cpp
+  src/io/world_loader.cpp
+  src/io/atomic_file.cpp
+  src/io/trajectory_csv.cpp
+  src/io/summary_json.cpp
+)
+target_include_directories(swarmbox PUBLIC include PRIVATE src)
+target_link_libraries(swarmbox
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE box2d::box2d yaml-cpp)
+swarmbox_warnings(swarmbox)
+
+# ---- the command line: a library (the tests drive it in-process) and the executable ------------
+add_library(swarmbox_cli STATIC
+  src/cli/cli.cpp
+  src/cli/commands.cpp
+  src/cli/progress.cpp
+)
+target_include_directories(swarmbox_cli PUBLIC src/cli)
+target_link_libraries(swarmbox_cli PUBLIC swarmbox PRIVATE CLI11::CLI11)
+swarmbox_warnings(swarmbox_cli)
+
+add_executable(swarmbox_app src/cli/main.cpp)
+set_target_properties(swarmbox_app PROPERTIES OUTPUT_NAME swarmbox)
+target_link_libraries(swarmbox_app PRIVATE swarmbox_cli)
+swarmbox_warnings(swarmbox_app)
+
+# ---- tests ---------------------------------------------------------------------------------------
+if(SWARMBOX_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,88 @@
+#pragma once
+// Collision validation from exact geometry, every step, in every backend: the surface-to-surface
+// clearance of each robot to each obstacle and to every other robot. A collision is clearance ≤ 0
+// (touching or overlapping); an episode is a run of consecutive steps in which a pair collides.
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <unordered_map>
+#include <vector>
+
+#include "swarmbox/spatial_grid.hpp"
+#include "swarmbox/state.hpp"
+#include "swarmbox/world.hpp"
+
+namespace swarmbox {
+
+enum class PairKind : std::uint8_t { robot_obstacle, robot_robot };
+
+/// A robot and what it touched: obstacle index b, or robot b (then a < b).
+struct BodyPair {
+  PairKind kind = PairKind::robot_obstacle;
+  std::uint32_t a = 0, b = 0;
+  std::uint64_t key() const;
+  static BodyPair from_key(std::uint64_t key);
+  friend bool operator==(const BodyPair&, const BodyPair&) = default;
+};
+
+struct PairContacts {
+  BodyPair pair;
+  std::int64_t episodes = 0;
+  std::int64_t first_step = 0;
+  std::int64_t steps_in_contact = 0;
+  double min_clearance = 0.0;  ///< deepest overlap of this pair [m] (≤ 0)
+};
+
+/// The closest approach of one kind of pair over the run.
+struct ClosestApproach {
+  double clearance = std::numeric_limits<double>::infinity();  ///< [m]
+  std::int64_t step = -1;
+  BodyPair pair;
+  bool measured() const { return step >= 0; }
+};
+
+struct CollisionReport {
+  std::int64_t episodes = 0, robot_obstacle = 0, robot_robot = 0;
+  std::optional<std::int64_t> first_step;
+  std::vector<PairContacts> pairs;  ///< in order of first contact
+  ClosestApproach closest_robot_obstacle, closest_robot_robot;
+  /// min over both kinds; nullopt when there is nothing to measure (one robot, no obstacles)
+  std::optional<double> min_clearance() const;
+};
+
+class CollisionMonitor {
+ public:
+  explicit CollisionMonitor(const World& world);
+  /// Checks every pair at the state's step.
+  void observe(const State& state);
+  const CollisionReport& report() const { return report_; }
+
+ private:
+  struct StepContact {
+    std::uint64_t key;
+    double clearance;
+    bool operator<(const StepContact& o) const { return key < o.key; }
+  };
+  void check_robot_obstacle(const State& s);
+  void check_robot_robot(const State& s);
+
+  const World& world_;
+  double max_radius_ = 0.0;
+  CollisionReport report_;
+  std::unordered_map<std::uint64_t, std::size_t> pair_index_;  // key → report_.pairs
+  std::vector<StepContact> step_contacts_;                     // found at this step
+  std::vector<std::uint64_t> touching_, touching_before_;      // sorted keys at this / last step
+  double step_closest_ = 0.0;  // robot–robot closest approach at the last step: the next guess
+  SpatialGrid grid_;
+};
+
+/// What Box2D's contact events said, next to what geometry said.
+struct Box2DCrossCheck {
+  std::int64_t begin_events = 0;
+  std::vector<BodyPair> only_box2d, only_geometry;  ///< pairs one side saw touch and the other not
+  bool agrees() const { return only_box2d.empty() && only_geometry.empty(); }
+};
+
+Box2DCrossCheck cross_check(const CollisionReport& geometry, const std::vector<BodyPair>& box2d_begins);
+
+}  // namespace swarmbox

@@ -1,0 +1,23 @@
+#pragma once
+// summary.json: what a run concludes — the world's settings, each robot's initial and final state,
+// collisions and clearances, and the controller's outcome (for navigation: the goal block).
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "swarmbox/simulation.hpp"
+#include "swarmbox/world.hpp"
+
+namespace swarmbox {
+
+using Json = nlohmann::ordered_json;  // keys keep their order, so output is stable
+
+Json summary_json(const World& world, const RunResult& result);
+
+/// One sentence per robot on how its navigation ended, e.g. that it rests at a local minimum.
+std::vector<std::string> navigation_verdicts(const World& world, const NavigationOutcome& outcome);
+
+/// One sentence on collisions: "no collisions; minimum clearance 0.73 m" or the first contact.
+std::string collision_verdict(const World& world, const RunResult& result);
+
+}  // namespace swarmbox

@@ -1,0 +1,32 @@
+#pragma once
+// trajectory.csv, long format: one row per robot per recorded step, header
+// step,t,robot,x,y,theta,v,vx,vy,ux,uy. Numbers are written in their shortest exact form
+// (t to 12 significant digits), so the same run gives the same bytes.
+#include <cstdint>
+#include <string>
+
+#include "swarmbox/io/atomic_file.hpp"
+#include "swarmbox/simulation.hpp"
+
+namespace swarmbox {
+
+inline constexpr const char* kTrajectoryHeader = "step,t,robot,x,y,theta,v,vx,vy,ux,uy";
+
+class TrajectoryCsvWriter final : public StepObserver {
+ public:
+  /// Records every `every`-th step, and always the last one (step `last_step`).
+  TrajectoryCsvWriter(AtomicFile& file, std::int64_t every, std::int64_t last_step);
+  void observe(const State& state, const Controls& u) override;
+  /// Writes what is buffered; call before committing the file.
+  void flush();
+
+ private:
+  AtomicFile& file_;
+  std::int64_t every_, last_step_;
+  std::string buffer_;
+};
+
+/// Appends the shortest decimal text that reads back as exactly `value`.
+void append_number(std::string& out, double value);
+
+}  // namespace swarmbox

@@ -1,0 +1,30 @@
+#pragma once
+// Reads and validates a world file (docs/worlds.md). Validation is complete before anything runs:
+// unknown keys, wrong types, out-of-range values and impossible set-ups all throw WorldError.
+#include <string>
+#include <vector>
+
+#include "swarmbox/io/world_error.hpp"
+#include "swarmbox/world.hpp"
+
+namespace swarmbox {
+
+/// One `--set KEY=VALUE`: KEY is a path such as `controller.beta` or `robots[0].heading`, VALUE is
+/// YAML (`20`, `euler`, `[3, 4]`).
+struct Override {
+  std::string key;
+  std::string value;
+  std::string text() const { return key + "=" + value; }
+};
+
+/// Splits "KEY=VALUE"; throws WorldError when there is no '=' or the key is empty.
+Override parse_override(const std::string& assignment);
+
+/// Loads a world from a file; `overrides` are applied to the YAML before validation.
+World load_world_file(const std::string& path, const std::vector<Override>& overrides = {});
+
+/// Loads a world from YAML text; `source` names it in error messages.
+World load_world_string(const std::string& yaml, const std::string& source,
+                        const std::vector<Override>& overrides = {});
+
+}  // namespace swarmbox

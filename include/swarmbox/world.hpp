@@ -1,0 +1,101 @@
+#pragma once
+// World: the constant description of a scenario, parsed once from YAML (see docs/worlds.md).
+// Everything that changes during a run lives in State (state.hpp).
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "swarmbox/vec2.hpp"
+
+namespace swarmbox {
+
+/// Robot motion models; each is discretized with explicit Euler, x(k+1) = x(k) + dt·f(x(k), u(k)).
+enum class Model {
+  single_integrator,  ///< state p; ṗ = u
+  unicycle,           ///< state (x, y, v, θ); ẋ = v cos θ, ẏ = v sin θ, v̇ = u₁, θ̇ = u₂
+  double_integrator,  ///< state (p, v); ṗ = v, v̇ = u
+};
+
+/// How the state is advanced.
+enum class Physics {
+  box2d,  ///< robots are Box2D circle bodies; contacts are resolved by Box2D (float precision)
+  euler,  ///< the lab's explicit Euler discretization in double precision, no bodies
+};
+
+/// A static circular obstacle; radius 0 is a point obstacle.
+struct Obstacle {
+  Vec2 center;         ///< [m]
+  double radius = 0.0; ///< [m], ≥ 0
+};
+
+/// Initial state of one robot. Fields a model does not use are zero.
+struct RobotInit {
+  Vec2 position;       ///< [m]
+  double speed = 0.0;  ///< unicycle v(0) [m/s]
+  double heading = 0.0;///< unicycle θ(0) [rad]
+  Vec2 velocity;       ///< double integrator v(0) [m/s]
+};
+
+/// One robot, after the world's groups have been expanded.
+struct Robot {
+  Model model = Model::single_integrator;
+  double radius = 0.0;  ///< body radius for collisions [m], ≥ 0
+  int group = 0;        ///< index of the `robots:` entry it came from
+  RobotInit init;
+};
+
+struct TimeSpec {
+  double dt = 0.01;        ///< step [s], > 0
+  double duration = 10.0;  ///< [s], > 0
+  std::int64_t steps = 0;  ///< round(duration / dt), ≥ 1
+};
+
+enum class AttractiveKind {
+  quadratic,  ///< U = α/2 ‖p − g‖²
+  conic,      ///< U = α ‖p − g‖
+};
+
+enum class RepulsiveKind {
+  power,   ///< U = β / (n ‖d‖ⁿ)
+  khatib,  ///< U = β/2 (1/‖d‖ − 1/ρ₀)² for ‖d‖ < ρ₀, else 0
+};
+
+struct RepulsiveSpec {
+  RepulsiveKind kind = RepulsiveKind::power;
+  double n = 1.0;  ///< power exponent, > 0
+  double influence = std::numeric_limits<double>::infinity();  ///< khatib ρ₀ [m], > 0
+};
+
+/// Artificial potential field navigation to a goal around the world's obstacles.
+struct PotentialFieldSpec {
+  Vec2 goal;                ///< [m]
+  double alpha = 1.0;       ///< attractive gain, ≥ 0
+  double beta = 1.0;        ///< repulsive gain, ≥ 0
+  AttractiveKind attractive = AttractiveKind::quadratic;
+  RepulsiveSpec repulsive;
+  double k1 = 1.0;          ///< unicycle speed gain [1/s]
+  double k2 = 10.0;         ///< unicycle heading gain [1/s]
+  double vmax = std::numeric_limits<double>::infinity();  ///< speed saturation [m/s], > 0
+  double goal_tolerance = 0.2;  ///< the goal counts as reached within this distance [m]
+};
+
+/// The controller of every robot in the world. Later controller families join this variant.
+using ControllerSpec = std::variant<PotentialFieldSpec>;
+
+struct World {
+  std::string name;        ///< human-readable title
+  std::string source;      ///< the file it was loaded from
+  std::uint64_t seed = 0;  ///< seeds every random initial condition
+  TimeSpec time;
+  Physics physics = Physics::box2d;
+  std::vector<Obstacle> obstacles;
+  std::vector<Robot> robots;
+  ControllerSpec controller;
+};
+
+const char* to_string(Model model);
+const char* to_string(Physics physics);
+
+}  // namespace swarmbox

@@ -1,0 +1,39 @@
+#include "cli.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include "commands.hpp"
+
+namespace swarmbox::cli {
+
+int run_cli(int argc, const char* const* argv) {
+  CLI::App app{"swarmbox: a 2-D multi-robot simulator (potential fields, consensus, flocking) on Box2D"};
+  app.require_subcommand(1);
+
+  RunArgs run;
+  CLI::App* run_app = app.add_subcommand("run", "simulate a world and write trajectory.csv and summary.json");
+  run_app->add_option("world", run.world, "world file (YAML)")->required();
+  run_app->add_option("--out", run.out, "output folder (default: renders/<world file stem>/)");
+  run_app->add_option("--set", run.sets, "override a world key, e.g. --set controller.beta=20 (repeatable)")
+      ->take_all();
+  run_app->add_option("--every", run.every, "record every K-th step in trajectory.csv (the last is always recorded)")
+      ->check(CLI::PositiveNumber);
+  run_app->add_flag("--quiet,-q", run.quiet, "no progress bar");
+  run_app->add_flag("--fail-on-collision", run.fail_on_collision, "exit with status 3 when anything touched");
+
+  CheckArgs check;
+  CLI::App* check_app = app.add_subcommand("check", "validate a world file and exit");
+  check_app->add_option("world", check.world, "world file (YAML)")->required();
+  check_app->add_option("--set", check.sets, "override a world key (repeatable)")->take_all();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? kOk : kBadInput;
+  }
+  if (*run_app) return run_command(run);
+  return check_command(check);
+}
+
+}  // namespace swarmbox::cli

@@ -1,0 +1,142 @@
+#include "commands.hpp"
+
+#include <atomic>
+#include <csignal>
+#include <filesystem>
+#include <iostream>
+
+#include "cli.hpp"
+#include "progress.hpp"
+#include "swarmbox/io/atomic_file.hpp"
+#include "swarmbox/io/summary_json.hpp"
+#include "swarmbox/io/trajectory_csv.hpp"
+#include "swarmbox/io/world_loader.hpp"
+#include "swarmbox/simulation.hpp"
+
+namespace swarmbox::cli {
+namespace fs = std::filesystem;
+namespace {
+
+std::atomic<bool> g_interrupted{false};
+extern "C" void on_signal(int) { g_interrupted.store(true); }
+
+// Catches SIGINT/SIGTERM for the duration of a run, so the loop can stop and clean up.
+class InterruptGuard {
+ public:
+  InterruptGuard() {
+    g_interrupted.store(false);
+    previous_int_ = std::signal(SIGINT, on_signal);
+    previous_term_ = std::signal(SIGTERM, on_signal);
+  }
+  ~InterruptGuard() {
+    std::signal(SIGINT, previous_int_);
+    std::signal(SIGTERM, previous_term_);
+  }
+
+ private:
+  void (*previous_int_)(int);
+  void (*previous_term_)(int);
+};
+
+// Removes the output folder on failure if this run created it and left it empty.
+class OutputFolder {
+ public:
+  explicit OutputFolder(fs::path path) : path_(std::move(path)) {
+    created_ = !fs::exists(path_);
+    fs::create_directories(path_);
+  }
+  ~OutputFolder() {
+    std::error_code ignored;
+    if (!kept_ && created_ && fs::is_empty(path_, ignored)) fs::remove(path_, ignored);
+  }
+  void keep() { kept_ = true; }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+  bool created_ = false, kept_ = false;
+};
+
+World load(const std::string& file, const std::vector<std::string>& sets) {
+  std::vector<Override> overrides;
+  for (const std::string& s : sets) overrides.push_back(parse_override(s));
+  return load_world_file(file, overrides);
+}
+
+fs::path default_output_folder(const std::string& world_file) {
+  return fs::path("renders") / fs::path(world_file).stem();
+}
+
+int simulate_and_write(const World& world, const RunArgs& args) {
+  OutputFolder folder(args.out.empty() ? default_output_folder(args.world) : fs::path(args.out));
+  const fs::path csv_path = folder.path() / "trajectory.csv", summary_path = folder.path() / "summary.json";
+
+  AtomicFile csv(csv_path);
+  TrajectoryCsvWriter trajectory(csv, args.every, world.time.steps);
+  RunResult result;
+  {
+    ProgressBar progress(world.time.steps, !args.quiet);
+    InterruptGuard interrupts;
+    RunOptions options;
+    options.observers.push_back(&trajectory);
+    options.on_step = [&](std::int64_t k) { progress.update(k); };
+    options.cancel = &g_interrupted;
+    result = simulate(world, options);
+  }
+  trajectory.flush();
+  csv.commit();
+  write_file_atomically(summary_path, summary_json(world, result).dump(2) + "\n");
+  folder.keep();
+
+  std::cout << "wrote " << csv_path.string() << "\n"
+            << "wrote " << summary_path.string() << "\n"
+            << collision_verdict(world, result) << "\n";
+  if (result.box2d && !result.box2d->agrees())
+    std::cout << "note: Box2D's contact events and the geometric check disagree on some pairs (see summary.json)\n";
+  if (result.navigation)
+    for (const std::string& line : navigation_verdicts(world, *result.navigation)) std::cout << line << "\n";
+  for (const std::string& w : result.warnings) std::cerr << "warning: " << w << "\n";
+
+  if (args.fail_on_collision && result.collisions.episodes > 0) {
+    std::cerr << "error: --fail-on-collision: " << collision_verdict(world, result) << "\n";
+    return kCollided;
+  }
+  return kOk;
+}
+
+}  // namespace
+
+int run_command(const RunArgs& args) {
+  try {
+    const World world = load(args.world, args.sets);
+    return simulate_and_write(world, args);
+  } catch (const WorldError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const NumericalBlowUp& e) {
+    std::cerr << "error: " << e.what() << "; nothing written\n";
+    return kBlowUp;
+  } catch (const RunCancelled&) {
+    std::cerr << "interrupted; nothing written\n";
+    return kInterrupted;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kFailure;
+  }
+}
+
+int check_command(const CheckArgs& args) {
+  try {
+    const World world = load(args.world, args.sets);
+    std::cout << args.world << ": ok: '" << world.name << "', " << world.robots.size() << " robot"
+              << (world.robots.size() == 1 ? "" : "s") << ", " << world.obstacles.size() << " obstacle"
+              << (world.obstacles.size() == 1 ? "" : "s") << ", " << world.time.steps << " steps of " << world.time.dt
+              << " s, physics " << to_string(world.physics) << "\n";
+    return kOk;
+  } catch (const WorldError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kBadInput;
+  }
+}
+
+}  // namespace swarmbox::cli

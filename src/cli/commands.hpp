@@ -1,0 +1,26 @@
+#pragma once
+// What each subcommand does once its arguments are parsed.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace swarmbox::cli {
+
+struct RunArgs {
+  std::string world;
+  std::string out;  ///< empty: renders/<world file stem>/
+  std::vector<std::string> sets;
+  std::int64_t every = 1;
+  bool quiet = false;
+  bool fail_on_collision = false;
+};
+
+struct CheckArgs {
+  std::string world;
+  std::vector<std::string> sets;
+};
+
+int run_command(const RunArgs& args);
+int check_command(const CheckArgs& args);
+
+}  // namespace swarmbox::cli

@@ -1,0 +1,123 @@
+#include "swarmbox/collision.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace swarmbox {
+
+std::uint64_t BodyPair::key() const {
+  return (static_cast<std::uint64_t>(kind) << 63) | (static_cast<std::uint64_t>(a) << 32) | b;
+}
+
+BodyPair BodyPair::from_key(std::uint64_t key) {
+  return {static_cast<PairKind>(key >> 63), static_cast<std::uint32_t>((key >> 32) & 0x7FFFFFFFu),
+          static_cast<std::uint32_t>(key & 0xFFFFFFFFu)};
+}
+
+std::optional<double> CollisionReport::min_clearance() const {
+  if (!closest_robot_obstacle.measured() && !closest_robot_robot.measured()) return std::nullopt;
+  return std::min(closest_robot_obstacle.clearance, closest_robot_robot.clearance);
+}
+
+CollisionMonitor::CollisionMonitor(const World& world) : world_(world) {
+  for (const Robot& r : world.robots) max_radius_ = std::max(max_radius_, r.radius);
+}
+
+namespace {
+
+void approach(ClosestApproach& closest, BodyPair pair, double clearance, std::int64_t step) {
+  if (clearance < closest.clearance) closest = {clearance, step, pair};
+}
+
+}  // namespace
+
+void CollisionMonitor::observe(const State& s) {
+  step_contacts_.clear();
+  check_robot_obstacle(s);
+  check_robot_robot(s);
+
+  // a pair touching now that did not touch at the last step starts an episode
+  std::sort(step_contacts_.begin(), step_contacts_.end());
+  touching_.clear();
+  for (const StepContact& c : step_contacts_) {
+    touching_.push_back(c.key);
+    auto [it, inserted] = pair_index_.try_emplace(c.key, report_.pairs.size());
+    if (inserted) report_.pairs.push_back({BodyPair::from_key(c.key), 0, s.step, 0, c.clearance});
+    PairContacts& p = report_.pairs[it->second];
+    ++p.steps_in_contact;
+    p.min_clearance = std::min(p.min_clearance, c.clearance);
+    if (std::binary_search(touching_before_.begin(), touching_before_.end(), c.key)) continue;
+    ++p.episodes;
+    ++report_.episodes;
+    ++(p.pair.kind == PairKind::robot_obstacle ? report_.robot_obstacle : report_.robot_robot);
+    if (!report_.first_step) report_.first_step = s.step;
+  }
+  std::swap(touching_, touching_before_);
+}
+
+void CollisionMonitor::check_robot_obstacle(const State& s) {
+  // clearance = ‖p − c‖ − R − r
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const double r = world_.robots[i].radius;
+    for (std::size_t j = 0; j < world_.obstacles.size(); ++j) {
+      const Obstacle& o = world_.obstacles[j];
+      const double clearance = std::hypot(s.x[i] - o.center.x, s.y[i] - o.center.y) - o.radius - r;
+      const BodyPair pair{PairKind::robot_obstacle, static_cast<std::uint32_t>(i),
+                          static_cast<std::uint32_t>(j)};
+      approach(report_.closest_robot_obstacle, pair, clearance, s.step);
+      if (clearance <= 0.0) step_contacts_.push_back({pair.key(), clearance});
+    }
+  }
+}
+
+void CollisionMonitor::check_robot_robot(const State& s) {
+  if (s.size() < 2) return;
+  // Pairs closer than the cell size h are all found; any other pair is at least h − 2·r_max apart
+  // surface to surface. So the closest found pair is exact once its clearance is ≤ h − 2·r_max;
+  // otherwise h doubles. Starting from last step's closest approach, one pass is the rule.
+  const double last = report_.closest_robot_robot.measured() ? std::max(0.0, step_closest_) : 0.0;
+  double h = std::max({2.5 * max_radius_, 1.25 * (last + 2.0 * max_radius_), 1e-3});
+  while (true) {
+    grid_.build(s.x, s.y, h);
+    double best = std::numeric_limits<double>::infinity();
+    BodyPair best_pair;
+    const std::size_t first_contact = step_contacts_.size();
+    grid_.for_each_candidate_pair([&](std::uint32_t i, std::uint32_t j) {
+      const double clearance =
+          std::hypot(s.x[i] - s.x[j], s.y[i] - s.y[j]) - world_.robots[i].radius - world_.robots[j].radius;
+      const BodyPair pair{PairKind::robot_robot, std::min(i, j), std::max(i, j)};
+      if (clearance < best) best = clearance, best_pair = pair;
+      if (clearance <= 0.0) step_contacts_.push_back({pair.key(), clearance});
+    });
+    if (best <= h - 2.0 * max_radius_) {
+      step_closest_ = best;
+      approach(report_.closest_robot_robot, best_pair, best, s.step);
+      return;
+    }
+    // contacts cannot have been missed (h ≥ 2·r_max), but they must not be counted twice
+    step_contacts_.resize(first_contact);
+    h *= 2.0;
+  }
+}
+
+Box2DCrossCheck cross_check(const CollisionReport& geometry, const std::vector<BodyPair>& box2d_begins) {
+  Box2DCrossCheck check;
+  check.begin_events = static_cast<std::int64_t>(box2d_begins.size());
+  std::vector<std::uint64_t> seen_box2d, seen_geometry;
+  for (const BodyPair& p : box2d_begins) seen_box2d.push_back(p.key());
+  for (const PairContacts& p : geometry.pairs) seen_geometry.push_back(p.pair.key());
+  std::sort(seen_box2d.begin(), seen_box2d.end());
+  seen_box2d.erase(std::unique(seen_box2d.begin(), seen_box2d.end()), seen_box2d.end());
+  std::sort(seen_geometry.begin(), seen_geometry.end());
+  std::vector<std::uint64_t> diff;
+  std::set_difference(seen_box2d.begin(), seen_box2d.end(), seen_geometry.begin(), seen_geometry.end(),
+                      std::back_inserter(diff));
+  for (std::uint64_t k : diff) check.only_box2d.push_back(BodyPair::from_key(k));
+  diff.clear();
+  std::set_difference(seen_geometry.begin(), seen_geometry.end(), seen_box2d.begin(), seen_box2d.end(),
+                      std::back_inserter(diff));
+  for (std::uint64_t k : diff) check.only_geometry.push_back(BodyPair::from_key(k));
+  return check;
+}
+
+}  // namespace swarmbox

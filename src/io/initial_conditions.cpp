@@ -1,0 +1,174 @@
+#include "initial_conditions.hpp"
+
+#include <optional>
+
+#include "swarmbox/random.hpp"
+
+namespace swarmbox {
+namespace {
+
+// One random stream per group and quantity, so editing one never reshuffles another.
+enum Quantity : std::uint64_t { kPosition = 0, kVelocity = 1, kSpeed = 2, kHeading = 3 };
+std::uint64_t stream_of(std::size_t group, Quantity q) { return group * 16 + q; }
+
+bool is_point(const YAML::Node& node) { return node.IsSequence() && node.size() > 0 && !node[0].IsSequence(); }
+
+// {normal: {...}} or {uniform: {...}}: returns the distribution's name and its parameters
+std::pair<std::string, YAML::Node> distribution(const YamlSource& src, const YAML::Node& node,
+                                                const std::string& path) {
+  if (node.size() != 1) src.fail(node, path, "a distribution is a mapping with one key, normal or uniform");
+  const auto entry = *node.begin();
+  const std::string name = read_choice(src, entry.first, child_path(path, entry.first.Scalar()), {"normal", "uniform"});
+  return {name, entry.second};
+}
+
+// A point, a list of points, or a distribution of points.
+std::vector<Vec2> read_points(const YamlSource& src, const YAML::Node& node, const std::string& path,
+                              std::optional<std::size_t>& count, bool shared_point_allowed, Random rng) {
+  if (is_point(node)) {
+    const Vec2 p = read_vec2(src, node, path);
+    const std::size_t n = count.value_or(1);
+    if (n > 1 && !shared_point_allowed)
+      src.fail(node, path, "one point for " + std::to_string(n) +
+                               " robots puts them on top of each other; give a list of points or a distribution");
+    count = n;
+    return std::vector<Vec2>(n, p);
+  }
+  if (node.IsSequence()) {
+    if (count && *count != node.size())
+      src.fail(node, path, "lists " + std::to_string(node.size()) + " points for count " + std::to_string(*count));
+    count = node.size();
+    std::vector<Vec2> points;
+    for (std::size_t i = 0; i < node.size(); ++i) points.push_back(read_vec2(src, node[i], index_path(path, i)));
+    return points;
+  }
+  if (!node.IsMap())
+    src.fail(node, path, "must be a point [x, y], a list of points, or {normal: ...} / {uniform: ...}, got " + describe(node));
+  const auto [name, params] = distribution(src, node, path);
+  const std::string ppath = child_path(path, name);
+  MapReader m(src, params, ppath);
+  const std::size_t n = count.value_or(1);
+  count = n;
+  std::vector<Vec2> points(n);
+  if (name == "normal") {
+    const Vec2 mean = read_vec2(src, m.required("mean"), m.path_of("mean"));
+    const YAML::Node std_node = m.required("std");
+    Vec2 sd;
+    if (std_node.IsSequence()) sd = read_vec2(src, std_node, m.path_of("std"));
+    else sd.x = sd.y = read_finite(src, std_node, m.path_of("std"));
+    if (sd.x < 0.0 || sd.y < 0.0) src.fail(std_node, m.path_of("std"), "must be ≥ 0");
+    for (Vec2& p : points) p = {rng.normal(mean.x, sd.x), rng.normal(mean.y, sd.y)};
+  } else {
+    const YAML::Node min_node = m.required("min");
+    const Vec2 lo = read_vec2(src, min_node, m.path_of("min"));
+    const Vec2 hi = read_vec2(src, m.required("max"), m.path_of("max"));
+    if (lo.x > hi.x || lo.y > hi.y) src.fail(min_node, m.path_of("min"), "must not exceed max in either coordinate");
+    for (Vec2& p : points) p = {rng.uniform(lo.x, hi.x), rng.uniform(lo.y, hi.y)};
+  }
+  m.finish();
+  return points;
+}
+
+// A number, a list of numbers (one per robot), or a distribution of numbers.
+std::vector<double> read_values(const YamlSource& src, const YAML::Node& node, const std::string& path,
+                                std::size_t count, Random rng) {
+  if (node.IsScalar()) return std::vector<double>(count, read_finite(src, node, path));
+  if (node.IsSequence()) {
+    if (node.size() != count)
+      src.fail(node, path, "lists " + std::to_string(node.size()) + " values for " + std::to_string(count) + " robots");
+    std::vector<double> values;
+    for (std::size_t i = 0; i < count; ++i) values.push_back(read_finite(src, node[i], index_path(path, i)));
+    return values;
+  }
+  if (!node.IsMap())
+    src.fail(node, path, "must be a number, a list of numbers, or {normal: ...} / {uniform: ...}, got " + describe(node));
+  const auto [name, params] = distribution(src, node, path);
+  MapReader m(src, params, child_path(path, name));
+  std::vector<double> values(count);
+  if (name == "normal") {
+    const double mean = read_finite(src, m.required("mean"), m.path_of("mean"));
+    const YAML::Node std_node = m.required("std");
+    const double sd = read_finite(src, std_node, m.path_of("std"));
+    if (sd < 0.0) src.fail(std_node, m.path_of("std"), "must be ≥ 0");
+    for (double& v : values) v = rng.normal(mean, sd);
+  } else {
+    const YAML::Node min_node = m.required("min");
+    const double lo = read_finite(src, min_node, m.path_of("min"));
+    const double hi = read_finite(src, m.required("max"), m.path_of("max"));
+    if (lo > hi) src.fail(min_node, m.path_of("min"), "must not exceed max");
+    for (double& v : values) v = rng.uniform(lo, hi);
+  }
+  m.finish();
+  return values;
+}
+
+Model read_model(const YamlSource& src, const YAML::Node& node, const std::string& path) {
+  const std::string model = read_choice(src, node, path, {"single_integrator", "unicycle", "double_integrator"});
+  if (model == "unicycle") return Model::unicycle;
+  if (model == "double_integrator") return Model::double_integrator;
+  return Model::single_integrator;
+}
+
+}  // namespace
+
+std::vector<Robot> read_robot_groups(const YamlSource& src, const YAML::Node& node, std::uint64_t seed) {
+  if (!node.IsSequence() || node.size() == 0)
+    src.fail(node, "robots", "must be a non-empty list of robot groups, got " + describe(node));
+  std::vector<Robot> robots;
+  for (std::size_t g = 0; g < node.size(); ++g) {
+    MapReader m(src, node[g], index_path("robots", g));
+    const Model model = read_model(src, m.required("model"), m.path_of("model"));
+    const YAML::Node radius_node = m.optional("radius");
+    double radius = 0.05;
+    if (radius_node.IsDefined()) {
+      radius = read_finite(src, radius_node, m.path_of("radius"));
+      if (radius < 0.0) src.fail(radius_node, m.path_of("radius"), "must be ≥ 0, got " + radius_node.Scalar());
+    }
+    std::optional<std::size_t> count;
+    const YAML::Node count_node = m.optional("count");
+    if (count_node.IsDefined()) {
+      const long long c = read_integer(src, count_node, m.path_of("count"));
+      if (c < 1) src.fail(count_node, m.path_of("count"), "must be ≥ 1, got " + count_node.Scalar());
+      if (c > 100'000'000) src.fail(count_node, m.path_of("count"), "must be at most 10^8, got " + count_node.Scalar());
+      count = static_cast<std::size_t>(c);
+    }
+
+    const std::vector<Vec2> positions = read_points(src, m.required("position"), m.path_of("position"), count, false,
+                                                    Random(seed, stream_of(g, kPosition)));
+    const std::size_t n = *count;
+    std::vector<RobotInit> init(n);
+    for (std::size_t i = 0; i < n; ++i) init[i].position = positions[i];
+
+    const std::string model_name = to_string(model);
+    if (model == Model::unicycle) {
+      const YAML::Node speed = m.optional("speed"), heading = m.optional("heading");
+      if (speed.IsDefined()) {
+        const auto v = read_values(src, speed, m.path_of("speed"), n, Random(seed, stream_of(g, kSpeed)));
+        for (std::size_t i = 0; i < n; ++i) init[i].speed = v[i];
+      }
+      if (heading.IsDefined()) {
+        const auto th = read_values(src, heading, m.path_of("heading"), n, Random(seed, stream_of(g, kHeading)));
+        for (std::size_t i = 0; i < n; ++i) init[i].heading = th[i];
+      }
+    } else {
+      m.forbid("speed", "only unicycle robots take 'speed' (this group is " + model_name + ")");
+      m.forbid("heading", "only unicycle robots take 'heading' (this group is " + model_name + ")");
+    }
+    if (model == Model::double_integrator) {
+      const YAML::Node velocity = m.optional("velocity");
+      if (velocity.IsDefined()) {
+        std::optional<std::size_t> same = n;
+        const auto v = read_points(src, velocity, m.path_of("velocity"), same, true, Random(seed, stream_of(g, kVelocity)));
+        for (std::size_t i = 0; i < n; ++i) init[i].velocity = v[i];
+      }
+    } else {
+      m.forbid("velocity", "only double_integrator robots take 'velocity' (this group is " + model_name + ")");
+    }
+    m.finish();
+
+    for (const RobotInit& ri : init) robots.push_back({model, radius, static_cast<int>(g), ri});
+  }
+  return robots;
+}
+
+}  // namespace swarmbox

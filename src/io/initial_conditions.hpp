@@ -1,0 +1,17 @@
+#pragma once
+// The `robots:` list: groups of robots, each with a model, a radius, a count and initial
+// conditions given explicitly or drawn from seeded distributions.
+#include <yaml-cpp/yaml.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "swarmbox/world.hpp"
+#include "yaml_reader.hpp"
+
+namespace swarmbox {
+
+/// Expands every group into robots, drawing random initial conditions from `seed`.
+std::vector<Robot> read_robot_groups(const YamlSource& src, const YAML::Node& node, std::uint64_t seed);
+
+}  // namespace swarmbox

@@ -1,0 +1,197 @@
+#include "swarmbox/io/summary_json.hpp"
+
+#include <sstream>
+
+namespace swarmbox {
+namespace {
+
+Json point(Vec2 p) { return Json::array({p.x, p.y}); }
+
+Json robot_state(const State& s, std::size_t i) {
+  return Json{{"x", s.x[i]}, {"y", s.y[i]}, {"theta", s.heading[i]}, {"v", s.speed[i]}, {"vx", s.vx[i]}, {"vy", s.vy[i]}};
+}
+
+const char* kind_name(PairKind k) { return k == PairKind::robot_obstacle ? "robot_obstacle" : "robot_robot"; }
+
+Json pair_json(const BodyPair& p) {
+  Json j{{"kind", kind_name(p.kind)}};
+  if (p.kind == PairKind::robot_obstacle) {
+    j["robot"] = p.a;
+    j["obstacle"] = p.b;
+  } else {
+    j["robots"] = Json::array({p.a, p.b});
+  }
+  return j;
+}
+
+std::string pair_text(const BodyPair& p) {
+  std::ostringstream out;
+  if (p.kind == PairKind::robot_obstacle) out << "robot " << p.a << " and obstacle " << p.b;
+  else out << "robots " << p.a << " and " << p.b;
+  return out.str();
+}
+
+Json optional_time(const std::optional<std::int64_t>& step, double dt) {
+  return step ? Json(static_cast<double>(*step) * dt) : Json(nullptr);
+}
+
+Json closest_json(const ClosestApproach& c, double dt) {
+  if (!c.measured()) return nullptr;
+  Json j = pair_json(c.pair);
+  j.erase("kind");
+  j["min"] = c.clearance;
+  j["step"] = c.step;
+  j["time"] = static_cast<double>(c.step) * dt;
+  return j;
+}
+
+Json collisions_json(const World& world, const RunResult& r) {
+  const CollisionReport& c = r.collisions;
+  const double dt = world.time.dt;
+  Json pairs = Json::array();
+  for (const PairContacts& p : c.pairs) {
+    Json j = pair_json(p.pair);
+    j["episodes"] = p.episodes;
+    j["first_time"] = static_cast<double>(p.first_step) * dt;
+    j["steps_in_contact"] = p.steps_in_contact;
+    j["min_clearance"] = p.min_clearance;
+    pairs.push_back(j);
+  }
+  Json j{{"count", c.episodes},
+         {"robot_obstacle", c.robot_obstacle},
+         {"robot_robot", c.robot_robot},
+         {"first_time", optional_time(c.first_step, dt)},
+         {"pairs", pairs}};
+  if (r.box2d) {
+    Json only_box2d = Json::array(), only_geometry = Json::array();
+    for (const BodyPair& p : r.box2d->only_box2d) only_box2d.push_back(pair_json(p));
+    for (const BodyPair& p : r.box2d->only_geometry) only_geometry.push_back(pair_json(p));
+    j["box2d"] = Json{{"begin_events", r.box2d->begin_events},
+                      {"agrees_with_geometry", r.box2d->agrees()},
+                      {"only_box2d", only_box2d},
+                      {"only_geometry", only_geometry}};
+  }
+  return j;
+}
+
+Json goal_json(const World& world, const PotentialFieldSpec& spec, const NavigationOutcome& nav) {
+  Json robots = Json::array();
+  for (std::size_t i = 0; i < nav.robots.size(); ++i) {
+    const RobotNavigation& r = nav.robots[i];
+    Json j{{"robot", i},
+           {"final_distance", r.final_distance},
+           {"reached", r.reached},
+           {"time_reached", r.time_reached ? Json(*r.time_reached) : Json(nullptr)},
+           {"at_equilibrium", r.at_equilibrium},
+           {"blocked", r.blocked},
+           {"final_gradient_norm", r.final_gradient_norm},
+           {"final_speed", r.final_speed}};
+    if (r.rest_point) {
+      const StationaryPoint& p = *r.rest_point;
+      j["rest_point"] = Json{{"position", point(p.position)},
+                             {"distance_to_goal", p.distance_to_goal},
+                             {"kind", p.kind},
+                             {"potential", p.potential},
+                             {"hessian_eigenvalues", Json::array({p.hessian_eigenvalues[0], p.hessian_eigenvalues[1]})}};
+    }
+    robots.push_back(j);
+  }
+  // robots resting at a stationary point of U that is not the goal: the classic failure
+  Json stalled = Json::array();
+  for (std::size_t i = 0; i < nav.robots.size(); ++i) {
+    const RobotNavigation& r = nav.robots[i];
+    if (!r.rest_point || r.reached) continue;
+    stalled.push_back(Json{{"robot", i},
+                           {"position", point(r.rest_point->position)},
+                           {"distance_to_goal", r.rest_point->distance_to_goal},
+                           {"kind", r.rest_point->kind}});
+  }
+  const auto all_time = nav.time_all_reached();
+  return Json{{"position", point(spec.goal)},
+              {"tolerance", spec.goal_tolerance},
+              {"final_distance", nav.max_final_distance()},
+              {"reached", nav.all_reached()},
+              {"time_reached", all_time ? Json(*all_time) : Json(nullptr)},
+              {"at_equilibrium", nav.all_at_equilibrium()},
+              {"stalled_away_from_goal", stalled},
+              {"verdicts", navigation_verdicts(world, nav)},
+              {"robots", robots}};
+}
+
+}  // namespace
+
+std::vector<std::string> navigation_verdicts(const World& world, const NavigationOutcome& nav) {
+  (void)world;
+  std::vector<std::string> lines;
+  for (std::size_t i = 0; i < nav.robots.size(); ++i) {
+    const RobotNavigation& r = nav.robots[i];
+    std::ostringstream out;
+    out << "robot " << i << ": ";
+    if (r.reached) {
+      out << "reached the goal (final distance " << r.final_distance << " m";
+      if (r.time_reached) out << ", first within tolerance at t = " << *r.time_reached << " s";
+      out << ")";
+      if (r.rest_point && r.final_distance > 1e-3)
+        out << "; it rests at a " << r.rest_point->kind << " of U " << r.final_distance
+            << " m from the goal, where the obstacles' repulsion balances the attraction";
+    } else if (r.rest_point) {
+      const StationaryPoint& p = *r.rest_point;
+      out << "did NOT reach the goal: it came to rest at a " << (std::string(p.kind) == "minimum" ? "local minimum" : p.kind)
+          << " of U at (" << p.position.x << ", " << p.position.y << "), " << p.distance_to_goal
+          << " m from the goal, where the repulsion cancels the attraction";
+    } else if (r.blocked) {
+      out << "did not reach the goal: it is stuck, at rest where the field still pushes it (|grad U| "
+          << r.final_gradient_norm << "), held by a contact; final distance " << r.final_distance << " m";
+    } else {
+      out << "did not reach the goal and is still moving at the end (final distance " << r.final_distance
+          << " m, speed " << r.final_speed << " m/s, |grad U| " << r.final_gradient_norm << "): run longer";
+    }
+    lines.push_back(out.str());
+  }
+  return lines;
+}
+
+std::string collision_verdict(const World& world, const RunResult& r) {
+  std::ostringstream out;
+  const CollisionReport& c = r.collisions;
+  if (c.episodes == 0) {
+    out << "no collisions";
+  } else {
+    out << c.episodes << " collision episode" << (c.episodes == 1 ? "" : "s") << " (" << c.robot_obstacle
+        << " robot-obstacle, " << c.robot_robot << " robot-robot); first at t = "
+        << static_cast<double>(*c.first_step) * world.time.dt << " s between " << pair_text(c.pairs.front().pair);
+  }
+  if (const auto m = c.min_clearance()) out << "; minimum clearance " << *m << " m";
+  return out.str();
+}
+
+Json summary_json(const World& world, const RunResult& r) {
+  Json robots = Json::array();
+  for (std::size_t i = 0; i < world.robots.size(); ++i) {
+    robots.push_back(Json{{"robot", i},
+                          {"model", to_string(world.robots[i].model)},
+                          {"radius", world.robots[i].radius},
+                          {"initial", robot_state(r.initial, i)},
+                          {"final", robot_state(r.final, i)}});
+  }
+  const double dt = world.time.dt;
+  const auto min_clearance = r.collisions.min_clearance();
+  Json j{{"world", Json{{"name", world.name}, {"file", world.source}, {"seed", world.seed}}},
+         {"physics", to_string(world.physics)},
+         {"dt", dt},
+         {"duration", world.time.duration},
+         {"steps", world.time.steps},
+         {"robots", robots},
+         {"collisions", collisions_json(world, r)},
+         {"min_clearance", min_clearance ? Json(*min_clearance) : Json(nullptr)},
+         {"clearance", Json{{"robot_obstacle", closest_json(r.collisions.closest_robot_obstacle, dt)},
+                            {"robot_robot", closest_json(r.collisions.closest_robot_robot, dt)}}}};
+  if (const auto* spec = std::get_if<PotentialFieldSpec>(&world.controller)) {
+    j["controller"] = "potential_field";
+    if (r.navigation) j["goal"] = goal_json(world, *spec, *r.navigation);
+  }
+  j["warnings"] = r.warnings;
+  return j;
+}
+
+}  // namespace swarmbox

@@ -1,0 +1,200 @@
+#include "swarmbox/io/world_loader.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "initial_conditions.hpp"
+#include "override.hpp"
+#include "yaml_reader.hpp"
+
+namespace swarmbox {
+namespace {
+
+// ---- time, physics, obstacles ----------------------------------------------------------------
+
+TimeSpec read_time(const YamlSource& src, const YAML::Node& node) {
+  MapReader m(src, node, "time");
+  TimeSpec t;
+  const YAML::Node dt = m.required("dt"), duration = m.required("duration");
+  t.dt = read_finite(src, dt, m.path_of("dt"));
+  if (t.dt <= 0.0) src.fail(dt, m.path_of("dt"), "must be > 0, got " + dt.Scalar());
+  t.duration = read_finite(src, duration, m.path_of("duration"));
+  if (t.duration <= 0.0) src.fail(duration, m.path_of("duration"), "must be > 0, got " + duration.Scalar());
+  m.finish();
+  // steps = round(duration / dt)
+  const double steps = std::round(t.duration / t.dt);
+  if (steps < 1.0) src.fail(duration, m.path_of("duration"), "is shorter than half a step (dt = " + dt.Scalar() + ")");
+  if (steps > 1e12) src.fail(duration, m.path_of("duration"), "gives more than 10^12 steps");
+  t.steps = static_cast<std::int64_t>(steps);
+  return t;
+}
+
+std::vector<Obstacle> read_obstacles(const YamlSource& src, const YAML::Node& node) {
+  std::vector<Obstacle> obstacles;
+  if (!node.IsDefined() || node.IsNull()) return obstacles;
+  if (!node.IsSequence()) src.fail(node, "obstacles", "must be a list of {center, radius}, got " + describe(node));
+  for (std::size_t j = 0; j < node.size(); ++j) {
+    MapReader m(src, node[j], index_path("obstacles", j));
+    Obstacle o;
+    o.center = read_vec2(src, m.required("center"), m.path_of("center"));
+    const YAML::Node radius = m.optional("radius");
+    if (radius.IsDefined()) {
+      o.radius = read_finite(src, radius, m.path_of("radius"));
+      if (o.radius < 0.0) src.fail(radius, m.path_of("radius"), "must be ≥ 0, got " + radius.Scalar());
+    }
+    m.finish();
+    obstacles.push_back(o);
+  }
+  return obstacles;
+}
+
+// ---- controllers -------------------------------------------------------------------------------
+
+double read_gain(MapReader& m, const std::string& key, double fallback, bool allow_zero = true) {
+  const YAML::Node node = m.optional(key);
+  if (!node.IsDefined()) return fallback;
+  const double value = read_finite(m.source(), node, m.path_of(key));
+  if (value < 0.0 || (!allow_zero && value == 0.0))
+    m.source().fail(node, m.path_of(key), std::string("must be ") + (allow_zero ? "≥ 0" : "> 0") + ", got " + node.Scalar());
+  return value;
+}
+
+RepulsiveSpec read_repulsive(const YamlSource& src, const YAML::Node& node, const std::string& path) {
+  RepulsiveSpec spec;
+  if (!node.IsDefined()) return spec;
+  MapReader m(src, node, path);
+  const YAML::Node kind = m.optional("kind");
+  if (kind.IsDefined())
+    spec.kind = read_choice(src, kind, m.path_of("kind"), {"power", "khatib"}) == "power" ? RepulsiveKind::power
+                                                                                          : RepulsiveKind::khatib;
+  if (spec.kind == RepulsiveKind::power) {
+    spec.n = read_gain(m, "n", 1.0, false);
+    m.forbid("influence", "only the khatib repulsion has an influence distance (kind is power)");
+  } else {
+    const YAML::Node influence = m.required("influence");
+    spec.influence = read_finite(src, influence, m.path_of("influence"), true);
+    if (spec.influence <= 0.0) src.fail(influence, m.path_of("influence"), "must be > 0, got " + influence.Scalar());
+    m.forbid("n", "only the power repulsion has an exponent n (kind is khatib)");
+  }
+  m.finish();
+  return spec;
+}
+
+PotentialFieldSpec read_potential_field(MapReader& m) {
+  const YamlSource& src = m.source();
+  PotentialFieldSpec spec;
+  spec.goal = read_vec2(src, m.required("goal"), m.path_of("goal"));
+  spec.alpha = read_gain(m, "alpha", 1.0);
+  spec.beta = read_gain(m, "beta", 1.0);
+  const YAML::Node attractive = m.optional("attractive");
+  if (attractive.IsDefined())
+    spec.attractive = read_choice(src, attractive, m.path_of("attractive"), {"quadratic", "conic"}) == "quadratic"
+                          ? AttractiveKind::quadratic
+                          : AttractiveKind::conic;
+  spec.repulsive = read_repulsive(src, m.optional("repulsive"), m.path_of("repulsive"));
+  spec.k1 = read_gain(m, "k1", 1.0);
+  spec.k2 = read_gain(m, "k2", 10.0);
+  const YAML::Node vmax = m.optional("vmax");
+  if (vmax.IsDefined()) {
+    spec.vmax = read_finite(src, vmax, m.path_of("vmax"), true);
+    if (spec.vmax <= 0.0) src.fail(vmax, m.path_of("vmax"), "must be > 0, got " + vmax.Scalar());
+  }
+  spec.goal_tolerance = read_gain(m, "goal_tolerance", 0.2);
+  return spec;
+}
+
+ControllerSpec read_controller(const YamlSource& src, const YAML::Node& node) {
+  MapReader m(src, node, "controller");
+  read_choice(src, m.required("type"), m.path_of("type"), {"potential_field"});
+  ControllerSpec spec = read_potential_field(m);
+  m.finish();
+  return spec;
+}
+
+// ---- whole-world checks ------------------------------------------------------------------------
+
+void check_models(const YamlSource& src, const YAML::Node& robots, const World& world) {
+  if (!std::holds_alternative<PotentialFieldSpec>(world.controller)) return;
+  for (const Robot& r : world.robots) {
+    if (r.model != Model::double_integrator) continue;
+    const std::string path = index_path("robots", static_cast<std::size_t>(r.group));
+    src.fail(robots[r.group]["model"], child_path(path, "model"),
+             "the potential_field controller drives single_integrator and unicycle robots, not double_integrator");
+  }
+}
+
+void check_starts_outside_obstacles(const YamlSource& src, const YAML::Node& robots, const World& world) {
+  for (std::size_t i = 0; i < world.robots.size(); ++i) {
+    const Robot& r = world.robots[i];
+    for (std::size_t j = 0; j < world.obstacles.size(); ++j) {
+      const Obstacle& o = world.obstacles[j];
+      const double clearance = norm(r.init.position - o.center) - o.radius - r.radius;
+      if (clearance > 0.0) continue;
+      const std::string path = child_path(index_path("robots", static_cast<std::size_t>(r.group)), "position");
+      std::ostringstream msg;
+      msg << "robot " << i << " at (" << r.init.position.x << ", " << r.init.position.y
+          << ") starts inside obstacle " << j << " (center (" << o.center.x << ", " << o.center.y
+          << "), radius " << o.radius << "): clearance " << clearance << " m";
+      src.fail(robots[r.group]["position"], path, msg.str());
+    }
+  }
+}
+
+World read_world(const YamlSource& src, const YAML::Node& root) {
+  MapReader m(src, root, "");
+  World world;
+  world.source = src.file();
+  const YAML::Node name = m.optional("name");
+  world.name = name.IsDefined() ? read_string(src, name, "name") : src.file();
+  const YAML::Node seed = m.optional("seed");
+  if (seed.IsDefined()) {
+    const long long s = read_integer(src, seed, "seed");
+    if (s < 0) src.fail(seed, "seed", "must be ≥ 0, got " + seed.Scalar());
+    world.seed = static_cast<std::uint64_t>(s);
+  }
+  world.time = read_time(src, m.required("time"));
+  const YAML::Node physics = m.optional("physics");
+  if (physics.IsDefined())
+    world.physics = read_choice(src, physics, "physics", {"box2d", "euler"}) == "box2d" ? Physics::box2d : Physics::euler;
+  world.obstacles = read_obstacles(src, m.optional("obstacles"));
+  const YAML::Node robots = m.required("robots");
+  world.robots = read_robot_groups(src, robots, world.seed);
+  world.controller = read_controller(src, m.required("controller"));
+  m.finish();
+
+  check_models(src, robots, world);
+  check_starts_outside_obstacles(src, robots, world);
+  return world;
+}
+
+World load(const std::string& text, const std::string& source, const std::vector<Override>& overrides) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    std::ostringstream where;
+    where << source << ':' << e.mark.line + 1 << ':' << e.mark.column + 1;
+    throw WorldError(where.str(), "", "YAML syntax error: " + e.msg);
+  }
+  if (!root.IsMap()) throw WorldError(source, "", "a world file must be a mapping of keys (name, time, robots, ...)");
+  std::vector<std::pair<std::string, std::string>> replaced;
+  for (const Override& o : overrides) replaced.emplace_back(apply_override(root, o), o.text());
+  return read_world(YamlSource(source, std::move(replaced)), root);
+}
+
+}  // namespace
+
+World load_world_string(const std::string& yaml, const std::string& source, const std::vector<Override>& overrides) {
+  return load(yaml, source, overrides);
+}
+
+World load_world_file(const std::string& path, const std::vector<Override>& overrides) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw WorldError(path, "", "cannot open the world file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return load(text.str(), path, overrides);
+}
+
+}  // namespace swarmbox

@@ -1,0 +1,158 @@
+#include "yaml_reader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <utility>
+
+#include "suggest.hpp"
+
+namespace swarmbox {
+
+WorldError::WorldError(std::string where, std::string key_path, std::string problem)
+    : std::runtime_error(where + ": " + (key_path.empty() ? "" : key_path + ": ") + problem),
+      where_(std::move(where)),
+      key_path_(std::move(key_path)),
+      problem_(std::move(problem)) {}
+
+namespace {
+
+// True when `path` is `prefix` or lies below it ("a.b" is below "a", "a[0]" too, "ab" is not).
+bool is_under(const std::string& path, const std::string& prefix) {
+  if (path.compare(0, prefix.size(), prefix) != 0) return false;
+  return path.size() == prefix.size() || path[prefix.size()] == '.' || path[prefix.size()] == '[';
+}
+
+// A plain (unquoted) scalar; quoted ones are strings even when they look like numbers.
+bool is_plain_scalar(const YAML::Node& node) { return node.IsScalar() && node.Tag() != "!"; }
+
+}  // namespace
+
+std::string YamlSource::where(const YAML::Node& node, const std::string& path) const {
+  for (const auto& [key, text] : overrides_)
+    if (is_under(path, key)) return "--set " + text;
+  std::ostringstream out;
+  out << file_;
+  if (node.IsDefined()) {
+    const YAML::Mark mark = node.Mark();
+    if (mark.line >= 0) out << ':' << mark.line + 1 << ':' << mark.column + 1;
+  }
+  return out.str();
+}
+
+void YamlSource::fail(const YAML::Node& node, const std::string& path, const std::string& problem) const {
+  throw WorldError(where(node, path), path, problem);
+}
+
+std::string child_path(const std::string& path, const std::string& key) {
+  return path.empty() ? key : path + "." + key;
+}
+
+std::string index_path(const std::string& path, std::size_t index) {
+  return path + "[" + std::to_string(index) + "]";
+}
+
+std::string describe(const YAML::Node& node) {
+  if (!node.IsDefined()) return "nothing";
+  if (node.IsNull()) return "null";
+  if (node.IsSequence()) return "a list";
+  if (node.IsMap()) return "a mapping";
+  if (node.Tag() == "!") return "the string \"" + node.Scalar() + "\"";
+  return node.Scalar();
+}
+
+MapReader::MapReader(const YamlSource& source, const YAML::Node& node, std::string path)
+    : source_(source), node_(node), path_(std::move(path)) {
+  if (!node.IsMap()) source.fail(node, path_, "must be a mapping of keys to values, got " + describe(node));
+  // yaml-cpp keeps duplicate keys and answers with the first: refuse them
+  std::vector<std::string> seen;
+  for (const auto& entry : node_) {
+    const std::string key = entry.first.Scalar();
+    if (std::find(seen.begin(), seen.end(), key) != seen.end())
+      source.fail(entry.first, path_of(key), "duplicate key");
+    seen.push_back(key);
+  }
+}
+
+// Lookups go through a const node: yaml-cpp's non-const operator[] inserts the key it looks for.
+bool MapReader::has(const std::string& key) const { return std::as_const(node_)[key].IsDefined(); }
+
+YAML::Node MapReader::optional(const std::string& key) {
+  known_.push_back(key);
+  return std::as_const(node_)[key];
+}
+
+YAML::Node MapReader::required(const std::string& key) {
+  YAML::Node value = optional(key);
+  if (!value.IsDefined()) source_.fail(node_, path_of(key), "missing required key '" + key + "'");
+  return value;
+}
+
+void MapReader::forbid(const std::string& key, const std::string& reason) {
+  known_.push_back(key);
+  if (has(key)) {
+    for (const auto& entry : node_)
+      if (entry.first.Scalar() == key) source_.fail(entry.first, path_of(key), reason);
+  }
+}
+
+void MapReader::finish() const {
+  for (const auto& entry : node_) {
+    const std::string key = entry.first.Scalar();
+    if (std::find(known_.begin(), known_.end(), key) != known_.end()) continue;
+    std::vector<std::string> known = known_;
+    std::sort(known.begin(), known.end());
+    known.erase(std::unique(known.begin(), known.end()), known.end());
+    const std::string guess = nearest_word(key, known);
+    source_.fail(entry.first, path_of(key),
+                 "unknown key" + (guess.empty() ? "" : " (did you mean '" + guess + "'?)") +
+                     "; known keys here: " + join(known));
+  }
+}
+
+double read_number(const YamlSource& src, const YAML::Node& node, const std::string& path) {
+  double value = 0.0;
+  if (!is_plain_scalar(node) || !YAML::convert<double>::decode(node, value))
+    src.fail(node, path, "must be a number, got " + describe(node));
+  return value;
+}
+
+double read_finite(const YamlSource& src, const YAML::Node& node, const std::string& path,
+                   bool allow_infinity) {
+  const double value = read_number(src, node, path);
+  if (std::isnan(value)) src.fail(node, path, "must be a number, got NaN");
+  if (std::isinf(value) && !allow_infinity) src.fail(node, path, "must be finite, got " + node.Scalar());
+  return value;
+}
+
+long long read_integer(const YamlSource& src, const YAML::Node& node, const std::string& path) {
+  long long value = 0;
+  if (!is_plain_scalar(node) || !YAML::convert<long long>::decode(node, value))
+    src.fail(node, path, "must be an integer, got " + describe(node));
+  return value;
+}
+
+std::string read_string(const YamlSource& src, const YAML::Node& node, const std::string& path) {
+  if (!node.IsScalar()) src.fail(node, path, "must be text, got " + describe(node));
+  return node.Scalar();
+}
+
+std::string read_choice(const YamlSource& src, const YAML::Node& node, const std::string& path,
+                        const std::vector<std::string>& choices) {
+  if (!node.IsScalar()) src.fail(node, path, "must be one of " + join(choices, " | ") + ", got " + describe(node));
+  const std::string word = node.Scalar();
+  if (std::find(choices.begin(), choices.end(), word) != choices.end()) return word;
+  const std::string guess = nearest_word(word, choices);
+  src.fail(node, path,
+           "must be one of " + join(choices, " | ") + ", got '" + word + "'" +
+               (guess.empty() ? "" : " (did you mean '" + guess + "'?)"));
+}
+
+Vec2 read_vec2(const YamlSource& src, const YAML::Node& node, const std::string& path) {
+  if (!node.IsSequence() || node.size() != 2)
+    src.fail(node, path, "must be a point [x, y], got " + describe(node) +
+                             (node.IsSequence() ? " of " + std::to_string(node.size()) + " items" : ""));
+  return {read_finite(src, node[0], index_path(path, 0)), read_finite(src, node[1], index_path(path, 1))};
+}
+
+}  // namespace swarmbox

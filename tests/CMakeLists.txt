@@ -1,0 +1,14 @@
+find_package(doctest REQUIRED)
+include(doctest)
+
+add_executable(swarmbox_tests
+  main.cpp
+  test_potential.cpp
+  test_dynamics.cpp
+  test_world_loader.cpp
+)
+target_link_libraries(swarmbox_tests PRIVATE swarmbox swarmbox_cli doctest::doctest)
+target_include_directories(swarmbox_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(swarmbox_tests PRIVATE SWARMBOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+swarmbox_warnings(swarmbox_tests)
+doctest_discover_tests(swarmbox_tests WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
