@@ -6,6 +6,11 @@ add_executable(swarmbox_tests
   test_potential.cpp
   test_dynamics.cpp
   test_world_loader.cpp
+  test_backends.cpp
+  test_navigation_outcomes.cpp
+  test_collision.cpp
+  test_cli.cpp
+  test_worlds.cpp
 )
 target_link_libraries(swarmbox_tests PRIVATE swarmbox swarmbox_cli doctest::doctest)
 target_include_directories(swarmbox_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -32,7 +32,7 @@ TEST_CASE("single integrator: p(k+1) = p + dt u") {
   CHECK(s.y[0] == doctest::Approx(0.6));
 }
 
-TEST_CASE("unicycle: x += dt v cos θ, y += dt v sin θ, v += dt u1, θ += dt u2") {
+TEST_CASE("unicycle Euler step advances x y v and θ from their values at step k") {
   State s = one_robot(2.0, 1.0);
   s.speed[0] = 1.0;
   s.heading[0] = M_PI / 4;
@@ -48,7 +48,7 @@ TEST_CASE("unicycle: x += dt v cos θ, y += dt v sin θ, v += dt u1, θ += dt u2
   CHECK(s.vy[0] == doctest::Approx(1.005 * std::sin(M_PI / 4 - 0.02)));
 }
 
-TEST_CASE("double integrator: p += dt v, then v += dt u") {
+TEST_CASE("double integrator Euler step moves with v(k) and then updates v") {
   State s = one_robot(0.0, 0.0);
   set_velocity(0, {1.0, 2.0}, s);
   euler_step(Model::double_integrator, 0.5, 0, control(-2.0, 0.0), s);

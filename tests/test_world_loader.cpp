@@ -135,7 +135,7 @@ TEST_CASE("a robot that starts inside an obstacle is rejected") {
               "robots[0].position", "starts inside obstacle 0");
 }
 
-TEST_CASE("missing keys, bad choices and duplicate keys are rejected") {
+TEST_CASE("missing keys and bad choices and duplicate keys are rejected") {
   check_error(error_of(replace(kValid, "  goal: [6, 6]\n", "")), "t.yaml:13:3", "controller.goal",
               "missing required key 'goal'");
   check_error(error_of(replace(kValid, "model: unicycle", "model: unicycel")), "t.yaml:7:12", "robots[0].model",

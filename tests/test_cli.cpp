@@ -1,0 +1,149 @@
+// The command line end to end, in-process: outputs, --every, --set, exit statuses, atomic writes,
+// and byte-identical reruns.
+#include <doctest/doctest.h>
+
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "cli.hpp"
+#include "support.hpp"
+#include "swarmbox/io/trajectory_csv.hpp"
+
+using namespace swarmbox;
+using namespace swarmbox::testing;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Outcome {
+  int status;
+  std::string out, err;
+};
+
+// Runs `swarmbox ARGS...` and captures what it prints.
+Outcome swarmbox_cli(std::vector<std::string> args) {
+  args.insert(args.begin(), "swarmbox");
+  std::vector<const char*> argv;
+  for (const std::string& a : args) argv.push_back(a.c_str());
+  std::ostringstream out, err;
+  std::streambuf* old_out = std::cout.rdbuf(out.rdbuf());
+  std::streambuf* old_err = std::cerr.rdbuf(err.rdbuf());
+  const int status = cli::run_cli(static_cast<int>(argv.size()), argv.data());
+  std::cout.rdbuf(old_out);
+  std::cerr.rdbuf(old_err);
+  return {status, out.str(), err.str()};
+}
+
+std::size_t count_lines(const std::string& text) { return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')); }
+
+// Anything in the folder, temporary files included.
+std::vector<std::string> listing(const fs::path& folder) {
+  std::vector<std::string> names;
+  if (!fs::exists(folder)) return names;
+  for (const auto& entry : fs::directory_iterator(folder)) names.push_back(entry.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+const std::string kBlowUp = R"(name: unstable step
+time: {dt: 3, duration: 9000}
+physics: euler
+robots:
+  - {model: single_integrator, position: [1, 1]}
+controller: {type: potential_field, goal: [0, 0], beta: 0}
+)";
+
+}  // namespace
+
+TEST_CASE("run writes trajectory.csv and summary.json with the documented layout") {
+  ScratchFolder dir("run");
+  const Outcome o = swarmbox_cli({"run", world_path("unicycle_point_obstacle.yaml"), "--out", dir / "out", "--quiet"});
+  REQUIRE(o.status == cli::kOk);
+  CHECK(listing(dir.path() / "out") == std::vector<std::string>{"summary.json", "trajectory.csv"});
+  const std::string csv = read_text(dir.path() / "out" / "trajectory.csv");
+  CHECK(csv.rfind(std::string(kTrajectoryHeader) + "\n0,0,0,2,1,0.7853981633974483,1,", 0) == 0);
+  CHECK(count_lines(csv) == 1 + 3001);  // header, steps 0..3000
+  const auto summary = nlohmann::json::parse(read_text(dir.path() / "out" / "summary.json"));
+  for (const char* key : {"world", "physics", "dt", "steps", "robots", "collisions", "min_clearance", "goal"})
+    CHECK_MESSAGE(summary.contains(key), key);
+  CHECK(summary["steps"] == 3000);
+  CHECK(summary["collisions"]["count"] == 0);
+  CHECK(summary["goal"]["reached"] == true);
+  CHECK(o.out.find("no collisions") != std::string::npos);
+}
+
+TEST_CASE("--every K records every K-th step and always the last one") {
+  ScratchFolder dir("every");
+  REQUIRE(swarmbox_cli({"run", world_path("collision_no_repulsion.yaml"), "--out", dir / "o", "-q", "--every", "400"})
+              .status == cli::kOk);
+  const std::string csv = read_text(dir.path() / "o" / "trajectory.csv");
+  // steps 0, 400, ..., 1200 and the last, 1500
+  CHECK(count_lines(csv) == 1 + 5);
+  CHECK(csv.find("\n1500,15,0,") != std::string::npos);
+  CHECK(csv.find("\n1200,12,0,") != std::string::npos);
+}
+
+TEST_CASE("--set changes the run the same way editing the file would") {
+  ScratchFolder dir("set");
+  REQUIRE(swarmbox_cli({"run", world_path("single_integrator_point_obstacle.yaml"), "--out", dir / "o", "-q", "--set",
+                        "controller.beta=0", "--set", "physics=euler"})
+              .status == cli::kOk);
+  const auto summary = nlohmann::json::parse(read_text(dir.path() / "o" / "summary.json"));
+  CHECK(summary["physics"] == "euler");
+  CHECK(summary["goal"]["final_distance"].get<double>() < 1e-3);  // no repulsion: the goal itself
+  const Outcome bad = swarmbox_cli({"check", world_path("single_integrator_point_obstacle.yaml"), "--set", "time.dt=-1"});
+  CHECK(bad.status == cli::kBadInput);
+  CHECK(bad.err.find("--set time.dt=-1: time.dt: must be > 0") != std::string::npos);
+}
+
+TEST_CASE("--fail-on-collision exits with status 3 when anything touched and 0 otherwise") {
+  ScratchFolder dir("fail");
+  const Outcome hit = swarmbox_cli({"run", world_path("collision_no_repulsion.yaml"), "--out", dir / "hit", "-q", "--fail-on-collision"});
+  CHECK(hit.status == cli::kCollided);
+  CHECK(hit.err.find("robot 0 and obstacle 0") != std::string::npos);
+  // the outputs of a finished run are still written
+  CHECK(listing(dir.path() / "hit") == std::vector<std::string>{"summary.json", "trajectory.csv"});
+  CHECK(swarmbox_cli({"run", world_path("unicycle_circular_obstacle.yaml"), "--out", dir / "ok", "-q", "--fail-on-collision"})
+            .status == cli::kOk);
+  CHECK(swarmbox_cli({"run", world_path("collision_no_repulsion.yaml"), "--out", dir / "plain", "-q"}).status == cli::kOk);
+}
+
+TEST_CASE("a malformed world exits with status 2 and writes nothing") {
+  ScratchFolder dir("bad");
+  write_text(dir.path() / "bad.yaml", "name: x\ntime: {dt: 0.01, duration: 1}\nrobots: []\ncontroller: {type: potential_field, goal: [0, 0]}\n");
+  const Outcome o = swarmbox_cli({"run", dir / "bad.yaml", "--out", dir / "out"});
+  CHECK(o.status == cli::kBadInput);
+  CHECK(o.err.find("bad.yaml:3:9: robots: must be a non-empty list") != std::string::npos);
+  CHECK_FALSE(fs::exists(dir.path() / "out"));
+  CHECK(swarmbox_cli({"check", dir / "bad.yaml"}).status == cli::kBadInput);
+  CHECK(swarmbox_cli({"check", world_path("unicycle_two_obstacles.yaml")}).status == cli::kOk);
+  CHECK(swarmbox_cli({"run"}).status == cli::kBadInput);  // usage error
+}
+
+TEST_CASE("a numerical blow-up names the step and robot and leaves no file behind") {
+  ScratchFolder dir("blowup");
+  write_text(dir.path() / "unstable.yaml", kBlowUp);
+  const Outcome o = swarmbox_cli({"run", dir / "unstable.yaml", "--out", dir / "out", "-q"});
+  CHECK(o.status == cli::kBlowUp);
+  CHECK(o.err.find("numerical blow-up at step ") != std::string::npos);
+  CHECK(o.err.find("robot 0") != std::string::npos);
+  CHECK(listing(dir.path() / "out").empty());
+  // a folder that existed before is left in place, without partial or temporary files
+  fs::create_directories(dir.path() / "kept");
+  CHECK(swarmbox_cli({"run", dir / "unstable.yaml", "--out", dir / "kept", "-q"}).status == cli::kBlowUp);
+  CHECK(fs::exists(dir.path() / "kept"));
+  CHECK(listing(dir.path() / "kept").empty());
+}
+
+TEST_CASE("the same world and seed give byte-identical outputs") {
+  ScratchFolder dir("determinism");
+  for (const char* name : {"a", "b"})
+    REQUIRE(swarmbox_cli({"run", world_path("unicycle_two_obstacles.yaml"), "--out", dir / name, "-q"}).status == cli::kOk);
+  for (const char* file : {"trajectory.csv", "summary.json"}) {
+    CAPTURE(file);
+    const std::string a = read_text(dir.path() / "a" / file), b = read_text(dir.path() / "b" / file);
+    CHECK(!a.empty());
+    CHECK(a == b);
+  }
+}

@@ -1,0 +1,150 @@
+// Collision validation: contacts found from geometry with the right pair and first time, Box2D
+// keeping bodies apart and agreeing with geometry, and the grid search matching all pairs.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <random>
+
+#include "support.hpp"
+#include "swarmbox/collision.hpp"
+#include "swarmbox/spatial_grid.hpp"
+
+using namespace swarmbox;
+using namespace swarmbox::testing;
+
+namespace {
+
+// With β = 0, u = −α(p − g) and Euler give p(k) = g + (1 − α dt)^k (p(0) − g): a straight line. The
+// first step whose clearance to the obstacle is ≤ 0, computed from that closed form.
+std::int64_t first_contact_step(const World& w) {
+  const auto& spec = std::get<PotentialFieldSpec>(w.controller);
+  const Vec2 p0 = w.robots[0].init.position;
+  const Obstacle& o = w.obstacles[0];
+  for (std::int64_t k = 0; k <= w.time.steps; ++k) {
+    const Vec2 p = spec.goal + std::pow(1.0 - spec.alpha * w.time.dt, static_cast<double>(k)) * (p0 - spec.goal);
+    if (norm(p - o.center) - o.radius - w.robots[0].radius <= 0.0) return k;
+  }
+  return -1;
+}
+
+const char* kHeadOn = R"(name: two robots meet at the goal
+time: {dt: 0.01, duration: 5}
+robots:
+  - {model: single_integrator, radius: 0.1, position: [[-1, 0], [1, 0.05]]}
+controller: {type: potential_field, goal: [0, 0], beta: 0}
+)";
+
+}  // namespace
+
+TEST_CASE("the colliding world reports the robot-obstacle contact at the predicted first time") {
+  const World world = lab_world("collision_no_repulsion.yaml", {parse_override("physics=euler")});
+  const std::int64_t k = first_contact_step(world);
+  REQUIRE(k > 0);
+  const RunResult r = simulate(world);
+  CHECK(r.collisions.episodes == 1);
+  CHECK(r.collisions.robot_obstacle == 1);
+  CHECK(r.collisions.robot_robot == 0);
+  REQUIRE(r.collisions.first_step.has_value());
+  CHECK(*r.collisions.first_step == k);
+  REQUIRE(r.collisions.pairs.size() == 1);
+  CHECK(r.collisions.pairs[0].pair == BodyPair{PairKind::robot_obstacle, 0, 0});
+  // without bodies nothing stops the robot: it passes right through the obstacle
+  CHECK(*r.collisions.min_clearance() < -0.15);
+}
+
+TEST_CASE("box2d keeps the robot out of the obstacle and its contact events agree with geometry") {
+  const World world = lab_world("collision_no_repulsion.yaml");
+  REQUIRE(world.physics == Physics::box2d);
+  const RunResult r = simulate(world);
+  REQUIRE(r.collisions.first_step.has_value());
+  CHECK(std::abs(*r.collisions.first_step - first_contact_step(world)) <= 1);
+  CHECK(r.collisions.robot_obstacle >= 1);
+  // the overlap stays within Box2D's contact slop (0.005 m) instead of passing through
+  CHECK(*r.collisions.min_clearance() > -0.01);
+  // it slides around the obstacle and still arrives
+  CHECK(r.navigation->robots[0].reached);
+  REQUIRE(r.box2d.has_value());
+  CHECK(r.box2d->agrees());
+  CHECK(r.box2d->begin_events == r.collisions.episodes);
+}
+
+TEST_CASE("robots that meet are reported as a robot-robot pair and box2d keeps them apart") {
+  for (const char* physics : {"euler", "box2d"}) {
+    CAPTURE(physics);
+    const World world = load_world_string(kHeadOn, "head_on.yaml", {parse_override(std::string("physics=") + physics)});
+    const RunResult r = simulate(world);
+    CHECK(r.collisions.robot_robot >= 1);
+    CHECK(r.collisions.robot_obstacle == 0);
+    REQUIRE_FALSE(r.collisions.pairs.empty());
+    CHECK(r.collisions.pairs[0].pair == BodyPair{PairKind::robot_robot, 0, 1});
+    const double deepest = *r.collisions.min_clearance();
+    if (std::string(physics) == "box2d") {
+      CHECK(deepest > -0.01);
+      CHECK(r.box2d->agrees());
+    } else {
+      CHECK(deepest < -0.15);  // both end at the goal, on top of each other
+    }
+  }
+}
+
+TEST_CASE("the lab's navigation worlds report no collision") {
+  for (const std::string& file : kContactFreeNavigationWorlds) {
+    CAPTURE(file);
+    const RunResult r = simulate(lab_world(file));
+    CHECK(r.collisions.episodes == 0);
+    CHECK_FALSE(r.collisions.first_step.has_value());
+    CHECK(*r.collisions.min_clearance() > 0.0);
+  }
+}
+
+TEST_CASE("grid pair search finds exactly the close pairs an all-pairs check finds") {
+  std::mt19937_64 rng(42);
+  for (int trial = 0; trial < 20; ++trial) {
+    const std::size_t n = 200 + 100 * static_cast<std::size_t>(trial);
+    const double extent = 1.0 + trial;
+    std::uniform_real_distribution<double> u(-extent, extent);
+    std::vector<double> x(n), y(n);
+    for (std::size_t i = 0; i < n; ++i) x[i] = u(rng), y[i] = u(rng);
+    x[0] = 1e6;  // a far outlier must not break the hashing
+    const double cell = 0.05 + 0.01 * trial;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> brute, grid_pairs;
+    for (std::uint32_t i = 0; i < n; ++i)
+      for (std::uint32_t j = i + 1; j < n; ++j)
+        if (std::hypot(x[i] - x[j], y[i] - y[j]) < cell) brute.emplace_back(i, j);
+    SpatialGrid grid;
+    grid.build(x, y, cell);
+    grid.for_each_candidate_pair([&](std::uint32_t i, std::uint32_t j) {
+      if (std::hypot(x[i] - x[j], y[i] - y[j]) < cell) grid_pairs.emplace_back(std::min(i, j), std::max(i, j));
+    });
+    std::sort(grid_pairs.begin(), grid_pairs.end());
+    CHECK(grid_pairs == brute);
+  }
+}
+
+TEST_CASE("the closest robot-robot approach is exact whatever the spacing") {
+  std::mt19937_64 rng(7);
+  for (double spread : {0.5, 5.0, 500.0}) {
+    CAPTURE(spread);
+    World world;
+    world.time = {0.01, 0.01, 1};
+    std::uniform_real_distribution<double> u(0.0, spread), ru(0.01, 0.1);
+    State s;
+    for (int i = 0; i < 300; ++i) {
+      world.robots.push_back({Model::single_integrator, ru(rng), 0, {}});
+      s.x.push_back(u(rng));
+      s.y.push_back(u(rng));
+    }
+    double best = INFINITY;
+    int touching = 0;
+    for (std::size_t i = 0; i < s.size(); ++i)
+      for (std::size_t j = i + 1; j < s.size(); ++j) {
+        const double c = norm(s.position(i) - s.position(j)) - world.robots[i].radius - world.robots[j].radius;
+        best = std::min(best, c);
+        touching += c <= 0.0;
+      }
+    CollisionMonitor monitor(world);
+    monitor.observe(s);
+    CHECK(monitor.report().closest_robot_robot.clearance == best);
+    CHECK(monitor.report().robot_robot == touching);
+  }
+}

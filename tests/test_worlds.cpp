@@ -1,0 +1,27 @@
+// The shipped worlds: each opens with a comment saying what it shows, validates, and is exercised
+// by the outcome tests (a new world file must be added to a test list).
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "support.hpp"
+
+using namespace swarmbox;
+using namespace swarmbox::testing;
+
+TEST_CASE("every world file starts with a comment and loads and is covered by a test") {
+  std::vector<std::string> covered = kContactFreeNavigationWorlds;
+  covered.push_back("collision_no_repulsion.yaml");
+  int seen = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(SWARMBOX_SOURCE_DIR) + "/worlds")) {
+    if (entry.path().extension() != ".yaml") continue;
+    const std::string name = entry.path().filename().string();
+    CAPTURE(name);
+    ++seen;
+    CHECK(read_text(entry.path()).rfind("# ", 0) == 0);
+    CHECK_NOTHROW(lab_world(name));
+    CHECK(std::find(covered.begin(), covered.end(), name) != covered.end());
+  }
+  CHECK(seen == static_cast<int>(covered.size()));
+}
