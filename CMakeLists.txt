@@ -73,6 +73,14 @@ set_target_properties(swarmbox_app PROPERTIES OUTPUT_NAME swarmbox)
 target_link_libraries(swarmbox_app PRIVATE swarmbox_cli)
 swarmbox_warnings(swarmbox_app)
 
+# ---- benchmarks (Google Benchmark, from Debian's libbenchmark-dev) -----------------------------
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(swarmbox_bench bench/bench_navigation.cpp)
+  target_link_libraries(swarmbox_bench PRIVATE swarmbox box2d::box2d benchmark::benchmark)
+  swarmbox_warnings(swarmbox_bench)
+endif()
+
 # ---- tests ---------------------------------------------------------------------------------------
 if(SWARMBOX_TESTS)
   enable_testing()

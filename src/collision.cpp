@@ -61,7 +61,7 @@ void CollisionMonitor::check_robot_obstacle(const State& s) {
     const double r = world_.robots[i].radius;
     for (std::size_t j = 0; j < world_.obstacles.size(); ++j) {
       const Obstacle& o = world_.obstacles[j];
-      const double clearance = std::hypot(s.x[i] - o.center.x, s.y[i] - o.center.y) - o.radius - r;
+      const double clearance = norm(s.position(i) - o.center) - o.radius - r;
       const BodyPair pair{PairKind::robot_obstacle, static_cast<std::uint32_t>(i),
                           static_cast<std::uint32_t>(j)};
       approach(report_.closest_robot_obstacle, pair, clearance, s.step);
@@ -84,7 +84,7 @@ void CollisionMonitor::check_robot_robot(const State& s) {
     const std::size_t first_contact = step_contacts_.size();
     grid_.for_each_candidate_pair([&](std::uint32_t i, std::uint32_t j) {
       const double clearance =
-          std::hypot(s.x[i] - s.x[j], s.y[i] - s.y[j]) - world_.robots[i].radius - world_.robots[j].radius;
+          norm(s.position(i) - s.position(j)) - world_.robots[i].radius - world_.robots[j].radius;
       const BodyPair pair{PairKind::robot_robot, std::min(i, j), std::max(i, j)};
       if (clearance < best) best = clearance, best_pair = pair;
       if (clearance <= 0.0) step_contacts_.push_back({pair.key(), clearance});

@@ -3,6 +3,18 @@
 #include <cmath>
 
 namespace swarmbox {
+namespace {
+
+// rᵉ, multiplied out for the small whole exponents of the lab's potentials (std::pow is slow)
+double power_of(double r, double e) {
+  if (e == 1.0) return r;
+  if (e == 2.0) return r * r;
+  if (e == 3.0) return r * r * r;
+  if (e == 4.0) return (r * r) * (r * r);
+  return std::pow(r, e);
+}
+
+}  // namespace
 
 Vec2 obstacle_offset(Vec2 p, const Obstacle& obstacle) {
   const Vec2 r = p - obstacle.center;
@@ -44,7 +56,7 @@ double repulsive_potential(const RepulsiveSpec& spec, double beta, Vec2 d) {
   switch (spec.kind) {
     case RepulsiveKind::power:
       // U = β / (n ‖d‖ⁿ)
-      return beta / (spec.n * std::pow(r, spec.n));
+      return beta / (spec.n * power_of(r, spec.n));
     case RepulsiveKind::khatib: {
       // U = β/2 (1/‖d‖ − 1/ρ₀)² inside the influence distance ρ₀, 0 outside
       if (r >= spec.influence) return 0.0;
@@ -60,7 +72,7 @@ Vec2 repulsive_gradient(const RepulsiveSpec& spec, double beta, Vec2 d) {
   switch (spec.kind) {
     case RepulsiveKind::power:
       // ∇U = −β d / ‖d‖ⁿ⁺²
-      return (-beta / std::pow(r, spec.n + 2.0)) * d;
+      return (-beta / power_of(r, spec.n + 2.0)) * d;
     case RepulsiveKind::khatib: {
       // ∇U = −β (1/‖d‖ − 1/ρ₀) d / ‖d‖³
       if (r >= spec.influence) return {};
