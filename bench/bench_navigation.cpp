@@ -22,8 +22,8 @@ namespace {
 // step costs the same however many the benchmark times.
 World navigation_world(std::int64_t n, const char* physics) {
   const double side = 2.0 * std::sqrt(static_cast<double>(n));
-  std::string yaml = "name: bench\nseed: 3\ntime: {dt: 0.01, duration: 1}\nphysics: " + std::string(physics) +
-                     "\nobstacles:\n";
+  std::string yaml =
+      "name: bench\nseed: 3\ntime: {dt: 0.01, duration: 1}\nphysics: " + std::string(physics) + "\nobstacles:\n";
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j)
       yaml += "  - {center: [" + std::to_string(side * (i + 0.5) / 4) + ", " + std::to_string(side * (j + 0.5) / 4) +
@@ -41,7 +41,9 @@ World navigation_world(std::int64_t n, const char* physics) {
 }
 
 // items_per_second is robot-steps per second
-void set_robot_steps(benchmark::State& st, std::int64_t n) { st.SetItemsProcessed(st.iterations() * n); }
+void set_robot_steps(benchmark::State& st, std::int64_t n) {
+  st.SetItemsProcessed(st.iterations() * n);
+}
 
 // Box2D's first steps build its contact pairs for every body: keep them out of the timing.
 constexpr int kWarmUpSteps = 3;

@@ -75,8 +75,8 @@ void Box2DBackend::ContactQueue::BeginContact(b2Contact* contact) {
 void Box2DBackend::warn_near_translation_cap(std::int64_t step, std::size_t robot, double per_step) {
   warned_cap_ = true;
   std::ostringstream msg;
-  msg << "step " << step << ": robot " << robot << " moves " << per_step
-      << " m per step, over half of Box2D's cap of " << b2_maxTranslation
+  msg << "step " << step << ": robot " << robot << " moves " << per_step << " m per step, over half of Box2D's cap of "
+      << b2_maxTranslation
       << " m per step; above the cap Box2D silently slows bodies and the run leaves the model "
          "(use a smaller dt or physics: euler)";
   warnings_.push_back(msg.str());

@@ -62,8 +62,7 @@ void CollisionMonitor::check_robot_obstacle(const State& s) {
     for (std::size_t j = 0; j < world_.obstacles.size(); ++j) {
       const Obstacle& o = world_.obstacles[j];
       const double clearance = norm(s.position(i) - o.center) - o.radius - r;
-      const BodyPair pair{PairKind::robot_obstacle, static_cast<std::uint32_t>(i),
-                          static_cast<std::uint32_t>(j)};
+      const BodyPair pair{PairKind::robot_obstacle, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)};
       approach(report_.closest_robot_obstacle, pair, clearance, s.step);
       if (clearance <= 0.0) step_contacts_.push_back({pair.key(), clearance});
     }
@@ -83,8 +82,7 @@ void CollisionMonitor::check_robot_robot(const State& s) {
     BodyPair best_pair;
     const std::size_t first_contact = step_contacts_.size();
     grid_.for_each_candidate_pair([&](std::uint32_t i, std::uint32_t j) {
-      const double clearance =
-          norm(s.position(i) - s.position(j)) - world_.robots[i].radius - world_.robots[j].radius;
+      const double clearance = norm(s.position(i) - s.position(j)) - world_.robots[i].radius - world_.robots[j].radius;
       const BodyPair pair{PairKind::robot_robot, std::min(i, j), std::max(i, j)};
       if (clearance < best) best = clearance, best_pair = pair;
       if (clearance <= 0.0) step_contacts_.push_back({pair.key(), clearance});

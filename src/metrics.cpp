@@ -7,8 +7,8 @@
 
 namespace swarmbox {
 
-StationaryPoint classify_stationary_point(const PotentialFieldSpec& spec,
-                                          const std::vector<Obstacle>& obstacles, Vec2 p) {
+StationaryPoint classify_stationary_point(const PotentialFieldSpec& spec, const std::vector<Obstacle>& obstacles,
+                                          Vec2 p) {
   StationaryPoint point;
   point.position = p;
   point.distance_to_goal = norm(p - spec.goal);
@@ -16,10 +16,12 @@ StationaryPoint classify_stationary_point(const PotentialFieldSpec& spec,
 
   // H = ∂(∇U)/∂p by central differences, symmetrized
   const double h = 1e-5 * std::max(1.0, norm(p));
-  const Vec2 dx = (potential_gradient(spec, obstacles, p + Vec2{h, 0}) -
-                   potential_gradient(spec, obstacles, p - Vec2{h, 0})) * (0.5 / h);
-  const Vec2 dy = (potential_gradient(spec, obstacles, p + Vec2{0, h}) -
-                   potential_gradient(spec, obstacles, p - Vec2{0, h})) * (0.5 / h);
+  const Vec2 dx =
+      (potential_gradient(spec, obstacles, p + Vec2{h, 0}) - potential_gradient(spec, obstacles, p - Vec2{h, 0})) *
+      (0.5 / h);
+  const Vec2 dy =
+      (potential_gradient(spec, obstacles, p + Vec2{0, h}) - potential_gradient(spec, obstacles, p - Vec2{0, h})) *
+      (0.5 / h);
   const double a = dx.x, d = dy.y, b = 0.5 * (dx.y + dy.x);
   // eigenvalues of [[a, b], [b, d]]
   const double mean = 0.5 * (a + d), radius = std::hypot(0.5 * (a - d), b);
@@ -29,9 +31,12 @@ StationaryPoint classify_stationary_point(const PotentialFieldSpec& spec,
   const double scale = std::max({std::abs(a), std::abs(d), std::abs(b), 1e-12});
   const double lo = point.hessian_eigenvalues[0], hi = point.hessian_eigenvalues[1];
   const double tiny = 1e-6 * scale;
-  if (lo > tiny) point.kind = "minimum";
-  else if (hi < -tiny) point.kind = "maximum";
-  else if (lo < -tiny && hi > tiny) point.kind = "saddle";
+  if (lo > tiny)
+    point.kind = "minimum";
+  else if (hi < -tiny)
+    point.kind = "maximum";
+  else if (lo < -tiny && hi > tiny)
+    point.kind = "saddle";
   return point;
 }
 

@@ -91,8 +91,7 @@ double potential(const PotentialFieldSpec& spec, const std::vector<Obstacle>& ob
   return u;
 }
 
-Vec2 potential_gradient(const PotentialFieldSpec& spec, const std::vector<Obstacle>& obstacles,
-                        Vec2 p) {
+Vec2 potential_gradient(const PotentialFieldSpec& spec, const std::vector<Obstacle>& obstacles, Vec2 p) {
   Vec2 g = attractive_gradient(spec, p);
   if (spec.beta == 0.0) return g;
   for (const Obstacle& o : obstacles) g += repulsive_gradient(spec.repulsive, spec.beta, obstacle_offset(p, o));

@@ -17,9 +17,13 @@ std::uint64_t splitmix64(std::uint64_t x) {
 
 Random::Random(std::uint64_t seed, std::uint64_t stream) : engine_(splitmix64(seed ^ splitmix64(stream))) {}
 
-double Random::uniform01() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
+double Random::uniform01() {
+  return static_cast<double>(engine_() >> 11) * 0x1.0p-53;
+}
 
-double Random::uniform(double lo, double hi) { return lo + (hi - lo) * uniform01(); }
+double Random::uniform(double lo, double hi) {
+  return lo + (hi - lo) * uniform01();
+}
 
 double Random::normal(double mean, double std) {
   if (has_spare_) {

@@ -12,8 +12,7 @@ namespace {
 
 std::string blow_up_message(std::int64_t step, double time, std::size_t robot, const std::string& what) {
   std::ostringstream msg;
-  msg << "numerical blow-up at step " << step << " (t = " << time << " s): robot " << robot << " has "
-      << what;
+  msg << "numerical blow-up at step " << step << " (t = " << time << " s): robot " << robot << " has " << what;
   return msg.str();
 }
 
@@ -21,19 +20,17 @@ void check_controls(const State& s, const Controls& u) {
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (std::isfinite(u.ux[i]) && std::isfinite(u.uy[i])) continue;
     std::ostringstream what;
-    what << "a non-finite control u = (" << u.ux[i] << ", " << u.uy[i] << ") at position (" << s.x[i]
-         << ", " << s.y[i] << ")";
+    what << "a non-finite control u = (" << u.ux[i] << ", " << u.uy[i] << ") at position (" << s.x[i] << ", " << s.y[i]
+         << ")";
     throw NumericalBlowUp(s.step, s.time, i, what.str());
   }
 }
 
 void check_state(const State& s) {
   for (std::size_t i = 0; i < s.size(); ++i) {
-    if (std::isfinite(s.x[i]) && std::isfinite(s.y[i]) && std::isfinite(s.vx[i]) && std::isfinite(s.vy[i]))
-      continue;
+    if (std::isfinite(s.x[i]) && std::isfinite(s.y[i]) && std::isfinite(s.vx[i]) && std::isfinite(s.vy[i])) continue;
     std::ostringstream what;
-    what << "a non-finite state p = (" << s.x[i] << ", " << s.y[i] << "), v = (" << s.vx[i] << ", "
-         << s.vy[i] << ")";
+    what << "a non-finite state p = (" << s.x[i] << ", " << s.y[i] << "), v = (" << s.vx[i] << ", " << s.vy[i] << ")";
     throw NumericalBlowUp(s.step, s.time, i, what.str());
   }
 }

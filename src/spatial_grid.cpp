@@ -76,7 +76,8 @@ void SpatialGrid::build(const std::vector<double>& x, const std::vector<double>&
     offset += count;
   }
   order_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) order_[cells_[static_cast<std::size_t>(cell_of_[i])].end++] = static_cast<std::uint32_t>(i);
+  for (std::size_t i = 0; i < n; ++i)
+    order_[cells_[static_cast<std::size_t>(cell_of_[i])].end++] = static_cast<std::uint32_t>(i);
 }
 
 }  // namespace swarmbox

@@ -4,9 +4,12 @@ namespace swarmbox {
 
 const char* to_string(Model model) {
   switch (model) {
-    case Model::single_integrator: return "single_integrator";
-    case Model::unicycle: return "unicycle";
-    case Model::double_integrator: return "double_integrator";
+    case Model::single_integrator:
+      return "single_integrator";
+    case Model::unicycle:
+      return "unicycle";
+    case Model::double_integrator:
+      return "double_integrator";
   }
   return "?";
 }

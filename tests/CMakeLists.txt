@@ -11,9 +11,12 @@ add_executable(swarmbox_tests
   test_collision.cpp
   test_cli.cpp
   test_worlds.cpp
+  test_interrupt.cpp
 )
 target_link_libraries(swarmbox_tests PRIVATE swarmbox swarmbox_cli doctest::doctest)
 target_include_directories(swarmbox_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_compile_definitions(swarmbox_tests PRIVATE SWARMBOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(swarmbox_tests PRIVATE SWARMBOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                  SWARMBOX_BINARY="$<TARGET_FILE:swarmbox_app>")
+add_dependencies(swarmbox_tests swarmbox_app)
 swarmbox_warnings(swarmbox_tests)
 doctest_discover_tests(swarmbox_tests WORKING_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -11,7 +11,9 @@
 
 namespace swarmbox::testing {
 
-inline std::string world_path(const std::string& file) { return std::string(SWARMBOX_SOURCE_DIR) + "/worlds/" + file; }
+inline std::string world_path(const std::string& file) {
+  return std::string(SWARMBOX_SOURCE_DIR) + "/worlds/" + file;
+}
 
 inline World lab_world(const std::string& file, const std::vector<Override>& overrides = {}) {
   return load_world_file(world_path(file), overrides);
@@ -19,9 +21,9 @@ inline World lab_world(const std::string& file, const std::vector<Override>& ove
 
 /// The lab's navigation worlds that must run contact-free.
 inline const std::vector<std::string> kContactFreeNavigationWorlds = {
-    "single_integrator_point_obstacle.yaml", "unicycle_point_obstacle.yaml",
+    "single_integrator_point_obstacle.yaml",  "unicycle_point_obstacle.yaml",
     "unicycle_point_obstacle_backwards.yaml", "unicycle_strong_repulsion.yaml",
-    "unicycle_circular_obstacle.yaml",       "unicycle_two_obstacles.yaml"};
+    "unicycle_circular_obstacle.yaml",        "unicycle_two_obstacles.yaml"};
 
 /// Keeps every state of a run.
 struct StateLog : StepObserver {

@@ -35,7 +35,9 @@ Outcome swarmbox_cli(std::vector<std::string> args) {
   return {status, out.str(), err.str()};
 }
 
-std::size_t count_lines(const std::string& text) { return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')); }
+std::size_t count_lines(const std::string& text) {
+  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+}
 
 // Anything in the folder, temporary files included.
 std::vector<std::string> listing(const fs::path& folder) {
@@ -92,26 +94,31 @@ TEST_CASE("--set changes the run the same way editing the file would") {
   const auto summary = nlohmann::json::parse(read_text(dir.path() / "o" / "summary.json"));
   CHECK(summary["physics"] == "euler");
   CHECK(summary["goal"]["final_distance"].get<double>() < 1e-3);  // no repulsion: the goal itself
-  const Outcome bad = swarmbox_cli({"check", world_path("single_integrator_point_obstacle.yaml"), "--set", "time.dt=-1"});
+  const Outcome bad =
+      swarmbox_cli({"check", world_path("single_integrator_point_obstacle.yaml"), "--set", "time.dt=-1"});
   CHECK(bad.status == cli::kBadInput);
   CHECK(bad.err.find("--set time.dt=-1: time.dt: must be > 0") != std::string::npos);
 }
 
 TEST_CASE("--fail-on-collision exits with status 3 when anything touched and 0 otherwise") {
   ScratchFolder dir("fail");
-  const Outcome hit = swarmbox_cli({"run", world_path("collision_no_repulsion.yaml"), "--out", dir / "hit", "-q", "--fail-on-collision"});
+  const Outcome hit = swarmbox_cli(
+      {"run", world_path("collision_no_repulsion.yaml"), "--out", dir / "hit", "-q", "--fail-on-collision"});
   CHECK(hit.status == cli::kCollided);
   CHECK(hit.err.find("robot 0 and obstacle 0") != std::string::npos);
   // the outputs of a finished run are still written
   CHECK(listing(dir.path() / "hit") == std::vector<std::string>{"summary.json", "trajectory.csv"});
-  CHECK(swarmbox_cli({"run", world_path("unicycle_circular_obstacle.yaml"), "--out", dir / "ok", "-q", "--fail-on-collision"})
+  CHECK(swarmbox_cli(
+            {"run", world_path("unicycle_circular_obstacle.yaml"), "--out", dir / "ok", "-q", "--fail-on-collision"})
             .status == cli::kOk);
-  CHECK(swarmbox_cli({"run", world_path("collision_no_repulsion.yaml"), "--out", dir / "plain", "-q"}).status == cli::kOk);
+  CHECK(swarmbox_cli({"run", world_path("collision_no_repulsion.yaml"), "--out", dir / "plain", "-q"}).status ==
+        cli::kOk);
 }
 
 TEST_CASE("a malformed world exits with status 2 and writes nothing") {
   ScratchFolder dir("bad");
-  write_text(dir.path() / "bad.yaml", "name: x\ntime: {dt: 0.01, duration: 1}\nrobots: []\ncontroller: {type: potential_field, goal: [0, 0]}\n");
+  write_text(dir.path() / "bad.yaml",
+             "name: x\ntime: {dt: 0.01, duration: 1}\nrobots: []\ncontroller: {type: potential_field, goal: [0, 0]}\n");
   const Outcome o = swarmbox_cli({"run", dir / "bad.yaml", "--out", dir / "out"});
   CHECK(o.status == cli::kBadInput);
   CHECK(o.err.find("bad.yaml:3:9: robots: must be a non-empty list") != std::string::npos);
@@ -139,7 +146,8 @@ TEST_CASE("a numerical blow-up names the step and robot and leaves no file behin
 TEST_CASE("the same world and seed give byte-identical outputs") {
   ScratchFolder dir("determinism");
   for (const char* name : {"a", "b"})
-    REQUIRE(swarmbox_cli({"run", world_path("unicycle_two_obstacles.yaml"), "--out", dir / name, "-q"}).status == cli::kOk);
+    REQUIRE(swarmbox_cli({"run", world_path("unicycle_two_obstacles.yaml"), "--out", dir / name, "-q"}).status ==
+            cli::kOk);
   for (const char* file : {"trajectory.csv", "summary.json"}) {
     CAPTURE(file);
     const std::string a = read_text(dir.path() / "a" / file), b = read_text(dir.path() / "b" / file);

@@ -17,7 +17,9 @@ State one_robot(double x, double y) {
   return s;
 }
 
-Controls control(double a, double b) { return Controls{{a}, {b}}; }
+Controls control(double a, double b) {
+  return Controls{{a}, {b}};
+}
 
 }  // namespace
 

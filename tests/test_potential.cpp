@@ -49,7 +49,8 @@ TEST_CASE("attractive gradients match finite differences") {
     spec.alpha = 1.7;
     spec.attractive = kind;
     for (Vec2 p : kSamples)
-      check_close(attractive_gradient(spec, p), numeric_gradient([&](Vec2 q) { return attractive_potential(spec, q); }, p));
+      check_close(attractive_gradient(spec, p),
+                  numeric_gradient([&](Vec2 q) { return attractive_potential(spec, q); }, p));
   }
 }
 

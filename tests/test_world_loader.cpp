@@ -79,7 +79,8 @@ TEST_CASE("a YAML syntax error names the line") {
 }
 
 TEST_CASE("an unknown key is rejected with the nearest known key suggested") {
-  check_error(error_of(replace(kValid, "  beta: 1", "  bta: 1")), "t.yaml:15:3", "controller.bta", "did you mean 'beta'?");
+  check_error(error_of(replace(kValid, "  beta: 1", "  bta: 1")), "t.yaml:15:3", "controller.bta",
+              "did you mean 'beta'?");
   check_error(error_of(replace(kValid, "seed: 7", "sed: 7")), "t.yaml:2:1", "sed", "did you mean 'seed'?");
 }
 
@@ -95,8 +96,8 @@ TEST_CASE("a wrong type is rejected") {
               "must be a number, got the string");
   check_error(error_of(replace(kValid, "goal: [6, 6]", "goal: 6")), "t.yaml:14:9", "controller.goal",
               "must be a point [x, y]");
-  check_error(error_of(replace(kValid, "position: [2, 1]", "position: [2, 1, 3]")), "t.yaml:9:15",
-              "robots[0].position", "must be a point [x, y]");
+  check_error(error_of(replace(kValid, "position: [2, 1]", "position: [2, 1, 3]")), "t.yaml:9:15", "robots[0].position",
+              "must be a point [x, y]");
 }
 
 TEST_CASE("dt and duration must be positive") {
@@ -131,8 +132,8 @@ TEST_CASE("a controller that cannot drive the robots' model is rejected") {
 }
 
 TEST_CASE("a robot that starts inside an obstacle is rejected") {
-  check_error(error_of(replace(kValid, "position: [2, 1]", "position: [4.1, 4]")), "t.yaml:9:15",
-              "robots[0].position", "starts inside obstacle 0");
+  check_error(error_of(replace(kValid, "position: [2, 1]", "position: [4.1, 4]")), "t.yaml:9:15", "robots[0].position",
+              "starts inside obstacle 0");
 }
 
 TEST_CASE("missing keys and bad choices and duplicate keys are rejected") {
@@ -154,12 +155,13 @@ TEST_CASE("--set overrides a value and passes the same validation") {
   CHECK(w.physics == Physics::euler);
   CHECK(w.robots[0].init.position.x == 1.0);
   // a key the file does not have is added, then validated like any other
-  CHECK(std::get<PotentialFieldSpec>(load_world_string(kValid, "t.yaml", {parse_override("controller.vmax=2")}).controller)
+  CHECK(std::get<PotentialFieldSpec>(
+            load_world_string(kValid, "t.yaml", {parse_override("controller.vmax=2")}).controller)
             .vmax == 2.0);
 
   // errors in an override name the --set, not a line of the file
-  check_error(error_of(kValid, {parse_override("robots[0].radius=-1")}), "--set robots[0].radius=-1", "robots[0].radius",
-              "must be ≥ 0, got -1");
+  check_error(error_of(kValid, {parse_override("robots[0].radius=-1")}), "--set robots[0].radius=-1",
+              "robots[0].radius", "must be ≥ 0, got -1");
   check_error(error_of(kValid, {parse_override("controller.bta=2")}), "--set controller.bta=2", "controller.bta",
               "did you mean 'beta'?");
   check_error(error_of(kValid, {parse_override("robots[3].radius=1")}), "--set robots[3].radius=1", "robots[3].radius",
@@ -168,8 +170,8 @@ TEST_CASE("--set overrides a value and passes the same validation") {
 }
 
 TEST_CASE("random initial conditions are seeded and reproducible") {
-  const std::string yaml = replace(kValid, "position: [2, 1]",
-                                   "count: 50\n    position: {normal: {mean: [0, 0], std: 0.5}}");
+  const std::string yaml =
+      replace(kValid, "position: [2, 1]", "count: 50\n    position: {normal: {mean: [0, 0], std: 0.5}}");
   const World a = load_world_string(yaml, "t.yaml"), b = load_world_string(yaml, "t.yaml");
   const World c = load_world_string(replace(yaml, "seed: 7", "seed: 8"), "t.yaml");
   REQUIRE(a.robots.size() == 50);

@@ -23,18 +23,18 @@ struct StationaryPoint {
 };
 
 /// The kind of stationary point at p, from a central-difference Hessian of U.
-StationaryPoint classify_stationary_point(const PotentialFieldSpec& spec,
-                                          const std::vector<Obstacle>& obstacles, Vec2 p);
+StationaryPoint classify_stationary_point(const PotentialFieldSpec& spec, const std::vector<Obstacle>& obstacles,
+                                          Vec2 p);
 
 struct RobotNavigation {
-  double final_distance = 0.0;               ///< ‖p(T) − g‖ [m]
-  bool reached = false;                      ///< final_distance ≤ goal_tolerance
-  std::optional<double> time_reached;        ///< first time within goal_tolerance [s]
-  double final_gradient_norm = 0.0;          ///< ‖∇U(p(T))‖
-  double final_speed = 0.0;                  ///< measured over the last step, ‖p(T) − p(T−dt)‖/dt [m/s]
-  bool at_equilibrium = false;               ///< at rest where ‖∇U‖ < kEquilibriumTolerance
-  bool blocked = false;                      ///< at rest where ∇U still pushes: held by a contact
-  std::optional<StationaryPoint> rest_point; ///< set when at equilibrium
+  double final_distance = 0.0;                ///< ‖p(T) − g‖ [m]
+  bool reached = false;                       ///< final_distance ≤ goal_tolerance
+  std::optional<double> time_reached;         ///< first time within goal_tolerance [s]
+  double final_gradient_norm = 0.0;           ///< ‖∇U(p(T))‖
+  double final_speed = 0.0;                   ///< measured over the last step, ‖p(T) − p(T−dt)‖/dt [m/s]
+  bool at_equilibrium = false;                ///< at rest where ‖∇U‖ < kEquilibriumTolerance
+  bool blocked = false;                       ///< at rest where ∇U still pushes: held by a contact
+  std::optional<StationaryPoint> rest_point;  ///< set when at equilibrium
 };
 
 struct NavigationOutcome {

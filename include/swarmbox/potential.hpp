@@ -24,7 +24,6 @@ Vec2 repulsive_gradient(const RepulsiveSpec& spec, double beta, Vec2 d);
 
 /// The whole field: U = U_att + Σ_obstacles U_rep, and ∇U.
 double potential(const PotentialFieldSpec& spec, const std::vector<Obstacle>& obstacles, Vec2 p);
-Vec2 potential_gradient(const PotentialFieldSpec& spec, const std::vector<Obstacle>& obstacles,
-                        Vec2 p);
+Vec2 potential_gradient(const PotentialFieldSpec& spec, const std::vector<Obstacle>& obstacles, Vec2 p);
 
 }  // namespace swarmbox

@@ -27,9 +27,9 @@ class SpatialGrid {
   std::int64_t find(std::int64_t cx, std::int64_t cy) const;  // cell index or −1
 
   double cell_ = 1.0;
-  std::vector<Cell> cells_;            // in order of first appearance (deterministic)
-  std::vector<std::uint32_t> order_;   // point indices grouped by cell
-  std::vector<std::int32_t> table_;    // open-addressing hash: cell index or −1
+  std::vector<Cell> cells_;           // in order of first appearance (deterministic)
+  std::vector<std::uint32_t> order_;  // point indices grouped by cell
+  std::vector<std::int32_t> table_;   // open-addressing hash: cell index or −1
   std::uint64_t mask_ = 0;
   std::vector<std::int32_t> cell_of_;  // scratch: cell index of each point
 };

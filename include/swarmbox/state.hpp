@@ -11,11 +11,11 @@ namespace swarmbox {
 
 struct State {
   std::int64_t step = 0;
-  double time = 0.0;  ///< step · dt [s]
-  std::vector<double> x, y;    ///< position [m]
-  std::vector<double> vx, vy;  ///< velocity [m/s]; for single integrators the velocity applied at this step
-  std::vector<double> speed;   ///< ‖v‖ (unicycle: its v state, may be negative) [m/s]
-  std::vector<double> heading; ///< unicycle θ; integrators: direction of velocity (kept when at rest) [rad]
+  double time = 0.0;            ///< step · dt [s]
+  std::vector<double> x, y;     ///< position [m]
+  std::vector<double> vx, vy;   ///< velocity [m/s]; for single integrators the velocity applied at this step
+  std::vector<double> speed;    ///< ‖v‖ (unicycle: its v state, may be negative) [m/s]
+  std::vector<double> heading;  ///< unicycle θ; integrators: direction of velocity (kept when at rest) [rad]
 
   std::size_t size() const { return x.size(); }
   Vec2 position(std::size_t i) const { return {x[i], y[i]}; }

@@ -26,16 +26,16 @@ enum class Physics {
 
 /// A static circular obstacle; radius 0 is a point obstacle.
 struct Obstacle {
-  Vec2 center;         ///< [m]
-  double radius = 0.0; ///< [m], ≥ 0
+  Vec2 center;          ///< [m]
+  double radius = 0.0;  ///< [m], ≥ 0
 };
 
 /// Initial state of one robot. Fields a model does not use are zero.
 struct RobotInit {
-  Vec2 position;       ///< [m]
-  double speed = 0.0;  ///< unicycle v(0) [m/s]
-  double heading = 0.0;///< unicycle θ(0) [rad]
-  Vec2 velocity;       ///< double integrator v(0) [m/s]
+  Vec2 position;         ///< [m]
+  double speed = 0.0;    ///< unicycle v(0) [m/s]
+  double heading = 0.0;  ///< unicycle θ(0) [rad]
+  Vec2 velocity;         ///< double integrator v(0) [m/s]
 };
 
 /// One robot, after the world's groups have been expanded.
@@ -64,21 +64,21 @@ enum class RepulsiveKind {
 
 struct RepulsiveSpec {
   RepulsiveKind kind = RepulsiveKind::power;
-  double n = 1.0;  ///< power exponent, > 0
+  double n = 1.0;                                              ///< power exponent, > 0
   double influence = std::numeric_limits<double>::infinity();  ///< khatib ρ₀ [m], > 0
 };
 
 /// Artificial potential field navigation to a goal around the world's obstacles.
 struct PotentialFieldSpec {
-  Vec2 goal;                ///< [m]
-  double alpha = 1.0;       ///< attractive gain, ≥ 0
-  double beta = 1.0;        ///< repulsive gain, ≥ 0
+  Vec2 goal;           ///< [m]
+  double alpha = 1.0;  ///< attractive gain, ≥ 0
+  double beta = 1.0;   ///< repulsive gain, ≥ 0
   AttractiveKind attractive = AttractiveKind::quadratic;
   RepulsiveSpec repulsive;
-  double k1 = 1.0;          ///< unicycle speed gain [1/s]
-  double k2 = 10.0;         ///< unicycle heading gain [1/s]
+  double k1 = 1.0;                                        ///< unicycle speed gain [1/s]
+  double k2 = 10.0;                                       ///< unicycle heading gain [1/s]
   double vmax = std::numeric_limits<double>::infinity();  ///< speed saturation [m/s], > 0
-  double goal_tolerance = 0.2;  ///< the goal counts as reached within this distance [m]
+  double goal_tolerance = 0.2;                            ///< the goal counts as reached within this distance [m]
 };
 
 /// The controller of every robot in the world. Later controller families join this variant.

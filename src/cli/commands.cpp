@@ -18,7 +18,9 @@ namespace fs = std::filesystem;
 namespace {
 
 std::atomic<bool> g_interrupted{false};
-extern "C" void on_signal(int) { g_interrupted.store(true); }
+extern "C" void on_signal(int) {
+  g_interrupted.store(true);
+}
 
 // Catches SIGINT/SIGTERM for the duration of a run, so the loop can stop and clean up.
 class InterruptGuard {

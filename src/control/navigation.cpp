@@ -6,8 +6,7 @@
 
 namespace swarmbox {
 
-Vec2 navigation_velocity(const PotentialFieldSpec& spec, const std::vector<Obstacle>& obstacles,
-                         Vec2 p) {
+Vec2 navigation_velocity(const PotentialFieldSpec& spec, const std::vector<Obstacle>& obstacles, Vec2 p) {
   // u = −∇U
   Vec2 u = -potential_gradient(spec, obstacles, p);
   const double s = norm(u);
@@ -15,8 +14,7 @@ Vec2 navigation_velocity(const PotentialFieldSpec& spec, const std::vector<Obsta
   return u;
 }
 
-Vec2 unicycle_tracking(const PotentialFieldSpec& spec, Vec2 reference_velocity, double speed,
-                       double heading) {
+Vec2 unicycle_tracking(const PotentialFieldSpec& spec, Vec2 reference_velocity, double speed, double heading) {
   const double v_ref = norm(reference_velocity);
   const double theta_ref = std::atan2(reference_velocity.y, reference_velocity.x);
   // u₁ = −K₁(v − v_ref)
@@ -26,8 +24,7 @@ Vec2 unicycle_tracking(const PotentialFieldSpec& spec, Vec2 reference_velocity, 
   return {u1, u2};
 }
 
-void potential_field_controls(const PotentialFieldSpec& spec, const World& world,
-                              const State& state, Controls& u) {
+void potential_field_controls(const PotentialFieldSpec& spec, const World& world, const State& state, Controls& u) {
   for (std::size_t i = 0; i < state.size(); ++i) {
     const Vec2 reference = navigation_velocity(spec, world.obstacles, state.position(i));
     const Vec2 ui = world.robots[i].model == Model::unicycle

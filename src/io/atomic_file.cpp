@@ -26,7 +26,8 @@ void AtomicFile::commit() {
   out_.close();
   std::error_code ec;
   std::filesystem::rename(temporary_, target_, ec);
-  if (ec) throw std::runtime_error("cannot rename " + temporary_.string() + " to " + target_.string() + ": " + ec.message());
+  if (ec)
+    throw std::runtime_error("cannot rename " + temporary_.string() + " to " + target_.string() + ": " + ec.message());
   committed_ = true;
 }
 

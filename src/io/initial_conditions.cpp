@@ -9,9 +9,13 @@ namespace {
 
 // One random stream per group and quantity, so editing one never reshuffles another.
 enum Quantity : std::uint64_t { kPosition = 0, kVelocity = 1, kSpeed = 2, kHeading = 3 };
-std::uint64_t stream_of(std::size_t group, Quantity q) { return group * 16 + q; }
+std::uint64_t stream_of(std::size_t group, Quantity q) {
+  return group * 16 + q;
+}
 
-bool is_point(const YAML::Node& node) { return node.IsSequence() && node.size() > 0 && !node[0].IsSequence(); }
+bool is_point(const YAML::Node& node) {
+  return node.IsSequence() && node.size() > 0 && !node[0].IsSequence();
+}
 
 // {normal: {...}} or {uniform: {...}}: returns the distribution's name and its parameters
 std::pair<std::string, YAML::Node> distribution(const YamlSource& src, const YAML::Node& node,
@@ -29,8 +33,9 @@ std::vector<Vec2> read_points(const YamlSource& src, const YAML::Node& node, con
     const Vec2 p = read_vec2(src, node, path);
     const std::size_t n = count.value_or(1);
     if (n > 1 && !shared_point_allowed)
-      src.fail(node, path, "one point for " + std::to_string(n) +
-                               " robots puts them on top of each other; give a list of points or a distribution");
+      src.fail(node, path,
+               "one point for " + std::to_string(n) +
+                   " robots puts them on top of each other; give a list of points or a distribution");
     count = n;
     return std::vector<Vec2>(n, p);
   }
@@ -43,7 +48,8 @@ std::vector<Vec2> read_points(const YamlSource& src, const YAML::Node& node, con
     return points;
   }
   if (!node.IsMap())
-    src.fail(node, path, "must be a point [x, y], a list of points, or {normal: ...} / {uniform: ...}, got " + describe(node));
+    src.fail(node, path,
+             "must be a point [x, y], a list of points, or {normal: ...} / {uniform: ...}, got " + describe(node));
   const auto [name, params] = distribution(src, node, path);
   const std::string ppath = child_path(path, name);
   MapReader m(src, params, ppath);
@@ -54,8 +60,10 @@ std::vector<Vec2> read_points(const YamlSource& src, const YAML::Node& node, con
     const Vec2 mean = read_vec2(src, m.required("mean"), m.path_of("mean"));
     const YAML::Node std_node = m.required("std");
     Vec2 sd;
-    if (std_node.IsSequence()) sd = read_vec2(src, std_node, m.path_of("std"));
-    else sd.x = sd.y = read_finite(src, std_node, m.path_of("std"));
+    if (std_node.IsSequence())
+      sd = read_vec2(src, std_node, m.path_of("std"));
+    else
+      sd.x = sd.y = read_finite(src, std_node, m.path_of("std"));
     if (sd.x < 0.0 || sd.y < 0.0) src.fail(std_node, m.path_of("std"), "must be ≥ 0");
     for (Vec2& p : points) p = {rng.normal(mean.x, sd.x), rng.normal(mean.y, sd.y)};
   } else {
@@ -81,7 +89,8 @@ std::vector<double> read_values(const YamlSource& src, const YAML::Node& node, c
     return values;
   }
   if (!node.IsMap())
-    src.fail(node, path, "must be a number, a list of numbers, or {normal: ...} / {uniform: ...}, got " + describe(node));
+    src.fail(node, path,
+             "must be a number, a list of numbers, or {normal: ...} / {uniform: ...}, got " + describe(node));
   const auto [name, params] = distribution(src, node, path);
   MapReader m(src, params, child_path(path, name));
   std::vector<double> values(count);
@@ -158,7 +167,8 @@ std::vector<Robot> read_robot_groups(const YamlSource& src, const YAML::Node& no
       const YAML::Node velocity = m.optional("velocity");
       if (velocity.IsDefined()) {
         std::optional<std::size_t> same = n;
-        const auto v = read_points(src, velocity, m.path_of("velocity"), same, true, Random(seed, stream_of(g, kVelocity)));
+        const auto v =
+            read_points(src, velocity, m.path_of("velocity"), same, true, Random(seed, stream_of(g, kVelocity)));
         for (std::size_t i = 0; i < n; ++i) init[i].velocity = v[i];
       }
     } else {

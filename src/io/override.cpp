@@ -83,7 +83,10 @@ std::string apply_override(YAML::Node& root, const Override& o) {
     const std::string here = path_of({steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(n + 1)});
     if (const auto* key = std::get_if<std::string>(&steps[n])) {
       if (node.IsDefined() && !node.IsNull() && !node.IsMap())
-        bad(o, "cannot set '" + *key + "': " + (n == 0 ? std::string("the world") : path_of({steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(n)})) + " is not a mapping");
+        bad(o, "cannot set '" + *key + "': " +
+                   (n == 0 ? std::string("the world")
+                           : path_of({steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(n)})) +
+                   " is not a mapping");
       if (last) {
         node[*key] = value;
       } else {

@@ -13,9 +13,8 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
     std::size_t diagonal = row[0];
     row[0] = i;
     for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t substitution =
-          diagonal + (std::tolower(static_cast<unsigned char>(a[i - 1])) !=
-                      std::tolower(static_cast<unsigned char>(b[j - 1])));
+      const std::size_t substitution = diagonal + (std::tolower(static_cast<unsigned char>(a[i - 1])) !=
+                                                   std::tolower(static_cast<unsigned char>(b[j - 1])));
       diagonal = row[j];
       row[j] = std::min({row[j] + 1, row[j - 1] + 1, substitution});
     }

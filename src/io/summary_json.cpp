@@ -5,13 +5,18 @@
 namespace swarmbox {
 namespace {
 
-Json point(Vec2 p) { return Json::array({p.x, p.y}); }
-
-Json robot_state(const State& s, std::size_t i) {
-  return Json{{"x", s.x[i]}, {"y", s.y[i]}, {"theta", s.heading[i]}, {"v", s.speed[i]}, {"vx", s.vx[i]}, {"vy", s.vy[i]}};
+Json point(Vec2 p) {
+  return Json::array({p.x, p.y});
 }
 
-const char* kind_name(PairKind k) { return k == PairKind::robot_obstacle ? "robot_obstacle" : "robot_robot"; }
+Json robot_state(const State& s, std::size_t i) {
+  return Json{{"x", s.x[i]},     {"y", s.y[i]},   {"theta", s.heading[i]},
+              {"v", s.speed[i]}, {"vx", s.vx[i]}, {"vy", s.vy[i]}};
+}
+
+const char* kind_name(PairKind k) {
+  return k == PairKind::robot_obstacle ? "robot_obstacle" : "robot_robot";
+}
 
 Json pair_json(const BodyPair& p) {
   Json j{{"kind", kind_name(p.kind)}};
@@ -26,8 +31,10 @@ Json pair_json(const BodyPair& p) {
 
 std::string pair_text(const BodyPair& p) {
   std::ostringstream out;
-  if (p.kind == PairKind::robot_obstacle) out << "robot " << p.a << " and obstacle " << p.b;
-  else out << "robots " << p.a << " and " << p.b;
+  if (p.kind == PairKind::robot_obstacle)
+    out << "robot " << p.a << " and obstacle " << p.b;
+  else
+    out << "robots " << p.a << " and " << p.b;
   return out.str();
 }
 
@@ -88,11 +95,12 @@ Json goal_json(const World& world, const PotentialFieldSpec& spec, const Navigat
            {"final_speed", r.final_speed}};
     if (r.rest_point) {
       const StationaryPoint& p = *r.rest_point;
-      j["rest_point"] = Json{{"position", point(p.position)},
-                             {"distance_to_goal", p.distance_to_goal},
-                             {"kind", p.kind},
-                             {"potential", p.potential},
-                             {"hessian_eigenvalues", Json::array({p.hessian_eigenvalues[0], p.hessian_eigenvalues[1]})}};
+      j["rest_point"] =
+          Json{{"position", point(p.position)},
+               {"distance_to_goal", p.distance_to_goal},
+               {"kind", p.kind},
+               {"potential", p.potential},
+               {"hessian_eigenvalues", Json::array({p.hessian_eigenvalues[0], p.hessian_eigenvalues[1]})}};
     }
     robots.push_back(j);
   }
@@ -136,8 +144,9 @@ std::vector<std::string> navigation_verdicts(const World& world, const Navigatio
             << " m from the goal, where the obstacles' repulsion balances the attraction";
     } else if (r.rest_point) {
       const StationaryPoint& p = *r.rest_point;
-      out << "did NOT reach the goal: it came to rest at a " << (std::string(p.kind) == "minimum" ? "local minimum" : p.kind)
-          << " of U at (" << p.position.x << ", " << p.position.y << "), " << p.distance_to_goal
+      out << "did NOT reach the goal: it came to rest at a "
+          << (std::string(p.kind) == "minimum" ? "local minimum" : p.kind) << " of U at (" << p.position.x << ", "
+          << p.position.y << "), " << p.distance_to_goal
           << " m from the goal, where the repulsion cancels the attraction";
     } else if (r.blocked) {
       out << "did not reach the goal: it is stuck, at rest where the field still pushes it (|grad U| "
@@ -158,8 +167,9 @@ std::string collision_verdict(const World& world, const RunResult& r) {
     out << "no collisions";
   } else {
     out << c.episodes << " collision episode" << (c.episodes == 1 ? "" : "s") << " (" << c.robot_obstacle
-        << " robot-obstacle, " << c.robot_robot << " robot-robot); first at t = "
-        << static_cast<double>(*c.first_step) * world.time.dt << " s between " << pair_text(c.pairs.front().pair);
+        << " robot-obstacle, " << c.robot_robot
+        << " robot-robot); first at t = " << static_cast<double>(*c.first_step) * world.time.dt << " s between "
+        << pair_text(c.pairs.front().pair);
   }
   if (const auto m = c.min_clearance()) out << "; minimum clearance " << *m << " m";
   return out.str();

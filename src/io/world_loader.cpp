@@ -56,7 +56,8 @@ double read_gain(MapReader& m, const std::string& key, double fallback, bool all
   if (!node.IsDefined()) return fallback;
   const double value = read_finite(m.source(), node, m.path_of(key));
   if (value < 0.0 || (!allow_zero && value == 0.0))
-    m.source().fail(node, m.path_of(key), std::string("must be ") + (allow_zero ? "≥ 0" : "> 0") + ", got " + node.Scalar());
+    m.source().fail(node, m.path_of(key),
+                    std::string("must be ") + (allow_zero ? "≥ 0" : "> 0") + ", got " + node.Scalar());
   return value;
 }
 
@@ -133,9 +134,9 @@ void check_starts_outside_obstacles(const YamlSource& src, const YAML::Node& rob
       if (clearance > 0.0) continue;
       const std::string path = child_path(index_path("robots", static_cast<std::size_t>(r.group)), "position");
       std::ostringstream msg;
-      msg << "robot " << i << " at (" << r.init.position.x << ", " << r.init.position.y
-          << ") starts inside obstacle " << j << " (center (" << o.center.x << ", " << o.center.y
-          << "), radius " << o.radius << "): clearance " << clearance << " m";
+      msg << "robot " << i << " at (" << r.init.position.x << ", " << r.init.position.y << ") starts inside obstacle "
+          << j << " (center (" << o.center.x << ", " << o.center.y << "), radius " << o.radius << "): clearance "
+          << clearance << " m";
       src.fail(robots[r.group]["position"], path, msg.str());
     }
   }
@@ -156,7 +157,8 @@ World read_world(const YamlSource& src, const YAML::Node& root) {
   world.time = read_time(src, m.required("time"));
   const YAML::Node physics = m.optional("physics");
   if (physics.IsDefined())
-    world.physics = read_choice(src, physics, "physics", {"box2d", "euler"}) == "box2d" ? Physics::box2d : Physics::euler;
+    world.physics =
+        read_choice(src, physics, "physics", {"box2d", "euler"}) == "box2d" ? Physics::box2d : Physics::euler;
   world.obstacles = read_obstacles(src, m.optional("obstacles"));
   const YAML::Node robots = m.required("robots");
   world.robots = read_robot_groups(src, robots, world.seed);

@@ -24,7 +24,9 @@ bool is_under(const std::string& path, const std::string& prefix) {
 }
 
 // A plain (unquoted) scalar; quoted ones are strings even when they look like numbers.
-bool is_plain_scalar(const YAML::Node& node) { return node.IsScalar() && node.Tag() != "!"; }
+bool is_plain_scalar(const YAML::Node& node) {
+  return node.IsScalar() && node.Tag() != "!";
+}
 
 }  // namespace
 
@@ -68,14 +70,15 @@ MapReader::MapReader(const YamlSource& source, const YAML::Node& node, std::stri
   std::vector<std::string> seen;
   for (const auto& entry : node_) {
     const std::string key = entry.first.Scalar();
-    if (std::find(seen.begin(), seen.end(), key) != seen.end())
-      source.fail(entry.first, path_of(key), "duplicate key");
+    if (std::find(seen.begin(), seen.end(), key) != seen.end()) source.fail(entry.first, path_of(key), "duplicate key");
     seen.push_back(key);
   }
 }
 
 // Lookups go through a const node: yaml-cpp's non-const operator[] inserts the key it looks for.
-bool MapReader::has(const std::string& key) const { return std::as_const(node_)[key].IsDefined(); }
+bool MapReader::has(const std::string& key) const {
+  return std::as_const(node_)[key].IsDefined();
+}
 
 YAML::Node MapReader::optional(const std::string& key) {
   known_.push_back(key);
@@ -117,8 +120,7 @@ double read_number(const YamlSource& src, const YAML::Node& node, const std::str
   return value;
 }
 
-double read_finite(const YamlSource& src, const YAML::Node& node, const std::string& path,
-                   bool allow_infinity) {
+double read_finite(const YamlSource& src, const YAML::Node& node, const std::string& path, bool allow_infinity) {
   const double value = read_number(src, node, path);
   if (std::isnan(value)) src.fail(node, path, "must be a number, got NaN");
   if (std::isinf(value) && !allow_infinity) src.fail(node, path, "must be finite, got " + node.Scalar());
@@ -150,8 +152,9 @@ std::string read_choice(const YamlSource& src, const YAML::Node& node, const std
 
 Vec2 read_vec2(const YamlSource& src, const YAML::Node& node, const std::string& path) {
   if (!node.IsSequence() || node.size() != 2)
-    src.fail(node, path, "must be a point [x, y], got " + describe(node) +
-                             (node.IsSequence() ? " of " + std::to_string(node.size()) + " items" : ""));
+    src.fail(node, path,
+             "must be a point [x, y], got " + describe(node) +
+                 (node.IsSequence() ? " of " + std::to_string(node.size()) + " items" : ""));
   return {read_finite(src, node[0], index_path(path, 0)), read_finite(src, node[1], index_path(path, 1))};
 }
 

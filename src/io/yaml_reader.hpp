@@ -62,8 +62,7 @@ class MapReader {
 // Scalars. Each throws a located WorldError on a wrong type or value.
 double read_number(const YamlSource& src, const YAML::Node& node, const std::string& path);
 /// A number that is neither NaN nor ±∞ (unless allow_infinity).
-double read_finite(const YamlSource& src, const YAML::Node& node, const std::string& path,
-                   bool allow_infinity = false);
+double read_finite(const YamlSource& src, const YAML::Node& node, const std::string& path, bool allow_infinity = false);
 long long read_integer(const YamlSource& src, const YAML::Node& node, const std::string& path);
 std::string read_string(const YamlSource& src, const YAML::Node& node, const std::string& path);
 /// One of the given words; a near miss is suggested.

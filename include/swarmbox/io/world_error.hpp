@@ -9,8 +9,8 @@ namespace swarmbox {
 class WorldError : public std::runtime_error {
  public:
   WorldError(std::string where, std::string key_path, std::string problem);
-  const std::string& where() const { return where_; }      ///< "file:line:column" or "--set K=V"
-  const std::string& key_path() const { return key_path_; } ///< e.g. "robots[0].radius"; may be empty
+  const std::string& where() const { return where_; }        ///< "file:line:column" or "--set K=V"
+  const std::string& key_path() const { return key_path_; }  ///< e.g. "robots[0].radius"; may be empty
   const std::string& problem() const { return problem_; }
 
  private:
