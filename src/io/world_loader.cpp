@@ -1,6 +1,7 @@
 #include "swarmbox/io/world_loader.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -147,7 +148,7 @@ World read_world(const YamlSource& src, const YAML::Node& root) {
   World world;
   world.source = src.file();
   const YAML::Node name = m.optional("name");
-  world.name = name.IsDefined() ? read_string(src, name, "name") : src.file();
+  world.name = name.IsDefined() ? read_string(src, name, "name") : std::filesystem::path(src.file()).stem().string();
   const YAML::Node seed = m.optional("seed");
   if (seed.IsDefined()) {
     const long long s = read_integer(src, seed, "seed");
