@@ -17,6 +17,9 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil libswscale)
 
 function(swarmbox_warnings target)
   # -Wno-restrict: g++ 12 reports false positives in std::string concatenation (GCC bug 105329)
@@ -37,6 +40,7 @@ add_library(swarmbox STATIC
   src/spatial_grid.cpp
   src/collision.cpp
   src/metrics.cpp
+  src/record.cpp
   src/control/controller.cpp
   src/control/navigation.cpp
   src/backend.cpp
@@ -51,12 +55,25 @@ add_library(swarmbox STATIC
   src/io/atomic_file.cpp
   src/io/trajectory_csv.cpp
   src/io/summary_json.cpp
+  src/render/color.cpp
+  src/render/image.cpp
+  src/render/draw_list.cpp
+  src/render/font.cpp
+  src/render/plot.cpp
+  src/render/glyphs.cpp
+  src/render/figures.cpp
+  src/render/scene.cpp
+  src/render/video.cpp
+  src/render/pictures.cpp
+  src/render/osmesa_canvas.cpp
+  src/render/stb_implementation.cpp
 )
 target_include_directories(swarmbox PUBLIC include PRIVATE src)
 target_link_libraries(swarmbox
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE box2d::box2d yaml-cpp)
+  PRIVATE box2d::box2d yaml-cpp PkgConfig::OSMESA PkgConfig::FFMPEG)
 swarmbox_warnings(swarmbox)
+set_source_files_properties(src/render/stb_implementation.cpp PROPERTIES COMPILE_OPTIONS "-w")
 
 # ---- the command line: a library (the tests drive it in-process) and the executable ------------
 add_library(swarmbox_cli STATIC

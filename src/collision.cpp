@@ -98,6 +98,25 @@ void CollisionMonitor::check_robot_robot(const State& s) {
   }
 }
 
+std::vector<std::uint8_t> robots_in_contact(const World& world, const State& s) {
+  std::vector<std::uint8_t> touching(s.size(), 0);
+  double max_radius = 0.0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    max_radius = std::max(max_radius, world.robots[i].radius);
+    for (const Obstacle& o : world.obstacles)
+      if (norm(s.position(i) - o.center) - o.radius - world.robots[i].radius <= 0.0) touching[i] = 1;
+  }
+  if (s.size() < 2) return touching;
+  // every touching pair is closer than 2·r_max: one grid pass at that cell size finds them all
+  SpatialGrid grid;
+  grid.build(s.x, s.y, std::max(2.0 * max_radius, 1e-6));
+  grid.for_each_candidate_pair([&](std::uint32_t i, std::uint32_t j) {
+    if (norm(s.position(i) - s.position(j)) - world.robots[i].radius - world.robots[j].radius <= 0.0)
+      touching[i] = touching[j] = 1;
+  });
+  return touching;
+}
+
 Box2DCrossCheck cross_check(const CollisionReport& geometry, const std::vector<BodyPair>& box2d_begins) {
   Box2DCrossCheck check;
   check.begin_events = static_cast<std::int64_t>(box2d_begins.size());

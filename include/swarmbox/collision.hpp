@@ -76,6 +76,9 @@ class CollisionMonitor {
   SpatialGrid grid_;
 };
 
+/// For each robot, 1 when it touches an obstacle or another robot in this state (clearance ≤ 0).
+std::vector<std::uint8_t> robots_in_contact(const World& world, const State& state);
+
 /// What Box2D's contact events said, next to what geometry said.
 struct Box2DCrossCheck {
   std::int64_t begin_events = 0;

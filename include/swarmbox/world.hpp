@@ -3,6 +3,7 @@
 // Everything that changes during a run lives in State (state.hpp).
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -84,6 +85,11 @@ struct PotentialFieldSpec {
 /// The controller of every robot in the world. Later controller families join this variant.
 using ControllerSpec = std::variant<PotentialFieldSpec>;
 
+/// The region pictures show, when the world fixes it.
+struct ViewSpec {
+  Vec2 min, max;  ///< [m], min < max in both coordinates
+};
+
 struct World {
   std::string name;        ///< human-readable title
   std::string source;      ///< the file it was loaded from
@@ -93,6 +99,7 @@ struct World {
   std::vector<Obstacle> obstacles;
   std::vector<Robot> robots;
   ControllerSpec controller;
+  std::optional<ViewSpec> view;  ///< unset: pictures fit everything the run visits
 };
 
 const char* to_string(Model model);

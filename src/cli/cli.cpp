@@ -20,6 +20,12 @@ int run_cli(int argc, const char* const* argv) {
       ->check(CLI::PositiveNumber);
   run_app->add_flag("--quiet,-q", run.quiet, "no progress bar");
   run_app->add_flag("--fail-on-collision", run.fail_on_collision, "exit with status 3 when anything touched");
+  run_app->add_flag("!--no-plots", run.plots, "skip the figures (trajectories.png, positions.png, ...)");
+  run_app->add_flag("--frames", run.frames, "write frames/frame_NNNNNN.png");
+  run_app->add_flag("--video", run.video, "write video.mp4 (H.264)");
+  run_app->add_option("--fps", run.fps, "frames per second of frames and video")->check(CLI::Range(1.0, 240.0));
+  run_app->add_option("--speed", run.speed, "simulated seconds per video second")->check(CLI::PositiveNumber);
+  run_app->add_option("--size", run.size, "picture size WxH in pixels (default 1280x720)");
 
   CheckArgs check;
   CLI::App* check_app = app.add_subcommand("check", "validate a world file and exit");

@@ -4,6 +4,8 @@
 #include <csignal>
 #include <filesystem>
 #include <iostream>
+#include <optional>
+#include <tuple>
 
 #include "cli.hpp"
 #include "progress.hpp"
@@ -11,6 +13,8 @@
 #include "swarmbox/io/summary_json.hpp"
 #include "swarmbox/io/trajectory_csv.hpp"
 #include "swarmbox/io/world_loader.hpp"
+#include "swarmbox/record.hpp"
+#include "swarmbox/render/pictures.hpp"
 #include "swarmbox/simulation.hpp"
 
 namespace swarmbox::cli {
@@ -69,30 +73,50 @@ fs::path default_output_folder(const std::string& world_file) {
   return fs::path("renders") / fs::path(world_file).stem();
 }
 
+PictureOptions picture_options(const RunArgs& args) {
+  PictureOptions o;
+  o.plots = args.plots;
+  o.frames = args.frames;
+  o.video = args.video;
+  o.fps = args.fps;
+  o.speed = args.speed;
+  std::tie(o.width, o.height) = parse_size(args.size);
+  return o;
+}
+
 int simulate_and_write(const World& world, const RunArgs& args) {
+  const PictureOptions pictures = picture_options(args);
   OutputFolder folder(args.out.empty() ? default_output_folder(args.world) : fs::path(args.out));
   const fs::path csv_path = folder.path() / "trajectory.csv", summary_path = folder.path() / "summary.json";
 
   AtomicFile csv(csv_path);
   TrajectoryCsvWriter trajectory(csv, args.every, world.time.steps);
+  Record record(world);
+  std::optional<FrameRecord> frames;
+  if (pictures.frames || pictures.video) frames.emplace(world, pictures.fps, pictures.speed);
   RunResult result;
   {
     ProgressBar progress(world.time.steps, !args.quiet);
     InterruptGuard interrupts;
     RunOptions options;
-    options.observers.push_back(&trajectory);
+    options.observers = {&trajectory, &record};
+    if (frames) options.observers.push_back(&*frames);
     options.on_step = [&](std::int64_t k) { progress.update(k); };
     options.cancel = &g_interrupted;
     result = simulate(world, options);
   }
+  const PicturesWritten drawn = write_pictures(world, record, frames ? &*frames : nullptr, pictures, folder.path());
   trajectory.flush();
   csv.commit();
   write_file_atomically(summary_path, summary_json(world, result).dump(2) + "\n");
   folder.keep();
 
   std::cout << "wrote " << csv_path.string() << "\n"
-            << "wrote " << summary_path.string() << "\n"
-            << collision_verdict(world, result) << "\n";
+            << "wrote " << summary_path.string() << "\n";
+  for (const fs::path& f : drawn.figures) std::cout << "wrote " << f.string() << "\n";
+  if (drawn.frames) std::cout << "wrote " << drawn.frames << " frames in " << (folder.path() / "frames").string() << "\n";
+  if (!drawn.video.empty()) std::cout << "wrote " << drawn.video.string() << " (" << drawn.encoder << ")\n";
+  std::cout << collision_verdict(world, result) << "\n";
   if (result.box2d && !result.box2d->agrees())
     std::cout << "note: Box2D's contact events and the geometric check disagree on some pairs (see summary.json)\n";
   if (result.navigation)
@@ -118,6 +142,9 @@ int run_command(const RunArgs& args) {
   } catch (const NumericalBlowUp& e) {
     std::cerr << "error: " << e.what() << "; nothing written\n";
     return kBlowUp;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kBadInput;
   } catch (const RunCancelled&) {
     std::cerr << "interrupted; nothing written\n";
     return kInterrupted;

@@ -13,6 +13,12 @@ struct RunArgs {
   std::int64_t every = 1;
   bool quiet = false;
   bool fail_on_collision = false;
+  bool plots = true;     ///< trajectories.png, positions.png, ...
+  bool frames = false;   ///< frames/frame_NNNNNN.png
+  bool video = false;    ///< video.mp4
+  double fps = 30.0;
+  double speed = 1.0;    ///< simulated seconds per video second
+  std::string size = "1280x720";
 };
 
 struct CheckArgs {

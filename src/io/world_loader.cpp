@@ -114,6 +114,17 @@ ControllerSpec read_controller(const YamlSource& src, const YAML::Node& node) {
   return spec;
 }
 
+std::optional<ViewSpec> read_view(const YamlSource& src, const YAML::Node& node) {
+  if (!node.IsDefined()) return std::nullopt;
+  MapReader m(src, node, "view");
+  const YAML::Node min_node = m.required("min");
+  ViewSpec view{read_vec2(src, min_node, "view.min"), read_vec2(src, m.required("max"), "view.max")};
+  if (!(view.min.x < view.max.x && view.min.y < view.max.y))
+    src.fail(min_node, "view.min", "must be below view.max in both coordinates");
+  m.finish();
+  return view;
+}
+
 // ---- whole-world checks ------------------------------------------------------------------------
 
 void check_models(const YamlSource& src, const YAML::Node& robots, const World& world) {
@@ -164,6 +175,7 @@ World read_world(const YamlSource& src, const YAML::Node& root) {
   const YAML::Node robots = m.required("robots");
   world.robots = read_robot_groups(src, robots, world.seed);
   world.controller = read_controller(src, m.required("controller"));
+  world.view = read_view(src, m.optional("view"));
   m.finish();
 
   check_models(src, robots, world);

@@ -1,0 +1,65 @@
+#pragma once
+// Everything a picture is made of, as triangles in pixel coordinates (x right, y down). Each
+// vertex says which shape it belongs to, and the fragment shader computes the pixel's coverage of
+// that shape analytically (distance to its edge): smooth edges at the cost of plain triangles.
+// That is much cheaper on a software rasterizer than multisampling (see BENCHMARKS.md), and the
+// geometry can be tested without OpenGL.
+#include <cstdint>
+#include <vector>
+
+#include "swarmbox/render/color.hpp"
+#include "swarmbox/vec2.hpp"
+
+namespace swarmbox {
+
+/// How the fragment shader reads a vertex's shape parameters p0..p3.
+enum class Shape : std::uint8_t {
+  fill = 0,   ///< p0..p2: distances [px] to the triangle's three edges
+  glyph = 1,  ///< p0, p1: font atlas coordinates
+  ring = 2,   ///< p0, p1: offset [px] from the centre; p2 outer radius, p3 inner radius (0: a disc)
+  segment = 3 ///< p0: distance along [px], p1: across; p2 half width, p3 length
+};
+
+struct Vertex {
+  float x, y;              ///< pixels
+  float p0, p1, p2, p3;    ///< shape parameters, interpolated across the triangle
+  Color color;
+  float shape;             ///< a Shape, as a float for the shader
+};
+
+class DrawList {
+ public:
+  void clear() { vertices_.clear(); }
+  const std::vector<Vertex>& vertices() const { return vertices_; }
+  bool empty() const { return vertices_.empty(); }
+  /// Appends another list's geometry on top.
+  void append(const DrawList& other);
+
+  /// A filled triangle with smooth edges.
+  void triangle(Vec2 a, Vec2 b, Vec2 c, Color color);
+  /// An axis-aligned filled rectangle (sharp edges: meant for pixel-aligned boxes and colour maps).
+  void rectangle(Vec2 min, Vec2 max, Color color);
+  /// A rectangle whose corners have their own colours (for colour maps), sharp edges.
+  void gradient_rectangle(Vec2 min, Vec2 max, Color top_left, Color top_right, Color bottom_right, Color bottom_left);
+  /// A textured quad of the font atlas; corners a b c d in order around it, with atlas coordinates.
+  void glyph_quad(Vec2 a, Vec2 b, Vec2 c, Vec2 d, Vec2 ta, Vec2 tb, Vec2 tc, Vec2 td, Color color);
+  /// Filled disc.
+  void disc(Vec2 center, double radius, Color color);
+  /// A ring of the given line width, centred on the radius.
+  void circle(Vec2 center, double radius, double width, Color color);
+  void line(Vec2 a, Vec2 b, double width, Color color);
+  /// Connected segments, with round joins.
+  void polyline(const std::vector<Vec2>& points, double width, Color color);
+  /// A shaft from `from` to `to` with a triangular head of the given length.
+  void arrow(Vec2 from, Vec2 to, double width, double head, Color color);
+  /// A filled triangle pointing along `angle`, a screen angle in radians (x right, y down).
+  void oriented_triangle(Vec2 center, double size, double angle, Color color);
+
+ private:
+  void push(Vec2 p, Color c, Shape s, float p0, float p1, float p2, float p3) {
+    vertices_.push_back({static_cast<float>(p.x), static_cast<float>(p.y), p0, p1, p2, p3, c, static_cast<float>(s)});
+  }
+  std::vector<Vertex> vertices_;
+};
+
+}  // namespace swarmbox

@@ -1,0 +1,38 @@
+#pragma once
+// The lab report's figures, from a run's Record: trajectories, positions and velocities over time,
+// and (for potential fields) the field itself. Each is built as a DrawList, so its geometry can be
+// tested without OpenGL, then rendered and written as PNG.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "swarmbox/record.hpp"
+#include "swarmbox/render/canvas.hpp"
+#include "swarmbox/render/plot.hpp"
+#include "swarmbox/world.hpp"
+
+namespace swarmbox {
+
+struct Figure {
+  std::string file;  ///< e.g. "trajectories.png"
+  DrawList list;
+};
+
+/// The region of the plane a world's pictures show: every recorded position, every obstacle, the
+/// goal, with a margin — or the world's own `view`.
+Range2 world_extent(const World& world, const Record& record);
+
+Figure trajectories_figure(const World& world, const Record& record, int width, int height);
+Figure positions_figure(const World& world, const Record& record, int width, int height);
+Figure velocities_figure(const World& world, const Record& record, int width, int height);
+/// Potential-field worlds only: U as a colour map with contours, arrows of −∇U, and the paths.
+Figure field_figure(const World& world, const PotentialFieldSpec& spec, const Record& record, int width, int height);
+
+/// Every figure that applies to the world.
+std::vector<Figure> all_figures(const World& world, const Record& record, int width, int height);
+
+/// Renders and writes each figure into the folder; returns the paths written.
+std::vector<std::filesystem::path> write_figures(const std::vector<Figure>& figures, const std::filesystem::path& folder,
+                                                 Canvas& canvas);
+
+}  // namespace swarmbox

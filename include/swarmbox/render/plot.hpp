@@ -1,0 +1,84 @@
+#pragma once
+// A small plotting kit for the figures: axes with nice ticks, grid, labels, clipping of data to the
+// plot box, legends and titles, all drawn into a DrawList.
+#include <string>
+#include <vector>
+
+#include "swarmbox/render/draw_list.hpp"
+#include "swarmbox/render/font.hpp"
+
+namespace swarmbox {
+
+/// An interval of data values; starts empty.
+struct Range {
+  double lo = 1.0, hi = -1.0;
+  bool empty() const { return !(lo <= hi); }
+  void include(double v);
+  void include(const Range& r);
+  /// Grown by `fraction` of its span on both sides (a degenerate range gets a span of 1).
+  Range padded(double fraction) const;
+};
+
+/// A region of the plane, as two ranges.
+struct Range2 {
+  Range x, y;
+};
+
+/// A rectangle in pixels.
+struct Box {
+  double x0, y0, x1, y1;
+  double width() const { return x1 - x0; }
+  double height() const { return y1 - y0; }
+  bool contains(Vec2 p) const { return p.x >= x0 && p.x <= x1 && p.y >= y0 && p.y <= y1; }
+};
+
+/// About `target` evenly spaced values at 1, 2 or 5 × 10^k covering [lo, hi].
+std::vector<double> nice_ticks(double lo, double hi, int target);
+/// A tick's text: as many decimals as the spacing needs, "−" for minus.
+std::string tick_label(double value, double spacing);
+
+struct LegendEntry {
+  enum Kind { line, disc, ring, cross, star, triangle, hollow_triangle, arrow };
+  std::string label;
+  Color color;
+  Kind kind = line;
+};
+
+/// One panel: data coordinates mapped into a pixel box.
+class Axes {
+ public:
+  /// With equal_aspect the ranges grow (about their centres) so one unit has the same length on both axes.
+  Axes(Box box, Range x, Range y, bool equal_aspect = false);
+
+  Vec2 to_pixel(Vec2 data) const;
+  double pixels_per_unit() const { return sx_; }  ///< along x (and y when equal_aspect)
+  const Box& box() const { return box_; }
+  const Range& x_range() const { return x_; }
+  const Range& y_range() const { return y_; }
+
+  /// The plot area's background and grid lines; call before the data.
+  void draw_background(DrawList& list) const;
+  /// Spines, ticks, tick labels and axis titles; call after the data.
+  void draw_frame(DrawList& list, const Font& font, const std::string& x_title, const std::string& y_title,
+                  bool x_tick_labels = true) const;
+  /// A data polyline, clipped to the plot box.
+  void draw_line(DrawList& list, const std::vector<Vec2>& data, double width, Color color) const;
+  /// A legend in the box's upper right corner.
+  void draw_legend(DrawList& list, const Font& font, const std::vector<LegendEntry>& entries) const;
+
+ private:
+  Box box_;
+  Range x_, y_;
+  double sx_, sy_;
+};
+
+/// Draws a legend glyph of the given kind centred at p.
+void draw_legend_glyph(DrawList& list, const LegendEntry& entry, Vec2 p);
+
+/// The figure's title, centred above everything.
+void draw_title(DrawList& list, const Font& font, double width, const std::string& title, const std::string& subtitle = "");
+
+/// Clips the segment ab to the box; false when nothing of it is inside.
+bool clip_segment(Vec2& a, Vec2& b, const Box& box);
+
+}  // namespace swarmbox

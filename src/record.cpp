@@ -1,0 +1,60 @@
+#include "swarmbox/record.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "swarmbox/collision.hpp"
+
+namespace swarmbox {
+
+Record::Record(const World& world, std::size_t max_samples, std::size_t budget)
+    : robots_(world.robots.size()), last_step_(world.time.steps) {
+  const std::size_t samples = std::clamp<std::size_t>(budget / std::max<std::size_t>(1, robots_), 2, max_samples);
+  stride_ = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(static_cast<double>(world.time.steps) /
+                                                                          static_cast<double>(samples - 1))));
+}
+
+void Record::observe(const State& s, const Controls& u) {
+  if (s.step % stride_ != 0 && s.step != last_step_) return;
+  time.push_back(s.time);
+  for (std::size_t i = 0; i < robots_; ++i) {
+    x.push_back(static_cast<float>(s.x[i]));
+    y.push_back(static_cast<float>(s.y[i]));
+    heading.push_back(static_cast<float>(s.heading[i]));
+    speed.push_back(static_cast<float>(s.speed[i]));
+    vx.push_back(static_cast<float>(s.vx[i]));
+    vy.push_back(static_cast<float>(s.vy[i]));
+    ux.push_back(static_cast<float>(u.ux[i]));
+    uy.push_back(static_cast<float>(u.uy[i]));
+  }
+}
+
+FrameRecord::FrameRecord(const World& world, double fps, double speed)
+    : world_(world), robots_(world.robots.size()) {
+  // frame j shows t_j = j · speed / fps, for every t_j within the run
+  const double frame_dt = speed / fps;
+  const auto count = static_cast<std::int64_t>(std::floor(world.time.duration / frame_dt + 1e-9)) + 1;
+  for (std::int64_t j = 0; j < count; ++j) {
+    const auto k = static_cast<std::int64_t>(std::llround(static_cast<double>(j) * frame_dt / world.time.dt));
+    frame_steps_.push_back(std::min(k, world.time.steps));
+  }
+}
+
+void FrameRecord::observe(const State& s, const Controls&) {
+  if (next_ >= frame_steps_.size() || frame_steps_[next_] != s.step) return;
+  const std::vector<std::uint8_t> contact = robots_in_contact(world_, s);
+  // several frames may show the same step when frames are closer than dt
+  for (; next_ < frame_steps_.size() && frame_steps_[next_] == s.step; ++next_) {
+    time.push_back(s.time);
+    for (std::size_t i = 0; i < robots_; ++i) {
+      x.push_back(static_cast<float>(s.x[i]));
+      y.push_back(static_cast<float>(s.y[i]));
+      heading.push_back(static_cast<float>(s.heading[i]));
+      vx.push_back(static_cast<float>(s.vx[i]));
+      vy.push_back(static_cast<float>(s.vy[i]));
+    }
+    in_contact.insert(in_contact.end(), contact.begin(), contact.end());
+  }
+}
+
+}  // namespace swarmbox

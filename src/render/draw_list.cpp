@@ -1,0 +1,99 @@
+#include "swarmbox/render/draw_list.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace swarmbox {
+namespace {
+
+// Shapes are drawn on quads one pixel larger than the shape, so the coverage can fade out.
+constexpr double kFeather = 1.0;
+// Sharp shapes: edge distances so large the coverage is 1 everywhere.
+constexpr float kFar = 1e6f;
+
+float f(double v) { return static_cast<float>(v); }
+
+Vec2 unit(double angle) { return {std::cos(angle), std::sin(angle)}; }
+
+// distance from p to the line through a and b, positive on the side of c
+double edge_distance(Vec2 a, Vec2 b, Vec2 c) {
+  const Vec2 d = b - a;
+  const double length = norm(d);
+  return length > 0 ? std::abs((c.x - a.x) * d.y - (c.y - a.y) * d.x) / length : 0.0;
+}
+
+}  // namespace
+
+void DrawList::append(const DrawList& other) {
+  vertices_.insert(vertices_.end(), other.vertices_.begin(), other.vertices_.end());
+}
+
+void DrawList::triangle(Vec2 a, Vec2 b, Vec2 c, Color color) {
+  // each vertex: its distance to the opposite edge, 0 to the two edges through it; interpolation
+  // gives every pixel its distance to all three edges
+  const double ha = edge_distance(b, c, a), hb = edge_distance(c, a, b), hc = edge_distance(a, b, c);
+  push(a, color, Shape::fill, f(ha), 0, 0, 0);
+  push(b, color, Shape::fill, 0, f(hb), 0, 0);
+  push(c, color, Shape::fill, 0, 0, f(hc), 0);
+}
+
+void DrawList::rectangle(Vec2 lo, Vec2 hi, Color color) { gradient_rectangle(lo, hi, color, color, color, color); }
+
+void DrawList::gradient_rectangle(Vec2 lo, Vec2 hi, Color tl, Color tr, Color br, Color bl) {
+  const Vec2 a = lo, b{hi.x, lo.y}, c = hi, d{lo.x, hi.y};
+  for (auto [p, col] : {std::pair{a, tl}, {b, tr}, {c, br}, {a, tl}, {c, br}, {d, bl}})
+    push(p, col, Shape::fill, kFar, kFar, kFar, 0);
+}
+
+void DrawList::glyph_quad(Vec2 a, Vec2 b, Vec2 c, Vec2 d, Vec2 ta, Vec2 tb, Vec2 tc, Vec2 td, Color color) {
+  for (auto [p, t] : {std::pair{a, ta}, {b, tb}, {c, tc}, {a, ta}, {c, tc}, {d, td}})
+    push(p, color, Shape::glyph, f(t.x), f(t.y), 0, 0);
+}
+
+void DrawList::circle(Vec2 center, double radius, double width, Color color) {
+  const double outer = radius + width / 2, inner = std::max(0.0, radius - width / 2);
+  const double e = outer + kFeather;
+  const Vec2 corners[4] = {{-e, -e}, {e, -e}, {e, e}, {-e, e}};
+  for (int k : {0, 1, 2, 0, 2, 3})
+    push(center + corners[k], color, Shape::ring, f(corners[k].x), f(corners[k].y), f(outer), f(inner));
+}
+
+void DrawList::disc(Vec2 center, double radius, Color color) { circle(center, radius / 2, radius, color); }
+
+void DrawList::line(Vec2 a, Vec2 b, double width, Color color) {
+  const Vec2 d = b - a;
+  const double length = norm(d);
+  if (length == 0.0) return;
+  const Vec2 u = (1.0 / length) * d, n{-u.y, u.x};
+  const double half = width / 2, e = half + kFeather;
+  // corners in (along, across) coordinates, the quad grown by the feather on every side
+  const double along[4] = {-kFeather, length + kFeather, length + kFeather, -kFeather};
+  const double across[4] = {-e, -e, e, e};
+  for (int k : {0, 1, 2, 0, 2, 3})
+    push(a + along[k] * u + across[k] * n, color, Shape::segment, f(along[k]), f(across[k]), f(half), f(length));
+}
+
+void DrawList::polyline(const std::vector<Vec2>& points, double width, Color color) {
+  for (std::size_t i = 1; i < points.size(); ++i) line(points[i - 1], points[i], width, color);
+  // round joins fill the wedges between segments that meet at an angle
+  if (width >= 2.0)
+    for (std::size_t i = 1; i + 1 < points.size(); ++i) disc(points[i], width / 2, color);
+}
+
+void DrawList::arrow(Vec2 from, Vec2 to, double width, double head, Color color) {
+  const Vec2 d = to - from;
+  const double length = norm(d);
+  if (length == 0.0) return;
+  const Vec2 u = (1.0 / length) * d, n{-u.y, u.x};
+  head = std::min(head, length);
+  const Vec2 base = to - head * u;
+  line(from, base + 0.2 * head * u, width, color);
+  triangle(to, base + 0.45 * head * n, base - 0.45 * head * n, color);
+}
+
+void DrawList::oriented_triangle(Vec2 c, double size, double angle, Color color) {
+  const Vec2 fwd = unit(angle), n{-fwd.y, fwd.x};
+  triangle(c + size * fwd, c - 0.6 * size * fwd + 0.55 * size * n, c - 0.6 * size * fwd - 0.55 * size * n, color);
+}
+
+}  // namespace swarmbox

@@ -1,0 +1,322 @@
+#include "swarmbox/render/figures.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include "swarmbox/potential.hpp"
+#include "swarmbox/render/glyphs.hpp"
+#include "swarmbox/render/plot.hpp"
+
+namespace swarmbox {
+namespace {
+
+// figure margins [px]: room for the title above, tick labels and axis titles around
+constexpr double kLeft = 95, kRight = 40, kTop = 70, kBottom = 75;
+// time series draw at most this many robots; legends list robots only up to kLegendRobots
+constexpr std::size_t kMaxSeries = 100, kLegendRobots = 8, kMaxPaths = 1000;
+
+const Font& font() { return Font::standard(); }
+
+// The robots a figure draws: all, or an even subsample of `limit`.
+std::vector<std::size_t> shown_robots(std::size_t n, std::size_t limit) {
+  std::vector<std::size_t> shown;
+  const std::size_t count = std::min(n, limit);
+  for (std::size_t k = 0; k < count; ++k) shown.push_back(k * n / count);
+  return shown;
+}
+
+std::string robots_note(std::size_t shown, std::size_t n) {
+  if (shown == n) return "";
+  std::ostringstream s;
+  s << " (" << shown << " of " << n << " robots shown)";
+  return s.str();
+}
+
+std::string describe_run(const World& w) {
+  std::ostringstream s;
+  s << w.name << " · " << w.robots.size() << (w.robots.size() == 1 ? " robot" : " robots") << " · "
+    << w.time.duration << " s · dt " << w.time.dt << " s · " << to_string(w.physics);
+  return s.str();
+}
+
+std::vector<Vec2> series(const Record& r, std::size_t robot, const std::vector<float>& values) {
+  std::vector<Vec2> points(r.samples());
+  for (std::size_t k = 0; k < r.samples(); ++k) points[k] = {r.time[k], values[r.at(k, robot)]};
+  return points;
+}
+
+std::vector<Vec2> path(const Record& r, std::size_t robot) {
+  std::vector<Vec2> points(r.samples());
+  for (std::size_t k = 0; k < r.samples(); ++k) points[k] = {r.x[r.at(k, robot)], r.y[r.at(k, robot)]};
+  return points;
+}
+
+Range value_range(const Record& r, const std::vector<std::size_t>& robots, const std::vector<float>& values) {
+  Range range;
+  for (std::size_t k = 0; k < r.samples(); ++k)
+    for (std::size_t i : robots) range.include(values[r.at(k, i)]);
+  return range.padded(0.05);
+}
+
+Range time_range(const Record& r) { return {r.time.front(), std::max(r.time.back(), r.time.front() + 1e-9)}; }
+
+const PotentialFieldSpec* potential_field(const World& w) { return std::get_if<PotentialFieldSpec>(&w.controller); }
+
+void draw_obstacles_and_goal(DrawList& list, const World& world, const Axes& axes) {
+  for (const Obstacle& o : world.obstacles)
+    draw_obstacle(list, axes.to_pixel(o.center), o.radius * axes.pixels_per_unit(), o.radius == 0.0);
+  if (const auto* spec = potential_field(world)) draw_goal(list, axes.to_pixel(spec->goal));
+}
+
+std::vector<LegendEntry> scene_legend(const World& world, const std::vector<std::size_t>& robots) {
+  std::vector<LegendEntry> entries;
+  if (robots.size() <= kLegendRobots)
+    for (std::size_t i : robots) entries.push_back({"robot " + std::to_string(i), robot_color(i), LegendEntry::line});
+  const bool unicycles = world.robots[0].model == Model::unicycle;
+  entries.push_back({"start", colors::axis, unicycles ? LegendEntry::hollow_triangle : LegendEntry::ring});
+  entries.push_back({"end", colors::axis, unicycles ? LegendEntry::triangle : LegendEntry::disc});
+  if (potential_field(world)) entries.push_back({"goal", colors::goal, LegendEntry::star});
+  const bool points = std::any_of(world.obstacles.begin(), world.obstacles.end(), [](const Obstacle& o) { return o.radius == 0; });
+  const bool circles = std::any_of(world.obstacles.begin(), world.obstacles.end(), [](const Obstacle& o) { return o.radius > 0; });
+  if (circles) entries.push_back({"obstacle", colors::obstacle, LegendEntry::disc});
+  if (points) entries.push_back({"point obstacle", colors::black, LegendEntry::cross});
+  return entries;
+}
+
+// Initial state hollow with a heading (or velocity) arrow, final state filled.
+void draw_start_and_end(DrawList& list, const World& world, const Record& r, const Axes& axes, std::size_t i) {
+  const Model model = world.robots[i].model;
+  const double size = robot_glyph_size(world.robots[i].radius * axes.pixels_per_unit());
+  const std::size_t first = r.at(0, i), last = r.at(r.samples() - 1, i);
+  const Color color = robot_color(i);
+  const Vec2 p0 = axes.to_pixel({r.x[first], r.y[first]});
+  const double theta0 = r.heading[first];
+  list.arrow(p0, p0 + 3.2 * size * Vec2{std::cos(theta0), -std::sin(theta0)}, 1.8, 8, mix(color, colors::black, 0.3));
+  draw_robot(list, model, p0, size, theta0, color, false);
+  draw_robot(list, model, axes.to_pixel({r.x[last], r.y[last]}), size, r.heading[last], color, true);
+  if (model == Model::double_integrator) {
+    const Vec2 p1 = axes.to_pixel({r.x[last], r.y[last]});
+    const double theta1 = r.heading[last];
+    list.arrow(p1, p1 + 3.2 * size * Vec2{std::cos(theta1), -std::sin(theta1)}, 1.8, 8, mix(color, colors::black, 0.3));
+  }
+}
+
+// Two stacked panels sharing the time axis.
+Figure two_panel_figure(const World& world, const Record& r, int width, int height, const std::string& file,
+                        const std::string& title, const std::vector<float>& top, const std::string& top_title,
+                        const std::vector<float>& bottom, const std::string& bottom_title) {
+  Figure fig{file, {}};
+  DrawList& list = fig.list;
+  const auto robots = shown_robots(r.robots(), kMaxSeries);
+  const double mid = kTop + (height - kTop - kBottom) / 2.0;
+  const Axes upper({kLeft, kTop, width - kRight, mid - 12}, time_range(r), value_range(r, robots, top));
+  const Axes lower({kLeft, mid + 12, width - kRight, height - kBottom}, time_range(r), value_range(r, robots, bottom));
+  const double line_width = robots.size() > 20 ? 1.2 : 2.2;
+  for (const Axes* axes : {&upper, &lower}) axes->draw_background(list);
+  for (std::size_t i : robots) {
+    upper.draw_line(list, series(r, i, top), line_width, robot_color(i));
+    lower.draw_line(list, series(r, i, bottom), line_width, robot_color(i));
+  }
+  upper.draw_frame(list, font(), "", top_title, false);
+  lower.draw_frame(list, font(), "time t [s]", bottom_title);
+  if (robots.size() <= kLegendRobots) {
+    std::vector<LegendEntry> entries;
+    for (std::size_t i : robots) entries.push_back({"robot " + std::to_string(i), robot_color(i), LegendEntry::line});
+    if (entries.size() > 1) upper.draw_legend(list, font(), entries);
+  }
+  draw_title(list, font(), width, title + robots_note(robots.size(), r.robots()), describe_run(world));
+  return fig;
+}
+
+// Marching squares on one cell: the segments where U crosses `level`.
+void contour_cell(DrawList& list, const Vec2 corner[4], const double value[4], double level, Color color) {
+  Vec2 crossings[4];
+  int n = 0;
+  for (int e = 0; e < 4; ++e) {
+    const int a = e, b = (e + 1) % 4;
+    if ((value[a] < level) == (value[b] < level)) continue;
+    const double t = (level - value[a]) / (value[b] - value[a]);
+    crossings[n++] = corner[a] + t * (corner[b] - corner[a]);
+  }
+  for (int k = 0; k + 1 < n; k += 2) list.line(crossings[k], crossings[k + 1], 1.0, color);
+}
+
+}  // namespace
+
+Range2 world_extent(const World& world, const Record& r) {
+  if (world.view) return {{world.view->min.x, world.view->max.x}, {world.view->min.y, world.view->max.y}};
+  Range2 e;
+  for (std::size_t k = 0; k < r.x.size(); ++k) {
+    e.x.include(r.x[k]);
+    e.y.include(r.y[k]);
+  }
+  for (const Obstacle& o : world.obstacles) {
+    e.x.include(o.center.x - o.radius);
+    e.x.include(o.center.x + o.radius);
+    e.y.include(o.center.y - o.radius);
+    e.y.include(o.center.y + o.radius);
+  }
+  if (const auto* spec = potential_field(world)) {
+    e.x.include(spec->goal.x);
+    e.y.include(spec->goal.y);
+  }
+  // the same margin on both axes, from the larger span
+  const double span = std::max(e.x.hi - e.x.lo, e.y.hi - e.y.lo);
+  const double margin = std::max(0.08 * span, 0.25);
+  return {{e.x.lo - margin, e.x.hi + margin}, {e.y.lo - margin, e.y.hi + margin}};
+}
+
+Figure trajectories_figure(const World& world, const Record& r, int width, int height) {
+  Figure fig{"trajectories.png", {}};
+  DrawList& list = fig.list;
+  const Range2 extent = world_extent(world, r);
+  const Axes axes({kLeft, kTop, width - kRight, height - kBottom}, extent.x, extent.y, true);
+  const auto robots = shown_robots(r.robots(), kMaxPaths);
+  axes.draw_background(list);
+  draw_obstacles_and_goal(list, world, axes);
+  const double line_width = robots.size() > 50 ? 1.0 : 2.0;
+  for (std::size_t i : robots) axes.draw_line(list, path(r, i), line_width, with_alpha(robot_color(i), 0.9));
+  for (std::size_t i : robots) draw_start_and_end(list, world, r, axes, i);
+  axes.draw_frame(list, font(), "x [m]", "y [m]");
+  axes.draw_legend(list, font(), scene_legend(world, robots));
+  draw_title(list, font(), width, "Trajectories" + robots_note(robots.size(), r.robots()), describe_run(world));
+  return fig;
+}
+
+Figure positions_figure(const World& world, const Record& r, int width, int height) {
+  return two_panel_figure(world, r, width, height, "positions.png", "Positions over time", r.x, "x(t) [m]", r.y,
+                          "y(t) [m]");
+}
+
+Figure velocities_figure(const World& world, const Record& r, int width, int height) {
+  const bool unicycles =
+      std::all_of(world.robots.begin(), world.robots.end(), [](const Robot& b) { return b.model == Model::unicycle; });
+  if (unicycles)
+    return two_panel_figure(world, r, width, height, "velocities.png", "Speed and heading over time", r.speed,
+                            "speed v(t) [m/s]", r.heading, "heading θ(t) [rad]");
+  const bool applied =
+      std::all_of(world.robots.begin(), world.robots.end(), [](const Robot& b) { return b.model == Model::single_integrator; });
+  return two_panel_figure(world, r, width, height, "velocities.png",
+                          applied ? "Applied velocity u(t) over time" : "Velocities over time", r.vx,
+                          applied ? "ux(t) [m/s]" : "vx(t) [m/s]", r.vy, applied ? "uy(t) [m/s]" : "vy(t) [m/s]");
+}
+
+Figure field_figure(const World& world, const PotentialFieldSpec& spec, const Record& r, int width, int height) {
+  Figure fig{"field.png", {}};
+  DrawList& list = fig.list;
+  constexpr double kColorbar = 90;
+  const Range2 extent = world_extent(world, r);
+  const Axes axes({kLeft, kTop, width - kRight - kColorbar, height - kBottom}, extent.x, extent.y, true);
+  const Box& box = axes.box();
+
+  // U on a grid of nodes about 6 px apart
+  const int nx = std::max(8, static_cast<int>(box.width() / 6)), ny = std::max(8, static_cast<int>(box.height() / 6));
+  std::vector<double> u(static_cast<std::size_t>((nx + 1) * (ny + 1)));
+  std::vector<Vec2> node_px(u.size());
+  auto node = [&](int i, int j) { return static_cast<std::size_t>(j * (nx + 1) + i); };
+  std::vector<double> finite;
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i <= nx; ++i) {
+      const Vec2 px{box.x0 + box.width() * i / nx, box.y0 + box.height() * j / ny};
+      const Vec2 p{axes.x_range().lo + (px.x - box.x0) / axes.pixels_per_unit(),
+                   axes.y_range().hi - (px.y - box.y0) / axes.pixels_per_unit()};
+      bool inside = false;
+      for (const Obstacle& o : world.obstacles) inside |= norm(p - o.center) <= o.radius;
+      const double value = inside ? INFINITY : potential(spec, world.obstacles, p);
+      u[node(i, j)] = value;
+      node_px[node(i, j)] = px;
+      if (std::isfinite(value)) finite.push_back(value);
+    }
+  // the colour scale: clipped at the 90th percentile, so the poles at obstacles do not wash it out
+  std::sort(finite.begin(), finite.end());
+  const double lo = finite.empty() ? 0.0 : finite.front();
+  double hi = finite.empty() ? 1.0 : finite[finite.size() * 9 / 10];
+  if (!(hi > lo)) hi = lo + 1.0;
+  auto shade = [&](double v) { return viridis((std::min(v, hi) - lo) / (hi - lo)); };
+
+  axes.draw_background(list);
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i)
+      list.gradient_rectangle(node_px[node(i, j)], node_px[node(i + 1, j + 1)], shade(u[node(i, j)]),
+                              shade(u[node(i + 1, j)]), shade(u[node(i + 1, j + 1)]), shade(u[node(i, j + 1)]));
+  // contour lines
+  constexpr int kLevels = 14;
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const Vec2 corner[4] = {node_px[node(i, j)], node_px[node(i + 1, j)], node_px[node(i + 1, j + 1)],
+                              node_px[node(i, j + 1)]};
+      double value[4] = {u[node(i, j)], u[node(i + 1, j)], u[node(i + 1, j + 1)], u[node(i, j + 1)]};
+      for (double& v : value) v = std::min(v, 2 * hi);
+      for (int l = 1; l < kLevels; ++l)
+        contour_cell(list, corner, value, lo + (hi - lo) * l / kLevels, with_alpha(colors::white, 0.45));
+    }
+  // normalized arrows of −∇U, the lab's draw_field
+  const double spacing = 42.0;
+  for (double py = box.y0 + spacing / 2; py < box.y1; py += spacing)
+    for (double px = box.x0 + spacing / 2; px < box.x1; px += spacing) {
+      const Vec2 p{axes.x_range().lo + (px - box.x0) / axes.pixels_per_unit(),
+                   axes.y_range().hi - (py - box.y0) / axes.pixels_per_unit()};
+      bool near = false;
+      for (const Obstacle& o : world.obstacles) near |= norm(p - o.center) <= o.radius + 8 / axes.pixels_per_unit();
+      const Vec2 g = -potential_gradient(spec, world.obstacles, p);
+      const double s = norm(g);
+      if (near || !(s > 0) || !std::isfinite(s)) continue;
+      const Vec2 d = (0.36 * spacing / s) * Vec2{g.x, -g.y};
+      list.arrow(Vec2{px, py} - d + Vec2{0.8, 0.8}, Vec2{px, py} + d + Vec2{0.8, 0.8}, 2.2, 7, with_alpha(colors::black, 0.35));
+      list.arrow(Vec2{px, py} - d, Vec2{px, py} + d, 1.5, 7, with_alpha(colors::white, 0.9));
+    }
+  draw_obstacles_and_goal(list, world, axes);
+  const auto robots = shown_robots(r.robots(), kMaxPaths);
+  for (std::size_t i : robots) {
+    axes.draw_line(list, path(r, i), 4.5, with_alpha(colors::white, 0.8));
+    axes.draw_line(list, path(r, i), 2.5, robot_color(i));
+  }
+  for (std::size_t i : robots) draw_start_and_end(list, world, r, axes, i);
+  axes.draw_frame(list, font(), "x [m]", "y [m]");
+
+  // colour bar
+  const Box bar{box.x1 + 25, box.y0, box.x1 + 43, box.y1};
+  constexpr int kBarSteps = 64;
+  for (int k = 0; k < kBarSteps; ++k) {
+    const double y0 = bar.y1 - bar.height() * k / kBarSteps, y1 = bar.y1 - bar.height() * (k + 1) / kBarSteps;
+    const Color c0 = viridis(static_cast<double>(k) / kBarSteps), c1 = viridis(static_cast<double>(k + 1) / kBarSteps);
+    list.gradient_rectangle({bar.x0, y1}, {bar.x1, y0}, c1, c1, c0, c0);
+  }
+  const auto ticks = nice_ticks(lo, hi, 6);
+  for (double t : ticks) {
+    const double y = bar.y1 - bar.height() * (t - lo) / (hi - lo);
+    list.line({bar.x1, y}, {bar.x1 + 4, y}, 1.2, colors::axis);
+    font().draw(list, tick_label(t, ticks.size() > 1 ? ticks[1] - ticks[0] : 1.0), {bar.x1 + 7, y}, 13, colors::text,
+                Align::left, VAlign::middle);
+  }
+  font().draw(list, "U", {0.5 * (bar.x0 + bar.x1), bar.y0 - 8}, 15, colors::text, Align::center, VAlign::bottom);
+  std::ostringstream note;
+  note << describe_run(world) << " · colour clipped at U = " << std::setprecision(3) << hi << " (90th percentile)";
+  draw_title(list, font(), width, "Potential field U and −∇U", note.str());
+  return fig;
+}
+
+std::vector<Figure> all_figures(const World& world, const Record& r, int width, int height) {
+  std::vector<Figure> figures;
+  figures.push_back(trajectories_figure(world, r, width, height));
+  figures.push_back(positions_figure(world, r, width, height));
+  figures.push_back(velocities_figure(world, r, width, height));
+  if (const auto* spec = potential_field(world)) figures.push_back(field_figure(world, *spec, r, width, height));
+  return figures;
+}
+
+std::vector<std::filesystem::path> write_figures(const std::vector<Figure>& figures, const std::filesystem::path& folder,
+                                                 Canvas& canvas) {
+  std::vector<std::filesystem::path> written;
+  Image image;
+  for (const Figure& f : figures) {
+    canvas.render(f.list, colors::background, image);
+    write_png(folder / f.file, image);
+    written.push_back(folder / f.file);
+  }
+  return written;
+}
+
+}  // namespace swarmbox

@@ -1,0 +1,44 @@
+#include "swarmbox/render/glyphs.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace swarmbox {
+
+double robot_glyph_size(double radius_px) { return std::max(radius_px, 6.0); }
+
+void draw_robot(DrawList& list, Model model, Vec2 p, double size, double theta, Color color, bool filled) {
+  const double angle = -theta;  // screen y points down
+  if (model == Model::unicycle) {
+    const double s = 1.5 * size;
+    if (filled) {
+      list.oriented_triangle(p, s, angle, color);
+      return;
+    }
+    const Vec2 f{std::cos(angle), std::sin(angle)}, n{-f.y, f.x};
+    const Vec2 a = p + s * f, b = p - 0.6 * s * f + 0.55 * s * n, c = p - 0.6 * s * f - 0.55 * s * n;
+    list.polyline({a, b, c, a}, 2.0, color);
+    return;
+  }
+  if (filled) list.disc(p, size, color);
+  else list.circle(p, size, 2.0, color);
+}
+
+void draw_obstacle(DrawList& list, Vec2 p, double radius, bool point) {
+  if (point) {
+    constexpr double kArm = 6.0;
+    list.line(p - Vec2{kArm, kArm}, p + Vec2{kArm, kArm}, 2.5, colors::black);
+    list.line(p - Vec2{kArm, -kArm}, p + Vec2{kArm, -kArm}, 2.5, colors::black);
+    return;
+  }
+  list.disc(p, radius, colors::obstacle);
+  list.circle(p, radius, 1.5, mix(colors::obstacle, colors::black, 0.4));
+}
+
+void draw_goal(DrawList& list, Vec2 p) {
+  list.circle(p, 8.0, 2.5, colors::goal);
+  list.line(p - Vec2{12, 0}, p + Vec2{12, 0}, 2.0, colors::goal);
+  list.line(p - Vec2{0, 12}, p + Vec2{0, 12}, 2.0, colors::goal);
+}
+
+}  // namespace swarmbox

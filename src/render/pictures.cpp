@@ -1,0 +1,157 @@
+#include "swarmbox/render/pictures.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <exception>
+#include <memory>
+#include <stdexcept>
+#include <thread>
+
+#include "swarmbox/render/canvas.hpp"
+#include "swarmbox/render/figures.hpp"
+#include "swarmbox/render/scene.hpp"
+#include "swarmbox/render/video.hpp"
+#include "work_queue.hpp"
+
+namespace swarmbox {
+namespace fs = std::filesystem;
+namespace {
+
+using SharedImage = std::shared_ptr<const Image>;
+
+// Runs `work` on a thread and keeps its first exception for the caller.
+class Worker {
+ public:
+  template <class F>
+  explicit Worker(F work)
+      : thread_([this, work]() mutable {
+          try {
+            work();
+          } catch (...) {
+            error_ = std::current_exception();
+          }
+        }) {}
+  void join() {
+    if (thread_.joinable()) thread_.join();
+    if (error_) std::rethrow_exception(error_);
+  }
+  ~Worker() {
+    if (thread_.joinable()) thread_.join();
+  }
+
+ private:
+  std::exception_ptr error_;
+  std::thread thread_;
+};
+
+fs::path temporary_sibling(const fs::path& target) {
+  return target.parent_path() / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()));
+}
+
+// Removes a temporary file or folder unless it was moved into place.
+struct TemporaryPath {
+  fs::path path;
+  bool kept = false;
+  ~TemporaryPath() {
+    std::error_code ignored;
+    if (!kept) fs::remove_all(path, ignored);
+  }
+};
+
+void render_frames_and_video(const World& world, const Record& record, const FrameRecord& frames,
+                             const PictureOptions& o, const fs::path& folder, PicturesWritten& written) {
+  auto canvas = make_canvas(o.width, o.height);
+  written.renderer = canvas->description();
+  const Viewport view(world_extent(world, record), o.width, o.height);
+
+  // the frames folder and the video are built under temporary names
+  TemporaryPath frames_dir{temporary_sibling(folder / "frames")};
+  TemporaryPath video_file{temporary_sibling(folder / "video.mp4")};
+  if (o.frames) fs::create_directories(frames_dir.path);
+
+  // encoding runs beside rendering: one thread for the video, one per core for PNGs
+  std::unique_ptr<VideoEncoder> encoder;
+  WorkQueue<SharedImage> video_queue(4);
+  WorkQueue<std::pair<std::size_t, SharedImage>> png_queue(8);
+  std::vector<std::unique_ptr<Worker>> workers;
+  if (o.video) {
+    encoder = std::make_unique<VideoEncoder>(video_file.path, o.width, o.height, o.fps);
+    written.encoder = encoder->encoder_name();
+    workers.push_back(std::make_unique<Worker>([&] {
+      while (auto image = video_queue.pop()) encoder->add(**image);
+    }));
+  }
+  if (o.frames) {
+    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+    for (unsigned w = 0; w < cores; ++w)
+      workers.push_back(std::make_unique<Worker>([&] {
+        char name[32];
+        while (auto job = png_queue.pop()) {
+          std::snprintf(name, sizeof name, "frame_%06zu.png", job->first);
+          write_png(frames_dir.path / name, *job->second);
+        }
+      }));
+  }
+
+  DrawList list;
+  std::exception_ptr failure;
+  try {
+    for (std::size_t j = 0; j < frames.frames(); ++j) {
+      list.clear();
+      draw_scene(list, world, frames, j, view);
+      auto image = std::make_shared<Image>();
+      canvas->render(list, colors::background, *image);
+      if (o.video) video_queue.push(image);
+      if (o.frames) png_queue.push({j, image});
+    }
+  } catch (...) {
+    failure = std::current_exception();
+  }
+  video_queue.close();
+  png_queue.close();
+  for (auto& w : workers) w->join();  // rethrows an encoder's error
+  if (failure) std::rethrow_exception(failure);
+
+  if (o.video) {
+    encoder->finish();
+    fs::rename(video_file.path, folder / "video.mp4");
+    video_file.kept = true;
+    written.video = folder / "video.mp4";
+  }
+  if (o.frames) {
+    fs::remove_all(folder / "frames");
+    fs::rename(frames_dir.path, folder / "frames");
+    frames_dir.kept = true;
+    written.frames = frames.frames();
+  }
+}
+
+}  // namespace
+
+std::pair<int, int> parse_size(const std::string& text) {
+  int w = 0, h = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X'))
+    throw std::invalid_argument("--size must look like 1280x720, got '" + text + "'");
+  if (w < 16 || h < 16 || w > 8192 || h > 8192 || w % 2 || h % 2)
+    throw std::invalid_argument("--size " + text + ": width and height must be even numbers from 16 to 8192");
+  return {w, h};
+}
+
+PicturesWritten write_pictures(const World& world, const Record& record, const FrameRecord* frames,
+                               const PictureOptions& o, const fs::path& folder) {
+  PicturesWritten written;
+  if (o.plots) {
+    auto canvas = make_canvas(o.width, o.height);
+    written.renderer = canvas->description();
+    written.figures = write_figures(all_figures(world, record, o.width, o.height), folder, *canvas);
+  }
+  if (o.frames || o.video) {
+    if (!frames) throw std::logic_error("frames or video asked for without a FrameRecord");
+    render_frames_and_video(world, record, *frames, o, folder, written);
+  }
+  return written;
+}
+
+}  // namespace swarmbox

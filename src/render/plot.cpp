@@ -1,0 +1,210 @@
+#include "swarmbox/render/plot.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace swarmbox {
+namespace {
+
+constexpr float kTickFont = 13.0f, kTitleFont = 15.0f;
+constexpr double kTickLength = 5.0;
+
+}  // namespace
+
+void Range::include(double v) {
+  if (!std::isfinite(v)) return;
+  if (empty()) lo = hi = v;
+  lo = std::min(lo, v);
+  hi = std::max(hi, v);
+}
+
+void Range::include(const Range& r) {
+  if (r.empty()) return;
+  include(r.lo);
+  include(r.hi);
+}
+
+Range Range::padded(double fraction) const {
+  if (empty()) return {0.0, 1.0};
+  const double span = hi - lo;
+  // a single value: a span of its own size (or 1) around it
+  if (span <= 1e-12 * std::max(1.0, std::abs(lo))) {
+    const double half = std::max(0.5, 0.1 * std::abs(lo));
+    return {lo - half, hi + half};
+  }
+  return {lo - fraction * span, hi + fraction * span};
+}
+
+std::vector<double> nice_ticks(double lo, double hi, int target) {
+  std::vector<double> ticks;
+  if (!(hi > lo) || !std::isfinite(lo) || !std::isfinite(hi)) return ticks;
+  const double raw = (hi - lo) / std::max(1, target);
+  const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
+  const double f = raw / magnitude;
+  const double step = (f < 1.5 ? 1.0 : f < 3.0 ? 2.0 : f < 7.0 ? 5.0 : 10.0) * magnitude;
+  for (double v = std::ceil(lo / step - 1e-9) * step; v <= hi + 1e-9 * step; v += step)
+    ticks.push_back(std::abs(v) < 1e-12 * step ? 0.0 : v);
+  return ticks;
+}
+
+std::string tick_label(double value, double spacing) {
+  const int decimals = std::clamp(static_cast<int>(std::ceil(-std::log10(spacing) - 1e-9)), 0, 8);
+  char text[64];
+  if (std::abs(value) >= 1e6 || (std::abs(value) < 1e-4 && value != 0.0)) std::snprintf(text, sizeof text, "%.2g", value);
+  else std::snprintf(text, sizeof text, "%.*f", decimals, value);
+  std::string s = text;
+  if (!s.empty() && s[0] == '-') s = "\u2212" + s.substr(1);  // a real minus sign
+  return s;
+}
+
+bool clip_segment(Vec2& a, Vec2& b, const Box& box) {
+  // Liang–Barsky
+  double t0 = 0.0, t1 = 1.0;
+  const Vec2 d = b - a;
+  const double p[4] = {-d.x, d.x, -d.y, d.y};
+  const double q[4] = {a.x - box.x0, box.x1 - a.x, a.y - box.y0, box.y1 - a.y};
+  for (int i = 0; i < 4; ++i) {
+    if (p[i] == 0.0) {
+      if (q[i] < 0.0) return false;
+      continue;
+    }
+    const double t = q[i] / p[i];
+    if (p[i] < 0.0) t0 = std::max(t0, t);
+    else t1 = std::min(t1, t);
+    if (t0 > t1) return false;
+  }
+  const Vec2 start = a;
+  a = start + t0 * d;
+  b = start + t1 * d;
+  return true;
+}
+
+Axes::Axes(Box box, Range x, Range y, bool equal_aspect) : box_(box), x_(x), y_(y) {
+  if (x_.empty() || x_.hi - x_.lo <= 0) x_ = x_.padded(0.5);
+  if (y_.empty() || y_.hi - y_.lo <= 0) y_ = y_.padded(0.5);
+  sx_ = box.width() / (x_.hi - x_.lo);
+  sy_ = box.height() / (y_.hi - y_.lo);
+  if (equal_aspect) {
+    // the smaller scale wins; the other range grows about its centre
+    const double s = std::min(sx_, sy_);
+    const double cx = 0.5 * (x_.lo + x_.hi), cy = 0.5 * (y_.lo + y_.hi);
+    const double hx = box.width() / s / 2, hy = box.height() / s / 2;
+    x_ = {cx - hx, cx + hx};
+    y_ = {cy - hy, cy + hy};
+    sx_ = sy_ = s;
+  }
+}
+
+Vec2 Axes::to_pixel(Vec2 d) const { return {box_.x0 + (d.x - x_.lo) * sx_, box_.y1 - (d.y - y_.lo) * sy_}; }
+
+void Axes::draw_background(DrawList& list) const {
+  list.rectangle({box_.x0, box_.y0}, {box_.x1, box_.y1}, colors::white);
+  for (double t : nice_ticks(x_.lo, x_.hi, std::max(3, static_cast<int>(box_.width() / 110))))
+    list.line(to_pixel({t, y_.lo}), to_pixel({t, y_.hi}), 1.0, colors::grid);
+  for (double t : nice_ticks(y_.lo, y_.hi, std::max(3, static_cast<int>(box_.height() / 70))))
+    list.line(to_pixel({x_.lo, t}), to_pixel({x_.hi, t}), 1.0, colors::grid);
+}
+
+void Axes::draw_frame(DrawList& list, const Font& font, const std::string& x_title, const std::string& y_title,
+                      bool x_tick_labels) const {
+  const Color c = colors::axis;
+  // spines
+  list.line({box_.x0, box_.y0}, {box_.x1, box_.y0}, 1.2, c);
+  list.line({box_.x0, box_.y1}, {box_.x1, box_.y1}, 1.2, c);
+  list.line({box_.x0, box_.y0}, {box_.x0, box_.y1}, 1.2, c);
+  list.line({box_.x1, box_.y0}, {box_.x1, box_.y1}, 1.2, c);
+  // x ticks and labels
+  const auto xt = nice_ticks(x_.lo, x_.hi, std::max(3, static_cast<int>(box_.width() / 110)));
+  for (double t : xt) {
+    const Vec2 p = to_pixel({t, y_.lo});
+    list.line(p, p + Vec2{0, kTickLength}, 1.2, c);
+    if (x_tick_labels)
+      font.draw(list, tick_label(t, xt.size() > 1 ? xt[1] - xt[0] : 1.0), p + Vec2{0, kTickLength + 3}, kTickFont,
+                colors::text, Align::center, VAlign::top);
+  }
+  // y ticks and labels
+  const auto yt = nice_ticks(y_.lo, y_.hi, std::max(3, static_cast<int>(box_.height() / 70)));
+  double widest = 0.0;
+  for (double t : yt) {
+    const Vec2 p = to_pixel({x_.lo, t});
+    list.line(p, p - Vec2{kTickLength, 0}, 1.2, c);
+    const std::string label = tick_label(t, yt.size() > 1 ? yt[1] - yt[0] : 1.0);
+    widest = std::max(widest, font.width(label, kTickFont));
+    font.draw(list, label, p - Vec2{kTickLength + 4, 0}, kTickFont, colors::text, Align::right, VAlign::middle);
+  }
+  // axis titles
+  if (!x_title.empty())
+    font.draw(list, x_title, {0.5 * (box_.x0 + box_.x1), box_.y1 + kTickLength + 24}, kTitleFont, colors::text,
+              Align::center, VAlign::top);
+  if (!y_title.empty())
+    font.draw_vertical(list, y_title, {box_.x0 - kTickLength - 14 - widest, 0.5 * (box_.y0 + box_.y1)}, kTitleFont,
+                       colors::text);
+}
+
+void Axes::draw_line(DrawList& list, const std::vector<Vec2>& data, double width, Color color) const {
+  std::vector<Vec2> run;  // consecutive visible points, drawn as one polyline
+  for (std::size_t i = 1; i < data.size(); ++i) {
+    Vec2 a = to_pixel(data[i - 1]), b = to_pixel(data[i]);
+    if (!clip_segment(a, b, box_)) {
+      list.polyline(run, width, color);
+      run.clear();
+      continue;
+    }
+    if (run.empty() || norm(run.back() - a) > 1e-9) {
+      list.polyline(run, width, color);
+      run.assign({a});
+    }
+    // skip sub-pixel steps: the figure cannot show them and they cost triangles
+    if (norm(b - run.back()) >= 0.75 || i + 1 == data.size()) run.push_back(b);
+  }
+  list.polyline(run, width, color);
+}
+
+void draw_legend_glyph(DrawList& list, const LegendEntry& e, Vec2 p) {
+  switch (e.kind) {
+    case LegendEntry::line: list.line(p - Vec2{11, 0}, p + Vec2{11, 0}, 2.5, e.color); break;
+    case LegendEntry::disc: list.disc(p, 6, e.color); break;
+    case LegendEntry::ring: list.circle(p, 5.5, 2, e.color); break;
+    case LegendEntry::cross:
+      list.line(p - Vec2{5, 5}, p + Vec2{5, 5}, 2.2, e.color);
+      list.line(p - Vec2{5, -5}, p + Vec2{5, -5}, 2.2, e.color);
+      break;
+    case LegendEntry::star:
+      for (int k = 0; k < 5; ++k) {
+        const double a = -M_PI / 2 + 2 * M_PI * k / 5;
+        list.line(p, p + 8.0 * Vec2{std::cos(a), std::sin(a)}, 2.2, e.color);
+      }
+      break;
+    case LegendEntry::triangle: list.oriented_triangle(p, 8, 0, e.color); break;
+    case LegendEntry::hollow_triangle: {
+      const Vec2 a = p + Vec2{8, 0}, b = p + Vec2{-4.8, 4.4}, c = p + Vec2{-4.8, -4.4};
+      list.polyline({a, b, c, a}, 1.8, e.color);
+      break;
+    }
+    case LegendEntry::arrow: list.arrow(p - Vec2{11, 0}, p + Vec2{11, 0}, 1.8, 7, e.color); break;
+  }
+}
+
+void Axes::draw_legend(DrawList& list, const Font& font, const std::vector<LegendEntry>& entries) const {
+  if (entries.empty()) return;
+  constexpr double kRow = 20, kPad = 8, kGlyph = 30;
+  double widest = 0.0;
+  for (const LegendEntry& e : entries) widest = std::max(widest, font.width(e.label, kTickFont));
+  const double w = kPad * 2 + kGlyph + widest, h = kPad * 2 + kRow * static_cast<double>(entries.size());
+  const Vec2 lo{box_.x1 - w - 10, box_.y0 + 10};
+  list.rectangle(lo - Vec2{1, 1}, lo + Vec2{w + 1, h + 1}, with_alpha(colors::axis, 0.35));
+  list.rectangle(lo, lo + Vec2{w, h}, with_alpha(colors::white, 0.92));
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const Vec2 row = lo + Vec2{kPad, kPad + kRow * (static_cast<double>(i) + 0.5)};
+    draw_legend_glyph(list, entries[i], row + Vec2{kGlyph / 2 - 2, 0});
+    font.draw(list, entries[i].label, row + Vec2{kGlyph + 2, 0}, kTickFont, colors::text, Align::left, VAlign::middle);
+  }
+}
+
+void draw_title(DrawList& list, const Font& font, double width, const std::string& title, const std::string& subtitle) {
+  font.draw(list, title, {width / 2, 14}, 20.0f, colors::text, Align::center, VAlign::top);
+  if (!subtitle.empty()) font.draw(list, subtitle, {width / 2, 40}, 13.0f, with_alpha(colors::text, 0.75), Align::center, VAlign::top);
+}
+
+}  // namespace swarmbox

@@ -1,0 +1,90 @@
+#include "swarmbox/render/scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "swarmbox/render/font.hpp"
+#include "swarmbox/render/glyphs.hpp"
+
+namespace swarmbox {
+
+Viewport::Viewport(Range2 region, int width, int height, double margin) : width_(width), height_(height) {
+  const double w = std::max(region.x.hi - region.x.lo, 1e-9), h = std::max(region.y.hi - region.y.lo, 1e-9);
+  scale_ = std::min((width - 2 * margin) / w, (height - 2 * margin) / h);
+  origin_ = {0.5 * (region.x.lo + region.x.hi), 0.5 * (region.y.lo + region.y.hi)};
+}
+
+Vec2 Viewport::to_pixel(Vec2 p) const {
+  return {0.5 * width_ + (p.x - origin_.x) * scale_, 0.5 * height_ - (p.y - origin_.y) * scale_};
+}
+
+namespace {
+
+// A scale bar about a sixth of the frame wide, at a round length.
+void draw_scale_bar(DrawList& list, const Viewport& view) {
+  const double target = view.width() / 6.0 / view.pixels_per_metre();
+  const double magnitude = std::pow(10.0, std::floor(std::log10(target)));
+  const double f = target / magnitude;
+  const double length = (f < 2 ? 1 : f < 5 ? 2 : 5) * magnitude;
+  const double px = length * view.pixels_per_metre();
+  const Vec2 a{24, view.height() - 24.0}, b = a + Vec2{px, 0};
+  list.line(a, b, 3, colors::axis);
+  list.line(a - Vec2{0, 6}, a + Vec2{0, 1.5}, 2, colors::axis);
+  list.line(b - Vec2{0, 6}, b + Vec2{0, 1.5}, 2, colors::axis);
+  char text[32];
+  std::snprintf(text, sizeof text, length >= 1 ? "%.0f m" : "%.3g m", length);
+  Font::standard().draw(list, text, {0.5 * (a.x + b.x), a.y - 8}, 15, colors::text, Align::center, VAlign::bottom);
+}
+
+}  // namespace
+
+void draw_scene(DrawList& list, const World& world, const FrameRecord& r, std::size_t frame, const Viewport& view,
+                const SceneOptions& options) {
+  const double ppm = view.pixels_per_metre();
+  for (const Obstacle& o : world.obstacles) draw_obstacle(list, view.to_pixel(o.center), o.radius * ppm, o.radius == 0.0);
+  if (const auto* spec = std::get_if<PotentialFieldSpec>(&world.controller)) draw_goal(list, view.to_pixel(spec->goal));
+
+  // trails: the positions at the frames of the last few seconds
+  const std::size_t n = r.robots();
+  if (options.trail_seconds > 0 && frame > 0) {
+    std::size_t first = frame;
+    while (first > 0 && r.time[frame] - r.time[first - 1] <= options.trail_seconds) --first;
+    // at most ~40 points per trail: enough for a smooth curve, cheap for big swarms
+    const std::size_t stride = std::max<std::size_t>(1, (frame - first) / 40);
+    std::vector<Vec2> trail;
+    for (std::size_t i = 0; i < n; ++i) {
+      trail.clear();
+      for (std::size_t k = first; k < frame; k += stride) trail.push_back(view.to_pixel({r.x[r.at(k, i)], r.y[r.at(k, i)]}));
+      trail.push_back(view.to_pixel({r.x[r.at(frame, i)], r.y[r.at(frame, i)]}));
+      list.polyline(trail, n > 200 ? 1.0 : 2.0, with_alpha(robot_color(i), 0.45));
+    }
+  }
+
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t k = r.at(frame, i);
+    const Robot& robot = world.robots[i];
+    const Vec2 p = view.to_pixel({r.x[k], r.y[k]});
+    const double size = robot_glyph_size(robot.radius * ppm);
+    if (r.in_contact[k]) list.circle(p, size + 4, 3, colors::collision);
+    draw_robot(list, robot.model, p, size, r.heading[k], robot_color(i), true);
+    if (robot.model == Model::double_integrator) {
+      // the distance covered in one second, capped so fast robots do not cross the frame
+      Vec2 v{r.vx[k] * ppm, -r.vy[k] * ppm};
+      const double length = norm(v);
+      if (length > 60) v = (60 / length) * v;
+      if (length > 1) list.arrow(p, p + v, 1.5, 6, mix(robot_color(i), colors::black, 0.35));
+    }
+  }
+
+  if (options.time_label) {
+    char text[48];
+    std::snprintf(text, sizeof text, "t = %.2f s", r.time[frame]);
+    Font::standard().draw(list, text, {18, 16}, 20, colors::text, Align::left, VAlign::top);
+  }
+  Font::standard().draw(list, world.name, {view.width() - 18.0, 16}, 15, with_alpha(colors::text, 0.8), Align::right,
+                        VAlign::top);
+  if (options.scale_bar) draw_scale_bar(list, view);
+}
+
+}  // namespace swarmbox
