@@ -12,8 +12,10 @@ add_executable(swarmbox_tests
   test_cli.cpp
   test_worlds.cpp
   test_interrupt.cpp
+  test_render.cpp
+  test_pictures.cpp
 )
-target_link_libraries(swarmbox_tests PRIVATE swarmbox swarmbox_cli doctest::doctest)
+target_link_libraries(swarmbox_tests PRIVATE swarmbox swarmbox_cli doctest::doctest PkgConfig::FFMPEG)
 target_include_directories(swarmbox_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(swarmbox_tests PRIVATE SWARMBOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                   SWARMBOX_BINARY="$<TARGET_FILE:swarmbox_app>")

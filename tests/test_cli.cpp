@@ -62,7 +62,8 @@ TEST_CASE("run writes trajectory.csv and summary.json with the documented layout
   ScratchFolder dir("run");
   const Outcome o = swarmbox_cli({"run", world_path("unicycle_point_obstacle.yaml"), "--out", dir / "out", "--quiet"});
   REQUIRE(o.status == cli::kOk);
-  CHECK(listing(dir.path() / "out") == std::vector<std::string>{"summary.json", "trajectory.csv"});
+  CHECK(listing(dir.path() / "out") == std::vector<std::string>{"field.png", "positions.png", "summary.json",
+                                                               "trajectories.png", "trajectory.csv", "velocities.png"});
   const std::string csv = read_text(dir.path() / "out" / "trajectory.csv");
   CHECK(csv.rfind(std::string(kTrajectoryHeader) + "\n0,0,0,2,1,0.7853981633974483,1,", 0) == 0);
   CHECK(count_lines(csv) == 1 + 3001);  // header, steps 0..3000
@@ -103,7 +104,7 @@ TEST_CASE("--set changes the run the same way editing the file would") {
 TEST_CASE("--fail-on-collision exits with status 3 when anything touched and 0 otherwise") {
   ScratchFolder dir("fail");
   const Outcome hit = swarmbox_cli(
-      {"run", world_path("collision_no_repulsion.yaml"), "--out", dir / "hit", "-q", "--fail-on-collision"});
+      {"run", world_path("collision_no_repulsion.yaml"), "--out", dir / "hit", "-q", "--fail-on-collision", "--no-plots"});
   CHECK(hit.status == cli::kCollided);
   CHECK(hit.err.find("robot 0 and obstacle 0") != std::string::npos);
   // the outputs of a finished run are still written

@@ -109,16 +109,17 @@ void Axes::draw_background(DrawList& list) const {
 void Axes::draw_frame(DrawList& list, const Font& font, const std::string& x_title, const std::string& y_title,
                       bool x_tick_labels) const {
   const Color c = colors::axis;
-  // spines
-  list.line({box_.x0, box_.y0}, {box_.x1, box_.y0}, 1.2, c);
-  list.line({box_.x0, box_.y1}, {box_.x1, box_.y1}, 1.2, c);
-  list.line({box_.x0, box_.y0}, {box_.x0, box_.y1}, 1.2, c);
-  list.line({box_.x1, box_.y0}, {box_.x1, box_.y1}, 1.2, c);
+  // spines and ticks: one pixel wide on whole pixels, crisp
+  const double x0 = std::floor(box_.x0), x1 = std::floor(box_.x1), y0 = std::floor(box_.y0), y1 = std::floor(box_.y1);
+  list.rectangle({x0, y0}, {x1 + 1, y0 + 1}, c);
+  list.rectangle({x0, y1}, {x1 + 1, y1 + 1}, c);
+  list.rectangle({x0, y0}, {x0 + 1, y1 + 1}, c);
+  list.rectangle({x1, y0}, {x1 + 1, y1 + 1}, c);
   // x ticks and labels
   const auto xt = nice_ticks(x_.lo, x_.hi, std::max(3, static_cast<int>(box_.width() / 110)));
   for (double t : xt) {
     const Vec2 p = to_pixel({t, y_.lo});
-    list.line(p, p + Vec2{0, kTickLength}, 1.2, c);
+    list.rectangle({std::floor(p.x), y1 + 1}, {std::floor(p.x) + 1, y1 + 1 + kTickLength}, c);
     if (x_tick_labels)
       font.draw(list, tick_label(t, xt.size() > 1 ? xt[1] - xt[0] : 1.0), p + Vec2{0, kTickLength + 3}, kTickFont,
                 colors::text, Align::center, VAlign::top);
@@ -128,7 +129,7 @@ void Axes::draw_frame(DrawList& list, const Font& font, const std::string& x_tit
   double widest = 0.0;
   for (double t : yt) {
     const Vec2 p = to_pixel({x_.lo, t});
-    list.line(p, p - Vec2{kTickLength, 0}, 1.2, c);
+    list.rectangle({x0 - kTickLength, std::floor(p.y)}, {x0, std::floor(p.y) + 1}, c);
     const std::string label = tick_label(t, yt.size() > 1 ? yt[1] - yt[0] : 1.0);
     widest = std::max(widest, font.width(label, kTickFont));
     font.draw(list, label, p - Vec2{kTickLength + 4, 0}, kTickFont, colors::text, Align::right, VAlign::middle);

@@ -57,7 +57,8 @@ void draw_scene(DrawList& list, const World& world, const FrameRecord& r, std::s
       trail.clear();
       for (std::size_t k = first; k < frame; k += stride) trail.push_back(view.to_pixel({r.x[r.at(k, i)], r.y[r.at(k, i)]}));
       trail.push_back(view.to_pixel({r.x[r.at(frame, i)], r.y[r.at(frame, i)]}));
-      list.polyline(trail, n > 200 ? 1.0 : 2.0, with_alpha(robot_color(i), 0.45));
+      // opaque and pale rather than translucent: overlapping joins would show as dots
+      list.polyline(trail, n > 200 ? 1.0 : 2.0, mix(robot_color(i), colors::background, 0.55));
     }
   }
 
@@ -82,8 +83,9 @@ void draw_scene(DrawList& list, const World& world, const FrameRecord& r, std::s
     std::snprintf(text, sizeof text, "t = %.2f s", r.time[frame]);
     Font::standard().draw(list, text, {18, 16}, 20, colors::text, Align::left, VAlign::top);
   }
-  Font::standard().draw(list, world.name, {view.width() - 18.0, 16}, 15, with_alpha(colors::text, 0.8), Align::right,
-                        VAlign::top);
+  if (options.title)
+    Font::standard().draw(list, world.name, {view.width() - 18.0, 16}, 15, with_alpha(colors::text, 0.8), Align::right,
+                          VAlign::top);
   if (options.scale_bar) draw_scale_bar(list, view);
 }
 

@@ -27,6 +27,7 @@ class Viewport {
 struct SceneOptions {
   double trail_seconds = 3.0;  ///< length of the trails behind robots; 0: none
   bool time_label = true;
+  bool title = true;  ///< the world's name, top right
   bool scale_bar = true;
 };
 
