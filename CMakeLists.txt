@@ -96,6 +96,10 @@ if(benchmark_FOUND)
   add_executable(swarmbox_bench bench/bench_navigation.cpp)
   target_link_libraries(swarmbox_bench PRIVATE swarmbox box2d::box2d benchmark::benchmark)
   swarmbox_warnings(swarmbox_bench)
+  add_executable(swarmbox_bench_render bench/bench_render.cpp)
+  target_link_libraries(swarmbox_bench_render PRIVATE swarmbox benchmark::benchmark)
+  target_compile_definitions(swarmbox_bench_render PRIVATE SWARMBOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  swarmbox_warnings(swarmbox_bench_render)
 endif()
 
 # ---- tests ---------------------------------------------------------------------------------------

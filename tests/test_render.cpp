@@ -125,3 +125,21 @@ TEST_CASE("segments are clipped to the plot box") {
   Vec2 c{-5, -5}, d{-1, 20};
   CHECK_FALSE(clip_segment(c, d, box));
 }
+
+TEST_CASE("a data line reaches its last point even through many sub-pixel steps") {
+  const Axes axes({0, 0, 100, 100}, {0, 10}, {0, 10});
+  // a path converging geometrically: most steps are far below a pixel
+  std::vector<Vec2> data;
+  Vec2 p{0, 0};
+  for (int k = 0; k < 2000; ++k, p = p + 0.01 * (Vec2{9, 9} - p)) data.push_back(p);
+  DrawList list;
+  axes.draw_line(list, data, 2.0, colors::black);
+  REQUIRE_FALSE(list.empty());
+  // the farthest vertex towards (9, 9) lies within a pixel or two of its pixel
+  const Vec2 end = axes.to_pixel(data.back());
+  double nearest = INFINITY;
+  for (const Vertex& v : list.vertices()) nearest = std::min(nearest, norm(Vec2{v.x, v.y} - end));
+  CHECK(nearest < 3.0);
+  // and the line is one run: no segment starts far from where the previous one ended
+  CHECK(list.vertices().size() < 6 * 200);
+}

@@ -13,6 +13,7 @@ using namespace swarmbox::testing;
 TEST_CASE("every world file starts with a comment and loads and is covered by a test") {
   std::vector<std::string> covered = kContactFreeNavigationWorlds;
   covered.push_back("collision_no_repulsion.yaml");
+  covered.push_back("swarm_navigation.yaml");
   int seen = 0;
   for (const auto& entry : std::filesystem::directory_iterator(std::string(SWARMBOX_SOURCE_DIR) + "/worlds")) {
     if (entry.path().extension() != ".yaml") continue;
@@ -24,4 +25,15 @@ TEST_CASE("every world file starts with a comment and loads and is covered by a 
     CHECK(std::find(covered.begin(), covered.end(), name) != covered.end());
   }
   CHECK(seen == static_cast<int>(covered.size()));
+}
+
+TEST_CASE("the 1000-robot swarm world runs in box2d with bodies stopping each other") {
+  const World world = lab_world("swarm_navigation.yaml", {parse_override("time.duration=2")});
+  REQUIRE(world.robots.size() == 1000);
+  const RunResult r = simulate(world);
+  CHECK(r.final.size() == 1000);
+  // Box2D resolves the contacts: no pair overlaps by more than its slop
+  CHECK(*r.collisions.min_clearance() > -0.02);
+  REQUIRE(r.box2d.has_value());
+  CHECK(r.box2d->begin_events > 0);
 }

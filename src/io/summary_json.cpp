@@ -128,9 +128,33 @@ Json goal_json(const World& world, const PotentialFieldSpec& spec, const Navigat
 
 }  // namespace
 
+namespace {
+
+// One sentence for a whole swarm: how many reached, rest elsewhere, are stuck, still move.
+std::string swarm_verdict(const NavigationOutcome& nav) {
+  std::size_t reached = 0, stalled = 0, blocked = 0, moving = 0;
+  for (const RobotNavigation& r : nav.robots) {
+    if (r.reached) ++reached;
+    else if (r.rest_point) ++stalled;
+    else if (r.blocked) ++blocked;
+    else ++moving;
+  }
+  std::ostringstream out;
+  out << reached << " of " << nav.robots.size() << " robots reached the goal; " << stalled
+      << " came to rest at a stationary point of U away from it; " << blocked << " are stuck against a contact; "
+      << moving << " are still moving (largest final distance " << nav.max_final_distance() << " m)";
+  return out.str();
+}
+
+// Beyond this many robots the verdict is one sentence for all.
+constexpr std::size_t kVerdictPerRobot = 10;
+
+}  // namespace
+
 std::vector<std::string> navigation_verdicts(const World& world, const NavigationOutcome& nav) {
   (void)world;
   std::vector<std::string> lines;
+  if (nav.robots.size() > kVerdictPerRobot) return {swarm_verdict(nav)};
   for (std::size_t i = 0; i < nav.robots.size(); ++i) {
     const RobotNavigation& r = nav.robots[i];
     std::ostringstream out;

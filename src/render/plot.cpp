@@ -139,27 +139,37 @@ void Axes::draw_frame(DrawList& list, const Font& font, const std::string& x_tit
     font.draw(list, x_title, {0.5 * (box_.x0 + box_.x1), box_.y1 + kTickLength + 24}, kTitleFont, colors::text,
               Align::center, VAlign::top);
   if (!y_title.empty())
-    font.draw_vertical(list, y_title, {box_.x0 - kTickLength - 14 - widest, 0.5 * (box_.y0 + box_.y1)}, kTitleFont,
+    font.draw_vertical(list, y_title, {box_.x0 - kTickLength - 18 - widest, 0.5 * (box_.y0 + box_.y1)}, kTitleFont,
                        colors::text);
 }
 
 void Axes::draw_line(DrawList& list, const std::vector<Vec2>& data, double width, Color color) const {
   std::vector<Vec2> run;  // consecutive visible points, drawn as one polyline
+  auto flush = [&] {
+    list.polyline(run, width, color);
+    run.clear();
+  };
   for (std::size_t i = 1; i < data.size(); ++i) {
-    Vec2 a = to_pixel(data[i - 1]), b = to_pixel(data[i]);
-    if (!clip_segment(a, b, box_)) {
-      list.polyline(run, width, color);
-      run.clear();
+    const Vec2 a = to_pixel(data[i - 1]), b = to_pixel(data[i]);
+    Vec2 ca = a, cb = b;
+    if (!clip_segment(ca, cb, box_)) {
+      flush();
       continue;
     }
-    if (run.empty() || norm(run.back() - a) > 1e-9) {
-      list.polyline(run, width, color);
-      run.assign({a});
+    // a segment entering the box starts a new run
+    if (run.empty() || ca.x != a.x || ca.y != a.y) {
+      flush();
+      run.push_back(ca);
+    }
+    if (cb.x != b.x || cb.y != b.y) {  // leaves the box
+      run.push_back(cb);
+      flush();
+      continue;
     }
     // skip sub-pixel steps: the figure cannot show them and they cost triangles
-    if (norm(b - run.back()) >= 0.75 || i + 1 == data.size()) run.push_back(b);
+    if (norm(cb - run.back()) >= 0.75 || i + 1 == data.size()) run.push_back(cb);
   }
-  list.polyline(run, width, color);
+  flush();
 }
 
 void draw_legend_glyph(DrawList& list, const LegendEntry& e, Vec2 p) {

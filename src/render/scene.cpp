@@ -21,6 +21,9 @@ Vec2 Viewport::to_pixel(Vec2 p) const {
 
 namespace {
 
+// trail segments drawn per frame, over all robots
+constexpr std::size_t kTrailSegmentBudget = 4000;
+
 // A scale bar about a sixth of the frame wide, at a round length.
 void draw_scale_bar(DrawList& list, const Viewport& view) {
   const double target = view.width() / 6.0 / view.pixels_per_metre();
@@ -50,8 +53,10 @@ void draw_scene(DrawList& list, const World& world, const FrameRecord& r, std::s
   if (options.trail_seconds > 0 && frame > 0) {
     std::size_t first = frame;
     while (first > 0 && r.time[frame] - r.time[first - 1] <= options.trail_seconds) --first;
-    // at most ~40 points per trail: enough for a smooth curve, cheap for big swarms
-    const std::size_t stride = std::max<std::size_t>(1, (frame - first) / 40);
+    // up to 40 points per trail, fewer for big swarms: a software rasterizer pays per triangle,
+    // and thousands of trails read as texture more than as curves
+    const std::size_t points = std::clamp<std::size_t>(kTrailSegmentBudget / std::max<std::size_t>(1, n), 3, 40);
+    const std::size_t stride = std::max<std::size_t>(1, (frame - first) / points);
     std::vector<Vec2> trail;
     for (std::size_t i = 0; i < n; ++i) {
       trail.clear();
@@ -67,7 +72,7 @@ void draw_scene(DrawList& list, const World& world, const FrameRecord& r, std::s
     const Robot& robot = world.robots[i];
     const Vec2 p = view.to_pixel({r.x[k], r.y[k]});
     const double size = robot_glyph_size(robot.radius * ppm);
-    if (r.in_contact[k]) list.circle(p, size + 4, 3, colors::collision);
+    if (r.in_contact[k]) list.circle(p, size + 2.5, n > 200 ? 1.5 : 3.0, colors::collision);
     draw_robot(list, robot.model, p, size, r.heading[k], robot_color(i), true);
     if (robot.model == Model::double_integrator) {
       // the distance covered in one second, capped so fast robots do not cross the frame
