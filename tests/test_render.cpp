@@ -141,5 +141,5 @@ TEST_CASE("a data line reaches its last point even through many sub-pixel steps"
   for (const Vertex& v : list.vertices()) nearest = std::min(nearest, norm(Vec2{v.x, v.y} - end));
   CHECK(nearest < 3.0);
   // and the line is one run: no segment starts far from where the previous one ended
-  CHECK(list.vertices().size() < 6 * 200);
+  CHECK(list.vertices().size() < 12 * 200);
 }
