@@ -17,6 +17,7 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
+find_package(ZLIB REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil libswscale)
@@ -71,7 +72,7 @@ add_library(swarmbox STATIC
 target_include_directories(swarmbox PUBLIC include PRIVATE src)
 target_link_libraries(swarmbox
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE box2d::box2d yaml-cpp PkgConfig::OSMESA PkgConfig::FFMPEG)
+  PRIVATE box2d::box2d yaml-cpp PkgConfig::OSMESA PkgConfig::FFMPEG ZLIB::ZLIB)
 swarmbox_warnings(swarmbox)
 set_source_files_properties(src/render/stb_implementation.cpp PROPERTIES COMPILE_OPTIONS "-w")
 

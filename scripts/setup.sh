@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   libbox2d-dev libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev doctest-dev libbenchmark-dev
-  libosmesa6-dev libstb-dev fonts-dejavu-core libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
+  libosmesa6-dev libstb-dev fonts-dejavu-core zlib1g-dev libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
 )
 
 missing=()

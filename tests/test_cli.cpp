@@ -127,6 +127,11 @@ TEST_CASE("a malformed world exits with status 2 and writes nothing") {
   CHECK(swarmbox_cli({"check", dir / "bad.yaml"}).status == cli::kBadInput);
   CHECK(swarmbox_cli({"check", world_path("unicycle_two_obstacles.yaml")}).status == cli::kOk);
   CHECK(swarmbox_cli({"run"}).status == cli::kBadInput);  // usage error
+  // a picture size the video cannot take is bad input too, found before anything is written
+  const Outcome odd = swarmbox_cli({"run", world_path("unicycle_two_obstacles.yaml"), "--out", dir / "odd", "--size", "1281x720"});
+  CHECK(odd.status == cli::kBadInput);
+  CHECK(odd.err.find("even") != std::string::npos);
+  CHECK_FALSE(fs::exists(dir.path() / "odd"));
 }
 
 TEST_CASE("a numerical blow-up names the step and robot and leaves no file behind") {
@@ -149,10 +154,25 @@ TEST_CASE("the same world and seed give byte-identical outputs") {
   for (const char* name : {"a", "b"})
     REQUIRE(swarmbox_cli({"run", world_path("unicycle_two_obstacles.yaml"), "--out", dir / name, "-q"}).status ==
             cli::kOk);
-  for (const char* file : {"trajectory.csv", "summary.json"}) {
+  for (const char* file : {"trajectory.csv", "summary.json", "trajectories.png", "field.png"}) {
     CAPTURE(file);
     const std::string a = read_text(dir.path() / "a" / file), b = read_text(dir.path() / "b" / file);
     CHECK(!a.empty());
     CHECK(a == b);
   }
+}
+
+TEST_CASE("--video and --frames write a video and a folder of frames") {
+  ScratchFolder dir("pictures");
+  const Outcome o = swarmbox_cli({"run", world_path("unicycle_point_obstacle.yaml"), "--out", dir / "o", "-q", "--no-plots",
+                                  "--video", "--frames", "--fps", "10", "--speed", "3", "--size", "320x240",
+                                  "--set", "time.duration=6"});
+  REQUIRE(o.status == cli::kOk);
+  // 6 s at 3 s per video second and 10 frames/s: frames at t = 0, 0.3, ..., 6
+  CHECK(o.out.find("wrote 21 frames") != std::string::npos);
+  CHECK(o.out.find("video.mp4 (libx264)") != std::string::npos);
+  CHECK(fs::file_size(dir.path() / "o" / "video.mp4") > 1000);
+  CHECK(fs::exists(dir.path() / "o" / "frames" / "frame_000020.png"));
+  CHECK_FALSE(fs::exists(dir.path() / "o" / "frames" / "frame_000021.png"));
+  CHECK_FALSE(fs::exists(dir.path() / "o" / "trajectories.png"));
 }

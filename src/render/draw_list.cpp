@@ -45,6 +45,13 @@ void DrawList::gradient_rectangle(Vec2 lo, Vec2 hi, Color tl, Color tr, Color br
     push(p, col, Shape::fill, kFar, kFar, kFar, 0);
 }
 
+void DrawList::colormap_rectangle(Vec2 lo, Vec2 hi, double tl, double tr, double br, double bl, int bands) {
+  const Vec2 a = lo, b{hi.x, lo.y}, c = hi, d{lo.x, hi.y};
+  const auto n = static_cast<float>(bands);
+  for (auto [p, t] : {std::pair{a, tl}, {b, tr}, {c, br}, {a, tl}, {c, br}, {d, bl}})
+    push(p, colors::white, Shape::colormap, f(t), n, 0, 0);
+}
+
 void DrawList::glyph_quad(Vec2 a, Vec2 b, Vec2 c, Vec2 d, Vec2 ta, Vec2 tb, Vec2 tc, Vec2 td, Color color) {
   for (auto [p, t] : {std::pair{a, ta}, {b, tb}, {c, tc}, {a, ta}, {c, tc}, {d, td}})
     push(p, color, Shape::glyph, f(t.x), f(t.y), 0, 0);

@@ -175,9 +175,10 @@ Figure trajectories_figure(const World& world, const Record& r, int width, int h
   const Axes axes({kLeft, kTop, width - kRight, height - kBottom}, extent.x, extent.y, true);
   const auto robots = shown_robots(r.robots(), kMaxPaths);
   axes.draw_background(list);
-  draw_obstacles_and_goal(list, world, axes);
   const double line_width = robots.size() > 50 ? 1.0 : 2.0;
   for (std::size_t i : robots) axes.draw_line(list, path(r, i), line_width, with_alpha(robot_color(i), 0.9));
+  // obstacles over the paths: a path through an obstacle (euler, no repulsion) shows as such
+  draw_obstacles_and_goal(list, world, axes);
   for (std::size_t i : robots) draw_start_and_end(list, world, r, axes, i);
   axes.draw_frame(list, font(), "x [m]", "y [m]");
   axes.draw_legend(list, font(), scene_legend(world, robots));
@@ -234,15 +235,17 @@ Figure field_figure(const World& world, const PotentialFieldSpec& spec, const Re
   const double lo = finite.empty() ? 0.0 : finite.front();
   double hi = finite.empty() ? 1.0 : finite[finite.size() * 9 / 10];
   if (!(hi > lo)) hi = lo + 1.0;
-  auto shade = [&](double v) { return viridis((std::min(v, hi) - lo) / (hi - lo)); };
+  // filled bands between the contour levels (like contourf): easier to read than a smooth ramp,
+  // and they compress to a fraction of its size; the shader cuts the bands per pixel
+  constexpr int kLevels = 14;
+  auto level = [&](double v) { return std::clamp((std::min(v, hi) - lo) / (hi - lo), 0.0, 1.0); };
 
   axes.draw_background(list);
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i)
-      list.gradient_rectangle(node_px[node(i, j)], node_px[node(i + 1, j + 1)], shade(u[node(i, j)]),
-                              shade(u[node(i + 1, j)]), shade(u[node(i + 1, j + 1)]), shade(u[node(i, j + 1)]));
+      list.colormap_rectangle(node_px[node(i, j)], node_px[node(i + 1, j + 1)], level(u[node(i, j)]),
+                              level(u[node(i + 1, j)]), level(u[node(i + 1, j + 1)]), level(u[node(i, j + 1)]), kLevels);
   // contour lines
-  constexpr int kLevels = 14;
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
       const Vec2 corner[4] = {node_px[node(i, j)], node_px[node(i + 1, j)], node_px[node(i + 1, j + 1)],
@@ -253,7 +256,7 @@ Figure field_figure(const World& world, const PotentialFieldSpec& spec, const Re
         contour_cell(list, corner, value, lo + (hi - lo) * l / kLevels, with_alpha(colors::white, 0.45));
     }
   // normalized arrows of −∇U, the lab's draw_field
-  const double spacing = 42.0;
+  const double spacing = 50.0;
   for (double py = box.y0 + spacing / 2; py < box.y1; py += spacing)
     for (double px = box.x0 + spacing / 2; px < box.x1; px += spacing) {
       const Vec2 p{axes.x_range().lo + (px - box.x0) / axes.pixels_per_unit(),
@@ -278,12 +281,7 @@ Figure field_figure(const World& world, const PotentialFieldSpec& spec, const Re
 
   // colour bar
   const Box bar{box.x1 + 25, box.y0, box.x1 + 43, box.y1};
-  constexpr int kBarSteps = 64;
-  for (int k = 0; k < kBarSteps; ++k) {
-    const double y0 = bar.y1 - bar.height() * k / kBarSteps, y1 = bar.y1 - bar.height() * (k + 1) / kBarSteps;
-    const Color c0 = viridis(static_cast<double>(k) / kBarSteps), c1 = viridis(static_cast<double>(k + 1) / kBarSteps);
-    list.gradient_rectangle({bar.x0, y1}, {bar.x1, y0}, c1, c1, c0, c0);
-  }
+  list.colormap_rectangle({bar.x0, bar.y0}, {bar.x1, bar.y1}, 1, 1, 0, 0, kLevels);
   const auto ticks = nice_ticks(lo, hi, 6);
   for (double t : ticks) {
     const double y = bar.y1 - bar.height() * (t - lo) / (hi - lo);
@@ -313,7 +311,7 @@ std::vector<std::filesystem::path> write_figures(const std::vector<Figure>& figu
   Image image;
   for (const Figure& f : figures) {
     canvas.render(f.list, colors::background, image);
-    write_png(folder / f.file, image);
+    write_png(folder / f.file, image, PngCompression::small);
     written.push_back(folder / f.file);
   }
   return written;

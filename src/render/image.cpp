@@ -9,6 +9,8 @@
 
 namespace swarmbox {
 
+extern thread_local int png_zlib_level;  // stb_implementation.cpp
+
 Image::Image(int w, int h, Color fill) : width(w), height(h), rgba(static_cast<std::size_t>(w) * h * 4) {
   for (std::size_t i = 0; i < rgba.size(); i += 4) {
     rgba[i] = fill.r;
@@ -29,19 +31,21 @@ void append_bytes(void* context, void* data, int size) {
 }
 }  // namespace
 
-std::string encode_png(const Image& image) {
+std::string encode_png(const Image& image, PngCompression compression) {
   std::string bytes;
-  // stb reads globals for its settings: set once, thread-safely, before the first encoding. No row
-  // filter: for flat-coloured figures it is both the fastest (40% faster than stb's adaptive
-  // choice) and the smallest.
-  static const bool configured = (stbi_write_png_compression_level = 1, stbi_write_force_png_filter = 0, true);
+  // stb reads a global for the row filter: set once, thread-safely, before the first encoding. No
+  // filter: for flat-coloured pictures it is both the fastest and, with zlib, about the smallest.
+  static const bool configured = (stbi_write_force_png_filter = 0, true);
   (void)configured;
+  png_zlib_level = compression == PngCompression::fast ? 1 : 6;
   if (!stbi_write_png_to_func(append_bytes, &bytes, image.width, image.height, 4, image.rgba.data(), image.width * 4))
     throw std::runtime_error("PNG encoding failed");
   return bytes;
 }
 
-void write_png(const std::filesystem::path& file, const Image& image) { write_file_atomically(file, encode_png(image)); }
+void write_png(const std::filesystem::path& file, const Image& image, PngCompression compression) {
+  write_file_atomically(file, encode_png(image, compression));
+}
 
 Image read_png(const std::filesystem::path& file) {
   int w = 0, h = 0, channels = 0;

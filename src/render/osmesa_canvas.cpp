@@ -39,6 +39,15 @@ flat in int v_shape;
 uniform sampler2D atlas;
 out vec4 fragment;
 float cover(float distance_inside) { return clamp(distance_inside + 0.5, 0.0, 1.0); }
+// viridis at 9 points, linearly interpolated: the same table as color.cpp
+const vec3 viridis_table[9] = vec3[9](vec3(0.267, 0.005, 0.329), vec3(0.279, 0.175, 0.483), vec3(0.230, 0.322, 0.546),
+                                      vec3(0.173, 0.449, 0.558), vec3(0.128, 0.567, 0.551), vec3(0.134, 0.659, 0.518),
+                                      vec3(0.267, 0.749, 0.441), vec3(0.478, 0.821, 0.318), vec3(0.993, 0.906, 0.144));
+vec3 viridis(float t) {
+  float x = clamp(t, 0.0, 1.0) * 8.0;
+  int k = min(7, int(x));
+  return mix(viridis_table[k], viridis_table[k + 1], x - float(k));
+}
 void main() {
   vec4 p = v_params;
   float coverage;
@@ -49,8 +58,13 @@ void main() {
   } else if (v_shape == 2) {  // ring or disc
     float r = length(p.xy);
     coverage = cover(p.z - r) * (p.w > 0.0 ? cover(r - p.w) : 1.0);
-  } else {                    // segment
+  } else if (v_shape == 3) {  // segment
     coverage = cover(p.z - abs(p.y)) * cover(min(p.x, p.w - p.x));
+  } else {                    // colour map, banded when p.y > 0
+    float t = clamp(p.x, 0.0, 1.0);
+    if (p.y > 0.0) t = (min(floor(t * p.y), p.y - 1.0) + 0.5) / p.y;
+    fragment = vec4(viridis(t), 1.0);
+    return;
   }
   if (coverage <= 0.0) discard;
   fragment = vec4(v_color.rgb, v_color.a * coverage);

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <exception>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <thread>
 
@@ -19,6 +20,32 @@ namespace fs = std::filesystem;
 namespace {
 
 using SharedImage = std::shared_ptr<const Image>;
+
+// Frame buffers go round between the renderer and the encoders instead of being allocated anew:
+// a 1280×720 frame is 3.7 MB, and fresh pages cost more than the copy into them.
+class ImagePool {
+ public:
+  std::shared_ptr<Image> take() {
+    std::lock_guard lock(mutex_);
+    if (free_.empty()) return std::make_shared<Image>();
+    auto image = std::move(free_.back());
+    free_.pop_back();
+    return image;
+  }
+  // an image comes back once every encoder has let go of it
+  SharedImage share(std::shared_ptr<Image> image) {
+    Image* raw = image.get();
+    auto keeper = std::make_shared<std::shared_ptr<Image>>(std::move(image));
+    return SharedImage(raw, [this, keeper](const Image*) {
+      std::lock_guard lock(mutex_);
+      free_.push_back(std::move(*keeper));
+    });
+  }
+
+ private:
+  std::mutex mutex_;
+  std::vector<std::shared_ptr<Image>> free_;
+};
 
 // Runs `work` on a thread and keeps its first exception for the caller.
 class Worker {
@@ -95,15 +122,17 @@ void render_frames_and_video(const World& world, const Record& record, const Fra
   }
 
   DrawList list;
+  ImagePool pool;
   std::exception_ptr failure;
   try {
     for (std::size_t j = 0; j < frames.frames(); ++j) {
       list.clear();
       draw_scene(list, world, frames, j, view);
-      auto image = std::make_shared<Image>();
+      std::shared_ptr<Image> image = pool.take();
       canvas->render(list, colors::background, *image);
-      if (o.video) video_queue.push(image);
-      if (o.frames) png_queue.push({j, image});
+      const SharedImage shared = pool.share(std::move(image));
+      if (o.video) video_queue.push(shared);
+      if (o.frames) png_queue.push({j, shared});
     }
   } catch (...) {
     failure = std::current_exception();

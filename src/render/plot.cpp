@@ -143,10 +143,51 @@ void Axes::draw_frame(DrawList& list, const Font& font, const std::string& x_tit
                        colors::text);
 }
 
+namespace {
+
+// distance from p to the segment ab
+double segment_distance(Vec2 p, Vec2 a, Vec2 b) {
+  const Vec2 d = b - a;
+  const double l2 = squared_norm(d);
+  const double t = l2 > 0 ? std::clamp(dot(p - a, d) / l2, 0.0, 1.0) : 0.0;
+  return norm(p - (a + t * d));
+}
+
+// Douglas–Peucker: the fewest points that stay within `tolerance` pixels of the polyline.
+std::vector<Vec2> simplify(const std::vector<Vec2>& points, double tolerance) {
+  if (points.size() < 3) return points;
+  std::vector<char> keep(points.size(), 0);
+  keep.front() = keep.back() = 1;
+  std::vector<std::pair<std::size_t, std::size_t>> stack{{0, points.size() - 1}};
+  while (!stack.empty()) {
+    const auto [first, last] = stack.back();
+    stack.pop_back();
+    double worst = 0.0;
+    std::size_t index = first;
+    for (std::size_t i = first + 1; i < last; ++i) {
+      const double d = segment_distance(points[i], points[first], points[last]);
+      if (d > worst) worst = d, index = i;
+    }
+    if (worst <= tolerance) continue;
+    keep[index] = 1;
+    stack.emplace_back(first, index);
+    stack.emplace_back(index, last);
+  }
+  std::vector<Vec2> kept;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (keep[i]) kept.push_back(points[i]);
+  return kept;
+}
+
+// a quarter pixel: invisible, and most of a smooth path's points go
+constexpr double kSimplifyTolerance = 0.25;
+
+}  // namespace
+
 void Axes::draw_line(DrawList& list, const std::vector<Vec2>& data, double width, Color color) const {
   std::vector<Vec2> run;  // consecutive visible points, drawn as one polyline
   auto flush = [&] {
-    list.polyline(run, width, color);
+    list.polyline(simplify(run, kSimplifyTolerance), width, color);
     run.clear();
   };
   for (std::size_t i = 1; i < data.size(); ++i) {
@@ -166,8 +207,7 @@ void Axes::draw_line(DrawList& list, const std::vector<Vec2>& data, double width
       flush();
       continue;
     }
-    // skip sub-pixel steps: the figure cannot show them and they cost triangles
-    if (norm(cb - run.back()) >= 0.75 || i + 1 == data.size()) run.push_back(cb);
+    run.push_back(cb);
   }
   flush();
 }

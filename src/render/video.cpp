@@ -88,8 +88,8 @@ VideoEncoder::VideoEncoder(const std::filesystem::path& file, int width, int hei
   v.codec->color_primaries = AVCOL_PRI_SMPTE170M;
   v.codec->color_trc = AVCOL_TRC_SMPTE170M;
   if (v.format->oformat->flags & AVFMT_GLOBALHEADER) v.codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
-  // x264: fast encoding at good quality; "high" profile plays everywhere H.264 plays
-  av_opt_set(v.codec->priv_data, "preset", "veryfast", 0);
+  // x264: fast encoding at good quality for flat-coloured pictures; "high" profile plays everywhere
+  av_opt_set(v.codec->priv_data, "preset", "superfast", 0);
   av_opt_set(v.codec->priv_data, "crf", "23", 0);
   av_opt_set(v.codec->priv_data, "profile", "high", 0);
   check(avcodec_open2(v.codec, h264, nullptr), "cannot open the H.264 encoder");

@@ -17,7 +17,8 @@ enum class Shape : std::uint8_t {
   fill = 0,   ///< p0..p2: distances [px] to the triangle's three edges
   glyph = 1,  ///< p0, p1: font atlas coordinates
   ring = 2,   ///< p0, p1: offset [px] from the centre; p2 outer radius, p3 inner radius (0: a disc)
-  segment = 3 ///< p0: distance along [px], p1: across; p2 half width, p3 length
+  segment = 3,  ///< p0: distance along [px], p1: across; p2 half width, p3 length
+  colormap = 4  ///< p0: a value in [0, 1] shown through viridis; p1: number of bands (0: smooth)
 };
 
 struct Vertex {
@@ -41,6 +42,10 @@ class DrawList {
   void rectangle(Vec2 min, Vec2 max, Color color);
   /// A rectangle whose corners have their own colours (for colour maps), sharp edges.
   void gradient_rectangle(Vec2 min, Vec2 max, Color top_left, Color top_right, Color bottom_right, Color bottom_left);
+  /// A rectangle coloured by viridis from values at its corners, interpolated per pixel and cut into
+  /// `bands` flat bands (0: a smooth ramp). Values are in [0, 1].
+  void colormap_rectangle(Vec2 min, Vec2 max, double top_left, double top_right, double bottom_right,
+                          double bottom_left, int bands);
   /// A textured quad of the font atlas; corners a b c d in order around it, with atlas coordinates.
   void glyph_quad(Vec2 a, Vec2 b, Vec2 c, Vec2 d, Vec2 ta, Vec2 tb, Vec2 tc, Vec2 td, Color color);
   /// Filled disc.

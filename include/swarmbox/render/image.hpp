@@ -18,11 +18,14 @@ struct Image {
   Color at(int x, int y) const;
 };
 
-/// PNG bytes of the image (stb, with its fastest settings: see image.cpp).
-std::string encode_png(const Image& image);
+/// fast: zlib level 1, for frames by the hundred; small: level 6, for figures kept and shared.
+enum class PngCompression { fast, small };
+
+/// PNG bytes of the image (stb_image_write, compressed by zlib).
+std::string encode_png(const Image& image, PngCompression compression = PngCompression::fast);
 
 /// Writes the PNG atomically (temporary file, then rename).
-void write_png(const std::filesystem::path& file, const Image& image);
+void write_png(const std::filesystem::path& file, const Image& image, PngCompression compression = PngCompression::fast);
 
 /// Reads a PNG (for tests and tools); throws std::runtime_error when it cannot.
 Image read_png(const std::filesystem::path& file);

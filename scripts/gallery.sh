@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Rebuilds the README's gallery in renders/gallery/ from the lab worlds (each image under 300 KB).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/build.sh > /dev/null
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+run() { ./build/swarmbox run "$@" --quiet > /dev/null; }
+mkdir -p renders/gallery
+run worlds/unicycle_strong_repulsion.yaml --out "$out/strong" --size 1120x630
+cp "$out/strong/field.png" renders/gallery/strong_repulsion_field.png
+run worlds/unicycle_two_obstacles.yaml --out "$out/two"
+cp "$out/two/trajectories.png" renders/gallery/two_obstacles_trajectories.png
+cp "$out/two/velocities.png" renders/gallery/two_obstacles_velocities.png
+run worlds/collision_no_repulsion.yaml --out "$out/collision" --frames --fps 10
+cp "$out/collision/frames/frame_000006.png" renders/gallery/collision_frame.png
+run worlds/swarm_navigation.yaml --out "$out/swarm" --frames --fps 2 --set time.duration=3 --no-plots
+cp "$out/swarm/frames/frame_000004.png" renders/gallery/swarm_frame.png
+ls -l renders/gallery
