@@ -41,6 +41,10 @@ add_library(swarmbox STATIC
   src/spatial_grid.cpp
   src/collision.cpp
   src/metrics.cpp
+  src/network.cpp
+  src/spectral.cpp
+  src/consensus_metrics.cpp
+  src/control/consensus.cpp
   src/record.cpp
   src/control/controller.cpp
   src/control/navigation.cpp
@@ -52,6 +56,7 @@ add_library(swarmbox STATIC
   src/io/yaml_reader.cpp
   src/io/override.cpp
   src/io/initial_conditions.cpp
+  src/io/network_reader.cpp
   src/io/world_loader.cpp
   src/io/atomic_file.cpp
   src/io/trajectory_csv.cpp

@@ -53,7 +53,7 @@ void BM_Controller(benchmark::State& st) {
   State s = initial_state(world);
   Controls u{std::vector<double>(s.size()), std::vector<double>(s.size())};
   for (auto _ : st) {
-    compute_controls(world, s, u);
+    compute_controls(world, s, nullptr, u);
     benchmark::DoNotOptimize(u.ux.data());
   }
   set_robot_steps(st, st.range(0));
@@ -75,7 +75,7 @@ void BM_FullStep(benchmark::State& st, const char* physics) {
   auto backend = make_backend(world, s);
   CollisionMonitor monitor(world);
   auto step = [&] {
-    compute_controls(world, s, u);
+    compute_controls(world, s, nullptr, u);
     for (std::size_t i = 0; i < s.size(); ++i) apply_commanded_velocity(world.robots[i].model, i, u, s);
     monitor.observe(s);
     backend->step(u, s);

@@ -6,6 +6,7 @@
 #include "swarmbox/backend.hpp"
 #include "swarmbox/control/controller.hpp"
 #include "swarmbox/dynamics.hpp"
+#include "swarmbox/network.hpp"
 
 namespace swarmbox {
 namespace {
@@ -51,14 +52,19 @@ RunResult simulate(const World& world, const RunOptions& options) {
   CollisionMonitor collisions(world);
   std::optional<NavigationTracker> navigation;
   if (const auto* spec = std::get_if<PotentialFieldSpec>(&world.controller)) navigation.emplace(world, *spec);
+  std::optional<ConsensusTracker> consensus;
+  if (const auto* spec = std::get_if<ConsensusSpec>(&world.controller)) consensus.emplace(world, *spec);
+  std::optional<Network> network;
+  if (world.network) network.emplace(*world.network, state.size());
 
   const std::int64_t steps = world.time.steps;
   for (std::int64_t k = 0;; ++k) {
     state.step = k;
     state.time = static_cast<double>(k) * world.time.dt;
 
-    // control
-    compute_controls(world, state, u);
+    // sense and control
+    if (network) network->update(state);
+    compute_controls(world, state, network ? &*network : nullptr, u);
     check_controls(state, u);
     for (std::size_t i = 0; i < state.size(); ++i) apply_commanded_velocity(world.robots[i].model, i, u, state);
     if (k == 0) result.initial = state;
@@ -66,6 +72,7 @@ RunResult simulate(const World& world, const RunOptions& options) {
     // observe
     collisions.observe(state);
     if (navigation) navigation->observe(state);
+    if (consensus) consensus->observe(state);
     for (StepObserver* o : options.observers) o->observe(state, u);
     if (options.on_step) options.on_step(k);
     if (k == steps) break;
@@ -84,6 +91,7 @@ RunResult simulate(const World& world, const RunOptions& options) {
   result.collisions = collisions.report();
   if (world.physics == Physics::box2d) result.box2d = cross_check(result.collisions, backend->contact_begins());
   if (navigation) result.navigation = navigation->finish(state);
+  if (consensus) result.consensus = consensus->finish(state);
   result.warnings = backend->warnings();
   return result;
 }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "swarmbox/collision.hpp"
+#include "swarmbox/consensus_metrics.hpp"
 #include "swarmbox/metrics.hpp"
 #include "swarmbox/state.hpp"
 #include "swarmbox/world.hpp"
@@ -35,6 +36,7 @@ struct RunResult {
   CollisionReport collisions;
   std::optional<Box2DCrossCheck> box2d;  ///< Box2D's own contact events, beside geometry's
   std::optional<NavigationOutcome> navigation;
+  std::optional<ConsensusOutcome> consensus;
   std::vector<std::string> warnings;
 };
 

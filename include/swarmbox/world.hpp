@@ -82,8 +82,44 @@ struct PotentialFieldSpec {
   double goal_tolerance = 0.2;                            ///< the goal counts as reached within this distance [m]
 };
 
-/// The controller of every robot in the world. Later controller families join this variant.
-using ControllerSpec = std::variant<PotentialFieldSpec>;
+/// Repulsion between robots that sense each other: each robot adds −∇ of the repulsive potential of
+/// the vector from the other robot to itself (centre to centre).
+struct RobotRepulsionSpec {
+  double beta = 0.0;  ///< gain, ≥ 0; 0: none
+  RepulsiveSpec potential;
+};
+
+/// Consensus of single integrators: u_i = k Σ_j a_ij (p_j − p_i), the network's a_ij.
+struct ConsensusSpec {
+  enum class Form {
+    sum,        ///< the sum over neighbours, robot by robot
+    laplacian,  ///< U = −k L P in matrix form (Eigen)
+  };
+  Form form = Form::sum;
+  double gain = 1.0;  ///< k
+  RobotRepulsionSpec repulsion;
+  /// "Consensus reached" when every robot is within this distance of the centroid [m].
+  double tolerance = 1e-3;
+};
+
+/// The controller of every robot in the world.
+using ControllerSpec = std::variant<PotentialFieldSpec, ConsensusSpec>;
+
+/// Who senses whom. Convention (docs/worlds.md): a_ij > 0 means robot i listens to robot j,
+/// i.e. i's control uses p_j; the degree matrix counts what each robot listens to,
+/// D_ii = Σ_j a_ij, and L = D − A, so every row of L sums to zero.
+struct NetworkSpec {
+  enum class Type {
+    complete,  ///< everyone hears everyone, a_ij = 1 for i ≠ j
+    graph,     ///< a fixed graph: `adjacency` below
+    radius,    ///< i hears j when ‖p_i − p_j‖ < rho, recomputed every step
+  };
+  Type type = Type::complete;
+  bool directed = false;
+  /// graph: row-major N×N weights a_ij ≥ 0, zero diagonal
+  std::vector<double> adjacency;
+  double rho = 0.0;  ///< radius [m], > 0
+};
 
 /// The region pictures show, when the world fixes it.
 struct ViewSpec {
@@ -99,6 +135,7 @@ struct World {
   std::vector<Obstacle> obstacles;
   std::vector<Robot> robots;
   ControllerSpec controller;
+  std::optional<NetworkSpec> network;  ///< unset: robots sense no one
   std::optional<ViewSpec> view;  ///< unset: pictures fit everything the run visits
 };
 

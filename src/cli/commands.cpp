@@ -121,6 +121,10 @@ int simulate_and_write(const World& world, const RunArgs& args) {
     std::cout << "note: Box2D's contact events and the geometric check disagree on some pairs (see summary.json)\n";
   if (result.navigation)
     for (const std::string& line : navigation_verdicts(world, *result.navigation)) std::cout << line << "\n";
+  if (result.consensus) std::cout << consensus_verdict(*result.consensus) << "\n";
+  if (result.consensus && !result.consensus->predicted.stable)
+    std::cerr << "warning: dt = " << world.time.dt << " s exceeds the consensus stability bound "
+              << result.consensus->predicted.dt_bound << " s (dt·k·λ_max < 2)\n";
   for (const std::string& w : result.warnings) std::cerr << "warning: " << w << "\n";
 
   if (args.fail_on_collision && result.collisions.episodes > 0) {

@@ -149,7 +149,91 @@ std::string swarm_verdict(const NavigationOutcome& nav) {
 // Beyond this many robots the verdict is one sentence for all.
 constexpr std::size_t kVerdictPerRobot = 10;
 
+Json matrix_json(const Eigen::MatrixXd& m) {
+  Json rows = Json::array();
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    Json row = Json::array();
+    for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(m(i, j));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+Json optional_number(const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); }
+
+// matrices are listed in full up to this size
+constexpr std::size_t kMatrixLimit = 50;
+
 }  // namespace
+
+Json graph_json(const GraphAnalysis& g) {
+  Json eigenvalues = Json::array();
+  for (const auto& l : g.eigenvalues) eigenvalues.push_back(Json::array({l.real(), l.imag()}));
+  Json j{{"N", g.n},
+         {"directed", g.directed},
+         {"convention", "a_ij > 0: robot i hears robot j; D_ii = sum_j a_ij; L = D - A"}};
+  if (g.n <= kMatrixLimit) {
+    j["adjacency"] = matrix_json(g.adjacency);
+    j["degree"] = matrix_json(g.degree);
+    j["laplacian"] = matrix_json(g.laplacian);
+  } else {
+    j["matrices"] = "omitted above " + std::to_string(kMatrixLimit) + " robots";
+  }
+  j["eigenvalues"] = eigenvalues;  // [real, imaginary]
+  j["algebraic_connectivity"] = g.algebraic_connectivity;
+  j[g.directed ? "strongly_connected_components" : "components"] = g.components;
+  j["spanning_tree"] = g.spanning_tree;
+  if (g.directed) j["roots"] = g.roots;
+  return j;
+}
+
+Json consensus_json(const ConsensusOutcome& o, double dt) {
+  (void)dt;
+  const ConsensusPrediction& p = o.predicted;
+  const char* kind = p.kind == ConsensusPrediction::Kind::point           ? "point"
+                     : p.kind == ConsensusPrediction::Kind::per_component ? "per_component"
+                                                                          : "none";
+  Json points = Json::array(), finals = Json::array();
+  for (Vec2 q : p.points) points.push_back(point(q));
+  for (Vec2 q : o.final_points) finals.push_back(point(q));
+  Json predicted{{"kind", kind},
+                 {"explanation", p.explanation},
+                 {"points", points},
+                 {"groups", p.groups},
+                 {"rate_continuous", p.rate_continuous},
+                 {"step_factor", p.step_factor},
+                 {"rate_discrete", p.rate_discrete},
+                 {"stable", p.stable},
+                 {"dt_bound", p.dt_bound}};
+  Json measured{{"final_centroid", point(o.final_centroid)},
+                {"final_points", finals},
+                {"point_error", o.point_error},
+                {"initial_disagreement", o.initial_disagreement},
+                {"final_disagreement", o.final_disagreement},
+                {"time_to_consensus", optional_number(o.time_to_consensus)},
+                {"rate", optional_number(o.measured_rate)},
+                {"fit_window", Json::array({o.fit_from, o.fit_to})}};
+  return Json{{"initial_centroid", point(o.initial_centroid)}, {"predicted", predicted}, {"measured", measured}};
+}
+
+std::string consensus_verdict(const ConsensusOutcome& o) {
+  std::ostringstream out;
+  const ConsensusPrediction& p = o.predicted;
+  out << "consensus: " << p.explanation << ". ";
+  if (p.kind != ConsensusPrediction::Kind::none) {
+    out << "Predicted point" << (p.points.size() > 1 ? "s" : "");
+    for (Vec2 q : p.points) out << " (" << q.x << ", " << q.y << ")";
+    out << ", reached within " << o.point_error << " m; disagreement " << o.final_disagreement << " m at the end";
+    if (o.time_to_consensus) out << ", below tolerance from t = " << *o.time_to_consensus << " s";
+    out << ". Rate: predicted " << p.rate_discrete << "/s (k·λ = " << p.rate_continuous << "/s continuous), measured ";
+    if (o.measured_rate) out << *o.measured_rate << "/s";
+    else out << "n/a";
+  } else {
+    out << "Final disagreement " << o.final_disagreement << " m";
+  }
+  if (!p.stable) out << ". WARNING: dt exceeds the stability bound " << p.dt_bound << " s";
+  return out.str();
+}
 
 std::vector<std::string> navigation_verdicts(const World& world, const NavigationOutcome& nav) {
   (void)world;
@@ -223,6 +307,13 @@ Json summary_json(const World& world, const RunResult& r) {
   if (const auto* spec = std::get_if<PotentialFieldSpec>(&world.controller)) {
     j["controller"] = "potential_field";
     if (r.navigation) j["goal"] = goal_json(world, *spec, *r.navigation);
+  }
+  if (std::holds_alternative<ConsensusSpec>(world.controller)) {
+    j["controller"] = "consensus";
+    if (r.consensus) {
+      j["graph"] = graph_json(r.consensus->graph);
+      j["consensus"] = consensus_json(*r.consensus, dt);
+    }
   }
   j["warnings"] = r.warnings;
   return j;

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "initial_conditions.hpp"
+#include "network_reader.hpp"
 #include "override.hpp"
 #include "yaml_reader.hpp"
 
@@ -106,10 +107,39 @@ PotentialFieldSpec read_potential_field(MapReader& m) {
   return spec;
 }
 
+ConsensusSpec read_consensus(MapReader& m) {
+  const YamlSource& src = m.source();
+  ConsensusSpec spec;
+  const YAML::Node form = m.optional("form");
+  if (form.IsDefined())
+    spec.form = read_choice(src, form, m.path_of("form"), {"sum", "laplacian"}) == "sum" ? ConsensusSpec::Form::sum
+                                                                                       : ConsensusSpec::Form::laplacian;
+  spec.gain = read_gain(m, "gain", 1.0);
+  const YAML::Node repulsion = m.optional("repulsion");
+  if (repulsion.IsDefined()) {
+    // {beta, kind, n, influence}: the navigation's repulsive family, between robots
+    MapReader r(src, repulsion, m.path_of("repulsion"));
+    spec.repulsion.beta = read_gain(r, "beta", 1.0);
+    YAML::Node potential = YAML::Clone(repulsion);
+    potential.remove("beta");
+    spec.repulsion.potential = read_repulsive(src, potential, r.path());
+    for (const char* key : {"kind", "n", "influence"}) r.optional(key);
+    r.finish();
+  }
+  const YAML::Node tolerance = m.optional("tolerance");
+  if (tolerance.IsDefined()) {
+    spec.tolerance = read_finite(src, tolerance, m.path_of("tolerance"));
+    if (spec.tolerance <= 0.0) src.fail(tolerance, m.path_of("tolerance"), "must be > 0, got " + tolerance.Scalar());
+  }
+  return spec;
+}
+
 ControllerSpec read_controller(const YamlSource& src, const YAML::Node& node) {
   MapReader m(src, node, "controller");
-  read_choice(src, m.required("type"), m.path_of("type"), {"potential_field"});
-  ControllerSpec spec = read_potential_field(m);
+  const std::string type = read_choice(src, m.required("type"), m.path_of("type"), {"potential_field", "consensus"});
+  ControllerSpec spec;
+  if (type == "potential_field") spec = read_potential_field(m);
+  else spec = read_consensus(m);
   m.finish();
   return spec;
 }
@@ -128,13 +158,23 @@ std::optional<ViewSpec> read_view(const YamlSource& src, const YAML::Node& node)
 // ---- whole-world checks ------------------------------------------------------------------------
 
 void check_models(const YamlSource& src, const YAML::Node& robots, const World& world) {
-  if (!std::holds_alternative<PotentialFieldSpec>(world.controller)) return;
+  const bool consensus = std::holds_alternative<ConsensusSpec>(world.controller);
   for (const Robot& r : world.robots) {
-    if (r.model != Model::double_integrator) continue;
+    const bool fits = consensus ? r.model == Model::single_integrator : r.model != Model::double_integrator;
+    if (fits) continue;
     const std::string path = index_path("robots", static_cast<std::size_t>(r.group));
     src.fail(robots[r.group]["model"], child_path(path, "model"),
-             "the potential_field controller drives single_integrator and unicycle robots, not double_integrator");
+             consensus ? std::string("the consensus controller drives single_integrator robots, not ") + to_string(r.model)
+                       : "the potential_field controller drives single_integrator and unicycle robots, not double_integrator");
   }
+}
+
+void check_network(const YamlSource& src, const YAML::Node& root, const World& world) {
+  const bool consensus = std::holds_alternative<ConsensusSpec>(world.controller);
+  if (consensus && !world.network)
+    src.fail(root, "network", "the consensus controller needs a network (type: complete, graph or radius)");
+  if (!consensus && world.network)
+    src.fail(root["network"], "network", "the potential_field controller does not use a network: remove it");
 }
 
 void check_starts_outside_obstacles(const YamlSource& src, const YAML::Node& robots, const World& world) {
@@ -175,10 +215,13 @@ World read_world(const YamlSource& src, const YAML::Node& root) {
   const YAML::Node robots = m.required("robots");
   world.robots = read_robot_groups(src, robots, world.seed);
   world.controller = read_controller(src, m.required("controller"));
+  const YAML::Node network = m.optional("network");
+  if (network.IsDefined()) world.network = read_network(src, network, world.robots.size());
   world.view = read_view(src, m.optional("view"));
   m.finish();
 
   check_models(src, robots, world);
+  check_network(src, root, world);
   check_starts_outside_obstacles(src, robots, world);
   return world;
 }

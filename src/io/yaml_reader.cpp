@@ -139,6 +139,13 @@ std::string read_string(const YamlSource& src, const YAML::Node& node, const std
   return node.Scalar();
 }
 
+bool read_bool(const YamlSource& src, const YAML::Node& node, const std::string& path) {
+  bool value = false;
+  if (!is_plain_scalar(node) || !YAML::convert<bool>::decode(node, value))
+    src.fail(node, path, "must be true or false, got " + describe(node));
+  return value;
+}
+
 std::string read_choice(const YamlSource& src, const YAML::Node& node, const std::string& path,
                         const std::vector<std::string>& choices) {
   if (!node.IsScalar()) src.fail(node, path, "must be one of " + join(choices, " | ") + ", got " + describe(node));

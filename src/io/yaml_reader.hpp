@@ -65,6 +65,7 @@ double read_number(const YamlSource& src, const YAML::Node& node, const std::str
 double read_finite(const YamlSource& src, const YAML::Node& node, const std::string& path, bool allow_infinity = false);
 long long read_integer(const YamlSource& src, const YAML::Node& node, const std::string& path);
 std::string read_string(const YamlSource& src, const YAML::Node& node, const std::string& path);
+bool read_bool(const YamlSource& src, const YAML::Node& node, const std::string& path);
 /// One of the given words; a near miss is suggested.
 std::string read_choice(const YamlSource& src, const YAML::Node& node, const std::string& path,
                         const std::vector<std::string>& choices);

@@ -17,6 +17,15 @@ Json summary_json(const World& world, const RunResult& result);
 /// One sentence per robot on how its navigation ended, e.g. that it rests at a local minimum.
 std::vector<std::string> navigation_verdicts(const World& world, const NavigationOutcome& outcome);
 
+/// The graph block: N, directed, A, D, L, eigenvalues, λ₂, components, spanning tree.
+Json graph_json(const GraphAnalysis& graph);
+
+/// The consensus block: the prediction and what the run measured, side by side.
+Json consensus_json(const ConsensusOutcome& outcome, double dt);
+
+/// One sentence comparing the consensus run with its prediction.
+std::string consensus_verdict(const ConsensusOutcome& outcome);
+
 /// One sentence on collisions: "no collisions; minimum clearance 0.73 m" or the first contact.
 std::string collision_verdict(const World& world, const RunResult& result);
 

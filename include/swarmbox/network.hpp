@@ -1,0 +1,46 @@
+#pragma once
+// Who hears whom, at each step: fixed graphs keep their neighbour lists, radius networks rebuild
+// theirs from the spatial grid (O(N) for bounded density), complete networks list nobody — the
+// controllers use the mean instead of N² terms.
+#include <Eigen/Dense>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "swarmbox/spatial_grid.hpp"
+#include "swarmbox/state.hpp"
+#include "swarmbox/world.hpp"
+
+namespace swarmbox {
+
+/// Neighbour lists in compressed rows: robot i hears index[begin[i] .. begin[i+1]), with weights.
+struct Neighbors {
+  std::vector<std::uint32_t> begin, index;
+  std::vector<double> weight;
+  std::size_t size() const { return begin.empty() ? 0 : begin.size() - 1; }
+};
+
+/// Every pair i < j with ‖p_i − p_j‖ < rho, found through the grid; sorted.
+std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs_within(const std::vector<double>& x,
+                                                                  const std::vector<double>& y, double rho);
+
+/// The N×N adjacency of a network spec at a state (a_ij: i hears j).
+Eigen::MatrixXd adjacency_matrix(const NetworkSpec& spec, const State& state);
+
+class Network {
+ public:
+  explicit Network(const NetworkSpec& spec, std::size_t robots);
+  /// Brings the lists up to date with the state (only radius networks change).
+  void update(const State& state);
+  bool complete() const { return spec_.type == NetworkSpec::Type::complete; }
+  const Neighbors& neighbors() const { return neighbors_; }
+  const NetworkSpec& spec() const { return spec_; }
+
+ private:
+  void set_from_adjacency();
+  NetworkSpec spec_;
+  std::size_t robots_;
+  Neighbors neighbors_;
+};
+
+}  // namespace swarmbox

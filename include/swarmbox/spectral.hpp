@@ -1,0 +1,59 @@
+#pragma once
+// The graph theory behind consensus: degree and Laplacian matrices, the Laplacian's spectrum,
+// connectivity, and what they predict — where the robots meet, and how fast.
+#include <Eigen/Dense>
+#include <complex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "swarmbox/vec2.hpp"
+
+namespace swarmbox {
+
+struct GraphAnalysis {
+  std::size_t n = 0;
+  bool directed = false;
+  Eigen::MatrixXd adjacency, degree, laplacian;  ///< A; D = diag(Σ_j a_ij); L = D − A
+  std::vector<std::complex<double>> eigenvalues; ///< of L, by real part, then imaginary part
+  /// λ₂: the second-smallest real part of L's eigenvalues (0 for N = 1)
+  double algebraic_connectivity = 0.0;
+  /// undirected: connected components; directed: strongly connected components. Each sorted,
+  /// listed by their smallest member.
+  std::vector<std::vector<int>> components;
+  /// directed: the robots every other robot hears through some chain (the spanning tree's
+  /// possible roots); empty when there is no rooted spanning tree. Undirected: all, if connected.
+  std::vector<int> roots;
+  bool spanning_tree = false;  ///< undirected: connected
+  /// wᵀL = 0, Σw = 1, when the zero eigenvalue is simple: the weights of the consensus point
+  std::optional<Eigen::VectorXd> consensus_weights;
+};
+
+/// Analyzes the graph of adjacency A (a_ij: i hears j).
+GraphAnalysis analyze_graph(const Eigen::MatrixXd& adjacency, bool directed);
+
+struct ConsensusPrediction {
+  enum class Kind {
+    point,          ///< all meet at one point
+    per_component,  ///< an undirected graph in pieces: each piece meets at its own mean
+    none,           ///< a digraph without a rooted spanning tree: no consensus
+  };
+  Kind kind = Kind::none;
+  std::vector<Vec2> points;               ///< one, or one per component
+  std::vector<std::vector<int>> groups;   ///< the robots meeting at each point
+  /// the slowest decay rate of the continuous protocol, k · min Re λ over the non-zero eigenvalues [1/s]
+  double rate_continuous = 0.0;
+  /// the discrete protocol's per-step factor, max |1 − dt·k·λ| over the non-zero eigenvalues
+  double step_factor = 0.0;
+  /// the same as a rate, −ln(step_factor)/dt [1/s]: what a run with this dt measures
+  double rate_discrete = 0.0;
+  /// dt·k·λ_max < 2 (for real spectra): the discrete protocol converges
+  bool stable = true;
+  double dt_bound = 0.0;  ///< 2 / (k·max Re λ) [s]
+  std::string explanation;
+};
+
+ConsensusPrediction predict_consensus(const GraphAnalysis& graph, const std::vector<Vec2>& initial, double gain,
+                                      double dt);
+
+}  // namespace swarmbox

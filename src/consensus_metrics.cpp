@@ -1,0 +1,97 @@
+#include "swarmbox/consensus_metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "swarmbox/network.hpp"
+
+namespace swarmbox {
+namespace {
+
+Vec2 centroid(const State& s, const std::vector<int>& members) {
+  Vec2 c;
+  for (int i : members) c += s.position(static_cast<std::size_t>(i));
+  return (1.0 / static_cast<double>(members.size())) * c;
+}
+
+std::vector<int> everyone(std::size_t n) {
+  std::vector<int> all(n);
+  for (std::size_t i = 0; i < n; ++i) all[i] = static_cast<int>(i);
+  return all;
+}
+
+// at most this many samples of the decay are kept
+constexpr std::int64_t kMaxSamples = 200'000;
+
+}  // namespace
+
+double disagreement(const State& s, const std::vector<std::vector<int>>& groups) {
+  double worst = 0.0;
+  for (const auto& members : groups) {
+    const Vec2 c = centroid(s, members);
+    for (int i : members) worst = std::max(worst, norm(s.position(static_cast<std::size_t>(i)) - c));
+  }
+  return worst;
+}
+
+ConsensusTracker::ConsensusTracker(const World& world, const ConsensusSpec& spec)
+    : world_(world), spec_(spec), stride_(std::max<std::int64_t>(1, world.time.steps / kMaxSamples)) {
+  const State s0 = initial_state(world);
+  outcome_.graph = analyze_graph(adjacency_matrix(*world.network, s0), world.network->directed);
+  std::vector<Vec2> p(s0.size());
+  for (std::size_t i = 0; i < s0.size(); ++i) p[i] = s0.position(i);
+  outcome_.predicted = predict_consensus(outcome_.graph, p, spec.gain, world.time.dt);
+  if (spec.repulsion.beta > 0.0)
+    outcome_.predicted.explanation += "; with repulsion the robots gather around that point at a spacing set by beta, "
+                                      "without meeting";
+  outcome_.initial_centroid = centroid(s0, everyone(s0.size()));
+  outcome_.initial_disagreement = disagreement(s0, outcome_.predicted.groups);
+}
+
+void ConsensusTracker::observe(const State& s) {
+  const double d = disagreement(s, outcome_.predicted.groups);
+  if (!outcome_.time_to_consensus && d < spec_.tolerance) outcome_.time_to_consensus = s.time;
+  if (s.step % stride_ == 0 || s.step == world_.time.steps) {
+    outcome_.times.push_back(s.time);
+    outcome_.disagreement.push_back(d);
+  }
+}
+
+ConsensusOutcome ConsensusTracker::finish(const State& s) const {
+  ConsensusOutcome o = outcome_;
+  o.final_centroid = centroid(s, everyone(s.size()));
+  o.final_disagreement = disagreement(s, o.predicted.groups);
+  for (std::size_t g = 0; g < o.predicted.groups.size(); ++g) {
+    o.final_points.push_back(centroid(s, o.predicted.groups[g]));
+    if (g < o.predicted.points.size())
+      o.point_error = std::max(o.point_error, norm(o.final_points[g] - o.predicted.points[g]));
+  }
+  // no decay to fit without consensus, nor with repulsion (the robots settle apart)
+  if (o.predicted.kind == ConsensusPrediction::Kind::none || spec_.repulsion.beta > 0.0) return o;
+
+  // the asymptotic rate: ln(disagreement) against t, fitted where the slowest mode dominates
+  // (below 1% of the start) and above the floor of the arithmetic (double: 1e-10, Box2D's float: 1e-5)
+  const double d0 = std::max(o.initial_disagreement, 1e-300);
+  const double floor = (world_.physics == Physics::box2d ? 1e-5 : 1e-10) * d0;
+  std::vector<std::size_t> window;
+  for (double top : {1e-2 * d0, 0.5 * d0}) {
+    window.clear();
+    for (std::size_t k = 0; k < o.times.size(); ++k)
+      if (o.disagreement[k] <= top && o.disagreement[k] >= floor) window.push_back(k);
+    if (window.size() >= 10) break;
+  }
+  if (window.size() < 3) return o;
+  double st = 0, sl = 0, stt = 0, stl = 0;
+  for (std::size_t k : window) {
+    const double t = o.times[k], l = std::log(o.disagreement[k]);
+    st += t, sl += l, stt += t * t, stl += t * l;
+  }
+  const double m = static_cast<double>(window.size());
+  const double slope = (m * stl - st * sl) / (m * stt - st * st);
+  o.measured_rate = -slope;
+  o.fit_from = o.times[window.front()];
+  o.fit_to = o.times[window.back()];
+  return o;
+}
+
+}  // namespace swarmbox

@@ -1,0 +1,77 @@
+#include "swarmbox/network.hpp"
+
+#include <algorithm>
+
+namespace swarmbox {
+
+std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs_within(const std::vector<double>& x,
+                                                                  const std::vector<double>& y, double rho) {
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+  SpatialGrid grid;
+  grid.build(x, y, rho);
+  const double rho2 = rho * rho;
+  grid.for_each_candidate_pair([&](std::uint32_t i, std::uint32_t j) {
+    const double dx = x[i] - x[j], dy = y[i] - y[j];
+    if (dx * dx + dy * dy < rho2) pairs.emplace_back(std::min(i, j), std::max(i, j));
+  });
+  std::sort(pairs.begin(), pairs.end());
+  return pairs;
+}
+
+Eigen::MatrixXd adjacency_matrix(const NetworkSpec& spec, const State& s) {
+  const auto n = static_cast<Eigen::Index>(s.size());
+  switch (spec.type) {
+    case NetworkSpec::Type::complete: {
+      Eigen::MatrixXd a = Eigen::MatrixXd::Ones(n, n);
+      a.diagonal().setZero();
+      return a;
+    }
+    case NetworkSpec::Type::graph:
+      return Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+          spec.adjacency.data(), n, n);
+    case NetworkSpec::Type::radius: {
+      Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n);
+      for (auto [i, j] : pairs_within(s.x, s.y, spec.rho)) a(i, j) = a(j, i) = 1.0;
+      return a;
+    }
+  }
+  return {};
+}
+
+Network::Network(const NetworkSpec& spec, std::size_t robots) : spec_(spec), robots_(robots) {
+  if (spec_.type == NetworkSpec::Type::graph) set_from_adjacency();
+  if (spec_.type == NetworkSpec::Type::complete) neighbors_.begin.assign(robots + 1, 0);
+}
+
+void Network::set_from_adjacency() {
+  neighbors_ = {};
+  neighbors_.begin.push_back(0);
+  for (std::size_t i = 0; i < robots_; ++i) {
+    for (std::size_t j = 0; j < robots_; ++j) {
+      const double a = spec_.adjacency[i * robots_ + j];
+      if (a == 0.0) continue;
+      neighbors_.index.push_back(static_cast<std::uint32_t>(j));
+      neighbors_.weight.push_back(a);
+    }
+    neighbors_.begin.push_back(static_cast<std::uint32_t>(neighbors_.index.size()));
+  }
+}
+
+void Network::update(const State& s) {
+  if (spec_.type != NetworkSpec::Type::radius) return;
+  // ρ-disc neighbours through the grid: count each robot's pairs, then fill the rows
+  const auto pairs = pairs_within(s.x, s.y, spec_.rho);
+  std::vector<std::uint32_t>& begin = neighbors_.begin;
+  begin.assign(robots_ + 1, 0);
+  for (auto [i, j] : pairs) ++begin[i + 1], ++begin[j + 1];
+  for (std::size_t i = 0; i < robots_; ++i) begin[i + 1] += begin[i];
+  neighbors_.index.resize(2 * pairs.size());
+  neighbors_.weight.assign(2 * pairs.size(), 1.0);
+  std::vector<std::uint32_t> fill(begin.begin(), begin.end() - 1);
+  for (auto [i, j] : pairs) {
+    neighbors_.index[fill[i]++] = j;
+    neighbors_.index[fill[j]++] = i;
+  }
+}
+
+}  // namespace swarmbox

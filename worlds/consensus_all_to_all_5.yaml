@@ -1,0 +1,14 @@
+# Lab, consensus: all-to-all with N = 5 robots from the lab's randn initial positions. The complete
+# graph has lambda2 = N, so the disagreement decays like exp(-N t): more robots, faster consensus
+# (dt = 0.01 keeps dt * N small, so the discrete protocol is close to the continuous one).
+name: All-to-all consensus, N = 5
+seed: 5
+time: {dt: 0.01, duration: 6}
+physics: euler
+robots:
+  - model: single_integrator
+    radius: 0
+    count: 5
+    position: {normal: {mean: [0, 0], std: 1}}
+network: {type: complete}
+controller: {type: consensus, gain: 1}

@@ -1,0 +1,14 @@
+# Lab, consensus: the path P4 (lambda2 = 2 - sqrt 2 = 0.586): the slowest connected N = 4 graph.
+# All N = 4 graph worlds share one initial condition, so their convergence and final points compare
+# directly. Point robots (radius 0) in the lab's discretization (physics: euler).
+name: Consensus on the path P4
+time: {dt: 0.01, duration: 40}
+physics: euler
+robots:
+  - model: single_integrator
+    radius: 0
+    position: [[0, 0], [4, 1], [3, 5], [-1, 3]]
+network:
+  type: graph
+  named: path
+controller: {type: consensus, gain: 1}
