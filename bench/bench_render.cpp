@@ -29,10 +29,11 @@ const World& swarm_world() {
 struct Run {
   Record record{swarm_world()};
   FrameRecord frames{swarm_world(), 30.0, 1.0};
+  RunResult result;
   Run() {
     RunOptions options;
     options.observers = {&record, &frames};
-    simulate(swarm_world(), options);
+    result = simulate(swarm_world(), options);
   }
 };
 
@@ -51,7 +52,7 @@ void BM_Pictures(benchmark::State& st, bool video, bool frames) {
   for (auto _ : st) {
     fs::remove_all(dir);
     fs::create_directories(dir);
-    write_pictures(swarm_world(), run.record, &run.frames, o, dir);
+    write_pictures(swarm_world(), run.record, &run.frames, run.result, o, dir);
   }
   fs::remove_all(dir);
   st.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(run.frames.frames()) * static_cast<double>(st.iterations()),

@@ -119,10 +119,13 @@ GraphAnalysis analyze_graph(const Eigen::MatrixXd& a, bool directed) {
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(g.laplacian, Eigen::EigenvaluesOnly);
     for (Eigen::Index k = 0; k < solver.eigenvalues().size(); ++k) g.eigenvalues.emplace_back(solver.eigenvalues()[k], 0.0);
   }
+  // tidy rounding: exact zeros, and real values where they are. A defective (repeated) eigenvalue
+  // comes out of the solver with an error near ε^(1/m), about 1e-8 for m = 2 or 3: imaginary parts
+  // that small are rounding.
   const double zero = zero_tolerance(g.eigenvalues);
-  for (auto& l : g.eigenvalues) {  // tidy rounding: exact zeros and real values where they are
+  for (auto& l : g.eigenvalues) {
     if (std::abs(l.real()) < zero) l.real(0.0);
-    if (std::abs(l.imag()) < zero) l.imag(0.0);
+    if (std::abs(l.imag()) < 1e3 * zero) l.imag(0.0);
   }
   std::sort(g.eigenvalues.begin(), g.eigenvalues.end(), [](auto x, auto y) {
     return x.real() != y.real() ? x.real() < y.real() : x.imag() < y.imag();
@@ -187,10 +190,17 @@ ConsensusPrediction predict_consensus(const GraphAnalysis& g, const std::vector<
     largest = std::max(largest, gain * l.real());
   }
   // a digraph's repeated slowest eigenvalue may be defective: the decay then carries a factor t^(m−1)
+  // (complex conjugates share a real part but are distinct: compare the values themselves)
+  std::complex<double> slowest_value;
+  for (const auto& l : g.eigenvalues)
+    if ((l.real() != 0.0 || l.imag() != 0.0) && gain * l.real() == slowest) {
+      slowest_value = l;
+      break;
+    }
   int repeats = 0;
   for (const auto& l : g.eigenvalues)
-    if ((l.real() != 0.0 || l.imag() != 0.0) && std::abs(gain * l.real() - slowest) < 1e-9 * std::max(1.0, slowest)) ++repeats;
-  if (g.directed && repeats > 1 && std::isfinite(slowest))
+    if ((l.real() != 0.0 || l.imag() != 0.0) && std::abs(l - slowest_value) < 1e-6 * std::max(1.0, std::abs(slowest_value))) ++repeats;
+  if (g.directed && repeats > 1 && std::isfinite(slowest) && c.kind != ConsensusPrediction::Kind::none)
     c.explanation += "; the slowest eigenvalue is repeated " + std::to_string(repeats) +
                      " times, so the decay may carry a polynomial factor (a Jordan block) and a rate measured over a "
                      "finite window falls below the prediction";

@@ -90,13 +90,13 @@ TEST_CASE("every figure of every lab world is a non-blank PNG of the asked size"
     Record record(world);
     RunOptions options;
     options.observers.push_back(&record);
-    simulate(world, options);
+    const RunResult result = simulate(world, options);
     PictureOptions o;
     o.width = 960;
     o.height = 540;
     const fs::path out = dir.path() / fs::path(file).stem();
     fs::create_directories(out);
-    const PicturesWritten written = write_pictures(world, record, nullptr, o, out);
+    const PicturesWritten written = write_pictures(world, record, nullptr, result, o, out);
     REQUIRE(written.figures.size() == 4);
     for (const fs::path& png : written.figures) {
       CAPTURE(png.filename().string());
@@ -116,7 +116,7 @@ TEST_CASE("the video decodes with the expected frame count size and codec") {
   FrameRecord frames(world, 25.0, 2.0);  // 4 s at 2× speed: 2 s of video, 51 frames with t = 0 and t = 4
   RunOptions options;
   options.observers = {&record, &frames};
-  simulate(world, options);
+  const RunResult result = simulate(world, options);
   PictureOptions o;
   o.plots = false;
   o.video = true;
@@ -125,7 +125,7 @@ TEST_CASE("the video decodes with the expected frame count size and codec") {
   o.height = 360;
   o.fps = 25.0;
   o.speed = 2.0;
-  const PicturesWritten written = write_pictures(world, record, &frames, o, dir.path());
+  const PicturesWritten written = write_pictures(world, record, &frames, result, o, dir.path());
   CHECK(written.frames == 51);
   REQUIRE(fs::exists(dir.path() / "video.mp4"));
   const Probe p = probe_video(dir.path() / "video.mp4");

@@ -32,6 +32,12 @@ int run_cli(int argc, const char* const* argv) {
   check_app->add_option("world", check.world, "world file (YAML)")->required();
   check_app->add_option("--set", check.sets, "override a world key (repeatable)")->take_all();
 
+  GraphArgs graph;
+  CLI::App* graph_app = app.add_subcommand("graph", "analyze the world's communication graph (Laplacian, spectrum, consensus)");
+  graph_app->add_option("world", graph.world, "world file (YAML)")->required();
+  graph_app->add_option("--set", graph.sets, "override a world key (repeatable)")->take_all();
+  graph_app->add_flag("--json", graph.json, "print JSON (the summary's graph and prediction blocks)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -39,6 +45,7 @@ int run_cli(int argc, const char* const* argv) {
     return code == 0 ? kOk : kBadInput;
   }
   if (*run_app) return run_command(run);
+  if (*graph_app) return graph_command(graph);
   return check_command(check);
 }
 

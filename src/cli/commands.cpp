@@ -3,7 +3,9 @@
 #include <atomic>
 #include <csignal>
 #include <filesystem>
+#include <iomanip>
 #include <iostream>
+#include <sstream>
 #include <optional>
 #include <tuple>
 
@@ -15,7 +17,9 @@
 #include "swarmbox/io/world_loader.hpp"
 #include "swarmbox/record.hpp"
 #include "swarmbox/render/pictures.hpp"
+#include "swarmbox/network.hpp"
 #include "swarmbox/simulation.hpp"
+#include "swarmbox/spectral.hpp"
 
 namespace swarmbox::cli {
 namespace fs = std::filesystem;
@@ -105,7 +109,7 @@ int simulate_and_write(const World& world, const RunArgs& args) {
     options.cancel = &g_interrupted;
     result = simulate(world, options);
   }
-  const PicturesWritten drawn = write_pictures(world, record, frames ? &*frames : nullptr, pictures, folder.path());
+  const PicturesWritten drawn = write_pictures(world, record, frames ? &*frames : nullptr, result, pictures, folder.path());
   trajectory.flush();
   csv.commit();
   write_file_atomically(summary_path, summary_json(world, result).dump(2) + "\n");
@@ -155,6 +159,80 @@ int run_command(const RunArgs& args) {
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kFailure;
+  }
+}
+
+namespace {
+
+void print_matrix(std::ostream& out, const char* name, const Eigen::MatrixXd& m) {
+  out << name << " =\n";
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    out << "  ";
+    for (Eigen::Index j = 0; j < m.cols(); ++j) out << std::setw(7) << m(i, j);
+    out << "\n";
+  }
+}
+
+template <class T>
+std::string list(const std::vector<T>& items) {
+  std::ostringstream s;
+  s << "[";
+  for (std::size_t i = 0; i < items.size(); ++i) s << (i ? ", " : "") << items[i];
+  s << "]";
+  return s.str();
+}
+
+}  // namespace
+
+int graph_command(const GraphArgs& args) {
+  try {
+    const World world = load(args.world, args.sets);
+    if (!world.network) throw WorldError(args.world, "network", "the world has no network to analyze");
+    const State s0 = initial_state(world);
+    const GraphAnalysis g = analyze_graph(adjacency_matrix(*world.network, s0), world.network->directed);
+    std::vector<Vec2> p(s0.size());
+    for (std::size_t i = 0; i < s0.size(); ++i) p[i] = s0.position(i);
+    const auto* spec = std::get_if<ConsensusSpec>(&world.controller);
+    const ConsensusPrediction c = predict_consensus(g, p, spec ? spec->gain : 1.0, world.time.dt);
+    if (args.json) {
+      ConsensusOutcome o;
+      o.graph = g;
+      o.predicted = c;
+      std::cout << Json{{"graph", graph_json(g)}, {"consensus", {{"predicted", consensus_json(o, world.time.dt)["predicted"]}}}}.dump(2)
+                << "\n";
+      return kOk;
+    }
+    std::cout << world.name << ": " << g.n << " robots, " << (g.directed ? "directed" : "undirected")
+              << (world.network->type == NetworkSpec::Type::radius ? " (radius network, at t = 0)" : "") << "\n"
+              << "convention: a_ij > 0 means robot i hears robot j; D_ii = sum_j a_ij; L = D - A\n";
+    if (g.n <= 12) {
+      print_matrix(std::cout, "A", g.adjacency);
+      print_matrix(std::cout, "D", g.degree);
+      print_matrix(std::cout, "L", g.laplacian);
+    }
+    std::cout << "eigenvalues of L:";
+    for (std::size_t k = 0; k < std::min<std::size_t>(g.eigenvalues.size(), 12); ++k) {
+      const auto l = g.eigenvalues[k];
+      std::cout << " " << l.real();
+      if (l.imag() != 0.0) std::cout << (l.imag() > 0 ? "+" : "") << l.imag() << "i";
+    }
+    if (g.eigenvalues.size() > 12) std::cout << " ... (" << g.eigenvalues.size() << " in all)";
+    std::cout << "\nalgebraic connectivity (lambda2): " << g.algebraic_connectivity << "\n"
+              << (g.directed ? "strongly connected components: " : "components: ") << g.components.size();
+    if (g.components.size() <= 12) for (const auto& comp : g.components) std::cout << " " << list(comp);
+    std::cout << "\n";
+    if (g.directed) std::cout << "rooted spanning tree: " << (g.spanning_tree ? "yes, roots " + list(g.roots) : "no") << "\n";
+    std::cout << "prediction: " << c.explanation << "\n";
+    for (std::size_t k = 0; k < c.points.size(); ++k)
+      std::cout << "  meets at (" << c.points[k].x << ", " << c.points[k].y << ")"
+                << (c.points.size() > 1 ? " for robots " + list(c.groups[k]) : "") << "\n";
+    std::cout << "rate: continuous k*lambda = " << c.rate_continuous << " /s; discrete (dt = " << world.time.dt
+              << " s): factor " << c.step_factor << " per step = " << c.rate_discrete << " /s; "
+              << (c.stable ? "stable" : "UNSTABLE") << " (dt < " << c.dt_bound << " s)\n";
+    return kOk;
+  } catch (const WorldError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kBadInput;
   }
 }
 

@@ -26,7 +26,14 @@ struct CheckArgs {
   std::vector<std::string> sets;
 };
 
+struct GraphArgs {
+  std::string world;
+  std::vector<std::string> sets;
+  bool json = false;
+};
+
 int run_command(const RunArgs& args);
+int graph_command(const GraphArgs& args);
 int check_command(const CheckArgs& args);
 
 }  // namespace swarmbox::cli

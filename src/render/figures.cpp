@@ -70,7 +70,14 @@ void draw_obstacles_and_goal(DrawList& list, const World& world, const Axes& axe
   if (const auto* spec = potential_field(world)) draw_goal(list, axes.to_pixel(spec->goal));
 }
 
-std::vector<LegendEntry> scene_legend(const World& world, const std::vector<std::size_t>& robots) {
+// the consensus point(s) theory predicts
+void draw_predicted_points(DrawList& list, const RunResult* result, const Axes& axes) {
+  if (!result || !result->consensus) return;
+  for (Vec2 p : result->consensus->predicted.points) draw_meeting_point(list, axes.to_pixel(p));
+}
+
+std::vector<LegendEntry> scene_legend(const World& world, const std::vector<std::size_t>& robots,
+                                      const RunResult* result = nullptr) {
   std::vector<LegendEntry> entries;
   if (robots.size() <= kLegendRobots)
     for (std::size_t i : robots) entries.push_back({"robot " + std::to_string(i), robot_color(i), LegendEntry::line});
@@ -82,6 +89,8 @@ std::vector<LegendEntry> scene_legend(const World& world, const std::vector<std:
   const bool circles = std::any_of(world.obstacles.begin(), world.obstacles.end(), [](const Obstacle& o) { return o.radius > 0; });
   if (circles) entries.push_back({"obstacle", colors::obstacle, LegendEntry::disc});
   if (points) entries.push_back({"point obstacle", colors::black, LegendEntry::cross});
+  if (result && result->consensus && !result->consensus->predicted.points.empty())
+    entries.push_back({"predicted meeting point", colors::meeting, LegendEntry::diamond});
   return entries;
 }
 
@@ -168,7 +177,7 @@ Range2 world_extent(const World& world, const Record& r) {
   return {{e.x.lo - margin, e.x.hi + margin}, {e.y.lo - margin, e.y.hi + margin}};
 }
 
-Figure trajectories_figure(const World& world, const Record& r, int width, int height) {
+Figure trajectories_figure(const World& world, const Record& r, int width, int height, const RunResult* result) {
   Figure fig{"trajectories.png", {}};
   DrawList& list = fig.list;
   const Range2 extent = world_extent(world, r);
@@ -180,8 +189,9 @@ Figure trajectories_figure(const World& world, const Record& r, int width, int h
   // obstacles over the paths: a path through an obstacle (euler, no repulsion) shows as such
   draw_obstacles_and_goal(list, world, axes);
   for (std::size_t i : robots) draw_start_and_end(list, world, r, axes, i);
+  draw_predicted_points(list, result, axes);
   axes.draw_frame(list, font(), "x [m]", "y [m]");
-  axes.draw_legend(list, font(), scene_legend(world, robots));
+  axes.draw_legend(list, font(), scene_legend(world, robots, result));
   draw_title(list, font(), width, "Trajectories" + robots_note(robots.size(), r.robots()), describe_run(world));
   return fig;
 }
@@ -296,12 +306,64 @@ Figure field_figure(const World& world, const PotentialFieldSpec& spec, const Re
   return fig;
 }
 
-std::vector<Figure> all_figures(const World& world, const Record& r, int width, int height) {
+Figure disagreement_figure(const World& world, const ConsensusOutcome& o, int width, int height) {
+  Figure fig{"disagreement.png", {}};
+  DrawList& list = fig.list;
+  // log10 of the disagreement, floored where the arithmetic ends
+  constexpr double kFloor = 1e-16;
+  std::vector<Vec2> measured;
+  Range y;
+  for (std::size_t k = 0; k < o.times.size(); ++k) {
+    const double v = std::log10(std::max(o.disagreement[k], kFloor));
+    measured.push_back({o.times[k], v});
+    y.include(v);
+  }
+  const auto* spec = std::get_if<ConsensusSpec>(&world.controller);
+  const double tolerance = spec ? spec->tolerance : 0.0;
+  if (tolerance > 0) y.include(std::log10(tolerance));
+  const Range t{o.times.empty() ? 0.0 : o.times.front(), o.times.empty() ? 1.0 : std::max(o.times.back(), 1e-9)};
+  Axes axes({kLeft, kTop, width - kRight, height - kBottom}, t, {std::floor(y.lo - 0.3), std::ceil(y.hi + 0.3)});
+  axes.set_log_y();
+  axes.draw_background(list);
+
+  std::vector<LegendEntry> legend{{"measured max ‖p_i − centroid‖", robot_color(0), LegendEntry::line}};
+  const ConsensusPrediction& p = o.predicted;
+  std::ostringstream rates;
+  rates << std::setprecision(4);
+  if (o.measured_rate && p.rate_discrete > 0 && std::isfinite(p.rate_discrete)) {
+    // the predicted decay, through the measured curve where the fit starts
+    std::size_t k0 = 0;
+    while (k0 + 1 < o.times.size() && o.times[k0] < o.fit_from) ++k0;
+    const double anchor = std::log10(std::max(o.disagreement[k0], kFloor));
+    std::vector<Vec2> predicted;
+    for (double tt : {t.lo, t.hi}) predicted.push_back({tt, anchor - p.rate_discrete * (tt - o.times[k0]) / std::log(10.0)});
+    axes.draw_line(list, predicted, 4.0, with_alpha(colors::goal, 0.55));
+    legend.push_back({"predicted, rate " + tick_label(p.rate_discrete, 0.001) + " /s", with_alpha(colors::goal, 0.55),
+                      LegendEntry::line});
+    rates << "measured rate " << *o.measured_rate << " /s over t = " << o.fit_from << "–" << o.fit_to
+          << " s · predicted " << p.rate_discrete << " /s (discrete; k·λ₂ = " << p.rate_continuous << " /s)";
+  } else {
+    rates << p.explanation;
+  }
+  axes.draw_line(list, measured, 2.2, robot_color(0));
+  if (tolerance > 0) {
+    const double ly = std::log10(tolerance);
+    axes.draw_line(list, {{t.lo, ly}, {t.hi, ly}}, 1.2, colors::axis);
+    legend.push_back({"tolerance " + tick_label(tolerance, tolerance / 10) + " m", colors::axis, LegendEntry::line});
+  }
+  axes.draw_frame(list, font(), "time t [s]", "disagreement [m]");
+  axes.draw_legend(list, font(), legend);
+  draw_title(list, font(), width, "Disagreement over time", rates.str());
+  return fig;
+}
+
+std::vector<Figure> all_figures(const World& world, const Record& r, const RunResult& result, int width, int height) {
   std::vector<Figure> figures;
-  figures.push_back(trajectories_figure(world, r, width, height));
+  figures.push_back(trajectories_figure(world, r, width, height, &result));
   figures.push_back(positions_figure(world, r, width, height));
   figures.push_back(velocities_figure(world, r, width, height));
   if (const auto* spec = potential_field(world)) figures.push_back(field_figure(world, *spec, r, width, height));
+  if (result.consensus) figures.push_back(disagreement_figure(world, *result.consensus, width, height));
   return figures;
 }
 

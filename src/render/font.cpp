@@ -15,11 +15,12 @@ namespace {
 constexpr const char* kDefaultFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 constexpr int kAtlasSize = 1024;
 
-// Unicode ranges the figures use: ASCII, Latin-1 (°, ², ·), Greek (θ, ω, α, β, ρ, λ), and a few symbols.
+// Unicode ranges the figures use: ASCII, Latin-1 (°, ², ·), Greek (θ, ω, α, β, ρ, λ), dashes,
+// super- and subscripts (10⁻³, λ₂), and mathematical operators (∇, −).
 struct Range {
   int first, count;
 };
-constexpr Range kRanges[] = {{32, 95}, {160, 96}, {0x391, 57}, {0x2010, 24}, {0x2200, 32}};
+constexpr Range kRanges[] = {{32, 95}, {160, 96}, {0x391, 57}, {0x2010, 24}, {0x2070, 32}, {0x2200, 32}};
 
 std::vector<std::uint32_t> decode_utf8(const std::string& s) {
   std::vector<std::uint32_t> out;

@@ -5,6 +5,12 @@
 
 namespace swarmbox {
 
+void draw_meeting_point(DrawList& list, Vec2 p) {
+  const Vec2 n{0, -9}, e{9, 0}, s{0, 9}, w{-9, 0};
+  list.polyline({p + n, p + e, p + s, p + w, p + n}, 2.5, colors::meeting);
+  list.disc(p, 2.5, colors::meeting);
+}
+
 double robot_glyph_size(double radius_px) { return std::max(radius_px, 6.0); }
 
 void draw_robot(DrawList& list, Model model, Vec2 p, double size, double theta, Color color, bool filled) {

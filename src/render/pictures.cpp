@@ -169,12 +169,12 @@ std::pair<int, int> parse_size(const std::string& text) {
 }
 
 PicturesWritten write_pictures(const World& world, const Record& record, const FrameRecord* frames,
-                               const PictureOptions& o, const fs::path& folder) {
+                               const RunResult& result, const PictureOptions& o, const fs::path& folder) {
   PicturesWritten written;
   if (o.plots) {
     auto canvas = make_canvas(o.width, o.height);
     written.renderer = canvas->description();
-    written.figures = write_figures(all_figures(world, record, o.width, o.height), folder, *canvas);
+    written.figures = write_figures(all_figures(world, record, result, o.width, o.height), folder, *canvas);
   }
   if (o.frames || o.video) {
     if (!frames) throw std::logic_error("frames or video asked for without a FrameRecord");

@@ -96,14 +96,36 @@ Axes::Axes(Box box, Range x, Range y, bool equal_aspect) : box_(box), x_(x), y_(
   }
 }
 
+std::string power_of_ten_label(int k) {
+  static const char* digits[] = {"⁰", "¹", "²", "³", "⁴",
+                                 "⁵", "⁶", "⁷", "⁸", "⁹"};
+  std::string s = "10";
+  if (k < 0) s += "⁻";
+  for (char c : std::to_string(std::abs(k))) s += digits[c - '0'];
+  return s;
+}
+
+std::vector<double> Axes::y_ticks() const {
+  const auto ticks = nice_ticks(y_.lo, y_.hi, std::max(3, static_cast<int>(box_.height() / 70)));
+  if (!log_y_) return ticks;
+  // whole powers only
+  const double step = std::max(1.0, ticks.size() > 1 ? std::round(ticks[1] - ticks[0]) : 1.0);
+  std::vector<double> powers;
+  for (double k = std::ceil(y_.lo / step) * step; k <= y_.hi; k += step) powers.push_back(k);
+  return powers;
+}
+
+std::string Axes::y_label(double tick, double spacing) const {
+  return log_y_ ? power_of_ten_label(static_cast<int>(std::lround(tick))) : tick_label(tick, spacing);
+}
+
 Vec2 Axes::to_pixel(Vec2 d) const { return {box_.x0 + (d.x - x_.lo) * sx_, box_.y1 - (d.y - y_.lo) * sy_}; }
 
 void Axes::draw_background(DrawList& list) const {
   list.rectangle({box_.x0, box_.y0}, {box_.x1, box_.y1}, colors::white);
   for (double t : nice_ticks(x_.lo, x_.hi, std::max(3, static_cast<int>(box_.width() / 110))))
     list.line(to_pixel({t, y_.lo}), to_pixel({t, y_.hi}), 1.0, colors::grid);
-  for (double t : nice_ticks(y_.lo, y_.hi, std::max(3, static_cast<int>(box_.height() / 70))))
-    list.line(to_pixel({x_.lo, t}), to_pixel({x_.hi, t}), 1.0, colors::grid);
+  for (double t : y_ticks()) list.line(to_pixel({x_.lo, t}), to_pixel({x_.hi, t}), 1.0, colors::grid);
 }
 
 void Axes::draw_frame(DrawList& list, const Font& font, const std::string& x_title, const std::string& y_title,
@@ -125,12 +147,12 @@ void Axes::draw_frame(DrawList& list, const Font& font, const std::string& x_tit
                 colors::text, Align::center, VAlign::top);
   }
   // y ticks and labels
-  const auto yt = nice_ticks(y_.lo, y_.hi, std::max(3, static_cast<int>(box_.height() / 70)));
+  const auto yt = y_ticks();
   double widest = 0.0;
   for (double t : yt) {
     const Vec2 p = to_pixel({x_.lo, t});
     list.rectangle({x0 - kTickLength, std::floor(p.y)}, {x0, std::floor(p.y) + 1}, c);
-    const std::string label = tick_label(t, yt.size() > 1 ? yt[1] - yt[0] : 1.0);
+    const std::string label = y_label(t, yt.size() > 1 ? yt[1] - yt[0] : 1.0);
     widest = std::max(widest, font.width(label, kTickFont));
     font.draw(list, label, p - Vec2{kTickLength + 4, 0}, kTickFont, colors::text, Align::right, VAlign::middle);
   }
@@ -234,6 +256,9 @@ void draw_legend_glyph(DrawList& list, const LegendEntry& e, Vec2 p) {
       break;
     }
     case LegendEntry::arrow: list.arrow(p - Vec2{11, 0}, p + Vec2{11, 0}, 1.8, 7, e.color); break;
+    case LegendEntry::diamond:
+      list.polyline({p + Vec2{0, -7}, p + Vec2{7, 0}, p + Vec2{0, 7}, p + Vec2{-7, 0}, p + Vec2{0, -7}}, 2.0, e.color);
+      break;
   }
 }
 

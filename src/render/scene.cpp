@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "swarmbox/render/font.hpp"
+#include "swarmbox/network.hpp"
 #include "swarmbox/render/glyphs.hpp"
 
 namespace swarmbox {
@@ -40,6 +41,47 @@ void draw_scale_bar(DrawList& list, const Viewport& view) {
   Font::standard().draw(list, text, {0.5 * (a.x + b.x), a.y - 8}, 15, colors::text, Align::center, VAlign::bottom);
 }
 
+// complete networks draw their N(N−1)/2 edges only while that stays readable
+constexpr std::size_t kCompleteEdgesUpTo = 30;
+
+// Communication edges at this frame: who hears whom. Directed edges are arrows in the direction
+// information flows, from the robot heard to the robot hearing it.
+void draw_edges(DrawList& list, const World& world, const FrameRecord& r, std::size_t frame, const Viewport& view) {
+  if (!world.network) return;
+  const NetworkSpec& net = *world.network;
+  const std::size_t n = r.robots();
+  auto at = [&](std::size_t i) { return view.to_pixel({r.x[r.at(frame, i)], r.y[r.at(frame, i)]}); };
+  const Color edge = with_alpha(colors::axis, n > 200 ? 0.25 : 0.45);
+  const double width = n > 200 ? 0.8 : 1.2;
+  switch (net.type) {
+    case NetworkSpec::Type::complete:
+      if (n > kCompleteEdgesUpTo) return;
+      for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t j = i + 1; j < n; ++j) list.line(at(i), at(j), width, edge);
+      return;
+    case NetworkSpec::Type::graph:
+      for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t j = 0; j < n; ++j) {
+          if (net.adjacency[i * n + j] <= 0.0) continue;
+          if (!net.directed) {
+            if (j > i) list.line(at(i), at(j), width, edge);
+            continue;
+          }
+          // j → i, stopping short of the robot so the head shows
+          const Vec2 from = at(j), to = at(i), d = to - from;
+          const double length = norm(d);
+          if (length > 24) list.arrow(from, to - (12.0 / length) * d, width, 9, edge);
+        }
+      return;
+    case NetworkSpec::Type::radius: {
+      std::vector<double> x(n), y(n);
+      for (std::size_t i = 0; i < n; ++i) x[i] = r.x[r.at(frame, i)], y[i] = r.y[r.at(frame, i)];
+      for (auto [i, j] : pairs_within(x, y, net.rho)) list.line(at(i), at(j), width, edge);
+      return;
+    }
+  }
+}
+
 }  // namespace
 
 void draw_scene(DrawList& list, const World& world, const FrameRecord& r, std::size_t frame, const Viewport& view,
@@ -47,6 +89,8 @@ void draw_scene(DrawList& list, const World& world, const FrameRecord& r, std::s
   const double ppm = view.pixels_per_metre();
   for (const Obstacle& o : world.obstacles) draw_obstacle(list, view.to_pixel(o.center), o.radius * ppm, o.radius == 0.0);
   if (const auto* spec = std::get_if<PotentialFieldSpec>(&world.controller)) draw_goal(list, view.to_pixel(spec->goal));
+
+  draw_edges(list, world, r, frame, view);
 
   // trails: the positions at the frames of the last few seconds
   const std::size_t n = r.robots();

@@ -30,6 +30,7 @@ inline constexpr Color grid{225, 225, 225, 255};
 inline constexpr Color obstacle{120, 120, 128, 255};
 inline constexpr Color goal{214, 39, 40, 255};
 inline constexpr Color collision{230, 20, 20, 255};
+inline constexpr Color meeting{20, 20, 20, 255};  ///< predicted consensus points
 inline constexpr Color background{252, 252, 250, 255};
 }  // namespace colors
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "swarmbox/record.hpp"
+#include "swarmbox/simulation.hpp"
 #include "swarmbox/render/canvas.hpp"
 #include "swarmbox/render/plot.hpp"
 #include "swarmbox/world.hpp"
@@ -22,14 +23,20 @@ struct Figure {
 /// goal, with a margin — or the world's own `view`.
 Range2 world_extent(const World& world, const Record& record);
 
-Figure trajectories_figure(const World& world, const Record& record, int width, int height);
+/// `result` may be null; with a consensus outcome the predicted meeting points are marked.
+Figure trajectories_figure(const World& world, const Record& record, int width, int height,
+                           const RunResult* result = nullptr);
 Figure positions_figure(const World& world, const Record& record, int width, int height);
 Figure velocities_figure(const World& world, const Record& record, int width, int height);
 /// Potential-field worlds only: U as a colour map with contours, arrows of −∇U, and the paths.
 Figure field_figure(const World& world, const PotentialFieldSpec& spec, const Record& record, int width, int height);
 
-/// Every figure that applies to the world.
-std::vector<Figure> all_figures(const World& world, const Record& record, int width, int height);
+/// Consensus runs: the disagreement over time on a log axis, the fitted decay and the predicted one.
+Figure disagreement_figure(const World& world, const ConsensusOutcome& outcome, int width, int height);
+
+/// Every figure that applies to the world and its run.
+std::vector<Figure> all_figures(const World& world, const Record& record, const RunResult& result, int width,
+                                int height);
 
 /// Renders and writes each figure into the folder; returns the paths written.
 std::vector<std::filesystem::path> write_figures(const std::vector<Figure>& figures, const std::filesystem::path& folder,

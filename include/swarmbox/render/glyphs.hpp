@@ -16,6 +16,9 @@ void draw_obstacle(DrawList& list, Vec2 p, double radius, bool point);
 /// The goal: a ring with a cross.
 void draw_goal(DrawList& list, Vec2 p);
 
+/// A predicted consensus point: a diamond.
+void draw_meeting_point(DrawList& list, Vec2 p);
+
 /// A robot's size on screen: its body radius, but never smaller than can be seen.
 double robot_glyph_size(double radius_px);
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "swarmbox/record.hpp"
+#include "swarmbox/simulation.hpp"
 #include "swarmbox/world.hpp"
 
 namespace swarmbox {
@@ -29,7 +30,8 @@ struct PicturesWritten {
 /// Draws what the options ask for into the folder. `frames` must come from a FrameRecord observed
 /// over the same run when options.frames or options.video is set.
 PicturesWritten write_pictures(const World& world, const Record& record, const FrameRecord* frames,
-                               const PictureOptions& options, const std::filesystem::path& folder);
+                               const RunResult& result, const PictureOptions& options,
+                               const std::filesystem::path& folder);
 
 /// Parses "WxH"; throws std::invalid_argument unless both are even numbers from 16 to 8192.
 std::pair<int, int> parse_size(const std::string& text);

@@ -38,7 +38,7 @@ std::vector<double> nice_ticks(double lo, double hi, int target);
 std::string tick_label(double value, double spacing);
 
 struct LegendEntry {
-  enum Kind { line, disc, ring, cross, star, triangle, hollow_triangle, arrow };
+  enum Kind { line, disc, ring, cross, star, triangle, hollow_triangle, arrow, diamond };
   std::string label;
   Color color;
   Kind kind = line;
@@ -56,6 +56,9 @@ class Axes {
   const Range& x_range() const { return x_; }
   const Range& y_range() const { return y_; }
 
+  /// The y data are log10 of the values: ticks at whole powers, labelled 10ᵏ.
+  void set_log_y() { log_y_ = true; }
+
   /// The plot area's background and grid lines; call before the data.
   void draw_background(DrawList& list) const;
   /// Spines, ticks, tick labels and axis titles; call after the data.
@@ -67,10 +70,17 @@ class Axes {
   void draw_legend(DrawList& list, const Font& font, const std::vector<LegendEntry>& entries) const;
 
  private:
+  std::vector<double> y_ticks() const;
+  std::string y_label(double tick, double spacing) const;
+
   Box box_;
   Range x_, y_;
   double sx_, sy_;
+  bool log_y_ = false;
 };
+
+/// "10" followed by k in superscript digits, e.g. 10⁻³.
+std::string power_of_ten_label(int k);
 
 /// Draws a legend glyph of the given kind centred at p.
 void draw_legend_glyph(DrawList& list, const LegendEntry& entry, Vec2 p);

@@ -1,0 +1,241 @@
+// Consensus against theory: spectra of the lab's graphs, meeting points, decay rates, the two
+// forms of the law, repulsion, directed graphs, and the radius network's neighbour search.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <random>
+
+#include "support.hpp"
+#include "swarmbox/network.hpp"
+#include "swarmbox/spectral.hpp"
+
+using namespace swarmbox;
+using namespace swarmbox::testing;
+
+namespace {
+
+const std::vector<std::string> kConnectedUndirected = {"consensus_graph_complete.yaml", "consensus_graph_cycle.yaml",
+                                                       "consensus_graph_path.yaml", "consensus_graph_star.yaml",
+                                                       "consensus_all_to_all_5.yaml", "consensus_all_to_all_50.yaml",
+                                                       "consensus_all_to_all_100.yaml"};
+
+GraphAnalysis named(const std::string& name, std::size_t n, bool directed = false) {
+  NetworkSpec spec;
+  spec.type = NetworkSpec::Type::graph;
+  spec.directed = directed;
+  World w = lab_world("consensus_graph_complete.yaml");
+  const std::string yaml = "name: g\ntime: {dt: 0.01, duration: 1}\nphysics: euler\nrobots:\n  - {model: single_integrator, "
+                           "radius: 0, count: " + std::to_string(n) + ", position: {uniform: {min: [0, 0], max: [1, 1]}}}\n"
+                           "network: {type: graph, directed: " + (directed ? "true" : "false") + ", named: " + name +
+                           "}\ncontroller: {type: consensus}\n";
+  const World world = load_world_string(yaml, "g.yaml");
+  return analyze_graph(adjacency_matrix(*world.network, initial_state(world)), directed);
+}
+
+Vec2 initial_mean(const World& w) {
+  Vec2 m;
+  for (const Robot& r : w.robots) m += r.init.position;
+  return (1.0 / static_cast<double>(w.robots.size())) * m;
+}
+
+}  // namespace
+
+TEST_CASE("algebraic connectivity of the lab graphs matches theory") {
+  for (std::size_t n : {2, 4, 7, 20}) CHECK(named("complete", n).algebraic_connectivity == doctest::Approx(double(n)));
+  CHECK(named("cycle", 4).algebraic_connectivity == doctest::Approx(2.0));
+  CHECK(named("path", 4).algebraic_connectivity == doctest::Approx(2.0 - std::sqrt(2.0)));
+  CHECK(named("star", 4).algebraic_connectivity == doctest::Approx(1.0));
+  const GraphAnalysis pairs = analyze_graph(
+      adjacency_matrix(*lab_world("consensus_graph_two_pairs.yaml").network, initial_state(lab_world("consensus_graph_two_pairs.yaml"))),
+      false);
+  CHECK(pairs.algebraic_connectivity == doctest::Approx(0.0));
+  REQUIRE(pairs.components.size() == 2);
+  CHECK(pairs.components[0] == std::vector<int>{0, 1});
+  CHECK(pairs.components[1] == std::vector<int>{2, 3});
+  // every row of L sums to zero, and D holds what each robot hears
+  const GraphAnalysis star = named("star", 4);
+  CHECK(star.laplacian.rowwise().sum().cwiseAbs().maxCoeff() < 1e-12);
+  CHECK(star.degree(0, 0) == 3.0);
+  CHECK(star.degree(1, 1) == 1.0);
+}
+
+TEST_CASE("a directed cycle has the eigenvalues of 1 minus the fourth roots of unity") {
+  const GraphAnalysis g = named("cycle", 4, true);
+  REQUIRE(g.eigenvalues.size() == 4);
+  CHECK(std::abs(g.eigenvalues[0]) < 1e-12);
+  CHECK(g.eigenvalues[1].real() == doctest::Approx(1.0));
+  CHECK(std::abs(g.eigenvalues[1].imag()) == doctest::Approx(1.0));
+  CHECK(g.eigenvalues[3].real() == doctest::Approx(2.0));
+  CHECK(g.spanning_tree);
+  CHECK(g.components.size() == 1);
+}
+
+TEST_CASE("connected undirected graphs meet at the initial mean within 1e-9") {
+  for (const std::string& file : kConnectedUndirected) {
+    CAPTURE(file);
+    const World world = lab_world(file);
+    const RunResult r = simulate(world);
+    REQUIRE(r.consensus.has_value());
+    const Vec2 mean = initial_mean(world);
+    CHECK(norm(r.consensus->final_centroid - mean) < 1e-9);
+    for (std::size_t i = 0; i < r.final.size(); ++i) CHECK(norm(r.final.position(i) - mean) < 1e-6);
+    CHECK(r.consensus->predicted.kind == ConsensusPrediction::Kind::point);
+    CHECK(norm(r.consensus->predicted.points[0] - mean) < 1e-12);
+  }
+}
+
+TEST_CASE("the measured decay rate is within 5 percent of the predicted one on every connected lab graph") {
+  for (const std::string& file : kConnectedUndirected) {
+    CAPTURE(file);
+    const World world = lab_world(file);
+    const RunResult r = simulate(world);
+    REQUIRE(r.consensus->measured_rate.has_value());
+    const double predicted = r.consensus->predicted.rate_discrete;
+    CHECK(std::abs(*r.consensus->measured_rate - predicted) < 0.05 * predicted);
+    // and the discrete rate is the continuous λ₂ rate to first order in dt·λ
+    const double k_lambda = r.consensus->predicted.rate_continuous;
+    CHECK(k_lambda == doctest::Approx(r.consensus->graph.algebraic_connectivity));
+    CHECK(std::abs(predicted - k_lambda) < 0.06 * k_lambda);
+  }
+}
+
+TEST_CASE("disconnected pairs each meet at their own mean") {
+  const World world = lab_world("consensus_graph_two_pairs.yaml");
+  const RunResult r = simulate(world);
+  REQUIRE(r.consensus->predicted.kind == ConsensusPrediction::Kind::per_component);
+  const auto& p = world.robots;
+  const Vec2 a = 0.5 * (p[0].init.position + p[1].init.position), b = 0.5 * (p[2].init.position + p[3].init.position);
+  CHECK(norm(r.final.position(0) - a) < 1e-9);
+  CHECK(norm(r.final.position(1) - a) < 1e-9);
+  CHECK(norm(r.final.position(2) - b) < 1e-9);
+  CHECK(norm(r.final.position(3) - b) < 1e-9);
+}
+
+TEST_CASE("a digraph with a spanning tree meets at the point its left null vector predicts") {
+  // the leader: every robot ends where robot 0 started
+  const World leader = lab_world("consensus_digraph_leader.yaml");
+  const RunResult r = simulate(leader);
+  REQUIRE(r.consensus->predicted.kind == ConsensusPrediction::Kind::point);
+  CHECK(norm(r.consensus->predicted.points[0] - leader.robots[0].init.position) < 1e-12);
+  for (std::size_t i = 0; i < 4; ++i) CHECK(norm(r.final.position(i) - leader.robots[0].init.position) < 1e-9);
+
+  // a weighted directed cycle: wᵀL = 0 and the run ends at Σ w_i p_i(0)
+  const World cycle = load_world_string(R"(name: weighted digraph
+time: {dt: 0.01, duration: 60}
+physics: euler
+robots:
+  - {model: single_integrator, radius: 0, position: [[0, 0], [4, 1], [3, 5], [-1, 3]]}
+network: {type: graph, directed: true, edges: [[0, 3], [1, 0], [2, 1], [3, 2], [1, 2]], weights: [1, 2, 0.5, 3, 1]}
+controller: {type: consensus}
+)",
+                                        "weighted.yaml");
+  const RunResult rc = simulate(cycle);
+  const GraphAnalysis& g = rc.consensus->graph;
+  REQUIRE(g.consensus_weights.has_value());
+  CHECK((g.consensus_weights->transpose() * g.laplacian).cwiseAbs().maxCoeff() < 1e-12);
+  CHECK(g.consensus_weights->sum() == doctest::Approx(1.0));
+  Vec2 expected;
+  for (std::size_t i = 0; i < 4; ++i) expected += (*g.consensus_weights)[static_cast<Eigen::Index>(i)] * cycle.robots[i].init.position;
+  CHECK(norm(rc.consensus->final_centroid - expected) < 1e-8);
+  CHECK(rc.consensus->point_error < 1e-8);
+}
+
+TEST_CASE("a digraph without a rooted spanning tree reaches no consensus and the summary says so") {
+  const RunResult r = simulate(lab_world("consensus_digraph_two_roots.yaml"));
+  CHECK_FALSE(r.consensus->graph.spanning_tree);
+  CHECK(r.consensus->predicted.kind == ConsensusPrediction::Kind::none);
+  CHECK(r.consensus->final_disagreement > 1.0);
+  CHECK_FALSE(r.consensus->time_to_consensus.has_value());
+  CHECK(r.consensus->predicted.explanation.find("no consensus") != std::string::npos);
+}
+
+TEST_CASE("the sum form and the Laplacian form give identical trajectories") {
+  for (const std::string& file : {std::string("consensus_graph_star.yaml"), std::string("consensus_digraph_cycle.yaml"),
+                                  std::string("consensus_all_to_all_50.yaml")}) {
+    CAPTURE(file);
+    StateLog sum, laplacian;
+    run_logged(lab_world(file, {parse_override("controller.form=sum")}), sum);
+    run_logged(lab_world(file, {parse_override("controller.form=laplacian")}), laplacian);
+    REQUIRE(sum.states.size() == laplacian.states.size());
+    double worst = 0.0;
+    for (std::size_t k = 0; k < sum.states.size(); ++k)
+      for (std::size_t i = 0; i < sum.states[k].size(); ++i)
+        worst = std::max(worst, norm(sum.states[k].position(i) - laplacian.states[k].position(i)));
+    CHECK(worst < 1e-12);
+  }
+}
+
+TEST_CASE("repulsion keeps the robots apart while the group stays together") {
+  for (const char* physics : {"euler", "box2d"}) {
+    CAPTURE(physics);
+    const World world = lab_world("consensus_all_to_all_5_repulsion.yaml", {parse_override(std::string("physics=") + physics)});
+    const RunResult r = simulate(world);
+    CHECK(r.collisions.episodes == 0);
+    CHECK(r.collisions.closest_robot_robot.clearance > 0.0);
+    // together: every robot ends within a metre of the preserved centroid
+    for (std::size_t i = 0; i < r.final.size(); ++i) CHECK(norm(r.final.position(i) - initial_mean(world)) < 1.0);
+    CHECK(norm(r.consensus->final_centroid - initial_mean(world)) < 1e-5);
+  }
+}
+
+TEST_CASE("the grid finds exactly the radius network's pairs on 10000 random points") {
+  std::mt19937_64 rng(11);
+  for (double rho : {0.5, 1.0, 3.0}) {
+    CAPTURE(rho);
+    std::uniform_real_distribution<double> u(0.0, 100.0);
+    std::vector<double> x(10000), y(10000);
+    for (std::size_t i = 0; i < x.size(); ++i) x[i] = u(rng), y[i] = u(rng);
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> brute;
+    for (std::uint32_t i = 0; i < x.size(); ++i)
+      for (std::uint32_t j = i + 1; j < x.size(); ++j)
+        if ((x[i] - x[j]) * (x[i] - x[j]) + (y[i] - y[j]) * (y[i] - y[j]) < rho * rho) brute.emplace_back(i, j);
+    CHECK(pairs_within(x, y, rho) == brute);
+  }
+}
+
+TEST_CASE("radius networks hear exactly the robots within rho and nobody else") {
+  const World world = load_world_string(R"(name: radius
+time: {dt: 0.01, duration: 1}
+physics: euler
+robots:
+  - {model: single_integrator, radius: 0, position: [[0, 0], [0.9, 0], [2.5, 0], [2.5, 0.95]]}
+network: {type: radius, rho: 1}
+controller: {type: consensus}
+)",
+                                        "radius.yaml");
+  const GraphAnalysis g = analyze_graph(adjacency_matrix(*world.network, initial_state(world)), false);
+  CHECK(g.adjacency(0, 1) == 1.0);
+  CHECK(g.adjacency(2, 3) == 1.0);
+  CHECK(g.adjacency(1, 2) == 0.0);  // 1.6 m apart
+  CHECK(g.components.size() == 2);
+}
+
+TEST_CASE("bad graphs are refused with the line and key") {
+  const std::string base = R"(name: bad
+time: {dt: 0.01, duration: 1}
+physics: euler
+robots:
+  - {model: single_integrator, radius: 0, count: 3, position: [[0, 0], [1, 0], [0, 1]]}
+controller: {type: consensus}
+)";
+  auto error = [&](const std::string& network) -> std::string {
+    try {
+      load_world_string(base + network, "bad.yaml");
+    } catch (const WorldError& e) {
+      return e.what();
+    }
+    return "loaded";
+  };
+  CHECK(error("network: {type: graph, edges: [[0, 3]]}\n").find("bad.yaml:7:36: network.edges[0][1]: robot 3 does not exist") == 0);
+  CHECK(error("network: {type: graph, edges: [[1, 1]]}\n").find("self-loop") != std::string::npos);
+  CHECK(error("network: {type: graph, adjacency: [[0, 1], [1, 0]]}\n").find("must be a 3×3 matrix") != std::string::npos);
+  CHECK(error("network: {type: graph, adjacency: [[0, 1, 0], [1, 0], [0, 0, 0]]}\n").find("network.adjacency[1]: must have 3 entries") !=
+        std::string::npos);
+  CHECK(error("network: {type: graph, edges: [[0, 1]], weights: [-2]}\n").find("network.weights[0]: must be ≥ 0") != std::string::npos);
+  CHECK(error("network: {type: graph, adjacency: [[0, -1, 0], [-1, 0, 0], [0, 0, 0]]}\n").find("must be ≥ 0") != std::string::npos);
+  CHECK(error("network: {type: graph, adjacency: [[1, 0, 0], [0, 0, 0], [0, 0, 0]]}\n").find("self-loop") != std::string::npos);
+  CHECK(error("network: {type: graph, adjacency: [[0, 1, 0], [0, 0, 0], [0, 0, 0]]}\n").find("symmetric") != std::string::npos);
+  CHECK(error("network: {type: radius, rho: 0}\n").find("network.rho: must be > 0") != std::string::npos);
+  CHECK(error("network: {type: graph, named: cycle, edges: [[0, 1]]}\n").find("exactly one of") != std::string::npos);
+  CHECK(error("").find("needs a network") != std::string::npos);
+}
