@@ -52,6 +52,7 @@ add_library(swarmbox STATIC
   src/backend_euler.cpp
   src/backend_box2d.cpp
   src/simulation.cpp
+  src/sweep.cpp
   src/io/suggest.cpp
   src/io/yaml_reader.cpp
   src/io/override.cpp
@@ -85,6 +86,7 @@ set_source_files_properties(src/render/stb_implementation.cpp PROPERTIES COMPILE
 add_library(swarmbox_cli STATIC
   src/cli/cli.cpp
   src/cli/commands.cpp
+  src/cli/sweep_command.cpp
   src/cli/progress.cpp
 )
 target_include_directories(swarmbox_cli PUBLIC src/cli)

@@ -64,7 +64,7 @@ void CollisionMonitor::check_robot_obstacle(const State& s) {
       const double clearance = norm(s.position(i) - o.center) - o.radius - r;
       const BodyPair pair{PairKind::robot_obstacle, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)};
       approach(report_.closest_robot_obstacle, pair, clearance, s.step);
-      if (clearance <= 0.0) step_contacts_.push_back({pair.key(), clearance});
+      if (clearance < 0.0) step_contacts_.push_back({pair.key(), clearance});
     }
   }
 }
@@ -85,7 +85,7 @@ void CollisionMonitor::check_robot_robot(const State& s) {
       const double clearance = norm(s.position(i) - s.position(j)) - world_.robots[i].radius - world_.robots[j].radius;
       const BodyPair pair{PairKind::robot_robot, std::min(i, j), std::max(i, j)};
       if (clearance < best) best = clearance, best_pair = pair;
-      if (clearance <= 0.0) step_contacts_.push_back({pair.key(), clearance});
+      if (clearance < 0.0) step_contacts_.push_back({pair.key(), clearance});
     });
     if (best <= h - 2.0 * max_radius_) {
       step_closest_ = best;
@@ -104,14 +104,14 @@ std::vector<std::uint8_t> robots_in_contact(const World& world, const State& s) 
   for (std::size_t i = 0; i < s.size(); ++i) {
     max_radius = std::max(max_radius, world.robots[i].radius);
     for (const Obstacle& o : world.obstacles)
-      if (norm(s.position(i) - o.center) - o.radius - world.robots[i].radius <= 0.0) touching[i] = 1;
+      if (norm(s.position(i) - o.center) - o.radius - world.robots[i].radius < 0.0) touching[i] = 1;
   }
   if (s.size() < 2) return touching;
   // every touching pair is closer than 2·r_max: one grid pass at that cell size finds them all
   SpatialGrid grid;
   grid.build(s.x, s.y, std::max(2.0 * max_radius, 1e-6));
   grid.for_each_candidate_pair([&](std::uint32_t i, std::uint32_t j) {
-    if (norm(s.position(i) - s.position(j)) - world.robots[i].radius - world.robots[j].radius <= 0.0)
+    if (norm(s.position(i) - s.position(j)) - world.robots[i].radius - world.robots[j].radius < 0.0)
       touching[i] = touching[j] = 1;
   });
   return touching;

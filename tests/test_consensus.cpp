@@ -8,6 +8,7 @@
 #include "support.hpp"
 #include "swarmbox/network.hpp"
 #include "swarmbox/spectral.hpp"
+#include "swarmbox/sweep.hpp"
 
 using namespace swarmbox;
 using namespace swarmbox::testing;
@@ -238,4 +239,27 @@ controller: {type: consensus}
   CHECK(error("network: {type: radius, rho: 0}\n").find("network.rho: must be > 0") != std::string::npos);
   CHECK(error("network: {type: graph, named: cycle, edges: [[0, 1]]}\n").find("exactly one of") != std::string::npos);
   CHECK(error("").find("needs a network") != std::string::npos);
+}
+
+TEST_CASE("a sweep over N shows the all-to-all rate growing as N") {
+  const World base = lab_world("consensus_convergence_vs_n.yaml");
+  REQUIRE(base.sweep.has_value());
+  const Sweep sweep = run_sweep(world_path("consensus_convergence_vs_n.yaml"), {}, *base.sweep);
+  REQUIRE(sweep.rows.size() == base.sweep->values.size());
+  CHECK(sweep.numeric);
+  for (const SweepRow& row : sweep.rows) {
+    CAPTURE(row.value);
+    const double n = static_cast<double>(row.world.robots.size());
+    CHECK(n == row.x);
+    const ConsensusOutcome& c = *row.result.consensus;
+    CHECK(c.graph.algebraic_connectivity == doctest::Approx(n));
+    REQUIRE(c.measured_rate.has_value());
+    CHECK(*c.measured_rate == doctest::Approx(c.predicted.rate_discrete).epsilon(0.05));
+  }
+  // the times to consensus fall as N grows
+  for (std::size_t k = 1; k < sweep.rows.size(); ++k)
+    CHECK(*sweep.rows[k].result.consensus->time_to_consensus < *sweep.rows[k - 1].result.consensus->time_to_consensus);
+  const std::string csv = sweep_csv(sweep);
+  CHECK(csv.rfind("value,robots,collisions,min_clearance,lambda2,", 0) == 0);
+  CHECK(std::count(csv.begin(), csv.end(), '\n') == static_cast<long>(sweep.rows.size() + 1));
 }

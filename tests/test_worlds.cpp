@@ -16,7 +16,7 @@ TEST_CASE("every world file starts with a comment and loads and is covered by a 
   covered.push_back("swarm_navigation.yaml");
   for (const char* w : {"graph_complete", "graph_cycle", "graph_path", "graph_star", "graph_two_pairs", "digraph_cycle",
                         "digraph_leader", "digraph_two_roots", "all_to_all_5", "all_to_all_50", "all_to_all_100",
-                        "all_to_all_5_repulsion"})
+                        "all_to_all_5_repulsion", "convergence_vs_n"})
     covered.push_back(std::string("consensus_") + w + ".yaml");  // tests/test_consensus.cpp
   int seen = 0;
   for (const auto& entry : std::filesystem::directory_iterator(std::string(SWARMBOX_SOURCE_DIR) + "/worlds")) {

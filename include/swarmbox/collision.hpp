@@ -1,7 +1,8 @@
 #pragma once
 // Collision validation from exact geometry, every step, in every backend: the surface-to-surface
-// clearance of each robot to each obstacle and to every other robot. A collision is clearance ≤ 0
-// (touching or overlapping); an episode is a run of consecutive steps in which a pair collides.
+// clearance of each robot to each obstacle and to every other robot. A collision is clearance < 0
+// (the bodies overlap; exactly touching, clearance 0, is not, so point robots may meet without
+// colliding); an episode is a run of consecutive steps in which a pair collides.
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -30,7 +31,7 @@ struct PairContacts {
   std::int64_t episodes = 0;
   std::int64_t first_step = 0;
   std::int64_t steps_in_contact = 0;
-  double min_clearance = 0.0;  ///< deepest overlap of this pair [m] (≤ 0)
+  double min_clearance = 0.0;  ///< deepest overlap of this pair [m] (< 0)
 };
 
 /// The closest approach of one kind of pair over the run.
@@ -76,7 +77,7 @@ class CollisionMonitor {
   SpatialGrid grid_;
 };
 
-/// For each robot, 1 when it touches an obstacle or another robot in this state (clearance ≤ 0).
+/// For each robot, 1 when it overlaps an obstacle or another robot in this state (clearance < 0).
 std::vector<std::uint8_t> robots_in_contact(const World& world, const State& state);
 
 /// What Box2D's contact events said, next to what geometry said.

@@ -126,6 +126,12 @@ struct ViewSpec {
   Vec2 min, max;  ///< [m], min < max in both coordinates
 };
 
+/// A family of runs of one world: the key, and the values it takes in turn (`swarmbox sweep`).
+struct SweepSpec {
+  std::string key;                  ///< a --set key path, e.g. robots[0].count
+  std::vector<std::string> values;  ///< YAML texts, validated when each variant loads
+};
+
 struct World {
   std::string name;        ///< human-readable title
   std::string source;      ///< the file it was loaded from
@@ -137,6 +143,7 @@ struct World {
   ControllerSpec controller;
   std::optional<NetworkSpec> network;  ///< unset: robots sense no one
   std::optional<ViewSpec> view;  ///< unset: pictures fit everything the run visits
+  std::optional<SweepSpec> sweep;  ///< only `swarmbox sweep` reads it
 };
 
 const char* to_string(Model model);

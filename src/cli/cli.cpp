@@ -38,6 +38,14 @@ int run_cli(int argc, const char* const* argv) {
   graph_app->add_option("--set", graph.sets, "override a world key (repeatable)")->take_all();
   graph_app->add_flag("--json", graph.json, "print JSON (the summary's graph and prediction blocks)");
 
+  SweepArgs sweep;
+  CLI::App* sweep_app = app.add_subcommand("sweep", "run a world once per value of one key; write sweep.csv and sweep.png");
+  sweep_app->add_option("world", sweep.world, "world file (YAML)")->required();
+  sweep_app->add_option("--vary", sweep.vary, "KEY=V1,V2,... (default: the world's sweep key)");
+  sweep_app->add_option("--set", sweep.sets, "override a world key in every run (repeatable)")->take_all();
+  sweep_app->add_option("--out", sweep.out, "output folder (default: renders/<world file stem>/)");
+  sweep_app->add_flag("--quiet,-q", sweep.quiet, "no progress");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -46,6 +54,7 @@ int run_cli(int argc, const char* const* argv) {
   }
   if (*run_app) return run_command(run);
   if (*graph_app) return graph_command(graph);
+  if (*sweep_app) return sweep_command(sweep);
   return check_command(check);
 }
 

@@ -32,7 +32,16 @@ struct GraphArgs {
   bool json = false;
 };
 
+struct SweepArgs {
+  std::string world;
+  std::vector<std::string> sets;
+  std::string vary;  ///< KEY=V1,V2,...; empty: the world's own sweep
+  std::string out;
+  bool quiet = false;
+};
+
 int run_command(const RunArgs& args);
+int sweep_command(const SweepArgs& args);
 int graph_command(const GraphArgs& args);
 int check_command(const CheckArgs& args);
 

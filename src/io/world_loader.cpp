@@ -155,6 +155,21 @@ std::optional<ViewSpec> read_view(const YamlSource& src, const YAML::Node& node)
   return view;
 }
 
+std::optional<SweepSpec> read_sweep(const YamlSource& src, const YAML::Node& node) {
+  if (!node.IsDefined()) return std::nullopt;
+  MapReader m(src, node, "sweep");
+  SweepSpec sweep;
+  sweep.key = read_string(src, m.required("key"), "sweep.key");
+  const YAML::Node values = m.required("values");
+  if (!values.IsSequence() || values.size() == 0) src.fail(values, "sweep.values", "must be a non-empty list of values");
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (!values[i].IsScalar()) src.fail(values[i], index_path("sweep.values", i), "must be a single value, got " + describe(values[i]));
+    sweep.values.push_back(values[i].Scalar());
+  }
+  m.finish();
+  return sweep;
+}
+
 // ---- whole-world checks ------------------------------------------------------------------------
 
 void check_models(const YamlSource& src, const YAML::Node& robots, const World& world) {
@@ -183,7 +198,7 @@ void check_starts_outside_obstacles(const YamlSource& src, const YAML::Node& rob
     for (std::size_t j = 0; j < world.obstacles.size(); ++j) {
       const Obstacle& o = world.obstacles[j];
       const double clearance = norm(r.init.position - o.center) - o.radius - r.radius;
-      if (clearance > 0.0) continue;
+      if (clearance >= 0.0) continue;
       const std::string path = child_path(index_path("robots", static_cast<std::size_t>(r.group)), "position");
       std::ostringstream msg;
       msg << "robot " << i << " at (" << r.init.position.x << ", " << r.init.position.y << ") starts inside obstacle "
@@ -218,6 +233,7 @@ World read_world(const YamlSource& src, const YAML::Node& root) {
   const YAML::Node network = m.optional("network");
   if (network.IsDefined()) world.network = read_network(src, network, world.robots.size());
   world.view = read_view(src, m.optional("view"));
+  world.sweep = read_sweep(src, m.optional("sweep"));
   m.finish();
 
   check_models(src, robots, world);

@@ -357,6 +357,68 @@ Figure disagreement_figure(const World& world, const ConsensusOutcome& o, int wi
   return fig;
 }
 
+Figure sweep_figure(const Sweep& sweep, int width, int height) {
+  Figure fig{"sweep.png", {}};
+  DrawList& list = fig.list;
+  Range x;
+  for (const SweepRow& row : sweep.rows) x.include(row.x);
+  x = x.padded(0.04);
+  const std::string x_title = sweep.spec.key + (sweep.numeric ? "" : " (variant)");
+  auto markers = [&](const Axes& axes, const std::vector<Vec2>& points, Color color) {
+    axes.draw_line(list, points, 2.0, color);
+    for (Vec2 p : points) list.disc(axes.to_pixel(p), 4.5, color);
+  };
+  const bool consensus = !sweep.rows.empty() && sweep.rows[0].result.consensus.has_value();
+  std::ostringstream subtitle;
+  subtitle << sweep.rows.size() << " runs of " << (sweep.rows.empty() ? std::string() : sweep.rows[0].world.name);
+  if (consensus) {
+    std::vector<Vec2> measured, discrete, continuous, times;
+    Range rate, time;
+    for (const SweepRow& row : sweep.rows) {
+      const ConsensusOutcome& c = *row.result.consensus;
+      if (c.measured_rate) measured.push_back({row.x, *c.measured_rate}), rate.include(*c.measured_rate);
+      discrete.push_back({row.x, c.predicted.rate_discrete});
+      continuous.push_back({row.x, c.predicted.rate_continuous});
+      rate.include(c.predicted.rate_discrete);
+      rate.include(c.predicted.rate_continuous);
+      if (c.time_to_consensus) times.push_back({row.x, *c.time_to_consensus}), time.include(*c.time_to_consensus);
+    }
+    rate.include(0.0);
+    time.include(0.0);
+    const double mid = kTop + (height - kTop - kBottom) / 2.0;
+    const Axes upper({kLeft, kTop, width - kRight, mid - 12}, x, rate.padded(0.06));
+    const Axes lower({kLeft, mid + 12, width - kRight, height - kBottom}, x, time.padded(0.06));
+    upper.draw_background(list);
+    lower.draw_background(list);
+    upper.draw_line(list, continuous, 4.0, with_alpha(colors::axis, 0.35));
+    upper.draw_line(list, discrete, 4.0, with_alpha(colors::goal, 0.5));
+    markers(upper, measured, robot_color(0));
+    markers(lower, times, robot_color(2));
+    upper.draw_frame(list, font(), "", "decay rate [1/s]", false);
+    lower.draw_frame(list, font(), x_title, "time to consensus [s]");
+    upper.draw_legend(list, font(), {{"measured", robot_color(0), LegendEntry::disc},
+                                     {"predicted, discrete", with_alpha(colors::goal, 0.5), LegendEntry::line},
+                                     {"predicted, k·λ₂", with_alpha(colors::axis, 0.35), LegendEntry::line}},
+                      true);
+    draw_title(list, font(), width, "Convergence against " + sweep.spec.key, subtitle.str());
+    return fig;
+  }
+  std::vector<Vec2> distance;
+  Range d;
+  for (const SweepRow& row : sweep.rows) {
+    if (!row.result.navigation) continue;
+    distance.push_back({row.x, row.result.navigation->max_final_distance()});
+    d.include(distance.back().y);
+  }
+  d.include(0.0);
+  const Axes axes({kLeft, kTop, width - kRight, height - kBottom}, x, d.padded(0.06));
+  axes.draw_background(list);
+  markers(axes, distance, robot_color(0));
+  axes.draw_frame(list, font(), x_title, "final distance to the goal [m]");
+  draw_title(list, font(), width, "Outcome against " + sweep.spec.key, subtitle.str());
+  return fig;
+}
+
 std::vector<Figure> all_figures(const World& world, const Record& r, const RunResult& result, int width, int height) {
   std::vector<Figure> figures;
   figures.push_back(trajectories_figure(world, r, width, height, &result));

@@ -262,13 +262,13 @@ void draw_legend_glyph(DrawList& list, const LegendEntry& e, Vec2 p) {
   }
 }
 
-void Axes::draw_legend(DrawList& list, const Font& font, const std::vector<LegendEntry>& entries) const {
+void Axes::draw_legend(DrawList& list, const Font& font, const std::vector<LegendEntry>& entries, bool left) const {
   if (entries.empty()) return;
   constexpr double kRow = 20, kPad = 8, kGlyph = 30;
   double widest = 0.0;
   for (const LegendEntry& e : entries) widest = std::max(widest, font.width(e.label, kTickFont));
   const double w = kPad * 2 + kGlyph + widest, h = kPad * 2 + kRow * static_cast<double>(entries.size());
-  const Vec2 lo{box_.x1 - w - 10, box_.y0 + 10};
+  const Vec2 lo{left ? box_.x0 + 10 : box_.x1 - w - 10, box_.y0 + 10};
   list.rectangle(lo - Vec2{1, 1}, lo + Vec2{w + 1, h + 1}, with_alpha(colors::axis, 0.35));
   list.rectangle(lo, lo + Vec2{w, h}, with_alpha(colors::white, 0.92));
   for (std::size_t i = 0; i < entries.size(); ++i) {

@@ -8,6 +8,7 @@
 
 #include "swarmbox/record.hpp"
 #include "swarmbox/simulation.hpp"
+#include "swarmbox/sweep.hpp"
 #include "swarmbox/render/canvas.hpp"
 #include "swarmbox/render/plot.hpp"
 #include "swarmbox/world.hpp"
@@ -33,6 +34,10 @@ Figure field_figure(const World& world, const PotentialFieldSpec& spec, const Re
 
 /// Consensus runs: the disagreement over time on a log axis, the fitted decay and the predicted one.
 Figure disagreement_figure(const World& world, const ConsensusOutcome& outcome, int width, int height);
+
+/// A sweep: the decay rate (measured beside predicted) and the time to consensus against the swept
+/// value for consensus worlds; the final distance to the goal for navigation worlds.
+Figure sweep_figure(const Sweep& sweep, int width, int height);
 
 /// Every figure that applies to the world and its run.
 std::vector<Figure> all_figures(const World& world, const Record& record, const RunResult& result, int width,

@@ -66,8 +66,8 @@ class Axes {
                   bool x_tick_labels = true) const;
   /// A data polyline, clipped to the plot box.
   void draw_line(DrawList& list, const std::vector<Vec2>& data, double width, Color color) const;
-  /// A legend in the box's upper right corner.
-  void draw_legend(DrawList& list, const Font& font, const std::vector<LegendEntry>& entries) const;
+  /// A legend in the box's upper right (or upper left) corner.
+  void draw_legend(DrawList& list, const Font& font, const std::vector<LegendEntry>& entries, bool left = false) const;
 
  private:
   std::vector<double> y_ticks() const;
