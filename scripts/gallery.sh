@@ -16,4 +16,10 @@ run worlds/collision_no_repulsion.yaml --out "$out/collision" --frames --fps 10
 cp "$out/collision/frames/frame_000006.png" renders/gallery/collision_frame.png
 run worlds/swarm_navigation.yaml --out "$out/swarm" --frames --fps 2 --set time.duration=3 --no-plots
 cp "$out/swarm/frames/frame_000004.png" renders/gallery/swarm_frame.png
+run worlds/consensus_graph_path.yaml --out "$out/path"
+cp "$out/path/disagreement.png" renders/gallery/consensus_path_disagreement.png
+./build/swarmbox sweep worlds/consensus_convergence_vs_n.yaml --out "$out/sweep" --quiet > /dev/null
+cp "$out/sweep/sweep.png" renders/gallery/consensus_sweep.png
+run worlds/consensus_digraph_leader.yaml --out "$out/leader" --frames --fps 10 --no-plots --set time.duration=3
+cp "$out/leader/frames/frame_000010.png" renders/gallery/consensus_leader_frame.png
 ls -l renders/gallery
