@@ -263,3 +263,12 @@ TEST_CASE("a sweep over N shows the all-to-all rate growing as N") {
   CHECK(csv.rfind("value,robots,collisions,min_clearance,lambda2,", 0) == 0);
   CHECK(std::count(csv.begin(), csv.end(), '\n') == static_cast<long>(sweep.rows.size() + 1));
 }
+
+TEST_CASE("a step beyond the stability bound is flagged") {
+  // all-to-all N = 50: λ_max = 50, so dt must stay below 2/50 = 0.04 s
+  const RunResult r = simulate(lab_world("consensus_all_to_all_50.yaml", {parse_override("time.dt=0.05")}));
+  CHECK_FALSE(r.consensus->predicted.stable);
+  CHECK(r.consensus->predicted.dt_bound == doctest::Approx(0.04));
+  CHECK(r.consensus->predicted.step_factor == doctest::Approx(1.5));
+  CHECK(r.consensus->final_disagreement > r.consensus->initial_disagreement);  // it diverges, as predicted
+}

@@ -140,10 +140,9 @@ int simulate_and_write(const World& world, const RunArgs& args) {
 
 }  // namespace
 
-int run_command(const RunArgs& args) {
+int with_exit_status(const std::function<int()>& body) {
   try {
-    const World world = load(args.world, args.sets);
-    return simulate_and_write(world, args);
+    return body();
   } catch (const WorldError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kBadInput;
@@ -160,6 +159,10 @@ int run_command(const RunArgs& args) {
     std::cerr << "error: " << e.what() << "\n";
     return kFailure;
   }
+}
+
+int run_command(const RunArgs& args) {
+  return with_exit_status([&] { return simulate_and_write(load(args.world, args.sets), args); });
 }
 
 namespace {
@@ -185,7 +188,7 @@ std::string list(const std::vector<T>& items) {
 }  // namespace
 
 int graph_command(const GraphArgs& args) {
-  try {
+  return with_exit_status([&] {
     const World world = load(args.world, args.sets);
     if (!world.network) throw WorldError(args.world, "network", "the world has no network to analyze");
     const State s0 = initial_state(world);
@@ -200,7 +203,7 @@ int graph_command(const GraphArgs& args) {
       o.predicted = c;
       std::cout << Json{{"graph", graph_json(g)}, {"consensus", {{"predicted", consensus_json(o, world.time.dt)["predicted"]}}}}.dump(2)
                 << "\n";
-      return kOk;
+      return static_cast<int>(kOk);
     }
     std::cout << world.name << ": " << g.n << " robots, " << (g.directed ? "directed" : "undirected")
               << (world.network->type == NetworkSpec::Type::radius ? " (radius network, at t = 0)" : "") << "\n"
@@ -229,25 +232,19 @@ int graph_command(const GraphArgs& args) {
     std::cout << "rate: continuous k*lambda = " << c.rate_continuous << " /s; discrete (dt = " << world.time.dt
               << " s): factor " << c.step_factor << " per step = " << c.rate_discrete << " /s; "
               << (c.stable ? "stable" : "UNSTABLE") << " (dt < " << c.dt_bound << " s)\n";
-    return kOk;
-  } catch (const WorldError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return kBadInput;
-  }
+    return static_cast<int>(kOk);
+  });
 }
 
 int check_command(const CheckArgs& args) {
-  try {
+  return with_exit_status([&] {
     const World world = load(args.world, args.sets);
     std::cout << args.world << ": ok: '" << world.name << "', " << world.robots.size() << " robot"
               << (world.robots.size() == 1 ? "" : "s") << ", " << world.obstacles.size() << " obstacle"
               << (world.obstacles.size() == 1 ? "" : "s") << ", " << world.time.steps << " steps of " << world.time.dt
               << " s, physics " << to_string(world.physics) << "\n";
-    return kOk;
-  } catch (const WorldError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return kBadInput;
-  }
+    return static_cast<int>(kOk);
+  });
 }
 
 }  // namespace swarmbox::cli

@@ -1,6 +1,7 @@
 #pragma once
 // What each subcommand does once its arguments are parsed.
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,10 @@ struct SweepArgs {
   std::string out;
   bool quiet = false;
 };
+
+/// Runs a command body and turns what it throws into the documented exit status, with the
+/// message on stderr (cli.hpp lists the statuses).
+int with_exit_status(const std::function<int()>& body);
 
 int run_command(const RunArgs& args);
 int sweep_command(const SweepArgs& args);

@@ -58,7 +58,7 @@ void print_table(const Sweep& sweep) {
 }  // namespace
 
 int sweep_command(const SweepArgs& args) {
-  try {
+  return with_exit_status([&] {
     std::vector<Override> overrides;
     for (const std::string& s : args.sets) overrides.push_back(parse_override(s));
     const World base = load_world_file(args.world, overrides);
@@ -84,17 +84,8 @@ int sweep_command(const SweepArgs& args) {
     auto canvas = make_canvas(1280, 720);
     write_figures({sweep_figure(sweep, 1280, 720)}, folder, *canvas);
     std::cout << "wrote " << (folder / "sweep.csv").string() << "\nwrote " << (folder / "sweep.png").string() << "\n";
-    return kOk;
-  } catch (const WorldError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return kBadInput;
-  } catch (const NumericalBlowUp& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return kBlowUp;
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return kFailure;
-  }
+    return static_cast<int>(kOk);
+  });
 }
 
 }  // namespace swarmbox::cli
