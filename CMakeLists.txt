@@ -45,6 +45,8 @@ add_library(swarmbox STATIC
   src/spectral.cpp
   src/consensus_metrics.cpp
   src/control/consensus.cpp
+  src/control/flocking.cpp
+  src/flocking_metrics.cpp
   src/record.cpp
   src/control/controller.cpp
   src/control/navigation.cpp

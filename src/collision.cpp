@@ -74,7 +74,7 @@ void CollisionMonitor::check_robot_robot(const State& s) {
   // Pairs closer than the cell size h are all found; any other pair is at least h − 2·r_max apart
   // surface to surface. So the closest found pair is exact once its clearance is ≤ h − 2·r_max;
   // otherwise h doubles. Starting from last step's closest approach, one pass is the rule.
-  const double last = report_.closest_robot_robot.measured() ? std::max(0.0, step_closest_) : 0.0;
+  const double last = std::isfinite(step_closest_) ? std::max(0.0, step_closest_) : 0.0;
   double h = std::max({2.5 * max_radius_, 1.25 * (last + 2.0 * max_radius_), 1e-3});
   while (true) {
     grid_.build(s.x, s.y, h);

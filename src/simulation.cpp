@@ -54,6 +54,8 @@ RunResult simulate(const World& world, const RunOptions& options) {
   if (const auto* spec = std::get_if<PotentialFieldSpec>(&world.controller)) navigation.emplace(world, *spec);
   std::optional<ConsensusTracker> consensus;
   if (const auto* spec = std::get_if<ConsensusSpec>(&world.controller)) consensus.emplace(world, *spec);
+  std::optional<FlockingTracker> flocking;
+  if (const auto* spec = std::get_if<FlockingSpec>(&world.controller)) flocking.emplace(world, *spec);
   std::optional<Network> network;
   if (world.network) network.emplace(*world.network, state.size());
 
@@ -73,6 +75,7 @@ RunResult simulate(const World& world, const RunOptions& options) {
     collisions.observe(state);
     if (navigation) navigation->observe(state);
     if (consensus) consensus->observe(state);
+    if (flocking) flocking->observe(state, *network, collisions.step_robot_clearance());
     for (StepObserver* o : options.observers) o->observe(state, u);
     if (options.on_step) options.on_step(k);
     if (k == steps) break;
@@ -92,6 +95,7 @@ RunResult simulate(const World& world, const RunOptions& options) {
   if (world.physics == Physics::box2d) result.box2d = cross_check(result.collisions, backend->contact_begins());
   if (navigation) result.navigation = navigation->finish(state);
   if (consensus) result.consensus = consensus->finish(state);
+  if (flocking) result.flocking = flocking->finish(state);
   result.warnings = backend->warnings();
   return result;
 }

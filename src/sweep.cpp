@@ -47,9 +47,11 @@ void cell(std::string& out, const std::optional<double>& v) {
 std::string sweep_csv(const Sweep& sweep) {
   const bool consensus = !sweep.rows.empty() && sweep.rows[0].result.consensus.has_value();
   const bool navigation = !sweep.rows.empty() && sweep.rows[0].result.navigation.has_value();
+  const bool flocking = !sweep.rows.empty() && sweep.rows[0].result.flocking.has_value();
   std::string out = "value,robots,collisions,min_clearance";
   if (consensus) out += ",lambda2,rate_continuous,rate_discrete,measured_rate,time_to_consensus,final_disagreement";
   if (navigation) out += ",final_distance,reached,time_reached";
+  if (flocking) out += ",min_separation,cohesion_radius,final_components,max_components,final_velocity_disagreement";
   out += '\n';
   for (const SweepRow& row : sweep.rows) {
     const RunResult& r = row.result;
@@ -68,6 +70,12 @@ std::string sweep_csv(const Sweep& sweep) {
       cell(out, n->max_final_distance());
       out += n->all_reached() ? ",true" : ",false";
       cell(out, n->time_all_reached());
+    }
+    if (const auto& f = r.flocking) {
+      cell(out, f->min_separation);
+      cell(out, f->cohesion_radius);
+      out += ',' + std::to_string(f->final_components) + ',' + std::to_string(f->max_components);
+      cell(out, f->final_velocity_disagreement);
     }
     out += '\n';
   }

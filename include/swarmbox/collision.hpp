@@ -57,6 +57,8 @@ class CollisionMonitor {
   /// Checks every pair at the state's step.
   void observe(const State& state);
   const CollisionReport& report() const { return report_; }
+  /// The closest robot–robot clearance at the last observed step (+∞ with fewer than two robots).
+  double step_robot_clearance() const { return step_closest_; }
 
  private:
   struct StepContact {
@@ -73,7 +75,7 @@ class CollisionMonitor {
   std::unordered_map<std::uint64_t, std::size_t> pair_index_;  // key → report_.pairs
   std::vector<StepContact> step_contacts_;                     // found at this step
   std::vector<std::uint64_t> touching_, touching_before_;      // sorted keys at this / last step
-  double step_closest_ = 0.0;  // robot–robot closest approach at the last step: the next guess
+  double step_closest_ = std::numeric_limits<double>::infinity();  // robot–robot, last step: the next guess
   SpatialGrid grid_;
 };
 

@@ -11,6 +11,7 @@
 
 #include "swarmbox/collision.hpp"
 #include "swarmbox/consensus_metrics.hpp"
+#include "swarmbox/flocking_metrics.hpp"
 #include "swarmbox/metrics.hpp"
 #include "swarmbox/state.hpp"
 #include "swarmbox/world.hpp"
@@ -37,6 +38,7 @@ struct RunResult {
   std::optional<Box2DCrossCheck> box2d;  ///< Box2D's own contact events, beside geometry's
   std::optional<NavigationOutcome> navigation;
   std::optional<ConsensusOutcome> consensus;
+  std::optional<FlockingOutcome> flocking;
   std::vector<std::string> warnings;
 };
 

@@ -102,8 +102,29 @@ struct ConsensusSpec {
   double tolerance = 1e-3;
 };
 
+/// A moving reference for flocks: the velocity of a point going round a circle,
+/// v_ref(k) = [−Rω sin(ω k dt), Rω cos(ω k dt)].
+struct CircleReference {
+  double radius = 0.0;  ///< R [m]
+  double omega = 0.0;   ///< ω [rad/s]
+  double gain = 0.0;    ///< k [1/s]
+};
+
+/// Reynolds flocking of double integrators over the world's network:
+/// u_i = α Σ_j a_ij (v_j − v_i) + β Σ_j a_ij (p_j − p_i) + γ Σ_j a_ij s(p_i − p_j) + k (v_ref − v_i),
+/// with s = −∇U_rep, the repulsive family of navigation. A gain of 0 switches its term off.
+struct FlockingSpec {
+  double alpha = 1.0;  ///< R1 alignment gain [1/s]
+  double beta = 0.0;   ///< R2 cohesion gain [1/s²]
+  double gamma = 0.0;  ///< R3 separation gain
+  RepulsiveSpec separation;  ///< s's potential (power n, or khatib with an influence distance)
+  std::optional<CircleReference> reference;
+  /// "aligned" when every velocity is within this of the mean velocity [m/s]
+  double tolerance = 1e-3;
+};
+
 /// The controller of every robot in the world.
-using ControllerSpec = std::variant<PotentialFieldSpec, ConsensusSpec>;
+using ControllerSpec = std::variant<PotentialFieldSpec, ConsensusSpec, FlockingSpec>;
 
 /// Who senses whom. Convention (docs/worlds.md): a_ij > 0 means robot i listens to robot j,
 /// i.e. i's control uses p_j; the degree matrix counts what each robot listens to,

@@ -126,6 +126,7 @@ int simulate_and_write(const World& world, const RunArgs& args) {
   if (result.navigation)
     for (const std::string& line : navigation_verdicts(world, *result.navigation)) std::cout << line << "\n";
   if (result.consensus) std::cout << consensus_verdict(*result.consensus) << "\n";
+  if (result.flocking) std::cout << flocking_verdict(*result.flocking) << "\n";
   if (result.consensus && !result.consensus->predicted.stable)
     std::cerr << "warning: dt = " << world.time.dt << " s exceeds the consensus stability bound "
               << result.consensus->predicted.dt_bound << " s (dt·k·λ_max < 2)\n";

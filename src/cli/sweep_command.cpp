@@ -33,7 +33,11 @@ SweepSpec parse_vary(const std::string& text) {
 void print_table(const Sweep& sweep) {
   const bool consensus = sweep.rows[0].result.consensus.has_value();
   std::cout << std::left << std::setw(12) << sweep.spec.key.substr(0, 11) << std::right << std::setw(8) << "robots";
-  if (consensus)
+  const bool flocking = sweep.rows[0].result.flocking.has_value();
+  if (flocking)
+    std::cout << std::setw(16) << "min separation" << std::setw(16) << "cohesion radius" << std::setw(12) << "components"
+              << std::setw(14) << "v disagree";
+  else if (consensus)
     std::cout << std::setw(12) << "lambda2" << std::setw(14) << "rate k*l2" << std::setw(14) << "rate (dt)" << std::setw(14)
               << "measured" << std::setw(14) << "t consensus";
   else
@@ -43,7 +47,10 @@ void print_table(const Sweep& sweep) {
     const RunResult& r = row.result;
     std::cout << std::left << std::setw(12) << row.value << std::right << std::setw(8) << row.world.robots.size()
               << std::setprecision(5);
-    if (const auto& c = r.consensus) {
+    if (const auto& f = r.flocking) {
+      std::cout << std::setw(16) << f->min_separation << std::setw(16) << f->cohesion_radius << std::setw(12)
+                << f->final_components << std::setw(14) << f->final_velocity_disagreement;
+    } else if (const auto& c = r.consensus) {
       std::cout << std::setw(12) << c->graph.algebraic_connectivity << std::setw(14) << c->predicted.rate_continuous
                 << std::setw(14) << c->predicted.rate_discrete << std::setw(14)
                 << (c->measured_rate ? std::to_string(*c->measured_rate) : "n/a") << std::setw(14)

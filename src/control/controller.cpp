@@ -3,6 +3,7 @@
 #include <type_traits>
 
 #include "swarmbox/control/consensus.hpp"
+#include "swarmbox/control/flocking.hpp"
 #include "swarmbox/control/navigation.hpp"
 
 namespace swarmbox {
@@ -15,6 +16,8 @@ void compute_controls(const World& world, const State& state, const Network* net
           potential_field_controls(spec, world, state, u);
         } else if constexpr (std::is_same_v<Spec, ConsensusSpec>) {
           consensus_controls(spec, state, *network, u);  // the loader guarantees the network
+        } else if constexpr (std::is_same_v<Spec, FlockingSpec>) {
+          flocking_controls(spec, state, *network, u);
         }
       },
       world.controller);

@@ -2,6 +2,9 @@
 
 #include <optional>
 
+#include <cmath>
+
+#include "suggest.hpp"
 #include "swarmbox/random.hpp"
 
 namespace swarmbox {
@@ -19,11 +22,30 @@ bool is_point(const YAML::Node& node) {
 
 // {normal: {...}} or {uniform: {...}}: returns the distribution's name and its parameters
 std::pair<std::string, YAML::Node> distribution(const YamlSource& src, const YAML::Node& node,
-                                                const std::string& path) {
-  if (node.size() != 1) src.fail(node, path, "a distribution is a mapping with one key, normal or uniform");
+                                                const std::string& path, bool points) {
+  const std::vector<std::string> kinds =
+      points ? std::vector<std::string>{"normal", "uniform", "lattice"} : std::vector<std::string>{"normal", "uniform"};
+  if (node.size() != 1) src.fail(node, path, "a distribution is a mapping with one key: " + join(kinds, ", "));
   const auto entry = *node.begin();
-  const std::string name = read_choice(src, entry.first, child_path(path, entry.first.Scalar()), {"normal", "uniform"});
+  const std::string name = read_choice(src, entry.first, child_path(path, entry.first.Scalar()), kinds);
   return {name, entry.second};
+}
+
+// A lattice of n points filling [min, max] as evenly as the box's shape allows, each moved by up to
+// ±jitter/2 of the spacing: random-looking starts without the overlaps uniform sampling makes.
+std::vector<Vec2> lattice(Vec2 lo, Vec2 hi, double jitter, std::size_t n, Random& rng) {
+  const double w = hi.x - lo.x, h = hi.y - lo.y;
+  auto columns = static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(n) * (w > 0 && h > 0 ? w / h : 1.0))));
+  columns = std::max<std::size_t>(1, columns);
+  const std::size_t rows = (n + columns - 1) / columns;
+  const double dx = columns > 1 ? w / static_cast<double>(columns - 1) : 0.0;
+  const double dy = rows > 1 ? h / static_cast<double>(rows - 1) : 0.0;
+  std::vector<Vec2> points;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double cx = lo.x + dx * static_cast<double>(k % columns), cy = lo.y + dy * static_cast<double>(k / columns);
+    points.push_back({cx + jitter * dx * rng.uniform(-0.5, 0.5), cy + jitter * dy * rng.uniform(-0.5, 0.5)});
+  }
+  return points;
 }
 
 // A point, a list of points, or a distribution of points.
@@ -50,7 +72,7 @@ std::vector<Vec2> read_points(const YamlSource& src, const YAML::Node& node, con
   if (!node.IsMap())
     src.fail(node, path,
              "must be a point [x, y], a list of points, or {normal: ...} / {uniform: ...}, got " + describe(node));
-  const auto [name, params] = distribution(src, node, path);
+  const auto [name, params] = distribution(src, node, path, true);
   const std::string ppath = child_path(path, name);
   MapReader m(src, params, ppath);
   const std::size_t n = count.value_or(1);
@@ -71,7 +93,17 @@ std::vector<Vec2> read_points(const YamlSource& src, const YAML::Node& node, con
     const Vec2 lo = read_vec2(src, min_node, m.path_of("min"));
     const Vec2 hi = read_vec2(src, m.required("max"), m.path_of("max"));
     if (lo.x > hi.x || lo.y > hi.y) src.fail(min_node, m.path_of("min"), "must not exceed max in either coordinate");
-    for (Vec2& p : points) p = {rng.uniform(lo.x, hi.x), rng.uniform(lo.y, hi.y)};
+    if (name == "uniform") {
+      for (Vec2& p : points) p = {rng.uniform(lo.x, hi.x), rng.uniform(lo.y, hi.y)};
+    } else {
+      double jitter = 0.0;
+      const YAML::Node j = m.optional("jitter");
+      if (j.IsDefined()) {
+        jitter = read_finite(src, j, m.path_of("jitter"));
+        if (jitter < 0.0 || jitter > 1.0) src.fail(j, m.path_of("jitter"), "must be between 0 and 1 (of the spacing), got " + j.Scalar());
+      }
+      points = lattice(lo, hi, jitter, n, rng);
+    }
   }
   m.finish();
   return points;
@@ -91,7 +123,7 @@ std::vector<double> read_values(const YamlSource& src, const YAML::Node& node, c
   if (!node.IsMap())
     src.fail(node, path,
              "must be a number, a list of numbers, or {normal: ...} / {uniform: ...}, got " + describe(node));
-  const auto [name, params] = distribution(src, node, path);
+  const auto [name, params] = distribution(src, node, path, false);
   MapReader m(src, params, child_path(path, name));
   std::vector<double> values(count);
   if (name == "normal") {

@@ -235,6 +235,44 @@ std::string consensus_verdict(const ConsensusOutcome& o) {
   return out.str();
 }
 
+Json flocking_json(const FlockingOutcome& o) {
+  auto optional_point = [](const std::optional<Vec2>& p) { return p ? point(*p) : Json(nullptr); };
+  return Json{{"initial_mean_velocity", point(o.initial_mean_velocity)},
+              {"final_mean_velocity", point(o.final_mean_velocity)},
+              {"predicted_velocity", optional_point(o.predicted_velocity)},
+              {"velocity_error", o.predicted_velocity ? Json(o.velocity_error) : Json(nullptr)},
+              {"initial_velocity_disagreement", o.initial_velocity_disagreement},
+              {"final_velocity_disagreement", o.final_velocity_disagreement},
+              {"time_aligned", optional_number(o.time_aligned)},
+              {"cohesion_radius", o.cohesion_radius},
+              {"min_separation", std::isfinite(o.min_separation) ? Json(o.min_separation) : Json(nullptr)},
+              {"final_components", o.final_components},
+              {"max_components", o.max_components},
+              {"tracking_error", optional_number(o.tracking_error)},
+              {"steady_state_error", optional_number(o.steady_state_error)},
+              {"centroid_path_radius", optional_number(o.centroid_path_radius)},
+              {"predicted_path_radius", optional_number(o.predicted_path_radius)}};
+}
+
+std::string flocking_verdict(const FlockingOutcome& o) {
+  std::ostringstream out;
+  out << "flocking: velocity disagreement " << o.initial_velocity_disagreement << " -> " << o.final_velocity_disagreement
+      << " m/s";
+  if (o.time_aligned) out << " (aligned from t = " << *o.time_aligned << " s)";
+  out << "; mean velocity (" << o.final_mean_velocity.x << ", " << o.final_mean_velocity.y << ")";
+  if (o.predicted_velocity)
+    out << ", predicted (" << o.predicted_velocity->x << ", " << o.predicted_velocity->y << "), off by " << o.velocity_error;
+  out << "; cohesion radius " << o.cohesion_radius << " m";
+  if (std::isfinite(o.min_separation)) out << "; closest robots " << o.min_separation << " m apart";
+  out << "; " << o.final_components << " component" << (o.final_components == 1 ? "" : "s") << " at the end";
+  if (o.max_components > o.final_components) out << " (up to " << o.max_components << ")";
+  if (o.tracking_error)
+    out << "; tracking error " << *o.tracking_error << " m/s (" << *o.steady_state_error
+        << " m/s beyond the first-order lag), centroid circle radius "
+        << (o.centroid_path_radius ? *o.centroid_path_radius : NAN) << " m (predicted " << *o.predicted_path_radius << ")";
+  return out.str();
+}
+
 std::vector<std::string> navigation_verdicts(const World& world, const NavigationOutcome& nav) {
   (void)world;
   std::vector<std::string> lines;
@@ -307,6 +345,10 @@ Json summary_json(const World& world, const RunResult& r) {
   if (const auto* spec = std::get_if<PotentialFieldSpec>(&world.controller)) {
     j["controller"] = "potential_field";
     if (r.navigation) j["goal"] = goal_json(world, *spec, *r.navigation);
+  }
+  if (std::holds_alternative<FlockingSpec>(world.controller)) {
+    j["controller"] = "flocking";
+    if (r.flocking) j["flocking"] = flocking_json(*r.flocking);
   }
   if (std::holds_alternative<ConsensusSpec>(world.controller)) {
     j["controller"] = "consensus";

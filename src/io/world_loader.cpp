@@ -134,12 +134,42 @@ ConsensusSpec read_consensus(MapReader& m) {
   return spec;
 }
 
+FlockingSpec read_flocking(MapReader& m) {
+  const YamlSource& src = m.source();
+  FlockingSpec spec;
+  spec.alpha = read_gain(m, "alpha", 1.0);
+  spec.beta = read_gain(m, "beta", 0.0);
+  spec.gamma = read_gain(m, "gamma", 0.0);
+  spec.separation = read_repulsive(src, m.optional("separation"), m.path_of("separation"));
+  const YAML::Node reference = m.optional("reference");
+  if (reference.IsDefined()) {
+    MapReader r(src, reference, m.path_of("reference"));
+    read_choice(src, r.required("type"), r.path_of("type"), {"circle"});
+    CircleReference c;
+    const YAML::Node radius = r.required("radius");
+    c.radius = read_finite(src, radius, r.path_of("radius"));
+    if (c.radius <= 0.0) src.fail(radius, r.path_of("radius"), "must be > 0, got " + radius.Scalar());
+    c.omega = read_finite(src, r.required("omega"), r.path_of("omega"));
+    c.gain = read_gain(r, "gain", 1.0);
+    r.finish();
+    spec.reference = c;
+  }
+  const YAML::Node tolerance = m.optional("tolerance");
+  if (tolerance.IsDefined()) {
+    spec.tolerance = read_finite(src, tolerance, m.path_of("tolerance"));
+    if (spec.tolerance <= 0.0) src.fail(tolerance, m.path_of("tolerance"), "must be > 0, got " + tolerance.Scalar());
+  }
+  return spec;
+}
+
 ControllerSpec read_controller(const YamlSource& src, const YAML::Node& node) {
   MapReader m(src, node, "controller");
-  const std::string type = read_choice(src, m.required("type"), m.path_of("type"), {"potential_field", "consensus"});
+  const std::string type =
+      read_choice(src, m.required("type"), m.path_of("type"), {"potential_field", "consensus", "flocking"});
   ControllerSpec spec;
   if (type == "potential_field") spec = read_potential_field(m);
-  else spec = read_consensus(m);
+  else if (type == "consensus") spec = read_consensus(m);
+  else spec = read_flocking(m);
   m.finish();
   return spec;
 }
@@ -174,21 +204,26 @@ std::optional<SweepSpec> read_sweep(const YamlSource& src, const YAML::Node& nod
 
 void check_models(const YamlSource& src, const YAML::Node& robots, const World& world) {
   const bool consensus = std::holds_alternative<ConsensusSpec>(world.controller);
+  const bool flocking = std::holds_alternative<FlockingSpec>(world.controller);
   for (const Robot& r : world.robots) {
-    const bool fits = consensus ? r.model == Model::single_integrator : r.model != Model::double_integrator;
+    const bool fits = consensus  ? r.model == Model::single_integrator
+                      : flocking ? r.model == Model::double_integrator
+                                 : r.model != Model::double_integrator;
     if (fits) continue;
     const std::string path = index_path("robots", static_cast<std::size_t>(r.group));
+    const std::string got = to_string(r.model);
     src.fail(robots[r.group]["model"], child_path(path, "model"),
-             consensus ? std::string("the consensus controller drives single_integrator robots, not ") + to_string(r.model)
-                       : "the potential_field controller drives single_integrator and unicycle robots, not double_integrator");
+             consensus  ? "the consensus controller drives single_integrator robots, not " + got
+             : flocking ? "the flocking controller drives double_integrator robots, not " + got
+                        : "the potential_field controller drives single_integrator and unicycle robots, not " + got);
   }
 }
 
 void check_network(const YamlSource& src, const YAML::Node& root, const World& world) {
-  const bool consensus = std::holds_alternative<ConsensusSpec>(world.controller);
-  if (consensus && !world.network)
-    src.fail(root, "network", "the consensus controller needs a network (type: complete, graph or radius)");
-  if (!consensus && world.network)
+  const bool needs = !std::holds_alternative<PotentialFieldSpec>(world.controller);
+  if (needs && !world.network)
+    src.fail(root, "network", "this controller needs a network (type: complete, graph or radius)");
+  if (!needs && world.network)
     src.fail(root["network"], "network", "the potential_field controller does not use a network: remove it");
 }
 

@@ -357,6 +357,35 @@ Figure disagreement_figure(const World& world, const ConsensusOutcome& o, int wi
   return fig;
 }
 
+Figure components_figure(const World& world, const FlockingOutcome& o, int width, int height) {
+  Figure fig{"components.png", {}};
+  DrawList& list = fig.list;
+  std::vector<Vec2> pieces, separation;
+  Range c, s;
+  for (std::size_t k = 0; k < o.times.size(); ++k) {
+    pieces.push_back({o.times[k], o.components[k]});
+    c.include(o.components[k]);
+    if (std::isfinite(o.separation[k])) separation.push_back({o.times[k], o.separation[k]}), s.include(o.separation[k]);
+  }
+  c.include(0.0);
+  s.include(0.0);
+  const Range t{o.times.front(), std::max(o.times.back(), o.times.front() + 1e-9)};
+  const double mid = kTop + (height - kTop - kBottom) / 2.0;
+  const Axes upper({kLeft, kTop, width - kRight, mid - 12}, t, {c.lo, c.hi + 1});
+  const Axes lower({kLeft, mid + 12, width - kRight, height - kBottom}, t, s.padded(0.06));
+  upper.draw_background(list);
+  lower.draw_background(list);
+  upper.draw_line(list, pieces, 2.2, robot_color(0));
+  lower.draw_line(list, separation, 2.2, robot_color(1));
+  upper.draw_frame(list, font(), "", "components of the network", false);
+  lower.draw_frame(list, font(), "time t [s]", "min separation [m]");
+  std::ostringstream note;
+  note << describe_run(world);
+  if (world.network && world.network->type == NetworkSpec::Type::radius) note << " · ρ = " << world.network->rho << " m";
+  draw_title(list, font(), width, "Fragmentation and separation", note.str());
+  return fig;
+}
+
 Figure sweep_figure(const Sweep& sweep, int width, int height) {
   Figure fig{"sweep.png", {}};
   DrawList& list = fig.list;
@@ -403,6 +432,35 @@ Figure sweep_figure(const Sweep& sweep, int width, int height) {
     draw_title(list, font(), width, "Convergence against " + sweep.spec.key, subtitle.str());
     return fig;
   }
+  if (!sweep.rows.empty() && sweep.rows[0].result.flocking) {
+    // separation and cohesion above, fragmentation below
+    std::vector<Vec2> separation, cohesion, pieces;
+    Range metres, count;
+    for (const SweepRow& row : sweep.rows) {
+      const FlockingOutcome& f = *row.result.flocking;
+      if (std::isfinite(f.min_separation)) separation.push_back({row.x, f.min_separation}), metres.include(f.min_separation);
+      cohesion.push_back({row.x, f.cohesion_radius});
+      metres.include(f.cohesion_radius);
+      pieces.push_back({row.x, static_cast<double>(f.final_components)});
+      count.include(f.final_components);
+    }
+    metres.include(0.0);
+    count.include(0.0);
+    const double mid = kTop + (height - kTop - kBottom) / 2.0;
+    const Axes upper({kLeft, kTop, width - kRight, mid - 12}, x, metres.padded(0.06));
+    const Axes lower({kLeft, mid + 12, width - kRight, height - kBottom}, x, {count.lo, count.hi + 1});
+    upper.draw_background(list);
+    lower.draw_background(list);
+    markers(upper, separation, robot_color(0));
+    markers(upper, cohesion, robot_color(1));
+    markers(lower, pieces, robot_color(2));
+    upper.draw_frame(list, font(), "", "distance [m]", false);
+    lower.draw_frame(list, font(), x_title, "components at the end");
+    upper.draw_legend(list, font(), {{"min separation", robot_color(0), LegendEntry::disc},
+                                     {"cohesion radius", robot_color(1), LegendEntry::disc}});
+    draw_title(list, font(), width, "Flock against " + sweep.spec.key, subtitle.str());
+    return fig;
+  }
   std::vector<Vec2> distance;
   Range d;
   for (const SweepRow& row : sweep.rows) {
@@ -426,6 +484,8 @@ std::vector<Figure> all_figures(const World& world, const Record& r, const RunRe
   figures.push_back(velocities_figure(world, r, width, height));
   if (const auto* spec = potential_field(world)) figures.push_back(field_figure(world, *spec, r, width, height));
   if (result.consensus) figures.push_back(disagreement_figure(world, *result.consensus, width, height));
+  if (result.flocking && world.network && world.network->type == NetworkSpec::Type::radius)
+    figures.push_back(components_figure(world, *result.flocking, width, height));
   return figures;
 }
 

@@ -26,6 +26,10 @@ Json consensus_json(const ConsensusOutcome& outcome, double dt);
 /// One sentence comparing the consensus run with its prediction.
 std::string consensus_verdict(const ConsensusOutcome& outcome);
 
+/// The flocking block: alignment against the prediction, separation, fragmentation, tracking.
+Json flocking_json(const FlockingOutcome& outcome);
+std::string flocking_verdict(const FlockingOutcome& outcome);
+
 /// One sentence on collisions: "no collisions; minimum clearance 0.73 m" or the first contact.
 std::string collision_verdict(const World& world, const RunResult& result);
 

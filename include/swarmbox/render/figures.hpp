@@ -35,6 +35,10 @@ Figure field_figure(const World& world, const PotentialFieldSpec& spec, const Re
 /// Consensus runs: the disagreement over time on a log axis, the fitted decay and the predicted one.
 Figure disagreement_figure(const World& world, const ConsensusOutcome& outcome, int width, int height);
 
+/// Flocking on a radius network: the number of connected components and the minimum separation
+/// over time (fragmentation, and how close robots came).
+Figure components_figure(const World& world, const FlockingOutcome& outcome, int width, int height);
+
 /// A sweep: the decay rate (measured beside predicted) and the time to consensus against the swept
 /// value for consensus worlds; the final distance to the goal for navigation worlds.
 Figure sweep_figure(const Sweep& sweep, int width, int height);

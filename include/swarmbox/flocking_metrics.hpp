@@ -1,0 +1,55 @@
+#pragma once
+// What a flocking run concludes: did the velocities align, and on what (next to the prediction),
+// how close robots came, whether the ρ-network fragmented, how well the flock tracked its reference.
+#include <optional>
+#include <vector>
+
+#include "swarmbox/network.hpp"
+#include "swarmbox/state.hpp"
+#include "swarmbox/world.hpp"
+
+namespace swarmbox {
+
+struct FlockingOutcome {
+  Vec2 initial_mean_velocity, final_mean_velocity;
+  /// The common velocity theory predicts: with symmetric neighbours and no reference every term of
+  /// Σ_i u_i cancels, so the mean velocity is the mean initial velocity throughout.
+  std::optional<Vec2> predicted_velocity;
+  double velocity_error = 0.0;  ///< ‖final mean velocity − prediction‖ [m/s]
+  /// max_i ‖v_i − v̄‖ [m/s]
+  double initial_velocity_disagreement = 0.0, final_velocity_disagreement = 0.0;
+  std::optional<double> time_aligned;  ///< first time the velocity disagreement is below tolerance [s]
+  double cohesion_radius = 0.0;        ///< max_i ‖p_i − p̄‖ at the end [m]
+  double min_separation = INFINITY;    ///< smallest centre distance between two robots over the run [m]
+  double min_clearance = INFINITY;     ///< the same, surface to surface [m]
+  int final_components = 1;            ///< of the network at the end
+  int max_components = 1;              ///< the most pieces it was ever in
+  // reference tracking, when there is one
+  std::optional<double> tracking_error;        ///< ‖v̄ − v_ref‖ at the end [m/s]
+  /// ‖v̄ − H v_ref‖ at the end, H ≈ k/(k + iω) (its exact discrete form): the error left once the
+  /// first-order lag of the mean velocity (every other term cancels in the sum) is accounted for [m/s]
+  std::optional<double> steady_state_error;
+  std::optional<double> centroid_path_radius;  ///< mean radius of the centroid's path over its last turn [m]
+  std::optional<double> predicted_path_radius; ///< ≈ R·k/√(k² + ω²), from that lag (discrete form) [m]
+  // time series, decimated, for the figures
+  std::vector<double> times, velocity_disagreement, components, separation;
+};
+
+class FlockingTracker {
+ public:
+  FlockingTracker(const World& world, const FlockingSpec& spec);
+  /// `robot_clearance`: the step's closest robot–robot clearance (the collision monitor has it).
+  void observe(const State& state, const Network& network, double robot_clearance);
+  FlockingOutcome finish(const State& final_state) const;
+
+ private:
+  const World& world_;
+  const FlockingSpec& spec_;
+  FlockingOutcome outcome_;
+  std::int64_t stride_;
+  double max_radius_ = 0.0;
+  std::vector<Vec2> centroid_path_;  // the centroid at every step of the last reference period
+  std::vector<std::uint32_t> parent_;  // union–find scratch
+};
+
+}  // namespace swarmbox

@@ -1,0 +1,76 @@
+#include "swarmbox/control/flocking.hpp"
+
+#include <cmath>
+
+#include "swarmbox/potential.hpp"
+
+namespace swarmbox {
+
+Vec2 circle_reference_velocity(const CircleReference& c, double t) {
+  const double speed = c.radius * c.omega;
+  return {-speed * std::sin(c.omega * t), speed * std::cos(c.omega * t)};
+}
+
+namespace {
+
+// s(p_i − p_j) = −∇U_rep(p_i − p_j): pushes i away from j
+Vec2 separation(const FlockingSpec& spec, Vec2 d) { return -repulsive_gradient(spec.separation, 1.0, d); }
+
+void complete_network(const FlockingSpec& spec, const State& s, Controls& u) {
+  const std::size_t n = s.size();
+  const double N = static_cast<double>(n);
+  double px = 0, py = 0, vx = 0, vy = 0;
+  for (std::size_t j = 0; j < n; ++j) px += s.x[j], py += s.y[j], vx += s.vx[j], vy += s.vy[j];
+  for (std::size_t i = 0; i < n; ++i) {
+    // α Σ_j (v_j − v_i) = α (Σ_j v_j − N v_i), and the same for β with positions
+    u.ux[i] = spec.alpha * (vx - N * s.vx[i]) + spec.beta * (px - N * s.x[i]);
+    u.uy[i] = spec.alpha * (vy - N * s.vy[i]) + spec.beta * (py - N * s.y[i]);
+  }
+  if (spec.gamma == 0.0) return;
+  // γ Σ_j s(p_i − p_j): every pair, each once
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const Vec2 f = spec.gamma * separation(spec, s.position(i) - s.position(j));
+      u.ux[i] += f.x, u.uy[i] += f.y;
+      u.ux[j] -= f.x, u.uy[j] -= f.y;
+    }
+}
+
+void listed_network(const FlockingSpec& spec, const State& s, const Neighbors& nb, Controls& u) {
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    double ax = 0, ay = 0;
+    const double xi = s.x[i], yi = s.y[i], vxi = s.vx[i], vyi = s.vy[i];
+    for (std::uint32_t e = nb.begin[i]; e < nb.begin[i + 1]; ++e) {
+      const std::uint32_t j = nb.index[e];
+      const double w = nb.weight[e];
+      const double dx = s.x[j] - xi, dy = s.y[j] - yi;
+      // α a_ij (v_j − v_i) + β a_ij (p_j − p_i)
+      ax += w * (spec.alpha * (s.vx[j] - vxi) + spec.beta * dx);
+      ay += w * (spec.alpha * (s.vy[j] - vyi) + spec.beta * dy);
+      if (spec.gamma != 0.0) {
+        const Vec2 f = separation(spec, {-dx, -dy});
+        ax += w * spec.gamma * f.x;
+        ay += w * spec.gamma * f.y;
+      }
+    }
+    u.ux[i] = ax;
+    u.uy[i] = ay;
+  }
+}
+
+}  // namespace
+
+void flocking_controls(const FlockingSpec& spec, const State& s, const Network& net, Controls& u) {
+  if (net.complete()) complete_network(spec, s, u);
+  else listed_network(spec, s, net.neighbors(), u);
+  if (!spec.reference) return;
+  // k (v_ref(t) − v_i)
+  const Vec2 ref = circle_reference_velocity(*spec.reference, s.time);
+  const double k = spec.reference->gain;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    u.ux[i] += k * (ref.x - s.vx[i]);
+    u.uy[i] += k * (ref.y - s.vy[i]);
+  }
+}
+
+}  // namespace swarmbox

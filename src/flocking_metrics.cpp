@@ -1,0 +1,131 @@
+#include "swarmbox/flocking_metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <numbers>
+
+#include "swarmbox/control/flocking.hpp"
+
+namespace swarmbox {
+namespace {
+
+constexpr std::int64_t kMaxSamples = 20'000;
+
+Vec2 mean_velocity(const State& s) {
+  Vec2 v;
+  for (std::size_t i = 0; i < s.size(); ++i) v += s.velocity(i);
+  return (1.0 / static_cast<double>(s.size())) * v;
+}
+
+Vec2 mean_position(const State& s) {
+  Vec2 p;
+  for (std::size_t i = 0; i < s.size(); ++i) p += s.position(i);
+  return (1.0 / static_cast<double>(s.size())) * p;
+}
+
+double velocity_disagreement(const State& s) {
+  const Vec2 m = mean_velocity(s);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < s.size(); ++i) worst = std::max(worst, norm(s.velocity(i) - m));
+  return worst;
+}
+
+std::uint32_t find(std::vector<std::uint32_t>& parent, std::uint32_t i) {
+  while (parent[i] != i) i = parent[i] = parent[parent[i]];
+  return i;
+}
+
+// connected components of the neighbour lists (complete: one)
+int components(const Network& net, std::size_t n, std::vector<std::uint32_t>& parent) {
+  if (net.complete() || n == 0) return n == 0 ? 0 : 1;
+  parent.resize(n);
+  for (std::uint32_t i = 0; i < n; ++i) parent[i] = i;
+  int count = static_cast<int>(n);
+  const Neighbors& nb = net.neighbors();
+  for (std::uint32_t i = 0; i < n; ++i)
+    for (std::uint32_t e = nb.begin[i]; e < nb.begin[i + 1]; ++e) {
+      const std::uint32_t a = find(parent, i), b = find(parent, nb.index[e]);
+      if (a != b) parent[a] = b, --count;
+    }
+  return count;
+}
+
+// The mean velocity obeys v̄(k+1) = (1 − a) v̄ + a v_ref(k), a = k·dt (every other term cancels in
+// the sum); against v_ref ∝ e^{iωk dt} its steady state is H v_ref with H = a / (e^{iω dt} − 1 + a),
+// the discrete form of k / (k + iω).
+std::complex<double> lag(const CircleReference& c, double dt) {
+  const double a = c.gain * dt;
+  return a / (std::exp(std::complex<double>(0, c.omega * dt)) - 1.0 + a);
+}
+
+}  // namespace
+
+FlockingTracker::FlockingTracker(const World& world, const FlockingSpec& spec)
+    : world_(world), spec_(spec), stride_(std::max<std::int64_t>(1, world.time.steps / kMaxSamples)) {
+  for (const Robot& r : world.robots) max_radius_ = std::max(max_radius_, r.radius);
+  const State s0 = initial_state(world);
+  outcome_.initial_mean_velocity = mean_velocity(s0);
+  outcome_.initial_velocity_disagreement = velocity_disagreement(s0);
+  // symmetric hearing and no reference: Σ_i u_i = 0, so v̄ never changes
+  const bool symmetric = world.network && !world.network->directed;
+  if (symmetric && !spec.reference) outcome_.predicted_velocity = outcome_.initial_mean_velocity;
+  if (spec.reference) {
+    // the path of p̄ under p̄(k+1) = p̄ + dt v̄ with v̄ = H v_ref: radius dt |H| Rω / |e^{iωdt} − 1|
+    const CircleReference& c = *spec.reference;
+    const double dt = world.time.dt;
+    outcome_.predicted_path_radius =
+        dt * std::abs(lag(c, dt)) * c.radius * std::abs(c.omega) / std::abs(std::exp(std::complex<double>(0, c.omega * dt)) - 1.0);
+  }
+}
+
+void FlockingTracker::observe(const State& s, const Network& net, double robot_clearance) {
+  const double d = velocity_disagreement(s);
+  if (!outcome_.time_aligned && d < spec_.tolerance) outcome_.time_aligned = s.time;
+  const int pieces = components(net, s.size(), parent_);
+  outcome_.max_components = std::max(outcome_.max_components, pieces);
+  outcome_.final_components = pieces;
+  if (std::isfinite(robot_clearance)) {
+    outcome_.min_clearance = std::min(outcome_.min_clearance, robot_clearance);
+    // equal radii in the lab's worlds; with mixed radii this is a lower bound on the centre distance
+    outcome_.min_separation = std::min(outcome_.min_separation, robot_clearance + 2.0 * max_radius_);
+  }
+  if (spec_.reference && spec_.reference->omega != 0.0) {
+    // keep the centroid over the last full turn of the reference
+    const double period = 2.0 * std::numbers::pi / std::abs(spec_.reference->omega);
+    if (world_.time.duration - s.time <= period) centroid_path_.push_back(mean_position(s));
+  }
+  if (s.step % stride_ == 0 || s.step == world_.time.steps) {
+    outcome_.times.push_back(s.time);
+    outcome_.velocity_disagreement.push_back(d);
+    outcome_.components.push_back(pieces);
+    outcome_.separation.push_back(std::isfinite(robot_clearance) ? robot_clearance + 2.0 * max_radius_ : NAN);
+  }
+}
+
+FlockingOutcome FlockingTracker::finish(const State& s) const {
+  FlockingOutcome o = outcome_;
+  o.final_mean_velocity = mean_velocity(s);
+  o.final_velocity_disagreement = velocity_disagreement(s);
+  if (o.predicted_velocity) o.velocity_error = norm(o.final_mean_velocity - *o.predicted_velocity);
+  const Vec2 c = mean_position(s);
+  for (std::size_t i = 0; i < s.size(); ++i) o.cohesion_radius = std::max(o.cohesion_radius, norm(s.position(i) - c));
+  if (spec_.reference) {
+    const Vec2 ref = circle_reference_velocity(*spec_.reference, s.time);
+    o.tracking_error = norm(o.final_mean_velocity - ref);
+    // H v_ref with v_ref as the complex number ref.x + i ref.y
+    const std::complex<double> lagged = lag(*spec_.reference, world_.time.dt) * std::complex<double>(ref.x, ref.y);
+    o.steady_state_error = norm(o.final_mean_velocity - Vec2{lagged.real(), lagged.imag()});
+    if (centroid_path_.size() > 2) {
+      Vec2 centre;
+      for (Vec2 p : centroid_path_) centre += p;
+      centre = (1.0 / static_cast<double>(centroid_path_.size())) * centre;
+      double radius = 0.0;
+      for (Vec2 p : centroid_path_) radius += norm(p - centre);
+      o.centroid_path_radius = radius / static_cast<double>(centroid_path_.size());
+    }
+  }
+  return o;
+}
+
+}  // namespace swarmbox
