@@ -15,6 +15,7 @@ add_executable(swarmbox_tests
   test_render.cpp
   test_pictures.cpp
   test_consensus.cpp
+  test_flocking.cpp
 )
 target_link_libraries(swarmbox_tests PRIVATE swarmbox swarmbox_cli doctest::doctest PkgConfig::FFMPEG)
 target_include_directories(swarmbox_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)

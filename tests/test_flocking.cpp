@@ -1,0 +1,147 @@
+// Flocking against theory: the common velocity, the offsets alignment alone leaves, separation and
+// contacts, circle tracking, and fragmentation of radius networks.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "support.hpp"
+#include "swarmbox/sweep.hpp"
+
+using namespace swarmbox;
+using namespace swarmbox::testing;
+
+namespace {
+
+Override euler() { return parse_override("physics=euler"); }
+
+Vec2 mean_initial(const World& w, bool velocity) {
+  Vec2 m;
+  for (const Robot& r : w.robots) m += velocity ? r.init.velocity : r.init.position;
+  return (1.0 / static_cast<double>(w.robots.size())) * m;
+}
+
+}  // namespace
+
+TEST_CASE("alignment on a connected undirected network ends at the mean initial velocity") {
+  for (const char* file : {"flocking_r1_5.yaml", "flocking_r1_10.yaml", "flocking_r1r2r3_10.yaml", "flocking_radius.yaml"}) {
+    CAPTURE(file);
+    const World world = lab_world(file, {euler()});
+    const RunResult r = simulate(world);
+    REQUIRE(r.flocking.has_value());
+    const Vec2 v0 = mean_initial(world, true);
+    REQUIRE(r.flocking->predicted_velocity.has_value());
+    CHECK(norm(*r.flocking->predicted_velocity - v0) < 1e-15);
+    CHECK(norm(r.flocking->final_mean_velocity - v0) < 1e-9);
+    // and every robot moves with it
+    for (std::size_t i = 0; i < r.final.size(); ++i) CHECK(norm(r.final.velocity(i) - v0) < 0.05);
+  }
+}
+
+TEST_CASE("alignment alone leaves the relative positions at the offsets theory predicts") {
+  // complete graph, Euler: v_i − v̄ = (1 − dt α N)^k (v_i(0) − v̄), so Σ_k dt (v_i − v̄) = (v_i(0) − v̄)/(α N)
+  for (const char* file : {"flocking_r1_5.yaml", "flocking_r1_10.yaml"}) {
+    CAPTURE(file);
+    const World world = lab_world(file, {euler()});
+    const RunResult r = simulate(world);
+    const double alpha = std::get<FlockingSpec>(world.controller).alpha, n = static_cast<double>(world.robots.size());
+    const Vec2 p0 = mean_initial(world, false), v0 = mean_initial(world, true);
+    Vec2 pT;
+    for (std::size_t i = 0; i < r.final.size(); ++i) pT += (1.0 / n) * r.final.position(i);
+    for (std::size_t i = 0; i < r.final.size(); ++i) {
+      const Robot& robot = world.robots[i];
+      const Vec2 predicted = robot.init.position - p0 + (1.0 / (alpha * n)) * (robot.init.velocity - v0);
+      CHECK(norm((r.final.position(i) - pT) - predicted) < 1e-9);
+    }
+    // they drifted: the formation is not the initial one
+    CHECK(norm((r.final.position(0) - pT) - (world.robots[0].init.position - p0)) > 0.05);
+  }
+}
+
+TEST_CASE("separation keeps robots apart and without it Box2D reports contacts") {
+  for (const char* file : {"flocking_r1r2r3_5.yaml", "flocking_r1r2r3_10.yaml"}) {
+    CAPTURE(file);
+    const RunResult r = simulate(lab_world(file));
+    CHECK(r.collisions.episodes == 0);
+    CHECK(r.flocking->min_clearance > 0.0);
+    CHECK(r.flocking->cohesion_radius < 2.0);  // and the flock holds together
+  }
+  for (const char* file : {"flocking_r1r2_5.yaml", "flocking_r1r2_10.yaml"}) {
+    CAPTURE(file);
+    const RunResult r = simulate(lab_world(file));
+    CHECK(r.collisions.robot_robot > 0);
+    REQUIRE(r.box2d.has_value());
+    CHECK(r.box2d->begin_events > 0);
+    CHECK(r.box2d->agrees());
+    // the bodies stop each other: no overlap deeper than Box2D's slop
+    CHECK(r.collisions.closest_robot_robot.clearance > -0.01);
+  }
+}
+
+TEST_CASE("a flock tracking a circle runs round a circle of radius close to R") {
+  for (const char* file : {"flocking_circle_complete.yaml", "flocking_circle_radius.yaml"}) {
+    CAPTURE(file);
+    const World world = lab_world(file);
+    const RunResult r = simulate(world);
+    const FlockingOutcome& f = *r.flocking;
+    REQUIRE(f.steady_state_error.has_value());
+    REQUIRE(f.centroid_path_radius.has_value());
+    // past the transient only the first-order lag is left, and nothing beyond it
+    CHECK(*f.steady_state_error < 1e-6);
+    const double R = std::get<FlockingSpec>(world.controller).reference->radius;
+    CHECK(std::abs(*f.centroid_path_radius - R) < 0.05 * R);
+    CHECK(*f.centroid_path_radius == doctest::Approx(*f.predicted_path_radius).epsilon(1e-3));
+    CHECK(r.collisions.episodes == 0);
+  }
+}
+
+TEST_CASE("a smaller radius breaks the flock into more pieces") {
+  const World base = lab_world("flocking_radius.yaml");
+  const Sweep sweep = run_sweep(world_path("flocking_radius.yaml"), {}, *base.sweep);
+  REQUIRE(sweep.rows.size() == 3);
+  CHECK(sweep.rows.front().result.flocking->final_components > 1);
+  CHECK(sweep.rows.back().result.flocking->final_components == 1);
+  for (std::size_t k = 1; k < sweep.rows.size(); ++k)
+    CHECK(sweep.rows[k].result.flocking->final_components <= sweep.rows[k - 1].result.flocking->final_components);
+}
+
+TEST_CASE("the separation gain study spaces the flock wider as gamma grows") {
+  const World base = lab_world("flocking_separation_gains.yaml");
+  const Sweep sweep = run_sweep(world_path("flocking_separation_gains.yaml"), {}, *base.sweep);
+  for (std::size_t k = 1; k < sweep.rows.size(); ++k) {
+    CHECK(sweep.rows[k].result.flocking->min_separation > sweep.rows[k - 1].result.flocking->min_separation);
+    CHECK(sweep.rows[k].result.flocking->cohesion_radius > sweep.rows[k - 1].result.flocking->cohesion_radius);
+  }
+}
+
+TEST_CASE("the swarm worlds start without overlaps and run on the radius grid") {
+  for (auto [file, duration] : {std::pair{"flocking_swarm_1000.yaml", "1"}, {"flocking_swarm_10000.yaml", "0.1"}}) {
+    CAPTURE(file);
+    const World world = lab_world(file, {parse_override(std::string("time.duration=") + duration)});
+    const RunResult r = simulate(world);
+    CHECK(r.collisions.episodes == 0);
+    CHECK(norm(r.flocking->final_mean_velocity - mean_initial(world, true)) < 1e-4);  // Box2D's float
+  }
+}
+
+TEST_CASE("flocking worlds are refused for the wrong model or a bad reference") {
+  const std::string base = R"(name: f
+time: {dt: 0.01, duration: 1}
+robots:
+  - {model: double_integrator, radius: 0.1, count: 2, position: [[0, 0], [1, 0]]}
+network: {type: complete}
+)";
+  auto error = [&](const std::string& text) -> std::string {
+    try {
+      load_world_string(text, "f.yaml");
+    } catch (const WorldError& e) {
+      return e.what();
+    }
+    return "loaded";
+  };
+  CHECK(error(base + "controller: {type: flocking, reference: {type: circle, radius: 0, omega: 1}}\n")
+            .find("controller.reference.radius: must be > 0") != std::string::npos);
+  std::string single = base;
+  single.replace(single.find("double_integrator"), 17, "single_integrator");
+  CHECK(error(single + "controller: {type: flocking}\n").find("drives double_integrator robots") != std::string::npos);
+  CHECK(error(base + "controller: {type: flocking, gama: 1}\n").find("did you mean 'gamma'?") != std::string::npos);
+}
