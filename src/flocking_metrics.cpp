@@ -45,7 +45,9 @@ int components(const Network& net, std::size_t n, std::vector<std::uint32_t>& pa
   const Neighbors& nb = net.neighbors();
   for (std::uint32_t i = 0; i < n; ++i)
     for (std::uint32_t e = nb.begin[i]; e < nb.begin[i + 1]; ++e) {
-      const std::uint32_t a = find(parent, i), b = find(parent, nb.index[e]);
+      const std::uint32_t j = nb.index[e];
+      if (j < i) continue;  // hearing is mutual here: each edge once
+      const std::uint32_t a = find(parent, i), b = find(parent, j);
       if (a != b) parent[a] = b, --count;
     }
   return count;

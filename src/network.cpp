@@ -59,8 +59,16 @@ void Network::set_from_adjacency() {
 
 void Network::update(const State& s) {
   if (spec_.type != NetworkSpec::Type::radius) return;
-  // ρ-disc neighbours through the grid: count each robot's pairs, then fill the rows
-  const auto pairs = pairs_within(s.x, s.y, spec_.rho);
+  // ρ-disc neighbours through the grid, in the grid's order (no sorting: the rows are built by
+  // counting), then each robot's row filled from the pairs
+  grid_.build(s.x, s.y, spec_.rho);
+  const double rho2 = spec_.rho * spec_.rho;
+  pairs_.clear();
+  grid_.for_each_candidate_pair([&](std::uint32_t i, std::uint32_t j) {
+    const double dx = s.x[i] - s.x[j], dy = s.y[i] - s.y[j];
+    if (dx * dx + dy * dy < rho2) pairs_.emplace_back(i, j);
+  });
+  const auto& pairs = pairs_;
   std::vector<std::uint32_t>& begin = neighbors_.begin;
   begin.assign(robots_ + 1, 0);
   for (auto [i, j] : pairs) ++begin[i + 1], ++begin[j + 1];

@@ -15,7 +15,12 @@ std::int64_t cell_coordinate(double v, double cell) {
   return static_cast<std::int64_t>(std::clamp(c, -kCoordinateLimit, kCoordinateLimit));
 }
 
-std::uint64_t hash_cell(std::int64_t cx, std::int64_t cy) {
+// A dense array is used while it has at most this many cells per point.
+constexpr std::int64_t kDenseCellsPerPoint = 4;
+
+}  // namespace
+
+std::uint64_t spatial_grid_hash(std::int64_t cx, std::int64_t cy) {
   // splitmix64 finalizer over both coordinates
   std::uint64_t h = static_cast<std::uint64_t>(cx) * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint64_t>(cy);
   h ^= h >> 30;
@@ -26,31 +31,63 @@ std::uint64_t hash_cell(std::int64_t cx, std::int64_t cy) {
   return h;
 }
 
-}  // namespace
-
-std::int64_t SpatialGrid::find(std::int64_t cx, std::int64_t cy) const {
-  for (std::uint64_t slot = hash_cell(cx, cy) & mask_;; slot = (slot + 1) & mask_) {
-    const std::int32_t k = table_[slot];
-    if (k < 0) return -1;
-    const Cell& c = cells_[static_cast<std::size_t>(k)];
-    if (c.cx == cx && c.cy == cy) return k;
+void SpatialGrid::build(const std::vector<double>& x, const std::vector<double>& y, double cell) {
+  cell_ = cell;
+  const std::size_t n = x.size();
+  cell_of_.resize(n);
+  order_.resize(n);
+  if (n == 0) {
+    dense_ = true;
+    nx_ = ny_ = 0;
+    start_.assign(1, 0);
+    return;
+  }
+  const auto [xmin, xmax] = std::minmax_element(x.begin(), x.end());
+  const auto [ymin, ymax] = std::minmax_element(y.begin(), y.end());
+  const double span_x = (*xmax - *xmin) / cell, span_y = (*ymax - *ymin) / cell;
+  const double cells = (std::floor(span_x) + 1) * (std::floor(span_y) + 1);
+  if (std::isfinite(cells) && cells <= static_cast<double>(kDenseCellsPerPoint * static_cast<std::int64_t>(n) + 64)) {
+    x0_ = *xmin;
+    y0_ = *ymin;
+    nx_ = static_cast<std::int64_t>(span_x) + 1;
+    ny_ = static_cast<std::int64_t>(span_y) + 1;
+    build_dense(x, y);
+  } else {
+    build_hashed(x, y);
   }
 }
 
-void SpatialGrid::build(const std::vector<double>& x, const std::vector<double>& y, double cell) {
-  cell_ = cell;
+void SpatialGrid::build_dense(const std::vector<double>& x, const std::vector<double>& y) {
+  dense_ = true;
+  const std::size_t n = x.size();
+  const auto cells = static_cast<std::size_t>(nx_ * ny_);
+  start_.assign(cells + 1, 0);
+  const double inverse = 1.0 / cell_;
+  // counting sort of the points by cell
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto cx = std::min<std::int64_t>(nx_ - 1, static_cast<std::int64_t>((x[i] - x0_) * inverse));
+    const auto cy = std::min<std::int64_t>(ny_ - 1, static_cast<std::int64_t>((y[i] - y0_) * inverse));
+    cell_of_[i] = static_cast<std::int32_t>(cy * nx_ + cx);
+    ++start_[static_cast<std::size_t>(cell_of_[i]) + 1];
+  }
+  for (std::size_t k = 0; k < cells; ++k) start_[k + 1] += start_[k];
+  fill_.assign(start_.begin(), start_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) order_[fill_[static_cast<std::size_t>(cell_of_[i])]++] = static_cast<std::uint32_t>(i);
+}
+
+void SpatialGrid::build_hashed(const std::vector<double>& x, const std::vector<double>& y) {
+  dense_ = false;
   const std::size_t n = x.size();
   std::size_t capacity = 16;
   while (capacity < 2 * n) capacity *= 2;
   table_.assign(capacity, -1);
   mask_ = capacity - 1;
   cells_.clear();
-  cell_of_.resize(n);
 
   // assign each point its cell, creating cells in order of first appearance
   for (std::size_t i = 0; i < n; ++i) {
-    const std::int64_t cx = cell_coordinate(x[i], cell), cy = cell_coordinate(y[i], cell);
-    std::uint64_t slot = hash_cell(cx, cy) & mask_;
+    const std::int64_t cx = cell_coordinate(x[i], cell_), cy = cell_coordinate(y[i], cell_);
+    std::uint64_t slot = spatial_grid_hash(cx, cy) & mask_;
     while (true) {
       const std::int32_t k = table_[slot];
       if (k < 0) {
@@ -59,7 +96,8 @@ void SpatialGrid::build(const std::vector<double>& x, const std::vector<double>&
         cells_.push_back({cx, cy, 0, 0});
         break;
       }
-      if (cells_[static_cast<std::size_t>(k)].cx == cx && cells_[static_cast<std::size_t>(k)].cy == cy) {
+      const Cell& c = cells_[static_cast<std::size_t>(k)];
+      if (c.cx == cx && c.cy == cy) {
         cell_of_[i] = k;
         break;
       }
@@ -75,9 +113,7 @@ void SpatialGrid::build(const std::vector<double>& x, const std::vector<double>&
     c.begin = c.end = offset;
     offset += count;
   }
-  order_.resize(n);
-  for (std::size_t i = 0; i < n; ++i)
-    order_[cells_[static_cast<std::size_t>(cell_of_[i])].end++] = static_cast<std::uint32_t>(i);
+  for (std::size_t i = 0; i < n; ++i) order_[cells_[static_cast<std::size_t>(cell_of_[i])].end++] = static_cast<std::uint32_t>(i);
 }
 
 }  // namespace swarmbox

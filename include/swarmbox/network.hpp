@@ -41,6 +41,8 @@ class Network {
   NetworkSpec spec_;
   std::size_t robots_;
   Neighbors neighbors_;
+  SpatialGrid grid_;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs_;  // scratch
 };
 
 }  // namespace swarmbox
