@@ -74,11 +74,11 @@ void Network::update(const State& s) {
   for (auto [i, j] : pairs) ++begin[i + 1], ++begin[j + 1];
   for (std::size_t i = 0; i < robots_; ++i) begin[i + 1] += begin[i];
   neighbors_.index.resize(2 * pairs.size());
-  neighbors_.weight.assign(2 * pairs.size(), 1.0);
-  std::vector<std::uint32_t> fill(begin.begin(), begin.end() - 1);
+  neighbors_.weight.resize(2 * pairs.size(), 1.0);  // every weight is 1: only new slots need writing
+  fill_.assign(begin.begin(), begin.end() - 1);
   for (auto [i, j] : pairs) {
-    neighbors_.index[fill[i]++] = j;
-    neighbors_.index[fill[j]++] = i;
+    neighbors_.index[fill_[i]++] = j;
+    neighbors_.index[fill_[j]++] = i;
   }
 }
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "swarmbox/parallel.hpp"
 #include "swarmbox/potential.hpp"
 
 namespace swarmbox {
@@ -14,7 +15,9 @@ Vec2 circle_reference_velocity(const CircleReference& c, double t) {
 namespace {
 
 // s(p_i − p_j) = −∇U_rep(p_i − p_j): pushes i away from j
-Vec2 separation(const FlockingSpec& spec, Vec2 d) { return -repulsive_gradient(spec.separation, 1.0, d); }
+Vec2 separation(const FlockingSpec& spec, Vec2 d) {
+  return -repulsive_gradient(spec.separation, 1.0, d);
+}
 
 void complete_network(const FlockingSpec& spec, const State& s, Controls& u) {
   const std::size_t n = s.size();
@@ -37,32 +40,36 @@ void complete_network(const FlockingSpec& spec, const State& s, Controls& u) {
 }
 
 void listed_network(const FlockingSpec& spec, const State& s, const Neighbors& nb, Controls& u) {
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    double ax = 0, ay = 0;
-    const double xi = s.x[i], yi = s.y[i], vxi = s.vx[i], vyi = s.vy[i];
-    for (std::uint32_t e = nb.begin[i]; e < nb.begin[i + 1]; ++e) {
-      const std::uint32_t j = nb.index[e];
-      const double w = nb.weight[e];
-      const double dx = s.x[j] - xi, dy = s.y[j] - yi;
-      // α a_ij (v_j − v_i) + β a_ij (p_j − p_i)
-      ax += w * (spec.alpha * (s.vx[j] - vxi) + spec.beta * dx);
-      ay += w * (spec.alpha * (s.vy[j] - vyi) + spec.beta * dy);
-      if (spec.gamma != 0.0) {
-        const Vec2 f = separation(spec, {-dx, -dy});
-        ax += w * spec.gamma * f.x;
-        ay += w * spec.gamma * f.y;
+  parallel_for(s.size(), [&](std::size_t first, std::size_t last) {
+    for (std::size_t i = first; i < last; ++i) {
+      double ax = 0, ay = 0;
+      const double xi = s.x[i], yi = s.y[i], vxi = s.vx[i], vyi = s.vy[i];
+      for (std::uint32_t e = nb.begin[i]; e < nb.begin[i + 1]; ++e) {
+        const std::uint32_t j = nb.index[e];
+        const double w = nb.weight[e];
+        const double dx = s.x[j] - xi, dy = s.y[j] - yi;
+        // α a_ij (v_j − v_i) + β a_ij (p_j − p_i)
+        ax += w * (spec.alpha * (s.vx[j] - vxi) + spec.beta * dx);
+        ay += w * (spec.alpha * (s.vy[j] - vyi) + spec.beta * dy);
+        if (spec.gamma != 0.0) {
+          const Vec2 f = separation(spec, {-dx, -dy});
+          ax += w * spec.gamma * f.x;
+          ay += w * spec.gamma * f.y;
+        }
       }
+      u.ux[i] = ax;
+      u.uy[i] = ay;
     }
-    u.ux[i] = ax;
-    u.uy[i] = ay;
-  }
+  });
 }
 
 }  // namespace
 
 void flocking_controls(const FlockingSpec& spec, const State& s, const Network& net, Controls& u) {
-  if (net.complete()) complete_network(spec, s, u);
-  else listed_network(spec, s, net.neighbors(), u);
+  if (net.complete())
+    complete_network(spec, s, u);
+  else
+    listed_network(spec, s, net.neighbors(), u);
   if (!spec.reference) return;
   // k (v_ref(t) − v_i)
   const Vec2 ref = circle_reference_velocity(*spec.reference, s.time);
