@@ -22,4 +22,8 @@ cp "$out/path/disagreement.png" renders/gallery/consensus_path_disagreement.png
 cp "$out/sweep/sweep.png" renders/gallery/consensus_sweep.png
 run worlds/consensus_digraph_leader.yaml --out "$out/leader" --frames --fps 10 --no-plots --set time.duration=3
 cp "$out/leader/frames/frame_000010.png" renders/gallery/consensus_leader_frame.png
+run worlds/flocking_swarm_1000.yaml --out "$out/flock" --frames --fps 1 --no-plots --set time.duration=12 --size 960x540
+cp "$out/flock/frames/frame_000012.png" renders/gallery/flocking_swarm_frame.png
+run worlds/flocking_circle_complete.yaml --out "$out/circle"
+cp "$out/circle/trajectories.png" renders/gallery/flocking_circle_trajectories.png
 ls -l renders/gallery

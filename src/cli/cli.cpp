@@ -16,7 +16,9 @@ int run_cli(int argc, const char* const* argv) {
   run_app->add_option("--out", run.out, "output folder (default: renders/<world file stem>/)");
   run_app->add_option("--set", run.sets, "override a world key, e.g. --set controller.beta=20 (repeatable)")
       ->take_all();
-  run_app->add_option("--every", run.every, "record every K-th step in trajectory.csv (the last is always recorded)")
+  run_app->add_option("--every", run.every,
+                      "record every K-th step in trajectory.csv (the last is always recorded); default every step, "
+                      "thinned for swarms to stay under 10 million rows")
       ->check(CLI::PositiveNumber);
   run_app->add_flag("--quiet,-q", run.quiet, "no progress bar");
   run_app->add_flag("--fail-on-collision", run.fail_on_collision, "exit with status 3 when anything touched");

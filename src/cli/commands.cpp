@@ -93,8 +93,17 @@ int simulate_and_write(const World& world, const RunArgs& args) {
   OutputFolder folder(args.out.empty() ? default_output_folder(args.world) : fs::path(args.out));
   const fs::path csv_path = folder.path() / "trajectory.csv", summary_path = folder.path() / "summary.json";
 
+  // a swarm's every step would be gigabytes of text: unless --every says otherwise, thin it out
+  const auto robots = static_cast<std::int64_t>(world.robots.size());
+  std::int64_t every = args.every;
+  if (every == 0) {
+    every = std::max<std::int64_t>(1, (robots * (world.time.steps + 1) + kMaxCsvRows - 1) / kMaxCsvRows);
+    if (every > 1)
+      std::cerr << "note: trajectory.csv records every " << every << "th step (" << robots
+                << " robots); --every 1 records them all\n";
+  }
   AtomicFile csv(csv_path);
-  TrajectoryCsvWriter trajectory(csv, args.every, world.time.steps);
+  TrajectoryCsvWriter trajectory(csv, every, world.time.steps);
   Record record(world);
   std::optional<FrameRecord> frames;
   if (pictures.frames || pictures.video) frames.emplace(world, pictures.fps, pictures.speed);

@@ -11,7 +11,7 @@ struct RunArgs {
   std::string world;
   std::string out;  ///< empty: renders/<world file stem>/
   std::vector<std::string> sets;
-  std::int64_t every = 1;
+  std::int64_t every = 0;  ///< 0: every step, unless that passes kMaxCsvRows (then the smallest K that does not)
   bool quiet = false;
   bool fail_on_collision = false;
   bool plots = true;     ///< trajectories.png, positions.png, ...
@@ -21,6 +21,9 @@ struct RunArgs {
   double speed = 1.0;    ///< simulated seconds per video second
   std::string size = "1280x720";
 };
+
+/// Rows of trajectory.csv a run writes unless told otherwise with --every (about 1 GB of text).
+inline constexpr std::int64_t kMaxCsvRows = 10'000'000;
 
 struct CheckArgs {
   std::string world;
