@@ -30,13 +30,16 @@ World flock(std::int64_t n, const char* physics) {
   const std::string yaml = "name: bench\nseed: 1\ntime: {dt: 0.01, duration: 1000}\nphysics: " + std::string(physics) +
                            "\nrobots:\n  - model: double_integrator\n    radius: 0.1\n    count: " + std::to_string(n) +
                            "\n    position: {lattice: {min: [0, 0], max: [" + std::to_string(side) + ", " +
-                           std::to_string(side) + "], jitter: 0.6}}\n    velocity: {normal: {mean: [1, 0.3], std: 0.5}}\n"
+                           std::to_string(side) +
+                           "], jitter: 0.6}}\n    velocity: {normal: {mean: [1, 0.3], std: 0.5}}\n"
                            "network: {type: radius, rho: 1.7}\ncontroller: {type: flocking, alpha: 0.5, beta: 0.05, "
                            "gamma: 0.1, separation: {kind: power, n: 1}}\n";
   return load_world_string(yaml, "bench.yaml");
 }
 
-void robot_steps(benchmark::State& st, std::int64_t n) { st.SetItemsProcessed(st.iterations() * n); }
+void robot_steps(benchmark::State& st, std::int64_t n) {
+  st.SetItemsProcessed(st.iterations() * n);
+}
 
 // Box2D's first steps build its contact pairs for every body: keep them out of the timing.
 constexpr int kWarmUpSteps = 3;
@@ -144,8 +147,18 @@ void BM_AllPairsController(benchmark::State& st) {
 
 }  // namespace
 
-BENCHMARK_CAPTURE(BM_FullStep, euler, "euler")->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_FullStep, box2d, "box2d")->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_FullStep, euler, "euler")
+    ->Arg(1000)
+    ->Arg(10000)
+    ->Arg(100000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_FullStep, box2d, "box2d")
+    ->Arg(1000)
+    ->Arg(10000)
+    ->Arg(100000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK_CAPTURE(BM_StepPart, collisions, 0)->Arg(1000)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_StepPart, metrics, 1)->Arg(1000)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_StepPart, euler_backend, 2)->Arg(1000)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -55,8 +55,8 @@ void BM_Pictures(benchmark::State& st, bool video, bool frames) {
     write_pictures(swarm_world(), run.record, &run.frames, run.result, o, dir);
   }
   fs::remove_all(dir);
-  st.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(run.frames.frames()) * static_cast<double>(st.iterations()),
-                                                   benchmark::Counter::kIsRate);
+  st.counters["frames_per_s"] = benchmark::Counter(
+      static_cast<double>(run.frames.frames()) * static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
 }
 
 // Drawing and rasterizing alone, nothing encoded.

@@ -42,8 +42,9 @@ ConsensusTracker::ConsensusTracker(const World& world, const ConsensusSpec& spec
   for (std::size_t i = 0; i < s0.size(); ++i) p[i] = s0.position(i);
   outcome_.predicted = predict_consensus(outcome_.graph, p, spec.gain, world.time.dt);
   if (spec.repulsion.beta > 0.0)
-    outcome_.predicted.explanation += "; with repulsion the robots gather around that point at a spacing set by beta, "
-                                      "without meeting";
+    outcome_.predicted.explanation +=
+        "; with repulsion the robots gather around that point at a spacing set by beta, "
+        "without meeting";
   outcome_.initial_centroid = centroid(s0, everyone(s0.size()));
   outcome_.initial_disagreement = disagreement(s0, outcome_.predicted.groups);
 }

@@ -76,8 +76,8 @@ FlockingTracker::FlockingTracker(const World& world, const FlockingSpec& spec)
     // the path of p̄ under p̄(k+1) = p̄ + dt v̄ with v̄ = H v_ref: radius dt |H| Rω / |e^{iωdt} − 1|
     const CircleReference& c = *spec.reference;
     const double dt = world.time.dt;
-    outcome_.predicted_path_radius =
-        dt * std::abs(lag(c, dt)) * c.radius * std::abs(c.omega) / std::abs(std::exp(std::complex<double>(0, c.omega * dt)) - 1.0);
+    outcome_.predicted_path_radius = dt * std::abs(lag(c, dt)) * c.radius * std::abs(c.omega) /
+                                     std::abs(std::exp(std::complex<double>(0, c.omega * dt)) - 1.0);
   }
 }
 

@@ -29,8 +29,7 @@ void Record::observe(const State& s, const Controls& u) {
   }
 }
 
-FrameRecord::FrameRecord(const World& world, double fps, double speed)
-    : world_(world), robots_(world.robots.size()) {
+FrameRecord::FrameRecord(const World& world, double fps, double speed) : world_(world), robots_(world.robots.size()) {
   // frame j shows t_j = j · speed / fps, for every t_j within the run
   const double frame_dt = speed / fps;
   const auto count = static_cast<std::int64_t>(std::floor(world.time.duration / frame_dt + 1e-9)) + 1;

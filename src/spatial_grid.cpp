@@ -72,7 +72,8 @@ void SpatialGrid::build_dense(const std::vector<double>& x, const std::vector<do
   }
   for (std::size_t k = 0; k < cells; ++k) start_[k + 1] += start_[k];
   fill_.assign(start_.begin(), start_.end() - 1);
-  for (std::size_t i = 0; i < n; ++i) order_[fill_[static_cast<std::size_t>(cell_of_[i])]++] = static_cast<std::uint32_t>(i);
+  for (std::size_t i = 0; i < n; ++i)
+    order_[fill_[static_cast<std::size_t>(cell_of_[i])]++] = static_cast<std::uint32_t>(i);
 }
 
 void SpatialGrid::build_hashed(const std::vector<double>& x, const std::vector<double>& y) {
@@ -113,7 +114,8 @@ void SpatialGrid::build_hashed(const std::vector<double>& x, const std::vector<d
     c.begin = c.end = offset;
     offset += count;
   }
-  for (std::size_t i = 0; i < n; ++i) order_[cells_[static_cast<std::size_t>(cell_of_[i])].end++] = static_cast<std::uint32_t>(i);
+  for (std::size_t i = 0; i < n; ++i)
+    order_[cells_[static_cast<std::size_t>(cell_of_[i])].end++] = static_cast<std::uint32_t>(i);
 }
 
 }  // namespace swarmbox

@@ -117,7 +117,8 @@ GraphAnalysis analyze_graph(const Eigen::MatrixXd& a, bool directed) {
     for (Eigen::Index k = 0; k < solver.eigenvalues().size(); ++k) g.eigenvalues.push_back(solver.eigenvalues()[k]);
   } else {
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(g.laplacian, Eigen::EigenvaluesOnly);
-    for (Eigen::Index k = 0; k < solver.eigenvalues().size(); ++k) g.eigenvalues.emplace_back(solver.eigenvalues()[k], 0.0);
+    for (Eigen::Index k = 0; k < solver.eigenvalues().size(); ++k)
+      g.eigenvalues.emplace_back(solver.eigenvalues()[k], 0.0);
   }
   // tidy rounding: exact zeros, and real values where they are. A defective (repeated) eigenvalue
   // comes out of the solver with an error near ε^(1/m), about 1e-8 for m = 2 or 3: imaginary parts
@@ -127,9 +128,8 @@ GraphAnalysis analyze_graph(const Eigen::MatrixXd& a, bool directed) {
     if (std::abs(l.real()) < zero) l.real(0.0);
     if (std::abs(l.imag()) < 1e3 * zero) l.imag(0.0);
   }
-  std::sort(g.eigenvalues.begin(), g.eigenvalues.end(), [](auto x, auto y) {
-    return x.real() != y.real() ? x.real() < y.real() : x.imag() < y.imag();
-  });
+  std::sort(g.eigenvalues.begin(), g.eigenvalues.end(),
+            [](auto x, auto y) { return x.real() != y.real() ? x.real() < y.real() : x.imag() < y.imag(); });
   g.algebraic_connectivity = g.n > 1 ? g.eigenvalues[1].real() : 0.0;
 
   if (directed) {
@@ -165,8 +165,10 @@ ConsensusPrediction predict_consensus(const GraphAnalysis& g, const std::vector<
     std::vector<int> all(g.n);
     for (std::size_t i = 0; i < g.n; ++i) all[i] = static_cast<int>(i);
     c.groups = {all};
-    if (g.directed) why << "a rooted spanning tree exists: all meet at the initial positions weighted by the left null vector of L";
-    else why << "connected: all meet at the mean of the initial positions";
+    if (g.directed)
+      why << "a rooted spanning tree exists: all meet at the initial positions weighted by the left null vector of L";
+    else
+      why << "connected: all meet at the mean of the initial positions";
   } else if (!g.directed) {
     c.kind = ConsensusPrediction::Kind::per_component;
     c.groups = g.components;
@@ -199,7 +201,9 @@ ConsensusPrediction predict_consensus(const GraphAnalysis& g, const std::vector<
     }
   int repeats = 0;
   for (const auto& l : g.eigenvalues)
-    if ((l.real() != 0.0 || l.imag() != 0.0) && std::abs(l - slowest_value) < 1e-6 * std::max(1.0, std::abs(slowest_value))) ++repeats;
+    if ((l.real() != 0.0 || l.imag() != 0.0) &&
+        std::abs(l - slowest_value) < 1e-6 * std::max(1.0, std::abs(slowest_value)))
+      ++repeats;
   if (g.directed && repeats > 1 && std::isfinite(slowest) && c.kind != ConsensusPrediction::Kind::none)
     c.explanation += "; the slowest eigenvalue is repeated " + std::to_string(repeats) +
                      " times, so the decay may carry a polynomial factor (a Jordan block) and a rate measured over a "

@@ -63,7 +63,8 @@ TEST_CASE("run writes trajectory.csv and summary.json with the documented layout
   const Outcome o = swarmbox_cli({"run", world_path("unicycle_point_obstacle.yaml"), "--out", dir / "out", "--quiet"});
   REQUIRE(o.status == cli::kOk);
   CHECK(listing(dir.path() / "out") == std::vector<std::string>{"field.png", "positions.png", "summary.json",
-                                                               "trajectories.png", "trajectory.csv", "velocities.png"});
+                                                                "trajectories.png", "trajectory.csv",
+                                                                "velocities.png"});
   const std::string csv = read_text(dir.path() / "out" / "trajectory.csv");
   CHECK(csv.rfind(std::string(kTrajectoryHeader) + "\n0,0,0,2,1,0.7853981633974483,1,", 0) == 0);
   CHECK(count_lines(csv) == 1 + 3001);  // header, steps 0..3000
@@ -103,8 +104,8 @@ TEST_CASE("--set changes the run the same way editing the file would") {
 
 TEST_CASE("--fail-on-collision exits with status 3 when anything touched and 0 otherwise") {
   ScratchFolder dir("fail");
-  const Outcome hit = swarmbox_cli(
-      {"run", world_path("collision_no_repulsion.yaml"), "--out", dir / "hit", "-q", "--fail-on-collision", "--no-plots"});
+  const Outcome hit = swarmbox_cli({"run", world_path("collision_no_repulsion.yaml"), "--out", dir / "hit", "-q",
+                                    "--fail-on-collision", "--no-plots"});
   CHECK(hit.status == cli::kCollided);
   CHECK(hit.err.find("robot 0 and obstacle 0") != std::string::npos);
   // the outputs of a finished run are still written
@@ -128,7 +129,8 @@ TEST_CASE("a malformed world exits with status 2 and writes nothing") {
   CHECK(swarmbox_cli({"check", world_path("unicycle_two_obstacles.yaml")}).status == cli::kOk);
   CHECK(swarmbox_cli({"run"}).status == cli::kBadInput);  // usage error
   // a picture size the video cannot take is bad input too, found before anything is written
-  const Outcome odd = swarmbox_cli({"run", world_path("unicycle_two_obstacles.yaml"), "--out", dir / "odd", "--size", "1281x720"});
+  const Outcome odd =
+      swarmbox_cli({"run", world_path("unicycle_two_obstacles.yaml"), "--out", dir / "odd", "--size", "1281x720"});
   CHECK(odd.status == cli::kBadInput);
   CHECK(odd.err.find("even") != std::string::npos);
   CHECK_FALSE(fs::exists(dir.path() / "odd"));
@@ -164,9 +166,9 @@ TEST_CASE("the same world and seed give byte-identical outputs") {
 
 TEST_CASE("--video and --frames write a video and a folder of frames") {
   ScratchFolder dir("pictures");
-  const Outcome o = swarmbox_cli({"run", world_path("unicycle_point_obstacle.yaml"), "--out", dir / "o", "-q", "--no-plots",
-                                  "--video", "--frames", "--fps", "10", "--speed", "3", "--size", "320x240",
-                                  "--set", "time.duration=6"});
+  const Outcome o = swarmbox_cli({"run", world_path("unicycle_point_obstacle.yaml"), "--out", dir / "o", "-q",
+                                  "--no-plots", "--video", "--frames", "--fps", "10", "--speed", "3", "--size",
+                                  "320x240", "--set", "time.duration=6"});
   REQUIRE(o.status == cli::kOk);
   // 6 s at 3 s per video second and 10 frames/s: frames at t = 0, 0.3, ..., 6
   CHECK(o.out.find("wrote 21 frames") != std::string::npos);

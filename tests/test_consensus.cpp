@@ -16,19 +16,18 @@ using namespace swarmbox::testing;
 namespace {
 
 const std::vector<std::string> kConnectedUndirected = {"consensus_graph_complete.yaml", "consensus_graph_cycle.yaml",
-                                                       "consensus_graph_path.yaml", "consensus_graph_star.yaml",
-                                                       "consensus_all_to_all_5.yaml", "consensus_all_to_all_50.yaml",
+                                                       "consensus_graph_path.yaml",     "consensus_graph_star.yaml",
+                                                       "consensus_all_to_all_5.yaml",   "consensus_all_to_all_50.yaml",
                                                        "consensus_all_to_all_100.yaml"};
 
 GraphAnalysis named(const std::string& name, std::size_t n, bool directed = false) {
-  NetworkSpec spec;
-  spec.type = NetworkSpec::Type::graph;
-  spec.directed = directed;
-  World w = lab_world("consensus_graph_complete.yaml");
-  const std::string yaml = "name: g\ntime: {dt: 0.01, duration: 1}\nphysics: euler\nrobots:\n  - {model: single_integrator, "
-                           "radius: 0, count: " + std::to_string(n) + ", position: {uniform: {min: [0, 0], max: [1, 1]}}}\n"
-                           "network: {type: graph, directed: " + (directed ? "true" : "false") + ", named: " + name +
-                           "}\ncontroller: {type: consensus}\n";
+  const std::string yaml =
+      "name: g\ntime: {dt: 0.01, duration: 1}\nphysics: euler\nrobots:\n  - {model: single_integrator, "
+      "radius: 0, count: " +
+      std::to_string(n) +
+      ", position: {uniform: {min: [0, 0], max: [1, 1]}}}\n"
+      "network: {type: graph, directed: " +
+      (directed ? "true" : "false") + ", named: " + name + "}\ncontroller: {type: consensus}\n";
   const World world = load_world_string(yaml, "g.yaml");
   return analyze_graph(adjacency_matrix(*world.network, initial_state(world)), directed);
 }
@@ -46,9 +45,10 @@ TEST_CASE("algebraic connectivity of the lab graphs matches theory") {
   CHECK(named("cycle", 4).algebraic_connectivity == doctest::Approx(2.0));
   CHECK(named("path", 4).algebraic_connectivity == doctest::Approx(2.0 - std::sqrt(2.0)));
   CHECK(named("star", 4).algebraic_connectivity == doctest::Approx(1.0));
-  const GraphAnalysis pairs = analyze_graph(
-      adjacency_matrix(*lab_world("consensus_graph_two_pairs.yaml").network, initial_state(lab_world("consensus_graph_two_pairs.yaml"))),
-      false);
+  const GraphAnalysis pairs =
+      analyze_graph(adjacency_matrix(*lab_world("consensus_graph_two_pairs.yaml").network,
+                                     initial_state(lab_world("consensus_graph_two_pairs.yaml"))),
+                    false);
   CHECK(pairs.algebraic_connectivity == doctest::Approx(0.0));
   REQUIRE(pairs.components.size() == 2);
   CHECK(pairs.components[0] == std::vector<int>{0, 1});
@@ -136,7 +136,8 @@ controller: {type: consensus}
   CHECK((g.consensus_weights->transpose() * g.laplacian).cwiseAbs().maxCoeff() < 1e-12);
   CHECK(g.consensus_weights->sum() == doctest::Approx(1.0));
   Vec2 expected;
-  for (std::size_t i = 0; i < 4; ++i) expected += (*g.consensus_weights)[static_cast<Eigen::Index>(i)] * cycle.robots[i].init.position;
+  for (std::size_t i = 0; i < 4; ++i)
+    expected += (*g.consensus_weights)[static_cast<Eigen::Index>(i)] * cycle.robots[i].init.position;
   CHECK(norm(rc.consensus->final_centroid - expected) < 1e-8);
   CHECK(rc.consensus->point_error < 1e-8);
 }
@@ -169,7 +170,8 @@ TEST_CASE("the sum form and the Laplacian form give identical trajectories") {
 TEST_CASE("repulsion keeps the robots apart while the group stays together") {
   for (const char* physics : {"euler", "box2d"}) {
     CAPTURE(physics);
-    const World world = lab_world("consensus_all_to_all_5_repulsion.yaml", {parse_override(std::string("physics=") + physics)});
+    const World world =
+        lab_world("consensus_all_to_all_5_repulsion.yaml", {parse_override(std::string("physics=") + physics)});
     const RunResult r = simulate(world);
     CHECK(r.collisions.episodes == 0);
     CHECK(r.collisions.closest_robot_robot.clearance > 0.0);
@@ -227,15 +229,21 @@ controller: {type: consensus}
     }
     return "loaded";
   };
-  CHECK(error("network: {type: graph, edges: [[0, 3]]}\n").find("bad.yaml:7:36: network.edges[0][1]: robot 3 does not exist") == 0);
+  CHECK(error("network: {type: graph, edges: [[0, 3]]}\n")
+            .find("bad.yaml:7:36: network.edges[0][1]: robot 3 does not exist") == 0);
   CHECK(error("network: {type: graph, edges: [[1, 1]]}\n").find("self-loop") != std::string::npos);
-  CHECK(error("network: {type: graph, adjacency: [[0, 1], [1, 0]]}\n").find("must be a 3×3 matrix") != std::string::npos);
-  CHECK(error("network: {type: graph, adjacency: [[0, 1, 0], [1, 0], [0, 0, 0]]}\n").find("network.adjacency[1]: must have 3 entries") !=
+  CHECK(error("network: {type: graph, adjacency: [[0, 1], [1, 0]]}\n").find("must be a 3×3 matrix") !=
         std::string::npos);
-  CHECK(error("network: {type: graph, edges: [[0, 1]], weights: [-2]}\n").find("network.weights[0]: must be ≥ 0") != std::string::npos);
-  CHECK(error("network: {type: graph, adjacency: [[0, -1, 0], [-1, 0, 0], [0, 0, 0]]}\n").find("must be ≥ 0") != std::string::npos);
-  CHECK(error("network: {type: graph, adjacency: [[1, 0, 0], [0, 0, 0], [0, 0, 0]]}\n").find("self-loop") != std::string::npos);
-  CHECK(error("network: {type: graph, adjacency: [[0, 1, 0], [0, 0, 0], [0, 0, 0]]}\n").find("symmetric") != std::string::npos);
+  CHECK(error("network: {type: graph, adjacency: [[0, 1, 0], [1, 0], [0, 0, 0]]}\n")
+            .find("network.adjacency[1]: must have 3 entries") != std::string::npos);
+  CHECK(error("network: {type: graph, edges: [[0, 1]], weights: [-2]}\n").find("network.weights[0]: must be ≥ 0") !=
+        std::string::npos);
+  CHECK(error("network: {type: graph, adjacency: [[0, -1, 0], [-1, 0, 0], [0, 0, 0]]}\n").find("must be ≥ 0") !=
+        std::string::npos);
+  CHECK(error("network: {type: graph, adjacency: [[1, 0, 0], [0, 0, 0], [0, 0, 0]]}\n").find("self-loop") !=
+        std::string::npos);
+  CHECK(error("network: {type: graph, adjacency: [[0, 1, 0], [0, 0, 0], [0, 0, 0]]}\n").find("symmetric") !=
+        std::string::npos);
   CHECK(error("network: {type: radius, rho: 0}\n").find("network.rho: must be > 0") != std::string::npos);
   CHECK(error("network: {type: graph, named: cycle, edges: [[0, 1]]}\n").find("exactly one of") != std::string::npos);
   CHECK(error("").find("needs a network") != std::string::npos);

@@ -12,7 +12,9 @@ using namespace swarmbox::testing;
 
 namespace {
 
-Override euler() { return parse_override("physics=euler"); }
+Override euler() {
+  return parse_override("physics=euler");
+}
 
 Vec2 mean_initial(const World& w, bool velocity) {
   Vec2 m;
@@ -23,7 +25,8 @@ Vec2 mean_initial(const World& w, bool velocity) {
 }  // namespace
 
 TEST_CASE("alignment on a connected undirected network ends at the mean initial velocity") {
-  for (const char* file : {"flocking_r1_5.yaml", "flocking_r1_10.yaml", "flocking_r1r2r3_10.yaml", "flocking_radius.yaml"}) {
+  for (const char* file :
+       {"flocking_r1_5.yaml", "flocking_r1_10.yaml", "flocking_r1r2r3_10.yaml", "flocking_radius.yaml"}) {
     CAPTURE(file);
     const World world = lab_world(file, {euler()});
     const RunResult r = simulate(world);

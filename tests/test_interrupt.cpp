@@ -27,7 +27,8 @@ controller: {type: potential_field, goal: [6, 6], beta: 0}
   const pid_t child = fork();
   REQUIRE(child >= 0);
   if (child == 0) {
-    execl(SWARMBOX_BINARY, "swarmbox", "run", world.c_str(), "--out", out.c_str(), "--quiet", static_cast<char*>(nullptr));
+    execl(SWARMBOX_BINARY, "swarmbox", "run", world.c_str(), "--out", out.c_str(), "--quiet",
+          static_cast<char*>(nullptr));
     _exit(127);
   }
   // wait until the run is writing its temporary trajectory file

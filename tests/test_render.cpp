@@ -16,7 +16,9 @@ using namespace swarmbox::testing;
 
 namespace {
 
-int color_distance(Color a, Color b) { return std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b); }
+int color_distance(Color a, Color b) {
+  return std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b);
+}
 
 // A robot at (7.5, 5) with radius 0.5 and an obstacle at (2.5, 2.5) with radius 1, in a 10 m square view.
 const char* kPixelWorld = R"(name: pixels

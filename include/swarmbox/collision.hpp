@@ -72,9 +72,9 @@ class CollisionMonitor {
   const World& world_;
   double max_radius_ = 0.0;
   CollisionReport report_;
-  std::unordered_map<std::uint64_t, std::size_t> pair_index_;  // key → report_.pairs
-  std::vector<StepContact> step_contacts_;                     // found at this step
-  std::vector<std::uint64_t> touching_, touching_before_;      // sorted keys at this / last step
+  std::unordered_map<std::uint64_t, std::size_t> pair_index_;      // key → report_.pairs
+  std::vector<StepContact> step_contacts_;                         // found at this step
+  std::vector<std::uint64_t> touching_, touching_before_;          // sorted keys at this / last step
   double step_closest_ = std::numeric_limits<double>::infinity();  // robot–robot, last step: the next guess
   SpatialGrid grid_;
 };

@@ -11,10 +11,10 @@
 namespace swarmbox {
 
 struct ConsensusOutcome {
-  GraphAnalysis graph;            ///< of the network at t = 0
-  ConsensusPrediction predicted;  ///< from that graph and the initial positions
-  std::vector<Vec2> final_points; ///< the centroid of each predicted group at the end
-  double point_error = 0.0;       ///< max distance between a predicted point and its group's final centroid [m]
+  GraphAnalysis graph;             ///< of the network at t = 0
+  ConsensusPrediction predicted;   ///< from that graph and the initial positions
+  std::vector<Vec2> final_points;  ///< the centroid of each predicted group at the end
+  double point_error = 0.0;        ///< max distance between a predicted point and its group's final centroid [m]
   Vec2 initial_centroid, final_centroid;
   /// max_i ‖p_i − centroid of i's group‖ [m]
   double initial_disagreement = 0.0, final_disagreement = 0.0;

@@ -25,12 +25,12 @@ struct FlockingOutcome {
   int final_components = 1;            ///< of the network at the end
   int max_components = 1;              ///< the most pieces it was ever in
   // reference tracking, when there is one
-  std::optional<double> tracking_error;        ///< ‖v̄ − v_ref‖ at the end [m/s]
+  std::optional<double> tracking_error;  ///< ‖v̄ − v_ref‖ at the end [m/s]
   /// ‖v̄ − H v_ref‖ at the end, H ≈ k/(k + iω) (its exact discrete form): the error left once the
   /// first-order lag of the mean velocity (every other term cancels in the sum) is accounted for [m/s]
   std::optional<double> steady_state_error;
-  std::optional<double> centroid_path_radius;  ///< mean radius of the centroid's path over its last turn [m]
-  std::optional<double> predicted_path_radius; ///< ≈ R·k/√(k² + ω²), from that lag (discrete form) [m]
+  std::optional<double> centroid_path_radius;   ///< mean radius of the centroid's path over its last turn [m]
+  std::optional<double> predicted_path_radius;  ///< ≈ R·k/√(k² + ω²), from that lag (discrete form) [m]
   // time series, decimated, for the figures
   std::vector<double> times, velocity_disagreement, components, separation;
 };
@@ -48,7 +48,7 @@ class FlockingTracker {
   FlockingOutcome outcome_;
   std::int64_t stride_;
   double max_radius_ = 0.0;
-  std::vector<Vec2> centroid_path_;  // the centroid at every step of the last reference period
+  std::vector<Vec2> centroid_path_;    // the centroid at every step of the last reference period
   std::vector<std::uint32_t> parent_;  // union–find scratch
 };
 

@@ -43,7 +43,7 @@ class Network {
   Neighbors neighbors_;
   SpatialGrid grid_;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs_;  // scratch
-  std::vector<std::uint32_t> fill_;                              // scratch
+  std::vector<std::uint32_t> fill_;                             // scratch
 };
 
 }  // namespace swarmbox

@@ -37,9 +37,9 @@ class SpatialGrid {
   std::int64_t nx_ = 0, ny_ = 0;
   double x0_ = 0.0, y0_ = 0.0;
   std::vector<std::uint32_t> start_;
-  std::vector<Cell> cells_;            // hashed mode: in order of first appearance (deterministic)
-  std::vector<std::uint32_t> order_;   // point indices grouped by cell
-  std::vector<std::int32_t> table_;    // hashed mode: open-addressing hash, cell index or −1
+  std::vector<Cell> cells_;           // hashed mode: in order of first appearance (deterministic)
+  std::vector<std::uint32_t> order_;  // point indices grouped by cell
+  std::vector<std::int32_t> table_;   // hashed mode: open-addressing hash, cell index or −1
   std::uint64_t mask_ = 0;
   std::vector<std::int32_t> cell_of_;  // scratch: cell index of each point
   std::vector<std::uint32_t> fill_;    // scratch: dense counting sort

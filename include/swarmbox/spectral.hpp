@@ -14,8 +14,8 @@ namespace swarmbox {
 struct GraphAnalysis {
   std::size_t n = 0;
   bool directed = false;
-  Eigen::MatrixXd adjacency, degree, laplacian;  ///< A; D = diag(Σ_j a_ij); L = D − A
-  std::vector<std::complex<double>> eigenvalues; ///< of L, by real part, then imaginary part
+  Eigen::MatrixXd adjacency, degree, laplacian;   ///< A; D = diag(Σ_j a_ij); L = D − A
+  std::vector<std::complex<double>> eigenvalues;  ///< of L, by real part, then imaginary part
   /// λ₂: the second-smallest real part of L's eigenvalues (0 for N = 1)
   double algebraic_connectivity = 0.0;
   /// undirected: connected components; directed: strongly connected components. Each sorted,
@@ -39,8 +39,8 @@ struct ConsensusPrediction {
     none,           ///< a digraph without a rooted spanning tree: no consensus
   };
   Kind kind = Kind::none;
-  std::vector<Vec2> points;               ///< one, or one per component
-  std::vector<std::vector<int>> groups;   ///< the robots meeting at each point
+  std::vector<Vec2> points;              ///< one, or one per component
+  std::vector<std::vector<int>> groups;  ///< the robots meeting at each point
   /// the slowest decay rate of the continuous protocol, k · min Re λ over the non-zero eigenvalues [1/s]
   double rate_continuous = 0.0;
   /// the discrete protocol's per-step factor, max |1 − dt·k·λ| over the non-zero eigenvalues

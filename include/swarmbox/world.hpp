@@ -114,9 +114,9 @@ struct CircleReference {
 /// u_i = α Σ_j a_ij (v_j − v_i) + β Σ_j a_ij (p_j − p_i) + γ Σ_j a_ij s(p_i − p_j) + k (v_ref − v_i),
 /// with s = −∇U_rep, the repulsive family of navigation. A gain of 0 switches its term off.
 struct FlockingSpec {
-  double alpha = 1.0;  ///< R1 alignment gain [1/s]
-  double beta = 0.0;   ///< R2 cohesion gain [1/s²]
-  double gamma = 0.0;  ///< R3 separation gain
+  double alpha = 1.0;        ///< R1 alignment gain [1/s]
+  double beta = 0.0;         ///< R2 cohesion gain [1/s²]
+  double gamma = 0.0;        ///< R3 separation gain
   RepulsiveSpec separation;  ///< s's potential (power n, or khatib with an influence distance)
   std::optional<CircleReference> reference;
   /// "aligned" when every velocity is within this of the mean velocity [m/s]
@@ -163,8 +163,8 @@ struct World {
   std::vector<Robot> robots;
   ControllerSpec controller;
   std::optional<NetworkSpec> network;  ///< unset: robots sense no one
-  std::optional<ViewSpec> view;  ///< unset: pictures fit everything the run visits
-  std::optional<SweepSpec> sweep;  ///< only `swarmbox sweep` reads it
+  std::optional<ViewSpec> view;        ///< unset: pictures fit everything the run visits
+  std::optional<SweepSpec> sweep;      ///< only `swarmbox sweep` reads it
 };
 
 const char* to_string(Model model);

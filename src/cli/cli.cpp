@@ -16,9 +16,10 @@ int run_cli(int argc, const char* const* argv) {
   run_app->add_option("--out", run.out, "output folder (default: renders/<world file stem>/)");
   run_app->add_option("--set", run.sets, "override a world key, e.g. --set controller.beta=20 (repeatable)")
       ->take_all();
-  run_app->add_option("--every", run.every,
-                      "record every K-th step in trajectory.csv (the last is always recorded); default every step, "
-                      "thinned for swarms to stay under 10 million rows")
+  run_app
+      ->add_option("--every", run.every,
+                   "record every K-th step in trajectory.csv (the last is always recorded); default every step, "
+                   "thinned for swarms to stay under 10 million rows")
       ->check(CLI::PositiveNumber);
   run_app->add_flag("--quiet,-q", run.quiet, "no progress bar");
   run_app->add_flag("--fail-on-collision", run.fail_on_collision, "exit with status 3 when anything touched");
@@ -35,13 +36,15 @@ int run_cli(int argc, const char* const* argv) {
   check_app->add_option("--set", check.sets, "override a world key (repeatable)")->take_all();
 
   GraphArgs graph;
-  CLI::App* graph_app = app.add_subcommand("graph", "analyze the world's communication graph (Laplacian, spectrum, consensus)");
+  CLI::App* graph_app =
+      app.add_subcommand("graph", "analyze the world's communication graph (Laplacian, spectrum, consensus)");
   graph_app->add_option("world", graph.world, "world file (YAML)")->required();
   graph_app->add_option("--set", graph.sets, "override a world key (repeatable)")->take_all();
   graph_app->add_flag("--json", graph.json, "print JSON (the summary's graph and prediction blocks)");
 
   SweepArgs sweep;
-  CLI::App* sweep_app = app.add_subcommand("sweep", "run a world once per value of one key; write sweep.csv and sweep.png");
+  CLI::App* sweep_app =
+      app.add_subcommand("sweep", "run a world once per value of one key; write sweep.csv and sweep.png");
   sweep_app->add_option("world", sweep.world, "world file (YAML)")->required();
   sweep_app->add_option("--vary", sweep.vary, "KEY=V1,V2,... (default: the world's sweep key)");
   sweep_app->add_option("--set", sweep.sets, "override a world key in every run (repeatable)")->take_all();

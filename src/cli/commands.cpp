@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
-#include <sstream>
 #include <optional>
+#include <sstream>
 #include <tuple>
 
 #include "cli.hpp"
@@ -15,9 +15,9 @@
 #include "swarmbox/io/summary_json.hpp"
 #include "swarmbox/io/trajectory_csv.hpp"
 #include "swarmbox/io/world_loader.hpp"
+#include "swarmbox/network.hpp"
 #include "swarmbox/record.hpp"
 #include "swarmbox/render/pictures.hpp"
-#include "swarmbox/network.hpp"
 #include "swarmbox/simulation.hpp"
 #include "swarmbox/spectral.hpp"
 
@@ -118,7 +118,8 @@ int simulate_and_write(const World& world, const RunArgs& args) {
     options.cancel = &g_interrupted;
     result = simulate(world, options);
   }
-  const PicturesWritten drawn = write_pictures(world, record, frames ? &*frames : nullptr, result, pictures, folder.path());
+  const PicturesWritten drawn =
+      write_pictures(world, record, frames ? &*frames : nullptr, result, pictures, folder.path());
   trajectory.flush();
   csv.commit();
   write_file_atomically(summary_path, summary_json(world, result).dump(2) + "\n");
@@ -127,7 +128,8 @@ int simulate_and_write(const World& world, const RunArgs& args) {
   std::cout << "wrote " << csv_path.string() << "\n"
             << "wrote " << summary_path.string() << "\n";
   for (const fs::path& f : drawn.figures) std::cout << "wrote " << f.string() << "\n";
-  if (drawn.frames) std::cout << "wrote " << drawn.frames << " frames in " << (folder.path() / "frames").string() << "\n";
+  if (drawn.frames)
+    std::cout << "wrote " << drawn.frames << " frames in " << (folder.path() / "frames").string() << "\n";
   if (!drawn.video.empty()) std::cout << "wrote " << drawn.video.string() << " (" << drawn.encoder << ")\n";
   std::cout << collision_verdict(world, result) << "\n";
   if (result.box2d && !result.box2d->agrees())
@@ -211,7 +213,8 @@ int graph_command(const GraphArgs& args) {
       ConsensusOutcome o;
       o.graph = g;
       o.predicted = c;
-      std::cout << Json{{"graph", graph_json(g)}, {"consensus", {{"predicted", consensus_json(o, world.time.dt)["predicted"]}}}}.dump(2)
+      std::cout << Json{{"graph", graph_json(g)}, {"consensus", {{"predicted", consensus_json(o)["predicted"]}}}}.dump(
+                       2)
                 << "\n";
       return static_cast<int>(kOk);
     }
@@ -232,9 +235,11 @@ int graph_command(const GraphArgs& args) {
     if (g.eigenvalues.size() > 12) std::cout << " ... (" << g.eigenvalues.size() << " in all)";
     std::cout << "\nalgebraic connectivity (lambda2): " << g.algebraic_connectivity << "\n"
               << (g.directed ? "strongly connected components: " : "components: ") << g.components.size();
-    if (g.components.size() <= 12) for (const auto& comp : g.components) std::cout << " " << list(comp);
+    if (g.components.size() <= 12)
+      for (const auto& comp : g.components) std::cout << " " << list(comp);
     std::cout << "\n";
-    if (g.directed) std::cout << "rooted spanning tree: " << (g.spanning_tree ? "yes, roots " + list(g.roots) : "no") << "\n";
+    if (g.directed)
+      std::cout << "rooted spanning tree: " << (g.spanning_tree ? "yes, roots " + list(g.roots) : "no") << "\n";
     std::cout << "prediction: " << c.explanation << "\n";
     for (std::size_t k = 0; k < c.points.size(); ++k)
       std::cout << "  meets at (" << c.points[k].x << ", " << c.points[k].y << ")"

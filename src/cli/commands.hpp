@@ -14,11 +14,11 @@ struct RunArgs {
   std::int64_t every = 0;  ///< 0: every step, unless that passes kMaxCsvRows (then the smallest K that does not)
   bool quiet = false;
   bool fail_on_collision = false;
-  bool plots = true;     ///< trajectories.png, positions.png, ...
-  bool frames = false;   ///< frames/frame_NNNNNN.png
-  bool video = false;    ///< video.mp4
+  bool plots = true;    ///< trajectories.png, positions.png, ...
+  bool frames = false;  ///< frames/frame_NNNNNN.png
+  bool video = false;   ///< video.mp4
   double fps = 30.0;
-  double speed = 1.0;    ///< simulated seconds per video second
+  double speed = 1.0;  ///< simulated seconds per video second
   std::string size = "1280x720";
 };
 

@@ -35,14 +35,15 @@ void print_table(const Sweep& sweep) {
   std::cout << std::left << std::setw(12) << sweep.spec.key.substr(0, 11) << std::right << std::setw(8) << "robots";
   const bool flocking = sweep.rows[0].result.flocking.has_value();
   if (flocking)
-    std::cout << std::setw(16) << "min separation" << std::setw(16) << "cohesion radius" << std::setw(12) << "components"
-              << std::setw(14) << "v disagree";
+    std::cout << std::setw(16) << "min separation" << std::setw(16) << "cohesion radius" << std::setw(12)
+              << "components" << std::setw(14) << "v disagree";
   else if (consensus)
-    std::cout << std::setw(12) << "lambda2" << std::setw(14) << "rate k*l2" << std::setw(14) << "rate (dt)" << std::setw(14)
-              << "measured" << std::setw(14) << "t consensus";
+    std::cout << std::setw(12) << "lambda2" << std::setw(14) << "rate k*l2" << std::setw(14) << "rate (dt)"
+              << std::setw(14) << "measured" << std::setw(14) << "t consensus";
   else
     std::cout << std::setw(16) << "final distance" << std::setw(10) << "reached";
-  std::cout << std::setw(12) << "collisions" << "\n";
+  std::cout << std::setw(12) << "collisions"
+            << "\n";
   for (const SweepRow& row : sweep.rows) {
     const RunResult& r = row.result;
     std::cout << std::left << std::setw(12) << row.value << std::right << std::setw(8) << row.world.robots.size()

@@ -38,7 +38,8 @@ void sum_form(double k, const State& s, const Network& net, Controls& u) {
 void laplacian_form(double k, const State& s, const Network& net, Controls& u) {
   const auto n = static_cast<Eigen::Index>(s.size());
   Eigen::MatrixX2d P(n, 2);
-  for (Eigen::Index i = 0; i < n; ++i) P(i, 0) = s.x[static_cast<std::size_t>(i)], P(i, 1) = s.y[static_cast<std::size_t>(i)];
+  for (Eigen::Index i = 0; i < n; ++i)
+    P(i, 0) = s.x[static_cast<std::size_t>(i)], P(i, 1) = s.y[static_cast<std::size_t>(i)];
   Eigen::MatrixX2d U;
   if (net.complete()) {
     Eigen::MatrixXd L = -Eigen::MatrixXd::Ones(n, n);
@@ -49,7 +50,8 @@ void laplacian_form(double k, const State& s, const Network& net, Controls& u) {
     std::vector<Eigen::Triplet<double>> entries;
     for (Eigen::Index i = 0; i < n; ++i) {
       double degree = 0.0;
-      for (std::uint32_t e = nb.begin[static_cast<std::size_t>(i)]; e < nb.begin[static_cast<std::size_t>(i) + 1]; ++e) {
+      for (std::uint32_t e = nb.begin[static_cast<std::size_t>(i)]; e < nb.begin[static_cast<std::size_t>(i) + 1];
+           ++e) {
         entries.emplace_back(i, nb.index[e], -nb.weight[e]);
         degree += nb.weight[e];
       }
@@ -59,7 +61,8 @@ void laplacian_form(double k, const State& s, const Network& net, Controls& u) {
     L.setFromTriplets(entries.begin(), entries.end());
     U = -k * (L * P);
   }
-  for (Eigen::Index i = 0; i < n; ++i) u.ux[static_cast<std::size_t>(i)] = U(i, 0), u.uy[static_cast<std::size_t>(i)] = U(i, 1);
+  for (Eigen::Index i = 0; i < n; ++i)
+    u.ux[static_cast<std::size_t>(i)] = U(i, 0), u.uy[static_cast<std::size_t>(i)] = U(i, 1);
 }
 
 // u_i += −β ∇U_rep(p_i − p_j) for each j that i hears
@@ -84,8 +87,10 @@ void add_repulsion(const RobotRepulsionSpec& r, const State& s, const Network& n
 }  // namespace
 
 void consensus_controls(const ConsensusSpec& spec, const State& s, const Network& net, Controls& u) {
-  if (spec.form == ConsensusSpec::Form::sum) sum_form(spec.gain, s, net, u);
-  else laplacian_form(spec.gain, s, net, u);
+  if (spec.form == ConsensusSpec::Form::sum)
+    sum_form(spec.gain, s, net, u);
+  else
+    laplacian_form(spec.gain, s, net, u);
   if (spec.repulsion.beta > 0.0) add_repulsion(spec.repulsion, s, net, u);
 }
 

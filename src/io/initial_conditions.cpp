@@ -1,8 +1,7 @@
 #include "initial_conditions.hpp"
 
-#include <optional>
-
 #include <cmath>
+#include <optional>
 
 #include "suggest.hpp"
 #include "swarmbox/random.hpp"
@@ -21,8 +20,8 @@ bool is_point(const YAML::Node& node) {
 }
 
 // {normal: {...}} or {uniform: {...}}: returns the distribution's name and its parameters
-std::pair<std::string, YAML::Node> distribution(const YamlSource& src, const YAML::Node& node,
-                                                const std::string& path, bool points) {
+std::pair<std::string, YAML::Node> distribution(const YamlSource& src, const YAML::Node& node, const std::string& path,
+                                                bool points) {
   const std::vector<std::string> kinds =
       points ? std::vector<std::string>{"normal", "uniform", "lattice"} : std::vector<std::string>{"normal", "uniform"};
   if (node.size() != 1) src.fail(node, path, "a distribution is a mapping with one key: " + join(kinds, ", "));
@@ -35,7 +34,8 @@ std::pair<std::string, YAML::Node> distribution(const YamlSource& src, const YAM
 // ±jitter/2 of the spacing: random-looking starts without the overlaps uniform sampling makes.
 std::vector<Vec2> lattice(Vec2 lo, Vec2 hi, double jitter, std::size_t n, Random& rng) {
   const double w = hi.x - lo.x, h = hi.y - lo.y;
-  auto columns = static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(n) * (w > 0 && h > 0 ? w / h : 1.0))));
+  auto columns =
+      static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(n) * (w > 0 && h > 0 ? w / h : 1.0))));
   columns = std::max<std::size_t>(1, columns);
   const std::size_t rows = (n + columns - 1) / columns;
   const double dx = columns > 1 ? w / static_cast<double>(columns - 1) : 0.0;
@@ -100,7 +100,8 @@ std::vector<Vec2> read_points(const YamlSource& src, const YAML::Node& node, con
       const YAML::Node j = m.optional("jitter");
       if (j.IsDefined()) {
         jitter = read_finite(src, j, m.path_of("jitter"));
-        if (jitter < 0.0 || jitter > 1.0) src.fail(j, m.path_of("jitter"), "must be between 0 and 1 (of the spacing), got " + j.Scalar());
+        if (jitter < 0.0 || jitter > 1.0)
+          src.fail(j, m.path_of("jitter"), "must be between 0 and 1 (of the spacing), got " + j.Scalar());
       }
       points = lattice(lo, hi, jitter, n, rng);
     }

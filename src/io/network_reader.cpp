@@ -43,8 +43,9 @@ std::vector<double> read_edges(const YamlSource& src, MapReader& m, std::size_t 
     for (std::size_t k = 0; k < 2; ++k) {
       ends[k] = read_integer(src, edge[k], index_path(epath, k));
       if (ends[k] < 0 || ends[k] >= static_cast<long long>(n))
-        src.fail(edge[k], index_path(epath, k),
-                 "robot " + std::to_string(ends[k]) + " does not exist (robots are 0 to " + std::to_string(n - 1) + ")");
+        src.fail(
+            edge[k], index_path(epath, k),
+            "robot " + std::to_string(ends[k]) + " does not exist (robots are 0 to " + std::to_string(n - 1) + ")");
     }
     if (ends[0] == ends[1]) src.fail(edge, epath, "a self-loop: a robot cannot hear itself");
     double w = 1.0;
@@ -63,15 +64,17 @@ std::vector<double> read_adjacency(const YamlSource& src, MapReader& m, std::siz
   const YAML::Node rows = m.optional("adjacency");
   const std::string path = m.path_of("adjacency");
   if (!rows.IsSequence() || rows.size() != n)
-    src.fail(rows, path, "must be a " + std::to_string(n) + "×" + std::to_string(n) + " matrix (one row per robot), got " +
-                             (rows.IsSequence() ? std::to_string(rows.size()) + " rows" : describe(rows)));
+    src.fail(rows, path,
+             "must be a " + std::to_string(n) + "×" + std::to_string(n) + " matrix (one row per robot), got " +
+                 (rows.IsSequence() ? std::to_string(rows.size()) + " rows" : describe(rows)));
   std::vector<double> a(n * n, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
     const YAML::Node row = rows[i];
     const std::string rpath = index_path(path, i);
     if (!row.IsSequence() || row.size() != n)
-      src.fail(row, rpath, "must have " + std::to_string(n) + " entries (the matrix is square), got " +
-                               (row.IsSequence() ? std::to_string(row.size()) : describe(row)));
+      src.fail(row, rpath,
+               "must have " + std::to_string(n) + " entries (the matrix is square), got " +
+                   (row.IsSequence() ? std::to_string(row.size()) : describe(row)));
     for (std::size_t j = 0; j < n; ++j) {
       const double w = read_finite(src, row[j], index_path(rpath, j));
       if (w < 0.0) src.fail(row[j], index_path(rpath, j), "weights must be ≥ 0, got " + row[j].Scalar());
@@ -99,14 +102,16 @@ NetworkSpec read_network(const YamlSource& src, const YAML::Node& node, std::siz
   if (directed.IsDefined()) spec.directed = read_bool(src, directed, m.path_of("directed"));
   if (type == "complete") {
     spec.type = NetworkSpec::Type::complete;
-    for (const char* key : {"edges", "adjacency", "named", "weights", "rho"}) m.forbid(key, std::string("a complete network takes no '") + key + "'");
+    for (const char* key : {"edges", "adjacency", "named", "weights", "rho"})
+      m.forbid(key, std::string("a complete network takes no '") + key + "'");
   } else if (type == "radius") {
     spec.type = NetworkSpec::Type::radius;
     const YAML::Node rho = m.required("rho");
     spec.rho = read_finite(src, rho, m.path_of("rho"));
     if (spec.rho <= 0.0) src.fail(rho, m.path_of("rho"), "must be > 0, got " + rho.Scalar());
     if (spec.directed) src.fail(directed, m.path_of("directed"), "a radius network is undirected (hearing is mutual)");
-    for (const char* key : {"edges", "adjacency", "named", "weights"}) m.forbid(key, std::string("a radius network takes no '") + key + "'");
+    for (const char* key : {"edges", "adjacency", "named", "weights"})
+      m.forbid(key, std::string("a radius network takes no '") + key + "'");
   } else {
     spec.type = NetworkSpec::Type::graph;
     m.forbid("rho", "only radius networks take 'rho'");

@@ -134,10 +134,14 @@ namespace {
 std::string swarm_verdict(const NavigationOutcome& nav) {
   std::size_t reached = 0, stalled = 0, blocked = 0, moving = 0;
   for (const RobotNavigation& r : nav.robots) {
-    if (r.reached) ++reached;
-    else if (r.rest_point) ++stalled;
-    else if (r.blocked) ++blocked;
-    else ++moving;
+    if (r.reached)
+      ++reached;
+    else if (r.rest_point)
+      ++stalled;
+    else if (r.blocked)
+      ++blocked;
+    else
+      ++moving;
   }
   std::ostringstream out;
   out << reached << " of " << nav.robots.size() << " robots reached the goal; " << stalled
@@ -159,7 +163,9 @@ Json matrix_json(const Eigen::MatrixXd& m) {
   return rows;
 }
 
-Json optional_number(const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); }
+Json optional_number(const std::optional<double>& v) {
+  return v ? Json(*v) : Json(nullptr);
+}
 
 // matrices are listed in full up to this size
 constexpr std::size_t kMatrixLimit = 50;
@@ -187,8 +193,7 @@ Json graph_json(const GraphAnalysis& g) {
   return j;
 }
 
-Json consensus_json(const ConsensusOutcome& o, double dt) {
-  (void)dt;
+Json consensus_json(const ConsensusOutcome& o) {
   const ConsensusPrediction& p = o.predicted;
   const char* kind = p.kind == ConsensusPrediction::Kind::point           ? "point"
                      : p.kind == ConsensusPrediction::Kind::per_component ? "per_component"
@@ -226,8 +231,10 @@ std::string consensus_verdict(const ConsensusOutcome& o) {
     out << ", reached within " << o.point_error << " m; disagreement " << o.final_disagreement << " m at the end";
     if (o.time_to_consensus) out << ", below tolerance from t = " << *o.time_to_consensus << " s";
     out << ". Rate: predicted " << p.rate_discrete << "/s (k·λ = " << p.rate_continuous << "/s continuous), measured ";
-    if (o.measured_rate) out << *o.measured_rate << "/s";
-    else out << "n/a";
+    if (o.measured_rate)
+      out << *o.measured_rate << "/s";
+    else
+      out << "n/a";
   } else {
     out << "Final disagreement " << o.final_disagreement << " m";
   }
@@ -256,12 +263,13 @@ Json flocking_json(const FlockingOutcome& o) {
 
 std::string flocking_verdict(const FlockingOutcome& o) {
   std::ostringstream out;
-  out << "flocking: velocity disagreement " << o.initial_velocity_disagreement << " -> " << o.final_velocity_disagreement
-      << " m/s";
+  out << "flocking: velocity disagreement " << o.initial_velocity_disagreement << " -> "
+      << o.final_velocity_disagreement << " m/s";
   if (o.time_aligned) out << " (aligned from t = " << *o.time_aligned << " s)";
   out << "; mean velocity (" << o.final_mean_velocity.x << ", " << o.final_mean_velocity.y << ")";
   if (o.predicted_velocity)
-    out << ", predicted (" << o.predicted_velocity->x << ", " << o.predicted_velocity->y << "), off by " << o.velocity_error;
+    out << ", predicted (" << o.predicted_velocity->x << ", " << o.predicted_velocity->y << "), off by "
+        << o.velocity_error;
   out << "; cohesion radius " << o.cohesion_radius << " m";
   if (std::isfinite(o.min_separation)) out << "; closest robots " << o.min_separation << " m apart";
   out << "; " << o.final_components << " component" << (o.final_components == 1 ? "" : "s") << " at the end";
@@ -269,7 +277,8 @@ std::string flocking_verdict(const FlockingOutcome& o) {
   if (o.tracking_error)
     out << "; tracking error " << *o.tracking_error << " m/s (" << *o.steady_state_error
         << " m/s beyond the first-order lag), centroid circle radius "
-        << (o.centroid_path_radius ? *o.centroid_path_radius : NAN) << " m (predicted " << *o.predicted_path_radius << ")";
+        << (o.centroid_path_radius ? *o.centroid_path_radius : NAN) << " m (predicted " << *o.predicted_path_radius
+        << ")";
   return out.str();
 }
 
@@ -354,7 +363,7 @@ Json summary_json(const World& world, const RunResult& r) {
     j["controller"] = "consensus";
     if (r.consensus) {
       j["graph"] = graph_json(r.consensus->graph);
-      j["consensus"] = consensus_json(*r.consensus, dt);
+      j["consensus"] = consensus_json(*r.consensus);
     }
   }
   j["warnings"] = r.warnings;

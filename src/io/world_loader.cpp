@@ -112,8 +112,9 @@ ConsensusSpec read_consensus(MapReader& m) {
   ConsensusSpec spec;
   const YAML::Node form = m.optional("form");
   if (form.IsDefined())
-    spec.form = read_choice(src, form, m.path_of("form"), {"sum", "laplacian"}) == "sum" ? ConsensusSpec::Form::sum
-                                                                                       : ConsensusSpec::Form::laplacian;
+    spec.form = read_choice(src, form, m.path_of("form"), {"sum", "laplacian"}) == "sum"
+                    ? ConsensusSpec::Form::sum
+                    : ConsensusSpec::Form::laplacian;
   spec.gain = read_gain(m, "gain", 1.0);
   const YAML::Node repulsion = m.optional("repulsion");
   if (repulsion.IsDefined()) {
@@ -167,9 +168,12 @@ ControllerSpec read_controller(const YamlSource& src, const YAML::Node& node) {
   const std::string type =
       read_choice(src, m.required("type"), m.path_of("type"), {"potential_field", "consensus", "flocking"});
   ControllerSpec spec;
-  if (type == "potential_field") spec = read_potential_field(m);
-  else if (type == "consensus") spec = read_consensus(m);
-  else spec = read_flocking(m);
+  if (type == "potential_field")
+    spec = read_potential_field(m);
+  else if (type == "consensus")
+    spec = read_consensus(m);
+  else
+    spec = read_flocking(m);
   m.finish();
   return spec;
 }
@@ -191,9 +195,11 @@ std::optional<SweepSpec> read_sweep(const YamlSource& src, const YAML::Node& nod
   SweepSpec sweep;
   sweep.key = read_string(src, m.required("key"), "sweep.key");
   const YAML::Node values = m.required("values");
-  if (!values.IsSequence() || values.size() == 0) src.fail(values, "sweep.values", "must be a non-empty list of values");
+  if (!values.IsSequence() || values.size() == 0)
+    src.fail(values, "sweep.values", "must be a non-empty list of values");
   for (std::size_t i = 0; i < values.size(); ++i) {
-    if (!values[i].IsScalar()) src.fail(values[i], index_path("sweep.values", i), "must be a single value, got " + describe(values[i]));
+    if (!values[i].IsScalar())
+      src.fail(values[i], index_path("sweep.values", i), "must be a single value, got " + describe(values[i]));
     sweep.values.push_back(values[i].Scalar());
   }
   m.finish();

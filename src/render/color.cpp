@@ -8,10 +8,12 @@
 namespace swarmbox {
 namespace {
 
-std::uint8_t channel(double v) { return static_cast<std::uint8_t>(std::clamp(std::lround(v), 0L, 255L)); }
+std::uint8_t channel(double v) {
+  return static_cast<std::uint8_t>(std::clamp(std::lround(v), 0L, 255L));
+}
 
 // Tableau 10
-constexpr Color kPalette[] = {{31, 119, 180, 255}, {255, 127, 14, 255},  {44, 160, 44, 255},  {214, 39, 40, 255},
+constexpr Color kPalette[] = {{31, 119, 180, 255},  {255, 127, 14, 255}, {44, 160, 44, 255},   {214, 39, 40, 255},
                               {148, 103, 189, 255}, {140, 86, 75, 255},  {227, 119, 194, 255}, {127, 127, 127, 255},
                               {188, 189, 34, 255},  {23, 190, 207, 255}};
 
@@ -32,7 +34,9 @@ Color mix(Color a, Color b, double t) {
           channel(a.a + (b.a - a.a) * t)};
 }
 
-Color robot_color(std::size_t i) { return kPalette[i % std::size(kPalette)]; }
+Color robot_color(std::size_t i) {
+  return kPalette[i % std::size(kPalette)];
+}
 
 Color viridis(double t) {
   t = std::clamp(std::isfinite(t) ? t : 0.0, 0.0, 1.0) * 8.0;

@@ -11,9 +11,13 @@ constexpr double kFeather = 1.0;
 // Sharp shapes: edge distances so large the coverage is 1 everywhere.
 constexpr float kFar = 1e6f;
 
-float f(double v) { return static_cast<float>(v); }
+float f(double v) {
+  return static_cast<float>(v);
+}
 
-Vec2 unit(double angle) { return {std::cos(angle), std::sin(angle)}; }
+Vec2 unit(double angle) {
+  return {std::cos(angle), std::sin(angle)};
+}
 
 // distance from p to the line through a and b, positive on the side of c
 double edge_distance(Vec2 a, Vec2 b, Vec2 c) {
@@ -37,7 +41,9 @@ void DrawList::triangle(Vec2 a, Vec2 b, Vec2 c, Color color) {
   push(c, color, Shape::fill, 0, 0, f(hc), 0);
 }
 
-void DrawList::rectangle(Vec2 lo, Vec2 hi, Color color) { gradient_rectangle(lo, hi, color, color, color, color); }
+void DrawList::rectangle(Vec2 lo, Vec2 hi, Color color) {
+  gradient_rectangle(lo, hi, color, color, color, color);
+}
 
 void DrawList::gradient_rectangle(Vec2 lo, Vec2 hi, Color tl, Color tr, Color br, Color bl) {
   const Vec2 a = lo, b{hi.x, lo.y}, c = hi, d{lo.x, hi.y};
@@ -65,7 +71,9 @@ void DrawList::circle(Vec2 center, double radius, double width, Color color) {
     push(center + corners[k], color, Shape::ring, f(corners[k].x), f(corners[k].y), f(outer), f(inner));
 }
 
-void DrawList::disc(Vec2 center, double radius, Color color) { circle(center, radius / 2, radius, color); }
+void DrawList::disc(Vec2 center, double radius, Color color) {
+  circle(center, radius / 2, radius, color);
+}
 
 void DrawList::line(Vec2 a, Vec2 b, double width, Color color) {
   const Vec2 d = b - a;

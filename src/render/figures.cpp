@@ -17,7 +17,9 @@ constexpr double kLeft = 95, kRight = 40, kTop = 70, kBottom = 75;
 // time series draw at most this many robots; legends list robots only up to kLegendRobots
 constexpr std::size_t kMaxSeries = 100, kLegendRobots = 8, kMaxPaths = 1000;
 
-const Font& font() { return Font::standard(); }
+const Font& font() {
+  return Font::standard();
+}
 
 // The robots a figure draws: all, or an even subsample of `limit`.
 std::vector<std::size_t> shown_robots(std::size_t n, std::size_t limit) {
@@ -36,8 +38,8 @@ std::string robots_note(std::size_t shown, std::size_t n) {
 
 std::string describe_run(const World& w) {
   std::ostringstream s;
-  s << w.name << " · " << w.robots.size() << (w.robots.size() == 1 ? " robot" : " robots") << " · "
-    << w.time.duration << " s · dt " << w.time.dt << " s · " << to_string(w.physics);
+  s << w.name << " · " << w.robots.size() << (w.robots.size() == 1 ? " robot" : " robots") << " · " << w.time.duration
+    << " s · dt " << w.time.dt << " s · " << to_string(w.physics);
   return s.str();
 }
 
@@ -60,9 +62,13 @@ Range value_range(const Record& r, const std::vector<std::size_t>& robots, const
   return range.padded(0.05);
 }
 
-Range time_range(const Record& r) { return {r.time.front(), std::max(r.time.back(), r.time.front() + 1e-9)}; }
+Range time_range(const Record& r) {
+  return {r.time.front(), std::max(r.time.back(), r.time.front() + 1e-9)};
+}
 
-const PotentialFieldSpec* potential_field(const World& w) { return std::get_if<PotentialFieldSpec>(&w.controller); }
+const PotentialFieldSpec* potential_field(const World& w) {
+  return std::get_if<PotentialFieldSpec>(&w.controller);
+}
 
 void draw_obstacles_and_goal(DrawList& list, const World& world, const Axes& axes) {
   for (const Obstacle& o : world.obstacles)
@@ -85,8 +91,10 @@ std::vector<LegendEntry> scene_legend(const World& world, const std::vector<std:
   entries.push_back({"start", colors::axis, unicycles ? LegendEntry::hollow_triangle : LegendEntry::ring});
   entries.push_back({"end", colors::axis, unicycles ? LegendEntry::triangle : LegendEntry::disc});
   if (potential_field(world)) entries.push_back({"goal", colors::goal, LegendEntry::star});
-  const bool points = std::any_of(world.obstacles.begin(), world.obstacles.end(), [](const Obstacle& o) { return o.radius == 0; });
-  const bool circles = std::any_of(world.obstacles.begin(), world.obstacles.end(), [](const Obstacle& o) { return o.radius > 0; });
+  const bool points =
+      std::any_of(world.obstacles.begin(), world.obstacles.end(), [](const Obstacle& o) { return o.radius == 0; });
+  const bool circles =
+      std::any_of(world.obstacles.begin(), world.obstacles.end(), [](const Obstacle& o) { return o.radius > 0; });
   if (circles) entries.push_back({"obstacle", colors::obstacle, LegendEntry::disc});
   if (points) entries.push_back({"point obstacle", colors::black, LegendEntry::cross});
   if (result && result->consensus && !result->consensus->predicted.points.empty())
@@ -207,8 +215,8 @@ Figure velocities_figure(const World& world, const Record& r, int width, int hei
   if (unicycles)
     return two_panel_figure(world, r, width, height, "velocities.png", "Speed and heading over time", r.speed,
                             "speed v(t) [m/s]", r.heading, "heading θ(t) [rad]");
-  const bool applied =
-      std::all_of(world.robots.begin(), world.robots.end(), [](const Robot& b) { return b.model == Model::single_integrator; });
+  const bool applied = std::all_of(world.robots.begin(), world.robots.end(),
+                                   [](const Robot& b) { return b.model == Model::single_integrator; });
   return two_panel_figure(world, r, width, height, "velocities.png",
                           applied ? "Applied velocity u(t) over time" : "Velocities over time", r.vx,
                           applied ? "ux(t) [m/s]" : "vx(t) [m/s]", r.vy, applied ? "uy(t) [m/s]" : "vy(t) [m/s]");
@@ -254,7 +262,8 @@ Figure field_figure(const World& world, const PotentialFieldSpec& spec, const Re
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i)
       list.colormap_rectangle(node_px[node(i, j)], node_px[node(i + 1, j + 1)], level(u[node(i, j)]),
-                              level(u[node(i + 1, j)]), level(u[node(i + 1, j + 1)]), level(u[node(i, j + 1)]), kLevels);
+                              level(u[node(i + 1, j)]), level(u[node(i + 1, j + 1)]), level(u[node(i, j + 1)]),
+                              kLevels);
   // contour lines
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
@@ -277,7 +286,8 @@ Figure field_figure(const World& world, const PotentialFieldSpec& spec, const Re
       const double s = norm(g);
       if (near || !(s > 0) || !std::isfinite(s)) continue;
       const Vec2 d = (0.36 * spacing / s) * Vec2{g.x, -g.y};
-      list.arrow(Vec2{px, py} - d + Vec2{0.8, 0.8}, Vec2{px, py} + d + Vec2{0.8, 0.8}, 2.2, 7, with_alpha(colors::black, 0.35));
+      list.arrow(Vec2{px, py} - d + Vec2{0.8, 0.8}, Vec2{px, py} + d + Vec2{0.8, 0.8}, 2.2, 7,
+                 with_alpha(colors::black, 0.35));
       list.arrow(Vec2{px, py} - d, Vec2{px, py} + d, 1.5, 7, with_alpha(colors::white, 0.9));
     }
   draw_obstacles_and_goal(list, world, axes);
@@ -336,7 +346,8 @@ Figure disagreement_figure(const World& world, const ConsensusOutcome& o, int wi
     while (k0 + 1 < o.times.size() && o.times[k0] < o.fit_from) ++k0;
     const double anchor = std::log10(std::max(o.disagreement[k0], kFloor));
     std::vector<Vec2> predicted;
-    for (double tt : {t.lo, t.hi}) predicted.push_back({tt, anchor - p.rate_discrete * (tt - o.times[k0]) / std::log(10.0)});
+    for (double tt : {t.lo, t.hi})
+      predicted.push_back({tt, anchor - p.rate_discrete * (tt - o.times[k0]) / std::log(10.0)});
     axes.draw_line(list, predicted, 4.0, with_alpha(colors::goal, 0.55));
     legend.push_back({"predicted, rate " + tick_label(p.rate_discrete, 0.001) + " /s", with_alpha(colors::goal, 0.55),
                       LegendEntry::line});
@@ -381,7 +392,8 @@ Figure components_figure(const World& world, const FlockingOutcome& o, int width
   lower.draw_frame(list, font(), "time t [s]", "min separation [m]");
   std::ostringstream note;
   note << describe_run(world);
-  if (world.network && world.network->type == NetworkSpec::Type::radius) note << " · ρ = " << world.network->rho << " m";
+  if (world.network && world.network->type == NetworkSpec::Type::radius)
+    note << " · ρ = " << world.network->rho << " m";
   draw_title(list, font(), width, "Fragmentation and separation", note.str());
   return fig;
 }
@@ -425,9 +437,10 @@ Figure sweep_figure(const Sweep& sweep, int width, int height) {
     markers(lower, times, robot_color(2));
     upper.draw_frame(list, font(), "", "decay rate [1/s]", false);
     lower.draw_frame(list, font(), x_title, "time to consensus [s]");
-    upper.draw_legend(list, font(), {{"measured", robot_color(0), LegendEntry::disc},
-                                     {"predicted, discrete", with_alpha(colors::goal, 0.5), LegendEntry::line},
-                                     {"predicted, k·λ₂", with_alpha(colors::axis, 0.35), LegendEntry::line}},
+    upper.draw_legend(list, font(),
+                      {{"measured", robot_color(0), LegendEntry::disc},
+                       {"predicted, discrete", with_alpha(colors::goal, 0.5), LegendEntry::line},
+                       {"predicted, k·λ₂", with_alpha(colors::axis, 0.35), LegendEntry::line}},
                       true);
     draw_title(list, font(), width, "Convergence against " + sweep.spec.key, subtitle.str());
     return fig;
@@ -438,7 +451,8 @@ Figure sweep_figure(const Sweep& sweep, int width, int height) {
     Range metres, count;
     for (const SweepRow& row : sweep.rows) {
       const FlockingOutcome& f = *row.result.flocking;
-      if (std::isfinite(f.min_separation)) separation.push_back({row.x, f.min_separation}), metres.include(f.min_separation);
+      if (std::isfinite(f.min_separation))
+        separation.push_back({row.x, f.min_separation}), metres.include(f.min_separation);
       cohesion.push_back({row.x, f.cohesion_radius});
       metres.include(f.cohesion_radius);
       pieces.push_back({row.x, static_cast<double>(f.final_components)});
@@ -456,8 +470,9 @@ Figure sweep_figure(const Sweep& sweep, int width, int height) {
     markers(lower, pieces, robot_color(2));
     upper.draw_frame(list, font(), "", "distance [m]", false);
     lower.draw_frame(list, font(), x_title, "components at the end");
-    upper.draw_legend(list, font(), {{"min separation", robot_color(0), LegendEntry::disc},
-                                     {"cohesion radius", robot_color(1), LegendEntry::disc}});
+    upper.draw_legend(list, font(),
+                      {{"min separation", robot_color(0), LegendEntry::disc},
+                       {"cohesion radius", robot_color(1), LegendEntry::disc}});
     draw_title(list, font(), width, "Flock against " + sweep.spec.key, subtitle.str());
     return fig;
   }
@@ -489,8 +504,8 @@ std::vector<Figure> all_figures(const World& world, const Record& r, const RunRe
   return figures;
 }
 
-std::vector<std::filesystem::path> write_figures(const std::vector<Figure>& figures, const std::filesystem::path& folder,
-                                                 Canvas& canvas) {
+std::vector<std::filesystem::path> write_figures(const std::vector<Figure>& figures,
+                                                 const std::filesystem::path& folder, Canvas& canvas) {
   std::vector<std::filesystem::path> written;
   Image image;
   for (const Figure& f : figures) {

@@ -1,13 +1,13 @@
 #include "swarmbox/render/font.hpp"
 
+#include <stb/stb_rect_pack.h>
+#include <stb/stb_truetype.h>
+
 #include <cmath>
 #include <fstream>
 #include <iterator>
 #include <sstream>
 #include <stdexcept>
-
-#include <stb/stb_rect_pack.h>
-#include <stb/stb_truetype.h>
 
 namespace swarmbox {
 namespace {
@@ -43,7 +43,8 @@ struct Font::Impl {
   // per size: per range: packed chars
   std::vector<std::vector<std::vector<stbtt_packedchar>>> packed;
 
-  const stbtt_packedchar* find(std::size_t size_index, std::uint32_t cp, int* index_in_range, std::size_t* range) const {
+  const stbtt_packedchar* find(std::size_t size_index, std::uint32_t cp, int* index_in_range,
+                               std::size_t* range) const {
     for (std::size_t r = 0; r < std::size(kRanges); ++r) {
       const int k = static_cast<int>(cp) - kRanges[r].first;
       if (k >= 0 && k < kRanges[r].count) {
@@ -79,7 +80,8 @@ Font::Font(const std::string& ttf_file) : impl_(std::make_unique<Impl>()) {
     impl_->packed[s].resize(std::size(kRanges));
     for (std::size_t r = 0; r < std::size(kRanges); ++r) {
       impl_->packed[s][r].resize(static_cast<std::size_t>(kRanges[r].count));
-      if (!stbtt_PackFontRange(&pack, data, 0, kSizes[s], kRanges[r].first, kRanges[r].count, impl_->packed[s][r].data()))
+      if (!stbtt_PackFontRange(&pack, data, 0, kSizes[s], kRanges[r].first, kRanges[r].count,
+                               impl_->packed[s][r].data()))
         throw std::runtime_error("the font atlas is too small");
     }
   }
@@ -115,8 +117,10 @@ void Font::draw(DrawList& list, const std::string& text, Vec2 at, float size, Co
   const double w = width(text, px);
   float x = static_cast<float>(at.x - (align == Align::center ? w / 2 : align == Align::right ? w : 0.0));
   // DejaVu: ascent ≈ 0.76 em, cap height ≈ 0.73 em, descent ≈ 0.24 em
-  const double shift = valign == VAlign::top ? 0.76 * px : valign == VAlign::middle ? 0.36 * px
-                       : valign == VAlign::bottom ? -0.24 * px : 0.0;
+  const double shift = valign == VAlign::top      ? 0.76 * px
+                       : valign == VAlign::middle ? 0.36 * px
+                       : valign == VAlign::bottom ? -0.24 * px
+                                                  : 0.0;
   float y = static_cast<float>(at.y + shift);
   for (std::uint32_t cp : decode_utf8(text)) {
     int k = 0;

@@ -11,7 +11,9 @@ void draw_meeting_point(DrawList& list, Vec2 p) {
   list.disc(p, 2.5, colors::meeting);
 }
 
-double robot_glyph_size(double radius_px) { return std::max(radius_px, 6.0); }
+double robot_glyph_size(double radius_px) {
+  return std::max(radius_px, 6.0);
+}
 
 void draw_robot(DrawList& list, Model model, Vec2 p, double size, double theta, Color color, bool filled) {
   const double angle = -theta;  // screen y points down
@@ -26,8 +28,10 @@ void draw_robot(DrawList& list, Model model, Vec2 p, double size, double theta, 
     list.polyline({a, b, c, a}, 2.0, color);
     return;
   }
-  if (filled) list.disc(p, size, color);
-  else list.circle(p, size, 2.0, color);
+  if (filled)
+    list.disc(p, size, color);
+  else
+    list.circle(p, size, 2.0, color);
 }
 
 void draw_obstacle(DrawList& list, Vec2 p, double radius, bool point) {

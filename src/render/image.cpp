@@ -1,11 +1,11 @@
 #include "swarmbox/render/image.hpp"
 
+#include <stb/stb_image.h>
+#include <stb/stb_image_write.h>
+
 #include <stdexcept>
 
 #include "swarmbox/io/atomic_file.hpp"
-
-#include <stb/stb_image.h>
-#include <stb/stb_image_write.h>
 
 namespace swarmbox {
 

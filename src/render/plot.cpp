@@ -51,8 +51,10 @@ std::vector<double> nice_ticks(double lo, double hi, int target) {
 std::string tick_label(double value, double spacing) {
   const int decimals = std::clamp(static_cast<int>(std::ceil(-std::log10(spacing) - 1e-9)), 0, 8);
   char text[64];
-  if (std::abs(value) >= 1e6 || (std::abs(value) < 1e-4 && value != 0.0)) std::snprintf(text, sizeof text, "%.2g", value);
-  else std::snprintf(text, sizeof text, "%.*f", decimals, value);
+  if (std::abs(value) >= 1e6 || (std::abs(value) < 1e-4 && value != 0.0))
+    std::snprintf(text, sizeof text, "%.2g", value);
+  else
+    std::snprintf(text, sizeof text, "%.*f", decimals, value);
   std::string s = text;
   if (!s.empty() && s[0] == '-') s = "\u2212" + s.substr(1);  // a real minus sign
   return s;
@@ -70,8 +72,10 @@ bool clip_segment(Vec2& a, Vec2& b, const Box& box) {
       continue;
     }
     const double t = q[i] / p[i];
-    if (p[i] < 0.0) t0 = std::max(t0, t);
-    else t1 = std::min(t1, t);
+    if (p[i] < 0.0)
+      t0 = std::max(t0, t);
+    else
+      t1 = std::min(t1, t);
     if (t0 > t1) return false;
   }
   const Vec2 start = a;
@@ -97,8 +101,7 @@ Axes::Axes(Box box, Range x, Range y, bool equal_aspect) : box_(box), x_(x), y_(
 }
 
 std::string power_of_ten_label(int k) {
-  static const char* digits[] = {"⁰", "¹", "²", "³", "⁴",
-                                 "⁵", "⁶", "⁷", "⁸", "⁹"};
+  static const char* digits[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
   std::string s = "10";
   if (k < 0) s += "⁻";
   for (char c : std::to_string(std::abs(k))) s += digits[c - '0'];
@@ -119,7 +122,9 @@ std::string Axes::y_label(double tick, double spacing) const {
   return log_y_ ? power_of_ten_label(static_cast<int>(std::lround(tick))) : tick_label(tick, spacing);
 }
 
-Vec2 Axes::to_pixel(Vec2 d) const { return {box_.x0 + (d.x - x_.lo) * sx_, box_.y1 - (d.y - y_.lo) * sy_}; }
+Vec2 Axes::to_pixel(Vec2 d) const {
+  return {box_.x0 + (d.x - x_.lo) * sx_, box_.y1 - (d.y - y_.lo) * sy_};
+}
 
 void Axes::draw_background(DrawList& list) const {
   list.rectangle({box_.x0, box_.y0}, {box_.x1, box_.y1}, colors::white);
@@ -236,9 +241,15 @@ void Axes::draw_line(DrawList& list, const std::vector<Vec2>& data, double width
 
 void draw_legend_glyph(DrawList& list, const LegendEntry& e, Vec2 p) {
   switch (e.kind) {
-    case LegendEntry::line: list.line(p - Vec2{11, 0}, p + Vec2{11, 0}, 2.5, e.color); break;
-    case LegendEntry::disc: list.disc(p, 6, e.color); break;
-    case LegendEntry::ring: list.circle(p, 5.5, 2, e.color); break;
+    case LegendEntry::line:
+      list.line(p - Vec2{11, 0}, p + Vec2{11, 0}, 2.5, e.color);
+      break;
+    case LegendEntry::disc:
+      list.disc(p, 6, e.color);
+      break;
+    case LegendEntry::ring:
+      list.circle(p, 5.5, 2, e.color);
+      break;
     case LegendEntry::cross:
       list.line(p - Vec2{5, 5}, p + Vec2{5, 5}, 2.2, e.color);
       list.line(p - Vec2{5, -5}, p + Vec2{5, -5}, 2.2, e.color);
@@ -249,13 +260,17 @@ void draw_legend_glyph(DrawList& list, const LegendEntry& e, Vec2 p) {
         list.line(p, p + 8.0 * Vec2{std::cos(a), std::sin(a)}, 2.2, e.color);
       }
       break;
-    case LegendEntry::triangle: list.oriented_triangle(p, 8, 0, e.color); break;
+    case LegendEntry::triangle:
+      list.oriented_triangle(p, 8, 0, e.color);
+      break;
     case LegendEntry::hollow_triangle: {
       const Vec2 a = p + Vec2{8, 0}, b = p + Vec2{-4.8, 4.4}, c = p + Vec2{-4.8, -4.4};
       list.polyline({a, b, c, a}, 1.8, e.color);
       break;
     }
-    case LegendEntry::arrow: list.arrow(p - Vec2{11, 0}, p + Vec2{11, 0}, 1.8, 7, e.color); break;
+    case LegendEntry::arrow:
+      list.arrow(p - Vec2{11, 0}, p + Vec2{11, 0}, 1.8, 7, e.color);
+      break;
     case LegendEntry::diamond:
       list.polyline({p + Vec2{0, -7}, p + Vec2{7, 0}, p + Vec2{0, 7}, p + Vec2{-7, 0}, p + Vec2{0, -7}}, 2.0, e.color);
       break;
@@ -280,7 +295,8 @@ void Axes::draw_legend(DrawList& list, const Font& font, const std::vector<Legen
 
 void draw_title(DrawList& list, const Font& font, double width, const std::string& title, const std::string& subtitle) {
   font.draw(list, title, {width / 2, 14}, 20.0f, colors::text, Align::center, VAlign::top);
-  if (!subtitle.empty()) font.draw(list, subtitle, {width / 2, 40}, 13.0f, with_alpha(colors::text, 0.75), Align::center, VAlign::top);
+  if (!subtitle.empty())
+    font.draw(list, subtitle, {width / 2, 40}, 13.0f, with_alpha(colors::text, 0.75), Align::center, VAlign::top);
 }
 
 }  // namespace swarmbox

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "swarmbox/render/font.hpp"
 #include "swarmbox/network.hpp"
+#include "swarmbox/render/font.hpp"
 #include "swarmbox/render/glyphs.hpp"
 
 namespace swarmbox {
@@ -87,7 +87,8 @@ void draw_edges(DrawList& list, const World& world, const FrameRecord& r, std::s
 void draw_scene(DrawList& list, const World& world, const FrameRecord& r, std::size_t frame, const Viewport& view,
                 const SceneOptions& options) {
   const double ppm = view.pixels_per_metre();
-  for (const Obstacle& o : world.obstacles) draw_obstacle(list, view.to_pixel(o.center), o.radius * ppm, o.radius == 0.0);
+  for (const Obstacle& o : world.obstacles)
+    draw_obstacle(list, view.to_pixel(o.center), o.radius * ppm, o.radius == 0.0);
   if (const auto* spec = std::get_if<PotentialFieldSpec>(&world.controller)) draw_goal(list, view.to_pixel(spec->goal));
 
   draw_edges(list, world, r, frame, view);
@@ -104,7 +105,8 @@ void draw_scene(DrawList& list, const World& world, const FrameRecord& r, std::s
     std::vector<Vec2> trail;
     for (std::size_t i = 0; i < n; ++i) {
       trail.clear();
-      for (std::size_t k = first; k < frame; k += stride) trail.push_back(view.to_pixel({r.x[r.at(k, i)], r.y[r.at(k, i)]}));
+      for (std::size_t k = first; k < frame; k += stride)
+        trail.push_back(view.to_pixel({r.x[r.at(k, i)], r.y[r.at(k, i)]}));
       trail.push_back(view.to_pixel({r.x[r.at(frame, i)], r.y[r.at(frame, i)]}));
       // opaque and pale rather than translucent: overlapping joins would show as dots
       list.polyline(trail, n > 200 ? 1.0 : 2.0, mix(robot_color(i), colors::background, 0.55));

@@ -70,8 +70,7 @@ VideoEncoder::VideoEncoder(const std::filesystem::path& file, int width, int hei
 
   const AVCodec* h264 = avcodec_find_encoder_by_name("libx264");
   if (!h264) h264 = avcodec_find_encoder(AV_CODEC_ID_H264);
-  if (!h264)
-    throw VideoError("no H.264 encoder in this FFmpeg build (Debian's libavcodec59 includes libx264)");
+  if (!h264) throw VideoError("no H.264 encoder in this FFmpeg build (Debian's libavcodec59 includes libx264)");
 
   v.stream = avformat_new_stream(v.format, nullptr);
   v.codec = avcodec_alloc_context3(h264);
@@ -117,7 +116,9 @@ VideoEncoder::VideoEncoder(const std::filesystem::path& file, int width, int hei
 
 VideoEncoder::~VideoEncoder() = default;
 
-const char* VideoEncoder::encoder_name() const { return impl_->codec->codec->name; }
+const char* VideoEncoder::encoder_name() const {
+  return impl_->codec->codec->name;
+}
 
 void VideoEncoder::add(const Image& image) {
   Impl& v = *impl_;

@@ -21,7 +21,7 @@ std::vector<std::string> navigation_verdicts(const World& world, const Navigatio
 Json graph_json(const GraphAnalysis& graph);
 
 /// The consensus block: the prediction and what the run measured, side by side.
-Json consensus_json(const ConsensusOutcome& outcome, double dt);
+Json consensus_json(const ConsensusOutcome& outcome);
 
 /// One sentence comparing the consensus run with its prediction.
 std::string consensus_verdict(const ConsensusOutcome& outcome);

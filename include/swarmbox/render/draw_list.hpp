@@ -14,18 +14,18 @@ namespace swarmbox {
 
 /// How the fragment shader reads a vertex's shape parameters p0..p3.
 enum class Shape : std::uint8_t {
-  fill = 0,   ///< p0..p2: distances [px] to the triangle's three edges
-  glyph = 1,  ///< p0, p1: font atlas coordinates
-  ring = 2,   ///< p0, p1: offset [px] from the centre; p2 outer radius, p3 inner radius (0: a disc)
+  fill = 0,     ///< p0..p2: distances [px] to the triangle's three edges
+  glyph = 1,    ///< p0, p1: font atlas coordinates
+  ring = 2,     ///< p0, p1: offset [px] from the centre; p2 outer radius, p3 inner radius (0: a disc)
   segment = 3,  ///< p0: distance along [px], p1: across; p2 half width, p3 length
   colormap = 4  ///< p0: a value in [0, 1] shown through viridis; p1: number of bands (0: smooth)
 };
 
 struct Vertex {
-  float x, y;              ///< pixels
-  float p0, p1, p2, p3;    ///< shape parameters, interpolated across the triangle
+  float x, y;            ///< pixels
+  float p0, p1, p2, p3;  ///< shape parameters, interpolated across the triangle
   Color color;
-  float shape;             ///< a Shape, as a float for the shader
+  float shape;  ///< a Shape, as a float for the shader
 };
 
 class DrawList {

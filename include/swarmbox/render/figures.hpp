@@ -7,10 +7,10 @@
 #include <vector>
 
 #include "swarmbox/record.hpp"
-#include "swarmbox/simulation.hpp"
-#include "swarmbox/sweep.hpp"
 #include "swarmbox/render/canvas.hpp"
 #include "swarmbox/render/plot.hpp"
+#include "swarmbox/simulation.hpp"
+#include "swarmbox/sweep.hpp"
 #include "swarmbox/world.hpp"
 
 namespace swarmbox {
@@ -48,7 +48,7 @@ std::vector<Figure> all_figures(const World& world, const Record& record, const 
                                 int height);
 
 /// Renders and writes each figure into the folder; returns the paths written.
-std::vector<std::filesystem::path> write_figures(const std::vector<Figure>& figures, const std::filesystem::path& folder,
-                                                 Canvas& canvas);
+std::vector<std::filesystem::path> write_figures(const std::vector<Figure>& figures,
+                                                 const std::filesystem::path& folder, Canvas& canvas);
 
 }  // namespace swarmbox

@@ -25,7 +25,8 @@ enum class PngCompression { fast, small };
 std::string encode_png(const Image& image, PngCompression compression = PngCompression::fast);
 
 /// Writes the PNG atomically (temporary file, then rename).
-void write_png(const std::filesystem::path& file, const Image& image, PngCompression compression = PngCompression::fast);
+void write_png(const std::filesystem::path& file, const Image& image,
+               PngCompression compression = PngCompression::fast);
 
 /// Reads a PNG (for tests and tools); throws std::runtime_error when it cannot.
 Image read_png(const std::filesystem::path& file);

@@ -86,7 +86,8 @@ std::string power_of_ten_label(int k);
 void draw_legend_glyph(DrawList& list, const LegendEntry& entry, Vec2 p);
 
 /// The figure's title, centred above everything.
-void draw_title(DrawList& list, const Font& font, double width, const std::string& title, const std::string& subtitle = "");
+void draw_title(DrawList& list, const Font& font, double width, const std::string& title,
+                const std::string& subtitle = "");
 
 /// Clips the segment ab to the box; false when nothing of it is inside.
 bool clip_segment(Vec2& a, Vec2& b, const Box& box);

@@ -32,7 +32,7 @@ struct SceneOptions {
 };
 
 /// Draws frame `frame` of the record.
-void draw_scene(DrawList& list, const World& world, const FrameRecord& record, std::size_t frame,
-                const Viewport& view, const SceneOptions& options = {});
+void draw_scene(DrawList& list, const World& world, const FrameRecord& record, std::size_t frame, const Viewport& view,
+                const SceneOptions& options = {});
 
 }  // namespace swarmbox
