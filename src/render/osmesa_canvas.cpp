@@ -1,9 +1,10 @@
 // The OSMesa canvas: an OpenGL 3.3 core context rendering straight into our own memory. Edges are
 // smoothed by the fragment shader's coverage, not by multisampling (draw_list.hpp says why).
 #define GL_GLEXT_PROTOTYPES
-// clang-format off: osmesa.h brings gl.h, which glext.h needs first
-#include <GL/glext.h>
+// osmesa.h brings gl.h, which glext.h needs first
+// clang-format off
 #include <GL/osmesa.h>
+#include <GL/glext.h>
 // clang-format on
 
 #include <cstring>
