@@ -247,6 +247,11 @@ controller: {type: consensus}
   CHECK(error("network: {type: radius, rho: 0}\n").find("network.rho: must be > 0") != std::string::npos);
   CHECK(error("network: {type: graph, named: cycle, edges: [[0, 1]]}\n").find("exactly one of") != std::string::npos);
   CHECK(error("").find("needs a network") != std::string::npos);
+  // a misspelt repulsion key is located at its own line, like every other key
+  std::string with_repulsion = base;
+  with_repulsion.replace(with_repulsion.find("controller: {type: consensus}"), 29,
+                         "controller: {type: consensus, repulsion: {beta: 1, nn: 2}}");
+  CHECK(error(with_repulsion + "network: {type: complete}\n").find("bad.yaml:6:52: controller.repulsion.nn: unknown key") == 0);
 }
 
 TEST_CASE("a sweep over N shows the all-to-all rate growing as N") {

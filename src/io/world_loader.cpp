@@ -63,10 +63,10 @@ double read_gain(MapReader& m, const std::string& key, double fallback, bool all
   return value;
 }
 
-RepulsiveSpec read_repulsive(const YamlSource& src, const YAML::Node& node, const std::string& path) {
+// kind, n and influence, read from a mapping that may hold other keys too
+RepulsiveSpec read_repulsive_fields(MapReader& m) {
+  const YamlSource& src = m.source();
   RepulsiveSpec spec;
-  if (!node.IsDefined()) return spec;
-  MapReader m(src, node, path);
   const YAML::Node kind = m.optional("kind");
   if (kind.IsDefined())
     spec.kind = read_choice(src, kind, m.path_of("kind"), {"power", "khatib"}) == "power" ? RepulsiveKind::power
@@ -80,6 +80,13 @@ RepulsiveSpec read_repulsive(const YamlSource& src, const YAML::Node& node, cons
     if (spec.influence <= 0.0) src.fail(influence, m.path_of("influence"), "must be > 0, got " + influence.Scalar());
     m.forbid("n", "only the power repulsion has an exponent n (kind is khatib)");
   }
+  return spec;
+}
+
+RepulsiveSpec read_repulsive(const YamlSource& src, const YAML::Node& node, const std::string& path) {
+  if (!node.IsDefined()) return {};
+  MapReader m(src, node, path);
+  const RepulsiveSpec spec = read_repulsive_fields(m);
   m.finish();
   return spec;
 }
@@ -121,10 +128,7 @@ ConsensusSpec read_consensus(MapReader& m) {
     // {beta, kind, n, influence}: the navigation's repulsive family, between robots
     MapReader r(src, repulsion, m.path_of("repulsion"));
     spec.repulsion.beta = read_gain(r, "beta", 1.0);
-    YAML::Node potential = YAML::Clone(repulsion);
-    potential.remove("beta");
-    spec.repulsion.potential = read_repulsive(src, potential, r.path());
-    for (const char* key : {"kind", "n", "influence"}) r.optional(key);
+    spec.repulsion.potential = read_repulsive_fields(r);
     r.finish();
   }
   const YAML::Node tolerance = m.optional("tolerance");
