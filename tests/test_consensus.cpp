@@ -251,7 +251,13 @@ controller: {type: consensus}
   std::string with_repulsion = base;
   with_repulsion.replace(with_repulsion.find("controller: {type: consensus}"), 29,
                          "controller: {type: consensus, repulsion: {beta: 1, nn: 2}}");
-  CHECK(error(with_repulsion + "network: {type: complete}\n").find("bad.yaml:6:52: controller.repulsion.nn: unknown key") == 0);
+  std::string repulsion_error = "loaded";
+  try {
+    load_world_string(with_repulsion + "network: {type: complete}\n", "bad.yaml");
+  } catch (const WorldError& e) {
+    repulsion_error = e.what();
+  }
+  CHECK(repulsion_error.find("bad.yaml:6:52: controller.repulsion.nn: unknown key") == 0);
 }
 
 TEST_CASE("a sweep over N shows the all-to-all rate growing as N") {
