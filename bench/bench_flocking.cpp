@@ -12,6 +12,7 @@
 #include <cmath>
 #include <string>
 
+#include "bare_box2d.hpp"
 #include "swarmbox/backend.hpp"
 #include "swarmbox/collision.hpp"
 #include "swarmbox/control/controller.hpp"
@@ -68,21 +69,9 @@ void BM_FullStep(benchmark::State& st, const char* physics) {
 }
 
 void BM_BareBox2D(benchmark::State& st) {
-  const World world = flock(st.range(0), "box2d");
-  b2World b2world(b2Vec2(0, 0));
-  b2world.SetAllowSleeping(false);
-  for (const Robot& r : world.robots) {
-    b2BodyDef def;
-    def.type = b2_dynamicBody;
-    def.fixedRotation = true;
-    def.position.Set(static_cast<float>(r.init.position.x), static_cast<float>(r.init.position.y));
-    def.linearVelocity.Set(static_cast<float>(r.init.velocity.x), static_cast<float>(r.init.velocity.y));
-    b2CircleShape shape;
-    shape.m_radius = static_cast<float>(r.radius);
-    b2world.CreateBody(&def)->CreateFixture(&shape, 1.0f);
-  }
-  for (int k = 0; k < kWarmUpSteps; ++k) b2world.Step(0.01f, 8, 3);
-  for (auto _ : st) b2world.Step(0.01f, 8, 3);
+  auto b2world = bench::bare_box2d(flock(st.range(0), "box2d"));
+  for (int k = 0; k < kWarmUpSteps; ++k) b2world->Step(0.01f, 8, 3);
+  for (auto _ : st) b2world->Step(0.01f, 8, 3);
   robot_steps(st, st.range(0));
 }
 

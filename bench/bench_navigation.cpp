@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "bare_box2d.hpp"
 #include "swarmbox/backend.hpp"
 #include "swarmbox/collision.hpp"
 #include "swarmbox/control/controller.hpp"
@@ -89,27 +90,10 @@ void BM_FullStep(benchmark::State& st, const char* physics) {
 // Box2D alone: the same bodies at the same speeds, no controller, no checks.
 void BM_BareBox2D(benchmark::State& st) {
   const World world = navigation_world(st.range(0), "box2d");
-  b2World b2world(b2Vec2(0, 0));
-  b2world.SetAllowSleeping(false);
-  for (const Obstacle& o : world.obstacles) {
-    b2BodyDef def;
-    def.position.Set(static_cast<float>(o.center.x), static_cast<float>(o.center.y));
-    b2CircleShape shape;
-    shape.m_radius = static_cast<float>(o.radius);
-    b2world.CreateBody(&def)->CreateFixture(&shape, 1.0f);
-  }
-  for (const Robot& r : world.robots) {
-    b2BodyDef def;
-    def.type = b2_dynamicBody;
-    def.fixedRotation = true;
-    def.position.Set(static_cast<float>(r.init.position.x), static_cast<float>(r.init.position.y));
-    def.linearVelocity.Set(1.0f, 0.0f);
-    b2CircleShape shape;
-    shape.m_radius = static_cast<float>(r.radius);
-    b2world.CreateBody(&def)->CreateFixture(&shape, 1.0f);
-  }
-  for (int k = 0; k < kWarmUpSteps; ++k) b2world.Step(0.01f, 8, 3);
-  for (auto _ : st) b2world.Step(0.01f, 8, 3);
+  const b2Vec2 cruise(1.0f, 0.0f);
+  auto b2world = bench::bare_box2d(world, &cruise);
+  for (int k = 0; k < kWarmUpSteps; ++k) b2world->Step(0.01f, 8, 3);
+  for (auto _ : st) b2world->Step(0.01f, 8, 3);
   set_robot_steps(st, st.range(0));
 }
 

@@ -120,6 +120,16 @@ void draw_start_and_end(DrawList& list, const World& world, const Record& r, con
   }
 }
 
+// Two panels stacked, sharing the x axis, their backgrounds drawn.
+std::pair<Axes, Axes> stacked_axes(DrawList& list, int width, int height, Range x, Range top, Range bottom) {
+  const double mid = kTop + (height - kTop - kBottom) / 2.0;
+  const Axes upper({kLeft, kTop, width - kRight, mid - 12}, x, top);
+  const Axes lower({kLeft, mid + 12, width - kRight, height - kBottom}, x, bottom);
+  upper.draw_background(list);
+  lower.draw_background(list);
+  return {upper, lower};
+}
+
 // Two stacked panels sharing the time axis.
 Figure two_panel_figure(const World& world, const Record& r, int width, int height, const std::string& file,
                         const std::string& title, const std::vector<float>& top, const std::string& top_title,
@@ -127,11 +137,9 @@ Figure two_panel_figure(const World& world, const Record& r, int width, int heig
   Figure fig{file, {}};
   DrawList& list = fig.list;
   const auto robots = shown_robots(r.robots(), kMaxSeries);
-  const double mid = kTop + (height - kTop - kBottom) / 2.0;
-  const Axes upper({kLeft, kTop, width - kRight, mid - 12}, time_range(r), value_range(r, robots, top));
-  const Axes lower({kLeft, mid + 12, width - kRight, height - kBottom}, time_range(r), value_range(r, robots, bottom));
+  const auto [upper, lower] =
+      stacked_axes(list, width, height, time_range(r), value_range(r, robots, top), value_range(r, robots, bottom));
   const double line_width = robots.size() > 20 ? 1.2 : 2.2;
-  for (const Axes* axes : {&upper, &lower}) axes->draw_background(list);
   for (std::size_t i : robots) {
     upper.draw_line(list, series(r, i, top), line_width, robot_color(i));
     lower.draw_line(list, series(r, i, bottom), line_width, robot_color(i));
@@ -381,11 +389,7 @@ Figure components_figure(const World& world, const FlockingOutcome& o, int width
   c.include(0.0);
   s.include(0.0);
   const Range t{o.times.front(), std::max(o.times.back(), o.times.front() + 1e-9)};
-  const double mid = kTop + (height - kTop - kBottom) / 2.0;
-  const Axes upper({kLeft, kTop, width - kRight, mid - 12}, t, {c.lo, c.hi + 1});
-  const Axes lower({kLeft, mid + 12, width - kRight, height - kBottom}, t, s.padded(0.06));
-  upper.draw_background(list);
-  lower.draw_background(list);
+  const auto [upper, lower] = stacked_axes(list, width, height, t, {c.lo, c.hi + 1}, s.padded(0.06));
   upper.draw_line(list, pieces, 2.2, robot_color(0));
   lower.draw_line(list, separation, 2.2, robot_color(1));
   upper.draw_frame(list, font(), "", "components of the network", false);
@@ -426,11 +430,7 @@ Figure sweep_figure(const Sweep& sweep, int width, int height) {
     }
     rate.include(0.0);
     time.include(0.0);
-    const double mid = kTop + (height - kTop - kBottom) / 2.0;
-    const Axes upper({kLeft, kTop, width - kRight, mid - 12}, x, rate.padded(0.06));
-    const Axes lower({kLeft, mid + 12, width - kRight, height - kBottom}, x, time.padded(0.06));
-    upper.draw_background(list);
-    lower.draw_background(list);
+    const auto [upper, lower] = stacked_axes(list, width, height, x, rate.padded(0.06), time.padded(0.06));
     upper.draw_line(list, continuous, 4.0, with_alpha(colors::axis, 0.35));
     upper.draw_line(list, discrete, 4.0, with_alpha(colors::goal, 0.5));
     markers(upper, measured, robot_color(0));
@@ -460,11 +460,7 @@ Figure sweep_figure(const Sweep& sweep, int width, int height) {
     }
     metres.include(0.0);
     count.include(0.0);
-    const double mid = kTop + (height - kTop - kBottom) / 2.0;
-    const Axes upper({kLeft, kTop, width - kRight, mid - 12}, x, metres.padded(0.06));
-    const Axes lower({kLeft, mid + 12, width - kRight, height - kBottom}, x, {count.lo, count.hi + 1});
-    upper.draw_background(list);
-    lower.draw_background(list);
+    const auto [upper, lower] = stacked_axes(list, width, height, x, metres.padded(0.06), {count.lo, count.hi + 1});
     markers(upper, separation, robot_color(0));
     markers(upper, cohesion, robot_color(1));
     markers(lower, pieces, robot_color(2));
