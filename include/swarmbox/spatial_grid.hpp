@@ -19,7 +19,6 @@ class SpatialGrid {
   template <class F>
   void for_each_candidate_pair(F&& f) const;
 
-  double cell_size() const { return cell_; }
 
  private:
   struct Cell {

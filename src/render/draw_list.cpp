@@ -28,10 +28,6 @@ double edge_distance(Vec2 a, Vec2 b, Vec2 c) {
 
 }  // namespace
 
-void DrawList::append(const DrawList& other) {
-  vertices_.insert(vertices_.end(), other.vertices_.begin(), other.vertices_.end());
-}
-
 void DrawList::triangle(Vec2 a, Vec2 b, Vec2 c, Color color) {
   // each vertex: its distance to the opposite edge, 0 to the two edges through it; interpolation
   // gives every pixel its distance to all three edges

@@ -42,7 +42,7 @@ flat in int v_shape;
 uniform sampler2D atlas;
 out vec4 fragment;
 float cover(float distance_inside) { return clamp(distance_inside + 0.5, 0.0, 1.0); }
-// viridis at 9 points, linearly interpolated: the same table as color.cpp
+// viridis (matplotlib's values) at 9 evenly spaced points, linearly interpolated
 const vec3 viridis_table[9] = vec3[9](vec3(0.267, 0.005, 0.329), vec3(0.279, 0.175, 0.483), vec3(0.230, 0.322, 0.546),
                                       vec3(0.173, 0.449, 0.558), vec3(0.128, 0.567, 0.551), vec3(0.134, 0.659, 0.518),
                                       vec3(0.267, 0.749, 0.441), vec3(0.478, 0.821, 0.318), vec3(0.993, 0.906, 0.144));

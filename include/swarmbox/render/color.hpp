@@ -1,5 +1,6 @@
 #pragma once
-// Colours: 8-bit RGBA, a qualitative palette for robots, and a perceptual colour map for fields.
+// Colours: 8-bit RGBA and a qualitative palette for robots. (The field's colour map, viridis, is
+// applied per pixel in the canvas's fragment shader.)
 #include <cstddef>
 #include <cstdint>
 
@@ -17,9 +18,6 @@ Color mix(Color a, Color b, double t);
 
 /// Robot i's colour: Tableau's 10-colour qualitative palette, cycling for many robots.
 Color robot_color(std::size_t i);
-
-/// Viridis, t in [0, 1] (clamped).
-Color viridis(double t);
 
 namespace colors {
 inline constexpr Color white{255, 255, 255, 255};

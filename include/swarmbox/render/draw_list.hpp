@@ -33,8 +33,6 @@ class DrawList {
   void clear() { vertices_.clear(); }
   const std::vector<Vertex>& vertices() const { return vertices_; }
   bool empty() const { return vertices_.empty(); }
-  /// Appends another list's geometry on top.
-  void append(const DrawList& other);
 
   /// A filled triangle with smooth edges.
   void triangle(Vec2 a, Vec2 b, Vec2 c, Color color);
