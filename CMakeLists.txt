@@ -35,26 +35,26 @@ endfunction()
 add_library(swarmbox STATIC
   src/world.cpp
   src/state.cpp
-  src/dynamics.cpp
-  src/potential.cpp
-  src/random.cpp
-  src/spatial_grid.cpp
-  src/collision.cpp
-  src/metrics.cpp
-  src/network.cpp
-  src/spectral.cpp
-  src/consensus_metrics.cpp
+  src/sim/dynamics.cpp
+  src/control/potential.cpp
+  src/io/random.cpp
+  src/sim/spatial_grid.cpp
+  src/sim/collision.cpp
+  src/analysis/navigation_metrics.cpp
+  src/sim/network.cpp
+  src/analysis/spectral.cpp
+  src/analysis/consensus_metrics.cpp
   src/control/consensus.cpp
   src/control/flocking.cpp
-  src/flocking_metrics.cpp
-  src/record.cpp
-  src/control/controller.cpp
+  src/analysis/flocking_metrics.cpp
+  src/sim/record.cpp
+  src/control/builtin.cpp
   src/control/navigation.cpp
-  src/backend.cpp
-  src/backend_euler.cpp
-  src/backend_box2d.cpp
+  src/sim/backend.cpp
+  src/sim/backend_euler.cpp
+  src/sim/backend_box2d.cpp
   src/simulation.cpp
-  src/sweep.cpp
+  src/study/sweep.cpp
   src/io/suggest.cpp
   src/io/yaml_reader.cpp
   src/io/override.cpp

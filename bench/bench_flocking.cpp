@@ -13,14 +13,14 @@
 #include <string>
 
 #include "bare_box2d.hpp"
-#include "swarmbox/backend.hpp"
-#include "swarmbox/collision.hpp"
-#include "swarmbox/control/controller.hpp"
-#include "swarmbox/dynamics.hpp"
-#include "swarmbox/flocking_metrics.hpp"
+#include "swarmbox/sim/backend.hpp"
+#include "swarmbox/sim/collision.hpp"
+#include "swarmbox/control/builtin.hpp"
+#include "swarmbox/sim/dynamics.hpp"
+#include "swarmbox/analysis/flocking_metrics.hpp"
 #include "swarmbox/io/world_loader.hpp"
-#include "swarmbox/network.hpp"
-#include "swarmbox/potential.hpp"
+#include "swarmbox/sim/network.hpp"
+#include "swarmbox/control/potential.hpp"
 
 using namespace swarmbox;
 

@@ -7,10 +7,10 @@
 #include <string>
 
 #include "bare_box2d.hpp"
-#include "swarmbox/backend.hpp"
-#include "swarmbox/collision.hpp"
-#include "swarmbox/control/controller.hpp"
-#include "swarmbox/dynamics.hpp"
+#include "swarmbox/sim/backend.hpp"
+#include "swarmbox/sim/collision.hpp"
+#include "swarmbox/control/builtin.hpp"
+#include "swarmbox/sim/dynamics.hpp"
 #include "swarmbox/io/world_loader.hpp"
 #include "swarmbox/simulation.hpp"
 

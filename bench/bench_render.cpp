@@ -6,7 +6,7 @@
 #include <string>
 
 #include "swarmbox/io/world_loader.hpp"
-#include "swarmbox/record.hpp"
+#include "swarmbox/sim/record.hpp"
 #include "swarmbox/render/canvas.hpp"
 #include "swarmbox/render/figures.hpp"
 #include "swarmbox/render/pictures.hpp"

@@ -3,10 +3,10 @@
 #include <cmath>
 #include <sstream>
 
-#include "swarmbox/backend.hpp"
-#include "swarmbox/control/controller.hpp"
-#include "swarmbox/dynamics.hpp"
-#include "swarmbox/network.hpp"
+#include "swarmbox/sim/backend.hpp"
+#include "swarmbox/control/builtin.hpp"
+#include "swarmbox/sim/dynamics.hpp"
+#include "swarmbox/sim/network.hpp"
 
 namespace swarmbox {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "swarmbox/dynamics.hpp"
+#include "swarmbox/sim/dynamics.hpp"
 
 namespace swarmbox {
 

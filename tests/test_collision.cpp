@@ -6,8 +6,8 @@
 #include <random>
 
 #include "support.hpp"
-#include "swarmbox/collision.hpp"
-#include "swarmbox/spatial_grid.hpp"
+#include "swarmbox/sim/collision.hpp"
+#include "swarmbox/sim/spatial_grid.hpp"
 
 using namespace swarmbox;
 using namespace swarmbox::testing;

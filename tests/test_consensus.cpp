@@ -6,9 +6,9 @@
 #include <random>
 
 #include "support.hpp"
-#include "swarmbox/network.hpp"
-#include "swarmbox/spectral.hpp"
-#include "swarmbox/sweep.hpp"
+#include "swarmbox/sim/network.hpp"
+#include "swarmbox/analysis/spectral.hpp"
+#include "swarmbox/study/sweep.hpp"
 
 using namespace swarmbox;
 using namespace swarmbox::testing;

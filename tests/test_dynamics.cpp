@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "swarmbox/dynamics.hpp"
+#include "swarmbox/sim/dynamics.hpp"
 
 using namespace swarmbox;
 

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "support.hpp"
-#include "swarmbox/sweep.hpp"
+#include "swarmbox/study/sweep.hpp"
 
 using namespace swarmbox;
 using namespace swarmbox::testing;

@@ -7,7 +7,7 @@
 
 #include "support.hpp"
 #include "swarmbox/io/summary_json.hpp"
-#include "swarmbox/potential.hpp"
+#include "swarmbox/control/potential.hpp"
 
 using namespace swarmbox;
 using namespace swarmbox::testing;

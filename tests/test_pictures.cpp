@@ -10,7 +10,7 @@ extern "C" {
 #include <set>
 
 #include "support.hpp"
-#include "swarmbox/record.hpp"
+#include "swarmbox/sim/record.hpp"
 #include "swarmbox/render/image.hpp"
 #include "swarmbox/render/pictures.hpp"
 

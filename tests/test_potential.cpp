@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "swarmbox/potential.hpp"
+#include "swarmbox/control/potential.hpp"
 
 using namespace swarmbox;
 

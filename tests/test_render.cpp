@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "support.hpp"
-#include "swarmbox/record.hpp"
+#include "swarmbox/sim/record.hpp"
 #include "swarmbox/render/canvas.hpp"
 #include "swarmbox/render/pictures.hpp"
 #include "swarmbox/render/plot.hpp"

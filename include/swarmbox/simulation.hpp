@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "swarmbox/collision.hpp"
-#include "swarmbox/consensus_metrics.hpp"
-#include "swarmbox/flocking_metrics.hpp"
-#include "swarmbox/metrics.hpp"
+#include "swarmbox/sim/collision.hpp"
+#include "swarmbox/analysis/consensus_metrics.hpp"
+#include "swarmbox/analysis/flocking_metrics.hpp"
+#include "swarmbox/analysis/navigation_metrics.hpp"
 #include "swarmbox/state.hpp"
 #include "swarmbox/world.hpp"
 

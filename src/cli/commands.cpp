@@ -15,11 +15,11 @@
 #include "swarmbox/io/summary_json.hpp"
 #include "swarmbox/io/trajectory_csv.hpp"
 #include "swarmbox/io/world_loader.hpp"
-#include "swarmbox/network.hpp"
-#include "swarmbox/record.hpp"
+#include "swarmbox/sim/network.hpp"
+#include "swarmbox/sim/record.hpp"
 #include "swarmbox/render/pictures.hpp"
 #include "swarmbox/simulation.hpp"
-#include "swarmbox/spectral.hpp"
+#include "swarmbox/analysis/spectral.hpp"
 
 namespace swarmbox::cli {
 namespace fs = std::filesystem;

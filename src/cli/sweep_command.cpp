@@ -8,7 +8,7 @@
 #include "swarmbox/io/atomic_file.hpp"
 #include "swarmbox/render/canvas.hpp"
 #include "swarmbox/render/figures.hpp"
-#include "swarmbox/sweep.hpp"
+#include "swarmbox/study/sweep.hpp"
 
 namespace swarmbox::cli {
 namespace fs = std::filesystem;

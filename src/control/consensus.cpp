@@ -2,7 +2,7 @@
 
 #include <Eigen/Sparse>
 
-#include "swarmbox/potential.hpp"
+#include "swarmbox/control/potential.hpp"
 
 namespace swarmbox {
 namespace {

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "swarmbox/parallel.hpp"
-#include "swarmbox/potential.hpp"
+#include "swarmbox/sim/parallel.hpp"
+#include "swarmbox/control/potential.hpp"
 
 namespace swarmbox {
 

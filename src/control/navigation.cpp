@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "swarmbox/potential.hpp"
+#include "swarmbox/control/potential.hpp"
 
 namespace swarmbox {
 

@@ -4,7 +4,7 @@
 #include <optional>
 
 #include "suggest.hpp"
-#include "swarmbox/random.hpp"
+#include "random.hpp"
 
 namespace swarmbox {
 namespace {

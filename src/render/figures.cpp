@@ -5,7 +5,7 @@
 #include <iomanip>
 #include <sstream>
 
-#include "swarmbox/potential.hpp"
+#include "swarmbox/control/potential.hpp"
 #include "swarmbox/render/glyphs.hpp"
 #include "swarmbox/render/plot.hpp"
 

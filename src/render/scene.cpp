@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "swarmbox/network.hpp"
+#include "swarmbox/sim/network.hpp"
 #include "swarmbox/render/font.hpp"
 #include "swarmbox/render/glyphs.hpp"
 

@@ -1,7 +1,7 @@
 #pragma once
 // Consensus of single integrators over the world's network, with optional repulsion between robots
 // that hear each other.
-#include "swarmbox/network.hpp"
+#include "swarmbox/sim/network.hpp"
 #include "swarmbox/state.hpp"
 #include "swarmbox/world.hpp"
 

@@ -3,7 +3,7 @@
 // network, and optional tracking of a moving reference. On a complete network alignment and cohesion
 // cost O(N) (the means: Σ_j (v_j − v_i) = N (v̄ − v_i)); on a radius network every term runs over the
 // grid's neighbour lists.
-#include "swarmbox/network.hpp"
+#include "swarmbox/sim/network.hpp"
 #include "swarmbox/state.hpp"
 #include "swarmbox/world.hpp"
 

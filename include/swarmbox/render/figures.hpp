@@ -6,11 +6,11 @@
 #include <string>
 #include <vector>
 
-#include "swarmbox/record.hpp"
+#include "swarmbox/sim/record.hpp"
 #include "swarmbox/render/canvas.hpp"
 #include "swarmbox/render/plot.hpp"
 #include "swarmbox/simulation.hpp"
-#include "swarmbox/sweep.hpp"
+#include "swarmbox/study/sweep.hpp"
 #include "swarmbox/world.hpp"
 
 namespace swarmbox {

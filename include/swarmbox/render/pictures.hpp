@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "swarmbox/record.hpp"
+#include "swarmbox/sim/record.hpp"
 #include "swarmbox/simulation.hpp"
 #include "swarmbox/world.hpp"
 

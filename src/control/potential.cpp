@@ -1,4 +1,4 @@
-#include "swarmbox/potential.hpp"
+#include "swarmbox/control/potential.hpp"
 
 #include <cmath>
 

@@ -1,9 +1,9 @@
-#include "swarmbox/record.hpp"
+#include "swarmbox/sim/record.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "swarmbox/collision.hpp"
+#include "swarmbox/sim/collision.hpp"
 
 namespace swarmbox {
 

@@ -1,9 +1,9 @@
-#include "swarmbox/metrics.hpp"
+#include "swarmbox/analysis/navigation_metrics.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "swarmbox/potential.hpp"
+#include "swarmbox/control/potential.hpp"
 
 namespace swarmbox {
 

@@ -1,6 +1,6 @@
 #include "backend_euler.hpp"
 
-#include "swarmbox/dynamics.hpp"
+#include "swarmbox/sim/dynamics.hpp"
 
 namespace swarmbox {
 

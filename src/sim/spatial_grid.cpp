@@ -1,4 +1,4 @@
-#include "swarmbox/spatial_grid.hpp"
+#include "swarmbox/sim/spatial_grid.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "swarmbox/random.hpp"
+#include "random.hpp"
 
 #include <cmath>
 #include <numbers>

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "swarmbox/dynamics.hpp"
+#include "swarmbox/sim/dynamics.hpp"
 
 namespace swarmbox {
 namespace {

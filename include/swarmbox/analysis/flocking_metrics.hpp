@@ -4,7 +4,7 @@
 #include <optional>
 #include <vector>
 
-#include "swarmbox/network.hpp"
+#include "swarmbox/sim/network.hpp"
 #include "swarmbox/state.hpp"
 #include "swarmbox/world.hpp"
 

@@ -4,7 +4,7 @@
 #include <optional>
 #include <vector>
 
-#include "swarmbox/spectral.hpp"
+#include "swarmbox/analysis/spectral.hpp"
 #include "swarmbox/state.hpp"
 #include "swarmbox/world.hpp"
 

@@ -1,4 +1,4 @@
-#include "swarmbox/dynamics.hpp"
+#include "swarmbox/sim/dynamics.hpp"
 
 #include <cmath>
 

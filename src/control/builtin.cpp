@@ -1,4 +1,4 @@
-#include "swarmbox/control/controller.hpp"
+#include "swarmbox/control/builtin.hpp"
 
 #include <type_traits>
 

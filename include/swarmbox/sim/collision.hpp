@@ -9,7 +9,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "swarmbox/spatial_grid.hpp"
+#include "swarmbox/sim/spatial_grid.hpp"
 #include "swarmbox/state.hpp"
 #include "swarmbox/world.hpp"
 

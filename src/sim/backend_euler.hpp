@@ -1,6 +1,6 @@
 #pragma once
 // physics: euler — the lab's discretization in double precision.
-#include "swarmbox/backend.hpp"
+#include "swarmbox/sim/backend.hpp"
 
 namespace swarmbox {
 

@@ -1,4 +1,4 @@
-#include "swarmbox/spectral.hpp"
+#include "swarmbox/analysis/spectral.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "swarmbox/collision.hpp"
+#include "swarmbox/sim/collision.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "swarmbox/backend.hpp"
+#include "swarmbox/sim/backend.hpp"
 
 #include "backend_box2d.hpp"
 #include "backend_euler.hpp"

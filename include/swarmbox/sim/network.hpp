@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "swarmbox/spatial_grid.hpp"
+#include "swarmbox/sim/spatial_grid.hpp"
 #include "swarmbox/state.hpp"
 #include "swarmbox/world.hpp"
 

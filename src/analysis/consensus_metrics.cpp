@@ -1,9 +1,9 @@
-#include "swarmbox/consensus_metrics.hpp"
+#include "swarmbox/analysis/consensus_metrics.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "swarmbox/network.hpp"
+#include "swarmbox/sim/network.hpp"
 
 namespace swarmbox {
 namespace {

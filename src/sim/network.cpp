@@ -1,4 +1,4 @@
-#include "swarmbox/network.hpp"
+#include "swarmbox/sim/network.hpp"
 
 #include <algorithm>
 

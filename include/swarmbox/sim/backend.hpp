@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "swarmbox/collision.hpp"
+#include "swarmbox/sim/collision.hpp"
 #include "swarmbox/state.hpp"
 #include "swarmbox/world.hpp"
 

@@ -6,7 +6,7 @@
 
 #include <memory>
 
-#include "swarmbox/backend.hpp"
+#include "swarmbox/sim/backend.hpp"
 
 namespace swarmbox {
 

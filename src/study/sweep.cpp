@@ -1,4 +1,4 @@
-#include "swarmbox/sweep.hpp"
+#include "swarmbox/study/sweep.hpp"
 
 #include <charconv>
 #include <sstream>

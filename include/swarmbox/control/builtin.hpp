@@ -1,6 +1,6 @@
 #pragma once
 // The one entry point the simulation loop calls: u(k) = controller(World, State).
-#include "swarmbox/network.hpp"
+#include "swarmbox/sim/network.hpp"
 #include "swarmbox/state.hpp"
 #include "swarmbox/world.hpp"
 

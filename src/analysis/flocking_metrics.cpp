@@ -1,4 +1,4 @@
-#include "swarmbox/flocking_metrics.hpp"
+#include "swarmbox/analysis/flocking_metrics.hpp"
 
 #include <algorithm>
 #include <cmath>
