@@ -128,11 +128,11 @@ TEST_CASE("the closest robot-robot approach is exact whatever the spacing") {
     World world;
     world.time = {0.01, 0.01, 1};
     std::uniform_real_distribution<double> u(0.0, spread), ru(0.01, 0.1);
-    State s;
-    for (int i = 0; i < 300; ++i) {
+    State s(300);
+    for (std::size_t i = 0; i < s.size(); ++i) {
       world.robots.push_back({Model::single_integrator, ru(rng), 0, {}});
-      s.x.push_back(u(rng));
-      s.y.push_back(u(rng));
+      s.x[i] = u(rng);
+      s.y[i] = u(rng);
     }
     double best = INFINITY;
     int touching = 0;

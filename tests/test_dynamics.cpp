@@ -10,10 +10,9 @@ using namespace swarmbox;
 namespace {
 
 State one_robot(double x, double y) {
-  State s;
-  s.x = {x};
-  s.y = {y};
-  s.vx = s.vy = s.speed = s.heading = {0.0};
+  State s(1);
+  s.x[0] = x;
+  s.y[0] = y;
   return s;
 }
 

@@ -31,7 +31,7 @@ std::uint64_t spatial_grid_hash(std::int64_t cx, std::int64_t cy) {
   return h;
 }
 
-void SpatialGrid::build(const std::vector<double>& x, const std::vector<double>& y, double cell) {
+void SpatialGrid::build(std::span<const double> x, std::span<const double> y, double cell) {
   cell_ = cell;
   const std::size_t n = x.size();
   cell_of_.resize(n);
@@ -57,7 +57,7 @@ void SpatialGrid::build(const std::vector<double>& x, const std::vector<double>&
   }
 }
 
-void SpatialGrid::build_dense(const std::vector<double>& x, const std::vector<double>& y) {
+void SpatialGrid::build_dense(std::span<const double> x, std::span<const double> y) {
   dense_ = true;
   const std::size_t n = x.size();
   const auto cells = static_cast<std::size_t>(nx_ * ny_);
@@ -76,7 +76,7 @@ void SpatialGrid::build_dense(const std::vector<double>& x, const std::vector<do
     order_[fill_[static_cast<std::size_t>(cell_of_[i])]++] = static_cast<std::uint32_t>(i);
 }
 
-void SpatialGrid::build_hashed(const std::vector<double>& x, const std::vector<double>& y) {
+void SpatialGrid::build_hashed(std::span<const double> x, std::span<const double> y) {
   dense_ = false;
   const std::size_t n = x.size();
   std::size_t capacity = 16;

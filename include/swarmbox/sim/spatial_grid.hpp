@@ -5,6 +5,7 @@
 // no hashing), and a hash table otherwise, so memory follows the number of points and never the
 // extent of the world.
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace swarmbox {
@@ -12,7 +13,7 @@ namespace swarmbox {
 class SpatialGrid {
  public:
   /// Bins the points (x[i], y[i]) into cells of side `cell` (> 0).
-  void build(const std::vector<double>& x, const std::vector<double>& y, double cell);
+  void build(std::span<const double> x, std::span<const double> y, double cell);
 
   /// Calls f(i, j) once for every unordered pair i ≠ j in the same or adjacent cells: a superset
   /// of the pairs closer than the cell size. The caller measures the distance.
@@ -26,8 +27,8 @@ class SpatialGrid {
     std::uint32_t begin, end;  // range in order_
   };
   std::int64_t find(std::int64_t cx, std::int64_t cy) const;  // hashed mode: cell index or −1
-  void build_dense(const std::vector<double>& x, const std::vector<double>& y);
-  void build_hashed(const std::vector<double>& x, const std::vector<double>& y);
+  void build_dense(std::span<const double> x, std::span<const double> y);
+  void build_hashed(std::span<const double> x, std::span<const double> y);
 
   double cell_ = 1.0;
   bool dense_ = false;
