@@ -49,6 +49,7 @@ add_library(swarmbox STATIC
   src/analysis/flocking_metrics.cpp
   src/sim/record.cpp
   src/control/builtin.cpp
+  src/control/registry.cpp
   src/control/navigation.cpp
   src/sim/backend.cpp
   src/sim/backend_euler.cpp
@@ -61,6 +62,9 @@ add_library(swarmbox STATIC
   src/io/initial_conditions.cpp
   src/io/network_reader.cpp
   src/io/world_loader.cpp
+  src/io/controller_params.cpp
+  src/io/spool_file.cpp
+  src/io/outputs.cpp
   src/io/atomic_file.cpp
   src/io/trajectory_csv.cpp
   src/io/summary_json.cpp

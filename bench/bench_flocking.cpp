@@ -35,7 +35,7 @@ World flock(std::int64_t n, const char* physics) {
                            "], jitter: 0.6}}\n    velocity: {normal: {mean: [1, 0.3], std: 0.5}}\n"
                            "network: {type: radius, rho: 1.7}\ncontroller: {type: flocking, alpha: 0.5, beta: 0.05, "
                            "gamma: 0.1, separation: {kind: power, n: 1}}\n";
-  return load_world_string(yaml, "bench.yaml");
+  return world_from_yaml(yaml, "bench.yaml");
 }
 
 void robot_steps(benchmark::State& st, std::int64_t n) {

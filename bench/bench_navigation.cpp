@@ -34,10 +34,10 @@ World navigation_world(std::int64_t n, const char* physics) {
           "]}}\ncontroller: {type: potential_field, goal: [" + std::to_string(side + 1e5) + ", " +
           std::to_string(side / 2) + "], vmax: 1}\n";
   try {
-    return load_world_string(yaml, "bench.yaml");
+    return world_from_yaml(yaml, "bench.yaml");
   } catch (const WorldError&) {
     // a random robot may land on an obstacle: nudge the seed
-    return load_world_string(yaml.replace(yaml.find("seed: 3"), 7, "seed: 4"), "bench.yaml");
+    return world_from_yaml(yaml.replace(yaml.find("seed: 3"), 7, "seed: 4"), "bench.yaml");
   }
 }
 

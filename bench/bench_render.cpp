@@ -21,7 +21,7 @@ namespace {
 // worlds/swarm_navigation.yaml: 1,000 unicycles past 9 obstacles for 10 s, 301 frames at 30 frames/s.
 // The euler backend: the benchmark measures pictures, not contacts.
 const World& swarm_world() {
-  static const World world = load_world_file(std::string(SWARMBOX_SOURCE_DIR) + "/worlds/swarm_navigation.yaml",
+  static const World world = load_world(std::string(SWARMBOX_SOURCE_DIR) + "/worlds/swarm_navigation.yaml",
                                              {parse_override("physics=euler")});
   return world;
 }
@@ -45,7 +45,7 @@ const Run& swarm_run() {
 void BM_Pictures(benchmark::State& st, bool video, bool frames) {
   const Run& run = swarm_run();
   const fs::path dir = fs::temp_directory_path() / "swarmbox-bench-render";
-  PictureOptions o;
+  OutputOptions o;
   o.plots = false;
   o.video = video;
   o.frames = frames;

@@ -3,8 +3,10 @@
 #include <cmath>
 #include <sstream>
 
-#include "swarmbox/sim/backend.hpp"
 #include "swarmbox/control/builtin.hpp"
+#include "swarmbox/io/outputs.hpp"
+#include "swarmbox/io/summary_json.hpp"
+#include "swarmbox/sim/backend.hpp"
 #include "swarmbox/sim/dynamics.hpp"
 #include "swarmbox/sim/network.hpp"
 
@@ -41,63 +43,208 @@ void check_state(const State& s) {
 NumericalBlowUp::NumericalBlowUp(std::int64_t step_, double time, std::size_t robot_, const std::string& what)
     : std::runtime_error(blow_up_message(step_, time, robot_, what)), step(step_), robot(robot_) {}
 
-RunResult simulate(const World& world, const RunOptions& options) {
-  RunResult result;
-  State state = initial_state(world);
-  Controls u;
-  u.ux.assign(state.size(), 0.0);
-  u.uy.assign(state.size(), 0.0);
-
-  std::unique_ptr<Backend> backend = make_backend(world, state);
-  CollisionMonitor collisions(world);
-  std::optional<NavigationTracker> navigation;
-  if (const auto* spec = std::get_if<PotentialFieldSpec>(&world.controller)) navigation.emplace(world, *spec);
-  std::optional<ConsensusTracker> consensus;
-  if (const auto* spec = std::get_if<ConsensusSpec>(&world.controller)) consensus.emplace(world, *spec);
-  std::optional<FlockingTracker> flocking;
-  if (const auto* spec = std::get_if<FlockingSpec>(&world.controller)) flocking.emplace(world, *spec);
-  std::optional<Network> network;
-  if (world.network) network.emplace(*world.network, state.size());
-
-  const std::int64_t steps = world.time.steps;
-  for (std::int64_t k = 0;; ++k) {
-    state.step = k;
-    state.time = static_cast<double>(k) * world.time.dt;
-
-    // sense and control
-    if (network) network->update(state);
-    compute_controls(world, state, network ? &*network : nullptr, u);
-    check_controls(state, u);
-    for (std::size_t i = 0; i < state.size(); ++i) apply_commanded_velocity(world.robots[i].model, i, u, state);
-    if (k == 0) result.initial = state;
-
-    // observe
-    collisions.observe(state);
-    if (navigation) navigation->observe(state);
-    if (consensus) consensus->observe(state);
-    if (flocking) flocking->observe(state, *network, collisions.step_robot_clearance());
-    for (StepObserver* o : options.observers) o->observe(state, u);
-    if (options.on_step) options.on_step(k);
-    if (k == steps) break;
-    if (options.cancel && options.cancel->load(std::memory_order_relaxed)) throw RunCancelled();
-
-    // actuate and step
-    backend->step(u, state);
-    state.step = k + 1;
-    state.time = static_cast<double>(k + 1) * world.time.dt;
-    check_state(state);
+// Everything one run holds. It lives on the heap and never moves, so the trackers' references to
+// the world and the controller's pointer to the network stay valid however the Simulation moves.
+struct Simulation::Impl {
+  explicit Impl(World w)
+      : world(std::move(w)), state(initial_state(world)), u(state.size()), initial(state), collisions(world) {
+    backend = make_backend(world, state);
+    if (world.network) network.emplace(*world.network, state.size());
+    controller = make_controller(world, network ? &*network : nullptr);
+    // metrics attach by what the world is: a goal and a field, a consensus, a flock
+    if (const auto* spec = std::get_if<PotentialFieldSpec>(&world.controller)) navigation.emplace(world, *spec);
+    if (const auto* spec = std::get_if<ConsensusSpec>(&world.controller)) consensus.emplace(world, *spec);
+    if (const auto* spec = std::get_if<FlockingSpec>(&world.controller)) flocking.emplace(world, *spec);
   }
-  backend->finish();
 
-  result.final = state;
-  result.final_controls = u;
-  result.collisions = collisions.report();
-  if (world.physics == Physics::box2d) result.box2d = cross_check(result.collisions, backend->contact_begins());
-  if (navigation) result.navigation = navigation->finish(state);
-  if (consensus) result.consensus = consensus->finish(state);
-  if (flocking) result.flocking = flocking->finish(state);
-  result.warnings = backend->warnings();
-  return result;
+  void ensure_running() const {
+    if (failure) throw std::logic_error("the run stopped at step " + std::to_string(state.step) + ": " + *failure);
+    if (finished)
+      throw std::logic_error("the run is over: its final state (step " + std::to_string(state.step) +
+                             ") has been observed");
+  }
+
+  // the network follows the state once per step, before anyone reads it
+  void sense() {
+    if (network && sensed_step != state.step) network->update(state);
+    sensed_step = state.step;
+  }
+
+  void compute_own_controls(Controls& out) {
+    if (!controller)
+      throw std::logic_error("the world names no controller: give the controls yourself, step(u)");
+    sense();
+    controller->compute(world, state, out);
+  }
+
+  // u(k) is known: observe state k, then advance it (or end the run at the final step)
+  void advance(const Controls& controls) {
+    try {
+      check_controls(state, controls);
+      const std::int64_t k = state.step;
+      for (std::size_t i = 0; i < state.size(); ++i)
+        apply_commanded_velocity(world.robots[i].model, i, controls, state);
+      if (k == 0) initial = state;
+
+      // observe
+      collisions.observe(state);
+      if (navigation) navigation->observe(state);
+      if (consensus) consensus->observe(state);
+      if (flocking) flocking->observe(state, *network, collisions.step_robot_clearance());
+      for (StepObserver* o : observers) o->observe(state, controls);
+      last_controls = controls;
+      observed_any = true;
+      if (k == world.time.steps) {
+        backend->finish();
+        finished = true;
+        return;
+      }
+
+      // actuate and step
+      backend->step(controls, state);
+      state.step = k + 1;
+      state.time = static_cast<double>(k + 1) * world.time.dt;
+      check_state(state);
+    } catch (const NumericalBlowUp& e) {
+      failure = e.what();
+      throw;
+    }
+  }
+
+  World world;
+  State state;
+  Controls u;  // scratch for the world's controller
+  State initial;
+  Controls last_controls;
+  std::unique_ptr<Backend> backend;
+  std::optional<Network> network;
+  std::unique_ptr<Controller> controller;
+  CollisionMonitor collisions;
+  std::optional<NavigationTracker> navigation;
+  std::optional<ConsensusTracker> consensus;
+  std::optional<FlockingTracker> flocking;
+  std::vector<StepObserver*> observers;
+  std::unique_ptr<OutputRecorder> recorder;
+  std::int64_t sensed_step = -1;
+  bool observed_any = false, finished = false;
+  std::optional<std::string> failure;
+};
+
+Simulation::Simulation(World world) : impl_(std::make_unique<Impl>(std::move(world))) {}
+
+Simulation::Simulation(World world, const OutputOptions& outputs) : Simulation(std::move(world)) {
+  record_outputs(outputs);
+}
+
+Simulation::Simulation(Simulation&&) noexcept = default;
+Simulation& Simulation::operator=(Simulation&&) noexcept = default;
+Simulation::~Simulation() = default;
+
+const World& Simulation::world() const {
+  return impl_->world;
+}
+
+const State& Simulation::state() const {
+  return impl_->state;
+}
+
+std::int64_t Simulation::steps() const {
+  return impl_->world.time.steps;
+}
+
+bool Simulation::done() const {
+  return impl_->finished;
+}
+
+void Simulation::step() {
+  impl_->ensure_running();
+  impl_->compute_own_controls(impl_->u);
+  impl_->advance(impl_->u);
+}
+
+void Simulation::step(const Controls& u) {
+  impl_->ensure_running();
+  if (u.ux.size() != size() || u.uy.size() != size())
+    throw std::invalid_argument("step(u): u has " + std::to_string(u.ux.size()) + " and " +
+                                std::to_string(u.uy.size()) + " inputs, the world " + std::to_string(size()) +
+                                " robots");
+  impl_->sense();  // observers (metrics on a radius network) read the network too
+  impl_->advance(u);
+}
+
+void Simulation::run(const RunOptions& options) {
+  for (StepObserver* o : options.observers) add_observer(*o);
+  while (!done()) {
+    if (options.cancel && options.cancel->load(std::memory_order_relaxed)) throw RunCancelled();
+    const std::int64_t k = impl_->state.step;
+    step();
+    if (options.on_step) options.on_step(k);
+  }
+}
+
+Controls Simulation::controls() {
+  Controls u(size());
+  impl_->compute_own_controls(u);
+  return u;
+}
+
+void Simulation::add_observer(StepObserver& observer) {
+  impl_->observers.push_back(&observer);
+}
+
+void Simulation::record_outputs(const OutputOptions& outputs) {
+  if (impl_->observed_any)
+    throw std::logic_error("record_outputs(): the run has begun; outputs are recorded from its first step");
+  if (impl_->recorder) std::erase(impl_->observers, impl_->recorder.get());
+  impl_->recorder = std::make_unique<OutputRecorder>(impl_->world, outputs);
+  impl_->observers.push_back(impl_->recorder.get());
+}
+
+const CollisionReport& Simulation::collisions() const {
+  return impl_->collisions.report();
+}
+
+RunResult Simulation::result() const {
+  const Impl& m = *impl_;
+  RunResult r;
+  r.initial = m.initial;
+  r.final = m.state;
+  r.final_controls = m.observed_any ? m.last_controls : Controls(size());
+  r.collisions = m.collisions.report();
+  if (m.world.physics == Physics::box2d) r.box2d = cross_check(r.collisions, m.backend->contact_begins());
+  if (m.navigation) r.navigation = m.navigation->finish(m.state);
+  if (m.consensus) r.consensus = m.consensus->finish(m.state);
+  if (m.flocking) r.flocking = m.flocking->finish(m.state);
+  r.warnings = m.backend->warnings();
+  return r;
+}
+
+Json Simulation::summary() const {
+  return summary_json(impl_->world, result());
+}
+
+OutputsWritten Simulation::write_outputs(const std::filesystem::path& folder) const {
+  if (!impl_->recorder)
+    throw std::logic_error(
+        "write_outputs(): nothing was recorded; construct the Simulation with OutputOptions (or call "
+        "record_outputs() before the first step)");
+  return write_outputs(folder, impl_->recorder->options());
+}
+
+OutputsWritten Simulation::write_outputs(const std::filesystem::path& folder, const OutputOptions& options) const {
+  if (!impl_->recorder)
+    throw std::logic_error(
+        "write_outputs(): nothing was recorded; construct the Simulation with OutputOptions (or call "
+        "record_outputs() before the first step)");
+  if (!impl_->observed_any) throw std::logic_error("write_outputs(): the run has not taken a step yet");
+  if (impl_->failure) throw std::logic_error("write_outputs(): the run failed: " + *impl_->failure);
+  return impl_->recorder->write(folder, options, impl_->world, result());
+}
+
+RunResult simulate(const World& world, const RunOptions& options) {
+  Simulation sim(world);
+  sim.run(options);
+  return sim.result();
 }
 
 }  // namespace swarmbox

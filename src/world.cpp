@@ -14,6 +14,17 @@ const char* to_string(Model model) {
   return "?";
 }
 
+std::string controller_type(const ControllerSpec& spec) {
+  struct Name {
+    std::string operator()(const PotentialFieldSpec&) const { return "potential_field"; }
+    std::string operator()(const ConsensusSpec&) const { return "consensus"; }
+    std::string operator()(const FlockingSpec&) const { return "flocking"; }
+    std::string operator()(const CustomControllerSpec& c) const { return c.type; }
+    std::string operator()(const NoController&) const { return "none"; }
+  };
+  return std::visit(Name{}, spec);
+}
+
 const char* to_string(Physics physics) {
   return physics == Physics::box2d ? "box2d" : "euler";
 }

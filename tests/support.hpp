@@ -16,7 +16,7 @@ inline std::string world_path(const std::string& file) {
 }
 
 inline World lab_world(const std::string& file, const std::vector<Override>& overrides = {}) {
-  return load_world_file(world_path(file), overrides);
+  return load_world(world_path(file), overrides);
 }
 
 /// The lab's navigation worlds that must run contact-free.

@@ -48,7 +48,7 @@ TEST_CASE("the euler backend reproduces the lab's discretization exactly") {
 
 TEST_CASE("a body driven faster than half of Box2D's per-step cap raises a warning") {
   // u = −α(p − g) with α = 60 and dt = 0.05: 3 m per step at the start
-  const World world = load_world_string(R"(name: fast
+  const World world = world_from_yaml(R"(name: fast
 time: {dt: 0.05, duration: 0.5}
 robots:
   - {model: single_integrator, position: [0, 0]}
@@ -58,7 +58,7 @@ controller: {type: potential_field, goal: [1, 0], alpha: 60, beta: 0}
   const RunResult r = simulate(world);
   REQUIRE(r.warnings.size() == 1);
   CHECK(r.warnings[0].find("Box2D's cap") != std::string::npos);
-  CHECK(simulate(load_world_string(R"(name: slow
+  CHECK(simulate(world_from_yaml(R"(name: slow
 time: {dt: 0.01, duration: 0.5}
 robots:
   - {model: single_integrator, position: [0, 0]}

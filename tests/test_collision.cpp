@@ -71,7 +71,7 @@ TEST_CASE("box2d keeps the robot out of the obstacle and its contact events agre
 TEST_CASE("robots that meet are reported as a robot-robot pair and box2d keeps them apart") {
   for (const char* physics : {"euler", "box2d"}) {
     CAPTURE(physics);
-    const World world = load_world_string(kHeadOn, "head_on.yaml", {parse_override(std::string("physics=") + physics)});
+    const World world = world_from_yaml(kHeadOn, "head_on.yaml", {parse_override(std::string("physics=") + physics)});
     const RunResult r = simulate(world);
     CHECK(r.collisions.robot_robot >= 1);
     CHECK(r.collisions.robot_obstacle == 0);

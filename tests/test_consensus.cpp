@@ -28,7 +28,7 @@ GraphAnalysis named(const std::string& name, std::size_t n, bool directed = fals
       ", position: {uniform: {min: [0, 0], max: [1, 1]}}}\n"
       "network: {type: graph, directed: " +
       (directed ? "true" : "false") + ", named: " + name + "}\ncontroller: {type: consensus}\n";
-  const World world = load_world_string(yaml, "g.yaml");
+  const World world = world_from_yaml(yaml, "g.yaml");
   return analyze_graph(adjacency_matrix(*world.network, initial_state(world)), directed);
 }
 
@@ -121,7 +121,7 @@ TEST_CASE("a digraph with a spanning tree meets at the point its left null vecto
   for (std::size_t i = 0; i < 4; ++i) CHECK(norm(r.final.position(i) - leader.robots[0].init.position) < 1e-9);
 
   // a weighted directed cycle: wᵀL = 0 and the run ends at Σ w_i p_i(0)
-  const World cycle = load_world_string(R"(name: weighted digraph
+  const World cycle = world_from_yaml(R"(name: weighted digraph
 time: {dt: 0.01, duration: 60}
 physics: euler
 robots:
@@ -197,7 +197,7 @@ TEST_CASE("the grid finds exactly the radius network's pairs on 10000 random poi
 }
 
 TEST_CASE("radius networks hear exactly the robots within rho and nobody else") {
-  const World world = load_world_string(R"(name: radius
+  const World world = world_from_yaml(R"(name: radius
 time: {dt: 0.01, duration: 1}
 physics: euler
 robots:
@@ -223,7 +223,7 @@ controller: {type: consensus}
 )";
   auto error = [&](const std::string& network) -> std::string {
     try {
-      load_world_string(base + network, "bad.yaml");
+      world_from_yaml(base + network, "bad.yaml");
     } catch (const WorldError& e) {
       return e.what();
     }
@@ -253,7 +253,7 @@ controller: {type: consensus}
                          "controller: {type: consensus, repulsion: {beta: 1, nn: 2}}");
   std::string repulsion_error = "loaded";
   try {
-    load_world_string(with_repulsion + "network: {type: complete}\n", "bad.yaml");
+    world_from_yaml(with_repulsion + "network: {type: complete}\n", "bad.yaml");
   } catch (const WorldError& e) {
     repulsion_error = e.what();
   }

@@ -135,7 +135,7 @@ network: {type: complete}
 )";
   auto error = [&](const std::string& text) -> std::string {
     try {
-      load_world_string(text, "f.yaml");
+      world_from_yaml(text, "f.yaml");
     } catch (const WorldError& e) {
       return e.what();
     }

@@ -23,24 +23,26 @@ robots:
   - {model: single_integrator, position: [2, 1]}
 controller: {type: potential_field, goal: [6, 6], beta: 0}
 )");
-  const std::string world = dir / "long.yaml", out = dir / "out";
+  const std::string world = dir / "long.yaml", out = dir / "out", spool = dir / "tmp";
+  fs::create_directories(spool);
   const pid_t child = fork();
   REQUIRE(child >= 0);
   if (child == 0) {
+    setenv("TMPDIR", spool.c_str(), 1);  // where the trajectory is spooled while the run goes
     execl(SWARMBOX_BINARY, "swarmbox", "run", world.c_str(), "--out", out.c_str(), "--quiet",
           static_cast<char*>(nullptr));
     _exit(127);
   }
-  // wait until the run is writing its temporary trajectory file
-  const fs::path temporary = fs::path(out) / (".trajectory.csv.tmp-" + std::to_string(child));
-  for (int i = 0; i < 1000 && !fs::exists(temporary); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  CHECK(fs::exists(temporary));
+  // wait until the run has begun (it makes its output folder first), then well into it
+  for (int i = 0; i < 1000 && !fs::exists(out); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  CHECK(fs::exists(out));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
   kill(child, SIGINT);
   int status = 0;
   REQUIRE(waitpid(child, &status, 0) == child);
   REQUIRE(WIFEXITED(status));
   CHECK(WEXITSTATUS(status) == 130);
-  CHECK_FALSE(fs::exists(temporary));
+  CHECK(fs::is_empty(spool));  // the spool has no name: nothing to leave behind
   CHECK_FALSE(fs::exists(fs::path(out) / "trajectory.csv"));
   CHECK_FALSE(fs::exists(fs::path(out) / "summary.json"));
   CHECK_FALSE(fs::exists(out));  // the run made the folder, and removes it empty

@@ -91,7 +91,7 @@ TEST_CASE("every figure of every lab world is a non-blank PNG of the asked size"
     RunOptions options;
     options.observers.push_back(&record);
     const RunResult result = simulate(world, options);
-    PictureOptions o;
+    OutputOptions o;
     o.width = 960;
     o.height = 540;
     const fs::path out = dir.path() / fs::path(file).stem();
@@ -117,7 +117,7 @@ TEST_CASE("the video decodes with the expected frame count size and codec") {
   RunOptions options;
   options.observers = {&record, &frames};
   const RunResult result = simulate(world, options);
-  PictureOptions o;
+  OutputOptions o;
   o.plots = false;
   o.video = true;
   o.frames = true;

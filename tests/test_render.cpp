@@ -35,7 +35,7 @@ controller: {type: potential_field, goal: [7.5, 5], beta: 0}
 }  // namespace
 
 TEST_CASE("a robot lands at its pixel in its colour and an obstacle covers its true disc") {
-  const World world = load_world_string(kPixelWorld, "pixels.yaml");
+  const World world = world_from_yaml(kPixelWorld, "pixels.yaml");
   FrameRecord frames(world, 10.0, 1.0);
   RunOptions options;
   options.observers.push_back(&frames);

@@ -37,7 +37,7 @@ std::string replace(std::string text, const std::string& from, const std::string
 // The error a world raises; fails the test when it loads.
 WorldError error_of(const std::string& yaml, const std::vector<Override>& overrides = {}) {
   try {
-    load_world_string(yaml, "t.yaml", overrides);
+    world_from_yaml(yaml, "t.yaml", overrides);
   } catch (const WorldError& e) {
     return e;
   }
@@ -55,7 +55,7 @@ void check_error(const WorldError& e, const std::string& where, const std::strin
 }  // namespace
 
 TEST_CASE("a valid world loads with every value and default in place") {
-  const World w = load_world_string(kValid, "t.yaml");
+  const World w = world_from_yaml(kValid, "t.yaml");
   CHECK(w.name == "test world");
   CHECK(w.seed == 7);
   CHECK(w.time.steps == 100);
@@ -122,7 +122,7 @@ TEST_CASE("NaN and infinity are rejected where a finite number is needed") {
   check_error(error_of(replace(kValid, "speed: 1", "speed: .nan")), "t.yaml:10:12", "robots[0].speed", "NaN");
   check_error(error_of(replace(kValid, "dt: 0.01", "dt: .inf")), "t.yaml:3:12", "time.dt", "must be finite");
   // vmax may be infinite: no saturation
-  CHECK_NOTHROW(load_world_string(replace(kValid, "  beta: 1", "  beta: 1\n  vmax: .inf"), "t.yaml"));
+  CHECK_NOTHROW(world_from_yaml(replace(kValid, "  beta: 1", "  beta: 1\n  vmax: .inf"), "t.yaml"));
 }
 
 TEST_CASE("a controller that cannot drive the robots' model is rejected") {
@@ -147,7 +147,7 @@ TEST_CASE("missing keys and bad choices and duplicate keys are rejected") {
 }
 
 TEST_CASE("--set overrides a value and passes the same validation") {
-  const World w = load_world_string(kValid, "t.yaml",
+  const World w = world_from_yaml(kValid, "t.yaml",
                                     {parse_override("controller.beta=20"), parse_override("robots[0].heading=3.14159"),
                                      parse_override("physics=euler"), parse_override("robots[0].position=[1, 2]")});
   CHECK(std::get<PotentialFieldSpec>(w.controller).beta == 20.0);
@@ -156,7 +156,7 @@ TEST_CASE("--set overrides a value and passes the same validation") {
   CHECK(w.robots[0].init.position.x == 1.0);
   // a key the file does not have is added, then validated like any other
   CHECK(std::get<PotentialFieldSpec>(
-            load_world_string(kValid, "t.yaml", {parse_override("controller.vmax=2")}).controller)
+            world_from_yaml(kValid, "t.yaml", {parse_override("controller.vmax=2")}).controller)
             .vmax == 2.0);
 
   // errors in an override name the --set, not a line of the file
@@ -172,8 +172,8 @@ TEST_CASE("--set overrides a value and passes the same validation") {
 TEST_CASE("random initial conditions are seeded and reproducible") {
   const std::string yaml =
       replace(kValid, "position: [2, 1]", "count: 50\n    position: {normal: {mean: [0, 0], std: 0.5}}");
-  const World a = load_world_string(yaml, "t.yaml"), b = load_world_string(yaml, "t.yaml");
-  const World c = load_world_string(replace(yaml, "seed: 7", "seed: 8"), "t.yaml");
+  const World a = world_from_yaml(yaml, "t.yaml"), b = world_from_yaml(yaml, "t.yaml");
+  const World c = world_from_yaml(replace(yaml, "seed: 7", "seed: 8"), "t.yaml");
   REQUIRE(a.robots.size() == 50);
   double mean_x = 0.0;
   for (std::size_t i = 0; i < 50; ++i) {

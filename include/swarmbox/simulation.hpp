@@ -1,22 +1,34 @@
 #pragma once
-// The loop: for k = 0..K — control u(k) from the state, observe (collisions, metrics, recorders),
-// then let the backend advance the state to k+1.
+// The loop, as an object. Each step: sense (the network), control u(k) (the world's controller or
+// the caller's), observe (collisions, metrics, recorders), then the backend advances k → k+1.
+// `swarmbox run`, the Python module and user code all drive this one loop.
+//
+//   swarmbox::Simulation sim(swarmbox::load_world("worlds/consensus_graph_path.yaml"));
+//   while (!sim.done()) sim.step();               // or sim.step(my_controls)
+//   std::cout << sim.summary().dump(2);
 #include <atomic>
 #include <cstdint>
+#include <filesystem>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "swarmbox/sim/collision.hpp"
+#include <nlohmann/json.hpp>
+
 #include "swarmbox/analysis/consensus_metrics.hpp"
 #include "swarmbox/analysis/flocking_metrics.hpp"
 #include "swarmbox/analysis/navigation_metrics.hpp"
+#include "swarmbox/io/output_options.hpp"
+#include "swarmbox/sim/collision.hpp"
 #include "swarmbox/state.hpp"
 #include "swarmbox/world.hpp"
 
 namespace swarmbox {
+
+using Json = nlohmann::ordered_json;  // keys keep their order, so output is stable
 
 /// Sees every state of a run, once its controls u(k) are known.
 class StepObserver {
@@ -27,13 +39,14 @@ class StepObserver {
 
 struct RunOptions {
   std::vector<StepObserver*> observers;
-  std::function<void(std::int64_t step)> on_step;  ///< progress reporting, called every step
-  const std::atomic<bool>* cancel = nullptr;       ///< checked every step
+  std::function<void(std::int64_t step)> on_step;  ///< progress reporting, called after every step
+  const std::atomic<bool>* cancel = nullptr;       ///< checked before every step
 };
 
+/// What a run concludes (so far, while it goes).
 struct RunResult {
   State initial, final;
-  Controls final_controls;  ///< u evaluated at the final state
+  Controls final_controls;  ///< u at the last state observed (at the end: evaluated at the final state)
   CollisionReport collisions;
   std::optional<Box2DCrossCheck> box2d;  ///< Box2D's own contact events, beside geometry's
   std::optional<NavigationOutcome> navigation;
@@ -56,6 +69,65 @@ class RunCancelled : public std::runtime_error {
   RunCancelled() : std::runtime_error("run cancelled") {}
 };
 
+struct OutputsWritten;
+
+class Simulation {
+ public:
+  /// A run of the world from its initial state. Nothing is recorded for write_outputs(): pass
+  /// OutputOptions (what swarmbox run writes by default: OutputOptions{}) to record it.
+  explicit Simulation(World world);
+  Simulation(World world, const OutputOptions& outputs);
+  Simulation(Simulation&&) noexcept;
+  Simulation& operator=(Simulation&&) noexcept;
+  ~Simulation();
+
+  const World& world() const;
+  const State& state() const;
+  std::size_t size() const { return state().size(); }
+  /// The run's last step index K = duration / dt: states 0..K, K + 1 calls to step().
+  std::int64_t steps() const;
+  /// True once the final state (step K) has been observed: step() K + 1 times.
+  bool done() const;
+
+  /// One step under the world's controller: u(k) from the state, observed, then k → k+1. At the
+  /// final step it observes the final state (with u evaluated there) and ends the run without
+  /// advancing. Throws std::logic_error when the world names no controller or the run is over,
+  /// NumericalBlowUp on a NaN or infinity (naming the step and robot; the run is then over).
+  void step();
+  /// The same with the caller's controls: u.ux, u.uy of size N (velocities for single
+  /// integrators, accelerations for double integrators, (u₁, u₂) for unicycles).
+  void step(const Controls& u);
+  /// step() until done(), with the options' observers, progress and cancellation.
+  void run(const RunOptions& options = {});
+
+  /// The world's controller at the current state, without stepping.
+  Controls controls();
+
+  /// Sees every state from now on (not owned; must outlive the run).
+  void add_observer(StepObserver& observer);
+
+  /// Starts recording what write_outputs() needs; only before the first step.
+  void record_outputs(const OutputOptions& outputs);
+
+  /// Collisions so far.
+  const CollisionReport& collisions() const;
+  /// Everything the run concludes so far: at the end, what swarmbox run reports.
+  RunResult result() const;
+  /// summary.json of the run so far.
+  Json summary() const;
+
+  /// Writes what `swarmbox run` writes (trajectory.csv, summary.json, figures, frames, video) into
+  /// `folder`, with the options recorded (or fewer of them: a different CSV stride or frames not
+  /// recorded are std::invalid_argument). Throws std::logic_error when nothing was recorded.
+  OutputsWritten write_outputs(const std::filesystem::path& folder) const;
+  OutputsWritten write_outputs(const std::filesystem::path& folder, const OutputOptions& options) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// A whole run in one call: Simulation(world).run(options).result().
 RunResult simulate(const World& world, const RunOptions& options = {});
 
 }  // namespace swarmbox

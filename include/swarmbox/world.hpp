@@ -2,12 +2,15 @@
 // World: the constant description of a scenario, parsed once from YAML (see docs/worlds.md).
 // Everything that changes during a run lives in State (state.hpp).
 #include <cstdint>
+#include <functional>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <variant>
 #include <vector>
 
+#include "swarmbox/controller_params.hpp"
 #include "swarmbox/vec2.hpp"
 
 namespace swarmbox {
@@ -123,8 +126,25 @@ struct FlockingSpec {
   double tolerance = 1e-3;
 };
 
+class Controller;
+/// Builds a user controller from its keys (controller.hpp).
+using ControllerFactory = std::function<std::unique_ptr<Controller>(const ControllerParams& params)>;
+
+/// A controller of the user's own, registered under `type` (controller.hpp).
+struct CustomControllerSpec {
+  std::string type;
+  ControllerParams params;    ///< the keys of its `controller:` block
+  ControllerFactory factory;  ///< the factory registered when the world loaded
+};
+
+/// The world names no controller: whoever steps the run gives every step's controls.
+struct NoController {};
+
 /// The controller of every robot in the world.
-using ControllerSpec = std::variant<PotentialFieldSpec, ConsensusSpec, FlockingSpec>;
+using ControllerSpec = std::variant<PotentialFieldSpec, ConsensusSpec, FlockingSpec, CustomControllerSpec, NoController>;
+
+/// The controller's type as a world file names it ("none" for NoController).
+std::string controller_type(const ControllerSpec& spec);
 
 /// Who senses whom. Convention (docs/worlds.md): a_ij > 0 means robot i listens to robot j,
 /// i.e. i's control uses p_j; the degree matrix counts what each robot listens to,

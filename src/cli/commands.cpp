@@ -11,12 +11,10 @@
 
 #include "cli.hpp"
 #include "progress.hpp"
-#include "swarmbox/io/atomic_file.hpp"
+#include "swarmbox/io/outputs.hpp"
 #include "swarmbox/io/summary_json.hpp"
-#include "swarmbox/io/trajectory_csv.hpp"
 #include "swarmbox/io/world_loader.hpp"
 #include "swarmbox/sim/network.hpp"
-#include "swarmbox/sim/record.hpp"
 #include "swarmbox/render/pictures.hpp"
 #include "swarmbox/simulation.hpp"
 #include "swarmbox/analysis/spectral.hpp"
@@ -70,15 +68,16 @@ class OutputFolder {
 World load(const std::string& file, const std::vector<std::string>& sets) {
   std::vector<Override> overrides;
   for (const std::string& s : sets) overrides.push_back(parse_override(s));
-  return load_world_file(file, overrides);
+  return load_world(file, overrides);
 }
 
 fs::path default_output_folder(const std::string& world_file) {
   return fs::path("renders") / fs::path(world_file).stem();
 }
 
-PictureOptions picture_options(const RunArgs& args) {
-  PictureOptions o;
+OutputOptions output_options(const RunArgs& args) {
+  OutputOptions o;
+  o.every = args.every;
   o.plots = args.plots;
   o.frames = args.frames;
   o.video = args.video;
@@ -89,44 +88,31 @@ PictureOptions picture_options(const RunArgs& args) {
 }
 
 int simulate_and_write(const World& world, const RunArgs& args) {
-  const PictureOptions pictures = picture_options(args);
+  if (std::holds_alternative<NoController>(world.controller))
+    throw WorldError(args.world, "controller",
+                     "the world names no controller: swarmbox run needs one (a built-in type or a registered one)");
+  const OutputOptions outputs = output_options(args);
   OutputFolder folder(args.out.empty() ? default_output_folder(args.world) : fs::path(args.out));
-  const fs::path csv_path = folder.path() / "trajectory.csv", summary_path = folder.path() / "summary.json";
-
-  // a swarm's every step would be gigabytes of text: unless --every says otherwise, thin it out
-  const auto robots = static_cast<std::int64_t>(world.robots.size());
-  std::int64_t every = args.every;
-  if (every == 0) {
-    every = std::max<std::int64_t>(1, (robots * (world.time.steps + 1) + kMaxCsvRows - 1) / kMaxCsvRows);
-    if (every > 1)
-      std::cerr << "note: trajectory.csv records every " << every << "th step (" << robots
-                << " robots); --every 1 records them all\n";
-  }
-  AtomicFile csv(csv_path);
-  TrajectoryCsvWriter trajectory(csv, every, world.time.steps);
-  Record record(world);
-  std::optional<FrameRecord> frames;
-  if (pictures.frames || pictures.video) frames.emplace(world, pictures.fps, pictures.speed);
-  RunResult result;
+  Simulation sim(world, outputs);
+  const std::int64_t every = csv_stride(world, outputs.every);
+  if (args.every == 0 && every > 1)
+    std::cerr << "note: trajectory.csv records every " << every << "th step (" << world.robots.size()
+              << " robots); --every 1 records them all\n";
   {
     ProgressBar progress(world.time.steps, !args.quiet);
     InterruptGuard interrupts;
     RunOptions options;
-    options.observers = {&trajectory, &record};
-    if (frames) options.observers.push_back(&*frames);
     options.on_step = [&](std::int64_t k) { progress.update(k); };
     options.cancel = &g_interrupted;
-    result = simulate(world, options);
+    sim.run(options);
   }
-  const PicturesWritten drawn =
-      write_pictures(world, record, frames ? &*frames : nullptr, result, pictures, folder.path());
-  trajectory.flush();
-  csv.commit();
-  write_file_atomically(summary_path, summary_json(world, result).dump(2) + "\n");
+  const RunResult result = sim.result();
+  const OutputsWritten written = sim.write_outputs(folder.path());
   folder.keep();
 
-  std::cout << "wrote " << csv_path.string() << "\n"
-            << "wrote " << summary_path.string() << "\n";
+  const PicturesWritten& drawn = written.pictures;
+  std::cout << "wrote " << written.trajectory.string() << "\n"
+            << "wrote " << written.summary.string() << "\n";
   for (const fs::path& f : drawn.figures) std::cout << "wrote " << f.string() << "\n";
   if (drawn.frames)
     std::cout << "wrote " << drawn.frames << " frames in " << (folder.path() / "frames").string() << "\n";

@@ -22,9 +22,6 @@ struct RunArgs {
   std::string size = "1280x720";
 };
 
-/// Rows of trajectory.csv a run writes unless told otherwise with --every (about 1 GB of text).
-inline constexpr std::int64_t kMaxCsvRows = 10'000'000;
-
 struct CheckArgs {
   std::string world;
   std::vector<std::string> sets;

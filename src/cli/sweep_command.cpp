@@ -69,7 +69,7 @@ int sweep_command(const SweepArgs& args) {
   return with_exit_status([&] {
     std::vector<Override> overrides;
     for (const std::string& s : args.sets) overrides.push_back(parse_override(s));
-    const World base = load_world_file(args.world, overrides);
+    const World base = load_world(args.world, overrides);
     if (!args.vary.empty() && base.sweep) std::cerr << "note: --vary replaces the world's own sweep\n";
     const SweepSpec spec = !args.vary.empty() ? parse_vary(args.vary) : base.sweep ? *base.sweep : SweepSpec{};
     if (spec.values.empty())
@@ -78,7 +78,7 @@ int sweep_command(const SweepArgs& args) {
     for (const std::string& v : spec.values) {
       std::vector<Override> variant = overrides;
       variant.push_back({spec.key, v});
-      load_world_file(args.world, variant);
+      load_world(args.world, variant);
     }
     const Sweep sweep = run_sweep(args.world, overrides, spec, [&](std::size_t i) {
       if (!args.quiet) std::cerr << "\rvariant " << i + 1 << "/" << spec.values.size() << std::flush;

@@ -1,5 +1,6 @@
 #include "swarmbox/control/builtin.hpp"
 
+#include <stdexcept>
 #include <type_traits>
 
 #include "swarmbox/control/consensus.hpp"
@@ -7,6 +8,20 @@
 #include "swarmbox/control/navigation.hpp"
 
 namespace swarmbox {
+namespace {
+
+class BuiltinController final : public Controller {
+ public:
+  explicit BuiltinController(const Network* network) : network_(network) {}
+  void compute(const World& world, const State& state, Controls& u) override {
+    compute_controls(world, state, network_, u);
+  }
+
+ private:
+  const Network* network_;
+};
+
+}  // namespace
 
 void compute_controls(const World& world, const State& state, const Network* network, Controls& u) {
   std::visit(
@@ -18,9 +33,21 @@ void compute_controls(const World& world, const State& state, const Network* net
           consensus_controls(spec, state, *network, u);  // the loader guarantees the network
         } else if constexpr (std::is_same_v<Spec, FlockingSpec>) {
           flocking_controls(spec, state, *network, u);
+        } else {
+          throw std::logic_error("the world's controller '" + controller_type(world.controller) + "' is not built in");
         }
       },
       world.controller);
+}
+
+std::unique_ptr<Controller> make_controller(const World& world, const Network* network) {
+  if (std::holds_alternative<NoController>(world.controller)) return nullptr;
+  if (const auto* custom = std::get_if<CustomControllerSpec>(&world.controller)) {
+    std::unique_ptr<Controller> c = custom->factory(custom->params);
+    if (!c) throw std::runtime_error("the '" + custom->type + "' controller's factory returned no controller");
+    return c;
+  }
+  return std::make_unique<BuiltinController>(network);
 }
 
 }  // namespace swarmbox

@@ -28,8 +28,8 @@ constexpr std::size_t kFlushBytes = 1 << 20;
 
 }  // namespace
 
-TrajectoryCsvWriter::TrajectoryCsvWriter(AtomicFile& file, std::int64_t every, std::int64_t last_step)
-    : file_(file), every_(every), last_step_(last_step) {
+TrajectoryCsvWriter::TrajectoryCsvWriter(std::ostream& out, std::int64_t every, std::int64_t last_step)
+    : out_(out), every_(every), last_step_(last_step) {
   buffer_ = kTrajectoryHeader;
   buffer_ += '\n';
 }
@@ -52,7 +52,7 @@ void TrajectoryCsvWriter::observe(const State& s, const Controls& u) {
 }
 
 void TrajectoryCsvWriter::flush() {
-  file_.stream().write(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
+  out_.write(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
   buffer_.clear();
 }
 

@@ -1,10 +1,14 @@
 #include "swarmbox/io/world_loader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "swarmbox/controller.hpp"
+
+#include "controller_params_impl.hpp"
 #include "initial_conditions.hpp"
 #include "network_reader.hpp"
 #include "override.hpp"
@@ -167,17 +171,46 @@ FlockingSpec read_flocking(MapReader& m) {
   return spec;
 }
 
+// A registered controller: its factory runs once here, so a bad key fails at load time with its
+// line, like any other world error.
+CustomControllerSpec read_custom_controller(const YamlSource& src, const YAML::Node& node, const std::string& type,
+                                            ControllerFactory factory) {
+  CustomControllerSpec spec{type, controller_params(src, node, "controller", type), std::move(factory)};
+  std::unique_ptr<Controller> probe;
+  try {
+    probe = spec.factory(spec.params);
+  } catch (const WorldError&) {
+    throw;
+  } catch (const std::exception& e) {
+    src.fail(node, "controller", "the '" + type + "' controller refused its keys: " + e.what());
+  }
+  if (!probe) src.fail(node, "controller", "the '" + type + "' controller's factory returned no controller");
+  spec.params.finish();
+  return spec;
+}
+
 ControllerSpec read_controller(const YamlSource& src, const YAML::Node& node) {
+  if (!node.IsDefined() || node.IsNull()) return NoController{};
   MapReader m(src, node, "controller");
-  const std::string type =
-      read_choice(src, m.required("type"), m.path_of("type"), {"potential_field", "consensus", "flocking"});
+  const YAML::Node type_node = m.required("type");
+  const std::string type = read_string(src, type_node, "controller.type");
+  const std::vector<std::string> builtin = {"potential_field", "consensus", "flocking", "none"};
+  if (std::find(builtin.begin(), builtin.end(), type) == builtin.end()) {
+    if (ControllerFactory factory = find_controller(type))
+      return read_custom_controller(src, node, type, std::move(factory));
+    std::vector<std::string> known = builtin;
+    for (const std::string& name : registered_controllers()) known.push_back(name);
+    read_choice(src, type_node, "controller.type", known);  // throws, suggesting the nearest
+  }
   ControllerSpec spec;
   if (type == "potential_field")
     spec = read_potential_field(m);
   else if (type == "consensus")
     spec = read_consensus(m);
-  else
+  else if (type == "flocking")
     spec = read_flocking(m);
+  else
+    spec = NoController{};
   m.finish();
   return spec;
 }
@@ -212,7 +245,14 @@ std::optional<SweepSpec> read_sweep(const YamlSource& src, const YAML::Node& nod
 
 // ---- whole-world checks ------------------------------------------------------------------------
 
+bool is_builtin(const ControllerSpec& spec) {
+  return std::holds_alternative<PotentialFieldSpec>(spec) || std::holds_alternative<ConsensusSpec>(spec) ||
+         std::holds_alternative<FlockingSpec>(spec);
+}
+
+// The built-in laws each drive particular models; user controllers and none take any.
 void check_models(const YamlSource& src, const YAML::Node& robots, const World& world) {
+  if (!is_builtin(world.controller)) return;
   const bool consensus = std::holds_alternative<ConsensusSpec>(world.controller);
   const bool flocking = std::holds_alternative<FlockingSpec>(world.controller);
   for (const Robot& r : world.robots) {
@@ -230,6 +270,7 @@ void check_models(const YamlSource& src, const YAML::Node& robots, const World& 
 }
 
 void check_network(const YamlSource& src, const YAML::Node& root, const World& world) {
+  if (!is_builtin(world.controller)) return;  // a user's law may listen to a network, or not
   const bool needs = !std::holds_alternative<PotentialFieldSpec>(world.controller);
   if (needs && !world.network)
     src.fail(root, "network", "this controller needs a network (type: complete, graph or radius)");
@@ -274,7 +315,7 @@ World read_world(const YamlSource& src, const YAML::Node& root) {
   world.obstacles = read_obstacles(src, m.optional("obstacles"));
   const YAML::Node robots = m.required("robots");
   world.robots = read_robot_groups(src, robots, world.seed);
-  world.controller = read_controller(src, m.required("controller"));
+  world.controller = read_controller(src, m.optional("controller"));
   const YAML::Node network = m.optional("network");
   if (network.IsDefined()) world.network = read_network(src, network, world.robots.size());
   world.view = read_view(src, m.optional("view"));
@@ -292,11 +333,9 @@ World load(const std::string& text, const std::string& source, const std::vector
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    std::ostringstream where;
-    where << source << ':' << e.mark.line + 1 << ':' << e.mark.column + 1;
-    throw WorldError(where.str(), "", "YAML syntax error: " + e.msg);
+    throw WorldError(source, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg);
   }
-  if (!root.IsMap()) throw WorldError(source, "", "a world file must be a mapping of keys (name, time, robots, ...)");
+  if (!root.IsMap()) throw WorldError(source, 0, 0, "", "a world file must be a mapping of keys (name, time, robots, ...)");
   std::vector<std::pair<std::string, std::string>> replaced;
   for (const Override& o : overrides) replaced.emplace_back(apply_override(root, o), o.text());
   return read_world(YamlSource(source, std::move(replaced)), root);
@@ -304,13 +343,13 @@ World load(const std::string& text, const std::string& source, const std::vector
 
 }  // namespace
 
-World load_world_string(const std::string& yaml, const std::string& source, const std::vector<Override>& overrides) {
+World world_from_yaml(const std::string& yaml, const std::string& source, const std::vector<Override>& overrides) {
   return load(yaml, source, overrides);
 }
 
-World load_world_file(const std::string& path, const std::vector<Override>& overrides) {
+World load_world(const std::string& path, const std::vector<Override>& overrides) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw WorldError(path, "", "cannot open the world file");
+  if (!in) throw WorldError(path, 0, 0, "", "cannot open the world file");
   std::ostringstream text;
   text << in.rdbuf();
   return load(text.str(), path, overrides);

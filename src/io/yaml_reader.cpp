@@ -9,11 +9,27 @@
 
 namespace swarmbox {
 
+namespace {
+
+std::string location(const std::string& file, int line, int column) {
+  if (line <= 0) return file;
+  return file + ':' + std::to_string(line) + ':' + std::to_string(column);
+}
+
+}  // namespace
+
 WorldError::WorldError(std::string where, std::string key_path, std::string problem)
     : std::runtime_error(where + ": " + (key_path.empty() ? "" : key_path + ": ") + problem),
       where_(std::move(where)),
       key_path_(std::move(key_path)),
       problem_(std::move(problem)) {}
+
+WorldError::WorldError(std::string file, int line, int column, std::string key_path, std::string problem)
+    : WorldError(location(file, line, column), std::move(key_path), std::move(problem)) {
+  file_ = std::move(file);
+  line_ = line > 0 ? line : 0;
+  column_ = line > 0 ? column : 0;
+}
 
 namespace {
 
@@ -30,20 +46,22 @@ bool is_plain_scalar(const YAML::Node& node) {
 
 }  // namespace
 
-std::string YamlSource::where(const YAML::Node& node, const std::string& path) const {
+const std::string* YamlSource::override_for(const std::string& path) const {
   for (const auto& [key, text] : overrides_)
-    if (is_under(path, key)) return "--set " + text;
-  std::ostringstream out;
-  out << file_;
-  if (node.IsDefined()) {
-    const YAML::Mark mark = node.Mark();
-    if (mark.line >= 0) out << ':' << mark.line + 1 << ':' << mark.column + 1;
-  }
-  return out.str();
+    if (is_under(path, key)) return &text;
+  return nullptr;
+}
+
+std::string YamlSource::where(const YAML::Node& node, const std::string& path) const {
+  if (const std::string* text = override_for(path)) return "--set " + *text;
+  const YAML::Mark mark = node.IsDefined() ? node.Mark() : YAML::Mark::null_mark();
+  return location(file_, mark.line + 1, mark.column + 1);
 }
 
 void YamlSource::fail(const YAML::Node& node, const std::string& path, const std::string& problem) const {
-  throw WorldError(where(node, path), path, problem);
+  if (const std::string* text = override_for(path)) throw WorldError("--set " + *text, path, problem);
+  const YAML::Mark mark = node.IsDefined() ? node.Mark() : YAML::Mark::null_mark();
+  throw WorldError(file_, mark.line + 1, mark.column + 1, path, problem);
 }
 
 std::string child_path(const std::string& path, const std::string& key) {

@@ -24,6 +24,7 @@ class YamlSource {
   const std::string& file() const { return file_; }
 
  private:
+  const std::string* override_for(const std::string& path) const;  // the "KEY=VALUE" that set path
   std::string file_;
   std::vector<std::pair<std::string, std::string>> overrides_;  // (key path, "KEY=VALUE")
 };

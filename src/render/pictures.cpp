@@ -87,7 +87,7 @@ struct TemporaryPath {
 };
 
 void render_frames_and_video(const World& world, const Record& record, const FrameRecord& frames,
-                             const PictureOptions& o, const fs::path& folder, PicturesWritten& written) {
+                             const OutputOptions& o, const fs::path& folder, PicturesWritten& written) {
   auto canvas = make_canvas(o.width, o.height);
   written.renderer = canvas->description();
   const Viewport view(world_extent(world, record), o.width, o.height);
@@ -169,7 +169,7 @@ std::pair<int, int> parse_size(const std::string& text) {
 }
 
 PicturesWritten write_pictures(const World& world, const Record& record, const FrameRecord* frames,
-                               const RunResult& result, const PictureOptions& o, const fs::path& folder) {
+                               const RunResult& result, const OutputOptions& o, const fs::path& folder) {
   PicturesWritten written;
   if (o.plots) {
     auto canvas = make_canvas(o.width, o.height);

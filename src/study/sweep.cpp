@@ -23,7 +23,7 @@ Sweep run_sweep(const std::string& world_file, const std::vector<Override>& over
       sweep.numeric = false;
       row.x = static_cast<double>(i);
     }
-    row.world = load_world_file(world_file, variant);
+    row.world = load_world(world_file, variant);
     row.result = simulate(row.world);
     sweep.rows.push_back(std::move(row));
   }

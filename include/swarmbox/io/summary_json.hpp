@@ -10,8 +10,6 @@
 
 namespace swarmbox {
 
-using Json = nlohmann::ordered_json;  // keys keep their order, so output is stable
-
 Json summary_json(const World& world, const RunResult& result);
 
 /// One sentence per robot on how its navigation ended, e.g. that it rests at a local minimum.

@@ -3,9 +3,9 @@
 // step,t,robot,x,y,theta,v,vx,vy,ux,uy. Numbers are written in their shortest exact form
 // (t to 12 significant digits), so the same run gives the same bytes.
 #include <cstdint>
+#include <ostream>
 #include <string>
 
-#include "swarmbox/io/atomic_file.hpp"
 #include "swarmbox/simulation.hpp"
 
 namespace swarmbox {
@@ -15,13 +15,13 @@ inline constexpr const char* kTrajectoryHeader = "step,t,robot,x,y,theta,v,vx,vy
 class TrajectoryCsvWriter final : public StepObserver {
  public:
   /// Records every `every`-th step, and always the last one (step `last_step`).
-  TrajectoryCsvWriter(AtomicFile& file, std::int64_t every, std::int64_t last_step);
+  TrajectoryCsvWriter(std::ostream& out, std::int64_t every, std::int64_t last_step);
   void observe(const State& state, const Controls& u) override;
-  /// Writes what is buffered; call before committing the file.
+  /// Writes what is buffered to the stream.
   void flush();
 
  private:
-  AtomicFile& file_;
+  std::ostream& out_;
   std::int64_t every_, last_step_;
   std::string buffer_;
 };

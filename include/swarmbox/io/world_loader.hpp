@@ -21,10 +21,10 @@ struct Override {
 Override parse_override(const std::string& assignment);
 
 /// Loads a world from a file; `overrides` are applied to the YAML before validation.
-World load_world_file(const std::string& path, const std::vector<Override>& overrides = {});
+World load_world(const std::string& path, const std::vector<Override>& overrides = {});
 
 /// Loads a world from YAML text; `source` names it in error messages.
-World load_world_string(const std::string& yaml, const std::string& source,
+World world_from_yaml(const std::string& yaml, const std::string& source = "<yaml>",
                         const std::vector<Override>& overrides = {});
 
 }  // namespace swarmbox

@@ -1,0 +1,37 @@
+#pragma once
+// What a run is asked to write: the trajectory's stride, the figures, frames and video.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "swarmbox/world.hpp"
+
+namespace swarmbox {
+
+/// Rows of trajectory.csv a run writes unless told otherwise (about 1 GB of text).
+inline constexpr std::int64_t kMaxCsvRows = 10'000'000;
+
+struct OutputOptions {
+  /// trajectory.csv keeps every K-th step and always the last; 0: every step, unless that passes
+  /// kMaxCsvRows rows (then the smallest K that does not)
+  std::int64_t every = 0;
+  bool plots = true;   ///< trajectories.png, positions.png, velocities.png and the controller's own
+  bool frames = false;  ///< frames/frame_NNNNNN.png
+  bool video = false;   ///< video.mp4 (H.264)
+  double fps = 30.0;    ///< frames per video second
+  double speed = 1.0;   ///< simulated seconds per video second
+  int width = 1280, height = 720;  ///< pixels, of figures, frames and video (even numbers)
+};
+
+/// The K trajectory.csv uses for `every` (0 resolves as documented above).
+std::int64_t csv_stride(const World& world, std::int64_t every);
+
+struct PicturesWritten {
+  std::vector<std::filesystem::path> figures;
+  std::size_t frames = 0;
+  std::filesystem::path video;
+  std::string renderer, encoder;
+};
+
+}  // namespace swarmbox

@@ -1,0 +1,54 @@
+#pragma once
+// What a run writes — trajectory.csv, summary.json, the figures, frames and video — and the
+// recorder that keeps, while the run goes, what those files need. `swarmbox run`, the Python
+// module and user code all write through here, so their outputs are the same bytes.
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "swarmbox/io/output_options.hpp"
+#include "swarmbox/sim/record.hpp"
+#include "swarmbox/simulation.hpp"
+#include "swarmbox/world.hpp"
+
+namespace swarmbox {
+
+struct OutputsWritten {
+  std::filesystem::path trajectory, summary;
+  std::int64_t every = 1;  ///< the stride trajectory.csv was written with
+  PicturesWritten pictures;
+};
+
+class SpoolFile;
+class TrajectoryCsvWriter;
+
+/// Keeps what the outputs need while the run goes: trajectory.csv's rows (spooled to a temporary
+/// file, never all in memory), the figures' decimated series, and the video frames' states.
+class OutputRecorder final : public StepObserver {
+ public:
+  OutputRecorder(const World& world, const OutputOptions& options);
+  ~OutputRecorder() override;
+  void observe(const State& state, const Controls& u) override;
+
+  const OutputOptions& options() const { return options_; }
+  std::int64_t every() const { return every_; }
+
+  /// Writes every output into `folder` (created if need be), each file atomically. `options` must
+  /// ask for no more than was recorded: the same CSV stride, and frames or video only when they
+  /// were recorded at the same fps and speed (std::invalid_argument says what differs).
+  OutputsWritten write(const std::filesystem::path& folder, const OutputOptions& options, const World& world,
+                       const RunResult& result);
+
+ private:
+  OutputOptions options_;
+  std::int64_t every_;
+  std::unique_ptr<SpoolFile> spool_;
+  std::unique_ptr<TrajectoryCsvWriter> csv_;
+  Record record_;
+  std::optional<FrameRecord> frames_;
+};
+
+}  // namespace swarmbox

@@ -1,0 +1,77 @@
+#include "swarmbox/io/outputs.hpp"
+
+#include <stdexcept>
+
+#include "spool_file.hpp"
+#include "swarmbox/io/atomic_file.hpp"
+#include "swarmbox/io/summary_json.hpp"
+#include "swarmbox/io/trajectory_csv.hpp"
+#include "swarmbox/render/pictures.hpp"
+
+namespace swarmbox {
+namespace fs = std::filesystem;
+namespace {
+
+void check_size(const OutputOptions& o) {
+  if (o.width < 16 || o.height < 16 || o.width > 8192 || o.height > 8192 || o.width % 2 || o.height % 2)
+    throw std::invalid_argument("picture size " + std::to_string(o.width) + "x" + std::to_string(o.height) +
+                                ": width and height must be even numbers from 16 to 8192");
+}
+
+}  // namespace
+
+std::int64_t csv_stride(const World& world, std::int64_t every) {
+  if (every < 0) throw std::invalid_argument("every must be ≥ 1 (or 0 for the default), got " + std::to_string(every));
+  if (every > 0) return every;
+  // a swarm's every step would be gigabytes of text: thin it to stay under kMaxCsvRows rows
+  const auto robots = static_cast<std::int64_t>(world.robots.size());
+  return std::max<std::int64_t>(1, (robots * (world.time.steps + 1) + kMaxCsvRows - 1) / kMaxCsvRows);
+}
+
+OutputRecorder::OutputRecorder(const World& world, const OutputOptions& options)
+    : options_(options), every_(csv_stride(world, options.every)), record_(world) {
+  check_size(options);
+  if (options.frames || options.video) {
+    if (!(options.fps > 0.0) || !(options.speed > 0.0))
+      throw std::invalid_argument("fps and speed must be > 0");
+    frames_.emplace(world, options.fps, options.speed);
+  }
+  spool_ = std::make_unique<SpoolFile>();
+  csv_ = std::make_unique<TrajectoryCsvWriter>(spool_->stream(), every_, world.time.steps);
+}
+
+OutputRecorder::~OutputRecorder() = default;
+
+void OutputRecorder::observe(const State& state, const Controls& u) {
+  csv_->observe(state, u);
+  record_.observe(state, u);
+  if (frames_) frames_->observe(state, u);
+}
+
+OutputsWritten OutputRecorder::write(const fs::path& folder, const OutputOptions& o, const World& world,
+                                     const RunResult& result) {
+  check_size(o);
+  const std::int64_t every = csv_stride(world, o.every);
+  if (every != every_)
+    throw std::invalid_argument("trajectory.csv was recorded every " + std::to_string(every_) +
+                                " steps, not every " + std::to_string(every) + ": ask for it when recording");
+  if (o.frames || o.video) {
+    if (!frames_)
+      throw std::invalid_argument(
+          "frames and video need the frames recorded during the run: ask for them (frames or video) when recording");
+    if (o.fps != options_.fps || o.speed != options_.speed)
+      throw std::invalid_argument("frames were recorded at another fps or speed than asked for now");
+  }
+  fs::create_directories(folder);
+  OutputsWritten written;
+  written.every = every;
+  written.pictures = write_pictures(world, record_, frames_ ? &*frames_ : nullptr, result, o, folder);
+  written.trajectory = folder / "trajectory.csv";
+  csv_->flush();
+  spool_->copy_to(written.trajectory);
+  written.summary = folder / "summary.json";
+  write_file_atomically(written.summary, summary_json(world, result).dump(2) + "\n");
+  return written;
+}
+
+}  // namespace swarmbox

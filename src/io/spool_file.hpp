@@ -1,0 +1,33 @@
+#pragma once
+// A temporary file without a name: created in the system's temporary folder and unlinked at once,
+// so a killed process leaves nothing behind. A run streams trajectory.csv into one and copies it
+// into the output folder when the outputs are written.
+#include <filesystem>
+#include <ostream>
+#include <streambuf>
+
+namespace swarmbox {
+
+class SpoolFile {
+ public:
+  SpoolFile();
+  ~SpoolFile();
+  SpoolFile(const SpoolFile&) = delete;
+  SpoolFile& operator=(const SpoolFile&) = delete;
+
+  std::ostream& stream() { return stream_; }
+  /// Copies everything written so far to `target`, atomically (temporary sibling, then rename).
+  void copy_to(const std::filesystem::path& target);
+
+ private:
+  // unbuffered: the CSV writer hands over megabyte chunks
+  struct Buffer : std::streambuf {
+    int fd = -1;
+    int_type overflow(int_type c) override;
+    std::streamsize xsputn(const char* s, std::streamsize n) override;
+  };
+  Buffer buffer_;
+  std::ostream stream_{&buffer_};
+};
+
+}  // namespace swarmbox
