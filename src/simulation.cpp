@@ -125,6 +125,8 @@ struct Simulation::Impl {
   std::optional<FlockingTracker> flocking;
   std::vector<StepObserver*> observers;
   std::unique_ptr<OutputRecorder> recorder;
+  NeighborSearch search;  // for neighbors(ρ)
+  Neighbors found;
   std::int64_t sensed_step = -1;
   bool observed_any = false, finished = false;
   std::optional<std::string> failure;
@@ -186,6 +188,11 @@ Controls Simulation::controls() {
   Controls u(size());
   impl_->compute_own_controls(u);
   return u;
+}
+
+const Neighbors& Simulation::neighbors(double rho) {
+  impl_->search.find(impl_->state.x, impl_->state.y, rho, impl_->found, true);
+  return impl_->found;
 }
 
 void Simulation::add_observer(StepObserver& observer) {

@@ -16,6 +16,8 @@ add_executable(swarmbox_tests
   test_pictures.cpp
   test_consensus.cpp
   test_flocking.cpp
+  test_simulation.cpp
+  test_controllers.cpp
 )
 target_link_libraries(swarmbox_tests PRIVATE swarmbox swarmbox_cli doctest::doctest PkgConfig::FFMPEG)
 target_include_directories(swarmbox_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)

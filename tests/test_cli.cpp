@@ -2,11 +2,8 @@
 // and byte-identical reruns.
 #include <doctest/doctest.h>
 
-#include <iostream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
-#include "cli.hpp"
 #include "support.hpp"
 #include "swarmbox/io/trajectory_csv.hpp"
 
@@ -15,38 +12,6 @@ using namespace swarmbox::testing;
 namespace fs = std::filesystem;
 
 namespace {
-
-struct Outcome {
-  int status;
-  std::string out, err;
-};
-
-// Runs `swarmbox ARGS...` and captures what it prints.
-Outcome swarmbox_cli(std::vector<std::string> args) {
-  args.insert(args.begin(), "swarmbox");
-  std::vector<const char*> argv;
-  for (const std::string& a : args) argv.push_back(a.c_str());
-  std::ostringstream out, err;
-  std::streambuf* old_out = std::cout.rdbuf(out.rdbuf());
-  std::streambuf* old_err = std::cerr.rdbuf(err.rdbuf());
-  const int status = cli::run_cli(static_cast<int>(argv.size()), argv.data());
-  std::cout.rdbuf(old_out);
-  std::cerr.rdbuf(old_err);
-  return {status, out.str(), err.str()};
-}
-
-std::size_t count_lines(const std::string& text) {
-  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
-}
-
-// Anything in the folder, temporary files included.
-std::vector<std::string> listing(const fs::path& folder) {
-  std::vector<std::string> names;
-  if (!fs::exists(folder)) return names;
-  for (const auto& entry : fs::directory_iterator(folder)) names.push_back(entry.path().filename().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
 
 const std::string kBlowUp = R"(name: unstable step
 time: {dt: 3, duration: 9000}

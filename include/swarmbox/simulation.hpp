@@ -23,6 +23,7 @@
 #include "swarmbox/analysis/navigation_metrics.hpp"
 #include "swarmbox/io/output_options.hpp"
 #include "swarmbox/sim/collision.hpp"
+#include "swarmbox/sim/network.hpp"
 #include "swarmbox/state.hpp"
 #include "swarmbox/world.hpp"
 
@@ -102,6 +103,10 @@ class Simulation {
 
   /// The world's controller at the current state, without stepping.
   Controls controls();
+
+  /// Every robot's neighbours strictly within ρ at the current state, as sorted CSR rows, through
+  /// the O(N) grid (the buffers are reused by the next call).
+  const Neighbors& neighbors(double rho);
 
   /// Sees every state from now on (not owned; must outlive the run).
   void add_observer(StepObserver& observer);

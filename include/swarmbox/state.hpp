@@ -25,8 +25,6 @@ class Column {
   double* end() { return data_ + size_; }
   const double* begin() const { return data_; }
   const double* end() const { return data_ + size_; }
-  operator std::span<const double>() const { return {data_, size_}; }
-  operator std::span<double>() { return {data_, size_}; }
 
  private:
   friend struct State;

@@ -6,8 +6,9 @@ namespace swarmbox {
 
 ControllerParams controller_params(const YamlSource& source, const YAML::Node& node, const std::string& path,
                                    const std::string& type) {
-  // a deep copy: later --set edits or reloads of the tree cannot reach into a loaded world
-  return ControllerParams(std::make_shared<ControllerParams::Impl>(source, YAML::Clone(node), path, type));
+  // the node is a handle that keeps its document alive (a clone would lose the line numbers); the
+  // loader has applied every --set before reading, so nothing edits the tree afterwards
+  return ControllerParams(std::make_shared<ControllerParams::Impl>(source, node, path, type));
 }
 
 const std::string& ControllerParams::type() const {

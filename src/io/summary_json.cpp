@@ -351,16 +351,14 @@ Json summary_json(const World& world, const RunResult& r) {
          {"min_clearance", min_clearance ? Json(*min_clearance) : Json(nullptr)},
          {"clearance", Json{{"robot_obstacle", closest_json(r.collisions.closest_robot_obstacle, dt)},
                             {"robot_robot", closest_json(r.collisions.closest_robot_robot, dt)}}}};
+  j["controller"] = controller_type(world.controller);
   if (const auto* spec = std::get_if<PotentialFieldSpec>(&world.controller)) {
-    j["controller"] = "potential_field";
     if (r.navigation) j["goal"] = goal_json(world, *spec, *r.navigation);
   }
   if (std::holds_alternative<FlockingSpec>(world.controller)) {
-    j["controller"] = "flocking";
     if (r.flocking) j["flocking"] = flocking_json(*r.flocking);
   }
   if (std::holds_alternative<ConsensusSpec>(world.controller)) {
-    j["controller"] = "consensus";
     if (r.consensus) {
       j["graph"] = graph_json(r.consensus->graph);
       j["consensus"] = consensus_json(*r.consensus);

@@ -1,6 +1,7 @@
 #include "swarmbox/sim/network.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace swarmbox {
 
@@ -59,27 +60,45 @@ void Network::set_from_adjacency() {
 
 void Network::update(const State& s) {
   if (spec_.type != NetworkSpec::Type::radius) return;
+  search_.find(s.x, s.y, spec_.rho, neighbors_, false);
+}
+
+void NeighborSearch::find(std::span<const double> x, std::span<const double> y, double rho, Neighbors& out,
+                          bool sorted) {
+  if (!(rho > 0.0)) throw std::invalid_argument("neighbour radius must be > 0");
   // ρ-disc neighbours through the grid, in the grid's order (no sorting: the rows are built by
   // counting), then each robot's row filled from the pairs
-  grid_.build(s.x, s.y, spec_.rho);
-  const double rho2 = spec_.rho * spec_.rho;
+  const std::size_t n = x.size();
+  grid_.build(x, y, rho);
+  const double rho2 = rho * rho;
   pairs_.clear();
   grid_.for_each_candidate_pair([&](std::uint32_t i, std::uint32_t j) {
-    const double dx = s.x[i] - s.x[j], dy = s.y[i] - s.y[j];
+    const double dx = x[i] - x[j], dy = y[i] - y[j];
     if (dx * dx + dy * dy < rho2) pairs_.emplace_back(i, j);
   });
-  const auto& pairs = pairs_;
-  std::vector<std::uint32_t>& begin = neighbors_.begin;
-  begin.assign(robots_ + 1, 0);
-  for (auto [i, j] : pairs) ++begin[i + 1], ++begin[j + 1];
-  for (std::size_t i = 0; i < robots_; ++i) begin[i + 1] += begin[i];
-  neighbors_.index.resize(2 * pairs.size());
-  neighbors_.weight.resize(2 * pairs.size(), 1.0);  // every weight is 1: only new slots need writing
+  std::vector<std::uint32_t>& begin = out.begin;
+  begin.assign(n + 1, 0);
+  for (auto [i, j] : pairs_) ++begin[i + 1], ++begin[j + 1];
+  for (std::size_t i = 0; i < n; ++i) begin[i + 1] += begin[i];
+  out.index.resize(2 * pairs_.size());
+  out.weight.resize(2 * pairs_.size(), 1.0);  // every weight is 1: only new slots need writing
   fill_.assign(begin.begin(), begin.end() - 1);
-  for (auto [i, j] : pairs) {
-    neighbors_.index[fill_[i]++] = j;
-    neighbors_.index[fill_[j]++] = i;
+  for (auto [i, j] : pairs_) {
+    out.index[fill_[i]++] = j;
+    out.index[fill_[j]++] = i;
   }
+  if (!sorted) return;
+  // rows are short (the neighbours within ρ): insertion sort each
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::uint32_t a = begin[i] + 1; a < begin[i + 1]; ++a)
+      for (std::uint32_t b = a; b > begin[i] && out.index[b - 1] > out.index[b]; --b)
+        std::swap(out.index[b - 1], out.index[b]);
+}
+
+Neighbors neighbors(const State& state, double rho) {
+  Neighbors out;
+  NeighborSearch().find(state.x, state.y, rho, out, true);
+  return out;
 }
 
 }  // namespace swarmbox

@@ -20,6 +20,24 @@ struct Neighbors {
   std::size_t size() const { return begin.empty() ? 0 : begin.size() - 1; }
 };
 
+/// Finds every pair closer than ρ through the grid (O(N) for bounded density) and lays them out as
+/// rows; keeps its scratch between calls, so a search per step allocates nothing once warm.
+class NeighborSearch {
+ public:
+  /// Rows of every robot within ρ (strictly) of each robot, weights 1. `sorted`: each row in
+  /// ascending index order (otherwise the grid's order, which is deterministic but arbitrary).
+  void find(std::span<const double> x, std::span<const double> y, double rho, Neighbors& out, bool sorted);
+
+ private:
+  SpatialGrid grid_;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs_;
+  std::vector<std::uint32_t> fill_;
+};
+
+/// Each robot's neighbours within ρ (pairs strictly closer than ρ), as sorted rows: what user
+/// controllers query, e.g. for flocking on a radius network.
+Neighbors neighbors(const State& state, double rho);
+
 /// Every pair i < j with ‖p_i − p_j‖ < rho, found through the grid; sorted.
 std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs_within(std::span<const double> x,
                                                                   std::span<const double> y, double rho);
@@ -41,9 +59,7 @@ class Network {
   NetworkSpec spec_;
   std::size_t robots_;
   Neighbors neighbors_;
-  SpatialGrid grid_;
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs_;  // scratch
-  std::vector<std::uint32_t> fill_;                             // scratch
+  NeighborSearch search_;
 };
 
 }  // namespace swarmbox

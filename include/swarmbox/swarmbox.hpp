@@ -1,0 +1,22 @@
+#pragma once
+// swarmbox as a library: worlds, the simulation loop, controllers of your own, neighbour queries,
+// collision validation, metrics and every output `swarmbox run` writes (docs/api.md).
+#include "swarmbox/analysis/consensus_metrics.hpp"
+#include "swarmbox/analysis/flocking_metrics.hpp"
+#include "swarmbox/analysis/navigation_metrics.hpp"
+#include "swarmbox/analysis/spectral.hpp"
+#include "swarmbox/control/consensus.hpp"
+#include "swarmbox/control/flocking.hpp"
+#include "swarmbox/control/navigation.hpp"
+#include "swarmbox/control/potential.hpp"
+#include "swarmbox/controller.hpp"
+#include "swarmbox/io/output_options.hpp"
+#include "swarmbox/io/outputs.hpp"
+#include "swarmbox/io/summary_json.hpp"
+#include "swarmbox/io/world_loader.hpp"
+#include "swarmbox/sim/collision.hpp"
+#include "swarmbox/sim/network.hpp"
+#include "swarmbox/simulation.hpp"
+#include "swarmbox/state.hpp"
+#include "swarmbox/vec2.hpp"
+#include "swarmbox/world.hpp"

@@ -1,0 +1,199 @@
+// Controllers of the user's own: registered by name, named in world files, their keys read with
+// located errors like every other world key, and driven by Simulation and swarmbox run alike.
+#include <doctest/doctest.h>
+
+#include "support.hpp"
+#include "swarmbox/swarmbox.hpp"
+
+using namespace swarmbox;
+using namespace swarmbox::testing;
+namespace fs = std::filesystem;
+
+namespace {
+
+// u_i = k Σ_j (p_j − p_i) over every other robot: the lab's all-to-all consensus, as a student writes it
+struct Rendezvous : Controller {
+  explicit Rendezvous(const ControllerParams& p) : gain(p.number("gain", 1.0)) {
+    if (gain <= 0.0) p.fail("gain", "must be > 0");
+    mode = p.choice("mode", {"sum", "mean"}, "sum");
+  }
+  void compute(const World&, const State& s, Controls& u) override {
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      Vec2 sum;
+      for (std::size_t j = 0; j < s.size(); ++j) sum += s.position(j) - s.position(i);
+      u.set(i, gain * sum);
+    }
+  }
+  double gain;
+  std::string mode;
+};
+
+// keeps state of its own: the number of calls so far, as every robot's x velocity
+struct Counter : Controller {
+  explicit Counter(const ControllerParams&) {}
+  void compute(const World&, const State& s, Controls& u) override {
+    ++calls;
+    for (std::size_t i = 0; i < s.size(); ++i) u.set(i, {static_cast<double>(calls), 0.0});
+  }
+  int calls = 0;
+};
+
+// reads one key of every kind
+struct Everything : Controller {
+  explicit Everything(const ControllerParams& p)
+      : goal(p.point("goal")),
+        gains(p.numbers("gains")),
+        steps(p.integer("steps", 4)),
+        label(p.text("label", "none")),
+        verbose(p.flag("verbose", false)) {}
+  void compute(const World&, const State&, Controls&) override {}
+  Vec2 goal;
+  std::vector<double> gains;
+  std::int64_t steps;
+  std::string label;
+  bool verbose;
+};
+
+struct Registered {
+  Registered() {
+    register_controller<Rendezvous>("test_rendezvous");
+    register_controller<Counter>("test_counter");
+    register_controller<Everything>("test_everything");
+  }
+};
+const Registered registered;
+
+const std::string kEverything = R"(name: every kind of key
+time: {dt: 0.1, duration: 1}
+robots:
+  - {model: unicycle, position: [0, 0]}
+controller:
+  type: test_everything
+  goal: [3, 4]
+  gains: [1, 2.5]
+)";
+
+WorldError load_error(const std::string& yaml) {
+  try {
+    world_from_yaml(yaml, "user.yaml");
+  } catch (const WorldError& e) {
+    return e;
+  }
+  FAIL("the world loaded");
+  return WorldError("", "", "");
+}
+
+}  // namespace
+
+TEST_CASE("a registered controller drives a world file like the built-in law it rewrites") {
+  const World builtin = lab_world("consensus_all_to_all_5.yaml", {{"controller.gain", "2"}});
+  const World mine =
+      lab_world("consensus_all_to_all_5.yaml", {{"controller.type", "test_rendezvous"}, {"controller.gain", "2"}});
+  REQUIRE(std::holds_alternative<CustomControllerSpec>(mine.controller));
+  CHECK(controller_type(mine.controller) == "test_rendezvous");
+  const RunResult a = simulate(builtin), b = simulate(mine);
+  for (std::size_t i = 0; i < a.final.size(); ++i) {
+    CHECK(b.final.x[i] == doctest::Approx(a.final.x[i]).epsilon(1e-12));
+    CHECK(b.final.y[i] == doctest::Approx(a.final.y[i]).epsilon(1e-12));
+  }
+  CHECK(std::abs(b.final.x[0] - b.final.x[4]) < 1e-9);  // they met
+  const Json summary = summary_json(mine, b);
+  CHECK(summary["controller"] == "test_rendezvous");
+}
+
+TEST_CASE("every getter reads its kind of key, with defaults for the optional ones") {
+  const World w = world_from_yaml(kEverything, "user.yaml");
+  const auto& spec = std::get<CustomControllerSpec>(w.controller);
+  const std::unique_ptr<Controller> c = spec.factory(spec.params);
+  const auto& e = dynamic_cast<const Everything&>(*c);
+  CHECK(e.goal.x == 3.0);
+  CHECK(e.goal.y == 4.0);
+  CHECK(e.gains == std::vector<double>{1.0, 2.5});
+  CHECK(e.steps == 4);
+  CHECK(e.label == "none");
+  CHECK_FALSE(e.verbose);
+  CHECK(spec.params.type() == "test_everything");
+}
+
+TEST_CASE("a bad controller key names the file line column and key") {
+  std::string yaml = kEverything;
+  yaml.replace(yaml.find("[3, 4]"), 6, "[3, x]");
+  const WorldError e = load_error(yaml);
+  CHECK(e.file() == "user.yaml");
+  CHECK(e.line() == 7);
+  CHECK(e.column() == 13);
+  CHECK(e.key_path() == "controller.goal[1]");
+  CHECK(std::string(e.what()) == "user.yaml:7:13: controller.goal[1]: must be a number, got x");
+
+  const WorldError missing = load_error("name: m\ntime: {dt: 0.1, duration: 1}\nrobots:\n"
+                                        "  - {model: unicycle, position: [0, 0]}\ncontroller: {type: test_everything}\n");
+  CHECK(missing.line() == 5);
+  CHECK(missing.key_path() == "controller.goal");
+  CHECK(missing.problem().find("missing required key 'goal'") != std::string::npos);
+}
+
+TEST_CASE("keys the controller never asked for are refused with the nearest suggestion") {
+  const WorldError e = load_error(kEverything + "  lable: fast\n");
+  CHECK(e.line() == 9);
+  CHECK(e.key_path() == "controller.lable");
+  CHECK(e.problem().find("did you mean 'label'?") != std::string::npos);
+}
+
+TEST_CASE("a controller's own checks are located at the key they concern") {
+  const WorldError e = load_error(
+      "name: r\ntime: {dt: 0.1, duration: 1}\nrobots:\n  - {model: single_integrator, position: [0, 0]}\n"
+      "controller: {type: test_rendezvous, gain: -1}\n");
+  CHECK(std::string(e.what()) == "user.yaml:5:43: controller.gain: must be > 0");
+  const WorldError choice = load_error(
+      "name: r\ntime: {dt: 0.1, duration: 1}\nrobots:\n  - {model: single_integrator, position: [0, 0]}\n"
+      "controller: {type: test_rendezvous, mode: maen}\n");
+  CHECK(choice.problem().find("did you mean 'mean'?") != std::string::npos);
+}
+
+TEST_CASE("an unknown controller type is refused, suggesting the registered names too") {
+  const WorldError e = load_error(
+      "name: r\ntime: {dt: 0.1, duration: 1}\nrobots:\n  - {model: single_integrator, position: [0, 0]}\n"
+      "controller: {type: test_rendevous}\n");
+  CHECK(e.key_path() == "controller.type");
+  CHECK(e.problem().find("did you mean 'test_rendezvous'?") != std::string::npos);
+  CHECK(e.problem().find("potential_field") != std::string::npos);
+}
+
+TEST_CASE("built-in names and non-identifiers cannot be registered") {
+  CHECK_THROWS_AS(register_controller<Counter>("flocking"), std::invalid_argument);
+  CHECK_THROWS_AS(register_controller<Counter>("my law"), std::invalid_argument);
+  CHECK_THROWS_AS(register_controller("empty", ControllerFactory{}), std::invalid_argument);
+  register_controller<Counter>("test_temporary");
+  const std::vector<std::string> names = registered_controllers();
+  CHECK(std::find(names.begin(), names.end(), "test_temporary") != names.end());
+  CHECK(unregister_controller("test_temporary"));
+  CHECK_FALSE(unregister_controller("test_temporary"));
+  CHECK_FALSE(find_controller("test_temporary"));
+}
+
+TEST_CASE("a controller that keeps state gets a fresh instance for every Simulation") {
+  const World w = world_from_yaml(
+      "name: c\ntime: {dt: 0.5, duration: 1}\nphysics: euler\nrobots:\n  - {model: single_integrator, position: "
+      "[0, 0]}\ncontroller: {type: test_counter}\n");
+  for (int run = 0; run < 2; ++run) {
+    Simulation sim(w);
+    sim.run();
+    // u(0) = 1 and u(1) = 2 move it; u(2) = 3 is evaluated at the final state: x = 0.5 (1 + 2)
+    CHECK(sim.state().x[0] == doctest::Approx(1.5));
+    CHECK(sim.result().final_controls.ux[0] == 3.0);
+  }
+}
+
+TEST_CASE("swarmbox run drives a registered controller, and --fail-on-collision judges it") {
+  ScratchFolder dir("user-cli");
+  // rendezvous with bodies of radius 0.05 m: they pile up at the meeting point and touch
+  const std::string world = world_path("consensus_all_to_all_5.yaml");
+  const Outcome ok = swarmbox_cli({"run", world, "--out", dir / "ok", "-q", "--no-plots", "--set",
+                                   "controller.type=test_rendezvous", "--fail-on-collision"});
+  CHECK(ok.status == cli::kOk);  // point robots (radius 0) meet without colliding
+  const Outcome hit = swarmbox_cli({"run", world, "--out", dir / "hit", "-q", "--no-plots", "--set",
+                                    "controller.type=test_rendezvous", "--set", "robots[0].radius=0.05", "--set",
+                                    "physics=box2d", "--fail-on-collision"});
+  CHECK(hit.status == cli::kCollided);
+  CHECK(fs::exists(dir.path() / "hit" / "summary.json"));
+}
