@@ -10,6 +10,12 @@ endif()
 
 option(SWARMBOX_WERROR "Treat warnings as errors (CI turns this on)" OFF)
 option(SWARMBOX_TESTS "Build the tests" ON)
+option(SWARMBOX_PYTHON "Build the Python module (pybind11, Debian's python3)" ON)
+
+include(GNUInstallDirs)
+# the library is shared (one controller registry per process, loadable by the Python module); the
+# installed programs find it next to them
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 # Every dependency comes from a Debian package (scripts/setup.sh); nothing is downloaded.
 find_package(box2d REQUIRED)
@@ -32,7 +38,7 @@ function(swarmbox_warnings target)
 endfunction()
 
 # ---- the library: simulation, controllers, world files, outputs --------------------------------
-add_library(swarmbox STATIC
+add_library(swarmbox SHARED
   src/world.cpp
   src/state.cpp
   src/sim/dynamics.cpp
@@ -68,6 +74,7 @@ add_library(swarmbox STATIC
   src/io/atomic_file.cpp
   src/io/trajectory_csv.cpp
   src/io/summary_json.cpp
+  src/io/world_json.cpp
   src/render/color.cpp
   src/render/image.cpp
   src/render/draw_list.cpp
@@ -81,10 +88,16 @@ add_library(swarmbox STATIC
   src/render/osmesa_canvas.cpp
   src/render/stb_implementation.cpp
 )
-target_include_directories(swarmbox PUBLIC include PRIVATE src)
+add_library(swarmbox::swarmbox ALIAS swarmbox)
+target_include_directories(swarmbox PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+                                    PRIVATE src)
 target_link_libraries(swarmbox
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE box2d::box2d yaml-cpp PkgConfig::OSMESA PkgConfig::FFMPEG ZLIB::ZLIB)
+# calls inside the library may be inlined as in a static one: nothing interposes its symbols
+target_compile_options(swarmbox PRIVATE -fno-semantic-interposition)
+set_target_properties(swarmbox PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 swarmbox_warnings(swarmbox)
 set_source_files_properties(src/render/stb_implementation.cpp PROPERTIES COMPILE_OPTIONS "-w")
 
@@ -118,6 +131,25 @@ if(benchmark_FOUND)
   target_compile_definitions(swarmbox_bench_render PRIVATE SWARMBOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   swarmbox_warnings(swarmbox_bench_render)
 endif()
+
+# ---- the Python module (python/) -----------------------------------------------------------------
+if(SWARMBOX_PYTHON)
+  add_subdirectory(python)
+endif()
+
+# ---- install: headers, library, program and a CMake package (find_package(swarmbox CONFIG)) -------
+include(CMakePackageConfigHelpers)
+install(TARGETS swarmbox EXPORT swarmboxTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS swarmbox_app RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/swarmbox DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT swarmboxTargets NAMESPACE swarmbox:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/swarmbox)
+configure_package_config_file(cmake/swarmboxConfig.cmake.in ${PROJECT_BINARY_DIR}/swarmboxConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/swarmbox)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/swarmboxConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/swarmboxConfig.cmake ${PROJECT_BINARY_DIR}/swarmboxConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/swarmbox)
 
 # ---- tests ---------------------------------------------------------------------------------------
 if(SWARMBOX_TESTS)

@@ -207,6 +207,11 @@ void Simulation::record_outputs(const OutputOptions& outputs) {
   impl_->observers.push_back(impl_->recorder.get());
 }
 
+std::optional<OutputOptions> Simulation::recorded_outputs() const {
+  if (!impl_->recorder) return std::nullopt;
+  return impl_->recorder->options();
+}
+
 const CollisionReport& Simulation::collisions() const {
   return impl_->collisions.report();
 }

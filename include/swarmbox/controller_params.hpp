@@ -46,6 +46,7 @@ class ControllerParams {
 
   struct Impl;
   explicit ControllerParams(std::shared_ptr<Impl> impl) : impl_(std::move(impl)) {}
+  const Impl& impl() const { return *impl_; }
 
  private:
   std::shared_ptr<Impl> impl_;

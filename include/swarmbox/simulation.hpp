@@ -113,6 +113,8 @@ class Simulation {
 
   /// Starts recording what write_outputs() needs; only before the first step.
   void record_outputs(const OutputOptions& outputs);
+  /// What is being recorded for write_outputs(), if anything.
+  std::optional<OutputOptions> recorded_outputs() const;
 
   /// Collisions so far.
   const CollisionReport& collisions() const;

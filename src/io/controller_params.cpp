@@ -1,5 +1,7 @@
 #include "swarmbox/controller_params.hpp"
 
+#include <cmath>
+
 #include "controller_params_impl.hpp"
 
 namespace swarmbox {
@@ -9,6 +11,39 @@ ControllerParams controller_params(const YamlSource& source, const YAML::Node& n
   // the node is a handle that keeps its document alive (a clone would lose the line numbers); the
   // loader has applied every --set before reading, so nothing edits the tree afterwards
   return ControllerParams(std::make_shared<ControllerParams::Impl>(source, node, path, type));
+}
+
+namespace {
+
+// a plain scalar as the type it reads as; quoted ones stay text
+Json scalar_json(const YAML::Node& node) {
+  if (node.Tag() == "!") return node.Scalar();
+  long long i = 0;
+  double d = 0.0;
+  bool b = false;
+  if (YAML::convert<long long>::decode(node, i)) return i;
+  if (YAML::convert<double>::decode(node, d)) return std::isfinite(d) ? Json(d) : Json(node.Scalar());
+  if (YAML::convert<bool>::decode(node, b)) return b;
+  return node.Scalar();
+}
+
+Json node_json(const YAML::Node& node) {
+  if (node.IsNull()) return nullptr;
+  if (node.IsScalar()) return scalar_json(node);
+  Json j = node.IsSequence() ? Json::array() : Json::object();
+  for (const auto& entry : node) {
+    if (node.IsSequence())
+      j.push_back(node_json(entry));
+    else
+      j[entry.first.Scalar()] = node_json(entry.second);
+  }
+  return j;
+}
+
+}  // namespace
+
+Json params_json(const ControllerParams& params) {
+  return node_json(params.impl().reader.node());
 }
 
 const std::string& ControllerParams::type() const {

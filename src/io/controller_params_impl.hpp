@@ -5,6 +5,7 @@
 #include <string>
 
 #include "swarmbox/controller_params.hpp"
+#include "swarmbox/simulation.hpp"
 #include "yaml_reader.hpp"
 
 namespace swarmbox {
@@ -18,6 +19,9 @@ struct ControllerParams::Impl {
   std::string type;
   MapReader reader;  // reads through `source`, which lives beside it
 };
+
+/// The keys as written, as JSON: numbers, booleans, lists and mappings keep their types.
+Json params_json(const ControllerParams& params);
 
 /// The params of the `controller:` block at `node` (its `type` already read).
 ControllerParams controller_params(const YamlSource& source, const YAML::Node& node, const std::string& path,

@@ -2,6 +2,8 @@
 
 #include <sstream>
 
+#include "swarmbox/io/world_json.hpp"
+
 namespace swarmbox {
 namespace {
 
@@ -352,6 +354,7 @@ Json summary_json(const World& world, const RunResult& r) {
          {"clearance", Json{{"robot_obstacle", closest_json(r.collisions.closest_robot_obstacle, dt)},
                             {"robot_robot", closest_json(r.collisions.closest_robot_robot, dt)}}}};
   j["controller"] = controller_type(world.controller);
+  j["controller_params"] = controller_json(world.controller);
   if (const auto* spec = std::get_if<PotentialFieldSpec>(&world.controller)) {
     if (r.navigation) j["goal"] = goal_json(world, *spec, *r.navigation);
   }

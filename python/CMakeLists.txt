@@ -1,0 +1,51 @@
+# The Python module `swarmbox`: a pybind11 extension (_swarmbox) beside a small pure-Python package,
+# built into build/python/ so that PYTHONPATH=build/python /usr/bin/python3 -c "import swarmbox" works.
+
+# Debian's /usr/bin/python3: this machine may have another python3 earlier on PATH without numpy
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python 3 COMPONENTS Interpreter Development.Module)
+if(Python_FOUND)
+  find_package(pybind11 CONFIG)
+endif()
+if(NOT Python_FOUND OR NOT pybind11_FOUND)
+  message(WARNING "swarmbox: no Python 3 development files or pybind11 (scripts/setup.sh installs them): "
+                  "the Python module is not built")
+  return()
+endif()
+
+set(SWARMBOX_PYTHON_PACKAGE ${PROJECT_BINARY_DIR}/python/swarmbox)
+pybind11_add_module(_swarmbox MODULE NO_EXTRAS  # no LTO: the bindings are not the hot path
+  src/module.cpp
+  src/errors.cpp
+  src/convert.cpp
+  src/world_binding.cpp
+  src/simulation_binding.cpp
+)
+target_link_libraries(_swarmbox PRIVATE swarmbox)
+swarmbox_warnings(_swarmbox)
+
+# where `cmake --install` puts the package: prefix/lib/python3.X/dist-packages, on Debian's path for /usr/local
+set(SWARMBOX_PYTHON_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages"
+    CACHE STRING "where cmake --install puts the swarmbox Python package, relative to the prefix")
+file(RELATIVE_PATH to_lib "/${SWARMBOX_PYTHON_INSTALL_DIR}/swarmbox" "/${CMAKE_INSTALL_LIBDIR}")
+set_target_properties(_swarmbox PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${SWARMBOX_PYTHON_PACKAGE}
+                                           INSTALL_RPATH "$ORIGIN/${to_lib}")
+
+# the pure-Python files, copied beside the extension whenever they change
+file(GLOB SWARMBOX_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/swarmbox/*.py)
+set(copies "")
+foreach(file ${SWARMBOX_PYTHON_FILES})
+  get_filename_component(name ${file} NAME)
+  add_custom_command(OUTPUT ${SWARMBOX_PYTHON_PACKAGE}/${name}
+                     COMMAND ${CMAKE_COMMAND} -E copy ${file} ${SWARMBOX_PYTHON_PACKAGE}/${name}
+                     DEPENDS ${file})
+  list(APPEND copies ${SWARMBOX_PYTHON_PACKAGE}/${name})
+endforeach()
+add_custom_target(swarmbox_python_files ALL DEPENDS ${copies})
+
+install(TARGETS _swarmbox LIBRARY DESTINATION ${SWARMBOX_PYTHON_INSTALL_DIR}/swarmbox)
+install(FILES ${SWARMBOX_PYTHON_FILES} DESTINATION ${SWARMBOX_PYTHON_INSTALL_DIR}/swarmbox)
+
+set(SWARMBOX_PYTHON_BUILT ON PARENT_SCOPE)

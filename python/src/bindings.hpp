@@ -1,0 +1,11 @@
+#pragma once
+// The module's parts, each bound in its own file.
+#include <pybind11/pybind11.h>
+
+namespace swarmbox::python {
+
+void bind_errors(pybind11::module_& m);
+void bind_world(pybind11::module_& m);
+void bind_simulation(pybind11::module_& m);
+
+}  // namespace swarmbox::python

@@ -1,0 +1,102 @@
+#include "convert.hpp"
+
+#include <string>
+
+#include "swarmbox/render/pictures.hpp"
+
+namespace swarmbox::python {
+namespace {
+
+// a Python value as YAML text: what --set KEY=VALUE would say
+std::string yaml_text(const py::handle& value) {
+  if (py::isinstance<py::bool_>(value)) return value.cast<bool>() ? "true" : "false";
+  if (py::isinstance<py::str>(value)) return value.cast<std::string>();
+  if (py::isinstance<py::float_>(value)) return py::repr(value).cast<std::string>();
+  if (py::isinstance<py::dict>(value)) {
+    std::string text = "{";
+    for (const auto& [k, v] : value.cast<py::dict>())
+      text += (text.size() > 1 ? ", " : "") + py::str(k).cast<std::string>() + ": " + yaml_text(v);
+    return text + "}";
+  }
+  if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value) || py::hasattr(value, "tolist")) {
+    const py::object items = py::hasattr(value, "tolist") ? value.attr("tolist")() : py::reinterpret_borrow<py::object>(value);
+    if (!py::isinstance<py::list>(items) && !py::isinstance<py::tuple>(items)) return yaml_text(items);
+    std::string text = "[";
+    for (const auto& item : items) text += (text.size() > 1 ? ", " : "") + yaml_text(item);
+    return text + "]";
+  }
+  return py::str(value).cast<std::string>();  // ints, and numpy's scalar types
+}
+
+}  // namespace
+
+py::object to_python(const Json& j) {
+  switch (j.type()) {
+    case Json::value_t::null:
+      return py::none();
+    case Json::value_t::boolean:
+      return py::bool_(j.get<bool>());
+    case Json::value_t::number_integer:
+      return py::int_(j.get<std::int64_t>());
+    case Json::value_t::number_unsigned:
+      return py::int_(j.get<std::uint64_t>());
+    case Json::value_t::number_float:
+      return py::float_(j.get<double>());
+    case Json::value_t::string:
+      return py::str(j.get_ref<const std::string&>());
+    case Json::value_t::array: {
+      py::list list;
+      for (const Json& item : j) list.append(to_python(item));
+      return list;
+    }
+    case Json::value_t::object: {
+      py::dict dict;
+      for (const auto& [key, value] : j.items()) dict[py::str(key)] = to_python(value);
+      return dict;
+    }
+    default:
+      return py::none();
+  }
+}
+
+std::vector<Override> overrides_from(const py::object& set) {
+  std::vector<Override> overrides;
+  if (set.is_none()) return overrides;
+  if (!py::isinstance<py::dict>(set)) throw py::type_error("set= must be a dict of {key: value}, e.g. {\"physics\": \"euler\"}");
+  for (const auto& [key, value] : set.cast<py::dict>())
+    overrides.push_back({py::str(key).cast<std::string>(), yaml_text(value)});
+  return overrides;
+}
+
+OutputOptions output_options(const py::dict& kwargs, OutputOptions o) {
+  for (const auto& [key, value] : kwargs) {
+    const std::string name = py::str(key).cast<std::string>();
+    if (name == "every")
+      o.every = value.cast<std::int64_t>();
+    else if (name == "plots")
+      o.plots = value.cast<bool>();
+    else if (name == "frames")
+      o.frames = value.cast<bool>();
+    else if (name == "video")
+      o.video = value.cast<bool>();
+    else if (name == "fps")
+      o.fps = value.cast<double>();
+    else if (name == "speed")
+      o.speed = value.cast<double>();
+    else if (name == "size") {
+      if (py::isinstance<py::str>(value)) {
+        std::tie(o.width, o.height) = parse_size(value.cast<std::string>());
+      } else {
+        const auto size = value.cast<std::pair<int, int>>();
+        o.width = size.first;
+        o.height = size.second;
+      }
+    } else {
+      throw py::type_error("unknown output option '" + name +
+                           "' (every, plots, frames, video, fps, speed, size)");
+    }
+  }
+  return o;
+}
+
+}  // namespace swarmbox::python

@@ -1,0 +1,26 @@
+#pragma once
+// Between Python values and swarmbox's: JSON to dicts, `set={...}` to --set overrides, keyword
+// arguments to OutputOptions.
+#include <pybind11/pybind11.h>
+
+#include <vector>
+
+#include "swarmbox/io/output_options.hpp"
+#include "swarmbox/io/world_loader.hpp"
+#include "swarmbox/simulation.hpp"
+
+namespace swarmbox::python {
+
+namespace py = pybind11;
+
+/// A JSON value as the Python object json.loads would give.
+py::object to_python(const Json& j);
+
+/// {"physics": "euler", "obstacles[0].center": [3, 4]} → overrides; values become YAML text.
+std::vector<Override> overrides_from(const py::object& set);
+
+/// every, plots, frames, video, fps, speed, size=(w, h) or "WxH", over `base`; unknown names are
+/// a TypeError.
+OutputOptions output_options(const py::dict& kwargs, OutputOptions base = {});
+
+}  // namespace swarmbox::python

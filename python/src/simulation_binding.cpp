@@ -1,0 +1,213 @@
+// sb.Simulation: the loop, stepped from Python. The state is shown as numpy views (no copy) that
+// follow the run; controls go in as (N, 2) arrays; the GIL is released while C++ steps.
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include <optional>
+
+#include "bindings.hpp"
+#include "convert.hpp"
+#include "swarmbox/io/outputs.hpp"
+#include "swarmbox/simulation.hpp"
+
+namespace swarmbox::python {
+namespace py = pybind11;
+namespace {
+
+struct PySimulation {
+  Simulation sim;
+  Controls u;  // the caller's controls, copied in each step (the buffer is reused)
+};
+
+std::optional<OutputOptions> outputs_argument(const py::object& outputs) {
+  if (outputs.is_none() || (py::isinstance<py::bool_>(outputs) && !outputs.cast<bool>())) return std::nullopt;
+  if (py::isinstance<py::bool_>(outputs)) return OutputOptions{};
+  if (py::isinstance<py::dict>(outputs)) return output_options(outputs.cast<py::dict>());
+  throw py::type_error("outputs= must be None, True or a dict of output options (every, plots, video, ...)");
+}
+
+// a read-only view of n doubles (or n rows of 2 columns, column-major) owned by `owner`
+py::array view(const py::handle& owner, const double* data, std::size_t n, bool two_columns) {
+  const auto rows = static_cast<py::ssize_t>(n);
+  const auto d = static_cast<py::ssize_t>(sizeof(double));
+  py::array a = two_columns ? py::array_t<double>({rows, py::ssize_t{2}}, {d, d * rows}, data, owner)
+                            : py::array_t<double>({rows}, {d}, data, owner);
+  py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+  return a;
+}
+
+py::array_t<double> as_array(const Controls& u) {
+  py::array_t<double> a({static_cast<py::ssize_t>(u.size()), py::ssize_t{2}});
+  auto r = a.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < u.size(); ++i) {
+    r(static_cast<py::ssize_t>(i), 0) = u.ux[i];
+    r(static_cast<py::ssize_t>(i), 1) = u.uy[i];
+  }
+  return a;
+}
+
+// an (N, 2) array-like into the reusable buffer
+void read_controls(const py::handle& value, std::size_t n, Controls& u) {
+  const auto a = py::array_t<double, py::array::forcecast>::ensure(value);
+  if (!a) throw py::value_error("controls must be an (N, 2) array of numbers");
+  if (a.ndim() != 2 || a.shape(0) != static_cast<py::ssize_t>(n) || a.shape(1) != 2) {
+    std::string shape = "(";
+    for (py::ssize_t k = 0; k < a.ndim(); ++k) shape += (k ? ", " : "") + std::to_string(a.shape(k));
+    throw py::value_error("controls have shape " + shape + (a.ndim() == 1 ? ",)" : ")") + "; the world has " +
+                          std::to_string(n) + " robots: expected (" + std::to_string(n) + ", 2)");
+  }
+  const auto r = a.unchecked<2>();
+  u.ux.resize(n);
+  u.uy.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    u.ux[i] = r(static_cast<py::ssize_t>(i), 0);
+    u.uy[i] = r(static_cast<py::ssize_t>(i), 1);
+  }
+}
+
+py::dict written_dict(const OutputsWritten& w) {
+  py::dict d;
+  d["trajectory"] = w.trajectory;
+  d["summary"] = w.summary;
+  d["figures"] = w.pictures.figures;
+  d["frames"] = w.pictures.frames;
+  d["video"] = w.pictures.video.empty() ? py::object(py::none()) : py::cast(w.pictures.video);
+  return d;
+}
+
+void step_once(PySimulation& s, const py::object& self, const py::object& controller) {
+  if (controller.is_none()) {
+    py::gil_scoped_release unlocked;
+    s.sim.step();
+    return;
+  }
+  read_controls(controller(self), s.sim.size(), s.u);
+  py::gil_scoped_release unlocked;
+  s.sim.step(s.u);
+}
+
+}  // namespace
+
+void bind_simulation(py::module_& m) {
+  py::class_<PySimulation>(m, "Simulation",
+                           "One run of a world. outputs=True (or a dict of options) records what write_outputs() "
+                           "and run(out=...) write; by default nothing is recorded.")
+      .def(py::init([](const World& world, const py::object& outputs) {
+             const std::optional<OutputOptions> o = outputs_argument(outputs);
+             return o ? new PySimulation{Simulation(world, *o), {}} : new PySimulation{Simulation(world), {}};
+           }),
+           py::arg("world"), py::arg("outputs") = py::none())
+      .def_property_readonly(
+          "positions",
+          [](const py::object& self) {
+            const State& s = self.cast<PySimulation&>().sim.state();
+            return view(self, s.x.data(), s.size(), true);
+          },
+          "(N, 2) read-only view of the positions [m]; it follows the run (copy it to keep one)")
+      .def_property_readonly(
+          "velocities",
+          [](const py::object& self) {
+            const State& s = self.cast<PySimulation&>().sim.state();
+            return view(self, s.vx.data(), s.size(), true);
+          },
+          "(N, 2) view of the velocities [m/s] (a single integrator's: the control applied at this step)")
+      .def_property_readonly(
+          "headings",
+          [](const py::object& self) {
+            const State& s = self.cast<PySimulation&>().sim.state();
+            return view(self, s.heading.data(), s.size(), false);
+          },
+          "(N,) view: a unicycle's θ; an integrator's direction of motion [rad]")
+      .def_property_readonly(
+          "speeds",
+          [](const py::object& self) {
+            const State& s = self.cast<PySimulation&>().sim.state();
+            return view(self, s.speed.data(), s.size(), false);
+          },
+          "(N,) view: a unicycle's v; an integrator's ‖v‖ [m/s]")
+      .def_property_readonly("t", [](const PySimulation& s) { return s.sim.state().time; }, "time [s]")
+      .def_property_readonly("step_index", [](const PySimulation& s) { return s.sim.state().step; })
+      .def_property_readonly("dt", [](const PySimulation& s) { return s.sim.world().time.dt; })
+      .def_property_readonly("n", [](const PySimulation& s) { return s.sim.size(); })
+      .def_property_readonly("steps", [](const PySimulation& s) { return s.sim.steps(); }, "K: step() runs K + 1 times")
+      .def_property_readonly("done", [](const PySimulation& s) { return s.sim.done(); })
+      .def_property_readonly(
+          "world", [](const PySimulation& s) -> const World& { return s.sim.world(); },
+          py::return_value_policy::reference_internal)
+      .def(
+          "controls", [](PySimulation& s) { return as_array(s.sim.controls()); },
+          "the world's built-in controller at the current state, (N, 2)")
+      .def(
+          "step",
+          [](const py::object& self, const py::object& u) {
+            PySimulation& s = self.cast<PySimulation&>();
+            if (u.is_none()) {
+              py::gil_scoped_release unlocked;
+              s.sim.step();
+              return;
+            }
+            read_controls(u, s.sim.size(), s.u);
+            py::gil_scoped_release unlocked;
+            s.sim.step(s.u);
+          },
+          py::arg("u") = py::none(),
+          "One step: u(k) from the world's controller, or the (N, 2) inputs given (velocities, accelerations, or "
+          "(u1, u2) for unicycles); the last of the K + 1 steps observes the final state and ends the run.")
+      .def(
+          "neighbors",
+          [](PySimulation& s, double rho) {
+            const Neighbors& nb = s.sim.neighbors(rho);
+            py::array_t<std::int64_t> indptr(static_cast<py::ssize_t>(nb.begin.size()));
+            py::array_t<std::int64_t> indices(static_cast<py::ssize_t>(nb.index.size()));
+            std::int64_t* p = indptr.mutable_data();
+            std::int64_t* q = indices.mutable_data();
+            for (std::size_t i = 0; i < nb.begin.size(); ++i) p[i] = nb.begin[i];
+            for (std::size_t e = 0; e < nb.index.size(); ++e) q[e] = nb.index[e];
+            return py::make_tuple(indptr, indices);
+          },
+          py::arg("rho"),
+          "(indptr, indices): robot i's neighbours strictly within rho are indices[indptr[i]:indptr[i+1]], sorted")
+      .def(
+          "run",
+          [](const py::object& self, const py::object& controller, const py::object& out, const py::kwargs& kwargs) {
+            PySimulation& s = self.cast<PySimulation&>();
+            std::optional<OutputOptions> options;
+            if (!out.is_none()) {
+              options = output_options(kwargs, s.sim.recorded_outputs().value_or(OutputOptions{}));
+              if (!s.sim.recorded_outputs()) {
+                if (s.sim.state().step > 0 || s.sim.done())
+                  throw std::logic_error(
+                      "run(out=...): outputs are recorded from the first step; this run has begun. Construct "
+                      "Simulation(world, outputs=True) to record from the start");
+                s.sim.record_outputs(*options);
+              }
+            } else if (kwargs.size() > 0) {
+              throw py::type_error("output options (every, video, ...) need out= to say where to write");
+            }
+            while (!s.sim.done()) {
+              step_once(s, self, controller);
+              if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+            }
+            if (options) s.sim.write_outputs(out.cast<std::filesystem::path>(), *options);
+            return to_python(s.sim.summary());
+          },
+          py::arg("controller") = py::none(), py::arg("out") = py::none(),
+          "Steps to the end with controller(sim) -> (N, 2) (default: the world's own), writes what swarmbox run "
+          "writes into out= (options: every, plots, frames, video, fps, speed, size), and returns summary.json as "
+          "a dict.")
+      .def(
+          "summary", [](const PySimulation& s) { return to_python(s.sim.summary()); },
+          "summary.json of the run so far, as a dict")
+      .def(
+          "write_outputs",
+          [](const PySimulation& s, const std::filesystem::path& out, const py::kwargs& kwargs) {
+            const std::optional<OutputOptions> recorded = s.sim.recorded_outputs();
+            const OutputsWritten w = kwargs.size() > 0 && recorded ? s.sim.write_outputs(out, output_options(kwargs, *recorded))
+                                                                   : s.sim.write_outputs(out);
+            return written_dict(w);
+          },
+          py::arg("out"), "Writes trajectory.csv, summary.json, figures (frames, video) as recorded, into out.");
+}
+
+}  // namespace swarmbox::python

@@ -1,0 +1,82 @@
+#include "swarmbox/io/world_json.hpp"
+
+#include <cmath>
+
+#include "controller_params_impl.hpp"
+
+namespace swarmbox {
+namespace {
+
+Json point(Vec2 p) {
+  return Json::array({p.x, p.y});
+}
+
+// ∞ is not JSON: an unbounded value is null
+Json bounded(double v) {
+  return std::isfinite(v) ? Json(v) : Json(nullptr);
+}
+
+Json repulsive_json(const RepulsiveSpec& r) {
+  if (r.kind == RepulsiveKind::power) return Json{{"kind", "power"}, {"n", r.n}};
+  return Json{{"kind", "khatib"}, {"influence", bounded(r.influence)}};
+}
+
+struct ControllerJson {
+  Json operator()(const PotentialFieldSpec& s) const {
+    return Json{{"type", "potential_field"},
+                {"goal", point(s.goal)},
+                {"alpha", s.alpha},
+                {"beta", s.beta},
+                {"attractive", s.attractive == AttractiveKind::quadratic ? "quadratic" : "conic"},
+                {"repulsive", repulsive_json(s.repulsive)},
+                {"k1", s.k1},
+                {"k2", s.k2},
+                {"vmax", bounded(s.vmax)},
+                {"goal_tolerance", s.goal_tolerance}};
+  }
+  Json operator()(const ConsensusSpec& s) const {
+    Json j{{"type", "consensus"},
+           {"form", s.form == ConsensusSpec::Form::sum ? "sum" : "laplacian"},
+           {"gain", s.gain},
+           {"tolerance", s.tolerance}};
+    if (s.repulsion.beta > 0.0) {
+      Json r = repulsive_json(s.repulsion.potential);
+      r["beta"] = s.repulsion.beta;
+      j["repulsion"] = r;
+    }
+    return j;
+  }
+  Json operator()(const FlockingSpec& s) const {
+    Json j{{"type", "flocking"},       {"alpha", s.alpha}, {"beta", s.beta}, {"gamma", s.gamma},
+           {"separation", repulsive_json(s.separation)}, {"tolerance", s.tolerance}};
+    if (s.reference)
+      j["reference"] = Json{{"type", "circle"},
+                            {"radius", s.reference->radius},
+                            {"omega", s.reference->omega},
+                            {"gain", s.reference->gain}};
+    return j;
+  }
+  Json operator()(const CustomControllerSpec& s) const { return params_json(s.params); }
+  Json operator()(const NoController&) const { return Json{{"type", "none"}}; }
+};
+
+}  // namespace
+
+Json controller_json(const ControllerSpec& spec) {
+  return std::visit(ControllerJson{}, spec);
+}
+
+Json network_json(const std::optional<NetworkSpec>& network) {
+  if (!network) return nullptr;
+  switch (network->type) {
+    case NetworkSpec::Type::complete:
+      return Json{{"type", "complete"}};
+    case NetworkSpec::Type::graph:
+      return Json{{"type", "graph"}, {"directed", network->directed}};
+    case NetworkSpec::Type::radius:
+      return Json{{"type", "radius"}, {"rho", network->rho}};
+  }
+  return nullptr;
+}
+
+}  // namespace swarmbox
