@@ -26,3 +26,9 @@ target_compile_definitions(swarmbox_tests PRIVATE SWARMBOX_SOURCE_DIR="${PROJECT
 add_dependencies(swarmbox_tests swarmbox_app)
 swarmbox_warnings(swarmbox_tests)
 doctest_discover_tests(swarmbox_tests WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# examples/cpp, a user's project, built against this build installed into a scratch prefix
+add_test(NAME "the example project builds against the installed package and its collision test passes"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/installed_example.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties("the example project builds against the installed package and its collision test passes"
+                     PROPERTIES TIMEOUT 600)
