@@ -32,3 +32,13 @@ add_test(NAME "the example project builds against the installed package and its 
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/installed_example.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties("the example project builds against the installed package and its collision test passes"
                      PROPERTIES TIMEOUT 600)
+
+# the Python module's suite (pytest, Debian's python3-pytest) against build/python
+if(SWARMBOX_PYTHON_BUILT)
+  add_test(NAME "the Python module passes its pytest suite"
+           COMMAND ${SWARMBOX_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python
+           WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+  set_tests_properties("the Python module passes its pytest suite" PROPERTIES
+                       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SWARMBOX_BINARY=$<TARGET_FILE:swarmbox_app>"
+                       TIMEOUT 600)
+endif()

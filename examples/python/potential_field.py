@@ -1,0 +1,65 @@
+"""The lab's navigation part written as a student would: u = -grad U for a single integrator, and
+the proportional speed/heading tracker for the unicycle, driving swarmbox's Simulation.
+
+    PYTHONPATH=build/python /usr/bin/python3 examples/python/potential_field.py [WORLD]
+
+U = alpha/2 |p - g|^2 + sum over obstacles of beta / (n |d|^n), with d = (p - c)(1 - R/|p - c|)
+the vector from the obstacle's perimeter (d = p - c for a point obstacle).
+"""
+import sys
+
+import numpy as np
+
+import swarmbox as sb
+
+
+def gradient(sim, p):
+    """grad U at the robots' positions p, (N, 2)."""
+    c = sim.world.controller
+    g = c["alpha"] * (p - np.asarray(c["goal"]))
+    if c["beta"] == 0:
+        return g
+    n = c["repulsive"]["n"]
+    for obstacle in sim.world.obstacles:
+        r = p - np.asarray(obstacle["center"])
+        d = r if obstacle["radius"] == 0 else (1 - obstacle["radius"] / np.linalg.norm(r, axis=1))[:, None] * r
+        # grad of beta / (n |d|^n) = -beta d / |d|^(n+2)
+        g = g - c["beta"] * d / np.linalg.norm(d, axis=1)[:, None] ** (n + 2)
+    return g
+
+
+def reference_velocity(sim):
+    """-grad U, saturated at vmax."""
+    u = -gradient(sim, sim.positions)
+    vmax = sim.world.controller["vmax"]
+    if vmax is not None:
+        speed = np.linalg.norm(u, axis=1)
+        u = np.where((speed > vmax)[:, None], u * (vmax / np.maximum(speed, 1e-300))[:, None], u)
+    return u
+
+
+def single_integrator(sim):
+    """u = -grad U."""
+    return reference_velocity(sim)
+
+
+def unicycle(sim):
+    """u1 = -k1 (v - v_ref), u2 = -k2 atan(tan((theta - theta_ref) / 2))."""
+    c = sim.world.controller
+    ref = reference_velocity(sim)
+    v_ref = np.linalg.norm(ref, axis=1)
+    theta_ref = np.arctan2(ref[:, 1], ref[:, 0])
+    u1 = -c["k1"] * (sim.speeds - v_ref)
+    u2 = -c["k2"] * np.arctan(np.tan((sim.headings - theta_ref) / 2))
+    return np.column_stack([u1, u2])
+
+
+def law_for(world):
+    return unicycle if world.models[0] == "unicycle" else single_integrator
+
+
+if __name__ == "__main__":
+    world = sb.load_world(sys.argv[1] if len(sys.argv) > 1 else "worlds/unicycle_point_obstacle.yaml")
+    summary = sb.Simulation(world).run(controller=law_for(world), out="renders/python_potential_field")
+    print("final distance to the goal:", summary["goal"]["final_distance"], "m;",
+          summary["collisions"]["count"], "collisions; outputs in renders/python_potential_field")
