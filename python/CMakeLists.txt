@@ -10,9 +10,9 @@ if(Python_FOUND)
   find_package(pybind11 CONFIG)
 endif()
 if(NOT Python_FOUND OR NOT pybind11_FOUND)
-  message(WARNING "swarmbox: no Python 3 development files or pybind11 (scripts/setup.sh installs them): "
-                  "the Python module is not built")
-  return()
+  message(FATAL_ERROR "swarmbox: the Python module needs Python 3's development files and pybind11 "
+                      "(scripts/setup.sh installs python3-dev and python3-pybind11); configure with "
+                      "-DSWARMBOX_PYTHON=OFF to build without it")
 endif()
 
 set(SWARMBOX_PYTHON_PACKAGE ${PROJECT_BINARY_DIR}/python/swarmbox)

@@ -191,8 +191,16 @@ Controls Simulation::controls() {
 }
 
 const Neighbors& Simulation::neighbors(double rho) {
-  impl_->search.find(impl_->state.x, impl_->state.y, rho, impl_->found, true);
-  return impl_->found;
+  Impl& m = *impl_;
+  if (m.network && m.network->spec().type == NetworkSpec::Type::radius && m.network->spec().rho == rho) {
+    // the world's own network at this step: found once, for the caller and the run's metrics alike
+    m.sense();
+    m.found = m.network->neighbors();
+    sort_rows(m.found);
+  } else {
+    m.search.find(m.state.x, m.state.y, rho, m.found, true);
+  }
+  return m.found;
 }
 
 void Simulation::add_observer(StepObserver& observer) {

@@ -12,18 +12,28 @@ import numpy as np
 import swarmbox as sb
 
 
-def flocking(sim):
+def law_over_pairs(sim, i, j):
+    """u from the directed pairs (i hears j), one entry per pair, summed per robot.
+    Written per coordinate: gathering 1-D arrays is numpy's fast path."""
     c = sim.world.controller
     alpha, beta, gamma, n = c["alpha"], c["beta"], c["gamma"], c["separation"]["n"]
+    x, y = sim.positions[:, 0], sim.positions[:, 1]
+    vx, vy = sim.velocities[:, 0], sim.velocities[:, 1]
+    dx, dy = x[j] - x[i], y[j] - y[i]  # p_j - p_i
+    tx = alpha * (vx[j] - vx[i]) + beta * dx
+    ty = alpha * (vy[j] - vy[i]) + beta * dy
+    if gamma != 0:
+        r = np.sqrt(dx * dx + dy * dy)
+        push = gamma / r ** (n + 2)  # s(p_i - p_j) = (p_i - p_j) / |p_i - p_j|^(n+2)
+        tx -= push * dx
+        ty -= push * dy
+    return np.column_stack([np.bincount(i, tx, sim.n), np.bincount(i, ty, sim.n)])
+
+
+def flocking(sim):
     indptr, j = sim.neighbors(sim.world.network["rho"])
     i = np.repeat(np.arange(sim.n), np.diff(indptr))  # the row of each neighbour pair
-    p, v = sim.positions, sim.velocities
-    dp = p[j] - p[i]
-    terms = alpha * (v[j] - v[i]) + beta * dp
-    if gamma != 0:
-        d = -dp  # p_i - p_j
-        terms += gamma * d / (np.linalg.norm(d, axis=1) ** (n + 2))[:, None]
-    return np.column_stack([np.bincount(i, terms[:, 0], sim.n), np.bincount(i, terms[:, 1], sim.n)])
+    return law_over_pairs(sim, i, j)
 
 
 if __name__ == "__main__":

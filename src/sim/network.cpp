@@ -87,12 +87,16 @@ void NeighborSearch::find(std::span<const double> x, std::span<const double> y, 
     out.index[fill_[i]++] = j;
     out.index[fill_[j]++] = i;
   }
-  if (!sorted) return;
-  // rows are short (the neighbours within ρ): insertion sort each
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::uint32_t a = begin[i] + 1; a < begin[i + 1]; ++a)
-      for (std::uint32_t b = a; b > begin[i] && out.index[b - 1] > out.index[b]; --b)
-        std::swap(out.index[b - 1], out.index[b]);
+  if (sorted) sort_rows(out);
+}
+
+void sort_rows(Neighbors& rows) {
+  for (std::size_t i = 0; i + 1 < rows.begin.size(); ++i)
+    for (std::uint32_t a = rows.begin[i] + 1; a < rows.begin[i + 1]; ++a)
+      for (std::uint32_t b = a; b > rows.begin[i] && rows.index[b - 1] > rows.index[b]; --b) {
+        std::swap(rows.index[b - 1], rows.index[b]);
+        std::swap(rows.weight[b - 1], rows.weight[b]);
+      }
 }
 
 Neighbors neighbors(const State& state, double rho) {

@@ -34,6 +34,9 @@ class NeighborSearch {
   std::vector<std::uint32_t> fill_;
 };
 
+/// Puts each row in ascending index order (rows are short: insertion sort).
+void sort_rows(Neighbors& rows);
+
 /// Each robot's neighbours within ρ (pairs strictly closer than ρ), as sorted rows: what user
 /// controllers query, e.g. for flocking on a radius network.
 Neighbors neighbors(const State& state, double rho);
