@@ -13,14 +13,14 @@
 #include <string>
 
 #include "bare_box2d.hpp"
+#include "swarmbox/analysis/flocking_metrics.hpp"
+#include "swarmbox/control/builtin.hpp"
+#include "swarmbox/control/potential.hpp"
+#include "swarmbox/io/world_loader.hpp"
 #include "swarmbox/sim/backend.hpp"
 #include "swarmbox/sim/collision.hpp"
-#include "swarmbox/control/builtin.hpp"
 #include "swarmbox/sim/dynamics.hpp"
-#include "swarmbox/analysis/flocking_metrics.hpp"
-#include "swarmbox/io/world_loader.hpp"
 #include "swarmbox/sim/network.hpp"
-#include "swarmbox/control/potential.hpp"
 
 using namespace swarmbox;
 

@@ -7,11 +7,11 @@
 #include <string>
 
 #include "bare_box2d.hpp"
+#include "swarmbox/control/builtin.hpp"
+#include "swarmbox/io/world_loader.hpp"
 #include "swarmbox/sim/backend.hpp"
 #include "swarmbox/sim/collision.hpp"
-#include "swarmbox/control/builtin.hpp"
 #include "swarmbox/sim/dynamics.hpp"
-#include "swarmbox/io/world_loader.hpp"
 #include "swarmbox/simulation.hpp"
 
 using namespace swarmbox;

@@ -6,11 +6,11 @@
 #include <string>
 
 #include "swarmbox/io/world_loader.hpp"
-#include "swarmbox/sim/record.hpp"
 #include "swarmbox/render/canvas.hpp"
 #include "swarmbox/render/figures.hpp"
 #include "swarmbox/render/pictures.hpp"
 #include "swarmbox/render/scene.hpp"
+#include "swarmbox/sim/record.hpp"
 #include "swarmbox/simulation.hpp"
 
 using namespace swarmbox;
@@ -21,8 +21,8 @@ namespace {
 // worlds/swarm_navigation.yaml: 1,000 unicycles past 9 obstacles for 10 s, 301 frames at 30 frames/s.
 // The euler backend: the benchmark measures pictures, not contacts.
 const World& swarm_world() {
-  static const World world = load_world(std::string(SWARMBOX_SOURCE_DIR) + "/worlds/swarm_navigation.yaml",
-                                             {parse_override("physics=euler")});
+  static const World world =
+      load_world(std::string(SWARMBOX_SOURCE_DIR) + "/worlds/swarm_navigation.yaml", {parse_override("physics=euler")});
   return world;
 }
 

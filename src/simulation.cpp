@@ -71,8 +71,7 @@ struct Simulation::Impl {
   }
 
   void compute_own_controls(Controls& out) {
-    if (!controller)
-      throw std::logic_error("the world names no controller: give the controls yourself, step(u)");
+    if (!controller) throw std::logic_error("the world names no controller: give the controls yourself, step(u)");
     sense();
     controller->compute(world, state, out);
   }

@@ -16,6 +16,27 @@ ctest --test-dir "$work/example" --output-on-failure
 "$work/example/run_rendezvous" "$source/examples/cpp/rendezvous.yaml" "$work/out"
 test -s "$work/out/trajectory.csv" && test -s "$work/out/summary.json" && test -s "$work/out/trajectories.png"
 "$work/prefix/bin/swarmbox" check "$source/worlds/unicycle_point_obstacle.yaml"
+# docs/api.md's opening example builds against the package and runs a world with its controller
+mkdir -p "$work/doc"
+awk '/^```cpp/{f=1;next} /^```/{if(f){exit}} f' "$source/docs/api.md" > "$work/doc/main.cpp"
+cat > "$work/doc/CMakeLists.txt" <<'CMAKE'
+cmake_minimum_required(VERSION 3.22)
+project(doc_example LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 20)
+find_package(swarmbox CONFIG REQUIRED)
+add_executable(doc_example main.cpp)
+target_link_libraries(doc_example PRIVATE swarmbox::swarmbox)
+CMAKE
+cat > "$work/doc/my_world.yaml" <<'YAML'
+name: the docs' example
+time: {dt: 0.02, duration: 5}
+robots:
+  - {model: single_integrator, radius: 0, count: 10, position: {uniform: {min: [0, 0], max: [5, 5]}}}
+controller: {type: rendezvous, gain: 1, rho: 10}
+YAML
+cmake -S "$work/doc" -B "$work/doc/build" -DCMAKE_PREFIX_PATH="$work/prefix" > /dev/null
+cmake --build "$work/doc/build" > "$work/doc/build.log" 2>&1 || { tail -n 40 "$work/doc/build.log"; exit 1; }
+(cd "$work/doc" && ./build/doc_example && test -s renders/mine/summary.json)
 if [ -d "$work/prefix/lib/python3"*/dist-packages/swarmbox ]; then
   (cd "$work" && PYTHONPATH=$(echo "$work"/prefix/lib/python3*/dist-packages) /usr/bin/python3 -c \
     "import swarmbox; assert swarmbox.__file__.startswith('$work/prefix'); print('python: ok', swarmbox.__file__)")

@@ -54,7 +54,7 @@ robots:
   - {model: single_integrator, position: [0, 0]}
 controller: {type: potential_field, goal: [1, 0], alpha: 60, beta: 0}
 )",
-                                        "fast.yaml");
+                                      "fast.yaml");
   const RunResult r = simulate(world);
   REQUIRE(r.warnings.size() == 1);
   CHECK(r.warnings[0].find("Box2D's cap") != std::string::npos);
@@ -64,6 +64,6 @@ robots:
   - {model: single_integrator, position: [0, 0]}
 controller: {type: potential_field, goal: [1, 0], beta: 0}
 )",
-                                   "slow.yaml"))
+                                 "slow.yaml"))
             .warnings.empty());
 }

@@ -6,8 +6,8 @@
 #include <random>
 
 #include "support.hpp"
-#include "swarmbox/sim/network.hpp"
 #include "swarmbox/analysis/spectral.hpp"
+#include "swarmbox/sim/network.hpp"
 #include "swarmbox/study/sweep.hpp"
 
 using namespace swarmbox;
@@ -129,7 +129,7 @@ robots:
 network: {type: graph, directed: true, edges: [[0, 3], [1, 0], [2, 1], [3, 2], [1, 2]], weights: [1, 2, 0.5, 3, 1]}
 controller: {type: consensus}
 )",
-                                        "weighted.yaml");
+                                      "weighted.yaml");
   const RunResult rc = simulate(cycle);
   const GraphAnalysis& g = rc.consensus->graph;
   REQUIRE(g.consensus_weights.has_value());
@@ -205,7 +205,7 @@ robots:
 network: {type: radius, rho: 1}
 controller: {type: consensus}
 )",
-                                        "radius.yaml");
+                                      "radius.yaml");
   const GraphAnalysis g = analyze_graph(adjacency_matrix(*world.network, initial_state(world)), false);
   CHECK(g.adjacency(0, 1) == 1.0);
   CHECK(g.adjacency(2, 3) == 1.0);

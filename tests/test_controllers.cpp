@@ -125,8 +125,9 @@ TEST_CASE("a bad controller key names the file line column and key") {
   CHECK(e.key_path() == "controller.goal[1]");
   CHECK(std::string(e.what()) == "user.yaml:7:13: controller.goal[1]: must be a number, got x");
 
-  const WorldError missing = load_error("name: m\ntime: {dt: 0.1, duration: 1}\nrobots:\n"
-                                        "  - {model: unicycle, position: [0, 0]}\ncontroller: {type: test_everything}\n");
+  const WorldError missing = load_error(
+      "name: m\ntime: {dt: 0.1, duration: 1}\nrobots:\n"
+      "  - {model: unicycle, position: [0, 0]}\ncontroller: {type: test_everything}\n");
   CHECK(missing.line() == 5);
   CHECK(missing.key_path() == "controller.goal");
   CHECK(missing.problem().find("missing required key 'goal'") != std::string::npos);
@@ -191,9 +192,9 @@ TEST_CASE("swarmbox run drives a registered controller, and --fail-on-collision 
   const Outcome ok = swarmbox_cli({"run", world, "--out", dir / "ok", "-q", "--no-plots", "--set",
                                    "controller.type=test_rendezvous", "--fail-on-collision"});
   CHECK(ok.status == cli::kOk);  // point robots (radius 0) meet without colliding
-  const Outcome hit = swarmbox_cli({"run", world, "--out", dir / "hit", "-q", "--no-plots", "--set",
-                                    "controller.type=test_rendezvous", "--set", "robots[0].radius=0.05", "--set",
-                                    "physics=box2d", "--fail-on-collision"});
+  const Outcome hit =
+      swarmbox_cli({"run", world, "--out", dir / "hit", "-q", "--no-plots", "--set", "controller.type=test_rendezvous",
+                    "--set", "robots[0].radius=0.05", "--set", "physics=box2d", "--fail-on-collision"});
   CHECK(hit.status == cli::kCollided);
   CHECK(fs::exists(dir.path() / "hit" / "summary.json"));
 }

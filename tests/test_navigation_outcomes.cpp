@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "support.hpp"
-#include "swarmbox/io/summary_json.hpp"
 #include "swarmbox/control/potential.hpp"
+#include "swarmbox/io/summary_json.hpp"
 
 using namespace swarmbox;
 using namespace swarmbox::testing;

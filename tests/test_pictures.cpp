@@ -10,9 +10,9 @@ extern "C" {
 #include <set>
 
 #include "support.hpp"
-#include "swarmbox/sim/record.hpp"
 #include "swarmbox/render/image.hpp"
 #include "swarmbox/render/pictures.hpp"
+#include "swarmbox/sim/record.hpp"
 
 using namespace swarmbox;
 using namespace swarmbox::testing;

@@ -5,11 +5,11 @@
 #include <cmath>
 
 #include "support.hpp"
-#include "swarmbox/sim/record.hpp"
 #include "swarmbox/render/canvas.hpp"
 #include "swarmbox/render/pictures.hpp"
 #include "swarmbox/render/plot.hpp"
 #include "swarmbox/render/scene.hpp"
+#include "swarmbox/sim/record.hpp"
 
 using namespace swarmbox;
 using namespace swarmbox::testing;

@@ -148,16 +148,16 @@ TEST_CASE("missing keys and bad choices and duplicate keys are rejected") {
 
 TEST_CASE("--set overrides a value and passes the same validation") {
   const World w = world_from_yaml(kValid, "t.yaml",
-                                    {parse_override("controller.beta=20"), parse_override("robots[0].heading=3.14159"),
-                                     parse_override("physics=euler"), parse_override("robots[0].position=[1, 2]")});
+                                  {parse_override("controller.beta=20"), parse_override("robots[0].heading=3.14159"),
+                                   parse_override("physics=euler"), parse_override("robots[0].position=[1, 2]")});
   CHECK(std::get<PotentialFieldSpec>(w.controller).beta == 20.0);
   CHECK(w.robots[0].init.heading == 3.14159);
   CHECK(w.physics == Physics::euler);
   CHECK(w.robots[0].init.position.x == 1.0);
   // a key the file does not have is added, then validated like any other
-  CHECK(std::get<PotentialFieldSpec>(
-            world_from_yaml(kValid, "t.yaml", {parse_override("controller.vmax=2")}).controller)
-            .vmax == 2.0);
+  CHECK(
+      std::get<PotentialFieldSpec>(world_from_yaml(kValid, "t.yaml", {parse_override("controller.vmax=2")}).controller)
+          .vmax == 2.0);
 
   // errors in an override name the --set, not a line of the file
   check_error(error_of(kValid, {parse_override("robots[0].radius=-1")}), "--set robots[0].radius=-1",

@@ -40,9 +40,8 @@ void register_controller(const std::string& name, ControllerFactory factory);
 /// The same, for a Controller subclass constructible from its params.
 template <class C>
 void register_controller(const std::string& name) {
-  register_controller(name, [](const ControllerParams& p) -> std::unique_ptr<Controller> {
-    return std::make_unique<C>(p);
-  });
+  register_controller(name,
+                      [](const ControllerParams& p) -> std::unique_ptr<Controller> { return std::make_unique<C>(p); });
 }
 
 /// Removes a registered type; false when it was not registered.

@@ -11,12 +11,11 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "swarmbox/analysis/consensus_metrics.hpp"
 #include "swarmbox/analysis/flocking_metrics.hpp"

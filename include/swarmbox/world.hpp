@@ -141,7 +141,8 @@ struct CustomControllerSpec {
 struct NoController {};
 
 /// The controller of every robot in the world.
-using ControllerSpec = std::variant<PotentialFieldSpec, ConsensusSpec, FlockingSpec, CustomControllerSpec, NoController>;
+using ControllerSpec =
+    std::variant<PotentialFieldSpec, ConsensusSpec, FlockingSpec, CustomControllerSpec, NoController>;
 
 /// The controller's type as a world file names it ("none" for NoController).
 std::string controller_type(const ControllerSpec& spec);

@@ -19,7 +19,8 @@ std::string yaml_text(const py::handle& value) {
     return text + "}";
   }
   if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value) || py::hasattr(value, "tolist")) {
-    const py::object items = py::hasattr(value, "tolist") ? value.attr("tolist")() : py::reinterpret_borrow<py::object>(value);
+    const py::object items =
+        py::hasattr(value, "tolist") ? value.attr("tolist")() : py::reinterpret_borrow<py::object>(value);
     if (!py::isinstance<py::list>(items) && !py::isinstance<py::tuple>(items)) return yaml_text(items);
     std::string text = "[";
     for (const auto& item : items) text += (text.size() > 1 ? ", " : "") + yaml_text(item);
@@ -62,7 +63,8 @@ py::object to_python(const Json& j) {
 std::vector<Override> overrides_from(const py::object& set) {
   std::vector<Override> overrides;
   if (set.is_none()) return overrides;
-  if (!py::isinstance<py::dict>(set)) throw py::type_error("set= must be a dict of {key: value}, e.g. {\"physics\": \"euler\"}");
+  if (!py::isinstance<py::dict>(set))
+    throw py::type_error("set= must be a dict of {key: value}, e.g. {\"physics\": \"euler\"}");
   for (const auto& [key, value] : set.cast<py::dict>())
     overrides.push_back({py::str(key).cast<std::string>(), yaml_text(value)});
   return overrides;
@@ -92,8 +94,7 @@ OutputOptions output_options(const py::dict& kwargs, OutputOptions o) {
         o.height = size.second;
       }
     } else {
-      throw py::type_error("unknown output option '" + name +
-                           "' (every, plots, frames, video, fps, speed, size)");
+      throw py::type_error("unknown output option '" + name + "' (every, plots, frames, video, fps, speed, size)");
     }
   }
   return o;

@@ -126,11 +126,13 @@ void bind_simulation(py::module_& m) {
             return view(self, s.speed.data(), s.size(), false);
           },
           "(N,) view: a unicycle's v; an integrator's ‖v‖ [m/s]")
-      .def_property_readonly("t", [](const PySimulation& s) { return s.sim.state().time; }, "time [s]")
+      .def_property_readonly(
+          "t", [](const PySimulation& s) { return s.sim.state().time; }, "time [s]")
       .def_property_readonly("step_index", [](const PySimulation& s) { return s.sim.state().step; })
       .def_property_readonly("dt", [](const PySimulation& s) { return s.sim.world().time.dt; })
       .def_property_readonly("n", [](const PySimulation& s) { return s.sim.size(); })
-      .def_property_readonly("steps", [](const PySimulation& s) { return s.sim.steps(); }, "K: step() runs K + 1 times")
+      .def_property_readonly(
+          "steps", [](const PySimulation& s) { return s.sim.steps(); }, "K: step() runs K + 1 times")
       .def_property_readonly("done", [](const PySimulation& s) { return s.sim.done(); })
       .def_property_readonly(
           "world", [](const PySimulation& s) -> const World& { return s.sim.world(); },
@@ -203,8 +205,9 @@ void bind_simulation(py::module_& m) {
           "write_outputs",
           [](const PySimulation& s, const std::filesystem::path& out, const py::kwargs& kwargs) {
             const std::optional<OutputOptions> recorded = s.sim.recorded_outputs();
-            const OutputsWritten w = kwargs.size() > 0 && recorded ? s.sim.write_outputs(out, output_options(kwargs, *recorded))
-                                                                   : s.sim.write_outputs(out);
+            const OutputsWritten w = kwargs.size() > 0 && recorded
+                                         ? s.sim.write_outputs(out, output_options(kwargs, *recorded))
+                                         : s.sim.write_outputs(out);
             return written_dict(w);
           },
           py::arg("out"), "Writes trajectory.csv, summary.json, figures (frames, video) as recorded, into out.");

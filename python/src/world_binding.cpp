@@ -18,9 +18,11 @@ void bind_world(py::module_& m) {
       .def_readonly("seed", &World::seed)
       .def_property_readonly("dt", [](const World& w) { return w.time.dt; })
       .def_property_readonly("duration", [](const World& w) { return w.time.duration; })
-      .def_property_readonly("steps", [](const World& w) { return w.time.steps; }, "K: states 0..K")
+      .def_property_readonly(
+          "steps", [](const World& w) { return w.time.steps; }, "K: states 0..K")
       .def_property_readonly("physics", [](const World& w) { return std::string(to_string(w.physics)); })
-      .def_property_readonly("n", [](const World& w) { return w.robots.size(); }, "number of robots")
+      .def_property_readonly(
+          "n", [](const World& w) { return w.robots.size(); }, "number of robots")
       .def_property_readonly("models",
                              [](const World& w) {
                                std::vector<std::string> models;
@@ -31,21 +33,23 @@ void bind_world(py::module_& m) {
                              [](const World& w) {
                                py::array_t<double> radii(static_cast<py::ssize_t>(w.robots.size()));
                                auto r = radii.mutable_unchecked<1>();
-                               for (std::size_t i = 0; i < w.robots.size(); ++i) r(static_cast<py::ssize_t>(i)) = w.robots[i].radius;
+                               for (std::size_t i = 0; i < w.robots.size(); ++i)
+                                 r(static_cast<py::ssize_t>(i)) = w.robots[i].radius;
                                return radii;
                              })
-      .def_property_readonly("obstacles",
-                             [](const World& w) {
-                               py::list list;
-                               for (const Obstacle& o : w.obstacles) {
-                                 py::dict d;
-                                 d["center"] = py::make_tuple(o.center.x, o.center.y);
-                                 d["radius"] = o.radius;
-                                 list.append(d);
-                               }
-                               return list;
-                             },
-                             "[{'center': (x, y), 'radius': R}, ...]")
+      .def_property_readonly(
+          "obstacles",
+          [](const World& w) {
+            py::list list;
+            for (const Obstacle& o : w.obstacles) {
+              py::dict d;
+              d["center"] = py::make_tuple(o.center.x, o.center.y);
+              d["radius"] = o.radius;
+              list.append(d);
+            }
+            return list;
+          },
+          "[{'center': (x, y), 'radius': R}, ...]")
       .def_property_readonly(
           "controller", [](const World& w) { return to_python(controller_json(w.controller)); },
           "the controller's type and every parameter, defaults filled in")

@@ -11,13 +11,13 @@
 
 #include "cli.hpp"
 #include "progress.hpp"
+#include "swarmbox/analysis/spectral.hpp"
 #include "swarmbox/io/outputs.hpp"
 #include "swarmbox/io/summary_json.hpp"
 #include "swarmbox/io/world_loader.hpp"
-#include "swarmbox/sim/network.hpp"
 #include "swarmbox/render/pictures.hpp"
+#include "swarmbox/sim/network.hpp"
 #include "swarmbox/simulation.hpp"
-#include "swarmbox/analysis/spectral.hpp"
 
 namespace swarmbox::cli {
 namespace fs = std::filesystem;

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "swarmbox/sim/parallel.hpp"
 #include "swarmbox/control/potential.hpp"
+#include "swarmbox/sim/parallel.hpp"
 
 namespace swarmbox {
 

@@ -100,7 +100,8 @@ std::vector<double> ControllerParams::numbers(const std::string& key) const {
   const std::string path = impl_->reader.path_of(key);
   if (!node.IsSequence()) impl_->source.fail(node, path, "must be a list of numbers, got " + describe(node));
   std::vector<double> values;
-  for (std::size_t i = 0; i < node.size(); ++i) values.push_back(read_finite(impl_->source, node[i], index_path(path, i)));
+  for (std::size_t i = 0; i < node.size(); ++i)
+    values.push_back(read_finite(impl_->source, node[i], index_path(path, i)));
   return values;
 }
 

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <optional>
 
-#include "suggest.hpp"
 #include "random.hpp"
+#include "suggest.hpp"
 
 namespace swarmbox {
 namespace {

@@ -32,8 +32,7 @@ OutputRecorder::OutputRecorder(const World& world, const OutputOptions& options)
     : options_(options), every_(csv_stride(world, options.every)), record_(world) {
   check_size(options);
   if (options.frames || options.video) {
-    if (!(options.fps > 0.0) || !(options.speed > 0.0))
-      throw std::invalid_argument("fps and speed must be > 0");
+    if (!(options.fps > 0.0) || !(options.speed > 0.0)) throw std::invalid_argument("fps and speed must be > 0");
     frames_.emplace(world, options.fps, options.speed);
   }
   spool_ = std::make_unique<SpoolFile>();
@@ -53,8 +52,8 @@ OutputsWritten OutputRecorder::write(const fs::path& folder, const OutputOptions
   check_size(o);
   const std::int64_t every = csv_stride(world, o.every);
   if (every != every_)
-    throw std::invalid_argument("trajectory.csv was recorded every " + std::to_string(every_) +
-                                " steps, not every " + std::to_string(every) + ": ask for it when recording");
+    throw std::invalid_argument("trajectory.csv was recorded every " + std::to_string(every_) + " steps, not every " +
+                                std::to_string(every) + ": ask for it when recording");
   if (o.frames || o.video) {
     if (!frames_)
       throw std::invalid_argument(

@@ -47,8 +47,12 @@ struct ControllerJson {
     return j;
   }
   Json operator()(const FlockingSpec& s) const {
-    Json j{{"type", "flocking"},       {"alpha", s.alpha}, {"beta", s.beta}, {"gamma", s.gamma},
-           {"separation", repulsive_json(s.separation)}, {"tolerance", s.tolerance}};
+    Json j{{"type", "flocking"},
+           {"alpha", s.alpha},
+           {"beta", s.beta},
+           {"gamma", s.gamma},
+           {"separation", repulsive_json(s.separation)},
+           {"tolerance", s.tolerance}};
     if (s.reference)
       j["reference"] = Json{{"type", "circle"},
                             {"radius", s.reference->radius},

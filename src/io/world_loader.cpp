@@ -6,12 +6,11 @@
 #include <fstream>
 #include <sstream>
 
-#include "swarmbox/controller.hpp"
-
 #include "controller_params_impl.hpp"
 #include "initial_conditions.hpp"
 #include "network_reader.hpp"
 #include "override.hpp"
+#include "swarmbox/controller.hpp"
 #include "yaml_reader.hpp"
 
 namespace swarmbox {
@@ -335,7 +334,8 @@ World load(const std::string& text, const std::string& source, const std::vector
   } catch (const YAML::Exception& e) {
     throw WorldError(source, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg);
   }
-  if (!root.IsMap()) throw WorldError(source, 0, 0, "", "a world file must be a mapping of keys (name, time, robots, ...)");
+  if (!root.IsMap())
+    throw WorldError(source, 0, 0, "", "a world file must be a mapping of keys (name, time, robots, ...)");
   std::vector<std::pair<std::string, std::string>> replaced;
   for (const Override& o : overrides) replaced.emplace_back(apply_override(root, o), o.text());
   return read_world(YamlSource(source, std::move(replaced)), root);

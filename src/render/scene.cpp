@@ -4,9 +4,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "swarmbox/sim/network.hpp"
 #include "swarmbox/render/font.hpp"
 #include "swarmbox/render/glyphs.hpp"
+#include "swarmbox/sim/network.hpp"
 
 namespace swarmbox {
 

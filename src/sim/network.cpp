@@ -5,8 +5,8 @@
 
 namespace swarmbox {
 
-std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs_within(std::span<const double> x,
-                                                                  std::span<const double> y, double rho) {
+std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs_within(std::span<const double> x, std::span<const double> y,
+                                                                  double rho) {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
   SpatialGrid grid;
   grid.build(x, y, rho);

@@ -16,11 +16,11 @@ struct OutputOptions {
   /// trajectory.csv keeps every K-th step and always the last; 0: every step, unless that passes
   /// kMaxCsvRows rows (then the smallest K that does not)
   std::int64_t every = 0;
-  bool plots = true;   ///< trajectories.png, positions.png, velocities.png and the controller's own
-  bool frames = false;  ///< frames/frame_NNNNNN.png
-  bool video = false;   ///< video.mp4 (H.264)
-  double fps = 30.0;    ///< frames per video second
-  double speed = 1.0;   ///< simulated seconds per video second
+  bool plots = true;               ///< trajectories.png, positions.png, velocities.png and the controller's own
+  bool frames = false;             ///< frames/frame_NNNNNN.png
+  bool video = false;              ///< video.mp4 (H.264)
+  double fps = 30.0;               ///< frames per video second
+  double speed = 1.0;              ///< simulated seconds per video second
   int width = 1280, height = 720;  ///< pixels, of figures, frames and video (even numbers)
 };
 

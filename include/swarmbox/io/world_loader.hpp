@@ -25,6 +25,6 @@ World load_world(const std::string& path, const std::vector<Override>& overrides
 
 /// Loads a world from YAML text; `source` names it in error messages.
 World world_from_yaml(const std::string& yaml, const std::string& source = "<yaml>",
-                        const std::vector<Override>& overrides = {});
+                      const std::vector<Override>& overrides = {});
 
 }  // namespace swarmbox

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "swarmbox/sim/record.hpp"
 #include "swarmbox/render/canvas.hpp"
 #include "swarmbox/render/plot.hpp"
+#include "swarmbox/sim/record.hpp"
 #include "swarmbox/simulation.hpp"
 #include "swarmbox/study/sweep.hpp"
 #include "swarmbox/world.hpp"

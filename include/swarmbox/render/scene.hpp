@@ -2,9 +2,9 @@
 // One frame of the simulation as a picture: obstacles at true size, the goal, robots as their
 // glyphs (heading triangles for unicycles, velocity arrows for double integrators), recent trails,
 // robots in contact highlighted, a time label and a scale bar.
-#include "swarmbox/sim/record.hpp"
 #include "swarmbox/render/draw_list.hpp"
 #include "swarmbox/render/plot.hpp"
+#include "swarmbox/sim/record.hpp"
 #include "swarmbox/world.hpp"
 
 namespace swarmbox {

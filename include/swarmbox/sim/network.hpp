@@ -42,8 +42,8 @@ void sort_rows(Neighbors& rows);
 Neighbors neighbors(const State& state, double rho);
 
 /// Every pair i < j with ‖p_i − p_j‖ < rho, found through the grid; sorted.
-std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs_within(std::span<const double> x,
-                                                                  std::span<const double> y, double rho);
+std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs_within(std::span<const double> x, std::span<const double> y,
+                                                                  double rho);
 
 /// The N×N adjacency of a network spec at a state (a_ij: i hears j).
 Eigen::MatrixXd adjacency_matrix(const NetworkSpec& spec, const State& state);

@@ -20,7 +20,6 @@ class SpatialGrid {
   template <class F>
   void for_each_candidate_pair(F&& f) const;
 
-
  private:
   struct Cell {
     std::int64_t cx, cy;
