@@ -242,22 +242,27 @@ Json Simulation::summary() const {
   return summary_json(impl_->world, result());
 }
 
-OutputsWritten Simulation::write_outputs(const std::filesystem::path& folder) const {
-  if (!impl_->recorder)
+namespace {
+
+OutputRecorder& recorder_of(const std::unique_ptr<OutputRecorder>& recorder) {
+  if (!recorder)
     throw std::logic_error(
         "write_outputs(): nothing was recorded; construct the Simulation with OutputOptions (or call "
         "record_outputs() before the first step)");
-  return write_outputs(folder, impl_->recorder->options());
+  return *recorder;
+}
+
+}  // namespace
+
+OutputsWritten Simulation::write_outputs(const std::filesystem::path& folder) const {
+  return write_outputs(folder, recorder_of(impl_->recorder).options());
 }
 
 OutputsWritten Simulation::write_outputs(const std::filesystem::path& folder, const OutputOptions& options) const {
-  if (!impl_->recorder)
-    throw std::logic_error(
-        "write_outputs(): nothing was recorded; construct the Simulation with OutputOptions (or call "
-        "record_outputs() before the first step)");
+  OutputRecorder& recorder = recorder_of(impl_->recorder);
   if (!impl_->observed_any) throw std::logic_error("write_outputs(): the run has not taken a step yet");
   if (impl_->failure) throw std::logic_error("write_outputs(): the run failed: " + *impl_->failure);
-  return impl_->recorder->write(folder, options, impl_->world, result());
+  return recorder.write(folder, options, impl_->world, result());
 }
 
 RunResult simulate(const World& world, const RunOptions& options) {

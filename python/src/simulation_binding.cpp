@@ -37,6 +37,14 @@ py::array view(const py::handle& owner, const double* data, std::size_t n, bool 
   return a;
 }
 
+// a property showing a column of the state (two_columns: it and the next one, as (N, 2))
+auto state_view(Column State::*column, bool two_columns) {
+  return [column, two_columns](const py::object& self) {
+    const State& s = self.cast<PySimulation&>().sim.state();
+    return view(self, (s.*column).data(), s.size(), two_columns);
+  };
+}
+
 py::array_t<double> as_array(const Controls& u) {
   py::array_t<double> a({static_cast<py::ssize_t>(u.size()), py::ssize_t{2}});
   auto r = a.mutable_unchecked<2>();
@@ -98,34 +106,15 @@ void bind_simulation(py::module_& m) {
              return o ? new PySimulation{Simulation(world, *o), {}} : new PySimulation{Simulation(world), {}};
            }),
            py::arg("world"), py::arg("outputs") = py::none())
+      .def_property_readonly("positions", state_view(&State::x, true),
+                             "(N, 2) read-only view of the positions [m]; it follows the run (copy it to keep one)")
       .def_property_readonly(
-          "positions",
-          [](const py::object& self) {
-            const State& s = self.cast<PySimulation&>().sim.state();
-            return view(self, s.x.data(), s.size(), true);
-          },
-          "(N, 2) read-only view of the positions [m]; it follows the run (copy it to keep one)")
-      .def_property_readonly(
-          "velocities",
-          [](const py::object& self) {
-            const State& s = self.cast<PySimulation&>().sim.state();
-            return view(self, s.vx.data(), s.size(), true);
-          },
+          "velocities", state_view(&State::vx, true),
           "(N, 2) view of the velocities [m/s] (a single integrator's: the control applied at this step)")
-      .def_property_readonly(
-          "headings",
-          [](const py::object& self) {
-            const State& s = self.cast<PySimulation&>().sim.state();
-            return view(self, s.heading.data(), s.size(), false);
-          },
-          "(N,) view: a unicycle's θ; an integrator's direction of motion [rad]")
-      .def_property_readonly(
-          "speeds",
-          [](const py::object& self) {
-            const State& s = self.cast<PySimulation&>().sim.state();
-            return view(self, s.speed.data(), s.size(), false);
-          },
-          "(N,) view: a unicycle's v; an integrator's ‖v‖ [m/s]")
+      .def_property_readonly("headings", state_view(&State::heading, false),
+                             "(N,) view: a unicycle's θ; an integrator's direction of motion [rad]")
+      .def_property_readonly("speeds", state_view(&State::speed, false),
+                             "(N,) view: a unicycle's v; an integrator's ‖v‖ [m/s]")
       .def_property_readonly(
           "t", [](const PySimulation& s) { return s.sim.state().time; }, "time [s]")
       .def_property_readonly("step_index", [](const PySimulation& s) { return s.sim.state().step; })
