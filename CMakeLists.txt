@@ -107,9 +107,10 @@ add_library(swarmbox_cli STATIC
   src/cli/commands.cpp
   src/cli/sweep_command.cpp
   src/cli/progress.cpp
+  src/cli/plugins.cpp
 )
 target_include_directories(swarmbox_cli PUBLIC src/cli)
-target_link_libraries(swarmbox_cli PUBLIC swarmbox PRIVATE CLI11::CLI11)
+target_link_libraries(swarmbox_cli PUBLIC swarmbox PRIVATE CLI11::CLI11 ${CMAKE_DL_LIBS})
 swarmbox_warnings(swarmbox_cli)
 
 add_executable(swarmbox_app src/cli/main.cpp)

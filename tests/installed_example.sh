@@ -11,11 +11,21 @@ cmake -S "$source/examples/cpp" -B "$work/example" -DCMAKE_PREFIX_PATH="$work/pr
   { cat "$work/configure.log"; exit 1; }
 cmake --build "$work/example" -j "$(nproc)" > "$work/build.log" 2>&1 || { tail -n 40 "$work/build.log"; exit 1; }
 # the example's binaries load the installed library, not the build tree's
-ldd "$work/example/rendezvous_test" | grep -q "$work/prefix/lib/libswarmbox.so"
+# (ldd's output is read whole: grep -q stopping early would fail the pipe under pipefail)
+libraries=$(ldd "$work/example/rendezvous_test")
+grep -q "$work/prefix/lib/libswarmbox.so" <<< "$libraries"
 ctest --test-dir "$work/example" --output-on-failure
 "$work/example/run_rendezvous" "$source/examples/cpp/rendezvous.yaml" "$work/out"
 test -s "$work/out/trajectory.csv" && test -s "$work/out/summary.json" && test -s "$work/out/trajectories.png"
 "$work/prefix/bin/swarmbox" check "$source/worlds/unicycle_point_obstacle.yaml"
+# the installed program drives the controller through the plugin, and judges its collisions
+swarmbox=("$work/prefix/bin/swarmbox" run "$source/examples/cpp/rendezvous.yaml" --plugin
+          "$work/example/librendezvous_plugin.so" --quiet --no-plots --fail-on-collision)
+"${swarmbox[@]}" --out "$work/plugin"
+test -s "$work/plugin/summary.json"
+status=0
+"${swarmbox[@]}" --out "$work/plugin-no-avoidance" --set controller.avoid=0 > /dev/null 2>&1 || status=$?
+[ "$status" -eq 3 ] || { echo "without avoidance swarmbox run should exit 3, got $status"; exit 1; }
 # docs/api.md's opening example builds against the package and runs a world with its controller
 mkdir -p "$work/doc"
 awk '/^```cpp/{f=1;next} /^```/{if(f){exit}} f' "$source/docs/api.md" > "$work/doc/main.cpp"

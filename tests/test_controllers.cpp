@@ -198,3 +198,14 @@ TEST_CASE("swarmbox run drives a registered controller, and --fail-on-collision 
   CHECK(hit.status == cli::kCollided);
   CHECK(fs::exists(dir.path() / "hit" / "summary.json"));
 }
+
+TEST_CASE("a plugin that cannot be loaded is bad input, named with the loader's reason") {
+  const Outcome o = swarmbox_cli({"check", world_path("consensus_all_to_all_5.yaml"), "--plugin", "/no/such/lib.so"});
+  CHECK(o.status == cli::kBadInput);
+  CHECK(o.err.find("--plugin /no/such/lib.so: cannot load it") != std::string::npos);
+  // an unregistered type says how to register one
+  const Outcome unknown =
+      swarmbox_cli({"check", world_path("consensus_all_to_all_5.yaml"), "--set", "controller.type=mine"});
+  CHECK(unknown.status == cli::kBadInput);
+  CHECK(unknown.err.find("--plugin") != std::string::npos);
+}

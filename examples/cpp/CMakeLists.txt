@@ -1,5 +1,6 @@
-# A project of a swarmbox user: a rendezvous controller of its own, a program that runs it, and a
-# test that fails on any collision — what a team puts in its CI. It builds against the *installed*
+# A project of a swarmbox user: a rendezvous controller of its own, a program that runs it, a
+# plugin that lets `swarmbox run` drive it, and a test that fails on any collision — what a team
+# puts in its CI. It builds against the *installed*
 # swarmbox:
 #   cmake --install build --prefix /opt/swarmbox
 #   cmake -S examples/cpp -B /tmp/rendezvous -DCMAKE_PREFIX_PATH=/opt/swarmbox
@@ -17,6 +18,11 @@ find_package(doctest REQUIRED)
 
 add_library(rendezvous STATIC rendezvous.cpp)
 target_link_libraries(rendezvous PUBLIC swarmbox::swarmbox)
+set_target_properties(rendezvous PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# the same controller for the swarmbox program itself: swarmbox run --plugin ./librendezvous_plugin.so ...
+add_library(rendezvous_plugin MODULE plugin.cpp)
+target_link_libraries(rendezvous_plugin PRIVATE rendezvous)
 
 # the program: run the world, write what swarmbox run writes
 add_executable(run_rendezvous main.cpp)

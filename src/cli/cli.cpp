@@ -6,16 +6,25 @@
 
 namespace swarmbox::cli {
 
+namespace {
+
+void add_world_options(CLI::App* app, WorldArgs& args, const char* set_help) {
+  app->add_option("world", args.world, "world file (YAML)")->required();
+  app->add_option("--set", args.sets, set_help)->take_all();
+  app->add_option("--plugin", args.plugins,
+                  "a shared library that registers controllers of its own, which the world may name (repeatable)");
+}
+
+}  // namespace
+
 int run_cli(int argc, const char* const* argv) {
   CLI::App app{"swarmbox: a 2-D multi-robot simulator (potential fields, consensus, flocking) on Box2D"};
   app.require_subcommand(1);
 
   RunArgs run;
   CLI::App* run_app = app.add_subcommand("run", "simulate a world and write trajectory.csv and summary.json");
-  run_app->add_option("world", run.world, "world file (YAML)")->required();
+  add_world_options(run_app, run, "override a world key, e.g. --set controller.beta=20 (repeatable)");
   run_app->add_option("--out", run.out, "output folder (default: renders/<world file stem>/)");
-  run_app->add_option("--set", run.sets, "override a world key, e.g. --set controller.beta=20 (repeatable)")
-      ->take_all();
   run_app
       ->add_option("--every", run.every,
                    "record every K-th step in trajectory.csv (the last is always recorded); default every step, "
@@ -32,22 +41,19 @@ int run_cli(int argc, const char* const* argv) {
 
   CheckArgs check;
   CLI::App* check_app = app.add_subcommand("check", "validate a world file and exit");
-  check_app->add_option("world", check.world, "world file (YAML)")->required();
-  check_app->add_option("--set", check.sets, "override a world key (repeatable)")->take_all();
+  add_world_options(check_app, check, "override a world key (repeatable)");
 
   GraphArgs graph;
   CLI::App* graph_app =
       app.add_subcommand("graph", "analyze the world's communication graph (Laplacian, spectrum, consensus)");
-  graph_app->add_option("world", graph.world, "world file (YAML)")->required();
-  graph_app->add_option("--set", graph.sets, "override a world key (repeatable)")->take_all();
+  add_world_options(graph_app, graph, "override a world key (repeatable)");
   graph_app->add_flag("--json", graph.json, "print JSON (the summary's graph and prediction blocks)");
 
   SweepArgs sweep;
   CLI::App* sweep_app =
       app.add_subcommand("sweep", "run a world once per value of one key; write sweep.csv and sweep.png");
-  sweep_app->add_option("world", sweep.world, "world file (YAML)")->required();
+  add_world_options(sweep_app, sweep, "override a world key in every run (repeatable)");
   sweep_app->add_option("--vary", sweep.vary, "KEY=V1,V2,... (default: the world's sweep key)");
-  sweep_app->add_option("--set", sweep.sets, "override a world key in every run (repeatable)")->take_all();
   sweep_app->add_option("--out", sweep.out, "output folder (default: renders/<world file stem>/)");
   sweep_app->add_flag("--quiet,-q", sweep.quiet, "no progress");
 

@@ -10,6 +10,7 @@
 #include <tuple>
 
 #include "cli.hpp"
+#include "plugins.hpp"
 #include "progress.hpp"
 #include "swarmbox/analysis/spectral.hpp"
 #include "swarmbox/io/outputs.hpp"
@@ -65,12 +66,6 @@ class OutputFolder {
   bool created_ = false, kept_ = false;
 };
 
-World load(const std::string& file, const std::vector<std::string>& sets) {
-  std::vector<Override> overrides;
-  for (const std::string& s : sets) overrides.push_back(parse_override(s));
-  return load_world(file, overrides);
-}
-
 fs::path default_output_folder(const std::string& world_file) {
   return fs::path("renders") / fs::path(world_file).stem();
 }
@@ -88,9 +83,7 @@ OutputOptions output_options(const RunArgs& args) {
 }
 
 int simulate_and_write(const World& world, const RunArgs& args) {
-  if (std::holds_alternative<NoController>(world.controller))
-    throw WorldError(args.world, "controller",
-                     "the world names no controller: swarmbox run needs one (a built-in type or a registered one)");
+  require_controller(world, args);
   const OutputOptions outputs = output_options(args);
   OutputFolder folder(args.out.empty() ? default_output_folder(args.world) : fs::path(args.out));
   Simulation sim(world, outputs);
@@ -138,6 +131,24 @@ int simulate_and_write(const World& world, const RunArgs& args) {
 
 }  // namespace
 
+std::vector<Override> overrides(const WorldArgs& args) {
+  std::vector<Override> result;
+  for (const std::string& s : args.sets) result.push_back(parse_override(s));
+  return result;
+}
+
+World load(const WorldArgs& args) {
+  load_plugins(args.plugins);
+  return load_world(args.world, overrides(args));
+}
+
+void require_controller(const World& world, const WorldArgs& args) {
+  if (std::holds_alternative<NoController>(world.controller))
+    throw WorldError(args.world, "controller",
+                     "the world names no controller: this command needs one (a built-in type, or one a --plugin "
+                     "registers)");
+}
+
 int with_exit_status(const std::function<int()>& body) {
   try {
     return body();
@@ -160,7 +171,7 @@ int with_exit_status(const std::function<int()>& body) {
 }
 
 int run_command(const RunArgs& args) {
-  return with_exit_status([&] { return simulate_and_write(load(args.world, args.sets), args); });
+  return with_exit_status([&] { return simulate_and_write(load(args), args); });
 }
 
 namespace {
@@ -187,7 +198,7 @@ std::string list(const std::vector<T>& items) {
 
 int graph_command(const GraphArgs& args) {
   return with_exit_status([&] {
-    const World world = load(args.world, args.sets);
+    const World world = load(args);
     if (!world.network) throw WorldError(args.world, "network", "the world has no network to analyze");
     const State s0 = initial_state(world);
     const GraphAnalysis g = analyze_graph(adjacency_matrix(*world.network, s0), world.network->directed);
@@ -239,7 +250,7 @@ int graph_command(const GraphArgs& args) {
 
 int check_command(const CheckArgs& args) {
   return with_exit_status([&] {
-    const World world = load(args.world, args.sets);
+    const World world = load(args);
     std::cout << args.world << ": ok: '" << world.name << "', " << world.robots.size() << " robot"
               << (world.robots.size() == 1 ? "" : "s") << ", " << world.obstacles.size() << " obstacle"
               << (world.obstacles.size() == 1 ? "" : "s") << ", " << world.time.steps << " steps of " << world.time.dt

@@ -5,12 +5,20 @@
 #include <string>
 #include <vector>
 
+#include "swarmbox/io/world_loader.hpp"
+
 namespace swarmbox::cli {
 
-struct RunArgs {
+/// How every command reads its world: the file, --set overrides, and --plugin libraries whose
+/// controllers the world may name.
+struct WorldArgs {
   std::string world;
-  std::string out;  ///< empty: renders/<world file stem>/
   std::vector<std::string> sets;
+  std::vector<std::string> plugins;
+};
+
+struct RunArgs : WorldArgs {
+  std::string out;         ///< empty: renders/<world file stem>/
   std::int64_t every = 0;  ///< 0: every step, unless that passes kMaxCsvRows (then the smallest K that does not)
   bool quiet = false;
   bool fail_on_collision = false;
@@ -22,20 +30,13 @@ struct RunArgs {
   std::string size = "1280x720";
 };
 
-struct CheckArgs {
-  std::string world;
-  std::vector<std::string> sets;
-};
+struct CheckArgs : WorldArgs {};
 
-struct GraphArgs {
-  std::string world;
-  std::vector<std::string> sets;
+struct GraphArgs : WorldArgs {
   bool json = false;
 };
 
-struct SweepArgs {
-  std::string world;
-  std::vector<std::string> sets;
+struct SweepArgs : WorldArgs {
   std::string vary;  ///< KEY=V1,V2,...; empty: the world's own sweep
   std::string out;
   bool quiet = false;
@@ -44,6 +45,13 @@ struct SweepArgs {
 /// Runs a command body and turns what it throws into the documented exit status, with the
 /// message on stderr (cli.hpp lists the statuses).
 int with_exit_status(const std::function<int()>& body);
+
+/// Loads the plugins, then the world with its overrides.
+World load(const WorldArgs& args);
+/// The overrides of the --set options.
+std::vector<Override> overrides(const WorldArgs& args);
+/// Refuses a world that names no controller: a command has nobody to ask for the controls.
+void require_controller(const World& world, const WorldArgs& args);
 
 int run_command(const RunArgs& args);
 int sweep_command(const SweepArgs& args);

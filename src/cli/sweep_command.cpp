@@ -67,20 +67,20 @@ void print_table(const Sweep& sweep) {
 
 int sweep_command(const SweepArgs& args) {
   return with_exit_status([&] {
-    std::vector<Override> overrides;
-    for (const std::string& s : args.sets) overrides.push_back(parse_override(s));
-    const World base = load_world(args.world, overrides);
+    const World base = load(args);
+    require_controller(base, args);
+    const std::vector<Override> sets = overrides(args);
     if (!args.vary.empty() && base.sweep) std::cerr << "note: --vary replaces the world's own sweep\n";
     const SweepSpec spec = !args.vary.empty() ? parse_vary(args.vary) : base.sweep ? *base.sweep : SweepSpec{};
     if (spec.values.empty())
       throw WorldError(args.world, "sweep", "nothing to sweep: the world has no sweep key and no --vary was given");
     // every variant is validated before any is run, so a bad value costs nothing
     for (const std::string& v : spec.values) {
-      std::vector<Override> variant = overrides;
+      std::vector<Override> variant = sets;
       variant.push_back({spec.key, v});
       load_world(args.world, variant);
     }
-    const Sweep sweep = run_sweep(args.world, overrides, spec, [&](std::size_t i) {
+    const Sweep sweep = run_sweep(args.world, sets, spec, [&](std::size_t i) {
       if (!args.quiet) std::cerr << "\rvariant " << i + 1 << "/" << spec.values.size() << std::flush;
     });
     if (!args.quiet) std::cerr << "\r\033[K";

@@ -10,6 +10,7 @@
 #include "initial_conditions.hpp"
 #include "network_reader.hpp"
 #include "override.hpp"
+#include "suggest.hpp"
 #include "swarmbox/controller.hpp"
 #include "yaml_reader.hpp"
 
@@ -197,9 +198,16 @@ ControllerSpec read_controller(const YamlSource& src, const YAML::Node& node) {
   if (std::find(builtin.begin(), builtin.end(), type) == builtin.end()) {
     if (ControllerFactory factory = find_controller(type))
       return read_custom_controller(src, node, type, std::move(factory));
+    const std::vector<std::string> registered = registered_controllers();
     std::vector<std::string> known = builtin;
-    for (const std::string& name : registered_controllers()) known.push_back(name);
-    read_choice(src, type_node, "controller.type", known);  // throws, suggesting the nearest
+    known.insert(known.end(), registered.begin(), registered.end());
+    const std::string guess = nearest_word(type, known);
+    src.fail(type_node, "controller.type",
+             "unknown controller type '" + type + "'" + (guess.empty() ? "" : " (did you mean '" + guess + "'?)") +
+                 "; built in: " + join(builtin, " | ") +
+                 "; registered: " + (registered.empty() ? "none" : join(registered, " | ")) +
+                 ". A controller of your own must be registered before the world loads (register_controller, "
+                 "or swarmbox --plugin LIBRARY)");
   }
   ControllerSpec spec;
   if (type == "potential_field")
