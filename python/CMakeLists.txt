@@ -24,6 +24,7 @@ pybind11_add_module(_swarmbox MODULE NO_EXTRAS  # no LTO: the bindings are not t
   src/simulation_binding.cpp
 )
 target_link_libraries(_swarmbox PRIVATE swarmbox)
+target_compile_definitions(_swarmbox PRIVATE SWARMBOX_VERSION="${PROJECT_VERSION}")
 swarmbox_warnings(_swarmbox)
 
 # where `cmake --install` puts the package: prefix/lib/python3.X/dist-packages, on Debian's path for /usr/local

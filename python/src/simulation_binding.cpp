@@ -199,7 +199,11 @@ void bind_simulation(py::module_& m) {
                                          : s.sim.write_outputs(out);
             return written_dict(w);
           },
-          py::arg("out"), "Writes trajectory.csv, summary.json, figures (frames, video) as recorded, into out.");
+          py::arg("out"), "Writes trajectory.csv, summary.json, figures (frames, video) as recorded, into out.")
+      .def("__repr__", [](const PySimulation& s) {
+        return "<swarmbox.Simulation '" + s.sim.world().name + "': step " + std::to_string(s.sim.state().step) +
+               " of " + std::to_string(s.sim.steps()) + (s.sim.done() ? ", done>" : ">");
+      });
 }
 
 }  // namespace swarmbox::python

@@ -12,6 +12,7 @@ from ._swarmbox import (  # noqa: F401
     Simulation,
     World,
     WorldError,
+    __version__,
     load_world,
     world_from_yaml,
 )
