@@ -45,6 +45,7 @@ add_library(swarmbox SHARED
   src/control/potential.cpp
   src/io/random.cpp
   src/sim/spatial_grid.cpp
+  src/sim/obstacle_grid.cpp
   src/sim/collision.cpp
   src/analysis/navigation_metrics.cpp
   src/sim/network.cpp

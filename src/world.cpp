@@ -25,6 +25,13 @@ std::string controller_type(const ControllerSpec& spec) {
   return std::visit(Name{}, spec);
 }
 
+std::optional<Vec2> goal_of(const World& world) {
+  if (const auto* field = std::get_if<PotentialFieldSpec>(&world.controller)) return field->goal;
+  if (const auto* flock = std::get_if<FlockingSpec>(&world.controller); flock && flock->goal)
+    return flock->goal->position;
+  return std::nullopt;
+}
+
 const char* to_string(Physics physics) {
   return physics == Physics::box2d ? "box2d" : "euler";
 }

@@ -16,6 +16,7 @@ add_executable(swarmbox_tests
   test_pictures.cpp
   test_consensus.cpp
   test_flocking.cpp
+  test_flocking_obstacles.cpp
   test_simulation.cpp
   test_controllers.cpp
 )

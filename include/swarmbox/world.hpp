@@ -113,15 +113,33 @@ struct CircleReference {
   double gain = 0.0;    ///< k [1/s]
 };
 
+/// Repulsion from the world's obstacles: −β ∇U_rep(d), d = (p − c)(1 − R/‖p − c‖) from the
+/// perimeter, as in navigation.
+struct ObstacleAvoidanceSpec {
+  double beta = 1.0;  ///< gain, > 0
+  RepulsiveSpec potential;
+};
+
+/// A navigational feedback to a fixed point: −c₁ (p_i − g) − c₂ v_i.
+struct GoalFeedback {
+  Vec2 position;           ///< g [m]
+  double gain = 0.0;       ///< c₁ [1/s²], > 0
+  double damping = -1.0;   ///< c₂ [1/s], ≥ 0; negative: 2√c₁ (critically damped)
+  double tolerance = 2.0;  ///< the flock "arrived" once its centroid is this close to g [m]
+};
+
 /// Reynolds flocking of double integrators over the world's network:
 /// u_i = α Σ_j a_ij (v_j − v_i) + β Σ_j a_ij (p_j − p_i) + γ Σ_j a_ij s(p_i − p_j) + k (v_ref − v_i),
 /// with s = −∇U_rep, the repulsive family of navigation. A gain of 0 switches its term off.
+/// Optionally each robot also avoids the obstacles and is drawn to a goal.
 struct FlockingSpec {
   double alpha = 1.0;        ///< R1 alignment gain [1/s]
   double beta = 0.0;         ///< R2 cohesion gain [1/s²]
   double gamma = 0.0;        ///< R3 separation gain
   RepulsiveSpec separation;  ///< s's potential (power n, or khatib with an influence distance)
   std::optional<CircleReference> reference;
+  std::optional<ObstacleAvoidanceSpec> avoid;  ///< −β ∇U_rep(d_obs) over the obstacles
+  std::optional<GoalFeedback> goal;            ///< −c₁ (p_i − g) − c₂ v_i
   /// "aligned" when every velocity is within this of the mean velocity [m/s]
   double tolerance = 1e-3;
 };
@@ -187,6 +205,9 @@ struct World {
   std::optional<ViewSpec> view;        ///< unset: pictures fit everything the run visits
   std::optional<SweepSpec> sweep;      ///< only `swarmbox sweep` reads it
 };
+
+/// The point the world's robots head for: a potential field's goal, a flock's goal; none otherwise.
+std::optional<Vec2> goal_of(const World& world);
 
 const char* to_string(Model model);
 const char* to_string(Physics physics);

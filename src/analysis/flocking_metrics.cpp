@@ -69,9 +69,12 @@ FlockingTracker::FlockingTracker(const World& world, const FlockingSpec& spec)
   const State s0 = initial_state(world);
   outcome_.initial_mean_velocity = mean_velocity(s0);
   outcome_.initial_velocity_disagreement = velocity_disagreement(s0);
-  // symmetric hearing and no reference: Σ_i u_i = 0, so v̄ never changes
+  // symmetric hearing and nothing from outside the flock (reference, goal, obstacles): Σ_i u_i = 0,
+  // so v̄ never changes
   const bool symmetric = world.network && !world.network->directed;
-  if (symmetric && !spec.reference) outcome_.predicted_velocity = outcome_.initial_mean_velocity;
+  const bool external = spec.reference || spec.goal || (spec.avoid && !world.obstacles.empty());
+  if (symmetric && !external) outcome_.predicted_velocity = outcome_.initial_mean_velocity;
+  if (spec.goal) outcome_.goal_tolerance = spec.goal->tolerance;
   if (spec.reference) {
     // the path of p̄ under p̄(k+1) = p̄ + dt v̄ with v̄ = H v_ref: radius dt |H| Rω / |e^{iωdt} − 1|
     const CircleReference& c = *spec.reference;
@@ -92,6 +95,8 @@ void FlockingTracker::observe(const State& s, const Network& net, double robot_c
     // equal radii in the lab's worlds; with mixed radii this is a lower bound on the centre distance
     outcome_.min_separation = std::min(outcome_.min_separation, robot_clearance + 2.0 * max_radius_);
   }
+  if (spec_.goal && !outcome_.time_at_goal && norm(mean_position(s) - spec_.goal->position) <= spec_.goal->tolerance)
+    outcome_.time_at_goal = s.time;
   if (spec_.reference && spec_.reference->omega != 0.0) {
     // keep the centroid over the last full turn of the reference
     const double period = 2.0 * std::numbers::pi / std::abs(spec_.reference->omega);
@@ -112,6 +117,7 @@ FlockingOutcome FlockingTracker::finish(const State& s) const {
   if (o.predicted_velocity) o.velocity_error = norm(o.final_mean_velocity - *o.predicted_velocity);
   const Vec2 c = mean_position(s);
   for (std::size_t i = 0; i < s.size(); ++i) o.cohesion_radius = std::max(o.cohesion_radius, norm(s.position(i) - c));
+  if (spec_.goal) o.goal_distance = norm(c - spec_.goal->position);
   if (spec_.reference) {
     const Vec2 ref = circle_reference_velocity(*spec_.reference, s.time);
     o.tracking_error = norm(o.final_mean_velocity - ref);

@@ -21,6 +21,18 @@ class BuiltinController final : public Controller {
   const Network* network_;
 };
 
+// flocking keeps what it precomputes (the obstacle grid) for the whole run
+class FlockingController final : public Controller {
+ public:
+  FlockingController(const World& world, const FlockingSpec& spec, const Network* network)
+      : law_(spec, world.obstacles), network_(network) {}
+  void compute(const World&, const State& state, Controls& u) override { law_.compute(state, *network_, u); }
+
+ private:
+  FlockingLaw law_;
+  const Network* network_;
+};
+
 }  // namespace
 
 void compute_controls(const World& world, const State& state, const Network* network, Controls& u) {
@@ -32,7 +44,7 @@ void compute_controls(const World& world, const State& state, const Network* net
         } else if constexpr (std::is_same_v<Spec, ConsensusSpec>) {
           consensus_controls(spec, state, *network, u);  // the loader guarantees the network
         } else if constexpr (std::is_same_v<Spec, FlockingSpec>) {
-          flocking_controls(spec, state, *network, u);
+          flocking_controls(spec, world.obstacles, state, *network, u);
         } else {
           throw std::logic_error("the world's controller '" + controller_type(world.controller) + "' is not built in");
         }
@@ -47,6 +59,8 @@ std::unique_ptr<Controller> make_controller(const World& world, const Network* n
     if (!c) throw std::runtime_error("the '" + custom->type + "' controller's factory returned no controller");
     return c;
   }
+  if (const auto* flocking = std::get_if<FlockingSpec>(&world.controller))
+    return std::make_unique<FlockingController>(world, *flocking, network);
   return std::make_unique<BuiltinController>(network);
 }
 

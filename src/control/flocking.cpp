@@ -65,19 +65,69 @@ void listed_network(const FlockingSpec& spec, const State& s, const Neighbors& n
 
 }  // namespace
 
-void flocking_controls(const FlockingSpec& spec, const State& s, const Network& net, Controls& u) {
-  if (net.complete())
-    complete_network(spec, s, u);
+double goal_damping(const GoalFeedback& goal) {
+  return goal.damping >= 0.0 ? goal.damping : 2.0 * std::sqrt(goal.gain);
+}
+
+Vec2 obstacle_repulsion(const ObstacleAvoidanceSpec& avoid, const std::vector<Obstacle>& obstacles,
+                        const ObstacleGrid* near, Vec2 p) {
+  // −β ∇U_rep(d_obs), d_obs from the perimeter
+  Vec2 f;
+  auto add = [&](std::uint32_t j) {
+    f += -repulsive_gradient(avoid.potential, avoid.beta, obstacle_offset(p, obstacles[j]));
+  };
+  if (near)
+    near->for_each_near(p, add);
   else
-    listed_network(spec, s, net.neighbors(), u);
-  if (!spec.reference) return;
-  // k (v_ref(t) − v_i)
-  const Vec2 ref = circle_reference_velocity(*spec.reference, s.time);
-  const double k = spec.reference->gain;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    u.ux[i] += k * (ref.x - s.vx[i]);
-    u.uy[i] += k * (ref.y - s.vy[i]);
+    for (std::uint32_t j = 0; j < obstacles.size(); ++j) add(j);
+  return f;
+}
+
+FlockingLaw::FlockingLaw(const FlockingSpec& spec, const std::vector<Obstacle>& obstacles)
+    : spec_(spec), obstacles_(obstacles) {
+  // a finite range (khatib's influence) lets a grid skip the obstacles out of reach; the power law
+  // reaches everywhere, so every obstacle acts on every robot
+  if (spec.avoid && spec.avoid->potential.kind == RepulsiveKind::khatib && !obstacles.empty())
+    near_.emplace(obstacles, spec.avoid->potential.influence);
+}
+
+void FlockingLaw::add_avoidance_and_goal(const State& s, Controls& u) const {
+  if (!spec_.avoid && !spec_.goal) return;
+  parallel_for(s.size(), [&](std::size_t first, std::size_t last) {
+    for (std::size_t i = first; i < last; ++i) {
+      Vec2 f;
+      if (spec_.avoid) f += obstacle_repulsion(*spec_.avoid, obstacles_, near_ ? &*near_ : nullptr, s.position(i));
+      if (spec_.goal) {
+        // −c₁ (p_i − g) − c₂ v_i
+        const GoalFeedback& g = *spec_.goal;
+        f += -g.gain * (s.position(i) - g.position) - goal_damping(g) * s.velocity(i);
+      }
+      u.ux[i] += f.x;
+      u.uy[i] += f.y;
+    }
+  });
+}
+
+void FlockingLaw::compute(const State& s, const Network& net, Controls& u) const {
+  if (net.complete())
+    complete_network(spec_, s, u);
+  else
+    listed_network(spec_, s, net.neighbors(), u);
+  if (spec_.reference) {
+    // k (v_ref(t) − v_i)
+    const Vec2 ref = circle_reference_velocity(*spec_.reference, s.time);
+    const double k = spec_.reference->gain;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      u.ux[i] += k * (ref.x - s.vx[i]);
+      u.uy[i] += k * (ref.y - s.vy[i]);
+    }
   }
+  add_avoidance_and_goal(s, u);
+}
+
+void flocking_controls(const FlockingSpec& spec, const std::vector<Obstacle>& obstacles, const State& s,
+                       const Network& net, Controls& u) {
+  FlockingLaw(spec, obstacles).compute(s, net, u);
 }
 
 }  // namespace swarmbox

@@ -246,21 +246,27 @@ std::string consensus_verdict(const ConsensusOutcome& o) {
 
 Json flocking_json(const FlockingOutcome& o) {
   auto optional_point = [](const std::optional<Vec2>& p) { return p ? point(*p) : Json(nullptr); };
-  return Json{{"initial_mean_velocity", point(o.initial_mean_velocity)},
-              {"final_mean_velocity", point(o.final_mean_velocity)},
-              {"predicted_velocity", optional_point(o.predicted_velocity)},
-              {"velocity_error", o.predicted_velocity ? Json(o.velocity_error) : Json(nullptr)},
-              {"initial_velocity_disagreement", o.initial_velocity_disagreement},
-              {"final_velocity_disagreement", o.final_velocity_disagreement},
-              {"time_aligned", optional_number(o.time_aligned)},
-              {"cohesion_radius", o.cohesion_radius},
-              {"min_separation", std::isfinite(o.min_separation) ? Json(o.min_separation) : Json(nullptr)},
-              {"final_components", o.final_components},
-              {"max_components", o.max_components},
-              {"tracking_error", optional_number(o.tracking_error)},
-              {"steady_state_error", optional_number(o.steady_state_error)},
-              {"centroid_path_radius", optional_number(o.centroid_path_radius)},
-              {"predicted_path_radius", optional_number(o.predicted_path_radius)}};
+  Json j{{"initial_mean_velocity", point(o.initial_mean_velocity)},
+         {"final_mean_velocity", point(o.final_mean_velocity)},
+         {"predicted_velocity", optional_point(o.predicted_velocity)},
+         {"velocity_error", o.predicted_velocity ? Json(o.velocity_error) : Json(nullptr)},
+         {"initial_velocity_disagreement", o.initial_velocity_disagreement},
+         {"final_velocity_disagreement", o.final_velocity_disagreement},
+         {"time_aligned", optional_number(o.time_aligned)},
+         {"cohesion_radius", o.cohesion_radius},
+         {"min_separation", std::isfinite(o.min_separation) ? Json(o.min_separation) : Json(nullptr)},
+         {"final_components", o.final_components},
+         {"max_components", o.max_components},
+         {"tracking_error", optional_number(o.tracking_error)},
+         {"steady_state_error", optional_number(o.steady_state_error)},
+         {"centroid_path_radius", optional_number(o.centroid_path_radius)},
+         {"predicted_path_radius", optional_number(o.predicted_path_radius)}};
+  if (o.goal_distance)
+    j["goal"] = Json{{"final_centroid_distance", *o.goal_distance},
+                     {"tolerance", o.goal_tolerance},
+                     {"reached", *o.goal_distance <= o.goal_tolerance},
+                     {"time_reached", optional_number(o.time_at_goal)}};
+  return j;
 }
 
 std::string flocking_verdict(const FlockingOutcome& o) {
@@ -281,6 +287,10 @@ std::string flocking_verdict(const FlockingOutcome& o) {
         << " m/s beyond the first-order lag), centroid circle radius "
         << (o.centroid_path_radius ? *o.centroid_path_radius : NAN) << " m (predicted " << *o.predicted_path_radius
         << ")";
+  if (o.goal_distance) {
+    out << "; centroid " << *o.goal_distance << " m from the goal";
+    if (o.time_at_goal) out << " (within " << o.goal_tolerance << " m from t = " << *o.time_at_goal << " s)";
+  }
   return out.str();
 }
 

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "controller_params_impl.hpp"
+#include "swarmbox/control/flocking.hpp"
 
 namespace swarmbox {
 namespace {
@@ -53,6 +54,16 @@ struct ControllerJson {
            {"gamma", s.gamma},
            {"separation", repulsive_json(s.separation)},
            {"tolerance", s.tolerance}};
+    if (s.avoid) {
+      Json a = repulsive_json(s.avoid->potential);
+      a["beta"] = s.avoid->beta;
+      j["avoid"] = a;
+    }
+    if (s.goal)
+      j["goal"] = Json{{"position", point(s.goal->position)},
+                       {"gain", s.goal->gain},
+                       {"damping", goal_damping(*s.goal)},
+                       {"tolerance", s.goal->tolerance}};
     if (s.reference)
       j["reference"] = Json{{"type", "circle"},
                             {"radius", s.reference->radius},

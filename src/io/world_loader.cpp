@@ -168,6 +168,27 @@ FlockingSpec read_flocking(MapReader& m) {
     spec.tolerance = read_finite(src, tolerance, m.path_of("tolerance"));
     if (spec.tolerance <= 0.0) src.fail(tolerance, m.path_of("tolerance"), "must be > 0, got " + tolerance.Scalar());
   }
+  const YAML::Node avoid = m.optional("avoid");
+  if (avoid.IsDefined() && !avoid.IsNull()) {  // null: no avoidance, for --set controller.avoid=null
+    // {beta, kind, n, influence}: the navigation's repulsive family, from the obstacles' perimeters
+    MapReader a(src, avoid, m.path_of("avoid"));
+    ObstacleAvoidanceSpec spec_avoid;
+    spec_avoid.beta = read_gain(a, "beta", 1.0, false);
+    spec_avoid.potential = read_repulsive_fields(a);
+    a.finish();
+    spec.avoid = spec_avoid;
+  }
+  const YAML::Node goal = m.optional("goal");
+  if (goal.IsDefined()) {
+    MapReader g(src, goal, m.path_of("goal"));
+    GoalFeedback feedback;
+    feedback.position = read_vec2(src, g.required("position"), g.path_of("position"));
+    feedback.gain = read_gain(g, "gain", 1.0, false);
+    feedback.damping = read_gain(g, "damping", 2.0 * std::sqrt(feedback.gain));
+    feedback.tolerance = read_gain(g, "tolerance", 2.0, false);
+    g.finish();
+    spec.goal = feedback;
+  }
   return spec;
 }
 

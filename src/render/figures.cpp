@@ -73,7 +73,7 @@ const PotentialFieldSpec* potential_field(const World& w) {
 void draw_obstacles_and_goal(DrawList& list, const World& world, const Axes& axes) {
   for (const Obstacle& o : world.obstacles)
     draw_obstacle(list, axes.to_pixel(o.center), o.radius * axes.pixels_per_unit(), o.radius == 0.0);
-  if (const auto* spec = potential_field(world)) draw_goal(list, axes.to_pixel(spec->goal));
+  if (const auto goal = goal_of(world)) draw_goal(list, axes.to_pixel(*goal));
 }
 
 // the consensus point(s) theory predicts
@@ -90,7 +90,7 @@ std::vector<LegendEntry> scene_legend(const World& world, const std::vector<std:
   const bool unicycles = world.robots[0].model == Model::unicycle;
   entries.push_back({"start", colors::axis, unicycles ? LegendEntry::hollow_triangle : LegendEntry::ring});
   entries.push_back({"end", colors::axis, unicycles ? LegendEntry::triangle : LegendEntry::disc});
-  if (potential_field(world)) entries.push_back({"goal", colors::goal, LegendEntry::star});
+  if (goal_of(world)) entries.push_back({"goal", colors::goal, LegendEntry::star});
   const bool points =
       std::any_of(world.obstacles.begin(), world.obstacles.end(), [](const Obstacle& o) { return o.radius == 0; });
   const bool circles =
@@ -183,9 +183,9 @@ Range2 world_extent(const World& world, const Record& r) {
     e.y.include(o.center.y - o.radius);
     e.y.include(o.center.y + o.radius);
   }
-  if (const auto* spec = potential_field(world)) {
-    e.x.include(spec->goal.x);
-    e.y.include(spec->goal.y);
+  if (const auto goal = goal_of(world)) {
+    e.x.include(goal->x);
+    e.y.include(goal->y);
   }
   // the same margin on both axes, from the larger span
   const double span = std::max(e.x.hi - e.x.lo, e.y.hi - e.y.lo);

@@ -89,7 +89,7 @@ void draw_scene(DrawList& list, const World& world, const FrameRecord& r, std::s
   const double ppm = view.pixels_per_metre();
   for (const Obstacle& o : world.obstacles)
     draw_obstacle(list, view.to_pixel(o.center), o.radius * ppm, o.radius == 0.0);
-  if (const auto* spec = std::get_if<PotentialFieldSpec>(&world.controller)) draw_goal(list, view.to_pixel(spec->goal));
+  if (const auto goal = goal_of(world)) draw_goal(list, view.to_pixel(*goal));
 
   draw_edges(list, world, r, frame, view);
 

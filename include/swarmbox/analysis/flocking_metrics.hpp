@@ -31,6 +31,10 @@ struct FlockingOutcome {
   std::optional<double> steady_state_error;
   std::optional<double> centroid_path_radius;   ///< mean radius of the centroid's path over its last turn [m]
   std::optional<double> predicted_path_radius;  ///< ≈ R·k/√(k² + ω²), from that lag (discrete form) [m]
+  // the goal, when the flock navigates to one
+  std::optional<double> goal_distance;  ///< ‖centroid − g‖ at the end [m]
+  std::optional<double> time_at_goal;   ///< first time the centroid was within the goal's tolerance [s]
+  double goal_tolerance = 0.0;          ///< [m]
   // time series, decimated, for the figures
   std::vector<double> times, velocity_disagreement, components, separation;
 };

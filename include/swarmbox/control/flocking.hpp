@@ -1,9 +1,14 @@
 #pragma once
 // Reynolds flocking of double integrators: alignment (R1), cohesion (R2), separation (R3) over the
-// network, and optional tracking of a moving reference. On a complete network alignment and cohesion
-// cost O(N) (the means: Σ_j (v_j − v_i) = N (v̄ − v_i)); on a radius network every term runs over the
-// grid's neighbour lists.
+// network, optional tracking of a moving reference, avoidance of the world's obstacles and a
+// feedback towards a goal. On a complete network alignment and cohesion cost O(N) (the means:
+// Σ_j (v_j − v_i) = N (v̄ − v_i)); on a radius network every term runs over the grid's neighbour
+// lists, and obstacles within a finite range through an obstacle grid.
+#include <optional>
+#include <vector>
+
 #include "swarmbox/sim/network.hpp"
+#include "swarmbox/sim/obstacle_grid.hpp"
 #include "swarmbox/state.hpp"
 #include "swarmbox/world.hpp"
 
@@ -12,7 +17,30 @@ namespace swarmbox {
 /// v_ref at time t: [−Rω sin ωt, Rω cos ωt].
 Vec2 circle_reference_velocity(const CircleReference& reference, double t);
 
-/// Fills u(k) for every robot.
-void flocking_controls(const FlockingSpec& spec, const State& state, const Network& network, Controls& u);
+/// The damping c₂ a goal feedback uses: as given, or 2√c₁ (critical damping) when unset (< 0).
+double goal_damping(const GoalFeedback& goal);
+
+/// The flocking law of one world, with what it precomputes once (the obstacle grid).
+class FlockingLaw {
+ public:
+  /// Keeps references to both: they must outlive the law.
+  FlockingLaw(const FlockingSpec& spec, const std::vector<Obstacle>& obstacles);
+  /// Fills u(k) for every robot; `network` is up to date with the state.
+  void compute(const State& state, const Network& network, Controls& u) const;
+
+ private:
+  void add_avoidance_and_goal(const State& state, Controls& u) const;
+  const FlockingSpec& spec_;
+  const std::vector<Obstacle>& obstacles_;
+  std::optional<ObstacleGrid> near_;  // for avoidance with a finite range
+};
+
+/// −β ∇U_rep(d) summed over the obstacles that act on a robot at p.
+Vec2 obstacle_repulsion(const ObstacleAvoidanceSpec& avoid, const std::vector<Obstacle>& obstacles,
+                        const ObstacleGrid* near, Vec2 p);
+
+/// Fills u(k) for every robot (a FlockingLaw made for this one call).
+void flocking_controls(const FlockingSpec& spec, const std::vector<Obstacle>& obstacles, const State& state,
+                       const Network& network, Controls& u);
 
 }  // namespace swarmbox
