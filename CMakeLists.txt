@@ -53,7 +53,9 @@ add_library(swarmbox SHARED
   src/analysis/consensus_metrics.cpp
   src/control/consensus.cpp
   src/control/flocking.cpp
+  src/control/olfati_saber.cpp
   src/analysis/flocking_metrics.cpp
+  src/analysis/lattice_metrics.cpp
   src/sim/record.cpp
   src/control/builtin.cpp
   src/control/registry.cpp
@@ -69,6 +71,8 @@ add_library(swarmbox SHARED
   src/io/initial_conditions.cpp
   src/io/network_reader.cpp
   src/io/world_loader.cpp
+  src/io/controller_readers.cpp
+  src/io/flocking_reader.cpp
   src/io/controller_params.cpp
   src/io/spool_file.cpp
   src/io/outputs.cpp
@@ -82,7 +86,9 @@ add_library(swarmbox SHARED
   src/render/font.cpp
   src/render/plot.cpp
   src/render/glyphs.cpp
+  src/render/figure_layout.cpp
   src/render/figures.cpp
+  src/render/flocking_figures.cpp
   src/render/scene.cpp
   src/render/video.cpp
   src/render/pictures.cpp

@@ -89,7 +89,8 @@ struct Simulation::Impl {
       collisions.observe(state);
       if (navigation) navigation->observe(state);
       if (consensus) consensus->observe(state);
-      if (flocking) flocking->observe(state, *network, collisions.step_robot_clearance());
+      if (flocking)
+        flocking->observe(state, *network, collisions.step_robot_clearance(), collisions.report().robot_obstacle);
       for (StepObserver* o : observers) o->observe(state, controls);
       last_controls = controls;
       observed_any = true;

@@ -128,11 +128,34 @@ struct GoalFeedback {
   double tolerance = 2.0;  ///< the flock "arrived" once its centroid is this close to g [m]
 };
 
+/// Olfati-Saber's flocking (IEEE TAC 51(3), 2006), in the paper's notation: α-agents (the robots)
+/// form an α-lattice at distance d within range r, β-agents on the obstacles keep them off, and a
+/// γ-term steers the group (docs/worlds.md has the equations). Defaults: the paper's simulations.
+struct OlfatiSaberSpec {
+  double d = 7.0;                                         ///< lattice distance [m]
+  double r = 8.4;                                         ///< interaction range [m], 1.2 d
+  double epsilon = 0.1;                                   ///< σ-norm parameter ε
+  double a = 5.0, b = 5.0;                                ///< φ's shape, 0 < a ≤ b
+  double h_alpha = 0.2;                                   ///< bump ρ_h of the α-net
+  double h_beta = 0.9;                                    ///< bump ρ_h of the β-net
+  double d_obstacle = 4.2;                                ///< d′, distance kept from obstacles [m], 0.6 d
+  double r_obstacle = 5.04;                               ///< r′, range of the β-agents [m], 1.2 d′
+  double c1_alpha = 3.0, c2_alpha = 3.4641016151377544;   ///< 2√c₁
+  double c1_beta = 20.0, c2_beta = 8.94427190999916;      ///< 2√c₁
+  double c1_gamma = 0.05, c2_gamma = 0.4472135954999579;  ///< 2√c₁
+};
+
 /// Reynolds flocking of double integrators over the world's network:
 /// u_i = α Σ_j a_ij (v_j − v_i) + β Σ_j a_ij (p_j − p_i) + γ Σ_j a_ij s(p_i − p_j) + k (v_ref − v_i),
 /// with s = −∇U_rep, the repulsive family of navigation. A gain of 0 switches its term off.
 /// Optionally each robot also avoids the obstacles and is drawn to a goal.
 struct FlockingSpec {
+  enum class Law {
+    reynolds,      ///< the three rules with the gains below
+    olfati_saber,  ///< Olfati-Saber's α-, β- and γ-terms (`olfati`); the Reynolds gains are unused
+  };
+  Law law = Law::reynolds;
+  OlfatiSaberSpec olfati;
   double alpha = 1.0;        ///< R1 alignment gain [1/s]
   double beta = 0.0;         ///< R2 cohesion gain [1/s²]
   double gamma = 0.0;        ///< R3 separation gain

@@ -31,26 +31,10 @@ double velocity_disagreement(const State& s) {
   return worst;
 }
 
-std::uint32_t find(std::vector<std::uint32_t>& parent, std::uint32_t i) {
-  while (parent[i] != i) i = parent[i] = parent[parent[i]];
-  return i;
-}
-
-// connected components of the neighbour lists (complete: one)
+// connected components of the network (complete: one)
 int components(const Network& net, std::size_t n, std::vector<std::uint32_t>& parent) {
   if (net.complete() || n == 0) return n == 0 ? 0 : 1;
-  parent.resize(n);
-  for (std::uint32_t i = 0; i < n; ++i) parent[i] = i;
-  int count = static_cast<int>(n);
-  const Neighbors& nb = net.neighbors();
-  for (std::uint32_t i = 0; i < n; ++i)
-    for (std::uint32_t e = nb.begin[i]; e < nb.begin[i + 1]; ++e) {
-      const std::uint32_t j = nb.index[e];
-      if (j < i) continue;  // hearing is mutual here: each edge once
-      const std::uint32_t a = find(parent, i), b = find(parent, j);
-      if (a != b) parent[a] = b, --count;
-    }
-  return count;
+  return connected_components(net.neighbors(), n, parent);  // hearing is mutual here
 }
 
 // The mean velocity obeys v̄(k+1) = (1 − a) v̄ + a v_ref(k), a = k·dt (every other term cancels in
@@ -72,9 +56,15 @@ FlockingTracker::FlockingTracker(const World& world, const FlockingSpec& spec)
   // symmetric hearing and nothing from outside the flock (reference, goal, obstacles): Σ_i u_i = 0,
   // so v̄ never changes
   const bool symmetric = world.network && !world.network->directed;
-  const bool external = spec.reference || spec.goal || (spec.avoid && !world.obstacles.empty());
+  const bool obstacles_act = !world.obstacles.empty() && (spec.avoid || spec.law == FlockingSpec::Law::olfati_saber);
+  const bool external = spec.reference || spec.goal || obstacles_act;
   if (symmetric && !external) outcome_.predicted_velocity = outcome_.initial_mean_velocity;
   if (spec.goal) outcome_.goal_tolerance = spec.goal->tolerance;
+  if (spec.law == FlockingSpec::Law::olfati_saber) {
+    outcome_.lattice.emplace();
+    outcome_.lattice->d = spec.olfati.d;
+    outcome_.lattice->r = spec.olfati.r;
+  }
   if (spec.reference) {
     // the path of p̄ under p̄(k+1) = p̄ + dt v̄ with v̄ = H v_ref: radius dt |H| Rω / |e^{iωdt} − 1|
     const CircleReference& c = *spec.reference;
@@ -84,7 +74,8 @@ FlockingTracker::FlockingTracker(const World& world, const FlockingSpec& spec)
   }
 }
 
-void FlockingTracker::observe(const State& s, const Network& net, double robot_clearance) {
+void FlockingTracker::observe(const State& s, const Network& net, double robot_clearance,
+                              std::int64_t obstacle_contacts) {
   const double d = velocity_disagreement(s);
   if (!outcome_.time_aligned && d < spec_.tolerance) outcome_.time_aligned = s.time;
   const int pieces = components(net, s.size(), parent_);
@@ -102,7 +93,24 @@ void FlockingTracker::observe(const State& s, const Network& net, double robot_c
     const double period = 2.0 * std::numbers::pi / std::abs(spec_.reference->omega);
     if (world_.time.duration - s.time <= period) centroid_path_.push_back(mean_position(s));
   }
-  if (s.step % stride_ == 0 || s.step == world_.time.steps) {
+  const bool sample = s.step % stride_ == 0 || s.step == world_.time.steps;
+  if (LatticeOutcome* l = outcome_.lattice ? &*outcome_.lattice : nullptr) {
+    // the α-net: the world's radius network when its ρ is r, otherwise a search of its own
+    const bool same = net.spec().type == NetworkSpec::Type::radius && net.spec().rho == spec_.olfati.r;
+    if (!same) alpha_search_.find(s.x, s.y, spec_.olfati.r, alpha_net_, false);
+    const LatticeMeasures m = measure_lattice(s, same ? net.neighbors() : alpha_net_, spec_.olfati.d, parent_);
+    if (s.step == 0) l->initial = m;
+    l->final = m;
+    l->min_connectivity = std::min(l->min_connectivity, m.relative_connectivity);
+    if (sample) {
+      l->times.push_back(s.time);
+      l->deviation_energy.push_back(m.deviation_energy);
+      l->connectivity.push_back(m.relative_connectivity);
+      l->velocity_mismatch.push_back(m.velocity_mismatch);
+      l->obstacle_contacts.push_back(static_cast<double>(obstacle_contacts));
+    }
+  }
+  if (sample) {
     outcome_.times.push_back(s.time);
     outcome_.velocity_disagreement.push_back(d);
     outcome_.components.push_back(pieces);

@@ -85,6 +85,11 @@ Vec2 obstacle_repulsion(const ObstacleAvoidanceSpec& avoid, const std::vector<Ob
 
 FlockingLaw::FlockingLaw(const FlockingSpec& spec, const std::vector<Obstacle>& obstacles)
     : spec_(spec), obstacles_(obstacles) {
+  if (spec.law == FlockingSpec::Law::olfati_saber) {
+    olfati_.emplace(spec.olfati);
+    if (!obstacles.empty()) near_.emplace(obstacles, spec.olfati.r_obstacle);  // the β-agents act within r′
+    return;
+  }
   // a finite range (khatib's influence) lets a grid skip the obstacles out of reach; the power law
   // reaches everywhere, so every obstacle acts on every robot
   if (spec.avoid && spec.avoid->potential.kind == RepulsiveKind::khatib && !obstacles.empty())
@@ -109,6 +114,10 @@ void FlockingLaw::add_avoidance_and_goal(const State& s, Controls& u) const {
 }
 
 void FlockingLaw::compute(const State& s, const Network& net, Controls& u) const {
+  if (olfati_) {
+    olfati_saber_controls(spec_, *olfati_, obstacles_, near_ ? &*near_ : nullptr, s, net, u);
+    return;
+  }
   if (net.complete())
     complete_network(spec_, s, u);
   else

@@ -261,6 +261,24 @@ Json flocking_json(const FlockingOutcome& o) {
          {"steady_state_error", optional_number(o.steady_state_error)},
          {"centroid_path_radius", optional_number(o.centroid_path_radius)},
          {"predicted_path_radius", optional_number(o.predicted_path_radius)}};
+  if (o.lattice) {
+    const LatticeOutcome& l = *o.lattice;
+    auto measures = [](const LatticeMeasures& m) {
+      return Json{{"edges", m.edges},
+                  {"deviation_energy", m.deviation_energy},
+                  {"relative_connectivity", m.relative_connectivity},
+                  {"velocity_mismatch", m.velocity_mismatch},
+                  {"mean_neighbor_distance",
+                   std::isfinite(m.mean_neighbor_distance) ? Json(m.mean_neighbor_distance) : Json(nullptr)}};
+    };
+    const double spacing = l.final.mean_neighbor_distance;
+    j["lattice"] = Json{{"d", l.d},
+                        {"r", l.r},
+                        {"initial", measures(l.initial)},
+                        {"final", measures(l.final)},
+                        {"min_relative_connectivity", l.min_connectivity},
+                        {"spacing_error", std::isfinite(spacing) ? Json((spacing - l.d) / l.d) : Json(nullptr)}};
+  }
   if (o.goal_distance)
     j["goal"] = Json{{"final_centroid_distance", *o.goal_distance},
                      {"tolerance", o.goal_tolerance},
@@ -287,6 +305,12 @@ std::string flocking_verdict(const FlockingOutcome& o) {
         << " m/s beyond the first-order lag), centroid circle radius "
         << (o.centroid_path_radius ? *o.centroid_path_radius : NAN) << " m (predicted " << *o.predicted_path_radius
         << ")";
+  if (o.lattice) {
+    const LatticeOutcome& l = *o.lattice;
+    out << "; α-lattice: deviation energy " << l.initial.deviation_energy << " -> " << l.final.deviation_energy
+        << " m², neighbours " << l.final.mean_neighbor_distance << " m apart on average (d = " << l.d
+        << "), relative connectivity " << l.final.relative_connectivity;
+  }
   if (o.goal_distance) {
     out << "; centroid " << *o.goal_distance << " m from the goal";
     if (o.time_at_goal) out << " (within " << o.goal_tolerance << " m from t = " << *o.time_at_goal << " s)";

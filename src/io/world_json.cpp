@@ -48,6 +48,7 @@ struct ControllerJson {
     return j;
   }
   Json operator()(const FlockingSpec& s) const {
+    if (s.law == FlockingSpec::Law::olfati_saber) return olfati_saber(s);
     Json j{{"type", "flocking"},
            {"alpha", s.alpha},
            {"beta", s.beta},
@@ -69,6 +70,31 @@ struct ControllerJson {
                             {"radius", s.reference->radius},
                             {"omega", s.reference->omega},
                             {"gain", s.reference->gain}};
+    return j;
+  }
+  Json olfati_saber(const FlockingSpec& s) const {
+    const OlfatiSaberSpec& o = s.olfati;
+    Json j{{"type", "flocking"},
+           {"law", "olfati_saber"},
+           {"d", o.d},
+           {"r", o.r},
+           {"epsilon", o.epsilon},
+           {"a", o.a},
+           {"b", o.b},
+           {"h_alpha", o.h_alpha},
+           {"h_beta", o.h_beta},
+           {"d_obstacle", o.d_obstacle},
+           {"r_obstacle", o.r_obstacle},
+           {"c1_alpha", o.c1_alpha},
+           {"c2_alpha", o.c2_alpha},
+           {"c1_beta", o.c1_beta},
+           {"c2_beta", o.c2_beta},
+           {"c1_gamma", o.c1_gamma},
+           {"c2_gamma", o.c2_gamma},
+           {"tolerance", s.tolerance}};
+    if (s.goal) j["goal"] = Json{{"position", point(s.goal->position)}, {"tolerance", s.goal->tolerance}};
+    if (s.reference)
+      j["reference"] = Json{{"type", "circle"}, {"radius", s.reference->radius}, {"omega", s.reference->omega}};
     return j;
   }
   Json operator()(const CustomControllerSpec& s) const { return params_json(s.params); }

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "controller_params_impl.hpp"
+#include "controller_readers.hpp"
 #include "initial_conditions.hpp"
 #include "network_reader.hpp"
 #include "override.hpp"
@@ -53,143 +54,6 @@ std::vector<Obstacle> read_obstacles(const YamlSource& src, const YAML::Node& no
     obstacles.push_back(o);
   }
   return obstacles;
-}
-
-// ---- controllers -------------------------------------------------------------------------------
-
-double read_gain(MapReader& m, const std::string& key, double fallback, bool allow_zero = true) {
-  const YAML::Node node = m.optional(key);
-  if (!node.IsDefined()) return fallback;
-  const double value = read_finite(m.source(), node, m.path_of(key));
-  if (value < 0.0 || (!allow_zero && value == 0.0))
-    m.source().fail(node, m.path_of(key),
-                    std::string("must be ") + (allow_zero ? "≥ 0" : "> 0") + ", got " + node.Scalar());
-  return value;
-}
-
-// kind, n and influence, read from a mapping that may hold other keys too
-RepulsiveSpec read_repulsive_fields(MapReader& m) {
-  const YamlSource& src = m.source();
-  RepulsiveSpec spec;
-  const YAML::Node kind = m.optional("kind");
-  if (kind.IsDefined())
-    spec.kind = read_choice(src, kind, m.path_of("kind"), {"power", "khatib"}) == "power" ? RepulsiveKind::power
-                                                                                          : RepulsiveKind::khatib;
-  if (spec.kind == RepulsiveKind::power) {
-    spec.n = read_gain(m, "n", 1.0, false);
-    m.forbid("influence", "only the khatib repulsion has an influence distance (kind is power)");
-  } else {
-    const YAML::Node influence = m.required("influence");
-    spec.influence = read_finite(src, influence, m.path_of("influence"), true);
-    if (spec.influence <= 0.0) src.fail(influence, m.path_of("influence"), "must be > 0, got " + influence.Scalar());
-    m.forbid("n", "only the power repulsion has an exponent n (kind is khatib)");
-  }
-  return spec;
-}
-
-RepulsiveSpec read_repulsive(const YamlSource& src, const YAML::Node& node, const std::string& path) {
-  if (!node.IsDefined()) return {};
-  MapReader m(src, node, path);
-  const RepulsiveSpec spec = read_repulsive_fields(m);
-  m.finish();
-  return spec;
-}
-
-PotentialFieldSpec read_potential_field(MapReader& m) {
-  const YamlSource& src = m.source();
-  PotentialFieldSpec spec;
-  spec.goal = read_vec2(src, m.required("goal"), m.path_of("goal"));
-  spec.alpha = read_gain(m, "alpha", 1.0);
-  spec.beta = read_gain(m, "beta", 1.0);
-  const YAML::Node attractive = m.optional("attractive");
-  if (attractive.IsDefined())
-    spec.attractive = read_choice(src, attractive, m.path_of("attractive"), {"quadratic", "conic"}) == "quadratic"
-                          ? AttractiveKind::quadratic
-                          : AttractiveKind::conic;
-  spec.repulsive = read_repulsive(src, m.optional("repulsive"), m.path_of("repulsive"));
-  spec.k1 = read_gain(m, "k1", 1.0);
-  spec.k2 = read_gain(m, "k2", 10.0);
-  const YAML::Node vmax = m.optional("vmax");
-  if (vmax.IsDefined()) {
-    spec.vmax = read_finite(src, vmax, m.path_of("vmax"), true);
-    if (spec.vmax <= 0.0) src.fail(vmax, m.path_of("vmax"), "must be > 0, got " + vmax.Scalar());
-  }
-  spec.goal_tolerance = read_gain(m, "goal_tolerance", 0.2);
-  return spec;
-}
-
-ConsensusSpec read_consensus(MapReader& m) {
-  const YamlSource& src = m.source();
-  ConsensusSpec spec;
-  const YAML::Node form = m.optional("form");
-  if (form.IsDefined())
-    spec.form = read_choice(src, form, m.path_of("form"), {"sum", "laplacian"}) == "sum"
-                    ? ConsensusSpec::Form::sum
-                    : ConsensusSpec::Form::laplacian;
-  spec.gain = read_gain(m, "gain", 1.0);
-  const YAML::Node repulsion = m.optional("repulsion");
-  if (repulsion.IsDefined()) {
-    // {beta, kind, n, influence}: the navigation's repulsive family, between robots
-    MapReader r(src, repulsion, m.path_of("repulsion"));
-    spec.repulsion.beta = read_gain(r, "beta", 1.0);
-    spec.repulsion.potential = read_repulsive_fields(r);
-    r.finish();
-  }
-  const YAML::Node tolerance = m.optional("tolerance");
-  if (tolerance.IsDefined()) {
-    spec.tolerance = read_finite(src, tolerance, m.path_of("tolerance"));
-    if (spec.tolerance <= 0.0) src.fail(tolerance, m.path_of("tolerance"), "must be > 0, got " + tolerance.Scalar());
-  }
-  return spec;
-}
-
-FlockingSpec read_flocking(MapReader& m) {
-  const YamlSource& src = m.source();
-  FlockingSpec spec;
-  spec.alpha = read_gain(m, "alpha", 1.0);
-  spec.beta = read_gain(m, "beta", 0.0);
-  spec.gamma = read_gain(m, "gamma", 0.0);
-  spec.separation = read_repulsive(src, m.optional("separation"), m.path_of("separation"));
-  const YAML::Node reference = m.optional("reference");
-  if (reference.IsDefined()) {
-    MapReader r(src, reference, m.path_of("reference"));
-    read_choice(src, r.required("type"), r.path_of("type"), {"circle"});
-    CircleReference c;
-    const YAML::Node radius = r.required("radius");
-    c.radius = read_finite(src, radius, r.path_of("radius"));
-    if (c.radius <= 0.0) src.fail(radius, r.path_of("radius"), "must be > 0, got " + radius.Scalar());
-    c.omega = read_finite(src, r.required("omega"), r.path_of("omega"));
-    c.gain = read_gain(r, "gain", 1.0);
-    r.finish();
-    spec.reference = c;
-  }
-  const YAML::Node tolerance = m.optional("tolerance");
-  if (tolerance.IsDefined()) {
-    spec.tolerance = read_finite(src, tolerance, m.path_of("tolerance"));
-    if (spec.tolerance <= 0.0) src.fail(tolerance, m.path_of("tolerance"), "must be > 0, got " + tolerance.Scalar());
-  }
-  const YAML::Node avoid = m.optional("avoid");
-  if (avoid.IsDefined() && !avoid.IsNull()) {  // null: no avoidance, for --set controller.avoid=null
-    // {beta, kind, n, influence}: the navigation's repulsive family, from the obstacles' perimeters
-    MapReader a(src, avoid, m.path_of("avoid"));
-    ObstacleAvoidanceSpec spec_avoid;
-    spec_avoid.beta = read_gain(a, "beta", 1.0, false);
-    spec_avoid.potential = read_repulsive_fields(a);
-    a.finish();
-    spec.avoid = spec_avoid;
-  }
-  const YAML::Node goal = m.optional("goal");
-  if (goal.IsDefined()) {
-    MapReader g(src, goal, m.path_of("goal"));
-    GoalFeedback feedback;
-    feedback.position = read_vec2(src, g.required("position"), g.path_of("position"));
-    feedback.gain = read_gain(g, "gain", 1.0, false);
-    feedback.damping = read_gain(g, "damping", 2.0 * std::sqrt(feedback.gain));
-    feedback.tolerance = read_gain(g, "tolerance", 2.0, false);
-    g.finish();
-    spec.goal = feedback;
-  }
-  return spec;
 }
 
 // A registered controller: its factory runs once here, so a bad key fails at load time with its
@@ -306,6 +170,22 @@ void check_network(const YamlSource& src, const YAML::Node& root, const World& w
     src.fail(root["network"], "network", "the potential_field controller does not use a network: remove it");
 }
 
+// Olfati-Saber's α-agents interact within r: the network must find every robot that close
+void check_olfati_saber_range(const YamlSource& src, const YAML::Node& root, const World& world) {
+  const auto* flock = std::get_if<FlockingSpec>(&world.controller);
+  if (!flock || flock->law != FlockingSpec::Law::olfati_saber || !world.network) return;
+  const NetworkSpec& net = *world.network;
+  if (net.type == NetworkSpec::Type::graph)
+    src.fail(root["network"], "network",
+             "law: olfati_saber builds its α-net from the positions: use a radius network (rho ≥ r) or complete");
+  if (net.type == NetworkSpec::Type::radius && net.rho < flock->olfati.r) {
+    std::ostringstream msg;
+    msg << "must be ≥ controller.r = " << flock->olfati.r
+        << " (Olfati-Saber's interaction range), or robots within r go unseen";
+    src.fail(root["network"]["rho"], "network.rho", msg.str());
+  }
+}
+
 void check_starts_outside_obstacles(const YamlSource& src, const YAML::Node& robots, const World& world) {
   for (std::size_t i = 0; i < world.robots.size(); ++i) {
     const Robot& r = world.robots[i];
@@ -352,6 +232,7 @@ World read_world(const YamlSource& src, const YAML::Node& root) {
 
   check_models(src, robots, world);
   check_network(src, root, world);
+  check_olfati_saber_range(src, root, world);
   check_starts_outside_obstacles(src, robots, world);
   return world;
 }

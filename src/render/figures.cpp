@@ -5,6 +5,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "figure_layout.hpp"
 #include "swarmbox/control/potential.hpp"
 #include "swarmbox/render/glyphs.hpp"
 #include "swarmbox/render/plot.hpp"
@@ -12,14 +13,8 @@
 namespace swarmbox {
 namespace {
 
-// figure margins [px]: room for the title above, tick labels and axis titles around
-constexpr double kLeft = 95, kRight = 40, kTop = 70, kBottom = 75;
 // time series draw at most this many robots; legends list robots only up to kLegendRobots
 constexpr std::size_t kMaxSeries = 100, kLegendRobots = 8, kMaxPaths = 1000;
-
-const Font& font() {
-  return Font::standard();
-}
 
 // The robots a figure draws: all, or an even subsample of `limit`.
 std::vector<std::size_t> shown_robots(std::size_t n, std::size_t limit) {
@@ -33,13 +28,6 @@ std::string robots_note(std::size_t shown, std::size_t n) {
   if (shown == n) return "";
   std::ostringstream s;
   s << " (" << shown << " of " << n << " robots shown)";
-  return s.str();
-}
-
-std::string describe_run(const World& w) {
-  std::ostringstream s;
-  s << w.name << " · " << w.robots.size() << (w.robots.size() == 1 ? " robot" : " robots") << " · " << w.time.duration
-    << " s · dt " << w.time.dt << " s · " << to_string(w.physics);
   return s.str();
 }
 
@@ -118,16 +106,6 @@ void draw_start_and_end(DrawList& list, const World& world, const Record& r, con
     const double theta1 = r.heading[last];
     list.arrow(p1, p1 + 3.2 * size * Vec2{std::cos(theta1), -std::sin(theta1)}, 1.8, 8, mix(color, colors::black, 0.3));
   }
-}
-
-// Two panels stacked, sharing the x axis, their backgrounds drawn.
-std::pair<Axes, Axes> stacked_axes(DrawList& list, int width, int height, Range x, Range top, Range bottom) {
-  const double mid = kTop + (height - kTop - kBottom) / 2.0;
-  const Axes upper({kLeft, kTop, width - kRight, mid - 12}, x, top);
-  const Axes lower({kLeft, mid + 12, width - kRight, height - kBottom}, x, bottom);
-  upper.draw_background(list);
-  lower.draw_background(list);
-  return {upper, lower};
 }
 
 // Two stacked panels sharing the time axis.
@@ -376,32 +354,6 @@ Figure disagreement_figure(const World& world, const ConsensusOutcome& o, int wi
   return fig;
 }
 
-Figure components_figure(const World& world, const FlockingOutcome& o, int width, int height) {
-  Figure fig{"components.png", {}};
-  DrawList& list = fig.list;
-  std::vector<Vec2> pieces, separation;
-  Range c, s;
-  for (std::size_t k = 0; k < o.times.size(); ++k) {
-    pieces.push_back({o.times[k], o.components[k]});
-    c.include(o.components[k]);
-    if (std::isfinite(o.separation[k])) separation.push_back({o.times[k], o.separation[k]}), s.include(o.separation[k]);
-  }
-  c.include(0.0);
-  s.include(0.0);
-  const Range t{o.times.front(), std::max(o.times.back(), o.times.front() + 1e-9)};
-  const auto [upper, lower] = stacked_axes(list, width, height, t, {c.lo, c.hi + 1}, s.padded(0.06));
-  upper.draw_line(list, pieces, 2.2, robot_color(0));
-  lower.draw_line(list, separation, 2.2, robot_color(1));
-  upper.draw_frame(list, font(), "", "components of the network", false);
-  lower.draw_frame(list, font(), "time t [s]", "min separation [m]");
-  std::ostringstream note;
-  note << describe_run(world);
-  if (world.network && world.network->type == NetworkSpec::Type::radius)
-    note << " · ρ = " << world.network->rho << " m";
-  draw_title(list, font(), width, "Fragmentation and separation", note.str());
-  return fig;
-}
-
 Figure sweep_figure(const Sweep& sweep, int width, int height) {
   Figure fig{"sweep.png", {}};
   DrawList& list = fig.list;
@@ -497,6 +449,8 @@ std::vector<Figure> all_figures(const World& world, const Record& r, const RunRe
   if (result.consensus) figures.push_back(disagreement_figure(world, *result.consensus, width, height));
   if (result.flocking && world.network && world.network->type == NetworkSpec::Type::radius)
     figures.push_back(components_figure(world, *result.flocking, width, height));
+  if (result.flocking && result.flocking->lattice && !result.flocking->lattice->times.empty())
+    figures.push_back(lattice_figure(world, *result.flocking->lattice, width, height));
   return figures;
 }
 

@@ -4,6 +4,7 @@
 #include <optional>
 #include <vector>
 
+#include "swarmbox/analysis/lattice_metrics.hpp"
 #include "swarmbox/sim/network.hpp"
 #include "swarmbox/state.hpp"
 #include "swarmbox/world.hpp"
@@ -35,6 +36,8 @@ struct FlockingOutcome {
   std::optional<double> goal_distance;  ///< ‖centroid − g‖ at the end [m]
   std::optional<double> time_at_goal;   ///< first time the centroid was within the goal's tolerance [s]
   double goal_tolerance = 0.0;          ///< [m]
+  // Olfati-Saber's law: how close the flock is to an α-lattice
+  std::optional<LatticeOutcome> lattice;
   // time series, decimated, for the figures
   std::vector<double> times, velocity_disagreement, components, separation;
 };
@@ -42,8 +45,9 @@ struct FlockingOutcome {
 class FlockingTracker {
  public:
   FlockingTracker(const World& world, const FlockingSpec& spec);
-  /// `robot_clearance`: the step's closest robot–robot clearance (the collision monitor has it).
-  void observe(const State& state, const Network& network, double robot_clearance);
+  /// `robot_clearance`: the step's closest robot–robot clearance; `obstacle_contacts`: the
+  /// robot–obstacle contact episodes so far (the collision monitor has both).
+  void observe(const State& state, const Network& network, double robot_clearance, std::int64_t obstacle_contacts = 0);
   FlockingOutcome finish(const State& final_state) const;
 
  private:
@@ -54,6 +58,8 @@ class FlockingTracker {
   double max_radius_ = 0.0;
   std::vector<Vec2> centroid_path_;    // the centroid at every step of the last reference period
   std::vector<std::uint32_t> parent_;  // union–find scratch
+  NeighborSearch alpha_search_;        // the α-net, when the network is not it already
+  Neighbors alpha_net_;
 };
 
 }  // namespace swarmbox

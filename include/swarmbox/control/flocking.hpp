@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "swarmbox/control/olfati_saber.hpp"
 #include "swarmbox/sim/network.hpp"
 #include "swarmbox/sim/obstacle_grid.hpp"
 #include "swarmbox/state.hpp"
@@ -32,7 +33,8 @@ class FlockingLaw {
   void add_avoidance_and_goal(const State& state, Controls& u) const;
   const FlockingSpec& spec_;
   const std::vector<Obstacle>& obstacles_;
-  std::optional<ObstacleGrid> near_;  // for avoidance with a finite range
+  std::optional<ObstacleGrid> near_;            // the obstacles within a finite range of each robot
+  std::optional<OlfatiSaberConstants> olfati_;  // law: olfati_saber
 };
 
 /// −β ∇U_rep(d) summed over the obstacles that act on a robot at p.

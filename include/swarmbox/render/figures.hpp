@@ -39,6 +39,10 @@ Figure disagreement_figure(const World& world, const ConsensusOutcome& outcome, 
 /// over time (fragmentation, and how close robots came).
 Figure components_figure(const World& world, const FlockingOutcome& outcome, int width, int height);
 
+/// Olfati-Saber's law: deviation energy, relative connectivity, velocity mismatch and robot–obstacle
+/// contacts over time.
+Figure lattice_figure(const World& world, const LatticeOutcome& lattice, int width, int height);
+
 /// A sweep: the decay rate (measured beside predicted) and the time to consensus against the swept
 /// value for consensus worlds; the final distance to the goal for navigation worlds.
 Figure sweep_figure(const Sweep& sweep, int width, int height);

@@ -1,0 +1,93 @@
+#include "controller_readers.hpp"
+
+#include <cmath>
+
+namespace swarmbox {
+
+double read_gain(MapReader& m, const std::string& key, double fallback, bool allow_zero) {
+  const YAML::Node node = m.optional(key);
+  if (!node.IsDefined()) return fallback;
+  const double value = read_finite(m.source(), node, m.path_of(key));
+  if (value < 0.0 || (!allow_zero && value == 0.0))
+    m.source().fail(node, m.path_of(key),
+                    std::string("must be ") + (allow_zero ? "≥ 0" : "> 0") + ", got " + node.Scalar());
+  return value;
+}
+
+// kind, n and influence, read from a mapping that may hold other keys too
+RepulsiveSpec read_repulsive_fields(MapReader& m) {
+  const YamlSource& src = m.source();
+  RepulsiveSpec spec;
+  const YAML::Node kind = m.optional("kind");
+  if (kind.IsDefined())
+    spec.kind = read_choice(src, kind, m.path_of("kind"), {"power", "khatib"}) == "power" ? RepulsiveKind::power
+                                                                                          : RepulsiveKind::khatib;
+  if (spec.kind == RepulsiveKind::power) {
+    spec.n = read_gain(m, "n", 1.0, false);
+    m.forbid("influence", "only the khatib repulsion has an influence distance (kind is power)");
+  } else {
+    const YAML::Node influence = m.required("influence");
+    spec.influence = read_finite(src, influence, m.path_of("influence"), true);
+    if (spec.influence <= 0.0) src.fail(influence, m.path_of("influence"), "must be > 0, got " + influence.Scalar());
+    m.forbid("n", "only the power repulsion has an exponent n (kind is khatib)");
+  }
+  return spec;
+}
+
+RepulsiveSpec read_repulsive(const YamlSource& src, const YAML::Node& node, const std::string& path) {
+  if (!node.IsDefined()) return {};
+  MapReader m(src, node, path);
+  const RepulsiveSpec spec = read_repulsive_fields(m);
+  m.finish();
+  return spec;
+}
+
+PotentialFieldSpec read_potential_field(MapReader& m) {
+  const YamlSource& src = m.source();
+  PotentialFieldSpec spec;
+  spec.goal = read_vec2(src, m.required("goal"), m.path_of("goal"));
+  spec.alpha = read_gain(m, "alpha", 1.0);
+  spec.beta = read_gain(m, "beta", 1.0);
+  const YAML::Node attractive = m.optional("attractive");
+  if (attractive.IsDefined())
+    spec.attractive = read_choice(src, attractive, m.path_of("attractive"), {"quadratic", "conic"}) == "quadratic"
+                          ? AttractiveKind::quadratic
+                          : AttractiveKind::conic;
+  spec.repulsive = read_repulsive(src, m.optional("repulsive"), m.path_of("repulsive"));
+  spec.k1 = read_gain(m, "k1", 1.0);
+  spec.k2 = read_gain(m, "k2", 10.0);
+  const YAML::Node vmax = m.optional("vmax");
+  if (vmax.IsDefined()) {
+    spec.vmax = read_finite(src, vmax, m.path_of("vmax"), true);
+    if (spec.vmax <= 0.0) src.fail(vmax, m.path_of("vmax"), "must be > 0, got " + vmax.Scalar());
+  }
+  spec.goal_tolerance = read_gain(m, "goal_tolerance", 0.2);
+  return spec;
+}
+
+ConsensusSpec read_consensus(MapReader& m) {
+  const YamlSource& src = m.source();
+  ConsensusSpec spec;
+  const YAML::Node form = m.optional("form");
+  if (form.IsDefined())
+    spec.form = read_choice(src, form, m.path_of("form"), {"sum", "laplacian"}) == "sum"
+                    ? ConsensusSpec::Form::sum
+                    : ConsensusSpec::Form::laplacian;
+  spec.gain = read_gain(m, "gain", 1.0);
+  const YAML::Node repulsion = m.optional("repulsion");
+  if (repulsion.IsDefined()) {
+    // {beta, kind, n, influence}: the navigation's repulsive family, between robots
+    MapReader r(src, repulsion, m.path_of("repulsion"));
+    spec.repulsion.beta = read_gain(r, "beta", 1.0);
+    spec.repulsion.potential = read_repulsive_fields(r);
+    r.finish();
+  }
+  const YAML::Node tolerance = m.optional("tolerance");
+  if (tolerance.IsDefined()) {
+    spec.tolerance = read_finite(src, tolerance, m.path_of("tolerance"));
+    if (spec.tolerance <= 0.0) src.fail(tolerance, m.path_of("tolerance"), "must be > 0, got " + tolerance.Scalar());
+  }
+  return spec;
+}
+
+}  // namespace swarmbox

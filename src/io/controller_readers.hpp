@@ -1,0 +1,23 @@
+#pragma once
+// The built-in controllers' blocks of a world file: `controller: {type: potential_field |
+// consensus | flocking, ...}`, each key checked and located like every other.
+#include "swarmbox/world.hpp"
+#include "yaml_reader.hpp"
+
+namespace swarmbox {
+
+/// An optional gain: ≥ 0 (or > 0 when zero is not allowed), `fallback` when absent.
+double read_gain(MapReader& m, const std::string& key, double fallback, bool allow_zero = true);
+
+/// kind, n and influence of the navigation's repulsive family, read from a mapping that may hold
+/// other keys too.
+RepulsiveSpec read_repulsive_fields(MapReader& m);
+/// The same as a mapping of its own (absent: power, n = 1).
+RepulsiveSpec read_repulsive(const YamlSource& src, const YAML::Node& node, const std::string& path);
+
+PotentialFieldSpec read_potential_field(MapReader& m);
+ConsensusSpec read_consensus(MapReader& m);
+/// Reynolds' law or Olfati-Saber's (`law`), with their keys.
+FlockingSpec read_flocking(MapReader& m);
+
+}  // namespace swarmbox

@@ -1,0 +1,29 @@
+#pragma once
+// What every figure shares: the margins, the font, the subtitle naming the run, and panels stacked
+// over one time axis.
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "swarmbox/render/draw_list.hpp"
+#include "swarmbox/render/font.hpp"
+#include "swarmbox/render/plot.hpp"
+#include "swarmbox/world.hpp"
+
+namespace swarmbox {
+
+// figure margins [px]: room for the title above, tick labels and axis titles around
+inline constexpr double kLeft = 95, kRight = 40, kTop = 70, kBottom = 75;
+
+const Font& font();
+
+/// "name · N robots · T s · dt s · physics"
+std::string describe_run(const World& world);
+
+/// Panels stacked top to bottom, sharing the x axis, their backgrounds drawn.
+std::vector<Axes> stacked_panels(DrawList& list, int width, int height, Range x, const std::vector<Range>& ys);
+
+/// Two of them.
+std::pair<Axes, Axes> stacked_axes(DrawList& list, int width, int height, Range x, Range top, Range bottom);
+
+}  // namespace swarmbox
