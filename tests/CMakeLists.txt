@@ -17,6 +17,7 @@ add_executable(swarmbox_tests
   test_consensus.cpp
   test_flocking.cpp
   test_flocking_obstacles.cpp
+  test_olfati_saber.cpp
   test_simulation.cpp
   test_controllers.cpp
 )

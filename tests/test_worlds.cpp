@@ -19,7 +19,8 @@ TEST_CASE("every world file starts with a comment and loads and is covered by a 
                         "all_to_all_5_repulsion", "convergence_vs_n"})
     covered.push_back(std::string("consensus_") + w + ".yaml");  // tests/test_consensus.cpp
   for (const char* w : {"r1_5", "r1_10", "r1r2_5", "r1r2_10", "r1r2r3_5", "r1r2r3_10", "separation_gains", "radius",
-                        "circle_complete", "circle_radius", "swarm_1000", "swarm_10000", "obstacles_reynolds"})
+                        "circle_complete", "circle_radius", "swarm_1000", "swarm_10000", "obstacles_reynolds",
+                        "olfati_saber_free", "olfati_saber_goal", "olfati_saber_obstacles"})
     covered.push_back(std::string("flocking_") + w + ".yaml");  // tests/test_flocking*.cpp
   int seen = 0;
   for (const auto& entry : std::filesystem::directory_iterator(std::string(SWARMBOX_SOURCE_DIR) + "/worlds")) {
