@@ -21,6 +21,8 @@ std::optional<double> CollisionReport::min_clearance() const {
 
 CollisionMonitor::CollisionMonitor(const World& world) : world_(world) {
   for (const Robot& r : world.robots) max_radius_ = std::max(max_radius_, r.radius);
+  obstacle_reach_ = std::max(5.0, 10.0 * max_radius_);
+  if (!world.obstacles.empty()) near_obstacles_ = ObstacleGrid(world.obstacles, obstacle_reach_);
 }
 
 namespace {
@@ -56,17 +58,32 @@ void CollisionMonitor::observe(const State& s) {
 }
 
 void CollisionMonitor::check_robot_obstacle(const State& s) {
-  // clearance = ‖p − c‖ − R − r
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    const double r = world_.robots[i].radius;
-    for (std::size_t j = 0; j < world_.obstacles.size(); ++j) {
+  if (world_.obstacles.empty()) return;
+  // clearance = ‖p − c‖ − R − r, over the obstacles the grid lists within the reach of each robot:
+  // every contact is among them, and the closest pair too once it is within reach − r_max (a pair
+  // not listed is farther than that)
+  double step_closest = INFINITY;
+  auto check = [&](std::size_t i, std::uint32_t j) {
+    const Obstacle& o = world_.obstacles[j];
+    const double clearance = norm(s.position(i) - o.center) - o.radius - world_.robots[i].radius;
+    const BodyPair pair{PairKind::robot_obstacle, static_cast<std::uint32_t>(i), j};
+    approach(report_.closest_robot_obstacle, pair, clearance, s.step);
+    step_closest = std::min(step_closest, clearance);
+    if (clearance < 0.0) step_contacts_.push_back({pair.key(), clearance});
+  };
+  for (std::size_t i = 0; i < s.size(); ++i)
+    near_obstacles_.for_each_near(s.position(i), [&](std::uint32_t j) { check(i, j); });
+  // nobody near an obstacle: only every pair can tell the closest, and only when the run has not
+  // come closer before
+  const double exact_below = obstacle_reach_ - max_radius_;
+  if (step_closest <= exact_below || report_.closest_robot_obstacle.clearance <= exact_below) return;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    for (std::uint32_t j = 0; j < world_.obstacles.size(); ++j) {
       const Obstacle& o = world_.obstacles[j];
-      const double clearance = norm(s.position(i) - o.center) - o.radius - r;
-      const BodyPair pair{PairKind::robot_obstacle, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)};
-      approach(report_.closest_robot_obstacle, pair, clearance, s.step);
-      if (clearance < 0.0) step_contacts_.push_back({pair.key(), clearance});
+      const double clearance = norm(s.position(i) - o.center) - o.radius - world_.robots[i].radius;
+      approach(report_.closest_robot_obstacle, {PairKind::robot_obstacle, static_cast<std::uint32_t>(i), j}, clearance,
+               s.step);
     }
-  }
 }
 
 void CollisionMonitor::check_robot_robot(const State& s) {
@@ -101,10 +118,15 @@ void CollisionMonitor::check_robot_robot(const State& s) {
 std::vector<std::uint8_t> robots_in_contact(const World& world, const State& s) {
   std::vector<std::uint8_t> touching(s.size(), 0);
   double max_radius = 0.0;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    max_radius = std::max(max_radius, world.robots[i].radius);
-    for (const Obstacle& o : world.obstacles)
-      if (norm(s.position(i) - o.center) - o.radius - world.robots[i].radius < 0.0) touching[i] = 1;
+  for (std::size_t i = 0; i < s.size(); ++i) max_radius = std::max(max_radius, world.robots[i].radius);
+  if (!world.obstacles.empty()) {
+    // a robot touching an obstacle has its centre within r_max of the perimeter
+    const ObstacleGrid near(world.obstacles, std::max(max_radius, 1e-6));
+    for (std::size_t i = 0; i < s.size(); ++i)
+      near.for_each_near(s.position(i), [&](std::uint32_t j) {
+        const Obstacle& o = world.obstacles[j];
+        if (norm(s.position(i) - o.center) - o.radius - world.robots[i].radius < 0.0) touching[i] = 1;
+      });
   }
   if (s.size() < 2) return touching;
   // every touching pair is closer than 2·r_max: one grid pass at that cell size finds them all

@@ -9,6 +9,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "swarmbox/sim/obstacle_grid.hpp"
 #include "swarmbox/sim/spatial_grid.hpp"
 #include "swarmbox/state.hpp"
 #include "swarmbox/world.hpp"
@@ -77,6 +78,8 @@ class CollisionMonitor {
   std::vector<std::uint64_t> touching_, touching_before_;          // sorted keys at this / last step
   double step_closest_ = std::numeric_limits<double>::infinity();  // robot–robot, last step: the next guess
   SpatialGrid grid_;
+  ObstacleGrid near_obstacles_;  // the obstacles within obstacle_reach_ of a point
+  double obstacle_reach_ = 0.0;
 };
 
 /// For each robot, 1 when it overlaps an obstacle or another robot in this state (clearance < 0).
