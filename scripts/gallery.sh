@@ -26,4 +26,7 @@ run worlds/flocking_swarm_1000.yaml --out "$out/flock" --frames --fps 1 --no-plo
 cp "$out/flock/frames/frame_000012.png" renders/gallery/flocking_swarm_frame.png
 run worlds/flocking_circle_complete.yaml --out "$out/circle"
 cp "$out/circle/trajectories.png" renders/gallery/flocking_circle_trajectories.png
+run worlds/flocking_olfati_saber_obstacles.yaml --out "$out/squeeze" --frames --fps 1 --speed 10 --size 960x540
+cp "$out/squeeze/frames/frame_000002.png" renders/gallery/olfati_saber_squeeze_frame.png
+cp "$out/squeeze/lattice.png" renders/gallery/olfati_saber_lattice.png
 ls -l renders/gallery

@@ -41,7 +41,8 @@ Figure lattice_figure(const World& world, const LatticeOutcome& l, int width, in
   // deviation energy, relative connectivity, velocity mismatch, robot–obstacle contacts over time
   const std::vector<const std::vector<double>*> rows = {&l.deviation_energy, &l.connectivity, &l.velocity_mismatch,
                                                         &l.obstacle_contacts};
-  const std::vector<const char*> titles = {"deviation E [m²]", "connectivity", "mismatch [m²/s²]", "obstacle contacts"};
+  // E(q): deviation energy; rank L/(N − 1): relative connectivity; K(v): velocity mismatch
+  const std::vector<const char*> titles = {"E(q) [m²]", "rank L/(N−1)", "K(v) [m²/s²]", "contacts"};
   std::vector<Range> ranges;
   std::vector<std::vector<Vec2>> lines(rows.size());
   for (std::size_t p = 0; p < rows.size(); ++p) {
@@ -63,7 +64,8 @@ Figure lattice_figure(const World& world, const LatticeOutcome& l, int width, in
   }
   std::ostringstream note;
   note << describe_run(world) << " · d = " << l.d << " m, r = " << l.r << " m";
-  draw_title(list, font(), width, "Towards an α-lattice", note.str());
+  draw_title(list, font(), width,
+             "Towards an α-lattice: deviation energy, connectivity, velocity mismatch, obstacle contacts", note.str());
   return fig;
 }
 
