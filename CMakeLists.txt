@@ -76,6 +76,7 @@ add_library(swarmbox SHARED
   src/io/controller_params.cpp
   src/io/spool_file.cpp
   src/io/outputs.cpp
+  src/io/output_folder.cpp
   src/io/atomic_file.cpp
   src/io/trajectory_csv.cpp
   src/io/summary_json.cpp
@@ -115,6 +116,7 @@ add_library(swarmbox_cli STATIC
   src/cli/sweep_command.cpp
   src/cli/progress.cpp
   src/cli/plugins.cpp
+  src/cli/interrupts.cpp
 )
 target_include_directories(swarmbox_cli PUBLIC src/cli)
 target_link_libraries(swarmbox_cli PUBLIC swarmbox PRIVATE CLI11::CLI11 ${CMAKE_DL_LIBS})

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "swarmbox/control/builtin.hpp"
+#include "swarmbox/io/output_folder.hpp"
 #include "swarmbox/io/outputs.hpp"
 #include "swarmbox/io/summary_json.hpp"
 #include "swarmbox/sim/backend.hpp"
@@ -260,10 +261,28 @@ OutputsWritten Simulation::write_outputs(const std::filesystem::path& folder) co
 }
 
 OutputsWritten Simulation::write_outputs(const std::filesystem::path& folder, const OutputOptions& options) const {
+  recorder_of(impl_->recorder);  // nothing recorded: say so before touching the folder
+  OutputTransaction into(folder);
+  return write_outputs(into, options);
+}
+
+OutputsWritten Simulation::write_outputs(OutputTransaction& into, const OutputOptions& options,
+                                         CancelFlag cancel) const {
   OutputRecorder& recorder = recorder_of(impl_->recorder);
   if (!impl_->observed_any) throw std::logic_error("write_outputs(): the run has not taken a step yet");
   if (impl_->failure) throw std::logic_error("write_outputs(): the run failed: " + *impl_->failure);
-  return recorder.write(folder, options, impl_->world, result());
+  OutputsWritten written = recorder.write(into.folder(), options, impl_->world, result(), cancel);
+  cancel.check();
+  into.commit();
+  // report where the files are now
+  auto moved = [&](const std::filesystem::path& p) {
+    return p.empty() ? p : into.target() / p.lexically_relative(into.folder());
+  };
+  written.trajectory = moved(written.trajectory);
+  written.summary = moved(written.summary);
+  for (auto& f : written.pictures.figures) f = moved(f);
+  written.pictures.video = moved(written.pictures.video);
+  return written;
 }
 
 RunResult simulate(const World& world, const RunOptions& options) {

@@ -20,6 +20,7 @@
 #include "swarmbox/analysis/consensus_metrics.hpp"
 #include "swarmbox/analysis/flocking_metrics.hpp"
 #include "swarmbox/analysis/navigation_metrics.hpp"
+#include "swarmbox/cancel.hpp"
 #include "swarmbox/io/output_options.hpp"
 #include "swarmbox/sim/collision.hpp"
 #include "swarmbox/sim/network.hpp"
@@ -63,13 +64,8 @@ class NumericalBlowUp : public std::runtime_error {
   std::size_t robot;
 };
 
-/// The run was cancelled through RunOptions::cancel.
-class RunCancelled : public std::runtime_error {
- public:
-  RunCancelled() : std::runtime_error("run cancelled") {}
-};
-
 struct OutputsWritten;
+class OutputTransaction;
 
 class Simulation {
  public:
@@ -123,10 +119,15 @@ class Simulation {
   Json summary() const;
 
   /// Writes what `swarmbox run` writes (trajectory.csv, summary.json, figures, frames, video) into
-  /// `folder`, with the options recorded (or fewer of them: a different CSV stride or frames not
-  /// recorded are std::invalid_argument). Throws std::logic_error when nothing was recorded.
+  /// `folder` as one transaction (io/output_folder.hpp): the folder ends up holding this run whole,
+  /// or, on any failure, whatever it held before. With the options recorded, or fewer of them (a
+  /// different CSV stride or frames not recorded are std::invalid_argument). Throws
+  /// std::logic_error when nothing was recorded, OutputFolderBusy when another run is writing there.
   OutputsWritten write_outputs(const std::filesystem::path& folder) const;
   OutputsWritten write_outputs(const std::filesystem::path& folder, const OutputOptions& options) const;
+  /// The same into a transaction the caller opened (and holds, e.g. from before the run), which is
+  /// committed here; `cancel` stops the writing with RunCancelled, leaving the target as it was.
+  OutputsWritten write_outputs(OutputTransaction& into, const OutputOptions& options, CancelFlag cancel = {}) const;
 
  private:
   struct Impl;

@@ -10,9 +10,11 @@
 #include <tuple>
 
 #include "cli.hpp"
+#include "interrupts.hpp"
 #include "plugins.hpp"
 #include "progress.hpp"
 #include "swarmbox/analysis/spectral.hpp"
+#include "swarmbox/io/output_folder.hpp"
 #include "swarmbox/io/outputs.hpp"
 #include "swarmbox/io/summary_json.hpp"
 #include "swarmbox/io/world_loader.hpp"
@@ -23,48 +25,6 @@
 namespace swarmbox::cli {
 namespace fs = std::filesystem;
 namespace {
-
-std::atomic<bool> g_interrupted{false};
-extern "C" void on_signal(int) {
-  g_interrupted.store(true);
-}
-
-// Catches SIGINT/SIGTERM for the duration of a run, so the loop can stop and clean up.
-class InterruptGuard {
- public:
-  InterruptGuard() {
-    g_interrupted.store(false);
-    previous_int_ = std::signal(SIGINT, on_signal);
-    previous_term_ = std::signal(SIGTERM, on_signal);
-  }
-  ~InterruptGuard() {
-    std::signal(SIGINT, previous_int_);
-    std::signal(SIGTERM, previous_term_);
-  }
-
- private:
-  void (*previous_int_)(int);
-  void (*previous_term_)(int);
-};
-
-// Removes the output folder on failure if this run created it and left it empty.
-class OutputFolder {
- public:
-  explicit OutputFolder(fs::path path) : path_(std::move(path)) {
-    created_ = !fs::exists(path_);
-    fs::create_directories(path_);
-  }
-  ~OutputFolder() {
-    std::error_code ignored;
-    if (!kept_ && created_ && fs::is_empty(path_, ignored)) fs::remove(path_, ignored);
-  }
-  void keep() { kept_ = true; }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-  bool created_ = false, kept_ = false;
-};
 
 fs::path default_output_folder(const std::string& world_file) {
   return fs::path("renders") / fs::path(world_file).stem();
@@ -85,7 +45,11 @@ OutputOptions output_options(const RunArgs& args) {
 int simulate_and_write(const World& world, const RunArgs& args) {
   require_controller(world, args);
   const OutputOptions outputs = output_options(args);
-  OutputFolder folder(args.out.empty() ? default_output_folder(args.world) : fs::path(args.out));
+  const CancelFlag cancel(InterruptGuard::flag());
+  // lock the output folder before the run, so a second run into it stops at once
+  OutputTransaction folder(args.out.empty() ? default_output_folder(args.world) : fs::path(args.out));
+  for (const fs::path& stale : folder.stale_removed())
+    std::cerr << "note: removed " << stale.string() << ", left by an interrupted run\n";
   Simulation sim(world, outputs);
   const std::int64_t every = csv_stride(world, outputs.every);
   if (args.every == 0 && every > 1)
@@ -93,22 +57,20 @@ int simulate_and_write(const World& world, const RunArgs& args) {
               << " robots); --every 1 records them all\n";
   {
     ProgressBar progress(world.time.steps, !args.quiet);
-    InterruptGuard interrupts;
     RunOptions options;
     options.on_step = [&](std::int64_t k) { progress.update(k); };
-    options.cancel = &g_interrupted;
+    options.cancel = InterruptGuard::flag();
     sim.run(options);
   }
   const RunResult result = sim.result();
-  const OutputsWritten written = sim.write_outputs(folder.path());
-  folder.keep();
+  const OutputsWritten written = sim.write_outputs(folder, outputs, cancel);
 
   const PicturesWritten& drawn = written.pictures;
   std::cout << "wrote " << written.trajectory.string() << "\n"
             << "wrote " << written.summary.string() << "\n";
   for (const fs::path& f : drawn.figures) std::cout << "wrote " << f.string() << "\n";
   if (drawn.frames)
-    std::cout << "wrote " << drawn.frames << " frames in " << (folder.path() / "frames").string() << "\n";
+    std::cout << "wrote " << drawn.frames << " frames in " << (folder.target() / "frames").string() << "\n";
   if (!drawn.video.empty()) std::cout << "wrote " << drawn.video.string() << " (" << drawn.encoder << ")\n";
   std::cout << collision_verdict(world, result) << "\n";
   if (result.box2d && !result.box2d->agrees())
@@ -162,8 +124,11 @@ int with_exit_status(const std::function<int()>& body) {
     std::cerr << "error: " << e.what() << "\n";
     return kBadInput;
   } catch (const RunCancelled&) {
-    std::cerr << "interrupted; nothing written\n";
-    return kInterrupted;
+    std::cerr << "interrupted; nothing written, the output folder is as it was\n";
+    return interrupted_status();
+  } catch (const OutputFolderBusy& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kBadInput;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kFailure;
@@ -171,6 +136,7 @@ int with_exit_status(const std::function<int()>& body) {
 }
 
 int run_command(const RunArgs& args) {
+  const InterruptGuard interrupts;  // the whole command: loading, stepping, writing
   return with_exit_status([&] { return simulate_and_write(load(args), args); });
 }
 

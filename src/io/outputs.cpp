@@ -48,7 +48,7 @@ void OutputRecorder::observe(const State& state, const Controls& u) {
 }
 
 OutputsWritten OutputRecorder::write(const fs::path& folder, const OutputOptions& o, const World& world,
-                                     const RunResult& result) {
+                                     const RunResult& result, CancelFlag cancel) {
   check_size(o);
   const std::int64_t every = csv_stride(world, o.every);
   if (every != every_)
@@ -64,10 +64,10 @@ OutputsWritten OutputRecorder::write(const fs::path& folder, const OutputOptions
   fs::create_directories(folder);
   OutputsWritten written;
   written.every = every;
-  written.pictures = write_pictures(world, record_, frames_ ? &*frames_ : nullptr, result, o, folder);
+  written.pictures = write_pictures(world, record_, frames_ ? &*frames_ : nullptr, result, o, folder, cancel);
   written.trajectory = folder / "trajectory.csv";
   csv_->flush();
-  spool_->copy_to(written.trajectory);
+  spool_->copy_to(written.trajectory, cancel);
   written.summary = folder / "summary.json";
   write_file_atomically(written.summary, summary_json(world, result).dump(2) + "\n");
   return written;

@@ -54,7 +54,7 @@ std::streamsize SpoolFile::Buffer::xsputn(const char* s, std::streamsize n) {
   return n;
 }
 
-void SpoolFile::copy_to(const fs::path& target) {
+void SpoolFile::copy_to(const fs::path& target, CancelFlag cancel) {
   const fs::path temporary =
       target.parent_path() / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()));
   int out = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
@@ -63,6 +63,7 @@ void SpoolFile::copy_to(const fs::path& target) {
   off_t offset = 0;
   try {
     for (;;) {
+      cancel.check();  // a megabyte at a time: well within a second
       const ssize_t n = ::pread(buffer_.fd, chunk.data(), chunk.size(), offset);
       if (n < 0) {
         if (errno == EINTR) continue;

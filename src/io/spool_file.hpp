@@ -6,6 +6,8 @@
 #include <ostream>
 #include <streambuf>
 
+#include "swarmbox/cancel.hpp"
+
 namespace swarmbox {
 
 class SpoolFile {
@@ -16,8 +18,9 @@ class SpoolFile {
   SpoolFile& operator=(const SpoolFile&) = delete;
 
   std::ostream& stream() { return stream_; }
-  /// Copies everything written so far to `target`, atomically (temporary sibling, then rename).
-  void copy_to(const std::filesystem::path& target);
+  /// Copies everything written so far to `target`, atomically (temporary sibling, then rename);
+  /// stops with RunCancelled when the flag is raised.
+  void copy_to(const std::filesystem::path& target, CancelFlag cancel = {});
 
  private:
   // unbuffered: the CSV writer hands over megabyte chunks

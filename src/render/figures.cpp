@@ -455,10 +455,12 @@ std::vector<Figure> all_figures(const World& world, const Record& r, const RunRe
 }
 
 std::vector<std::filesystem::path> write_figures(const std::vector<Figure>& figures,
-                                                 const std::filesystem::path& folder, Canvas& canvas) {
+                                                 const std::filesystem::path& folder, Canvas& canvas,
+                                                 CancelFlag cancel) {
   std::vector<std::filesystem::path> written;
   Image image;
   for (const Figure& f : figures) {
+    cancel.check();
     canvas.render(f.list, colors::background, image);
     write_png(folder / f.file, image, PngCompression::small);
     written.push_back(folder / f.file);

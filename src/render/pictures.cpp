@@ -87,7 +87,8 @@ struct TemporaryPath {
 };
 
 void render_frames_and_video(const World& world, const Record& record, const FrameRecord& frames,
-                             const OutputOptions& o, const fs::path& folder, PicturesWritten& written) {
+                             const OutputOptions& o, const fs::path& folder, PicturesWritten& written,
+                             CancelFlag cancel) {
   auto canvas = make_canvas(o.width, o.height);
   written.renderer = canvas->description();
   const Viewport view(world_extent(world, record), o.width, o.height);
@@ -126,6 +127,7 @@ void render_frames_and_video(const World& world, const Record& record, const Fra
   std::exception_ptr failure;
   try {
     for (std::size_t j = 0; j < frames.frames(); ++j) {
+      cancel.check();
       list.clear();
       draw_scene(list, world, frames, j, view);
       std::shared_ptr<Image> image = pool.take();
@@ -169,16 +171,17 @@ std::pair<int, int> parse_size(const std::string& text) {
 }
 
 PicturesWritten write_pictures(const World& world, const Record& record, const FrameRecord* frames,
-                               const RunResult& result, const OutputOptions& o, const fs::path& folder) {
+                               const RunResult& result, const OutputOptions& o, const fs::path& folder,
+                               CancelFlag cancel) {
   PicturesWritten written;
   if (o.plots) {
     auto canvas = make_canvas(o.width, o.height);
     written.renderer = canvas->description();
-    written.figures = write_figures(all_figures(world, record, result, o.width, o.height), folder, *canvas);
+    written.figures = write_figures(all_figures(world, record, result, o.width, o.height), folder, *canvas, cancel);
   }
   if (o.frames || o.video) {
     if (!frames) throw std::logic_error("frames or video asked for without a FrameRecord");
-    render_frames_and_video(world, record, *frames, o, folder, written);
+    render_frames_and_video(world, record, *frames, o, folder, written, cancel);
   }
   return written;
 }

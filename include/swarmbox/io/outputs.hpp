@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "swarmbox/cancel.hpp"
 #include "swarmbox/io/output_options.hpp"
 #include "swarmbox/sim/record.hpp"
 #include "swarmbox/simulation.hpp"
@@ -36,11 +37,11 @@ class OutputRecorder final : public StepObserver {
   const OutputOptions& options() const { return options_; }
   std::int64_t every() const { return every_; }
 
-  /// Writes every output into `folder` (created if need be), each file atomically. `options` must
-  /// ask for no more than was recorded: the same CSV stride, and frames or video only when they
-  /// were recorded at the same fps and speed (std::invalid_argument says what differs).
+  /// Writes every output into `folder` (an OutputTransaction's, normally). `options` must ask
+  /// for no more than was recorded: the same CSV stride, and frames or video only when they were
+  /// recorded at the same fps and speed (std::invalid_argument says what differs).
   OutputsWritten write(const std::filesystem::path& folder, const OutputOptions& options, const World& world,
-                       const RunResult& result);
+                       const RunResult& result, CancelFlag cancel = {});
 
  private:
   OutputOptions options_;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "swarmbox/cancel.hpp"
 #include "swarmbox/render/canvas.hpp"
 #include "swarmbox/render/plot.hpp"
 #include "swarmbox/sim/record.hpp"
@@ -51,8 +52,10 @@ Figure sweep_figure(const Sweep& sweep, int width, int height);
 std::vector<Figure> all_figures(const World& world, const Record& record, const RunResult& result, int width,
                                 int height);
 
-/// Renders and writes each figure into the folder; returns the paths written.
+/// Renders and writes each figure into the folder; returns the paths written. Stops with
+/// RunCancelled between figures when `cancel` is raised.
 std::vector<std::filesystem::path> write_figures(const std::vector<Figure>& figures,
-                                                 const std::filesystem::path& folder, Canvas& canvas);
+                                                 const std::filesystem::path& folder, Canvas& canvas,
+                                                 CancelFlag cancel = {});
 
 }  // namespace swarmbox

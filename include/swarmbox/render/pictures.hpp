@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "swarmbox/cancel.hpp"
 #include "swarmbox/io/output_options.hpp"
 #include "swarmbox/sim/record.hpp"
 #include "swarmbox/simulation.hpp"
@@ -14,9 +15,10 @@ namespace swarmbox {
 
 /// Draws what the options ask for into the folder. `frames` must come from a FrameRecord observed
 /// over the same run when options.frames or options.video is set.
+/// Stops with RunCancelled between figures and between frames when `cancel` is raised.
 PicturesWritten write_pictures(const World& world, const Record& record, const FrameRecord* frames,
                                const RunResult& result, const OutputOptions& options,
-                               const std::filesystem::path& folder);
+                               const std::filesystem::path& folder, CancelFlag cancel = {});
 
 /// Parses "WxH"; throws std::invalid_argument unless both are even numbers from 16 to 8192.
 std::pair<int, int> parse_size(const std::string& text);

@@ -1,0 +1,49 @@
+#pragma once
+// A run's outputs as one transaction: everything is written into a private temporary folder beside
+// the target and swapped in whole at the end, so the target always holds exactly one complete run —
+// the previous one or the new one. A lock beside the target keeps a second writer out, and the
+// temporary folders a killed run left behind are removed by the next run into that target.
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace swarmbox {
+
+/// Another process is writing the same output folder.
+class OutputFolderBusy : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class OutputTransaction {
+ public:
+  /// Locks the target (OutputFolderBusy when another run holds it), removes stale temporary
+  /// folders, and opens a temporary folder to write into. Refuses (std::invalid_argument) a target
+  /// that is not a folder, a dangling link, or a non-empty folder without a summary.json (not a
+  /// swarmbox run's: replacing it would lose someone's files).
+  explicit OutputTransaction(std::filesystem::path target);
+  OutputTransaction(const OutputTransaction&) = delete;
+  OutputTransaction& operator=(const OutputTransaction&) = delete;
+  /// Removes the temporary folder unless committed; releases the lock.
+  ~OutputTransaction();
+
+  /// Where the outputs go until commit().
+  const std::filesystem::path& folder() const { return temporary_; }
+  /// Where they end up.
+  const std::filesystem::path& target() const { return target_; }
+  /// The temporary folders of earlier, interrupted runs that were removed.
+  const std::vector<std::filesystem::path>& stale_removed() const { return stale_; }
+
+  /// Puts the written folder in the target's place, atomically where the file system allows.
+  void commit();
+  bool committed() const { return committed_; }
+
+ private:
+  std::filesystem::path target_, temporary_, lock_path_;
+  std::vector<std::filesystem::path> stale_;
+  int lock_ = -1;
+  bool committed_ = false;
+};
+
+}  // namespace swarmbox

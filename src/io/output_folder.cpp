@@ -1,0 +1,143 @@
+#include "swarmbox/io/output_folder.hpp"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <system_error>
+
+namespace swarmbox {
+namespace fs = std::filesystem;
+namespace {
+
+std::string reason(int error) {
+  return std::strerror(error);
+}
+
+// "renders/x/" and "renders/x" name the same folder
+fs::path normalized(fs::path p) {
+  p = p.lexically_normal();
+  if (p.filename().empty()) p = p.parent_path();
+  if (p.empty()) p = ".";
+  return p;
+}
+
+bool is_swarmbox_run(const fs::path& folder) {
+  std::error_code ec;
+  if (fs::is_empty(folder, ec)) return true;
+  return fs::exists(folder / "summary.json", ec);  // every run writes one
+}
+
+std::string pid_in(int fd) {
+  char text[32] = {};
+  const ssize_t n = ::pread(fd, text, sizeof text - 1, 0);
+  return n > 0 ? std::string(text, static_cast<std::size_t>(n)) : std::string("?");
+}
+
+}  // namespace
+
+OutputTransaction::OutputTransaction(fs::path target) {
+  target_ = normalized(std::move(target));
+  std::error_code ec;
+  const fs::file_status link = fs::symlink_status(target_, ec);
+  if (fs::is_symlink(link)) {
+    if (!fs::exists(target_, ec))
+      throw std::invalid_argument(target_.string() + " is a symbolic link to nothing (" +
+                                  fs::read_symlink(target_, ec).string() + "): remove it or choose another folder");
+    target_ = fs::canonical(target_);  // write where the link points, leaving the link itself alone
+  }
+  if (fs::exists(target_, ec) && !fs::is_directory(target_, ec))
+    throw std::invalid_argument(target_.string() + " exists and is not a folder");
+  const fs::path parent = target_.has_parent_path() ? target_.parent_path() : fs::path(".");
+  fs::create_directories(parent, ec);
+  if (ec) throw std::runtime_error("cannot create " + parent.string() + ": " + ec.message());
+  const std::string name = target_.filename().string();
+
+  // one writer at a time: an advisory lock on a file beside the target, held until the end and
+  // removed then (a run that finds the file it locked unlinked under it tries again)
+  lock_path_ = parent / ("." + name + ".lock");
+  for (int attempt = 0;; ++attempt) {
+    lock_ = ::open(lock_path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (lock_ < 0) throw std::runtime_error("cannot open " + lock_path_.string() + ": " + reason(errno));
+    if (::flock(lock_, LOCK_EX | LOCK_NB) != 0) {
+      const int error = errno;
+      const std::string holder = pid_in(lock_);
+      ::close(lock_);
+      lock_ = -1;
+      if (error == EWOULDBLOCK)
+        throw OutputFolderBusy("another swarmbox run (pid " + holder + ") is writing " + target_.string() +
+                               ": wait for it, or choose another --out");
+      throw std::runtime_error("cannot lock " + lock_path_.string() + ": " + reason(error));
+    }
+    struct stat held {
+    }, named{};
+    if (::fstat(lock_, &held) == 0 && ::stat(lock_path_.c_str(), &named) == 0 && held.st_ino == named.st_ino &&
+        held.st_dev == named.st_dev)
+      break;
+    ::close(lock_);  // its last holder removed it as we opened it
+    lock_ = -1;
+    if (attempt == 10) throw std::runtime_error("cannot lock " + lock_path_.string() + ": it keeps being replaced");
+  }
+  const std::string pid = std::to_string(::getpid());
+  if (::ftruncate(lock_, 0) != 0 || ::pwrite(lock_, pid.data(), pid.size(), 0) < 0) {
+    // the pid is only for the message another run prints: not worth failing over
+  }
+
+  // with the lock held, any temporary folder of this target belongs to a run that died
+  const std::string prefix = "." + name + ".tmp-";
+  for (const auto& entry : fs::directory_iterator(parent, ec)) {
+    const std::string entry_name = entry.path().filename().string();
+    if (entry_name.rfind(prefix, 0) != 0) continue;
+    std::error_code ignored;
+    fs::remove_all(entry.path(), ignored);
+    stale_.push_back(entry.path());
+  }
+
+  if (fs::exists(target_, ec) && !is_swarmbox_run(target_))
+    throw std::invalid_argument(target_.string() +
+                                " holds files that are not a swarmbox run's; a run replaces its output folder "
+                                "whole: choose a new or empty folder");
+  temporary_ = parent / (prefix + pid);
+  if (!fs::create_directory(temporary_, ec) || ec)
+    throw std::runtime_error("cannot create " + temporary_.string() + ": " +
+                             (ec ? ec.message() : std::string("it exists")));
+}
+
+OutputTransaction::~OutputTransaction() {
+  std::error_code ignored;
+  if (!committed_ && !temporary_.empty()) fs::remove_all(temporary_, ignored);
+  if (lock_ >= 0) {
+    ::unlink(lock_path_.c_str());  // before releasing it, so nobody locks a file about to vanish
+    ::close(lock_);
+  }
+}
+
+void OutputTransaction::commit() {
+  std::error_code ec;
+  if (fs::exists(target_, ec)) {
+    // swap the two folders in one step, then remove the old run (now at the temporary name)
+    if (::renameat2(AT_FDCWD, temporary_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) != 0) {
+      const int error = errno;
+      if (error != EINVAL && error != ENOSYS)
+        throw std::runtime_error("cannot put " + temporary_.string() + " in place of " + target_.string() + ": " +
+                                 reason(error));
+      // a file system without the exchange: two renames, the target briefly absent
+      const fs::path old = temporary_.string() + ".old";
+      fs::rename(target_, old);
+      fs::rename(temporary_, target_);
+      fs::rename(old, temporary_);
+    }
+    committed_ = true;
+    fs::remove_all(temporary_, ec);
+    return;
+  }
+  if (::rename(temporary_.c_str(), target_.c_str()) != 0)
+    throw std::runtime_error("cannot rename " + temporary_.string() + " to " + target_.string() + ": " + reason(errno));
+  committed_ = true;
+}
+
+}  // namespace swarmbox
