@@ -77,6 +77,7 @@ add_library(swarmbox SHARED
   src/io/spool_file.cpp
   src/io/outputs.cpp
   src/io/output_folder.cpp
+  src/io/resources.cpp
   src/io/atomic_file.cpp
   src/io/trajectory_csv.cpp
   src/io/summary_json.cpp

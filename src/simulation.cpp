@@ -271,7 +271,14 @@ OutputsWritten Simulation::write_outputs(OutputTransaction& into, const OutputOp
   OutputRecorder& recorder = recorder_of(impl_->recorder);
   if (!impl_->observed_any) throw std::logic_error("write_outputs(): the run has not taken a step yet");
   if (impl_->failure) throw std::logic_error("write_outputs(): the run failed: " + *impl_->failure);
-  OutputsWritten written = recorder.write(into.folder(), options, impl_->world, result(), cancel);
+  OutputsWritten written;
+  try {
+    written = recorder.write(into.folder(), options, impl_->world, result(), cancel);
+  } catch (const std::runtime_error& e) {
+    if (dynamic_cast<const RunCancelled*>(&e)) throw;
+    throw std::runtime_error("cannot write the outputs into " + into.target().string() + ": " + e.what() + "; " +
+                             into.target().string() + " is as it was");
+  }
   cancel.check();
   into.commit();
   // report where the files are now

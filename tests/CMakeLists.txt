@@ -18,6 +18,7 @@ add_executable(swarmbox_tests
   test_flocking.cpp
   test_flocking_obstacles.cpp
   test_olfati_saber.cpp
+  test_abuse.cpp
   test_simulation.cpp
   test_controllers.cpp
 )

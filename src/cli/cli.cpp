@@ -1,6 +1,7 @@
 #include "cli.hpp"
 
 #include <CLI/CLI.hpp>
+#include <sstream>
 
 #include "commands.hpp"
 
@@ -8,11 +9,44 @@ namespace swarmbox::cli {
 
 namespace {
 
+// range checks that say what is wanted (CLI11's own print the limits of a double)
+const CLI::Validator kAtLeastOne(
+    [](std::string& text) {
+      try {
+        std::size_t used = 0;
+        const long long v = std::stoll(text, &used);
+        if (used == text.size() && v >= 1) return std::string();
+      } catch (const std::exception&) {
+      }
+      return "must be a whole number ≥ 1, got " + text;
+    },
+    "K ≥ 1");
+
+CLI::Validator positive_number(double at_most) {
+  return CLI::Validator(
+      [at_most](std::string& text) {
+        try {
+          std::size_t used = 0;
+          const double v = std::stod(text, &used);
+          if (used == text.size() && v > 0.0 && v <= at_most) return std::string();
+        } catch (const std::exception&) {
+        }
+        std::ostringstream msg;
+        msg << "must be a number > 0" << (at_most < 1e300 ? " and ≤ " + std::to_string(static_cast<int>(at_most)) : "")
+            << ", got " << text;
+        return msg.str();
+      },
+      "> 0");
+}
+
 void add_world_options(CLI::App* app, WorldArgs& args, const char* set_help) {
   app->add_option("world", args.world, "world file (YAML)")->required();
   app->add_option("--set", args.sets, set_help)->take_all();
   app->add_option("--plugin", args.plugins,
                   "a shared library that registers controllers of its own, which the world may name (repeatable)");
+  app->add_option("--max-memory", args.max_memory,
+                  "memory a run may use, e.g. 8G (default: what the system has available); bigger runs are refused "
+                  "up front");
 }
 
 }  // namespace
@@ -29,14 +63,15 @@ int run_cli(int argc, const char* const* argv) {
       ->add_option("--every", run.every,
                    "record every K-th step in trajectory.csv (the last is always recorded); default every step, "
                    "thinned for swarms to stay under 10 million rows")
-      ->check(CLI::PositiveNumber);
+      ->check(kAtLeastOne);
   run_app->add_flag("--quiet,-q", run.quiet, "no progress bar");
   run_app->add_flag("--fail-on-collision", run.fail_on_collision, "exit with status 3 when anything touched");
   run_app->add_flag("!--no-plots", run.plots, "skip the figures (trajectories.png, positions.png, ...)");
   run_app->add_flag("--frames", run.frames, "write frames/frame_NNNNNN.png");
   run_app->add_flag("--video", run.video, "write video.mp4 (H.264)");
-  run_app->add_option("--fps", run.fps, "frames per second of frames and video")->check(CLI::Range(1.0, 240.0));
-  run_app->add_option("--speed", run.speed, "simulated seconds per video second")->check(CLI::PositiveNumber);
+  run_app->add_option("--fps", run.fps, "frames per second of frames and video (up to 240)")
+      ->check(positive_number(240.0));
+  run_app->add_option("--speed", run.speed, "simulated seconds per video second")->check(positive_number(1e308));
   run_app->add_option("--size", run.size, "picture size WxH in pixels (default 1280x720)");
 
   CheckArgs check;

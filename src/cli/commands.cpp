@@ -16,6 +16,7 @@
 #include "swarmbox/analysis/spectral.hpp"
 #include "swarmbox/io/output_folder.hpp"
 #include "swarmbox/io/outputs.hpp"
+#include "swarmbox/io/resources.hpp"
 #include "swarmbox/io/summary_json.hpp"
 #include "swarmbox/io/world_loader.hpp"
 #include "swarmbox/render/pictures.hpp"
@@ -46,6 +47,7 @@ int simulate_and_write(const World& world, const RunArgs& args) {
   require_controller(world, args);
   const OutputOptions outputs = output_options(args);
   const CancelFlag cancel(InterruptGuard::flag());
+  check_resources(world, &outputs);  // before anything is allocated
   // lock the output folder before the run, so a second run into it stops at once
   OutputTransaction folder(args.out.empty() ? default_output_folder(args.world) : fs::path(args.out));
   for (const fs::path& stale : folder.stale_removed())
@@ -53,7 +55,7 @@ int simulate_and_write(const World& world, const RunArgs& args) {
   Simulation sim(world, outputs);
   const std::int64_t every = csv_stride(world, outputs.every);
   if (args.every == 0 && every > 1)
-    std::cerr << "note: trajectory.csv records every " << every << "th step (" << world.robots.size()
+    std::cerr << "note: trajectory.csv records one step in " << every << " (" << world.robots.size()
               << " robots); --every 1 records them all\n";
   {
     ProgressBar progress(world.time.steps, !args.quiet);
@@ -100,6 +102,7 @@ std::vector<Override> overrides(const WorldArgs& args) {
 }
 
 World load(const WorldArgs& args) {
+  set_memory_limit(args.max_memory.empty() ? 0.0 : parse_bytes(args.max_memory));
   load_plugins(args.plugins);
   return load_world(args.world, overrides(args));
 }
@@ -217,10 +220,12 @@ int graph_command(const GraphArgs& args) {
 int check_command(const CheckArgs& args) {
   return with_exit_status([&] {
     const World world = load(args);
+    const ResourceEstimate e = estimate_run(world, nullptr);
     std::cout << args.world << ": ok: '" << world.name << "', " << world.robots.size() << " robot"
               << (world.robots.size() == 1 ? "" : "s") << ", " << world.obstacles.size() << " obstacle"
               << (world.obstacles.size() == 1 ? "" : "s") << ", " << world.time.steps << " steps of " << world.time.dt
-              << " s, physics " << to_string(world.physics) << "\n";
+              << " s, physics " << to_string(world.physics) << "; a run needs about " << human_bytes(e.memory)
+              << " of memory\n";
     return static_cast<int>(kOk);
   });
 }

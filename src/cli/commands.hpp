@@ -15,6 +15,7 @@ struct WorldArgs {
   std::string world;
   std::vector<std::string> sets;
   std::vector<std::string> plugins;
+  std::string max_memory;  ///< e.g. "8G"; empty: what the system has available
 };
 
 struct RunArgs : WorldArgs {

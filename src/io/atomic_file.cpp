@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <stdexcept>
 #include <system_error>
 
@@ -10,7 +12,7 @@ namespace swarmbox {
 AtomicFile::AtomicFile(std::filesystem::path target) : target_(std::move(target)) {
   temporary_ = target_.parent_path() / ("." + target_.filename().string() + ".tmp-" + std::to_string(::getpid()));
   out_.open(temporary_, std::ios::binary | std::ios::trunc);
-  if (!out_) throw std::runtime_error("cannot write " + temporary_.string());
+  if (!out_) throw std::runtime_error("cannot write " + target_.string() + ": " + std::strerror(errno));
 }
 
 AtomicFile::~AtomicFile() {
@@ -22,7 +24,7 @@ AtomicFile::~AtomicFile() {
 
 void AtomicFile::commit() {
   out_.flush();
-  if (!out_) throw std::runtime_error("failed writing " + temporary_.string());
+  if (!out_) throw std::runtime_error("cannot write " + target_.string() + ": " + std::strerror(errno));
   out_.close();
   std::error_code ec;
   std::filesystem::rename(temporary_, target_, ec);

@@ -2,9 +2,11 @@
 
 #include <cmath>
 #include <optional>
+#include <sstream>
 
 #include "random.hpp"
 #include "suggest.hpp"
+#include "swarmbox/io/resources.hpp"
 
 namespace swarmbox {
 namespace {
@@ -173,6 +175,15 @@ std::vector<Robot> read_robot_groups(const YamlSource& src, const YAML::Node& no
       if (c < 1) src.fail(count_node, m.path_of("count"), "must be ≥ 1, got " + count_node.Scalar());
       if (c > 100'000'000) src.fail(count_node, m.path_of("count"), "must be at most 10^8, got " + count_node.Scalar());
       count = static_cast<std::size_t>(c);
+      // refuse a swarm that cannot run here before generating it
+      const double total = static_cast<double>(robots.size() + *count);
+      if (total * kRunBytesPerRobot > memory_limit()) {
+        std::ostringstream msg;
+        msg << static_cast<std::size_t>(total) << " robots need about " << human_bytes(total * kRunBytesPerRobot)
+            << " to run (" << human_bytes(kRunBytesPerRobot) << " each), more than the " << human_bytes(memory_limit())
+            << " available; lower the count, or raise the limit with --max-memory";
+        src.fail(count_node, m.path_of("count"), msg.str());
+      }
     }
 
     const std::vector<Vec2> positions = read_points(src, m.required("position"), m.path_of("position"), count, false,

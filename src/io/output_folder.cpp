@@ -54,7 +54,7 @@ OutputTransaction::OutputTransaction(fs::path target) {
     throw std::invalid_argument(target_.string() + " exists and is not a folder");
   const fs::path parent = target_.has_parent_path() ? target_.parent_path() : fs::path(".");
   fs::create_directories(parent, ec);
-  if (ec) throw std::runtime_error("cannot create " + parent.string() + ": " + ec.message());
+  if (ec) throw std::runtime_error("cannot create the output folder " + target_.string() + ": " + ec.message());
   const std::string name = target_.filename().string();
 
   // one writer at a time: an advisory lock on a file beside the target, held until the end and
@@ -62,7 +62,9 @@ OutputTransaction::OutputTransaction(fs::path target) {
   lock_path_ = parent / ("." + name + ".lock");
   for (int attempt = 0;; ++attempt) {
     lock_ = ::open(lock_path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    if (lock_ < 0) throw std::runtime_error("cannot open " + lock_path_.string() + ": " + reason(errno));
+    if (lock_ < 0)
+      throw std::runtime_error("cannot write into " + parent.string() + " (for the output folder " + target_.string() +
+                               "): " + reason(errno));
     if (::flock(lock_, LOCK_EX | LOCK_NB) != 0) {
       const int error = errno;
       const std::string holder = pid_in(lock_);
@@ -103,8 +105,8 @@ OutputTransaction::OutputTransaction(fs::path target) {
                                 "whole: choose a new or empty folder");
   temporary_ = parent / (prefix + pid);
   if (!fs::create_directory(temporary_, ec) || ec)
-    throw std::runtime_error("cannot create " + temporary_.string() + ": " +
-                             (ec ? ec.message() : std::string("it exists")));
+    throw std::runtime_error("cannot write into " + parent.string() + " (for the output folder " + target_.string() +
+                             "): " + (ec ? ec.message() : std::string("a folder of that name exists")));
 }
 
 OutputTransaction::~OutputTransaction() {

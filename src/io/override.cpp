@@ -24,6 +24,7 @@ std::vector<Step> parse_key(const Override& o) {
       const std::string digits = k.substr(i + 1, close - i - 1);
       for (char c : digits)
         if (!std::isdigit(static_cast<unsigned char>(c))) bad(o, "list index '" + digits + "' is not a number");
+      if (digits.size() > 9) bad(o, "list index " + digits + " is out of any list's range");
       steps.emplace_back(static_cast<std::size_t>(std::stoull(digits)));
       i = close + 1;
       if (i < k.size() && k[i] == '.') ++i;

@@ -1,5 +1,7 @@
 #include "swarmbox/io/world_loader.hpp"
 
+#include <yaml-cpp/depthguard.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -241,6 +243,9 @@ World load(const std::string& text, const std::string& source, const std::vector
   YAML::Node root;
   try {
     root = YAML::Load(text);
+  } catch (const YAML::DeepRecursion& e) {
+    throw WorldError(source, e.mark.line + 1, e.mark.column + 1, "",
+                     "the YAML nests " + std::to_string(e.depth()) + " levels deep, more than the reader takes");
   } catch (const YAML::Exception& e) {
     throw WorldError(source, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg);
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <unordered_set>
 #include <utility>
 
 #include "suggest.hpp"
@@ -84,12 +85,12 @@ std::string describe(const YAML::Node& node) {
 MapReader::MapReader(const YamlSource& source, const YAML::Node& node, std::string path)
     : source_(source), node_(node), path_(std::move(path)) {
   if (!node.IsMap()) source.fail(node, path_, "must be a mapping of keys to values, got " + describe(node));
-  // yaml-cpp keeps duplicate keys and answers with the first: refuse them
-  std::vector<std::string> seen;
+  // yaml-cpp keeps duplicate keys and answers with the first: refuse them (a hash set: files with
+  // tens of thousands of keys stay linear)
+  std::unordered_set<std::string> seen;
   for (const auto& entry : node_) {
-    const std::string key = entry.first.Scalar();
-    if (std::find(seen.begin(), seen.end(), key) != seen.end()) source.fail(entry.first, path_of(key), "duplicate key");
-    seen.push_back(key);
+    const std::string& key = entry.first.Scalar();
+    if (!seen.insert(key).second) source.fail(entry.first, path_of(key), "duplicate key");
   }
 }
 

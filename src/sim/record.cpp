@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "swarmbox/sim/collision.hpp"
 
@@ -32,7 +34,12 @@ void Record::observe(const State& s, const Controls& u) {
 FrameRecord::FrameRecord(const World& world, double fps, double speed) : world_(world), robots_(world.robots.size()) {
   // frame j shows t_j = j · speed / fps, for every t_j within the run
   const double frame_dt = speed / fps;
-  const auto count = static_cast<std::int64_t>(std::floor(world.time.duration / frame_dt + 1e-9)) + 1;
+  const double frames = std::floor(world.time.duration / frame_dt + 1e-9) + 1.0;
+  // counted in double first: a tiny speed would overflow the integer
+  if (!(fps > 0.0) || !(speed > 0.0) || !(frames <= kMaxFrames))
+    throw std::invalid_argument("duration × fps / speed gives " + std::to_string(frames) + " frames, more than " +
+                                std::to_string(kMaxFrames) + ": lower --fps or raise --speed");
+  const auto count = static_cast<std::int64_t>(frames);
   for (std::int64_t j = 0; j < count; ++j) {
     const auto k = static_cast<std::int64_t>(std::llround(static_cast<double>(j) * frame_dt / world.time.dt));
     frame_steps_.push_back(std::min(k, world.time.steps));

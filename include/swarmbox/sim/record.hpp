@@ -33,6 +33,9 @@ class Record final : public StepObserver {
 /// The state at each video frame's time: frame j shows t_j = j · speed / fps, the nearest step.
 class FrameRecord final : public StepObserver {
  public:
+  /// Frames a run may ask for (about 9 hours of video at 30 frames/s).
+  static constexpr double kMaxFrames = 1e6;
+  /// Throws std::invalid_argument for more frames than kMaxFrames, or fps or speed not > 0.
   FrameRecord(const World& world, double fps, double speed);
   void observe(const State& state, const Controls& u) override;
 
