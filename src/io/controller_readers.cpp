@@ -82,11 +82,7 @@ ConsensusSpec read_consensus(MapReader& m) {
     spec.repulsion.potential = read_repulsive_fields(r);
     r.finish();
   }
-  const YAML::Node tolerance = m.optional("tolerance");
-  if (tolerance.IsDefined()) {
-    spec.tolerance = read_finite(src, tolerance, m.path_of("tolerance"));
-    if (spec.tolerance <= 0.0) src.fail(tolerance, m.path_of("tolerance"), "must be > 0, got " + tolerance.Scalar());
-  }
+  spec.tolerance = read_gain(m, "tolerance", spec.tolerance, false);
   return spec;
 }
 

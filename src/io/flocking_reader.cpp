@@ -121,11 +121,7 @@ FlockingSpec read_flocking(MapReader& m) {
   }
   spec.reference = read_reference(m, !olfati);
   spec.goal = read_goal(m, !olfati);
-  const YAML::Node tolerance = m.optional("tolerance");
-  if (tolerance.IsDefined()) {
-    spec.tolerance = read_finite(src, tolerance, m.path_of("tolerance"));
-    if (spec.tolerance <= 0.0) src.fail(tolerance, m.path_of("tolerance"), "must be > 0, got " + tolerance.Scalar());
-  }
+  spec.tolerance = read_gain(m, "tolerance", spec.tolerance, false);
   return spec;
 }
 
