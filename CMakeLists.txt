@@ -38,12 +38,12 @@ function(swarmbox_warnings target)
 endfunction()
 
 # ---- the library: simulation, controllers, world files, outputs --------------------------------
+include(cmake/world_sources.cmake)  # the world loader's sources, shared with the fuzzer (tests/fuzz)
 add_library(swarmbox SHARED
-  src/world.cpp
+  ${SWARMBOX_WORLD_SOURCES}
   src/state.cpp
   src/sim/dynamics.cpp
   src/control/potential.cpp
-  src/io/random.cpp
   src/sim/spatial_grid.cpp
   src/sim/obstacle_grid.cpp
   src/sim/collision.cpp
@@ -58,26 +58,15 @@ add_library(swarmbox SHARED
   src/analysis/lattice_metrics.cpp
   src/sim/record.cpp
   src/control/builtin.cpp
-  src/control/registry.cpp
   src/control/navigation.cpp
   src/sim/backend.cpp
   src/sim/backend_euler.cpp
   src/sim/backend_box2d.cpp
   src/simulation.cpp
   src/study/sweep.cpp
-  src/io/suggest.cpp
-  src/io/yaml_reader.cpp
-  src/io/override.cpp
-  src/io/initial_conditions.cpp
-  src/io/network_reader.cpp
-  src/io/world_loader.cpp
-  src/io/controller_readers.cpp
-  src/io/flocking_reader.cpp
-  src/io/controller_params.cpp
   src/io/spool_file.cpp
   src/io/outputs.cpp
   src/io/output_folder.cpp
-  src/io/resources.cpp
   src/io/atomic_file.cpp
   src/io/trajectory_csv.cpp
   src/io/summary_json.cpp

@@ -1,0 +1,2 @@
+name: [unterminated
+time: {dt: 0.1
