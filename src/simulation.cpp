@@ -276,8 +276,12 @@ OutputsWritten Simulation::write_outputs(OutputTransaction& into, const OutputOp
     written = recorder.write(into.folder(), options, impl_->world, result(), cancel);
   } catch (const std::runtime_error& e) {
     if (dynamic_cast<const RunCancelled*>(&e)) throw;
-    throw std::runtime_error("cannot write the outputs into " + into.target().string() + ": " + e.what() + "; " +
-                             into.target().string() + " is as it was");
+    // name the files where they were going, not where they were being written
+    std::string what = e.what();
+    const std::string temporary = into.folder().string(), target = into.target().string();
+    for (std::size_t at = what.find(temporary); at != std::string::npos; at = what.find(temporary, at))
+      what.replace(at, temporary.size(), target);
+    throw std::runtime_error("cannot write the outputs into " + target + ": " + what + "; " + target + " is as it was");
   }
   cancel.check();
   into.commit();

@@ -5,9 +5,11 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <functional>
 
 #include "support.hpp"
+#include "swarmbox/io/output_options.hpp"
 #include "swarmbox/sim/record.hpp"
 
 using namespace swarmbox;
@@ -116,4 +118,39 @@ TEST_CASE("messages say what is wrong and what to change") {
   const Outcome proc = swarmbox_cli({"run", world, "--out", "/proc/swarmbox-out", "-q"});
   CHECK(proc.status == cli::kFailure);
   CHECK(proc.err.find("for the output folder /proc/swarmbox-out") != std::string::npos);
+}
+
+TEST_CASE("a thinned trajectory says so in words") {
+  World world = lab_world("single_integrator_point_obstacle.yaml");
+  world.robots.resize(4000);  // 4000 robots × 3001 states: over the 10 million rows
+  CHECK(csv_stride_note(world, 0) == "trajectory.csv records one step in 2 (4000 robots); --every 1 records them all");
+  CHECK(csv_stride_note(world, 1).empty());
+  world.robots.resize(1);
+  CHECK(csv_stride_note(world, 0).empty());
+}
+
+TEST_CASE("a full disk names the output folder and the reason, and the previous run survives") {
+  ScratchFolder dir("abuse-full");
+  const fs::path tiny = dir.path() / "tiny";
+  fs::create_directories(tiny);
+  // a 400 kB file system of its own (root only; elsewhere the test says so and stops)
+  if (std::system(("mount -t tmpfs -o size=400k tmpfs " + tiny.string() + " 2>/dev/null").c_str()) != 0) {
+    MESSAGE("cannot mount a small tmpfs here: the full-disk case is not exercised");
+    return;
+  }
+  const std::string world = world_path("consensus_graph_path.yaml");
+  const std::string out = (tiny / "out").string();
+  const Outcome first = swarmbox_cli({"run", world, "--out", out, "-q", "--no-plots", "--every", "100"});
+  const auto before = read_text(tiny / "out" / "summary.json");
+  const Outcome full = swarmbox_cli({"run", world, "--out", out, "-q"});  // the figures do not fit
+  const auto after = read_text(tiny / "out" / "summary.json");
+  const std::vector<std::string> files = listing(tiny);
+  CHECK(std::system(("umount " + tiny.string()).c_str()) == 0);
+  CHECK(first.status == cli::kOk);
+  CHECK(full.status == cli::kFailure);
+  CHECK(full.err.find("cannot write the outputs into " + out) != std::string::npos);
+  CHECK(full.err.find("No space left on device") != std::string::npos);
+  CHECK(full.err.find(".tmp-") == std::string::npos);  // files named where they were going
+  CHECK(before == after);
+  CHECK(files == std::vector<std::string>{"out"});
 }

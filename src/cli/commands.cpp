@@ -53,10 +53,8 @@ int simulate_and_write(const World& world, const RunArgs& args) {
   for (const fs::path& stale : folder.stale_removed())
     std::cerr << "note: removed " << stale.string() << ", left by an interrupted run\n";
   Simulation sim(world, outputs);
-  const std::int64_t every = csv_stride(world, outputs.every);
-  if (args.every == 0 && every > 1)
-    std::cerr << "note: trajectory.csv records one step in " << every << " (" << world.robots.size()
-              << " robots); --every 1 records them all\n";
+  if (const std::string note = csv_stride_note(world, outputs.every); !note.empty())
+    std::cerr << "note: " << note << "\n";
   {
     ProgressBar progress(world.time.steps, !args.quiet);
     RunOptions options;

@@ -14,4 +14,11 @@ std::int64_t csv_stride(const World& world, std::int64_t every) {
   return std::max<std::int64_t>(1, (robots * (world.time.steps + 1) + kMaxCsvRows - 1) / kMaxCsvRows);
 }
 
+std::string csv_stride_note(const World& world, std::int64_t every) {
+  const std::int64_t k = csv_stride(world, every);
+  if (every != 0 || k == 1) return "";
+  return "trajectory.csv records one step in " + std::to_string(k) + " (" + std::to_string(world.robots.size()) +
+         " robots); --every 1 records them all";
+}
+
 }  // namespace swarmbox

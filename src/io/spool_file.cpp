@@ -58,7 +58,7 @@ void SpoolFile::copy_to(const fs::path& target, CancelFlag cancel) {
   const fs::path temporary =
       target.parent_path() / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()));
   int out = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (out < 0) fail("cannot write " + temporary.string());
+  if (out < 0) fail("cannot write " + target.string());
   std::vector<char> chunk(1 << 20);
   off_t offset = 0;
   try {
@@ -70,12 +70,12 @@ void SpoolFile::copy_to(const fs::path& target, CancelFlag cancel) {
         fail("cannot read the trajectory spool");
       }
       if (n == 0) break;
-      write_all(out, chunk.data(), static_cast<std::size_t>(n), temporary.string());
+      write_all(out, chunk.data(), static_cast<std::size_t>(n), target.string());
       offset += n;
     }
     const int closed = ::close(out);
     out = -1;
-    if (closed != 0) fail("cannot write " + temporary.string());
+    if (closed != 0) fail("cannot write " + target.string());
   } catch (...) {
     if (out >= 0) ::close(out);
     ::unlink(temporary.c_str());

@@ -27,6 +27,10 @@ struct OutputOptions {
 /// The K trajectory.csv uses for `every` (0 resolves as documented above).
 std::int64_t csv_stride(const World& world, std::int64_t every);
 
+/// A line telling the user that trajectory.csv is thinned, when `every` = 0 resolves to K > 1;
+/// empty otherwise.
+std::string csv_stride_note(const World& world, std::int64_t every);
+
 struct PicturesWritten {
   std::vector<std::filesystem::path> figures;
   std::size_t frames = 0;
