@@ -49,6 +49,7 @@ add_library(swarmbox SHARED
   src/sim/collision.cpp
   src/analysis/navigation_metrics.cpp
   src/sim/network.cpp
+  src/sim/parallel.cpp
   src/analysis/spectral.cpp
   src/analysis/consensus_metrics.cpp
   src/control/consensus.cpp

@@ -1,5 +1,7 @@
 #include "swarmbox/analysis/lattice_metrics.hpp"
 
+#include <algorithm>
+
 namespace swarmbox {
 namespace {
 
@@ -19,7 +21,8 @@ int connected_components(const Neighbors& rows, std::size_t n, std::vector<std::
       const std::uint32_t j = rows.index[e];
       if (j < i) continue;  // each edge once
       const std::uint32_t a = root(parent, i), b = root(parent, j);
-      if (a != b) parent[a] = b, --count;
+      // the larger root under the smaller: with path halving, the trees stay a hop or two deep
+      if (a != b) parent[std::max(a, b)] = std::min(a, b), --count;
     }
   return count;
 }

@@ -3,18 +3,6 @@
 #include <cmath>
 
 namespace swarmbox {
-namespace {
-
-// rᵉ, multiplied out for the small whole exponents of the lab's potentials (std::pow is slow)
-double power_of(double r, double e) {
-  if (e == 1.0) return r;
-  if (e == 2.0) return r * r;
-  if (e == 3.0) return r * r * r;
-  if (e == 4.0) return (r * r) * (r * r);
-  return std::pow(r, e);
-}
-
-}  // namespace
 
 Vec2 obstacle_offset(Vec2 p, const Obstacle& obstacle) {
   const Vec2 r = p - obstacle.center;
@@ -65,22 +53,6 @@ double repulsive_potential(const RepulsiveSpec& spec, double beta, Vec2 d) {
     }
   }
   return 0.0;
-}
-
-Vec2 repulsive_gradient(const RepulsiveSpec& spec, double beta, Vec2 d) {
-  const double r = norm(d);
-  switch (spec.kind) {
-    case RepulsiveKind::power:
-      // ∇U = −β d / ‖d‖ⁿ⁺²
-      return (-beta / power_of(r, spec.n + 2.0)) * d;
-    case RepulsiveKind::khatib: {
-      // ∇U = −β (1/‖d‖ − 1/ρ₀) d / ‖d‖³
-      if (r >= spec.influence) return {};
-      const double w = 1.0 / r - 1.0 / spec.influence;
-      return (-beta * w / (r * r * r)) * d;
-    }
-  }
-  return {};
 }
 
 double potential(const PotentialFieldSpec& spec, const std::vector<Obstacle>& obstacles, Vec2 p) {

@@ -21,8 +21,9 @@ void check_size(const OutputOptions& o) {
 }  // namespace
 
 OutputRecorder::OutputRecorder(const World& world, const OutputOptions& options)
-    : options_(options), every_(csv_stride(world, options.every)), record_(world) {
+    : options_(options), every_(csv_stride(world, options.every)) {
   check_size(options);
+  if (options.plots || options.frames || options.video) record_.emplace(world);
   if (options.frames || options.video) {
     if (!(options.fps > 0.0) || !(options.speed > 0.0)) throw std::invalid_argument("fps and speed must be > 0");
     frames_.emplace(world, options.fps, options.speed);
@@ -35,7 +36,7 @@ OutputRecorder::~OutputRecorder() = default;
 
 void OutputRecorder::observe(const State& state, const Controls& u) {
   csv_->observe(state, u);
-  record_.observe(state, u);
+  if (record_) record_->observe(state, u);
   if (frames_) frames_->observe(state, u);
 }
 
@@ -53,10 +54,14 @@ OutputsWritten OutputRecorder::write(const fs::path& folder, const OutputOptions
     if (o.fps != options_.fps || o.speed != options_.speed)
       throw std::invalid_argument("frames were recorded at another fps or speed than asked for now");
   }
+  if ((o.plots || o.frames || o.video) && !record_)
+    throw std::invalid_argument(
+        "figures need the series recorded during the run: ask for plots, frames or video when recording");
   fs::create_directories(folder);
   OutputsWritten written;
   written.every = every;
-  written.pictures = write_pictures(world, record_, frames_ ? &*frames_ : nullptr, result, o, folder, cancel);
+  if (record_)
+    written.pictures = write_pictures(world, *record_, frames_ ? &*frames_ : nullptr, result, o, folder, cancel);
   written.trajectory = folder / "trajectory.csv";
   csv_->flush();
   spool_->copy_to(written.trajectory, cancel);

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "swarmbox/sim/parallel.hpp"
+
 namespace swarmbox {
 
 std::uint64_t BodyPair::key() const {
@@ -20,7 +22,10 @@ std::optional<double> CollisionReport::min_clearance() const {
 }
 
 CollisionMonitor::CollisionMonitor(const World& world) : world_(world) {
-  for (const Robot& r : world.robots) max_radius_ = std::max(max_radius_, r.radius);
+  for (const Robot& r : world.robots) {
+    radius_.push_back(r.radius);
+    max_radius_ = std::max(max_radius_, r.radius);
+  }
   obstacle_reach_ = std::max(5.0, 10.0 * max_radius_);
   if (!world.obstacles.empty()) near_obstacles_ = ObstacleGrid(world.obstacles, obstacle_reach_);
 }
@@ -65,7 +70,7 @@ void CollisionMonitor::check_robot_obstacle(const State& s) {
   double step_closest = INFINITY;
   auto check = [&](std::size_t i, std::uint32_t j) {
     const Obstacle& o = world_.obstacles[j];
-    const double clearance = norm(s.position(i) - o.center) - o.radius - world_.robots[i].radius;
+    const double clearance = norm(s.position(i) - o.center) - o.radius - radius_[i];
     const BodyPair pair{PairKind::robot_obstacle, static_cast<std::uint32_t>(i), j};
     approach(report_.closest_robot_obstacle, pair, clearance, s.step);
     step_closest = std::min(step_closest, clearance);
@@ -80,7 +85,7 @@ void CollisionMonitor::check_robot_obstacle(const State& s) {
   for (std::size_t i = 0; i < s.size(); ++i)
     for (std::uint32_t j = 0; j < world_.obstacles.size(); ++j) {
       const Obstacle& o = world_.obstacles[j];
-      const double clearance = norm(s.position(i) - o.center) - o.radius - world_.robots[i].radius;
+      const double clearance = norm(s.position(i) - o.center) - o.radius - radius_[i];
       approach(report_.closest_robot_obstacle, {PairKind::robot_obstacle, static_cast<std::uint32_t>(i), j}, clearance,
                s.step);
     }
@@ -93,24 +98,32 @@ void CollisionMonitor::check_robot_robot(const State& s) {
   // otherwise h doubles. Starting from last step's closest approach, one pass is the rule.
   const double last = std::isfinite(step_closest_) ? std::max(0.0, step_closest_) : 0.0;
   double h = std::max({2.5 * max_radius_, 1.25 * (last + 2.0 * max_radius_), 1e-3});
+  parts_.resize(s.size() >= kParallelFrom ? worker_threads() : 1);
   while (true) {
     grid_.build(s.x, s.y, h);
+    for (PartResult& p : parts_) p.contacts.clear(), p.best = std::numeric_limits<double>::infinity();
+    // only pairs closer than h: any other is at least h − 2·r_max apart surface to surface
+    grid_.for_each_close_pair(h, parts_.size(),
+                              [&](std::size_t part, std::uint32_t i, std::uint32_t j, double, double, double d2) {
+                                PartResult& p = parts_[part];
+                                const double clearance = std::sqrt(d2) - radius_[i] - radius_[j];
+                                if (clearance >= p.best && clearance >= 0.0) return;
+                                const BodyPair pair{PairKind::robot_robot, std::min(i, j), std::max(i, j)};
+                                if (clearance < p.best) p.best = clearance, p.best_pair = pair;
+                                if (clearance < 0.0) p.contacts.push_back({pair.key(), clearance});
+                              });
+    // parts joined in order: the first closest pair of a serial pass
     double best = std::numeric_limits<double>::infinity();
     BodyPair best_pair;
-    const std::size_t first_contact = step_contacts_.size();
-    grid_.for_each_candidate_pair([&](std::uint32_t i, std::uint32_t j) {
-      const double clearance = norm(s.position(i) - s.position(j)) - world_.robots[i].radius - world_.robots[j].radius;
-      const BodyPair pair{PairKind::robot_robot, std::min(i, j), std::max(i, j)};
-      if (clearance < best) best = clearance, best_pair = pair;
-      if (clearance < 0.0) step_contacts_.push_back({pair.key(), clearance});
-    });
+    for (const PartResult& p : parts_)
+      if (p.best < best) best = p.best, best_pair = p.best_pair;
     if (best <= h - 2.0 * max_radius_) {
+      for (const PartResult& p : parts_)
+        step_contacts_.insert(step_contacts_.end(), p.contacts.begin(), p.contacts.end());
       step_closest_ = best;
       approach(report_.closest_robot_robot, best_pair, best, s.step);
       return;
     }
-    // contacts cannot have been missed (h ≥ 2·r_max), but they must not be counted twice
-    step_contacts_.resize(first_contact);
     h *= 2.0;
   }
 }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "swarmbox/sim/parallel.hpp"
+
 namespace swarmbox {
 
 std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs_within(std::span<const double> x, std::span<const double> y,
@@ -10,10 +12,8 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs_within(std::span<cons
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
   SpatialGrid grid;
   grid.build(x, y, rho);
-  const double rho2 = rho * rho;
-  grid.for_each_candidate_pair([&](std::uint32_t i, std::uint32_t j) {
-    const double dx = x[i] - x[j], dy = y[i] - y[j];
-    if (dx * dx + dy * dy < rho2) pairs.emplace_back(std::min(i, j), std::max(i, j));
+  grid.for_each_close_pair(rho, 1, [&](std::size_t, std::uint32_t i, std::uint32_t j, double, double, double) {
+    pairs.emplace_back(std::min(i, j), std::max(i, j));
   });
   std::sort(pairs.begin(), pairs.end());
   return pairs;
@@ -70,23 +70,44 @@ void NeighborSearch::find(std::span<const double> x, std::span<const double> y, 
   // counting), then each robot's row filled from the pairs
   const std::size_t n = x.size();
   grid_.build(x, y, rho);
+  // the pairs found on parallel workers, one list per part of the grid, joined in part order
+  pairs_.resize(n >= kParallelFrom ? worker_threads() : 1);
+  for (auto& part : pairs_) part.clear();
+  const auto px = grid_.sorted_x(), py = grid_.sorted_y();
+  const auto id = grid_.order();
   const double rho2 = rho * rho;
-  pairs_.clear();
-  grid_.for_each_candidate_pair([&](std::uint32_t i, std::uint32_t j) {
-    const double dx = x[i] - x[j], dy = y[i] - y[j];
-    if (dx * dx + dy * dy < rho2) pairs_.emplace_back(i, j);
-  });
+  grid_.for_each_candidate_range(pairs_.size(),
+                                 [&](std::size_t part, std::uint32_t a, std::uint32_t first, std::uint32_t last) {
+                                   // without a branch per pair (about a third are neighbours: a branch would mispredict
+                                   // often): every candidate is written, and the end moves past the close ones
+                                   auto& found = pairs_[part];
+                                   std::size_t size = found.size();
+                                   found.resize(size + (last - first));
+                                   const double xa = px[a], ya = py[a];
+                                   const std::uint32_t i = id[a];
+                                   for (std::uint32_t b = first; b < last; ++b) {
+                                     const double dx = px[b] - xa, dy = py[b] - ya;
+                                     found[size] = {i, id[b]};
+                                     size += dx * dx + dy * dy < rho2;
+                                   }
+                                   found.resize(size);
+                                 });
   std::vector<std::uint32_t>& begin = out.begin;
   begin.assign(n + 1, 0);
-  for (auto [i, j] : pairs_) ++begin[i + 1], ++begin[j + 1];
-  for (std::size_t i = 0; i < n; ++i) begin[i + 1] += begin[i];
-  out.index.resize(2 * pairs_.size());
-  out.weight.resize(2 * pairs_.size(), 1.0);  // every weight is 1: only new slots need writing
-  fill_.assign(begin.begin(), begin.end() - 1);
-  for (auto [i, j] : pairs_) {
-    out.index[fill_[i]++] = j;
-    out.index[fill_[j]++] = i;
+  std::size_t count = 0;
+  for (const auto& part : pairs_) {
+    count += part.size();
+    for (auto [i, j] : part) ++begin[i + 1], ++begin[j + 1];
   }
+  for (std::size_t i = 0; i < n; ++i) begin[i + 1] += begin[i];
+  out.index.resize(2 * count);
+  out.weight.resize(2 * count, 1.0);  // every weight is 1: only new slots need writing
+  fill_.assign(begin.begin(), begin.end() - 1);
+  for (const auto& part : pairs_)
+    for (auto [i, j] : part) {
+      out.index[fill_[i]++] = j;
+      out.index[fill_[j]++] = i;
+    }
   if (sorted) sort_rows(out);
 }
 

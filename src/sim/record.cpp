@@ -14,6 +14,10 @@ Record::Record(const World& world, std::size_t max_samples, std::size_t budget)
   const std::size_t samples = std::clamp<std::size_t>(budget / std::max<std::size_t>(1, robots_), 2, max_samples);
   stride_ = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(static_cast<double>(world.time.steps) /
                                                                           static_cast<double>(samples - 1))));
+  // the whole series up front: growing it step by step copied it over and over
+  const auto recorded = static_cast<std::size_t>(world.time.steps / stride_) + 2;
+  time.reserve(recorded);
+  for (std::vector<float>* series : {&x, &y, &heading, &speed, &vx, &vy, &ux, &uy}) series->reserve(recorded * robots_);
 }
 
 void Record::observe(const State& s, const Controls& u) {

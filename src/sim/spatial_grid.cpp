@@ -16,7 +16,7 @@ std::int64_t cell_coordinate(double v, double cell) {
 }
 
 // A dense array is used while it has at most this many cells per point.
-constexpr std::int64_t kDenseCellsPerPoint = 4;
+constexpr std::int64_t kDenseCellsPerPoint = 16;
 
 }  // namespace
 
@@ -40,6 +40,8 @@ void SpatialGrid::build(std::span<const double> x, std::span<const double> y, do
     dense_ = true;
     nx_ = ny_ = 0;
     start_.assign(1, 0);
+    px_.clear();
+    py_.clear();
     return;
   }
   const auto [xmin, xmax] = std::minmax_element(x.begin(), x.end());
@@ -55,6 +57,12 @@ void SpatialGrid::build(std::span<const double> x, std::span<const double> y, do
   } else {
     build_hashed(x, y);
   }
+}
+
+void SpatialGrid::copy_coordinates(std::span<const double> x, std::span<const double> y) {
+  px_.resize(order_.size());
+  py_.resize(order_.size());
+  for (std::size_t k = 0; k < order_.size(); ++k) px_[k] = x[order_[k]], py_[k] = y[order_[k]];
 }
 
 void SpatialGrid::build_dense(std::span<const double> x, std::span<const double> y) {
@@ -74,6 +82,7 @@ void SpatialGrid::build_dense(std::span<const double> x, std::span<const double>
   fill_.assign(start_.begin(), start_.end() - 1);
   for (std::size_t i = 0; i < n; ++i)
     order_[fill_[static_cast<std::size_t>(cell_of_[i])]++] = static_cast<std::uint32_t>(i);
+  copy_coordinates(x, y);
 }
 
 void SpatialGrid::build_hashed(std::span<const double> x, std::span<const double> y) {
@@ -116,6 +125,7 @@ void SpatialGrid::build_hashed(std::span<const double> x, std::span<const double
   }
   for (std::size_t i = 0; i < n; ++i)
     order_[cells_[static_cast<std::size_t>(cell_of_[i])].end++] = static_cast<std::uint32_t>(i);
+  copy_coordinates(x, y);
 }
 
 }  // namespace swarmbox

@@ -39,7 +39,8 @@ class OutputRecorder final : public StepObserver {
 
   /// Writes every output into `folder` (an OutputTransaction's, normally). `options` must ask
   /// for no more than was recorded: the same CSV stride, and frames or video only when they were
-  /// recorded at the same fps and speed (std::invalid_argument says what differs).
+  /// recorded at the same fps and speed, and figures only when plots, frames or video were asked
+  /// for when recording (std::invalid_argument says what differs).
   OutputsWritten write(const std::filesystem::path& folder, const OutputOptions& options, const World& world,
                        const RunResult& result, CancelFlag cancel = {});
 
@@ -48,7 +49,7 @@ class OutputRecorder final : public StepObserver {
   std::int64_t every_;
   std::unique_ptr<SpoolFile> spool_;
   std::unique_ptr<TrajectoryCsvWriter> csv_;
-  Record record_;
+  std::optional<Record> record_;  // the figures' series: only when pictures were asked for
   std::optional<FrameRecord> frames_;
 };
 

@@ -71,6 +71,7 @@ class CollisionMonitor {
   void check_robot_robot(const State& s);
 
   const World& world_;
+  std::vector<double> radius_;  // each robot's, read in the innermost loop
   double max_radius_ = 0.0;
   CollisionReport report_;
   std::unordered_map<std::uint64_t, std::size_t> pair_index_;      // key → report_.pairs
@@ -78,6 +79,12 @@ class CollisionMonitor {
   std::vector<std::uint64_t> touching_, touching_before_;          // sorted keys at this / last step
   double step_closest_ = std::numeric_limits<double>::infinity();  // robot–robot, last step: the next guess
   SpatialGrid grid_;
+  struct PartResult {  // what one part of the grid found, on its own worker
+    std::vector<StepContact> contacts;
+    double best;
+    BodyPair best_pair;
+  };
+  std::vector<PartResult> parts_;
   ObstacleGrid near_obstacles_;  // the obstacles within obstacle_reach_ of a point
   double obstacle_reach_ = 0.0;
 };

@@ -30,7 +30,7 @@ class NeighborSearch {
 
  private:
   SpatialGrid grid_;
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs_;
+  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> pairs_;  // per part of the grid
   std::vector<std::uint32_t> fill_;
 };
 

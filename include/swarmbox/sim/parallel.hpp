@@ -1,32 +1,36 @@
 #pragma once
 // Splitting per-robot work over the machine's cores. Each robot's result depends only on the
-// state, so the split changes nothing in the output: runs stay byte-identical.
-#include <algorithm>
+// state, so the split changes nothing in the output: runs stay byte-identical whatever the number
+// of threads (SWARMBOX_THREADS=K sets it; default: one per core).
 #include <cstddef>
-#include <thread>
-#include <vector>
+#include <functional>
 
 namespace swarmbox {
 
-/// Below this many robots a thread costs more than it saves.
-inline constexpr std::size_t kParallelFrom = 8192;
+/// Below this many robots a split costs more than it saves.
+inline constexpr std::size_t kParallelFrom = 4096;
 
-/// Calls f(begin, end) over [0, n) in contiguous chunks, one per core when n is large.
+/// Threads parallel_for uses: SWARMBOX_THREADS if set (≥ 1), else the number of cores.
+std::size_t worker_threads();
+
+/// Runs task(c) for c in [0, chunks) on the process's persistent workers (the caller takes chunk
+/// 0) and returns when all are done. Called from inside a task, or while another caller holds the
+/// workers, it runs the chunks on the calling thread: never a deadlock, the same result.
+void run_chunks(std::size_t chunks, const std::function<void(std::size_t)>& task);
+
+/// Calls f(begin, end) over [0, n) in contiguous chunks, one per worker when n is large.
 template <class F>
 void parallel_for(std::size_t n, F&& f) {
-  const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
-  if (n < kParallelFrom || cores == 1) {
+  const std::size_t threads = worker_threads();
+  if (n < kParallelFrom || threads == 1) {
     f(std::size_t{0}, n);
     return;
   }
-  std::vector<std::thread> workers;
-  const std::size_t chunk = (n + cores - 1) / cores;
-  for (std::size_t c = 1; c < cores; ++c) {
+  const std::size_t chunk = (n + threads - 1) / threads;
+  run_chunks(threads, [&](std::size_t c) {
     const std::size_t begin = std::min(n, c * chunk), end = std::min(n, begin + chunk);
-    workers.emplace_back([&f, begin, end] { f(begin, end); });
-  }
-  f(std::size_t{0}, std::min(n, chunk));
-  for (std::thread& w : workers) w.join();
+    if (begin < end) f(begin, end);
+  });
 }
 
 }  // namespace swarmbox

@@ -4,9 +4,13 @@
 // robots. Cells are a dense array when the points' bounding box is compact (the common case: fast,
 // no hashing), and a hash table otherwise, so memory follows the number of points and never the
 // extent of the world.
+#include <algorithm>
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
+
+#include "swarmbox/sim/parallel.hpp"
 
 namespace swarmbox {
 
@@ -20,14 +24,41 @@ class SpatialGrid {
   template <class F>
   void for_each_candidate_pair(F&& f) const;
 
+  /// Calls f(part, i, j, dx, dy, d²) once for every unordered pair closer than `within` (≤ the
+  /// cell size), with (dx, dy) = p_j − p_i, reading the grid's own cell-ordered copy of the
+  /// coordinates (the points' own order may be random in space). The cells are cut into `parts`
+  /// consecutive ranges visited on parallel workers: f must only touch what belongs to its part.
+  /// Concatenating per-part results in part order gives the order of a serial pass, whatever the
+  /// number of parts.
+  template <class F>
+  void for_each_close_pair(double within, std::size_t parts, F&& f) const;
+
+  /// The lower level under for_each_close_pair, for loops that want no branch per pair: calls
+  /// g(part, a, first, last) so that the candidate pairs are (a, b) for b in [first, last), each
+  /// unordered pair once, where a and b are slots of the cell order: point order()[a] at
+  /// (sorted_x()[a], sorted_y()[a]). In a dense grid a cell row's cells are consecutive slots, so
+  /// a point's candidates are two ranges (the rest of its row, the row above).
+  template <class G>
+  void for_each_candidate_range(std::size_t parts, G&& g) const;
+  std::span<const std::uint32_t> order() const { return order_; }
+  std::span<const double> sorted_x() const { return px_; }
+  std::span<const double> sorted_y() const { return py_; }
+
  private:
   struct Cell {
     std::int64_t cx, cy;
     std::uint32_t begin, end;  // range in order_
   };
   std::int64_t find(std::int64_t cx, std::int64_t cy) const;  // hashed mode: cell index or −1
+  std::size_t cell_count() const { return dense_ ? static_cast<std::size_t>(nx_ * ny_) : cells_.size(); }
+  // the points of cell k (dense: k in row order; hashed: cells_[k]) as a range of order_
+  std::pair<std::uint32_t, std::uint32_t> points_of(std::size_t k) const;
+  // calls g(m) for every cell m after cell k in the half stencil that holds points
+  template <class G>
+  void for_each_forward_cell(std::size_t k, G&& g) const;
   void build_dense(std::span<const double> x, std::span<const double> y);
   void build_hashed(std::span<const double> x, std::span<const double> y);
+  void copy_coordinates(std::span<const double> x, std::span<const double> y);
 
   double cell_ = 1.0;
   bool dense_ = false;
@@ -38,6 +69,7 @@ class SpatialGrid {
   std::vector<std::uint32_t> start_;
   std::vector<Cell> cells_;           // hashed mode: in order of first appearance (deterministic)
   std::vector<std::uint32_t> order_;  // point indices grouped by cell
+  std::vector<double> px_, py_;       // the points' coordinates in the order of order_
   std::vector<std::int32_t> table_;   // hashed mode: open-addressing hash, cell index or −1
   std::uint64_t mask_ = 0;
   std::vector<std::int32_t> cell_of_;  // scratch: cell index of each point
@@ -46,39 +78,91 @@ class SpatialGrid {
 
 template <class F>
 void SpatialGrid::for_each_candidate_pair(F&& f) const {
-  // half of the 3×3 stencil, so that each pair of cells is visited once
+  for (std::size_t k = 0; k < cell_count(); ++k) {
+    const auto [begin, end] = points_of(k);
+    if (begin == end) continue;
+    for (std::uint32_t a = begin; a < end; ++a)
+      for (std::uint32_t b = a + 1; b < end; ++b) f(order_[a], order_[b]);
+    for_each_forward_cell(k, [&](std::size_t m) {
+      const auto [mb, me] = points_of(m);
+      for (std::uint32_t a = begin; a < end; ++a)
+        for (std::uint32_t b = mb; b < me; ++b) f(order_[a], order_[b]);
+    });
+  }
+}
+
+inline std::pair<std::uint32_t, std::uint32_t> SpatialGrid::points_of(std::size_t k) const {
+  if (dense_) return {start_[k], start_[k + 1]};
+  return {cells_[k].begin, cells_[k].end};
+}
+
+template <class G>
+void SpatialGrid::for_each_forward_cell(std::size_t k, G&& g) const {
   static constexpr int kForward[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
   if (dense_) {
-    // cells in row order; a cell's points are order_[start_[k] .. start_[k + 1])
-    for (std::int64_t cy = 0; cy < ny_; ++cy)
-      for (std::int64_t cx = 0; cx < nx_; ++cx) {
-        const std::int64_t k = cy * nx_ + cx;
-        const std::uint32_t begin = start_[static_cast<std::size_t>(k)], end = start_[static_cast<std::size_t>(k) + 1];
-        if (begin == end) continue;
-        for (std::uint32_t a = begin; a < end; ++a)
-          for (std::uint32_t b = a + 1; b < end; ++b) f(order_[a], order_[b]);
-        for (const auto& d : kForward) {
-          const std::int64_t nx = cx + d[0], ny = cy + d[1];
-          if (nx < 0 || nx >= nx_ || ny >= ny_) continue;
-          const auto m = static_cast<std::size_t>(ny * nx_ + nx);
-          for (std::uint32_t a = begin; a < end; ++a)
-            for (std::uint32_t b = start_[m]; b < start_[m + 1]; ++b) f(order_[a], order_[b]);
-        }
-      }
+    const std::int64_t cx = static_cast<std::int64_t>(k) % nx_, cy = static_cast<std::int64_t>(k) / nx_;
+    for (const auto& d : kForward) {
+      const std::int64_t nx = cx + d[0], ny = cy + d[1];
+      if (nx < 0 || nx >= nx_ || ny >= ny_) continue;
+      g(static_cast<std::size_t>(ny * nx_ + nx));
+    }
     return;
   }
-  for (const Cell& c : cells_) {
-    if (c.begin == c.end) continue;
-    for (std::uint32_t a = c.begin; a < c.end; ++a)
-      for (std::uint32_t b = a + 1; b < c.end; ++b) f(order_[a], order_[b]);
-    for (const auto& d : kForward) {
-      const std::int64_t k = find(c.cx + d[0], c.cy + d[1]);
-      if (k < 0) continue;
-      const Cell& n = cells_[static_cast<std::size_t>(k)];
-      for (std::uint32_t a = c.begin; a < c.end; ++a)
-        for (std::uint32_t b = n.begin; b < n.end; ++b) f(order_[a], order_[b]);
-    }
+  const Cell& c = cells_[k];
+  for (const auto& d : kForward) {
+    const std::int64_t m = find(c.cx + d[0], c.cy + d[1]);
+    if (m >= 0) g(static_cast<std::size_t>(m));
   }
+}
+
+template <class G>
+void SpatialGrid::for_each_candidate_range(std::size_t parts, G&& g) const {
+  const std::size_t cells = cell_count();
+  parts = std::max<std::size_t>(1, std::min(parts, cells));
+  auto visit = [&](std::size_t part) {
+    const std::size_t first = cells * part / parts, last = cells * (part + 1) / parts;
+    for (std::size_t k = first; k < last; ++k) {
+      const auto [begin, end] = points_of(k);
+      if (begin == end) continue;
+      if (dense_) {
+        // this row: the rest of this cell and the next one; the row above: three cells
+        const std::int64_t cx = static_cast<std::int64_t>(k) % nx_, cy = static_cast<std::int64_t>(k) / nx_;
+        const std::uint32_t row_end = start_[k + (cx + 1 < nx_ ? 2 : 1)];
+        std::uint32_t above_begin = 0, above_end = 0;
+        if (cy + 1 < ny_) {
+          const std::size_t up = k + static_cast<std::size_t>(nx_);
+          above_begin = start_[up - (cx > 0 ? 1 : 0)];
+          above_end = start_[up + (cx + 1 < nx_ ? 2 : 1)];
+        }
+        for (std::uint32_t a = begin; a < end; ++a) {
+          g(part, a, a + 1, row_end);
+          if (above_begin < above_end) g(part, a, above_begin, above_end);
+        }
+        continue;
+      }
+      for (std::uint32_t a = begin; a < end; ++a) g(part, a, a + 1, end);
+      for_each_forward_cell(k, [&](std::size_t m) {
+        const auto [mb, me] = points_of(m);
+        for (std::uint32_t a = begin; a < end; ++a) g(part, a, mb, me);
+      });
+    }
+  };
+  if (parts == 1)
+    visit(0);
+  else
+    run_chunks(parts, visit);
+}
+
+template <class F>
+void SpatialGrid::for_each_close_pair(double within, std::size_t parts, F&& f) const {
+  const double within2 = within * within;
+  for_each_candidate_range(parts, [&](std::size_t part, std::uint32_t a, std::uint32_t first, std::uint32_t last) {
+    const double xa = px_[a], ya = py_[a];
+    for (std::uint32_t b = first; b < last; ++b) {
+      const double dx = px_[b] - xa, dy = py_[b] - ya, d2 = dx * dx + dy * dy;
+      if (d2 < within2) f(part, order_[a], order_[b], dx, dy, d2);
+    }
+  });
 }
 
 inline std::int64_t SpatialGrid::find(std::int64_t cx, std::int64_t cy) const {

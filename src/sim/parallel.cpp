@@ -1,0 +1,140 @@
+#include "swarmbox/sim/parallel.hpp"
+
+#include <pthread.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdlib>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <utility>
+#include <vector>
+
+namespace swarmbox {
+namespace {
+
+thread_local bool inside_task = false;
+
+// Spins this long for the next task or the last chunk before sleeping: the steps of a run call
+// several times per step, and waking a sleeping thread costs more than a short wait.
+constexpr auto kSpin = std::chrono::microseconds(200);
+
+template <class Ready>
+bool spin_until(Ready ready) {
+  const auto until = std::chrono::steady_clock::now() + kSpin;
+  do {
+    for (int k = 0; k < 64; ++k)
+      if (ready()) return true;
+  } while (std::chrono::steady_clock::now() < until);
+  return ready();
+}
+
+// Workers that live as long as the process: starting threads for every step cost more than the
+// work they shared at 10,000 robots.
+class WorkerPool {
+ public:
+  explicit WorkerPool(std::size_t threads) {
+    for (std::size_t w = 1; w < threads; ++w) workers_.emplace_back([this, w] { serve(w); });
+  }
+
+  // false when another caller has the workers
+  bool try_run(std::size_t chunks, const std::function<void(std::size_t)>& task) {
+    std::unique_lock busy(busy_, std::try_to_lock);
+    if (!busy.owns_lock()) return false;
+    {
+      std::lock_guard lock(mutex_);
+      task_ = &task;
+      chunks_ = chunks;
+      pending_.store(workers_.size());
+      generation_.fetch_add(1);
+    }
+    wake_.notify_all();
+    run_own(0, task);
+    if (!spin_until([&] { return pending_.load() == 0; })) {
+      std::unique_lock lock(mutex_);
+      done_.wait(lock, [&] { return pending_.load() == 0; });
+    }
+    std::lock_guard lock(mutex_);
+    task_ = nullptr;
+    if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
+    return true;
+  }
+
+ private:
+  void run_own(std::size_t chunk, const std::function<void(std::size_t)>& task) {
+    inside_task = true;
+    try {
+      // a worker takes every chunk congruent to its number (chunks ≤ threads: exactly one)
+      for (std::size_t c = chunk; c < chunks_; c += workers_.size() + 1) task(c);
+    } catch (...) {
+      std::lock_guard lock(mutex_);
+      if (!error_) error_ = std::current_exception();
+    }
+    inside_task = false;
+  }
+
+  void serve(std::size_t number) {
+    std::uint64_t seen = 0;
+    for (;;) {
+      if (!spin_until([&] { return generation_.load() != seen; })) {
+        std::unique_lock lock(mutex_);
+        wake_.wait(lock, [&] { return generation_.load() != seen; });
+      }
+      const std::function<void(std::size_t)>* task;
+      {
+        std::lock_guard lock(mutex_);
+        seen = generation_.load();
+        task = task_;
+      }
+      run_own(number, *task);
+      std::lock_guard lock(mutex_);
+      if (pending_.fetch_sub(1) == 1) done_.notify_one();
+    }
+  }
+
+  std::vector<std::thread> workers_;  // never joined: the pool lives until the process ends
+  std::mutex busy_, mutex_;
+  std::condition_variable wake_, done_;
+  const std::function<void(std::size_t)>* task_ = nullptr;
+  std::size_t chunks_ = 0;
+  std::atomic<std::size_t> pending_{0};
+  std::atomic<std::uint64_t> generation_{0};
+  std::exception_ptr error_;
+};
+
+// A forked child has none of its parent's threads: it abandons the parent's pool (whose locks may
+// be held) and starts its own on first use (Python's multiprocessing forks after a run).
+WorkerPool* current = nullptr;
+std::mutex creating;
+
+WorkerPool& pool() {
+  static const bool hooked = [] { return ::pthread_atfork(nullptr, nullptr, [] { current = nullptr; }) == 0; }();
+  (void)hooked;
+  std::lock_guard lock(creating);
+  if (!current) current = new WorkerPool(worker_threads());  // lives until the process ends
+  return *current;
+}
+
+}  // namespace
+
+std::size_t worker_threads() {
+  static const std::size_t threads = [] {
+    if (const char* set = std::getenv("SWARMBOX_THREADS")) {
+      char* end = nullptr;
+      const long k = std::strtol(set, &end, 10);
+      if (end != set && *end == '\0' && k >= 1) return static_cast<std::size_t>(std::min(k, 1024L));
+    }
+    return static_cast<std::size_t>(std::max(1u, std::thread::hardware_concurrency()));
+  }();
+  return threads;
+}
+
+void run_chunks(std::size_t chunks, const std::function<void(std::size_t)>& task) {
+  if (inside_task || chunks <= 1 || !pool().try_run(chunks, task))
+    for (std::size_t c = 0; c < chunks; ++c) task(c);
+}
+
+}  // namespace swarmbox
