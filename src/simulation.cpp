@@ -291,6 +291,7 @@ OutputsWritten Simulation::write_outputs(OutputTransaction& into, const OutputOp
   };
   written.trajectory = moved(written.trajectory);
   written.summary = moved(written.summary);
+  for (auto& f : written.details) f = moved(f);
   for (auto& f : written.pictures.figures) f = moved(f);
   written.pictures.video = moved(written.pictures.video);
   return written;

@@ -19,6 +19,8 @@ add_executable(swarmbox_tests
   test_flocking_obstacles.cpp
   test_olfati_saber.cpp
   test_abuse.cpp
+  test_threads.cpp
+  test_summary_detail.cpp
   test_simulation.cpp
   test_controllers.cpp
 )

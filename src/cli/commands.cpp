@@ -68,6 +68,7 @@ int simulate_and_write(const World& world, const RunArgs& args) {
   const PicturesWritten& drawn = written.pictures;
   std::cout << "wrote " << written.trajectory.string() << "\n"
             << "wrote " << written.summary.string() << "\n";
+  for (const fs::path& f : written.details) std::cout << "wrote " << f.string() << "\n";
   for (const fs::path& f : drawn.figures) std::cout << "wrote " << f.string() << "\n";
   if (drawn.frames)
     std::cout << "wrote " << drawn.frames << " frames in " << (folder.target() / "frames").string() << "\n";

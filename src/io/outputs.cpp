@@ -4,6 +4,7 @@
 
 #include "spool_file.hpp"
 #include "swarmbox/io/atomic_file.hpp"
+#include "swarmbox/io/summary_detail.hpp"
 #include "swarmbox/io/summary_json.hpp"
 #include "swarmbox/io/trajectory_csv.hpp"
 #include "swarmbox/render/pictures.hpp"
@@ -66,6 +67,11 @@ OutputsWritten OutputRecorder::write(const fs::path& folder, const OutputOptions
   csv_->flush();
   spool_->copy_to(written.trajectory, cancel);
   written.summary = folder / "summary.json";
+  for (const auto& [name, content] : summary_detail_files(world, result)) {
+    cancel.check();
+    write_file_atomically(folder / name, content);
+    written.details.push_back(folder / name);
+  }
   write_file_atomically(written.summary, summary_json(world, result).dump(2) + "\n");
   return written;
 }

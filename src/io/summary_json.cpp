@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "swarmbox/io/summary_detail.hpp"
 #include "swarmbox/io/world_json.hpp"
 
 namespace swarmbox {
@@ -58,7 +59,8 @@ Json collisions_json(const World& world, const RunResult& r) {
   const CollisionReport& c = r.collisions;
   const double dt = world.time.dt;
   Json pairs = Json::array();
-  for (const PairContacts& p : c.pairs) {
+  for (std::size_t k : listed_pairs(c)) {
+    const PairContacts& p = c.pairs[k];
     Json j = pair_json(p.pair);
     j["episodes"] = p.episodes;
     j["first_time"] = static_cast<double>(p.first_step) * dt;
@@ -66,11 +68,12 @@ Json collisions_json(const World& world, const RunResult& r) {
     j["min_clearance"] = p.min_clearance;
     pairs.push_back(j);
   }
-  Json j{{"count", c.episodes},
-         {"robot_obstacle", c.robot_obstacle},
-         {"robot_robot", c.robot_robot},
-         {"first_time", optional_time(c.first_step, dt)},
-         {"pairs", pairs}};
+  Json j{{"count", c.episodes},          {"robot_obstacle", c.robot_obstacle},
+         {"robot_robot", c.robot_robot}, {"first_time", optional_time(c.first_step, dt)},
+         {"pair_count", c.pairs.size()}, {"pairs", pairs}};
+  if (pairs_in_own_file(c))
+    j["pairs_listed"] = "the " + std::to_string(kSummaryWorstPairs) + " closest of " + std::to_string(c.pairs.size()) +
+                        " pairs; every pair in " + kContactsFile;
   if (r.box2d) {
     Json only_box2d = Json::array(), only_geometry = Json::array();
     for (const BodyPair& p : r.box2d->only_box2d) only_box2d.push_back(pair_json(p));
@@ -84,8 +87,9 @@ Json collisions_json(const World& world, const RunResult& r) {
 }
 
 Json goal_json(const World& world, const PotentialFieldSpec& spec, const NavigationOutcome& nav) {
-  Json robots = Json::array();
-  for (std::size_t i = 0; i < nav.robots.size(); ++i) {
+  const bool own_file = robots_in_own_file(world);
+  Json robots = own_file ? Json{{"count", nav.robots.size()}, {"file", kRobotsFile}} : Json::array();
+  for (std::size_t i = 0; i < nav.robots.size() && !own_file; ++i) {
     const RobotNavigation& r = nav.robots[i];
     Json j{{"robot", i},
            {"final_distance", r.final_distance},
@@ -108,9 +112,11 @@ Json goal_json(const World& world, const PotentialFieldSpec& spec, const Navigat
   }
   // robots resting at a stationary point of U that is not the goal: the classic failure
   Json stalled = Json::array();
+  std::size_t stalled_count = 0;
   for (std::size_t i = 0; i < nav.robots.size(); ++i) {
     const RobotNavigation& r = nav.robots[i];
     if (!r.rest_point || r.reached) continue;
+    if (++stalled_count > kSummaryWorstPairs && own_file) continue;  // the first ones tell the story
     stalled.push_back(Json{{"robot", i},
                            {"position", point(r.rest_point->position)},
                            {"distance_to_goal", r.rest_point->distance_to_goal},
@@ -124,6 +130,7 @@ Json goal_json(const World& world, const PotentialFieldSpec& spec, const Navigat
               {"time_reached", all_time ? Json(*all_time) : Json(nullptr)},
               {"at_equilibrium", nav.all_at_equilibrium()},
               {"stalled_away_from_goal", stalled},
+              {"stalled_count", stalled_count},
               {"verdicts", navigation_verdicts(world, nav)},
               {"robots", robots}};
 }
@@ -172,11 +179,30 @@ Json optional_number(const std::optional<double>& v) {
 // matrices are listed in full up to this size
 constexpr std::size_t kMatrixLimit = 50;
 
+// Past kSummaryDetailLimit robots, lists that grow with N keep their first kSummaryWorstPairs
+// entries (beside their full count) and member lists become sizes.
+bool big(std::size_t n) {
+  return n > kSummaryDetailLimit;
+}
+
+std::size_t listed(std::size_t count, std::size_t n) {
+  return big(n) ? std::min(count, kSummaryWorstPairs) : count;
+}
+
+Json groups_json(const std::vector<std::vector<int>>& groups, std::size_t n) {
+  if (!big(n)) return groups;
+  Json sizes = Json::array();
+  for (std::size_t k = 0; k < listed(groups.size(), n); ++k) sizes.push_back(groups[k].size());
+  return Json{{"count", groups.size()}, {"sizes", sizes}};
+}
+
 }  // namespace
 
 Json graph_json(const GraphAnalysis& g) {
   Json eigenvalues = Json::array();
-  for (const auto& l : g.eigenvalues) eigenvalues.push_back(Json::array({l.real(), l.imag()}));
+  const std::size_t n = g.n;
+  for (std::size_t k = 0; k < listed(g.eigenvalues.size(), n); ++k)
+    eigenvalues.push_back(Json::array({g.eigenvalues[k].real(), g.eigenvalues[k].imag()}));
   Json j{{"N", g.n},
          {"directed", g.directed},
          {"convention", "a_ij > 0: robot i hears robot j; D_ii = sum_j a_ij; L = D - A"}};
@@ -188,8 +214,10 @@ Json graph_json(const GraphAnalysis& g) {
     j["matrices"] = "omitted above " + std::to_string(kMatrixLimit) + " robots";
   }
   j["eigenvalues"] = eigenvalues;  // [real, imaginary]
+  if (big(n))
+    j["eigenvalues_listed"] = "the " + std::to_string(kSummaryWorstPairs) + " smallest of " + std::to_string(n);
   j["algebraic_connectivity"] = g.algebraic_connectivity;
-  j[g.directed ? "strongly_connected_components" : "components"] = g.components;
+  j[g.directed ? "strongly_connected_components" : "components"] = groups_json(g.components, n);
   j["spanning_tree"] = g.spanning_tree;
   if (g.directed) j["roots"] = g.roots;
   return j;
@@ -200,13 +228,15 @@ Json consensus_json(const ConsensusOutcome& o) {
   const char* kind = p.kind == ConsensusPrediction::Kind::point           ? "point"
                      : p.kind == ConsensusPrediction::Kind::per_component ? "per_component"
                                                                           : "none";
+  std::size_t n = 0;
+  for (const auto& group : p.groups) n += group.size();
   Json points = Json::array(), finals = Json::array();
-  for (Vec2 q : p.points) points.push_back(point(q));
-  for (Vec2 q : o.final_points) finals.push_back(point(q));
+  for (std::size_t k = 0; k < listed(p.points.size(), n); ++k) points.push_back(point(p.points[k]));
+  for (std::size_t k = 0; k < listed(o.final_points.size(), n); ++k) finals.push_back(point(o.final_points[k]));
   Json predicted{{"kind", kind},
                  {"explanation", p.explanation},
                  {"points", points},
-                 {"groups", p.groups},
+                 {"groups", groups_json(p.groups, n)},
                  {"rate_continuous", p.rate_continuous},
                  {"step_factor", p.step_factor},
                  {"rate_discrete", p.rate_discrete},
@@ -367,8 +397,9 @@ std::string collision_verdict(const World& world, const RunResult& r) {
 }
 
 Json summary_json(const World& world, const RunResult& r) {
-  Json robots = Json::array();
-  for (std::size_t i = 0; i < world.robots.size(); ++i) {
+  const bool own_file = robots_in_own_file(world);
+  Json robots = own_file ? Json{{"count", world.robots.size()}, {"file", kRobotsFile}} : Json::array();
+  for (std::size_t i = 0; i < world.robots.size() && !own_file; ++i) {
     robots.push_back(Json{{"robot", i},
                           {"model", to_string(world.robots[i].model)},
                           {"radius", world.robots[i].radius},

@@ -19,7 +19,8 @@ namespace swarmbox {
 
 struct OutputsWritten {
   std::filesystem::path trajectory, summary;
-  std::int64_t every = 1;  ///< the stride trajectory.csv was written with
+  std::vector<std::filesystem::path> details;  ///< robots.csv, contacts.csv: for big swarms (summary_detail.hpp)
+  std::int64_t every = 1;                      ///< the stride trajectory.csv was written with
   PicturesWritten pictures;
 };
 

@@ -1,0 +1,49 @@
+// Runs split over the worker threads give the same bytes whatever their number: the pair
+// searches join their parts in order and every robot's control is a sum in its own row's order.
+#include <doctest/doctest.h>
+
+#include <cstdlib>
+
+#include "support.hpp"
+
+using namespace swarmbox::testing;
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// A flock big enough to be split (uniform random starts, overlaps and all), with a collision
+// check at a scale of its own and a network of 1.7 m.
+constexpr const char* kUniformFlock = R"(name: uniform flock
+seed: 11
+physics: euler
+time: {dt: 0.01, duration: 0.3}
+robots:
+  - model: double_integrator
+    radius: 0.1
+    count: 6000
+    position: {uniform: {min: [0, 0], max: [77, 77]}}
+    velocity: {normal: {mean: [1, 0.3], std: 0.5}}
+network: {type: radius, rho: 1.7}
+controller: {type: flocking, alpha: 0.5, beta: 0.05, gamma: 0.1, separation: {kind: power, n: 1}}
+)";
+
+std::string run_with_threads(const fs::path& dir, const fs::path& world, int threads) {
+  const fs::path out = dir / ("out" + std::to_string(threads));
+  const std::string command = "SWARMBOX_THREADS=" + std::to_string(threads) + " " SWARMBOX_BINARY " run " +
+                              world.string() + " --out " + out.string() + " -q --no-plots --every 10 > /dev/null";
+  REQUIRE(std::system(command.c_str()) == 0);
+  return read_text(out / "trajectory.csv") + read_text(out / "summary.json");
+}
+
+}  // namespace
+
+TEST_CASE("a run gives the same bytes on 1, 2 and 3 worker threads") {
+  ScratchFolder dir("threads");
+  const fs::path world = dir.path() / "flock.yaml";
+  write_text(world, kUniformFlock);
+  const std::string one = run_with_threads(dir.path(), world, 1);
+  CHECK(one.size() > 1'000'000);
+  CHECK(run_with_threads(dir.path(), world, 2) == one);
+  CHECK(run_with_threads(dir.path(), world, 3) == one);
+}
