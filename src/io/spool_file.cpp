@@ -59,10 +59,25 @@ void SpoolFile::copy_to(const fs::path& target, CancelFlag cancel) {
       target.parent_path() / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()));
   int out = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (out < 0) fail("cannot write " + target.string());
-  std::vector<char> chunk(1 << 20);
+  std::vector<char> chunk;
   off_t offset = 0;
   try {
-    for (;;) {
+    // in the kernel, 16 MB at a time (well within a second), where the file systems allow it
+    for (off_t in = 0, into = 0;;) {
+      cancel.check();
+      const ssize_t n = ::copy_file_range(buffer_.fd, &in, out, &into, 16 << 20, 0);
+      if (n > 0) continue;
+      if (n == 0) break;
+      if (errno == EINTR) continue;
+      if (errno != EXDEV && errno != ENOSYS && errno != EINVAL && errno != EOPNOTSUPP)
+        fail("cannot write " + target.string());
+      // not supported here: the rest through user space
+      offset = in;
+      if (::lseek(out, into, SEEK_SET) < 0) fail("cannot write " + target.string());
+      chunk.resize(1 << 20);
+      break;
+    }
+    while (!chunk.empty()) {
       cancel.check();  // a megabyte at a time: well within a second
       const ssize_t n = ::pread(buffer_.fd, chunk.data(), chunk.size(), offset);
       if (n < 0) {

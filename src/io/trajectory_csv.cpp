@@ -2,6 +2,8 @@
 
 #include <charconv>
 
+#include "swarmbox/sim/parallel.hpp"
+
 namespace swarmbox {
 
 void append_number(std::string& out, double value) {
@@ -36,17 +38,35 @@ TrajectoryCsvWriter::TrajectoryCsvWriter(std::ostream& out, std::int64_t every, 
 
 void TrajectoryCsvWriter::observe(const State& s, const Controls& u) {
   if (s.step % every_ != 0 && s.step != last_step_) return;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    append_integer(buffer_, s.step);
-    buffer_ += ',';
-    append_rounded(buffer_, s.time, 12);
-    buffer_ += ',';
-    append_integer(buffer_, static_cast<std::int64_t>(i));
-    for (double v : {s.x[i], s.y[i], s.heading[i], s.speed[i], s.vx[i], s.vy[i], u.ux[i], u.uy[i]}) {
-      buffer_ += ',';
-      append_number(buffer_, v);
+  // "step,t," is the same on every row of the step: written once
+  std::string prefix;
+  append_integer(prefix, s.step);
+  prefix += ',';
+  append_rounded(prefix, s.time, 12);
+  prefix += ',';
+  auto rows = [&](std::string& out, std::size_t first, std::size_t last) {
+    for (std::size_t i = first; i < last; ++i) {
+      out += prefix;
+      append_integer(out, static_cast<std::int64_t>(i));
+      for (double v : {s.x[i], s.y[i], s.heading[i], s.speed[i], s.vx[i], s.vy[i], u.ux[i], u.uy[i]}) {
+        out += ',';
+        append_number(out, v);
+      }
+      out += '\n';
     }
-    buffer_ += '\n';
+  };
+  if (s.size() < kParallelFrom) {
+    rows(buffer_, 0, s.size());
+  } else {
+    // robots in consecutive blocks on the workers, joined in order: the same bytes
+    parts_.resize(worker_threads());
+    const std::size_t n = s.size(), count = parts_.size();
+    run_chunks(count, [&](std::size_t c) {
+      parts_[c].clear();
+      rows(parts_[c], n * c / count, n * (c + 1) / count);
+    });
+    flush();  // the parts go to the stream as they are, without another copy
+    for (const std::string& part : parts_) out_.write(part.data(), static_cast<std::streamsize>(part.size()));
   }
   if (buffer_.size() > kFlushBytes) flush();
 }

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "swarmbox/simulation.hpp"
 
@@ -24,6 +25,7 @@ class TrajectoryCsvWriter final : public StepObserver {
   std::ostream& out_;
   std::int64_t every_, last_step_;
   std::string buffer_;
+  std::vector<std::string> parts_;  // each worker's rows of a step
 };
 
 /// Appends the shortest decimal text that reads back as exactly `value`.
