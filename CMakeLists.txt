@@ -70,6 +70,7 @@ add_library(swarmbox SHARED
   src/io/output_folder.cpp
   src/io/atomic_file.cpp
   src/io/trajectory_csv.cpp
+  src/io/start_warnings.cpp
   src/io/summary_detail.cpp
   src/io/summary_json.cpp
   src/io/world_json.cpp

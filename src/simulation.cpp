@@ -6,6 +6,7 @@
 #include "swarmbox/control/builtin.hpp"
 #include "swarmbox/io/output_folder.hpp"
 #include "swarmbox/io/outputs.hpp"
+#include "swarmbox/io/start_warnings.hpp"
 #include "swarmbox/io/summary_json.hpp"
 #include "swarmbox/sim/backend.hpp"
 #include "swarmbox/sim/dynamics.hpp"
@@ -236,7 +237,8 @@ RunResult Simulation::result() const {
   if (m.navigation) r.navigation = m.navigation->finish(m.state);
   if (m.consensus) r.consensus = m.consensus->finish(m.state);
   if (m.flocking) r.flocking = m.flocking->finish(m.state);
-  r.warnings = m.backend->warnings();
+  r.warnings = start_warnings(m.world);
+  for (const std::string& w : m.backend->warnings()) r.warnings.push_back(w);
   return r;
 }
 

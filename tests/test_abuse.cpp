@@ -154,3 +154,24 @@ TEST_CASE("a full disk names the output folder and the reason, and the previous 
   CHECK(before == after);
   CHECK(files == std::vector<std::string>{"out"});
 }
+
+TEST_CASE("an over-packed crowd is warned about up front, by check and by run, with its packing fraction") {
+  const std::string crowd = world_path("swarm_navigation.yaml");
+  const std::vector<std::string> packed = {"--set", "robots[0].count=20000", "--set", "time.duration=0.02"};
+  std::vector<std::string> check = {"check", crowd};
+  check.insert(check.end(), packed.begin(), packed.end());
+  const Outcome checked = swarmbox_cli(check);
+  CHECK(checked.status == cli::kOk);
+  CHECK(checked.err.find("warning: robots[0]: 20000 bodies cover 2.73× the 10.3 × 50.3 m they start in") !=
+        std::string::npos);
+  ScratchFolder dir("abuse-crowd");
+  std::vector<std::string> run = {"run", crowd, "--out", (dir.path() / "o").string(), "-q", "--no-plots"};
+  run.insert(run.end(), packed.begin(), packed.end());
+  const Outcome ran = swarmbox_cli(run);
+  CHECK(ran.status == cli::kOk);
+  CHECK(ran.err.find("packing fraction 2.73") != std::string::npos);
+  CHECK(ran.err.find("packing fraction") == ran.err.rfind("packing fraction"));  // said once, not again at the end
+  CHECK(read_text(dir.path() / "o" / "summary.json").find("packing fraction 2.73") != std::string::npos);
+  // the world as written (1,000 robots) fits: no warning
+  CHECK(swarmbox_cli({"check", crowd}).err.find("packing") == std::string::npos);
+}

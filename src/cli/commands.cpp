@@ -1,5 +1,6 @@
 #include "commands.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <filesystem>
@@ -17,6 +18,7 @@
 #include "swarmbox/io/output_folder.hpp"
 #include "swarmbox/io/outputs.hpp"
 #include "swarmbox/io/resources.hpp"
+#include "swarmbox/io/start_warnings.hpp"
 #include "swarmbox/io/summary_json.hpp"
 #include "swarmbox/io/world_loader.hpp"
 #include "swarmbox/render/pictures.hpp"
@@ -52,6 +54,8 @@ int simulate_and_write(const World& world, const RunArgs& args) {
   OutputTransaction folder(args.out.empty() ? default_output_folder(args.world) : fs::path(args.out));
   for (const fs::path& stale : folder.stale_removed())
     std::cerr << "note: removed " << stale.string() << ", left by an interrupted run\n";
+  const std::vector<std::string> up_front = start_warnings(world);
+  for (const std::string& w : up_front) std::cerr << "warning: " << w << "\n";
   Simulation sim(world, outputs);
   if (const std::string note = csv_stride_note(world, outputs.every); !note.empty())
     std::cerr << "note: " << note << "\n";
@@ -83,7 +87,8 @@ int simulate_and_write(const World& world, const RunArgs& args) {
   if (result.consensus && !result.consensus->predicted.stable)
     std::cerr << "warning: dt = " << world.time.dt << " s exceeds the consensus stability bound "
               << result.consensus->predicted.dt_bound << " s (dt·k·λ_max < 2)\n";
-  for (const std::string& w : result.warnings) std::cerr << "warning: " << w << "\n";
+  for (const std::string& w : result.warnings)
+    if (std::find(up_front.begin(), up_front.end(), w) == up_front.end()) std::cerr << "warning: " << w << "\n";
 
   if (args.fail_on_collision && result.collisions.episodes > 0) {
     std::cerr << "error: --fail-on-collision: " << collision_verdict(world, result) << "\n";
@@ -225,6 +230,7 @@ int check_command(const CheckArgs& args) {
               << (world.obstacles.size() == 1 ? "" : "s") << ", " << world.time.steps << " steps of " << world.time.dt
               << " s, physics " << to_string(world.physics) << "; a run needs about " << human_bytes(e.memory)
               << " of memory\n";
+    for (const std::string& w : start_warnings(world)) std::cerr << "warning: " << w << "\n";
     return static_cast<int>(kOk);
   });
 }

@@ -40,8 +40,10 @@ void complete_network(const FlockingSpec& spec, const State& s, Controls& u) {
 }
 
 void listed_network(const FlockingSpec& spec, const State& s, const Neighbors& nb, Controls& u) {
+  const bool ordered = nb.locality_order.size() == s.size();
   parallel_for(s.size(), [&](std::size_t first, std::size_t last) {
-    for (std::size_t i = first; i < last; ++i) {
+    for (std::size_t k = first; k < last; ++k) {
+      const std::size_t i = ordered ? nb.locality_order[k] : k;  // each row is its own sum: any order
       double ax = 0, ay = 0;
       const double xi = s.x[i], yi = s.y[i], vxi = s.vx[i], vyi = s.vy[i];
       for (std::uint32_t e = nb.begin[i]; e < nb.begin[i + 1]; ++e) {

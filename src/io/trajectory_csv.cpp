@@ -62,11 +62,11 @@ void TrajectoryCsvWriter::observe(const State& s, const Controls& u) {
     parts_.resize(worker_threads());
     const std::size_t n = s.size(), count = parts_.size();
     run_chunks(count, [&](std::size_t c) {
-      parts_[c].clear();
-      rows(parts_[c], n * c / count, n * (c + 1) / count);
+      parts_[c].value.clear();
+      rows(parts_[c].value, n * c / count, n * (c + 1) / count);
     });
     flush();  // the parts go to the stream as they are, without another copy
-    for (const std::string& part : parts_) out_.write(part.data(), static_cast<std::streamsize>(part.size()));
+    for (const auto& part : parts_) out_.write(part.value.data(), static_cast<std::streamsize>(part.value.size()));
   }
   if (buffer_.size() > kFlushBytes) flush();
 }

@@ -43,17 +43,28 @@ void CollisionMonitor::observe(const State& s) {
   check_robot_obstacle(s);
   check_robot_robot(s);
 
-  // a pair touching now that did not touch at the last step starts an episode
-  std::sort(step_contacts_.begin(), step_contacts_.end());
+  // a pair touching now that did not touch at the last step starts an episode; one touching at
+  // both steps is found by walking both sorted lists together and keeps its record's index (in a
+  // crowd nearly every contact goes on from the step before, and a lookup each cost the most)
+  parallel_sort(step_contacts_);  // keys are unique
   touching_.clear();
+  std::size_t before = 0;
   for (const StepContact& c : step_contacts_) {
-    touching_.push_back(c.key);
-    auto [it, inserted] = pair_index_.try_emplace(c.key, report_.pairs.size());
-    if (inserted) report_.pairs.push_back({BodyPair::from_key(c.key), 0, s.step, 0, c.clearance});
-    PairContacts& p = report_.pairs[it->second];
+    while (before < touching_before_.size() && touching_before_[before].key < c.key) ++before;
+    const bool going_on = before < touching_before_.size() && touching_before_[before].key == c.key;
+    std::size_t index;
+    if (going_on) {
+      index = touching_before_[before].index;
+    } else {
+      auto [it, inserted] = pair_index_.try_emplace(c.key, report_.pairs.size());
+      if (inserted) report_.pairs.push_back({BodyPair::from_key(c.key), 0, s.step, 0, c.clearance});
+      index = it->second;
+    }
+    touching_.push_back({c.key, index});
+    PairContacts& p = report_.pairs[index];
     ++p.steps_in_contact;
     p.min_clearance = std::min(p.min_clearance, c.clearance);
-    if (std::binary_search(touching_before_.begin(), touching_before_.end(), c.key)) continue;
+    if (going_on) continue;
     ++p.episodes;
     ++report_.episodes;
     ++(p.pair.kind == PairKind::robot_obstacle ? report_.robot_obstacle : report_.robot_robot);

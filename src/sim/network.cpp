@@ -72,7 +72,7 @@ void NeighborSearch::find(std::span<const double> x, std::span<const double> y, 
   grid_.build(x, y, rho);
   // the pairs found on parallel workers, one list per part of the grid, joined in part order
   pairs_.resize(n >= kParallelFrom ? worker_threads() : 1);
-  for (auto& part : pairs_) part.clear();
+  for (auto& part : pairs_) part.value.clear();
   const auto px = grid_.sorted_x(), py = grid_.sorted_y();
   const auto id = grid_.order();
   const double rho2 = rho * rho;
@@ -80,7 +80,7 @@ void NeighborSearch::find(std::span<const double> x, std::span<const double> y, 
                                  [&](std::size_t part, std::uint32_t a, std::uint32_t first, std::uint32_t last) {
                                    // without a branch per pair (about a third are neighbours: a branch would mispredict
                                    // often): every candidate is written, and the end moves past the close ones
-                                   auto& found = pairs_[part];
+                                   auto& found = pairs_[part].value;
                                    std::size_t size = found.size();
                                    found.resize(size + (last - first));
                                    const double xa = px[a], ya = py[a];
@@ -96,18 +96,19 @@ void NeighborSearch::find(std::span<const double> x, std::span<const double> y, 
   begin.assign(n + 1, 0);
   std::size_t count = 0;
   for (const auto& part : pairs_) {
-    count += part.size();
-    for (auto [i, j] : part) ++begin[i + 1], ++begin[j + 1];
+    count += part.value.size();
+    for (auto [i, j] : part.value) ++begin[i + 1], ++begin[j + 1];
   }
   for (std::size_t i = 0; i < n; ++i) begin[i + 1] += begin[i];
   out.index.resize(2 * count);
   out.weight.resize(2 * count, 1.0);  // every weight is 1: only new slots need writing
   fill_.assign(begin.begin(), begin.end() - 1);
   for (const auto& part : pairs_)
-    for (auto [i, j] : part) {
+    for (auto [i, j] : part.value) {
       out.index[fill_[i]++] = j;
       out.index[fill_[j]++] = i;
     }
+  out.locality_order.assign(id.begin(), id.end());
   if (sorted) sort_rows(out);
 }
 

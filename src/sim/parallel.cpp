@@ -20,14 +20,25 @@ thread_local bool inside_task = false;
 
 // Spins this long for the next task or the last chunk before sleeping: the steps of a run call
 // several times per step, and waking a sleeping thread costs more than a short wait.
-constexpr auto kSpin = std::chrono::microseconds(200);
+constexpr auto kSpin = std::chrono::microseconds(300);
+
+// tells the core this is a wait loop, leaving its pipeline to a sibling hyperthread
+inline void pause() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#elif defined(__aarch64__)
+  asm volatile("yield");
+#endif
+}
 
 template <class Ready>
 bool spin_until(Ready ready) {
   const auto until = std::chrono::steady_clock::now() + kSpin;
   do {
-    for (int k = 0; k < 64; ++k)
+    for (int k = 0; k < 64; ++k) {
       if (ready()) return true;
+      pause();
+    }
   } while (std::chrono::steady_clock::now() < until);
   return ready();
 }

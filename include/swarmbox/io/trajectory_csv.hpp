@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "swarmbox/sim/parallel.hpp"
 #include "swarmbox/simulation.hpp"
 
 namespace swarmbox {
@@ -25,7 +26,7 @@ class TrajectoryCsvWriter final : public StepObserver {
   std::ostream& out_;
   std::int64_t every_, last_step_;
   std::string buffer_;
-  std::vector<std::string> parts_;  // each worker's rows of a step
+  std::vector<PerWorker<std::string>> parts_;  // each worker's rows of a step
 };
 
 /// Appends the shortest decimal text that reads back as exactly `value`.

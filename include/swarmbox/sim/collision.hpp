@@ -74,12 +74,16 @@ class CollisionMonitor {
   std::vector<double> radius_;  // each robot's, read in the innermost loop
   double max_radius_ = 0.0;
   CollisionReport report_;
-  std::unordered_map<std::uint64_t, std::size_t> pair_index_;      // key → report_.pairs
-  std::vector<StepContact> step_contacts_;                         // found at this step
-  std::vector<std::uint64_t> touching_, touching_before_;          // sorted keys at this / last step
+  std::unordered_map<std::uint64_t, std::size_t> pair_index_;  // key → report_.pairs
+  std::vector<StepContact> step_contacts_;                     // found at this step
+  struct Touching {
+    std::uint64_t key;
+    std::size_t index;  // in report_.pairs
+  };
+  std::vector<Touching> touching_, touching_before_;               // sorted by key, at this / the last step
   double step_closest_ = std::numeric_limits<double>::infinity();  // robot–robot, last step: the next guess
   SpatialGrid grid_;
-  struct PartResult {  // what one part of the grid found, on its own worker
+  struct alignas(64) PartResult {  // what one part of the grid found, on its own worker (and cache line)
     std::vector<StepContact> contacts;
     double best;
     BodyPair best_pair;

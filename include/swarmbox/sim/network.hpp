@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "swarmbox/sim/parallel.hpp"
 #include "swarmbox/sim/spatial_grid.hpp"
 #include "swarmbox/state.hpp"
 #include "swarmbox/world.hpp"
@@ -17,6 +18,10 @@ namespace swarmbox {
 struct Neighbors {
   std::vector<std::uint32_t> begin, index;
   std::vector<double> weight;
+  /// For radius networks, the robots in the grid's cell order: rows visited in this order read
+  /// neighbours that were just read (the index order of random starts is random in space). Empty:
+  /// index order.
+  std::vector<std::uint32_t> locality_order;
   std::size_t size() const { return begin.empty() ? 0 : begin.size() - 1; }
 };
 
@@ -30,7 +35,7 @@ class NeighborSearch {
 
  private:
   SpatialGrid grid_;
-  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> pairs_;  // per part of the grid
+  std::vector<PerWorker<std::vector<std::pair<std::uint32_t, std::uint32_t>>>> pairs_;  // per part of the grid
   std::vector<std::uint32_t> fill_;
 };
 

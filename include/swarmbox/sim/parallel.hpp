@@ -2,13 +2,22 @@
 // Splitting per-robot work over the machine's cores. Each robot's result depends only on the
 // state, so the split changes nothing in the output: runs stay byte-identical whatever the number
 // of threads (SWARMBOX_THREADS=K sets it; default: one per core).
+#include <algorithm>
 #include <cstddef>
 #include <functional>
+#include <vector>
 
 namespace swarmbox {
 
 /// Below this many robots a split costs more than it saves.
 inline constexpr std::size_t kParallelFrom = 4096;
+
+/// One worker's slot in a per-part array, on a cache line of its own: workers writing neighbouring
+/// slots would otherwise take the line from each other at every write.
+template <class T>
+struct alignas(64) PerWorker {
+  T value;
+};
 
 /// Threads parallel_for uses: SWARMBOX_THREADS if set (≥ 1), else the number of cores.
 std::size_t worker_threads();
@@ -31,6 +40,20 @@ void parallel_for(std::size_t n, F&& f) {
     const std::size_t begin = std::min(n, c * chunk), end = std::min(n, begin + chunk);
     if (begin < end) f(begin, end);
   });
+}
+
+/// Sorts v (by <) on the workers: each sorts a block, then the blocks are merged. Equal elements
+/// must be indistinguishable (the order among them is not stable).
+template <class T>
+void parallel_sort(std::vector<T>& v) {
+  const std::size_t threads = worker_threads(), n = v.size();
+  if (n < 16 * kParallelFrom || threads == 1) {
+    std::sort(v.begin(), v.end());
+    return;
+  }
+  auto cut = [&](std::size_t c) { return v.begin() + static_cast<std::ptrdiff_t>(n * c / threads); };
+  run_chunks(threads, [&](std::size_t c) { std::sort(cut(c), cut(c + 1)); });
+  for (std::size_t c = 1; c < threads; ++c) std::inplace_merge(v.begin(), cut(c), cut(c + 1));
 }
 
 }  // namespace swarmbox
