@@ -13,12 +13,17 @@ std::uint32_t root(std::vector<std::uint32_t>& parent, std::uint32_t i) {
 }  // namespace
 
 int connected_components(const Neighbors& rows, std::size_t n, std::vector<std::uint32_t>& parent) {
+  // rows in cell order where the network has them (a neighbour's entry is then near in memory);
+  // the number of pieces is the same either way
+  const bool by_slot = rows.locality_order.size() == n;
+  const std::vector<std::uint32_t>& begin = by_slot ? rows.locality_begin : rows.begin;
+  const std::vector<std::uint32_t>& index = by_slot ? rows.locality_index : rows.index;
   parent.resize(n);
   for (std::uint32_t i = 0; i < n; ++i) parent[i] = i;
   int count = static_cast<int>(n);
   for (std::uint32_t i = 0; i < n; ++i)
-    for (std::uint32_t e = rows.begin[i]; e < rows.begin[i + 1]; ++e) {
-      const std::uint32_t j = rows.index[e];
+    for (std::uint32_t e = begin[i]; e < begin[i + 1]; ++e) {
+      const std::uint32_t j = index[e];
       if (j < i) continue;  // each edge once
       const std::uint32_t a = root(parent, i), b = root(parent, j);
       // the larger root under the smaller: with path halving, the trees stay a hop or two deep

@@ -39,28 +39,51 @@ void complete_network(const FlockingSpec& spec, const State& s, Controls& u) {
     }
 }
 
-void listed_network(const FlockingSpec& spec, const State& s, const Neighbors& nb, Controls& u) {
-  const bool ordered = nb.locality_order.size() == s.size();
-  parallel_for(s.size(), [&](std::size_t first, std::size_t last) {
-    for (std::size_t k = first; k < last; ++k) {
-      const std::size_t i = ordered ? nb.locality_order[k] : k;  // each row is its own sum: any order
-      double ax = 0, ay = 0;
-      const double xi = s.x[i], yi = s.y[i], vxi = s.vx[i], vyi = s.vy[i];
-      for (std::uint32_t e = nb.begin[i]; e < nb.begin[i + 1]; ++e) {
-        const std::uint32_t j = nb.index[e];
-        const double w = nb.weight[e];
-        const double dx = s.x[j] - xi, dy = s.y[j] - yi;
-        // α a_ij (v_j − v_i) + β a_ij (p_j − p_i)
-        ax += w * (spec.alpha * (s.vx[j] - vxi) + spec.beta * dx);
-        ay += w * (spec.alpha * (s.vy[j] - vyi) + spec.beta * dy);
-        if (spec.gamma != 0.0) {
-          const Vec2 f = separation(spec, {-dx, -dy});
-          ax += w * spec.gamma * f.x;
-          ay += w * spec.gamma * f.y;
-        }
+// α a_ij (v_j − v_i) + β a_ij (p_j − p_i) + γ a_ij s(p_i − p_j) over a row, in the row's order:
+// the same sum whichever way the rows are stored
+template <class Neighbour>
+Vec2 row_sum(const FlockingSpec& spec, std::uint32_t from, std::uint32_t to, const LocalityCopy::Robot& me,
+             Neighbour&& neighbour) {
+  double ax = 0, ay = 0;
+  for (std::uint32_t e = from; e < to; ++e) {
+    const auto [w, q] = neighbour(e);
+    const double dx = q.x - me.x, dy = q.y - me.y;
+    ax += w * (spec.alpha * (q.vx - me.vx) + spec.beta * dx);
+    ay += w * (spec.alpha * (q.vy - me.vy) + spec.beta * dy);
+    if (spec.gamma != 0.0) {
+      const Vec2 f = separation(spec, {-dx, -dy});
+      ax += w * spec.gamma * f.x;
+      ay += w * spec.gamma * f.y;
+    }
+  }
+  return {ax, ay};
+}
+
+void listed_network(const FlockingSpec& spec, const State& s, const Neighbors& nb, LocalityCopy& local, Controls& u) {
+  if (nb.locality_order.size() == s.size()) {
+    // rows by slot of the cell order, neighbours from the cell-ordered copy (weights are 1)
+    local.gather(s, nb);
+    parallel_for(s.size(), [&](std::size_t first, std::size_t last) {
+      for (std::size_t k = first; k < last; ++k) {
+        const Vec2 a = row_sum(spec, nb.locality_begin[k], nb.locality_begin[k + 1],
+                               local.at(static_cast<std::uint32_t>(k)), [&](std::uint32_t e) {
+                                 return std::pair{1.0, local.at(nb.locality_index[e])};
+                               });
+        const std::uint32_t i = nb.locality_order[k];
+        u.ux[i] = a.x;
+        u.uy[i] = a.y;
       }
-      u.ux[i] = ax;
-      u.uy[i] = ay;
+    });
+    return;
+  }
+  auto robot = [&](std::size_t j) { return LocalityCopy::Robot{s.x[j], s.y[j], s.vx[j], s.vy[j]}; };
+  parallel_for(s.size(), [&](std::size_t first, std::size_t last) {
+    for (std::size_t i = first; i < last; ++i) {
+      const Vec2 a = row_sum(spec, nb.begin[i], nb.begin[i + 1], robot(i), [&](std::uint32_t e) {
+        return std::pair{nb.weight[e], robot(nb.index[e])};
+      });
+      u.ux[i] = a.x;
+      u.uy[i] = a.y;
     }
   });
 }
@@ -123,7 +146,7 @@ void FlockingLaw::compute(const State& s, const Network& net, Controls& u) const
   if (net.complete())
     complete_network(spec_, s, u);
   else
-    listed_network(spec_, s, net.neighbors(), u);
+    listed_network(spec_, s, net.neighbors(), local_, u);
   if (spec_.reference) {
     // k (v_ref(t) − v_i)
     const Vec2 ref = circle_reference_velocity(*spec_.reference, s.time);

@@ -84,32 +84,62 @@ void NeighborSearch::find(std::span<const double> x, std::span<const double> y, 
                                    std::size_t size = found.size();
                                    found.resize(size + (last - first));
                                    const double xa = px[a], ya = py[a];
-                                   const std::uint32_t i = id[a];
                                    for (std::uint32_t b = first; b < last; ++b) {
                                      const double dx = px[b] - xa, dy = py[b] - ya;
-                                     found[size] = {i, id[b]};
+                                     found[size] = {a, b};
                                      size += dx * dx + dy * dy < rho2;
                                    }
                                    found.resize(size);
                                  });
-  std::vector<std::uint32_t>& begin = out.begin;
-  begin.assign(n + 1, 0);
+  // rows in the grid's cell order first (the pairs are slots of it: counting and filling touch
+  // nearby memory), then the same rows by robot id
+  std::vector<std::uint32_t>& sbegin = out.locality_begin;
+  sbegin.assign(n + 1, 0);
   std::size_t count = 0;
   for (const auto& part : pairs_) {
     count += part.value.size();
-    for (auto [i, j] : part.value) ++begin[i + 1], ++begin[j + 1];
+    for (auto [a, b] : part.value) ++sbegin[a + 1], ++sbegin[b + 1];
   }
+  for (std::size_t k = 0; k < n; ++k) sbegin[k + 1] += sbegin[k];
+  out.locality_index.resize(2 * count);
+  fill_.assign(sbegin.begin(), sbegin.end() - 1);
+  for (const auto& part : pairs_)
+    for (auto [a, b] : part.value) {
+      out.locality_index[fill_[a]++] = b;
+      out.locality_index[fill_[b]++] = a;
+    }
+  out.locality_order.assign(id.begin(), id.end());
+
+  std::vector<std::uint32_t>& begin = out.begin;
+  begin.assign(n + 1, 0);
+  for (std::size_t k = 0; k < n; ++k) begin[id[k] + 1] = sbegin[k + 1] - sbegin[k];
   for (std::size_t i = 0; i < n; ++i) begin[i + 1] += begin[i];
   out.index.resize(2 * count);
   out.weight.resize(2 * count, 1.0);  // every weight is 1: only new slots need writing
-  fill_.assign(begin.begin(), begin.end() - 1);
-  for (const auto& part : pairs_)
-    for (auto [i, j] : part.value) {
-      out.index[fill_[i]++] = j;
-      out.index[fill_[j]++] = i;
+  parallel_for(n, [&](std::size_t first, std::size_t last) {
+    for (std::size_t k = first; k < last; ++k) {
+      std::uint32_t into = begin[id[k]];
+      for (std::uint32_t e = sbegin[k]; e < sbegin[k + 1]; ++e) out.index[into++] = id[out.locality_index[e]];
     }
-  out.locality_order.assign(id.begin(), id.end());
-  if (sorted) sort_rows(out);
+  });
+  if (sorted) {
+    sort_rows(out);
+    // the rows by id no longer follow the cell-ordered ones
+    out.locality_order.clear();
+    out.locality_begin.clear();
+    out.locality_index.clear();
+  }
+}
+
+void LocalityCopy::gather(const State& s, const Neighbors& rows) {
+  const std::vector<std::uint32_t>& order = rows.locality_order;
+  packed_.resize(order.size());
+  parallel_for(order.size(), [&](std::size_t first, std::size_t last) {
+    for (std::size_t k = first; k < last; ++k) {
+      const std::uint32_t id = order[k];
+      packed_[k] = {s.x[id], s.y[id], s.vx[id], s.vy[id]};
+    }
+  });
 }
 
 void sort_rows(Neighbors& rows) {

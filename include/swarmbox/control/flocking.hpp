@@ -35,6 +35,7 @@ class FlockingLaw {
   const std::vector<Obstacle>& obstacles_;
   std::optional<ObstacleGrid> near_;            // the obstacles within a finite range of each robot
   std::optional<OlfatiSaberConstants> olfati_;  // law: olfati_saber
+  mutable LocalityCopy local_;                  // scratch: the state in the network's cell order
 };
 
 /// −β ∇U_rep(d) summed over the obstacles that act on a robot at p.

@@ -18,10 +18,11 @@ namespace swarmbox {
 struct Neighbors {
   std::vector<std::uint32_t> begin, index;
   std::vector<double> weight;
-  /// For radius networks, the robots in the grid's cell order: rows visited in this order read
-  /// neighbours that were just read (the index order of random starts is random in space). Empty:
-  /// index order.
-  std::vector<std::uint32_t> locality_order;
+  /// For radius networks (weights all 1), the same rows in the grid's cell order: slot k is robot
+  /// locality_order[k], its neighbours the slots locality_index[locality_begin[k] ..
+  /// locality_begin[k+1]), in the order of its row by id. Visited by slot, a row's neighbours sit
+  /// in nearby memory (the id order of random starts is random in space). Empty otherwise.
+  std::vector<std::uint32_t> locality_order, locality_begin, locality_index;
   std::size_t size() const { return begin.empty() ? 0 : begin.size() - 1; }
 };
 
@@ -37,6 +38,22 @@ class NeighborSearch {
   SpatialGrid grid_;
   std::vector<PerWorker<std::vector<std::pair<std::uint32_t, std::uint32_t>>>> pairs_;  // per part of the grid
   std::vector<std::uint32_t> fill_;
+};
+
+/// The robots' positions and velocities copied in a network's cell order (its locality_order), so
+/// that a row's neighbours are read from nearby memory rather than from four arrays in random
+/// places: what keeps the cost per robot flat from 1,000 to 100,000 robots on random starts.
+class LocalityCopy {
+ public:
+  struct Robot {
+    double x, y, vx, vy;
+  };
+  /// Copies s in rows.locality_order (which must list every robot).
+  void gather(const State& s, const Neighbors& rows);
+  const Robot& at(std::uint32_t slot) const { return packed_[slot]; }
+
+ private:
+  std::vector<Robot> packed_;
 };
 
 /// Puts each row in ascending index order (rows are short: insertion sort).
