@@ -2,7 +2,9 @@
 // PNG frames (encoding in parallel), and the cost of one figure. Run: build/swarmbox_bench_render
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "swarmbox/io/world_loader.hpp"
@@ -59,6 +61,48 @@ void BM_Pictures(benchmark::State& st, bool video, bool frames) {
       static_cast<double>(run.frames.frames()) * static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
 }
 
+// Flocks on a radius network (edges drawn) at 1,000, 10,000 and 100,000 robots, to MP4: the
+// lattice starts of worlds/flocking_swarm_*.yaml, euler, 5, 2 and 0.5 s of it.
+struct FlockRun {
+  World world;
+  std::optional<Record> record;
+  std::optional<FrameRecord> frames;
+  RunResult result;
+  explicit FlockRun(std::int64_t n) {
+    const double side = std::sqrt(static_cast<double>(n)) - 1.0;
+    const double duration = n <= 1000 ? 5.0 : n <= 10000 ? 2.0 : 0.5;
+    world = world_from_yaml(
+        "name: flock\nseed: 1\nphysics: euler\ntime: {dt: 0.01, duration: " + std::to_string(duration) +
+            "}\nrobots:\n  - model: double_integrator\n    radius: 0.1\n    count: " + std::to_string(n) +
+            "\n    position: {lattice: {min: [0, 0], max: [" + std::to_string(side) + ", " + std::to_string(side) +
+            "], jitter: 0.6}}\n    velocity: {normal: {mean: [1, 0.3], std: 0.5}}\n"
+            "network: {type: radius, rho: 1.7}\ncontroller: {type: flocking, alpha: 0.5, "
+            "beta: 0.05, gamma: 0.1, separation: {kind: power, n: 1}}\n",
+        "flock.yaml");
+    record.emplace(world);
+    frames.emplace(world, 30.0, 1.0);
+    RunOptions options;
+    options.observers = {&*record, &*frames};
+    result = simulate(world, options);
+  }
+};
+
+void BM_FlockVideo(benchmark::State& st) {
+  const FlockRun run(st.range(0));
+  const fs::path dir = fs::temp_directory_path() / "swarmbox-bench-render-flock";
+  OutputOptions o;
+  o.plots = false;
+  o.video = true;
+  for (auto _ : st) {
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    write_pictures(run.world, *run.record, &*run.frames, run.result, o, dir);
+  }
+  fs::remove_all(dir);
+  st.counters["frames_per_s"] = benchmark::Counter(
+      static_cast<double>(run.frames->frames()) * static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
+}
+
 // Drawing and rasterizing alone, nothing encoded.
 void BM_RenderOnly(benchmark::State& st) {
   const Run& run = swarm_run();
@@ -91,5 +135,12 @@ BENCHMARK(BM_RenderOnly)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_Pictures, video_mp4, true, false)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
 BENCHMARK_CAPTURE(BM_Pictures, png_frames, false, true)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
 BENCHMARK(BM_TrajectoriesFigure)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_FlockVideo)
+    ->Arg(1000)
+    ->Arg(10000)
+    ->Arg(100000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
 
 BENCHMARK_MAIN();

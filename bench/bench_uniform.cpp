@@ -4,15 +4,19 @@
 //     stepping of the same bodies (the floor any Box2D-backed simulator pays);
 //   - the same flock from lattice starts (no overlaps, index order = spatial order);
 //   - the over-packed crowd of worlds/swarm_navigation.yaml at 10,000 robots (their bodies cover
-//     14× the box they start in): box2d against bare Box2D of the same bodies.
+//     14× the box they start in): box2d against bare Box2D of the same bodies;
+//   - trajectory.csv's text for 100,000 robots per recorded step (bytes per second).
 // Run: build/swarmbox_bench_uniform   (items_per_second = robot-steps per second)
 #include <benchmark/benchmark.h>
 #include <box2d/box2d.h>
 
 #include <cmath>
+#include <ostream>
+#include <streambuf>
 #include <string>
 
 #include "bare_box2d.hpp"
+#include "swarmbox/io/trajectory_csv.hpp"
 #include "swarmbox/io/world_loader.hpp"
 #include "swarmbox/simulation.hpp"
 

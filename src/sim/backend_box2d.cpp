@@ -1,6 +1,8 @@
 #include "backend_box2d.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "swarmbox/sim/dynamics.hpp"
@@ -55,6 +57,8 @@ Box2DBackend::Box2DBackend(const World& world, const State& initial) : world_(wo
     body->CreateFixture(&fixture);
     bodies_.push_back(body);
   }
+  tunnel_from_ = std::numeric_limits<double>::infinity();
+  for (const Robot& r : world.robots) tunnel_from_ = std::min(tunnel_from_, 0.5 * r.radius);
 }
 
 void Box2DBackend::ContactQueue::BeginContact(b2Contact* contact) {
@@ -85,11 +89,14 @@ void Box2DBackend::warn_near_translation_cap(std::int64_t step, std::size_t robo
 void Box2DBackend::step(const Controls& u, State& state) {
   const double dt = world_.time.dt;
   // drive: each body moves with its model's velocity at step k
+  double longest = 0.0;
   for (std::size_t i = 0; i < bodies_.size(); ++i) {
-    if (!warned_cap_ && std::abs(state.speed[i]) * dt > 0.5 * b2_maxTranslation)
-      warn_near_translation_cap(state.step, i, std::abs(state.speed[i]) * dt);
+    const double per_step = std::abs(state.speed[i]) * dt;
+    longest = std::max(longest, per_step);
+    if (!warned_cap_ && per_step > 0.5 * b2_maxTranslation) warn_near_translation_cap(state.step, i, per_step);
     bodies_[i]->SetLinearVelocity(b2Vec2(static_cast<float>(state.vx[i]), static_cast<float>(state.vy[i])));
   }
+  b2world_->SetContinuousPhysics(!(longest < tunnel_from_));
 
   b2world_->Step(static_cast<float>(dt), kVelocityIterations, kPositionIterations);
 

@@ -34,6 +34,10 @@ class Box2DBackend final : public Backend {
   std::vector<b2Body*> bodies_;
   ContactQueue listener_;
   bool warned_cap_ = false;
+  // Box2D's continuous collision (time of impact against static bodies) is needed only when a
+  // robot can pass through something within one step; in a crowd pressed against obstacles it
+  // cost 88% of the step (its TOI loop goes over every contact per event)
+  double tunnel_from_ = 0.0;  // a step this long may tunnel: half the smallest robot radius
 };
 
 }  // namespace swarmbox
