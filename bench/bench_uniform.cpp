@@ -13,9 +13,12 @@
 #include <cmath>
 #include <ostream>
 #include <streambuf>
+#include <ostream>
+#include <streambuf>
 #include <string>
 
 #include "bare_box2d.hpp"
+#include "swarmbox/io/trajectory_csv.hpp"
 #include "swarmbox/io/trajectory_csv.hpp"
 #include "swarmbox/io/world_loader.hpp"
 #include "swarmbox/simulation.hpp"
@@ -81,6 +84,28 @@ void BM_CrowdBareBox2D(benchmark::State& st) {
   bare_steps(st, crowd(st.range(0)));
 }
 
+// A stream that counts what it is given and keeps none of it.
+class CountingBuffer : public std::streambuf {
+ public:
+  std::int64_t bytes = 0;
+
+ protected:
+  std::streamsize xsputn(const char*, std::streamsize n) override { return bytes += n, n; }
+  int_type overflow(int_type c) override { return ++bytes, c; }
+};
+
+void BM_TrajectoryCsv(benchmark::State& st) {
+  Simulation sim(flock(st.range(0), "euler", false));
+  for (int k = 0; k < 10; ++k) sim.step();  // numbers as they look a little into a run
+  CountingBuffer sink;
+  std::ostream out(&sink);
+  TrajectoryCsvWriter csv(out, 1, 1'000'000);
+  const Controls u = sim.controls();
+  for (auto _ : st) csv.observe(sim.state(), u);
+  csv.flush();
+  st.SetBytesProcessed(sink.bytes);
+}
+
 }  // namespace
 
 // the same 40 steps from the start at every N (a flock from random starts spreads out as it goes,
@@ -98,6 +123,7 @@ BENCHMARK(BM_UniformFlockBareBox2D)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(be
 BENCHMARK_CAPTURE(BM_LatticeFlock, euler, "euler")->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_LatticeFlock, box2d, "box2d")->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LatticeFlockBareBox2D)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TrajectoryCsv)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_Crowd, box2d, "box2d")->Arg(10000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CrowdBareBox2D)->Arg(10000)->Unit(benchmark::kMillisecond);
 

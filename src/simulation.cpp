@@ -11,6 +11,7 @@
 #include "swarmbox/sim/backend.hpp"
 #include "swarmbox/sim/dynamics.hpp"
 #include "swarmbox/sim/network.hpp"
+#include "swarmbox/sim/parallel.hpp"
 
 namespace swarmbox {
 namespace {
@@ -83,8 +84,9 @@ struct Simulation::Impl {
     try {
       check_controls(state, controls);
       const std::int64_t k = state.step;
-      for (std::size_t i = 0; i < state.size(); ++i)
-        apply_commanded_velocity(world.robots[i].model, i, controls, state);
+      parallel_for(state.size(), [&](std::size_t first, std::size_t last) {
+        for (std::size_t i = first; i < last; ++i) apply_commanded_velocity(world.robots[i].model, i, controls, state);
+      });
       if (k == 0) initial = state;
 
       // observe

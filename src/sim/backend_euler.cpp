@@ -1,12 +1,16 @@
 #include "backend_euler.hpp"
 
 #include "swarmbox/sim/dynamics.hpp"
+#include "swarmbox/sim/parallel.hpp"
 
 namespace swarmbox {
 
 void EulerBackend::step(const Controls& u, State& state) {
   const double dt = world_.time.dt;
-  for (std::size_t i = 0; i < state.size(); ++i) euler_step(world_.robots[i].model, dt, i, u, state);
+  // each robot's step reads and writes only its own state: split over the workers
+  parallel_for(state.size(), [&](std::size_t first, std::size_t last) {
+    for (std::size_t i = first; i < last; ++i) euler_step(world_.robots[i].model, dt, i, u, state);
+  });
 }
 
 }  // namespace swarmbox
