@@ -41,6 +41,18 @@ void draw_scale_bar(DrawList& list, const Viewport& view) {
   Font::standard().draw(list, text, {0.5 * (a.x + b.x), a.y - 8}, 15, colors::text, Align::center, VAlign::bottom);
 }
 
+// edges shorter than this many pixels are not drawn (the glyphs cover them)
+constexpr double kShortestEdge = 2.0;
+
+// Big swarms: a glyph smaller than its usual 6 px once robots would fill the frame closer than
+// that (0.3 of the spacing they would have spread over the whole frame), down to 1.5 px; beyond
+// 2,000 robots no trails (fewer than two segments each fit the budget: texture, not curves).
+double dense_glyph_limit(const Viewport& view, std::size_t robots) {
+  const double spacing = std::sqrt(static_cast<double>(view.width()) * view.height() /
+                                   static_cast<double>(std::max<std::size_t>(1, robots)));
+  return std::clamp(0.3 * spacing, 1.5, 6.0);
+}
+
 // complete networks draw their N(N−1)/2 edges only while that stays readable
 constexpr std::size_t kCompleteEdgesUpTo = 30;
 
@@ -74,9 +86,14 @@ void draw_edges(DrawList& list, const World& world, const FrameRecord& r, std::s
         }
       return;
     case NetworkSpec::Type::radius: {
+      // an edge shorter than this lies under its robots' glyphs: at 100,000 robots all of them do
+      if (net.rho * view.pixels_per_metre() < kShortestEdge) return;
       std::vector<double> x(n), y(n);
       for (std::size_t i = 0; i < n; ++i) x[i] = r.x[r.at(frame, i)], y[i] = r.y[r.at(frame, i)];
-      for (auto [i, j] : pairs_within(x, y, net.rho)) list.line(at(i), at(j), width, edge);
+      for (auto [i, j] : pairs_within(x, y, net.rho)) {
+        const Vec2 a = at(i), b = at(j);
+        if (squared_norm(b - a) >= kShortestEdge * kShortestEdge) list.line(a, b, width, edge);
+      }
       return;
     }
   }
@@ -95,7 +112,7 @@ void draw_scene(DrawList& list, const World& world, const FrameRecord& r, std::s
 
   // trails: the positions at the frames of the last few seconds
   const std::size_t n = r.robots();
-  if (options.trail_seconds > 0 && frame > 0) {
+  if (options.trail_seconds > 0 && frame > 0 && n <= kTrailSegmentBudget / 2) {
     std::size_t first = frame;
     while (first > 0 && r.time[frame] - r.time[first - 1] <= options.trail_seconds) --first;
     // up to 40 points per trail, fewer for big swarms: a software rasterizer pays per triangle,
@@ -113,11 +130,12 @@ void draw_scene(DrawList& list, const World& world, const FrameRecord& r, std::s
     }
   }
 
+  const double glyph_limit = dense_glyph_limit(view, n);
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t k = r.at(frame, i);
     const Robot& robot = world.robots[i];
     const Vec2 p = view.to_pixel({r.x[k], r.y[k]});
-    const double size = robot_glyph_size(robot.radius * ppm);
+    const double size = std::min(robot_glyph_size(robot.radius * ppm), std::max(robot.radius * ppm, glyph_limit));
     if (r.in_contact[k]) list.circle(p, size + 2.5, n > 200 ? 1.5 : 3.0, colors::collision);
     draw_robot(list, robot.model, p, size, r.heading[k], robot_color(i), true);
     if (robot.model == Model::double_integrator) {

@@ -79,7 +79,7 @@ class SpatialGrid {
 template <class F>
 void SpatialGrid::for_each_candidate_pair(F&& f) const {
   for (std::size_t k = 0; k < cell_count(); ++k) {
-    const auto [begin, end] = points_of(k);
+    const std::uint32_t begin = points_of(k).first, end = points_of(k).second;  // (clang 14 cannot capture bindings)
     if (begin == end) continue;
     for (std::uint32_t a = begin; a < end; ++a)
       for (std::uint32_t b = a + 1; b < end; ++b) f(order_[a], order_[b]);
@@ -122,7 +122,7 @@ void SpatialGrid::for_each_candidate_range(std::size_t parts, G&& g) const {
   auto visit = [&](std::size_t part) {
     const std::size_t first = cells * part / parts, last = cells * (part + 1) / parts;
     for (std::size_t k = first; k < last; ++k) {
-      const auto [begin, end] = points_of(k);
+      const std::uint32_t begin = points_of(k).first, end = points_of(k).second;  // (clang 14 cannot capture bindings)
       if (begin == end) continue;
       if (dense_) {
         // this row: the rest of this cell and the next one; the row above: three cells
