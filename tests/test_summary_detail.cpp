@@ -71,7 +71,7 @@ TEST_CASE("past 1,000 robots and pairs the detail goes to robots.csv and contact
   const std::size_t pairs = summary["collisions"]["pair_count"];
   CHECK(pairs > kSummaryDetailLimit);
   CHECK(contacts.size() == pairs + 1);
-  REQUIRE(summary["collisions"]["pairs"].size() == kSummaryWorstPairs);
+  REQUIRE(summary["collisions"]["pairs"].size() == kSummaryListed);
   double worst_listed = -1e9, deepest_overall = 0.0;
   for (const auto& p : summary["collisions"]["pairs"])
     worst_listed = std::max(worst_listed, p["min_clearance"].get<double>());
@@ -81,8 +81,8 @@ TEST_CASE("past 1,000 robots and pairs the detail goes to robots.csv and contact
   std::size_t deeper_than_listed = 0;
   for (std::size_t k = 1; k < contacts.size(); ++k)
     deeper_than_listed += std::stod(contacts[k].substr(contacts[k].rfind(',') + 1)) <= worst_listed;
-  CHECK(deeper_than_listed >= kSummaryWorstPairs);  // the listed ones are the closest
-  CHECK(deeper_than_listed <= kSummaryWorstPairs + 5);
+  CHECK(deeper_than_listed >= kSummaryListed);  // the listed ones are the closest
+  CHECK(deeper_than_listed <= kSummaryListed + 5);
 }
 
 TEST_CASE("small runs keep every robot and pair in summary.json and write no detail files") {

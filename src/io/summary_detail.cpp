@@ -72,11 +72,11 @@ std::vector<std::size_t> listed_pairs(const CollisionReport& c) {
   std::iota(index.begin(), index.end(), 0);
   if (!pairs_in_own_file(c)) return index;
   // the closest first, ties in order of first contact; then back in order of first contact
-  std::partial_sort(index.begin(), index.begin() + kSummaryWorstPairs, index.end(), [&](std::size_t a, std::size_t b) {
+  std::partial_sort(index.begin(), index.begin() + kSummaryListed, index.end(), [&](std::size_t a, std::size_t b) {
     return c.pairs[a].min_clearance != c.pairs[b].min_clearance ? c.pairs[a].min_clearance < c.pairs[b].min_clearance
                                                                 : a < b;
   });
-  index.resize(kSummaryWorstPairs);
+  index.resize(kSummaryListed);
   std::sort(index.begin(), index.end());
   return index;
 }

@@ -72,7 +72,7 @@ Json collisions_json(const World& world, const RunResult& r) {
          {"robot_robot", c.robot_robot}, {"first_time", optional_time(c.first_step, dt)},
          {"pair_count", c.pairs.size()}, {"pairs", pairs}};
   if (pairs_in_own_file(c))
-    j["pairs_listed"] = "the " + std::to_string(kSummaryWorstPairs) + " closest of " + std::to_string(c.pairs.size()) +
+    j["pairs_listed"] = "the " + std::to_string(kSummaryListed) + " closest of " + std::to_string(c.pairs.size()) +
                         " pairs; every pair in " + kContactsFile;
   if (r.box2d) {
     Json only_box2d = Json::array(), only_geometry = Json::array();
@@ -116,7 +116,7 @@ Json goal_json(const World& world, const PotentialFieldSpec& spec, const Navigat
   for (std::size_t i = 0; i < nav.robots.size(); ++i) {
     const RobotNavigation& r = nav.robots[i];
     if (!r.rest_point || r.reached) continue;
-    if (++stalled_count > kSummaryWorstPairs && own_file) continue;  // the first ones tell the story
+    if (++stalled_count > kSummaryListed && own_file) continue;  // the first ones tell the story
     stalled.push_back(Json{{"robot", i},
                            {"position", point(r.rest_point->position)},
                            {"distance_to_goal", r.rest_point->distance_to_goal},
@@ -179,14 +179,14 @@ Json optional_number(const std::optional<double>& v) {
 // matrices are listed in full up to this size
 constexpr std::size_t kMatrixLimit = 50;
 
-// Past kSummaryDetailLimit robots, lists that grow with N keep their first kSummaryWorstPairs
+// Past kSummaryDetailLimit robots, lists that grow with N keep their first kSummaryListed
 // entries (beside their full count) and member lists become sizes.
 bool big(std::size_t n) {
   return n > kSummaryDetailLimit;
 }
 
 std::size_t listed(std::size_t count, std::size_t n) {
-  return big(n) ? std::min(count, kSummaryWorstPairs) : count;
+  return big(n) ? std::min(count, kSummaryListed) : count;
 }
 
 Json groups_json(const std::vector<std::vector<int>>& groups, std::size_t n) {
@@ -214,8 +214,7 @@ Json graph_json(const GraphAnalysis& g) {
     j["matrices"] = "omitted above " + std::to_string(kMatrixLimit) + " robots";
   }
   j["eigenvalues"] = eigenvalues;  // [real, imaginary]
-  if (big(n))
-    j["eigenvalues_listed"] = "the " + std::to_string(kSummaryWorstPairs) + " smallest of " + std::to_string(n);
+  if (big(n)) j["eigenvalues_listed"] = "the " + std::to_string(kSummaryListed) + " smallest of " + std::to_string(n);
   j["algebraic_connectivity"] = g.algebraic_connectivity;
   j[g.directed ? "strongly_connected_components" : "components"] = groups_json(g.components, n);
   j["spanning_tree"] = g.spanning_tree;

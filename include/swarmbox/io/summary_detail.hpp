@@ -2,7 +2,7 @@
 // What summary.json leaves to files of their own for big swarms, so that it stays a few kilobytes
 // whatever N: past kSummaryDetailLimit robots, each robot's initial and final state (and its
 // navigation outcome) go to robots.csv; past kSummaryDetailLimit contact pairs, every pair goes to
-// contacts.csv and summary.json keeps the kSummaryWorstPairs closest ones.
+// contacts.csv and summary.json keeps the kSummaryListed closest ones.
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -13,7 +13,8 @@
 namespace swarmbox {
 
 inline constexpr std::size_t kSummaryDetailLimit = 1000;
-inline constexpr std::size_t kSummaryWorstPairs = 100;
+/// How many entries a capped list of summary.json keeps (closest pairs, eigenvalues, stalled robots).
+inline constexpr std::size_t kSummaryListed = 100;
 
 inline constexpr const char* kRobotsFile = "robots.csv";
 inline constexpr const char* kContactsFile = "contacts.csv";
@@ -29,7 +30,7 @@ std::string robots_csv(const World& world, const RunResult& result);
 /// other robot or the obstacle), in order of first contact.
 std::string contacts_csv(const World& world, const CollisionReport& collisions);
 
-/// The indices of report.pairs summary.json lists: all, or the kSummaryWorstPairs closest.
+/// The indices of report.pairs summary.json lists: all, or the kSummaryListed closest.
 std::vector<std::size_t> listed_pairs(const CollisionReport& collisions);
 
 /// The files beside summary.json that this run needs, as (name, content).

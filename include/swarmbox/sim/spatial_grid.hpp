@@ -19,8 +19,9 @@ class SpatialGrid {
   /// Bins the points (x[i], y[i]) into cells of side `cell` (> 0).
   void build(std::span<const double> x, std::span<const double> y, double cell);
 
-  /// Calls f(i, j) once for every unordered pair i ≠ j in the same or adjacent cells: a superset
-  /// of the pairs closer than the cell size. The caller measures the distance.
+  /// Calls f(i, j) once for every unordered pair i ≠ j in the same or adjacent cells (the half
+  /// stencil: each pair of cells once): a superset of the pairs closer than the cell size. The
+  /// caller measures the distance.
   template <class F>
   void for_each_candidate_pair(F&& f) const;
 
@@ -53,7 +54,7 @@ class SpatialGrid {
   std::size_t cell_count() const { return dense_ ? static_cast<std::size_t>(nx_ * ny_) : cells_.size(); }
   // the points of cell k (dense: k in row order; hashed: cells_[k]) as a range of order_
   std::pair<std::uint32_t, std::uint32_t> points_of(std::size_t k) const;
-  // calls g(m) for every cell m after cell k in the half stencil that holds points
+  // hashed mode: calls g(m) for every cell m after cell k in the half stencil that holds points
   template <class G>
   void for_each_forward_cell(std::size_t k, G&& g) const;
   void build_dense(std::span<const double> x, std::span<const double> y);
@@ -78,17 +79,9 @@ class SpatialGrid {
 
 template <class F>
 void SpatialGrid::for_each_candidate_pair(F&& f) const {
-  for (std::size_t k = 0; k < cell_count(); ++k) {
-    const std::uint32_t begin = points_of(k).first, end = points_of(k).second;  // (clang 14 cannot capture bindings)
-    if (begin == end) continue;
-    for (std::uint32_t a = begin; a < end; ++a)
-      for (std::uint32_t b = a + 1; b < end; ++b) f(order_[a], order_[b]);
-    for_each_forward_cell(k, [&](std::size_t m) {
-      const auto [mb, me] = points_of(m);
-      for (std::uint32_t a = begin; a < end; ++a)
-        for (std::uint32_t b = mb; b < me; ++b) f(order_[a], order_[b]);
-    });
-  }
+  for_each_candidate_range(1, [&](std::size_t, std::uint32_t a, std::uint32_t first, std::uint32_t last) {
+    for (std::uint32_t b = first; b < last; ++b) f(order_[a], order_[b]);
+  });
 }
 
 inline std::pair<std::uint32_t, std::uint32_t> SpatialGrid::points_of(std::size_t k) const {
@@ -99,15 +92,6 @@ inline std::pair<std::uint32_t, std::uint32_t> SpatialGrid::points_of(std::size_
 template <class G>
 void SpatialGrid::for_each_forward_cell(std::size_t k, G&& g) const {
   static constexpr int kForward[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
-  if (dense_) {
-    const std::int64_t cx = static_cast<std::int64_t>(k) % nx_, cy = static_cast<std::int64_t>(k) / nx_;
-    for (const auto& d : kForward) {
-      const std::int64_t nx = cx + d[0], ny = cy + d[1];
-      if (nx < 0 || nx >= nx_ || ny >= ny_) continue;
-      g(static_cast<std::size_t>(ny * nx_ + nx));
-    }
-    return;
-  }
   const Cell& c = cells_[k];
   for (const auto& d : kForward) {
     const std::int64_t m = find(c.cx + d[0], c.cy + d[1]);
