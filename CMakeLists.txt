@@ -65,24 +65,37 @@ add_library(swarmbox SHARED
   src/sim/backend_box2d.cpp
   src/simulation.cpp
   src/study/sweep.cpp
+  src/study/run_folder.cpp
+  src/study/compare.cpp
   src/io/spool_file.cpp
   src/io/outputs.cpp
+  src/io/metrics_csv.cpp
   src/io/output_folder.cpp
   src/io/atomic_file.cpp
   src/io/trajectory_csv.cpp
   src/io/start_warnings.cpp
   src/io/summary_detail.cpp
   src/io/summary_json.cpp
+  src/io/verdicts.cpp
+  src/io/report_html.cpp
+  src/io/html_page.cpp
+  src/io/summary_tables.cpp
   src/io/world_json.cpp
   src/render/color.cpp
   src/render/image.cpp
   src/render/draw_list.cpp
+  src/render/rectangle_raster.cpp
+  src/render/svg.cpp
   src/render/font.cpp
   src/render/plot.cpp
   src/render/glyphs.cpp
   src/render/figure_layout.cpp
+  src/render/headings.cpp
+  src/render/reference_path.cpp
   src/render/figures.cpp
   src/render/flocking_figures.cpp
+  src/render/sweep_figures.cpp
+  src/render/compare_figures.cpp
   src/render/scene.cpp
   src/render/video.cpp
   src/render/pictures.cpp
@@ -107,6 +120,7 @@ add_library(swarmbox_cli STATIC
   src/cli/cli.cpp
   src/cli/commands.cpp
   src/cli/sweep_command.cpp
+  src/cli/compare_command.cpp
   src/cli/progress.cpp
   src/cli/plugins.cpp
   src/cli/interrupts.cpp

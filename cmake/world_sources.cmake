@@ -6,6 +6,7 @@ set(SWARMBOX_WORLD_SOURCES
   ${swarmbox_root}/src/control/registry.cpp
   ${swarmbox_root}/src/io/suggest.cpp
   ${swarmbox_root}/src/io/yaml_reader.cpp
+  ${swarmbox_root}/src/io/number_expression.cpp
   ${swarmbox_root}/src/io/override.cpp
   ${swarmbox_root}/src/io/random.cpp
   ${swarmbox_root}/src/io/initial_conditions.cpp

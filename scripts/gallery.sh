@@ -29,4 +29,13 @@ cp "$out/circle/trajectories.png" renders/gallery/flocking_circle_trajectories.p
 run worlds/flocking_olfati_saber_obstacles.yaml --out "$out/squeeze" --frames --fps 1 --speed 10 --size 960x540
 cp "$out/squeeze/frames/frame_000002.png" renders/gallery/olfati_saber_squeeze_frame.png
 cp "$out/squeeze/lattice.png" renders/gallery/olfati_saber_lattice.png
+sweep() { ./build/swarmbox sweep "$@" --quiet > /dev/null; }
+sweep worlds/consensus_four_graphs.yaml --out "$out/graphs"
+cp "$out/graphs/compare_disagreement.png" renders/gallery/compare_four_graphs_disagreement.png
+sweep worlds/unicycle_obstacle_radius.yaml --out "$out/radii"
+cp "$out/radii/compare_trajectories.png" renders/gallery/compare_obstacle_radius_trajectories.png
+sweep worlds/unicycle_heading_start.yaml --out "$out/heading"
+cp "$out/heading/compare_velocities.png" renders/gallery/compare_heading_start_velocities.png
+sweep worlds/flocking_radius.yaml --out "$out/rho"
+cp "$out/rho/sweep.png" renders/gallery/flocking_rho_sweep.png
 ls -l renders/gallery

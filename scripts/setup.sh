@@ -9,6 +9,7 @@ packages=(
   libosmesa6-dev libstb-dev fonts-dejavu-core zlib1g-dev libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
   python3-dev python3-pybind11 python3-numpy python3-pytest python3-scipy
   clang-14 libclang-rt-14-dev
+  chromium
 )
 
 missing=()

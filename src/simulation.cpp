@@ -92,7 +92,7 @@ struct Simulation::Impl {
       // observe
       collisions.observe(state);
       if (navigation) navigation->observe(state);
-      if (consensus) consensus->observe(state);
+      if (consensus) consensus->observe(state, collisions.step_robot_clearance());
       if (flocking)
         flocking->observe(state, *network, collisions.step_robot_clearance(), collisions.report().robot_obstacle);
       for (StepObserver* o : observers) o->observe(state, controls);
@@ -295,9 +295,11 @@ OutputsWritten Simulation::write_outputs(OutputTransaction& into, const OutputOp
   };
   written.trajectory = moved(written.trajectory);
   written.summary = moved(written.summary);
+  written.world = moved(written.world);
   for (auto& f : written.details) f = moved(f);
   for (auto& f : written.pictures.figures) f = moved(f);
   written.pictures.video = moved(written.pictures.video);
+  written.report = moved(written.report);
   return written;
 }
 

@@ -25,6 +25,17 @@ std::string controller_type(const ControllerSpec& spec) {
   return std::visit(Name{}, spec);
 }
 
+std::string robot_label(const World& world, std::size_t i) {
+  const auto group = static_cast<std::size_t>(world.robots[i].group);
+  if (group >= world.group_labels.size() || world.group_labels[group].empty()) return "robot " + std::to_string(i);
+  // a group's robots are consecutive: find its first and count them
+  std::size_t first = i, end = i + 1;
+  while (first > 0 && world.robots[first - 1].group == world.robots[i].group) --first;
+  while (end < world.robots.size() && world.robots[end].group == world.robots[i].group) ++end;
+  const std::string& label = world.group_labels[group];
+  return end - first == 1 ? label : label + " " + std::to_string(i - first + 1);
+}
+
 std::optional<Vec2> goal_of(const World& world) {
   if (const auto* field = std::get_if<PotentialFieldSpec>(&world.controller)) return field->goal;
   if (const auto* flock = std::get_if<FlockingSpec>(&world.controller); flock && flock->goal)

@@ -6,6 +6,8 @@ add_executable(swarmbox_tests
   test_potential.cpp
   test_dynamics.cpp
   test_world_loader.cpp
+  test_number_expressions.cpp
+  test_lab_figures.cpp
   test_backends.cpp
   test_navigation_outcomes.cpp
   test_collision.cpp
@@ -14,8 +16,10 @@ add_executable(swarmbox_tests
   test_interrupt.cpp
   test_render.cpp
   test_pictures.cpp
+  test_svg.cpp
   test_consensus.cpp
   test_flocking.cpp
+  test_contact_verdicts.cpp
   test_flocking_obstacles.cpp
   test_olfati_saber.cpp
   test_abuse.cpp
@@ -23,6 +27,8 @@ add_executable(swarmbox_tests
   test_summary_detail.cpp
   test_simulation.cpp
   test_controllers.cpp
+  test_compare.cpp
+  test_report.cpp
 )
 target_link_libraries(swarmbox_tests PRIVATE swarmbox swarmbox_cli doctest::doctest PkgConfig::FFMPEG)
 target_include_directories(swarmbox_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -27,9 +27,9 @@ TEST_CASE("run writes trajectory.csv and summary.json with the documented layout
   ScratchFolder dir("run");
   const Outcome o = swarmbox_cli({"run", world_path("unicycle_point_obstacle.yaml"), "--out", dir / "out", "--quiet"});
   REQUIRE(o.status == cli::kOk);
-  CHECK(listing(dir.path() / "out") == std::vector<std::string>{"field.png", "positions.png", "summary.json",
-                                                                "trajectories.png", "trajectory.csv",
-                                                                "velocities.png"});
+  CHECK(listing(dir.path() / "out") == std::vector<std::string>{"field.png", "positions.png", "report.html",
+                                                                "summary.json", "trajectories.png", "trajectory.csv",
+                                                                "velocities.png", "world.yaml"});
   const std::string csv = read_text(dir.path() / "out" / "trajectory.csv");
   CHECK(csv.rfind(std::string(kTrajectoryHeader) + "\n0,0,0,2,1,0.7853981633974483,1,", 0) == 0);
   CHECK(count_lines(csv) == 1 + 3001);  // header, steps 0..3000
@@ -74,7 +74,8 @@ TEST_CASE("--fail-on-collision exits with status 3 when anything touched and 0 o
   CHECK(hit.status == cli::kCollided);
   CHECK(hit.err.find("robot 0 and obstacle 0") != std::string::npos);
   // the outputs of a finished run are still written
-  CHECK(listing(dir.path() / "hit") == std::vector<std::string>{"summary.json", "trajectory.csv"});
+  CHECK(listing(dir.path() / "hit") ==
+        std::vector<std::string>{"report.html", "summary.json", "trajectory.csv", "world.yaml"});
   CHECK(swarmbox_cli(
             {"run", world_path("unicycle_circular_obstacle.yaml"), "--out", dir / "ok", "-q", "--fail-on-collision"})
             .status == cli::kOk);
@@ -142,4 +143,33 @@ TEST_CASE("--video and --frames write a video and a folder of frames") {
   CHECK(fs::exists(dir.path() / "o" / "frames" / "frame_000020.png"));
   CHECK_FALSE(fs::exists(dir.path() / "o" / "frames" / "frame_000021.png"));
   CHECK_FALSE(fs::exists(dir.path() / "o" / "trajectories.png"));
+}
+
+TEST_CASE("check prints every warning run gives that the world alone tells") {
+  // all-to-all among 5 robots with k = 1: dt must stay under 2/(k·5) = 0.4 s
+  const std::vector<std::string> unstable = {"--set", "time.dt=0.5", "--set", "time.duration=5"};
+  std::vector<std::string> check = {"check", world_path("consensus_all_to_all_5.yaml")};
+  check.insert(check.end(), unstable.begin(), unstable.end());
+  const Outcome c = swarmbox_cli(check);
+  REQUIRE(c.status == cli::kOk);
+  INFO("check: " << c.err);
+  CHECK(c.err.find("exceeds the consensus stability bound") != std::string::npos);
+
+  ScratchFolder dir("check-warnings");
+  std::vector<std::string> run = {"run", world_path("consensus_all_to_all_5.yaml"), "--out", dir / "o", "-q",
+                                  "--no-plots"};
+  run.insert(run.end(), unstable.begin(), unstable.end());
+  const Outcome r = swarmbox_cli(run);
+  INFO("run: " << r.err);
+  // every warning line of the run's, word for word, check printed too
+  std::istringstream lines(r.err);
+  std::size_t warnings = 0;
+  for (std::string line; std::getline(lines, line);)
+    if (line.rfind("warning: ", 0) == 0) {
+      ++warnings;
+      CHECK(c.err.find(line) != std::string::npos);
+    }
+  CHECK(warnings >= 1);
+  // a stable dt warns of nothing
+  CHECK(swarmbox_cli({"check", world_path("consensus_all_to_all_5.yaml")}).err.find("warning") == std::string::npos);
 }

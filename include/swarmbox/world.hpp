@@ -212,7 +212,8 @@ struct ViewSpec {
 /// A family of runs of one world: the key, and the values it takes in turn (`swarmbox sweep`).
 struct SweepSpec {
   std::string key;                  ///< a --set key path, e.g. robots[0].count
-  std::vector<std::string> values;  ///< YAML texts, validated when each variant loads
+  std::vector<std::string> values;  ///< YAML texts (blocks in flow style), validated when each variant loads
+  std::vector<std::string> labels;  ///< one per value, for legends and folder names; empty: the values
 };
 
 struct World {
@@ -223,11 +224,22 @@ struct World {
   Physics physics = Physics::box2d;
   std::vector<Obstacle> obstacles;
   std::vector<Robot> robots;
+  /// Each `robots:` entry's `label` (figures' legends name its robots by it); empty where none.
+  std::vector<std::string> group_labels;
   ControllerSpec controller;
   std::optional<NetworkSpec> network;  ///< unset: robots sense no one
   std::optional<ViewSpec> view;        ///< unset: pictures fit everything the run visits
   std::optional<SweepSpec> sweep;      ///< only `swarmbox sweep` reads it
+  /// The `--set KEY=VALUE` overrides applied to the file, in order (figures' subtitles name them).
+  std::vector<std::string> sets;
+  /// The document as run: the file's text when nothing was overridden, else the overridden YAML
+  /// (each run folder keeps it as world.yaml, so the run can be read back and compared).
+  std::string yaml;
 };
+
+/// How legends name robot i: its group's label (with its place in the group when the group has
+/// several robots, "followers 2"), else "robot i".
+std::string robot_label(const World& world, std::size_t i);
 
 /// The point the world's robots head for: a potential field's goal, a flock's goal; none otherwise.
 std::optional<Vec2> goal_of(const World& world);

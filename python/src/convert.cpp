@@ -85,6 +85,10 @@ OutputOptions output_options(const py::dict& kwargs, OutputOptions o) {
       o.fps = value.cast<double>();
     else if (name == "speed")
       o.speed = value.cast<double>();
+    else if (name == "svg")
+      o.svg = value.cast<bool>();
+    else if (name == "unwrap_angles")
+      o.unwrap_angles = value.cast<bool>();
     else if (name == "size") {
       if (py::isinstance<py::str>(value)) {
         std::tie(o.width, o.height) = parse_size(value.cast<std::string>());
@@ -94,7 +98,8 @@ OutputOptions output_options(const py::dict& kwargs, OutputOptions o) {
         o.height = size.second;
       }
     } else {
-      throw py::type_error("unknown output option '" + name + "' (every, plots, frames, video, fps, speed, size)");
+      throw py::type_error("unknown output option '" + name +
+                           "' (every, plots, frames, video, fps, speed, size, svg, unwrap_angles)");
     }
   }
   return o;

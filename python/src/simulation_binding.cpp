@@ -81,6 +81,9 @@ py::dict written_dict(const OutputsWritten& w) {
   d["figures"] = w.pictures.figures;
   d["frames"] = w.pictures.frames;
   d["video"] = w.pictures.video.empty() ? py::object(py::none()) : py::cast(w.pictures.video);
+  d["world"] = w.world.empty() ? py::object(py::none()) : py::cast(w.world);
+  d["report"] = w.report.empty() ? py::object(py::none()) : py::cast(w.report);
+  d["details"] = w.details;
   return d;
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "swarmbox/analysis/contact_evidence.hpp"
 #include "swarmbox/sim/network.hpp"
 
 namespace swarmbox {
@@ -41,21 +42,42 @@ ConsensusTracker::ConsensusTracker(const World& world, const ConsensusSpec& spec
   std::vector<Vec2> p(s0.size());
   for (std::size_t i = 0; i < s0.size(); ++i) p[i] = s0.position(i);
   outcome_.predicted = predict_consensus(outcome_.graph, p, spec.gain, world.time.dt);
-  if (spec.repulsion.beta > 0.0)
+  outcome_.repulsion = spec.repulsion.beta > 0.0;
+  if (outcome_.repulsion)
     outcome_.predicted.explanation +=
         "; with repulsion the robots gather around that point at a spacing set by beta, "
         "without meeting";
   outcome_.initial_centroid = centroid(s0, everyone(s0.size()));
   outcome_.initial_disagreement = disagreement(s0, outcome_.predicted.groups);
+  for (const Robot& r : world.robots) max_radius_ = std::max(max_radius_, r.radius);
 }
 
-void ConsensusTracker::observe(const State& s) {
+void ConsensusTracker::observe(const State& s, double robot_clearance) {
   const double d = disagreement(s, outcome_.predicted.groups);
+  if (!at_contact_distance(robot_clearance, max_radius_))
+    touching_since_.reset();
+  else if (!touching_since_)
+    touching_since_ = s.time;
+  last_clearance_ = robot_clearance;
   if (!outcome_.time_to_consensus && d < spec_.tolerance) outcome_.time_to_consensus = s.time;
   if (s.step % stride_ == 0 || s.step == world_.time.steps) {
     outcome_.times.push_back(s.time);
     outcome_.disagreement.push_back(d);
   }
+}
+
+std::optional<ContactBlock> ConsensusTracker::contact_block(const ConsensusOutcome& o) const {
+  // evidence, not settings: the closest robots touch through the whole last quarter ...
+  const double quarter_start = world_.time.dt * static_cast<double>(last_quarter_start(world_.time.steps));
+  if (!touching_since_ || *touching_since_ > quarter_start || o.final_disagreement <= spec_.tolerance) return {};
+  // ... while the disagreement stalls: over that quarter it fell by less than half the predicted factor
+  const double rate = o.predicted.rate_discrete;
+  if (!(rate > 0.0) || o.times.empty()) return {};
+  std::size_t k = 0;
+  while (k + 1 < o.times.size() && o.times[k] < quarter_start) ++k;
+  const double measured_log_drop = std::log(o.disagreement[k] / o.final_disagreement);
+  if (measured_log_drop >= 0.5 * rate * (o.times.back() - o.times[k])) return {};
+  return ContactBlock{last_clearance_ + 2.0 * max_radius_, 2.0 * max_radius_, *touching_since_};
 }
 
 ConsensusOutcome ConsensusTracker::finish(const State& s) const {
@@ -67,8 +89,9 @@ ConsensusOutcome ConsensusTracker::finish(const State& s) const {
     if (g < o.predicted.points.size())
       o.point_error = std::max(o.point_error, norm(o.final_points[g] - o.predicted.points[g]));
   }
-  // no decay to fit without consensus, nor with repulsion (the robots settle apart)
+  // no decay to fit without consensus, nor with repulsion (the robots settle apart by design)
   if (o.predicted.kind == ConsensusPrediction::Kind::none || spec_.repulsion.beta > 0.0) return o;
+  o.blocked = contact_block(o);
 
   // the asymptotic rate: ln(disagreement) against t, fitted where the slowest mode dominates
   // (below 1% of the start) and above the floor of the arithmetic (double: 1e-10, Box2D's float: 1e-5)

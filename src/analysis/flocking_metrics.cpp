@@ -5,6 +5,7 @@
 #include <complex>
 #include <numbers>
 
+#include "swarmbox/analysis/contact_evidence.hpp"
 #include "swarmbox/control/flocking.hpp"
 
 namespace swarmbox {
@@ -50,6 +51,8 @@ std::complex<double> lag(const CircleReference& c, double dt) {
 FlockingTracker::FlockingTracker(const World& world, const FlockingSpec& spec)
     : world_(world), spec_(spec), stride_(std::max<std::int64_t>(1, world.time.steps / kMaxSamples)) {
   for (const Robot& r : world.robots) max_radius_ = std::max(max_radius_, r.radius);
+  outcome_.contact_distance = 2.0 * max_radius_;
+  outcome_.law_separates = spec.law == FlockingSpec::Law::olfati_saber || spec.gamma > 0.0;
   const State s0 = initial_state(world);
   outcome_.initial_mean_velocity = mean_velocity(s0);
   outcome_.initial_velocity_disagreement = velocity_disagreement(s0);
@@ -86,6 +89,14 @@ void FlockingTracker::observe(const State& s, const Network& net, double robot_c
     // equal radii in the lab's worlds; with mixed radii this is a lower bound on the centre distance
     outcome_.min_separation = std::min(outcome_.min_separation, robot_clearance + 2.0 * max_radius_);
   }
+  const double separation = std::isfinite(robot_clearance) ? robot_clearance + 2.0 * max_radius_ : INFINITY;
+  outcome_.min_separation_final = separation;
+  if (s.step >= last_quarter_start(world_.time.steps))
+    outcome_.min_separation_last_quarter = std::min(outcome_.min_separation_last_quarter, separation);
+  if (!at_contact_distance(robot_clearance, max_radius_))
+    touching_since_.reset();
+  else if (!touching_since_)
+    touching_since_ = s.time;
   if (spec_.goal && !outcome_.time_at_goal && norm(mean_position(s) - spec_.goal->position) <= spec_.goal->tolerance)
     outcome_.time_at_goal = s.time;
   if (spec_.reference && spec_.reference->omega != 0.0) {
@@ -120,6 +131,9 @@ void FlockingTracker::observe(const State& s, const Network& net, double robot_c
 
 FlockingOutcome FlockingTracker::finish(const State& s) const {
   FlockingOutcome o = outcome_;
+  // packed by contact: touching through the whole last quarter (its first step included)
+  const double quarter_start = world_.time.dt * static_cast<double>(last_quarter_start(world_.time.steps));
+  if (touching_since_ && *touching_since_ <= quarter_start) o.packed_since = touching_since_;
   o.final_mean_velocity = mean_velocity(s);
   o.final_velocity_disagreement = velocity_disagreement(s);
   if (o.predicted_velocity) o.velocity_error = norm(o.final_mean_velocity - *o.predicted_velocity);

@@ -67,6 +67,8 @@ int run_cli(int argc, const char* const* argv) {
   run_app->add_flag("--quiet,-q", run.quiet, "no progress bar");
   run_app->add_flag("--fail-on-collision", run.fail_on_collision, "exit with status 3 when anything touched");
   run_app->add_flag("!--no-plots", run.plots, "skip the figures (trajectories.png, positions.png, ...)");
+  run_app->add_flag("--svg", run.svg, "also write each figure as SVG (trajectories.svg, ...) beside its PNG");
+  run_app->add_flag("--unwrap-angles", run.unwrap_angles, "plot headings unwrapped, not wrapped to (-pi, pi]");
   run_app->add_flag("--frames", run.frames, "write frames/frame_NNNNNN.png");
   run_app->add_flag("--video", run.video, "write video.mp4 (H.264)");
   run_app->add_option("--fps", run.fps, "frames per second of frames and video (up to 240)")
@@ -85,12 +87,28 @@ int run_cli(int argc, const char* const* argv) {
   graph_app->add_flag("--json", graph.json, "print JSON (the summary's graph and prediction blocks)");
 
   SweepArgs sweep;
-  CLI::App* sweep_app =
-      app.add_subcommand("sweep", "run a world once per value of one key; write sweep.csv and sweep.png");
+  CLI::App* sweep_app = app.add_subcommand(
+      "sweep", "run a world once per value of one key: each run's outputs, sweep.csv, sweep.png, compare_*.png");
   add_world_options(sweep_app, sweep, "override a world key in every run (repeatable)");
-  sweep_app->add_option("--vary", sweep.vary, "KEY=V1,V2,... (default: the world's sweep key)");
+  sweep_app->add_option("--vary", sweep.vary,
+                        "KEY=V1,V2,...: any YAML values, split at commas outside brackets, e.g. "
+                        "'obstacles[0].center=[3,3],[5,5]' (default: the world's sweep key)");
+  sweep_app->add_option("--labels", sweep.labels, "names of the values, a,b,... (default: the values)");
+  sweep_app->add_option("--size", sweep.size, "picture size WxH in pixels (default 1280x720)");
+  sweep_app->add_flag("--svg", sweep.svg, "every figure also as SVG");
   sweep_app->add_option("--out", sweep.out, "output folder (default: renders/<world file stem>/)");
   sweep_app->add_flag("--quiet,-q", sweep.quiet, "no progress");
+
+  CompareArgs compare;
+  CLI::App* compare_app = app.add_subcommand("compare", "draw runs together from their output folders (compare_*.png)");
+  compare_app
+      ->add_option("runs", compare.runs, "run output folders (each with world.yaml, summary.json, trajectory.csv)")
+      ->required();
+  compare_app->add_option("--out", compare.out, "output folder")->required();
+  compare_app->add_option("--labels", compare.labels, "names of the runs in legends, a,b,... (default: folder names)");
+  compare_app->add_option("--size", compare.size, "figure size WxH in pixels (default 1280x720)");
+  compare_app->add_flag("--svg", compare.svg, "each figure also as SVG");
+  compare_app->add_option("--plugin", compare.plugins, "a shared library whose controllers the runs' worlds name");
 
   try {
     app.parse(argc, argv);
@@ -101,6 +119,7 @@ int run_cli(int argc, const char* const* argv) {
   if (*run_app) return run_command(run);
   if (*graph_app) return graph_command(graph);
   if (*sweep_app) return sweep_command(sweep);
+  if (*compare_app) return compare_command(compare);
   return check_command(check);
 }
 

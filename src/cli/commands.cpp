@@ -20,6 +20,7 @@
 #include "swarmbox/io/resources.hpp"
 #include "swarmbox/io/start_warnings.hpp"
 #include "swarmbox/io/summary_json.hpp"
+#include "swarmbox/io/verdicts.hpp"
 #include "swarmbox/io/world_loader.hpp"
 #include "swarmbox/render/pictures.hpp"
 #include "swarmbox/sim/network.hpp"
@@ -37,6 +38,8 @@ OutputOptions output_options(const RunArgs& args) {
   OutputOptions o;
   o.every = args.every;
   o.plots = args.plots;
+  o.svg = args.svg;
+  o.unwrap_angles = args.unwrap_angles;
   o.frames = args.frames;
   o.video = args.video;
   o.fps = args.fps;
@@ -72,22 +75,15 @@ int simulate_and_write(const World& world, const RunArgs& args) {
   const PicturesWritten& drawn = written.pictures;
   std::cout << "wrote " << written.trajectory.string() << "\n"
             << "wrote " << written.summary.string() << "\n";
+  if (!written.world.empty()) std::cout << "wrote " << written.world.string() << "\n";
   for (const fs::path& f : written.details) std::cout << "wrote " << f.string() << "\n";
   for (const fs::path& f : drawn.figures) std::cout << "wrote " << f.string() << "\n";
   if (drawn.frames)
     std::cout << "wrote " << drawn.frames << " frames in " << (folder.target() / "frames").string() << "\n";
   if (!drawn.video.empty()) std::cout << "wrote " << drawn.video.string() << " (" << drawn.encoder << ")\n";
-  std::cout << collision_verdict(world, result) << "\n";
-  if (result.box2d && !result.box2d->agrees())
-    std::cout << "note: Box2D's contact events and the geometric check disagree on some pairs (see summary.json)\n";
-  if (result.navigation)
-    for (const std::string& line : navigation_verdicts(world, *result.navigation)) std::cout << line << "\n";
-  if (result.consensus) std::cout << consensus_verdict(*result.consensus) << "\n";
-  if (result.flocking) std::cout << flocking_verdict(*result.flocking) << "\n";
-  if (result.consensus && !result.consensus->predicted.stable)
-    std::cerr << "warning: dt = " << world.time.dt << " s exceeds the consensus stability bound "
-              << result.consensus->predicted.dt_bound << " s (dt·k·λ_max < 2)\n";
-  for (const std::string& w : result.warnings)
+  if (!written.report.empty()) std::cout << "wrote " << written.report.string() << "\n";
+  for (const std::string& line : run_verdicts(world, result)) std::cout << line << "\n";
+  for (const std::string& w : run_warnings(world, result))
     if (std::find(up_front.begin(), up_front.end(), w) == up_front.end()) std::cerr << "warning: " << w << "\n";
 
   if (args.fail_on_collision && result.collisions.episodes > 0) {
@@ -230,7 +226,9 @@ int check_command(const CheckArgs& args) {
               << (world.obstacles.size() == 1 ? "" : "s") << ", " << world.time.steps << " steps of " << world.time.dt
               << " s, physics " << to_string(world.physics) << "; a run needs about " << human_bytes(e.memory)
               << " of memory\n";
-    for (const std::string& w : start_warnings(world)) std::cerr << "warning: " << w << "\n";
+    // every warning a run of it would give before or because of its set-up
+    for (const std::string& w : setup_warnings(world)) std::cerr << "warning: " << w << "\n";
+    if (const std::string note = csv_stride_note(world, 0); !note.empty()) std::cerr << "note: " << note << "\n";
     return static_cast<int>(kOk);
   });
 }

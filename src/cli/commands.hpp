@@ -23,9 +23,11 @@ struct RunArgs : WorldArgs {
   std::int64_t every = 0;  ///< 0: every step, unless that passes kMaxCsvRows (then the smallest K that does not)
   bool quiet = false;
   bool fail_on_collision = false;
-  bool plots = true;    ///< trajectories.png, positions.png, ...
-  bool frames = false;  ///< frames/frame_NNNNNN.png
-  bool video = false;   ///< video.mp4
+  bool plots = true;           ///< trajectories.png, positions.png, ...
+  bool svg = false;            ///< each figure also as NAME.svg
+  bool unwrap_angles = false;  ///< figures plot headings unwrapped
+  bool frames = false;         ///< frames/frame_NNNNNN.png
+  bool video = false;          ///< video.mp4
   double fps = 30.0;
   double speed = 1.0;  ///< simulated seconds per video second
   std::string size = "1280x720";
@@ -38,9 +40,21 @@ struct GraphArgs : WorldArgs {
 };
 
 struct SweepArgs : WorldArgs {
-  std::string vary;  ///< KEY=V1,V2,...; empty: the world's own sweep
+  std::string vary;    ///< KEY=V1,V2,...; empty: the world's own sweep
+  std::string labels;  ///< "a,b,..." naming the values; empty: the world's sweep.labels, or the values
   std::string out;
+  std::string size = "1280x720";
+  bool svg = false;
   bool quiet = false;
+};
+
+struct CompareArgs {
+  std::vector<std::string> runs;  ///< run folders
+  std::string out;
+  std::string labels;  ///< "a,b,c"; empty: the folders' names
+  std::string size = "1280x720";
+  bool svg = false;
+  std::vector<std::string> plugins;
 };
 
 /// Runs a command body and turns what it throws into the documented exit status, with the
@@ -58,5 +72,6 @@ int run_command(const RunArgs& args);
 int sweep_command(const SweepArgs& args);
 int graph_command(const GraphArgs& args);
 int check_command(const CheckArgs& args);
+int compare_command(const CompareArgs& args);
 
 }  // namespace swarmbox::cli

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "controller_params_impl.hpp"
+#include "number_expression.hpp"
 
 namespace swarmbox {
 
@@ -24,6 +25,9 @@ Json scalar_json(const YAML::Node& node) {
   if (YAML::convert<long long>::decode(node, i)) return i;
   if (YAML::convert<double>::decode(node, d)) return std::isfinite(d) ? Json(d) : Json(node.Scalar());
   if (YAML::convert<bool>::decode(node, b)) return b;
+  // arithmetic such as pi/4 is the number the controller reads
+  if (const NumberExpression e = evaluate_number_expression(node.Scalar()); e.ok && std::isfinite(e.value))
+    return e.value;
   return node.Scalar();
 }
 

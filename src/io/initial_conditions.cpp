@@ -155,13 +155,16 @@ Model read_model(const YamlSource& src, const YAML::Node& node, const std::strin
 
 }  // namespace
 
-std::vector<Robot> read_robot_groups(const YamlSource& src, const YAML::Node& node, std::uint64_t seed) {
+std::vector<Robot> read_robot_groups(const YamlSource& src, const YAML::Node& node, std::uint64_t seed,
+                                     std::vector<std::string>& labels) {
   if (!node.IsSequence() || node.size() == 0)
     src.fail(node, "robots", "must be a non-empty list of robot groups, got " + describe(node));
   std::vector<Robot> robots;
   for (std::size_t g = 0; g < node.size(); ++g) {
     MapReader m(src, node[g], index_path("robots", g));
     const Model model = read_model(src, m.required("model"), m.path_of("model"));
+    const YAML::Node label = m.optional("label");
+    labels.push_back(label.IsDefined() ? read_string(src, label, m.path_of("label")) : "");
     const YAML::Node radius_node = m.optional("radius");
     double radius = 0.05;
     if (radius_node.IsDefined()) {

@@ -11,7 +11,9 @@
 
 namespace swarmbox {
 
-/// Expands every group into robots, drawing random initial conditions from `seed`.
-std::vector<Robot> read_robot_groups(const YamlSource& src, const YAML::Node& node, std::uint64_t seed);
+/// Expands every group into robots, drawing random initial conditions from `seed`; each group's
+/// `label` (empty when it has none) goes into `labels`.
+std::vector<Robot> read_robot_groups(const YamlSource& src, const YAML::Node& node, std::uint64_t seed,
+                                     std::vector<std::string>& labels);
 
 }  // namespace swarmbox

@@ -4,6 +4,8 @@
 
 #include "spool_file.hpp"
 #include "swarmbox/io/atomic_file.hpp"
+#include "swarmbox/io/metrics_csv.hpp"
+#include "swarmbox/io/report_html.hpp"
 #include "swarmbox/io/summary_detail.hpp"
 #include "swarmbox/io/summary_json.hpp"
 #include "swarmbox/io/trajectory_csv.hpp"
@@ -66,13 +68,25 @@ OutputsWritten OutputRecorder::write(const fs::path& folder, const OutputOptions
   written.trajectory = folder / "trajectory.csv";
   csv_->flush();
   spool_->copy_to(written.trajectory, cancel);
+  if (!world.yaml.empty()) {  // empty for a World built in code rather than read from YAML
+    written.world = folder / "world.yaml";
+    write_file_atomically(written.world, world.yaml);
+  }
+  if (const std::string metrics = metrics_csv(result); !metrics.empty()) {
+    written.details.push_back(folder / "metrics.csv");
+    write_file_atomically(written.details.back(), metrics);
+  }
   written.summary = folder / "summary.json";
   for (const auto& [name, content] : summary_detail_files(world, result)) {
     cancel.check();
     write_file_atomically(folder / name, content);
     written.details.push_back(folder / name);
   }
-  write_file_atomically(written.summary, summary_json(world, result).dump(2) + "\n");
+  const Json summary = summary_json(world, result);
+  write_file_atomically(written.summary, summary.dump(2) + "\n");
+  cancel.check();
+  written.report = folder / "report.html";  // last: it shows every file above
+  write_file_atomically(written.report, run_report_html(world, result, summary, written));
   return written;
 }
 

@@ -6,6 +6,10 @@
 #include <numbers>
 #include <sstream>
 
+#include "swarmbox/analysis/spectral.hpp"
+#include "swarmbox/sim/network.hpp"
+#include "swarmbox/state.hpp"
+
 namespace swarmbox {
 
 std::vector<GroupPacking> group_packing(const World& world) {
@@ -48,6 +52,30 @@ std::vector<std::string> start_warnings(const World& world) {
                                           : "and pass through each other (physics: euler)")
       << "; widen the start region or lower count or radius";
     warnings.push_back(w.str());
+  }
+  return warnings;
+}
+
+std::string consensus_dt_warning(double dt, double dt_bound) {
+  std::ostringstream out;
+  out << "dt = " << dt << " s exceeds the consensus stability bound " << dt_bound << " s (dt·k·λ_max < 2)";
+  return out.str();
+}
+
+std::vector<std::string> setup_warnings(const World& world) {
+  std::vector<std::string> warnings = start_warnings(world);
+  const auto* consensus = std::get_if<ConsensusSpec>(&world.controller);
+  // the spectrum of a dense N×N Laplacian: seconds at a few thousand robots, which `check` must not
+  // spend (the run, which computes it anyway, still warns)
+  constexpr std::size_t kMaxAnalyzed = 3000;
+  if (consensus && world.network && world.robots.size() <= kMaxAnalyzed) {
+    // what ConsensusMetrics predicts from when the run starts
+    const State s0 = initial_state(world);
+    std::vector<Vec2> p(s0.size());
+    for (std::size_t i = 0; i < s0.size(); ++i) p[i] = s0.position(i);
+    const GraphAnalysis g = analyze_graph(adjacency_matrix(*world.network, s0), world.network->directed);
+    const ConsensusPrediction c = predict_consensus(g, p, consensus->gain, world.time.dt);
+    if (!c.stable) warnings.push_back(consensus_dt_warning(world.time.dt, c.dt_bound));
   }
   return warnings;
 }

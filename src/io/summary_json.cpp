@@ -1,5 +1,6 @@
 #include "swarmbox/io/summary_json.hpp"
 
+#include <cmath>
 #include <sstream>
 
 #include "swarmbox/io/summary_detail.hpp"
@@ -222,6 +223,27 @@ Json graph_json(const GraphAnalysis& g) {
   return j;
 }
 
+namespace {
+
+// Why a measured rate cannot be set beside the predicted one.
+std::string rate_caveat(const ConsensusOutcome& o) {
+  if (o.blocked) return "contact, not the graph, set the decay: the bodies stopped the robots before they met";
+  if (o.predicted.kind == ConsensusPrediction::Kind::none) return "no consensus is predicted, so no rate";
+  if (o.repulsion) return "with repulsion the robots settle apart: there is no decay to fit";
+  return "too few samples between 1% of the initial disagreement and the arithmetic's floor to fit a rate";
+}
+
+// "blocked by contact at 0.1 m: ...": what stopped the robots and what to change.
+std::string blocked_text(const ContactBlock& b) {
+  std::ostringstream out;
+  out << "BLOCKED by contact at " << b.distance << " m (the bodies' radii sum " << b.radii
+      << " m): the bodies' radii stop consensus (the closest robots touch from t = " << b.since
+      << " s on while the disagreement stalls); use radius: 0 or physics: euler for the lab's point robots";
+  return out.str();
+}
+
+}  // namespace
+
 Json consensus_json(const ConsensusOutcome& o) {
   const ConsensusPrediction& p = o.predicted;
   const char* kind = p.kind == ConsensusPrediction::Kind::point           ? "point"
@@ -248,13 +270,34 @@ Json consensus_json(const ConsensusOutcome& o) {
                 {"final_disagreement", o.final_disagreement},
                 {"time_to_consensus", optional_number(o.time_to_consensus)},
                 {"rate", optional_number(o.measured_rate)},
-                {"fit_window", Json::array({o.fit_from, o.fit_to})}};
+                {"fit_window", Json::array({o.fit_from, o.fit_to})},
+                {"blocked", o.blocked.has_value()},
+                {"blocked_at", o.blocked ? Json(o.blocked->distance) : Json(nullptr)},
+                {"blocked_since", o.blocked ? Json(o.blocked->since) : Json(nullptr)},
+                {"rate_comparable", o.rate_comparable()},
+                {"rate_not_comparable_because", o.rate_comparable() ? Json(nullptr) : Json(rate_caveat(o))}};
   return Json{{"initial_centroid", point(o.initial_centroid)}, {"predicted", predicted}, {"measured", measured}};
 }
 
 std::string consensus_verdict(const ConsensusOutcome& o) {
   std::ostringstream out;
   const ConsensusPrediction& p = o.predicted;
+  if (o.blocked) {
+    // every claim below is what happened, not what the graph promised
+    out << "consensus: predicted " << p.explanation << "; " << blocked_text(*o.blocked) << ". The centroid"
+        << (p.points.size() > 1 ? "s are" : " is") << " within " << o.point_error << " m of the predicted point"
+        << (p.points.size() > 1 ? "s" : "");
+    for (Vec2 q : p.points) out << " (" << q.x << ", " << q.y << ")";
+    out << ", but the robots did not meet: disagreement " << o.final_disagreement << " m at the end. Rate: predicted "
+        << p.rate_discrete << "/s (k·λ = " << p.rate_continuous << "/s continuous), measured ";
+    if (o.measured_rate)
+      out << *o.measured_rate << "/s";
+    else
+      out << "n/a";
+    out << ", not comparable: " << rate_caveat(o);
+    if (!p.stable) out << ". WARNING: dt exceeds the stability bound " << p.dt_bound << " s";
+    return out.str();
+  }
   out << "consensus: " << p.explanation << ". ";
   if (p.kind != ConsensusPrediction::Kind::none) {
     out << "Predicted point" << (p.points.size() > 1 ? "s" : "");
@@ -273,6 +316,29 @@ std::string consensus_verdict(const ConsensusOutcome& o) {
   return out.str();
 }
 
+namespace {
+
+Json finite_or_null(double v) {
+  return std::isfinite(v) ? Json(v) : Json(nullptr);
+}
+
+// What contact did to the flock, said instead of what the law alone would have done.
+std::string packing_text(const FlockingOutcome& o) {
+  std::ostringstream out;
+  out << "contact, not the law, set the final packing: the closest robots sit at " << o.min_separation_final
+      << " m, the bodies' radii sum " << o.contact_distance << " m, from t = " << *o.packed_since << " s on";
+  if (!o.law_separates)
+    out << " (R2 cohesion without separation draws point robots to one point; use radius: 0 or physics: euler for "
+           "the lab's point robots)";
+  else
+    out << " (the law's separation did not hold the bodies apart)";
+  out << ", so the cohesion radius " << o.cohesion_radius << " m is the bodies' packing";
+  if (!o.time_aligned) out << "; the velocities never aligned within tolerance while the bodies touched";
+  return out.str();
+}
+
+}  // namespace
+
 Json flocking_json(const FlockingOutcome& o) {
   auto optional_point = [](const std::optional<Vec2>& p) { return p ? point(*p) : Json(nullptr); };
   Json j{{"initial_mean_velocity", point(o.initial_mean_velocity)},
@@ -284,6 +350,11 @@ Json flocking_json(const FlockingOutcome& o) {
          {"time_aligned", optional_number(o.time_aligned)},
          {"cohesion_radius", o.cohesion_radius},
          {"min_separation", std::isfinite(o.min_separation) ? Json(o.min_separation) : Json(nullptr)},
+         {"min_separation_final", finite_or_null(o.min_separation_final)},
+         {"min_separation_last_quarter", finite_or_null(o.min_separation_last_quarter)},
+         {"packed_by_contact", o.packed_since.has_value()},
+         {"packed_since", optional_number(o.packed_since)},
+         {"contact_distance", o.contact_distance},
          {"final_components", o.final_components},
          {"max_components", o.max_components},
          {"tracking_error", optional_number(o.tracking_error)},
@@ -325,8 +396,13 @@ std::string flocking_verdict(const FlockingOutcome& o) {
   if (o.predicted_velocity)
     out << ", predicted (" << o.predicted_velocity->x << ", " << o.predicted_velocity->y << "), off by "
         << o.velocity_error;
-  out << "; cohesion radius " << o.cohesion_radius << " m";
-  if (std::isfinite(o.min_separation)) out << "; closest robots " << o.min_separation << " m apart";
+  if (o.packed_since)
+    out << "; " << packing_text(o);
+  else
+    out << "; cohesion radius " << o.cohesion_radius << " m";
+  if (std::isfinite(o.min_separation))
+    out << "; closest robots " << o.min_separation << " m apart over the run, " << o.min_separation_final
+        << " m at the end, " << o.min_separation_last_quarter << " m at the closest over the last quarter";
   out << "; " << o.final_components << " component" << (o.final_components == 1 ? "" : "s") << " at the end";
   if (o.max_components > o.final_components) out << " (up to " << o.max_components << ")";
   if (o.tracking_error)

@@ -120,6 +120,16 @@ std::optional<ViewSpec> read_view(const YamlSource& src, const YAML::Node& node)
   return view;
 }
 
+// A value as one line of YAML: a scalar as written, a block in flow style ({type: graph, ...}).
+std::string flow_yaml(const YAML::Node& node) {
+  if (node.IsScalar()) return node.Scalar();
+  YAML::Emitter out;
+  out.SetMapFormat(YAML::Flow);
+  out.SetSeqFormat(YAML::Flow);
+  out << node;
+  return out.c_str();
+}
+
 std::optional<SweepSpec> read_sweep(const YamlSource& src, const YAML::Node& node) {
   if (!node.IsDefined()) return std::nullopt;
   MapReader m(src, node, "sweep");
@@ -128,10 +138,14 @@ std::optional<SweepSpec> read_sweep(const YamlSource& src, const YAML::Node& nod
   const YAML::Node values = m.required("values");
   if (!values.IsSequence() || values.size() == 0)
     src.fail(values, "sweep.values", "must be a non-empty list of values");
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    if (!values[i].IsScalar())
-      src.fail(values[i], index_path("sweep.values", i), "must be a single value, got " + describe(values[i]));
-    sweep.values.push_back(values[i].Scalar());
+  for (std::size_t i = 0; i < values.size(); ++i) sweep.values.push_back(flow_yaml(values[i]));
+  const YAML::Node labels = m.optional("labels");
+  if (labels.IsDefined()) {
+    if (!labels.IsSequence() || labels.size() != values.size())
+      src.fail(labels, "sweep.labels",
+               "must be a list of " + std::to_string(values.size()) + " names, one per value, got " + describe(labels));
+    for (std::size_t i = 0; i < labels.size(); ++i)
+      sweep.labels.push_back(read_string(src, labels[i], index_path("sweep.labels", i)));
   }
   m.finish();
   return sweep;
@@ -224,7 +238,7 @@ World read_world(const YamlSource& src, const YAML::Node& root) {
         read_choice(src, physics, "physics", {"box2d", "euler"}) == "box2d" ? Physics::box2d : Physics::euler;
   world.obstacles = read_obstacles(src, m.optional("obstacles"));
   const YAML::Node robots = m.required("robots");
-  world.robots = read_robot_groups(src, robots, world.seed);
+  world.robots = read_robot_groups(src, robots, world.seed, world.group_labels);
   world.controller = read_controller(src, m.optional("controller"));
   const YAML::Node network = m.optional("network");
   if (network.IsDefined()) world.network = read_network(src, network, world.robots.size());
@@ -237,6 +251,15 @@ World read_world(const YamlSource& src, const YAML::Node& root) {
   check_olfati_saber_range(src, root, world);
   check_starts_outside_obstacles(src, robots, world);
   return world;
+}
+
+// The overridden document, headed by where it came from (comments do not survive re-emitting).
+std::string effective_yaml(const YAML::Node& root, const std::string& source, const std::vector<std::string>& sets) {
+  YAML::Emitter out;
+  out << root;
+  std::string text = "# " + source + ", with";
+  for (const std::string& s : sets) text += " --set " + s;
+  return text + "\n" + out.c_str() + "\n";
 }
 
 World load(const std::string& text, const std::string& source, const std::vector<Override>& overrides) {
@@ -253,7 +276,10 @@ World load(const std::string& text, const std::string& source, const std::vector
     throw WorldError(source, 0, 0, "", "a world file must be a mapping of keys (name, time, robots, ...)");
   std::vector<std::pair<std::string, std::string>> replaced;
   for (const Override& o : overrides) replaced.emplace_back(apply_override(root, o), o.text());
-  return read_world(YamlSource(source, std::move(replaced)), root);
+  World world = read_world(YamlSource(source, replaced), root);
+  for (const Override& o : overrides) world.sets.push_back(o.text());
+  world.yaml = overrides.empty() ? text : effective_yaml(root, source, world.sets);
+  return world;
 }
 
 }  // namespace

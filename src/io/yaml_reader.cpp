@@ -6,6 +6,7 @@
 #include <unordered_set>
 #include <utility>
 
+#include "number_expression.hpp"
 #include "suggest.hpp"
 
 namespace swarmbox {
@@ -63,6 +64,17 @@ void YamlSource::fail(const YAML::Node& node, const std::string& path, const std
   if (const std::string* text = override_for(path)) throw WorldError("--set " + *text, path, problem);
   const YAML::Mark mark = node.IsDefined() ? node.Mark() : YAML::Mark::null_mark();
   throw WorldError(file_, mark.line + 1, mark.column + 1, path, problem);
+}
+
+void YamlSource::fail_at(const YAML::Node& node, const std::string& path, std::size_t offset,
+                         const std::string& problem) const {
+  const YAML::Mark mark = node.IsDefined() ? node.Mark() : YAML::Mark::null_mark();
+  const int column = mark.column + 1 + static_cast<int>(offset);
+  // a --set value is a document of its own: its marks count characters of the value
+  if (const std::string* text = override_for(path))
+    throw WorldError("--set " + *text, path,
+                     problem + (mark.line == 0 ? " (character " + std::to_string(column) + " of the value)" : ""));
+  throw WorldError(file_, mark.line + 1, column, path, problem);
 }
 
 std::string child_path(const std::string& path, const std::string& key) {
@@ -132,11 +144,25 @@ void MapReader::finish() const {
   }
 }
 
+namespace {
+
+// A plain scalar that is not a YAML number, read as arithmetic (`pi/4`); an error past its first
+// character points at the offending one, anything else is simply not a number.
+double read_expression(const YamlSource& src, const YAML::Node& node, const std::string& path,
+                       const std::string& expected) {
+  const NumberExpression e = evaluate_number_expression(node.Scalar());
+  if (e.ok) return e.value;
+  if (e.error_at == 0) src.fail(node, path, "must be " + expected + ", got " + describe(node));
+  src.fail_at(node, path, e.error_at, e.problem + " in '" + node.Scalar() + "'");
+}
+
+}  // namespace
+
 double read_number(const YamlSource& src, const YAML::Node& node, const std::string& path) {
   double value = 0.0;
-  if (!is_plain_scalar(node) || !YAML::convert<double>::decode(node, value))
-    src.fail(node, path, "must be a number, got " + describe(node));
-  return value;
+  if (!is_plain_scalar(node)) src.fail(node, path, "must be a number, got " + describe(node));
+  if (YAML::convert<double>::decode(node, value)) return value;
+  return read_expression(src, node, path, "a number");
 }
 
 double read_finite(const YamlSource& src, const YAML::Node& node, const std::string& path, bool allow_infinity) {
@@ -148,9 +174,13 @@ double read_finite(const YamlSource& src, const YAML::Node& node, const std::str
 
 long long read_integer(const YamlSource& src, const YAML::Node& node, const std::string& path) {
   long long value = 0;
-  if (!is_plain_scalar(node) || !YAML::convert<long long>::decode(node, value))
-    src.fail(node, path, "must be an integer, got " + describe(node));
-  return value;
+  if (!is_plain_scalar(node)) src.fail(node, path, "must be an integer, got " + describe(node));
+  if (YAML::convert<long long>::decode(node, value)) return value;
+  // arithmetic that comes out whole, e.g. 10*10; the bound keeps the conversion defined
+  const double d = read_expression(src, node, path, "an integer");
+  if (!(d == std::floor(d) && std::fabs(d) < 9.0e15))
+    src.fail(node, path, "must be an integer, got " + describe(node) + " = " + std::to_string(d));
+  return static_cast<long long>(d);
 }
 
 std::string read_string(const YamlSource& src, const YAML::Node& node, const std::string& path) {

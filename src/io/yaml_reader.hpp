@@ -19,6 +19,9 @@ class YamlSource {
 
   /// Throws WorldError located at `node` (or at the --set that supplied it).
   [[noreturn]] void fail(const YAML::Node& node, const std::string& path, const std::string& problem) const;
+  /// The same, pointing at the character `offset` places into the node's scalar (an arithmetic error).
+  [[noreturn]] void fail_at(const YAML::Node& node, const std::string& path, std::size_t offset,
+                            const std::string& problem) const;
   /// Where a node is, as "file:line:column" or "--set KEY=VALUE".
   std::string where(const YAML::Node& node, const std::string& path) const;
   const std::string& file() const { return file_; }
@@ -60,7 +63,8 @@ class MapReader {
   std::vector<std::string> known_;
 };
 
-// Scalars. Each throws a located WorldError on a wrong type or value.
+// Scalars. Each throws a located WorldError on a wrong type or value. Numbers may be written with
+// pi and arithmetic (number_expression.hpp): `pi/4`, `-3*pi/4`, `1e-3*5`.
 double read_number(const YamlSource& src, const YAML::Node& node, const std::string& path);
 /// A number that is neither NaN nor ±∞ (unless allow_infinity).
 double read_finite(const YamlSource& src, const YAML::Node& node, const std::string& path, bool allow_infinity = false);

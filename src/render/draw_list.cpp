@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace swarmbox {
 namespace {
@@ -28,7 +29,16 @@ double edge_distance(Vec2 a, Vec2 b, Vec2 c) {
 
 }  // namespace
 
+void DrawList::record_text(TextItem text) {
+  if (keep_vector_) items_.emplace_back(std::move(text));
+}
+
 void DrawList::triangle(Vec2 a, Vec2 b, Vec2 c, Color color) {
+  if (keep_vector_) items_.emplace_back(TriangleItem{a, b, c, color});
+  fill_triangle(a, b, c, color);
+}
+
+void DrawList::fill_triangle(Vec2 a, Vec2 b, Vec2 c, Color color) {
   // each vertex: its distance to the opposite edge, 0 to the two edges through it; interpolation
   // gives every pixel its distance to all three edges
   const double ha = edge_distance(b, c, a), hb = edge_distance(c, a, b), hc = edge_distance(a, b, c);
@@ -42,12 +52,14 @@ void DrawList::rectangle(Vec2 lo, Vec2 hi, Color color) {
 }
 
 void DrawList::gradient_rectangle(Vec2 lo, Vec2 hi, Color tl, Color tr, Color br, Color bl) {
+  if (keep_vector_) items_.emplace_back(RectangleItem{lo, hi, tl, tr, br, bl});
   const Vec2 a = lo, b{hi.x, lo.y}, c = hi, d{lo.x, hi.y};
   for (auto [p, col] : {std::pair{a, tl}, {b, tr}, {c, br}, {a, tl}, {c, br}, {d, bl}})
     push(p, col, Shape::fill, kFar, kFar, kFar, 0);
 }
 
 void DrawList::colormap_rectangle(Vec2 lo, Vec2 hi, double tl, double tr, double br, double bl, int bands) {
+  if (keep_vector_) items_.emplace_back(ColormapItem{lo, hi, tl, tr, br, bl, bands});
   const Vec2 a = lo, b{hi.x, lo.y}, c = hi, d{lo.x, hi.y};
   const auto n = static_cast<float>(bands);
   for (auto [p, t] : {std::pair{a, tl}, {b, tr}, {c, br}, {a, tl}, {c, br}, {d, bl}})
@@ -60,6 +72,11 @@ void DrawList::glyph_quad(Vec2 a, Vec2 b, Vec2 c, Vec2 d, Vec2 ta, Vec2 tb, Vec2
 }
 
 void DrawList::circle(Vec2 center, double radius, double width, Color color) {
+  if (keep_vector_) items_.emplace_back(RingItem{center, radius, width, color});
+  fill_ring(center, radius, width, color);
+}
+
+void DrawList::fill_ring(Vec2 center, double radius, double width, Color color) {
   const double outer = radius + width / 2, inner = std::max(0.0, radius - width / 2);
   const double e = outer + kFeather;
   const Vec2 corners[4] = {{-e, -e}, {e, -e}, {e, e}, {-e, e}};
@@ -68,10 +85,16 @@ void DrawList::circle(Vec2 center, double radius, double width, Color color) {
 }
 
 void DrawList::disc(Vec2 center, double radius, Color color) {
-  circle(center, radius / 2, radius, color);
+  if (keep_vector_) items_.emplace_back(DiscItem{center, radius, color});
+  fill_ring(center, radius / 2, radius, color);
 }
 
 void DrawList::line(Vec2 a, Vec2 b, double width, Color color) {
+  if (keep_vector_ && (a.x != b.x || a.y != b.y)) items_.emplace_back(LineItem{a, b, width, color});
+  fill_segment(a, b, width, color);
+}
+
+void DrawList::fill_segment(Vec2 a, Vec2 b, double width, Color color) {
   const Vec2 d = b - a;
   const double length = norm(d);
   if (length == 0.0) return;
@@ -85,10 +108,11 @@ void DrawList::line(Vec2 a, Vec2 b, double width, Color color) {
 }
 
 void DrawList::polyline(const std::vector<Vec2>& points, double width, Color color) {
-  for (std::size_t i = 1; i < points.size(); ++i) line(points[i - 1], points[i], width, color);
+  if (keep_vector_ && points.size() >= 2) items_.emplace_back(PolylineItem{points, width, color});
+  for (std::size_t i = 1; i < points.size(); ++i) fill_segment(points[i - 1], points[i], width, color);
   // round joins fill the wedges between segments that meet at an angle
   if (width >= 2.0)
-    for (std::size_t i = 1; i + 1 < points.size(); ++i) disc(points[i], width / 2, color);
+    for (std::size_t i = 1; i + 1 < points.size(); ++i) fill_ring(points[i], width / 4, width / 2, color);
 }
 
 void DrawList::arrow(Vec2 from, Vec2 to, double width, double head, Color color) {
@@ -98,8 +122,10 @@ void DrawList::arrow(Vec2 from, Vec2 to, double width, double head, Color color)
   const Vec2 u = (1.0 / length) * d, n{-u.y, u.x};
   head = std::min(head, length);
   const Vec2 base = to - head * u;
-  line(from, base + 0.2 * head * u, width, color);
-  triangle(to, base + 0.45 * head * n, base - 0.45 * head * n, color);
+  const Vec2 shaft_end = base + 0.2 * head * u, left = base + 0.45 * head * n, right = base - 0.45 * head * n;
+  if (keep_vector_) items_.emplace_back(ArrowItem{from, shaft_end, to, left, right, width, color});
+  fill_segment(from, shaft_end, width, color);
+  fill_triangle(to, left, right, color);
 }
 
 void DrawList::oriented_triangle(Vec2 c, double size, double angle, Color color) {

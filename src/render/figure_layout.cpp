@@ -1,6 +1,10 @@
 #include "figure_layout.hpp"
 
+#include <iomanip>
+#include <map>
 #include <sstream>
+
+#include "swarmbox/io/world_json.hpp"
 
 namespace swarmbox {
 
@@ -8,10 +12,73 @@ const Font& font() {
   return Font::standard();
 }
 
+namespace {
+
+// the lab's symbols for the parameters that have one; other keys keep their names
+std::string symbol(const std::string& key) {
+  static const std::map<std::string, std::string> symbols{
+      {"alpha", "α"},         {"beta", "β"},          {"gamma", "γ"},         {"omega", "ω"},
+      {"epsilon", "ε"},       {"rho", "ρ"},           {"k1", "k₁"},           {"k2", "k₂"},
+      {"h_alpha", "h_α"},     {"h_beta", "h_β"},      {"c1_alpha", "c₁α"},    {"c2_alpha", "c₂α"},
+      {"c1_beta", "c₁β"},     {"c2_beta", "c₂β"},     {"c1_gamma", "c₁γ"},    {"c2_gamma", "c₂γ"},
+      {"gain", "k"},          {"radius", "R"},        {"d_obstacle", "d_obs"}, {"r_obstacle", "r_obs"}};
+  const auto it = symbols.find(key);
+  return it == symbols.end() ? key : it->second;
+}
+
+std::string number_text(double v) {
+  std::ostringstream s;
+  s << std::setprecision(4) << v;
+  return s.str();
+}
+
+// A JSON value as short text: 0.5, ∞ (null), (6, 6), or a nested block's values
+std::string value_text(const Json& v) {
+  if (v.is_null()) return "∞";
+  if (v.is_number()) return number_text(v.get<double>());
+  if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
+  if (v.is_string()) return v.get<std::string>();
+  if (v.is_array()) {
+    std::string text = "(";
+    for (std::size_t k = 0; k < v.size(); ++k) text += (k ? ", " : "") + value_text(v[k]);
+    return text + ")";
+  }
+  std::string text;
+  for (const auto& [key, item] : v.items()) {
+    if (!text.empty()) text += ", ";
+    // a block's kind names it: "power, n 1" rather than "kind power, n 1"
+    text += key == "kind" || key == "type" ? value_text(item) : symbol(key) + " " + value_text(item);
+  }
+  return text;
+}
+
+}  // namespace
+
+std::string describe_parameters(const World& w) {
+  const Json controller = controller_json(w.controller);
+  std::string text = controller.value("type", std::string("controller"));
+  std::string items;
+  for (const auto& [key, value] : controller.items()) {
+    if (key == "type") continue;
+    items += (items.empty() ? " " : " · ") + symbol(key) + (value.is_object() ? ": " : " ") + value_text(value);
+  }
+  text += items.empty() ? "" : ":" + items;
+  if (w.network) {
+    text += " · network " + std::string(w.network->type == NetworkSpec::Type::complete ? "complete"
+                                        : w.network->type == NetworkSpec::Type::graph  ? "graph"
+                                                                                       : "radius");
+    if (w.network->type == NetworkSpec::Type::radius) text += " ρ " + number_text(w.network->rho) + " m";
+    if (w.network->directed) text += ", directed";
+  }
+  for (const std::string& set : w.sets) text += " · --set " + set;
+  return text;
+}
+
 std::string describe_run(const World& w) {
   std::ostringstream s;
   s << w.name << " · " << w.robots.size() << (w.robots.size() == 1 ? " robot" : " robots") << " · " << w.time.duration
-    << " s · dt " << w.time.dt << " s · " << to_string(w.physics);
+    << " s · dt " << w.time.dt << " s · " << to_string(w.physics) << "\n"
+    << describe_parameters(w);
   return s.str();
 }
 

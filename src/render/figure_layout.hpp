@@ -13,12 +13,16 @@
 namespace swarmbox {
 
 // figure margins [px]: room for the title above, tick labels and axis titles around
-inline constexpr double kLeft = 95, kRight = 40, kTop = 70, kBottom = 75;
+inline constexpr double kLeft = 95, kRight = 40, kTop = 84, kBottom = 75;
 
 const Font& font();
 
-/// "name · N robots · T s · dt s · physics"
+/// "name · N robots · T s · dt s · physics", then on a second line describe_parameters().
 std::string describe_run(const World& world);
+
+/// The controller and every parameter of it (defaults filled in), the network, and every --set:
+/// "flocking: α 1 · β 0.5 · … · network radius ρ 4.5 m · --set controller.gamma=2".
+std::string describe_parameters(const World& world);
 
 /// Panels stacked top to bottom, sharing the x axis, their backgrounds drawn.
 std::vector<Axes> stacked_panels(DrawList& list, int width, int height, Range x, const std::vector<Range>& ys);

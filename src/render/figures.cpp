@@ -6,9 +6,13 @@
 #include <sstream>
 
 #include "figure_layout.hpp"
+#include "headings.hpp"
+#include "reference_path.hpp"
 #include "swarmbox/control/potential.hpp"
+#include "swarmbox/io/atomic_file.hpp"
 #include "swarmbox/render/glyphs.hpp"
 #include "swarmbox/render/plot.hpp"
+#include "swarmbox/render/svg.hpp"
 
 namespace swarmbox {
 namespace {
@@ -70,15 +74,38 @@ void draw_predicted_points(DrawList& list, const RunResult* result, const Axes& 
   for (Vec2 p : result->consensus->predicted.points) draw_meeting_point(list, axes.to_pixel(p));
 }
 
+// the reference path: thin and dashed, under the robots' paths
+Color reference_color() {
+  return with_alpha(colors::axis, 0.7);
+}
+
+void draw_reference(DrawList& list, const ReferenceCircle& c, const Axes& axes) {
+  constexpr int kDashes = 90;  // dash and gap alternate round the circle
+  for (int k = 0; k < 2 * kDashes; k += 2) {
+    std::vector<Vec2> dash;
+    for (int s = 0; s <= 4; ++s) {
+      const double a = 2 * M_PI * (k + s / 4.0) / (2 * kDashes);
+      dash.push_back(c.centre + c.radius * Vec2{std::cos(a), std::sin(a)});
+    }
+    axes.draw_line(list, dash, 1.5, reference_color());
+  }
+}
+
 std::vector<LegendEntry> scene_legend(const World& world, const std::vector<std::size_t>& robots,
-                                      const RunResult* result = nullptr) {
+                                      const RunResult* result = nullptr,
+                                      const std::optional<ReferenceCircle>& reference = std::nullopt) {
   std::vector<LegendEntry> entries;
   if (robots.size() <= kLegendRobots)
-    for (std::size_t i : robots) entries.push_back({"robot " + std::to_string(i), robot_color(i), LegendEntry::line});
+    for (std::size_t i : robots) entries.push_back({robot_label(world, i), robot_color(i), LegendEntry::line});
   const bool unicycles = world.robots[0].model == Model::unicycle;
   entries.push_back({"start", colors::axis, unicycles ? LegendEntry::hollow_triangle : LegendEntry::ring});
   entries.push_back({"end", colors::axis, unicycles ? LegendEntry::triangle : LegendEntry::disc});
-  if (goal_of(world)) entries.push_back({"goal", colors::goal, LegendEntry::star});
+  if (goal_of(world)) entries.push_back({"goal", colors::goal, LegendEntry::target});
+  if (reference) {
+    std::ostringstream label;
+    label << "reference circle, R = " << reference->radius << " m";
+    entries.push_back({label.str(), reference_color(), LegendEntry::dashed});
+  }
   const bool points =
       std::any_of(world.obstacles.begin(), world.obstacles.end(), [](const Obstacle& o) { return o.radius == 0; });
   const bool circles =
@@ -100,33 +127,63 @@ void draw_start_and_end(DrawList& list, const World& world, const Record& r, con
   const double theta0 = r.heading[first];
   list.arrow(p0, p0 + 3.2 * size * Vec2{std::cos(theta0), -std::sin(theta0)}, 1.8, 8, mix(color, colors::black, 0.3));
   draw_robot(list, model, p0, size, theta0, color, false);
-  draw_robot(list, model, axes.to_pixel({r.x[last], r.y[last]}), size, r.heading[last], color, true);
+  // the heading it had when it came to rest, not where a turning law spun it since
+  const double theta1 = shown_headings(r, i, true).back();
+  draw_robot(list, model, axes.to_pixel({r.x[last], r.y[last]}), size, theta1, color, true);
   if (model == Model::double_integrator) {
     const Vec2 p1 = axes.to_pixel({r.x[last], r.y[last]});
-    const double theta1 = r.heading[last];
     list.arrow(p1, p1 + 3.2 * size * Vec2{std::cos(theta1), -std::sin(theta1)}, 1.8, 8, mix(color, colors::black, 0.3));
   }
 }
 
-// Two stacked panels sharing the time axis.
+// How the bottom panel of a two-panel figure shows headings (unused for other series).
+enum class Angles { none, wrapped, unwrapped };
+
+// Two stacked panels sharing the time axis. With `angles`, the bottom series are headings as
+// shown_headings() gives them, wrapped ones cut where they pass ±π.
 Figure two_panel_figure(const World& world, const Record& r, int width, int height, const std::string& file,
                         const std::string& title, const std::vector<float>& top, const std::string& top_title,
-                        const std::vector<float>& bottom, const std::string& bottom_title) {
+                        const std::vector<float>& bottom, const std::string& bottom_title,
+                        Angles angles = Angles::none) {
   Figure fig{file, {}};
   DrawList& list = fig.list;
   const auto robots = shown_robots(r.robots(), kMaxSeries);
+  std::vector<std::vector<double>> headings;
+  Range bottom_range;
+  if (angles == Angles::none) {
+    bottom_range = value_range(r, robots, bottom);
+  } else {
+    for (std::size_t i : robots) {
+      headings.push_back(shown_headings(r, i, angles == Angles::unwrapped));
+      for (double v : headings.back()) bottom_range.include(v);
+    }
+    if (angles == Angles::wrapped) bottom_range = {-M_PI, M_PI};
+    bottom_range = bottom_range.padded(0.05);
+  }
   const auto [upper, lower] =
-      stacked_axes(list, width, height, time_range(r), value_range(r, robots, top), value_range(r, robots, bottom));
+      stacked_axes(list, width, height, time_range(r), value_range(r, robots, top), bottom_range);
   const double line_width = robots.size() > 20 ? 1.2 : 2.2;
-  for (std::size_t i : robots) {
+  for (std::size_t n = 0; n < robots.size(); ++n) {
+    const std::size_t i = robots[n];
     upper.draw_line(list, series(r, i, top), line_width, robot_color(i));
-    lower.draw_line(list, series(r, i, bottom), line_width, robot_color(i));
+    if (angles == Angles::none) {
+      lower.draw_line(list, series(r, i, bottom), line_width, robot_color(i));
+      continue;
+    }
+    std::vector<std::vector<Vec2>> pieces;
+    if (angles == Angles::wrapped) {
+      pieces = angle_pieces(r.time, headings[n]);
+    } else {
+      pieces.emplace_back();
+      for (std::size_t k = 0; k < r.samples(); ++k) pieces.back().push_back({r.time[k], headings[n][k]});
+    }
+    for (const auto& piece : pieces) lower.draw_line(list, piece, line_width, robot_color(i));
   }
   upper.draw_frame(list, font(), "", top_title, false);
   lower.draw_frame(list, font(), "time t [s]", bottom_title);
   if (robots.size() <= kLegendRobots) {
     std::vector<LegendEntry> entries;
-    for (std::size_t i : robots) entries.push_back({"robot " + std::to_string(i), robot_color(i), LegendEntry::line});
+    for (std::size_t i : robots) entries.push_back({robot_label(world, i), robot_color(i), LegendEntry::line});
     if (entries.size() > 1) upper.draw_legend(list, font(), entries);
   }
   draw_title(list, font(), width, title + robots_note(robots.size(), r.robots()), describe_run(world));
@@ -179,13 +236,15 @@ Figure trajectories_figure(const World& world, const Record& r, int width, int h
   const auto robots = shown_robots(r.robots(), kMaxPaths);
   axes.draw_background(list);
   const double line_width = robots.size() > 50 ? 1.0 : 2.0;
+  const std::optional<ReferenceCircle> reference = reference_circle(world, r);
+  if (reference) draw_reference(list, *reference, axes);
   for (std::size_t i : robots) axes.draw_line(list, path(r, i), line_width, with_alpha(robot_color(i), 0.9));
   // obstacles over the paths: a path through an obstacle (euler, no repulsion) shows as such
   draw_obstacles_and_goal(list, world, axes);
   for (std::size_t i : robots) draw_start_and_end(list, world, r, axes, i);
   draw_predicted_points(list, result, axes);
   axes.draw_frame(list, font(), "x [m]", "y [m]");
-  axes.draw_legend(list, font(), scene_legend(world, robots, result));
+  axes.draw_legend(list, font(), scene_legend(world, robots, result, reference));
   draw_title(list, font(), width, "Trajectories" + robots_note(robots.size(), r.robots()), describe_run(world));
   return fig;
 }
@@ -195,12 +254,14 @@ Figure positions_figure(const World& world, const Record& r, int width, int heig
                           "y(t) [m]");
 }
 
-Figure velocities_figure(const World& world, const Record& r, int width, int height) {
+Figure velocities_figure(const World& world, const Record& r, int width, int height, bool unwrap_angles) {
   const bool unicycles =
       std::all_of(world.robots.begin(), world.robots.end(), [](const Robot& b) { return b.model == Model::unicycle; });
   if (unicycles)
     return two_panel_figure(world, r, width, height, "velocities.png", "Speed and heading over time", r.speed,
-                            "speed v(t) [m/s]", r.heading, "heading θ(t) [rad]");
+                            "speed v(t) [m/s]", r.heading,
+                            unwrap_angles ? "heading θ(t), unwrapped [rad]" : "heading θ(t) in (−π, π] [rad]",
+                            unwrap_angles ? Angles::unwrapped : Angles::wrapped);
   const bool applied = std::all_of(world.robots.begin(), world.robots.end(),
                                    [](const Robot& b) { return b.model == Model::single_integrator; });
   return two_panel_figure(world, r, width, height, "velocities.png",
@@ -350,101 +411,16 @@ Figure disagreement_figure(const World& world, const ConsensusOutcome& o, int wi
   }
   axes.draw_frame(list, font(), "time t [s]", "disagreement [m]");
   axes.draw_legend(list, font(), legend);
-  draw_title(list, font(), width, "Disagreement over time", rates.str());
+  draw_title(list, font(), width, "Disagreement over time", describe_run(world) + "\n" + rates.str());
   return fig;
 }
 
-Figure sweep_figure(const Sweep& sweep, int width, int height) {
-  Figure fig{"sweep.png", {}};
-  DrawList& list = fig.list;
-  Range x;
-  for (const SweepRow& row : sweep.rows) x.include(row.x);
-  x = x.padded(0.04);
-  const std::string x_title = sweep.spec.key + (sweep.numeric ? "" : " (variant)");
-  auto markers = [&](const Axes& axes, const std::vector<Vec2>& points, Color color) {
-    axes.draw_line(list, points, 2.0, color);
-    for (Vec2 p : points) list.disc(axes.to_pixel(p), 4.5, color);
-  };
-  const bool consensus = !sweep.rows.empty() && sweep.rows[0].result.consensus.has_value();
-  std::ostringstream subtitle;
-  subtitle << sweep.rows.size() << " runs of " << (sweep.rows.empty() ? std::string() : sweep.rows[0].world.name);
-  if (consensus) {
-    std::vector<Vec2> measured, discrete, continuous, times;
-    Range rate, time;
-    for (const SweepRow& row : sweep.rows) {
-      const ConsensusOutcome& c = *row.result.consensus;
-      if (c.measured_rate) measured.push_back({row.x, *c.measured_rate}), rate.include(*c.measured_rate);
-      discrete.push_back({row.x, c.predicted.rate_discrete});
-      continuous.push_back({row.x, c.predicted.rate_continuous});
-      rate.include(c.predicted.rate_discrete);
-      rate.include(c.predicted.rate_continuous);
-      if (c.time_to_consensus) times.push_back({row.x, *c.time_to_consensus}), time.include(*c.time_to_consensus);
-    }
-    rate.include(0.0);
-    time.include(0.0);
-    const auto [upper, lower] = stacked_axes(list, width, height, x, rate.padded(0.06), time.padded(0.06));
-    upper.draw_line(list, continuous, 4.0, with_alpha(colors::axis, 0.35));
-    upper.draw_line(list, discrete, 4.0, with_alpha(colors::goal, 0.5));
-    markers(upper, measured, robot_color(0));
-    markers(lower, times, robot_color(2));
-    upper.draw_frame(list, font(), "", "decay rate [1/s]", false);
-    lower.draw_frame(list, font(), x_title, "time to consensus [s]");
-    upper.draw_legend(list, font(),
-                      {{"measured", robot_color(0), LegendEntry::disc},
-                       {"predicted, discrete", with_alpha(colors::goal, 0.5), LegendEntry::line},
-                       {"predicted, k·λ₂", with_alpha(colors::axis, 0.35), LegendEntry::line}},
-                      true);
-    draw_title(list, font(), width, "Convergence against " + sweep.spec.key, subtitle.str());
-    return fig;
-  }
-  if (!sweep.rows.empty() && sweep.rows[0].result.flocking) {
-    // separation and cohesion above, fragmentation below
-    std::vector<Vec2> separation, cohesion, pieces;
-    Range metres, count;
-    for (const SweepRow& row : sweep.rows) {
-      const FlockingOutcome& f = *row.result.flocking;
-      if (std::isfinite(f.min_separation))
-        separation.push_back({row.x, f.min_separation}), metres.include(f.min_separation);
-      cohesion.push_back({row.x, f.cohesion_radius});
-      metres.include(f.cohesion_radius);
-      pieces.push_back({row.x, static_cast<double>(f.final_components)});
-      count.include(f.final_components);
-    }
-    metres.include(0.0);
-    count.include(0.0);
-    const auto [upper, lower] = stacked_axes(list, width, height, x, metres.padded(0.06), {count.lo, count.hi + 1});
-    markers(upper, separation, robot_color(0));
-    markers(upper, cohesion, robot_color(1));
-    markers(lower, pieces, robot_color(2));
-    upper.draw_frame(list, font(), "", "distance [m]", false);
-    lower.draw_frame(list, font(), x_title, "components at the end");
-    upper.draw_legend(list, font(),
-                      {{"min separation", robot_color(0), LegendEntry::disc},
-                       {"cohesion radius", robot_color(1), LegendEntry::disc}});
-    draw_title(list, font(), width, "Flock against " + sweep.spec.key, subtitle.str());
-    return fig;
-  }
-  std::vector<Vec2> distance;
-  Range d;
-  for (const SweepRow& row : sweep.rows) {
-    if (!row.result.navigation) continue;
-    distance.push_back({row.x, row.result.navigation->max_final_distance()});
-    d.include(distance.back().y);
-  }
-  d.include(0.0);
-  const Axes axes({kLeft, kTop, width - kRight, height - kBottom}, x, d.padded(0.06));
-  axes.draw_background(list);
-  markers(axes, distance, robot_color(0));
-  axes.draw_frame(list, font(), x_title, "final distance to the goal [m]");
-  draw_title(list, font(), width, "Outcome against " + sweep.spec.key, subtitle.str());
-  return fig;
-}
-
-std::vector<Figure> all_figures(const World& world, const Record& r, const RunResult& result, int width, int height) {
+std::vector<Figure> all_figures(const World& world, const Record& r, const RunResult& result, int width, int height,
+                                bool unwrap_angles) {
   std::vector<Figure> figures;
   figures.push_back(trajectories_figure(world, r, width, height, &result));
   figures.push_back(positions_figure(world, r, width, height));
-  figures.push_back(velocities_figure(world, r, width, height));
+  figures.push_back(velocities_figure(world, r, width, height, unwrap_angles));
   if (const auto* spec = potential_field(world)) figures.push_back(field_figure(world, *spec, r, width, height));
   if (result.consensus) figures.push_back(disagreement_figure(world, *result.consensus, width, height));
   if (result.flocking && world.network && world.network->type == NetworkSpec::Type::radius)
@@ -456,7 +432,7 @@ std::vector<Figure> all_figures(const World& world, const Record& r, const RunRe
 
 std::vector<std::filesystem::path> write_figures(const std::vector<Figure>& figures,
                                                  const std::filesystem::path& folder, Canvas& canvas,
-                                                 CancelFlag cancel) {
+                                                 CancelFlag cancel, bool svg) {
   std::vector<std::filesystem::path> written;
   Image image;
   for (const Figure& f : figures) {
@@ -464,6 +440,11 @@ std::vector<std::filesystem::path> write_figures(const std::vector<Figure>& figu
     canvas.render(f.list, colors::background, image);
     write_png(folder / f.file, image, PngCompression::small);
     written.push_back(folder / f.file);
+    if (svg) {
+      const auto file = (folder / f.file).replace_extension(".svg");
+      write_file_atomically(file, svg_document(f.list, canvas.width(), canvas.height(), colors::background));
+      written.push_back(file);
+    }
   }
   return written;
 }

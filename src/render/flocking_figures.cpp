@@ -21,12 +21,34 @@ Figure components_figure(const World& world, const FlockingOutcome& o, int width
   }
   c.include(0.0);
   s.include(0.0);
+  if (o.contact_distance > 0.0) s.include(o.contact_distance);
   const Range t{o.times.front(), std::max(o.times.back(), o.times.front() + 1e-9)};
+  // the separation has its own panel and scale: nothing of another size (a cohesion radius) beside it
   const auto [upper, lower] = stacked_axes(list, width, height, t, {c.lo, c.hi + 1}, s.padded(0.06));
   upper.draw_line(list, pieces, 2.2, robot_color(0));
+  std::vector<LegendEntry> legend;
+  std::ostringstream closest;
+  closest << "closest pair (min " << o.min_separation << " m, at the end " << o.min_separation_final << " m)";
+  legend.push_back({closest.str(), robot_color(1)});
+  if (o.contact_distance > 0.0) {
+    // where the bodies touch: a flock resting on this line is packed by contact, not spaced by the law
+    lower.draw_line(list, {{t.lo, o.contact_distance}, {t.hi, o.contact_distance}}, 1.2, colors::collision);
+    std::ostringstream touch;
+    touch << "bodies touch (2r = " << o.contact_distance << " m)" << (o.packed_since ? ": packed by contact" : "");
+    legend.push_back({touch.str(), colors::collision});
+  }
   lower.draw_line(list, separation, 2.2, robot_color(1));
+  if (std::isfinite(o.min_separation_last_quarter)) {
+    const double from = t.lo + 0.75 * (t.hi - t.lo);
+    lower.draw_line(list, {{from, o.min_separation_last_quarter}, {t.hi, o.min_separation_last_quarter}}, 3.0,
+                    robot_color(2));
+    std::ostringstream quarter;
+    quarter << "min over the last quarter: " << o.min_separation_last_quarter << " m";
+    legend.push_back({quarter.str(), robot_color(2)});
+  }
   upper.draw_frame(list, font(), "", "components of the network", false);
-  lower.draw_frame(list, font(), "time t [s]", "min separation [m]");
+  lower.draw_frame(list, font(), "time t [s]", "separation [m]");
+  lower.draw_legend(list, font(), legend);
   std::ostringstream note;
   note << describe_run(world);
   if (world.network && world.network->type == NetworkSpec::Type::radius)

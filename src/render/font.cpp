@@ -99,6 +99,11 @@ std::size_t nearest_size(float size) {
 }
 }  // namespace
 
+double Font::em(float size) const {
+  const float px = kSizes[nearest_size(size)];
+  return stbtt_ScaleForPixelHeight(&impl_->info, px) / stbtt_ScaleForMappingEmToPixels(&impl_->info, 1.0f);
+}
+
 double Font::width(const std::string& text, float size) const {
   const std::size_t si = nearest_size(size);
   double w = 0.0;
@@ -114,14 +119,10 @@ void Font::draw(DrawList& list, const std::string& text, Vec2 at, float size, Co
                 VAlign valign) const {
   const std::size_t si = nearest_size(size);
   const float px = kSizes[si];
+  if (list.keeps_vector()) list.record_text({text, at, px, em(px), color, align, valign, false});
   const double w = width(text, px);
   float x = static_cast<float>(at.x - (align == Align::center ? w / 2 : align == Align::right ? w : 0.0));
-  // DejaVu: ascent ≈ 0.76 em, cap height ≈ 0.73 em, descent ≈ 0.24 em
-  const double shift = valign == VAlign::top      ? 0.76 * px
-                       : valign == VAlign::middle ? 0.36 * px
-                       : valign == VAlign::bottom ? -0.24 * px
-                                                  : 0.0;
-  float y = static_cast<float>(at.y + shift);
+  float y = static_cast<float>(at.y + baseline_offset(valign, px));
   for (std::uint32_t cp : decode_utf8(text)) {
     int k = 0;
     std::size_t r = 0;
@@ -136,6 +137,8 @@ void Font::draw(DrawList& list, const std::string& text, Vec2 at, float size, Co
 
 void Font::draw_vertical(DrawList& list, const std::string& text, Vec2 at, float size, Color color) const {
   // lay the text out horizontally around the origin, then turn each glyph quad by −90°
+  if (list.keeps_vector())
+    list.record_text({text, at, kSizes[nearest_size(size)], em(size), color, Align::center, VAlign::middle, true});
   DrawList flat;
   draw(flat, text, {0, 0}, size, color, Align::center, VAlign::middle);
   const auto& v = flat.vertices();

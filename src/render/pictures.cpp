@@ -177,7 +177,8 @@ PicturesWritten write_pictures(const World& world, const Record& record, const F
   if (o.plots) {
     auto canvas = make_canvas(o.width, o.height);
     written.renderer = canvas->description();
-    written.figures = write_figures(all_figures(world, record, result, o.width, o.height), folder, *canvas, cancel);
+    written.figures = write_figures(all_figures(world, record, result, o.width, o.height, o.unwrap_angles), folder,
+                                    *canvas, cancel, o.svg);
   }
   if (o.frames || o.video) {
     if (!frames) throw std::logic_error("frames or video asked for without a FrameRecord");

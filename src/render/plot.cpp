@@ -142,14 +142,16 @@ void Axes::draw_frame(DrawList& list, const Font& font, const std::string& x_tit
   list.rectangle({x0, y1}, {x1 + 1, y1 + 1}, c);
   list.rectangle({x0, y0}, {x0 + 1, y1 + 1}, c);
   list.rectangle({x1, y0}, {x1 + 1, y1 + 1}, c);
-  // x ticks and labels
-  const auto xt = nice_ticks(x_.lo, x_.hi, std::max(3, static_cast<int>(box_.width() / 110)));
-  for (double t : xt) {
-    const Vec2 p = to_pixel({t, y_.lo});
+  // x ticks and labels: numbers, or the category names at 0, 1, 2, ...
+  std::vector<double> xt;
+  for (std::size_t k = 0; k < x_categories_.size(); ++k) xt.push_back(static_cast<double>(k));
+  if (x_categories_.empty()) xt = nice_ticks(x_.lo, x_.hi, std::max(3, static_cast<int>(box_.width() / 110)));
+  for (std::size_t k = 0; k < xt.size(); ++k) {
+    const Vec2 p = to_pixel({xt[k], y_.lo});
     list.rectangle({std::floor(p.x), y1 + 1}, {std::floor(p.x) + 1, y1 + 1 + kTickLength}, c);
     if (x_tick_labels)
-      font.draw(list, tick_label(t, xt.size() > 1 ? xt[1] - xt[0] : 1.0), p + Vec2{0, kTickLength + 3}, kTickFont,
-                colors::text, Align::center, VAlign::top);
+      font.draw(list, x_categories_.empty() ? tick_label(xt[k], xt.size() > 1 ? xt[1] - xt[0] : 1.0) : x_categories_[k],
+                p + Vec2{0, kTickLength + 3}, kTickFont, colors::text, Align::center, VAlign::top);
   }
   // y ticks and labels
   const auto yt = y_ticks();
@@ -271,19 +273,29 @@ void draw_legend_glyph(DrawList& list, const LegendEntry& e, Vec2 p) {
     case LegendEntry::arrow:
       list.arrow(p - Vec2{11, 0}, p + Vec2{11, 0}, 1.8, 7, e.color);
       break;
-    case LegendEntry::diamond:
+    case LegendEntry::diamond:  // draw_meeting_point, smaller
       list.polyline({p + Vec2{0, -7}, p + Vec2{7, 0}, p + Vec2{0, 7}, p + Vec2{-7, 0}, p + Vec2{0, -7}}, 2.0, e.color);
+      list.disc(p, 2.0, e.color);
+      break;
+    case LegendEntry::target:  // draw_goal, in its proportions at legend size
+      list.circle(p, 5.5, 2.0, e.color);
+      list.line(p - Vec2{8, 0}, p + Vec2{8, 0}, 1.6, e.color);
+      list.line(p - Vec2{0, 8}, p + Vec2{0, 8}, 1.6, e.color);
+      break;
+    case LegendEntry::dashed:
+      for (double x = -11; x < 11; x += 8) list.line(p + Vec2{x, 0}, p + Vec2{std::min(x + 5, 11.0), 0}, 2.0, e.color);
       break;
   }
 }
 
-void Axes::draw_legend(DrawList& list, const Font& font, const std::vector<LegendEntry>& entries, bool left) const {
+void Axes::draw_legend(DrawList& list, const Font& font, const std::vector<LegendEntry>& entries, bool left,
+                       bool bottom) const {
   if (entries.empty()) return;
   constexpr double kRow = 20, kPad = 8, kGlyph = 30;
   double widest = 0.0;
   for (const LegendEntry& e : entries) widest = std::max(widest, font.width(e.label, kTickFont));
   const double w = kPad * 2 + kGlyph + widest, h = kPad * 2 + kRow * static_cast<double>(entries.size());
-  const Vec2 lo{left ? box_.x0 + 10 : box_.x1 - w - 10, box_.y0 + 10};
+  const Vec2 lo{left ? box_.x0 + 10 : box_.x1 - w - 10, bottom ? box_.y1 - h - 10 : box_.y0 + 10};
   list.rectangle(lo - Vec2{1, 1}, lo + Vec2{w + 1, h + 1}, with_alpha(colors::axis, 0.35));
   list.rectangle(lo, lo + Vec2{w, h}, with_alpha(colors::white, 0.92));
   for (std::size_t i = 0; i < entries.size(); ++i) {
@@ -293,10 +305,35 @@ void Axes::draw_legend(DrawList& list, const Font& font, const std::vector<Legen
   }
 }
 
+std::vector<std::string> subtitle_lines(const Font& font, double width, const std::string& subtitle) {
+  constexpr float kSize = 13.0f;
+  const std::string separator = " · ";
+  std::vector<std::string> lines;
+  std::size_t start = 0;
+  while (start <= subtitle.size()) {
+    const std::size_t end = std::min(subtitle.find('\n', start), subtitle.size());
+    // a line wider than the figure breaks before a " · " that keeps it inside
+    std::string line = subtitle.substr(start, end - start);
+    while (font.width(line, kSize) > width - 40) {
+      std::size_t cut = line.rfind(separator);
+      while (cut != std::string::npos && cut > 0 && font.width(line.substr(0, cut), kSize) > width - 40)
+        cut = line.rfind(separator, cut - 1);
+      if (cut == std::string::npos || cut == 0) break;
+      lines.push_back(line.substr(0, cut));
+      line = line.substr(cut + separator.size());
+    }
+    if (!line.empty()) lines.push_back(line);
+    start = end + 1;
+  }
+  return lines;
+}
+
 void draw_title(DrawList& list, const Font& font, double width, const std::string& title, const std::string& subtitle) {
   font.draw(list, title, {width / 2, 14}, 20.0f, colors::text, Align::center, VAlign::top);
-  if (!subtitle.empty())
-    font.draw(list, subtitle, {width / 2, 40}, 13.0f, with_alpha(colors::text, 0.75), Align::center, VAlign::top);
+  const std::vector<std::string> lines = subtitle_lines(font, width, subtitle);
+  for (std::size_t k = 0; k < lines.size(); ++k)
+    font.draw(list, lines[k], {width / 2, 40 + 15 * static_cast<double>(k)}, 13.0f, with_alpha(colors::text, 0.75),
+              Align::center, VAlign::top);
 }
 
 }  // namespace swarmbox

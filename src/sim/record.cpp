@@ -20,6 +20,8 @@ Record::Record(const World& world, std::size_t max_samples, std::size_t budget)
   for (std::vector<float>* series : {&x, &y, &heading, &speed, &vx, &vy, &ux, &uy}) series->reserve(recorded * robots_);
 }
 
+Record::Record(std::size_t robots) : robots_(robots), stride_(1), last_step_(0) {}
+
 void Record::observe(const State& s, const Controls& u) {
   if (s.step % stride_ != 0 && s.step != last_step_) return;
   time.push_back(s.time);

@@ -1,6 +1,7 @@
 #pragma once
 // What a consensus run concludes, side by side with what the graph predicts: where the robots
 // meet and how fast their disagreement decays.
+#include <cmath>
 #include <optional>
 #include <vector>
 
@@ -9,6 +10,15 @@
 #include "swarmbox/world.hpp"
 
 namespace swarmbox {
+
+/// Bodies in contact, not the network, stopped consensus: through the last quarter of the run the
+/// closest robots sat at the sum of their radii while the disagreement stayed above tolerance and
+/// decayed at under half the predicted rate.
+struct ContactBlock {
+  double distance = 0.0;  ///< centre distance of the closest robots at the end (their clearance + 2·r_max) [m]
+  double radii = 0.0;     ///< the contact distance, 2·r_max [m]
+  double since = 0.0;     ///< the closest robots touched from this time on [s]
+};
 
 struct ConsensusOutcome {
   GraphAnalysis graph;             ///< of the network at t = 0
@@ -22,6 +32,11 @@ struct ConsensusOutcome {
   std::optional<double> measured_rate;      ///< −slope of ln(disagreement) over the fit window [1/s]
   double fit_from = 0.0, fit_to = 0.0;      ///< the fit window [s]
   std::vector<double> times, disagreement;  ///< the decay, for the figure
+  bool repulsion = false;                   ///< the robots repel each other: they settle apart, no decay to fit
+  std::optional<ContactBlock> blocked;      ///< set when contact, not the graph, stopped the robots
+  /// The fitted rate measures the graph (and can be set beside the prediction) only when there is
+  /// one and the bodies let the robots meet.
+  bool rate_comparable() const { return measured_rate && !blocked; }
 };
 
 /// The disagreement of positions around the centroids of the given groups.
@@ -30,14 +45,21 @@ double disagreement(const State& state, const std::vector<std::vector<int>>& gro
 class ConsensusTracker {
  public:
   ConsensusTracker(const World& world, const ConsensusSpec& spec);
-  void observe(const State& state);
+  /// `robot_clearance`: the step's closest robot–robot clearance (the collision monitor's), the
+  /// evidence of contact; +∞ when not known.
+  void observe(const State& state, double robot_clearance = INFINITY);
   ConsensusOutcome finish(const State& final_state) const;
 
  private:
+  std::optional<ContactBlock> contact_block(const ConsensusOutcome& outcome) const;
+
   const World& world_;
   const ConsensusSpec& spec_;
   ConsensusOutcome outcome_;  // the prediction, filled at construction
   std::int64_t stride_;
+  double max_radius_ = 0.0;
+  std::optional<double> touching_since_;  // the closest robots have sat at contact distance since then [s]
+  double last_clearance_ = INFINITY;      // at the last observed step [m]
 };
 
 }  // namespace swarmbox

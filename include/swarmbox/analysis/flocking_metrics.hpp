@@ -23,8 +23,18 @@ struct FlockingOutcome {
   double cohesion_radius = 0.0;        ///< max_i ‖p_i − p̄‖ at the end [m]
   double min_separation = INFINITY;    ///< smallest centre distance between two robots over the run [m]
   double min_clearance = INFINITY;     ///< the same, surface to surface [m]
-  int final_components = 1;            ///< of the network at the end
-  int max_components = 1;              ///< the most pieces it was ever in
+  /// The centre distance of the closest robots at the end (the last observed step), and the smallest over the last
+  /// quarter of the run (t ≥ 3T/4): the spacing the law settled at, not the closest pair the start happened to have [m]
+  double min_separation_final = INFINITY, min_separation_last_quarter = INFINITY;
+  /// The law itself keeps robots apart (R3 separation γ > 0, or Olfati-Saber's lattice); without
+  /// that, R2 cohesion draws point robots to one point.
+  bool law_separates = false;
+  double contact_distance = 0.0;  ///< 2·r_max: where the closest bodies touch [m]
+  /// Contact, not the law, set the final packing: the closest robots sat at the sum of their radii
+  /// from this time [s] through the whole last quarter of the run.
+  std::optional<double> packed_since;
+  int final_components = 1;  ///< of the network at the end
+  int max_components = 1;    ///< the most pieces it was ever in
   // reference tracking, when there is one
   std::optional<double> tracking_error;  ///< ‖v̄ − v_ref‖ at the end [m/s]
   /// ‖v̄ − H v_ref‖ at the end, H ≈ k/(k + iω) (its exact discrete form): the error left once the
@@ -56,9 +66,10 @@ class FlockingTracker {
   FlockingOutcome outcome_;
   std::int64_t stride_;
   double max_radius_ = 0.0;
-  std::vector<Vec2> centroid_path_;    // the centroid at every step of the last reference period
-  std::vector<std::uint32_t> parent_;  // union–find scratch
-  NeighborSearch alpha_search_;        // the α-net, when the network is not it already
+  std::optional<double> touching_since_;  // the closest robots have sat at contact distance since then [s]
+  std::vector<Vec2> centroid_path_;       // the centroid at every step of the last reference period
+  std::vector<std::uint32_t> parent_;     // union–find scratch
+  NeighborSearch alpha_search_;           // the α-net, when the network is not it already
   Neighbors alpha_net_;
 };
 

@@ -17,11 +17,13 @@ struct OutputOptions {
   /// kMaxCsvRows rows (then the smallest K that does not)
   std::int64_t every = 0;
   bool plots = true;               ///< trajectories.png, positions.png, velocities.png and the controller's own
+  bool svg = false;                ///< each figure also as NAME.svg beside NAME.png
   bool frames = false;             ///< frames/frame_NNNNNN.png
   bool video = false;              ///< video.mp4 (H.264)
   double fps = 30.0;               ///< frames per video second
   double speed = 1.0;              ///< simulated seconds per video second
   int width = 1280, height = 720;  ///< pixels, of figures, frames and video (even numbers)
+  bool unwrap_angles = false;      ///< figures plot headings unwrapped rather than in (−π, π]
 };
 
 /// The K trajectory.csv uses for `every` (0 resolves as documented above).

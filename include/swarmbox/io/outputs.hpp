@@ -19,6 +19,8 @@ namespace swarmbox {
 
 struct OutputsWritten {
   std::filesystem::path trajectory, summary;
+  std::filesystem::path world;                 ///< world.yaml: the document as run (World::yaml)
+  std::filesystem::path report;                ///< report.html: the page showing all of the above (report_html.hpp)
   std::vector<std::filesystem::path> details;  ///< robots.csv, contacts.csv: for big swarms (summary_detail.hpp)
   std::int64_t every = 1;                      ///< the stride trajectory.csv was written with
   PicturesWritten pictures;

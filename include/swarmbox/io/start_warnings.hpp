@@ -22,4 +22,12 @@ std::vector<GroupPacking> group_packing(const World& world);
 /// Everything worth a warning before the run: over-packed groups (with their packing fraction).
 std::vector<std::string> start_warnings(const World& world);
 
+/// The warning of a consensus run whose dt passes the stability bound 2 / (k·max Re λ).
+std::string consensus_dt_warning(double dt, double dt_bound);
+
+/// Every warning `run` gives that the world alone tells, as `check` prints them: start_warnings(),
+/// then, for consensus, the stability bound from the network at t = 0 (the graph the run predicts
+/// from), word for word as the run ends with it.
+std::vector<std::string> setup_warnings(const World& world);
+
 }  // namespace swarmbox

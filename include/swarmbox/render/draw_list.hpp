@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "swarmbox/render/color.hpp"
+#include "swarmbox/render/vector_items.hpp"
 #include "swarmbox/vec2.hpp"
 
 namespace swarmbox {
@@ -30,9 +31,20 @@ struct Vertex {
 
 class DrawList {
  public:
-  void clear() { vertices_.clear(); }
+  void clear() {
+    vertices_.clear();
+    items_.clear();
+  }
   const std::vector<Vertex>& vertices() const { return vertices_; }
   bool empty() const { return vertices_.empty(); }
+
+  /// Also keep one vector item per call below (for SVG, svg.hpp). Off by default: video frames
+  /// draw millions of primitives and need only the triangles.
+  void keep_vector(bool on) { keep_vector_ = on; }
+  bool keeps_vector() const { return keep_vector_; }
+  const std::vector<VectorItem>& vector_items() const { return items_; }
+  /// Text's vector item: Font::draw records it, its glyph quads record nothing.
+  void record_text(TextItem text);
 
   /// A filled triangle with smooth edges.
   void triangle(Vec2 a, Vec2 b, Vec2 c, Color color);
@@ -62,7 +74,19 @@ class DrawList {
   void push(Vec2 p, Color c, Shape s, float p0, float p1, float p2, float p3) {
     vertices_.push_back({static_cast<float>(p.x), static_cast<float>(p.y), p0, p1, p2, p3, c, static_cast<float>(s)});
   }
+  // the triangles alone, for calls built of other calls (they record one item, not several)
+  void fill_triangle(Vec2 a, Vec2 b, Vec2 c, Color color);
+  void fill_ring(Vec2 center, double radius, double width, Color color);
+  void fill_segment(Vec2 a, Vec2 b, double width, Color color);
+
   std::vector<Vertex> vertices_;
+  std::vector<VectorItem> items_;
+  bool keep_vector_ = false;
+};
+
+/// A DrawList that keeps its vector items from the start: a figure's, so it can also be SVG.
+struct VectorDrawList : DrawList {
+  VectorDrawList() { keep_vector(true); }
 };
 
 }  // namespace swarmbox

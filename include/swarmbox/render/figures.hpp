@@ -18,7 +18,8 @@ namespace swarmbox {
 
 struct Figure {
   std::string file;  ///< e.g. "trajectories.png"
-  DrawList list;
+  VectorDrawList list;  ///< keeps its vector items too, for write_figures' SVG
+  int height = 0;  ///< pixels, when taller than the figures' usual size (small multiples); 0: the usual
 };
 
 /// The region of the plane a world's pictures show: every recorded position, every obstacle, the
@@ -29,7 +30,9 @@ Range2 world_extent(const World& world, const Record& record);
 Figure trajectories_figure(const World& world, const Record& record, int width, int height,
                            const RunResult* result = nullptr);
 Figure positions_figure(const World& world, const Record& record, int width, int height);
-Figure velocities_figure(const World& world, const Record& record, int width, int height);
+/// Unicycles: speed and heading, the heading wrapped to (−π, π] unless `unwrap_angles`, and held
+/// while a robot rests (render/headings.hpp); integrators: the velocity components.
+Figure velocities_figure(const World& world, const Record& record, int width, int height, bool unwrap_angles = false);
 /// Potential-field worlds only: U as a colour map with contours, arrows of −∇U, and the paths.
 Figure field_figure(const World& world, const PotentialFieldSpec& spec, const Record& record, int width, int height);
 
@@ -50,12 +53,13 @@ Figure sweep_figure(const Sweep& sweep, int width, int height);
 
 /// Every figure that applies to the world and its run.
 std::vector<Figure> all_figures(const World& world, const Record& record, const RunResult& result, int width,
-                                int height);
+                                int height, bool unwrap_angles = false);
 
-/// Renders and writes each figure into the folder; returns the paths written. Stops with
+/// Renders and writes each figure into the folder; with `svg`, also as NAME.svg beside NAME.png
+/// (svg.hpp), drawn from the same list at the canvas's size. Returns the paths written. Stops with
 /// RunCancelled between figures when `cancel` is raised.
 std::vector<std::filesystem::path> write_figures(const std::vector<Figure>& figures,
                                                  const std::filesystem::path& folder, Canvas& canvas,
-                                                 CancelFlag cancel = {});
+                                                 CancelFlag cancel = {}, bool svg = false);
 
 }  // namespace swarmbox

@@ -1,7 +1,8 @@
 #pragma once
 // Text with a real font: DejaVu Sans (fonts-dejavu-core) packed by stb_truetype into one
 // single-channel atlas at a few pixel sizes, oversampled for smooth edges. Text becomes textured
-// quads in a DrawList; the canvas samples the atlas.
+// quads in a DrawList; the canvas samples the atlas. A list that keeps its vector items also gets
+// the text itself (Align and VAlign are in vector_items.hpp).
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -10,9 +11,6 @@
 #include "swarmbox/render/draw_list.hpp"
 
 namespace swarmbox {
-
-enum class Align { left, center, right };
-enum class VAlign { top, middle, baseline, bottom };
 
 class Font {
  public:
@@ -24,6 +22,8 @@ class Font {
   /// Pixel sizes packed in the atlas; other sizes use the nearest.
   static constexpr float kSizes[] = {13.0f, 15.0f, 17.0f, 20.0f, 26.0f};
 
+  /// The em square in pixels at a size (sizes here span descent to ascent, about 1.16 em for DejaVu).
+  double em(float size) const;
   /// Width of a UTF-8 string in pixels at the given size.
   double width(const std::string& text, float size) const;
   /// Adds the text to the list, anchored at `at` according to the alignment.

@@ -38,7 +38,9 @@ std::vector<double> nice_ticks(double lo, double hi, int target);
 std::string tick_label(double value, double spacing);
 
 struct LegendEntry {
-  enum Kind { line, disc, ring, cross, star, triangle, hollow_triangle, arrow, diamond };
+  /// Each the glyph figures draw: target is the goal's ring with a cross (glyphs.hpp), diamond the
+  /// predicted meeting point, dashed a dashed line (a reference path).
+  enum Kind { line, disc, ring, cross, star, triangle, hollow_triangle, arrow, diamond, target, dashed };
   std::string label;
   Color color;
   Kind kind = line;
@@ -58,6 +60,8 @@ class Axes {
 
   /// The y data are log10 of the values: ticks at whole powers, labelled 10ᵏ.
   void set_log_y() { log_y_ = true; }
+  /// The x data are categories at 0, 1, 2, ...: ticks there, labelled with these names.
+  void set_x_categories(std::vector<std::string> names) { x_categories_ = std::move(names); }
 
   /// The plot area's background and grid lines; call before the data.
   void draw_background(DrawList& list) const;
@@ -66,8 +70,9 @@ class Axes {
                   bool x_tick_labels = true) const;
   /// A data polyline, clipped to the plot box.
   void draw_line(DrawList& list, const std::vector<Vec2>& data, double width, Color color) const;
-  /// A legend in the box's upper right (or upper left) corner.
-  void draw_legend(DrawList& list, const Font& font, const std::vector<LegendEntry>& entries, bool left = false) const;
+  /// A legend in a corner of the box: upper right unless told left or bottom.
+  void draw_legend(DrawList& list, const Font& font, const std::vector<LegendEntry>& entries, bool left = false,
+                   bool bottom = false) const;
 
  private:
   std::vector<double> y_ticks() const;
@@ -77,6 +82,7 @@ class Axes {
   Range x_, y_;
   double sx_, sy_;
   bool log_y_ = false;
+  std::vector<std::string> x_categories_;
 };
 
 /// "10" followed by k in superscript digits, e.g. 10⁻³.
@@ -85,7 +91,11 @@ std::string power_of_ten_label(int k);
 /// Draws a legend glyph of the given kind centred at p.
 void draw_legend_glyph(DrawList& list, const LegendEntry& entry, Vec2 p);
 
-/// The figure's title, centred above everything.
+/// A subtitle cut into the lines it is drawn as: at each '\n', and before a " · " where a line
+/// would be wider than the figure.
+std::vector<std::string> subtitle_lines(const Font& font, double width, const std::string& subtitle);
+
+/// The figure's title, centred above everything; the subtitle's lines below it (subtitle_lines).
 void draw_title(DrawList& list, const Font& font, double width, const std::string& title,
                 const std::string& subtitle = "");
 

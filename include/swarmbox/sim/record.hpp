@@ -16,6 +16,8 @@ class Record final : public StepObserver {
  public:
   /// At most `max_samples` samples per robot, and at most `budget` robot-samples in all.
   explicit Record(const World& world, std::size_t max_samples = 2000, std::size_t budget = 4'000'000);
+  /// Keeps every state it observes, for series read back from a run's trajectory.csv.
+  explicit Record(std::size_t robots);
   void observe(const State& state, const Controls& u) override;
 
   std::size_t robots() const { return robots_; }

@@ -1,0 +1,28 @@
+#pragma once
+// A run read back from its folder — world.yaml, summary.json, trajectory.csv, metrics.csv — so runs
+// written earlier (by `run`, `sweep`, Python or user code) can be drawn together.
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "swarmbox/io/summary_json.hpp"
+#include "swarmbox/sim/record.hpp"
+#include "swarmbox/world.hpp"
+
+namespace swarmbox {
+
+struct RunOnDisk {
+  std::filesystem::path folder;
+  World world;    ///< from world.yaml
+  Json summary;   ///< summary.json
+  Record record;  ///< trajectory.csv, at most `max_samples` evenly spaced times (first and last kept)
+  /// metrics.csv by column ("t", "disagreement", ...); empty when the run has none
+  std::map<std::string, std::vector<double>> metrics;
+};
+
+/// Reads a run folder. Throws std::invalid_argument naming the folder and the file when one is
+/// missing or does not read (e.g. a folder written before runs kept world.yaml).
+RunOnDisk read_run_folder(const std::filesystem::path& folder, std::size_t max_samples = 2000);
+
+}  // namespace swarmbox

@@ -1,0 +1,37 @@
+// swarmbox compare RUN_DIR... --out DIR: runs drawn together from their output folders.
+#include <iostream>
+
+#include "cli.hpp"
+#include "commands.hpp"
+#include "interrupts.hpp"
+#include "plugins.hpp"
+#include "swarmbox/io/atomic_file.hpp"
+#include "swarmbox/io/output_folder.hpp"
+#include "swarmbox/render/pictures.hpp"
+#include "swarmbox/study/compare.hpp"
+
+namespace swarmbox::cli {
+
+int compare_command(const CompareArgs& args) {
+  const InterruptGuard interrupts;
+  return with_exit_status([&] {
+    load_plugins(args.plugins);  // world.yaml may name a plugin's controller
+    std::vector<RunOnDisk> runs;
+    for (const std::string& folder : args.runs) runs.push_back(read_run_folder(folder));
+    const std::vector<std::string> labels =
+        args.labels.empty() ? default_labels(runs) : parse_labels(args.labels, runs.size());
+    CompareOptions options;
+    std::tie(options.width, options.height) = parse_size(args.size);
+    options.svg = args.svg;
+    OutputTransaction out(args.out);
+    const CancelFlag cancel(InterruptGuard::flag());
+    const auto written = write_comparison(runs, labels, out.folder(), options, cancel);
+    write_file_atomically(out.folder() / "summary.json", comparison_json(runs, labels).dump(2) + "\n");
+    out.commit();
+    for (const auto& f : written) std::cout << "wrote " << (out.target() / f.filename()).string() << "\n";
+    std::cout << "wrote " << (out.target() / "summary.json").string() << "\n";
+    return static_cast<int>(kOk);
+  });
+}
+
+}  // namespace swarmbox::cli

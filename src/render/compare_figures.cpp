@@ -1,0 +1,352 @@
+#include "swarmbox/render/compare_figures.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+
+#include "figure_layout.hpp"
+#include "swarmbox/render/glyphs.hpp"
+
+namespace swarmbox {
+namespace {
+
+// at most this many robots' paths per run in an overlay, and series per panel
+constexpr std::size_t kOverlayPaths = 400, kPanelSeries = 50;
+constexpr std::size_t kColumns = 4;  // small multiples per row
+constexpr double kCellGap = 34, kLabelRoom = 22;
+
+Color run_color(std::size_t r) {
+  return robot_color(r);
+}
+
+std::vector<std::size_t> sample(std::size_t n, std::size_t limit) {
+  std::vector<std::size_t> shown;
+  const std::size_t count = std::min(n, limit);
+  for (std::size_t k = 0; k < count; ++k) shown.push_back(k * n / count);
+  return shown;
+}
+
+bool same_obstacles(const std::vector<RunOnDisk>& runs) {
+  for (const RunOnDisk& r : runs) {
+    const auto& a = r.world.obstacles;
+    const auto& b = runs[0].world.obstacles;
+    if (a.size() != b.size()) return false;
+    for (std::size_t j = 0; j < a.size(); ++j)
+      if (a[j].center.x != b[j].center.x || a[j].center.y != b[j].center.y || a[j].radius != b[j].radius) return false;
+  }
+  return true;
+}
+
+Range2 shared_extent(const std::vector<RunOnDisk>& runs) {
+  Range2 e;
+  for (const RunOnDisk& r : runs) {
+    const Range2 one = world_extent(r.world, r.record);
+    e.x.include(one.x);
+    e.y.include(one.y);
+  }
+  return e;
+}
+
+// The grid of small multiples: one cell per run, kColumns to a row, each cell's box inside margins.
+std::vector<Box> cells(std::size_t count, int width, int height) {
+  const std::size_t cols = std::min(count, kColumns), rows = (count + cols - 1) / cols;
+  const double w = (width - kLeft - kRight - kCellGap * static_cast<double>(cols - 1)) / static_cast<double>(cols);
+  const double h = (height - kTop - kBottom - kCellGap * static_cast<double>(rows - 1)) / static_cast<double>(rows);
+  std::vector<Box> boxes;
+  for (std::size_t k = 0; k < count; ++k) {
+    const double x0 = kLeft + static_cast<double>(k % cols) * (w + kCellGap);
+    const double y0 = kTop + static_cast<double>(k / cols) * (h + kCellGap);
+    boxes.push_back({x0, y0 + kLabelRoom, x0 + w, y0 + h});
+  }
+  return boxes;
+}
+
+// Small multiples are as tall as they need: a row of cells keeps the single figure's proportions.
+int grid_height(std::size_t count, int width, int height, double rows_per_cell) {
+  const std::size_t cols = std::min(count, kColumns), rows = (count + cols - 1) / cols;
+  const double cell_w = (width - kLeft - kRight) / static_cast<double>(cols);
+  const double cell_h =
+      std::max(160.0 * rows_per_cell, std::min(cell_w * 0.75 * rows_per_cell, height - kTop - kBottom + 0.0));
+  const double h = kTop + kBottom + static_cast<double>(rows) * (cell_h + kCellGap);
+  return static_cast<int>(std::ceil(std::max(h, static_cast<double>(height)) / 2)) * 2;
+}
+
+void cell_label(DrawList& list, const Box& box, const std::string& label, Color color) {
+  list.rectangle({box.x0, box.y0 - kLabelRoom + 6}, {box.x0 + 12, box.y0 - kLabelRoom + 18}, color);
+  font().draw(list, label, {box.x0 + 18, box.y0 - kLabelRoom + 12}, 14, colors::text, Align::left, VAlign::middle);
+}
+
+void draw_obstacles(DrawList& list, const World& world, const Axes& axes, bool outline_in, Color color) {
+  for (const Obstacle& o : world.obstacles) {
+    const Vec2 c = axes.to_pixel(o.center);
+    const double r = o.radius * axes.pixels_per_unit();
+    if (!outline_in || o.radius == 0)
+      draw_obstacle(list, c, r, o.radius == 0.0);
+    else
+      list.circle(c, r, 2.0, color);  // each run's own obstacle, outlined in its colour
+  }
+}
+
+std::vector<Vec2> path(const Record& r, std::size_t robot) {
+  std::vector<Vec2> points(r.samples());
+  for (std::size_t k = 0; k < r.samples(); ++k) points[k] = {r.x[r.at(k, robot)], r.y[r.at(k, robot)]};
+  return points;
+}
+
+std::vector<Vec2> predicted_points(const Json& summary) {
+  std::vector<Vec2> points;
+  if (summary.contains("consensus"))
+    for (const auto& p : summary["consensus"]["predicted"]["points"]) points.push_back({p[0], p[1]});
+  return points;
+}
+
+Figure overlaid_trajectories(const std::vector<RunOnDisk>& runs, const std::vector<std::string>& labels, int width,
+                             int height, const std::string& subtitle) {
+  Figure fig{"compare_trajectories.png", {}};
+  DrawList& list = fig.list;
+  const Range2 extent = shared_extent(runs);
+  const Axes axes({kLeft, kTop, width - kRight, height - kBottom}, extent.x, extent.y, true);
+  axes.draw_background(list);
+  const bool shared = same_obstacles(runs);
+  std::vector<LegendEntry> legend;
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    const Record& rec = runs[r].record;
+    const auto robots = sample(rec.robots(), kOverlayPaths);
+    for (std::size_t i : robots)
+      axes.draw_line(list, path(rec, i), robots.size() > 50 ? 1.0 : 2.0, with_alpha(run_color(r), 0.85));
+    legend.push_back({labels[r], run_color(r), LegendEntry::line});
+  }
+  for (std::size_t r = 0; r < runs.size(); ++r)
+    if (r == 0 || !shared) draw_obstacles(list, runs[r].world, axes, !shared, run_color(r));
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    const Record& rec = runs[r].record;
+    const double size = robot_glyph_size(runs[r].world.robots[0].radius * axes.pixels_per_unit());
+    for (std::size_t i : sample(rec.robots(), kOverlayPaths)) {
+      const std::size_t first = rec.at(0, i), last = rec.at(rec.samples() - 1, i);
+      list.circle(axes.to_pixel({rec.x[first], rec.y[first]}), size, 1.6, mix(run_color(r), colors::black, 0.3));
+      list.disc(axes.to_pixel({rec.x[last], rec.y[last]}), size, run_color(r));
+    }
+    if (const auto goal = goal_of(runs[r].world)) draw_goal(list, axes.to_pixel(*goal));
+    for (Vec2 p : predicted_points(runs[r].summary)) draw_meeting_point(list, axes.to_pixel(p));
+  }
+  legend.push_back({"start", colors::axis, LegendEntry::ring});
+  legend.push_back({"end", colors::axis, LegendEntry::disc});
+  if (goal_of(runs[0].world)) legend.push_back({"goal", colors::goal, LegendEntry::target});
+  if (!predicted_points(runs[0].summary).empty())
+    legend.push_back({"predicted meeting point", colors::meeting, LegendEntry::diamond});
+  if (!shared) legend.push_back({"obstacles: each run's, in its colour", colors::obstacle, LegendEntry::ring});
+  axes.draw_frame(list, font(), "x [m]", "y [m]");
+  axes.draw_legend(list, font(), legend);
+  draw_title(list, font(), width, "Trajectories of " + std::to_string(runs.size()) + " runs", subtitle);
+  return fig;
+}
+
+Figure trajectory_multiples(const std::vector<RunOnDisk>& runs, const std::vector<std::string>& labels, int width,
+                            int height, const std::string& subtitle) {
+  const int h = grid_height(runs.size(), width, height, 1.0);
+  Figure fig{"compare_trajectories.png", {}, h};
+  DrawList& list = fig.list;
+  const Range2 extent = shared_extent(runs);
+  const std::vector<Box> boxes = cells(runs.size(), width, h);
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    const Axes axes(boxes[r], extent.x, extent.y, true);
+    axes.draw_background(list);
+    const Record& rec = runs[r].record;
+    const auto robots = sample(rec.robots(), kOverlayPaths);
+    for (std::size_t i : robots) axes.draw_line(list, path(rec, i), 1.2, with_alpha(robot_color(i), 0.9));
+    draw_obstacles(list, runs[r].world, axes, false, colors::obstacle);
+    if (const auto goal = goal_of(runs[r].world)) draw_goal(list, axes.to_pixel(*goal));
+    for (std::size_t i : robots) {
+      const std::size_t last = rec.at(rec.samples() - 1, i);
+      list.disc(axes.to_pixel({rec.x[last], rec.y[last]}), 2.5, robot_color(i));
+    }
+    axes.draw_frame(list, font(), r + kColumns >= runs.size() ? "x [m]" : "", r % kColumns == 0 ? "y [m]" : "");
+    cell_label(list, boxes[r], labels[r] + " · " + std::to_string(rec.robots()) + " robots", run_color(r));
+  }
+  draw_title(list, font(), width, "Trajectories of " + std::to_string(runs.size()) + " runs (shared axes)", subtitle);
+  return fig;
+}
+
+// Two quantities of every robot over time, one cell per run, the upper and lower panels sharing
+// their ranges across all runs.
+using Column = std::vector<float> Record::*;
+
+double value_at(const Record& r, Column c, std::size_t k, std::size_t i, bool wrap) {
+  const double v = (r.*c)[r.at(k, i)];
+  return wrap ? std::remainder(v, 2 * M_PI) : v;
+}
+
+Figure series_multiples(const std::vector<RunOnDisk>& runs, const std::vector<std::string>& labels, int width,
+                        int height, const std::string& file, const std::string& title, Column top,
+                        const std::string& top_title, Column bottom, const std::string& bottom_title, bool wrap_bottom,
+                        const std::string& subtitle) {
+  const int h = grid_height(runs.size(), width, height, 1.2);
+  Figure fig{file, {}, h};
+  DrawList& list = fig.list;
+  Range t, upper, lower;
+  for (const RunOnDisk& run : runs) {
+    const Record& r = run.record;
+    t.include(r.time.front());
+    t.include(r.time.back());
+    for (std::size_t i : sample(r.robots(), kPanelSeries))
+      for (std::size_t k = 0; k < r.samples(); ++k) {
+        upper.include(value_at(r, top, k, i, false));
+        lower.include(value_at(r, bottom, k, i, wrap_bottom));
+      }
+  }
+  if (!(t.hi > t.lo)) t.hi = t.lo + 1e-9;
+  upper = upper.padded(0.05);
+  lower = wrap_bottom ? Range{-M_PI - 0.1, M_PI + 0.1} : lower.padded(0.05);
+  const std::vector<Box> boxes = cells(runs.size(), width, h);
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    const Box& b = boxes[r];
+    const double mid = 0.5 * (b.y0 + b.y1);
+    const Axes a({b.x0, b.y0, b.x1, mid - 8}, t, upper), c({b.x0, mid + 8, b.x1, b.y1}, t, lower);
+    a.draw_background(list);
+    c.draw_background(list);
+    const Record& rec = runs[r].record;
+    for (std::size_t i : sample(rec.robots(), kPanelSeries)) {
+      std::vector<Vec2> p(rec.samples()), q(rec.samples());
+      for (std::size_t k = 0; k < rec.samples(); ++k) {
+        p[k] = {rec.time[k], value_at(rec, top, k, i, false)};
+        q[k] = {rec.time[k], value_at(rec, bottom, k, i, wrap_bottom)};
+      }
+      a.draw_line(list, p, 1.6, robot_color(i));
+      if (wrap_bottom) {
+        // a wrapped angle jumps at ±π: break the line there instead of drawing a vertical stroke
+        std::vector<Vec2> piece;
+        for (std::size_t k = 0; k < q.size(); ++k) {
+          if (!piece.empty() && std::abs(q[k].y - piece.back().y) > M_PI) {
+            c.draw_line(list, piece, 1.6, robot_color(i));
+            piece.clear();
+          }
+          piece.push_back(q[k]);
+        }
+        c.draw_line(list, piece, 1.6, robot_color(i));
+      } else {
+        c.draw_line(list, q, 1.6, robot_color(i));
+      }
+    }
+    const bool left = r % kColumns == 0, last_row = r + kColumns >= runs.size();
+    a.draw_frame(list, font(), "", left ? top_title : "", false);
+    c.draw_frame(list, font(), last_row ? "time t [s]" : "", left ? bottom_title : "", true);
+    cell_label(list, b, labels[r], run_color(r));
+  }
+  draw_title(list, font(), width, title + " (shared axes)", subtitle);
+  return fig;
+}
+
+// Consensus: the disagreement of each run with its predicted decay; flocking: the velocity
+// disagreement. One log axis.
+Figure disagreement_overlay(const std::vector<RunOnDisk>& runs, const std::vector<std::string>& labels, int width,
+                            int height, const std::string& subtitle, bool consensus) {
+  Figure fig{"compare_disagreement.png", {}};
+  DrawList& list = fig.list;
+  constexpr double kFloor = 1e-16;
+  const char* column = consensus ? "disagreement" : "velocity_disagreement";
+  Range t, y;
+  for (const RunOnDisk& run : runs) {
+    const auto& time = run.metrics.at("t");
+    const auto& d = run.metrics.at(column);
+    for (std::size_t k = 0; k < time.size(); ++k) {
+      t.include(time[k]);
+      if (std::isfinite(d[k])) y.include(std::log10(std::max(d[k], kFloor)));
+    }
+  }
+  if (y.empty()) y = {-1, 1};
+  if (!(t.hi > t.lo)) t.hi = t.lo + 1e-9;
+  Axes axes({kLeft, kTop, width - kRight, height - kBottom}, t, {std::floor(y.lo - 0.3), std::ceil(y.hi + 0.3)});
+  axes.set_log_y();
+  axes.draw_background(list);
+  std::vector<LegendEntry> legend;
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    const auto& time = runs[r].metrics.at("t");
+    const auto& d = runs[r].metrics.at(column);
+    std::vector<Vec2> curve;
+    for (std::size_t k = 0; k < time.size(); ++k)
+      if (std::isfinite(d[k])) curve.push_back({time[k], std::log10(std::max(d[k], kFloor))});
+    std::string entry = labels[r];
+    if (consensus && runs[r].summary.contains("consensus")) {
+      // the predicted decay, drawn through the measured curve where the fit window starts
+      const Json& c = runs[r].summary["consensus"];
+      const double rate =
+          c["predicted"]["rate_discrete"].is_number() ? c["predicted"]["rate_discrete"].get<double>() : NAN;
+      const Json& window = c["measured"]["fit_window"];
+      if (std::isfinite(rate) && rate > 0 && window.is_array() && !curve.empty()) {
+        std::size_t k0 = 0;
+        while (k0 + 1 < curve.size() && curve[k0].x < window[0].get<double>()) ++k0;
+        std::vector<Vec2> predicted;
+        for (double tt : {curve[k0].x, t.hi})
+          predicted.push_back({tt, curve[k0].y - rate * (tt - curve[k0].x) / std::log(10.0)});
+        axes.draw_line(list, predicted, 4.0, with_alpha(run_color(r), 0.3));
+        std::ostringstream s;
+        s << std::setprecision(3) << " (predicted " << rate << "/s";
+        // a rate set by contact, not the graph, is not put beside the prediction as if it were one
+        const bool comparable = !c["measured"].contains("rate_comparable") || c["measured"]["rate_comparable"] == true;
+        if (!comparable)
+          s << ", blocked by contact";
+        else if (c["measured"]["rate"].is_number())
+          s << ", measured " << c["measured"]["rate"].get<double>() << "/s";
+        entry += s.str() + ")";
+      }
+    }
+    axes.draw_line(list, curve, 2.2, run_color(r));
+    legend.push_back({entry, run_color(r), LegendEntry::line});
+  }
+  if (consensus)
+    legend.push_back({"faint: each run's predicted decay", with_alpha(colors::axis, 0.4), LegendEntry::line});
+  axes.draw_frame(list, font(), "time t [s]",
+                  consensus ? "disagreement max ‖p_i − centroid‖ [m]" : "velocity disagreement max ‖v_i − v̄‖ [m/s]");
+  axes.draw_legend(list, font(), legend, true, true);  // decays leave the lower left empty
+  draw_title(list, font(), width,
+             consensus ? "Disagreement of " + std::to_string(runs.size()) + " runs"
+                       : "Velocity disagreement of " + std::to_string(runs.size()) + " runs",
+             subtitle);
+  return fig;
+}
+
+}  // namespace
+
+std::string run_kind(const World& world) {
+  return controller_type(world.controller);
+}
+
+std::vector<Figure> compare_figures(const std::vector<RunOnDisk>& runs, const std::vector<std::string>& labels,
+                                    int width, int height, const std::string& subtitle) {
+  if (runs.empty()) throw std::invalid_argument("nothing to compare: no runs given");
+  if (labels.size() != runs.size())
+    throw std::invalid_argument(std::to_string(labels.size()) + " labels for " + std::to_string(runs.size()) + " runs");
+  const std::string kind = run_kind(runs[0].world);
+  for (const RunOnDisk& r : runs)
+    if (run_kind(r.world) != kind)
+      throw std::invalid_argument("cannot compare runs of different kinds: " + runs[0].folder.string() + " is a " +
+                                  kind + " run, " + r.folder.string() + " a " + run_kind(r.world) + " run");
+  const bool share_robots = std::all_of(
+      runs.begin(), runs.end(), [&](const RunOnDisk& r) { return r.record.robots() == runs[0].record.robots(); });
+  std::vector<Figure> figures;
+  figures.push_back(share_robots ? overlaid_trajectories(runs, labels, width, height, subtitle)
+                                 : trajectory_multiples(runs, labels, width, height, subtitle));
+  figures.push_back(series_multiples(runs, labels, width, height, "compare_positions.png", "Positions over time",
+                                     &Record::x, "x(t) [m]", &Record::y, "y(t) [m]", false, subtitle));
+  const bool unicycles = std::all_of(runs.begin(), runs.end(), [](const RunOnDisk& r) {
+    return std::all_of(r.world.robots.begin(), r.world.robots.end(),
+                       [](const Robot& b) { return b.model == Model::unicycle; });
+  });
+  if (unicycles)
+    figures.push_back(series_multiples(runs, labels, width, height, "compare_velocities.png",
+                                       "Speed and heading over time", &Record::speed, "v(t) [m/s]", &Record::heading,
+                                       "θ(t) [rad]", true, subtitle));
+  else
+    figures.push_back(series_multiples(runs, labels, width, height, "compare_velocities.png", "Velocities over time",
+                                       &Record::vx, "vx(t) [m/s]", &Record::vy, "vy(t) [m/s]", false, subtitle));
+  const bool consensus = kind == "consensus", flocking = kind == "flocking";
+  const bool have_metrics =
+      std::all_of(runs.begin(), runs.end(), [](const RunOnDisk& r) { return r.metrics.count("t") > 0; });
+  if ((consensus || flocking) && have_metrics)
+    figures.push_back(disagreement_overlay(runs, labels, width, height, subtitle, consensus));
+  return figures;
+}
+
+}  // namespace swarmbox

@@ -1,0 +1,28 @@
+#pragma once
+// Headings as figures show them: wrapped to (−π, π] (the lab's θ(0) = π question lives in the first
+// seconds, which an unwrapped angle drifting to ±200 rad squashes), and held while a robot rests,
+// where a turning law spins θ about a goal it already sits on.
+#include <cstddef>
+#include <vector>
+
+#include "swarmbox/sim/record.hpp"
+#include "swarmbox/vec2.hpp"
+
+namespace swarmbox {
+
+/// Below this speed [m/s] a robot counts as at rest.
+inline constexpr double kRestSpeed = 1e-3;
+
+/// An angle in (−π, π].
+double wrap_angle(double angle);
+
+/// Robot `robot`'s heading at every sample of the record, held at its last value while |v| <
+/// kRestSpeed (from the sample it comes to rest until it moves again), then wrapped to (−π, π]
+/// unless `unwrap`.
+std::vector<double> shown_headings(const Record& record, std::size_t robot, bool unwrap = false);
+
+/// A wrapped angle series (t, θ) cut where it wraps, each piece reaching the ±π edge it leaves by,
+/// so no line joins π to −π.
+std::vector<std::vector<Vec2>> angle_pieces(const std::vector<double>& time, const std::vector<double>& angle);
+
+}  // namespace swarmbox

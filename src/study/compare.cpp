@@ -1,0 +1,69 @@
+#include "swarmbox/study/compare.hpp"
+
+#include <map>
+#include <memory>
+#include <stdexcept>
+
+#include "swarmbox/render/canvas.hpp"
+#include "swarmbox/render/compare_figures.hpp"
+
+namespace swarmbox {
+namespace fs = std::filesystem;
+
+std::vector<std::string> default_labels(const std::vector<RunOnDisk>& runs) {
+  std::vector<std::string> labels;
+  for (const RunOnDisk& r : runs) {
+    const fs::path name = r.folder.lexically_normal().filename();
+    labels.push_back(name.empty() ? r.folder.lexically_normal().parent_path().filename().string() : name.string());
+  }
+  return labels;
+}
+
+std::vector<std::string> parse_labels(const std::string& text, std::size_t runs) {
+  std::vector<std::string> labels;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', start);
+    labels.push_back(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  if (labels.size() != runs)
+    throw std::invalid_argument("--labels " + text + ": " + std::to_string(labels.size()) + " labels for " +
+                                std::to_string(runs) + " runs");
+  return labels;
+}
+
+std::vector<fs::path> write_comparison(const std::vector<RunOnDisk>& runs, const std::vector<std::string>& labels,
+                                       const fs::path& folder, const CompareOptions& options, CancelFlag cancel) {
+  std::string subtitle = options.subtitle;
+  if (subtitle.empty()) subtitle = std::to_string(runs.size()) + " runs of " + run_kind(runs[0].world);
+  const std::vector<Figure> figures = compare_figures(runs, labels, options.width, options.height, subtitle);
+  // small multiples are taller than the rest: one canvas per height
+  std::map<int, std::unique_ptr<Canvas>> canvases;
+  std::vector<fs::path> written;
+  for (const Figure& f : figures) {
+    cancel.check();
+    const int h = f.height > 0 ? f.height : options.height;
+    auto& canvas = canvases[h];
+    if (!canvas) canvas = make_canvas(options.width, h);
+    for (const fs::path& p : write_figures({f}, folder, *canvas, cancel, options.svg)) written.push_back(p);
+  }
+  return written;
+}
+
+Json comparison_json(const std::vector<RunOnDisk>& runs, const std::vector<std::string>& labels) {
+  Json list = Json::array();
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    Json entry{{"label", labels[r]},
+               {"folder", runs[r].folder.string()},
+               {"world", runs[r].world.name},
+               {"robots", runs[r].world.robots.size()}};
+    for (const char* key : {"collisions", "min_clearance", "consensus", "flocking", "goal"})
+      if (runs[r].summary.contains(key)) entry[key] = runs[r].summary[key];
+    list.push_back(std::move(entry));
+  }
+  return Json{{"comparison", {{"kind", run_kind(runs[0].world)}, {"runs", std::move(list)}}}};
+}
+
+}  // namespace swarmbox

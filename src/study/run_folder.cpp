@@ -1,0 +1,148 @@
+#include "swarmbox/study/run_folder.hpp"
+
+#include <charconv>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "swarmbox/io/trajectory_csv.hpp"
+#include "swarmbox/io/world_loader.hpp"
+
+namespace swarmbox {
+namespace fs = std::filesystem;
+namespace {
+
+[[noreturn]] void unreadable(const fs::path& file, const std::string& why) {
+  throw std::invalid_argument("cannot read the run in " + file.parent_path().string() + ": " + file.string() + ": " +
+                              why);
+}
+
+std::ifstream open(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in)
+    unreadable(file, file.filename() == "world.yaml"
+                         ? "missing (runs keep the world they ran as world.yaml since swarmbox 0.3; run it again)"
+                         : "missing");
+  return in;
+}
+
+// The comma-separated numbers of one line; false when a field is not a number.
+bool parse_fields(const std::string& line, std::vector<double>& fields) {
+  fields.clear();
+  const char* p = line.data();
+  const char* end = p + line.size();
+  while (p <= end) {
+    double v = 0.0;
+    const auto r = std::from_chars(p, end, v);
+    if (r.ec != std::errc()) {
+      // to_chars writes "nan" and "inf"; from_chars reads them back, anything else is an error
+      return false;
+    }
+    fields.push_back(v);
+    p = r.ptr;
+    if (p == end) break;
+    if (*p != ',') return false;
+    ++p;
+  }
+  return true;
+}
+
+// trajectory.csv, thinned to at most max_samples times: its rows come grouped by step, robots in order.
+Record read_trajectory(const fs::path& file, const World& world, std::size_t max_samples) {
+  std::ifstream in = open(file);
+  std::string line;
+  if (!std::getline(in, line) || line != kTrajectoryHeader)
+    unreadable(file, "the first line is not the header " + std::string(kTrajectoryHeader));
+  const std::size_t n = world.robots.size();
+  Record record(n);
+  State state(n);
+  Controls u(n);
+  std::vector<double> f;
+  std::int64_t line_number = 1, stride = 0, keep_every = 1, recorded = 0, current = -1;
+  std::size_t robot = 0;
+  bool keep = true;
+  while (std::getline(in, line)) {
+    ++line_number;
+    const char* first = line.data();
+    std::int64_t step = 0;
+    const auto head = std::from_chars(first, first + line.size(), step);
+    if (head.ec != std::errc()) unreadable(file, "line " + std::to_string(line_number) + " does not start with a step");
+    if (step != current) {
+      if (robot != 0) unreadable(file, "step " + std::to_string(current) + " has " + std::to_string(robot) + " rows");
+      if (current >= 0 && stride == 0) {
+        // the file's stride is the second step; with it, how many times it holds and which to keep
+        stride = step;
+        const std::int64_t times = world.time.steps / stride + 1 + (world.time.steps % stride ? 1 : 0);
+        keep_every =
+            std::max<std::int64_t>(1, (times + static_cast<std::int64_t>(max_samples) - 2) /
+                                          std::max<std::int64_t>(1, static_cast<std::int64_t>(max_samples) - 1));
+      }
+      current = step;
+      keep = recorded % keep_every == 0 || step == world.time.steps;
+      ++recorded;
+    }
+    if (keep) {
+      if (!parse_fields(line, f) || f.size() != 11)
+        unreadable(file, "line " + std::to_string(line_number) + " is not 11 numbers");
+      if (static_cast<std::size_t>(f[2]) != robot)
+        unreadable(file, "line " + std::to_string(line_number) + ": expected robot " + std::to_string(robot));
+      state.step = step;
+      state.time = f[1];
+      state.x[robot] = f[3];
+      state.y[robot] = f[4];
+      state.heading[robot] = f[5];
+      state.speed[robot] = f[6];
+      state.vx[robot] = f[7];
+      state.vy[robot] = f[8];
+      u.ux[robot] = f[9];
+      u.uy[robot] = f[10];
+    }
+    if (++robot == n) {
+      robot = 0;
+      if (keep) record.observe(state, u);
+    }
+  }
+  if (robot != 0 || record.samples() == 0)
+    unreadable(file, "it ends in the middle of a step or holds none (" + std::to_string(n) + " robots per step)");
+  return record;
+}
+
+std::map<std::string, std::vector<double>> read_metrics(const fs::path& file) {
+  std::map<std::string, std::vector<double>> columns;
+  if (!fs::exists(file)) return columns;
+  std::ifstream in = open(file);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  std::stringstream header(line);
+  for (std::string name; std::getline(header, name, ',');) names.push_back(name);
+  std::vector<double> f;
+  for (std::int64_t number = 2; std::getline(in, line); ++number) {
+    if (!parse_fields(line, f) || f.size() != names.size())
+      unreadable(file, "line " + std::to_string(number) + " is not " + std::to_string(names.size()) + " numbers");
+    for (std::size_t c = 0; c < names.size(); ++c) columns[names[c]].push_back(f[c]);
+  }
+  return columns;
+}
+
+}  // namespace
+
+RunOnDisk read_run_folder(const fs::path& folder, std::size_t max_samples) {
+  if (!fs::is_directory(folder))
+    throw std::invalid_argument("cannot read the run in " + folder.string() + ": not a folder");
+  const fs::path world_file = folder / "world.yaml";
+  open(world_file);  // a clear message when it is missing
+  World world = load_world(world_file.string());
+  Json summary;
+  try {
+    std::ifstream in = open(folder / "summary.json");
+    summary = Json::parse(in);
+  } catch (const Json::exception& e) {
+    unreadable(folder / "summary.json", e.what());
+  }
+  Record record = read_trajectory(folder / "trajectory.csv", world, max_samples);
+  auto metrics = read_metrics(folder / "metrics.csv");
+  return {folder, std::move(world), std::move(summary), std::move(record), std::move(metrics)};
+}
+
+}  // namespace swarmbox
