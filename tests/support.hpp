@@ -1,5 +1,7 @@
 #pragma once
 // Shared test helpers: paths to the project's worlds, recording observers, scratch folders.
+#include <doctest/doctest.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -27,6 +29,17 @@ inline const std::vector<std::string> kContactFreeNavigationWorlds = {
     "single_integrator_point_obstacle.yaml",  "unicycle_point_obstacle.yaml",
     "unicycle_point_obstacle_backwards.yaml", "unicycle_strong_repulsion.yaml",
     "unicycle_circular_obstacle.yaml",        "unicycle_two_obstacles.yaml"};
+
+/// The error a world (as YAML text, named t.yaml) raises; fails the test when it loads.
+inline WorldError world_error_of(const std::string& yaml, const std::vector<Override>& overrides = {}) {
+  try {
+    world_from_yaml(yaml, "t.yaml", overrides);
+  } catch (const WorldError& e) {
+    return e;
+  }
+  FAIL("the world loaded, but should not have");
+  return WorldError("", "", "");
+}
 
 /// Keeps every state of a run.
 struct StateLog : StepObserver {

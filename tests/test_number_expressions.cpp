@@ -11,6 +11,7 @@
 #include "swarmbox/io/world_loader.hpp"
 
 using namespace swarmbox;
+using swarmbox::testing::world_error_of;
 
 namespace {
 
@@ -31,16 +32,6 @@ robots:
     heading: pi/4
 controller: {type: potential_field, goal: [6, 6]}
 )";
-
-WorldError error_of(const std::string& yaml, const std::vector<Override>& overrides = {}) {
-  try {
-    world_from_yaml(yaml, "t.yaml", overrides);
-  } catch (const WorldError& e) {
-    return e;
-  }
-  FAIL("the world loaded, but should not have");
-  return WorldError("", "", "");
-}
 
 std::string with(std::string text, const std::string& from, const std::string& to) {
   return text.replace(text.find(from), from.size(), to);
@@ -109,24 +100,25 @@ TEST_CASE("a world reads pi and arithmetic in every number, points and --set inc
 
 TEST_CASE("an arithmetic error in a world points at the character, in the file and in --set") {
   // "heading: pi/" on line 6: the scalar starts at column 14, the missing operand is 3 further on
-  const WorldError e = error_of(with(kWorld, "heading: pi/4", "heading: pi/"));
+  const WorldError e = world_error_of(with(kWorld, "heading: pi/4", "heading: pi/"));
   INFO(e.what());
   CHECK(e.where() == "t.yaml:6:17");
   CHECK(e.key_path() == "robots[0].heading");
   CHECK(e.problem() == "expected a number or pi after '/' in 'pi/'");
   // inside a point: the item's own column plus the offset
-  const WorldError q = error_of(with(kWorld, "position: [2, 1]", "position: [2, 1+*3]"));
+  const WorldError q = world_error_of(with(kWorld, "position: [2, 1]", "position: [2, 1+*3]"));
   CHECK(q.where() == "t.yaml:5:21");  // the operand missing after the + at column 20
   CHECK(q.key_path() == "robots[0].position[1]");
   // a --set names itself and the character of its value
-  const WorldError s = error_of(kWorld, {parse_override("robots[0].heading=2*pj")});
+  const WorldError s = world_error_of(kWorld, {parse_override("robots[0].heading=2*pj")});
   CHECK(s.where() == "--set robots[0].heading=2*pj");
   CHECK(s.problem().find("unknown name 'pj'") != std::string::npos);
   CHECK(s.problem().find("(character 3 of the value)") != std::string::npos);
   // what is no arithmetic at all is simply not a number; 1/0 is not finite
-  CHECK(error_of(with(kWorld, "heading: pi/4", "heading: north")).problem() == "must be a number, got north");
-  CHECK(error_of(with(kWorld, "heading: pi/4", "heading: 1/0")).problem().find("must be finite") != std::string::npos);
-  CHECK(error_of(with(kWorld, "    position: [2, 1]", "    count: 5/2\n    position: [2, 1]"))
+  CHECK(world_error_of(with(kWorld, "heading: pi/4", "heading: north")).problem() == "must be a number, got north");
+  CHECK(world_error_of(with(kWorld, "heading: pi/4", "heading: 1/0")).problem().find("must be finite") !=
+        std::string::npos);
+  CHECK(world_error_of(with(kWorld, "    position: [2, 1]", "    count: 5/2\n    position: [2, 1]"))
             .problem()
             .find("must be an integer") != std::string::npos);
 }

@@ -7,6 +7,7 @@
 #include "swarmbox/io/world_loader.hpp"
 
 using namespace swarmbox;
+using swarmbox::testing::world_error_of;
 
 namespace {
 
@@ -32,17 +33,6 @@ std::string replace(std::string text, const std::string& from, const std::string
   const std::size_t at = text.find(from);
   REQUIRE_MESSAGE(at != std::string::npos, "test world lacks '" << from << "'");
   return text.replace(at, from.size(), to);
-}
-
-// The error a world raises; fails the test when it loads.
-WorldError error_of(const std::string& yaml, const std::vector<Override>& overrides = {}) {
-  try {
-    world_from_yaml(yaml, "t.yaml", overrides);
-  } catch (const WorldError& e) {
-    return e;
-  }
-  FAIL("the world loaded, but should not have");
-  return WorldError("", "", "");
 }
 
 void check_error(const WorldError& e, const std::string& where, const std::string& key, const std::string& words) {
@@ -73,54 +63,55 @@ TEST_CASE("a valid world loads with every value and default in place") {
 }
 
 TEST_CASE("a YAML syntax error names the line") {
-  const WorldError e = error_of(replace(kValid, "goal: [6, 6]", "goal: [6, 6"));
+  const WorldError e = world_error_of(replace(kValid, "goal: [6, 6]", "goal: [6, 6"));
   CHECK(e.where().rfind("t.yaml:", 0) == 0);
   CHECK(std::string(e.what()).find("YAML syntax error") != std::string::npos);
 }
 
 TEST_CASE("an unknown key is rejected with the nearest known key suggested") {
-  check_error(error_of(replace(kValid, "  beta: 1", "  bta: 1")), "t.yaml:15:3", "controller.bta",
+  check_error(world_error_of(replace(kValid, "  beta: 1", "  bta: 1")), "t.yaml:15:3", "controller.bta",
               "did you mean 'beta'?");
-  check_error(error_of(replace(kValid, "seed: 7", "sed: 7")), "t.yaml:2:1", "sed", "did you mean 'seed'?");
+  check_error(world_error_of(replace(kValid, "seed: 7", "sed: 7")), "t.yaml:2:1", "sed", "did you mean 'seed'?");
 }
 
 TEST_CASE("a key that belongs to another model is rejected with the reason") {
-  check_error(error_of(replace(kValid, "model: unicycle", "model: single_integrator")), "t.yaml:10:5",
+  check_error(world_error_of(replace(kValid, "model: unicycle", "model: single_integrator")), "t.yaml:10:5",
               "robots[0].speed", "only unicycle robots take 'speed'");
 }
 
 TEST_CASE("a wrong type is rejected") {
-  check_error(error_of(replace(kValid, "radius: 0.05", "radius: big")), "t.yaml:8:13", "robots[0].radius",
+  check_error(world_error_of(replace(kValid, "radius: 0.05", "radius: big")), "t.yaml:8:13", "robots[0].radius",
               "must be a number, got big");
-  check_error(error_of(replace(kValid, "radius: 0.05", "radius: \"0.05\"")), "t.yaml:8:13", "robots[0].radius",
+  check_error(world_error_of(replace(kValid, "radius: 0.05", "radius: \"0.05\"")), "t.yaml:8:13", "robots[0].radius",
               "must be a number, got the string");
-  check_error(error_of(replace(kValid, "goal: [6, 6]", "goal: 6")), "t.yaml:14:9", "controller.goal",
+  check_error(world_error_of(replace(kValid, "goal: [6, 6]", "goal: 6")), "t.yaml:14:9", "controller.goal",
               "must be a point [x, y]");
-  check_error(error_of(replace(kValid, "position: [2, 1]", "position: [2, 1, 3]")), "t.yaml:9:15", "robots[0].position",
-              "must be a point [x, y]");
+  check_error(world_error_of(replace(kValid, "position: [2, 1]", "position: [2, 1, 3]")), "t.yaml:9:15",
+              "robots[0].position", "must be a point [x, y]");
 }
 
 TEST_CASE("dt and duration must be positive") {
-  check_error(error_of(replace(kValid, "dt: 0.01", "dt: 0")), "t.yaml:3:12", "time.dt", "must be > 0, got 0");
-  check_error(error_of(replace(kValid, "dt: 0.01", "dt: -0.1")), "t.yaml:3:12", "time.dt", "must be > 0");
-  check_error(error_of(replace(kValid, "duration: 1", "duration: 0")), "t.yaml:3:28", "time.duration", "must be > 0");
+  check_error(world_error_of(replace(kValid, "dt: 0.01", "dt: 0")), "t.yaml:3:12", "time.dt", "must be > 0, got 0");
+  check_error(world_error_of(replace(kValid, "dt: 0.01", "dt: -0.1")), "t.yaml:3:12", "time.dt", "must be > 0");
+  check_error(world_error_of(replace(kValid, "duration: 1", "duration: 0")), "t.yaml:3:28", "time.duration",
+              "must be > 0");
 }
 
 TEST_CASE("negative radii are rejected") {
-  check_error(error_of(replace(kValid, "radius: 0.05", "radius: -1")), "t.yaml:8:13", "robots[0].radius",
+  check_error(world_error_of(replace(kValid, "radius: 0.05", "radius: -1")), "t.yaml:8:13", "robots[0].radius",
               "must be ≥ 0, got -1");
-  check_error(error_of(replace(kValid, "radius: 0.2}", "radius: -0.2}")), "t.yaml:5:30", "obstacles[0].radius",
+  check_error(world_error_of(replace(kValid, "radius: 0.2}", "radius: -0.2}")), "t.yaml:5:30", "obstacles[0].radius",
               "must be ≥ 0");
 }
 
 TEST_CASE("count must be at least 1") {
-  check_error(error_of(replace(kValid, "    radius: 0.05\n", "    radius: 0.05\n    count: 0\n")), "t.yaml:9:12",
+  check_error(world_error_of(replace(kValid, "    radius: 0.05\n", "    radius: 0.05\n    count: 0\n")), "t.yaml:9:12",
               "robots[0].count", "must be ≥ 1, got 0");
 }
 
 TEST_CASE("NaN and infinity are rejected where a finite number is needed") {
-  check_error(error_of(replace(kValid, "speed: 1", "speed: .nan")), "t.yaml:10:12", "robots[0].speed", "NaN");
-  check_error(error_of(replace(kValid, "dt: 0.01", "dt: .inf")), "t.yaml:3:12", "time.dt", "must be finite");
+  check_error(world_error_of(replace(kValid, "speed: 1", "speed: .nan")), "t.yaml:10:12", "robots[0].speed", "NaN");
+  check_error(world_error_of(replace(kValid, "dt: 0.01", "dt: .inf")), "t.yaml:3:12", "time.dt", "must be finite");
   // vmax may be infinite: no saturation
   CHECK_NOTHROW(world_from_yaml(replace(kValid, "  beta: 1", "  beta: 1\n  vmax: .inf"), "t.yaml"));
 }
@@ -128,21 +119,22 @@ TEST_CASE("NaN and infinity are rejected where a finite number is needed") {
 TEST_CASE("a controller that cannot drive the robots' model is rejected") {
   const std::string yaml =
       replace(replace(kValid, "model: unicycle", "model: double_integrator"), "    speed: 1\n    heading: 0.5\n", "");
-  check_error(error_of(yaml), "t.yaml:7:12", "robots[0].model", "drives single_integrator and unicycle");
+  check_error(world_error_of(yaml), "t.yaml:7:12", "robots[0].model", "drives single_integrator and unicycle");
 }
 
 TEST_CASE("a robot that starts inside an obstacle is rejected") {
-  check_error(error_of(replace(kValid, "position: [2, 1]", "position: [4.1, 4]")), "t.yaml:9:15", "robots[0].position",
-              "starts inside obstacle 0");
+  check_error(world_error_of(replace(kValid, "position: [2, 1]", "position: [4.1, 4]")), "t.yaml:9:15",
+              "robots[0].position", "starts inside obstacle 0");
 }
 
 TEST_CASE("missing keys and bad choices and duplicate keys are rejected") {
-  check_error(error_of(replace(kValid, "  goal: [6, 6]\n", "")), "t.yaml:13:3", "controller.goal",
+  check_error(world_error_of(replace(kValid, "  goal: [6, 6]\n", "")), "t.yaml:13:3", "controller.goal",
               "missing required key 'goal'");
-  check_error(error_of(replace(kValid, "model: unicycle", "model: unicycel")), "t.yaml:7:12", "robots[0].model",
+  check_error(world_error_of(replace(kValid, "model: unicycle", "model: unicycel")), "t.yaml:7:12", "robots[0].model",
               "did you mean 'unicycle'?");
-  check_error(error_of(replace(kValid, "seed: 7\n", "seed: 7\nseed: 8\n")), "t.yaml:3:1", "seed", "duplicate key");
-  check_error(error_of(replace(kValid, "    radius: 0.05\n", "    radius: 0.05\n    count: 3\n")), "t.yaml:10:15",
+  check_error(world_error_of(replace(kValid, "seed: 7\n", "seed: 7\nseed: 8\n")), "t.yaml:3:1", "seed",
+              "duplicate key");
+  check_error(world_error_of(replace(kValid, "    radius: 0.05\n", "    radius: 0.05\n    count: 3\n")), "t.yaml:10:15",
               "robots[0].position", "puts them on top of each other");
 }
 
@@ -160,12 +152,12 @@ TEST_CASE("--set overrides a value and passes the same validation") {
           .vmax == 2.0);
 
   // errors in an override name the --set, not a line of the file
-  check_error(error_of(kValid, {parse_override("robots[0].radius=-1")}), "--set robots[0].radius=-1",
+  check_error(world_error_of(kValid, {parse_override("robots[0].radius=-1")}), "--set robots[0].radius=-1",
               "robots[0].radius", "must be ≥ 0, got -1");
-  check_error(error_of(kValid, {parse_override("controller.bta=2")}), "--set controller.bta=2", "controller.bta",
+  check_error(world_error_of(kValid, {parse_override("controller.bta=2")}), "--set controller.bta=2", "controller.bta",
               "did you mean 'beta'?");
-  check_error(error_of(kValid, {parse_override("robots[3].radius=1")}), "--set robots[3].radius=1", "robots[3].radius",
-              "index out of range");
+  check_error(world_error_of(kValid, {parse_override("robots[3].radius=1")}), "--set robots[3].radius=1",
+              "robots[3].radius", "index out of range");
   CHECK_THROWS_AS(parse_override("controller.beta"), WorldError);
 }
 

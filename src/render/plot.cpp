@@ -288,14 +288,41 @@ void draw_legend_glyph(DrawList& list, const LegendEntry& e, Vec2 p) {
   }
 }
 
+namespace {
+constexpr double kLegendRow = 20, kLegendPad = 8, kLegendGlyph = 30;
+}  // namespace
+
+Box Axes::legend_box(const Font& font, const std::vector<LegendEntry>& entries, bool left, bool bottom) const {
+  double widest = 0.0;
+  for (const LegendEntry& e : entries) widest = std::max(widest, font.width(e.label, kTickFont));
+  const double w = kLegendPad * 2 + kLegendGlyph + widest;
+  const double h = kLegendPad * 2 + kLegendRow * static_cast<double>(entries.size());
+  const Vec2 lo{left ? box_.x0 + 10 : box_.x1 - w - 10, bottom ? box_.y1 - h - 10 : box_.y0 + 10};
+  return {lo.x, lo.y, lo.x + w, lo.y + h};
+}
+
+void Axes::draw_legend_clear_of(DrawList& list, const Font& font, const std::vector<LegendEntry>& entries,
+                                const std::vector<Vec2>& data) const {
+  // the first corner whose legend covers none of the data, else the one covering least
+  const bool corners[4][2] = {{false, false}, {true, false}, {false, true}, {true, true}};
+  std::size_t best = 0, least = SIZE_MAX;
+  for (std::size_t c = 0; c < 4 && least > 0; ++c) {
+    Box b = legend_box(font, entries, corners[c][0], corners[c][1]);
+    b = {b.x0 - 8, b.y0 - 8, b.x1 + 8, b.y1 + 8};  // not even touching: markers have a size
+    std::size_t covered = 0;
+    for (Vec2 p : data) covered += b.contains(to_pixel(p)) ? 1 : 0;
+    if (covered < least) best = c, least = covered;
+  }
+  draw_legend(list, font, entries, corners[best][0], corners[best][1]);
+}
+
 void Axes::draw_legend(DrawList& list, const Font& font, const std::vector<LegendEntry>& entries, bool left,
                        bool bottom) const {
   if (entries.empty()) return;
-  constexpr double kRow = 20, kPad = 8, kGlyph = 30;
-  double widest = 0.0;
-  for (const LegendEntry& e : entries) widest = std::max(widest, font.width(e.label, kTickFont));
-  const double w = kPad * 2 + kGlyph + widest, h = kPad * 2 + kRow * static_cast<double>(entries.size());
-  const Vec2 lo{left ? box_.x0 + 10 : box_.x1 - w - 10, bottom ? box_.y1 - h - 10 : box_.y0 + 10};
+  constexpr double kRow = kLegendRow, kPad = kLegendPad, kGlyph = kLegendGlyph;
+  const Box b = legend_box(font, entries, left, bottom);
+  const double w = b.width(), h = b.height();
+  const Vec2 lo{b.x0, b.y0};
   list.rectangle(lo - Vec2{1, 1}, lo + Vec2{w + 1, h + 1}, with_alpha(colors::axis, 0.35));
   list.rectangle(lo, lo + Vec2{w, h}, with_alpha(colors::white, 0.92));
   for (std::size_t i = 0; i < entries.size(); ++i) {

@@ -77,6 +77,21 @@ std::vector<LegendEntry> legend_of(const std::vector<Series>& panel) {
   return entries;
 }
 
+// The panel's data, with points along the lines between them (a legend must not hide either).
+std::vector<Vec2> data_points(const std::vector<Series>& panel) {
+  std::vector<Vec2> points;
+  for (const Series& s : panel)
+    for (std::size_t i = 0; i < s.points.size(); ++i) {
+      if (!s.points[i].y) continue;
+      const Vec2 p{s.points[i].x, *s.points[i].y};
+      points.push_back(p);
+      if (i + 1 < s.points.size() && s.points[i + 1].y)
+        for (int t = 1; t < 16; ++t)
+          points.push_back(p + (t / 16.0) * (Vec2{s.points[i + 1].x, *s.points[i + 1].y} - p));
+    }
+  return points;
+}
+
 struct PanelSpec {
   std::vector<Series> series;
   std::string y_title;
@@ -99,8 +114,8 @@ Figure panels_figure(const Sweep& sweep, int width, int height, const std::vecto
     draw_panel(list, axes[k], panels[k].series, !sweep.numeric);
     const bool last = k + 1 == panels.size();
     axes[k].draw_frame(list, font(), last ? sweep.spec.key : "", panels[k].y_title, last);
-    // outcomes are ≥ 0 on axes from 0: the lower right is where the data are not
-    if (panels[k].series.size() > 1) axes[k].draw_legend(list, font(), legend_of(panels[k].series), false, true);
+    if (panels[k].series.size() > 1)
+      axes[k].draw_legend_clear_of(list, font(), legend_of(panels[k].series), data_points(panels[k].series));
   }
   std::ostringstream subtitle;
   subtitle << sweep.rows.size() << " runs of " << (sweep.rows.empty() ? std::string() : sweep.rows[0].world.name)

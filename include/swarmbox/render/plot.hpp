@@ -70,6 +70,12 @@ class Axes {
                   bool x_tick_labels = true) const;
   /// A data polyline, clipped to the plot box.
   void draw_line(DrawList& list, const std::vector<Vec2>& data, double width, Color color) const;
+  /// Where draw_legend puts it, in pixels.
+  Box legend_box(const Font& font, const std::vector<LegendEntry>& entries, bool left, bool bottom) const;
+  /// A legend in the first corner (upper right, upper left, lower right, lower left) that covers
+  /// none of the data points (or the fewest).
+  void draw_legend_clear_of(DrawList& list, const Font& font, const std::vector<LegendEntry>& entries,
+                            const std::vector<Vec2>& data) const;
   /// A legend in a corner of the box: upper right unless told left or bottom.
   void draw_legend(DrawList& list, const Font& font, const std::vector<LegendEntry>& entries, bool left = false,
                    bool bottom = false) const;
