@@ -36,6 +36,9 @@ target_compile_definitions(swarmbox_tests PRIVATE SWARMBOX_SOURCE_DIR="${PROJECT
                                                   SWARMBOX_BINARY="$<TARGET_FILE:swarmbox_app>")
 add_dependencies(swarmbox_tests swarmbox_app)
 swarmbox_warnings(swarmbox_tests)
+# GCC 12's <regex> trips its own -Wmaybe-uninitialized inside std::function when built at -O1 with
+# the sanitizers (scripts/sanitize.sh): a false positive in libstdc++, not in these tests
+set_source_files_properties(test_report.cpp test_svg.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 doctest_discover_tests(swarmbox_tests WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # examples/cpp, a user's project, built against this build installed into a scratch prefix
