@@ -53,7 +53,7 @@ std::vector<std::vector<std::string>> sweep_table(const Sweep& sweep) {
                    {number(f->min_separation), number(f->min_separation_last_quarter), number(f->cohesion_radius),
                     std::to_string(f->final_components), number(f->final_velocity_disagreement)});
     } else if (const auto& c = r.consensus) {
-      const bool trivial = c->initial_disagreement == 0.0;
+      const bool trivial = c->nothing_to_agree_on();
       cells.insert(cells.end(), {number(c->graph.algebraic_connectivity), number(c->predicted.rate_continuous),
                                  number(c->predicted.rate_discrete),
                                  trivial                 ? "n/a"
@@ -97,11 +97,7 @@ int sweep_command(const SweepArgs& args) {
     SweepSpec spec = !args.vary.empty() ? parse_vary(args.vary, args.labels) : base.sweep ? *base.sweep : SweepSpec{};
     if (spec.values.empty())
       throw WorldError(args.world, "sweep", "nothing to sweep: the world has no sweep key and no --vary was given");
-    if (args.vary.empty() && !args.labels.empty()) spec.labels = parse_vary(spec.key + "=" + args.labels).values;
-    if (!spec.labels.empty() && spec.labels.size() != spec.values.size())
-      throw WorldError(
-          "--labels " + args.labels, spec.key,
-          std::to_string(spec.labels.size()) + " labels for " + std::to_string(spec.values.size()) + " values");
+    if (args.vary.empty() && !args.labels.empty()) spec.labels = parse_labels(args.labels, spec.values.size());
     // every variant is validated before any is run, so a bad value costs nothing
     for (const std::string& v : spec.values) {
       std::vector<Override> variant = sets;

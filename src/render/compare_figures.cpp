@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "figure_layout.hpp"
+#include "headings.hpp"
 #include "swarmbox/render/glyphs.hpp"
 
 namespace swarmbox {
@@ -19,13 +20,6 @@ constexpr double kCellGap = 34, kLabelRoom = 22;
 
 Color run_color(std::size_t r) {
   return robot_color(r);
-}
-
-std::vector<std::size_t> sample(std::size_t n, std::size_t limit) {
-  std::vector<std::size_t> shown;
-  const std::size_t count = std::min(n, limit);
-  for (std::size_t k = 0; k < count; ++k) shown.push_back(k * n / count);
-  return shown;
 }
 
 bool same_obstacles(const std::vector<RunOnDisk>& runs) {
@@ -89,12 +83,6 @@ void draw_obstacles(DrawList& list, const World& world, const Axes& axes, bool o
   }
 }
 
-std::vector<Vec2> path(const Record& r, std::size_t robot) {
-  std::vector<Vec2> points(r.samples());
-  for (std::size_t k = 0; k < r.samples(); ++k) points[k] = {r.x[r.at(k, robot)], r.y[r.at(k, robot)]};
-  return points;
-}
-
 std::vector<Vec2> predicted_points(const Json& summary) {
   std::vector<Vec2> points;
   if (summary.contains("consensus"))
@@ -113,7 +101,7 @@ Figure overlaid_trajectories(const std::vector<RunOnDisk>& runs, const std::vect
   std::vector<LegendEntry> legend;
   for (std::size_t r = 0; r < runs.size(); ++r) {
     const Record& rec = runs[r].record;
-    const auto robots = sample(rec.robots(), kOverlayPaths);
+    const auto robots = shown_robots(rec.robots(), kOverlayPaths);
     for (std::size_t i : robots)
       axes.draw_line(list, path(rec, i), robots.size() > 50 ? 1.0 : 2.0, with_alpha(run_color(r), 0.85));
     legend.push_back({labels[r], run_color(r), LegendEntry::line});
@@ -123,7 +111,7 @@ Figure overlaid_trajectories(const std::vector<RunOnDisk>& runs, const std::vect
   for (std::size_t r = 0; r < runs.size(); ++r) {
     const Record& rec = runs[r].record;
     const double size = robot_glyph_size(runs[r].world.robots[0].radius * axes.pixels_per_unit());
-    for (std::size_t i : sample(rec.robots(), kOverlayPaths)) {
+    for (std::size_t i : shown_robots(rec.robots(), kOverlayPaths)) {
       const std::size_t first = rec.at(0, i), last = rec.at(rec.samples() - 1, i);
       list.circle(axes.to_pixel({rec.x[first], rec.y[first]}), size, 1.6, mix(run_color(r), colors::black, 0.3));
       list.disc(axes.to_pixel({rec.x[last], rec.y[last]}), size, run_color(r));
@@ -154,7 +142,7 @@ Figure trajectory_multiples(const std::vector<RunOnDisk>& runs, const std::vecto
     const Axes axes(boxes[r], extent.x, extent.y, true);
     axes.draw_background(list);
     const Record& rec = runs[r].record;
-    const auto robots = sample(rec.robots(), kOverlayPaths);
+    const auto robots = shown_robots(rec.robots(), kOverlayPaths);
     for (std::size_t i : robots) axes.draw_line(list, path(rec, i), 1.2, with_alpha(robot_color(i), 0.9));
     draw_obstacles(list, runs[r].world, axes, false, colors::obstacle);
     if (const auto goal = goal_of(runs[r].world)) draw_goal(list, axes.to_pixel(*goal));
@@ -173,15 +161,19 @@ Figure trajectory_multiples(const std::vector<RunOnDisk>& runs, const std::vecto
 // their ranges across all runs.
 using Column = std::vector<float> Record::*;
 
-double value_at(const Record& r, Column c, std::size_t k, std::size_t i, bool wrap) {
-  const double v = (r.*c)[r.at(k, i)];
-  return wrap ? std::remainder(v, 2 * M_PI) : v;
+// One robot's series as the lines a panel draws; headings as the run's own figures show them, held
+// at rest and wrapped, cut where they pass ±π.
+std::vector<std::vector<Vec2>> panel_lines(const Record& r, Column c, std::size_t i, bool heading) {
+  if (heading) return angle_pieces(r.time, shown_headings(r, i));
+  std::vector<Vec2> points(r.samples());
+  for (std::size_t k = 0; k < r.samples(); ++k) points[k] = {r.time[k], (r.*c)[r.at(k, i)]};
+  return {points};
 }
 
 Figure series_multiples(const std::vector<RunOnDisk>& runs, const std::vector<std::string>& labels, int width,
                         int height, const std::string& file, const std::string& title, Column top,
-                        const std::string& top_title, Column bottom, const std::string& bottom_title, bool wrap_bottom,
-                        const std::string& subtitle) {
+                        const std::string& top_title, Column bottom, const std::string& bottom_title,
+                        bool bottom_is_heading, const std::string& subtitle) {
   const int h = grid_height(runs.size(), width, height, 1.2);
   Figure fig{file, {}, h};
   DrawList& list = fig.list;
@@ -190,15 +182,15 @@ Figure series_multiples(const std::vector<RunOnDisk>& runs, const std::vector<st
     const Record& r = run.record;
     t.include(r.time.front());
     t.include(r.time.back());
-    for (std::size_t i : sample(r.robots(), kPanelSeries))
+    for (std::size_t i : shown_robots(r.robots(), kPanelSeries))
       for (std::size_t k = 0; k < r.samples(); ++k) {
-        upper.include(value_at(r, top, k, i, false));
-        lower.include(value_at(r, bottom, k, i, wrap_bottom));
+        upper.include((r.*top)[r.at(k, i)]);
+        if (!bottom_is_heading) lower.include((r.*bottom)[r.at(k, i)]);
       }
   }
   if (!(t.hi > t.lo)) t.hi = t.lo + 1e-9;
   upper = upper.padded(0.05);
-  lower = wrap_bottom ? Range{-M_PI - 0.1, M_PI + 0.1} : lower.padded(0.05);
+  lower = bottom_is_heading ? Range{-M_PI - 0.1, M_PI + 0.1} : lower.padded(0.05);
   const std::vector<Box> boxes = cells(runs.size(), width, h);
   for (std::size_t r = 0; r < runs.size(); ++r) {
     const Box& b = boxes[r];
@@ -207,27 +199,10 @@ Figure series_multiples(const std::vector<RunOnDisk>& runs, const std::vector<st
     a.draw_background(list);
     c.draw_background(list);
     const Record& rec = runs[r].record;
-    for (std::size_t i : sample(rec.robots(), kPanelSeries)) {
-      std::vector<Vec2> p(rec.samples()), q(rec.samples());
-      for (std::size_t k = 0; k < rec.samples(); ++k) {
-        p[k] = {rec.time[k], value_at(rec, top, k, i, false)};
-        q[k] = {rec.time[k], value_at(rec, bottom, k, i, wrap_bottom)};
-      }
-      a.draw_line(list, p, 1.6, robot_color(i));
-      if (wrap_bottom) {
-        // a wrapped angle jumps at ±π: break the line there instead of drawing a vertical stroke
-        std::vector<Vec2> piece;
-        for (std::size_t k = 0; k < q.size(); ++k) {
-          if (!piece.empty() && std::abs(q[k].y - piece.back().y) > M_PI) {
-            c.draw_line(list, piece, 1.6, robot_color(i));
-            piece.clear();
-          }
-          piece.push_back(q[k]);
-        }
-        c.draw_line(list, piece, 1.6, robot_color(i));
-      } else {
-        c.draw_line(list, q, 1.6, robot_color(i));
-      }
+    for (std::size_t i : shown_robots(rec.robots(), kPanelSeries)) {
+      for (const auto& line : panel_lines(rec, top, i, false)) a.draw_line(list, line, 1.6, robot_color(i));
+      for (const auto& line : panel_lines(rec, bottom, i, bottom_is_heading))
+        c.draw_line(list, line, 1.6, robot_color(i));
     }
     const bool left = r % kColumns == 0, last_row = r + kColumns >= runs.size();
     a.draw_frame(list, font(), "", left ? top_title : "", false);

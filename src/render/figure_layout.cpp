@@ -1,5 +1,6 @@
 #include "figure_layout.hpp"
 
+#include <algorithm>
 #include <iomanip>
 #include <map>
 #include <sstream>
@@ -17,11 +18,10 @@ namespace {
 // the lab's symbols for the parameters that have one; other keys keep their names
 std::string symbol(const std::string& key) {
   static const std::map<std::string, std::string> symbols{
-      {"alpha", "α"},         {"beta", "β"},          {"gamma", "γ"},         {"omega", "ω"},
-      {"epsilon", "ε"},       {"rho", "ρ"},           {"k1", "k₁"},           {"k2", "k₂"},
-      {"h_alpha", "h_α"},     {"h_beta", "h_β"},      {"c1_alpha", "c₁α"},    {"c2_alpha", "c₂α"},
-      {"c1_beta", "c₁β"},     {"c2_beta", "c₂β"},     {"c1_gamma", "c₁γ"},    {"c2_gamma", "c₂γ"},
-      {"gain", "k"},          {"radius", "R"},        {"d_obstacle", "d_obs"}, {"r_obstacle", "r_obs"}};
+      {"alpha", "α"},      {"beta", "β"},       {"gamma", "γ"},     {"omega", "ω"},          {"epsilon", "ε"},
+      {"rho", "ρ"},        {"k1", "k₁"},        {"k2", "k₂"},       {"h_alpha", "h_α"},      {"h_beta", "h_β"},
+      {"c1_alpha", "c₁α"}, {"c2_alpha", "c₂α"}, {"c1_beta", "c₁β"}, {"c2_beta", "c₂β"},      {"c1_gamma", "c₁γ"},
+      {"c2_gamma", "c₂γ"}, {"gain", "k"},       {"radius", "R"},    {"d_obstacle", "d_obs"}, {"r_obstacle", "r_obs"}};
   const auto it = symbols.find(key);
   return it == symbols.end() ? key : it->second;
 }
@@ -80,6 +80,19 @@ std::string describe_run(const World& w) {
     << " s · dt " << w.time.dt << " s · " << to_string(w.physics) << "\n"
     << describe_parameters(w);
   return s.str();
+}
+
+std::vector<std::size_t> shown_robots(std::size_t n, std::size_t limit) {
+  std::vector<std::size_t> shown;
+  const std::size_t count = std::min(n, limit);
+  for (std::size_t k = 0; k < count; ++k) shown.push_back(k * n / count);
+  return shown;
+}
+
+std::vector<Vec2> path(const Record& r, std::size_t robot) {
+  std::vector<Vec2> points(r.samples());
+  for (std::size_t k = 0; k < r.samples(); ++k) points[k] = {r.x[r.at(k, robot)], r.y[r.at(k, robot)]};
+  return points;
 }
 
 std::vector<Axes> stacked_panels(DrawList& list, int width, int height, Range x, const std::vector<Range>& ys) {

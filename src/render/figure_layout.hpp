@@ -8,6 +8,7 @@
 #include "swarmbox/render/draw_list.hpp"
 #include "swarmbox/render/font.hpp"
 #include "swarmbox/render/plot.hpp"
+#include "swarmbox/sim/record.hpp"
 #include "swarmbox/world.hpp"
 
 namespace swarmbox {
@@ -23,6 +24,12 @@ std::string describe_run(const World& world);
 /// The controller and every parameter of it (defaults filled in), the network, and every --set:
 /// "flocking: α 1 · β 0.5 · … · network radius ρ 4.5 m · --set controller.gamma=2".
 std::string describe_parameters(const World& world);
+
+/// The robots a figure draws: all, or an even subsample of `limit`.
+std::vector<std::size_t> shown_robots(std::size_t n, std::size_t limit);
+
+/// A robot's path through the record's samples.
+std::vector<Vec2> path(const Record& r, std::size_t robot);
 
 /// Panels stacked top to bottom, sharing the x axis, their backgrounds drawn.
 std::vector<Axes> stacked_panels(DrawList& list, int width, int height, Range x, const std::vector<Range>& ys);

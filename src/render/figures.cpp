@@ -20,14 +20,6 @@ namespace {
 // time series draw at most this many robots; legends list robots only up to kLegendRobots
 constexpr std::size_t kMaxSeries = 100, kLegendRobots = 8, kMaxPaths = 1000;
 
-// The robots a figure draws: all, or an even subsample of `limit`.
-std::vector<std::size_t> shown_robots(std::size_t n, std::size_t limit) {
-  std::vector<std::size_t> shown;
-  const std::size_t count = std::min(n, limit);
-  for (std::size_t k = 0; k < count; ++k) shown.push_back(k * n / count);
-  return shown;
-}
-
 std::string robots_note(std::size_t shown, std::size_t n) {
   if (shown == n) return "";
   std::ostringstream s;
@@ -38,12 +30,6 @@ std::string robots_note(std::size_t shown, std::size_t n) {
 std::vector<Vec2> series(const Record& r, std::size_t robot, const std::vector<float>& values) {
   std::vector<Vec2> points(r.samples());
   for (std::size_t k = 0; k < r.samples(); ++k) points[k] = {r.time[k], values[r.at(k, robot)]};
-  return points;
-}
-
-std::vector<Vec2> path(const Record& r, std::size_t robot) {
-  std::vector<Vec2> points(r.samples());
-  for (std::size_t k = 0; k < r.samples(); ++k) points[k] = {r.x[r.at(k, robot)], r.y[r.at(k, robot)]};
   return points;
 }
 
@@ -431,8 +417,8 @@ std::vector<Figure> all_figures(const World& world, const Record& r, const RunRe
 }
 
 std::vector<std::filesystem::path> write_figures(const std::vector<Figure>& figures,
-                                                 const std::filesystem::path& folder, Canvas& canvas,
-                                                 CancelFlag cancel, bool svg) {
+                                                 const std::filesystem::path& folder, Canvas& canvas, CancelFlag cancel,
+                                                 bool svg) {
   std::vector<std::filesystem::path> written;
   Image image;
   for (const Figure& f : figures) {

@@ -135,8 +135,7 @@ Figure consensus_sweep(const Sweep& sweep, int width, int height) {
       time{"time to consensus", robot_color(2), {}};
   for (const SweepRow& row : sweep.rows) {
     const ConsensusOutcome& c = *row.result.consensus;
-    // robots that listen to no one are each their own group: nothing to converge, nothing to time
-    const bool trivial = c.initial_disagreement == 0.0;
+    const bool trivial = c.nothing_to_agree_on();
     if (trivial || !c.rate_comparable())
       measured.points.push_back({row.x, std::nullopt, trivial ? "n/a" : "blocked by contact"});
     else

@@ -37,6 +37,9 @@ struct ConsensusOutcome {
   /// The fitted rate measures the graph (and can be set beside the prediction) only when there is
   /// one and the bodies let the robots meet.
   bool rate_comparable() const { return measured_rate && !blocked; }
+  /// Every robot starts where its group meets (e.g. robots that listen to no one, each its own
+  /// group): there is no decay to fit and no time to consensus to speak of.
+  bool nothing_to_agree_on() const { return initial_disagreement == 0.0; }
 };
 
 /// The disagreement of positions around the centroids of the given groups.
