@@ -64,6 +64,10 @@ add_library(swarmbox SHARED
   src/sim/backend_euler.cpp
   src/sim/backend_box2d.cpp
   src/simulation.cpp
+  src/study/study.cpp
+  src/study/statistics.cpp
+  src/study/study_outputs.cpp
+  src/study/serial_executor.cpp
   src/study/sweep.cpp
   src/study/run_folder.cpp
   src/study/compare.cpp
@@ -121,6 +125,8 @@ add_library(swarmbox_cli STATIC
   src/cli/commands.cpp
   src/cli/sweep_command.cpp
   src/cli/compare_command.cpp
+  src/cli/merge_command.cpp
+  src/cli/mpi_study.cpp
   src/cli/progress.cpp
   src/cli/plugins.cpp
   src/cli/interrupts.cpp
@@ -128,6 +134,15 @@ add_library(swarmbox_cli STATIC
 target_include_directories(swarmbox_cli PUBLIC src/cli)
 target_link_libraries(swarmbox_cli PUBLIC swarmbox PRIVATE CLI11::CLI11 ${CMAKE_DL_LIBS})
 swarmbox_warnings(swarmbox_cli)
+# MPI is optional: without it `mpirun swarmbox sweep` runs the whole study in every rank (and says so)
+find_package(MPI COMPONENTS CXX QUIET)
+if(MPI_CXX_FOUND)
+  target_link_libraries(swarmbox_cli PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(swarmbox_cli PRIVATE SWARMBOX_HAVE_MPI)
+  message(STATUS "swarmbox: MPI found (${MPI_CXX_LIBRARY_VERSION_STRING}): sweep runs under mpirun")
+else()
+  message(STATUS "swarmbox: no MPI: sweep runs serially (install libopenmpi-dev for mpirun)")
+endif()
 
 add_executable(swarmbox_app src/cli/main.cpp)
 set_target_properties(swarmbox_app PROPERTIES OUTPUT_NAME swarmbox)

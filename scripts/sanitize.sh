@@ -16,5 +16,5 @@ cmake --build build-sanitize -j "$(nproc)" --target swarmbox_tests swarmbox_app 
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0
 export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizer/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-cd build-sanitize && ctest --output-on-failure -j "$(nproc)" -E "example project|pytest"
+cd build-sanitize && ctest --output-on-failure -j "$(nproc)" -E "example project|pytest|mpirun"
 echo "sanitize: the suite is clean under ASan, UBSan and LSan"

@@ -10,6 +10,7 @@ packages=(
   python3-dev python3-pybind11 python3-numpy python3-pytest python3-scipy
   clang-14 libclang-rt-14-dev
   chromium
+  openmpi-bin libopenmpi-dev
 )
 
 missing=()

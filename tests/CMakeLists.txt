@@ -29,6 +29,7 @@ add_executable(swarmbox_tests
   test_controllers.cpp
   test_compare.cpp
   test_report.cpp
+  test_study.cpp
 )
 target_link_libraries(swarmbox_tests PRIVATE swarmbox swarmbox_cli doctest::doctest PkgConfig::FFMPEG)
 target_include_directories(swarmbox_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
@@ -46,6 +47,16 @@ add_test(NAME "the example project builds against the installed package and its 
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/installed_example.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties("the example project builds against the installed package and its collision test passes"
                      PROPERTIES TIMEOUT 600)
+
+# studies under mpirun (Debian's openmpi-bin): byte-identical to the serial study, whatever the ranks
+find_program(SWARMBOX_MPIRUN mpirun)
+if(MPI_CXX_FOUND AND SWARMBOX_MPIRUN)
+  add_test(NAME "a study under mpirun -n 2 and -n 3 writes the serial study's files, and resumes after a signal"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study_mpi.sh $<TARGET_FILE:swarmbox_app> ${PROJECT_SOURCE_DIR}
+                   ${SWARMBOX_MPIRUN})
+  set_tests_properties("a study under mpirun -n 2 and -n 3 writes the serial study's files, and resumes after a signal"
+                       PROPERTIES TIMEOUT 600 LABELS mpi)
+endif()
 
 # the Python module's suite (pytest, Debian's python3-pytest) against build/python
 if(SWARMBOX_PYTHON_BUILT)

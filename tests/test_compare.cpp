@@ -56,8 +56,8 @@ sweep:
   labels: [path, star]
 )");
   REQUIRE(w.sweep);
-  CHECK(w.sweep->values == std::vector<std::string>{"{type: graph, named: path}", "{type: graph, named: star}"});
-  CHECK(w.sweep->labels == std::vector<std::string>{"path", "star"});
+  CHECK(w.sweep->axes[0].values == std::vector<std::string>{"{type: graph, named: path}", "{type: graph, named: star}"});
+  CHECK(w.sweep->axes[0].labels == std::vector<std::string>{"path", "star"});
   CHECK_THROWS_WITH_AS(world_from_yaml(R"(time: {dt: 0.01, duration: 1}
 robots: [{model: single_integrator, position: [0, 0]}]
 sweep: {key: seed, values: [1, 2], labels: [one]}
@@ -148,10 +148,10 @@ TEST_CASE("a sweep over graph blocks keeps each run's outputs and shows categori
         "compare_positions.png", "compare_velocities.png", "compare_disagreement.png"})
     CHECK_MESSAGE(fs::exists(out / file), file);
   const auto summary = nlohmann::json::parse(read_text(out / "summary.json"));
-  CHECK(summary["sweep"]["axis"] == "categorical");
-  CHECK(summary["sweep"]["variants"][2]["label"] == "empty graph");
+  CHECK(summary["sweep"]["study"]["axes_drawn"][0]["axis"] == "categorical");
+  CHECK(summary["sweep"]["grid_points"][2]["label"] == "empty graph");
   const std::string csv = read_text(out / "sweep.csv");
-  CHECK(has(csv, "\"{type: graph, named: path}\",path,0_path,4,"));
+  CHECK(has(csv, "0,\"{type: graph, named: path}\",0,path,0_path,4,"));
   // the table prints the key whole, and the labels
   CHECK(has(o.out, "network"));
   CHECK(has(o.out, "empty graph"));

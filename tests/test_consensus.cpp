@@ -264,7 +264,7 @@ TEST_CASE("a sweep over N shows the all-to-all rate growing as N") {
   const World base = lab_world("consensus_convergence_vs_n.yaml");
   REQUIRE(base.sweep.has_value());
   const Sweep sweep = run_sweep(world_path("consensus_convergence_vs_n.yaml"), {}, *base.sweep);
-  REQUIRE(sweep.rows.size() == base.sweep->values.size());
+  REQUIRE(sweep.rows.size() == base.sweep->axes[0].values.size());
   CHECK(sweep.numeric);
   for (const SweepRow& row : sweep.rows) {
     CAPTURE(row.value);
@@ -279,7 +279,7 @@ TEST_CASE("a sweep over N shows the all-to-all rate growing as N") {
   for (std::size_t k = 1; k < sweep.rows.size(); ++k)
     CHECK(*sweep.rows[k].result.consensus->time_to_consensus < *sweep.rows[k - 1].result.consensus->time_to_consensus);
   const std::string csv = sweep_csv(sweep);
-  CHECK(csv.rfind("value,label,folder,robots,collisions,min_clearance,lambda2,", 0) == 0);
+  CHECK(csv.rfind("run,robots[0].count,seed,label,folder,robots,collisions,collided,min_clearance,lambda2,", 0) == 0);
   CHECK(std::count(csv.begin(), csv.end(), '\n') == static_cast<long>(sweep.rows.size() + 1));
 }
 

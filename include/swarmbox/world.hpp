@@ -216,6 +216,14 @@ struct SweepSpec {
   std::vector<std::string> labels;  ///< one per value, for legends and folder names; empty: the values
 };
 
+/// A study: the Cartesian product of its keys' values (the first key varies slowest), each grid
+/// point run once per seed (`swarmbox sweep`).
+struct StudySpec {
+  std::vector<SweepSpec> axes;
+  /// `--set seed=S` for each; empty: every grid point runs once with the world's own seed
+  std::vector<std::uint64_t> seeds;
+};
+
 struct World {
   std::string name;        ///< human-readable title
   std::string source;      ///< the file it was loaded from
@@ -229,7 +237,7 @@ struct World {
   ControllerSpec controller;
   std::optional<NetworkSpec> network;  ///< unset: robots sense no one
   std::optional<ViewSpec> view;        ///< unset: pictures fit everything the run visits
-  std::optional<SweepSpec> sweep;      ///< only `swarmbox sweep` reads it
+  std::optional<StudySpec> sweep;      ///< only `swarmbox sweep` reads it
   /// The `--set KEY=VALUE` overrides applied to the file, in order (figures' subtitles name them).
   std::vector<std::string> sets;
   /// The document as run: the file's text when nothing was overridden, else the overridden YAML

@@ -88,16 +88,37 @@ int run_cli(int argc, const char* const* argv) {
 
   SweepArgs sweep;
   CLI::App* sweep_app = app.add_subcommand(
-      "sweep", "run a world once per value of one key: each run's outputs, sweep.csv, sweep.png, compare_*.png");
+      "sweep",
+      "run a study: every combination of the --vary keys' values, once per --seeds seed (serially, in a --shard, or "
+      "under mpirun); each run's outputs, sweep.csv, sweep_stats.csv, sweep.png, compare_*.png");
   add_world_options(sweep_app, sweep, "override a world key in every run (repeatable)");
-  sweep_app->add_option("--vary", sweep.vary,
-                        "KEY=V1,V2,...: any YAML values, split at commas outside brackets, e.g. "
-                        "'obstacles[0].center=[3,3],[5,5]' (default: the world's sweep key)");
-  sweep_app->add_option("--labels", sweep.labels, "names of the values, a,b,... (default: the values)");
+  sweep_app
+      ->add_option("--vary", sweep.vary,
+                   "KEY=V1,V2,...: any YAML values, split at commas outside brackets, e.g. "
+                   "'obstacles[0].center=[3,3],[5,5]'; repeat for a grid (default: the world's sweep)")
+      ->allow_extra_args(false);
+  sweep_app
+      ->add_option("--labels", sweep.labels,
+                   "names of the values, a,b,...; the k-th --labels names the k-th key's (default: the values)")
+      ->allow_extra_args(false);
+  sweep_app->add_option("--seeds", sweep.seeds, "run every grid point once per seed: FIRST:LAST or S1,S2,...");
+  sweep_app->add_option("--shard", sweep.shard,
+                        "I/N: only runs I, I+N, I+2N, ... (a job array's task); join the shards with swarmbox merge");
+  sweep_app->add_flag("--summary-only", sweep.summary_only, "no per-run folders: the study's own files only");
+  sweep_app->add_flag("--resume", sweep.resume, "go on with the unfinished study in DIR.partial");
   sweep_app->add_option("--size", sweep.size, "picture size WxH in pixels (default 1280x720)");
   sweep_app->add_flag("--svg", sweep.svg, "every figure also as SVG");
   sweep_app->add_option("--out", sweep.out, "output folder (default: renders/<world file stem>/)");
   sweep_app->add_flag("--quiet,-q", sweep.quiet, "no progress");
+
+  MergeArgs merge;
+  CLI::App* merge_app =
+      app.add_subcommand("merge", "join the folders of a study's shards into the files one whole run writes");
+  merge_app->add_option("folders", merge.folders, "the shards' output folders")->required();
+  merge_app->add_option("--out", merge.out, "output folder")->required();
+  merge_app->add_option("--size", merge.size, "figure size WxH in pixels (default 1280x720)");
+  merge_app->add_flag("--svg", merge.svg, "each figure also as SVG");
+  merge_app->add_option("--plugin", merge.plugins, "a shared library whose controllers the study's world names");
 
   CompareArgs compare;
   CLI::App* compare_app = app.add_subcommand("compare", "draw runs together from their output folders (compare_*.png)");
@@ -120,6 +141,7 @@ int run_cli(int argc, const char* const* argv) {
   if (*graph_app) return graph_command(graph);
   if (*sweep_app) return sweep_command(sweep);
   if (*compare_app) return compare_command(compare);
+  if (*merge_app) return merge_command(merge);
   return check_command(check);
 }
 

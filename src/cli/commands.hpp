@@ -40,12 +40,24 @@ struct GraphArgs : WorldArgs {
 };
 
 struct SweepArgs : WorldArgs {
-  std::string vary;    ///< KEY=V1,V2,...; empty: the world's own sweep
-  std::string labels;  ///< "a,b,..." naming the values; empty: the world's sweep.labels, or the values
+  std::vector<std::string> vary;    ///< KEY=V1,V2,... each; empty: the world's own sweep
+  std::vector<std::string> labels;  ///< "a,b,..." naming the k-th key's values; empty: sweep labels, or the values
+  std::string seeds;                ///< FIRST:LAST or S1,S2,...; empty: the world's sweep.seeds, or its own seed
+  std::string shard;                ///< "I/N": runs I, I+N, I+2N, ... only; empty: all
+  bool summary_only = false;        ///< no per-run folders
+  bool resume = false;              ///< go on with DIR.partial
   std::string out;
   std::string size = "1280x720";
   bool svg = false;
   bool quiet = false;
+};
+
+struct MergeArgs {
+  std::vector<std::string> folders;  ///< shard (or partial study) folders
+  std::string out;
+  std::string size = "1280x720";
+  bool svg = false;
+  std::vector<std::string> plugins;
 };
 
 struct CompareArgs {
@@ -73,5 +85,6 @@ int sweep_command(const SweepArgs& args);
 int graph_command(const GraphArgs& args);
 int check_command(const CheckArgs& args);
 int compare_command(const CompareArgs& args);
+int merge_command(const MergeArgs& args);
 
 }  // namespace swarmbox::cli

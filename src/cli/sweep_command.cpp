@@ -1,73 +1,30 @@
-// swarmbox sweep WORLD: one run per value of a key. Every variant's outputs in DIR/<index>_<label>/,
-// and beside them sweep.csv, sweep.png, the compare figures and summary.json — one transaction.
+// swarmbox sweep WORLD: a study — every combination of the --vary keys' values, once per seed — run
+// here, in a shard (--shard i/n), or over the ranks of `mpirun`. Rows are journaled into
+// DIR.partial/sweep.csv as runs finish (so --resume can go on after any stop); at the end the
+// study's files are written beside every run's folder and DIR.partial becomes DIR in one step.
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <set>
 #include <sstream>
 
 #include "cli.hpp"
 #include "commands.hpp"
 #include "interrupts.hpp"
+#include "mpi_study.hpp"
 #include "swarmbox/io/atomic_file.hpp"
 #include "swarmbox/io/output_folder.hpp"
-#include "swarmbox/io/report_html.hpp"
-#include "swarmbox/io/verdicts.hpp"
-#include "swarmbox/render/canvas.hpp"
-#include "swarmbox/render/figures.hpp"
 #include "swarmbox/render/pictures.hpp"
 #include "swarmbox/study/compare.hpp"
+#include "swarmbox/study/study_outputs.hpp"
 #include "swarmbox/study/sweep.hpp"
 
 namespace swarmbox::cli {
 namespace fs = std::filesystem;
 namespace {
 
-std::string number(double v) {
-  std::ostringstream s;
-  s << std::setprecision(5) << v;
-  return s.str();
-}
-
-std::string number(const std::optional<double>& v, const char* missing) {
-  return v ? number(*v) : missing;
-}
-
-// The table as text, the header first: what the terminal and report.html show.
-std::vector<std::vector<std::string>> sweep_table(const Sweep& sweep) {
-  std::vector<std::vector<std::string>> rows;
-  const RunResult& first = sweep.rows[0].result;
-  std::vector<std::string> header{sweep.spec.key, "robots"};
-  if (first.flocking)
-    header.insert(header.end(), {"min separation", "last quarter", "cohesion radius", "components", "v disagree"});
-  else if (first.consensus)
-    header.insert(header.end(), {"lambda2", "rate k*l2", "rate (dt)", "measured", "t consensus"});
-  else
-    header.insert(header.end(), {"final distance", "reached"});
-  header.push_back("collisions");
-  rows.push_back(header);
-  for (const SweepRow& row : sweep.rows) {
-    const RunResult& r = row.result;
-    std::vector<std::string> cells{row.label, std::to_string(row.world.robots.size())};
-    if (const auto& f = r.flocking) {
-      cells.insert(cells.end(),
-                   {number(f->min_separation), number(f->min_separation_last_quarter), number(f->cohesion_radius),
-                    std::to_string(f->final_components), number(f->final_velocity_disagreement)});
-    } else if (const auto& c = r.consensus) {
-      const bool trivial = c->nothing_to_agree_on();
-      cells.insert(cells.end(), {number(c->graph.algebraic_connectivity), number(c->predicted.rate_continuous),
-                                 number(c->predicted.rate_discrete),
-                                 trivial                 ? "n/a"
-                                 : !c->rate_comparable() ? "blocked"
-                                                         : number(c->measured_rate, "n/a"),
-                                 trivial ? "n/a" : number(c->time_to_consensus, "never")});
-    } else if (const auto& n = r.navigation) {
-      cells.insert(cells.end(), {number(n->max_final_distance()), n->all_reached() ? "yes" : "no"});
-    }
-    cells.push_back(std::to_string(r.collisions.episodes));
-    rows.push_back(cells);
-  }
-  return rows;
-}
+constexpr char kNoStudy[] = "\x01";  // rank 0 could not start the study: the other ranks leave
 
 // The table, its columns as wide as their widest cell.
 void print_table(const std::vector<std::vector<std::string>>& rows) {
@@ -85,80 +42,235 @@ void print_table(const std::vector<std::vector<std::string>>& rows) {
   }
 }
 
+// The study the arguments describe: --vary (repeatable) or the world's sweep, --seeds or its seeds.
+Study study_of(const SweepArgs& args) {
+  const World base = load(args);
+  require_controller(base, args);
+  StudySpec spec;
+  if (!args.vary.empty()) {
+    if (base.sweep) std::cerr << "note: --vary replaces the world's own sweep\n";
+    if (args.labels.size() > args.vary.size())
+      throw WorldError(
+          "--labels", "sweep",
+          std::to_string(args.labels.size()) + " --labels for " + std::to_string(args.vary.size()) + " --vary");
+    for (std::size_t k = 0; k < args.vary.size(); ++k)
+      spec.axes.push_back(parse_vary(args.vary[k], k < args.labels.size() ? args.labels[k] : ""));
+  } else if (base.sweep) {
+    spec = *base.sweep;
+    for (std::size_t k = 0; k < args.labels.size() && k < spec.axes.size(); ++k)
+      spec.axes[k].labels = parse_labels(args.labels[k], spec.axes[k].values.size());
+  } else {
+    throw WorldError(args.world, "sweep", "nothing to sweep: the world has no sweep key and no --vary was given");
+  }
+  if (!args.seeds.empty()) {
+    try {
+      spec.seeds = parse_seeds(args.seeds);
+    } catch (const std::invalid_argument& e) {
+      throw WorldError("--seeds " + args.seeds, "seed", e.what());
+    }
+  }
+  return Study(args.world, overrides(args), std::move(spec));
+}
+
+struct Shard {
+  std::size_t index = 0, count = 1;
+};
+
+Shard parse_shard(const std::string& text) {
+  if (text.empty()) return {};
+  const auto slash = text.find('/');
+  Shard s;
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("no slash");
+    std::size_t used = 0;
+    s.index = std::stoul(text.substr(0, slash), &used);
+    if (used != slash) throw std::invalid_argument("index");
+    s.count = std::stoul(text.substr(slash + 1), &used);
+    if (used != text.size() - slash - 1) throw std::invalid_argument("count");
+  } catch (const std::exception&) {
+    throw WorldError("--shard " + text, "shard", "must be I/N with whole numbers, e.g. 0/4 (runs 0, 4, 8, ...)");
+  }
+  if (s.count == 0 || s.index >= s.count)
+    throw WorldError("--shard " + text, "shard", "I must be one of 0 … N−1, got " + text);
+  return s;
+}
+
+RunStudyOptions run_options(const SweepArgs& args, const fs::path& folder) {
+  RunStudyOptions run;
+  run.folder = args.summary_only ? fs::path() : folder;
+  std::tie(run.outputs.width, run.outputs.height) = parse_size(args.size);
+  run.outputs.svg = args.svg;
+  run.cancel = InterruptGuard::flag();
+  return run;
+}
+
+// The rows an unfinished study journaled, with their wall times.
+std::vector<StudyRow> journaled_rows(const Study& study, const fs::path& partial) {
+  std::vector<StudyRow> rows = read_study_rows(study, partial / "sweep.csv");
+  std::ifstream timing(partial / "sweep_timing.csv");
+  std::string line;
+  std::map<std::size_t, std::pair<int, double>> times;
+  std::getline(timing, line);  // header
+  while (std::getline(timing, line)) {
+    std::istringstream fields(line);
+    std::size_t run = 0;
+    int rank = 0;
+    double wall = 0.0;
+    char comma = 0;
+    if (fields >> run >> comma >> rank >> comma >> wall) times[run] = {rank, wall};
+  }
+  std::set<std::size_t> seen;
+  std::vector<StudyRow> unique;
+  for (StudyRow& row : rows) {
+    if (!seen.insert(row.index).second) continue;
+    if (const auto t = times.find(row.index); t != times.end()) std::tie(row.rank, row.wall_seconds) = t->second;
+    unique.push_back(std::move(row));
+  }
+  return unique;
+}
+
+// A shard's folder: its rows and the study, for `swarmbox merge` to join.
+void write_shard(const Study& study, const std::vector<StudyRow>& rows, const Shard& shard, const fs::path& folder) {
+  write_file_atomically(folder / "sweep.csv", study_csv(study, rows));
+  write_file_atomically(folder / "sweep_timing.csv", study_timing_csv(rows));
+  write_file_atomically(folder / "study.json", study.description().dump(2) + "\n");
+  if (!study.base().yaml.empty()) write_file_atomically(folder / "world.yaml", study.base().yaml);
+  Json summary{{"shard",
+                {{"index", shard.index},
+                 {"count", shard.count},
+                 {"runs", rows.size()},
+                 {"of", study.size()},
+                 {"join_with", "swarmbox merge"}}}};
+  write_file_atomically(folder / "summary.json", summary.dump(2) + "\n");
+}
+
+int worker(const SweepArgs& args, const MpiSession& mpi) {
+  std::string folder;
+  mpi.broadcast(folder);
+  if (folder == kNoStudy) return kOk;  // rank 0 says why, and exits with the status
+  try {
+    const Study study = study_of(args);
+    ExecutorOptions options;
+    options.run = run_options(args, folder);
+    run_over_ranks(mpi, study, {}, options);
+    return kOk;
+  } catch (const RunCancelled&) {
+    return interrupted_status();
+  } catch (const std::exception& e) {
+    std::cerr << "error on rank " << mpi.rank() << ": " << e.what() << "\n";
+    mpi.abort(kFailure);  // rank 0 waits for this rank: the job cannot go on
+  }
+}
+
 }  // namespace
 
 int sweep_command(const SweepArgs& args) {
   const InterruptGuard interrupts;
+  const MpiSession mpi;
+  if (mpi.rank() != 0) return worker(args, mpi);
+
+  std::unique_ptr<Study> study;
+  std::unique_ptr<OutputTransaction> out;
+  std::vector<StudyRow> done;
+  std::vector<std::size_t> todo;
+  Shard shard;
+  const fs::path target = args.out.empty() ? fs::path("renders") / fs::path(args.world).stem() : fs::path(args.out);
+  bool already_whole = false;
+  const int started = with_exit_status([&] {
+    study = std::make_unique<Study>(study_of(args));
+    study->validate();  // every grid point, before anything runs: a bad value costs nothing
+    shard = parse_shard(args.shard);
+    if (args.resume && !fs::exists(fs::path(target.string() + ".partial")) && fs::exists(target / "study.json")) {
+      std::ifstream in(target / "study.json");
+      if (Json::parse(in, nullptr, false) == study->description() && fs::exists(target / "sweep.csv") &&
+          read_study_rows(*study, target / "sweep.csv").size() == study->size()) {
+        already_whole = true;
+        return static_cast<int>(kOk);
+      }
+    }
+    out = std::make_unique<OutputTransaction>(target, Resumable{args.resume});
+    const fs::path partial = out->folder();
+    if (out->resumed()) {
+      std::ifstream in(partial / "study.json");
+      const Json there = Json::parse(in, nullptr, false);
+      if (there != study->description())
+        throw std::invalid_argument(partial.string() +
+                                    " holds another study (its world, --set, keys, values or seeds differ): resume "
+                                    "with the command that started it, or remove it");
+      done = journaled_rows(*study, partial);
+      std::cerr << "resuming: " << done.size() << " runs already done\n";
+    } else {
+      if (args.resume) std::cerr << "note: nothing to resume in " << partial.string() << ": starting the study\n";
+      write_file_atomically(partial / "study.json", study->description().dump(2) + "\n");
+      write_file_atomically(partial / "sweep.csv", study->csv_header() + "\n");
+      write_file_atomically(partial / "sweep_timing.csv", "run,rank,wall_s\n");
+    }
+    std::set<std::size_t> finished;
+    for (const StudyRow& row : done) finished.insert(row.index);
+    for (std::size_t i = shard.index; i < study->size(); i += shard.count)
+      if (!finished.count(i)) todo.push_back(i);
+    return static_cast<int>(kOk);
+  });
+  std::string folder = started == kOk && out ? out->folder().string() : kNoStudy;
+  mpi.broadcast(folder);
+  if (already_whole) {
+    std::cout << target.string() << " already holds this whole study: nothing to resume\n";
+    return kOk;
+  }
+  if (started != kOk) return started;
+
   return with_exit_status([&] {
-    const World base = load(args);
-    require_controller(base, args);
-    const std::vector<Override> sets = overrides(args);
-    if (!args.vary.empty() && base.sweep) std::cerr << "note: --vary replaces the world's own sweep\n";
-    SweepSpec spec = !args.vary.empty() ? parse_vary(args.vary, args.labels) : base.sweep ? *base.sweep : SweepSpec{};
-    if (spec.values.empty())
-      throw WorldError(args.world, "sweep", "nothing to sweep: the world has no sweep key and no --vary was given");
-    if (args.vary.empty() && !args.labels.empty()) spec.labels = parse_labels(args.labels, spec.values.size());
-    // every variant is validated before any is run, so a bad value costs nothing
-    for (const std::string& v : spec.values) {
-      std::vector<Override> variant = sets;
-      variant.push_back({spec.key, v});
-      load_world(args.world, variant);
-    }
-    const fs::path target = args.out.empty() ? fs::path("renders") / fs::path(args.world).stem() : fs::path(args.out);
-    OutputTransaction out(target);
-    SweepOptions options;
-    std::tie(options.outputs.width, options.outputs.height) = parse_size(args.size);
-    options.outputs.svg = args.svg;
-    options.cancel = InterruptGuard::flag();
-    options.on_variant = [&](std::size_t i) {
-      if (!args.quiet) std::cerr << "\rvariant " << i + 1 << "/" << spec.values.size() << std::flush;
+    const std::size_t total = todo.size() + done.size();
+    std::size_t finished = done.size();
+    std::ofstream journal(out->folder() / "sweep.csv", std::ios::app),
+        timing(out->folder() / "sweep_timing.csv", std::ios::app);
+    ExecutorOptions options;
+    options.run = run_options(args, out->folder());
+    options.on_row = [&](const StudyRow& row) {
+      journal << study->csv_line(row) << '\n' << std::flush;
+      timing << row.index << ',' << row.rank << ',' << std::setprecision(17) << row.wall_seconds << '\n' << std::flush;
+      ++finished;
+      if (!args.quiet) std::cerr << "\rrun " << finished << "/" << total << std::flush;
     };
-    const Sweep sweep = run_sweep(args.world, sets, spec, out.folder(), options);
+    std::vector<StudyRow> rows;
+    try {
+      rows = run_over_ranks(mpi, *study, todo, options);
+    } catch (const RunCancelled&) {
+      if (!args.quiet) std::cerr << "\r\033[K";
+      std::cerr << "interrupted after " << finished << " of " << total << " runs; they are kept in "
+                << out->folder().string() << ": the same command with --resume goes on\n";
+      throw;
+    }
     if (!args.quiet) std::cerr << "\r\033[K";
-    const auto table = sweep_table(sweep);
-    print_table(table);
+    journal.close();
+    timing.close();
+    rows.insert(rows.end(), done.begin(), done.end());
+    std::sort(rows.begin(), rows.end(), [](const StudyRow& a, const StudyRow& b) { return a.index < b.index; });
 
-    const CancelFlag cancel(InterruptGuard::flag());
-    write_file_atomically(out.folder() / "sweep.csv", sweep_csv(sweep));
-    auto canvas = make_canvas(options.outputs.width, options.outputs.height);
-    write_figures({sweep_figure(sweep, options.outputs.width, options.outputs.height)}, out.folder(), *canvas, cancel,
-                  args.svg);
-    std::vector<RunOnDisk> runs;
-    std::vector<std::string> labels;
-    for (const SweepRow& row : sweep.rows) {
-      runs.push_back(read_run_folder(out.folder() / row.folder));
-      runs.back().folder = row.folder;  // as the sweep's own files name it
-      labels.push_back(row.label);
+    std::size_t failed = 0;
+    for (const StudyRow& row : rows) failed += row.error.empty() ? 0 : 1;
+    std::vector<fs::path> written;
+    if (shard.count > 1) {
+      write_shard(*study, rows, shard, out->folder());
+    } else {
+      StudyOutputOptions outputs;
+      std::tie(outputs.width, outputs.height) = parse_size(args.size);
+      outputs.svg = args.svg;
+      written = write_study_outputs(*study, rows, out->folder(), outputs, CancelFlag(InterruptGuard::flag()));
+      print_table(study_table(*study, grid_statistics(*study, rows)));
     }
-    CompareOptions compare;
-    compare.width = options.outputs.width;
-    compare.height = options.outputs.height;
-    compare.svg = args.svg;
-    compare.subtitle = std::to_string(runs.size()) + " runs of " + base.name + ", " + spec.key + " varied";
-    const auto compared = write_comparison(runs, labels, out.folder(), compare, cancel);
-    if (!base.yaml.empty()) write_file_atomically(out.folder() / "world.yaml", base.yaml);
-    SweepReport report;
-    report.title = base.name;
-    report.subtitle = "sweep of " + spec.key + " over " + std::to_string(spec.values.size()) + " values";
-    report.world_yaml = base.yaml;
-    report.header = table.front();
-    report.rows.assign(table.begin() + 1, table.end());
-    report.figures.push_back("sweep.png");
-    for (const fs::path& f : compared) report.figures.push_back(f.filename().string());
-    for (const SweepRow& row : sweep.rows) {
-      const auto verdicts = run_verdicts(row.world, row.result);
-      // the controller's own line says most; the collision line comes first
-      report.runs.push_back({row.label, row.folder, verdicts.empty() ? std::string() : verdicts.back()});
-    }
-    write_file_atomically(out.folder() / "report.html", sweep_report_html(report));
-    write_file_atomically(out.folder() / "summary.json", sweep_json(sweep).dump(2) + "\n");
-    out.commit();
+    out->commit();
 
-    for (const SweepRow& row : sweep.rows) std::cout << "wrote " << (out.target() / row.folder).string() << "/\n";
-    for (const char* file : {"sweep.csv", "sweep.png"}) std::cout << "wrote " << (out.target() / file).string() << "\n";
-    for (const fs::path& f : compared) std::cout << "wrote " << (out.target() / f.filename()).string() << "\n";
-    for (const char* file : {"summary.json", "report.html"})
-      std::cout << "wrote " << (out.target() / file).string() << "\n";
+    if (failed > 0) std::cerr << failed << " of " << rows.size() << " runs failed: their errors are in sweep.csv\n";
+    if (shard.count > 1) {
+      std::cout << "shard " << shard.index << "/" << shard.count << ": " << rows.size() << " of " << study->size()
+                << " runs in " << out->target().string() << "/ (join the shards with swarmbox merge)\n";
+    } else {
+      if (!args.summary_only && rows.size() <= 50)
+        for (const StudyRow& row : rows)
+          if (row.has_folder) std::cout << "wrote " << (out->target() / study->run(row.index).folder).string() << "/\n";
+      for (const fs::path& f : written) std::cout << "wrote " << (out->target() / f.filename()).string() << "\n";
+    }
     return static_cast<int>(kOk);
   });
 }

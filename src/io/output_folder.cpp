@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <optional>
 #include <system_error>
 
 namespace swarmbox {
@@ -40,7 +41,12 @@ std::string pid_in(int fd) {
 
 }  // namespace
 
-OutputTransaction::OutputTransaction(fs::path target) {
+OutputTransaction::OutputTransaction(fs::path target) : OutputTransaction(std::move(target), std::nullopt) {}
+
+OutputTransaction::OutputTransaction(fs::path target, Resumable mode)
+    : OutputTransaction(std::move(target), std::optional<Resumable>(mode)) {}
+
+OutputTransaction::OutputTransaction(fs::path target, std::optional<Resumable> resumable) {
   target_ = normalized(std::move(target));
   std::error_code ec;
   const fs::file_status link = fs::symlink_status(target_, ec);
@@ -89,6 +95,20 @@ OutputTransaction::OutputTransaction(fs::path target) {
     // the pid is only for the message another run prints: not worth failing over
   }
 
+  try {
+    open_temporary(parent, name, resumable);
+  } catch (...) {
+    ::unlink(lock_path_.c_str());  // a constructor that throws runs no destructor: let the lock go here
+    ::close(lock_);
+    lock_ = -1;
+    throw;
+  }
+}
+
+void OutputTransaction::open_temporary(const fs::path& parent, const std::string& name,
+                                       const std::optional<Resumable>& resumable) {
+  std::error_code ec;
+  const std::string pid = std::to_string(::getpid());
   // with the lock held, any temporary folder of this target belongs to a run that died
   const std::string prefix = "." + name + ".tmp-";
   for (const auto& entry : fs::directory_iterator(parent, ec)) {
@@ -103,7 +123,19 @@ OutputTransaction::OutputTransaction(fs::path target) {
     throw std::invalid_argument(target_.string() +
                                 " holds files that are not a swarmbox run's; a run replaces its output folder "
                                 "whole: choose a new or empty folder");
-  temporary_ = parent / (prefix + pid);
+  if (resumable) {
+    resumable_ = true;
+    temporary_ = parent / (name + ".partial");
+    if (fs::is_directory(temporary_, ec)) {
+      if (!resumable->resume)
+        throw std::invalid_argument(temporary_.string() +
+                                    " holds an unfinished study: --resume goes on with it; remove it to start afresh");
+      resumed_ = true;
+      return;
+    }
+  } else {
+    temporary_ = parent / (prefix + pid);
+  }
   if (!fs::create_directory(temporary_, ec) || ec)
     throw std::runtime_error("cannot write into " + parent.string() + " (for the output folder " + target_.string() +
                              "): " + (ec ? ec.message() : std::string("a folder of that name exists")));
@@ -111,7 +143,7 @@ OutputTransaction::OutputTransaction(fs::path target) {
 
 OutputTransaction::~OutputTransaction() {
   std::error_code ignored;
-  if (!committed_ && !temporary_.empty()) fs::remove_all(temporary_, ignored);
+  if (!committed_ && !resumable_ && !temporary_.empty()) fs::remove_all(temporary_, ignored);
   if (lock_ >= 0) {
     ::unlink(lock_path_.c_str());  // before releasing it, so nobody locks a file about to vanish
     ::close(lock_);

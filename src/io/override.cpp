@@ -1,6 +1,8 @@
 #include "override.hpp"
 
 #include <cctype>
+#include <charconv>
+#include <stdexcept>
 #include <variant>
 #include <vector>
 
@@ -59,6 +61,33 @@ std::string path_of(const std::vector<Step>& steps) {
 }
 
 }  // namespace
+
+std::vector<std::uint64_t> parse_seeds(const std::string& text) {
+  const auto number = [&](const std::string& piece) {
+    std::uint64_t v = 0;
+    const char* end = piece.data() + piece.size();
+    const auto parsed = std::from_chars(piece.data(), end, v);
+    if (piece.empty() || parsed.ec != std::errc() || parsed.ptr != end)
+      throw std::invalid_argument("seeds must be FIRST:LAST or S1,S2,... with whole numbers ≥ 0, got '" + text + "'");
+    return v;
+  };
+  std::vector<std::uint64_t> seeds;
+  if (const auto colon = text.find(':'); colon != std::string::npos) {
+    const std::uint64_t first = number(text.substr(0, colon)), last = number(text.substr(colon + 1));
+    if (last < first) throw std::invalid_argument("seeds " + text + ": LAST is below FIRST");
+    if (last - first >= 10'000'000) throw std::invalid_argument("seeds " + text + ": more than 10 million seeds");
+    for (std::uint64_t s = first; s <= last; ++s) seeds.push_back(s);
+    return seeds;
+  }
+  std::size_t start = 0;
+  while (true) {
+    const auto comma = text.find(',', start);
+    seeds.push_back(number(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return seeds;
+}
 
 Override parse_override(const std::string& assignment) {
   const std::size_t eq = assignment.find('=');

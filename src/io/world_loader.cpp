@@ -130,25 +130,66 @@ std::string flow_yaml(const YAML::Node& node) {
   return out.c_str();
 }
 
-std::optional<SweepSpec> read_sweep(const YamlSource& src, const YAML::Node& node) {
-  if (!node.IsDefined()) return std::nullopt;
-  MapReader m(src, node, "sweep");
-  SweepSpec sweep;
-  sweep.key = read_string(src, m.required("key"), "sweep.key");
+SweepSpec read_axis(const YamlSource& src, MapReader& m, const std::string& path) {
+  SweepSpec axis;
+  axis.key = read_string(src, m.required("key"), path + ".key");
   const YAML::Node values = m.required("values");
   if (!values.IsSequence() || values.size() == 0)
-    src.fail(values, "sweep.values", "must be a non-empty list of values");
-  for (std::size_t i = 0; i < values.size(); ++i) sweep.values.push_back(flow_yaml(values[i]));
+    src.fail(values, path + ".values", "must be a non-empty list of values");
+  for (std::size_t i = 0; i < values.size(); ++i) axis.values.push_back(flow_yaml(values[i]));
   const YAML::Node labels = m.optional("labels");
   if (labels.IsDefined()) {
     if (!labels.IsSequence() || labels.size() != values.size())
-      src.fail(labels, "sweep.labels",
+      src.fail(labels, path + ".labels",
                "must be a list of " + std::to_string(values.size()) + " names, one per value, got " + describe(labels));
     for (std::size_t i = 0; i < labels.size(); ++i)
-      sweep.labels.push_back(read_string(src, labels[i], index_path("sweep.labels", i)));
+      axis.labels.push_back(read_string(src, labels[i], index_path(path + ".labels", i)));
   }
+  return axis;
+}
+
+// seeds: 1:30 (from 1 to 30), or a list [1, 5, 9]
+std::vector<std::uint64_t> read_seeds(const YamlSource& src, const YAML::Node& node) {
+  if (node.IsSequence()) {
+    std::vector<std::uint64_t> seeds;
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      const long long s = read_integer(src, node[i], index_path("sweep.seeds", i));
+      if (s < 0) src.fail(node[i], index_path("sweep.seeds", i), "must be ≥ 0, got " + node[i].Scalar());
+      seeds.push_back(static_cast<std::uint64_t>(s));
+    }
+    if (seeds.empty()) src.fail(node, "sweep.seeds", "must not be empty");
+    return seeds;
+  }
+  if (!node.IsScalar()) src.fail(node, "sweep.seeds", "must be FIRST:LAST or a list of seeds, got " + describe(node));
+  try {
+    return parse_seeds(node.Scalar());
+  } catch (const std::invalid_argument& e) {
+    src.fail(node, "sweep.seeds", e.what());
+  }
+}
+
+// sweep: {key, values, labels} for one key, or {vary: [{key, values, labels}, ...]}; seeds with either
+std::optional<StudySpec> read_sweep(const YamlSource& src, const YAML::Node& node) {
+  if (!node.IsDefined()) return std::nullopt;
+  MapReader m(src, node, "sweep");
+  StudySpec study;
+  const YAML::Node vary = m.optional("vary");
+  if (vary.IsDefined()) {
+    if (!vary.IsSequence() || vary.size() == 0)
+      src.fail(vary, "sweep.vary", "must be a non-empty list of {key, values, labels}");
+    for (std::size_t i = 0; i < vary.size(); ++i) {
+      const std::string path = index_path("sweep.vary", i);
+      MapReader axis(src, vary[i], path);
+      study.axes.push_back(read_axis(src, axis, path));
+      axis.finish();
+    }
+  } else {
+    study.axes.push_back(read_axis(src, m, "sweep"));
+  }
+  const YAML::Node seeds = m.optional("seeds");
+  if (seeds.IsDefined()) study.seeds = read_seeds(src, seeds);
   m.finish();
-  return sweep;
+  return study;
 }
 
 // ---- whole-world checks ------------------------------------------------------------------------

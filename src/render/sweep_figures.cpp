@@ -1,21 +1,27 @@
-// The sweep's summary figure: each variant's outcome against the swept value — on a numeric axis
-// joined by lines, or on a categorical axis (the values' labels) as stems without joining lines.
-// A value that does not exist ("never" reached, "n/a") is marked as such at the panel's top.
+// A study's figures, drawn from its grid points' statistics. sweep.png: each outcome against the
+// first key — on a numeric axis joined by lines, or on a categorical axis as stems — with one line
+// per value of the other keys, and the 95% interval across seeds as a band (an error bar on a
+// categorical axis). A value that does not exist ("never" reached, "n/a") is marked as such at the
+// panel's top. sweep_heatmap.png: for two numeric keys, the headline outcomes over the grid.
+#include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <map>
 #include <optional>
 #include <sstream>
 
 #include "figure_layout.hpp"
 #include "swarmbox/render/figures.hpp"
 #include "swarmbox/render/glyphs.hpp"
+#include "swarmbox/study/study_outputs.hpp"
 
 namespace swarmbox {
 namespace {
 
 struct Point {
   double x;
-  std::optional<double> y;
-  const char* missing = "";  // what to write where y is absent: "never", "n/a"
+  std::optional<double> y, low, high;
+  std::string missing;  // what to write where y is absent: "never", "n/a"
 };
 
 struct Series {
@@ -29,39 +35,69 @@ Range y_range(const std::vector<Series>& panel) {
   Range r;
   r.include(0.0);
   for (const Series& s : panel)
-    for (const Point& p : s.points)
+    for (const Point& p : s.points) {
       if (p.y) r.include(*p.y);
+      if (p.low && std::isfinite(*p.low)) r.include(*p.low);
+      if (p.high && std::isfinite(*p.high)) r.include(*p.high);
+    }
   Range padded = r.padded(0.08);
   padded.hi += 0.12 * (padded.hi - padded.lo);  // room for the "never" marks along the top
   return padded;
 }
 
+double clamp_y(const Axes& axes, double y) {
+  return std::clamp(y, axes.y_range().lo, axes.y_range().hi);
+}
+
 void draw_panel(DrawList& list, const Axes& axes, const std::vector<Series>& panel, bool categorical) {
   const double top = axes.y_range().hi - 0.05 * (axes.y_range().hi - axes.y_range().lo);
-  for (std::size_t k = 0; k < panel.size(); ++k) {
-    const Series& s = panel[k];
+  std::size_t measured = 0;
+  for (const Series& s : panel) measured += s.prediction ? 0 : 1;
+  std::size_t k = 0;
+  for (const Series& s : panel) {
     std::vector<Vec2> present;
     for (const Point& p : s.points)
       if (p.y) present.push_back({p.x, *p.y});
     if (s.prediction) {
       if (categorical)
-        for (Vec2 p : present) {  // a short bar at each category
-          axes.draw_line(list, {{p.x - 0.25, p.y}, {p.x + 0.25, p.y}}, 4.0, s.color);
-        }
+        for (Vec2 p : present) axes.draw_line(list, {{p.x - 0.25, p.y}, {p.x + 0.25, p.y}}, 4.0, s.color);
       else
         axes.draw_line(list, present, 4.0, s.color);
       continue;
     }
     // several measured series side by side at one category: spread them a little
-    const double offset =
-        categorical ? 0.12 * (static_cast<double>(k) - 0.5 * static_cast<double>(panel.size() - 1)) : 0;
+    const double offset = categorical ? 0.12 * (static_cast<double>(k) - 0.5 * static_cast<double>(measured - 1)) : 0;
+    ++k;
+    // the interval across seeds: a band between neighbouring points, or an error bar
+    const Color band = with_alpha(s.color, 0.22);
+    for (std::size_t i = 0; i < s.points.size(); ++i) {
+      const Point& p = s.points[i];
+      if (!p.low || !p.high || !std::isfinite(*p.low) || !std::isfinite(*p.high)) continue;
+      const Vec2 lo = axes.to_pixel({p.x + offset, clamp_y(axes, *p.low)});
+      const Vec2 hi = axes.to_pixel({p.x + offset, clamp_y(axes, *p.high)});
+      if (categorical || i + 1 == s.points.size() || !s.points[i + 1].low || !std::isfinite(*s.points[i + 1].low) ||
+          !std::isfinite(*s.points[i + 1].high)) {
+        list.line(lo, hi, 1.6, s.color);
+        list.line(lo - Vec2{5, 0}, lo + Vec2{5, 0}, 1.6, s.color);
+        list.line(hi - Vec2{5, 0}, hi + Vec2{5, 0}, 1.6, s.color);
+      }
+      if (!categorical && i + 1 < s.points.size()) {
+        const Point& q = s.points[i + 1];
+        if (q.low && q.high && std::isfinite(*q.low) && std::isfinite(*q.high)) {
+          const Vec2 lo2 = axes.to_pixel({q.x, clamp_y(axes, *q.low)}),
+                     hi2 = axes.to_pixel({q.x, clamp_y(axes, *q.high)});
+          list.triangle(lo, hi, hi2, band);
+          list.triangle(lo, hi2, lo2, band);
+        }
+      }
+    }
     if (!categorical) axes.draw_line(list, present, 2.0, s.color);
     for (const Point& p : s.points) {
       if (p.y) {
         const Vec2 at = axes.to_pixel({p.x + offset, *p.y});
         if (categorical) list.line(axes.to_pixel({p.x + offset, std::max(axes.y_range().lo, 0.0)}), at, 2.0, s.color);
         list.disc(at, 4.5, s.color);
-      } else {
+      } else if (!p.missing.empty()) {
         const Vec2 at = axes.to_pixel({p.x + offset, top});
         list.circle(at, 4.5, 1.8, s.color);
         font().draw(list, p.missing, at + Vec2{7, 0}, 12, s.color, Align::left, VAlign::middle);
@@ -85,6 +121,8 @@ std::vector<Vec2> data_points(const std::vector<Series>& panel) {
       if (!s.points[i].y) continue;
       const Vec2 p{s.points[i].x, *s.points[i].y};
       points.push_back(p);
+      for (const auto& bound : {s.points[i].low, s.points[i].high})
+        if (bound && std::isfinite(*bound)) points.push_back({p.x, *bound});
       if (i + 1 < s.points.size() && s.points[i + 1].y)
         for (int t = 1; t < 16; ++t)
           points.push_back(p + (t / 16.0) * (Vec2{s.points[i + 1].x, *s.points[i + 1].y} - p));
@@ -92,103 +130,251 @@ std::vector<Vec2> data_points(const std::vector<Series>& panel) {
   return points;
 }
 
-struct PanelSpec {
-  std::vector<Series> series;
-  std::string y_title;
+// One series of a panel: which metric, named how, drawn how.
+struct SeriesSpec {
+  const char* metric;
+  const char* name;
+  Color color;
+  bool prediction = false;
 };
 
-Figure panels_figure(const Sweep& sweep, int width, int height, const std::vector<PanelSpec>& panels,
-                     const std::string& title) {
+struct PanelSpec {
+  std::vector<SeriesSpec> series;
+  std::string y_title;
+  std::size_t headline = 0;  // the series drawn once per line when the study has several keys
+};
+
+std::vector<PanelSpec> panels_of(const Study& study) {
+  switch (study.kind()) {
+    case StudyKind::consensus:
+      return {{{{"rate_continuous", "predicted, k·λ₂", with_alpha(colors::axis, 0.35), true},
+                {"rate_discrete", "predicted, discrete", with_alpha(colors::goal, 0.5), true},
+                {"measured_rate", "measured", robot_color(0)}},
+               "decay rate [1/s]",
+               2},
+              {{{"time_to_consensus", "time to consensus", robot_color(2)}}, "time to consensus [s]"}};
+    case StudyKind::flocking: {
+      // the whole run's minimum is often the starting closest pair; the last quarter shows the
+      // spacing the law settles to. Each on its own axis: centimetres and metres do not share one
+      std::vector<PanelSpec> panels{
+          {{{"min_separation", "whole run", robot_color(0)},
+            {"min_separation_last_quarter", "last quarter", robot_color(3)},
+            {"min_separation_final", "at the end", robot_color(4)}},
+           "min separation [m]",
+           1},
+          {{{"cohesion_radius", "cohesion radius", robot_color(1)}}, "cohesion radius [m]"},
+          {{{"final_components", "components at the end", robot_color(2)}}, "components at the end"}};
+      if (study.seeds_per_point() > 1)
+        panels.push_back({{{"fragmented", "runs ending fragmented", robot_color(5)}}, "runs ending fragmented"});
+      return panels;
+    }
+    case StudyKind::navigation:
+      return {{{{"final_distance", "final distance to the goal", robot_color(0)}}, "final distance to the goal [m]"},
+              {{{"time_reached", "time to reach the goal", robot_color(2)}}, "time all reached [s]"}};
+    case StudyKind::other:
+      break;
+  }
+  return {{{{"min_clearance", "min clearance", robot_color(0)}}, "min clearance [m]"},
+          {{{"collisions", "collision episodes", robot_color(2)}}, "collision episodes"}};
+}
+
+// The grid points with the same values of every key but the first: one line each.
+std::map<std::vector<std::size_t>, std::vector<const GridPointStats*>> lines_of(
+    const std::vector<GridPointStats>& stats) {
+  std::map<std::vector<std::size_t>, std::vector<const GridPointStats*>> lines;
+  for (const GridPointStats& p : stats) lines[{p.values.begin() + 1, p.values.end()}].push_back(&p);
+  return lines;
+}
+
+std::string others_label(const Study& study, const std::vector<std::size_t>& others) {
+  std::string label;
+  for (std::size_t a = 0; a < others.size(); ++a) {
+    if (!label.empty()) label += ", ";
+    const std::string& key = study.spec().axes[a + 1].key;
+    const auto dot = key.find_last_of('.');
+    label += (dot == std::string::npos ? key : key.substr(dot + 1)) + " " + study.value_label(a + 1, others[a]);
+  }
+  return label;
+}
+
+Series series_of(const Study& study, const std::vector<const GridPointStats*>& points, const SeriesSpec& spec,
+                 std::string name, Color color) {
+  Series s{std::move(name), color, {}, spec.prediction};
+  for (const GridPointStats* p : points) {
+    const Spread* m = p->find(study, spec.metric);
+    Point point{study.x(0, p->values[0]), std::nullopt, std::nullopt, std::nullopt, ""};
+    if (m && m->n > 0) {
+      point.y = m->mean;
+      if (m->n > 1) {
+        point.low = m->low;
+        point.high = m->high;
+      }
+    } else if (p->runs > 0) {
+      point.missing = missing_reason(study, *p, spec.metric);
+    }
+    s.points.push_back(point);
+  }
+  return s;
+}
+
+Figure lines_figure(const Study& study, const std::vector<GridPointStats>& stats, int width, int height) {
   Figure fig{"sweep.png", {}};
   DrawList& list = fig.list;
+  const bool numeric = study.numeric(0);
+  const auto lines = lines_of(stats);
+  std::vector<std::vector<Series>> panels;
+  for (const PanelSpec& spec : panels_of(study)) {
+    std::vector<Series> panel;
+    if (lines.size() == 1) {
+      for (const SeriesSpec& s : spec.series)
+        panel.push_back(series_of(study, lines.begin()->second, s, s.name, s.color));
+    } else {
+      std::size_t k = 0;
+      for (const auto& [others, points] : lines)
+        panel.push_back(
+            series_of(study, points, spec.series[spec.headline], others_label(study, others), robot_color(k++)));
+    }
+    panels.push_back(std::move(panel));
+  }
   Range x;
-  for (const SweepRow& row : sweep.rows) x.include(row.x);
-  x = sweep.numeric ? x.padded(0.04) : Range{x.lo - 0.6, x.hi + 0.6};
+  for (std::size_t v = 0; v < study.spec().axes[0].values.size(); ++v) x.include(study.x(0, v));
+  x = numeric ? x.padded(0.04) : Range{x.lo - 0.6, x.hi + 0.6};
   std::vector<Range> ys;
-  for (const PanelSpec& p : panels) ys.push_back(y_range(p.series));
+  for (const auto& p : panels) ys.push_back(y_range(p));
   std::vector<Axes> axes = stacked_panels(list, width, height, x, ys);
   std::vector<std::string> names;
-  for (const SweepRow& row : sweep.rows) names.push_back(row.label);
+  for (std::size_t v = 0; v < study.spec().axes[0].values.size(); ++v) names.push_back(study.value_label(0, v));
   for (std::size_t k = 0; k < panels.size(); ++k) {
-    if (!sweep.numeric) axes[k].set_x_categories(names);
-    draw_panel(list, axes[k], panels[k].series, !sweep.numeric);
+    if (!numeric) axes[k].set_x_categories(names);
+    draw_panel(list, axes[k], panels[k], !numeric);
     const bool last = k + 1 == panels.size();
-    axes[k].draw_frame(list, font(), last ? sweep.spec.key : "", panels[k].y_title, last);
-    if (panels[k].series.size() > 1)
-      axes[k].draw_legend_clear_of(list, font(), legend_of(panels[k].series), data_points(panels[k].series));
+    axes[k].draw_frame(list, font(), last ? study.spec().axes[0].key : "", panels_of(study)[k].y_title, last);
+    if (panels[k].size() > 1) axes[k].draw_legend_clear_of(list, font(), legend_of(panels[k]), data_points(panels[k]));
   }
   std::ostringstream subtitle;
-  subtitle << sweep.rows.size() << " runs of " << (sweep.rows.empty() ? std::string() : sweep.rows[0].world.name)
-           << (sweep.numeric ? "" : " · categorical values");
-  draw_title(list, font(), width, title, subtitle.str());
+  subtitle << study.size() << " runs of " << study.base().name;
+  if (study.seeds_per_point() > 1)
+    subtitle << " · " << study.grid_points() << " grid points × " << study.seeds_per_point()
+             << " seeds · mean and 95% interval";
+  if (!numeric) subtitle << " · categorical values";
+  std::string title = panels_of(study).size() > 0 && study.kind() == StudyKind::consensus ? "Convergence"
+                      : study.kind() == StudyKind::flocking                               ? "Flock"
+                                                                                          : "Outcome";
+  draw_title(list, font(), width, title + " against " + study.spec().axes[0].key, subtitle.str());
   return fig;
 }
 
-std::optional<double> finite(double v) {
-  return std::isfinite(v) ? std::optional<double>(v) : std::nullopt;
+// ---- the heat map ------------------------------------------------------------------------------
+
+struct HeatSpec {
+  const char* metric;
+  const char* title;
+};
+
+std::vector<HeatSpec> heat_metrics(const Study& study) {
+  switch (study.kind()) {
+    case StudyKind::consensus:
+      return {{"time_to_consensus", "time to consensus [s]"}, {"measured_rate", "measured rate [1/s]"}};
+    case StudyKind::flocking:
+      return {{"final_components", "components at the end"}, {"fragmented", "runs ending fragmented"}};
+    case StudyKind::navigation:
+      return {{"final_distance", "final distance to the goal [m]"}, {"reached", "runs reaching the goal"}};
+    case StudyKind::other:
+      break;
+  }
+  return {{"collisions", "collision episodes"}};
 }
 
-Figure consensus_sweep(const Sweep& sweep, int width, int height) {
-  Series measured{"measured", robot_color(0), {}},
-      discrete{"predicted, discrete", with_alpha(colors::goal, 0.5), {}, true},
-      continuous{"predicted, k·λ₂", with_alpha(colors::axis, 0.35), {}, true},
-      time{"time to consensus", robot_color(2), {}};
-  for (const SweepRow& row : sweep.rows) {
-    const ConsensusOutcome& c = *row.result.consensus;
-    const bool trivial = c.nothing_to_agree_on();
-    if (trivial || !c.rate_comparable())
-      measured.points.push_back({row.x, std::nullopt, trivial ? "n/a" : "blocked by contact"});
-    else
-      measured.points.push_back({row.x, c.measured_rate, "no fit"});
-    discrete.points.push_back({row.x, finite(c.predicted.rate_discrete)});
-    continuous.points.push_back({row.x, finite(c.predicted.rate_continuous)});
-    time.points.push_back({row.x, trivial ? std::nullopt : c.time_to_consensus, trivial ? "n/a" : "never"});
-  }
-  return panels_figure(sweep, width, height,
-                       {{{continuous, discrete, measured}, "decay rate [1/s]"}, {{time}, "time to consensus [s]"}},
-                       "Convergence against " + sweep.spec.key);
+std::string cell_text(double v) {
+  std::ostringstream s;
+  s << std::setprecision(3) << v;
+  return s.str();
 }
 
-Figure flocking_sweep(const Sweep& sweep, int width, int height) {
-  // the whole run's minimum is often the starting closest pair; the last quarter shows the spacing
-  // the law settles to
-  Series separation{"whole run", robot_color(0), {}}, quarter{"last quarter", robot_color(3), {}},
-      final{"at the end", robot_color(4), {}}, cohesion{"cohesion radius", robot_color(1), {}},
-      pieces{"components at the end", robot_color(2), {}};
-  for (const SweepRow& row : sweep.rows) {
-    const FlockingOutcome& f = *row.result.flocking;
-    separation.points.push_back({row.x, finite(f.min_separation), "n/a"});
-    quarter.points.push_back({row.x, finite(f.min_separation_last_quarter), "n/a"});
-    final.points.push_back({row.x, finite(f.min_separation_final), "n/a"});
-    cohesion.points.push_back({row.x, finite(f.cohesion_radius), "n/a"});
-    pieces.points.push_back({row.x, static_cast<double>(f.final_components)});
+void heat_panel(DrawList& list, const Study& study, const std::vector<GridPointStats>& stats, const HeatSpec& spec,
+                Box box) {
+  const std::size_t nx = study.spec().axes[0].values.size(), ny = study.spec().axes[1].values.size();
+  Range values;
+  for (const GridPointStats& p : stats)
+    if (const Spread* s = p.find(study, spec.metric); s && s->n > 0) values.include(s->mean);
+  if (values.empty()) values = {0.0, 1.0};
+  if (values.hi == values.lo) values = {values.lo - 0.5, values.hi + 0.5};
+  const double cw = box.width() / static_cast<double>(nx), ch = box.height() / static_cast<double>(ny);
+  for (const GridPointStats& p : stats) {
+    const double x0 = box.x0 + cw * static_cast<double>(p.values[0]);
+    const double y1 = box.y1 - ch * static_cast<double>(p.values[1]);  // the second key grows upwards
+    const Spread* s = p.find(study, spec.metric);
+    if (s && s->n > 0) {
+      const double t = (s->mean - values.lo) / (values.hi - values.lo);
+      list.colormap_rectangle({x0, y1 - ch}, {x0 + cw, y1}, t, t, t, t, 0);
+      // a mean over fewer seeds than ran (the others never got there) says so
+      std::string text = cell_text(s->mean);
+      if (s->n < p.runs - p.failed) text += " (" + std::to_string(s->n) + "/" + std::to_string(p.runs - p.failed) + ")";
+      if (cw > 44 && ch > 20)
+        font().draw(list, text, {x0 + 0.5 * cw, y1 - 0.5 * ch}, 13, t > 0.6 ? colors::text : Color{255, 255, 255, 255},
+                    Align::center, VAlign::middle);
+    } else {
+      list.rectangle({x0, y1 - ch}, {x0 + cw, y1}, Color{225, 225, 225, 255});
+      if (p.runs > 0 && cw > 44)
+        font().draw(list, missing_reason(study, p, spec.metric), {x0 + 0.5 * cw, y1 - 0.5 * ch}, 12, colors::axis,
+                    Align::center, VAlign::middle);
+    }
   }
-  // each on its own axis: a spacing of centimetres and a radius of metres do not share one
-  return panels_figure(sweep, width, height,
-                       {{{separation, quarter, final}, "min separation [m]"},
-                        {{cohesion}, "cohesion radius [m]"},
-                        {{pieces}, "components at the end"}},
-                       "Flock against " + sweep.spec.key);
+  // the grid's labels: the values themselves, the numbers the user chose
+  for (std::size_t i = 0; i < nx; ++i)
+    font().draw(list, study.value_label(0, i), {box.x0 + cw * (static_cast<double>(i) + 0.5), box.y1 + 8}, 13,
+                colors::text, Align::center, VAlign::top);
+  for (std::size_t j = 0; j < ny; ++j)
+    font().draw(list, study.value_label(1, j), {box.x0 - 8, box.y1 - ch * (static_cast<double>(j) + 0.5)}, 13,
+                colors::text, Align::right, VAlign::middle);
+  font().draw(list, study.spec().axes[0].key, {0.5 * (box.x0 + box.x1), box.y1 + 32}, 15, colors::text, Align::center,
+              VAlign::top);
+  font().draw(list, study.spec().axes[1].key, {box.x0, box.y0 - 6}, 14, colors::text, Align::left, VAlign::bottom);
+  font().draw(list, spec.title, {0.5 * (box.x0 + box.x1), box.y0 - 30}, 16, colors::text, Align::center,
+              VAlign::bottom);
+  // the colour bar
+  const Box bar{box.x1 + 14, box.y0, box.x1 + 28, box.y1};
+  list.colormap_rectangle({bar.x0, bar.y0}, {bar.x1, bar.y1}, 1, 1, 0, 0, 0);
+  const std::vector<double> ticks = nice_ticks(values.lo, values.hi, 5);
+  for (double t : ticks) {
+    if (t < values.lo || t > values.hi) continue;
+    const double y = bar.y1 - bar.height() * (t - values.lo) / (values.hi - values.lo);
+    list.line({bar.x1, y}, {bar.x1 + 4, y}, 1.2, colors::axis);
+    font().draw(list, tick_label(t, ticks.size() > 1 ? ticks[1] - ticks[0] : 1.0), {bar.x1 + 7, y}, 12, colors::text,
+                Align::left, VAlign::middle);
+  }
 }
 
-Figure navigation_sweep(const Sweep& sweep, int width, int height) {
-  Series distance{"final distance to the goal", robot_color(0), {}}, time{"time to reach the goal", robot_color(2), {}};
-  for (const SweepRow& row : sweep.rows) {
-    if (!row.result.navigation) continue;
-    distance.points.push_back({row.x, row.result.navigation->max_final_distance()});
-    time.points.push_back({row.x, row.result.navigation->time_all_reached(), "never"});
+Figure heatmap_figure(const Study& study, const std::vector<GridPointStats>& stats, int width, int height) {
+  Figure fig{"sweep_heatmap.png", {}};
+  DrawList& list = fig.list;
+  list.rectangle({0, 0}, {static_cast<double>(width), static_cast<double>(height)}, colors::background);
+  const std::vector<HeatSpec> specs = heat_metrics(study);
+  const double gap = 110, left = kLeft, right = 70, top = kTop + 30, bottom = kBottom;
+  const double panel_width =
+      (width - left - right - gap * static_cast<double>(specs.size() - 1)) / static_cast<double>(specs.size());
+  for (std::size_t k = 0; k < specs.size(); ++k) {
+    const double x0 = left + static_cast<double>(k) * (panel_width + gap);
+    heat_panel(list, study, stats, specs[k], {x0, top, x0 + panel_width - 30, height - bottom});
   }
-  return panels_figure(sweep, width, height,
-                       {{{distance}, "final distance to the goal [m]"}, {{time}, "time all reached [s]"}},
-                       "Outcome against " + sweep.spec.key);
+  std::ostringstream subtitle;
+  subtitle << study.size() << " runs of " << study.base().name;
+  if (study.seeds_per_point() > 1) subtitle << " · mean over " << study.seeds_per_point() << " seeds";
+  draw_title(list, font(), width, "Outcome over " + study.spec().axes[0].key + " × " + study.spec().axes[1].key,
+             subtitle.str());
+  return fig;
 }
 
 }  // namespace
 
-Figure sweep_figure(const Sweep& sweep, int width, int height) {
-  if (!sweep.rows.empty() && sweep.rows[0].result.consensus) return consensus_sweep(sweep, width, height);
-  if (!sweep.rows.empty() && sweep.rows[0].result.flocking) return flocking_sweep(sweep, width, height);
-  return navigation_sweep(sweep, width, height);
+std::vector<Figure> study_figures(const Study& study, const std::vector<GridPointStats>& stats, int width, int height) {
+  std::vector<Figure> figures;
+  figures.push_back(lines_figure(study, stats, width, height));
+  const auto& axes = study.spec().axes;
+  if (axes.size() == 2 && study.numeric(0) && study.numeric(1) && axes[0].values.size() > 1 &&
+      axes[1].values.size() > 1)
+    figures.push_back(heatmap_figure(study, stats, width, height));
+  return figures;
 }
 
 }  // namespace swarmbox

@@ -4,6 +4,7 @@
 // the previous one or the new one. A lock beside the target keeps a second writer out, and the
 // temporary folders a killed run left behind are removed by the next run into that target.
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -16,6 +17,12 @@ class OutputFolderBusy : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A study's transaction: its folder, <target>.partial, is kept when the study stops before the
+/// end, so that `--resume` can go on from it.
+struct Resumable {
+  bool resume = false;  ///< go on in an existing <target>.partial (otherwise one is refused)
+};
+
 class OutputTransaction {
  public:
   /// Locks the target (OutputFolderBusy when another run holds it), removes stale temporary
@@ -23,9 +30,12 @@ class OutputTransaction {
   /// that is not a folder, a dangling link, or a non-empty folder without a summary.json (not a
   /// swarmbox run's: replacing it would lose someone's files).
   explicit OutputTransaction(std::filesystem::path target);
+  /// The same, writing into <target>.partial, kept when not committed. Without `resume` an existing
+  /// one is refused (std::invalid_argument: it holds an unfinished study).
+  OutputTransaction(std::filesystem::path target, Resumable mode);
   OutputTransaction(const OutputTransaction&) = delete;
   OutputTransaction& operator=(const OutputTransaction&) = delete;
-  /// Removes the temporary folder unless committed; releases the lock.
+  /// Removes the temporary folder unless committed (or resumable); releases the lock.
   ~OutputTransaction();
 
   /// Where the outputs go until commit().
@@ -38,12 +48,18 @@ class OutputTransaction {
   /// Puts the written folder in the target's place, atomically where the file system allows.
   void commit();
   bool committed() const { return committed_; }
+  /// A resumable transaction found its folder there already (from an earlier, unfinished study).
+  bool resumed() const { return resumed_; }
 
  private:
+  OutputTransaction(std::filesystem::path target, std::optional<Resumable> resumable);
+  // after the lock: stale folders removed, the target checked, the temporary folder opened
+  void open_temporary(const std::filesystem::path& parent, const std::string& name,
+                      const std::optional<Resumable>& resumable);
   std::filesystem::path target_, temporary_, lock_path_;
   std::vector<std::filesystem::path> stale_;
   int lock_ = -1;
-  bool committed_ = false;
+  bool committed_ = false, resumable_ = false, resumed_ = false;
 };
 
 }  // namespace swarmbox

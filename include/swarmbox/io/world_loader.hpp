@@ -20,6 +20,10 @@ struct Override {
 /// Splits "KEY=VALUE"; throws WorldError when there is no '=' or the key is empty.
 Override parse_override(const std::string& assignment);
 
+/// Seeds as a study lists them: "FIRST:LAST" (every seed from FIRST to LAST) or "S1,S2,...".
+/// Throws std::invalid_argument naming what is wrong.
+std::vector<std::uint64_t> parse_seeds(const std::string& text);
+
 /// Loads a world from a file; `overrides` are applied to the YAML before validation.
 World load_world(const std::string& path, const std::vector<Override>& overrides = {});
 

@@ -11,10 +11,12 @@
 #include "swarmbox/render/plot.hpp"
 #include "swarmbox/sim/record.hpp"
 #include "swarmbox/simulation.hpp"
-#include "swarmbox/study/sweep.hpp"
 #include "swarmbox/world.hpp"
 
 namespace swarmbox {
+
+class Study;
+struct GridPointStats;
 
 struct Figure {
   std::string file;  ///< e.g. "trajectories.png"
@@ -47,9 +49,10 @@ Figure components_figure(const World& world, const FlockingOutcome& outcome, int
 /// contacts over time.
 Figure lattice_figure(const World& world, const LatticeOutcome& lattice, int width, int height);
 
-/// A sweep: the decay rate (measured beside predicted) and the time to consensus against the swept
-/// value for consensus worlds; the final distance to the goal for navigation worlds.
-Figure sweep_figure(const Sweep& sweep, int width, int height);
+/// A study (study_outputs.hpp): sweep.png, each outcome against the first key (one line per value of
+/// the others, the 95% interval across seeds as a band); and sweep_heatmap.png when the study has
+/// two numeric keys.
+std::vector<Figure> study_figures(const Study& study, const std::vector<GridPointStats>& stats, int width, int height);
 
 /// Every figure that applies to the world and its run.
 std::vector<Figure> all_figures(const World& world, const Record& record, const RunResult& result, int width,

@@ -1,10 +1,13 @@
 #pragma once
-// A family of runs: one world, one key, a list of values (`swarmbox sweep`). Each variant is the
-// world with `--set KEY=VALUE` (VALUE any YAML: a number, a point, a name, a whole block), validated
-// like any world, and keeps its full outputs in its own folder, <index>_<label>/.
+// A study run in this process, its results kept (the library's way to a sweep: `swarmbox sweep`
+// runs the same runs through study_executor.hpp, keeping only their rows). Each variant is the
+// world with `--set KEY=VALUE` for every key (VALUE any YAML: a number, a point, a name, a whole
+// block) and the seed, validated like any world, and keeps its full outputs in its own folder,
+// <index>_<label>/.
 #include <atomic>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -12,22 +15,24 @@
 #include "swarmbox/io/output_options.hpp"
 #include "swarmbox/io/world_loader.hpp"
 #include "swarmbox/simulation.hpp"
+#include "swarmbox/study/study.hpp"
 
 namespace swarmbox {
 
 struct SweepRow {
-  std::string value;   ///< as given (YAML)
-  std::string label;   ///< for legends and the axis: the world's sweep.labels, or the value
+  std::string value;   ///< the first key's value, as given (YAML)
+  std::string label;   ///< for legends: the keys' labels (and the seed)
   std::string folder;  ///< the variant's outputs, relative to the sweep's folder: "<index>_<label>"
-  double x = 0.0;      ///< the value as a number, or its position in the list when the sweep is categorical
+  double x = 0.0;      ///< the first key's value as a number, or its position when it is categorical
   World world;
   RunResult result;
+  StudyRow row;  ///< what sweep.csv says of it
 };
 
 struct Sweep {
-  SweepSpec spec;
+  std::shared_ptr<const Study> study;
   std::vector<SweepRow> rows;
-  bool numeric = true;  ///< every value is a number: a numeric axis; otherwise a categorical one
+  bool numeric = true;  ///< the first key's values are all numbers: a numeric axis
 };
 
 /// Parses --vary KEY=V1,V2,...: the values are split at the commas outside brackets, braces and
@@ -36,7 +41,7 @@ struct Sweep {
 /// unbalanced bracket or a label count that does not match.
 SweepSpec parse_vary(const std::string& text, const std::string& labels = "");
 
-/// The folder name of variant `index` of `count`: zero-padded index, the label made file-safe.
+/// The folder name of run `index` of `count`: zero-padded index, the label made file-safe.
 std::string variant_folder(std::size_t index, std::size_t count, const std::string& label);
 
 struct SweepOptions {
@@ -45,16 +50,12 @@ struct SweepOptions {
   const std::atomic<bool>* cancel = nullptr;    ///< checked before every step: RunCancelled when raised
 };
 
-/// Runs every variant, writing its outputs into folder/<SweepRow::folder> (nothing is written when
-/// `folder` is empty).
-Sweep run_sweep(const std::string& world_file, const std::vector<Override>& overrides, const SweepSpec& spec,
+/// Runs every run of the study, writing its outputs into folder/<SweepRow::folder> (nothing is
+/// written when `folder` is empty).
+Sweep run_sweep(const std::string& world_file, const std::vector<Override>& overrides, const StudySpec& spec,
                 const std::filesystem::path& folder = {}, const SweepOptions& options = {});
 
-/// One row per variant: the value, its label and folder, the robot count, collisions, and the
-/// controller's outcome (empty cells where a number does not apply, "never" is empty too).
+/// sweep.csv of the sweep (study_outputs.hpp's study_csv).
 std::string sweep_csv(const Sweep& sweep);
-
-/// The sweep's own summary.json: key, values, labels, folders, and each variant's outcome in brief.
-Json sweep_json(const Sweep& sweep);
 
 }  // namespace swarmbox

@@ -1,0 +1,65 @@
+#pragma once
+// A study's own files, from its rows alone (never from results in memory), so a serial run, MPI
+// ranks, merged shards and a resumed study write the same bytes: sweep.csv (one row per run),
+// sweep_stats.csv (one row per grid point: each metric's n, mean, std, min, max and 95% interval
+// across seeds), sweep.png (and a heat map for two numeric keys), the compare figures of small
+// studies, study.json, summary.json, report.html, and sweep_timing.csv (wall times: the one file
+// that differs between runs).
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "swarmbox/cancel.hpp"
+#include "swarmbox/study/statistics.hpp"
+#include "swarmbox/study/study.hpp"
+
+namespace swarmbox {
+
+/// One grid point's runs, summarised metric by metric (Study::metrics() order).
+struct GridPointStats {
+  std::size_t grid_point = 0;
+  std::vector<std::size_t> values;  ///< the value's place in each axis
+  std::string label;                ///< the axes' labels
+  std::size_t runs = 0, failed = 0;
+  std::vector<Spread> metrics;
+  /// the metric's summary, or nullptr when the study has no such column
+  const Spread* find(const Study& study, const std::string& metric) const;
+};
+
+/// `rows` in run order, any subset of the study's runs.
+std::vector<GridPointStats> grid_statistics(const Study& study, const std::vector<StudyRow>& rows);
+
+/// Why a metric has no value at a grid point: "never", "n/a", "blocked by contact", "failed".
+std::string missing_reason(const Study& study, const GridPointStats& point, const std::string& metric);
+
+std::string study_csv(const Study& study, const std::vector<StudyRow>& rows);
+std::string study_stats_csv(const Study& study, const std::vector<GridPointStats>& stats);
+std::string study_timing_csv(const std::vector<StudyRow>& rows);
+/// The study's summary.json: the study, its failures, and every grid point's statistics.
+Json study_summary_json(const Study& study, const std::vector<StudyRow>& rows,
+                        const std::vector<GridPointStats>& stats);
+
+/// The metrics a table, a line figure and a heat map show for this kind of study.
+std::vector<std::string> headline_metrics(const Study& study);
+
+/// The table the terminal and report.html show: one line per grid point (mean, and ± the 95%
+/// interval's half width when there are several seeds); the header first.
+std::vector<std::vector<std::string>> study_table(const Study& study, const std::vector<GridPointStats>& stats);
+
+struct StudyOutputOptions {
+  int width = 1280, height = 720;
+  bool svg = false;
+  std::size_t compare_up_to = 12;  ///< compare figures only for studies of at most this many runs
+};
+
+/// Writes every file of a whole study into `folder` (an OutputTransaction's folder); returns the
+/// files written. `rows` must hold every run, in run order.
+std::vector<std::filesystem::path> write_study_outputs(const Study& study, const std::vector<StudyRow>& rows,
+                                                       const std::filesystem::path& folder,
+                                                       const StudyOutputOptions& options, CancelFlag cancel = {});
+
+/// Reads a study folder's sweep.csv rows (those of a whole study, a shard or a partial one); a torn
+/// last line (a study killed mid-write) is left out. std::invalid_argument names a bad line.
+std::vector<StudyRow> read_study_rows(const Study& study, const std::filesystem::path& csv);
+
+}  // namespace swarmbox

@@ -1,0 +1,95 @@
+// swarmbox merge DIR... --out OUT: a study's shards (sweep --shard i/n) joined into the files one
+// whole run of the study writes, byte for byte (sweep_timing.csv aside: it records wall times).
+#include <fstream>
+#include <iostream>
+#include <map>
+
+#include "cli.hpp"
+#include "commands.hpp"
+#include "interrupts.hpp"
+#include "plugins.hpp"
+#include "swarmbox/io/output_folder.hpp"
+#include "swarmbox/render/pictures.hpp"
+#include "swarmbox/study/study_outputs.hpp"
+
+namespace swarmbox::cli {
+namespace fs = std::filesystem;
+namespace {
+
+Json read_description(const fs::path& folder) {
+  std::ifstream in(folder / "study.json");
+  if (!in) throw std::invalid_argument(folder.string() + " holds no study.json: not the folder of a sweep");
+  const Json d = Json::parse(in, nullptr, false);
+  if (d.is_discarded() || !d.is_object())
+    throw std::invalid_argument((folder / "study.json").string() + " is not JSON");
+  return d;
+}
+
+// run → (rank, wall time) from a shard's sweep_timing.csv
+std::map<std::size_t, std::pair<int, double>> read_timing(const fs::path& csv) {
+  std::map<std::size_t, std::pair<int, double>> times;
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  std::size_t run = 0;
+  int rank = 0;
+  double wall = 0.0;
+  char comma = 0;
+  while (in >> run >> comma >> rank >> comma >> wall) times[run] = {rank, wall};
+  return times;
+}
+
+}  // namespace
+
+int merge_command(const MergeArgs& args) {
+  const InterruptGuard interrupts;
+  return with_exit_status([&] {
+    load_plugins(args.plugins);  // the study's world may name a plugin's controller
+    const Json description = read_description(args.folders.at(0));
+    for (const std::string& folder : args.folders)
+      if (read_description(folder) != description)
+        throw std::invalid_argument(folder + " is a shard of another study than " + args.folders[0] +
+                                    " (their study.json differ)");
+    const Study study = Study::from_description(description);
+    std::map<std::size_t, std::pair<StudyRow, fs::path>> rows;  // run → its row and the folder holding it
+    for (const std::string& folder : args.folders) {
+      const auto times = read_timing(fs::path(folder) / "sweep_timing.csv");
+      for (StudyRow& row : read_study_rows(study, fs::path(folder) / "sweep.csv")) {
+        if (const auto t = times.find(row.index); t != times.end()) std::tie(row.rank, row.wall_seconds) = t->second;
+        const auto [at, fresh] = rows.try_emplace(row.index, row, folder);
+        if (!fresh && study.csv_line(at->second.first) != study.csv_line(row))
+          throw std::invalid_argument("run " + std::to_string(row.index) + " differs between " +
+                                      at->second.second.string() + " and " + folder);
+      }
+    }
+    if (rows.size() != study.size()) {
+      std::size_t first_missing = 0;
+      while (rows.count(first_missing)) ++first_missing;
+      throw std::invalid_argument(std::to_string(study.size() - rows.size()) + " of the study's " +
+                                  std::to_string(study.size()) + " runs are in none of these folders (the first: run " +
+                                  std::to_string(first_missing) + "): merge every shard");
+    }
+    OutputTransaction out(args.out);
+    const CancelFlag cancel(InterruptGuard::flag());
+    std::vector<StudyRow> joined;
+    for (const auto& [index, entry] : rows) {
+      const StudyRow& row = entry.first;
+      if (row.has_folder) {
+        cancel.check();
+        const std::string name = study.run(index).folder;
+        fs::copy(entry.second / name, out.folder() / name, fs::copy_options::recursive);
+      }
+      joined.push_back(row);
+    }
+    StudyOutputOptions outputs;
+    std::tie(outputs.width, outputs.height) = parse_size(args.size);
+    outputs.svg = args.svg;
+    const auto written = write_study_outputs(study, joined, out.folder(), outputs, cancel);
+    out.commit();
+    std::cout << "merged " << joined.size() << " runs from " << args.folders.size() << " folders\n";
+    for (const fs::path& f : written) std::cout << "wrote " << (out.target() / f.filename()).string() << "\n";
+    return static_cast<int>(kOk);
+  });
+}
+
+}  // namespace swarmbox::cli

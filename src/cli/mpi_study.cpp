@@ -1,0 +1,221 @@
+// The MPI executor: dynamic scheduling with rank 0 as the dispatcher. Rank 0's dispatcher thread
+// answers "next, please" (carrying the row just finished) with a run index or −1 for "stop"; rank
+// 0's main thread takes runs from the same queue directly. The dispatcher polls (MPI_Iprobe and a
+// millisecond's sleep) rather than blocking in MPI_Recv, which would spin a core the runs need.
+#include "mpi_study.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <deque>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#ifdef SWARMBOX_HAVE_MPI
+#include <mpi.h>
+#endif
+
+namespace swarmbox {
+namespace {
+
+// a row as it travels: its sweep.csv line, then the rank and wall time
+std::string pack(const Study& study, const StudyRow& row) {
+  char timing[64];
+  std::snprintf(timing, sizeof timing, "\n%d %.17g", row.rank, row.wall_seconds);
+  return study.csv_line(row) + timing;
+}
+
+StudyRow unpack(const Study& study, const std::string& text) {
+  const auto newline = text.rfind('\n');
+  if (newline == std::string::npos) throw std::runtime_error("a malformed row from a rank");
+  StudyRow row = study.parse_csv_line(text.substr(0, newline));
+  std::istringstream timing(text.substr(newline + 1));
+  timing >> row.rank >> row.wall_seconds;
+  return row;
+}
+
+bool launched_by_mpi() {
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK", "MPI_LOCALNRANKS"})
+    if (std::getenv(v)) return true;
+  return false;
+}
+
+}  // namespace
+
+#ifdef SWARMBOX_HAVE_MPI
+
+namespace {
+constexpr int kAsk = 1, kAnswer = 2;
+constexpr char kCancelled[] = "!cancelled";
+}  // namespace
+
+bool mpi_built() {
+  return true;
+}
+
+MpiSession::MpiSession() {
+  if (!launched_by_mpi()) return;
+  int provided = 0;
+  MPI_Init_thread(nullptr, nullptr, MPI_THREAD_SERIALIZED, &provided);
+  initialised_ = true;
+  threads_ = provided >= MPI_THREAD_SERIALIZED;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+  MPI_Comm_size(MPI_COMM_WORLD, &size_);
+}
+
+MpiSession::~MpiSession() {
+  if (initialised_) MPI_Finalize();
+}
+
+void MpiSession::broadcast(std::string& text) const {
+  if (!active()) return;
+  long long size = static_cast<long long>(text.size());
+  MPI_Bcast(&size, 1, MPI_LONG_LONG, 0, MPI_COMM_WORLD);
+  text.resize(static_cast<std::size_t>(size));
+  MPI_Bcast(text.data(), static_cast<int>(size), MPI_CHAR, 0, MPI_COMM_WORLD);
+}
+
+bool MpiSession::broadcast(bool flag) const {
+  if (!active()) return flag;
+  int value = flag ? 1 : 0;
+  MPI_Bcast(&value, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  return value != 0;
+}
+
+void MpiSession::abort(int status) const {
+  if (initialised_) MPI_Abort(MPI_COMM_WORLD, status);
+  std::exit(status);
+}
+
+std::vector<StudyRow> run_over_ranks(const MpiSession& mpi, const Study& study, const std::vector<std::size_t>& todo,
+                                     const ExecutorOptions& options) {
+  if (!mpi.active()) return run_serially(study, todo, options);
+  const CancelFlag cancel(options.run.cancel);
+
+  if (mpi.rank() != 0) {
+    // a worker: ask with the last row, run what comes back, until told to stop
+    std::string message;
+    for (;;) {
+      MPI_Send(message.data(), static_cast<int>(message.size()), MPI_CHAR, 0, kAsk, MPI_COMM_WORLD);
+      long long next = -1;
+      MPI_Recv(&next, 1, MPI_LONG_LONG, 0, kAnswer, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      if (next < 0) return {};
+      try {
+        StudyRow row = run_study_run(study, static_cast<std::size_t>(next), options.run);
+        row.rank = mpi.rank();
+        message = pack(study, row);
+      } catch (const RunCancelled&) {
+        message = kCancelled;  // stop the study; rank 0 answers −1 and this rank leaves
+      }
+    }
+  }
+
+  // rank 0: the queue, the rows, and a dispatcher serving the other ranks
+  std::mutex mutex;
+  std::deque<std::size_t> queue(todo.begin(), todo.end());
+  std::vector<StudyRow> rows;
+  bool stopping = false;
+  std::string failure;
+  const auto next = [&]() -> long long {
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (stopping || cancel.raised() || queue.empty()) return -1;
+    const std::size_t i = queue.front();
+    queue.pop_front();
+    return static_cast<long long>(i);
+  };
+  const auto finished = [&](StudyRow row) {
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (options.on_row) options.on_row(row);
+    rows.push_back(std::move(row));
+  };
+  const auto dispatch = [&] {
+    int stopped = 0;
+    while (stopped < mpi.size() - 1) {
+      int waiting = 0;
+      MPI_Status status;
+      MPI_Iprobe(MPI_ANY_SOURCE, kAsk, MPI_COMM_WORLD, &waiting, &status);
+      if (!waiting) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        continue;
+      }
+      int count = 0;
+      MPI_Get_count(&status, MPI_CHAR, &count);
+      std::string message(static_cast<std::size_t>(count), '\0');
+      MPI_Recv(message.data(), count, MPI_CHAR, status.MPI_SOURCE, kAsk, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      if (message == kCancelled) {
+        const std::lock_guard<std::mutex> lock(mutex);
+        stopping = true;
+      } else if (!message.empty()) {
+        try {
+          finished(unpack(study, message));
+        } catch (const std::exception& e) {
+          const std::lock_guard<std::mutex> lock(mutex);
+          failure = "rank " + std::to_string(status.MPI_SOURCE) + " sent a row rank 0 cannot read: " + e.what();
+          stopping = true;
+        }
+      }
+      long long answer = next();
+      MPI_Send(&answer, 1, MPI_LONG_LONG, status.MPI_SOURCE, kAnswer, MPI_COMM_WORLD);
+      if (answer < 0) ++stopped;
+    }
+  };
+
+  bool cancelled = false;
+  if (mpi.threads()) {
+    std::thread dispatcher(dispatch);
+    try {
+      for (long long i = next(); i >= 0; i = next())
+        finished(run_study_run(study, static_cast<std::size_t>(i), options.run));
+    } catch (const RunCancelled&) {
+      cancelled = true;
+      const std::lock_guard<std::mutex> lock(mutex);
+      stopping = true;
+    }
+    dispatcher.join();
+  } else {
+    dispatch();  // without thread support in MPI, rank 0 only dispatches
+  }
+  if (!failure.empty()) throw std::runtime_error(failure);
+  if (cancelled || stopping || cancel.raised()) throw RunCancelled();
+  std::sort(rows.begin(), rows.end(), [](const StudyRow& a, const StudyRow& b) { return a.index < b.index; });
+  return rows;
+}
+
+#else
+
+bool mpi_built() {
+  return false;
+}
+
+MpiSession::MpiSession() {
+  if (launched_by_mpi())
+    std::fprintf(stderr,
+                 "note: started by an MPI launcher, but this swarmbox was built without MPI: each rank runs the "
+                 "whole study alone\n");
+}
+
+MpiSession::~MpiSession() = default;
+
+void MpiSession::broadcast(std::string&) const {}
+
+bool MpiSession::broadcast(bool flag) const {
+  return flag;
+}
+
+void MpiSession::abort(int status) const {
+  std::exit(status);
+}
+
+std::vector<StudyRow> run_over_ranks(const MpiSession&, const Study& study, const std::vector<std::size_t>& todo,
+                                     const ExecutorOptions& options) {
+  (void)pack;
+  (void)unpack;
+  return run_serially(study, todo, options);
+}
+
+#endif
+
+}  // namespace swarmbox

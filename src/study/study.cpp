@@ -1,0 +1,369 @@
+#include "swarmbox/study/study.hpp"
+
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "swarmbox/io/output_folder.hpp"
+#include "swarmbox/io/outputs.hpp"
+#include "swarmbox/io/trajectory_csv.hpp"
+#include "swarmbox/io/verdicts.hpp"
+#include "swarmbox/study/sweep.hpp"
+
+namespace swarmbox {
+namespace {
+
+bool is_number(const std::string& text, double& value) {
+  const char* first = text.data();
+  const auto parsed = std::from_chars(first, first + text.size(), value);
+  return parsed.ec == std::errc() && parsed.ptr == first + text.size() && std::isfinite(value);
+}
+
+std::string number_cell(double v) {
+  std::string out;
+  if (std::isfinite(v)) append_number(out, v);
+  return out;
+}
+
+std::string number_cell(const std::optional<double>& v) {
+  return v ? number_cell(*v) : std::string();
+}
+
+std::string flag_cell(bool v) {
+  return v ? "true" : "false";
+}
+
+StudyKind kind_of(const World& world) {
+  if (std::holds_alternative<PotentialFieldSpec>(world.controller)) return StudyKind::navigation;
+  if (std::holds_alternative<ConsensusSpec>(world.controller)) return StudyKind::consensus;
+  if (std::holds_alternative<FlockingSpec>(world.controller)) return StudyKind::flocking;
+  return StudyKind::other;
+}
+
+const char* kind_name(StudyKind kind) {
+  switch (kind) {
+    case StudyKind::navigation:
+      return "navigation";
+    case StudyKind::consensus:
+      return "consensus";
+    case StudyKind::flocking:
+      return "flocking";
+    case StudyKind::other:
+      break;
+  }
+  return "other";
+}
+
+// The columns, in the order sweep.csv has them: what every run has, then the controller's own.
+std::vector<Metric> metrics_of(StudyKind kind) {
+  std::vector<Metric> m{{"robots", "robots", false},
+                        {"collisions", "collision episodes", false},
+                        {"collided", "runs with a collision", true},
+                        {"min_clearance", "min clearance [m]", false}};
+  if (kind == StudyKind::navigation)
+    m.insert(m.end(), {{"final_distance", "final distance to the goal [m]", false},
+                       {"reached", "runs reaching the goal", true},
+                       {"time_reached", "time all reached [s]", false}});
+  if (kind == StudyKind::consensus)
+    m.insert(m.end(), {{"lambda2", "λ₂", false},
+                       {"rate_continuous", "predicted rate k·λ₂ [1/s]", false},
+                       {"rate_discrete", "predicted rate, discrete [1/s]", false},
+                       {"measured_rate", "measured rate [1/s]", false},
+                       {"rate_comparable", "runs with a comparable rate", true},
+                       {"blocked_at", "blocked by contact at [m]", false},
+                       {"nothing_to_agree_on", "runs with nothing to agree on", true},
+                       {"converged", "runs reaching consensus", true},
+                       {"time_to_consensus", "time to consensus [s]", false},
+                       {"final_disagreement", "final disagreement [m]", false}});
+  if (kind == StudyKind::flocking)
+    m.insert(m.end(), {{"min_separation", "min separation [m]", false},
+                       {"min_separation_last_quarter", "min separation, last quarter [m]", false},
+                       {"min_separation_final", "min separation at the end [m]", false},
+                       {"packed_by_contact", "runs packed by contact", true},
+                       {"cohesion_radius", "cohesion radius [m]", false},
+                       {"final_components", "components at the end", false},
+                       {"max_components", "most components", false},
+                       {"fragmented", "runs ending fragmented", true},
+                       {"final_velocity_disagreement", "final velocity disagreement [m/s]", false}});
+  return m;
+}
+
+std::vector<std::string> metric_cells(StudyKind kind, const World& world, const RunResult& r) {
+  std::vector<std::string> c{std::to_string(world.robots.size()), std::to_string(r.collisions.episodes),
+                             flag_cell(r.collisions.episodes > 0), number_cell(r.collisions.min_clearance())};
+  const auto blank = [&](std::size_t n) { c.insert(c.end(), n, std::string()); };
+  if (kind == StudyKind::navigation) {
+    if (const auto& n = r.navigation)
+      c.insert(c.end(),
+               {number_cell(n->max_final_distance()), flag_cell(n->all_reached()), number_cell(n->time_all_reached())});
+    else
+      blank(3);
+  }
+  if (kind == StudyKind::consensus) {
+    if (const auto& k = r.consensus) {
+      const bool trivial = k->nothing_to_agree_on();
+      c.insert(c.end(),
+               {number_cell(k->graph.algebraic_connectivity), number_cell(k->predicted.rate_continuous),
+                number_cell(k->predicted.rate_discrete), number_cell(k->measured_rate), flag_cell(k->rate_comparable()),
+                number_cell(k->blocked ? std::optional<double>(k->blocked->distance) : std::nullopt),
+                flag_cell(trivial), flag_cell(k->time_to_consensus.has_value()), number_cell(k->time_to_consensus),
+                number_cell(k->final_disagreement)});
+    } else {
+      blank(10);
+    }
+  }
+  if (kind == StudyKind::flocking) {
+    if (const auto& f = r.flocking)
+      c.insert(c.end(),
+               {number_cell(f->min_separation), number_cell(f->min_separation_last_quarter),
+                number_cell(f->min_separation_final), flag_cell(f->packed_since.has_value()),
+                number_cell(f->cohesion_radius), std::to_string(f->final_components), std::to_string(f->max_components),
+                flag_cell(f->final_components > 1), number_cell(f->final_velocity_disagreement)});
+    else
+      blank(9);
+  }
+  return c;
+}
+
+// "robots[0].count" → "count", "controller.gamma" → "gamma": enough to name a value in a label
+std::string short_key(const std::string& key) {
+  const auto dot = key.find_last_of('.');
+  return dot == std::string::npos ? key : key.substr(dot + 1);
+}
+
+// one line per cell: newlines would break the line-per-run files
+std::string one_line(std::string text) {
+  for (char& c : text)
+    if (c == '\n' || c == '\r') c = ' ';
+  return text;
+}
+
+}  // namespace
+
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+
+std::vector<std::string> split_csv_line(const std::string& line) {
+  std::vector<std::string> fields(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        fields.back().push_back('"');
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        fields.back().push_back(c);
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      fields.emplace_back();
+    } else {
+      fields.back().push_back(c);
+    }
+  }
+  return fields;
+}
+
+namespace {
+
+std::string read_world_text(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw WorldError(file, 0, 0, "", "cannot open the world file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+}  // namespace
+
+Study::Study(std::string world_file, std::vector<Override> sets, StudySpec spec)
+    : Study(world_file, read_world_text(world_file), std::move(sets), std::move(spec)) {}
+
+Study::Study(std::string world_file, std::string world_text, std::vector<Override> sets, StudySpec spec)
+    : world_file_(std::move(world_file)),
+      world_text_(std::move(world_text)),
+      sets_(std::move(sets)),
+      spec_(std::move(spec)) {
+  if (spec_.axes.empty()) throw WorldError(world_file_, "sweep", "a study needs at least one key to vary");
+  base_ = world_from_yaml(world_text_, world_file_, sets_);
+  for (const SweepSpec& axis : spec_.axes) {
+    if (axis.values.empty()) throw WorldError(world_file_, axis.key, "no values to vary");
+    for (const SweepSpec& other : spec_.axes)
+      if (&other != &axis && other.key == axis.key)
+        throw WorldError(world_file_, axis.key, axis.key + " is varied twice: give each key once, with all its values");
+    grid_points_ *= axis.values.size();
+    bool numeric = true;
+    std::vector<double> numbers;
+    for (const std::string& v : axis.values) {
+      double x = 0.0;
+      numeric = numeric && is_number(v, x);
+      numbers.push_back(x);
+    }
+    numeric_.push_back(numeric);
+    numbers_.push_back(std::move(numbers));
+  }
+  kind_ = kind_of(world(0));
+  metrics_ = metrics_of(kind_);
+}
+
+Study Study::from_description(const Json& d) {
+  StudySpec spec;
+  for (const Json& a : d.at("axes"))
+    spec.axes.push_back({a.at("key").get<std::string>(), a.at("values").get<std::vector<std::string>>(),
+                         a.at("labels").get<std::vector<std::string>>()});
+  spec.seeds = d.at("seeds").get<std::vector<std::uint64_t>>();
+  std::vector<Override> sets;
+  for (const Json& s : d.at("sets")) sets.push_back(parse_override(s.get<std::string>()));
+  return Study(d.at("world").get<std::string>(), d.at("world_yaml").get<std::string>(), std::move(sets),
+               std::move(spec));
+}
+
+double Study::x(std::size_t axis, std::size_t value) const {
+  return numeric_[axis] ? numbers_[axis][value] : static_cast<double>(value);
+}
+
+std::string Study::value_label(std::size_t axis, std::size_t value) const {
+  const SweepSpec& a = spec_.axes[axis];
+  return a.labels.empty() ? a.values[value] : a.labels[value];
+}
+
+StudyRun Study::run(std::size_t index) const {
+  StudyRun r;
+  r.index = index;
+  r.grid_point = index / seeds_per_point();
+  r.values.resize(spec_.axes.size());
+  std::size_t rest = r.grid_point;
+  for (std::size_t a = spec_.axes.size(); a-- > 0;) {
+    r.values[a] = rest % spec_.axes[a].values.size();
+    rest /= spec_.axes[a].values.size();
+  }
+  r.overrides = sets_;
+  const bool plain = spec_.axes.size() == 1 && spec_.seeds.empty();  // a one-key sweep: labels as before
+  for (std::size_t a = 0; a < spec_.axes.size(); ++a) {
+    r.overrides.push_back({spec_.axes[a].key, spec_.axes[a].values[r.values[a]]});
+    if (!r.label.empty()) r.label += " · ";
+    r.label += plain ? value_label(a, r.values[a]) : short_key(spec_.axes[a].key) + " " + value_label(a, r.values[a]);
+  }
+  if (!spec_.seeds.empty()) {
+    r.seed = spec_.seeds[index % spec_.seeds.size()];
+    r.overrides.push_back({"seed", std::to_string(*r.seed)});
+    r.label += " · seed " + std::to_string(*r.seed);
+  }
+  r.folder = variant_folder(index, size(), r.label);
+  return r;
+}
+
+World Study::world(std::size_t index) const {
+  return world_from_yaml(world_text_, world_file_, run(index).overrides);
+}
+
+void Study::validate() const {
+  for (std::size_t g = 0; g < grid_points_; ++g) world(g * seeds_per_point());
+}
+
+Json Study::description() const {
+  Json axes = Json::array();
+  for (const SweepSpec& a : spec_.axes) axes.push_back({{"key", a.key}, {"values", a.values}, {"labels", a.labels}});
+  Json sets = Json::array();
+  for (const Override& o : sets_) sets.push_back(o.text());
+  return Json{{"world", world_file_},
+              {"world_yaml", world_text_},
+              {"sets", sets},
+              {"axes", axes},
+              {"seeds", spec_.seeds},
+              {"runs", size()},
+              {"grid_points", grid_points_},
+              {"kind", kind_name(kind_)}};
+}
+
+std::string Study::csv_header() const {
+  std::string out = "run";
+  for (const SweepSpec& a : spec_.axes) out += ',' + csv_field(a.key);
+  out += ",seed,label,folder";
+  for (const Metric& m : metrics_) out += ',' + m.name;
+  return out + ",error,verdict";
+}
+
+std::string Study::csv_line(const StudyRow& row) const {
+  const StudyRun r = run(row.index);
+  std::string out = std::to_string(row.index);
+  for (std::size_t a = 0; a < spec_.axes.size(); ++a) out += ',' + csv_field(spec_.axes[a].values[r.values[a]]);
+  out += ',' + row.seed + ',' + csv_field(r.label) + ',' + (row.has_folder ? csv_field(r.folder) : std::string());
+  for (std::size_t m = 0; m < metrics_.size(); ++m)
+    out += ',' + (m < row.metrics.size() ? csv_field(row.metrics[m]) : std::string());
+  return out + ',' + csv_field(one_line(row.error)) + ',' + csv_field(one_line(row.verdict));
+}
+
+StudyRow Study::parse_csv_line(const std::string& line) const {
+  const std::vector<std::string> f = split_csv_line(line);
+  const std::size_t axes = spec_.axes.size(), expected = 1 + axes + 3 + metrics_.size() + 2;
+  if (f.size() != expected)
+    throw std::invalid_argument("a row of " + std::to_string(f.size()) + " fields where this study's have " +
+                                std::to_string(expected));
+  StudyRow row;
+  std::size_t index = 0;
+  const auto parsed = std::from_chars(f[0].data(), f[0].data() + f[0].size(), index);
+  if (parsed.ec != std::errc() || parsed.ptr != f[0].data() + f[0].size() || index >= size())
+    throw std::invalid_argument("run '" + f[0] + "' is not one of this study's " + std::to_string(size()) + " runs");
+  row.index = index;
+  const StudyRun r = run(index);
+  for (std::size_t a = 0; a < axes; ++a)
+    if (f[1 + a] != spec_.axes[a].values[r.values[a]])
+      throw std::invalid_argument("run " + f[0] + " has " + spec_.axes[a].key + " = " + f[1 + a] + ", this study's " +
+                                  spec_.axes[a].values[r.values[a]]);
+  row.seed = f[1 + axes];
+  if (r.seed && row.seed != std::to_string(*r.seed))
+    throw std::invalid_argument("run " + f[0] + " has seed " + row.seed + ", this study's " + std::to_string(*r.seed));
+  row.has_folder = !f[3 + axes].empty();
+  row.metrics.assign(f.begin() + static_cast<long>(4 + axes),
+                     f.begin() + static_cast<long>(4 + axes + metrics_.size()));
+  row.error = f[expected - 2];
+  row.verdict = f[expected - 1];
+  return row;
+}
+
+StudyRow run_study_run(const Study& study, std::size_t index, const RunStudyOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  const StudyRun plan = study.run(index);
+  StudyRow row;
+  row.index = index;
+  if (plan.seed) row.seed = std::to_string(*plan.seed);
+  try {
+    const World world = study.world(index);
+    row.seed = std::to_string(world.seed);
+    Simulation sim = options.folder.empty() ? Simulation(world) : Simulation(world, options.outputs);
+    RunOptions run;
+    run.cancel = options.cancel;
+    sim.run(run);
+    if (!options.folder.empty()) {
+      OutputTransaction into(options.folder / plan.folder);
+      sim.write_outputs(into, options.outputs, CancelFlag(options.cancel));
+      row.has_folder = true;
+    }
+    row.metrics = metric_cells(study.kind(), sim.world(), sim.result());
+    const std::vector<std::string> verdicts = run_verdicts(sim.world(), sim.result());
+    if (!verdicts.empty()) row.verdict = verdicts.back();  // the controller's own line says most
+    if (options.result) *options.result = sim.result();
+    if (options.world) *options.world = sim.world();
+  } catch (const RunCancelled&) {
+    throw;
+  } catch (const std::exception& e) {
+    row.metrics.clear();
+    row.has_folder = false;
+    row.error = e.what();
+  }
+  row.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return row;
+}
+
+}  // namespace swarmbox

@@ -1,0 +1,299 @@
+// Studies: grids of keys × seeds, their statistics, shards joined by merge, and resumed studies —
+// all giving the same files. (mpirun itself is tested by study_mpi.sh, against the real binary.)
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "cli.hpp"
+#include "support.hpp"
+#include "swarmbox/study/statistics.hpp"
+#include "swarmbox/study/study_outputs.hpp"
+
+using namespace swarmbox;
+using namespace swarmbox::testing;
+namespace fs = std::filesystem;
+
+namespace {
+
+bool has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+// the study of the tests: 2 robot counts × 3 gains × 4 seeds = 24 short consensus runs
+std::vector<std::string> grid_study(const fs::path& out, std::vector<std::string> extra = {},
+                                    const std::string& seeds = "1:4") {
+  std::vector<std::string> args{"sweep",
+                                world_path("consensus_convergence_vs_n.yaml"),
+                                "--quiet",
+                                "--set",
+                                "time.duration=1.5",
+                                "--vary",
+                                "robots[0].count=5,10",
+                                "--vary",
+                                "controller.gain=0.5,1,2",
+                                "--seeds",
+                                seeds,
+                                "--out",
+                                out};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return args;
+}
+
+const char* const kReproducible[] = {"sweep.csv",   "sweep_stats.csv", "summary.json", "study.json",
+                                     "report.html", "world.yaml",      "sweep.png",    "sweep_heatmap.png"};
+
+// a CSV's column by name
+std::vector<std::string> column(const std::string& csv, const std::string& name) {
+  std::vector<std::string> lines;
+  std::size_t start = 0;
+  while (start < csv.size()) {
+    const std::size_t end = csv.find('\n', start);
+    lines.push_back(csv.substr(start, end - start));
+    start = end + 1;
+  }
+  const std::vector<std::string> header = split_csv_line(lines[0]);
+  const auto at = std::find(header.begin(), header.end(), name) - header.begin();
+  REQUIRE(at < static_cast<long>(header.size()));
+  std::vector<std::string> cells;
+  for (std::size_t i = 1; i < lines.size(); ++i)
+    cells.push_back(split_csv_line(lines[i])[static_cast<std::size_t>(at)]);
+  return cells;
+}
+
+}  // namespace
+
+TEST_CASE("Student's t quantiles match the tables") {
+  CHECK(student_t_quantile(0.975, 1) == doctest::Approx(12.706204736).epsilon(1e-9));
+  CHECK(student_t_quantile(0.975, 2) == doctest::Approx(4.302652730).epsilon(1e-9));
+  CHECK(student_t_quantile(0.975, 3) == doctest::Approx(3.182446305).epsilon(1e-9));
+  CHECK(student_t_quantile(0.975, 10) == doctest::Approx(2.228138852).epsilon(1e-9));
+  CHECK(student_t_quantile(0.975, 29) == doctest::Approx(2.045229642).epsilon(1e-9));
+  CHECK(student_t_quantile(0.975, 1e6) == doctest::Approx(1.959966).epsilon(1e-6));
+  CHECK(student_t_quantile(0.025, 3) == doctest::Approx(-3.182446305).epsilon(1e-9));
+  CHECK_THROWS_AS(student_t_quantile(1.0, 3), std::invalid_argument);
+}
+
+TEST_CASE("a spread is the mean, the sample deviation and the t interval; a proportion's interval is Wilson's") {
+  const Spread s = spread_of({1.0, 2.0, 4.0, 9.0});
+  CHECK(s.n == 4);
+  CHECK(s.mean == 4.0);
+  // by hand: squares about the mean 9 + 4 + 0 + 25 = 38, over n − 1 = 3
+  CHECK(s.std == doctest::Approx(std::sqrt(38.0 / 3.0)));
+  CHECK(s.min == 1.0);
+  CHECK(s.max == 9.0);
+  const double half = 3.182446305 * std::sqrt(38.0 / 3.0) / 2.0;  // t(0.975, 3) · s / √4
+  CHECK(s.low == doctest::Approx(4.0 - half));
+  CHECK(s.high == doctest::Approx(4.0 + half));
+  const Spread one = spread_of({2.5});
+  CHECK(one.mean == 2.5);
+  CHECK(std::isnan(one.std));
+  CHECK(std::isnan(one.low));
+  CHECK(spread_of({}).n == 0);
+  // 1 of 4: p = 0.25, z = 1.96: centre (0.25 + z²/8) / (1 + z²/4), half z/(1 + z²/4)·√(p(1−p)/4 + z²/64)
+  const double z = 1.959963984540054, z2 = z * z;
+  const double centre = (0.25 + z2 / 8) / (1 + z2 / 4), w = z / (1 + z2 / 4) * std::sqrt(0.25 * 0.75 / 4 + z2 / 64);
+  const Spread p = proportion_spread({1.0, 0.0, 0.0, 0.0});
+  CHECK(p.mean == 0.25);
+  CHECK(p.low == doctest::Approx(centre - w));
+  CHECK(p.high == doctest::Approx(centre + w));
+  CHECK(proportion_spread({0.0, 0.0}).low == 0.0);
+  CHECK(proportion_spread({0.0, 0.0}).high > 0.5);  // two runs say little
+}
+
+TEST_CASE("seeds are FIRST:LAST or a list") {
+  CHECK(parse_seeds("1:4") == std::vector<std::uint64_t>{1, 2, 3, 4});
+  CHECK(parse_seeds("7") == std::vector<std::uint64_t>{7});
+  CHECK(parse_seeds("3,9,27") == std::vector<std::uint64_t>{3, 9, 27});
+  for (const char* bad : {"4:1", "a", "", "1:", "1,,2", "-3"}) {
+    CAPTURE(bad);
+    CHECK_THROWS_AS(parse_seeds(bad), std::invalid_argument);
+  }
+}
+
+TEST_CASE("a world's sweep block lists several keys and the seeds; bad seeds name their line") {
+  const std::string base = R"(name: s
+time: {dt: 0.01, duration: 1}
+robots: [{model: single_integrator, radius: 0, count: 3, position: {uniform: {min: [0, 0], max: [1, 1]}}}]
+network: {type: complete}
+controller: {type: consensus}
+)";
+  const World w = world_from_yaml(base + R"(sweep:
+  vary:
+    - {key: "robots[0].count", values: [3, 6]}
+    - {key: controller.gain, values: [1, 2, 4], labels: [slow, mid, fast]}
+  seeds: 1:5
+)");
+  REQUIRE(w.sweep);
+  REQUIRE(w.sweep->axes.size() == 2);
+  CHECK(w.sweep->axes[1].labels == std::vector<std::string>{"slow", "mid", "fast"});
+  CHECK(w.sweep->seeds.size() == 5);
+  CHECK(world_from_yaml(base + "sweep: {key: seed, values: [1, 2], seeds: [4, 8]}\n").sweep->seeds ==
+        std::vector<std::uint64_t>{4, 8});
+  CHECK_THROWS_WITH_AS(world_from_yaml(base + "sweep: {key: seed, values: [1], seeds: \"9:2\"}\n", "s.yaml"),
+                       doctest::Contains("s.yaml:6:"), WorldError);
+  CHECK_THROWS_WITH_AS(world_from_yaml(base + "sweep: {key: seed, values: [1], seeds: \"9:2\"}\n", "s.yaml"),
+                       doctest::Contains("sweep.seeds"), WorldError);
+}
+
+TEST_CASE("a study numbers its runs: the first key slowest, the seed fastest") {
+  const Study study(world_path("consensus_convergence_vs_n.yaml"), {},
+                    {{{"robots[0].count", {"5", "10"}, {}}, {"controller.gain", {"0.5", "1", "2"}, {}}}, {1, 2, 3, 4}});
+  CHECK(study.size() == 24);
+  CHECK(study.grid_points() == 6);
+  const StudyRun r = study.run(13);  // grid point 3 (count 10, gain 0.5), seed 2
+  CHECK(r.grid_point == 3);
+  CHECK(r.values == std::vector<std::size_t>{1, 0});
+  CHECK(r.seed == 2u);
+  CHECK(r.label == "count 10 · gain 0.5 · seed 2");
+  CHECK(r.folder == "13_count_10_gain_0.5_seed_2");
+  CHECK(study.world(13).robots.size() == 10);
+  CHECK(study.world(13).seed == 2);
+  CHECK(study.kind() == StudyKind::consensus);
+  // a row reads back as written, and a row of another study is refused
+  StudyRow row;
+  row.index = 13;
+  row.seed = "2";
+  row.metrics.assign(study.metrics().size(), "");
+  row.metrics[0] = "10";
+  row.verdict = "consensus: \"quoted\", with commas";
+  const std::string line = study.csv_line(row);
+  const StudyRow back = study.parse_csv_line(line);
+  CHECK(study.csv_line(back) == line);
+  CHECK(back.verdict == row.verdict);
+  std::string other = line;
+  other.replace(other.find(",10,"), 4, ",20,");
+  CHECK_THROWS_AS(study.parse_csv_line(other), std::invalid_argument);
+}
+
+TEST_CASE("a grid study with seeds: one row per run, statistics per grid point, shards and a resume write the same") {
+  ScratchFolder dir("study-grid");
+  const Outcome whole = swarmbox_cli(grid_study(dir / "whole"));
+  INFO(whole.err);
+  REQUIRE(whole.status == cli::kOk);
+  const fs::path out = dir.path() / "whole";
+  const std::string csv = read_text(out / "sweep.csv");
+  CHECK(count_lines(csv) == 25);
+  CHECK(csv.rfind("run,robots[0].count,controller.gain,seed,label,folder,robots,", 0) == 0);
+  CHECK(fs::exists(out / "23_count_10_gain_2_seed_4" / "summary.json"));
+  CHECK(fs::exists(out / "sweep_heatmap.png"));
+  CHECK_FALSE(fs::exists(out / "compare_trajectories.png"));  // 24 runs: too many to overlay
+  const std::string stats = read_text(out / "sweep_stats.csv");
+  CHECK(count_lines(stats) == 7);
+
+  // the statistics, by hand, from the rows: grid point 4 (count 10, gain 1) is runs 16 … 19
+  const std::vector<std::string> times = column(csv, "time_to_consensus");
+  std::vector<double> t;
+  for (std::size_t i = 16; i < 20; ++i) t.push_back(std::stod(times[i]));
+  const double mean = (t[0] + t[1] + t[2] + t[3]) / 4;
+  double squares = 0;
+  for (double v : t) squares += (v - mean) * (v - mean);
+  const double sd = std::sqrt(squares / 3), half = 3.182446305 * sd / 2;
+  const auto cell = [&](const char* name) { return std::stod(column(stats, name)[4]); };
+  CHECK(cell("time_to_consensus_n") == 4);
+  CHECK(cell("time_to_consensus_mean") == doctest::Approx(mean).epsilon(1e-12));
+  CHECK(cell("time_to_consensus_std") == doctest::Approx(sd).epsilon(1e-12));
+  CHECK(cell("time_to_consensus_min") == *std::min_element(t.begin(), t.end()));
+  CHECK(cell("time_to_consensus_ci95_low") == doctest::Approx(mean - half).epsilon(1e-9));
+  CHECK(cell("time_to_consensus_ci95_high") == doctest::Approx(mean + half).epsilon(1e-9));
+  // all-to-all: λ₂ = N whatever the seed, and the measured rate is the predicted one
+  CHECK(cell("lambda2_mean") == doctest::Approx(10));
+  CHECK(cell("measured_rate_mean") == doctest::Approx(cell("rate_discrete_mean")).epsilon(1e-6));
+  const auto summary = nlohmann::json::parse(read_text(out / "summary.json"));
+  CHECK(summary["sweep"]["grid_points"][4]["metrics"]["time_to_consensus"]["n"] == 4);
+  CHECK(summary["sweep"]["runs"] == 24);
+
+  // two shards, joined
+  for (const char* shard : {"0/2", "1/2"}) {
+    const Outcome o = swarmbox_cli(grid_study(dir / (std::string("shard") + shard[0]), {"--shard", shard}));
+    INFO(o.err);
+    REQUIRE(o.status == cli::kOk);
+  }
+  CHECK(count_lines(read_text(dir.path() / "shard0" / "sweep.csv")) == 13);
+  const Outcome merged = swarmbox_cli({"merge", dir / "shard0", dir / "shard1", "--out", dir / "merged"});
+  INFO(merged.err);
+  REQUIRE(merged.status == cli::kOk);
+  for (const char* file : kReproducible) {
+    CAPTURE(file);
+    CHECK(read_text(dir.path() / "merged" / file) == read_text(out / file));
+  }
+  CHECK(read_text(dir.path() / "merged" / "07_count_5_gain_1_seed_4" / "trajectory.csv") ==
+        read_text(out / "07_count_5_gain_1_seed_4" / "trajectory.csv"));
+  // one shard alone is not the study
+  const Outcome half_only = swarmbox_cli({"merge", dir / "shard0", "--out", dir / "half"});
+  CHECK(half_only.status == cli::kBadInput);
+  CHECK(has(half_only.err, "12 of the study's 24 runs are in none of these folders"));
+  CHECK_FALSE(fs::exists(dir.path() / "half"));
+
+  // an interrupted study: its journal holds the first runs (and a line torn by the stop)
+  const fs::path partial = dir.path() / "resumed.partial";
+  fs::create_directories(partial);
+  fs::copy_file(out / "study.json", partial / "study.json");
+  std::string journal = csv.substr(0, 0);
+  std::size_t at = 0;
+  for (int line = 0; line < 10; ++line) at = csv.find('\n', at) + 1;
+  journal = csv.substr(0, at) + csv.substr(at, 40);  // header, runs 0 … 8, and a torn run 9
+  write_text(partial / "sweep.csv", journal);
+  for (const char* run : {"00_count_5_gain_0.5_seed_1", "04_count_5_gain_1_seed_1"})
+    fs::copy(out / run, partial / run, fs::copy_options::recursive);
+  // without --resume it is refused, and kept
+  const Outcome refused = swarmbox_cli(grid_study(dir / "resumed"));
+  CHECK(refused.status == cli::kBadInput);
+  CHECK(has(refused.err, "--resume"));
+  const Outcome resumed = swarmbox_cli(grid_study(dir / "resumed", {"--resume"}));
+  INFO(resumed.err);
+  REQUIRE(resumed.status == cli::kOk);
+  CHECK(has(resumed.err, "resuming: 9 runs already done"));
+  CHECK_FALSE(fs::exists(partial));
+  for (const char* file : kReproducible) {
+    CAPTURE(file);
+    CHECK(read_text(dir.path() / "resumed" / file) == read_text(out / file));
+  }
+  // resuming a whole study does nothing
+  const Outcome again = swarmbox_cli(grid_study(dir / "resumed", {"--resume"}));
+  CHECK(again.status == cli::kOk);
+  CHECK(has(again.out, "already holds this whole study"));
+  // a partial study of other seeds is not resumed as this one
+  fs::create_directories(partial);
+  fs::copy_file(out / "study.json", partial / "study.json");
+  write_text(partial / "sweep.csv", csv.substr(0, csv.find('\n') + 1));
+  const Outcome other = swarmbox_cli(grid_study(dir / "resumed", {"--resume"}, "1:3"));
+  CHECK(other.status == cli::kBadInput);
+  CHECK(has(other.err, "holds another study"));
+}
+
+TEST_CASE("a failed run is a row with its error, and the study goes on") {
+  ScratchFolder dir("study-failure");
+  const Outcome o =
+      swarmbox_cli({"sweep", world_path("consensus_convergence_vs_n.yaml"), "--quiet", "--set", "time.duration=0.5",
+                    "--vary", "controller.gain=1,1e300", "--summary-only", "--out", dir / "s"});
+  INFO(o.err);
+  REQUIRE(o.status == cli::kOk);
+  CHECK(has(o.err, "1 of 2 runs failed"));
+  const std::string csv = read_text(dir.path() / "s" / "sweep.csv");
+  const std::vector<std::string> errors = column(csv, "error");
+  CHECK(errors[0].empty());
+  CHECK(has(errors[1], "numerical blow-up at step"));
+  CHECK(column(csv, "folder")[0].empty());  // --summary-only: no run folders
+  for (const auto& entry : fs::directory_iterator(dir.path() / "s")) CHECK_FALSE(entry.is_directory());
+  const auto summary = nlohmann::json::parse(read_text(dir.path() / "s" / "summary.json"));
+  CHECK(summary["sweep"]["failed"] == 1);
+  CHECK(summary["sweep"]["grid_points"][1]["failed"] == 1);
+}
+
+TEST_CASE("bad study arguments are refused before anything runs") {
+  ScratchFolder dir("study-bad");
+  const auto refused = [&](std::vector<std::string> extra, const char* says, const char* seeds = "1:4") {
+    CAPTURE(says);
+    const Outcome o = swarmbox_cli(grid_study(dir / "bad", extra, seeds));
+    CHECK(o.status == cli::kBadInput);
+    CHECK(has(o.err, says));
+    CHECK_FALSE(fs::exists(dir.path() / "bad"));
+    CHECK_FALSE(fs::exists(dir.path() / "bad.partial"));
+  };
+  refused({"--shard", "2/2"}, "--shard 2/2");
+  refused({"--shard", "x"}, "must be I/N");
+  refused({}, "LAST is below FIRST", "5:1");
+  refused({"--vary", "time.dt=0.001,oops"}, "time.dt");
+  refused({"--vary", "controller.gain=3,4"}, "controller.gain is varied twice");
+}
