@@ -9,6 +9,7 @@
 #include "support.hpp"
 #include "swarmbox/study/statistics.hpp"
 #include "swarmbox/study/study_outputs.hpp"
+#include "swarmbox/study/sweep.hpp"
 
 using namespace swarmbox;
 using namespace swarmbox::testing;
@@ -296,4 +297,43 @@ TEST_CASE("bad study arguments are refused before anything runs") {
   refused({}, "LAST is below FIRST", "5:1");
   refused({"--vary", "time.dt=0.001,oops"}, "time.dt");
   refused({"--vary", "controller.gain=3,4"}, "controller.gain is varied twice");
+}
+
+TEST_CASE("the example studies: consensus time falls like 1/N; a short radius fragments the flock") {
+  {
+    const World w = lab_world("study_consensus_time_vs_n.yaml");
+    REQUIRE(w.sweep);
+    CHECK(w.sweep->seeds.size() == 30);
+    StudySpec spec = *w.sweep;
+    spec.seeds = {1, 2, 3};
+    const Sweep sweep = run_sweep(world_path("study_consensus_time_vs_n.yaml"), {}, spec);
+    std::vector<StudyRow> rows;
+    for (const SweepRow& r : sweep.rows) rows.push_back(r.row);
+    const auto stats = grid_statistics(*sweep.study, rows);
+    REQUIRE(stats.size() == 5);
+    for (std::size_t g = 1; g < stats.size(); ++g) {
+      const double n0 = std::stod(spec.axes[0].values[g - 1]), n1 = std::stod(spec.axes[0].values[g]);
+      const Spread& before = *stats[g - 1].find(*sweep.study, "time_to_consensus");
+      const Spread& after = *stats[g].find(*sweep.study, "time_to_consensus");
+      REQUIRE(after.n == 3);
+      // rate N (all-to-all, k = 1): the time scales as 1/N, give or take the starts' spread
+      CHECK(after.mean * n1 == doctest::Approx(before.mean * n0).epsilon(0.15));
+    }
+  }
+  {
+    const World w = lab_world("study_flocking_fragmentation.yaml");
+    REQUIRE(w.sweep);
+    CHECK(w.sweep->axes.size() == 2);
+    CHECK(w.sweep->seeds.size() == 20);
+    StudySpec spec = *w.sweep;
+    spec.seeds = {1, 2};
+    const Sweep sweep = run_sweep(world_path("study_flocking_fragmentation.yaml"), {}, spec);
+    std::vector<StudyRow> rows;
+    for (const SweepRow& r : sweep.rows) rows.push_back(r.row);
+    const auto stats = grid_statistics(*sweep.study, rows);
+    REQUIRE(stats.size() == 16);
+    // rho = 1.5 (the first four grid points) fragments every flock; rho = 4.5 (the last four) none
+    for (std::size_t g = 0; g < 4; ++g) CHECK(stats[g].find(*sweep.study, "fragmented")->mean == 1.0);
+    for (std::size_t g = 12; g < 16; ++g) CHECK(stats[g].find(*sweep.study, "fragmented")->mean == 0.0);
+  }
 }

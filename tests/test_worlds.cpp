@@ -16,6 +16,8 @@ TEST_CASE("every world file starts with a comment and loads and is covered by a 
   covered.push_back("swarm_navigation.yaml");
   for (const char* w : {"consensus_four_graphs.yaml", "unicycle_obstacle_radius.yaml", "unicycle_heading_start.yaml"})
     covered.push_back(w);  // tests/test_compare.cpp
+  for (const char* w : {"study_consensus_time_vs_n.yaml", "study_flocking_fragmentation.yaml"})
+    covered.push_back(w);  // tests/test_study.cpp
   for (const char* w : {"graph_complete", "graph_cycle", "graph_path", "graph_star", "graph_two_pairs", "digraph_cycle",
                         "digraph_leader", "digraph_two_roots", "all_to_all_5", "all_to_all_50", "all_to_all_100",
                         "all_to_all_5_repulsion", "convergence_vs_n"})

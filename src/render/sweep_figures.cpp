@@ -69,7 +69,7 @@ void draw_panel(DrawList& list, const Axes& axes, const std::vector<Series>& pan
     const double offset = categorical ? 0.12 * (static_cast<double>(k) - 0.5 * static_cast<double>(measured - 1)) : 0;
     ++k;
     // the interval across seeds: a band between neighbouring points, or an error bar
-    const Color band = with_alpha(s.color, 0.22);
+    const Color band = with_alpha(s.color, measured > 2 ? 0.12 : 0.22);  // overlapping bands stay apart
     for (std::size_t i = 0; i < s.points.size(); ++i) {
       const Point& p = s.points[i];
       if (!p.low || !p.high || !std::isfinite(*p.low) || !std::isfinite(*p.high)) continue;
@@ -163,9 +163,9 @@ std::vector<PanelSpec> panels_of(const Study& study) {
            "min separation [m]",
            1},
           {{{"cohesion_radius", "cohesion radius", robot_color(1)}}, "cohesion radius [m]"},
-          {{{"final_components", "components at the end", robot_color(2)}}, "components at the end"}};
+          {{{"final_components", "components at the end", robot_color(2)}}, "components (end)"}};
       if (study.seeds_per_point() > 1)
-        panels.push_back({{{"fragmented", "runs ending fragmented", robot_color(5)}}, "runs ending fragmented"});
+        panels.push_back({{{"fragmented", "runs ending fragmented", robot_color(5)}}, "share fragmented"});
       return panels;
     }
     case StudyKind::navigation:
@@ -249,7 +249,9 @@ Figure lines_figure(const Study& study, const std::vector<GridPointStats>& stats
     draw_panel(list, axes[k], panels[k], !numeric);
     const bool last = k + 1 == panels.size();
     axes[k].draw_frame(list, font(), last ? study.spec().axes[0].key : "", panels_of(study)[k].y_title, last);
-    if (panels[k].size() > 1) axes[k].draw_legend_clear_of(list, font(), legend_of(panels[k]), data_points(panels[k]));
+    // one legend for lines that are the same in every panel (the other keys' values)
+    if (panels[k].size() > 1 && (lines.size() == 1 || k == 0))
+      axes[k].draw_legend_clear_of(list, font(), legend_of(panels[k]), data_points(panels[k]));
   }
   std::ostringstream subtitle;
   subtitle << study.size() << " runs of " << study.base().name;

@@ -203,7 +203,9 @@ std::vector<std::vector<std::string>> study_table(const Study& study, const std:
         line.push_back(p.runs == 0 ? "" : missing_reason(study, p, m));
       } else {
         std::string text = short_number(s->mean);
-        if (seeds && std::isfinite(s->low)) text += " ± " + short_number(0.5 * (s->high - s->low));
+        // a half width at rounding's level (λ₂ = N whatever the seed) is no spread worth printing
+        const double half = 0.5 * (s->high - s->low);
+        if (seeds && std::isfinite(half) && half > 1e-9 * std::fabs(s->mean)) text += " ± " + short_number(half);
         if (seeds && s->n < p.runs - p.failed) text += " (" + std::to_string(s->n) + ")";
         line.push_back(text);
       }
