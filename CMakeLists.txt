@@ -169,6 +169,10 @@ if(benchmark_FOUND)
   target_link_libraries(swarmbox_bench_render PRIVATE swarmbox benchmark::benchmark)
   target_compile_definitions(swarmbox_bench_render PRIVATE SWARMBOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   swarmbox_warnings(swarmbox_bench_render)
+  add_executable(swarmbox_bench_study bench/bench_study.cpp)
+  target_link_libraries(swarmbox_bench_study PRIVATE swarmbox benchmark::benchmark)
+  target_compile_definitions(swarmbox_bench_study PRIVATE SWARMBOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  swarmbox_warnings(swarmbox_bench_study)
 endif()
 
 # ---- the Python module (python/) -----------------------------------------------------------------

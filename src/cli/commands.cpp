@@ -25,6 +25,7 @@
 #include "swarmbox/render/pictures.hpp"
 #include "swarmbox/sim/network.hpp"
 #include "swarmbox/simulation.hpp"
+#include "swarmbox/study/study.hpp"
 
 namespace swarmbox::cli {
 namespace fs = std::filesystem;
@@ -229,6 +230,15 @@ int check_command(const CheckArgs& args) {
     // every warning a run of it would give before or because of its set-up
     for (const std::string& w : setup_warnings(world)) std::cerr << "warning: " << w << "\n";
     if (const std::string note = csv_stride_note(world, 0); !note.empty()) std::cerr << "note: " << note << "\n";
+    if (world.sweep) {
+      // the study `swarmbox sweep` would run, every grid point loaded as it would be
+      const Study study(args.world, overrides(args), *world.sweep);
+      study.validate();
+      std::cout << "sweep: " << study.grid_points() << " grid point" << (study.grid_points() == 1 ? "" : "s");
+      for (const SweepSpec& a : world.sweep->axes) std::cout << (&a == &world.sweep->axes[0] ? " (" : " × ") << a.key;
+      std::cout << ") × " << study.seeds_per_point() << " seed" << (study.seeds_per_point() == 1 ? "" : "s") << " = "
+                << study.size() << " runs\n";
+    }
     return static_cast<int>(kOk);
   });
 }

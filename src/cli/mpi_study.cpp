@@ -1,7 +1,7 @@
 // The MPI executor: dynamic scheduling with rank 0 as the dispatcher. Rank 0's dispatcher thread
-// answers "next, please" (carrying the row just finished) with a run index or −1 for "stop"; rank
-// 0's main thread takes runs from the same queue directly. The dispatcher polls (MPI_Iprobe and a
-// millisecond's sleep) rather than blocking in MPI_Recv, which would spin a core the runs need.
+// answers each "next, please" with a run index or −1 for "no more" and gathers the rows the ranks
+// send as they finish; rank 0's main thread takes runs from the same queue directly. The dispatcher polls (MPI_Iprobe
+// and a sleep of 0.1 ms) rather than blocking in MPI_Recv, which would spin a core the runs need.
 #include "mpi_study.hpp"
 
 #include <algorithm>
@@ -48,8 +48,12 @@ bool launched_by_mpi() {
 #ifdef SWARMBOX_HAVE_MPI
 
 namespace {
-constexpr int kAsk = 1, kAnswer = 2;
-constexpr char kCancelled[] = "!cancelled";
+// a worker's messages to rank 0: "one more run, please", a finished row, "I was interrupted",
+// "I am done"; rank 0's answer to an ask: a run index, or −1 for "no more"
+constexpr int kAsk = 1, kRow = 2, kInterrupted = 3, kDone = 4, kAnswer = 5;
+// asks a worker keeps outstanding: the next run is on its way while this one runs, so a rank never
+// waits for rank 0's dispatcher (which naps 0.1 ms when idle) between runs
+constexpr int kAhead = 2;
 }  // namespace
 
 bool mpi_built() {
@@ -96,21 +100,53 @@ std::vector<StudyRow> run_over_ranks(const MpiSession& mpi, const Study& study, 
   const CancelFlag cancel(options.run.cancel);
 
   if (mpi.rank() != 0) {
-    // a worker: ask with the last row, run what comes back, until told to stop
-    std::string message;
+    // a worker: keep kAhead asks outstanding, run what comes back, send each row, until told "no more"
+    const auto send = [](int tag, const std::string& text) {
+      MPI_Send(text.data(), static_cast<int>(text.size()), MPI_CHAR, 0, tag, MPI_COMM_WORLD);
+    };
+    int pending = 0;
+    bool no_more = false;
+    std::deque<std::size_t> mine;
+    for (int i = 0; i < kAhead; ++i, ++pending) send(kAsk, "");
+    bool interrupted = false;
     for (;;) {
-      MPI_Send(message.data(), static_cast<int>(message.size()), MPI_CHAR, 0, kAsk, MPI_COMM_WORLD);
-      long long next = -1;
-      MPI_Recv(&next, 1, MPI_LONG_LONG, 0, kAnswer, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-      if (next < 0) return {};
+      // the answers: wait while there is nothing to run, take the ones already there otherwise
+      for (;;) {
+        if (pending == 0) break;
+        int ready = 1;
+        if (!mine.empty()) MPI_Iprobe(0, kAnswer, MPI_COMM_WORLD, &ready, MPI_STATUS_IGNORE);
+        if (!ready) break;
+        long long answer = -1;
+        MPI_Recv(&answer, 1, MPI_LONG_LONG, 0, kAnswer, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+        --pending;
+        if (answer < 0)
+          no_more = true;
+        else
+          mine.push_back(static_cast<std::size_t>(answer));
+      }
+      if (mine.empty() || interrupted) break;
+      const std::size_t index = mine.front();
+      mine.pop_front();
       try {
-        StudyRow row = run_study_run(study, static_cast<std::size_t>(next), options.run);
+        StudyRow row = run_study_run(study, index, options.run);
         row.rank = mpi.rank();
-        message = pack(study, row);
+        send(kRow, pack(study, row));
+        if (!no_more) {
+          send(kAsk, "");
+          ++pending;
+        }
       } catch (const RunCancelled&) {
-        message = kCancelled;  // stop the study; rank 0 answers −1 and this rank leaves
+        interrupted = true;  // stop the study: rank 0 answers "no more" from now on
+        send(kInterrupted, "");
       }
     }
+    for (; pending > 0; --pending) {  // every ask is answered before this rank leaves
+      long long answer = -1;
+      MPI_Recv(&answer, 1, MPI_LONG_LONG, 0, kAnswer, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    }
+    send(kDone, "");
+    if (interrupted) throw RunCancelled();
+    return {};
   }
 
   // rank 0: the queue, the rows, and a dispatcher serving the other ranks
@@ -132,23 +168,24 @@ std::vector<StudyRow> run_over_ranks(const MpiSession& mpi, const Study& study, 
     rows.push_back(std::move(row));
   };
   const auto dispatch = [&] {
-    int stopped = 0;
-    while (stopped < mpi.size() - 1) {
+    int done = 0;
+    while (done < mpi.size() - 1) {
       int waiting = 0;
       MPI_Status status;
-      MPI_Iprobe(MPI_ANY_SOURCE, kAsk, MPI_COMM_WORLD, &waiting, &status);
+      // any tag: a worker's messages are taken in the order it sent them
+      MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &waiting, &status);
       if (!waiting) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        std::this_thread::sleep_for(std::chrono::microseconds(100));
         continue;
       }
       int count = 0;
       MPI_Get_count(&status, MPI_CHAR, &count);
       std::string message(static_cast<std::size_t>(count), '\0');
-      MPI_Recv(message.data(), count, MPI_CHAR, status.MPI_SOURCE, kAsk, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-      if (message == kCancelled) {
-        const std::lock_guard<std::mutex> lock(mutex);
-        stopping = true;
-      } else if (!message.empty()) {
+      MPI_Recv(message.data(), count, MPI_CHAR, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      if (status.MPI_TAG == kAsk) {
+        long long answer = next();
+        MPI_Send(&answer, 1, MPI_LONG_LONG, status.MPI_SOURCE, kAnswer, MPI_COMM_WORLD);
+      } else if (status.MPI_TAG == kRow) {
         try {
           finished(unpack(study, message));
         } catch (const std::exception& e) {
@@ -156,10 +193,12 @@ std::vector<StudyRow> run_over_ranks(const MpiSession& mpi, const Study& study, 
           failure = "rank " + std::to_string(status.MPI_SOURCE) + " sent a row rank 0 cannot read: " + e.what();
           stopping = true;
         }
+      } else if (status.MPI_TAG == kInterrupted) {
+        const std::lock_guard<std::mutex> lock(mutex);
+        stopping = true;
+      } else if (status.MPI_TAG == kDone) {
+        ++done;
       }
-      long long answer = next();
-      MPI_Send(&answer, 1, MPI_LONG_LONG, status.MPI_SOURCE, kAnswer, MPI_COMM_WORLD);
-      if (answer < 0) ++stopped;
     }
   };
 

@@ -183,25 +183,29 @@ int sweep_command(const SweepArgs& args) {
     if (args.resume && !fs::exists(fs::path(target.string() + ".partial")) && fs::exists(target / "study.json")) {
       std::ifstream in(target / "study.json");
       if (Json::parse(in, nullptr, false) == study->description() && fs::exists(target / "sweep.csv") &&
-          read_study_rows(*study, target / "sweep.csv").size() == study->size()) {
+          read_study_rows(*study, target / "sweep.csv").size() ==
+              (study->size() - shard.index + shard.count - 1) / shard.count) {  // the runs of this shard
         already_whole = true;
         return static_cast<int>(kOk);
       }
     }
     out = std::make_unique<OutputTransaction>(target, Resumable{args.resume});
     const fs::path partial = out->folder();
+    // the unfinished study's own description names its shard: a shard resumes only as itself
+    Json unfinished = study->description();
+    if (shard.count > 1) unfinished["shard"] = args.shard;
     if (out->resumed()) {
       std::ifstream in(partial / "study.json");
       const Json there = Json::parse(in, nullptr, false);
-      if (there != study->description())
+      if (there != unfinished)
         throw std::invalid_argument(partial.string() +
-                                    " holds another study (its world, --set, keys, values or seeds differ): resume "
-                                    "with the command that started it, or remove it");
+                                    " holds another study (its world, --set, keys, values, seeds or shard differ): "
+                                    "resume with the command that started it, or remove it");
       done = journaled_rows(*study, partial);
       std::cerr << "resuming: " << done.size() << " runs already done\n";
     } else {
       if (args.resume) std::cerr << "note: nothing to resume in " << partial.string() << ": starting the study\n";
-      write_file_atomically(partial / "study.json", study->description().dump(2) + "\n");
+      write_file_atomically(partial / "study.json", unfinished.dump(2) + "\n");
       write_file_atomically(partial / "sweep.csv", study->csv_header() + "\n");
       write_file_atomically(partial / "sweep_timing.csv", "run,rank,wall_s\n");
     }
