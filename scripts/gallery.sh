@@ -38,4 +38,7 @@ sweep worlds/unicycle_heading_start.yaml --out "$out/heading"
 cp "$out/heading/compare_velocities.png" renders/gallery/compare_heading_start_velocities.png
 sweep worlds/flocking_radius.yaml --out "$out/rho"
 cp "$out/rho/sweep.png" renders/gallery/flocking_rho_sweep.png
+sweep worlds/study_flocking_fragmentation.yaml --summary-only --out "$out/fragmentation"
+cp "$out/fragmentation/sweep.png" renders/gallery/study_fragmentation_sweep.png
+cp "$out/fragmentation/sweep_heatmap.png" renders/gallery/study_fragmentation_heatmap.png
 ls -l renders/gallery
