@@ -107,6 +107,11 @@ inline Outcome swarmbox_cli(std::vector<std::string> args) {
   return {status, out.str(), err.str()};
 }
 
+/// Whether `part` occurs in `text`.
+inline bool has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
 inline std::size_t count_lines(const std::string& text) {
   return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
 }

@@ -17,10 +17,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-bool has(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
-
 // the study of the tests: 2 robot counts × 3 gains × 4 seeds = 24 short consensus runs
 std::vector<std::string> grid_study(const fs::path& out, std::vector<std::string> extra = {},
                                     const std::string& seeds = "1:4") {

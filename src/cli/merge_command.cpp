@@ -25,20 +25,6 @@ Json read_description(const fs::path& folder) {
   return d;
 }
 
-// run → (rank, wall time) from a shard's sweep_timing.csv
-std::map<std::size_t, std::pair<int, double>> read_timing(const fs::path& csv) {
-  std::map<std::size_t, std::pair<int, double>> times;
-  std::ifstream in(csv);
-  std::string line;
-  std::getline(in, line);
-  std::size_t run = 0;
-  int rank = 0;
-  double wall = 0.0;
-  char comma = 0;
-  while (in >> run >> comma >> rank >> comma >> wall) times[run] = {rank, wall};
-  return times;
-}
-
 }  // namespace
 
 int merge_command(const MergeArgs& args) {
@@ -53,9 +39,7 @@ int merge_command(const MergeArgs& args) {
     const Study study = Study::from_description(description);
     std::map<std::size_t, std::pair<StudyRow, fs::path>> rows;  // run → its row and the folder holding it
     for (const std::string& folder : args.folders) {
-      const auto times = read_timing(fs::path(folder) / "sweep_timing.csv");
-      for (StudyRow& row : read_study_rows(study, fs::path(folder) / "sweep.csv")) {
-        if (const auto t = times.find(row.index); t != times.end()) std::tie(row.rank, row.wall_seconds) = t->second;
+      for (StudyRow& row : read_study_folder(study, folder)) {
         const auto [at, fresh] = rows.try_emplace(row.index, row, folder);
         if (!fresh && study.csv_line(at->second.first) != study.csv_line(row))
           throw std::invalid_argument("run " + std::to_string(row.index) + " differs between " +

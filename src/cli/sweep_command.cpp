@@ -104,31 +104,6 @@ RunStudyOptions run_options(const SweepArgs& args, const fs::path& folder) {
   return run;
 }
 
-// The rows an unfinished study journaled, with their wall times.
-std::vector<StudyRow> journaled_rows(const Study& study, const fs::path& partial) {
-  std::vector<StudyRow> rows = read_study_rows(study, partial / "sweep.csv");
-  std::ifstream timing(partial / "sweep_timing.csv");
-  std::string line;
-  std::map<std::size_t, std::pair<int, double>> times;
-  std::getline(timing, line);  // header
-  while (std::getline(timing, line)) {
-    std::istringstream fields(line);
-    std::size_t run = 0;
-    int rank = 0;
-    double wall = 0.0;
-    char comma = 0;
-    if (fields >> run >> comma >> rank >> comma >> wall) times[run] = {rank, wall};
-  }
-  std::set<std::size_t> seen;
-  std::vector<StudyRow> unique;
-  for (StudyRow& row : rows) {
-    if (!seen.insert(row.index).second) continue;
-    if (const auto t = times.find(row.index); t != times.end()) std::tie(row.rank, row.wall_seconds) = t->second;
-    unique.push_back(std::move(row));
-  }
-  return unique;
-}
-
 // A shard's folder: its rows and the study, for `swarmbox merge` to join.
 void write_shard(const Study& study, const std::vector<StudyRow>& rows, const Shard& shard, const fs::path& folder) {
   write_file_atomically(folder / "sweep.csv", study_csv(study, rows));
@@ -201,7 +176,7 @@ int sweep_command(const SweepArgs& args) {
         throw std::invalid_argument(partial.string() +
                                     " holds another study (its world, --set, keys, values, seeds or shard differ): "
                                     "resume with the command that started it, or remove it");
-      done = journaled_rows(*study, partial);
+      done = read_study_folder(*study, partial);
       std::cerr << "resuming: " << done.size() << " runs already done\n";
     } else {
       if (args.resume) std::cerr << "note: nothing to resume in " << partial.string() << ": starting the study\n";

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <fstream>
 #include <iomanip>
+#include <map>
+#include <set>
 #include <sstream>
 
 #include "swarmbox/io/atomic_file.hpp"
@@ -302,6 +304,26 @@ std::vector<StudyRow> read_study_rows(const Study& study, const fs::path& csv) {
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument(csv.string() + ":" + std::to_string(line_number) + ": " + e.what());
     }
+  }
+  return rows;
+}
+
+std::vector<StudyRow> read_study_folder(const Study& study, const fs::path& folder) {
+  std::map<std::size_t, std::pair<int, double>> times;  // run → rank, wall time
+  std::ifstream timing(folder / "sweep_timing.csv");
+  std::string header;
+  std::getline(timing, header);
+  std::size_t run = 0;
+  int rank = 0;
+  double wall = 0.0;
+  char comma = 0;
+  while (timing >> run >> comma >> rank >> comma >> wall) times[run] = {rank, wall};
+  std::set<std::size_t> seen;
+  std::vector<StudyRow> rows;
+  for (StudyRow& row : read_study_rows(study, folder / "sweep.csv")) {
+    if (!seen.insert(row.index).second) continue;
+    if (const auto t = times.find(row.index); t != times.end()) std::tie(row.rank, row.wall_seconds) = t->second;
+    rows.push_back(std::move(row));
   }
   return rows;
 }
