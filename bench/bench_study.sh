@@ -1,8 +1,12 @@
 #!/usr/bin/env bash
-# A 48-run study (worlds/study_flocking_fragmentation.yaml with --seeds 1:3: 4 rho × 4 gamma × 3
-# seeds) serially and under `mpirun -n 2`, side by side, best of REPEATS each (interleaved, since
-# this machine's speed drifts): with every run's folder (figures included), and --summary-only.
-# Also checks that the two write the same files. Usage: bench/bench_study.sh [SWARMBOX] [REPEATS]
+# Two 48-run studies serially and under `mpirun -n 2`, side by side, best of REPEATS each
+# (interleaved, since this machine's speed drifts), checking that both write the same files:
+#  - a flock of 1,000: worlds/flocking_swarm_1000.yaml (euler, 20 s) over 4 gamma × 12 seeds,
+#    --summary-only: runs of about half a second, all compute;
+#  - worlds/study_flocking_fragmentation.yaml with --seeds 1:3 (4 rho × 4 gamma × 3 seeds of 20
+#    robots), each run's folder written (figures, trajectory.csv), and --summary-only (runs of 20 ms:
+#    MPI's start-up is most of it).
+# Usage: bench/bench_study.sh [SWARMBOX] [REPEATS]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=${1:-build/swarmbox}
@@ -10,7 +14,9 @@ repeats=${2:-3}
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-study=(sweep worlds/study_flocking_fragmentation.yaml --seeds 1:3 --quiet)
+flock=(sweep worlds/flocking_swarm_1000.yaml --quiet --set physics=euler --vary controller.gamma=0.5,1,2,4
+  --seeds 1:12 --summary-only)
+fragmentation=(sweep worlds/study_flocking_fragmentation.yaml --seeds 1:3 --quiet)
 
 seconds() {  # the wall time of a command, in seconds
   local start end
@@ -22,17 +28,23 @@ seconds() {  # the wall time of a command, in seconds
 
 best() { printf '%s\n' "$@" | sort -g | head -n 1; }
 
-for mode in "folders" "summary-only"; do
-  extra=()
-  [ "$mode" = "summary-only" ] && extra=(--summary-only)
-  serial=() mpi=()
+compare() {  # a name, then the study's arguments
+  local name=$1
+  shift
+  local serial=() mpi=()
   for _ in $(seq "$repeats"); do
     rm -rf "$work/serial" "$work/mpi"
-    serial+=("$(seconds "$bin" "${study[@]}" "${extra[@]}" --out "$work/serial")")
-    mpi+=("$(seconds mpirun --oversubscribe -n 2 "$bin" "${study[@]}" "${extra[@]}" --out "$work/mpi")")
+    serial+=("$(seconds "$bin" "$@" --out "$work/serial")")
+    mpi+=("$(seconds mpirun -n 2 "$bin" "$@" --out "$work/mpi")")
   done
   diff -r -x sweep_timing.csv "$work/serial" "$work/mpi" > /dev/null || { echo "serial and mpirun outputs differ" >&2; exit 1; }
-  s=$(best "${serial[@]}") m=$(best "${mpi[@]}")
-  printf '48 runs, %-12s serial %6.2f s   mpirun -n 2 %6.2f s   speed-up %.2f×   (outputs identical)\n' \
-    "$mode:" "$s" "$m" "$(echo "$s / $m" | bc -l)"
-done
+  local s m
+  s=$(best "${serial[@]}")
+  m=$(best "${mpi[@]}")
+  printf '48 runs, %-34s serial %6.2f s   mpirun -n 2 %6.2f s   speed-up %.2f×   (outputs identical)\n' \
+    "$name:" "$s" "$m" "$(echo "$s / $m" | bc -l)"
+}
+
+compare "1,000-robot flock, summary-only" "${flock[@]}"
+compare "fragmentation, run folders" "${fragmentation[@]}"
+compare "fragmentation, summary-only" "${fragmentation[@]}" --summary-only

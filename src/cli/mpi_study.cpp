@@ -37,6 +37,22 @@ StudyRow unpack(const Study& study, const std::string& text) {
   return row;
 }
 
+#ifdef SWARMBOX_HAVE_MPI
+// K ranks on one machine each start as many threads as it has cores (swarmbox's workers, llvmpipe's
+// rasterizer): K² threads on K cores, which costs more than it gives. Each rank takes its share
+// instead, unless told otherwise (SWARMBOX_THREADS, LP_NUM_THREADS). Outputs do not depend on it.
+void share_cores_with_local_ranks() {
+  const char* local = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE");
+  if (!local) local = std::getenv("MPI_LOCALNRANKS");
+  const long ranks = local ? std::strtol(local, nullptr, 10) : 0;
+  if (ranks <= 1) return;
+  const long cores = std::max(1L, static_cast<long>(std::thread::hardware_concurrency()));
+  const std::string share = std::to_string(std::max(1L, cores / ranks));
+  setenv("SWARMBOX_THREADS", share.c_str(), 0);  // 0: what the user set stays
+  setenv("LP_NUM_THREADS", share.c_str(), 0);
+}
+#endif
+
 bool launched_by_mpi() {
   for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK", "MPI_LOCALNRANKS"})
     if (std::getenv(v)) return true;
@@ -52,7 +68,7 @@ namespace {
 // "I am done"; rank 0's answer to an ask: a run index, or −1 for "no more"
 constexpr int kAsk = 1, kRow = 2, kInterrupted = 3, kDone = 4, kAnswer = 5;
 // asks a worker keeps outstanding: the next run is on its way while this one runs, so a rank never
-// waits for rank 0's dispatcher (which naps 0.1 ms when idle) between runs
+// waits for rank 0's dispatcher (which naps up to 1 ms when idle) between runs
 constexpr int kAhead = 2;
 }  // namespace
 
@@ -62,6 +78,7 @@ bool mpi_built() {
 
 MpiSession::MpiSession() {
   if (!launched_by_mpi()) return;
+  share_cores_with_local_ranks();
   int provided = 0;
   MPI_Init_thread(nullptr, nullptr, MPI_THREAD_SERIALIZED, &provided);
   initialised_ = true;
@@ -168,16 +185,20 @@ std::vector<StudyRow> run_over_ranks(const MpiSession& mpi, const Study& study, 
     rows.push_back(std::move(row));
   };
   const auto dispatch = [&] {
-    int done = 0;
+    int done = 0, nap = 50;  // µs
     while (done < mpi.size() - 1) {
       int waiting = 0;
       MPI_Status status;
       // any tag: a worker's messages are taken in the order it sent them
       MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &waiting, &status);
       if (!waiting) {
-        std::this_thread::sleep_for(std::chrono::microseconds(100));
+        // a nap that grows while nobody asks (to 1 ms) and shrinks when they do: the ranks' next
+        // runs are already on their way (kAhead), so only an idle dispatcher's cost matters
+        std::this_thread::sleep_for(std::chrono::microseconds(nap));
+        nap = std::min(5000, nap * 2);
         continue;
       }
+      nap = 50;
       int count = 0;
       MPI_Get_count(&status, MPI_CHAR, &count);
       std::string message(static_cast<std::size_t>(count), '\0');

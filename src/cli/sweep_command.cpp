@@ -43,12 +43,12 @@ void print_table(const std::vector<std::vector<std::string>>& rows) {
 }
 
 // The study the arguments describe: --vary (repeatable) or the world's sweep, --seeds or its seeds.
-Study study_of(const SweepArgs& args) {
+Study study_of(const SweepArgs& args, bool notes = true) {
   const World base = load(args);
   require_controller(base, args);
   StudySpec spec;
   if (!args.vary.empty()) {
-    if (base.sweep) std::cerr << "note: --vary replaces the world's own sweep\n";
+    if (base.sweep && notes) std::cerr << "note: --vary replaces the world's own sweep\n";
     if (args.labels.size() > args.vary.size())
       throw WorldError(
           "--labels", "sweep",
@@ -120,14 +120,22 @@ void write_shard(const Study& study, const std::vector<StudyRow>& rows, const Sh
 }
 
 int worker(const SweepArgs& args, const MpiSession& mpi) {
+  // the study first, while rank 0 validates it: the two loads overlap
+  std::unique_ptr<Study> study;
+  std::string failure;
+  try {
+    study = std::make_unique<Study>(study_of(args, false));  // rank 0 gives the notes
+  } catch (const std::exception& e) {
+    failure = e.what();
+  }
   std::string folder;
   mpi.broadcast(folder);
   if (folder == kNoStudy) return kOk;  // rank 0 says why, and exits with the status
   try {
-    const Study study = study_of(args);
+    if (!study) throw std::runtime_error(failure);
     ExecutorOptions options;
     options.run = run_options(args, folder);
-    run_over_ranks(mpi, study, {}, options);
+    run_over_ranks(mpi, *study, {}, options);
     return kOk;
   } catch (const RunCancelled&) {
     return interrupted_status();
