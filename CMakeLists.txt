@@ -97,6 +97,7 @@ add_library(swarmbox SHARED
   src/render/sweep_figures.cpp
   src/render/compare_figures.cpp
   src/render/scene.cpp
+  src/render/splat_layer.cpp
   src/render/video.cpp
   src/render/pictures.cpp
   src/render/osmesa_canvas.cpp

@@ -103,19 +103,37 @@ void BM_FlockVideo(benchmark::State& st) {
       static_cast<double>(run.frames->frames()) * static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
 }
 
-// Drawing and rasterizing alone, nothing encoded.
+// Drawing and rasterizing one frame alone (on the CPU, as video frames are), nothing encoded.
 void BM_RenderOnly(benchmark::State& st) {
   const Run& run = swarm_run();
-  auto canvas = make_canvas(1280, 720);
   const Viewport view(world_extent(swarm_world(), run.record), 1280, 720);
-  DrawList list;
+  SplatLayer layer;
+  Image image;
+  std::size_t j = 0;
+  FrameState frame;
+  for (auto _ : st) {
+    run.frames.read(j++ % run.frames.frames(), frame);
+    splat_scene(layer, swarm_world(), {&frame}, view);
+    layer.rasterize(colors::background, image);
+  }
+  st.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
+}
+
+// One flock frame read back, drawn and rasterized on the CPU (splat_layer.hpp), nothing encoded:
+// the part of BM_FlockVideo that grows with the swarm.
+void BM_FlockFrame(benchmark::State& st) {
+  const FlockRun run(st.range(0));
+  const Viewport view(world_extent(run.world, *run.record), 1280, 720);
+  SplatLayer layer;
+  FrameState frame;
   Image image;
   std::size_t j = 0;
   for (auto _ : st) {
-    list.clear();
-    draw_scene(list, swarm_world(), run.frames, j++ % run.frames.frames(), view);
-    canvas->render(list, colors::background, image);
+    run.frames->read(j++ % run.frames->frames(), frame);
+    splat_scene(layer, run.world, {&frame}, view);
+    layer.rasterize(colors::background, image);
   }
+  st.counters["shapes"] = static_cast<double>(layer.shapes());
   st.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
 }
 
@@ -142,5 +160,7 @@ BENCHMARK(BM_FlockVideo)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(1);
+
+BENCHMARK(BM_FlockFrame)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 BENCHMARK_MAIN();

@@ -29,6 +29,7 @@ add_executable(swarmbox_tests
   test_controllers.cpp
   test_compare.cpp
   test_report.cpp
+  test_video_frames.cpp
 )
 target_link_libraries(swarmbox_tests PRIVATE swarmbox swarmbox_cli doctest::doctest PkgConfig::FFMPEG)
 target_include_directories(swarmbox_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -52,7 +52,8 @@ TEST_CASE("a robot lands at its pixel in its colour and an obstacle covers its t
   SceneOptions plain;
   plain.trail_seconds = 0;
   plain.time_label = plain.scale_bar = plain.title = false;
-  draw_scene(list, world, frames, 0, view, plain);
+  const FrameState first = frames.read(0);
+  draw_scene(list, world, {&first}, view, plain);
   Image image;
   canvas->render(list, colors::background, image);
   REQUIRE(image.width == w);

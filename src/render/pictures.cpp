@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <deque>
 #include <exception>
 #include <memory>
 #include <mutex>
@@ -12,6 +13,7 @@
 #include "swarmbox/render/canvas.hpp"
 #include "swarmbox/render/figures.hpp"
 #include "swarmbox/render/scene.hpp"
+#include "swarmbox/render/splat_layer.hpp"
 #include "swarmbox/render/video.hpp"
 #include "work_queue.hpp"
 
@@ -20,6 +22,8 @@ namespace fs = std::filesystem;
 namespace {
 
 using SharedImage = std::shared_ptr<const Image>;
+
+constexpr const char* kFrameRenderer = "swarmbox's CPU rasterizer (analytic anti-aliasing)";
 
 // Frame buffers go round between the renderer and the encoders instead of being allocated anew:
 // a 1280×720 frame is 3.7 MB, and fresh pages cost more than the copy into them.
@@ -89,8 +93,8 @@ struct TemporaryPath {
 void render_frames_and_video(const World& world, const Record& record, const FrameRecord& frames,
                              const OutputOptions& o, const fs::path& folder, PicturesWritten& written,
                              CancelFlag cancel) {
-  auto canvas = make_canvas(o.width, o.height);
-  written.renderer = canvas->description();
+  // frames are drawn on the CPU (splat_layer.hpp): no OpenGL
+  if (written.renderer.empty()) written.renderer = kFrameRenderer;
   const Viewport view(world_extent(world, record), o.width, o.height);
 
   // the frames folder and the video are built under temporary names
@@ -122,16 +126,36 @@ void render_frames_and_video(const World& world, const Record& record, const Fra
       }));
   }
 
-  DrawList list;
+  SplatLayer layer;
   ImagePool pool;
+  // the frame shown and, for trails, the frames of the last trail_seconds: read back from the
+  // record's spool one at a time, so memory does not grow with the number of frames
+  const SceneOptions scene;
+  const bool trails = scene_draws_trails(frames.robots(), scene);
+  std::deque<FrameState> recent;
+  std::vector<const FrameState*> shown;
   std::exception_ptr failure;
   try {
     for (std::size_t j = 0; j < frames.frames(); ++j) {
       cancel.check();
-      list.clear();
-      draw_scene(list, world, frames, j, view);
+      // reuse the oldest frame's buffers once it is out of the trails' reach
+      const double t = frames.time(j);
+      FrameState next;
+      while (!trails && !recent.empty()) {
+        next = std::move(recent.front());
+        recent.pop_front();
+      }
+      while (!recent.empty() && t - recent.front().time > scene.trail_seconds) {
+        next = std::move(recent.front());
+        recent.pop_front();
+      }
+      frames.read(j, next);
+      recent.push_back(std::move(next));
+      shown.clear();
+      for (const FrameState& s : recent) shown.push_back(&s);
+      splat_scene(layer, world, shown, view, scene);
       std::shared_ptr<Image> image = pool.take();
-      canvas->render(list, colors::background, *image);
+      layer.rasterize(colors::background, *image);
       const SharedImage shared = pool.share(std::move(image));
       if (o.video) video_queue.push(shared);
       if (o.frames) png_queue.push({j, shared});

@@ -6,6 +6,7 @@
 
 #include "swarmbox/render/font.hpp"
 #include "swarmbox/render/glyphs.hpp"
+#include "swarmbox/render/splat_layer.hpp"
 #include "swarmbox/sim/network.hpp"
 
 namespace swarmbox {
@@ -56,43 +57,66 @@ double dense_glyph_limit(const Viewport& view, std::size_t robots) {
 // complete networks draw their N(N−1)/2 edges only while that stays readable
 constexpr std::size_t kCompleteEdgesUpTo = 30;
 
+// Where the swarm is drawn: the CPU layer when there is one, else the list's triangles.
+struct Pen {
+  DrawList& list;
+  SplatLayer* layer;
+  void line(Vec2 a, Vec2 b, double width, Color c) { layer ? layer->line(a, b, width, c) : list.line(a, b, width, c); }
+  void arrow(Vec2 a, Vec2 b, double width, double head, Color c) {
+    layer ? layer->arrow(a, b, width, head, c) : list.arrow(a, b, width, head, c);
+  }
+  void polyline(const std::vector<Vec2>& points, double width, Color c) {
+    layer ? layer->polyline(points, width, c) : list.polyline(points, width, c);
+  }
+  void circle(Vec2 p, double radius, double width, Color c) {
+    layer ? layer->circle(p, radius, width, c) : list.circle(p, radius, width, c);
+  }
+  // a filled robot glyph, as draw_robot draws it
+  void robot(Model model, Vec2 p, double size, double theta, Color c) {
+    if (!layer) return draw_robot(list, model, p, size, theta, c, true);
+    if (model == Model::unicycle)
+      layer->oriented_triangle(p, 1.5 * size, -theta, c);
+    else
+      layer->disc(p, size, c);
+  }
+};
+
 // Communication edges at this frame: who hears whom. Directed edges are arrows in the direction
 // information flows, from the robot heard to the robot hearing it.
-void draw_edges(DrawList& list, const World& world, const FrameRecord& r, std::size_t frame, const Viewport& view) {
+void draw_edges(Pen& pen, const World& world, const FrameState& r, const Viewport& view) {
   if (!world.network) return;
   const NetworkSpec& net = *world.network;
-  const std::size_t n = r.robots();
-  auto at = [&](std::size_t i) { return view.to_pixel({r.x[r.at(frame, i)], r.y[r.at(frame, i)]}); };
+  const std::size_t n = r.x.size();
+  auto at = [&](std::size_t i) { return view.to_pixel({r.x[i], r.y[i]}); };
   const Color edge = with_alpha(colors::axis, n > 200 ? 0.25 : 0.45);
   const double width = n > 200 ? 0.8 : 1.2;
   switch (net.type) {
     case NetworkSpec::Type::complete:
       if (n > kCompleteEdgesUpTo) return;
       for (std::size_t i = 0; i < n; ++i)
-        for (std::size_t j = i + 1; j < n; ++j) list.line(at(i), at(j), width, edge);
+        for (std::size_t j = i + 1; j < n; ++j) pen.line(at(i), at(j), width, edge);
       return;
     case NetworkSpec::Type::graph:
       for (std::size_t i = 0; i < n; ++i)
         for (std::size_t j = 0; j < n; ++j) {
           if (net.adjacency[i * n + j] <= 0.0) continue;
           if (!net.directed) {
-            if (j > i) list.line(at(i), at(j), width, edge);
+            if (j > i) pen.line(at(i), at(j), width, edge);
             continue;
           }
           // j → i, stopping short of the robot so the head shows
           const Vec2 from = at(j), to = at(i), d = to - from;
           const double length = norm(d);
-          if (length > 24) list.arrow(from, to - (12.0 / length) * d, width, 9, edge);
+          if (length > 24) pen.arrow(from, to - (12.0 / length) * d, width, 9, edge);
         }
       return;
     case NetworkSpec::Type::radius: {
-      // an edge shorter than this lies under its robots' glyphs: at 100,000 robots all of them do
+      // an edge shorter than this lies under its robots' glyphs
       if (net.rho * view.pixels_per_metre() < kShortestEdge) return;
-      std::vector<double> x(n), y(n);
-      for (std::size_t i = 0; i < n; ++i) x[i] = r.x[r.at(frame, i)], y[i] = r.y[r.at(frame, i)];
+      std::vector<double> x(r.x.begin(), r.x.end()), y(r.y.begin(), r.y.end());
       for (auto [i, j] : pairs_within(x, y, net.rho)) {
         const Vec2 a = at(i), b = at(j);
-        if (squared_norm(b - a) >= kShortestEdge * kShortestEdge) list.line(a, b, width, edge);
+        if (squared_norm(b - a) >= kShortestEdge * kShortestEdge) pen.line(a, b, width, edge);
       }
       return;
     }
@@ -101,61 +125,91 @@ void draw_edges(DrawList& list, const World& world, const FrameRecord& r, std::s
 
 }  // namespace
 
-void draw_scene(DrawList& list, const World& world, const FrameRecord& r, std::size_t frame, const Viewport& view,
-                const SceneOptions& options) {
+bool scene_draws_trails(std::size_t robots, const SceneOptions& options) {
+  return options.trail_seconds > 0 && robots <= kTrailSegmentBudget / 2;
+}
+
+namespace {
+
+// The scene into `list`, or with a layer, into the layer: the obstacles, the goal and the labels
+// go through `list` (a VectorDrawList then) and are replayed into the layer in their turn.
+void scene(DrawList& list, SplatLayer* layer, const World& world, const std::vector<const FrameState*>& frames,
+           const Viewport& view, const SceneOptions& options) {
+  const FrameState& now = *frames.back();
   const double ppm = view.pixels_per_metre();
   for (const Obstacle& o : world.obstacles)
     draw_obstacle(list, view.to_pixel(o.center), o.radius * ppm, o.radius == 0.0);
   if (const auto goal = goal_of(world)) draw_goal(list, view.to_pixel(*goal));
+  if (layer) {
+    layer->draw(list, Font::standard());
+    list.clear();
+  }
 
-  draw_edges(list, world, r, frame, view);
+  Pen pen{list, layer};
+  draw_edges(pen, world, now, view);
 
   // trails: the positions at the frames of the last few seconds
-  const std::size_t n = r.robots();
-  if (options.trail_seconds > 0 && frame > 0 && n <= kTrailSegmentBudget / 2) {
-    std::size_t first = frame;
-    while (first > 0 && r.time[frame] - r.time[first - 1] <= options.trail_seconds) --first;
-    // up to 40 points per trail, fewer for big swarms: a software rasterizer pays per triangle,
-    // and thousands of trails read as texture more than as curves
+  const std::size_t n = now.x.size();
+  if (scene_draws_trails(n, options) && frames.size() > 1) {
+    std::size_t first = frames.size() - 1;
+    while (first > 0 && now.time - frames[first - 1]->time <= options.trail_seconds) --first;
+    const std::size_t last = frames.size() - 1;
+    // up to 40 points per trail, fewer for big swarms: thousands of trails read as texture more
+    // than as curves
     const std::size_t points = std::clamp<std::size_t>(kTrailSegmentBudget / std::max<std::size_t>(1, n), 3, 40);
-    const std::size_t stride = std::max<std::size_t>(1, (frame - first) / points);
+    const std::size_t stride = std::max<std::size_t>(1, (last - first) / points);
     std::vector<Vec2> trail;
     for (std::size_t i = 0; i < n; ++i) {
       trail.clear();
-      for (std::size_t k = first; k < frame; k += stride)
-        trail.push_back(view.to_pixel({r.x[r.at(k, i)], r.y[r.at(k, i)]}));
-      trail.push_back(view.to_pixel({r.x[r.at(frame, i)], r.y[r.at(frame, i)]}));
+      for (std::size_t k = first; k < last; k += stride)
+        trail.push_back(view.to_pixel({frames[k]->x[i], frames[k]->y[i]}));
+      trail.push_back(view.to_pixel({now.x[i], now.y[i]}));
       // opaque and pale rather than translucent: overlapping joins would show as dots
-      list.polyline(trail, n > 200 ? 1.0 : 2.0, mix(robot_color(i), colors::background, 0.55));
+      if (trail.size() > 1) pen.polyline(trail, n > 200 ? 1.0 : 2.0, mix(robot_color(i), colors::background, 0.55));
     }
   }
 
   const double glyph_limit = dense_glyph_limit(view, n);
   for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t k = r.at(frame, i);
     const Robot& robot = world.robots[i];
-    const Vec2 p = view.to_pixel({r.x[k], r.y[k]});
+    const Vec2 p = view.to_pixel({now.x[i], now.y[i]});
     const double size = std::min(robot_glyph_size(robot.radius * ppm), std::max(robot.radius * ppm, glyph_limit));
-    if (r.in_contact[k]) list.circle(p, size + 2.5, n > 200 ? 1.5 : 3.0, colors::collision);
-    draw_robot(list, robot.model, p, size, r.heading[k], robot_color(i), true);
+    if (now.in_contact[i]) pen.circle(p, size + 2.5, n > 200 ? 1.5 : 3.0, colors::collision);
+    pen.robot(robot.model, p, size, now.heading[i], robot_color(i));
     if (robot.model == Model::double_integrator) {
-      // the distance covered in one second, capped so fast robots do not cross the frame
-      Vec2 v{r.vx[k] * ppm, -r.vy[k] * ppm};
+      // the distance covered in one second, capped so fast robots do not cross the frame; and in
+      // dense swarms none that would hardly leave its shrunk glyph (a texture of heads, unreadable)
+      Vec2 v{now.vx[i] * ppm, -now.vy[i] * ppm};
       const double length = norm(v);
       if (length > 60) v = (60 / length) * v;
-      if (length > 1) list.arrow(p, p + v, 1.5, 6, mix(robot_color(i), colors::black, 0.35));
+      if (length > 1 && (glyph_limit >= 6 || length > 2 * size + 2))
+        pen.arrow(p, p + v, 1.5, 6, mix(robot_color(i), colors::black, 0.35));
     }
   }
-
   if (options.time_label) {
     char text[48];
-    std::snprintf(text, sizeof text, "t = %.2f s", r.time[frame]);
+    std::snprintf(text, sizeof text, "t = %.2f s", now.time);
     Font::standard().draw(list, text, {18, 16}, 20, colors::text, Align::left, VAlign::top);
   }
   if (options.title)
     Font::standard().draw(list, world.name, {view.width() - 18.0, 16}, 15, with_alpha(colors::text, 0.8), Align::right,
                           VAlign::top);
   if (options.scale_bar) draw_scale_bar(list, view);
+  if (layer) layer->draw(list, Font::standard());
+}
+
+}  // namespace
+
+void draw_scene(DrawList& list, const World& world, const std::vector<const FrameState*>& frames, const Viewport& view,
+                const SceneOptions& options) {
+  scene(list, nullptr, world, frames, view, options);
+}
+
+void splat_scene(SplatLayer& layer, const World& world, const std::vector<const FrameState*>& frames,
+                 const Viewport& view, const SceneOptions& options) {
+  layer.reset(view.width(), view.height());
+  VectorDrawList marks;
+  scene(marks, &layer, world, frames, view, options);
 }
 
 }  // namespace swarmbox

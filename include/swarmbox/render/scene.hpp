@@ -4,6 +4,7 @@
 // robots in contact highlighted, a time label and a scale bar.
 #include "swarmbox/render/draw_list.hpp"
 #include "swarmbox/render/plot.hpp"
+#include "swarmbox/render/splat_layer.hpp"
 #include "swarmbox/sim/record.hpp"
 #include "swarmbox/world.hpp"
 
@@ -31,8 +32,20 @@ struct SceneOptions {
   bool scale_bar = true;
 };
 
-/// Draws frame `frame` of the record.
-void draw_scene(DrawList& list, const World& world, const FrameRecord& record, std::size_t frame, const Viewport& view,
+/// Whether draw_scene draws trails for this many robots (it then needs the frames of the last
+/// options.trail_seconds; beyond 2,000 robots it draws none).
+bool scene_draws_trails(std::size_t robots, const SceneOptions& options = {});
+
+/// Draws a frame as triangles for the canvas: `frames` ends with the frame shown, after the
+/// earlier frames its trails go through (oldest first: those of the last options.trail_seconds,
+/// or none).
+void draw_scene(DrawList& list, const World& world, const std::vector<const FrameState*>& frames, const Viewport& view,
                 const SceneOptions& options = {});
+
+/// The same picture as shapes of a CPU layer (reset to the view's size; splat_layer.hpp), to be
+/// rasterized over the background: what video frames do, hundreds of thousands of shapes costing
+/// far less than the canvas's triangles.
+void splat_scene(SplatLayer& layer, const World& world, const std::vector<const FrameState*>& frames,
+                 const Viewport& view, const SceneOptions& options = {});
 
 }  // namespace swarmbox

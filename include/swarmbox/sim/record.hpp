@@ -32,28 +32,52 @@ class Record final : public StepObserver {
   std::int64_t stride_, last_step_;
 };
 
+/// One video frame's state, as FrameRecord reads it back.
+struct FrameState {
+  double time = 0.0;
+  std::vector<float> x, y, heading, vx, vy;
+  std::vector<std::uint8_t> in_contact;  ///< 1 where the robot touches something at that frame
+};
+
 /// The state at each video frame's time: frame j shows t_j = j · speed / fps, the nearest step.
+/// Frames are spooled to a nameless temporary file as the run goes (21 bytes per robot per frame
+/// on disk) and read back one at a time: memory does not grow with the number of frames (only
+/// their times stay, 8 bytes each).
 class FrameRecord final : public StepObserver {
  public:
   /// Frames a run may ask for (about 9 hours of video at 30 frames/s).
   static constexpr double kMaxFrames = 1e6;
+  /// Bytes of the spool per robot per frame: x, y, heading, vx, vy as floats and a contact flag.
+  static constexpr std::size_t kBytesPerRobot = 5 * sizeof(float) + 1;
   /// Throws std::invalid_argument for more frames than kMaxFrames, or fps or speed not > 0.
   FrameRecord(const World& world, double fps, double speed);
+  ~FrameRecord() override;
+  FrameRecord(const FrameRecord&) = delete;
+  FrameRecord& operator=(const FrameRecord&) = delete;
   void observe(const State& state, const Controls& u) override;
 
   std::size_t robots() const { return robots_; }
-  std::size_t frames() const { return time.size(); }
-  std::size_t at(std::size_t frame, std::size_t robot) const { return frame * robots_ + robot; }
-
-  std::vector<double> time;
-  std::vector<float> x, y, heading, vx, vy;  ///< [frame · robots + robot]
-  std::vector<std::uint8_t> in_contact;      ///< 1 where the robot touches something at that frame
+  /// Frames recorded so far.
+  std::size_t frames() const { return time_.size(); }
+  double time(std::size_t frame) const { return time_.at(frame); }
+  /// Reads frame `frame` (< frames()) back into `out`; safe to call from several threads.
+  void read(std::size_t frame, FrameState& out) const;
+  FrameState read(std::size_t frame) const {
+    FrameState s;
+    read(frame, s);
+    return s;
+  }
+  /// Heap bytes held (the spool buffer and the frame times), for tests of the bound.
+  std::size_t memory_bytes() const { return buffer_.capacity() + time_.capacity() * sizeof(double); }
 
  private:
   const World& world_;
   std::size_t robots_;
   std::vector<std::int64_t> frame_steps_;  // the step each frame shows, ascending
   std::size_t next_ = 0;
+  std::vector<double> time_;
+  std::vector<std::uint8_t> buffer_;  // one frame's bytes on their way to the spool
+  int fd_ = -1;
 };
 
 }  // namespace swarmbox

@@ -1,0 +1,79 @@
+#pragma once
+// Pictures drawn on the CPU: video frames, whose swarms (network edges, trails, robots, contact
+// rings, velocity arrows) are hundreds of thousands of small shapes that would cost the OpenGL
+// canvas (a software rasterizer, llvmpipe) a quad each. Shapes are recorded in order, then
+// rasterized by bands of rows on the workers (parallel.hpp), in floats, and rounded once to RGBA
+// bytes. Coverage is computed as the canvas's fragment shader computes it (distance of the pixel
+// centre to the shape's edge; text sampled bilinearly from the font atlas), so the look is the
+// same; and since each pixel sees the shapes in the order they were drawn, the bytes are the same
+// whatever the number of threads.
+#include <cstdint>
+#include <vector>
+
+#include "swarmbox/render/color.hpp"
+#include "swarmbox/render/draw_list.hpp"
+#include "swarmbox/render/image.hpp"
+#include "swarmbox/vec2.hpp"
+
+namespace swarmbox {
+
+class Font;
+
+class SplatLayer {
+ public:
+  /// Sizes the layer and forgets its shapes; the pixels are cleared by rasterize().
+  void reset(int width, int height);
+  int width() const { return width_; }
+  int height() const { return height_; }
+  std::size_t shapes() const { return shapes_.size(); }
+  bool empty() const { return shapes_.empty(); }
+
+  /// The shapes, as DrawList draws them (pixel coordinates, x right, y down).
+  void triangle(Vec2 a, Vec2 b, Vec2 c, Color color);
+  void disc(Vec2 center, double radius, Color color);
+  /// A ring of the given line width, centred on the radius.
+  void circle(Vec2 center, double radius, double width, Color color);
+  /// A segment with flat ends.
+  void line(Vec2 a, Vec2 b, double width, Color color);
+  /// Connected segments, with round joins.
+  void polyline(const std::vector<Vec2>& points, double width, Color color);
+  /// A shaft from `from` to `to` with a triangular head of the given length.
+  void arrow(Vec2 from, Vec2 to, double width, double head, Color color);
+  /// A filled triangle pointing along `angle`, a screen angle in radians (x right, y down).
+  void oriented_triangle(Vec2 center, double size, double angle, Color color);
+
+  /// A glyph quad: the axis-aligned box [min, max] showing the font atlas's [tex_min, tex_max].
+  /// All glyphs of a layer come from one font (std::invalid_argument otherwise).
+  void glyph(Vec2 min, Vec2 max, Vec2 tex_min, Vec2 tex_max, Color color, const Font& font);
+  /// Adds what a list kept as vector items (DrawList::keep_vector: discs, rings, lines, polylines,
+  /// arrows, triangles), then its text as glyphs of `font` (text last, over the rest). Other
+  /// items (rectangles, colour maps) are not drawn.
+  void draw(const DrawList& list, const Font& font);
+
+  /// Draws the shapes, in the order given, over a transparent layer: pixels() is premultiplied.
+  void rasterize();
+  /// Draws the shapes over an opaque background straight into `out` (resized to the layer).
+  void rasterize(Color background, Image& out);
+  /// Premultiplied RGBA, rows top-down, width·height·4 bytes (after rasterize()).
+  const std::vector<std::uint8_t>& pixels() const { return pixels_; }
+
+ private:
+  enum class Kind : std::uint8_t { triangle, ring, segment, glyph };
+  struct Shape {
+    Kind kind;
+    Color color;
+    std::int16_t x0, y0, x1, y1;  // pixels that may be covered: [x0, x1] × [y0, y1]
+    float p[12];                  // the kind's parameters (splat_layer.cpp)
+  };
+  void add(Shape s, double lo_x, double lo_y, double hi_x, double hi_y);
+  void fill_ring(Vec2 center, double outer, double inner, Color color);
+  void draw_rows(int y0, int y1, const std::vector<std::uint32_t>& order, const float* background, std::uint8_t* out);
+  void rasterize_into(const float* background, std::uint8_t* out);
+
+  int width_ = 0, height_ = 0;
+  const Font* font_ = nullptr;
+  std::vector<Shape> shapes_;
+  std::vector<std::uint8_t> pixels_;
+};
+
+}  // namespace swarmbox

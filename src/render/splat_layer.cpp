@@ -1,0 +1,371 @@
+#include "swarmbox/render/splat_layer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+#include <variant>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+#include "swarmbox/render/font.hpp"
+#include "swarmbox/sim/parallel.hpp"
+
+namespace swarmbox {
+namespace {
+
+// Rows per band: the unit of work of rasterize(). Shapes are binned by band, in drawing order.
+constexpr int kBandRows = 8;
+// Shapes are drawn where the coverage may be above zero: half a pixel beyond their edge.
+constexpr double kReach = 0.5;
+
+float f(double v) {
+  return static_cast<float>(v);
+}
+
+float cover(float distance_inside) {
+  return std::clamp(distance_inside + 0.5f, 0.0f, 1.0f);
+}
+
+// Four floats in one register (GCC's vector extension): a pixel's premultiplied r, g, b, a.
+typedef float Float4 __attribute__((vector_size(16)));
+
+// premultiplied "over": the colour (premultiplied, 0..1) at coverage `coverage` over the pixel
+inline void blend(Float4* px, Float4 color, float coverage) {
+  *px = color * coverage + *px * (1.0f - color[3] * coverage);
+}
+
+Float4 premultiplied(Color c) {
+  const float a = static_cast<float>(c.a) / 255.0f;
+  return Float4{static_cast<float>(c.r) / 255.0f * a, static_cast<float>(c.g) / 255.0f * a,
+                static_cast<float>(c.b) / 255.0f * a, a};
+}
+
+// 1/m, or 0 where m is about 0 (clip_span then tests k alone)
+float inverse(double m) {
+  return std::fabs(m) < 1e-6 ? 0.0f : static_cast<float>(1.0 / m);
+}
+
+// Narrows [x_lo, x_hi] (pixel centres) to where lo < k + m·x < hi (inv_m = 1/m, or 0 where m is
+// about 0), give or take a hundredth of a pixel: pixels just outside get zero coverage anyway,
+// so rounding cannot drop one that counts.
+inline void clip_span(float k, float inv_m, float lo, float hi, float& x_lo, float& x_hi) {
+  if (inv_m == 0.0f) {
+    if (!(k > lo - 1e-3f && k < hi + 1e-3f)) x_lo = 1.0f, x_hi = 0.0f;
+    return;
+  }
+  float a = (lo - k) * inv_m, b = (hi - k) * inv_m;
+  if (a > b) std::swap(a, b);
+  x_lo = std::max(x_lo, a - 0.01f);
+  x_hi = std::min(x_hi, b + 0.01f);
+}
+
+// The pixels [first, last] whose centres x + 0.5 lie in [x_lo, x_hi], for 0.5 ≤ x_lo.
+inline void pixel_span(float x_lo, float x_hi, int& first, int& last) {
+  if (!(x_lo <= x_hi)) {
+    first = 1, last = 0;
+    return;
+  }
+  const float a = x_lo - 0.5f, b = x_hi - 0.5f;  // both ≥ 0: truncation is floor
+  first = static_cast<int>(a);
+  first += static_cast<float>(first) < a;
+  last = static_cast<int>(b);
+}
+
+}  // namespace
+
+void SplatLayer::reset(int width, int height) {
+  width_ = width;
+  height_ = height;
+  shapes_.clear();
+  font_ = nullptr;
+}
+
+void SplatLayer::add(Shape s, double lo_x, double lo_y, double hi_x, double hi_y) {
+  for (const float v : s.p)
+    if (!std::isfinite(v)) return;  // a NaN corner, an infinite slope: nothing to draw
+  lo_x = std::max(0.0, std::floor(lo_x - kReach));
+  lo_y = std::max(0.0, std::floor(lo_y - kReach));
+  hi_x = std::min(width_ - 1.0, std::floor(hi_x + kReach));
+  hi_y = std::min(height_ - 1.0, std::floor(hi_y + kReach));
+  if (!(lo_x <= hi_x && lo_y <= hi_y)) return;  // off the layer (or NaN)
+  s.x0 = static_cast<std::int16_t>(lo_x);
+  s.y0 = static_cast<std::int16_t>(lo_y);
+  s.x1 = static_cast<std::int16_t>(hi_x);
+  s.y1 = static_cast<std::int16_t>(hi_y);
+  shapes_.push_back(s);
+}
+
+void SplatLayer::triangle(Vec2 a, Vec2 b, Vec2 c, Color color) {
+  // each edge as n·p + k, its distance inside (positive towards the third corner)
+  Shape s{Kind::triangle, color, 0, 0, 0, 0, {}};
+  const Vec2 corners[3] = {a, b, c};
+  for (int e = 0; e < 3; ++e) {
+    const Vec2 p = corners[e], q = corners[(e + 1) % 3], r = corners[(e + 2) % 3];
+    const Vec2 d = q - p;
+    const double length = norm(d);
+    if (length == 0.0) return;
+    Vec2 n{-d.y / length, d.x / length};
+    if (dot(n, r - p) < 0) n = -1.0 * n;
+    s.p[3 * e] = f(n.x);
+    s.p[3 * e + 1] = f(n.y);
+    s.p[3 * e + 2] = f(-dot(n, p));
+    s.p[9 + e] = inverse(n.x);
+  }
+  add(s, std::min({a.x, b.x, c.x}), std::min({a.y, b.y, c.y}), std::max({a.x, b.x, c.x}), std::max({a.y, b.y, c.y}));
+}
+
+void SplatLayer::fill_ring(Vec2 center, double outer, double inner, Color color) {
+  Shape s{Kind::ring, color, 0, 0, 0, 0, {f(center.x), f(center.y), f(outer), f(inner)}};
+  add(s, center.x - outer, center.y - outer, center.x + outer, center.y + outer);
+}
+
+void SplatLayer::disc(Vec2 center, double radius, Color color) {
+  fill_ring(center, radius, 0.0, color);
+}
+
+void SplatLayer::circle(Vec2 center, double radius, double width, Color color) {
+  fill_ring(center, radius + width / 2, std::max(0.0, radius - width / 2), color);
+}
+
+void SplatLayer::line(Vec2 a, Vec2 b, double width, Color color) {
+  const Vec2 d = b - a;
+  const double length = norm(d);
+  if (length == 0.0) return;
+  const Vec2 u = (1.0 / length) * d;
+  const double half = width / 2;
+  Shape s{Kind::segment,
+          color,
+          0,
+          0,
+          0,
+          0,
+          {f(a.x), f(a.y), f(u.x), f(u.y), f(half), f(length), inverse(u.x), inverse(-u.y)}};
+
+  const double ex = std::fabs(u.y) * half, ey = std::fabs(u.x) * half;
+  add(s, std::min(a.x, b.x) - ex, std::min(a.y, b.y) - ey, std::max(a.x, b.x) + ex, std::max(a.y, b.y) + ey);
+}
+
+void SplatLayer::polyline(const std::vector<Vec2>& points, double width, Color color) {
+  for (std::size_t i = 1; i < points.size(); ++i) line(points[i - 1], points[i], width, color);
+  if (width >= 2.0)
+    for (std::size_t i = 1; i + 1 < points.size(); ++i) circle(points[i], width / 4, width / 2, color);
+}
+
+void SplatLayer::arrow(Vec2 from, Vec2 to, double width, double head, Color color) {
+  const Vec2 d = to - from;
+  const double length = norm(d);
+  if (length == 0.0) return;
+  const Vec2 u = (1.0 / length) * d, n{-u.y, u.x};
+  head = std::min(head, length);
+  const Vec2 base = to - head * u;
+  line(from, base + 0.2 * head * u, width, color);
+  triangle(to, base + 0.45 * head * n, base - 0.45 * head * n, color);
+}
+
+void SplatLayer::oriented_triangle(Vec2 c, double size, double angle, Color color) {
+  const Vec2 fwd{std::cos(angle), std::sin(angle)}, n{-fwd.y, fwd.x};
+  triangle(c + size * fwd, c - 0.6 * size * fwd + 0.55 * size * n, c - 0.6 * size * fwd - 0.55 * size * n, color);
+}
+
+void SplatLayer::glyph(Vec2 lo, Vec2 hi, Vec2 tex_lo, Vec2 tex_hi, Color color, const Font& font) {
+  if (font_ && font_ != &font) throw std::invalid_argument("a SplatLayer's glyphs must all come from one font");
+  font_ = &font;
+  if (!(hi.x > lo.x && hi.y > lo.y)) return;
+  // atlas texels at the pixel centre x: s = s0 + (x − x0)·ds, in texels (GL_LINEAR's centres at +0.5)
+  const double aw = font.atlas_width(), ah = font.atlas_height();
+  const double ds = (tex_hi.x - tex_lo.x) / (hi.x - lo.x) * aw, dt = (tex_hi.y - tex_lo.y) / (hi.y - lo.y) * ah;
+  Shape s{Kind::glyph,
+          color,
+          0,
+          0,
+          0,
+          0,
+          {f(lo.x), f(lo.y), f(hi.x), f(hi.y), f(tex_lo.x * aw), f(tex_lo.y * ah), f(ds), f(dt)}};
+  // GL draws the pixels whose centres lie inside the quad: the box need not reach beyond it
+  add(s, lo.x + kReach, lo.y + kReach, hi.x - kReach, hi.y - kReach);
+}
+
+void SplatLayer::draw(const DrawList& list, const Font& font) {
+  for (const VectorItem& item : list.vector_items()) {
+    if (const auto* t = std::get_if<TriangleItem>(&item)) triangle(t->a, t->b, t->c, t->color);
+    if (const auto* d = std::get_if<DiscItem>(&item)) disc(d->center, d->radius, d->color);
+    if (const auto* r = std::get_if<RingItem>(&item)) circle(r->center, r->radius, r->width, r->color);
+    if (const auto* l = std::get_if<LineItem>(&item)) line(l->a, l->b, l->width, l->color);
+    if (const auto* p = std::get_if<PolylineItem>(&item)) polyline(p->points, p->width, p->color);
+    if (const auto* a = std::get_if<ArrowItem>(&item)) {
+      line(a->from, a->shaft_end, a->width, a->color);
+      triangle(a->tip, a->left, a->right, a->color);
+    }
+  }
+  // the glyph quads: six vertices each, (x0, y0) first and (x1, y1) third (Font::draw)
+  const auto& v = list.vertices();
+  for (std::size_t i = 0; i + 5 < v.size();) {
+    if (v[i].shape != static_cast<float>(swarmbox::Shape::glyph)) {
+      ++i;
+      continue;
+    }
+    const Vertex &a = v[i], &c = v[i + 2];
+    glyph({a.x, a.y}, {c.x, c.y}, {a.p0, a.p1}, {c.p0, c.p1}, a.color, font);
+    i += 6;
+  }
+}
+
+void SplatLayer::draw_rows(int y0, int y1, const std::vector<std::uint32_t>& order, const float* background,
+                           std::uint8_t* target) {
+  // the band in floats while it is drawn (premultiplied, 0..1), then rounded to bytes
+  const auto w = static_cast<std::size_t>(width_);
+  const Float4 clear =
+      background ? Float4{background[0], background[1], background[2], background[3]} : Float4{0, 0, 0, 0};
+  std::uint8_t* out = target + static_cast<std::size_t>(y0) * w * 4;
+  const std::size_t pixels = w * static_cast<std::size_t>(y1 - y0);
+  if (order.empty()) {
+    const std::uint8_t bytes[4] = {static_cast<std::uint8_t>(std::nearbyint(clear[0] * 255.0f)),
+                                   static_cast<std::uint8_t>(std::nearbyint(clear[1] * 255.0f)),
+                                   static_cast<std::uint8_t>(std::nearbyint(clear[2] * 255.0f)),
+                                   static_cast<std::uint8_t>(std::nearbyint(clear[3] * 255.0f))};
+    for (std::size_t i = 0; i < pixels; ++i) std::memcpy(out + 4 * i, bytes, 4);
+    return;
+  }
+  thread_local std::vector<Float4> band;
+  band.assign(pixels, clear);
+  const std::uint8_t* atlas = font_ ? font_->atlas().data() : nullptr;
+  const int atlas_w = font_ ? font_->atlas_width() : 0, atlas_h = font_ ? font_->atlas_height() : 0;
+  for (const std::uint32_t index : order) {
+    const Shape& s = shapes_[index];
+    const int top = std::max<int>(y0, s.y0), bottom = std::min<int>(y1 - 1, s.y1);
+    const float* p = s.p;
+    const Float4 color = premultiplied(s.color);
+    for (int y = top; y <= bottom; ++y) {
+      Float4* row = band.data() + static_cast<std::size_t>(y - y0) * w;
+      const float py = static_cast<float>(y) + 0.5f;
+      // the span of the row the shape may cover, within its box
+      float lo = static_cast<float>(s.x0) + 0.5f, hi = static_cast<float>(s.x1) + 0.5f;
+      switch (s.kind) {
+        case Kind::triangle: {
+          for (int e = 0; e < 3; ++e) clip_span(p[3 * e + 1] * py + p[3 * e + 2], p[9 + e], -0.5f, 1e9f, lo, hi);
+          int first, last;
+          pixel_span(lo, hi, first, last);
+          for (int x = first; x <= last; ++x) {
+            const float px = static_cast<float>(x) + 0.5f;
+            const float d = std::min(std::min(p[0] * px + p[1] * py + p[2], p[3] * px + p[4] * py + p[5]),
+                                     p[6] * px + p[7] * py + p[8]);
+            if (d > -0.5f) blend(row + x, color, cover(d));
+          }
+          break;
+        }
+        case Kind::ring: {
+          const float dy = py - p[1], reach = p[2] + 0.5f, w2 = reach * reach - dy * dy;
+          if (w2 <= 0.0f) break;
+          const float half_width = std::sqrt(w2);
+          lo = std::max(lo, p[0] - half_width - 0.01f);
+          hi = std::min(hi, p[0] + half_width + 0.01f);
+          int first, last;
+          pixel_span(lo, hi, first, last);
+          for (int x = first; x <= last; ++x) {
+            const float dx = static_cast<float>(x) + 0.5f - p[0];
+            const float r = std::sqrt(dx * dx + dy * dy);
+            const float c = cover(p[2] - r) * (p[3] > 0.0f ? cover(r - p[3]) : 1.0f);
+            if (c > 0.0f) blend(row + x, color, c);
+          }
+          break;
+        }
+        case Kind::glyph: {
+          // the pixels whose centres lie in the quad, the atlas sampled bilinearly (GL_LINEAR)
+          if (py < p[1] || py > p[3]) break;
+          const float v = p[5] + (py - p[1]) * p[7] - 0.5f;
+          const int v0 = static_cast<int>(std::floor(v));
+          const float fv = v - static_cast<float>(v0);
+          auto texel = [&](int u, int vv) {
+            u = std::clamp(u, 0, atlas_w - 1);
+            vv = std::clamp(vv, 0, atlas_h - 1);
+            return static_cast<float>(atlas[static_cast<std::size_t>(vv) * atlas_w + u]);
+          };
+          for (int x = s.x0; x <= s.x1; ++x) {
+            const float px = static_cast<float>(x) + 0.5f;
+            if (px < p[0] || px > p[2]) continue;
+            const float u = p[4] + (px - p[0]) * p[6] - 0.5f;
+            const int u0 = static_cast<int>(std::floor(u));
+            const float fu = u - static_cast<float>(u0);
+            const float top_row = texel(u0, v0) + (texel(u0 + 1, v0) - texel(u0, v0)) * fu;
+            const float bottom_row = texel(u0, v0 + 1) + (texel(u0 + 1, v0 + 1) - texel(u0, v0 + 1)) * fu;
+            const float c = (top_row + (bottom_row - top_row) * fv) / 255.0f;
+            if (c > 0.0f) blend(row + x, color, c);
+          }
+          break;
+        }
+        case Kind::segment: {
+          // along = (q − a)·u, across = (q − a)·n with n = (−u_y, u_x), at pixel centre q
+          const float ry = py - p[1];
+          clip_span(p[3] * ry - p[2] * p[0], p[6], -0.5f, p[5] + 0.5f, lo, hi);         // along
+          clip_span(p[2] * ry + p[3] * p[0], p[7], -p[4] - 0.5f, p[4] + 0.5f, lo, hi);  // across
+          int first, last;
+          pixel_span(lo, hi, first, last);
+          for (int x = first; x <= last; ++x) {
+            const float rx = static_cast<float>(x) + 0.5f - p[0];
+            const float along = rx * p[2] + ry * p[3], across = ry * p[2] - rx * p[3];
+            const float c = cover(p[4] - std::fabs(across)) * cover(std::min(along, p[5] - along));
+            if (c > 0.0f) blend(row + x, color, c);
+          }
+          break;
+        }
+      }
+    }
+  }
+  std::size_t i = 0;
+#if defined(__SSE2__)
+  // four pixels at a time: rounded to the nearest, saturated to 0..255
+  const __m128 scale = _mm_set1_ps(255.0f);
+  for (; i + 4 <= band.size(); i += 4) {
+    const __m128i a = _mm_cvtps_epi32(_mm_mul_ps(reinterpret_cast<__m128>(band[i]), scale));
+    const __m128i b = _mm_cvtps_epi32(_mm_mul_ps(reinterpret_cast<__m128>(band[i + 1]), scale));
+    const __m128i c = _mm_cvtps_epi32(_mm_mul_ps(reinterpret_cast<__m128>(band[i + 2]), scale));
+    const __m128i d = _mm_cvtps_epi32(_mm_mul_ps(reinterpret_cast<__m128>(band[i + 3]), scale));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + 4 * i),
+                     _mm_packus_epi16(_mm_packs_epi32(a, b), _mm_packs_epi32(c, d)));
+  }
+#endif
+  for (; i < band.size(); ++i)
+    for (int c = 0; c < 4; ++c)
+      out[4 * i + static_cast<std::size_t>(c)] =
+          static_cast<std::uint8_t>(std::clamp(std::nearbyint(band[i][c] * 255.0f), 0.0f, 255.0f));
+}
+
+void SplatLayer::rasterize() {
+  pixels_.resize(static_cast<std::size_t>(width_) * height_ * 4);
+  rasterize_into(nullptr, pixels_.data());
+}
+
+void SplatLayer::rasterize(Color background, Image& out) {
+  out.width = width_;
+  out.height = height_;
+  out.rgba.resize(static_cast<std::size_t>(width_) * height_ * 4);
+  const float bg[4] = {background.r / 255.0f, background.g / 255.0f, background.b / 255.0f, 1.0f};
+  rasterize_into(bg, out.rgba.data());
+}
+
+void SplatLayer::rasterize_into(const float* background, std::uint8_t* target) {
+  const int bands = (height_ + kBandRows - 1) / kBandRows;
+  // each band's shapes, in drawing order (a counting sort by band)
+  std::vector<std::uint32_t> count(static_cast<std::size_t>(bands), 0);
+  for (const Shape& s : shapes_)
+    for (int b = s.y0 / kBandRows; b <= s.y1 / kBandRows; ++b) ++count[static_cast<std::size_t>(b)];
+  std::vector<std::vector<std::uint32_t>> bins(static_cast<std::size_t>(bands));
+  for (int b = 0; b < bands; ++b) bins[static_cast<std::size_t>(b)].reserve(count[static_cast<std::size_t>(b)]);
+  for (std::size_t i = 0; i < shapes_.size(); ++i)
+    for (int b = shapes_[i].y0 / kBandRows; b <= shapes_[i].y1 / kBandRows; ++b)
+      bins[static_cast<std::size_t>(b)].push_back(static_cast<std::uint32_t>(i));
+  auto band = [&](std::size_t b) {
+    const int y0 = static_cast<int>(b) * kBandRows;
+    draw_rows(y0, std::min(height_, y0 + kBandRows), bins[b], background, target);
+  };
+  if (shapes_.size() < 500 || worker_threads() == 1) {
+    for (std::size_t b = 0; b < bins.size(); ++b) band(b);
+  } else {
+    run_chunks(bins.size(), band);
+  }
+}
+
+}  // namespace swarmbox
