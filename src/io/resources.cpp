@@ -43,7 +43,12 @@ ResourceEstimate estimate_run(const World& world, const OutputOptions* outputs) 
     e.memory += std::min(n * 2000.0, 4e6) * 32.0;
     if (outputs->frames || outputs->video) {
       e.frames = std::floor(world.time.duration * outputs->fps / outputs->speed + 1e-9) + 1.0;
-      e.frames_memory = e.frames * n * kFrameBytesPerRobot;
+      // the frames' states are spooled to a temporary file (FrameRecord): in memory stay each
+      // frame's step and time, the frames a picture's trails reach back over (3 s, only up to
+      // 2,000 robots), a frame on its way in and out, and the picture buffers
+      const double window = n <= 2000 ? 3.0 * outputs->fps + 2.0 : 2.0;
+      e.frames_memory = e.frames * kFrameBytesPerFrame + window * n * kFrameBytesPerRobot +
+                        16.0 * outputs->width * outputs->height * 4.0;
       e.memory += e.frames_memory;
     }
     const double steps = static_cast<double>(world.time.steps) + 1.0;

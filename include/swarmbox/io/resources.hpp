@@ -14,8 +14,11 @@ namespace swarmbox {
 inline constexpr double kRunBytesPerRobot = 5000.0;
 /// A Box2D body and its broad-phase proxy, beyond that (measured: +48 MB for 100,000 bodies).
 inline constexpr double kBox2DBytesPerRobot = 500.0;
-/// One robot in one video frame (FrameRecord: x, y, heading, vx, vy as floats, a contact flag).
+/// One robot in one video frame (FrameRecord: x, y, heading, vx, vy as floats, a contact flag),
+/// in the temporary file the frames are spooled to, and in memory while a frame is drawn.
 inline constexpr double kFrameBytesPerRobot = 21.0;
+/// What stays in memory per frame however many robots: its step and its time.
+inline constexpr double kFrameBytesPerFrame = 16.0;
 /// One trajectory.csv row, on disk (typical: eleven numbers in shortest form).
 inline constexpr double kCsvBytesPerRow = 120.0;
 
@@ -27,7 +30,7 @@ void set_memory_limit(double bytes);
 struct ResourceEstimate {
   double memory = 0.0;            ///< peak bytes
   double robots_memory = 0.0;     ///< of which the robots'
-  double frames_memory = 0.0;     ///< of which the video frames' states
+  double frames_memory = 0.0;     ///< of which the video frames' (their states are spooled to disk)
   double frames = 0.0;            ///< frames to be drawn (0 without frames or video)
   double trajectory_bytes = 0.0;  ///< trajectory.csv on disk
 };
