@@ -62,20 +62,22 @@ void BM_Pictures(benchmark::State& st, bool video, bool frames) {
 }
 
 // Flocks on a radius network (edges drawn) at 1,000, 10,000 and 100,000 robots, to MP4: the
-// lattice starts of worlds/flocking_swarm_*.yaml, euler, 5, 2 and 0.5 s of it.
+// lattice starts of worlds/flocking_swarm_*.yaml (or, with `uniform`, uniform random starts over
+// the same square: overlaps, contact rings), euler, 5, 2 and 0.5 s of it.
 struct FlockRun {
   World world;
   std::optional<Record> record;
   std::optional<FrameRecord> frames;
   RunResult result;
-  explicit FlockRun(std::int64_t n) {
+  explicit FlockRun(std::int64_t n, bool uniform = false) {
     const double side = std::sqrt(static_cast<double>(n)) - 1.0;
     const double duration = n <= 1000 ? 5.0 : n <= 10000 ? 2.0 : 0.5;
+    const std::string box = "min: [0, 0], max: [" + std::to_string(side) + ", " + std::to_string(side) + "]";
     world = world_from_yaml(
         "name: flock\nseed: 1\nphysics: euler\ntime: {dt: 0.01, duration: " + std::to_string(duration) +
             "}\nrobots:\n  - model: double_integrator\n    radius: 0.1\n    count: " + std::to_string(n) +
-            "\n    position: {lattice: {min: [0, 0], max: [" + std::to_string(side) + ", " + std::to_string(side) +
-            "], jitter: 0.6}}\n    velocity: {normal: {mean: [1, 0.3], std: 0.5}}\n"
+            "\n    position: " + (uniform ? "{uniform: {" + box + "}}" : "{lattice: {" + box + ", jitter: 0.6}}") +
+            "\n    velocity: {normal: {mean: [1, 0.3], std: 0.5}}\n"
             "network: {type: radius, rho: 1.7}\ncontroller: {type: flocking, alpha: 0.5, "
             "beta: 0.05, gamma: 0.1, separation: {kind: power, n: 1}}\n",
         "flock.yaml");
@@ -87,8 +89,9 @@ struct FlockRun {
   }
 };
 
+// Arguments: robots, and 1 for uniform random starts (0: lattice).
 void BM_FlockVideo(benchmark::State& st) {
-  const FlockRun run(st.range(0));
+  const FlockRun run(st.range(0), st.range(1) != 0);
   const fs::path dir = fs::temp_directory_path() / "swarmbox-bench-render-flock";
   OutputOptions o;
   o.plots = false;
@@ -154,9 +157,12 @@ BENCHMARK_CAPTURE(BM_Pictures, video_mp4, true, false)->Unit(benchmark::kMillise
 BENCHMARK_CAPTURE(BM_Pictures, png_frames, false, true)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
 BENCHMARK(BM_TrajectoriesFigure)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FlockVideo)
-    ->Arg(1000)
-    ->Arg(10000)
-    ->Arg(100000)
+    ->Args({1000, 0})
+    ->Args({10000, 0})
+    ->Args({100000, 0})
+    ->Args({1000, 1})
+    ->Args({10000, 1})
+    ->Args({100000, 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(1);

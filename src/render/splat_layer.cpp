@@ -25,16 +25,34 @@ float f(double v) {
   return static_cast<float>(v);
 }
 
-float cover(float distance_inside) {
-  return std::clamp(distance_inside + 0.5f, 0.0f, 1.0f);
-}
-
 // Four floats in one register (GCC's vector extension): a pixel's premultiplied r, g, b, a.
 typedef float Float4 __attribute__((vector_size(16)));
 
 // premultiplied "over": the colour (premultiplied, 0..1) at coverage `coverage` over the pixel
 inline void blend(Float4* px, Float4 color, float coverage) {
   *px = color * coverage + *px * (1.0f - color[3] * coverage);
+}
+
+inline Float4 min4(Float4 a, Float4 b) {
+  return a < b ? a : b;
+}
+inline Float4 abs4(Float4 a) {
+  return a < 0.0f ? -a : a;
+}
+// the coverage of four pixels from the distances [px] of their centres inside the shape's edge
+inline Float4 cover4(Float4 distance_inside) {
+  const Float4 c = distance_inside + 0.5f;
+  const Float4 zero{0, 0, 0, 0}, one{1, 1, 1, 1};
+  return c < zero ? zero : (c > one ? one : c);
+}
+
+// IEEE square roots, four at a time (the same bits as std::sqrt)
+inline Float4 sqrt4(Float4 a) {
+#if defined(__SSE__)
+  return reinterpret_cast<Float4>(_mm_sqrt_ps(reinterpret_cast<__m128>(a)));
+#else
+  return Float4{std::sqrt(a[0]), std::sqrt(a[1]), std::sqrt(a[2]), std::sqrt(a[3])};
+#endif
 }
 
 Float4 premultiplied(Color c) {
@@ -248,11 +266,15 @@ void SplatLayer::draw_rows(int y0, int y1, const std::vector<std::uint32_t>& ord
           for (int e = 0; e < 3; ++e) clip_span(p[3 * e + 1] * py + p[3 * e + 2], p[9 + e], -0.5f, 1e9f, lo, hi);
           int first, last;
           pixel_span(lo, hi, first, last);
-          for (int x = first; x <= last; ++x) {
-            const float px = static_cast<float>(x) + 0.5f;
-            const float d = std::min(std::min(p[0] * px + p[1] * py + p[2], p[3] * px + p[4] * py + p[5]),
-                                     p[6] * px + p[7] * py + p[8]);
-            if (d > -0.5f) blend(row + x, color, cover(d));
+          const Float4 lanes{0.5f, 1.5f, 2.5f, 3.5f};
+          for (int x = first; x <= last; x += 4) {
+            const Float4 px = lanes + static_cast<float>(x);
+            const Float4 d =
+                min4(min4(p[0] * px + p[1] * py + p[2], p[3] * px + p[4] * py + p[5]), p[6] * px + p[7] * py + p[8]);
+            const Float4 c = cover4(d);
+            const int lanes_used = std::min(4, last - x + 1);
+            for (int k = 0; k < lanes_used; ++k)
+              if (c[k] > 0.0f) blend(row + x + k, color, c[k]);
           }
           break;
         }
@@ -264,11 +286,14 @@ void SplatLayer::draw_rows(int y0, int y1, const std::vector<std::uint32_t>& ord
           hi = std::min(hi, p[0] + half_width + 0.01f);
           int first, last;
           pixel_span(lo, hi, first, last);
-          for (int x = first; x <= last; ++x) {
-            const float dx = static_cast<float>(x) + 0.5f - p[0];
-            const float r = std::sqrt(dx * dx + dy * dy);
-            const float c = cover(p[2] - r) * (p[3] > 0.0f ? cover(r - p[3]) : 1.0f);
-            if (c > 0.0f) blend(row + x, color, c);
+          const Float4 lanes{0.5f, 1.5f, 2.5f, 3.5f};
+          for (int x = first; x <= last; x += 4) {
+            const Float4 dx = (lanes + static_cast<float>(x)) - p[0];
+            const Float4 r = sqrt4(dx * dx + dy * dy);
+            const Float4 c = p[3] > 0.0f ? cover4(p[2] - r) * cover4(r - p[3]) : cover4(p[2] - r);
+            const int lanes_used = std::min(4, last - x + 1);
+            for (int k = 0; k < lanes_used; ++k)
+              if (c[k] > 0.0f) blend(row + x + k, color, c[k]);
           }
           break;
         }
@@ -303,11 +328,15 @@ void SplatLayer::draw_rows(int y0, int y1, const std::vector<std::uint32_t>& ord
           clip_span(p[2] * ry + p[3] * p[0], p[7], -p[4] - 0.5f, p[4] + 0.5f, lo, hi);  // across
           int first, last;
           pixel_span(lo, hi, first, last);
-          for (int x = first; x <= last; ++x) {
-            const float rx = static_cast<float>(x) + 0.5f - p[0];
-            const float along = rx * p[2] + ry * p[3], across = ry * p[2] - rx * p[3];
-            const float c = cover(p[4] - std::fabs(across)) * cover(std::min(along, p[5] - along));
-            if (c > 0.0f) blend(row + x, color, c);
+          // four pixels at a time: the same arithmetic as one at a time, in one register
+          const Float4 lanes{0.5f, 1.5f, 2.5f, 3.5f};
+          for (int x = first; x <= last; x += 4) {
+            const Float4 rx = (lanes + static_cast<float>(x)) - p[0];
+            const Float4 along = rx * p[2] + ry * p[3], across = ry * p[2] - rx * p[3];
+            const Float4 c = cover4(p[4] - abs4(across)) * cover4(min4(along, p[5] - along));
+            const int lanes_used = std::min(4, last - x + 1);
+            for (int k = 0; k < lanes_used; ++k)
+              if (c[k] > 0.0f) blend(row + x + k, color, c[k]);
           }
           break;
         }
