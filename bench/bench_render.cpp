@@ -125,7 +125,7 @@ void BM_RenderOnly(benchmark::State& st) {
 // One flock frame read back, drawn and rasterized on the CPU (splat_layer.hpp), nothing encoded:
 // the part of BM_FlockVideo that grows with the swarm.
 void BM_FlockFrame(benchmark::State& st) {
-  const FlockRun run(st.range(0));
+  const FlockRun run(st.range(0), st.range(1) != 0);
   const Viewport view(world_extent(run.world, *run.record), 1280, 720);
   SplatLayer layer;
   FrameState frame;
@@ -167,6 +167,12 @@ BENCHMARK(BM_FlockVideo)
     ->UseRealTime()
     ->Iterations(1);
 
-BENCHMARK(BM_FlockFrame)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_FlockFrame)
+    ->Args({1000, 0})
+    ->Args({10000, 0})
+    ->Args({100000, 0})
+    ->Args({1000, 1})
+    ->Args({10000, 1})
+    ->Args({100000, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 BENCHMARK_MAIN();

@@ -8,6 +8,7 @@
 #include "swarmbox/render/glyphs.hpp"
 #include "swarmbox/render/splat_layer.hpp"
 #include "swarmbox/sim/network.hpp"
+#include "swarmbox/sim/spatial_grid.hpp"
 
 namespace swarmbox {
 
@@ -113,11 +114,15 @@ void draw_edges(Pen& pen, const World& world, const FrameState& r, const Viewpor
     case NetworkSpec::Type::radius: {
       // an edge shorter than this lies under its robots' glyphs
       if (net.rho * view.pixels_per_metre() < kShortestEdge) return;
+      // in the grid's cell order (one serial pass: the same order every time, and neighbouring
+      // edges drawn together), not sorted by robot
       std::vector<double> x(r.x.begin(), r.x.end()), y(r.y.begin(), r.y.end());
-      for (auto [i, j] : pairs_within(x, y, net.rho)) {
+      SpatialGrid grid;
+      grid.build(x, y, net.rho);
+      grid.for_each_close_pair(net.rho, 1, [&](std::size_t, std::uint32_t i, std::uint32_t j, double, double, double) {
         const Vec2 a = at(i), b = at(j);
         if (squared_norm(b - a) >= kShortestEdge * kShortestEdge) pen.line(a, b, width, edge);
-      }
+      });
       return;
     }
   }
@@ -177,11 +182,12 @@ void scene(DrawList& list, SplatLayer* layer, const World& world, const std::vec
     if (now.in_contact[i]) pen.circle(p, size + 2.5, n > 200 ? 1.5 : 3.0, colors::collision);
     pen.robot(robot.model, p, size, now.heading[i], robot_color(i));
     if (robot.model == Model::double_integrator) {
-      // the distance covered in one second, capped so fast robots do not cross the frame; and in
-      // dense swarms none that would hardly leave its shrunk glyph (a texture of heads, unreadable)
+      // the distance covered in one second, capped so fast robots do not cross the frame; in
+      // dense swarms (glyphs shrunk) none that would hardly leave its glyph, and the others capped
+      // at four glyph sizes, not across a dozen neighbours: a clutter of heads is unreadable
       Vec2 v{now.vx[i] * ppm, -now.vy[i] * ppm};
-      const double length = norm(v);
-      if (length > 60) v = (60 / length) * v;
+      const double length = norm(v), cap = glyph_limit >= 6 ? 60.0 : 4 * glyph_limit;
+      if (length > cap) v = (cap / length) * v;
       if (length > 1 && (glyph_limit >= 6 || length > 2 * size + 2))
         pen.arrow(p, p + v, 1.5, 6, mix(robot_color(i), colors::black, 0.35));
     }

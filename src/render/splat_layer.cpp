@@ -286,15 +286,27 @@ void SplatLayer::draw_rows(int y0, int y1, const std::vector<std::uint32_t>& ord
           hi = std::min(hi, p[0] + half_width + 0.01f);
           int first, last;
           pixel_span(lo, hi, first, last);
-          const Float4 lanes{0.5f, 1.5f, 2.5f, 3.5f};
-          for (int x = first; x <= last; x += 4) {
-            const Float4 dx = (lanes + static_cast<float>(x)) - p[0];
-            const Float4 r = sqrt4(dx * dx + dy * dy);
-            const Float4 c = p[3] > 0.0f ? cover4(p[2] - r) * cover4(r - p[3]) : cover4(p[2] - r);
-            const int lanes_used = std::min(4, last - x + 1);
-            for (int k = 0; k < lanes_used; ++k)
-              if (c[k] > 0.0f) blend(row + x + k, color, c[k]);
+          // a ring's hole, where r < inner − 0.5 (no coverage), is skipped: two spans, not one
+          int hole_first = last + 1, hole_last = last;
+          const float hole = p[3] - 0.5f, h2 = hole * hole - dy * dy;
+          if (hole > 0.0f && h2 > 0.0f) {
+            const float h = std::sqrt(h2);
+            pixel_span(std::max(p[0] - h + 0.01f, 0.5f), p[0] + h - 0.01f, hole_first, hole_last);
+            if (hole_first > hole_last) hole_first = last + 1, hole_last = last;
           }
+          const Float4 lanes{0.5f, 1.5f, 2.5f, 3.5f};
+          auto span = [&](int from, int to) {
+            for (int x = from; x <= to; x += 4) {
+              const Float4 dx = (lanes + static_cast<float>(x)) - p[0];
+              const Float4 r = sqrt4(dx * dx + dy * dy);
+              const Float4 c = p[3] > 0.0f ? cover4(p[2] - r) * cover4(r - p[3]) : cover4(p[2] - r);
+              const int lanes_used = std::min(4, to - x + 1);
+              for (int k = 0; k < lanes_used; ++k)
+                if (c[k] > 0.0f) blend(row + x + k, color, c[k]);
+            }
+          };
+          span(first, std::min(last, hole_first - 1));
+          span(std::max(first, hole_last + 1), last);
           break;
         }
         case Kind::glyph: {
