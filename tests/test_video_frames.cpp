@@ -153,8 +153,8 @@ TEST_CASE("frames come back from the spool as recorded, and memory does not grow
   CHECK(f.x[17] == static_cast<float>(check.x17));
   CHECK(frames.read(0).time == 0.0);
   CHECK_THROWS_AS(frames.read(2001), std::out_of_range);
-  // one frame's buffer and the frames' times, not 2,001 frames' states (4.2 MB)
-  const std::size_t bound = 100 * FrameRecord::kBytesPerRobot + 2001 * sizeof(double);
+  // one frame's buffer and each frame's step and time, not 2,001 frames' states (4.2 MB)
+  const std::size_t bound = 100 * FrameRecord::kBytesPerRobot + 2001 * 16;
   CHECK(check.max_memory <= bound);
   CHECK(frames.memory_bytes() <= bound);
 }

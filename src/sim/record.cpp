@@ -78,6 +78,7 @@ FrameRecord::FrameRecord(const World& world, double fps, double speed) : world_(
     throw std::invalid_argument("duration × fps / speed gives " + std::to_string(frames) + " frames, more than " +
                                 std::to_string(kMaxFrames) + ": lower --fps or raise --speed");
   const auto count = static_cast<std::int64_t>(frames);
+  frame_steps_.reserve(static_cast<std::size_t>(count));
   for (std::int64_t j = 0; j < count; ++j) {
     const auto k = static_cast<std::int64_t>(std::llround(static_cast<double>(j) * frame_dt / world.time.dt));
     frame_steps_.push_back(std::min(k, world.time.steps));

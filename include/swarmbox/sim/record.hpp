@@ -67,8 +67,10 @@ class FrameRecord final : public StepObserver {
     read(frame, s);
     return s;
   }
-  /// Heap bytes held (the spool buffer and the frame times), for tests of the bound.
-  std::size_t memory_bytes() const { return buffer_.capacity() + time_.capacity() * sizeof(double); }
+  /// Heap bytes held (one frame's buffer, each frame's step and time), for tests of the bound.
+  std::size_t memory_bytes() const {
+    return buffer_.capacity() + time_.capacity() * sizeof(double) + frame_steps_.capacity() * sizeof(std::int64_t);
+  }
 
  private:
   const World& world_;
