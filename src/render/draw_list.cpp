@@ -4,6 +4,8 @@
 #include <cmath>
 #include <utility>
 
+#include "compound_shapes.hpp"
+
 namespace swarmbox {
 namespace {
 
@@ -14,10 +16,6 @@ constexpr float kFar = 1e6f;
 
 float f(double v) {
   return static_cast<float>(v);
-}
-
-Vec2 unit(double angle) {
-  return {std::cos(angle), std::sin(angle)};
 }
 
 // distance from p to the line through a and b, positive on the side of c
@@ -109,28 +107,23 @@ void DrawList::fill_segment(Vec2 a, Vec2 b, double width, Color color) {
 
 void DrawList::polyline(const std::vector<Vec2>& points, double width, Color color) {
   if (keep_vector_ && points.size() >= 2) items_.emplace_back(PolylineItem{points, width, color});
-  for (std::size_t i = 1; i < points.size(); ++i) fill_segment(points[i - 1], points[i], width, color);
-  // round joins fill the wedges between segments that meet at an angle
-  if (width >= 2.0)
-    for (std::size_t i = 1; i + 1 < points.size(); ++i) fill_ring(points[i], width / 4, width / 2, color);
+  polyline_pieces(
+      points, width, [&](Vec2 a, Vec2 b) { fill_segment(a, b, width, color); },
+      [&](Vec2 c, double radius, double ring) { fill_ring(c, radius, ring, color); });
 }
 
 void DrawList::arrow(Vec2 from, Vec2 to, double width, double head, Color color) {
-  const Vec2 d = to - from;
-  const double length = norm(d);
-  if (length == 0.0) return;
-  const Vec2 u = (1.0 / length) * d, n{-u.y, u.x};
-  head = std::min(head, length);
-  const Vec2 base = to - head * u;
-  const Vec2 shaft_end = base + 0.2 * head * u, left = base + 0.45 * head * n, right = base - 0.45 * head * n;
-  if (keep_vector_) items_.emplace_back(ArrowItem{from, shaft_end, to, left, right, width, color});
-  fill_segment(from, shaft_end, width, color);
-  fill_triangle(to, left, right, color);
+  const auto pieces = arrow_pieces(from, to, head);
+  if (!pieces) return;
+  if (keep_vector_)
+    items_.emplace_back(ArrowItem{from, pieces->shaft_end, to, pieces->left, pieces->right, width, color});
+  fill_segment(from, pieces->shaft_end, width, color);
+  fill_triangle(pieces->tip, pieces->left, pieces->right, color);
 }
 
 void DrawList::oriented_triangle(Vec2 c, double size, double angle, Color color) {
-  const Vec2 fwd = unit(angle), n{-fwd.y, fwd.x};
-  triangle(c + size * fwd, c - 0.6 * size * fwd + 0.55 * size * n, c - 0.6 * size * fwd - 0.55 * size * n, color);
+  const auto corners = oriented_triangle_corners(c, size, angle);
+  triangle(corners[0], corners[1], corners[2], color);
 }
 
 }  // namespace swarmbox

@@ -10,6 +10,7 @@
 #include <emmintrin.h>
 #endif
 
+#include "compound_shapes.hpp"
 #include "swarmbox/render/font.hpp"
 #include "swarmbox/sim/parallel.hpp"
 
@@ -167,25 +168,21 @@ void SplatLayer::line(Vec2 a, Vec2 b, double width, Color color) {
 }
 
 void SplatLayer::polyline(const std::vector<Vec2>& points, double width, Color color) {
-  for (std::size_t i = 1; i < points.size(); ++i) line(points[i - 1], points[i], width, color);
-  if (width >= 2.0)
-    for (std::size_t i = 1; i + 1 < points.size(); ++i) circle(points[i], width / 4, width / 2, color);
+  polyline_pieces(
+      points, width, [&](Vec2 a, Vec2 b) { line(a, b, width, color); },
+      [&](Vec2 c, double radius, double ring) { circle(c, radius, ring, color); });
 }
 
 void SplatLayer::arrow(Vec2 from, Vec2 to, double width, double head, Color color) {
-  const Vec2 d = to - from;
-  const double length = norm(d);
-  if (length == 0.0) return;
-  const Vec2 u = (1.0 / length) * d, n{-u.y, u.x};
-  head = std::min(head, length);
-  const Vec2 base = to - head * u;
-  line(from, base + 0.2 * head * u, width, color);
-  triangle(to, base + 0.45 * head * n, base - 0.45 * head * n, color);
+  const auto pieces = arrow_pieces(from, to, head);
+  if (!pieces) return;
+  line(from, pieces->shaft_end, width, color);
+  triangle(pieces->tip, pieces->left, pieces->right, color);
 }
 
 void SplatLayer::oriented_triangle(Vec2 c, double size, double angle, Color color) {
-  const Vec2 fwd{std::cos(angle), std::sin(angle)}, n{-fwd.y, fwd.x};
-  triangle(c + size * fwd, c - 0.6 * size * fwd + 0.55 * size * n, c - 0.6 * size * fwd - 0.55 * size * n, color);
+  const auto corners = oriented_triangle_corners(c, size, angle);
+  triangle(corners[0], corners[1], corners[2], color);
 }
 
 void SplatLayer::glyph(Vec2 lo, Vec2 hi, Vec2 tex_lo, Vec2 tex_hi, Color color, const Font& font) {
