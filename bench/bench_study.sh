@@ -12,6 +12,8 @@ cd "$(dirname "$0")/.."
 bin=${1:-build/swarmbox}
 repeats=${2:-3}
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+# containers often forbid the cross-memory attach OpenMPI's shared-memory transport tries first
+export OMPI_MCA_btl_vader_single_copy_mechanism=none
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 flock=(sweep worlds/flocking_swarm_1000.yaml --quiet --set physics=euler --vary controller.gamma=0.5,1,2,4

@@ -9,6 +9,8 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 # CI runs as root; a 2-core machine runs 3 ranks
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+# containers often forbid the cross-memory attach OpenMPI's shared-memory transport tries first
+export OMPI_MCA_btl_vader_single_copy_mechanism=none
 mpi=("$mpirun" --oversubscribe --allow-run-as-root)
 
 study() {  # seeds, then more arguments
@@ -42,10 +44,15 @@ done
 "$bin" $(long_study --out "$work/long_serial") > /dev/null
 # shellcheck disable=SC2046
 "${mpi[@]}" -n 2 "$bin" $(long_study --out "$work/long") > /dev/null 2>&1 &
-sleep 2
-kill -INT $!
+launcher=$!
+# the signal comes once five runs are journaled: mid-study on a slow machine or a fast one
+for _ in $(seq 600); do
+  if [ -f "$work/long.partial/sweep.csv" ] && [ "$(wc -l < "$work/long.partial/sweep.csv")" -ge 6 ]; then break; fi
+  sleep 0.05
+done
+kill -INT $launcher
 status=0
-wait $! || status=$?
+wait $launcher || status=$?
 if [ ! -d "$work/long.partial" ] || [ -d "$work/long" ]; then
   echo "the interrupted study left no long.partial (exit $status)" >&2
   exit 1
