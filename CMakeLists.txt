@@ -114,8 +114,9 @@ target_include_directories(swarmbox PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DI
 target_link_libraries(swarmbox
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE box2d::box2d yaml-cpp PkgConfig::OSMESA PkgConfig::FFMPEG ZLIB::ZLIB)
-# calls inside the library may be inlined as in a static one: nothing interposes its symbols
-target_compile_options(swarmbox PRIVATE -fno-semantic-interposition)
+# calls inside the library may be inlined as in a static one: nothing interposes its symbols; and
+# nothing reads errno after maths, so a square root is one instruction, not one and a guarded call
+target_compile_options(swarmbox PRIVATE -fno-semantic-interposition -fno-math-errno)
 set_target_properties(swarmbox PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 swarmbox_warnings(swarmbox)
 set_source_files_properties(src/render/stb_implementation.cpp PROPERTIES COMPILE_OPTIONS "-w")

@@ -79,7 +79,7 @@ def main():
     with tempfile.TemporaryDirectory() as scratch:
         folder = pathlib.Path(scratch)
         for n in (int(s) for s in args.sizes.split(",")):
-            steps = max(20, min(400, 4_000_000 // n))
+            steps = max(20, min(2000, 4_000_000 // n))
             full = min(swarmbox_run(args.swarmbox, folder, n, steps, args.seed)[0] for _ in range(args.rounds))
             start_up = min(swarmbox_run(args.swarmbox, folder, n, 1, args.seed)[0] for _ in range(args.rounds))
             ours = (full - start_up) / (steps - 1)

@@ -27,9 +27,10 @@ Vec2 mean_position(const State& s) {
 
 double velocity_disagreement(const State& s) {
   const Vec2 m = mean_velocity(s);
+  // the largest squared distance, one square root: the same number (√ is monotone and rounded)
   double worst = 0.0;
-  for (std::size_t i = 0; i < s.size(); ++i) worst = std::max(worst, norm(s.velocity(i) - m));
-  return worst;
+  for (std::size_t i = 0; i < s.size(); ++i) worst = std::max(worst, squared_norm(s.velocity(i) - m));
+  return std::sqrt(worst);
 }
 
 // connected components of the network (complete: one)

@@ -39,11 +39,37 @@ void complete_network(const FlockingSpec& spec, const State& s, Controls& u) {
     }
 }
 
+// s(d) for the lab's whole exponents, r^(n+2) multiplied out as power_of does: the same numbers as
+// separation(), without its choice of kind and exponent at every neighbour
+template <int E>
+Vec2 whole_power_separation(Vec2 d) {
+  const double r = norm(d);
+  double p = r;
+  if constexpr (E == 2) p = r * r;
+  if constexpr (E == 3) p = r * r * r;
+  if constexpr (E == 4) p = (r * r) * (r * r);
+  return -((-1.0 / p) * d);
+}
+
+// body(sep) with sep(d) = s(d) of the spec, chosen once per step
+template <class Body>
+void with_separation(const FlockingSpec& spec, Body&& body) {
+  const RepulsiveSpec& rep = spec.separation;
+  if (rep.kind == RepulsiveKind::power) {
+    const double e = rep.n + 2.0;
+    if (e == 1.0) return body([](Vec2 d) { return whole_power_separation<1>(d); });
+    if (e == 2.0) return body([](Vec2 d) { return whole_power_separation<2>(d); });
+    if (e == 3.0) return body([](Vec2 d) { return whole_power_separation<3>(d); });
+    if (e == 4.0) return body([](Vec2 d) { return whole_power_separation<4>(d); });
+  }
+  body([&](Vec2 d) { return separation(spec, d); });
+}
+
 // α a_ij (v_j − v_i) + β a_ij (p_j − p_i) + γ a_ij s(p_i − p_j) over a row, in the row's order:
 // the same sum whichever way the rows are stored
-template <class Neighbour>
-Vec2 row_sum(const FlockingSpec& spec, std::uint32_t from, std::uint32_t to, const LocalityCopy::Robot& me,
-             Neighbour&& neighbour) {
+template <class Separation, class Neighbour>
+Vec2 row_sum(const FlockingSpec& spec, Separation&& sep, std::uint32_t from, std::uint32_t to,
+             const LocalityCopy::Robot& me, Neighbour&& neighbour) {
   double ax = 0, ay = 0;
   for (std::uint32_t e = from; e < to; ++e) {
     const auto [w, q] = neighbour(e);
@@ -51,7 +77,7 @@ Vec2 row_sum(const FlockingSpec& spec, std::uint32_t from, std::uint32_t to, con
     ax += w * (spec.alpha * (q.vx - me.vx) + spec.beta * dx);
     ay += w * (spec.alpha * (q.vy - me.vy) + spec.beta * dy);
     if (spec.gamma != 0.0) {
-      const Vec2 f = separation(spec, {-dx, -dy});
+      const Vec2 f = sep(Vec2{-dx, -dy});
       ax += w * spec.gamma * f.x;
       ay += w * spec.gamma * f.y;
     }
@@ -60,31 +86,33 @@ Vec2 row_sum(const FlockingSpec& spec, std::uint32_t from, std::uint32_t to, con
 }
 
 void listed_network(const FlockingSpec& spec, const State& s, const Neighbors& nb, LocalityCopy& local, Controls& u) {
-  if (nb.locality_order.size() == s.size()) {
-    // rows by slot of the cell order, neighbours from the cell-ordered copy (weights are 1)
-    local.gather(s, nb);
+  with_separation(spec, [&](auto&& sep) {
+    if (nb.locality_order.size() == s.size()) {
+      // rows by slot of the cell order, neighbours from the cell-ordered copy (weights are 1)
+      local.gather(s, nb);
+      parallel_for(s.size(), [&](std::size_t first, std::size_t last) {
+        for (std::size_t k = first; k < last; ++k) {
+          const Vec2 a = row_sum(spec, sep, nb.locality_begin[k], nb.locality_begin[k + 1],
+                                 local.at(static_cast<std::uint32_t>(k)), [&](std::uint32_t e) {
+                                   return std::pair{1.0, local.at(nb.locality_index[e])};
+                                 });
+          const std::uint32_t i = nb.locality_order[k];
+          u.ux[i] = a.x;
+          u.uy[i] = a.y;
+        }
+      });
+      return;
+    }
+    auto robot = [&](std::size_t j) { return LocalityCopy::Robot{s.x[j], s.y[j], s.vx[j], s.vy[j]}; };
     parallel_for(s.size(), [&](std::size_t first, std::size_t last) {
-      for (std::size_t k = first; k < last; ++k) {
-        const Vec2 a = row_sum(spec, nb.locality_begin[k], nb.locality_begin[k + 1],
-                               local.at(static_cast<std::uint32_t>(k)), [&](std::uint32_t e) {
-                                 return std::pair{1.0, local.at(nb.locality_index[e])};
-                               });
-        const std::uint32_t i = nb.locality_order[k];
+      for (std::size_t i = first; i < last; ++i) {
+        const Vec2 a = row_sum(spec, sep, nb.begin[i], nb.begin[i + 1], robot(i), [&](std::uint32_t e) {
+          return std::pair{nb.weight[e], robot(nb.index[e])};
+        });
         u.ux[i] = a.x;
         u.uy[i] = a.y;
       }
     });
-    return;
-  }
-  auto robot = [&](std::size_t j) { return LocalityCopy::Robot{s.x[j], s.y[j], s.vx[j], s.vy[j]}; };
-  parallel_for(s.size(), [&](std::size_t first, std::size_t last) {
-    for (std::size_t i = first; i < last; ++i) {
-      const Vec2 a = row_sum(spec, nb.begin[i], nb.begin[i + 1], robot(i), [&](std::uint32_t e) {
-        return std::pair{nb.weight[e], robot(nb.index[e])};
-      });
-      u.ux[i] = a.x;
-      u.uy[i] = a.y;
-    }
   });
 }
 
