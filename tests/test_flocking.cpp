@@ -3,8 +3,11 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <random>
 
 #include "support.hpp"
+#include "swarmbox/analysis/lattice_metrics.hpp"
+#include "swarmbox/sim/network.hpp"
 #include "swarmbox/study/sweep.hpp"
 
 using namespace swarmbox;
@@ -147,4 +150,39 @@ network: {type: complete}
   single.replace(single.find("double_integrator"), 17, "single_integrator");
   CHECK(error(single + "controller: {type: flocking}\n").find("drives double_integrator robots") != std::string::npos);
   CHECK(error(base + "controller: {type: flocking, gama: 1}\n").find("did you mean 'gamma'?") != std::string::npos);
+}
+
+TEST_CASE("a radius network's components, counted on the workers, are those a breadth-first search finds") {
+  // 20,000 points in a box where ρ = 0.7 leaves many pieces: big enough for the workers' split
+  std::mt19937_64 random(5);
+  std::uniform_real_distribution<double> coordinate(0.0, 200.0);
+  State s(20'000);
+  for (std::size_t i = 0; i < s.size(); ++i) s.x[i] = coordinate(random), s.y[i] = coordinate(random);
+  NetworkSpec spec;
+  spec.type = NetworkSpec::Type::radius;
+  spec.rho = 0.7;
+  Network net(spec, s.size());
+  net.update(s);
+  std::vector<std::uint32_t> parent;
+  const int counted = connected_components(net.neighbors(), s.size(), parent);
+
+  const Neighbors& rows = net.neighbors();  // by robot id
+  std::vector<char> seen(s.size(), 0);
+  std::vector<std::uint32_t> queue;
+  int searched = 0;
+  for (std::uint32_t start = 0; start < s.size(); ++start) {
+    if (seen[start]) continue;
+    ++searched;
+    seen[start] = 1;
+    queue.assign(1, start);
+    while (!queue.empty()) {
+      const std::uint32_t i = queue.back();
+      queue.pop_back();
+      for (std::uint32_t e = rows.begin[i]; e < rows.begin[i + 1]; ++e)
+        if (!seen[rows.index[e]]) seen[rows.index[e]] = 1, queue.push_back(rows.index[e]);
+    }
+  }
+  CHECK(searched > 1000);
+  CHECK(searched < 19'000);
+  CHECK(counted == searched);
 }

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "swarmbox/sim/parallel.hpp"
+
 namespace swarmbox {
 namespace {
 
@@ -19,16 +21,50 @@ int connected_components(const Neighbors& rows, std::size_t n, std::vector<std::
   const std::vector<std::uint32_t>& begin = by_slot ? rows.locality_begin : rows.begin;
   const std::vector<std::uint32_t>& index = by_slot ? rows.locality_index : rows.index;
   parent.resize(n);
-  for (std::uint32_t i = 0; i < n; ++i) parent[i] = i;
+  // each edge once (from its lower end), the larger root under the smaller: with path halving the
+  // trees stay a hop or two deep
+  auto join = [&](std::uint32_t i, std::uint32_t j) {
+    const std::uint32_t a = root(parent, i), b = root(parent, j);
+    if (a == b) return 0;
+    parent[std::max(a, b)] = std::min(a, b);
+    return 1;
+  };
+  const std::size_t threads = worker_threads();
+  if (!by_slot || n < kParallelFrom || threads == 1) {
+    for (std::uint32_t i = 0; i < n; ++i) parent[i] = i;
+    int count = static_cast<int>(n);
+    for (std::uint32_t i = 0; i < n; ++i)
+      for (std::uint32_t e = begin[i]; e < begin[i + 1]; ++e)
+        if (index[e] > i) count -= join(i, index[e]);
+    return count;
+  }
+  // Cell-ordered rows join mostly nearby slots: each worker joins the edges inside its own range
+  // of slots (their trees stay inside it, so workers never touch the same entry), and the few edges
+  // between ranges are joined afterwards. The count does not depend on the order of the joins.
+  const std::size_t chunk = (n + threads - 1) / threads;
+  std::vector<PerWorker<std::vector<std::pair<std::uint32_t, std::uint32_t>>>> between(threads);
+  std::vector<PerWorker<int>> joined(threads, {0});
+  run_chunks(threads, [&](std::size_t c) {
+    const auto first = static_cast<std::uint32_t>(std::min(n, c * chunk));
+    const auto last = static_cast<std::uint32_t>(std::min<std::size_t>(n, first + chunk));
+    for (std::uint32_t i = first; i < last; ++i) parent[i] = i;
+    int count = 0;
+    for (std::uint32_t i = first; i < last; ++i)
+      for (std::uint32_t e = begin[i]; e < begin[i + 1]; ++e) {
+        const std::uint32_t j = index[e];
+        if (j <= i) continue;
+        if (j < last)
+          count += join(i, j);
+        else
+          between[c].value.emplace_back(i, j);
+      }
+    joined[c].value = count;
+  });
   int count = static_cast<int>(n);
-  for (std::uint32_t i = 0; i < n; ++i)
-    for (std::uint32_t e = begin[i]; e < begin[i + 1]; ++e) {
-      const std::uint32_t j = index[e];
-      if (j < i) continue;  // each edge once
-      const std::uint32_t a = root(parent, i), b = root(parent, j);
-      // the larger root under the smaller: with path halving, the trees stay a hop or two deep
-      if (a != b) parent[std::max(a, b)] = std::min(a, b), --count;
-    }
+  for (std::size_t c = 0; c < threads; ++c) {
+    count -= joined[c].value;
+    for (auto [i, j] : between[c].value) count -= join(i, j);
+  }
   return count;
 }
 
