@@ -111,7 +111,7 @@ void CollisionMonitor::check_robot_robot(const State& s) {
   double h = std::max({2.5 * max_radius_, 1.25 * (last + 2.0 * max_radius_), 1e-3});
   parts_.resize(s.size() >= kParallelFrom ? worker_threads() : 1);
   while (true) {
-    grid_.build(s.x, s.y, h);
+    grid_.build_within(s.x, s.y, h);
     for (PartResult& p : parts_) p.contacts.clear(), p.best = std::numeric_limits<double>::infinity();
     // only pairs closer than h: any other is at least h − 2·r_max apart surface to surface
     grid_.for_each_close_pair(h, parts_.size(),

@@ -32,6 +32,27 @@ std::uint64_t spatial_grid_hash(std::int64_t cx, std::int64_t cy) {
 }
 
 void SpatialGrid::build(std::span<const double> x, std::span<const double> y, double cell) {
+  bin(x, y, cell, bounding_box(x, y));
+}
+
+void SpatialGrid::build_within(std::span<const double> x, std::span<const double> y, double within) {
+  // about four cells per point where the points spread wide (each point's candidates stay about
+  // one on uniform starts), never below `within` and at most four times it: in a crowd or a tight
+  // cluster the cells stay at `within`, and far stragglers cannot make the cells huge
+  const Box box = bounding_box(x, y);
+  const double area = (box.xmax - box.xmin) * (box.ymax - box.ymin);
+  const double spread = x.empty() ? 0.0 : std::sqrt(area / (4.0 * static_cast<double>(x.size())));
+  bin(x, y, std::clamp(spread, within, 4.0 * within), box);
+}
+
+SpatialGrid::Box SpatialGrid::bounding_box(std::span<const double> x, std::span<const double> y) {
+  if (x.empty()) return {};
+  const auto [xmin, xmax] = std::minmax_element(x.begin(), x.end());
+  const auto [ymin, ymax] = std::minmax_element(y.begin(), y.end());
+  return {*xmin, *xmax, *ymin, *ymax};
+}
+
+void SpatialGrid::bin(std::span<const double> x, std::span<const double> y, double cell, const Box& box) {
   cell_ = cell;
   const std::size_t n = x.size();
   cell_of_.resize(n);
@@ -44,13 +65,11 @@ void SpatialGrid::build(std::span<const double> x, std::span<const double> y, do
     py_.clear();
     return;
   }
-  const auto [xmin, xmax] = std::minmax_element(x.begin(), x.end());
-  const auto [ymin, ymax] = std::minmax_element(y.begin(), y.end());
-  const double span_x = (*xmax - *xmin) / cell, span_y = (*ymax - *ymin) / cell;
+  const double span_x = (box.xmax - box.xmin) / cell, span_y = (box.ymax - box.ymin) / cell;
   const double cells = (std::floor(span_x) + 1) * (std::floor(span_y) + 1);
   if (std::isfinite(cells) && cells <= static_cast<double>(kDenseCellsPerPoint * static_cast<std::int64_t>(n) + 64)) {
-    x0_ = *xmin;
-    y0_ = *ymin;
+    x0_ = box.xmin;
+    y0_ = box.ymin;
     nx_ = static_cast<std::int64_t>(span_x) + 1;
     ny_ = static_cast<std::int64_t>(span_y) + 1;
     build_dense(x, y);

@@ -18,6 +18,10 @@ class SpatialGrid {
  public:
   /// Bins the points (x[i], y[i]) into cells of side `cell` (> 0).
   void build(std::span<const double> x, std::span<const double> y, double cell);
+  /// Bins the points for the pairs closer than `within` (> 0): cells of at least that size, larger
+  /// (up to 4×) where the points spread wide, so that a sparse swarm's cells are not mostly empty.
+  void build_within(std::span<const double> x, std::span<const double> y, double within);
+  double cell_size() const { return cell_; }
 
   /// Calls f(i, j) once for every unordered pair i ≠ j in the same or adjacent cells (the half
   /// stencil: each pair of cells once): a superset of the pairs closer than the cell size. The
@@ -50,6 +54,11 @@ class SpatialGrid {
     std::int64_t cx, cy;
     std::uint32_t begin, end;  // range in order_
   };
+  struct Box {
+    double xmin = 0, xmax = 0, ymin = 0, ymax = 0;
+  };
+  static Box bounding_box(std::span<const double> x, std::span<const double> y);
+  void bin(std::span<const double> x, std::span<const double> y, double cell, const Box& box);
   std::int64_t find(std::int64_t cx, std::int64_t cy) const;  // hashed mode: cell index or −1
   std::size_t cell_count() const { return dense_ ? static_cast<std::size_t>(nx_ * ny_) : cells_.size(); }
   // the points of cell k (dense: k in row order; hashed: cells_[k]) as a range of order_
