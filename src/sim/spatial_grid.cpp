@@ -42,7 +42,8 @@ void SpatialGrid::build_within(std::span<const double> x, std::span<const double
   const Box box = bounding_box(x, y);
   const double area = (box.xmax - box.xmin) * (box.ymax - box.ymin);
   const double spread = x.empty() ? 0.0 : std::sqrt(area / (4.0 * static_cast<double>(x.size())));
-  bin(x, y, std::clamp(spread, within, 4.0 * within), box);
+  // (a span overflowing to ∞ times a zero one is NaN: then the cells stay at `within`)
+  bin(x, y, std::isfinite(spread) ? std::clamp(spread, within, 4.0 * within) : within, box);
 }
 
 SpatialGrid::Box SpatialGrid::bounding_box(std::span<const double> x, std::span<const double> y) {
