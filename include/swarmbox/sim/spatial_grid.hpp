@@ -21,7 +21,6 @@ class SpatialGrid {
   /// Bins the points for the pairs closer than `within` (> 0): cells of at least that size, larger
   /// (up to 4×) where the points spread wide, so that a sparse swarm's cells are not mostly empty.
   void build_within(std::span<const double> x, std::span<const double> y, double within);
-  double cell_size() const { return cell_; }
 
   /// Calls f(i, j) once for every unordered pair i ≠ j in the same or adjacent cells (the half
   /// stencil: each pair of cells once): a superset of the pairs closer than the cell size. The
