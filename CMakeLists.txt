@@ -76,6 +76,7 @@ add_library(swarmbox SHARED
   src/io/metrics_csv.cpp
   src/io/output_folder.cpp
   src/io/atomic_file.cpp
+  src/io/text_file.cpp
   src/io/trajectory_csv.cpp
   src/io/start_warnings.cpp
   src/io/summary_detail.cpp

@@ -54,6 +54,11 @@ struct Simulation::Impl {
     backend = make_backend(world, state);
     if (world.network) network.emplace(*world.network, state.size());
     controller = make_controller(world, network ? &*network : nullptr);
+    if (const auto* custom = std::get_if<CustomControllerSpec>(&world.controller)) {
+      custom_type = custom->type;
+      const std::string origin = controller_origin(custom->type);
+      running_note = "controller '" + custom->type + "'" + (origin.empty() ? "" : " of plugin " + origin);
+    }
     // metrics attach by what the world is: a goal and a field, a consensus, a flock
     if (const auto* spec = std::get_if<PotentialFieldSpec>(&world.controller)) navigation.emplace(world, *spec);
     if (const auto* spec = std::get_if<ConsensusSpec>(&world.controller)) consensus.emplace(world, *spec);
@@ -76,7 +81,29 @@ struct Simulation::Impl {
   void compute_own_controls(Controls& out) {
     if (!controller) throw std::logic_error("the world names no controller: give the controls yourself, step(u)");
     sense();
-    controller->compute(world, state, out);
+    const std::size_t n = state.size();
+    if (custom_type.empty()) {
+      controller->compute(world, state, out);
+      return;
+    }
+    // a user's law: whatever it throws is this run's error, and its controls are checked for size
+    try {
+      const RunningController running(running_note.c_str());
+      controller->compute(world, state, out);
+    } catch (const std::exception&) {
+      throw;
+    } catch (...) {
+      throw std::runtime_error("the '" + custom_type + "' controller threw an exception that is not a std::exception at step " +
+                               std::to_string(state.step));
+    }
+    if (out.ux.size() != n || out.uy.size() != n) {
+      const std::string sizes = std::to_string(out.ux.size()) + " and " + std::to_string(out.uy.size());
+      out.ux.resize(n);  // the next call gets a buffer of the right size again
+      out.uy.resize(n);
+      throw std::runtime_error("the '" + custom_type + "' controller resized its controls to " + sizes +
+                               " inputs at step " + std::to_string(state.step) + "; the world has " +
+                               std::to_string(n) + " robots: fill u.ux[i], u.uy[i] without resizing");
+    }
   }
 
   // u(k) is known: observe state k, then advance it (or end the run at the final step)
@@ -131,6 +158,7 @@ struct Simulation::Impl {
   std::unique_ptr<OutputRecorder> recorder;
   NeighborSearch search;  // for neighbors(ρ)
   Neighbors found;
+  std::string custom_type, running_note;  // a registered controller's name, and what a crash says
   std::int64_t sensed_step = -1;
   bool observed_any = false, finished = false;
   std::optional<std::string> failure;

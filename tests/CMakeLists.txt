@@ -31,6 +31,7 @@ add_executable(swarmbox_tests
   test_report.cpp
   test_study.cpp
   test_video_frames.cpp
+  test_nothing_lost.cpp
 )
 target_link_libraries(swarmbox_tests PRIVATE swarmbox swarmbox_cli doctest::doctest PkgConfig::FFMPEG)
 target_include_directories(swarmbox_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
@@ -42,6 +43,18 @@ swarmbox_warnings(swarmbox_tests)
 # the sanitizers (scripts/sanitize.sh): a false positive in libstdc++, not in these tests
 set_source_files_properties(test_report.cpp test_svg.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 doctest_discover_tests(swarmbox_tests WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# plugins that misbehave (test_nothing_lost.cpp loads them into the swarmbox program)
+foreach(plugin misbehaving_laws bad_registration)
+  add_library(test_plugin_${plugin} MODULE plugins/${plugin}.cpp)
+endforeach()
+add_library(test_plugin_same_name_a MODULE plugins/same_name.cpp)
+add_library(test_plugin_same_name_b MODULE plugins/same_name.cpp)
+foreach(plugin misbehaving_laws bad_registration same_name_a same_name_b)
+  target_link_libraries(test_plugin_${plugin} PRIVATE swarmbox)
+  add_dependencies(swarmbox_tests test_plugin_${plugin})
+endforeach()
+target_compile_definitions(swarmbox_tests PRIVATE SWARMBOX_TEST_PLUGINS="$<TARGET_FILE_DIR:test_plugin_same_name_a>")
 
 # examples/cpp, a user's project, built against this build installed into a scratch prefix
 add_test(NAME "the example project builds against the installed package and its collision test passes"

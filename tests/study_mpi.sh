@@ -39,28 +39,33 @@ for n in 2 3; do
   echo "mpirun -n $n: the serial study's files, runs on all $n ranks"
 done
 
-# interrupted under mpirun, resumed under mpirun
+# interrupted under mpirun (SIGINT as Ctrl-C sends it, SIGTERM as a batch system does), resumed
+# under mpirun
 # shellcheck disable=SC2046
 "$bin" $(long_study --out "$work/long_serial") > /dev/null
-# shellcheck disable=SC2046
-"${mpi[@]}" -n 2 "$bin" $(long_study --out "$work/long") > /dev/null 2>&1 &
-launcher=$!
-# the signal comes once five runs are journaled: mid-study on a slow machine or a fast one
-for _ in $(seq 600); do
-  if [ -f "$work/long.partial/sweep.csv" ] && [ "$(wc -l < "$work/long.partial/sweep.csv")" -ge 6 ]; then break; fi
-  sleep 0.05
+for signal in INT TERM; do
+  rm -rf "$work/long" "$work/long.partial"
+  # shellcheck disable=SC2046
+  "${mpi[@]}" -n 2 "$bin" $(long_study --out "$work/long") > /dev/null 2>&1 &
+  launcher=$!
+  # the signal comes once five runs are journaled: mid-study on a slow machine or a fast one
+  for _ in $(seq 600); do
+    if [ -f "$work/long.partial/sweep.csv" ] && [ "$(wc -l < "$work/long.partial/sweep.csv")" -ge 6 ]; then break; fi
+    sleep 0.05
+  done
+  kill -$signal $launcher
+  status=0
+  wait $launcher || status=$?
+  # each rank exits 128 + the signal; OpenMPI 4's mpirun reports 1 for a job it was told to end
+  if [ "$status" -eq 0 ] || [ ! -d "$work/long.partial" ] || [ -d "$work/long" ]; then
+    echo "SIG$signal: the interrupted study left no long.partial, or said it succeeded (exit $status)" >&2
+    exit 1
+  fi
+  done_rows=$(($(wc -l < "$work/long.partial/sweep.csv") - 1))
+  echo "SIG$signal: interrupted (exit $status) after $done_rows of 72 runs"
+  # shellcheck disable=SC2046
+  "${mpi[@]}" -n 2 "$bin" $(long_study --resume --out "$work/long") > /dev/null 2> "$work/resume.err"
+  grep -q "resuming: " "$work/resume.err"
+  diff -r -x sweep_timing.csv "$work/long_serial" "$work/long"
 done
-kill -INT $launcher
-status=0
-wait $launcher || status=$?
-if [ ! -d "$work/long.partial" ] || [ -d "$work/long" ]; then
-  echo "the interrupted study left no long.partial (exit $status)" >&2
-  exit 1
-fi
-done_rows=$(($(wc -l < "$work/long.partial/sweep.csv") - 1))
-echo "interrupted (exit $status) after $done_rows of 72 runs"
-# shellcheck disable=SC2046
-"${mpi[@]}" -n 2 "$bin" $(long_study --resume --out "$work/long") > /dev/null 2> "$work/resume.err"
-grep -q "resuming: " "$work/resume.err"
-diff -r -x sweep_timing.csv "$work/long_serial" "$work/long"
 echo "resumed under mpirun: the serial study's files"

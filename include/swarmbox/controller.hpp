@@ -32,9 +32,11 @@ class Controller {
 // naming it loads (to validate the keys) and again for each Simulation of that world, so it should
 // read every key it uses.
 
-/// Makes `name` a controller type for world files. Registering a name again replaces its factory;
-/// the built-in names (potential_field, consensus, flocking) are refused (std::invalid_argument),
-/// as are names that are not identifiers. Thread-safe.
+/// Makes `name` a controller type for world files. A name registered already is refused
+/// (std::invalid_argument naming who registered it: unregister it first to replace it), and so are
+/// the built-in names (potential_field, consensus, flocking) and names that are not identifiers.
+/// Thread-safe. While a PluginLoad is open on this thread the error is collected there instead of
+/// thrown: a throw from a library's static initializer would end the process.
 void register_controller(const std::string& name, ControllerFactory factory);
 
 /// The same, for a Controller subclass constructible from its params.
@@ -52,5 +54,42 @@ std::vector<std::string> registered_controllers();
 
 /// The factory registered under `name`, or an empty function.
 ControllerFactory find_controller(const std::string& name);
+
+/// Where `name` was registered: the plugin library's path, or "" (the program itself).
+std::string controller_origin(const std::string& name);
+
+/// A plugin library being loaded on this thread: the registrations its static initializers make
+/// are attributed to it, and their errors kept for errors() instead of thrown.
+class PluginLoad {
+ public:
+  explicit PluginLoad(std::string library);
+  ~PluginLoad();
+  PluginLoad(const PluginLoad&) = delete;
+  PluginLoad& operator=(const PluginLoad&) = delete;
+  const std::string& library() const { return library_; }
+  const std::vector<std::string>& errors() const { return errors_; }
+  void add_error(std::string error) { errors_.push_back(std::move(error)); }
+
+ private:
+  std::string library_;
+  std::vector<std::string> errors_;
+  PluginLoad* previous_;
+};
+
+/// The registered controller whose compute() runs now, if any ("" when none): for the message a
+/// crash handler prints. Text that lives while it runs, safe to read from a signal handler.
+const char* running_controller();
+
+/// Marks a registered controller as running for its scope (see running_controller()).
+class RunningController {
+ public:
+  explicit RunningController(const char* description);
+  ~RunningController();
+  RunningController(const RunningController&) = delete;
+  RunningController& operator=(const RunningController&) = delete;
+
+ private:
+  const char* previous_;
+};
 
 }  // namespace swarmbox

@@ -4,10 +4,17 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
 #include <optional>
+#include <thread>
 
 #include "bindings.hpp"
 #include "convert.hpp"
+#include "swarmbox/io/output_folder.hpp"
 #include "swarmbox/io/outputs.hpp"
 #include "swarmbox/simulation.hpp"
 
@@ -18,7 +25,80 @@ namespace {
 struct PySimulation {
   Simulation sim;
   Controls u;  // the caller's controls, copied in each step (the buffer is reused)
+  // the thread using it now: the GIL is released while C++ steps, so two threads could otherwise
+  // step one run at once and corrupt it
+  std::atomic<std::thread::id> owner{};
 };
+
+// Holds a Simulation for one call. The same thread may enter again (a Python law calling
+// sim.neighbors() inside run()); another thread is refused with RuntimeError.
+class InUse {
+ public:
+  explicit InUse(PySimulation& s) : s_(s) {
+    std::thread::id none;
+    const std::thread::id me = std::this_thread::get_id();
+    if (s.owner.compare_exchange_strong(none, me)) {
+      owns_ = true;
+    } else if (none != me) {
+      throw std::runtime_error("Simulation is in use by another thread: use one Simulation per thread");
+    }
+  }
+  ~InUse() {
+    if (owns_) s_.owner.store(std::thread::id());
+  }
+  InUse(const InUse&) = delete;
+  InUse& operator=(const InUse&) = delete;
+
+ private:
+  PySimulation& s_;
+  bool owns_ = false;
+};
+
+// Writes the outputs on a worker thread with the GIL released, while this thread looks at
+// Python's signals every 50 ms: Ctrl-C stops the writing (KeyboardInterrupt) within a second and
+// leaves the folder as it was.
+OutputsWritten write_interruptibly(const Simulation& sim, const std::filesystem::path& out,
+                                   const OutputOptions& options) {
+  OutputTransaction into(out);
+  std::atomic<bool> cancel{false};
+  std::optional<OutputsWritten> written;
+  std::exception_ptr failure;
+  std::unique_ptr<py::error_already_set> interrupt;
+  {
+    py::gil_scoped_release unlocked;
+    std::mutex mutex;
+    std::condition_variable finished_cv;
+    bool finished = false;
+    std::thread worker([&] {
+      try {
+        written = sim.write_outputs(into, options, CancelFlag(&cancel));
+      } catch (...) {
+        failure = std::current_exception();
+      }
+      const std::lock_guard<std::mutex> lock(mutex);
+      finished = true;
+      finished_cv.notify_one();
+    });
+    std::unique_lock<std::mutex> lock(mutex);
+    while (!finished_cv.wait_for(lock, std::chrono::milliseconds(50), [&] { return finished; })) {
+      if (interrupt) continue;
+      lock.unlock();
+      {
+        py::gil_scoped_acquire held;
+        if (PyErr_CheckSignals() != 0) {
+          interrupt = std::make_unique<py::error_already_set>();
+          cancel.store(true);
+        }
+      }
+      lock.lock();
+    }
+    lock.unlock();
+    worker.join();
+  }
+  if (interrupt) throw std::move(*interrupt);
+  if (failure) std::rethrow_exception(failure);
+  return std::move(*written);
+}
 
 std::optional<OutputOptions> outputs_argument(const py::object& outputs) {
   if (outputs.is_none() || (py::isinstance<py::bool_>(outputs) && !outputs.cast<bool>())) return std::nullopt;
@@ -88,6 +168,7 @@ py::dict written_dict(const OutputsWritten& w) {
 }
 
 void step_once(PySimulation& s, const py::object& self, const py::object& controller) {
+  const InUse held(s);
   if (controller.is_none()) {
     py::gil_scoped_release unlocked;
     s.sim.step();
@@ -130,12 +211,17 @@ void bind_simulation(py::module_& m) {
           "world", [](const PySimulation& s) -> const World& { return s.sim.world(); },
           py::return_value_policy::reference_internal)
       .def(
-          "controls", [](PySimulation& s) { return as_array(s.sim.controls()); },
+          "controls",
+          [](PySimulation& s) {
+            const InUse held(s);
+            return as_array(s.sim.controls());
+          },
           "the world's built-in controller at the current state, (N, 2)")
       .def(
           "step",
           [](const py::object& self, const py::object& u) {
             PySimulation& s = self.cast<PySimulation&>();
+            const InUse held(s);
             if (u.is_none()) {
               py::gil_scoped_release unlocked;
               s.sim.step();
@@ -151,6 +237,7 @@ void bind_simulation(py::module_& m) {
       .def(
           "neighbors",
           [](PySimulation& s, double rho) {
+            const InUse held(s);
             const Neighbors& nb = s.sim.neighbors(rho);
             py::array_t<std::int64_t> indptr(static_cast<py::ssize_t>(nb.begin.size()));
             py::array_t<std::int64_t> indices(static_cast<py::ssize_t>(nb.index.size()));
@@ -166,6 +253,7 @@ void bind_simulation(py::module_& m) {
           "run",
           [](const py::object& self, const py::object& controller, const py::object& out, const py::kwargs& kwargs) {
             PySimulation& s = self.cast<PySimulation&>();
+            const InUse held(s);
             std::optional<OutputOptions> options;
             if (!out.is_none()) {
               options = output_options(kwargs, s.sim.recorded_outputs().value_or(OutputOptions{}));
@@ -183,7 +271,7 @@ void bind_simulation(py::module_& m) {
               step_once(s, self, controller);
               if (PyErr_CheckSignals() != 0) throw py::error_already_set();
             }
-            if (options) s.sim.write_outputs(out.cast<std::filesystem::path>(), *options);
+            if (options) write_interruptibly(s.sim, out.cast<std::filesystem::path>(), *options);
             return to_python(s.sim.summary());
           },
           py::arg("controller") = py::none(), py::arg("out") = py::none(),
@@ -191,16 +279,20 @@ void bind_simulation(py::module_& m) {
           "writes into out= (options: every, plots, frames, video, fps, speed, size), and returns summary.json as "
           "a dict.")
       .def(
-          "summary", [](const PySimulation& s) { return to_python(s.sim.summary()); },
+          "summary",
+          [](PySimulation& s) {
+            const InUse held(s);
+            return to_python(s.sim.summary());
+          },
           "summary.json of the run so far, as a dict")
       .def(
           "write_outputs",
-          [](const PySimulation& s, const std::filesystem::path& out, const py::kwargs& kwargs) {
+          [](PySimulation& s, const std::filesystem::path& out, const py::kwargs& kwargs) {
+            const InUse held(s);
             const std::optional<OutputOptions> recorded = s.sim.recorded_outputs();
-            const OutputsWritten w = kwargs.size() > 0 && recorded
-                                         ? s.sim.write_outputs(out, output_options(kwargs, *recorded))
-                                         : s.sim.write_outputs(out);
-            return written_dict(w);
+            if (!recorded) s.sim.write_outputs(out);  // says that nothing was recorded
+            return written_dict(
+                write_interruptibly(s.sim, out, kwargs.size() > 0 ? output_options(kwargs, *recorded) : *recorded));
           },
           py::arg("out"), "Writes trajectory.csv, summary.json, figures (frames, video) as recorded, into out.")
       .def("__repr__", [](const PySimulation& s) {

@@ -55,7 +55,8 @@ int simulate_and_write(const World& world, const RunArgs& args) {
   const CancelFlag cancel(InterruptGuard::flag());
   check_resources(world, &outputs);  // before anything is allocated
   // lock the output folder before the run, so a second run into it stops at once
-  OutputTransaction folder(args.out.empty() ? default_output_folder(args.world) : fs::path(args.out));
+  OutputTransaction folder(args.out.empty() ? default_output_folder(args.world) : fs::path(args.out),
+                           {OutputKind::run, inputs_of(args)});
   for (const fs::path& stale : folder.stale_removed())
     std::cerr << "note: removed " << stale.string() << ", left by an interrupted run\n";
   const std::vector<std::string> up_front = start_warnings(world);
@@ -95,6 +96,12 @@ int simulate_and_write(const World& world, const RunArgs& args) {
 }
 
 }  // namespace
+
+std::vector<fs::path> inputs_of(const WorldArgs& args) {
+  std::vector<fs::path> inputs{args.world};
+  inputs.insert(inputs.end(), args.plugins.begin(), args.plugins.end());
+  return inputs;
+}
 
 std::vector<Override> overrides(const WorldArgs& args) {
   std::vector<Override> result;

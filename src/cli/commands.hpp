@@ -1,6 +1,7 @@
 #pragma once
 // What each subcommand does once its arguments are parsed.
 #include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
@@ -73,6 +74,8 @@ struct CompareArgs {
 /// message on stderr (cli.hpp lists the statuses).
 int with_exit_status(const std::function<int()>& body);
 
+/// The files the command reads (the world, the plugins): its output folder may hold none of them.
+std::vector<std::filesystem::path> inputs_of(const WorldArgs& args);
 /// Loads the plugins, then the world with its overrides.
 World load(const WorldArgs& args);
 /// The overrides of the --set options.

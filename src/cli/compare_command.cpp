@@ -23,7 +23,9 @@ int compare_command(const CompareArgs& args) {
     CompareOptions options;
     std::tie(options.width, options.height) = parse_size(args.size);
     options.svg = args.svg;
-    OutputTransaction out(args.out);
+    std::vector<std::filesystem::path> inputs(args.runs.begin(), args.runs.end());
+    inputs.insert(inputs.end(), args.plugins.begin(), args.plugins.end());
+    OutputTransaction out(args.out, {OutputKind::comparison, inputs});
     const CancelFlag cancel(InterruptGuard::flag());
     const auto written = write_comparison(runs, labels, out.folder(), options, cancel);
     write_file_atomically(out.folder() / "summary.json", comparison_json(runs, labels).dump(2) + "\n");

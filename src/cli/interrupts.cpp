@@ -25,7 +25,12 @@ InterruptGuard::InterruptGuard() {
   action.sa_handler = on_signal;
   sigemptyset(&action.sa_mask);
   action.sa_flags = SA_RESTART;  // reads and writes go on; the phases poll the flag
-  for (int k = 0; k < 3; ++k) sigaction(kSignals[k], &action, &g_previous[k]);
+  for (int k = 0; k < 3; ++k) {
+    sigaction(kSignals[k], nullptr, &g_previous[k]);
+    // a signal the parent ignores stays ignored: nohup swarmbox ... & outlives its terminal
+    if (g_previous[k].sa_handler == SIG_IGN) continue;
+    sigaction(kSignals[k], &action, nullptr);
+  }
 }
 
 InterruptGuard::~InterruptGuard() {

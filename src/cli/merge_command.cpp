@@ -9,6 +9,7 @@
 #include "interrupts.hpp"
 #include "plugins.hpp"
 #include "swarmbox/io/output_folder.hpp"
+#include "swarmbox/io/text_file.hpp"
 #include "swarmbox/render/pictures.hpp"
 #include "swarmbox/study/study_outputs.hpp"
 
@@ -17,11 +18,12 @@ namespace fs = std::filesystem;
 namespace {
 
 Json read_description(const fs::path& folder) {
-  std::ifstream in(folder / "study.json");
-  if (!in) throw std::invalid_argument(folder.string() + " holds no study.json: not the folder of a sweep");
-  const Json d = Json::parse(in, nullptr, false);
+  if (!fs::is_regular_file(folder / "study.json"))
+    throw std::invalid_argument(folder.string() + " holds no study.json: not the folder of a sweep");
+  const Json d = Json::parse(read_text_file(folder / "study.json", kMaxWorldFileBytes * 2, "the study's description"),
+                             nullptr, false);
   if (d.is_discarded() || !d.is_object())
-    throw std::invalid_argument((folder / "study.json").string() + " is not JSON");
+    throw std::invalid_argument((folder / "study.json").string() + " is not JSON (cut short?)");
   return d;
 }
 
@@ -36,7 +38,7 @@ int merge_command(const MergeArgs& args) {
       if (read_description(folder) != description)
         throw std::invalid_argument(folder + " is a shard of another study than " + args.folders[0] +
                                     " (their study.json differ)");
-    const Study study = Study::from_description(description);
+    const Study study = Study::from_description(description, fs::path(args.folders.at(0)) / "study.json");
     std::map<std::size_t, std::pair<StudyRow, fs::path>> rows;  // run → its row and the folder holding it
     for (const std::string& folder : args.folders) {
       for (StudyRow& row : read_study_folder(study, folder)) {
@@ -53,7 +55,9 @@ int merge_command(const MergeArgs& args) {
                                   std::to_string(study.size()) + " runs are in none of these folders (the first: run " +
                                   std::to_string(first_missing) + "): merge every shard");
     }
-    OutputTransaction out(args.out);
+    std::vector<fs::path> inputs(args.folders.begin(), args.folders.end());
+    inputs.insert(inputs.end(), args.plugins.begin(), args.plugins.end());
+    OutputTransaction out(args.out, {OutputKind::study, inputs});
     const CancelFlag cancel(InterruptGuard::flag());
     std::vector<StudyRow> joined;
     for (const auto& [index, entry] : rows) {

@@ -66,7 +66,7 @@ bool launched_by_mpi() {
 namespace {
 // a worker's messages to rank 0: "one more run, please", a finished row, "I was interrupted",
 // "I am done"; rank 0's answer to an ask: a run index, or −1 for "no more"
-constexpr int kAsk = 1, kRow = 2, kInterrupted = 3, kDone = 4, kAnswer = 5;
+constexpr int kAsk = 1, kRow = 2, kInterrupted = 3, kDone = 4, kAnswer = 5, kFailed = 6;
 // asks a worker keeps outstanding: the next run is on its way while this one runs, so a rank never
 // waits for rank 0's dispatcher (which naps up to 1 ms when idle) between runs
 constexpr int kAhead = 2;
@@ -126,6 +126,7 @@ std::vector<StudyRow> run_over_ranks(const MpiSession& mpi, const Study& study, 
     std::deque<std::size_t> mine;
     for (int i = 0; i < kAhead; ++i, ++pending) send(kAsk, "");
     bool interrupted = false;
+    std::string failed;  // a failure outside the world: this rank stops, rank 0 stops the study
     for (;;) {
       // the answers: wait while there is nothing to run, take the ones already there otherwise
       for (;;) {
@@ -155,6 +156,10 @@ std::vector<StudyRow> run_over_ranks(const MpiSession& mpi, const Study& study, 
       } catch (const RunCancelled&) {
         interrupted = true;  // stop the study: rank 0 answers "no more" from now on
         send(kInterrupted, "");
+      } catch (const StudyFailure& e) {
+        interrupted = true;
+        failed = "rank " + std::to_string(mpi.rank()) + ": " + e.what();
+        send(kFailed, failed);
       }
     }
     for (; pending > 0; --pending) {  // every ask is answered before this rank leaves
@@ -162,6 +167,7 @@ std::vector<StudyRow> run_over_ranks(const MpiSession& mpi, const Study& study, 
       MPI_Recv(&answer, 1, MPI_LONG_LONG, 0, kAnswer, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
     }
     send(kDone, "");
+    if (!failed.empty()) throw StudyFailure(failed);
     if (interrupted) throw RunCancelled();
     return {};
   }
@@ -179,9 +185,16 @@ std::vector<StudyRow> run_over_ranks(const MpiSession& mpi, const Study& study, 
     queue.pop_front();
     return static_cast<long long>(i);
   };
+  // a row journaled; false when the journal cannot be written (the study then stops)
   const auto finished = [&](StudyRow row) {
     const std::lock_guard<std::mutex> lock(mutex);
-    if (options.on_row) options.on_row(row);
+    try {
+      if (options.on_row) options.on_row(row);
+    } catch (const StudyFailure& e) {
+      if (failure.empty()) failure = e.what();
+      stopping = true;
+      return;
+    }
     rows.push_back(std::move(row));
   };
   const auto dispatch = [&] {
@@ -217,6 +230,10 @@ std::vector<StudyRow> run_over_ranks(const MpiSession& mpi, const Study& study, 
       } else if (status.MPI_TAG == kInterrupted) {
         const std::lock_guard<std::mutex> lock(mutex);
         stopping = true;
+      } else if (status.MPI_TAG == kFailed) {
+        const std::lock_guard<std::mutex> lock(mutex);
+        if (failure.empty()) failure = message;
+        stopping = true;
       } else if (status.MPI_TAG == kDone) {
         ++done;
       }
@@ -233,12 +250,16 @@ std::vector<StudyRow> run_over_ranks(const MpiSession& mpi, const Study& study, 
       cancelled = true;
       const std::lock_guard<std::mutex> lock(mutex);
       stopping = true;
+    } catch (const StudyFailure& e) {
+      const std::lock_guard<std::mutex> lock(mutex);
+      if (failure.empty()) failure = e.what();
+      stopping = true;
     }
     dispatcher.join();
   } else {
     dispatch();  // without thread support in MPI, rank 0 only dispatches
   }
-  if (!failure.empty()) throw std::runtime_error(failure);
+  if (!failure.empty()) throw StudyFailure(failure);
   if (cancelled || stopping || cancel.raised()) throw RunCancelled();
   std::sort(rows.begin(), rows.end(), [](const StudyRow& a, const StudyRow& b) { return a.index < b.index; });
   return rows;

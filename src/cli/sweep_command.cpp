@@ -2,6 +2,8 @@
 // here, in a shard (--shard i/n), or over the ranks of `mpirun`. Rows are journaled into
 // DIR.partial/sweep.csv as runs finish (so --resume can go on after any stop); at the end the
 // study's files are written beside every run's folder and DIR.partial becomes DIR in one step.
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -15,6 +17,7 @@
 #include "mpi_study.hpp"
 #include "swarmbox/io/atomic_file.hpp"
 #include "swarmbox/io/output_folder.hpp"
+#include "swarmbox/io/text_file.hpp"
 #include "swarmbox/render/pictures.hpp"
 #include "swarmbox/study/compare.hpp"
 #include "swarmbox/study/study_outputs.hpp"
@@ -139,6 +142,8 @@ int worker(const SweepArgs& args, const MpiSession& mpi) {
     return kOk;
   } catch (const RunCancelled&) {
     return interrupted_status();
+  } catch (const StudyFailure&) {
+    return kFailure;  // rank 0 was told, and says why
   } catch (const std::exception& e) {
     std::cerr << "error on rank " << mpi.rank() << ": " << e.what() << "\n";
     mpi.abort(kFailure);  // rank 0 waits for this rank: the job cannot go on
@@ -172,14 +177,25 @@ int sweep_command(const SweepArgs& args) {
         return static_cast<int>(kOk);
       }
     }
-    out = std::make_unique<OutputTransaction>(target, Resumable{args.resume});
+    out = std::make_unique<OutputTransaction>(target, OutputClaim{OutputKind::study, inputs_of(args)},
+                                              Resumable{args.resume});
     const fs::path partial = out->folder();
     // the unfinished study's own description names its shard: a shard resumes only as itself
     Json unfinished = study->description();
     if (shard.count > 1) unfinished["shard"] = args.shard;
     if (out->resumed()) {
-      std::ifstream in(partial / "study.json");
-      const Json there = Json::parse(in, nullptr, false);
+      // the journal belongs to the study its study.json describes: without one it belongs to none
+      const fs::path description = partial / "study.json";
+      if (!fs::is_regular_file(description))
+        throw std::invalid_argument(partial.string() +
+                                    " has no study.json, so its runs cannot be tied to this study: restore it, or "
+                                    "remove " + partial.string() + " to start afresh");
+      const Json there = Json::parse(read_text_file(description, kMaxWorldFileBytes * 2, "the study's description"),
+                                     nullptr, false);
+      if (there.is_discarded() || !there.is_object())
+        throw std::invalid_argument(description.string() +
+                                    " is not JSON (cut short?), so the journal beside it cannot be tied to this "
+                                    "study: remove " + partial.string() + " to start afresh");
       if (there != unfinished)
         throw std::invalid_argument(partial.string() +
                                     " holds another study (its world, --set, keys, values, seeds or shard differ): "
@@ -213,9 +229,15 @@ int sweep_command(const SweepArgs& args) {
         timing(out->folder() / "sweep_timing.csv", std::ios::app);
     ExecutorOptions options;
     options.run = run_options(args, out->folder());
+    const fs::path journal_file = out->folder() / "sweep.csv";
+    if (!journal || !timing) throw StudyFailure("cannot append to " + journal_file.string() + ": " + std::strerror(errno));
     options.on_row = [&](const StudyRow& row) {
+      errno = 0;
       journal << study->csv_line(row) << '\n' << std::flush;
       timing << row.index << ',' << row.rank << ',' << std::setprecision(17) << row.wall_seconds << '\n' << std::flush;
+      if (!journal || !timing)  // a row not journaled would be run again by --resume: stop here
+        throw StudyFailure("cannot journal run " + std::to_string(row.index) + " in " + journal_file.string() + ": " +
+                           (errno ? std::strerror(errno) : "write failed"));
       ++finished;
       if (!args.quiet) std::cerr << "\rrun " << finished << "/" << total << std::flush;
     };
@@ -227,6 +249,12 @@ int sweep_command(const SweepArgs& args) {
       std::cerr << "interrupted after " << finished << " of " << total << " runs; they are kept in "
                 << out->folder().string() << ": the same command with --resume goes on\n";
       throw;
+    } catch (const StudyFailure& e) {
+      if (!args.quiet) std::cerr << "\r\033[K";
+      std::cerr << "error: " << e.what() << "\nthe study stopped after " << finished << " of " << total
+                << " runs; they are kept in " << out->folder().string()
+                << ": once the cause is fixed, the same command with --resume goes on\n";
+      return static_cast<int>(kFailure);
     }
     if (!args.quiet) std::cerr << "\r\033[K";
     journal.close();
@@ -243,7 +271,15 @@ int sweep_command(const SweepArgs& args) {
       StudyOutputOptions outputs;
       std::tie(outputs.width, outputs.height) = parse_size(args.size);
       outputs.svg = args.svg;
-      written = write_study_outputs(*study, rows, out->folder(), outputs, CancelFlag(InterruptGuard::flag()));
+      try {
+        written = write_study_outputs(*study, rows, out->folder(), outputs, CancelFlag(InterruptGuard::flag()));
+      } catch (const RunCancelled&) {
+        throw;
+      } catch (const std::exception& e) {
+        std::cerr << "error: cannot write the study's files in " << out->folder().string() << ": " << e.what()
+                  << "\nevery run is kept there: once the cause is fixed, the same command with --resume writes them\n";
+        return static_cast<int>(kFailure);
+      }
       print_table(study_table(*study, grid_statistics(*study, rows)));
     }
     out->commit();

@@ -55,7 +55,14 @@ void compute_controls(const World& world, const State& state, const Network* net
 std::unique_ptr<Controller> make_controller(const World& world, const Network* network) {
   if (std::holds_alternative<NoController>(world.controller)) return nullptr;
   if (const auto* custom = std::get_if<CustomControllerSpec>(&world.controller)) {
-    std::unique_ptr<Controller> c = custom->factory(custom->params);
+    std::unique_ptr<Controller> c;
+    try {
+      c = custom->factory(custom->params);
+    } catch (const std::exception&) {
+      throw;
+    } catch (...) {
+      throw std::runtime_error("the '" + custom->type + "' controller's factory threw an exception that is not a std::exception");
+    }
     if (!c) throw std::runtime_error("the '" + custom->type + "' controller's factory returned no controller");
     return c;
   }

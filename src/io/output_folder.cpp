@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <optional>
 #include <system_error>
 
@@ -27,10 +28,89 @@ fs::path normalized(fs::path p) {
   return p;
 }
 
-bool is_swarmbox_run(const fs::path& folder) {
+const char* kind_name(OutputKind kind) {
+  switch (kind) {
+    case OutputKind::run:
+      return "a run";
+    case OutputKind::study:
+      return "a study";
+    case OutputKind::comparison:
+      return "a comparison";
+  }
+  return "?";
+}
+
+const char* command_of(OutputKind kind) {
+  switch (kind) {
+    case OutputKind::run:
+      return "a run replaces only a run's folder";
+    case OutputKind::study:
+      return "a study replaces only a study's folder";
+    case OutputKind::comparison:
+      return "a comparison replaces only a comparison's folder";
+  }
+  return "?";
+}
+
+// the same path however it is spelled (links, "..", relative): for comparing inputs with outputs
+fs::path resolved(const fs::path& p) {
   std::error_code ec;
-  if (fs::is_empty(folder, ec)) return true;
-  return fs::exists(folder / "summary.json", ec);  // every run writes one
+  fs::path r = fs::weakly_canonical(fs::absolute(p, ec), ec);
+  return ec ? fs::absolute(p).lexically_normal() : r;
+}
+
+bool within(const fs::path& inner, const fs::path& outer) {  // inner is outer or lies below it
+  auto i = inner.begin();
+  for (const fs::path& part : outer) {
+    if (part.empty()) continue;  // a trailing separator
+    if (i == inner.end() || *i != part) return false;
+    ++i;
+  }
+  return true;
+}
+
+// A folder holding study.json above the target (the target being one of its runs, or deeper)
+std::optional<fs::path> enclosing_study(const fs::path& target) {
+  std::error_code ec;
+  for (fs::path p = target.parent_path(); !p.empty() && p != p.root_path(); p = p.parent_path())
+    if (fs::is_regular_file(p / "study.json", ec)) return p;
+  return std::nullopt;
+}
+
+void check_claim(const fs::path& target, const OutputClaim& claim) {
+  const fs::path out = resolved(target);
+  for (const fs::path& input : claim.inputs) {
+    const fs::path in = resolved(input);
+    std::error_code ec;
+    if (in == out)
+      throw std::invalid_argument(target.string() + " is one of this command's inputs (" + input.string() +
+                                  "): writing there would replace it; choose another --out");
+    if (within(in, out))
+      throw std::invalid_argument(target.string() + " holds one of this command's inputs (" + input.string() +
+                                  "): writing there would replace it; choose another --out");
+    if (fs::is_directory(in, ec) && within(out, in))
+      throw std::invalid_argument(target.string() + " lies inside " + input.string() +
+                                  ", one of this command's inputs: writing there would change it; choose another --out");
+  }
+  if (!claim.inside_own_study)
+    if (const auto study = enclosing_study(out))
+      throw std::invalid_argument(target.string() + " lies inside the study in " + study->string() +
+                                  " (it holds study.json): writing there would change the study; choose another --out");
+  const std::string held = describe_output_folder(target);
+  if (held.empty() || held == kind_name(claim.kind)) return;
+  if (held.rfind("a ", 0) == 0)
+    throw std::invalid_argument(target.string() + " holds " + held + "; " + command_of(claim.kind) +
+                                ": choose a new or empty folder");
+  throw std::invalid_argument(target.string() + " holds " + held +
+                              "; swarmbox replaces its output folder whole: choose a new or empty folder");
+}
+
+// the rows an unfinished study journaled (its sweep.csv's lines past the header)
+std::size_t journaled_rows(const fs::path& partial) {
+  std::ifstream in(partial / "sweep.csv", std::ios::binary);
+  std::size_t lines = 0;
+  for (std::string line; std::getline(in, line);) ++lines;
+  return lines > 1 ? lines - 1 : 0;
 }
 
 std::string pid_in(int fd) {
@@ -41,12 +121,34 @@ std::string pid_in(int fd) {
 
 }  // namespace
 
-OutputTransaction::OutputTransaction(fs::path target) : OutputTransaction(std::move(target), std::nullopt) {}
+std::string describe_output_folder(const fs::path& folder) {
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec) || fs::is_empty(folder, ec)) return "";
+  if (fs::is_regular_file(folder / "study.json", ec)) return "a study";
+  if (fs::is_regular_file(folder / "summary.json", ec)) {
+    std::ifstream in(folder / "summary.json");
+    std::string head(256, '\0');
+    in.read(head.data(), static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<std::size_t>(in.gcount()));
+    // a comparison's summary opens with its key; a run's with the world's name
+    return head.find("\"comparison\"") != std::string::npos && head.find("\"comparison\"") < 16 ? "a comparison"
+                                                                                              : "a run";
+  }
+  std::string first;
+  for (const auto& entry : fs::directory_iterator(folder, ec)) {
+    first = entry.path().filename().string();
+    break;
+  }
+  return "files that are not a swarmbox run's (" + first + ", ...)";
+}
 
-OutputTransaction::OutputTransaction(fs::path target, Resumable mode)
-    : OutputTransaction(std::move(target), std::optional<Resumable>(mode)) {}
+OutputTransaction::OutputTransaction(fs::path target, OutputClaim claim)
+    : OutputTransaction(std::move(target), claim, std::nullopt) {}
 
-OutputTransaction::OutputTransaction(fs::path target, std::optional<Resumable> resumable) {
+OutputTransaction::OutputTransaction(fs::path target, OutputClaim claim, Resumable mode)
+    : OutputTransaction(std::move(target), claim, std::optional<Resumable>(mode)) {}
+
+OutputTransaction::OutputTransaction(fs::path target, const OutputClaim& claim, std::optional<Resumable> resumable) {
   target_ = normalized(std::move(target));
   std::error_code ec;
   const fs::file_status link = fs::symlink_status(target_, ec);
@@ -96,7 +198,7 @@ OutputTransaction::OutputTransaction(fs::path target, std::optional<Resumable> r
   }
 
   try {
-    open_temporary(parent, name, resumable);
+    open_temporary(parent, name, claim, resumable);
   } catch (...) {
     ::unlink(lock_path_.c_str());  // a constructor that throws runs no destructor: let the lock go here
     ::close(lock_);
@@ -105,7 +207,7 @@ OutputTransaction::OutputTransaction(fs::path target, std::optional<Resumable> r
   }
 }
 
-void OutputTransaction::open_temporary(const fs::path& parent, const std::string& name,
+void OutputTransaction::open_temporary(const fs::path& parent, const std::string& name, const OutputClaim& claim,
                                        const std::optional<Resumable>& resumable) {
   std::error_code ec;
   const std::string pid = std::to_string(::getpid());
@@ -119,13 +221,15 @@ void OutputTransaction::open_temporary(const fs::path& parent, const std::string
     stale_.push_back(entry.path());
   }
 
-  if (fs::exists(target_, ec) && !is_swarmbox_run(target_))
-    throw std::invalid_argument(target_.string() +
-                                " holds files that are not a swarmbox run's; a run replaces its output folder "
-                                "whole: choose a new or empty folder");
+  check_claim(target_, claim);
   if (resumable) {
     resumable_ = true;
     temporary_ = parent / (name + ".partial");
+    if (fs::is_directory(temporary_, ec) && !resumable->resume && journaled_rows(temporary_) == 0) {
+      // a study that stopped before its first run finished: nothing to resume, nothing to lose
+      fs::remove_all(temporary_, ec);
+      stale_.push_back(temporary_);
+    }
     if (fs::is_directory(temporary_, ec)) {
       if (!resumable->resume)
         throw std::invalid_argument(temporary_.string() +

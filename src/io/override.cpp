@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <charconv>
+#include <set>
 #include <stdexcept>
 #include <variant>
 #include <vector>
@@ -79,10 +80,15 @@ std::vector<std::uint64_t> parse_seeds(const std::string& text) {
     for (std::uint64_t s = first; s <= last; ++s) seeds.push_back(s);
     return seeds;
   }
+  std::set<std::uint64_t> seen;
   std::size_t start = 0;
   while (true) {
     const auto comma = text.find(',', start);
     seeds.push_back(number(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
+    // a seed twice would count one start as two samples: n and the intervals would lie
+    if (!seen.insert(seeds.back()).second)
+      throw std::invalid_argument("seeds " + text + ": seed " + std::to_string(seeds.back()) +
+                                  " is given twice (each seed is one sample: give it once)");
     if (comma == std::string::npos) break;
     start = comma + 1;
   }

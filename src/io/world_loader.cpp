@@ -15,6 +15,7 @@
 #include "override.hpp"
 #include "suggest.hpp"
 #include "swarmbox/controller.hpp"
+#include "swarmbox/io/text_file.hpp"
 #include "yaml_reader.hpp"
 
 namespace swarmbox {
@@ -70,6 +71,8 @@ CustomControllerSpec read_custom_controller(const YamlSource& src, const YAML::N
     throw;
   } catch (const std::exception& e) {
     src.fail(node, "controller", "the '" + type + "' controller refused its keys: " + e.what());
+  } catch (...) {
+    src.fail(node, "controller", "the '" + type + "' controller's factory threw an exception that is not a std::exception");
   }
   if (!probe) src.fail(node, "controller", "the '" + type + "' controller's factory returned no controller");
   spec.params.finish();
@@ -304,6 +307,12 @@ std::string effective_yaml(const YAML::Node& root, const std::string& source, co
 }
 
 World load(const std::string& text, const std::string& source, const std::vector<Override>& overrides) {
+  // every output quotes the world (JSON, HTML, Python): a byte that is not UTF-8 is refused here
+  if (const Utf8Error bad = find_invalid_utf8(text); bad.offset)
+    throw WorldError(source, bad.line, bad.column, "",
+                     "the file is not UTF-8 text (byte " + std::to_string(bad.offset) + "): save it as UTF-8");
+  for (const Override& o : overrides)
+    if (find_invalid_utf8(o.text()).offset) throw WorldError("--set " + o.key, o.key, "the value is not UTF-8 text");
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -325,16 +334,22 @@ World load(const std::string& text, const std::string& source, const std::vector
 
 }  // namespace
 
+std::string read_world_text(const std::string& path) {
+  if (std::error_code ec; std::filesystem::is_directory(path, ec))
+    throw WorldError(path, 0, 0, "", "is a folder, not a world file");
+  try {
+    return read_text_file(path, kMaxWorldFileBytes, "the world file");
+  } catch (const std::invalid_argument& e) {
+    throw WorldError(path, 0, 0, "", e.what());
+  }
+}
+
 World world_from_yaml(const std::string& yaml, const std::string& source, const std::vector<Override>& overrides) {
   return load(yaml, source, overrides);
 }
 
 World load_world(const std::string& path, const std::vector<Override>& overrides) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw WorldError(path, 0, 0, "", "cannot open the world file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return load(text.str(), path, overrides);
+  return load(read_world_text(path), path, overrides);
 }
 
 }  // namespace swarmbox

@@ -249,7 +249,7 @@ Figure disagreement_overlay(const std::vector<RunOnDisk>& runs, const std::vecto
       const double rate =
           c["predicted"]["rate_discrete"].is_number() ? c["predicted"]["rate_discrete"].get<double>() : NAN;
       const Json& window = c["measured"]["fit_window"];
-      if (std::isfinite(rate) && rate > 0 && window.is_array() && !curve.empty()) {
+      if (std::isfinite(rate) && rate > 0 && window.is_array() && window[0].is_number() && !curve.empty()) {
         std::size_t k0 = 0;
         while (k0 + 1 < curve.size() && curve[k0].x < window[0].get<double>()) ++k0;
         std::vector<Vec2> predicted;

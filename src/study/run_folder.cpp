@@ -1,16 +1,20 @@
 #include "swarmbox/study/run_folder.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
+#include "swarmbox/io/text_file.hpp"
 #include "swarmbox/io/trajectory_csv.hpp"
 #include "swarmbox/io/world_loader.hpp"
 
 namespace swarmbox {
 namespace fs = std::filesystem;
 namespace {
+
+constexpr std::size_t kMaxSummaryBytes = std::size_t{256} << 20;  // 100,000 robots write 25 MB
 
 [[noreturn]] void unreadable(const fs::path& file, const std::string& why) {
   throw std::invalid_argument("cannot read the run in " + file.parent_path().string() + ": " + file.string() + ": " +
@@ -115,7 +119,12 @@ std::map<std::string, std::vector<double>> read_metrics(const fs::path& file) {
   std::getline(in, line);
   std::vector<std::string> names;
   std::stringstream header(line);
-  for (std::string name; std::getline(header, name, ',');) names.push_back(name);
+  for (std::string name; std::getline(header, name, ',');) {
+    if (std::find(names.begin(), names.end(), name) != names.end())
+      unreadable(file, "its header names the column " + name + " twice");
+    names.push_back(name);
+  }
+  if (names.empty() || names[0] != "t") unreadable(file, "its header does not start with the time column t");
   std::vector<double> f;
   for (std::int64_t number = 2; std::getline(in, line); ++number) {
     if (!parse_fields(line, f) || f.size() != names.size())
@@ -123,6 +132,39 @@ std::map<std::string, std::vector<double>> read_metrics(const fs::path& file) {
     for (std::size_t c = 0; c < names.size(); ++c) columns[names[c]].push_back(f[c]);
   }
   return columns;
+}
+
+// What compare reads of a run's summary.json, checked before anything is drawn from it
+void check_summary(const fs::path& file, const Json& s) {
+  const auto wrong = [&](const std::string& key, const char* expected) {
+    unreadable(file, key + " is not " + expected + " (is this a swarmbox run's summary.json?)");
+  };
+  const auto number_or_null = [](const Json& j) { return j.is_number() || j.is_null(); };
+  if (!s.is_object()) unreadable(file, "it is not a JSON object (is this a swarmbox run's summary.json?)");
+  if (!s.contains("collisions") || !s["collisions"].is_object()) wrong("collisions", "an object");
+  if (!s.contains("min_clearance") || !number_or_null(s["min_clearance"])) wrong("min_clearance", "a number");
+  for (const char* key : {"flocking", "goal"})
+    if (s.contains(key) && !s[key].is_object()) wrong(key, "an object");
+  if (!s.contains("consensus")) return;
+  const Json& c = s["consensus"];
+  if (!c.is_object()) wrong("consensus", "an object");
+  if (!c.contains("predicted") || !c["predicted"].is_object()) wrong("consensus.predicted", "an object");
+  if (!c.contains("measured") || !c["measured"].is_object()) wrong("consensus.measured", "an object");
+  const Json& p = c["predicted"];
+  const Json& m = c["measured"];
+  if (!p.contains("points") || !p["points"].is_array()) wrong("consensus.predicted.points", "a list of points");
+  for (const Json& point : p["points"])
+    if (!point.is_array() || point.size() != 2 || !point[0].is_number() || !point[1].is_number())
+      wrong("consensus.predicted.points", "a list of [x, y] points");
+  if (!p.contains("rate_discrete") || !number_or_null(p["rate_discrete"]))
+    wrong("consensus.predicted.rate_discrete", "a number");
+  if (!m.contains("rate") || !number_or_null(m["rate"])) wrong("consensus.measured.rate", "a number");
+  if (m.contains("rate_comparable") && !m["rate_comparable"].is_boolean())
+    wrong("consensus.measured.rate_comparable", "true or false");
+  if (!m.contains("fit_window") ||
+      !(m["fit_window"].is_null() || (m["fit_window"].is_array() && m["fit_window"].size() == 2 &&
+                                      number_or_null(m["fit_window"][0]) && number_or_null(m["fit_window"][1]))))
+    wrong("consensus.measured.fit_window", "[from, to]");
 }
 
 }  // namespace
@@ -135,13 +177,23 @@ RunOnDisk read_run_folder(const fs::path& folder, std::size_t max_samples) {
   World world = load_world(world_file.string());
   Json summary;
   try {
-    std::ifstream in = open(folder / "summary.json");
-    summary = Json::parse(in);
+    open(folder / "summary.json");  // a clear message when it is missing
+    summary = Json::parse(read_text_file(folder / "summary.json", kMaxSummaryBytes, "the run's summary"));
   } catch (const Json::exception& e) {
     unreadable(folder / "summary.json", e.what());
+  } catch (const std::invalid_argument& e) {
+    unreadable(folder / "summary.json", e.what());
   }
+  check_summary(folder / "summary.json", summary);
   Record record = read_trajectory(folder / "trajectory.csv", world, max_samples);
   auto metrics = read_metrics(folder / "metrics.csv");
+  // the column compare draws for the run's kind
+  const char* needed = std::holds_alternative<ConsensusSpec>(world.controller)  ? "disagreement"
+                       : std::holds_alternative<FlockingSpec>(world.controller) ? "velocity_disagreement"
+                                                                                : nullptr;
+  if (needed && !metrics.empty() && !metrics.count(needed))
+    unreadable(folder / "metrics.csv", std::string("it has no column ") + needed + ", which a " +
+                                           controller_type(world.controller) + " run's has");
   return {folder, std::move(world), std::move(summary), std::move(record), std::move(metrics)};
 }
 

@@ -4,7 +4,9 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <new>
 #include <sstream>
+#include <system_error>
 
 #include "swarmbox/io/output_folder.hpp"
 #include "swarmbox/io/outputs.hpp"
@@ -174,18 +176,6 @@ std::vector<std::string> split_csv_line(const std::string& line) {
   return fields;
 }
 
-namespace {
-
-std::string read_world_text(const std::string& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw WorldError(file, 0, 0, "", "cannot open the world file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-}  // namespace
-
 Study::Study(std::string world_file, std::vector<Override> sets, StudySpec spec)
     : Study(world_file, read_world_text(world_file), std::move(sets), std::move(spec)) {}
 
@@ -204,10 +194,20 @@ Study::Study(std::string world_file, std::string world_text, std::vector<Overrid
     grid_points_ *= axis.values.size();
     bool numeric = true;
     std::vector<double> numbers;
-    for (const std::string& v : axis.values) {
+    for (std::size_t k = 0; k < axis.values.size(); ++k) {
+      const std::string& v = axis.values[k];
       double x = 0.0;
-      numeric = numeric && is_number(v, x);
+      const bool number = is_number(v, x);
+      numeric = numeric && number;
       numbers.push_back(x);
+      // a value twice is one grid point counted twice: its n and interval would lie
+      for (std::size_t j = 0; j < k; ++j) {
+        double y = 0.0;
+        if (axis.values[j] == v || (number && is_number(axis.values[j], y) && y == x))
+          throw WorldError(world_file_, axis.key,
+                           axis.key + " = " + v + " is given twice (as values " + std::to_string(j + 1) + " and " +
+                               std::to_string(k + 1) + "): give each value once");
+      }
     }
     numeric_.push_back(numeric);
     numbers_.push_back(std::move(numbers));
@@ -216,7 +216,15 @@ Study::Study(std::string world_file, std::string world_text, std::vector<Overrid
   metrics_ = metrics_of(kind_);
 }
 
-Study Study::from_description(const Json& d) {
+Study Study::from_description(const Json& d, const std::filesystem::path& file) {
+  try {
+    return from_json(d);
+  } catch (const Json::exception& e) {
+    throw std::invalid_argument(file.string() + " is not a study's description: " + e.what());
+  }
+}
+
+Study Study::from_json(const Json& d) {
   StudySpec spec;
   for (const Json& a : d.at("axes"))
     spec.axes.push_back({a.at("key").get<std::string>(), a.at("values").get<std::vector<std::string>>(),
@@ -324,11 +332,33 @@ StudyRow Study::parse_csv_line(const std::string& line) const {
   row.seed = f[1 + axes];
   if (r.seed && row.seed != std::to_string(*r.seed))
     throw std::invalid_argument("run " + f[0] + " has seed " + row.seed + ", this study's " + std::to_string(*r.seed));
+  std::uint64_t seed = 0;
+  if (const auto s = std::from_chars(row.seed.data(), row.seed.data() + row.seed.size(), seed);
+      row.seed.empty() || s.ec != std::errc() || s.ptr != row.seed.data() + row.seed.size())
+    throw std::invalid_argument("run " + f[0] + ", column seed: '" + row.seed + "' is not a seed");
+  if (f[2 + axes] != r.label)
+    throw std::invalid_argument("run " + f[0] + ", column label: '" + f[2 + axes] + "', this study's '" + r.label + "'");
   row.has_folder = !f[3 + axes].empty();
+  if (row.has_folder && f[3 + axes] != r.folder)
+    throw std::invalid_argument("run " + f[0] + ", column folder: '" + f[3 + axes] + "', this study's '" + r.folder +
+                                "'");
   row.metrics.assign(f.begin() + static_cast<long>(4 + axes),
                      f.begin() + static_cast<long>(4 + axes + metrics_.size()));
   row.error = f[expected - 2];
   row.verdict = f[expected - 1];
+  // every cell the statistics read: a number, true/false, or empty (nothing to measure)
+  for (std::size_t m = 0; m < metrics_.size(); ++m) {
+    const std::string& cell = row.metrics[m];
+    if (cell.empty()) continue;
+    if (!row.error.empty())
+      throw std::invalid_argument("run " + f[0] + ", column " + metrics_[m].name + ": '" + cell +
+                                  "' beside an error (a failed run measures nothing)");
+    double v = 0.0;
+    const bool ok = metrics_[m].flag ? (cell == "true" || cell == "false") : is_number(cell, v) && std::isfinite(v);
+    if (!ok)
+      throw std::invalid_argument("run " + f[0] + ", column " + metrics_[m].name + ": '" + cell + "' is not " +
+                                  (metrics_[m].flag ? "true or false" : "a number"));
+  }
   return row;
 }
 
@@ -346,8 +376,16 @@ StudyRow run_study_run(const Study& study, std::size_t index, const RunStudyOpti
     run.cancel = options.cancel;
     sim.run(run);
     if (!options.folder.empty()) {
-      OutputTransaction into(options.folder / plan.folder);
-      sim.write_outputs(into, options.outputs, CancelFlag(options.cancel));
+      // whatever stops the writing is the machine's, not the world's: the study cannot go on
+      try {
+        OutputTransaction into(options.folder / plan.folder, {OutputKind::run, {}, true});
+        sim.write_outputs(into, options.outputs, CancelFlag(options.cancel));
+      } catch (const RunCancelled&) {
+        throw;
+      } catch (const std::exception& e) {
+        throw StudyFailure("run " + std::to_string(index) + ": cannot write " +
+                           (options.folder / plan.folder).string() + ": " + e.what());
+      }
       row.has_folder = true;
     }
     row.metrics = metric_cells(study.kind(), sim.world(), sim.result());
@@ -357,6 +395,12 @@ StudyRow run_study_run(const Study& study, std::size_t index, const RunStudyOpti
     if (options.world) *options.world = sim.world();
   } catch (const RunCancelled&) {
     throw;
+  } catch (const StudyFailure&) {
+    throw;
+  } catch (const std::bad_alloc&) {
+    throw StudyFailure("run " + std::to_string(index) + ": out of memory");
+  } catch (const std::system_error& e) {  // the file system or the threads: not the world's doing
+    throw StudyFailure("run " + std::to_string(index) + ": " + e.what());
   } catch (const std::exception& e) {
     row.metrics.clear();
     row.has_folder = false;

@@ -310,17 +310,40 @@ std::vector<StudyRow> read_study_rows(const Study& study, const fs::path& csv) {
 
 std::vector<StudyRow> read_study_folder(const Study& study, const fs::path& folder) {
   std::map<std::size_t, std::pair<int, double>> times;  // run → rank, wall time
-  std::ifstream timing(folder / "sweep_timing.csv");
-  std::string header;
-  std::getline(timing, header);
-  std::size_t run = 0;
-  int rank = 0;
-  double wall = 0.0;
-  char comma = 0;
-  while (timing >> run >> comma >> rank >> comma >> wall) times[run] = {rank, wall};
+  const fs::path timing_file = folder / "sweep_timing.csv";
+  std::ifstream timing(timing_file, std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(timing)), std::istreambuf_iterator<char>());
+  std::size_t start = text.find('\n'), line_number = 1;
+  if (!text.empty() && text.substr(0, start) != "run,rank,wall_s")
+    throw std::invalid_argument(timing_file.string() + ":1: its header is not run,rank,wall_s");
+  while (start != std::string::npos && start + 1 < text.size()) {
+    const std::size_t end = text.find('\n', start + 1);
+    if (end == std::string::npos) break;  // torn: the study stopped while writing it
+    const std::string line = text.substr(start + 1, end - start - 1);
+    start = end;
+    ++line_number;
+    std::size_t run = 0;
+    int rank = 0;
+    double wall = 0.0;
+    const char* p = line.data();
+    const char* last = p + line.size();
+    auto r = std::from_chars(p, last, run);
+    bool ok = r.ec == std::errc() && r.ptr != last && *r.ptr == ',';
+    if (ok) r = std::from_chars(r.ptr + 1, last, rank), ok = r.ec == std::errc() && r.ptr != last && *r.ptr == ',';
+    if (ok) r = std::from_chars(r.ptr + 1, last, wall), ok = r.ec == std::errc() && r.ptr == last && wall >= 0.0;
+    if (!ok || run >= study.size())
+      throw std::invalid_argument(timing_file.string() + ":" + std::to_string(line_number) + ": '" + line +
+                                  "' is not a run of this study, its rank and its wall time in seconds");
+    times[run] = {rank, wall};
+  }
   std::set<std::size_t> seen;
   std::vector<StudyRow> rows;
+  std::map<std::size_t, std::string> first;  // a run journaled twice must say the same both times
   for (StudyRow& row : read_study_rows(study, folder / "sweep.csv")) {
+    const auto [at, fresh] = first.try_emplace(row.index, study.csv_line(row));
+    if (!fresh && at->second != study.csv_line(row))
+      throw std::invalid_argument((folder / "sweep.csv").string() + ": run " + std::to_string(row.index) +
+                                  " is there twice, with different results");
     if (!seen.insert(row.index).second) continue;
     if (const auto t = times.find(row.index); t != times.end()) std::tie(row.rank, row.wall_seconds) = t->second;
     rows.push_back(std::move(row));

@@ -23,16 +23,32 @@ struct Resumable {
   bool resume = false;  ///< go on in an existing <target>.partial (otherwise one is refused)
 };
 
+/// What a command writes, and what it reads: the one rule for every output folder. A command writes
+/// only into a folder that is absent, empty, or holds output of its own kind (a run replaces a run,
+/// a study a study, a comparison a comparison); never into a folder that is one of its inputs,
+/// holds one, or lies inside an input folder; never into a study's folder or one of its runs.
+enum class OutputKind { run, study, comparison };
+
+struct OutputClaim {
+  OutputKind kind = OutputKind::run;
+  std::vector<std::filesystem::path> inputs;  ///< files and folders the command reads
+  bool inside_own_study = false;              ///< a study's run, written into the study's own folder
+};
+
+/// What an existing folder holds, as the rule sees it: "" (absent or empty), "a run", "a study",
+/// "a comparison", or a description of files that are not swarmbox output.
+std::string describe_output_folder(const std::filesystem::path& folder);
+
 class OutputTransaction {
  public:
   /// Locks the target (OutputFolderBusy when another run holds it), removes stale temporary
   /// folders, and opens a temporary folder to write into. Refuses (std::invalid_argument) a target
-  /// that is not a folder, a dangling link, or a non-empty folder without a summary.json (not a
-  /// swarmbox run's: replacing it would lose someone's files).
-  explicit OutputTransaction(std::filesystem::path target);
+  /// that is not a folder, a dangling link, or one the claim's rule forbids (OutputClaim: another
+  /// kind's output, someone's files, an input of the command).
+  explicit OutputTransaction(std::filesystem::path target, OutputClaim claim = {});
   /// The same, writing into <target>.partial, kept when not committed. Without `resume` an existing
   /// one is refused (std::invalid_argument: it holds an unfinished study).
-  OutputTransaction(std::filesystem::path target, Resumable mode);
+  OutputTransaction(std::filesystem::path target, OutputClaim claim, Resumable mode);
   OutputTransaction(const OutputTransaction&) = delete;
   OutputTransaction& operator=(const OutputTransaction&) = delete;
   /// Removes the temporary folder unless committed (or resumable); releases the lock.
@@ -52,9 +68,9 @@ class OutputTransaction {
   bool resumed() const { return resumed_; }
 
  private:
-  OutputTransaction(std::filesystem::path target, std::optional<Resumable> resumable);
+  OutputTransaction(std::filesystem::path target, const OutputClaim& claim, std::optional<Resumable> resumable);
   // after the lock: stale folders removed, the target checked, the temporary folder opened
-  void open_temporary(const std::filesystem::path& parent, const std::string& name,
+  void open_temporary(const std::filesystem::path& parent, const std::string& name, const OutputClaim& claim,
                       const std::optional<Resumable>& resumable);
   std::filesystem::path target_, temporary_, lock_path_;
   std::vector<std::filesystem::path> stale_;

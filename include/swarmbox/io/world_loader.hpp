@@ -24,6 +24,10 @@ Override parse_override(const std::string& assignment);
 /// Throws std::invalid_argument naming what is wrong.
 std::vector<std::uint64_t> parse_seeds(const std::string& text);
 
+/// A world file's text, read with a size limit (kMaxWorldFileBytes): WorldError naming the file
+/// when it cannot be read or is larger.
+std::string read_world_text(const std::string& path);
+
 /// Loads a world from a file; `overrides` are applied to the YAML before validation.
 World load_world(const std::string& path, const std::vector<Override>& overrides = {});
 

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,13 @@ struct StudyRun {
   std::string folder;                 ///< "<index>_<label>": its outputs, inside the study's folder
 };
 
+/// A failure outside the world and its law (the disk, permissions, memory, a lost rank): not one
+/// run's outcome but the study's end. The study stops, keeping its journal for --resume.
+class StudyFailure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// What a run concluded: one row of sweep.csv.
 struct StudyRow {
   std::size_t index = 0;
@@ -57,7 +65,8 @@ class Study {
   /// Reads the world file, and loads the first grid point (WorldError when it does not load).
   Study(std::string world_file, std::vector<Override> sets, StudySpec spec);
   /// The same study from its description (study.json: the world's text travels with it).
-  static Study from_description(const Json& description);
+  /// The study a study.json describes; std::invalid_argument naming `file` when it is not one.
+  static Study from_description(const Json& description, const std::filesystem::path& file);
 
   const StudySpec& spec() const { return spec_; }
   const std::string& world_file() const { return world_file_; }
@@ -92,6 +101,7 @@ class Study {
 
  private:
   Study(std::string world_file, std::string world_text, std::vector<Override> sets, StudySpec spec);
+  static Study from_json(const Json& description);
   std::string world_file_, world_text_;
   std::vector<Override> sets_;
   StudySpec spec_;
@@ -111,8 +121,9 @@ struct RunStudyOptions {
   World* world = nullptr;       ///< where to keep the run's world, when wanted
 };
 
-/// Runs run i of the study. A run that fails (a blow-up, a world that does not load) gives a row
-/// with its error; an interruption (RunCancelled) is thrown.
+/// Runs run i of the study. A run that fails (a blow-up, a world that does not load, the law's own
+/// exception) gives a row with its error; an interruption (RunCancelled) is thrown, and so is a
+/// failure outside the world (StudyFailure: its outputs cannot be written, memory runs out).
 StudyRow run_study_run(const Study& study, std::size_t index, const RunStudyOptions& options = {});
 
 /// The CSV field: quoted when it holds a comma, a quote or a newline.

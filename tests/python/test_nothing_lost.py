@@ -1,0 +1,94 @@
+"""Nothing lost from Python (issue 20): one Simulation is one thread's at a time, different ones run
+in parallel, Ctrl-C stops the writing of outputs, and a world that is not UTF-8 is a WorldError.
+Each test says what it did on the main before the fix."""
+import os
+import signal
+import threading
+import time
+
+import pytest
+
+import swarmbox as sb
+from conftest import world_path
+
+
+def test_one_simulation_stepped_from_two_threads_is_refused_not_corrupted():
+    # before: the GIL is released while C++ steps, so a second thread stepped the same run at once
+    # (double free, SIGSEGV, or a wrong `done`)
+    sim = sb.Simulation(sb.load_world(world_path("consensus_graph_path.yaml")))
+    inside, release = threading.Event(), threading.Event()
+    u = sim.controls()
+
+    def slow_law(s):
+        inside.set()
+        release.wait(10)
+        return u
+
+    # the law runs inside step() on the worker: while it waits, the run belongs to the worker
+    worker = threading.Thread(target=lambda: sim.run(controller=slow_law), daemon=True)
+    worker.start()
+    assert inside.wait(10)
+    for call in (sim.step, sim.controls, sim.summary, lambda: sim.neighbors(1.0)):
+        with pytest.raises(RuntimeError, match="in use by another thread"):
+            call()
+    release.set()
+    worker.join(30)
+    assert not worker.is_alive()
+    assert sim.done and sim.step_index == sim.steps
+    # the same thread may come back in: a law that asks for its neighbours inside run()
+    other = sb.Simulation(sb.load_world(world_path("flocking_radius.yaml")))
+    other.run(controller=lambda s: (s.neighbors(2.0), s.controls())[1])
+    assert other.done
+
+
+def test_different_simulations_run_in_parallel_with_the_gil_released():
+    # a step of a large swarm is long; while one thread is inside it, this thread still runs Python
+    world = sb.load_world(world_path("flocking_swarm_10000.yaml"), set={"robots[0].count": 100000})
+    sim = sb.Simulation(world)
+    inside_step = threading.Event()
+    finished = threading.Event()
+
+    def stepper():
+        inside_step.set()
+        sim.step()
+        sim.step()
+        finished.set()
+
+    thread = threading.Thread(target=stepper)
+    thread.start()
+    inside_step.wait()
+    ticks = 0
+    while not finished.is_set():
+        ticks += 1  # only possible while the other thread has let the GIL go
+    thread.join()
+    assert ticks > 1000
+
+
+def test_ctrl_c_stops_write_outputs_within_a_second_and_leaves_the_folder_as_it_was(tmp_path):
+    # before: the GIL was held for the whole write (20 s of video) and Ctrl-C waited for it
+    world = sb.load_world(world_path("flocking_swarm_1000.yaml"), set={"time.duration": 20})
+    sim = sb.Simulation(world, outputs={"video": True})
+    sim.run()
+    out = tmp_path / "out"
+    timer = threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT))
+    start = time.monotonic()
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        sim.write_outputs(out)
+    stopped = time.monotonic() - start
+    timer.join()
+    assert stopped < 0.5 + 1.5
+    assert not out.exists()
+    assert sorted(p.name for p in tmp_path.iterdir()) == []  # no temporary folder left
+
+
+def test_a_world_that_is_not_utf8_is_a_world_error_with_its_line(tmp_path):
+    # before: Python raised UnicodeDecodeError from the world's text
+    text = open(world_path("consensus_graph_path.yaml"), "rb").read()
+    bad = text.replace(b"name: Consensus", b"name: Con\xffsensus", 1)
+    path = tmp_path / "bad.yaml"
+    path.write_bytes(bad)
+    line = bad[: bad.index(b"\xff")].count(b"\n") + 1
+    with pytest.raises(sb.WorldError) as e:
+        sb.load_world(str(path))
+    assert e.value.line == line and "UTF-8" in str(e.value)
