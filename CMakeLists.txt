@@ -58,6 +58,7 @@ add_library(swarmbox SHARED
   src/analysis/flocking_metrics.cpp
   src/analysis/lattice_metrics.cpp
   src/sim/record.cpp
+  src/sim/frame_record.cpp
   src/control/builtin.cpp
   src/control/navigation.cpp
   src/sim/backend.cpp
@@ -65,6 +66,9 @@ add_library(swarmbox SHARED
   src/sim/backend_box2d.cpp
   src/simulation.cpp
   src/study/study.cpp
+  src/study/study_run.cpp
+  src/study/study_journal.cpp
+  src/study/sweep_spec.cpp
   src/study/statistics.cpp
   src/study/study_outputs.cpp
   src/study/serial_executor.cpp
@@ -76,7 +80,6 @@ add_library(swarmbox SHARED
   src/io/metrics_csv.cpp
   src/io/output_folder.cpp
   src/io/atomic_file.cpp
-  src/io/text_file.cpp
   src/io/trajectory_csv.cpp
   src/io/start_warnings.cpp
   src/io/summary_detail.cpp

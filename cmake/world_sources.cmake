@@ -17,4 +17,16 @@ set(SWARMBOX_WORLD_SOURCES
   ${swarmbox_root}/src/io/controller_params.cpp
   ${swarmbox_root}/src/io/resources.cpp
   ${swarmbox_root}/src/io/output_options.cpp
+  ${swarmbox_root}/src/io/text_file.cpp
+)
+
+# What reads a run's or a study's files back (compare, merge, --resume), beyond the world loader
+set(SWARMBOX_READBACK_SOURCES
+  ${swarmbox_root}/src/study/study.cpp
+  ${swarmbox_root}/src/study/study_journal.cpp
+  ${swarmbox_root}/src/study/sweep_spec.cpp
+  ${swarmbox_root}/src/study/run_folder.cpp
+  ${swarmbox_root}/src/sim/record.cpp
+  ${swarmbox_root}/src/state.cpp
+  ${swarmbox_root}/src/sim/dynamics.cpp
 )

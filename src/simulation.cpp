@@ -294,7 +294,7 @@ OutputsWritten Simulation::write_outputs(const std::filesystem::path& folder) co
 
 OutputsWritten Simulation::write_outputs(const std::filesystem::path& folder, const OutputOptions& options) const {
   recorder_of(impl_->recorder);  // nothing recorded: say so before touching the folder
-  OutputTransaction into(folder);
+  OutputTransaction into(folder, run_claim(impl_->world.source));
   return write_outputs(into, options);
 }
 

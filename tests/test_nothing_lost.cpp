@@ -238,6 +238,13 @@ TEST_CASE("what is read back is validated, named by file, row and column") {
   CHECK_FALSE(fs::exists(dir.path() / "dup"));
   CHECK_FALSE(fs::exists(dir.path() / "dup.partial"));
 
+  // a journal that is a device
+  fs::remove(s1 / "sweep.csv");
+  fs::create_symlink("/dev/zero", s1 / "sweep.csv");
+  o = swarmbox_cli({"merge", s0.string(), s1.string(), "--out", (dir / "merged")});
+  CHECK(o.status == cli::kBadInput);
+  CHECK(has(o.err, "not a regular file"));
+
   // an endless file is read up to the limit, and said so
   o = swarmbox_cli({"check", "/dev/zero"});
   CHECK(o.status == cli::kBadInput);
@@ -268,6 +275,19 @@ TEST_CASE("compare refuses a run folder whose files are not a run's") {
   CHECK(o.status == cli::kBadInput);
   CHECK(has(o.err, (b / "metrics.csv").string()));
   write_text(b / "metrics.csv", metrics);
+  // a device or an endless line where a run's file should be
+  fs::rename(b / "trajectory.csv", dir.path() / "trajectory.csv");
+  fs::create_symlink("/dev/zero", b / "trajectory.csv");
+  o = swarmbox_cli({"compare", a.string(), b.string(), "--out", dir / "cmp"});
+  CHECK(o.status == cli::kBadInput);
+  CHECK(has(o.err, "not a regular file"));
+  fs::remove(b / "trajectory.csv");
+  write_text(b / "trajectory.csv", std::string(100000, '1'));
+  o = swarmbox_cli({"compare", a.string(), b.string(), "--out", dir / "cmp"});
+  CHECK(o.status == cli::kBadInput);
+  CHECK(has(o.err, "longer than"));
+  fs::remove(b / "trajectory.csv");
+  fs::rename(dir.path() / "trajectory.csv", b / "trajectory.csv");
   CHECK(swarmbox_cli({"compare", a.string(), b.string(), "--out", dir / "cmp"}).status == 0);
 }
 
@@ -299,6 +319,11 @@ TEST_CASE("a world that is not UTF-8 is refused at load with its line and column
   }
   write_text(dir.path() / "bad.yaml", "name: Größe ✓\n" + good.substr(good.find("time:")));
   CHECK(swarmbox_cli({"check", dir / "bad.yaml"}).status == cli::kOk);
+  // any argument: it ends up in the outputs
+  const Outcome label = swarmbox_cli({"run", dir / "bad.yaml", "--out", dir / "out", "--set", "name=x\xff"});
+  CHECK(label.status == cli::kBadInput);
+  CHECK(has(label.err, "not UTF-8"));
+  CHECK(listing(dir.path()) == std::vector<std::string>{"bad.yaml"});
 }
 
 // Before: a registration that threw in a plugin's static initializer, or compute() throwing what is
@@ -346,6 +371,35 @@ TEST_CASE("a plugin cannot take the process down by mistake") {
                   dir.path());
   CHECK(r.signal == SIGSEGV);
   CHECK(has(r.err, "segmentation fault while controller 'crashes' of plugin " + laws));
+  CHECK_FALSE(fs::exists(dir.path() / "out"));
+}
+
+// A law that never returns never sees the stop flag: the second Ctrl-C ends the process.
+TEST_CASE("a second Ctrl-C ends a run whose law is stuck") {
+  ScratchFolder dir("lost-stuck");
+  const pid_t child = fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    const int null = ::open("/dev/null", O_WRONLY);
+    dup2(null, 1);
+    dup2(null, 2);
+    const std::string world = world_path("consensus_graph_path.yaml"), out = dir / "out",
+                      laws = plugin("misbehaving_laws");
+    execl(SWARMBOX_BINARY, "swarmbox", "run", world.c_str(), "--plugin", laws.c_str(), "--set",
+          "controller={type: spins}", "--out", out.c_str(), "-q", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  const fs::path temporary = dir.path() / (".out.tmp-" + std::to_string(child));
+  for (int i = 0; i < 2000 && !fs::exists(temporary); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  kill(child, SIGINT);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  int status = 0;
+  CHECK(waitpid(child, &status, WNOHANG) == 0);  // the law still spins: the flag is not seen
+  kill(child, SIGINT);
+  REQUIRE(waitpid(child, &status, 0) == child);
+  CHECK(WIFSIGNALED(status));
+  CHECK(WTERMSIG(status) == SIGINT);
   CHECK_FALSE(fs::exists(dir.path() / "out"));
 }
 

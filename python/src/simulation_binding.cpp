@@ -59,7 +59,7 @@ class InUse {
 // leaves the folder as it was.
 OutputsWritten write_interruptibly(const Simulation& sim, const std::filesystem::path& out,
                                    const OutputOptions& options) {
-  OutputTransaction into(out);
+  OutputTransaction into(out, run_claim(sim.world().source));
   std::atomic<bool> cancel{false};
   std::optional<OutputsWritten> written;
   std::exception_ptr failure;

@@ -1,9 +1,11 @@
 #include "cli.hpp"
 
 #include <CLI/CLI.hpp>
+#include <iostream>
 #include <sstream>
 
 #include "commands.hpp"
+#include "swarmbox/io/text_file.hpp"
 
 namespace swarmbox::cli {
 
@@ -131,6 +133,13 @@ int run_cli(int argc, const char* const* argv) {
   compare_app->add_flag("--svg", compare.svg, "each figure also as SVG");
   compare_app->add_option("--plugin", compare.plugins, "a shared library whose controllers the runs' worlds name");
 
+  // every argument may end up in a JSON, HTML or SVG output (paths, labels, values): refuse what is
+  // not UTF-8 before anything runs, not when the outputs are written
+  for (int k = 1; k < argc; ++k)
+    if (find_invalid_utf8(argv[k]).offset) {
+      std::cerr << "error: argument " << k << " is not UTF-8 text; swarmbox writes its arguments into its outputs\n";
+      return kBadInput;
+    }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -9,6 +9,13 @@ std::atomic<bool> g_raised{false};
 std::atomic<int> g_signal{0};
 
 extern "C" void on_signal(int number) {
+  // a second signal while the first is being honoured: the user insists (a law stuck in a loop of
+  // its own never returns to see the flag). Die of it; the next run clears what is left.
+  if (g_raised.load()) {
+    ::signal(number, SIG_DFL);
+    ::raise(number);
+    return;
+  }
   g_signal.store(number);
   g_raised.store(true);
 }

@@ -121,6 +121,12 @@ std::string pid_in(int fd) {
 
 }  // namespace
 
+OutputClaim run_claim(const std::string& world_file) {
+  OutputClaim claim;
+  if (std::error_code ec; !world_file.empty() && fs::is_regular_file(world_file, ec)) claim.inputs.push_back(world_file);
+  return claim;
+}
+
 std::string describe_output_folder(const fs::path& folder) {
   std::error_code ec;
   if (!fs::is_directory(folder, ec) || fs::is_empty(folder, ec)) return "";

@@ -22,12 +22,28 @@ constexpr std::size_t kMaxSummaryBytes = std::size_t{256} << 20;  // 100,000 rob
 }
 
 std::ifstream open(const fs::path& file) {
+  if (std::error_code ec; fs::exists(file, ec) && !fs::is_regular_file(file, ec))
+    unreadable(file, "not a regular file (a device, a pipe or a folder cannot be a run's file)");
   std::ifstream in(file, std::ios::binary);
   if (!in)
     unreadable(file, file.filename() == "world.yaml"
                          ? "missing (runs keep the world they ran as world.yaml since swarmbox 0.3; run it again)"
                          : "missing");
   return in;
+}
+
+// One line of a run's CSV, at most kMaxLine characters (no run writes longer ones); false at the end.
+constexpr std::streamsize kMaxLine = 1 << 16;
+bool read_line(std::istream& in, std::string& line, const fs::path& file, std::int64_t number) {
+  line.resize(static_cast<std::size_t>(kMaxLine) + 1);
+  in.getline(line.data(), kMaxLine + 1);
+  const std::streamsize n = in.gcount();
+  if (in.fail() && !in.eof() && n >= kMaxLine)
+    unreadable(file, "line " + std::to_string(number) + " is longer than " + std::to_string(kMaxLine) + " characters");
+  if (n == 0 && in.fail()) return false;
+  line.resize(static_cast<std::size_t>(n) - (in.eof() ? 0 : 1));  // gcount counts the newline it took
+  in.clear(in.rdstate() & std::ios::eofbit);
+  return true;
 }
 
 // The comma-separated numbers of one line; false when a field is not a number.
@@ -55,7 +71,7 @@ bool parse_fields(const std::string& line, std::vector<double>& fields) {
 Record read_trajectory(const fs::path& file, const World& world, std::size_t max_samples) {
   std::ifstream in = open(file);
   std::string line;
-  if (!std::getline(in, line) || line != kTrajectoryHeader)
+  if (!read_line(in, line, file, 1) || line != kTrajectoryHeader)
     unreadable(file, "the first line is not the header " + std::string(kTrajectoryHeader));
   const std::size_t n = world.robots.size();
   Record record(n);
@@ -65,7 +81,7 @@ Record read_trajectory(const fs::path& file, const World& world, std::size_t max
   std::int64_t line_number = 1, stride = 0, keep_every = 1, recorded = 0, current = -1;
   std::size_t robot = 0;
   bool keep = true;
-  while (std::getline(in, line)) {
+  while (read_line(in, line, file, line_number + 1)) {
     ++line_number;
     const char* first = line.data();
     std::int64_t step = 0;
@@ -116,7 +132,7 @@ std::map<std::string, std::vector<double>> read_metrics(const fs::path& file) {
   if (!fs::exists(file)) return columns;
   std::ifstream in = open(file);
   std::string line;
-  std::getline(in, line);
+  read_line(in, line, file, 1);
   std::vector<std::string> names;
   std::stringstream header(line);
   for (std::string name; std::getline(header, name, ',');) {
@@ -126,7 +142,7 @@ std::map<std::string, std::vector<double>> read_metrics(const fs::path& file) {
   }
   if (names.empty() || names[0] != "t") unreadable(file, "its header does not start with the time column t");
   std::vector<double> f;
-  for (std::int64_t number = 2; std::getline(in, line); ++number) {
+  for (std::int64_t number = 2; read_line(in, line, file, number); ++number) {
     if (!parse_fields(line, f) || f.size() != names.size())
       unreadable(file, "line " + std::to_string(number) + " is not " + std::to_string(names.size()) + " numbers");
     for (std::size_t c = 0; c < names.size(); ++c) columns[names[c]].push_back(f[c]);

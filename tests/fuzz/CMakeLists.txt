@@ -1,5 +1,7 @@
-# The world loader under libFuzzer, AddressSanitizer and UndefinedBehaviorSanitizer (clang):
-#   scripts/fuzz.sh   (what CI runs: a fixed time, from the seed corpus)
+# Two libFuzzer targets under AddressSanitizer and UndefinedBehaviorSanitizer (clang):
+#   fuzz_world     the world loader and --set parser
+#   fuzz_readback  what swarmbox reads back: compare's run folders, merge's shards, --resume's journals
+#   scripts/fuzz.sh   (what CI runs: a fixed time each, from the seed corpora)
 cmake_minimum_required(VERSION 3.22)
 project(swarmbox_fuzz LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
@@ -11,8 +13,16 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 include(${CMAKE_CURRENT_LIST_DIR}/../../cmake/world_sources.cmake)
 
 set(sanitizers -fsanitize=fuzzer,address,undefined,float-cast-overflow -fno-sanitize-recover=all)
-add_executable(fuzz_world fuzz_world.cpp ${SWARMBOX_WORLD_SOURCES})
-target_include_directories(fuzz_world PRIVATE ${swarmbox_root}/include ${swarmbox_root}/src)
-target_link_libraries(fuzz_world PRIVATE yaml-cpp nlohmann_json::nlohmann_json Eigen3::Eigen)
-target_compile_options(fuzz_world PRIVATE -O1 -g ${sanitizers})
-target_link_options(fuzz_world PRIVATE ${sanitizers})
+# the sources compiled once for both targets (fuzzer-no-link: instrumented, libFuzzer's main left out)
+add_library(fuzz_sources OBJECT ${SWARMBOX_WORLD_SOURCES} ${SWARMBOX_READBACK_SOURCES})
+target_include_directories(fuzz_sources PUBLIC ${swarmbox_root}/include ${swarmbox_root}/src)
+target_link_libraries(fuzz_sources PUBLIC yaml-cpp nlohmann_json::nlohmann_json Eigen3::Eigen)
+target_compile_options(fuzz_sources PUBLIC -O1 -g
+                       -fsanitize=fuzzer-no-link,address,undefined,float-cast-overflow -fno-sanitize-recover=all)
+
+foreach(target fuzz_world fuzz_readback)
+  add_executable(${target} ${target}.cpp)  # linking the object library adds its objects
+  target_link_libraries(${target} PRIVATE fuzz_sources)
+  target_compile_options(${target} PRIVATE ${sanitizers})
+  target_link_options(${target} PRIVATE ${sanitizers})
+endforeach()

@@ -1,6 +1,7 @@
 // Laws that misbehave the ways a user's plugin can: one throws what is not a std::exception, one
-// resizes its controls, one dereferences a null pointer. swarmbox must make each that run's error
-// (or, for the crash, say whose law crashed), never abort a study or read out of bounds.
+// resizes its controls, one dereferences a null pointer, one never returns. swarmbox must make each
+// that run's error (for the crash, say whose law crashed; for the endless one, die of a second
+// Ctrl-C), never abort a study or read out of bounds.
 #include <swarmbox/controller.hpp>
 
 namespace {
@@ -29,8 +30,17 @@ struct Crashes : swarmbox::Controller {
   }
 };
 
+struct Spins : swarmbox::Controller {
+  explicit Spins(const swarmbox::ControllerParams&) {}
+  void compute(const swarmbox::World&, const swarmbox::State&, swarmbox::Controls&) override {
+    for (volatile bool forever = true; forever;) {
+    }
+  }
+};
+
 const bool registered = (swarmbox::register_controller<ThrowsInt>("throws_int"),
                          swarmbox::register_controller<Resizes>("resizes_controls"),
-                         swarmbox::register_controller<Crashes>("crashes"), true);
+                         swarmbox::register_controller<Crashes>("crashes"),
+                         swarmbox::register_controller<Spins>("spins"), true);
 
 }  // namespace

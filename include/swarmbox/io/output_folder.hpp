@@ -35,6 +35,9 @@ struct OutputClaim {
   bool inside_own_study = false;              ///< a study's run, written into the study's own folder
 };
 
+/// A run's claim: its world file (when it came from one) is its input.
+OutputClaim run_claim(const std::string& world_file);
+
 /// What an existing folder holds, as the rule sees it: "" (absent or empty), "a run", "a study",
 /// "a comparison", or a description of files that are not swarmbox output.
 std::string describe_output_folder(const std::filesystem::path& folder);

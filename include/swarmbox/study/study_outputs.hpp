@@ -12,6 +12,7 @@
 #include "swarmbox/cancel.hpp"
 #include "swarmbox/study/statistics.hpp"
 #include "swarmbox/study/study.hpp"
+#include "swarmbox/study/study_journal.hpp"
 
 namespace swarmbox {
 
@@ -58,12 +59,6 @@ std::vector<std::filesystem::path> write_study_outputs(const Study& study, const
                                                        const std::filesystem::path& folder,
                                                        const StudyOutputOptions& options, CancelFlag cancel = {});
 
-/// Reads a study folder's sweep.csv rows (those of a whole study, a shard or a partial one); a torn
-/// last line (a study killed mid-write) is left out. std::invalid_argument names a bad line.
-std::vector<StudyRow> read_study_rows(const Study& study, const std::filesystem::path& csv);
 
-/// A study folder's rows (its sweep.csv), each with its rank and wall time from sweep_timing.csv
-/// where that file has them; a run listed twice (a journal) is kept once.
-std::vector<StudyRow> read_study_folder(const Study& study, const std::filesystem::path& folder);
 
 }  // namespace swarmbox
