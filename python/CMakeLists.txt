@@ -22,6 +22,7 @@ pybind11_add_module(_swarmbox MODULE NO_EXTRAS  # no LTO: the bindings are not t
   src/convert.cpp
   src/world_binding.cpp
   src/simulation_binding.cpp
+  src/law_binding.cpp
 )
 target_link_libraries(_swarmbox PRIVATE swarmbox)
 target_compile_definitions(_swarmbox PRIVATE SWARMBOX_VERSION="${PROJECT_VERSION}")

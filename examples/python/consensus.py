@@ -1,8 +1,11 @@
 """The lab's consensus part written as a student would, in both forms:
 sum form u_i = k sum_j a_ij (p_j - p_i), and Laplacian form U = -k L P with L = D - A.
+Both are registered by name, so a world can say `controller: {type: laplacian_consensus, gain: 1}`
+(examples/python/consensus_path.yaml).
 
     PYTHONPATH=build/python /usr/bin/python3 examples/python/consensus.py [WORLD]
 """
+import functools
 import sys
 
 import numpy as np
@@ -10,9 +13,9 @@ import numpy as np
 import swarmbox as sb
 
 
-def sum_form(sim):
-    """u_i = k sum_j a_ij (p_j - p_i), robot by robot."""
-    k = sim.world.controller["gain"]
+def sum_form(sim, k=None):
+    """u_i = k sum_j a_ij (p_j - p_i), robot by robot (k: the world's consensus gain by default)."""
+    k = sim.world.controller["gain"] if k is None else k
     A = sim.world.adjacency()
     p = sim.positions
     u = np.zeros_like(p)
@@ -21,12 +24,21 @@ def sum_form(sim):
     return k * u
 
 
-def laplacian_form(sim):
+def laplacian_form(sim, k=None):
     """U = -k L P, L = D - A."""
-    k = sim.world.controller["gain"]
+    k = sim.world.controller["gain"] if k is None else k
     A = sim.world.adjacency()
     L = np.diag(A.sum(axis=1)) - A
     return -k * (L @ sim.positions)
+
+
+def named(form):
+    """The factory a world's block {type: NAME, gain: k} calls: the law with its gain."""
+    return lambda params: functools.partial(form, k=params.number("gain", 1.0))
+
+
+sb.register_controller("sum_consensus", named(sum_form), replace=True)
+sb.register_controller("laplacian_consensus", named(laplacian_form), replace=True)
 
 
 if __name__ == "__main__":

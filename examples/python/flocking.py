@@ -3,6 +3,9 @@ over a radius network, the neighbours from swarmbox's grid (sim.neighbors) inste
 u_i = sum_{j: |p_j - p_i| < rho} alpha (v_j - v_i) + beta (p_j - p_i) + gamma s(p_i - p_j),
 s(d) = -grad U_rep(d) = d / |d|^(n+2) for the power repulsion 1/(n |d|^n).
 
+Registered as `student_flocking`: a world says `controller: {type: student_flocking, alpha: 1,
+beta: 0.5, gamma: 0.05, n: 2}` over its radius network (examples/python/flocking_radius.yaml).
+
     PYTHONPATH=build/python /usr/bin/python3 examples/python/flocking.py [WORLD]
 """
 import sys
@@ -12,10 +15,11 @@ import numpy as np
 import swarmbox as sb
 
 
-def law_over_pairs(sim, i, j):
-    """u from the directed pairs (i hears j), one entry per pair, summed per robot.
-    Written per coordinate: gathering 1-D arrays is numpy's fast path."""
-    c = sim.world.controller
+def law_over_pairs(sim, i, j, c=None):
+    """u from the directed pairs (i hears j), one entry per pair, summed per robot (c: the gains,
+    the world's flocking block by default). Written per coordinate: gathering 1-D arrays is numpy's
+    fast path."""
+    c = sim.world.controller if c is None else c
     alpha, beta, gamma, n = c["alpha"], c["beta"], c["gamma"], c["separation"]["n"]
     x, y = sim.positions[:, 0], sim.positions[:, 1]
     vx, vy = sim.velocities[:, 0], sim.velocities[:, 1]
@@ -30,10 +34,20 @@ def law_over_pairs(sim, i, j):
     return np.column_stack([np.bincount(i, tx, sim.n), np.bincount(i, ty, sim.n)])
 
 
-def flocking(sim):
+def flocking(sim, c=None):
     indptr, j = sim.neighbors(sim.world.network["rho"])
     i = np.repeat(np.arange(sim.n), np.diff(indptr))  # the row of each neighbour pair
-    return law_over_pairs(sim, i, j)
+    return law_over_pairs(sim, i, j, c)
+
+
+def named_flocking(params):
+    """The factory of {type: student_flocking, alpha, beta, gamma, n}: the built-in's defaults."""
+    c = {"alpha": params.number("alpha", 1.0), "beta": params.number("beta", 0.0),
+         "gamma": params.number("gamma", 0.0), "separation": {"n": params.number("n", 1.0)}}
+    return lambda sim: flocking(sim, c)
+
+
+sb.register_controller("student_flocking", named_flocking, replace=True)
 
 
 if __name__ == "__main__":

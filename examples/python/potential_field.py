@@ -3,6 +3,9 @@ the proportional speed/heading tracker for the unicycle, driving swarmbox's Simu
 
     PYTHONPATH=build/python /usr/bin/python3 examples/python/potential_field.py [WORLD]
 
+Registered as `student_potential_field`: {type: student_potential_field, goal: [x, y], alpha, beta,
+n, k1, k2, vmax} (examples/python/unicycle_point_obstacle.yaml).
+
 U = alpha/2 |p - g|^2 + sum over obstacles of beta / (n |d|^n), with d = (p - c)(1 - R/|p - c|)
 the vector from the obstacle's perimeter (d = p - c for a point obstacle).
 """
@@ -13,9 +16,9 @@ import numpy as np
 import swarmbox as sb
 
 
-def gradient(sim, p):
-    """grad U at the robots' positions p, (N, 2)."""
-    c = sim.world.controller
+def gradient(sim, p, c=None):
+    """grad U at the robots' positions p, (N, 2) (c: the gains, the world's block by default)."""
+    c = sim.world.controller if c is None else c
     g = c["alpha"] * (p - np.asarray(c["goal"]))
     if c["beta"] == 0:
         return g
@@ -28,25 +31,26 @@ def gradient(sim, p):
     return g
 
 
-def reference_velocity(sim):
+def reference_velocity(sim, c=None):
     """-grad U, saturated at vmax."""
-    u = -gradient(sim, sim.positions)
-    vmax = sim.world.controller["vmax"]
+    c = sim.world.controller if c is None else c
+    u = -gradient(sim, sim.positions, c)
+    vmax = c["vmax"]
     if vmax is not None:
         speed = np.linalg.norm(u, axis=1)
         u = np.where((speed > vmax)[:, None], u * (vmax / np.maximum(speed, 1e-300))[:, None], u)
     return u
 
 
-def single_integrator(sim):
+def single_integrator(sim, c=None):
     """u = -grad U."""
-    return reference_velocity(sim)
+    return reference_velocity(sim, c)
 
 
-def unicycle(sim):
+def unicycle(sim, c=None):
     """u1 = -k1 (v - v_ref), u2 = -k2 atan(tan((theta - theta_ref) / 2))."""
-    c = sim.world.controller
-    ref = reference_velocity(sim)
+    c = sim.world.controller if c is None else c
+    ref = reference_velocity(sim, c)
     v_ref = np.linalg.norm(ref, axis=1)
     theta_ref = np.arctan2(ref[:, 1], ref[:, 0])
     u1 = -c["k1"] * (sim.speeds - v_ref)
@@ -56,6 +60,18 @@ def unicycle(sim):
 
 def law_for(world):
     return unicycle if world.models[0] == "unicycle" else single_integrator
+
+
+def named_potential_field(params):
+    """The factory of {type: student_potential_field, goal, alpha, beta, n, k1, k2, vmax}: the
+    built-in's defaults, the law chosen by the robots' model at the first step."""
+    c = {"goal": params.point("goal"), "alpha": params.number("alpha", 1.0), "beta": params.number("beta", 1.0),
+         "repulsive": {"n": params.number("n", 1.0)}, "k1": params.number("k1", 1.0),
+         "k2": params.number("k2", 10.0), "vmax": params.number("vmax") if params.has("vmax") else None}
+    return lambda sim: law_for(sim.world)(sim, c)
+
+
+sb.register_controller("student_potential_field", named_potential_field, replace=True)
 
 
 if __name__ == "__main__":

@@ -7,5 +7,6 @@ namespace swarmbox::python {
 void bind_errors(pybind11::module_& m);
 void bind_world(pybind11::module_& m);
 void bind_simulation(pybind11::module_& m);
+void bind_laws(pybind11::module_& m);
 
 }  // namespace swarmbox::python

@@ -1,5 +1,7 @@
 #include "convert.hpp"
 
+#include <pybind11/numpy.h>
+
 #include <string>
 
 #include "swarmbox/render/pictures.hpp"
@@ -103,6 +105,24 @@ OutputOptions output_options(const py::dict& kwargs, OutputOptions o) {
     }
   }
   return o;
+}
+
+void read_controls(const py::handle& value, std::size_t n, Controls& u) {
+  const auto a = py::array_t<double, py::array::forcecast>::ensure(value);
+  if (!a) throw py::value_error("controls must be an (N, 2) array of numbers");
+  if (a.ndim() != 2 || a.shape(0) != static_cast<py::ssize_t>(n) || a.shape(1) != 2) {
+    std::string shape = "(";
+    for (py::ssize_t k = 0; k < a.ndim(); ++k) shape += (k ? ", " : "") + std::to_string(a.shape(k));
+    throw py::value_error("controls have shape " + shape + (a.ndim() == 1 ? ",)" : ")") + "; the world has " +
+                          std::to_string(n) + " robots: expected (" + std::to_string(n) + ", 2)");
+  }
+  const auto r = a.unchecked<2>();
+  u.ux.resize(n);
+  u.uy.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    u.ux[i] = r(static_cast<py::ssize_t>(i), 0);
+    u.uy[i] = r(static_cast<py::ssize_t>(i), 1);
+  }
 }
 
 }  // namespace swarmbox::python

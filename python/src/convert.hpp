@@ -19,6 +19,9 @@ py::object to_python(const Json& j);
 /// {"physics": "euler", "obstacles[0].center": [3, 4]} → overrides; values become YAML text.
 std::vector<Override> overrides_from(const py::object& set);
 
+/// An (N, 2) array-like of controls into `u` (resized to N); ValueError naming the shape.
+void read_controls(const py::handle& value, std::size_t n, Controls& u);
+
 /// every, plots, frames, video, fps, speed, size=(w, h) or "WxH", over `base`; unknown names are
 /// a TypeError.
 OutputOptions output_options(const py::dict& kwargs, OutputOptions base = {});

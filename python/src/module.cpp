@@ -8,4 +8,5 @@ PYBIND11_MODULE(_swarmbox, m) {
   swarmbox::python::bind_errors(m);
   swarmbox::python::bind_world(m);
   swarmbox::python::bind_simulation(m);
+  swarmbox::python::bind_laws(m);
 }

@@ -1,0 +1,258 @@
+// sb.register_controller: laws written in Python, named in world files like the built-in ones.
+//
+//   def pursuit(p):                       # the factory: the world's keys, as C++ plugins read them
+//       k = p.number("k", 1.0)
+//       return lambda sim: k * (np.roll(sim.positions, -1, axis=0) - sim.positions)
+//   sb.register_controller("pursuit", pursuit)
+//   sb.Simulation(sb.world_from_yaml("... controller: {type: pursuit, k: 2} ...")).run()
+//
+// The law sees a LawView of the run: the Simulation's read-only properties at step k.
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <set>
+
+#include "bindings.hpp"
+#include "convert.hpp"
+#include "swarmbox/controller.hpp"
+#include "swarmbox/sim/network.hpp"
+
+namespace swarmbox::python {
+namespace py = pybind11;
+namespace {
+
+// What a law sees of the run while its compute() runs; outside a call every property refuses.
+struct LawView {
+  const World* world = nullptr;
+  const State* state = nullptr;
+  NeighborSearch search;
+  Neighbors found;
+  py::object world_copy;  // sb.World, made on first use
+
+  const State& now() const {
+    if (!state) throw std::logic_error("this view of the run is only valid while the law computes its controls");
+    return *state;
+  }
+};
+
+py::array_t<double> pairs(const Column& a, const Column& b) {
+  py::array_t<double> out({static_cast<py::ssize_t>(a.size()), py::ssize_t{2}});
+  auto o = out.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    o(static_cast<py::ssize_t>(i), 0) = a[i];
+    o(static_cast<py::ssize_t>(i), 1) = b[i];
+  }
+  return out;
+}
+
+py::array_t<double> column(const Column& a) {
+  py::array_t<double> out(static_cast<py::ssize_t>(a.size()));
+  std::copy(a.begin(), a.end(), out.mutable_data());
+  return out;
+}
+
+// The world's keys for a Python factory: ControllerParams' getters, their errors WorldErrors.
+void bind_params(py::module_& m) {
+  py::class_<ControllerParams>(m, "ControllerParams",
+                               "The keys of a registered controller's block. Each getter's error is a WorldError "
+                               "naming the file, line, column and key; keys nobody asks for are refused.")
+      .def_property_readonly("type", &ControllerParams::type)
+      .def("has", &ControllerParams::has, py::arg("key"))
+      .def(
+          "number",
+          [](const ControllerParams& p, const std::string& key, std::optional<double> fallback) {
+            return fallback ? p.number(key, *fallback) : p.number(key);
+          },
+          py::arg("key"), py::arg("default") = py::none(), "a finite number (required without a default)")
+      .def(
+          "integer",
+          [](const ControllerParams& p, const std::string& key, std::optional<std::int64_t> fallback) {
+            return fallback ? p.integer(key, *fallback) : p.integer(key);
+          },
+          py::arg("key"), py::arg("default") = py::none())
+      .def(
+          "point",
+          [](const ControllerParams& p, const std::string& key, std::optional<std::pair<double, double>> fallback) {
+            const Vec2 v = fallback ? p.point(key, {fallback->first, fallback->second}) : p.point(key);
+            return py::make_tuple(v.x, v.y);
+          },
+          py::arg("key"), py::arg("default") = py::none(), "[x, y] as a tuple")
+      .def("numbers", &ControllerParams::numbers, py::arg("key"), "a list of finite numbers")
+      .def(
+          "text",
+          [](const ControllerParams& p, const std::string& key, std::optional<std::string> fallback) {
+            return fallback ? p.text(key, *fallback) : p.text(key);
+          },
+          py::arg("key"), py::arg("default") = py::none())
+      .def(
+          "choice",
+          [](const ControllerParams& p, const std::string& key, const std::vector<std::string>& choices,
+             std::optional<std::string> fallback) {
+            return fallback ? p.choice(key, choices, *fallback) : p.choice(key, choices);
+          },
+          py::arg("key"), py::arg("choices"), py::arg("default") = py::none(), "one of the words; near misses suggested")
+      .def("flag", &ControllerParams::flag, py::arg("key"), py::arg("default"))
+      .def("fail", &ControllerParams::fail, py::arg("key"), py::arg("problem"),
+           "raises a WorldError located at the key: for checks of the law's own");
+}
+
+void bind_view(py::module_& m) {
+  py::class_<LawView>(m, "LawView",
+                      "What a registered law sees of the run at step k: the Simulation's read-only properties "
+                      "(copies), valid while the law computes.")
+      .def_property_readonly("positions", [](const LawView& v) { return pairs(v.now().x, v.now().y); })
+      .def_property_readonly("velocities", [](const LawView& v) { return pairs(v.now().vx, v.now().vy); })
+      .def_property_readonly("headings", [](const LawView& v) { return column(v.now().heading); })
+      .def_property_readonly("speeds", [](const LawView& v) { return column(v.now().speed); })
+      .def_property_readonly("t", [](const LawView& v) { return v.now().time; })
+      .def_property_readonly("step_index", [](const LawView& v) { return v.now().step; })
+      .def_property_readonly("n", [](const LawView& v) { return v.now().size(); })
+      .def_property_readonly("dt", [](const LawView& v) { return (v.now(), v.world->time.dt); })
+      .def_property_readonly("steps", [](const LawView& v) { return (v.now(), v.world->time.steps); })
+      .def_property_readonly("world",
+                             [](LawView& v) {
+                               v.now();
+                               if (!v.world_copy) v.world_copy = py::cast(*v.world);
+                               return v.world_copy;
+                             })
+      .def(
+          "neighbors",
+          [](LawView& v, double rho) {
+            const State& s = v.now();
+            v.search.find(s.x, s.y, rho, v.found, true);
+            py::array_t<std::int64_t> indptr(static_cast<py::ssize_t>(v.found.begin.size()));
+            py::array_t<std::int64_t> indices(static_cast<py::ssize_t>(v.found.index.size()));
+            std::copy(v.found.begin.begin(), v.found.begin.end(), indptr.mutable_data());
+            std::copy(v.found.index.begin(), v.found.index.end(), indices.mutable_data());
+            return py::make_tuple(indptr, indices);
+          },
+          py::arg("rho"), "(indptr, indices), as Simulation.neighbors");
+}
+
+// A Python exception that is a WorldError becomes the C++ WorldError it was (file, line, key kept)
+[[noreturn]] void rethrow(py::error_already_set& e) {
+  const py::object world_error = py::module_::import("swarmbox").attr("WorldError");
+  if (e.matches(world_error)) {
+    const py::object v = e.value();
+    const int line = v.attr("line").cast<int>();
+    const std::string file = v.attr("file").cast<std::string>(), key = v.attr("key").cast<std::string>(),
+                      problem = v.attr("problem").cast<std::string>();
+    if (line > 0) throw WorldError(file, line, v.attr("column").cast<int>(), key, problem);
+    throw WorldError(file, key, problem);
+  }
+  throw;
+}
+
+// A law written in Python, driven by the loop like any registered controller.
+class PythonController final : public Controller {
+ public:
+  PythonController(std::string type, py::object law) : type_(std::move(type)), law_(std::move(law)) {
+    compute_ = py::hasattr(law_, "compute") ? law_.attr("compute") : law_;
+    if (!PyCallable_Check(compute_.ptr()))
+      throw std::invalid_argument("the '" + type_ + "' factory returned " +
+                                  py::str(py::type::of(law_).attr("__name__")).cast<std::string>() +
+                                  ": a law is a callable f(sim) -> (N, 2) or an object with compute(sim)");
+    view_ = py::cast(new LawView(), py::return_value_policy::take_ownership);
+  }
+  ~PythonController() override {
+    if (!Py_IsInitialized()) {  // the interpreter is gone, and its objects with it
+      view_.release(), compute_.release(), law_.release();
+      return;
+    }
+    py::gil_scoped_acquire gil;  // the Python objects go with the GIL held
+    view_ = py::object();
+    compute_ = py::object();
+    law_ = py::object();
+  }
+
+  void compute(const World& world, const State& state, Controls& u) override {
+    py::gil_scoped_acquire gil;
+    LawView& view = view_.cast<LawView&>();
+    view.world = &world;
+    view.state = &state;
+    struct Close {
+      LawView& v;
+      ~Close() { v.state = nullptr; }
+    } close{view};
+    const py::object controls = compute_(view_);
+    try {
+      read_controls(controls, state.size(), u);
+    } catch (const py::error_already_set&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw std::runtime_error("the '" + type_ + "' controller returned " + e.what());
+    }
+  }
+
+ private:
+  std::string type_;
+  py::object law_, compute_, view_;
+};
+
+// names registered from Python: unregistered when the interpreter exits, before its objects go
+std::set<std::string>& python_names() {
+  static auto* names = new std::set<std::string>();  // leaked: outlives every static destructor
+  return *names;
+}
+
+void register_python_controller(const std::string& name, const py::object& factory, bool replace) {
+  if (!PyCallable_Check(factory.ptr()))
+    throw py::type_error("register_controller('" + name + "', factory): the factory must be callable, f(params)");
+  // the factory lives as long as the registry holds it; its reference is dropped with the GIL
+  auto held = std::shared_ptr<py::object>(new py::object(factory), [](py::object* p) {
+    if (Py_IsInitialized()) {
+      py::gil_scoped_acquire gil;
+      delete p;
+    }  // else: the interpreter is gone and took the object with it
+  });
+  ControllerFactory make = [held, name](const ControllerParams& params) -> std::unique_ptr<Controller> {
+    py::gil_scoped_acquire gil;
+    try {
+      py::object law = (*held)(py::cast(params));  // a copy: it shares which keys were asked for
+      return std::make_unique<PythonController>(name, std::move(law));
+    } catch (py::error_already_set& e) {
+      rethrow(e);
+    }
+  };
+  if (python_names().count(name)) {
+    if (!replace)
+      throw std::invalid_argument("controller '" + name +
+                                  "' is registered already, by Python: pass replace=True to replace it");
+    unregister_controller(name);
+  }
+  const std::string origin = "python";
+  {
+    const PluginLoad as_python(origin);  // registered under its origin, errors collected
+    register_controller(name, std::move(make));
+    if (!as_python.errors().empty()) throw std::invalid_argument(as_python.errors().front());
+  }
+  python_names().insert(name);
+}
+
+}  // namespace
+
+void bind_laws(py::module_& m) {
+  bind_params(m);
+  bind_view(m);
+  m.def("register_controller", &register_python_controller, py::arg("name"), py::arg("factory"),
+        py::arg("replace") = false,
+        "Names a law for world files (controller: {type: NAME, ...}). factory(params) reads the block's keys "
+        "(params.number('k', 1.0), .point, .numbers, .text, .choice, .flag, .fail) and returns the law: f(sim) "
+        "-> (N, 2), or an object with compute(sim). A name registered already is refused unless replace=True "
+        "(for a Python law: re-running a notebook cell).");
+  m.def(
+      "unregister_controller",
+      [](const std::string& name) {
+        python_names().erase(name);
+        return unregister_controller(name);
+      },
+      py::arg("name"), "Removes a registered law; False when it was not registered.");
+  m.def("registered_controllers", &registered_controllers, "The registered law names, sorted.");
+  // before the interpreter finalizes: the registry (a C++ static) must not outlive the objects
+  py::module_::import("atexit").attr("register")(py::cpp_function([] {
+    for (const std::string& name : python_names()) unregister_controller(name);
+    python_names().clear();
+  }));
+}
+
+}  // namespace swarmbox::python
