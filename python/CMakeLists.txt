@@ -5,7 +5,7 @@
 if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python_EXECUTABLE /usr/bin/python3)
 endif()
-find_package(Python 3 COMPONENTS Interpreter Development.Module)
+find_package(Python 3 COMPONENTS Interpreter Development.Module Development.Embed)
 if(Python_FOUND)
   find_package(pybind11 CONFIG)
 endif()
@@ -49,6 +49,12 @@ add_custom_target(swarmbox_python_files ALL DEPENDS ${copies})
 
 install(TARGETS _swarmbox LIBRARY DESTINATION ${SWARMBOX_PYTHON_INSTALL_DIR}/swarmbox)
 install(FILES ${SWARMBOX_PYTHON_FILES} DESTINATION ${SWARMBOX_PYTHON_INSTALL_DIR}/swarmbox)
+
+# the swarmbox program runs Python laws too (--plugin laws.py) in an interpreter of its own
+target_sources(swarmbox_cli PRIVATE ${PROJECT_SOURCE_DIR}/src/cli/python_plugins.cpp)
+target_link_libraries(swarmbox_cli PRIVATE pybind11::embed)
+target_compile_definitions(swarmbox_cli PRIVATE SWARMBOX_EMBED_PYTHON
+                                                SWARMBOX_PYTHON_INSTALL_DIR="${SWARMBOX_PYTHON_INSTALL_DIR}")
 
 set(SWARMBOX_PYTHON_BUILT ON PARENT_SCOPE)
 set(SWARMBOX_PYTHON_EXECUTABLE ${Python_EXECUTABLE} PARENT_SCOPE)

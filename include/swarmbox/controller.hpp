@@ -76,6 +76,9 @@ class PluginLoad {
   PluginLoad* previous_;
 };
 
+/// The plugin being loaded on this thread, if any.
+const PluginLoad* loading_plugin();
+
 /// The registered controller whose compute() runs now, if any ("" when none): for the message a
 /// crash handler prints. Text that lives while it runs, safe to read from a signal handler.
 const char* running_controller();

@@ -21,6 +21,9 @@ namespace swarmbox::python {
 namespace py = pybind11;
 namespace {
 
+// inside the swarmbox program (--plugin laws.py) a law's exception becomes the run's error, named
+bool g_in_program = false;
+
 // What a law sees of the run while its compute() runs; outside a call every property refuses.
 struct LawView {
   const World* world = nullptr;
@@ -174,7 +177,13 @@ class PythonController final : public Controller {
       LawView& v;
       ~Close() { v.state = nullptr; }
     } close{view};
-    const py::object controls = compute_(view_);
+    py::object controls;
+    try {
+      controls = compute_(view_);
+    } catch (py::error_already_set& e) {
+      if (!g_in_program) throw;  // from Python: the law's own exception, as it was raised
+      throw std::runtime_error("the '" + type_ + "' controller (Python) raised " + std::string(e.what()));
+    }
     try {
       read_controls(controls, state.size(), u);
     } catch (const py::error_already_set&) {
@@ -220,7 +229,8 @@ void register_python_controller(const std::string& name, const py::object& facto
                                   "' is registered already, by Python: pass replace=True to replace it");
     unregister_controller(name);
   }
-  const std::string origin = "python";
+  // the laws of `swarmbox --plugin laws.py` are that file's; the rest Python's
+  const std::string origin = loading_plugin() ? loading_plugin()->library() : std::string("python");
   {
     const PluginLoad as_python(origin);  // registered under its origin, errors collected
     register_controller(name, std::move(make));
@@ -248,11 +258,15 @@ void bind_laws(py::module_& m) {
       },
       py::arg("name"), "Removes a registered law; False when it was not registered.");
   m.def("registered_controllers", &registered_controllers, "The registered law names, sorted.");
-  // before the interpreter finalizes: the registry (a C++ static) must not outlive the objects
-  py::module_::import("atexit").attr("register")(py::cpp_function([] {
+  // before the interpreter finalizes (or, embedded in the swarmbox program, before it exits): the
+  // registry, a C++ static, must not outlive the Python objects it holds
+  const auto release = [] {
     for (const std::string& name : python_names()) unregister_controller(name);
     python_names().clear();
-  }));
+  };
+  m.def("_release_python_laws", release);
+  m.def("_in_program", [] { g_in_program = true; }, "called by the swarmbox program that embeds Python");
+  py::module_::import("atexit").attr("register")(py::cpp_function(release));
 }
 
 }  // namespace swarmbox::python

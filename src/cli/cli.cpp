@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "python_plugins.hpp"
 #include "swarmbox/io/text_file.hpp"
 
 namespace swarmbox::cli {
@@ -146,12 +147,14 @@ int run_cli(int argc, const char* const* argv) {
     const int code = app.exit(e);
     return code == 0 ? kOk : kBadInput;
   }
-  if (*run_app) return run_command(run);
-  if (*graph_app) return graph_command(graph);
-  if (*sweep_app) return sweep_command(sweep);
-  if (*compare_app) return compare_command(compare);
-  if (*merge_app) return merge_command(merge);
-  return check_command(check);
+  const int status = *run_app       ? run_command(run)
+                     : *graph_app   ? graph_command(graph)
+                     : *sweep_app   ? sweep_command(sweep)
+                     : *compare_app ? compare_command(compare)
+                     : *merge_app   ? merge_command(merge)
+                                    : check_command(check);
+  release_python_plugins();  // --plugin laws.py: its laws go while the interpreter is there
+  return status;
 }
 
 }  // namespace swarmbox::cli

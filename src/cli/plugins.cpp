@@ -9,6 +9,7 @@
 #include <iostream>
 #include <stdexcept>
 
+#include "python_plugins.hpp"
 #include "swarmbox/controller.hpp"
 
 namespace swarmbox::cli {
@@ -49,9 +50,26 @@ void install_crash_handler() {
 
 }  // namespace
 
+#ifndef SWARMBOX_EMBED_PYTHON
+void load_python_plugin(const std::string& path) {
+  throw std::invalid_argument("--plugin " + path +
+                              ": this swarmbox was built without Python (SWARMBOX_PYTHON=OFF): a Python law needs "
+                              "the build with its Python module");
+}
+
+void release_python_plugins() {}
+#endif
+
 void load_plugins(const std::vector<std::string>& paths) {
   if (!paths.empty()) install_crash_handler();
   for (const std::string& path : paths) {
+    if (path.size() > 3 && path.compare(path.size() - 3, 3, ".py") == 0) {
+      const std::size_t before = registered_controllers().size();
+      load_python_plugin(path);
+      if (registered_controllers().size() == before)
+        std::cerr << "note: --plugin " << path << " registered no new controller (sb.register_controller)\n";
+      continue;
+    }
     const std::size_t before = registered_controllers().size();
     // a name without a slash would be searched on the library path: always mean the file given
     const std::string file = path.find('/') == std::string::npos ? "./" + path : path;

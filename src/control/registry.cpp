@@ -86,6 +86,10 @@ PluginLoad::~PluginLoad() {
   t_loading = previous_;
 }
 
+const PluginLoad* loading_plugin() {
+  return t_loading;
+}
+
 const char* running_controller() {
   const char* running = g_running.load(std::memory_order_relaxed);
   return running ? running : "";
