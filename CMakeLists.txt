@@ -180,6 +180,9 @@ if(benchmark_FOUND)
   target_compile_definitions(swarmbox_bench_study PRIVATE SWARMBOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   swarmbox_warnings(swarmbox_bench_study)
 endif()
+# the law bench/bench_cli_law.py runs in Python, as a C++ plugin: what a Python law is measured against
+add_library(bench_rotation_plugin MODULE bench/plugins/bench_rotation.cpp)
+target_link_libraries(bench_rotation_plugin PRIVATE swarmbox)
 
 # ---- the Python module (python/) -----------------------------------------------------------------
 if(SWARMBOX_PYTHON)

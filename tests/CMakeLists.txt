@@ -48,6 +48,8 @@ doctest_discover_tests(swarmbox_tests WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
 foreach(plugin misbehaving_laws bad_registration)
   add_library(test_plugin_${plugin} MODULE plugins/${plugin}.cpp)
 endforeach()
+# the crash is the plugin's, as it would be in a user's: uninstrumented even in the sanitizers' build
+target_compile_options(test_plugin_misbehaving_laws PRIVATE -fno-sanitize=all)
 add_library(test_plugin_same_name_a MODULE plugins/same_name.cpp)
 add_library(test_plugin_same_name_b MODULE plugins/same_name.cpp)
 foreach(plugin misbehaving_laws bad_registration same_name_a same_name_b)

@@ -37,6 +37,10 @@ Ran run_program(const std::vector<std::string>& args, const fs::path& scratch) {
     const int e = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     dup2(o, 1);
     dup2(e, 2);
+    // under AddressSanitizer (scripts/sanitize.sh) the program's own crash handler is let in, as it
+    // is in every other build
+    const char* asan = std::getenv("ASAN_OPTIONS");
+    setenv("ASAN_OPTIONS", (std::string(asan ? asan : "") + ":allow_user_segv_handler=1").c_str(), 1);
     std::vector<const char*> argv{"swarmbox"};
     for (const std::string& a : args) argv.push_back(a.c_str());
     argv.push_back(nullptr);

@@ -155,7 +155,8 @@ class PythonController final : public Controller {
       throw std::invalid_argument("the '" + type_ + "' factory returned " +
                                   py::str(py::type::of(law_).attr("__name__")).cast<std::string>() +
                                   ": a law is a callable f(sim) -> (N, 2) or an object with compute(sim)");
-    view_ = py::cast(new LawView(), py::return_value_policy::take_ownership);
+    view_ptr_ = new LawView();
+    view_ = py::cast(view_ptr_, py::return_value_policy::take_ownership);
   }
   ~PythonController() override {
     if (!Py_IsInitialized()) {  // the interpreter is gone, and its objects with it
@@ -170,7 +171,7 @@ class PythonController final : public Controller {
 
   void compute(const World& world, const State& state, Controls& u) override {
     py::gil_scoped_acquire gil;
-    LawView& view = view_.cast<LawView&>();
+    LawView& view = *view_ptr_;
     view.world = &world;
     view.state = &state;
     struct Close {
@@ -196,6 +197,7 @@ class PythonController final : public Controller {
  private:
   std::string type_;
   py::object law_, compute_, view_;
+  LawView* view_ptr_ = nullptr;  // view_'s object, owned by it
 };
 
 // names registered from Python: unregistered when the interpreter exits, before its objects go
