@@ -196,8 +196,13 @@ void Simulation::step() {
   impl_->advance(impl_->u);
 }
 
+void Simulation::drive_with(std::string label) {
+  impl_->world.driven_by = std::move(label);
+}
+
 void Simulation::step(const Controls& u) {
   impl_->ensure_running();
+  if (impl_->world.driven_by.empty()) impl_->world.driven_by = "caller's controls";
   if (u.ux.size() != size() || u.uy.size() != size())
     throw std::invalid_argument("step(u): u has " + std::to_string(u.ux.size()) + " and " +
                                 std::to_string(u.uy.size()) + " inputs, the world " + std::to_string(size()) +

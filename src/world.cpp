@@ -47,4 +47,13 @@ const char* to_string(Physics physics) {
   return physics == Physics::box2d ? "box2d" : "euler";
 }
 
+std::string driver_of(const World& world) {
+  return world.driven_by.empty() ? controller_type(world.controller) : world.driven_by;
+}
+
+std::string unused_law_note(const World& world) {
+  if (world.driven_by.empty() || std::holds_alternative<NoController>(world.controller)) return "";
+  return "the world's " + controller_type(world.controller) + " law was not used";
+}
+
 }  // namespace swarmbox

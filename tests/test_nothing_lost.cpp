@@ -139,6 +139,12 @@ TEST_CASE("no command writes over its own inputs, another kind's output, or a st
   o = swarmbox_cli(small_study(a));  // a sweep over a run
   CHECK(o.status == cli::kBadInput);
   CHECK(has(o.err, "holds a run"));
+  // an unfinished study's journal is nobody's output folder
+  fs::create_directories(dir.path() / "other.partial");
+  write_text(dir.path() / "other.partial" / "study.json", "{}");
+  o = swarmbox_cli(small_study(dir.path() / "other.partial"));
+  CHECK(o.status == cli::kBadInput);
+  CHECK(has(o.err, "unfinished study's journal"));
   // a study's own runs are part of it
   const fs::path inner = study / "0_gain_0.5_seed_1";
   REQUIRE(fs::is_directory(inner));

@@ -65,7 +65,13 @@ TEST_CASE("step(u) with the built-in law's own controls is the built-in run, in 
     }
     CHECK(driven.done());
     CHECK(same_state(builtin.state(), driven.state()));
-    CHECK(builtin.summary().dump() == driven.summary().dump());
+    // the same run, said honestly: the caller's controls drove it, and the world's law did not
+    Json said = driven.summary(), expected = builtin.summary();
+    CHECK(said["controller"] == "caller's controls");
+    CHECK(said["world_controller"]["used"] == false);
+    CHECK(said["world_controller"]["params"] == expected["controller_params"]);
+    for (const char* key : {"controller", "controller_params", "world_controller"}) said.erase(key), expected.erase(key);
+    CHECK(expected.dump() == said.dump());
   }
 }
 
@@ -149,7 +155,8 @@ TEST_CASE("a world without a controller is stepped with the caller's controls") 
     CHECK(sim.state().x[i] == doctest::Approx(s0.x[i] + 1.0));
     CHECK(sim.state().y[i] == doctest::Approx(s0.y[i] - 0.5));
   }
-  CHECK(sim.summary()["controller"] == "none");
+  CHECK(sim.summary()["controller"] == "caller's controls");
+  CHECK_FALSE(sim.summary().contains("world_controller"));  // there was no law of the world's to use
   // swarmbox run has nobody to ask for controls
   ScratchFolder dir("sim-none");
   write_text(dir.path() / "none.yaml", kNoController);

@@ -93,6 +93,9 @@ class Simulation {
   /// The same with the caller's controls: u.ux, u.uy of size N (velocities for single
   /// integrators, accelerations for double integrators, (u₁, u₂) for unicycles).
   void step(const Controls& u);
+  /// Names what computes the controls given to step(u), for every output (World::driven_by), e.g.
+  /// "python: my_law"; without it a step(u) loop is "caller's controls".
+  void drive_with(std::string label);
   /// step() until done(), with the options' observers, progress and cancellation.
   void run(const RunOptions& options = {});
 

@@ -243,7 +243,16 @@ struct World {
   /// The document as run: the file's text when nothing was overridden, else the overridden YAML
   /// (each run folder keeps it as world.yaml, so the run can be read back and compared).
   std::string yaml;
+  /// What computed the controls when it was not the world's controller: "python: f" for
+  /// run(controller=f), "caller's controls" for a loop of step(u); empty: the world's own. Every
+  /// output names it, and says the world's law was not used.
+  std::string driven_by;
 };
+
+/// What drove the run, as outputs name it: `driven_by`, else the world's controller type.
+std::string driver_of(const World& world);
+/// "the world's flocking law was not used" when something else drove the run; "" otherwise.
+std::string unused_law_note(const World& world);
 
 /// How legends name robot i: its group's label (with its place in the group when the group has
 /// several robots, "followers 2"), else "robot i".

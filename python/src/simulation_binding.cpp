@@ -148,6 +148,13 @@ py::dict written_dict(const OutputsWritten& w) {
   return d;
 }
 
+// how outputs name a Python controller: its qualified name ("my_law", "Law.compute", "<lambda>")
+std::string law_name(const py::object& f) {
+  for (const char* attribute : {"__qualname__", "__name__"})
+    if (py::hasattr(f, attribute)) return py::str(f.attr(attribute)).cast<std::string>();
+  return py::str(py::type::of(f).attr("__name__")).cast<std::string>();
+}
+
 void step_once(PySimulation& s, const py::object& self, const py::object& controller) {
   const InUse held(s);
   if (controller.is_none()) {
@@ -248,6 +255,7 @@ void bind_simulation(py::module_& m) {
             } else if (kwargs.size() > 0) {
               throw py::type_error("output options (every, video, ...) need out= to say where to write");
             }
+            if (!controller.is_none()) s.sim.drive_with("python: " + law_name(controller));
             while (!s.sim.done()) {
               step_once(s, self, controller);
               if (PyErr_CheckSignals() != 0) throw py::error_already_set();

@@ -98,7 +98,7 @@ void check_claim(const fs::path& target, const OutputClaim& claim) {
                                   " (it holds study.json): writing there would change the study; choose another --out");
   const std::string held = describe_output_folder(target);
   if (held.empty() || held == kind_name(claim.kind)) return;
-  if (held.rfind("a ", 0) == 0)
+  if (held.rfind("a ", 0) == 0 || held.rfind("an ", 0) == 0)
     throw std::invalid_argument(target.string() + " holds " + held + "; " + command_of(claim.kind) +
                                 ": choose a new or empty folder");
   throw std::invalid_argument(target.string() + " holds " + held +
@@ -130,6 +130,10 @@ OutputClaim run_claim(const std::string& world_file) {
 std::string describe_output_folder(const fs::path& folder) {
   std::error_code ec;
   if (!fs::is_directory(folder, ec) || fs::is_empty(folder, ec)) return "";
+  const std::string name = normalized(folder).filename().string();
+  if (name.size() > 8 && name.compare(name.size() - 8, 8, ".partial") == 0 &&
+      fs::is_regular_file(folder / "study.json", ec))
+    return "an unfinished study's journal (its --resume goes on from it)";
   if (fs::is_regular_file(folder / "study.json", ec)) return "a study";
   if (fs::is_regular_file(folder / "summary.json", ec)) {
     std::ifstream in(folder / "summary.json");

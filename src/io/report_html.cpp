@@ -35,7 +35,9 @@ std::string name_of(const fs::path& p) {
 std::string run_subtitle(const World& world) {
   std::ostringstream out;
   if (!world.source.empty()) out << world.source << " · ";
-  out << "controller " << controller_type(world.controller) << " · physics " << to_string(world.physics) << " · "
+  out << "controller " << driver_of(world);
+  if (const std::string note = unused_law_note(world); !note.empty()) out << " (" << note << ")";
+  out << " · physics " << to_string(world.physics) << " · "
       << world.robots.size() << " robot" << (world.robots.size() == 1 ? "" : "s") << " · " << world.time.duration
       << " s at dt = " << world.time.dt << " s · seed " << world.seed;
   for (const std::string& s : world.sets) out << " · --set " << s;

@@ -493,8 +493,16 @@ Json summary_json(const World& world, const RunResult& r) {
          {"min_clearance", min_clearance ? Json(*min_clearance) : Json(nullptr)},
          {"clearance", Json{{"robot_obstacle", closest_json(r.collisions.closest_robot_obstacle, dt)},
                             {"robot_robot", closest_json(r.collisions.closest_robot_robot, dt)}}}};
-  j["controller"] = controller_type(world.controller);
-  j["controller_params"] = controller_json(world.controller);
+  j["controller"] = driver_of(world);
+  j["controller_params"] = world.driven_by.empty() ? controller_json(world.controller) : Json(nullptr);
+  if (!world.driven_by.empty() && !std::holds_alternative<NoController>(world.controller))
+    // the world's own law did not run: its analyses measure this run; its predictions are its own,
+    // for comparison
+    j["world_controller"] = Json{{"type", controller_type(world.controller)},
+                                 {"params", controller_json(world.controller)},
+                                 {"used", false},
+                                 {"note", unused_law_note(world) +
+                                              ": its analyses measure this run, its predictions are for comparison"}};
   if (const auto* spec = std::get_if<PotentialFieldSpec>(&world.controller)) {
     if (r.navigation) j["goal"] = goal_json(world, *spec, *r.navigation);
   }

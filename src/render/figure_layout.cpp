@@ -55,14 +55,21 @@ std::string value_text(const Json& v) {
 }  // namespace
 
 std::string describe_parameters(const World& w) {
-  const Json controller = controller_json(w.controller);
-  std::string text = controller.value("type", std::string("controller"));
-  std::string items;
-  for (const auto& [key, value] : controller.items()) {
-    if (key == "type") continue;
-    items += (items.empty() ? " " : " · ") + symbol(key) + (value.is_object() ? ": " : " ") + value_text(value);
+  std::string text;
+  if (!w.driven_by.empty()) {
+    // another law drove the run: name it, and never the parameters of the one that did not run
+    text = "driven by " + w.driven_by;
+    if (const std::string note = unused_law_note(w); !note.empty()) text += " (" + note + ")";
+  } else {
+    const Json controller = controller_json(w.controller);
+    text = controller.value("type", std::string("controller"));
+    std::string items;
+    for (const auto& [key, value] : controller.items()) {
+      if (key == "type") continue;
+      items += (items.empty() ? " " : " · ") + symbol(key) + (value.is_object() ? ": " : " ") + value_text(value);
+    }
+    text += items.empty() ? "" : ":" + items;
   }
-  text += items.empty() ? "" : ":" + items;
   if (w.network) {
     text += " · network " + std::string(w.network->type == NetworkSpec::Type::complete ? "complete"
                                         : w.network->type == NetworkSpec::Type::graph  ? "graph"

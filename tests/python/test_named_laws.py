@@ -174,3 +174,28 @@ def test_a_python_law_writes_every_output_under_its_own_name(pursuit, tmp_path):
     on_disk = json.loads((tmp_path / "run" / "summary.json").read_text())
     assert on_disk["controller"] == "pursuit" and on_disk["controller_params"]["k"] == 2
     assert (tmp_path / "run" / "trajectories.png").exists()
+
+
+def zeros(sim):
+    return np.zeros((sim.n, 2))
+
+
+def test_a_world_driven_by_another_law_says_so_and_claims_nothing_of_its_own(tmp_path):
+    # before: run(controller=f) on a flocking world kept "flocking: α 1 · β 0.5" in the subtitles and
+    # summary, as if the world's law had run
+    world = sb.load_world(world_path("flocking_radius.yaml"), set={"time.duration": 2, "physics": "euler"})
+    summary = sb.Simulation(world).run(controller=zeros, out=str(tmp_path / "run"))
+    assert summary["controller"] == "python: zeros" and summary["controller_params"] is None
+    assert summary["world_controller"]["type"] == "flocking" and summary["world_controller"]["used"] is False
+    assert "the world's flocking law was not used" in summary["world_controller"]["note"]
+    assert summary["flocking"]["time_aligned"] is None  # zero accelerations align nothing
+    report = (tmp_path / "run" / "report.html").read_text()
+    assert "python: zeros" in report and "flocking law was not used" in report
+    assert "α 1" not in report
+    # a loop of step(u) is the caller's controls
+    sim = sb.Simulation(sb.load_world(world_path("consensus_graph_path.yaml"), set={"time.duration": 0.1}))
+    while not sim.done:
+        sim.step(np.zeros((sim.n, 2)))
+    assert sim.summary()["controller"] == "caller's controls"
+    # the world's own law, driven as a world says: nothing changes
+    assert sb.Simulation(world).run()["controller"] == "flocking"
