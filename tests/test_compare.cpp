@@ -87,7 +87,7 @@ TEST_CASE("a run folder reads back: the world as run, the summary, the trajector
                        std::invalid_argument);
 }
 
-TEST_CASE("compare draws runs together and refuses runs of different kinds") {
+TEST_CASE("compare draws runs together, runs of different laws included") {
   ScratchFolder dir("compare");
   for (const char* graph : {"star", "path"})
     REQUIRE(swarmbox_cli({"run", world_path(std::string("consensus_graph_") + graph + ".yaml"), "--out", dir / graph,
@@ -113,12 +113,17 @@ TEST_CASE("compare draws runs together and refuses runs of different kinds") {
   REQUIRE(swarmbox_cli({"run", world_path("flocking_r1_5.yaml"), "--out", dir / "flock", "--quiet", "--no-plots",
                         "--set", "time.duration=1"})
               .status == cli::kOk);
+  // before: "cannot compare runs of different kinds". Now what they share is drawn, with a note,
+  // and each legend entry names its law
   const Outcome mixed = swarmbox_cli({"compare", dir / "star", dir / "flock", "--out", dir / "mixed"});
-  CHECK(mixed.status == cli::kBadInput);
-  CHECK(has(mixed.err, "cannot compare runs of different kinds"));
-  CHECK(has(mixed.err, "consensus run"));
-  CHECK(has(mixed.err, "flocking run"));
-  CHECK_FALSE(fs::exists(dir.path() / "mixed"));
+  INFO(mixed.err);
+  CHECK(mixed.status == cli::kOk);
+  CHECK(listing(dir.path() / "mixed") == std::vector<std::string>{"compare_positions.png", "compare_trajectories.png",
+                                                                  "compare_velocities.png", "summary.json"});
+  const auto mixed_summary = nlohmann::json::parse(read_text(dir.path() / "mixed" / "summary.json"));
+  CHECK(mixed_summary["comparison"]["kind"] == "mixed");
+  CHECK(mixed_summary["comparison"]["runs"][0]["label"] == "star (consensus)");
+  CHECK(mixed_summary["comparison"]["runs"][1]["controller"] == "flocking");
   const Outcome miscounted = swarmbox_cli({"compare", dir / "star", dir / "path", "--out", dir / "x", "--labels", "a"});
   CHECK(miscounted.status == cli::kBadInput);
   CHECK(has(miscounted.err, "1 labels for 2 runs"));

@@ -97,7 +97,7 @@ ControllerSpec read_controller(const YamlSource& src, const YAML::Node& node) {
                  "; built in: " + join(builtin, " | ") +
                  "; registered: " + (registered.empty() ? "none" : join(registered, " | ")) +
                  ". A controller of your own must be registered before the world loads (register_controller, "
-                 "or swarmbox --plugin LIBRARY)");
+                 "or swarmbox --plugin LIBRARY or --plugin laws.py)");
   }
   ControllerSpec spec;
   if (type == "potential_field")

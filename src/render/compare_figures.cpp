@@ -288,16 +288,29 @@ std::string run_kind(const World& world) {
   return controller_type(world.controller);
 }
 
+std::string analysis_of(const RunOnDisk& run) {
+  for (const auto& [analysis, column] : {std::pair<const char*, const char*>{"consensus", "disagreement"},
+                                         std::pair<const char*, const char*>{"flocking", "velocity_disagreement"}})
+    if (run.summary.contains(analysis) && run.metrics.count("t") && run.metrics.count(column)) return analysis;
+  return "";
+}
+
+std::string driver_of(const RunOnDisk& run) {
+  const auto it = run.summary.find("controller");
+  return it != run.summary.end() && it->is_string() ? it->get<std::string>() : run_kind(run.world);
+}
+
+std::string comparison_kind(const std::vector<RunOnDisk>& runs) {
+  for (const RunOnDisk& r : runs)
+    if (driver_of(r) != driver_of(runs.front())) return "mixed";
+  return runs.empty() ? std::string() : driver_of(runs.front());
+}
+
 std::vector<Figure> compare_figures(const std::vector<RunOnDisk>& runs, const std::vector<std::string>& labels,
                                     int width, int height, const std::string& subtitle) {
   if (runs.empty()) throw std::invalid_argument("nothing to compare: no runs given");
   if (labels.size() != runs.size())
     throw std::invalid_argument(std::to_string(labels.size()) + " labels for " + std::to_string(runs.size()) + " runs");
-  const std::string kind = run_kind(runs[0].world);
-  for (const RunOnDisk& r : runs)
-    if (run_kind(r.world) != kind)
-      throw std::invalid_argument("cannot compare runs of different kinds: " + runs[0].folder.string() + " is a " +
-                                  kind + " run, " + r.folder.string() + " a " + run_kind(r.world) + " run");
   const bool share_robots = std::all_of(
       runs.begin(), runs.end(), [&](const RunOnDisk& r) { return r.record.robots() == runs[0].record.robots(); });
   std::vector<Figure> figures;
@@ -316,11 +329,11 @@ std::vector<Figure> compare_figures(const std::vector<RunOnDisk>& runs, const st
   else
     figures.push_back(series_multiples(runs, labels, width, height, "compare_velocities.png", "Velocities over time",
                                        &Record::vx, "vx(t) [m/s]", &Record::vy, "vy(t) [m/s]", false, subtitle));
-  const bool consensus = kind == "consensus", flocking = kind == "flocking";
-  const bool have_metrics =
-      std::all_of(runs.begin(), runs.end(), [](const RunOnDisk& r) { return r.metrics.count("t") > 0; });
-  if ((consensus || flocking) && have_metrics)
-    figures.push_back(disagreement_overlay(runs, labels, width, height, subtitle, consensus));
+  // the disagreement of every run, when they all carry the same analysis, whoever drove them
+  const std::string shared = analysis_of(runs[0]);
+  const bool all_share = std::all_of(runs.begin(), runs.end(), [&](const RunOnDisk& r) { return analysis_of(r) == shared; });
+  if (!shared.empty() && all_share)
+    figures.push_back(disagreement_overlay(runs, labels, width, height, subtitle, shared == "consensus"));
   return figures;
 }
 

@@ -1,5 +1,6 @@
 #include "swarmbox/study/compare.hpp"
 
+#include <algorithm>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -12,9 +13,11 @@ namespace fs = std::filesystem;
 
 std::vector<std::string> default_labels(const std::vector<RunOnDisk>& runs) {
   std::vector<std::string> labels;
+  const bool laws_differ = comparison_kind(runs) == "mixed";
   for (const RunOnDisk& r : runs) {
     const fs::path name = r.folder.lexically_normal().filename();
     labels.push_back(name.empty() ? r.folder.lexically_normal().parent_path().filename().string() : name.string());
+    if (laws_differ) labels.back() += " (" + driver_of(r) + ")";  // each legend entry names its law
   }
   return labels;
 }
@@ -37,7 +40,18 @@ std::vector<std::string> parse_labels(const std::string& text, std::size_t runs)
 std::vector<fs::path> write_comparison(const std::vector<RunOnDisk>& runs, const std::vector<std::string>& labels,
                                        const fs::path& folder, const CompareOptions& options, CancelFlag cancel) {
   std::string subtitle = options.subtitle;
-  if (subtitle.empty()) subtitle = std::to_string(runs.size()) + " runs of " + run_kind(runs[0].world);
+  if (subtitle.empty()) {
+    const std::string kind = comparison_kind(runs);
+    if (kind != "mixed") {
+      subtitle = std::to_string(runs.size()) + " runs of " + kind;
+    } else {
+      subtitle = std::to_string(runs.size()) + " runs of";
+      for (std::size_t r = 0; r < runs.size(); ++r) subtitle += (r ? ", " : " ") + driver_of(runs[r]);
+      const std::string shared = analysis_of(runs[0]);
+      const bool all_share = std::all_of(runs.begin(), runs.end(), [&](const RunOnDisk& x) { return analysis_of(x) == shared; });
+      if (shared.empty() || !all_share) subtitle += " (no analysis in common: trajectories, positions and velocities)";
+    }
+  }
   const std::vector<Figure> figures = compare_figures(runs, labels, options.width, options.height, subtitle);
   // small multiples are taller than the rest: one canvas per height
   std::map<int, std::unique_ptr<Canvas>> canvases;
@@ -57,13 +71,14 @@ Json comparison_json(const std::vector<RunOnDisk>& runs, const std::vector<std::
   for (std::size_t r = 0; r < runs.size(); ++r) {
     Json entry{{"label", labels[r]},
                {"folder", runs[r].folder.string()},
+               {"controller", driver_of(runs[r])},
                {"world", runs[r].world.name},
                {"robots", runs[r].world.robots.size()}};
     for (const char* key : {"collisions", "min_clearance", "consensus", "flocking", "goal"})
       if (runs[r].summary.contains(key)) entry[key] = runs[r].summary[key];
     list.push_back(std::move(entry));
   }
-  return Json{{"comparison", {{"kind", run_kind(runs[0].world)}, {"runs", std::move(list)}}}};
+  return Json{{"comparison", {{"kind", comparison_kind(runs)}, {"runs", std::move(list)}}}};
 }
 
 }  // namespace swarmbox

@@ -199,3 +199,31 @@ def test_a_world_driven_by_another_law_says_so_and_claims_nothing_of_its_own(tmp
     assert sim.summary()["controller"] == "caller's controls"
     # the world's own law, driven as a world says: nothing changes
     assert sb.Simulation(world).run()["controller"] == "flocking"
+
+
+def test_compare_draws_a_python_law_against_the_builtin_law(binary, tmp_path):
+    # before: "cannot compare runs of different kinds: ... a none run"
+    import subprocess
+    overrides = {"time.duration": 3}
+    sb.Simulation(sb.load_world(world_path("consensus_graph_path.yaml"), set=overrides)).run(
+        out=str(tmp_path / "builtin"))
+    sb.Simulation(sb.load_world(world_path("consensus_graph_path.yaml"), set=overrides)).run(
+        controller=consensus.laplacian_form, out=str(tmp_path / "mine"))
+    sb.Simulation(sb.load_world(str(EXAMPLES / "consensus_path.yaml"), set=overrides)).run(
+        out=str(tmp_path / "named"))
+    done = subprocess.run([binary, "compare", str(tmp_path / "builtin"), str(tmp_path / "mine"), str(tmp_path / "named"),
+                           "--plugin", str(EXAMPLES / "consensus.py"), "--out", str(tmp_path / "cmp")],
+                          capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    summary = json.loads((tmp_path / "cmp" / "summary.json").read_text())
+    assert summary["comparison"]["kind"] == "mixed"
+    assert [r["controller"] for r in summary["comparison"]["runs"]] == [
+        "consensus", "python: laplacian_form", "laplacian_consensus"]
+    assert summary["comparison"]["runs"][1]["label"] == "mine (python: laplacian_form)"
+    for name in ("compare_trajectories.png", "compare_positions.png", "compare_velocities.png"):
+        assert (tmp_path / "cmp" / name).stat().st_size > 1000
+    # the two runs that carry the consensus analysis share its disagreement figure
+    done = subprocess.run([binary, "compare", str(tmp_path / "builtin"), str(tmp_path / "mine"), "--out",
+                           str(tmp_path / "cmp2")], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert (tmp_path / "cmp2" / "compare_disagreement.png").exists()

@@ -13,9 +13,20 @@ namespace swarmbox {
 /// What kind of run a world is, for comparing: its controller's type ("consensus", ...).
 std::string run_kind(const World& world);
 
-/// compare_trajectories.png, compare_positions.png, compare_velocities.png and, for consensus and
-/// flocking, compare_disagreement.png. `labels` names the runs (one each). Throws
-/// std::invalid_argument for runs of different kinds, naming them.
+/// The analysis a run on disk carries ("consensus", "flocking"; "" for none): what its summary.json
+/// and metrics.csv measured, whichever law drove it.
+std::string analysis_of(const RunOnDisk& run);
+
+/// What drove a run on disk: its summary's controller (a law's name, "python: f", ...).
+std::string driver_of(const RunOnDisk& run);
+
+/// The runs' common kind, or "mixed" when their laws differ.
+std::string comparison_kind(const std::vector<RunOnDisk>& runs);
+
+/// compare_trajectories.png, compare_positions.png, compare_velocities.png and, when every run
+/// carries the consensus or the flocking analysis, compare_disagreement.png. Runs of different laws
+/// compare (mine against the built-in, Python against C++): what they share is drawn. `labels`
+/// names the runs (one each).
 std::vector<Figure> compare_figures(const std::vector<RunOnDisk>& runs, const std::vector<std::string>& labels,
                                     int width, int height, const std::string& subtitle = "");
 
