@@ -16,15 +16,68 @@
 #include "convert.hpp"
 #include "swarmbox/io/output_folder.hpp"
 #include "swarmbox/io/outputs.hpp"
+#include "swarmbox/io/resources.hpp"
 #include "swarmbox/simulation.hpp"
 
 namespace swarmbox::python {
 namespace py = pybind11;
 namespace {
 
+// Every state of the run in memory, for sim.history(): t, positions, velocities, headings, controls.
+class History final : public StepObserver {
+ public:
+  History(const World& world, std::size_t robots) : n_(robots) {
+    const double steps = static_cast<double>(world.time.steps) + 1.0;
+    const double bytes = steps * static_cast<double>(robots) * kValues * sizeof(double) + steps * sizeof(double);
+    const double other = estimate_run(world, nullptr).memory;
+    if (bytes + other > memory_limit())
+      throw std::invalid_argument("record=True keeps every state: " + std::to_string(world.time.steps + 1) +
+                                  " states of " + std::to_string(robots) + " robots need about " + human_bytes(bytes) +
+                                  " beside the run's " + human_bytes(other) + ", more than the " +
+                                  human_bytes(memory_limit()) + " available: run shorter, or read trajectory.csv");
+    const auto reserve = static_cast<std::size_t>(steps);
+    t_.reserve(reserve);
+    values_.reserve(reserve * n_ * kValues);
+  }
+  void observe(const State& s, const Controls& u) override {
+    t_.push_back(s.time);
+    for (std::size_t i = 0; i < n_; ++i)
+      values_.insert(values_.end(), {s.x[i], s.y[i], s.vx[i], s.vy[i], s.heading[i], u.ux[i], u.uy[i]});
+  }
+  py::dict arrays() const {
+    const auto steps = static_cast<py::ssize_t>(t_.size()), n = static_cast<py::ssize_t>(n_);
+    py::array_t<double> t(steps), positions({steps, n, py::ssize_t{2}}), velocities({steps, n, py::ssize_t{2}}),
+        headings({steps, n}), controls({steps, n, py::ssize_t{2}});
+    std::copy(t_.begin(), t_.end(), t.mutable_data());
+    auto p = positions.mutable_unchecked<3>();
+    auto v = velocities.mutable_unchecked<3>();
+    auto h = headings.mutable_unchecked<2>();
+    auto c = controls.mutable_unchecked<3>();
+    for (py::ssize_t k = 0; k < steps; ++k)
+      for (py::ssize_t i = 0; i < n; ++i) {
+        const double* row = values_.data() + (static_cast<std::size_t>(k) * n_ + static_cast<std::size_t>(i)) * kValues;
+        p(k, i, 0) = row[0], p(k, i, 1) = row[1], v(k, i, 0) = row[2], v(k, i, 1) = row[3], h(k, i) = row[4];
+        c(k, i, 0) = row[5], c(k, i, 1) = row[6];
+      }
+    py::dict d;
+    d["t"] = t;
+    d["positions"] = positions;
+    d["velocities"] = velocities;
+    d["headings"] = headings;
+    d["controls"] = controls;
+    return d;
+  }
+
+ private:
+  static constexpr std::size_t kValues = 7;
+  std::size_t n_;
+  std::vector<double> t_, values_;
+};
+
 struct PySimulation {
   Simulation sim;
   Controls u;  // the caller's controls, copied in each step (the buffer is reused)
+  std::unique_ptr<History> history;  // record=True
   // the thread using it now: the GIL is released while C++ steps, so two threads could otherwise
   // step one run at once and corrupt it
   std::atomic<std::thread::id> owner{};
@@ -148,6 +201,11 @@ py::dict written_dict(const OutputsWritten& w) {
   return d;
 }
 
+void start_history(PySimulation& s) {
+  s.history = std::make_unique<History>(s.sim.world(), s.sim.size());
+  s.sim.add_observer(*s.history);
+}
+
 // how outputs name a Python controller: its qualified name ("my_law", "Law.compute", "<lambda>")
 std::string law_name(const py::object& f) {
   for (const char* attribute : {"__qualname__", "__name__"})
@@ -173,11 +231,23 @@ void bind_simulation(py::module_& m) {
   py::class_<PySimulation>(m, "Simulation",
                            "One run of a world. outputs=True (or a dict of options) records what write_outputs() "
                            "and run(out=...) write; by default nothing is recorded.")
-      .def(py::init([](const World& world, const py::object& outputs) {
+      .def(py::init([](const World& world, const py::object& outputs, bool record) {
              const std::optional<OutputOptions> o = outputs_argument(outputs);
-             return o ? new PySimulation{Simulation(world, *o), {}} : new PySimulation{Simulation(world), {}};
+             auto* s = o ? new PySimulation{Simulation(world, *o), {}, {}} : new PySimulation{Simulation(world), {}, {}};
+             if (record) start_history(*s);
+             return s;
            }),
-           py::arg("world"), py::arg("outputs") = py::none())
+           py::arg("world"), py::arg("outputs") = py::none(), py::arg("record") = false)
+      .def(
+          "history",
+          [](PySimulation& s) {
+            const InUse held(s);
+            if (!s.history)
+              throw std::logic_error("nothing recorded: Simulation(world, record=True), or run(record=True) from step 0");
+            return s.history->arrays();
+          },
+          "Every state so far as numpy arrays: t (T,), positions (T, N, 2), velocities (T, N, 2), headings (T, N), "
+          "controls (T, N, 2). Needs record=True.")
       .def_property_readonly("positions", state_view(&State::x, true),
                              "(N, 2) read-only view of the positions [m]; it follows the run (copy it to keep one)")
       .def_property_readonly(
@@ -239,9 +309,16 @@ void bind_simulation(py::module_& m) {
           "(indptr, indices): robot i's neighbours strictly within rho are indices[indptr[i]:indptr[i+1]], sorted")
       .def(
           "run",
-          [](const py::object& self, const py::object& controller, const py::object& out, const py::kwargs& kwargs) {
+          [](const py::object& self, const py::object& controller, const py::object& out, bool record,
+             const py::kwargs& kwargs) {
             PySimulation& s = self.cast<PySimulation&>();
             const InUse held(s);
+            if (record && !s.history) {
+              if (s.sim.state().step > 0 || s.sim.done())
+                throw std::logic_error("run(record=True): the history is recorded from the first step; this run has "
+                                       "begun. Construct Simulation(world, record=True)");
+              start_history(s);
+            }
             std::optional<OutputOptions> options;
             if (!out.is_none()) {
               options = output_options(kwargs, s.sim.recorded_outputs().value_or(OutputOptions{}));
@@ -263,7 +340,7 @@ void bind_simulation(py::module_& m) {
             if (options) write_interruptibly(s.sim, out.cast<std::filesystem::path>(), *options);
             return to_python(s.sim.summary());
           },
-          py::arg("controller") = py::none(), py::arg("out") = py::none(),
+          py::arg("controller") = py::none(), py::arg("out") = py::none(), py::arg("record") = false,
           "Steps to the end with controller(sim) -> (N, 2) (default: the world's own), writes what swarmbox run "
           "writes into out= (options: every, plots, frames, video, fps, speed, size), and returns summary.json as "
           "a dict.")

@@ -27,6 +27,7 @@ from ._swarmbox import (  # noqa: F401
 
 __all__ = [
     "ControllerParams",
+    "load_run",
     "LawView",
     "NumericalBlowUp",
     "Simulation",
@@ -38,3 +39,40 @@ __all__ = [
     "unregister_controller",
     "world_from_yaml",
 ]
+
+
+def load_run(folder):
+    """A run's folder (what `swarmbox run` or `run(out=...)` wrote) as numpy arrays, the shape
+    `Simulation.history()` gives: t (T,), step (T,), positions (T, N, 2), velocities (T, N, 2),
+    headings (T, N), controls (T, N, 2) for the steps trajectory.csv holds; with `summary` (the
+    parsed summary.json) and `metrics` (metrics.csv's columns, when the run has one)."""
+    import json
+    import pathlib
+
+    import numpy as np
+
+    folder = pathlib.Path(folder)
+    csv = folder / "trajectory.csv"
+    with open(csv) as f:
+        header = f.readline().strip()
+    if header != "step,t,robot,x,y,theta,v,vx,vy,ux,uy":
+        raise ValueError(f"{csv}: not a swarmbox trajectory (its header is {header[:60]!r})")
+    data = np.loadtxt(csv, delimiter=",", skiprows=1, ndmin=2)
+    robots = int(data[:, 2].max()) + 1 if len(data) else 0
+    if robots == 0 or len(data) % robots:
+        raise ValueError(f"{csv}: {len(data)} rows are not whole steps of {robots} robots")
+    steps = data.reshape(-1, robots, 11)
+    run = {
+        "t": steps[:, 0, 1].copy(),
+        "step": steps[:, 0, 0].astype(np.int64),
+        "positions": steps[:, :, 3:5].copy(),
+        "velocities": steps[:, :, 7:9].copy(),
+        "headings": steps[:, :, 5].copy(),
+        "controls": steps[:, :, 9:11].copy(),
+        "summary": json.loads((folder / "summary.json").read_text()),
+    }
+    metrics = folder / "metrics.csv"
+    if metrics.exists():
+        table = np.genfromtxt(metrics, delimiter=",", names=True)
+        run["metrics"] = {name: np.atleast_1d(table[name]) for name in table.dtype.names}
+    return run

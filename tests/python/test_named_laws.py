@@ -227,3 +227,28 @@ def test_compare_draws_a_python_law_against_the_builtin_law(binary, tmp_path):
                            str(tmp_path / "cmp2")], capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
     assert (tmp_path / "cmp2" / "compare_disagreement.png").exists()
+
+
+def test_history_in_memory_is_the_runs_trajectory_and_load_run_reads_it_back(tmp_path):
+    world = sb.load_world(world_path("flocking_r1r2r3_5.yaml"), set={"time.duration": 1, "physics": "euler"})
+    sim = sb.Simulation(world, record=True)
+    sim.run(out=str(tmp_path / "run"))
+    h = sim.history()
+    assert h["positions"].shape == (world.steps + 1, 5, 2) and h["headings"].shape == (world.steps + 1, 5)
+    assert np.array_equal(h["positions"][-1], sim.positions) and np.array_equal(h["velocities"][-1], sim.velocities)
+    disk = sb.load_run(tmp_path / "run")
+    for key in ("positions", "velocities", "headings", "controls"):
+        assert np.array_equal(disk[key], h[key]), key  # shortest round-trip numbers: the same doubles
+    assert np.allclose(disk["t"], h["t"], atol=1e-12) and list(disk["step"]) == list(range(world.steps + 1))
+    assert disk["summary"]["controller"] == "flocking" and "velocity_disagreement" in disk["metrics"]
+    # asked for late, or never: said so
+    late = sb.Simulation(world)
+    late.step()
+    with pytest.raises(RuntimeError, match="record"):
+        late.run(record=True)
+    with pytest.raises(RuntimeError, match="nothing recorded"):
+        sb.Simulation(world).history()
+    # a history too big for the memory is refused up front
+    with pytest.raises(ValueError, match="record=True keeps every state"):
+        sb.Simulation(sb.load_world(world_path("flocking_swarm_10000.yaml"), set={"time.duration": 100000}),
+                      record=True)
