@@ -40,16 +40,10 @@ const char* kind_name(OutputKind kind) {
   return "?";
 }
 
-const char* command_of(OutputKind kind) {
-  switch (kind) {
-    case OutputKind::run:
-      return "a run replaces only a run's folder";
-    case OutputKind::study:
-      return "a study replaces only a study's folder";
-    case OutputKind::comparison:
-      return "a comparison replaces only a comparison's folder";
-  }
-  return "?";
+// "a run replaces only a run's folder"
+std::string replaces_only(OutputKind kind) {
+  const std::string name = kind_name(kind);
+  return name + " replaces only " + name + "'s folder";
 }
 
 // the same path however it is spelled (links, "..", relative): for comparing inputs with outputs
@@ -99,7 +93,7 @@ void check_claim(const fs::path& target, const OutputClaim& claim) {
   const std::string held = describe_output_folder(target);
   if (held.empty() || held == kind_name(claim.kind)) return;
   if (held.rfind("a ", 0) == 0 || held.rfind("an ", 0) == 0)
-    throw std::invalid_argument(target.string() + " holds " + held + "; " + command_of(claim.kind) +
+    throw std::invalid_argument(target.string() + " holds " + held + "; " + replaces_only(claim.kind) +
                                 ": choose a new or empty folder");
   throw std::invalid_argument(target.string() + " holds " + held +
                               "; swarmbox replaces its output folder whole: choose a new or empty folder");

@@ -295,6 +295,13 @@ std::string analysis_of(const RunOnDisk& run) {
   return "";
 }
 
+std::string shared_analysis(const std::vector<RunOnDisk>& runs) {
+  const std::string shared = runs.empty() ? std::string() : analysis_of(runs[0]);
+  for (const RunOnDisk& r : runs)
+    if (analysis_of(r) != shared) return "";
+  return shared;
+}
+
 std::string driver_of(const RunOnDisk& run) {
   const auto it = run.summary.find("controller");
   return it != run.summary.end() && it->is_string() ? it->get<std::string>() : run_kind(run.world);
@@ -330,9 +337,7 @@ std::vector<Figure> compare_figures(const std::vector<RunOnDisk>& runs, const st
     figures.push_back(series_multiples(runs, labels, width, height, "compare_velocities.png", "Velocities over time",
                                        &Record::vx, "vx(t) [m/s]", &Record::vy, "vy(t) [m/s]", false, subtitle));
   // the disagreement of every run, when they all carry the same analysis, whoever drove them
-  const std::string shared = analysis_of(runs[0]);
-  const bool all_share = std::all_of(runs.begin(), runs.end(), [&](const RunOnDisk& r) { return analysis_of(r) == shared; });
-  if (!shared.empty() && all_share)
+  if (const std::string shared = shared_analysis(runs); !shared.empty())
     figures.push_back(disagreement_overlay(runs, labels, width, height, subtitle, shared == "consensus"));
   return figures;
 }

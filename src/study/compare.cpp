@@ -1,6 +1,5 @@
 #include "swarmbox/study/compare.hpp"
 
-#include <algorithm>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -47,9 +46,7 @@ std::vector<fs::path> write_comparison(const std::vector<RunOnDisk>& runs, const
     } else {
       subtitle = std::to_string(runs.size()) + " runs of";
       for (std::size_t r = 0; r < runs.size(); ++r) subtitle += (r ? ", " : " ") + driver_of(runs[r]);
-      const std::string shared = analysis_of(runs[0]);
-      const bool all_share = std::all_of(runs.begin(), runs.end(), [&](const RunOnDisk& x) { return analysis_of(x) == shared; });
-      if (shared.empty() || !all_share) subtitle += " (no analysis in common: trajectories, positions and velocities)";
+      if (shared_analysis(runs).empty()) subtitle += " (no analysis in common: trajectories, positions and velocities)";
     }
   }
   const std::vector<Figure> figures = compare_figures(runs, labels, options.width, options.height, subtitle);

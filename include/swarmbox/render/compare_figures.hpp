@@ -17,6 +17,9 @@ std::string run_kind(const World& world);
 /// and metrics.csv measured, whichever law drove it.
 std::string analysis_of(const RunOnDisk& run);
 
+/// The analysis every run carries ("consensus", "flocking"), or "" when they share none.
+std::string shared_analysis(const std::vector<RunOnDisk>& runs);
+
 /// What drove a run on disk: its summary's controller (a law's name, "python: f", ...).
 std::string driver_of(const RunOnDisk& run);
 
