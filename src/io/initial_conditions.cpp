@@ -36,9 +36,10 @@ std::pair<std::string, YAML::Node> distribution(const YamlSource& src, const YAM
 // ±jitter/2 of the spacing: random-looking starts without the overlaps uniform sampling makes.
 std::vector<Vec2> lattice(Vec2 lo, Vec2 hi, double jitter, std::size_t n, Random& rng) {
   const double w = hi.x - lo.x, h = hi.y - lo.y;
-  auto columns =
-      static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(n) * (w > 0 && h > 0 ? w / h : 1.0))));
-  columns = std::max<std::size_t>(1, columns);
+  // never more columns than points: a box far wider than tall is one row (and the count stays a size)
+  const double wanted = std::ceil(std::sqrt(static_cast<double>(n) * (w > 0 && h > 0 ? w / h : 1.0)));
+  const auto columns = std::max<std::size_t>(
+      1, wanted <= static_cast<double>(n) ? static_cast<std::size_t>(wanted) : n);
   const std::size_t rows = (n + columns - 1) / columns;
   const double dx = columns > 1 ? w / static_cast<double>(columns - 1) : 0.0;
   const double dy = rows > 1 ? h / static_cast<double>(rows - 1) : 0.0;
