@@ -57,6 +57,8 @@ add_library(swarmbox SHARED
   src/control/olfati_saber.cpp
   src/analysis/flocking_metrics.cpp
   src/analysis/lattice_metrics.cpp
+  src/analysis/analysis_plan.cpp
+  src/analysis/user_metrics.cpp
   src/sim/record.cpp
   src/sim/frame_record.cpp
   src/control/builtin.cpp
@@ -102,6 +104,7 @@ add_library(swarmbox SHARED
   src/render/reference_path.cpp
   src/render/figures.cpp
   src/render/flocking_figures.cpp
+  src/render/metric_figures.cpp
   src/render/sweep_figures.cpp
   src/render/compare_figures.cpp
   src/render/scene.cpp

@@ -1,5 +1,6 @@
 #include "swarmbox/simulation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -50,7 +51,12 @@ NumericalBlowUp::NumericalBlowUp(std::int64_t step_, double time, std::size_t ro
 // the world and the controller's pointer to the network stay valid however the Simulation moves.
 struct Simulation::Impl {
   explicit Impl(World w)
-      : world(std::move(w)), state(initial_state(world)), u(state.size()), initial(state), collisions(world) {
+      : world(std::move(w)),
+        state(initial_state(world)),
+        u(state.size()),
+        initial(state),
+        collisions(world),
+        plan(plan_analyses(world)) {
     backend = make_backend(world, state);
     if (world.network) network.emplace(*world.network, state.size());
     controller = make_controller(world, network ? &*network : nullptr);
@@ -59,10 +65,15 @@ struct Simulation::Impl {
       const std::string origin = controller_origin(custom->type);
       running_note = "controller '" + custom->type + "'" + (origin.empty() ? "" : " of plugin " + origin);
     }
-    // metrics attach by what the world is: a goal and a field, a consensus, a flock
-    if (const auto* spec = std::get_if<PotentialFieldSpec>(&world.controller)) navigation.emplace(world, *spec);
-    if (const auto* spec = std::get_if<ConsensusSpec>(&world.controller)) consensus.emplace(world, *spec);
-    if (const auto* spec = std::get_if<FlockingSpec>(&world.controller)) flocking.emplace(world, *spec);
+    // analyses attach by the question (analysis_plan.hpp): a goal, a consensus, a flock
+    if (plan.navigation) navigation.emplace(world, *plan.navigation);
+    if (plan.consensus) consensus.emplace(world, *plan.consensus);
+    if (plan.flocking) flocking.emplace(world, *plan.flocking);
+    // the user's metrics are sampled when the other series are
+    const std::int64_t stride = consensus ? consensus->stride()
+                                : flocking ? flocking->stride()
+                                           : std::max<std::int64_t>(1, world.time.steps / 20'000);
+    metrics.emplace(world, stride);
   }
 
   void ensure_running() const {
@@ -107,7 +118,8 @@ struct Simulation::Impl {
   }
 
   // u(k) is known: observe state k, then advance it (or end the run at the final step)
-  void advance(const Controls& controls) {
+  // `own`: the world's controller computed them (its metrics are measured too)
+  void advance(const Controls& controls, bool own) {
     try {
       check_controls(state, controls);
       const std::int64_t k = state.step;
@@ -122,6 +134,7 @@ struct Simulation::Impl {
       if (consensus) consensus->observe(state, collisions.step_robot_clearance());
       if (flocking)
         flocking->observe(state, *network, collisions.step_robot_clearance(), collisions.report().robot_obstacle);
+      observe_metrics(own);
       for (StepObserver* o : observers) o->observe(state, controls);
       last_controls = controls;
       observed_any = true;
@@ -136,9 +149,26 @@ struct Simulation::Impl {
       state.step = k + 1;
       state.time = static_cast<double>(k + 1) * world.time.dt;
       check_state(state);
-    } catch (const NumericalBlowUp& e) {
+    } catch (const std::exception& e) {  // a blow-up, a metric's failure: the run cannot go on
       failure = e.what();
       throw;
+    }
+  }
+
+  void observe_metrics(bool own) {
+    Controller* law = own && world.driven_by.empty() ? controller.get() : nullptr;
+    if (!law || custom_type.empty()) {
+      metrics->observe(state, law);
+      return;
+    }
+    try {  // a user law's metrics(): as its compute()
+      const RunningController running(running_note.c_str());
+      metrics->observe(state, law);
+    } catch (const std::exception&) {
+      throw;
+    } catch (...) {
+      throw std::runtime_error("the '" + custom_type + "' controller's metrics() threw an exception that is not a "
+                               "std::exception at step " + std::to_string(state.step));
     }
   }
 
@@ -151,9 +181,11 @@ struct Simulation::Impl {
   std::optional<Network> network;
   std::unique_ptr<Controller> controller;
   CollisionMonitor collisions;
+  AnalysisPlan plan;  // before the trackers, which keep references to its specs
   std::optional<NavigationTracker> navigation;
   std::optional<ConsensusTracker> consensus;
   std::optional<FlockingTracker> flocking;
+  std::optional<MetricsTracker> metrics;
   std::vector<StepObserver*> observers;
   std::unique_ptr<OutputRecorder> recorder;
   NeighborSearch search;  // for neighbors(ρ)
@@ -193,7 +225,7 @@ bool Simulation::done() const {
 void Simulation::step() {
   impl_->ensure_running();
   impl_->compute_own_controls(impl_->u);
-  impl_->advance(impl_->u);
+  impl_->advance(impl_->u, true);
 }
 
 void Simulation::drive_with(std::string label) {
@@ -208,7 +240,7 @@ void Simulation::step(const Controls& u) {
                                 std::to_string(u.uy.size()) + " inputs, the world " + std::to_string(size()) +
                                 " robots");
   impl_->sense();  // observers (metrics on a radius network) read the network too
-  impl_->advance(u);
+  impl_->advance(u, false);
 }
 
 void Simulation::run(const RunOptions& options) {
@@ -257,6 +289,10 @@ std::optional<OutputOptions> Simulation::recorded_outputs() const {
   return impl_->recorder->options();
 }
 
+const AnalysisPlan& Simulation::analyses() const {
+  return impl_->plan;
+}
+
 const CollisionReport& Simulation::collisions() const {
   return impl_->collisions.report();
 }
@@ -269,9 +305,21 @@ RunResult Simulation::result() const {
   r.final_controls = m.observed_any ? m.last_controls : Controls(size());
   r.collisions = m.collisions.report();
   if (m.world.physics == Physics::box2d) r.box2d = cross_check(r.collisions, m.backend->contact_begins());
-  if (m.navigation) r.navigation = m.navigation->finish(m.state);
-  if (m.consensus) r.consensus = m.consensus->finish(m.state);
-  if (m.flocking) r.flocking = m.flocking->finish(m.state);
+  if (m.navigation) {
+    r.navigation = m.navigation->finish(m.state);
+    r.navigation_spec = m.plan.navigation;
+  }
+  // whose predictions they are depends on who drove the run, known by now (drive_with, step(u))
+  const AnalysisPlan labels = plan_analyses(m.world);
+  if (m.consensus) {
+    r.consensus = m.consensus->finish(m.state);
+    r.consensus->prediction_of = labels.consensus_prediction_of;
+  }
+  if (m.flocking) {
+    r.flocking = m.flocking->finish(m.state);
+    r.flocking->prediction_of = labels.flocking_prediction_of;
+  }
+  r.metrics = m.metrics->finish();
   r.warnings = start_warnings(m.world);
   for (const std::string& w : m.backend->warnings()) r.warnings.push_back(w);
   return r;

@@ -43,6 +43,18 @@ std::optional<Vec2> goal_of(const World& world) {
   return std::nullopt;
 }
 
+const char* to_string(AnalysisRequest::Kind kind) {
+  switch (kind) {
+    case AnalysisRequest::Kind::consensus:
+      return "consensus";
+    case AnalysisRequest::Kind::flocking:
+      return "flocking";
+    case AnalysisRequest::Kind::navigation:
+      return "navigation";
+  }
+  return "?";
+}
+
 const char* to_string(Physics physics) {
   return physics == Physics::box2d ? "box2d" : "euler";
 }

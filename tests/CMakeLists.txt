@@ -32,6 +32,7 @@ add_executable(swarmbox_tests
   test_study.cpp
   test_video_frames.cpp
   test_nothing_lost.cpp
+  test_analyses.cpp
 )
 target_link_libraries(swarmbox_tests PRIVATE swarmbox swarmbox_cli doctest::doctest PkgConfig::FFMPEG)
 target_include_directories(swarmbox_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "swarmbox/controller_params.hpp"
+#include "swarmbox/metric.hpp"
 #include "swarmbox/state.hpp"
 #include "swarmbox/world.hpp"
 
@@ -26,6 +27,12 @@ class Controller {
   /// Fills u(k), already sized to the robot count, from the state at step k. A controller may
   /// keep state of its own between calls: one instance drives one run.
   virtual void compute(const World& world, const State& state, Controls& u) = 0;
+  /// Quantities of the law's own at this state (a formation's error, an estimate it keeps), each
+  /// carried like a registered metric (metric.hpp); the same names, in the same order, every call.
+  virtual MetricValues metrics(const World& world, const State& state) {
+    (void)world, (void)state;
+    return {};
+  }
 };
 
 // ControllerFactory (world.hpp) builds a controller from its keys. It is called when a world

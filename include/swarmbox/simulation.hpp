@@ -17,9 +17,11 @@
 #include <string>
 #include <vector>
 
+#include "swarmbox/analysis/analysis_plan.hpp"
 #include "swarmbox/analysis/consensus_metrics.hpp"
 #include "swarmbox/analysis/flocking_metrics.hpp"
 #include "swarmbox/analysis/navigation_metrics.hpp"
+#include "swarmbox/analysis/user_metrics.hpp"
 #include "swarmbox/cancel.hpp"
 #include "swarmbox/io/output_options.hpp"
 #include "swarmbox/sim/collision.hpp"
@@ -53,6 +55,8 @@ struct RunResult {
   std::optional<NavigationOutcome> navigation;
   std::optional<ConsensusOutcome> consensus;
   std::optional<FlockingOutcome> flocking;
+  std::optional<PotentialFieldSpec> navigation_spec;  ///< the goal and field the navigation analysis judged by
+  std::vector<MetricSeries> metrics;                  ///< the user's own: the world's metrics, the controller's
   std::vector<std::string> warnings;
 };
 
@@ -113,6 +117,9 @@ class Simulation {
   void record_outputs(const OutputOptions& outputs);
   /// What is being recorded for write_outputs(), if anything.
   std::optional<OutputOptions> recorded_outputs() const;
+
+  /// The analyses that follow this run, and with what parameters (analysis_plan.hpp).
+  const AnalysisPlan& analyses() const;
 
   /// Collisions so far.
   const CollisionReport& collisions() const;

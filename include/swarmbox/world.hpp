@@ -178,6 +178,28 @@ struct CustomControllerSpec {
   ControllerFactory factory;  ///< the factory registered when the world loaded
 };
 
+struct World;
+struct State;
+/// A quantity of the user's own, measured at every sampled step: a formation's error, a coverage
+/// cost (register_metric, metric.hpp).
+using MetricFunction = std::function<double(const World& world, const State& state)>;
+/// A metric a world lists under `metrics:`, resolved through the registry when the world loads.
+struct WorldMetric {
+  std::string name;
+  MetricFunction function;
+};
+
+/// An analysis a world asks for under `analysis:`, whatever law drives its robots. Unset fields
+/// take the world's own law's values when it is that analysis's law, else the defaults.
+struct AnalysisRequest {
+  enum class Kind { consensus, flocking, navigation };
+  Kind kind = Kind::consensus;
+  std::optional<Vec2> goal;         ///< navigation: the goal [m]
+  std::optional<double> tolerance;  ///< consensus [m], flocking [m/s], navigation [m]
+  std::optional<double> gain;       ///< consensus: k of the Laplacian protocol whose rate is predicted
+};
+const char* to_string(AnalysisRequest::Kind kind);
+
 /// The world names no controller: whoever steps the run gives every step's controls.
 struct NoController {};
 
@@ -238,6 +260,10 @@ struct World {
   std::optional<NetworkSpec> network;  ///< unset: robots sense no one
   std::optional<ViewSpec> view;        ///< unset: pictures fit everything the run visits
   std::optional<StudySpec> sweep;      ///< only `swarmbox sweep` reads it
+  /// `analysis:`; empty: the world's built-in law's own analyses, or for any other law those its
+  /// robots and network imply (analysis/analysis_plan.hpp)
+  std::optional<std::vector<AnalysisRequest>> analyses;  ///< `analysis: none` is the empty list
+  std::vector<WorldMetric> metrics;  ///< `metrics:`, in the file's order
   /// The `--set KEY=VALUE` overrides applied to the file, in order (figures' subtitles name them).
   std::vector<std::string> sets;
   /// The document as run: the file's text when nothing was overridden, else the overridden YAML

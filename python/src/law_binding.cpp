@@ -151,6 +151,7 @@ class PythonController final : public Controller {
  public:
   PythonController(std::string type, py::object law) : type_(std::move(type)), law_(std::move(law)) {
     compute_ = py::hasattr(law_, "compute") ? law_.attr("compute") : law_;
+    if (py::hasattr(law_, "metrics")) metrics_ = law_.attr("metrics");
     if (!PyCallable_Check(compute_.ptr()))
       throw std::invalid_argument("the '" + type_ + "' factory returned " +
                                   py::str(py::type::of(law_).attr("__name__")).cast<std::string>() +
@@ -166,25 +167,35 @@ class PythonController final : public Controller {
     py::gil_scoped_acquire gil;  // the Python objects go with the GIL held
     view_ = py::object();
     compute_ = py::object();
+    metrics_ = py::object();
     law_ = py::object();
+  }
+
+  // law.metrics(sim) -> {name: value}, when the law has it
+  MetricValues metrics(const World& world, const State& state) override {
+    if (!metrics_) return {};
+    py::gil_scoped_acquire gil;
+    const py::object reported = call_with_view(metrics_, world, state, "metrics()");
+    if (!py::isinstance<py::dict>(reported))
+      throw std::runtime_error("the '" + type_ + "' controller's metrics(sim) returned " +
+                               py::str(py::type::of(reported).attr("__name__")).cast<std::string>() +
+                               ": return a dict {name: number}");
+    MetricValues values;
+    for (const auto& [key, value] : reported.cast<py::dict>()) {
+      const std::string name = py::str(key).cast<std::string>();
+      try {
+        values.emplace_back(name, value.cast<double>());
+      } catch (const py::cast_error&) {
+        throw std::runtime_error("the '" + type_ + "' controller's metric '" + name + "' is " +
+                                 py::str(py::repr(value)).cast<std::string>() + ", not a number");
+      }
+    }
+    return values;
   }
 
   void compute(const World& world, const State& state, Controls& u) override {
     py::gil_scoped_acquire gil;
-    LawView& view = *view_ptr_;
-    view.world = &world;
-    view.state = &state;
-    struct Close {
-      LawView& v;
-      ~Close() { v.state = nullptr; }
-    } close{view};
-    py::object controls;
-    try {
-      controls = compute_(view_);
-    } catch (py::error_already_set& e) {
-      if (!g_in_program) throw;  // from Python: the law's own exception, as it was raised
-      throw std::runtime_error("the '" + type_ + "' controller (Python) raised " + std::string(e.what()));
-    }
+    const py::object controls = call_with_view(compute_, world, state, "");
     try {
       read_controls(controls, state.size(), u);
     } catch (const py::error_already_set&) {
@@ -195,8 +206,26 @@ class PythonController final : public Controller {
   }
 
  private:
+  // f(view) with the view open on this state; the law's exception named in the program
+  py::object call_with_view(const py::object& f, const World& world, const State& state, const char* what) {
+    LawView& view = *view_ptr_;
+    view.world = &world;
+    view.state = &state;
+    struct Close {
+      LawView& v;
+      ~Close() { v.state = nullptr; }
+    } close{view};
+    try {
+      return f(view_);
+    } catch (py::error_already_set& e) {
+      if (!g_in_program) throw;  // from Python: the law's own exception, as it was raised
+      throw std::runtime_error("the '" + type_ + "' controller (Python)" + (*what ? std::string(" ") + what : "") +
+                               " raised " + std::string(e.what()));
+    }
+  }
+
   std::string type_;
-  py::object law_, compute_, view_;
+  py::object law_, compute_, metrics_, view_;
   LawView* view_ptr_ = nullptr;  // view_'s object, owned by it
 };
 
@@ -241,6 +270,58 @@ void register_python_controller(const std::string& name, const py::object& facto
   python_names().insert(name);
 }
 
+std::set<std::string>& python_metric_names() {
+  static auto* names = new std::set<std::string>();  // leaked, as python_names()
+  return *names;
+}
+
+// f(sim) -> number, measured at every step of every world that lists it under metrics:
+void register_python_metric(const std::string& name, const py::object& f, bool replace) {
+  if (!PyCallable_Check(f.ptr()))
+    throw py::type_error("register_metric('" + name + "', f): f must be callable, f(sim) -> number");
+  auto held = std::shared_ptr<py::object>(new py::object(f), [](py::object* p) {
+    if (Py_IsInitialized()) {
+      py::gil_scoped_acquire gil;
+      delete p;
+    }
+  });
+  MetricFunction metric = [held, name](const World& world, const State& state) -> double {
+    py::gil_scoped_acquire gil;
+    auto* view = new LawView();
+    view->world = &world;
+    view->state = &state;
+    const py::object owner = py::cast(view, py::return_value_policy::take_ownership);
+    struct Close {
+      LawView* v;
+      ~Close() { v->state = nullptr; }  // a view kept by the metric refuses after the call
+    } close{view};
+    py::object value;
+    try {
+      value = (*held)(owner);
+    } catch (py::error_already_set& e) {
+      if (!g_in_program) throw;
+      throw std::runtime_error("(Python) raised " + std::string(e.what()));
+    }
+    try {
+      return value.cast<double>();
+    } catch (const py::cast_error&) {
+      throw std::runtime_error("returned " + py::str(py::repr(value)).cast<std::string>() + ", not a number");
+    }
+  };
+  if (python_metric_names().count(name)) {
+    if (!replace)
+      throw std::invalid_argument("metric '" + name + "' is registered already, by Python: pass replace=True to replace it");
+    unregister_metric(name);
+  }
+  const std::string origin = loading_plugin() ? loading_plugin()->library() : std::string("python");
+  {
+    const PluginLoad as_python(origin);
+    register_metric(name, std::move(metric));
+    if (!as_python.errors().empty()) throw std::invalid_argument(as_python.errors().front());
+  }
+  python_metric_names().insert(name);
+}
+
 }  // namespace
 
 void bind_laws(py::module_& m) {
@@ -260,11 +341,25 @@ void bind_laws(py::module_& m) {
       },
       py::arg("name"), "Removes a registered law; False when it was not registered.");
   m.def("registered_controllers", &registered_controllers, "The registered law names, sorted.");
+  m.def("register_metric", &register_python_metric, py::arg("name"), py::arg("f"), py::arg("replace") = false,
+        "Names a quantity for world files (metrics: [NAME, ...]): f(sim) -> number, measured at every step. It "
+        "becomes a column of metrics.csv, a block of summary.json, outcome columns of a sweep and a panel of "
+        "metrics.png and compare.");
+  m.def(
+      "unregister_metric",
+      [](const std::string& name) {
+        python_metric_names().erase(name);
+        return unregister_metric(name);
+      },
+      py::arg("name"), "Removes a registered metric; False when it was not registered.");
+  m.def("registered_metrics", &registered_metrics, "The registered metric names, sorted.");
   // before the interpreter finalizes (or, embedded in the swarmbox program, before it exits): the
   // registry, a C++ static, must not outlive the Python objects it holds
   const auto release = [] {
     for (const std::string& name : python_names()) unregister_controller(name);
     python_names().clear();
+    for (const std::string& name : python_metric_names()) unregister_metric(name);
+    python_metric_names().clear();
   };
   m.def("_release_python_laws", release);
   m.def("_in_program", [] { g_in_program = true; }, "called by the swarmbox program that embeds Python");

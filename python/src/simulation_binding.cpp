@@ -74,6 +74,29 @@ class History final : public StepObserver {
   std::vector<double> t_, values_;
 };
 
+py::array_t<double> numbers(const std::vector<double>& v) {
+  py::array_t<double> out(static_cast<py::ssize_t>(v.size()));
+  std::copy(v.begin(), v.end(), out.mutable_data());
+  return out;
+}
+
+// metrics.csv's columns as arrays, as sb.load_run gives them: t, the analyses' series, the metrics
+py::dict metric_columns(const RunResult& r) {
+  py::dict d;
+  const auto add = [&](const char* name, const std::vector<double>& times, const std::vector<double>& values) {
+    if (!d.contains("t")) d["t"] = numbers(times);
+    d[name] = numbers(values);
+  };
+  if (const auto& c = r.consensus) add("disagreement", c->times, c->disagreement);
+  if (const auto& f = r.flocking) {
+    add("velocity_disagreement", f->times, f->velocity_disagreement);
+    add("components", f->times, f->components);
+    add("min_separation", f->times, f->separation);
+  }
+  for (const MetricSeries& m : r.metrics) add(m.name.c_str(), m.times, m.values);
+  return d;
+}
+
 struct PySimulation {
   Simulation sim;
   Controls u;  // the caller's controls, copied in each step (the buffer is reused)
@@ -244,10 +267,13 @@ void bind_simulation(py::module_& m) {
             const InUse held(s);
             if (!s.history)
               throw std::logic_error("nothing recorded: Simulation(world, record=True), or run(record=True) from step 0");
-            return s.history->arrays();
+            py::dict d = s.history->arrays();
+            if (py::dict metrics = metric_columns(s.sim.result()); !metrics.empty()) d["metrics"] = metrics;
+            return d;
           },
           "Every state so far as numpy arrays: t (T,), positions (T, N, 2), velocities (T, N, 2), headings (T, N), "
-          "controls (T, N, 2). Needs record=True.")
+          "controls (T, N, 2), and metrics (metrics.csv's columns: t, the analyses' series, your metrics). Needs "
+          "record=True.")
       .def_property_readonly("positions", state_view(&State::x, true),
                              "(N, 2) read-only view of the positions [m]; it follows the run (copy it to keep one)")
       .def_property_readonly(

@@ -20,8 +20,11 @@ from ._swarmbox import (  # noqa: F401
     __version__,
     load_world,
     register_controller,
+    register_metric,
     registered_controllers,
+    registered_metrics,
     unregister_controller,
+    unregister_metric,
     world_from_yaml,
 )
 
@@ -35,8 +38,11 @@ __all__ = [
     "WorldError",
     "load_world",
     "register_controller",
+    "register_metric",
     "registered_controllers",
+    "registered_metrics",
     "unregister_controller",
+    "unregister_metric",
     "world_from_yaml",
 ]
 

@@ -38,6 +38,7 @@ double disagreement(const State& s, const std::vector<std::vector<int>>& groups)
 ConsensusTracker::ConsensusTracker(const World& world, const ConsensusSpec& spec)
     : world_(world), spec_(spec), stride_(std::max<std::int64_t>(1, world.time.steps / kMaxSamples)) {
   const State s0 = initial_state(world);
+  outcome_.tolerance = spec.tolerance;
   outcome_.graph = analyze_graph(adjacency_matrix(*world.network, s0), world.network->directed);
   std::vector<Vec2> p(s0.size());
   for (std::size_t i = 0; i < s0.size(); ++i) p[i] = s0.position(i);

@@ -53,6 +53,7 @@ FlockingTracker::FlockingTracker(const World& world, const FlockingSpec& spec)
     : world_(world), spec_(spec), stride_(std::max<std::int64_t>(1, world.time.steps / kMaxSamples)) {
   for (const Robot& r : world.robots) max_radius_ = std::max(max_radius_, r.radius);
   outcome_.contact_distance = 2.0 * max_radius_;
+  outcome_.tolerance = spec.tolerance;
   outcome_.law_separates = spec.law == FlockingSpec::Law::olfati_saber || spec.gamma > 0.0;
   const State s0 = initial_state(world);
   outcome_.initial_mean_velocity = mean_velocity(s0);

@@ -60,14 +60,23 @@ void load_python_plugin(const std::string& path) {
 void release_python_plugins() {}
 #endif
 
+namespace {
+
+std::size_t registered_names() {
+  return registered_controllers().size() + registered_metrics().size();
+}
+
+}  // namespace
+
 void load_plugins(const std::vector<std::string>& paths) {
   if (!paths.empty()) install_crash_handler();
   for (const std::string& path : paths) {
     if (path.size() > 3 && path.compare(path.size() - 3, 3, ".py") == 0) {
-      const std::size_t before = registered_controllers().size();
+      const std::size_t before = registered_names();
       load_python_plugin(path);
-      if (registered_controllers().size() == before)
-        std::cerr << "note: --plugin " << path << " registered no new controller (sb.register_controller)\n";
+      if (registered_names() == before)
+        std::cerr << "note: --plugin " << path
+                  << " registered no new controller or metric (sb.register_controller, sb.register_metric)\n";
       continue;
     }
     const std::size_t before = registered_controllers().size();
@@ -86,8 +95,8 @@ void load_plugins(const std::vector<std::string>& paths) {
       for (const std::string& e : loading.errors()) reasons += (reasons.empty() ? "" : "; ") + e;
       throw std::invalid_argument("--plugin " + path + ": its registration failed: " + reasons);
     }
-    if (registered_controllers().size() == before)
-      std::cerr << "note: --plugin " << path << " registered no new controller\n";
+    if (registered_names() == before)
+      std::cerr << "note: --plugin " << path << " registered no new controller or metric\n";
   }
 }
 

@@ -225,6 +225,11 @@ Json graph_json(const GraphAnalysis& g) {
 
 namespace {
 
+// The label of predictions that belong to a law that did not drive the run.
+std::string for_comparison(const std::string& prediction_of) {
+  return "predicted by " + prediction_of + ", for comparison: another law drove the run";
+}
+
 // Why a measured rate cannot be set beside the predicted one.
 std::string rate_caveat(const ConsensusOutcome& o) {
   if (o.blocked) return "contact, not the graph, set the decay: the bodies stopped the robots before they met";
@@ -263,6 +268,7 @@ Json consensus_json(const ConsensusOutcome& o) {
                  {"rate_discrete", p.rate_discrete},
                  {"stable", p.stable},
                  {"dt_bound", p.dt_bound}};
+  if (!o.prediction_of.empty()) predicted["for_comparison"] = for_comparison(o.prediction_of);
   Json measured{{"final_centroid", point(o.final_centroid)},
                 {"final_points", finals},
                 {"point_error", o.point_error},
@@ -282,6 +288,7 @@ Json consensus_json(const ConsensusOutcome& o) {
 std::string consensus_verdict(const ConsensusOutcome& o) {
   std::ostringstream out;
   const ConsensusPrediction& p = o.predicted;
+  if (!o.prediction_of.empty()) out << "(" << for_comparison(o.prediction_of) << ") ";
   if (o.blocked) {
     // every claim below is what happened, not what the graph promised
     out << "consensus: predicted " << p.explanation << "; " << blocked_text(*o.blocked) << ". The centroid"
@@ -361,6 +368,7 @@ Json flocking_json(const FlockingOutcome& o) {
          {"steady_state_error", optional_number(o.steady_state_error)},
          {"centroid_path_radius", optional_number(o.centroid_path_radius)},
          {"predicted_path_radius", optional_number(o.predicted_path_radius)}};
+  if (!o.prediction_of.empty()) j["predictions_for_comparison"] = for_comparison(o.prediction_of);
   if (o.lattice) {
     const LatticeOutcome& l = *o.lattice;
     auto measures = [](const LatticeMeasures& m) {
@@ -389,6 +397,7 @@ Json flocking_json(const FlockingOutcome& o) {
 
 std::string flocking_verdict(const FlockingOutcome& o) {
   std::ostringstream out;
+  if (!o.prediction_of.empty()) out << "(" << for_comparison(o.prediction_of) << ") ";
   out << "flocking: velocity disagreement " << o.initial_velocity_disagreement << " -> "
       << o.final_velocity_disagreement << " m/s";
   if (o.time_aligned) out << " (aligned from t = " << *o.time_aligned << " s)";
@@ -471,6 +480,22 @@ std::string collision_verdict(const World& world, const RunResult& r) {
   return out.str();
 }
 
+Json metrics_json(const std::vector<MetricSeries>& metrics) {
+  Json j = Json::object();
+  for (const MetricSeries& m : metrics) {
+    const bool any = m.steps > 0;  // a run that failed before its first step measured nothing
+    j[m.name] = Json{{"source", m.source},
+                     {"final", any ? Json(m.final) : Json(nullptr)},
+                     {"min", any ? Json(m.min) : Json(nullptr)},
+                     {"max", any ? Json(m.max) : Json(nullptr)},
+                     {"mean", any ? Json(m.mean) : Json(nullptr)},
+                     {"time_of_min", any ? Json(m.time_of_min) : Json(nullptr)},
+                     {"time_of_max", any ? Json(m.time_of_max) : Json(nullptr)},
+                     {"steps", m.steps}};
+  }
+  return j;
+}
+
 Json summary_json(const World& world, const RunResult& r) {
   const bool own_file = robots_in_own_file(world);
   Json robots = own_file ? Json{{"count", world.robots.size()}, {"file", kRobotsFile}} : Json::array();
@@ -503,18 +528,14 @@ Json summary_json(const World& world, const RunResult& r) {
                                  {"used", false},
                                  {"note", unused_law_note(world) +
                                               ": its analyses measure this run, its predictions are for comparison"}};
-  if (const auto* spec = std::get_if<PotentialFieldSpec>(&world.controller)) {
-    if (r.navigation) j["goal"] = goal_json(world, *spec, *r.navigation);
+  // the analyses that followed the run, whoever drove it (analysis_plan.hpp)
+  if (r.navigation && r.navigation_spec) j["goal"] = goal_json(world, *r.navigation_spec, *r.navigation);
+  if (r.flocking) j["flocking"] = flocking_json(*r.flocking);
+  if (r.consensus) {
+    j["graph"] = graph_json(r.consensus->graph);
+    j["consensus"] = consensus_json(*r.consensus);
   }
-  if (std::holds_alternative<FlockingSpec>(world.controller)) {
-    if (r.flocking) j["flocking"] = flocking_json(*r.flocking);
-  }
-  if (std::holds_alternative<ConsensusSpec>(world.controller)) {
-    if (r.consensus) {
-      j["graph"] = graph_json(r.consensus->graph);
-      j["consensus"] = consensus_json(*r.consensus);
-    }
-  }
+  if (!r.metrics.empty()) j["metrics"] = metrics_json(r.metrics);
   j["warnings"] = r.warnings;
   return j;
 }

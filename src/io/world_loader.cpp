@@ -15,6 +15,7 @@
 #include "override.hpp"
 #include "suggest.hpp"
 #include "swarmbox/controller.hpp"
+#include "swarmbox/metric.hpp"
 #include "swarmbox/io/text_file.hpp"
 #include "yaml_reader.hpp"
 
@@ -195,6 +196,83 @@ std::optional<StudySpec> read_sweep(const YamlSource& src, const YAML::Node& nod
   return study;
 }
 
+// ---- analyses and metrics -------------------------------------------------------------------
+
+// analysis: [consensus, {navigation: {goal: [x, y]}}, ...], or none
+std::optional<std::vector<AnalysisRequest>> read_analyses(const YamlSource& src, const YAML::Node& node,
+                                                          const World& world) {
+  if (!node.IsDefined()) return std::nullopt;
+  std::vector<AnalysisRequest> analyses;
+  if (node.IsScalar() && node.Scalar() == "none") return analyses;
+  if (!node.IsSequence())
+    src.fail(node, "analysis", "must be a list of analyses (consensus, flocking, {navigation: {goal: [x, y]}}) or none, got " + describe(node));
+  const std::vector<std::string> kinds = {"consensus", "flocking", "navigation"};
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    const std::string path = index_path("analysis", i);
+    const YAML::Node entry = node[i];
+    if (entry.IsMap() && entry.size() != 1)
+      src.fail(entry, path, "must name one analysis: {consensus: {...}}, not " + describe(entry));
+    // (a YAML::Node assigned to is the node it refers to, rewritten: bind each once)
+    const YAML::Node name_node = entry.IsMap() ? entry.begin()->first : entry;
+    const YAML::Node options = entry.IsMap() ? entry.begin()->second : YAML::Node(YAML::NodeType::Undefined);
+    AnalysisRequest a;
+    const std::string kind = read_choice(src, name_node, path, kinds);
+    a.kind = kind == "consensus" ? AnalysisRequest::Kind::consensus
+             : kind == "flocking" ? AnalysisRequest::Kind::flocking
+                                  : AnalysisRequest::Kind::navigation;
+    for (const AnalysisRequest& other : analyses)
+      if (other.kind == a.kind) src.fail(name_node, path, "the " + kind + " analysis is listed twice");
+    const std::string at = child_path(path, kind);
+    if (options.IsDefined() && !options.IsNull()) {
+      MapReader m(src, options, at);
+      const auto positive = [&](const char* key) -> std::optional<double> {
+        const YAML::Node v = m.optional(key);
+        if (!v.IsDefined()) return std::nullopt;
+        const double x = read_finite(src, v, m.path_of(key));
+        if (x <= 0.0) src.fail(v, m.path_of(key), "must be > 0, got " + v.Scalar());
+        return x;
+      };
+      a.tolerance = positive("tolerance");
+      if (a.kind == AnalysisRequest::Kind::consensus) a.gain = positive("gain");
+      if (a.kind == AnalysisRequest::Kind::navigation) {
+        const YAML::Node goal = m.optional("goal");
+        if (goal.IsDefined()) a.goal = read_vec2(src, goal, m.path_of("goal"));
+      }
+      m.finish();
+    }
+    if (a.kind != AnalysisRequest::Kind::navigation && !world.network)
+      src.fail(entry, at, "the " + kind + " analysis follows who listens to whom: the world needs a network");
+    if (a.kind == AnalysisRequest::Kind::navigation && !a.goal && !goal_of(world))
+      src.fail(entry, at, "the navigation analysis needs a goal: {navigation: {goal: [x, y]}}");
+    analyses.push_back(a);
+  }
+  return analyses;
+}
+
+// metrics: [name, ...], each registered (register_metric) before the world loads
+std::vector<WorldMetric> read_metrics(const YamlSource& src, const YAML::Node& node) {
+  std::vector<WorldMetric> metrics;
+  if (!node.IsDefined() || node.IsNull()) return metrics;
+  if (!node.IsSequence()) src.fail(node, "metrics", "must be a list of registered metric names, got " + describe(node));
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    const std::string path = index_path("metrics", i);
+    const std::string name = read_string(src, node[i], path);
+    for (const WorldMetric& other : metrics)
+      if (other.name == name) src.fail(node[i], path, "metric '" + name + "' is listed twice");
+    MetricFunction f = find_metric(name);
+    if (!f) {
+      const std::vector<std::string> known = registered_metrics();
+      const std::string guess = nearest_word(name, known);
+      src.fail(node[i], path,
+               "unknown metric '" + name + "'" + (guess.empty() ? "" : " (did you mean '" + guess + "'?)") +
+                   "; registered: " + (known.empty() ? "none" : join(known, " | ")) +
+                   ". A metric must be registered before the world loads (register_metric, or swarmbox --plugin)");
+    }
+    metrics.push_back({name, std::move(f)});
+  }
+  return metrics;
+}
+
 // ---- whole-world checks ------------------------------------------------------------------------
 
 bool is_builtin(const ControllerSpec& spec) {
@@ -288,6 +366,8 @@ World read_world(const YamlSource& src, const YAML::Node& root) {
   if (network.IsDefined()) world.network = read_network(src, network, world.robots.size());
   world.view = read_view(src, m.optional("view"));
   world.sweep = read_sweep(src, m.optional("sweep"));
+  world.analyses = read_analyses(src, m.optional("analysis"), world);
+  world.metrics = read_metrics(src, m.optional("metrics"));
   m.finish();
 
   check_models(src, robots, world);

@@ -361,8 +361,7 @@ Figure disagreement_figure(const World& world, const ConsensusOutcome& o, int wi
     measured.push_back({o.times[k], v});
     y.include(v);
   }
-  const auto* spec = std::get_if<ConsensusSpec>(&world.controller);
-  const double tolerance = spec ? spec->tolerance : 0.0;
+  const double tolerance = o.tolerance;
   if (tolerance > 0) y.include(std::log10(tolerance));
   const Range t{o.times.empty() ? 0.0 : o.times.front(), o.times.empty() ? 1.0 : std::max(o.times.back(), 1e-9)};
   Axes axes({kLeft, kTop, width - kRight, height - kBottom}, t, {std::floor(y.lo - 0.3), std::ceil(y.hi + 0.3)});
@@ -382,10 +381,12 @@ Figure disagreement_figure(const World& world, const ConsensusOutcome& o, int wi
     for (double tt : {t.lo, t.hi})
       predicted.push_back({tt, anchor - p.rate_discrete * (tt - o.times[k0]) / std::log(10.0)});
     axes.draw_line(list, predicted, 4.0, with_alpha(colors::goal, 0.55));
-    legend.push_back({"predicted, rate " + tick_label(p.rate_discrete, 0.001) + " /s", with_alpha(colors::goal, 0.55),
-                      LegendEntry::line});
+    legend.push_back({std::string(o.prediction_of.empty() ? "predicted" : "predicted for comparison") + ", rate " +
+                          tick_label(p.rate_discrete, 0.001) + " /s",
+                      with_alpha(colors::goal, 0.55), LegendEntry::line});
     rates << "measured rate " << *o.measured_rate << " /s over t = " << o.fit_from << "–" << o.fit_to
           << " s · predicted " << p.rate_discrete << " /s (discrete; k·λ₂ = " << p.rate_continuous << " /s)";
+    if (!o.prediction_of.empty()) rates << "\npredicted for comparison: " << o.prediction_of << " did not drive the run";
   } else {
     rates << p.explanation;
   }
@@ -413,6 +414,7 @@ std::vector<Figure> all_figures(const World& world, const Record& r, const RunRe
     figures.push_back(components_figure(world, *result.flocking, width, height));
   if (result.flocking && result.flocking->lattice && !result.flocking->lattice->times.empty())
     figures.push_back(lattice_figure(world, *result.flocking->lattice, width, height));
+  if (!result.metrics.empty()) figures.push_back(metrics_figure(world, result.metrics, width, height));
   return figures;
 }
 

@@ -132,8 +132,8 @@ std::vector<Vec2> data_points(const std::vector<Series>& panel) {
 
 // One series of a panel: which metric, named how, drawn how.
 struct SeriesSpec {
-  const char* metric;
-  const char* name;
+  std::string metric;
+  std::string name;
   Color color;
   bool prediction = false;
 };
@@ -144,7 +144,7 @@ struct PanelSpec {
   std::size_t headline = 0;  // the series drawn once per line when the study has several keys
 };
 
-std::vector<PanelSpec> panels_of(const Study& study) {
+std::vector<PanelSpec> analysis_panels(const Study& study) {
   switch (study.kind()) {
     case StudyKind::consensus:
       return {{{{"rate_continuous", "predicted, k·λ₂", with_alpha(colors::axis, 0.35), true},
@@ -176,6 +176,19 @@ std::vector<PanelSpec> panels_of(const Study& study) {
   }
   return {{{{"min_clearance", "min clearance", robot_color(0)}}, "min clearance [m]"},
           {{{"collisions", "collision episodes", robot_color(2)}}, "collision episodes"}};
+}
+
+// the analysis' panels, then one for each of the world's own metrics (its final and mean values)
+std::vector<PanelSpec> panels_of(const Study& study) {
+  std::vector<PanelSpec> panels = analysis_panels(study);
+  std::size_t k = 0;
+  for (const std::string& name : study.user_metrics()) {
+    panels.push_back({{{name + "_final", name + " at the end", robot_color(k)},
+                       {name + "_mean", name + ", mean over the run", with_alpha(robot_color(k), 0.45)}},
+                      name});
+    ++k;
+  }
+  return panels;
 }
 
 // The grid points with the same values of every key but the first: one line each.

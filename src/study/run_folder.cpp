@@ -203,13 +203,14 @@ RunOnDisk read_run_folder(const fs::path& folder, std::size_t max_samples) {
   check_summary(folder / "summary.json", summary);
   Record record = read_trajectory(folder / "trajectory.csv", world, max_samples);
   auto metrics = read_metrics(folder / "metrics.csv");
-  // the column compare draws for the run's kind
-  const char* needed = std::holds_alternative<ConsensusSpec>(world.controller)  ? "disagreement"
-                       : std::holds_alternative<FlockingSpec>(world.controller) ? "velocity_disagreement"
-                                                                                : nullptr;
+  // the column compare draws for the run's analysis
+  const char* needed = summary.contains("consensus")  ? "disagreement"
+                       : summary.contains("flocking") ? "velocity_disagreement"
+                                                      : nullptr;
   if (needed && !metrics.empty() && !metrics.count(needed))
-    unreadable(folder / "metrics.csv", std::string("it has no column ") + needed + ", which a " +
-                                           controller_type(world.controller) + " run's has");
+    unreadable(folder / "metrics.csv", std::string("it has no column ") + needed + ", which a run with the " +
+                                           (summary.contains("consensus") ? "consensus" : "flocking") +
+                                           " analysis has");
   return {folder, std::move(world), std::move(summary), std::move(record), std::move(metrics)};
 }
 

@@ -16,10 +16,12 @@ bool is_number(const std::string& text, double& value) {
   return parsed.ec == std::errc() && parsed.ptr == first + text.size() && std::isfinite(value);
 }
 
+// the outcome columns follow the run's main analysis, whoever drives it
 StudyKind kind_of(const World& world) {
-  if (std::holds_alternative<PotentialFieldSpec>(world.controller)) return StudyKind::navigation;
-  if (std::holds_alternative<ConsensusSpec>(world.controller)) return StudyKind::consensus;
-  if (std::holds_alternative<FlockingSpec>(world.controller)) return StudyKind::flocking;
+  const std::string analysis = main_analysis(plan_analyses(world));
+  if (analysis == "navigation") return StudyKind::navigation;
+  if (analysis == "consensus") return StudyKind::consensus;
+  if (analysis == "flocking") return StudyKind::flocking;
   return StudyKind::other;
 }
 
@@ -37,8 +39,9 @@ const char* kind_name(StudyKind kind) {
   return "other";
 }
 
-// The columns, in the order sweep.csv has them: what every run has, then the controller's own.
-std::vector<Metric> metrics_of(StudyKind kind) {
+// The columns, in the order sweep.csv has them: what every run has, the analysis' own, then the
+// world's metrics (final, mean, min, max of each).
+std::vector<Metric> metrics_of(StudyKind kind, const World& world) {
   std::vector<Metric> m{{"robots", "robots", false},
                         {"collisions", "collision episodes", false},
                         {"collided", "runs with a collision", true},
@@ -68,6 +71,8 @@ std::vector<Metric> metrics_of(StudyKind kind) {
                        {"max_components", "most components", false},
                        {"fragmented", "runs ending fragmented", true},
                        {"final_velocity_disagreement", "final velocity disagreement [m/s]", false}});
+  for (const WorldMetric& user : world.metrics)
+    for (const char* stat : kMetricStatistics) m.push_back({user.name + "_" + stat, user.name + ", " + stat, false});
   return m;
 }
 
@@ -154,8 +159,10 @@ Study::Study(std::string world_file, std::string world_text, std::vector<Overrid
     numeric_.push_back(numeric);
     numbers_.push_back(std::move(numbers));
   }
-  kind_ = kind_of(world(0));
-  metrics_ = metrics_of(kind_);
+  const World first = world(0);
+  kind_ = kind_of(first);
+  metrics_ = metrics_of(kind_, first);
+  for (const WorldMetric& m : first.metrics) user_metrics_.push_back(m.name);
 }
 
 Study Study::from_description(const Json& d, const std::filesystem::path& file) {

@@ -172,7 +172,9 @@ Json study_summary_json(const Study& study, const std::vector<StudyRow>& rows,
                 {"grid_points", points}}}};
 }
 
-std::vector<std::string> headline_metrics(const Study& study) {
+namespace {
+
+std::vector<std::string> analysis_headlines(const Study& study) {
   switch (study.kind()) {
     case StudyKind::consensus:
       return {"lambda2", "rate_discrete", "measured_rate", "time_to_consensus", "collisions"};
@@ -185,6 +187,14 @@ std::vector<std::string> headline_metrics(const Study& study) {
       break;
   }
   return {"min_clearance", "collisions"};
+}
+
+}  // namespace
+
+std::vector<std::string> headline_metrics(const Study& study) {
+  std::vector<std::string> names = analysis_headlines(study);
+  for (const std::string& m : study.user_metrics()) names.insert(names.end(), {m + "_final", m + "_mean"});
+  return names;
 }
 
 std::vector<std::vector<std::string>> study_table(const Study& study, const std::vector<GridPointStats>& stats) {

@@ -1,4 +1,5 @@
 // One run of a study: its world, its Simulation, its outputs, and the row it adds to sweep.csv.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <new>
@@ -27,7 +28,8 @@ std::string flag_cell(bool v) {
   return v ? "true" : "false";
 }
 
-std::vector<std::string> metric_cells(StudyKind kind, const World& world, const RunResult& r) {
+std::vector<std::string> metric_cells(const Study& study, const World& world, const RunResult& r) {
+  const StudyKind kind = study.kind();
   std::vector<std::string> c{std::to_string(world.robots.size()), std::to_string(r.collisions.episodes),
                              flag_cell(r.collisions.episodes > 0), number_cell(r.collisions.min_clearance())};
   const auto blank = [&](std::size_t n) { c.insert(c.end(), n, std::string()); };
@@ -61,6 +63,16 @@ std::vector<std::string> metric_cells(StudyKind kind, const World& world, const 
     else
       blank(9);
   }
+  // the world's own metrics, by name: a grid point whose world lists other metrics leaves them empty
+  for (const std::string& name : study.user_metrics()) {
+    const auto m = std::find_if(r.metrics.begin(), r.metrics.end(),
+                                [&](const MetricSeries& s) { return s.name == name && s.source == "world"; });
+    if (m == r.metrics.end() || m->steps == 0) {
+      blank(std::size(kMetricStatistics));
+      continue;
+    }
+    c.insert(c.end(), {number_cell(m->final), number_cell(m->mean), number_cell(m->min), number_cell(m->max)});
+  }
   return c;
 }
 
@@ -92,7 +104,7 @@ StudyRow run_study_run(const Study& study, std::size_t index, const RunStudyOpti
       }
       row.has_folder = true;
     }
-    row.metrics = metric_cells(study.kind(), sim.world(), sim.result());
+    row.metrics = metric_cells(study, sim.world(), sim.result());
     const std::vector<std::string> verdicts = run_verdicts(sim.world(), sim.result());
     if (!verdicts.empty()) row.verdict = verdicts.back();  // the controller's own line says most
     if (options.result) *options.result = sim.result();

@@ -111,6 +111,8 @@ def test_a_python_controller_run_matches_the_builtin_and_writes_video(tmp_path):
     builtin = sb.Simulation(world).run()
     mine = sb.Simulation(world).run(controller=lambda s: s.controls(), out=str(tmp_path), video=True, fps=10,
                                     size=(320, 240), plots=False)
+    # the same analysis; the world's law did not drive it, so its prediction is labelled for comparison
+    assert "for comparison" in mine["consensus"]["predicted"].pop("for_comparison")
     assert mine["consensus"] == builtin["consensus"]
     assert (tmp_path / "video.mp4").stat().st_size > 1000
     assert sorted(os.listdir(tmp_path)) == ["metrics.csv", "report.html", "summary.json", "trajectory.csv",

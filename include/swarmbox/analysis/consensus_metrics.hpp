@@ -3,6 +3,7 @@
 // meet and how fast their disagreement decays.
 #include <cmath>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "swarmbox/analysis/spectral.hpp"
@@ -34,6 +35,10 @@ struct ConsensusOutcome {
   std::vector<double> times, disagreement;  ///< the decay, for the figure
   bool repulsion = false;                   ///< the robots repel each other: they settle apart, no decay to fit
   std::optional<ContactBlock> blocked;      ///< set when contact, not the graph, stopped the robots
+  double tolerance = 0.0;                   ///< "consensus reached" within this [m]
+  /// Whose prediction `predicted` is, when that law did not drive the run (analysis_plan.hpp);
+  /// "" when it did
+  std::string prediction_of;
   /// The fitted rate measures the graph (and can be set beside the prediction) only when there is
   /// one and the bodies let the robots meet.
   bool rate_comparable() const { return measured_rate && !blocked; }
@@ -52,6 +57,9 @@ class ConsensusTracker {
   /// evidence of contact; +∞ when not known.
   void observe(const State& state, double robot_clearance = INFINITY);
   ConsensusOutcome finish(const State& final_state) const;
+
+  /// Every stride()-th step (and the last) is sampled for the series.
+  std::int64_t stride() const { return stride_; }
 
  private:
   std::optional<ContactBlock> contact_block(const ConsensusOutcome& outcome) const;

@@ -2,6 +2,7 @@
 // What a flocking run concludes: did the velocities align, and on what (next to the prediction),
 // how close robots came, whether the ρ-network fragmented, how well the flock tracked its reference.
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "swarmbox/analysis/lattice_metrics.hpp"
@@ -48,6 +49,8 @@ struct FlockingOutcome {
   double goal_tolerance = 0.0;          ///< [m]
   // Olfati-Saber's law: how close the flock is to an α-lattice
   std::optional<LatticeOutcome> lattice;
+  double tolerance = 0.0;     ///< "aligned" within this [m/s]
+  std::string prediction_of;  ///< whose predictions these are, when that law did not run; "" when it did
   // time series, decimated, for the figures
   std::vector<double> times, velocity_disagreement, components, separation;
 };
@@ -59,6 +62,9 @@ class FlockingTracker {
   /// robot–obstacle contact episodes so far (the collision monitor has both).
   void observe(const State& state, const Network& network, double robot_clearance, std::int64_t obstacle_contacts = 0);
   FlockingOutcome finish(const State& final_state) const;
+
+  /// Every stride()-th step (and the last) is sampled for the series.
+  std::int64_t stride() const { return stride_; }
 
  private:
   const World& world_;

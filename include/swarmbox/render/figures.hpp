@@ -45,6 +45,9 @@ Figure disagreement_figure(const World& world, const ConsensusOutcome& outcome, 
 /// over time (fragmentation, and how close robots came).
 Figure components_figure(const World& world, const FlockingOutcome& outcome, int width, int height);
 
+/// The user's own metrics (the world's metrics: list, the controller's), a panel each over time.
+Figure metrics_figure(const World& world, const std::vector<MetricSeries>& metrics, int width, int height);
+
 /// Olfati-Saber's law: deviation energy, relative connectivity, velocity mismatch and robot–obstacle
 /// contacts over time.
 Figure lattice_figure(const World& world, const LatticeOutcome& lattice, int width, int height);

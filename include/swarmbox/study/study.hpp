@@ -19,8 +19,11 @@
 
 namespace swarmbox {
 
-/// Which outcome metrics a study's runs have: decided by the world's controller.
+/// Which outcome metrics a study's runs have: decided by the runs' main analysis (analysis_plan.hpp).
 enum class StudyKind { navigation, consensus, flocking, other };
+
+/// The columns each of the world's own metrics (`metrics:`) gives sweep.csv: NAME_final, ...
+inline constexpr const char* kMetricStatistics[] = {"final", "mean", "min", "max"};
 
 /// One outcome column of sweep.csv (and its statistics in sweep_stats.csv).
 struct Metric {
@@ -75,6 +78,8 @@ class Study {
   const World& base() const { return base_; }
   StudyKind kind() const { return kind_; }
   const std::vector<Metric>& metrics() const { return metrics_; }
+  /// The world's own metrics (`metrics:` of the first grid point), each four columns of metrics().
+  const std::vector<std::string>& user_metrics() const { return user_metrics_; }
 
   std::size_t size() const { return grid_points_ * seeds_per_point(); }
   std::size_t grid_points() const { return grid_points_; }
@@ -108,6 +113,7 @@ class Study {
   World base_;
   StudyKind kind_ = StudyKind::other;
   std::vector<Metric> metrics_;
+  std::vector<std::string> user_metrics_;
   std::vector<bool> numeric_;
   std::vector<std::vector<double>> numbers_;
   std::size_t grid_points_ = 1;

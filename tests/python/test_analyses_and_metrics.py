@@ -1,0 +1,161 @@
+"""Analyses follow the question, not the law (issue 19, parts 3 and 4): a Python consensus law gets
+the built-in law's consensus analysis, with the Laplacian protocol's prediction "for comparison";
+a registered metric reaches metrics.csv, summary.json, report.html, sweep.csv, sweep_stats.csv and
+sweep.png, each checked against the metric recomputed from trajectory.csv."""
+import csv
+import json
+import subprocess
+
+import numpy as np
+import pytest
+
+import consensus  # noqa: F401  (registers laplacian_consensus)
+import swarmbox as sb
+from conftest import SOURCE, world_path
+
+EXAMPLES = SOURCE / "examples" / "python"
+
+
+def columns(path):
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    return {k: [r[k] for r in rows] for k in rows[0]}
+
+
+def test_a_python_consensus_law_gets_the_builtin_analysis_to_1e_12(tmp_path):
+    overrides = {"time.duration": 20}
+    mine = sb.Simulation(sb.load_world(str(EXAMPLES / "consensus_path.yaml"), set=overrides)).run(
+        out=str(tmp_path / "mine"))
+    builtin = sb.Simulation(sb.load_world(world_path("consensus_graph_path.yaml"),
+                                          set={**overrides, "physics": "euler"})).run(out=str(tmp_path / "builtin"))
+    assert mine["controller"] == "laplacian_consensus" and builtin["controller"] == "consensus"
+    a, b = columns(tmp_path / "mine" / "metrics.csv"), columns(tmp_path / "builtin" / "metrics.csv")
+    assert a["t"] == b["t"]
+    assert np.max(np.abs(np.array(a["disagreement"], float) - np.array(b["disagreement"], float))) < 1e-12
+    rate_mine, rate_builtin = mine["consensus"]["measured"]["rate"], builtin["consensus"]["measured"]["rate"]
+    assert abs(rate_mine - rate_builtin) < 1e-12
+    # the predicted rate is the Laplacian protocol's, shown for comparison; the built-in law's is its own
+    predicted = mine["consensus"]["predicted"]
+    assert "Laplacian protocol" in predicted["for_comparison"] and "for comparison" in predicted["for_comparison"]
+    assert predicted["rate_discrete"] == builtin["consensus"]["predicted"]["rate_discrete"]
+    assert "for_comparison" not in builtin["consensus"]["predicted"]
+    report = (tmp_path / "mine" / "report.html").read_text()
+    assert "laplacian_consensus" in report and "for comparison" in report
+    assert (tmp_path / "mine" / "disagreement.png").stat().st_size > 1000
+
+
+LAWS = '''import numpy as np
+import swarmbox as sb
+
+ANGLES = 2 * np.pi * np.arange(6) / 6
+CORNERS = np.stack([np.cos(ANGLES), np.sin(ANGLES)], axis=1)  # a unit hexagon around the centroid
+
+
+def hexagon(p):
+    k = p.number("k", 1.0)
+    return lambda sim: -k * (sim.positions - (sim.positions.mean(axis=0) + CORNERS))
+
+
+def hexagon_error(sim):
+    """The largest distance of a robot from its corner of the hexagon."""
+    p = sim.positions
+    return float(np.max(np.linalg.norm(p - (p.mean(axis=0) + CORNERS), axis=1)))
+
+
+sb.register_controller("hexagon", hexagon)
+sb.register_metric("hexagon_error", hexagon_error)
+'''
+
+WORLD = """name: six robots make a hexagon
+seed: 4
+time: {dt: 0.05, duration: 3}
+physics: euler
+robots:
+  - model: single_integrator
+    radius: 0
+    count: 6
+    position: {uniform: {min: [-3, -3], max: [3, 3]}}
+controller: {type: hexagon, k: 1}
+metrics: [hexagon_error]
+"""
+
+CORNERS = np.stack([np.cos(2 * np.pi * np.arange(6) / 6), np.sin(2 * np.pi * np.arange(6) / 6)], axis=1)
+
+
+def hexagon_errors(run_folder):
+    """The metric recomputed from trajectory.csv: (t, value) at every step it holds."""
+    data = np.loadtxt(run_folder / "trajectory.csv", delimiter=",", skiprows=1).reshape(-1, 6, 11)
+    p = data[:, :, 3:5]
+    errors = np.max(np.linalg.norm(p - (p.mean(axis=1, keepdims=True) + CORNERS), axis=2), axis=1)
+    return data[:, 0, 1], errors
+
+
+def program(binary, *args):
+    done = subprocess.run([binary, *map(str, args)], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    return done
+
+
+def test_a_registered_metric_reaches_every_output_of_a_run_and_a_sweep(binary, tmp_path):
+    (tmp_path / "laws.py").write_text(LAWS)
+    (tmp_path / "hexagon.yaml").write_text(WORLD)
+    run = tmp_path / "run"
+    program(binary, "run", tmp_path / "hexagon.yaml", "--plugin", tmp_path / "laws.py", "--out", run, "-q")
+    t, expected = hexagon_errors(run)
+    metrics = columns(run / "metrics.csv")
+    assert list(metrics) == ["t", "hexagon_error"]
+    np.testing.assert_allclose(np.array(metrics["t"], float), t, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(np.array(metrics["hexagon_error"], float), expected, rtol=0, atol=1e-12)
+    block = json.loads((run / "summary.json").read_text())["metrics"]["hexagon_error"]
+    assert block["source"] == "world" and block["steps"] == len(t)
+    assert abs(block["final"] - expected[-1]) < 1e-12 and abs(block["max"] - expected.max()) < 1e-12
+    assert abs(block["min"] - expected.min()) < 1e-12 and abs(block["mean"] - expected.mean()) < 1e-12
+    assert block["time_of_min"] == pytest.approx(t[np.argmin(expected)]) and block["time_of_max"] == 0
+    assert "hexagon_error" in (run / "report.html").read_text()
+    assert (run / "metrics.png").stat().st_size > 1000
+
+    study = tmp_path / "study"
+    program(binary, "sweep", tmp_path / "hexagon.yaml", "--plugin", tmp_path / "laws.py", "--vary",
+            "controller.k=0.5,2", "--out", study, "-q")
+    rows = columns(study / "sweep.csv")
+    for i, folder in enumerate(sorted(p for p in study.iterdir() if p.is_dir())):
+        _, errors = hexagon_errors(folder)
+        for stat, value in (("final", errors[-1]), ("mean", errors.mean()), ("min", errors.min()),
+                            ("max", errors.max())):
+            assert abs(float(rows[f"hexagon_error_{stat}"][i]) - value) < 1e-12
+    # a faster law ends nearer its hexagon
+    assert float(rows["hexagon_error_final"][1]) < float(rows["hexagon_error_final"][0])
+    stats = (study / "sweep_stats.csv").read_text()
+    assert "hexagon_error_final" in stats and "hexagon_error_mean" in stats
+    assert (study / "sweep.png").stat().st_size > 1000
+    assert "hexagon_error" in (study / "report.html").read_text()
+
+
+def test_a_laws_own_metrics_and_a_python_metric_reach_the_run_from_python(tmp_path):
+    class Rendezvous:
+        def compute(self, sim):
+            return sim.positions.mean(axis=0) - sim.positions
+
+        def metrics(self, sim):
+            return {"spread": float(np.ptp(sim.positions[:, 0]))}
+
+    sb.register_controller("rendezvous_with_metrics", lambda p: Rendezvous(), replace=True)
+    sb.register_metric("centroid_x", lambda sim: float(sim.positions[:, 0].mean()), replace=True)
+    world = sb.world_from_yaml(WORLD.replace("type: hexagon, k: 1", "type: rendezvous_with_metrics")
+                               .replace("[hexagon_error]", "[centroid_x]"))
+    sim = sb.Simulation(world, record=True)
+    summary = sim.run()
+    assert summary["metrics"]["centroid_x"]["source"] == "world"
+    assert summary["metrics"]["spread"]["source"] == "controller"
+    history = sim.history()
+    x = history["positions"][:, :, 0]
+    np.testing.assert_allclose(history["metrics"]["centroid_x"], x.mean(axis=1), atol=1e-12)
+    np.testing.assert_allclose(history["metrics"]["spread"], np.ptp(x, axis=1), atol=1e-12)
+    assert "centroid_x" in sb.registered_metrics()
+    with pytest.raises(ValueError, match="registered already"):
+        sb.register_metric("centroid_x", lambda sim: 0.0)
+    sb.register_metric("broken", lambda sim: "a lot", replace=True)
+    with pytest.raises(RuntimeError, match="metric 'broken' at step 0 .* not a number"):
+        sb.Simulation(sb.world_from_yaml(WORLD.replace("[hexagon_error]", "[broken]")
+                                         .replace("type: hexagon, k: 1", "type: rendezvous_with_metrics"))).run()
+    assert sb.unregister_metric("broken") and not sb.unregister_metric("broken")
