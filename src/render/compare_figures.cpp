@@ -282,7 +282,64 @@ Figure disagreement_overlay(const std::vector<RunOnDisk>& runs, const std::vecto
   return fig;
 }
 
+// compare_metrics.png: each metric every run measured, a panel of its own, a line per run
+Figure metrics_overlay(const std::vector<RunOnDisk>& runs, const std::vector<std::string>& labels,
+                       const std::vector<std::string>& names, int width, int height, const std::string& subtitle) {
+  constexpr std::size_t kMaxPanels = 6;
+  Figure fig{"compare_metrics.png", {}};
+  DrawList& list = fig.list;
+  const std::size_t shown = std::min(names.size(), kMaxPanels);
+  Range t;
+  std::vector<Range> ys(shown);
+  for (std::size_t p = 0; p < shown; ++p) {
+    for (const RunOnDisk& run : runs) {
+      const auto& time = run.metrics.at("t");
+      const auto& v = run.metrics.at(names[p]);
+      for (std::size_t k = 0; k < time.size(); ++k)
+        if (std::isfinite(v[k])) t.include(time[k]), ys[p].include(v[k]);
+    }
+    if (ys[p].empty()) ys[p] = {0.0, 1.0};
+    if (ys[p].hi - ys[p].lo < 1e-12 * std::max(1.0, std::abs(ys[p].hi))) ys[p] = {ys[p].lo - 0.5, ys[p].hi + 0.5};
+    ys[p] = ys[p].padded(0.06);
+  }
+  if (!(t.hi > t.lo)) t = {t.empty() ? 0.0 : t.lo, (t.empty() ? 0.0 : t.lo) + 1e-9};
+  const std::vector<Axes> panels = stacked_panels(list, width, height, t, ys);
+  std::vector<LegendEntry> legend;
+  for (std::size_t r = 0; r < runs.size(); ++r) legend.push_back({labels[r], run_color(r), LegendEntry::line});
+  for (std::size_t p = 0; p < panels.size(); ++p) {
+    for (std::size_t r = 0; r < runs.size(); ++r) {
+      const auto& time = runs[r].metrics.at("t");
+      const auto& v = runs[r].metrics.at(names[p]);
+      std::vector<Vec2> curve;
+      for (std::size_t k = 0; k < time.size(); ++k)
+        if (std::isfinite(v[k])) curve.push_back({time[k], v[k]});
+      panels[p].draw_line(list, curve, 2.2, run_color(r));
+    }
+    const bool last = p + 1 == panels.size();
+    panels[p].draw_frame(list, font(), last ? "time t [s]" : "", names[p], last);
+    if (p == 0) panels[p].draw_legend(list, font(), legend);
+  }
+  std::string note = subtitle;
+  if (names.size() > shown) note += " · " + std::to_string(names.size() - shown) + " more metrics in each metrics.csv";
+  draw_title(list, font(), width, "Metrics of " + std::to_string(runs.size()) + " runs", note);
+  return fig;
+}
+
 }  // namespace
+
+std::vector<std::string> shared_metrics(const std::vector<RunOnDisk>& runs) {
+  std::vector<std::string> names;
+  if (runs.empty()) return names;
+  const auto has = [](const RunOnDisk& r, const std::string& name) {
+    return r.summary.contains("metrics") && r.summary["metrics"].is_object() && r.summary["metrics"].contains(name) &&
+           r.metrics.count("t") && r.metrics.count(name);
+  };
+  if (!runs[0].summary.contains("metrics") || !runs[0].summary["metrics"].is_object()) return names;
+  for (const auto& [name, block] : runs[0].summary["metrics"].items())
+    if (std::all_of(runs.begin(), runs.end(), [&](const RunOnDisk& r) { return has(r, name); }))
+      names.push_back(name);
+  return names;
+}
 
 std::string run_kind(const World& world) {
   return controller_type(world.controller);
@@ -339,6 +396,8 @@ std::vector<Figure> compare_figures(const std::vector<RunOnDisk>& runs, const st
   // the disagreement of every run, when they all carry the same analysis, whoever drove them
   if (const std::string shared = shared_analysis(runs); !shared.empty())
     figures.push_back(disagreement_overlay(runs, labels, width, height, subtitle, shared == "consensus"));
+  if (const std::vector<std::string> names = shared_metrics(runs); !names.empty())
+    figures.push_back(metrics_overlay(runs, labels, names, width, height, subtitle));
   return figures;
 }
 

@@ -71,7 +71,7 @@ Json comparison_json(const std::vector<RunOnDisk>& runs, const std::vector<std::
                {"controller", driver_of(runs[r])},
                {"world", runs[r].world.name},
                {"robots", runs[r].world.robots.size()}};
-    for (const char* key : {"collisions", "min_clearance", "consensus", "flocking", "goal"})
+    for (const char* key : {"collisions", "min_clearance", "consensus", "flocking", "goal", "metrics"})
       if (runs[r].summary.contains(key)) entry[key] = runs[r].summary[key];
     list.push_back(std::move(entry));
   }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -47,24 +48,23 @@ bool read_line(std::istream& in, std::string& line, const fs::path& file, std::i
 }
 
 // The comma-separated numbers of one line; false when a field is not a number.
-bool parse_fields(const std::string& line, std::vector<double>& fields) {
+// `empty_is_nan`: an empty cell (a series not sampled at that row's time) reads as NaN
+bool parse_fields(const std::string& line, std::vector<double>& fields, bool empty_is_nan = false) {
   fields.clear();
   const char* p = line.data();
-  const char* end = p + line.size();
-  while (p <= end) {
-    double v = 0.0;
-    const auto r = std::from_chars(p, end, v);
-    if (r.ec != std::errc()) {
+  const char* const end = p + line.size();
+  while (true) {
+    const char* comma = std::find(p, end, ',');
+    double v = NAN;
+    if (p != comma || !empty_is_nan) {
       // to_chars writes "nan" and "inf"; from_chars reads them back, anything else is an error
-      return false;
+      const auto r = std::from_chars(p, comma, v);
+      if (r.ec != std::errc() || r.ptr != comma) return false;
     }
     fields.push_back(v);
-    p = r.ptr;
-    if (p == end) break;
-    if (*p != ',') return false;
-    ++p;
+    if (comma == end) return true;
+    p = comma + 1;
   }
-  return true;
 }
 
 // trajectory.csv, thinned to at most max_samples times: its rows come grouped by step, robots in order.
@@ -143,7 +143,7 @@ std::map<std::string, std::vector<double>> read_metrics(const fs::path& file) {
   if (names.empty() || names[0] != "t") unreadable(file, "its header does not start with the time column t");
   std::vector<double> f;
   for (std::int64_t number = 2; read_line(in, line, file, number); ++number) {
-    if (!parse_fields(line, f) || f.size() != names.size())
+    if (!parse_fields(line, f, true) || f.size() != names.size() || !std::isfinite(f[0]))
       unreadable(file, "line " + std::to_string(number) + " is not " + std::to_string(names.size()) + " numbers");
     for (std::size_t c = 0; c < names.size(); ++c) columns[names[c]].push_back(f[c]);
   }

@@ -129,6 +129,13 @@ def test_a_registered_metric_reaches_every_output_of_a_run_and_a_sweep(binary, t
     assert "hexagon_error_final" in stats and "hexagon_error_mean" in stats
     assert (study / "sweep.png").stat().st_size > 1000
     assert "hexagon_error" in (study / "report.html").read_text()
+    # compare: a panel of its own, a line per run
+    folders = sorted(p for p in study.iterdir() if p.is_dir())
+    program(binary, "compare", *folders, "--plugin", tmp_path / "laws.py", "--out", tmp_path / "cmp")
+    assert (tmp_path / "cmp" / "compare_metrics.png").stat().st_size > 1000
+    runs = json.loads((tmp_path / "cmp" / "summary.json").read_text())["comparison"]["runs"]
+    assert [r["metrics"]["hexagon_error"]["final"] for r in runs] == [
+        float(v) for v in rows["hexagon_error_final"]]
 
 
 def test_a_laws_own_metrics_and_a_python_metric_reach_the_run_from_python(tmp_path):

@@ -20,6 +20,10 @@ std::string analysis_of(const RunOnDisk& run);
 /// The analysis every run carries ("consensus", "flocking"), or "" when they share none.
 std::string shared_analysis(const std::vector<RunOnDisk>& runs);
 
+/// The user's metrics every run measured (summary.json's metrics and a metrics.csv column), in the
+/// first run's order: compare_metrics.png draws each.
+std::vector<std::string> shared_metrics(const std::vector<RunOnDisk>& runs);
+
 /// What drove a run on disk: its summary's controller (a law's name, "python: f", ...).
 std::string driver_of(const RunOnDisk& run);
 
