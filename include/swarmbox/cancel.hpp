@@ -19,6 +19,8 @@ class CancelFlag {
   CancelFlag() = default;
   explicit CancelFlag(const std::atomic<bool>* flag) : flag_(flag) {}
   bool raised() const { return flag_ && flag_->load(std::memory_order_relaxed); }
+  /// The flag itself, for options that take one (nullptr: never raised).
+  const std::atomic<bool>* flag() const { return flag_; }
   /// Throws RunCancelled when raised.
   void check() const {
     if (raised()) throw RunCancelled();

@@ -7,9 +7,8 @@
 #include "swarmbox/render/pictures.hpp"
 
 namespace swarmbox::python {
-namespace {
 
-// a Python value as YAML text: what --set KEY=VALUE would say
+// what --set KEY=VALUE would say
 std::string yaml_text(const py::handle& value) {
   if (py::isinstance<py::bool_>(value)) return value.cast<bool>() ? "true" : "false";
   if (py::isinstance<py::str>(value)) return value.cast<std::string>();
@@ -30,8 +29,6 @@ std::string yaml_text(const py::handle& value) {
   }
   return py::str(value).cast<std::string>();  // ints, and numpy's scalar types
 }
-
-}  // namespace
 
 py::object to_python(const Json& j) {
   switch (j.type()) {

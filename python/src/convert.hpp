@@ -16,6 +16,9 @@ namespace py = pybind11;
 /// A JSON value as the Python object json.loads would give.
 py::object to_python(const Json& j);
 
+/// A Python value as YAML text: numbers and strings as written, lists and dicts in flow style.
+std::string yaml_text(const py::handle& value);
+
 /// {"physics": "euler", "obstacles[0].center": [3, 4]} → overrides; values become YAML text.
 std::vector<Override> overrides_from(const py::object& set);
 

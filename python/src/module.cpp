@@ -9,4 +9,5 @@ PYBIND11_MODULE(_swarmbox, m) {
   swarmbox::python::bind_world(m);
   swarmbox::python::bind_simulation(m);
   swarmbox::python::bind_laws(m);
+  swarmbox::python::bind_studies(m);
 }

@@ -14,6 +14,7 @@
 
 #include "bindings.hpp"
 #include "convert.hpp"
+#include "interruptible.hpp"
 #include "swarmbox/io/output_folder.hpp"
 #include "swarmbox/io/outputs.hpp"
 #include "swarmbox/io/resources.hpp"
@@ -130,50 +131,11 @@ class InUse {
   bool owns_ = false;
 };
 
-// Writes the outputs on a worker thread with the GIL released, while this thread looks at
-// Python's signals every 50 ms: Ctrl-C stops the writing (KeyboardInterrupt) within a second and
-// leaves the folder as it was.
+// Writes the outputs interruptibly: Ctrl-C stops the writing and leaves the folder as it was.
 OutputsWritten write_interruptibly(const Simulation& sim, const std::filesystem::path& out,
                                    const OutputOptions& options) {
   OutputTransaction into(out, run_claim(sim.world().source));
-  std::atomic<bool> cancel{false};
-  std::optional<OutputsWritten> written;
-  std::exception_ptr failure;
-  std::unique_ptr<py::error_already_set> interrupt;
-  {
-    py::gil_scoped_release unlocked;
-    std::mutex mutex;
-    std::condition_variable finished_cv;
-    bool finished = false;
-    std::thread worker([&] {
-      try {
-        written = sim.write_outputs(into, options, CancelFlag(&cancel));
-      } catch (...) {
-        failure = std::current_exception();
-      }
-      const std::lock_guard<std::mutex> lock(mutex);
-      finished = true;
-      finished_cv.notify_one();
-    });
-    std::unique_lock<std::mutex> lock(mutex);
-    while (!finished_cv.wait_for(lock, std::chrono::milliseconds(50), [&] { return finished; })) {
-      if (interrupt) continue;
-      lock.unlock();
-      {
-        py::gil_scoped_acquire held;
-        if (PyErr_CheckSignals() != 0) {
-          interrupt = std::make_unique<py::error_already_set>();
-          cancel.store(true);
-        }
-      }
-      lock.lock();
-    }
-    lock.unlock();
-    worker.join();
-  }
-  if (interrupt) throw std::move(*interrupt);
-  if (failure) std::rethrow_exception(failure);
-  return std::move(*written);
+  return interruptibly([&](CancelFlag cancel) { return sim.write_outputs(into, options, cancel); });
 }
 
 std::optional<OutputOptions> outputs_argument(const py::object& outputs) {

@@ -166,3 +166,25 @@ def test_a_laws_own_metrics_and_a_python_metric_reach_the_run_from_python(tmp_pa
         sb.Simulation(sb.world_from_yaml(WORLD.replace("[hexagon_error]", "[broken]")
                                          .replace("type: hexagon, k: 1", "type: rendezvous_with_metrics"))).run()
     assert sb.unregister_metric("broken") and not sb.unregister_metric("broken")
+
+
+def test_sb_sweep_and_sb_compare_do_what_the_commands_do(binary, tmp_path):
+    import filecmp
+    world = world_path("consensus_graph_path.yaml")
+    overrides = {"physics": "euler", "time.duration": 3}
+    rows = sb.sweep(world, vary={"controller.gain": [0.5, 2]}, set=overrides, out=str(tmp_path / "py"))
+    assert [r["controller.gain"] for r in rows] == ["0.5", "2"] and [r["run"] for r in rows] == [0, 1]
+    assert all(r["error"] is None and r["converged"] in (True, False) for r in rows)
+    assert rows[1]["measured_rate"] > 3 * rows[0]["measured_rate"]  # the rate is k·λ₂
+    program(binary, "sweep", world, "--set", "physics=euler", "--set", "time.duration=3", "--vary",
+            "controller.gain=0.5,2", "--out", tmp_path / "cli", "-q")
+    for name in ("sweep.csv", "sweep_stats.csv", "summary.json", "study.json"):
+        assert filecmp.cmp(tmp_path / "py" / name, tmp_path / "cli" / name, shallow=False), name
+    # rows only, nothing written
+    assert sb.sweep(world, vary={"controller.gain": [1]}, seeds=[1, 2], set=overrides)[1]["seed"] == 2
+    summary = sb.compare([tmp_path / "py" / rows[0]["folder"], tmp_path / "py" / rows[1]["folder"]],
+                         out=str(tmp_path / "cmp"), labels=["slow", "fast"])
+    assert [r["label"] for r in summary["comparison"]["runs"]] == ["slow", "fast"]
+    assert (tmp_path / "cmp" / "compare_disagreement.png").exists()
+    with pytest.raises(ValueError, match="holds one of this command.s inputs"):
+        sb.compare([tmp_path / "py" / rows[0]["folder"]], out=str(tmp_path / "py"))
