@@ -105,6 +105,7 @@ add_library(swarmbox SHARED
   src/render/figures.cpp
   src/render/flocking_figures.cpp
   src/render/metric_figures.cpp
+  src/render/user_drawings.cpp
   src/render/sweep_figures.cpp
   src/render/compare_figures.cpp
   src/render/scene.cpp

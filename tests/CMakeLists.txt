@@ -33,6 +33,7 @@ add_executable(swarmbox_tests
   test_video_frames.cpp
   test_nothing_lost.cpp
   test_analyses.cpp
+  test_user_drawings.cpp
 )
 target_link_libraries(swarmbox_tests PRIVATE swarmbox swarmbox_cli doctest::doctest PkgConfig::FFMPEG)
 target_include_directories(swarmbox_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)

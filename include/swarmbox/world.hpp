@@ -200,6 +200,23 @@ struct AnalysisRequest {
 };
 const char* to_string(AnalysisRequest::Kind kind);
 
+/// A shape of the user's own that trajectories.png, the frames and the video draw (`draw:`):
+/// dashed, in the legend under its label.
+struct DrawItem {
+  enum class Kind {
+    points,    ///< markers at `points`
+    polyline,  ///< through `points`, back to the first when `closed`
+    circle,    ///< `center`, `radius`
+    network,   ///< the network's edges at the final state (trajectories.png)
+  };
+  Kind kind = Kind::points;
+  std::vector<Vec2> points;  ///< [m]
+  bool closed = false;
+  Vec2 center;          ///< [m]
+  double radius = 0.0;  ///< [m]
+  std::string label;    ///< empty: not in the legend
+};
+
 /// The world names no controller: whoever steps the run gives every step's controls.
 struct NoController {};
 
@@ -264,6 +281,7 @@ struct World {
   /// robots and network imply (analysis/analysis_plan.hpp)
   std::optional<std::vector<AnalysisRequest>> analyses;  ///< `analysis: none` is the empty list
   std::vector<WorldMetric> metrics;  ///< `metrics:`, in the file's order
+  std::vector<DrawItem> draw;        ///< `draw:`, in the file's order
   /// The `--set KEY=VALUE` overrides applied to the file, in order (figures' subtitles name them).
   std::vector<std::string> sets;
   /// The document as run: the file's text when nothing was overridden, else the overridden YAML

@@ -273,6 +273,67 @@ std::vector<WorldMetric> read_metrics(const YamlSource& src, const YAML::Node& n
   return metrics;
 }
 
+// ---- draw --------------------------------------------------------------------------------------
+
+std::vector<Vec2> read_points(const YamlSource& src, const YAML::Node& node, const std::string& path) {
+  if (!node.IsSequence() || node.size() == 0) src.fail(node, path, "must be a list of [x, y] points, got " + describe(node));
+  std::vector<Vec2> points;
+  for (std::size_t k = 0; k < node.size(); ++k) points.push_back(read_vec2(src, node[k], index_path(path, k)));
+  return points;
+}
+
+// draw: [{points: [...], label}, {polyline: [...], closed: true, label}, {circle: {center, radius}, label},
+//        {network: final}], or one such mapping
+std::vector<DrawItem> read_draw(const YamlSource& src, const YAML::Node& node, const World& world) {
+  std::vector<DrawItem> items;
+  if (!node.IsDefined() || node.IsNull()) return items;
+  if (!node.IsSequence() && !node.IsMap())
+    src.fail(node, "draw", "must be a list of shapes ({points}, {polyline}, {circle}, {network: final}), got " +
+                               describe(node));
+  const std::size_t count = node.IsSequence() ? node.size() : 1;
+  for (std::size_t i = 0; i < count; ++i) {
+    const YAML::Node entry = node.IsSequence() ? node[i] : node;
+    const std::string path = node.IsSequence() ? index_path("draw", i) : "draw";
+    MapReader m(src, entry, path);
+    DrawItem item;
+    const char* kinds[] = {"points", "polyline", "circle", "network"};
+    std::vector<std::string> given;
+    for (const char* k : kinds)
+      if (m.has(k)) given.push_back(k);
+    if (given.size() != 1)
+      src.fail(entry, path, given.empty() ? "must give one of points, polyline, circle, network"
+                                          : "gives " + join(given, " and ") + ": one shape per entry");
+    const YAML::Node label = m.optional("label");
+    if (label.IsDefined()) item.label = read_string(src, label, m.path_of("label"));
+    if (given[0] == "points" || given[0] == "polyline") {
+      item.kind = given[0] == "points" ? DrawItem::Kind::points : DrawItem::Kind::polyline;
+      item.points = read_points(src, m.required(given[0]), m.path_of(given[0]));
+      if (item.kind == DrawItem::Kind::polyline) {
+        const YAML::Node closed = m.optional("closed");
+        if (closed.IsDefined()) item.closed = read_bool(src, closed, m.path_of("closed"));
+        if (item.points.size() < 2)
+          src.fail(m.node()["polyline"], m.path_of("polyline"), "a polyline needs at least two points");
+      }
+    } else if (given[0] == "circle") {
+      item.kind = DrawItem::Kind::circle;
+      MapReader c(src, m.required("circle"), m.path_of("circle"));
+      item.center = read_vec2(src, c.required("center"), c.path_of("center"));
+      const YAML::Node radius = c.required("radius");
+      item.radius = read_finite(src, radius, c.path_of("radius"));
+      if (item.radius <= 0.0) src.fail(radius, c.path_of("radius"), "must be > 0, got " + radius.Scalar());
+      c.finish();
+    } else {
+      item.kind = DrawItem::Kind::network;
+      const YAML::Node when = m.required("network");
+      read_choice(src, when, m.path_of("network"), {"final"});
+      if (!world.network) src.fail(when, m.path_of("network"), "the world has no network to draw");
+    }
+    m.finish();
+    items.push_back(std::move(item));
+  }
+  return items;
+}
+
 // ---- whole-world checks ------------------------------------------------------------------------
 
 bool is_builtin(const ControllerSpec& spec) {
@@ -368,6 +429,7 @@ World read_world(const YamlSource& src, const YAML::Node& root) {
   world.sweep = read_sweep(src, m.optional("sweep"));
   world.analyses = read_analyses(src, m.optional("analysis"), world);
   world.metrics = read_metrics(src, m.optional("metrics"));
+  world.draw = read_draw(src, m.optional("draw"), world);
   m.finish();
 
   check_models(src, robots, world);

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "figure_layout.hpp"
+#include "user_drawings.hpp"
 #include "headings.hpp"
 #include "reference_path.hpp"
 #include "swarmbox/control/potential.hpp"
@@ -208,6 +209,7 @@ Range2 world_extent(const World& world, const Record& r) {
     e.x.include(goal->x);
     e.y.include(goal->y);
   }
+  include_user_shapes(world, e.x, e.y);
   // the same margin on both axes, from the larger span
   const double span = std::max(e.x.hi - e.x.lo, e.y.hi - e.y.lo);
   const double margin = std::max(0.08 * span, 0.25);
@@ -229,8 +231,14 @@ Figure trajectories_figure(const World& world, const Record& r, int width, int h
   draw_obstacles_and_goal(list, world, axes);
   for (std::size_t i : robots) draw_start_and_end(list, world, r, axes, i);
   draw_predicted_points(list, result, axes);
+  std::vector<Vec2> final_positions;
+  for (std::size_t i = 0; i < r.robots() && r.samples() > 0; ++i)
+    final_positions.push_back({r.x[r.at(r.samples() - 1, i)], r.y[r.at(r.samples() - 1, i)]});
+  draw_user_shapes(list, world, [&](Vec2 p) { return axes.to_pixel(p); }, &final_positions);
   axes.draw_frame(list, font(), "x [m]", "y [m]");
-  axes.draw_legend(list, font(), scene_legend(world, robots, result, reference));
+  std::vector<LegendEntry> legend = scene_legend(world, robots, result, reference);
+  add_user_shapes_to_legend(legend, world, true);
+  axes.draw_legend(list, font(), legend);
   draw_title(list, font(), width, "Trajectories" + robots_note(robots.size(), r.robots()), describe_run(world));
   return fig;
 }

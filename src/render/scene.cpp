@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "swarmbox/render/font.hpp"
+#include "user_drawings.hpp"
 #include "swarmbox/render/glyphs.hpp"
 #include "swarmbox/render/splat_layer.hpp"
 #include "swarmbox/sim/network.hpp"
@@ -145,6 +146,7 @@ void scene(DrawList& list, SplatLayer* layer, const World& world, const std::vec
   for (const Obstacle& o : world.obstacles)
     draw_obstacle(list, view.to_pixel(o.center), o.radius * ppm, o.radius == 0.0);
   if (const auto goal = goal_of(world)) draw_goal(list, view.to_pixel(*goal));
+  draw_user_shapes(list, world, [&](Vec2 p) { return view.to_pixel(p); });
   if (layer) {
     layer->draw(list, Font::standard());
     list.clear();
