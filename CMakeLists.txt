@@ -77,20 +77,21 @@ add_library(swarmbox SHARED
   src/study/sweep.cpp
   src/study/run_folder.cpp
   src/study/compare.cpp
-  src/io/spool_file.cpp
-  src/io/outputs.cpp
-  src/io/metrics_csv.cpp
-  src/io/output_folder.cpp
-  src/io/atomic_file.cpp
-  src/io/trajectory_csv.cpp
-  src/io/start_warnings.cpp
-  src/io/summary_detail.cpp
-  src/io/summary_json.cpp
-  src/io/verdicts.cpp
-  src/io/report_html.cpp
-  src/io/html_page.cpp
-  src/io/summary_tables.cpp
-  src/io/world_json.cpp
+  src/outputs/spool_file.cpp
+  src/outputs/outputs.cpp
+  src/outputs/metrics_csv.cpp
+  src/outputs/output_folder.cpp
+  src/outputs/atomic_file.cpp
+  src/outputs/trajectory_csv.cpp
+  src/analysis/start_warnings.cpp
+  src/outputs/summary_detail.cpp
+  src/outputs/summary_json.cpp
+  src/outputs/verdicts.cpp
+  src/outputs/report_html.cpp
+  src/outputs/html_page.cpp
+  src/outputs/summary_tables.cpp
+  src/outputs/world_json.cpp
+  src/outputs/simulation_outputs.cpp
   src/render/color.cpp
   src/render/image.cpp
   src/render/draw_list.cpp

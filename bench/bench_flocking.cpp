@@ -16,7 +16,7 @@
 #include "swarmbox/analysis/flocking_metrics.hpp"
 #include "swarmbox/control/builtin.hpp"
 #include "swarmbox/control/potential.hpp"
-#include "swarmbox/io/world_loader.hpp"
+#include "swarmbox/world_files/world_loader.hpp"
 #include "swarmbox/sim/backend.hpp"
 #include "swarmbox/sim/collision.hpp"
 #include "swarmbox/sim/dynamics.hpp"

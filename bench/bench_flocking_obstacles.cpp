@@ -12,7 +12,7 @@
 #include <cmath>
 #include <string>
 
-#include "swarmbox/io/world_loader.hpp"
+#include "swarmbox/world_files/world_loader.hpp"
 #include "swarmbox/simulation.hpp"
 
 using namespace swarmbox;

@@ -8,7 +8,7 @@
 
 #include "bare_box2d.hpp"
 #include "swarmbox/control/builtin.hpp"
-#include "swarmbox/io/world_loader.hpp"
+#include "swarmbox/world_files/world_loader.hpp"
 #include "swarmbox/sim/backend.hpp"
 #include "swarmbox/sim/collision.hpp"
 #include "swarmbox/sim/dynamics.hpp"

@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "swarmbox/io/world_loader.hpp"
+#include "swarmbox/world_files/world_loader.hpp"
 #include "swarmbox/render/canvas.hpp"
 #include "swarmbox/render/figures.hpp"
 #include "swarmbox/render/pictures.hpp"

@@ -18,9 +18,9 @@
 #include <string>
 
 #include "bare_box2d.hpp"
-#include "swarmbox/io/trajectory_csv.hpp"
-#include "swarmbox/io/trajectory_csv.hpp"
-#include "swarmbox/io/world_loader.hpp"
+#include "swarmbox/outputs/trajectory_csv.hpp"
+#include "swarmbox/outputs/trajectory_csv.hpp"
+#include "swarmbox/world_files/world_loader.hpp"
 #include "swarmbox/simulation.hpp"
 
 using namespace swarmbox;

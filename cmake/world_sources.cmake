@@ -4,20 +4,20 @@ get_filename_component(swarmbox_root "${CMAKE_CURRENT_LIST_DIR}/.." ABSOLUTE)
 set(SWARMBOX_WORLD_SOURCES
   ${swarmbox_root}/src/world.cpp
   ${swarmbox_root}/src/control/registry.cpp
-  ${swarmbox_root}/src/io/suggest.cpp
-  ${swarmbox_root}/src/io/yaml_reader.cpp
-  ${swarmbox_root}/src/io/number_expression.cpp
-  ${swarmbox_root}/src/io/override.cpp
-  ${swarmbox_root}/src/io/random.cpp
-  ${swarmbox_root}/src/io/initial_conditions.cpp
-  ${swarmbox_root}/src/io/network_reader.cpp
-  ${swarmbox_root}/src/io/world_loader.cpp
-  ${swarmbox_root}/src/io/controller_readers.cpp
-  ${swarmbox_root}/src/io/flocking_reader.cpp
-  ${swarmbox_root}/src/io/controller_params.cpp
-  ${swarmbox_root}/src/io/resources.cpp
-  ${swarmbox_root}/src/io/output_options.cpp
-  ${swarmbox_root}/src/io/text_file.cpp
+  ${swarmbox_root}/src/world_files/suggest.cpp
+  ${swarmbox_root}/src/world_files/yaml_reader.cpp
+  ${swarmbox_root}/src/world_files/number_expression.cpp
+  ${swarmbox_root}/src/world_files/override.cpp
+  ${swarmbox_root}/src/world_files/random.cpp
+  ${swarmbox_root}/src/world_files/initial_conditions.cpp
+  ${swarmbox_root}/src/world_files/network_reader.cpp
+  ${swarmbox_root}/src/world_files/world_loader.cpp
+  ${swarmbox_root}/src/world_files/controller_readers.cpp
+  ${swarmbox_root}/src/world_files/flocking_reader.cpp
+  ${swarmbox_root}/src/world_files/controller_params.cpp
+  ${swarmbox_root}/src/sim/resources.cpp
+  ${swarmbox_root}/src/outputs/output_options.cpp
+  ${swarmbox_root}/src/world_files/text_file.cpp
 )
 
 # What reads a run's or a study's files back (compare, merge, --resume), beyond the world loader

@@ -4,11 +4,9 @@
 #include <cmath>
 #include <sstream>
 
+#include "sim/simulation_impl.hpp"
+#include "swarmbox/analysis/start_warnings.hpp"
 #include "swarmbox/control/builtin.hpp"
-#include "swarmbox/io/output_folder.hpp"
-#include "swarmbox/io/outputs.hpp"
-#include "swarmbox/io/start_warnings.hpp"
-#include "swarmbox/io/summary_json.hpp"
 #include "swarmbox/sim/backend.hpp"
 #include "swarmbox/sim/dynamics.hpp"
 #include "swarmbox/sim/network.hpp"
@@ -47,154 +45,124 @@ void check_state(const State& s) {
 NumericalBlowUp::NumericalBlowUp(std::int64_t step_, double time, std::size_t robot_, const std::string& what)
     : std::runtime_error(blow_up_message(step_, time, robot_, what)), step(step_), robot(robot_) {}
 
-// Everything one run holds. It lives on the heap and never moves, so the trackers' references to
-// the world and the controller's pointer to the network stay valid however the Simulation moves.
-struct Simulation::Impl {
-  explicit Impl(World w)
-      : world(std::move(w)),
-        state(initial_state(world)),
-        u(state.size()),
-        initial(state),
-        collisions(world),
-        plan(plan_analyses(world)) {
-    backend = make_backend(world, state);
-    if (world.network) network.emplace(*world.network, state.size());
-    controller = make_controller(world, network ? &*network : nullptr);
-    if (const auto* custom = std::get_if<CustomControllerSpec>(&world.controller)) {
-      custom_type = custom->type;
-      const std::string origin = controller_origin(custom->type);
-      running_note = "controller '" + custom->type + "'" + (origin.empty() ? "" : " of plugin " + origin);
-    }
-    // analyses attach by the question (analysis_plan.hpp): a goal, a consensus, a flock
-    if (plan.navigation) navigation.emplace(world, *plan.navigation);
-    if (plan.consensus) consensus.emplace(world, *plan.consensus);
-    if (plan.flocking) flocking.emplace(world, *plan.flocking);
-    // the user's metrics are sampled when the other series are
-    const std::int64_t stride = consensus ? consensus->stride()
-                                : flocking ? flocking->stride()
-                                           : std::max<std::int64_t>(1, world.time.steps / 20'000);
-    metrics.emplace(world, stride);
+Simulation::Impl::Impl(World w)
+    : world(std::move(w)),
+      state(initial_state(world)),
+      u(state.size()),
+      initial(state),
+      collisions(world),
+      plan(plan_analyses(world)) {
+  backend = make_backend(world, state);
+  if (world.network) network.emplace(*world.network, state.size());
+  controller = make_controller(world, network ? &*network : nullptr);
+  if (const auto* custom = std::get_if<CustomControllerSpec>(&world.controller)) {
+    custom_type = custom->type;
+    const std::string origin = controller_origin(custom->type);
+    running_note = "controller '" + custom->type + "'" + (origin.empty() ? "" : " of plugin " + origin);
   }
+  // analyses attach by the question (analysis_plan.hpp): a goal, a consensus, a flock
+  if (plan.navigation) navigation.emplace(world, *plan.navigation);
+  if (plan.consensus) consensus.emplace(world, *plan.consensus);
+  if (plan.flocking) flocking.emplace(world, *plan.flocking);
+  // the user's metrics are sampled when the other series are
+  const std::int64_t stride = consensus ? consensus->stride()
+                              : flocking ? flocking->stride()
+                                         : std::max<std::int64_t>(1, world.time.steps / 20'000);
+  metrics.emplace(world, stride);
+}
 
-  void ensure_running() const {
-    if (failure) throw std::logic_error("the run stopped at step " + std::to_string(state.step) + ": " + *failure);
-    if (finished)
-      throw std::logic_error("the run is over: its final state (step " + std::to_string(state.step) +
-                             ") has been observed");
+void Simulation::Impl::ensure_running() const {
+  if (failure) throw std::logic_error("the run stopped at step " + std::to_string(state.step) + ": " + *failure);
+  if (finished)
+    throw std::logic_error("the run is over: its final state (step " + std::to_string(state.step) +
+                           ") has been observed");
+}
+
+void Simulation::Impl::sense() {
+  if (network && sensed_step != state.step) network->update(state);
+  sensed_step = state.step;
+}
+
+void Simulation::Impl::compute_own_controls(Controls& out) {
+  if (!controller) throw std::logic_error("the world names no controller: give the controls yourself, step(u)");
+  sense();
+  const std::size_t n = state.size();
+  if (custom_type.empty()) {
+    controller->compute(world, state, out);
+    return;
   }
-
-  // the network follows the state once per step, before anyone reads it
-  void sense() {
-    if (network && sensed_step != state.step) network->update(state);
-    sensed_step = state.step;
+  // a user's law: whatever it throws is this run's error, and its controls are checked for size
+  try {
+    const RunningController running(running_note.c_str());
+    controller->compute(world, state, out);
+  } catch (const std::exception&) {
+    throw;
+  } catch (...) {
+    throw std::runtime_error("the '" + custom_type + "' controller threw an exception that is not a std::exception at step " +
+                             std::to_string(state.step));
   }
+  if (out.ux.size() != n || out.uy.size() != n) {
+    const std::string sizes = std::to_string(out.ux.size()) + " and " + std::to_string(out.uy.size());
+    out.ux.resize(n);  // the next call gets a buffer of the right size again
+    out.uy.resize(n);
+    throw std::runtime_error("the '" + custom_type + "' controller resized its controls to " + sizes +
+                             " inputs at step " + std::to_string(state.step) + "; the world has " +
+                             std::to_string(n) + " robots: fill u.ux[i], u.uy[i] without resizing");
+  }
+}
 
-  void compute_own_controls(Controls& out) {
-    if (!controller) throw std::logic_error("the world names no controller: give the controls yourself, step(u)");
-    sense();
-    const std::size_t n = state.size();
-    if (custom_type.empty()) {
-      controller->compute(world, state, out);
+void Simulation::Impl::advance(const Controls& controls, bool own) {
+  try {
+    check_controls(state, controls);
+    const std::int64_t k = state.step;
+    parallel_for(state.size(), [&](std::size_t first, std::size_t last) {
+      for (std::size_t i = first; i < last; ++i) apply_commanded_velocity(world.robots[i].model, i, controls, state);
+    });
+    if (k == 0) initial = state;
+
+    // observe
+    collisions.observe(state);
+    if (navigation) navigation->observe(state);
+    if (consensus) consensus->observe(state, collisions.step_robot_clearance());
+    if (flocking)
+      flocking->observe(state, *network, collisions.step_robot_clearance(), collisions.report().robot_obstacle);
+    observe_metrics(own);
+    for (StepObserver* o : observers) o->observe(state, controls);
+    last_controls = controls;
+    observed_any = true;
+    if (k == world.time.steps) {
+      backend->finish();
+      finished = true;
       return;
     }
-    // a user's law: whatever it throws is this run's error, and its controls are checked for size
-    try {
-      const RunningController running(running_note.c_str());
-      controller->compute(world, state, out);
-    } catch (const std::exception&) {
-      throw;
-    } catch (...) {
-      throw std::runtime_error("the '" + custom_type + "' controller threw an exception that is not a std::exception at step " +
-                               std::to_string(state.step));
-    }
-    if (out.ux.size() != n || out.uy.size() != n) {
-      const std::string sizes = std::to_string(out.ux.size()) + " and " + std::to_string(out.uy.size());
-      out.ux.resize(n);  // the next call gets a buffer of the right size again
-      out.uy.resize(n);
-      throw std::runtime_error("the '" + custom_type + "' controller resized its controls to " + sizes +
-                               " inputs at step " + std::to_string(state.step) + "; the world has " +
-                               std::to_string(n) + " robots: fill u.ux[i], u.uy[i] without resizing");
-    }
+
+    // actuate and step
+    backend->step(controls, state);
+    state.step = k + 1;
+    state.time = static_cast<double>(k + 1) * world.time.dt;
+    check_state(state);
+  } catch (const std::exception& e) {  // a blow-up, a metric's failure: the run cannot go on
+    failure = e.what();
+    throw;
   }
+}
 
-  // u(k) is known: observe state k, then advance it (or end the run at the final step)
-  // `own`: the world's controller computed them (its metrics are measured too)
-  void advance(const Controls& controls, bool own) {
-    try {
-      check_controls(state, controls);
-      const std::int64_t k = state.step;
-      parallel_for(state.size(), [&](std::size_t first, std::size_t last) {
-        for (std::size_t i = first; i < last; ++i) apply_commanded_velocity(world.robots[i].model, i, controls, state);
-      });
-      if (k == 0) initial = state;
-
-      // observe
-      collisions.observe(state);
-      if (navigation) navigation->observe(state);
-      if (consensus) consensus->observe(state, collisions.step_robot_clearance());
-      if (flocking)
-        flocking->observe(state, *network, collisions.step_robot_clearance(), collisions.report().robot_obstacle);
-      observe_metrics(own);
-      for (StepObserver* o : observers) o->observe(state, controls);
-      last_controls = controls;
-      observed_any = true;
-      if (k == world.time.steps) {
-        backend->finish();
-        finished = true;
-        return;
-      }
-
-      // actuate and step
-      backend->step(controls, state);
-      state.step = k + 1;
-      state.time = static_cast<double>(k + 1) * world.time.dt;
-      check_state(state);
-    } catch (const std::exception& e) {  // a blow-up, a metric's failure: the run cannot go on
-      failure = e.what();
-      throw;
-    }
+void Simulation::Impl::observe_metrics(bool own) {
+  Controller* law = own && world.driven_by.empty() ? controller.get() : nullptr;
+  if (!law || custom_type.empty()) {
+    metrics->observe(state, law);
+    return;
   }
-
-  void observe_metrics(bool own) {
-    Controller* law = own && world.driven_by.empty() ? controller.get() : nullptr;
-    if (!law || custom_type.empty()) {
-      metrics->observe(state, law);
-      return;
-    }
-    try {  // a user law's metrics(): as its compute()
-      const RunningController running(running_note.c_str());
-      metrics->observe(state, law);
-    } catch (const std::exception&) {
-      throw;
-    } catch (...) {
-      throw std::runtime_error("the '" + custom_type + "' controller's metrics() threw an exception that is not a "
-                               "std::exception at step " + std::to_string(state.step));
-    }
+  try {  // a user law's metrics(): as its compute()
+    const RunningController running(running_note.c_str());
+    metrics->observe(state, law);
+  } catch (const std::exception&) {
+    throw;
+  } catch (...) {
+    throw std::runtime_error("the '" + custom_type + "' controller's metrics() threw an exception that is not a "
+                             "std::exception at step " + std::to_string(state.step));
   }
-
-  World world;
-  State state;
-  Controls u;  // scratch for the world's controller
-  State initial;
-  Controls last_controls;
-  std::unique_ptr<Backend> backend;
-  std::optional<Network> network;
-  std::unique_ptr<Controller> controller;
-  CollisionMonitor collisions;
-  AnalysisPlan plan;  // before the trackers, which keep references to its specs
-  std::optional<NavigationTracker> navigation;
-  std::optional<ConsensusTracker> consensus;
-  std::optional<FlockingTracker> flocking;
-  std::optional<MetricsTracker> metrics;
-  std::vector<StepObserver*> observers;
-  std::unique_ptr<OutputRecorder> recorder;
-  NeighborSearch search;  // for neighbors(ρ)
-  Neighbors found;
-  std::string custom_type, running_note;  // a registered controller's name, and what a crash says
-  std::int64_t sensed_step = -1;
-  bool observed_any = false, finished = false;
-  std::optional<std::string> failure;
-};
+}
 
 Simulation::Simulation(World world) : impl_(std::make_unique<Impl>(std::move(world))) {}
 
@@ -276,19 +244,6 @@ void Simulation::add_observer(StepObserver& observer) {
   impl_->observers.push_back(&observer);
 }
 
-void Simulation::record_outputs(const OutputOptions& outputs) {
-  if (impl_->observed_any)
-    throw std::logic_error("record_outputs(): the run has begun; outputs are recorded from its first step");
-  if (impl_->recorder) std::erase(impl_->observers, impl_->recorder.get());
-  impl_->recorder = std::make_unique<OutputRecorder>(impl_->world, outputs);
-  impl_->observers.push_back(impl_->recorder.get());
-}
-
-std::optional<OutputOptions> Simulation::recorded_outputs() const {
-  if (!impl_->recorder) return std::nullopt;
-  return impl_->recorder->options();
-}
-
 const AnalysisPlan& Simulation::analyses() const {
   return impl_->plan;
 }
@@ -323,65 +278,6 @@ RunResult Simulation::result() const {
   r.warnings = start_warnings(m.world);
   for (const std::string& w : m.backend->warnings()) r.warnings.push_back(w);
   return r;
-}
-
-Json Simulation::summary() const {
-  return summary_json(impl_->world, result());
-}
-
-namespace {
-
-OutputRecorder& recorder_of(const std::unique_ptr<OutputRecorder>& recorder) {
-  if (!recorder)
-    throw std::logic_error(
-        "write_outputs(): nothing was recorded; construct the Simulation with OutputOptions (or call "
-        "record_outputs() before the first step)");
-  return *recorder;
-}
-
-}  // namespace
-
-OutputsWritten Simulation::write_outputs(const std::filesystem::path& folder) const {
-  return write_outputs(folder, recorder_of(impl_->recorder).options());
-}
-
-OutputsWritten Simulation::write_outputs(const std::filesystem::path& folder, const OutputOptions& options) const {
-  recorder_of(impl_->recorder);  // nothing recorded: say so before touching the folder
-  OutputTransaction into(folder, run_claim(impl_->world.source));
-  return write_outputs(into, options);
-}
-
-OutputsWritten Simulation::write_outputs(OutputTransaction& into, const OutputOptions& options,
-                                         CancelFlag cancel) const {
-  OutputRecorder& recorder = recorder_of(impl_->recorder);
-  if (!impl_->observed_any) throw std::logic_error("write_outputs(): the run has not taken a step yet");
-  if (impl_->failure) throw std::logic_error("write_outputs(): the run failed: " + *impl_->failure);
-  OutputsWritten written;
-  try {
-    written = recorder.write(into.folder(), options, impl_->world, result(), cancel);
-  } catch (const std::runtime_error& e) {
-    if (dynamic_cast<const RunCancelled*>(&e)) throw;
-    // name the files where they were going, not where they were being written
-    std::string what = e.what();
-    const std::string temporary = into.folder().string(), target = into.target().string();
-    for (std::size_t at = what.find(temporary); at != std::string::npos; at = what.find(temporary, at))
-      what.replace(at, temporary.size(), target);
-    throw std::runtime_error("cannot write the outputs into " + target + ": " + what + "; " + target + " is as it was");
-  }
-  cancel.check();
-  into.commit();
-  // report where the files are now
-  auto moved = [&](const std::filesystem::path& p) {
-    return p.empty() ? p : into.target() / p.lexically_relative(into.folder());
-  };
-  written.trajectory = moved(written.trajectory);
-  written.summary = moved(written.summary);
-  written.world = moved(written.world);
-  for (auto& f : written.details) f = moved(f);
-  for (auto& f : written.pictures.figures) f = moved(f);
-  written.pictures.video = moved(written.pictures.video);
-  written.report = moved(written.report);
-  return written;
 }
 
 RunResult simulate(const World& world, const RunOptions& options) {

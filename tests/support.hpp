@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "cli.hpp"
-#include "swarmbox/io/world_loader.hpp"
+#include "swarmbox/world_files/world_loader.hpp"
 #include "swarmbox/simulation.hpp"
 
 namespace swarmbox::testing {

@@ -9,7 +9,7 @@
 #include <functional>
 
 #include "support.hpp"
-#include "swarmbox/io/output_options.hpp"
+#include "swarmbox/outputs/output_options.hpp"
 #include "swarmbox/sim/record.hpp"
 
 using namespace swarmbox;

@@ -6,9 +6,9 @@
 #include <cmath>
 
 #include "support.hpp"
-#include "swarmbox/io/metrics_csv.hpp"
-#include "swarmbox/io/summary_json.hpp"
-#include "swarmbox/io/trajectory_csv.hpp"
+#include "swarmbox/outputs/metrics_csv.hpp"
+#include "swarmbox/outputs/summary_json.hpp"
+#include "swarmbox/outputs/trajectory_csv.hpp"
 #include "swarmbox/study/study.hpp"
 #include "swarmbox/swarmbox.hpp"
 

@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support.hpp"
-#include "swarmbox/io/trajectory_csv.hpp"
+#include "swarmbox/outputs/trajectory_csv.hpp"
 
 using namespace swarmbox;
 using namespace swarmbox::testing;

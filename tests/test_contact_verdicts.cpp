@@ -6,7 +6,7 @@
 #include <string>
 
 #include "support.hpp"
-#include "swarmbox/io/summary_json.hpp"
+#include "swarmbox/outputs/summary_json.hpp"
 
 using namespace swarmbox;
 using namespace swarmbox::testing;

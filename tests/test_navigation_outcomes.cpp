@@ -7,7 +7,7 @@
 
 #include "support.hpp"
 #include "swarmbox/control/potential.hpp"
-#include "swarmbox/io/summary_json.hpp"
+#include "swarmbox/outputs/summary_json.hpp"
 
 using namespace swarmbox;
 using namespace swarmbox::testing;

@@ -6,9 +6,9 @@
 #include <numbers>
 #include <string>
 
-#include "io/number_expression.hpp"
+#include "world_files/number_expression.hpp"
 #include "support.hpp"
-#include "swarmbox/io/world_loader.hpp"
+#include "swarmbox/world_files/world_loader.hpp"
 
 using namespace swarmbox;
 using swarmbox::testing::world_error_of;

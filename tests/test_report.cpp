@@ -11,8 +11,8 @@
 #include <regex>
 
 #include "support.hpp"
-#include "swarmbox/io/report_html.hpp"
-#include "swarmbox/io/verdicts.hpp"
+#include "swarmbox/outputs/report_html.hpp"
+#include "swarmbox/outputs/verdicts.hpp"
 
 using namespace swarmbox;
 using namespace swarmbox::testing;

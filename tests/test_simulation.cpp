@@ -6,7 +6,7 @@
 #include <random>
 
 #include "support.hpp"
-#include "swarmbox/io/outputs.hpp"
+#include "swarmbox/outputs/outputs.hpp"
 #include "swarmbox/swarmbox.hpp"
 
 using namespace swarmbox;

@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "support.hpp"
-#include "swarmbox/io/summary_detail.hpp"
+#include "swarmbox/outputs/summary_detail.hpp"
 
 using namespace swarmbox;
 using namespace swarmbox::testing;

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "support.hpp"
-#include "swarmbox/io/world_loader.hpp"
+#include "swarmbox/world_files/world_loader.hpp"
 
 using namespace swarmbox;
 using swarmbox::testing::world_error_of;

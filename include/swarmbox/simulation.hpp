@@ -23,7 +23,7 @@
 #include "swarmbox/analysis/navigation_metrics.hpp"
 #include "swarmbox/analysis/user_metrics.hpp"
 #include "swarmbox/cancel.hpp"
-#include "swarmbox/io/output_options.hpp"
+#include "swarmbox/outputs/output_options.hpp"
 #include "swarmbox/sim/collision.hpp"
 #include "swarmbox/sim/network.hpp"
 #include "swarmbox/state.hpp"
@@ -129,7 +129,7 @@ class Simulation {
   Json summary() const;
 
   /// Writes what `swarmbox run` writes (trajectory.csv, summary.json, figures, frames, video) into
-  /// `folder` as one transaction (io/output_folder.hpp): the folder ends up holding this run whole,
+  /// `folder` as one transaction (outputs/output_folder.hpp): the folder ends up holding this run whole,
   /// or, on any failure, whatever it held before. With the options recorded, or fewer of them (a
   /// different CSV stride or frames not recorded are std::invalid_argument). Throws
   /// std::logic_error when nothing was recorded, OutputFolderBusy when another run is writing there.

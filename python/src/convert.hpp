@@ -5,8 +5,8 @@
 
 #include <vector>
 
-#include "swarmbox/io/output_options.hpp"
-#include "swarmbox/io/world_loader.hpp"
+#include "swarmbox/outputs/output_options.hpp"
+#include "swarmbox/world_files/world_loader.hpp"
 #include "swarmbox/simulation.hpp"
 
 namespace swarmbox::python {

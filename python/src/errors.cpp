@@ -1,7 +1,7 @@
 // swarmbox's errors as Python exceptions with the CLI's text: WorldError (a ValueError with file,
 // line, column, key and problem) and NumericalBlowUp (an ArithmeticError with step and robot).
 #include "bindings.hpp"
-#include "swarmbox/io/world_error.hpp"
+#include "swarmbox/world_files/world_error.hpp"
 #include "swarmbox/simulation.hpp"
 
 namespace swarmbox::python {

@@ -15,9 +15,9 @@
 #include "bindings.hpp"
 #include "convert.hpp"
 #include "interruptible.hpp"
-#include "swarmbox/io/output_folder.hpp"
-#include "swarmbox/io/outputs.hpp"
-#include "swarmbox/io/resources.hpp"
+#include "swarmbox/outputs/output_folder.hpp"
+#include "swarmbox/outputs/outputs.hpp"
+#include "swarmbox/sim/resources.hpp"
 #include "swarmbox/simulation.hpp"
 
 namespace swarmbox::python {

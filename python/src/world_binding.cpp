@@ -4,8 +4,8 @@
 
 #include "bindings.hpp"
 #include "convert.hpp"
-#include "swarmbox/io/world_json.hpp"
-#include "swarmbox/io/world_loader.hpp"
+#include "swarmbox/outputs/world_json.hpp"
+#include "swarmbox/world_files/world_loader.hpp"
 #include "swarmbox/sim/network.hpp"
 
 namespace swarmbox::python {

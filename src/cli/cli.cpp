@@ -6,7 +6,7 @@
 
 #include "commands.hpp"
 #include "python_plugins.hpp"
-#include "swarmbox/io/text_file.hpp"
+#include "swarmbox/world_files/text_file.hpp"
 
 namespace swarmbox::cli {
 

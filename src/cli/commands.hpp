@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "swarmbox/io/world_loader.hpp"
+#include "swarmbox/world_files/world_loader.hpp"
 
 namespace swarmbox::cli {
 

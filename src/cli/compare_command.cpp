@@ -5,8 +5,8 @@
 #include "commands.hpp"
 #include "interrupts.hpp"
 #include "plugins.hpp"
-#include "swarmbox/io/atomic_file.hpp"
-#include "swarmbox/io/output_folder.hpp"
+#include "swarmbox/outputs/atomic_file.hpp"
+#include "swarmbox/outputs/output_folder.hpp"
 #include "swarmbox/render/pictures.hpp"
 #include "swarmbox/study/compare.hpp"
 

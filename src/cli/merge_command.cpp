@@ -8,8 +8,8 @@
 #include "commands.hpp"
 #include "interrupts.hpp"
 #include "plugins.hpp"
-#include "swarmbox/io/output_folder.hpp"
-#include "swarmbox/io/text_file.hpp"
+#include "swarmbox/outputs/output_folder.hpp"
+#include "swarmbox/world_files/text_file.hpp"
 #include "swarmbox/render/pictures.hpp"
 #include "swarmbox/study/study_outputs.hpp"
 

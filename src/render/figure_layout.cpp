@@ -5,7 +5,7 @@
 #include <map>
 #include <sstream>
 
-#include "swarmbox/io/world_json.hpp"
+#include "swarmbox/outputs/world_json.hpp"
 
 namespace swarmbox {
 

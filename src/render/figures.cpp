@@ -10,7 +10,7 @@
 #include "headings.hpp"
 #include "reference_path.hpp"
 #include "swarmbox/control/potential.hpp"
-#include "swarmbox/io/atomic_file.hpp"
+#include "swarmbox/outputs/atomic_file.hpp"
 #include "swarmbox/render/glyphs.hpp"
 #include "swarmbox/render/plot.hpp"
 #include "swarmbox/render/svg.hpp"

@@ -5,7 +5,7 @@
 
 #include <stdexcept>
 
-#include "swarmbox/io/atomic_file.hpp"
+#include "swarmbox/outputs/atomic_file.hpp"
 
 namespace swarmbox {
 

@@ -7,9 +7,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "swarmbox/io/text_file.hpp"
-#include "swarmbox/io/trajectory_csv.hpp"
-#include "swarmbox/io/world_loader.hpp"
+#include "swarmbox/world_files/text_file.hpp"
+#include "swarmbox/outputs/trajectory_csv.hpp"
+#include "swarmbox/world_files/world_loader.hpp"
 
 namespace swarmbox {
 namespace fs = std::filesystem;

@@ -7,7 +7,7 @@
 #include <set>
 #include <stdexcept>
 
-#include "swarmbox/io/text_file.hpp"
+#include "swarmbox/world_files/text_file.hpp"
 
 namespace swarmbox {
 namespace fs = std::filesystem;

@@ -8,9 +8,9 @@
 #include <set>
 #include <sstream>
 
-#include "swarmbox/io/atomic_file.hpp"
-#include "swarmbox/io/report_html.hpp"
-#include "swarmbox/io/trajectory_csv.hpp"
+#include "swarmbox/outputs/atomic_file.hpp"
+#include "swarmbox/outputs/report_html.hpp"
+#include "swarmbox/outputs/trajectory_csv.hpp"
 #include "swarmbox/render/canvas.hpp"
 #include "swarmbox/render/figures.hpp"
 #include "swarmbox/study/compare.hpp"

@@ -5,10 +5,10 @@
 #include <new>
 #include <system_error>
 
-#include "swarmbox/io/output_folder.hpp"
-#include "swarmbox/io/outputs.hpp"
-#include "swarmbox/io/trajectory_csv.hpp"
-#include "swarmbox/io/verdicts.hpp"
+#include "swarmbox/outputs/output_folder.hpp"
+#include "swarmbox/outputs/outputs.hpp"
+#include "swarmbox/outputs/trajectory_csv.hpp"
+#include "swarmbox/outputs/verdicts.hpp"
 #include "swarmbox/study/study.hpp"
 
 namespace swarmbox {

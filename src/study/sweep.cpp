@@ -3,8 +3,8 @@
 #include <charconv>
 #include <cmath>
 
-#include "swarmbox/io/output_folder.hpp"
-#include "swarmbox/io/outputs.hpp"
+#include "swarmbox/outputs/output_folder.hpp"
+#include "swarmbox/outputs/outputs.hpp"
 #include "swarmbox/study/study_outputs.hpp"
 
 namespace swarmbox {

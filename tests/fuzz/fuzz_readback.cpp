@@ -11,7 +11,7 @@
 #include <fstream>
 #include <string>
 
-#include "swarmbox/io/resources.hpp"
+#include "swarmbox/sim/resources.hpp"
 #include "swarmbox/study/run_folder.hpp"
 #include "swarmbox/study/study_journal.hpp"
 

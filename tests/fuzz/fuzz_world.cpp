@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "swarmbox/io/resources.hpp"
-#include "swarmbox/io/world_loader.hpp"
+#include "swarmbox/sim/resources.hpp"
+#include "swarmbox/world_files/world_loader.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   // a world of a few thousand robots at most: generating more is slow, not wrong

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "swarmbox/cancel.hpp"
-#include "swarmbox/io/output_options.hpp"
+#include "swarmbox/outputs/output_options.hpp"
 #include "swarmbox/sim/record.hpp"
 #include "swarmbox/simulation.hpp"
 #include "swarmbox/world.hpp"

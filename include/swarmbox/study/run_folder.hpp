@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "swarmbox/io/summary_json.hpp"
+#include "swarmbox/outputs/summary_json.hpp"
 #include "swarmbox/sim/record.hpp"
 #include "swarmbox/world.hpp"
 

@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "swarmbox/io/output_options.hpp"
-#include "swarmbox/io/summary_json.hpp"
-#include "swarmbox/io/world_loader.hpp"
+#include "swarmbox/outputs/output_options.hpp"
+#include "swarmbox/outputs/summary_json.hpp"
+#include "swarmbox/world_files/world_loader.hpp"
 #include "swarmbox/simulation.hpp"
 
 namespace swarmbox {

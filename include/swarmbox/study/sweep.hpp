@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "swarmbox/cancel.hpp"
-#include "swarmbox/io/output_options.hpp"
-#include "swarmbox/io/world_loader.hpp"
+#include "swarmbox/outputs/output_options.hpp"
+#include "swarmbox/world_files/world_loader.hpp"
 #include "swarmbox/simulation.hpp"
 #include "swarmbox/study/study.hpp"
 

@@ -6,7 +6,7 @@
 
 #include "random.hpp"
 #include "suggest.hpp"
-#include "swarmbox/io/resources.hpp"
+#include "swarmbox/sim/resources.hpp"
 
 namespace swarmbox {
 namespace {

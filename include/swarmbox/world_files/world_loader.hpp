@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "swarmbox/io/world_error.hpp"
+#include "swarmbox/world_files/world_error.hpp"
 #include "swarmbox/world.hpp"
 
 namespace swarmbox {

@@ -1,4 +1,4 @@
-#include "swarmbox/io/world_loader.hpp"
+#include "swarmbox/world_files/world_loader.hpp"
 
 #include <yaml-cpp/depthguard.h>
 
@@ -16,7 +16,7 @@
 #include "suggest.hpp"
 #include "swarmbox/controller.hpp"
 #include "swarmbox/metric.hpp"
-#include "swarmbox/io/text_file.hpp"
+#include "swarmbox/world_files/text_file.hpp"
 #include "yaml_reader.hpp"
 
 namespace swarmbox {

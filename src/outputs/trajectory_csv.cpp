@@ -1,4 +1,4 @@
-#include "swarmbox/io/trajectory_csv.hpp"
+#include "swarmbox/outputs/trajectory_csv.hpp"
 
 #include <charconv>
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "swarmbox/io/outputs.hpp"
+#include "swarmbox/outputs/outputs.hpp"
 #include "swarmbox/simulation.hpp"
 #include "swarmbox/world.hpp"
 

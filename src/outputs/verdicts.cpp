@@ -1,9 +1,9 @@
-#include "swarmbox/io/verdicts.hpp"
+#include "swarmbox/outputs/verdicts.hpp"
 
 #include <sstream>
 
-#include "swarmbox/io/start_warnings.hpp"
-#include "swarmbox/io/summary_json.hpp"
+#include "swarmbox/analysis/start_warnings.hpp"
+#include "swarmbox/outputs/summary_json.hpp"
 
 namespace swarmbox {
 

@@ -1,9 +1,9 @@
-#include "swarmbox/io/metrics_csv.hpp"
+#include "swarmbox/outputs/metrics_csv.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "swarmbox/io/trajectory_csv.hpp"
+#include "swarmbox/outputs/trajectory_csv.hpp"
 
 namespace swarmbox {
 namespace {

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "swarmbox/io/world_error.hpp"
+#include "swarmbox/world_files/world_error.hpp"
 #include "swarmbox/vec2.hpp"
 
 namespace swarmbox {

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "swarmbox/io/world_loader.hpp"
+#include "swarmbox/world_files/world_loader.hpp"
 
 namespace swarmbox {
 

@@ -1,10 +1,10 @@
-#include "swarmbox/io/summary_detail.hpp"
+#include "swarmbox/outputs/summary_detail.hpp"
 
 #include <algorithm>
 #include <numeric>
 
-#include "swarmbox/io/trajectory_csv.hpp"
-#include "swarmbox/io/world_json.hpp"
+#include "swarmbox/outputs/trajectory_csv.hpp"
+#include "swarmbox/outputs/world_json.hpp"
 
 namespace swarmbox {
 

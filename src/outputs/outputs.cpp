@@ -1,14 +1,14 @@
-#include "swarmbox/io/outputs.hpp"
+#include "swarmbox/outputs/outputs.hpp"
 
 #include <stdexcept>
 
 #include "spool_file.hpp"
-#include "swarmbox/io/atomic_file.hpp"
-#include "swarmbox/io/metrics_csv.hpp"
-#include "swarmbox/io/report_html.hpp"
-#include "swarmbox/io/summary_detail.hpp"
-#include "swarmbox/io/summary_json.hpp"
-#include "swarmbox/io/trajectory_csv.hpp"
+#include "swarmbox/outputs/atomic_file.hpp"
+#include "swarmbox/outputs/metrics_csv.hpp"
+#include "swarmbox/outputs/report_html.hpp"
+#include "swarmbox/outputs/summary_detail.hpp"
+#include "swarmbox/outputs/summary_json.hpp"
+#include "swarmbox/outputs/trajectory_csv.hpp"
 #include "swarmbox/render/pictures.hpp"
 
 namespace swarmbox {

@@ -1,4 +1,4 @@
-#include "swarmbox/io/start_warnings.hpp"
+#include "swarmbox/analysis/start_warnings.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "swarmbox/io/text_file.hpp"
+#include "swarmbox/world_files/text_file.hpp"
 
 #include <fstream>
 #include <stdexcept>

@@ -1,10 +1,10 @@
-#include "swarmbox/io/summary_json.hpp"
+#include "swarmbox/outputs/summary_json.hpp"
 
 #include <cmath>
 #include <sstream>
 
-#include "swarmbox/io/summary_detail.hpp"
-#include "swarmbox/io/world_json.hpp"
+#include "swarmbox/outputs/summary_detail.hpp"
+#include "swarmbox/outputs/world_json.hpp"
 
 namespace swarmbox {
 namespace {

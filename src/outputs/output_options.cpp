@@ -1,4 +1,4 @@
-#include "swarmbox/io/output_options.hpp"
+#include "swarmbox/outputs/output_options.hpp"
 
 #include <algorithm>
 #include <stdexcept>

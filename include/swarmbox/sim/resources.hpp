@@ -4,7 +4,7 @@
 // to change, instead of ending in an out-of-memory kill hours later.
 #include <string>
 
-#include "swarmbox/io/output_options.hpp"
+#include "swarmbox/outputs/output_options.hpp"
 #include "swarmbox/world.hpp"
 
 namespace swarmbox {

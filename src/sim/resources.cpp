@@ -1,4 +1,4 @@
-#include "swarmbox/io/resources.hpp"
+#include "swarmbox/sim/resources.hpp"
 
 #include <atomic>
 #include <cctype>

@@ -1,8 +1,8 @@
-#include "swarmbox/io/world_json.hpp"
+#include "swarmbox/outputs/world_json.hpp"
 
 #include <cmath>
 
-#include "controller_params_impl.hpp"
+#include "../world_files/controller_params_impl.hpp"
 #include "swarmbox/control/flocking.hpp"
 
 namespace swarmbox {

@@ -1,4 +1,4 @@
-#include "swarmbox/io/output_folder.hpp"
+#include "swarmbox/outputs/output_folder.hpp"
 
 #include <fcntl.h>
 #include <sys/file.h>

@@ -1,4 +1,4 @@
-#include "swarmbox/io/atomic_file.hpp"
+#include "swarmbox/outputs/atomic_file.hpp"
 
 #include <unistd.h>
 

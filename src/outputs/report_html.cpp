@@ -1,11 +1,11 @@
-#include "swarmbox/io/report_html.hpp"
+#include "swarmbox/outputs/report_html.hpp"
 
 #include <filesystem>
 #include <sstream>
 
 #include "html_page.hpp"
 #include "summary_tables.hpp"
-#include "swarmbox/io/verdicts.hpp"
+#include "swarmbox/outputs/verdicts.hpp"
 
 namespace swarmbox {
 namespace fs = std::filesystem;

@@ -1,0 +1,52 @@
+#pragma once
+// What one run holds, for the files that implement Simulation: the loop (src/simulation.cpp) and
+// the output layer's members (src/outputs/simulation_outputs.cpp), which reads what it records.
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "swarmbox/controller.hpp"
+#include "swarmbox/sim/backend.hpp"
+#include "swarmbox/simulation.hpp"
+
+namespace swarmbox {
+
+// It lives on the heap and never moves, so the trackers' references to the world and the
+// controller's pointer to the network stay valid however the Simulation moves.
+struct Simulation::Impl {
+  explicit Impl(World w);
+  void ensure_running() const;
+  // the network follows the state once per step, before anyone reads it
+  void sense();
+  void compute_own_controls(Controls& out);
+  // u(k) is known: observe state k, then advance it (or end the run at the final step); `own`:
+  // the world's controller computed them (its metrics are measured too)
+  void advance(const Controls& controls, bool own);
+  void observe_metrics(bool own);
+
+  World world;
+  State state;
+  Controls u;  // scratch for the world's controller
+  State initial;
+  Controls last_controls;
+  std::unique_ptr<Backend> backend;
+  std::optional<Network> network;
+  std::unique_ptr<Controller> controller;
+  CollisionMonitor collisions;
+  AnalysisPlan plan;  // before the trackers, which keep references to its specs
+  std::optional<NavigationTracker> navigation;
+  std::optional<ConsensusTracker> consensus;
+  std::optional<FlockingTracker> flocking;
+  std::optional<MetricsTracker> metrics;
+  std::vector<StepObserver*> observers;
+  std::unique_ptr<StepObserver> recorder;  // what write_outputs() needs (outputs/outputs.hpp)
+  NeighborSearch search;  // for neighbors(ρ)
+  Neighbors found;
+  std::string custom_type, running_note;  // a registered controller's name, and what a crash says
+  std::int64_t sensed_step = -1;
+  bool observed_any = false, finished = false;
+  std::optional<std::string> failure;
+};
+
+}  // namespace swarmbox
