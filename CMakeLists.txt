@@ -59,6 +59,7 @@ add_library(swarmbox SHARED
   src/analysis/lattice_metrics.cpp
   src/analysis/analysis_plan.cpp
   src/analysis/user_metrics.cpp
+  src/analysis/builtin_analyses.cpp
   src/sim/record.cpp
   src/sim/frame_record.cpp
   src/control/builtin.cpp

@@ -60,15 +60,21 @@ Simulation::Impl::Impl(World w)
     const std::string origin = controller_origin(custom->type);
     running_note = "controller '" + custom->type + "'" + (origin.empty() ? "" : " of plugin " + origin);
   }
-  // analyses attach by the question (analysis_plan.hpp): a goal, a consensus, a flock
-  if (plan.navigation) navigation.emplace(world, *plan.navigation);
-  if (plan.consensus) consensus.emplace(world, *plan.consensus);
-  if (plan.flocking) flocking.emplace(world, *plan.flocking);
-  // the user's metrics are sampled when the other series are
-  const std::int64_t stride = consensus ? consensus->stride()
-                              : flocking ? flocking->stride()
-                                         : std::max<std::int64_t>(1, world.time.steps / 20'000);
-  metrics.emplace(world, stride);
+  // analyses attach by the question (analysis_plan.hpp), built-in or registered alike
+  const auto attach = [&](const std::string& name) {
+    const AnalysisFactory make = find_analysis(name);
+    if (!make)
+      throw std::invalid_argument("the world's analysis '" + name +
+                                  "' is no longer registered (unregister_analysis after the world loaded)");
+    std::unique_ptr<Analysis> analysis = make(world, plan);
+    if (!analysis) throw std::invalid_argument("the '" + name + "' analysis's factory returned no analysis");
+    analyses.push_back(std::move(analysis));
+  };
+  if (plan.navigation) attach("navigation");
+  if (plan.consensus) attach("consensus");
+  if (plan.flocking) attach("flocking");
+  attach("metrics");
+  for (const std::string& name : plan.registered) attach(name);
 }
 
 void Simulation::Impl::ensure_running() const {
@@ -122,11 +128,7 @@ void Simulation::Impl::advance(const Controls& controls, bool own) {
 
     // observe
     collisions.observe(state);
-    if (navigation) navigation->observe(state);
-    if (consensus) consensus->observe(state, collisions.step_robot_clearance());
-    if (flocking)
-      flocking->observe(state, *network, collisions.step_robot_clearance(), collisions.report().robot_obstacle);
-    observe_metrics(own);
+    observe_analyses(controls, own);
     for (StepObserver* o : observers) o->observe(state, controls);
     last_controls = controls;
     observed_any = true;
@@ -147,19 +149,17 @@ void Simulation::Impl::advance(const Controls& controls, bool own) {
   }
 }
 
-void Simulation::Impl::observe_metrics(bool own) {
+void Simulation::Impl::observe_analyses(const Controls& controls, bool own) {
   Controller* law = own && world.driven_by.empty() ? controller.get() : nullptr;
-  if (!law || custom_type.empty()) {
-    metrics->observe(state, law);
-    return;
-  }
-  try {  // a user law's metrics(): as its compute()
-    const RunningController running(running_note.c_str());
-    metrics->observe(state, law);
+  const Observation now{world, state, controls, network ? &*network : nullptr, collisions, law};
+  std::optional<RunningController> running;  // the metrics analysis calls a user law's metrics()
+  if (law && !custom_type.empty()) running.emplace(running_note.c_str());
+  try {
+    for (const std::unique_ptr<Analysis>& analysis : analyses) analysis->observe(now);
   } catch (const std::exception&) {
     throw;
   } catch (...) {
-    throw std::runtime_error("the '" + custom_type + "' controller's metrics() threw an exception that is not a "
+    throw std::runtime_error("an analysis (or the controller's metrics()) threw an exception that is not a "
                              "std::exception at step " + std::to_string(state.step));
   }
 }
@@ -260,21 +260,11 @@ RunResult Simulation::result() const {
   r.final_controls = m.observed_any ? m.last_controls : Controls(size());
   r.collisions = m.collisions.report();
   if (m.world.physics == Physics::box2d) r.box2d = cross_check(r.collisions, m.backend->contact_begins());
-  if (m.navigation) {
-    r.navigation = m.navigation->finish(m.state);
-    r.navigation_spec = m.plan.navigation;
-  }
+  for (const std::unique_ptr<Analysis>& analysis : m.analyses) analysis->conclude(m.state, r);
   // whose predictions they are depends on who drove the run, known by now (drive_with, step(u))
   const AnalysisPlan labels = plan_analyses(m.world);
-  if (m.consensus) {
-    r.consensus = m.consensus->finish(m.state);
-    r.consensus->prediction_of = labels.consensus_prediction_of;
-  }
-  if (m.flocking) {
-    r.flocking = m.flocking->finish(m.state);
-    r.flocking->prediction_of = labels.flocking_prediction_of;
-  }
-  r.metrics = m.metrics->finish();
+  if (r.consensus) r.consensus->prediction_of = labels.consensus_prediction_of;
+  if (r.flocking) r.flocking->prediction_of = labels.flocking_prediction_of;
   r.warnings = start_warnings(m.world);
   for (const std::string& w : m.backend->warnings()) r.warnings.push_back(w);
   return r;

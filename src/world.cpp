@@ -51,6 +51,8 @@ const char* to_string(AnalysisRequest::Kind kind) {
       return "flocking";
     case AnalysisRequest::Kind::navigation:
       return "navigation";
+    case AnalysisRequest::Kind::registered:
+      return "registered";
   }
   return "?";
 }

@@ -46,8 +46,28 @@ double spread(const World&, const State& s) {
   return worst;
 }
 
+// an analysis of the user's own: when every robot first came within 0.5 m of the centroid
+struct Arrival : Analysis {
+  void observe(const Observation& now) override {
+    ++seen;
+    if (time) return;
+    Vec2 c;
+    for (std::size_t i = 0; i < now.state.size(); ++i) c += now.state.position(i);
+    c = (1.0 / static_cast<double>(now.state.size())) * c;
+    double worst = 0.0;
+    for (std::size_t i = 0; i < now.state.size(); ++i) worst = std::max(worst, norm(now.state.position(i) - c));
+    if (worst < 0.5) time = now.state.time;
+  }
+  void conclude(const State&, RunResult& r) const override {
+    r.analyses.emplace_back("test_arrival", Json{{"time", time ? Json(*time) : Json(nullptr)}, {"steps_seen", seen}});
+  }
+  std::optional<double> time;
+  std::int64_t seen = 0;
+};
+
 struct Registered {
   Registered() {
+    register_analysis("test_arrival", [](const World&, const AnalysisPlan&) { return std::make_unique<Arrival>(); });
     register_controller<SumConsensus>("test_sum_consensus");
     register_metric("test_spread", spread);
     register_metric("test_nan_after_1s", [](const World&, const State& s) { return s.time > 1.0 ? NAN : 0.0; });
@@ -211,4 +231,36 @@ TEST_CASE("a sweep carries the world's metrics as outcome columns") {
   const auto& metrics = study.metrics();
   for (std::size_t k = 0; k < metrics.size(); ++k)
     if (metrics[k].name == "test_spread_final") CHECK(row.metrics[k] == final_cell);
+}
+
+TEST_CASE("a registered analysis observes every step beside the built-in ones and concludes in summary.json") {
+  const World w = lab_world("consensus_graph_path.yaml",
+                            {{"physics", "euler"}, {"analysis", "[{consensus: {tolerance: 0.5}}, test_arrival]"}});
+  Simulation sim(w);
+  CHECK(sim.analyses().registered == std::vector<std::string>{"test_arrival"});
+  sim.run();
+  const RunResult r = sim.result();
+  REQUIRE(r.analyses.size() == 1);
+  const Json s = summary_json(w, r);
+  REQUIRE(r.consensus->time_to_consensus);
+  CHECK(s["analyses"]["test_arrival"]["time"] == *r.consensus->time_to_consensus);  // the same question, asked twice
+  CHECK(s["analyses"]["test_arrival"]["steps_seen"] == w.time.steps + 1);
+  // alone, it is the only analysis
+  const RunResult alone = simulate(lab_world("consensus_graph_path.yaml", {{"analysis", "[test_arrival]"}}));
+  CHECK_FALSE(alone.consensus);
+  CHECK(alone.analyses.size() == 1);
+  const std::string base =
+      "name: a\ntime: {dt: 0.1, duration: 1}\nrobots:\n  - {model: single_integrator, position: [[0, 0], [1, 0]]}\n";
+  CHECK(world_error_of(base + "analysis: [test_arival]\n").problem().find("did you mean 'test_arrival'") !=
+        std::string::npos);
+  CHECK(world_error_of(base + "analysis: [{test_arrival: {k: 1}}]\n").problem().find("takes no keys") !=
+        std::string::npos);
+  CHECK_THROWS_AS(register_analysis("test_arrival", [](const World&, const AnalysisPlan&) {
+                    return std::make_unique<Arrival>();
+                  }),
+                  std::invalid_argument);
+  CHECK_THROWS_AS(register_analysis("consensus", [](const World&, const AnalysisPlan&) {
+                    return std::make_unique<Arrival>();
+                  }),
+                  std::invalid_argument);
 }

@@ -57,6 +57,8 @@ struct RunResult {
   std::optional<FlockingOutcome> flocking;
   std::optional<PotentialFieldSpec> navigation_spec;  ///< the goal and field the navigation analysis judged by
   std::vector<MetricSeries> metrics;                  ///< the user's own: the world's metrics, the controller's
+  /// What the world's registered analyses (analysis.hpp) concluded, each under its name: summary.json's analyses
+  std::vector<std::pair<std::string, Json>> analyses;
   std::vector<std::string> warnings;
 };
 

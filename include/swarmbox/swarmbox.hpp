@@ -1,6 +1,8 @@
 #pragma once
 // swarmbox as a library: worlds, the simulation loop, controllers of your own, neighbour queries,
 // collision validation, metrics and every output `swarmbox run` writes (docs/api.md).
+#include "swarmbox/analysis/analysis.hpp"
+#include "swarmbox/analysis/analysis_plan.hpp"
 #include "swarmbox/analysis/consensus_metrics.hpp"
 #include "swarmbox/analysis/flocking_metrics.hpp"
 #include "swarmbox/analysis/navigation_metrics.hpp"
@@ -10,13 +12,14 @@
 #include "swarmbox/control/navigation.hpp"
 #include "swarmbox/control/potential.hpp"
 #include "swarmbox/controller.hpp"
+#include "swarmbox/metric.hpp"
 #include "swarmbox/outputs/output_options.hpp"
 #include "swarmbox/outputs/outputs.hpp"
 #include "swarmbox/outputs/summary_json.hpp"
-#include "swarmbox/world_files/world_loader.hpp"
 #include "swarmbox/sim/collision.hpp"
 #include "swarmbox/sim/network.hpp"
 #include "swarmbox/simulation.hpp"
 #include "swarmbox/state.hpp"
 #include "swarmbox/vec2.hpp"
 #include "swarmbox/world.hpp"
+#include "swarmbox/world_files/world_loader.hpp"

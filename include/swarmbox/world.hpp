@@ -192,8 +192,9 @@ struct WorldMetric {
 /// An analysis a world asks for under `analysis:`, whatever law drives its robots. Unset fields
 /// take the world's own law's values when it is that analysis's law, else the defaults.
 struct AnalysisRequest {
-  enum class Kind { consensus, flocking, navigation };
+  enum class Kind { consensus, flocking, navigation, registered };
   Kind kind = Kind::consensus;
+  std::string name;                 ///< registered: the name it was registered under (register_analysis)
   std::optional<Vec2> goal;         ///< navigation: the goal [m]
   std::optional<double> tolerance;  ///< consensus [m], flocking [m/s], navigation [m]
   std::optional<double> gain;       ///< consensus: k of the Laplacian protocol whose rate is predicted

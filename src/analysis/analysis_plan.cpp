@@ -68,6 +68,9 @@ AnalysisPlan plan_analyses(const World& world) {
         plan.flocking = spec;
         break;
       }
+      case AnalysisRequest::Kind::registered:
+        plan.registered.push_back(a.name);
+        break;
       case AnalysisRequest::Kind::navigation: {
         const PotentialFieldSpec* own = own_law<PotentialFieldSpec>(world);
         PotentialFieldSpec spec = own ? *own : PotentialFieldSpec{};

@@ -35,8 +35,12 @@ double disagreement(const State& s, const std::vector<std::vector<int>>& groups)
   return worst;
 }
 
+std::int64_t ConsensusTracker::stride_for(std::int64_t steps) {
+  return std::max<std::int64_t>(1, steps / kMaxSamples);
+}
+
 ConsensusTracker::ConsensusTracker(const World& world, const ConsensusSpec& spec)
-    : world_(world), spec_(spec), stride_(std::max<std::int64_t>(1, world.time.steps / kMaxSamples)) {
+    : world_(world), spec_(spec), stride_(stride_for(world.time.steps)) {
   const State s0 = initial_state(world);
   outcome_.tolerance = spec.tolerance;
   outcome_.graph = analyze_graph(adjacency_matrix(*world.network, s0), world.network->directed);

@@ -49,8 +49,12 @@ std::complex<double> lag(const CircleReference& c, double dt) {
 
 }  // namespace
 
+std::int64_t FlockingTracker::stride_for(std::int64_t steps) {
+  return std::max<std::int64_t>(1, steps / kMaxSamples);
+}
+
 FlockingTracker::FlockingTracker(const World& world, const FlockingSpec& spec)
-    : world_(world), spec_(spec), stride_(std::max<std::int64_t>(1, world.time.steps / kMaxSamples)) {
+    : world_(world), spec_(spec), stride_(stride_for(world.time.steps)) {
   for (const Robot& r : world.robots) max_radius_ = std::max(max_radius_, r.radius);
   outcome_.contact_distance = 2.0 * max_radius_;
   outcome_.tolerance = spec.tolerance;

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "python_plugins.hpp"
+#include "swarmbox/analysis/analysis.hpp"
 #include "swarmbox/controller.hpp"
 
 namespace swarmbox::cli {
@@ -63,7 +64,7 @@ void release_python_plugins() {}
 namespace {
 
 std::size_t registered_names() {
-  return registered_controllers().size() + registered_metrics().size();
+  return registered_controllers().size() + registered_metrics().size() + registered_analyses().size();
 }
 
 }  // namespace
@@ -96,7 +97,7 @@ void load_plugins(const std::vector<std::string>& paths) {
       throw std::invalid_argument("--plugin " + path + ": its registration failed: " + reasons);
     }
     if (registered_names() == before)
-      std::cerr << "note: --plugin " << path << " registered no new controller or metric\n";
+      std::cerr << "note: --plugin " << path << " registered no new controller, metric or analysis\n";
   }
 }
 

@@ -1,8 +1,10 @@
-// The names world files may give `controller.type` beyond the built-in ones, and `metrics:` entries.
+// The names world files may give `controller.type` beyond the built-in ones, `metrics:` entries and
+// `analysis:` entries.
 #include <atomic>
 
 #include "named_registry.hpp"
 #include "swarmbox/controller.hpp"
+#include "swarmbox/analysis/analysis.hpp"
 #include "swarmbox/metric.hpp"
 
 namespace swarmbox {
@@ -20,6 +22,11 @@ NamedRegistry<MetricFunction>& metrics() {
   // metrics.csv's own columns
   static NamedRegistry<MetricFunction> r("metric", {"t", "disagreement", "velocity_disagreement", "components",
                                                     "min_separation"});
+  return r;
+}
+
+NamedRegistry<AnalysisFactory>& analyses() {
+  static NamedRegistry<AnalysisFactory> r("analysis", {"consensus", "flocking", "navigation", "metrics", "none"});
   return r;
 }
 
@@ -95,6 +102,22 @@ std::vector<std::string> registered_metrics() {
 
 MetricFunction find_metric(const std::string& name) {
   return metrics().find(name);
+}
+
+void register_analysis(const std::string& name, AnalysisFactory factory) {
+  register_collecting([&](const std::string& origin) { analyses().add(name, std::move(factory), origin); });
+}
+
+bool unregister_analysis(const std::string& name) {
+  return analyses().remove(name);
+}
+
+std::vector<std::string> registered_analyses() {
+  return analyses().names();
+}
+
+AnalysisFactory find_registered_analysis(const std::string& name) {
+  return analyses().find(name);
 }
 
 }  // namespace swarmbox

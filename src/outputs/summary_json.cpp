@@ -536,6 +536,11 @@ Json summary_json(const World& world, const RunResult& r) {
     j["consensus"] = consensus_json(*r.consensus);
   }
   if (!r.metrics.empty()) j["metrics"] = metrics_json(r.metrics);
+  if (!r.analyses.empty()) {
+    Json analyses = Json::object();
+    for (const auto& [name, block] : r.analyses) analyses[name] = block;
+    j["analyses"] = analyses;
+  }
   j["warnings"] = r.warnings;
   return j;
 }

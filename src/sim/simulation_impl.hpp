@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "swarmbox/analysis/analysis.hpp"
 #include "swarmbox/controller.hpp"
 #include "swarmbox/sim/backend.hpp"
 #include "swarmbox/simulation.hpp"
@@ -23,7 +24,8 @@ struct Simulation::Impl {
   // u(k) is known: observe state k, then advance it (or end the run at the final step); `own`:
   // the world's controller computed them (its metrics are measured too)
   void advance(const Controls& controls, bool own);
-  void observe_metrics(bool own);
+  // every analysis sees state k and u(k)
+  void observe_analyses(const Controls& controls, bool own);
 
   World world;
   State state;
@@ -35,10 +37,7 @@ struct Simulation::Impl {
   std::unique_ptr<Controller> controller;
   CollisionMonitor collisions;
   AnalysisPlan plan;  // before the trackers, which keep references to its specs
-  std::optional<NavigationTracker> navigation;
-  std::optional<ConsensusTracker> consensus;
-  std::optional<FlockingTracker> flocking;
-  std::optional<MetricsTracker> metrics;
+  std::vector<std::unique_ptr<Analysis>> analyses;  // built-in and registered, through analysis.hpp's door
   std::vector<StepObserver*> observers;
   std::unique_ptr<StepObserver> recorder;  // what write_outputs() needs (outputs/outputs.hpp)
   NeighborSearch search;  // for neighbors(ρ)

@@ -14,6 +14,7 @@
 #include "network_reader.hpp"
 #include "override.hpp"
 #include "suggest.hpp"
+#include "swarmbox/analysis/analysis.hpp"
 #include "swarmbox/controller.hpp"
 #include "swarmbox/metric.hpp"
 #include "swarmbox/world_files/text_file.hpp"
@@ -216,12 +217,23 @@ std::optional<std::vector<AnalysisRequest>> read_analyses(const YamlSource& src,
     const YAML::Node name_node = entry.IsMap() ? entry.begin()->first : entry;
     const YAML::Node options = entry.IsMap() ? entry.begin()->second : YAML::Node(YAML::NodeType::Undefined);
     AnalysisRequest a;
-    const std::string kind = read_choice(src, name_node, path, kinds);
-    a.kind = kind == "consensus" ? AnalysisRequest::Kind::consensus
-             : kind == "flocking" ? AnalysisRequest::Kind::flocking
-                                  : AnalysisRequest::Kind::navigation;
+    std::vector<std::string> known = kinds;
+    for (const std::string& name : registered_analyses()) known.push_back(name);
+    const std::string kind = read_choice(src, name_node, path, known);
+    a.kind = kind == "consensus"    ? AnalysisRequest::Kind::consensus
+             : kind == "flocking"   ? AnalysisRequest::Kind::flocking
+             : kind == "navigation" ? AnalysisRequest::Kind::navigation
+                                    : AnalysisRequest::Kind::registered;
+    a.name = kind;
     for (const AnalysisRequest& other : analyses)
-      if (other.kind == a.kind) src.fail(name_node, path, "the " + kind + " analysis is listed twice");
+      if (other.name == a.name) src.fail(name_node, path, "the " + kind + " analysis is listed twice");
+    if (a.kind == AnalysisRequest::Kind::registered) {
+      // a user's analysis reads no keys of the world's (its own come from its factory)
+      if (options.IsDefined() && !options.IsNull())
+        src.fail(options, child_path(path, kind), "the registered analysis '" + kind + "' takes no keys here");
+      analyses.push_back(a);
+      continue;
+    }
     const std::string at = child_path(path, kind);
     if (options.IsDefined() && !options.IsNull()) {
       MapReader m(src, options, at);

@@ -10,6 +10,7 @@
 // law did not drive the run they are kept, labelled as its prediction, for comparison.
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "swarmbox/world.hpp"
 
@@ -22,7 +23,9 @@ struct AnalysisPlan {
   /// Whose predictions the analyses show: "" when the world's own law drove the run (they are its
   /// own), else e.g. "the Laplacian protocol u = −k L p (k = 1)", shown "for comparison".
   std::string consensus_prediction_of, flocking_prediction_of;
-  bool empty() const { return !navigation && !consensus && !flocking; }
+  /// The world's analyses registered by the user (register_analysis, analysis.hpp), in its order.
+  std::vector<std::string> registered;
+  bool empty() const { return !navigation && !consensus && !flocking && registered.empty(); }
 };
 
 AnalysisPlan plan_analyses(const World& world);

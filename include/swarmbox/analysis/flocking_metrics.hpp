@@ -65,6 +65,8 @@ class FlockingTracker {
 
   /// Every stride()-th step (and the last) is sampled for the series.
   std::int64_t stride() const { return stride_; }
+  /// The stride of a run of `steps` steps.
+  static std::int64_t stride_for(std::int64_t steps);
 
  private:
   const World& world_;
