@@ -23,6 +23,7 @@ set(SWARMBOX_WORLD_SOURCES
 # What reads a run's or a study's files back (compare, merge, --resume), beyond the world loader
 set(SWARMBOX_READBACK_SOURCES
   ${swarmbox_root}/src/study/study.cpp
+  ${swarmbox_root}/src/analysis/analysis_plan.cpp
   ${swarmbox_root}/src/study/study_journal.cpp
   ${swarmbox_root}/src/study/sweep_spec.cpp
   ${swarmbox_root}/src/study/run_folder.cpp

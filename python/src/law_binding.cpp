@@ -10,6 +10,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <functional>
 #include <set>
 
 #include "bindings.hpp"
@@ -229,6 +230,37 @@ class PythonController final : public Controller {
   LawView* view_ptr_ = nullptr;  // view_'s object, owned by it
 };
 
+// A Python object the registry holds as long as it holds the name: its reference dropped with the
+// GIL, or not at all once the interpreter is gone (it took the object with it).
+std::shared_ptr<py::object> held_by_registry(const py::object& object) {
+  return std::shared_ptr<py::object>(new py::object(object), [](py::object* p) {
+    if (Py_IsInitialized()) {
+      py::gil_scoped_acquire gil;
+      delete p;
+    }
+  });
+}
+
+// Registers a name from Python: replacing a Python registration when asked, under the origin of
+// the file the program is loading (`swarmbox --plugin laws.py`), else "python"; refusals thrown.
+void register_from_python(const char* what, const std::string& name, bool replace, std::set<std::string>& names,
+                          const std::function<bool(const std::string&)>& unregister,
+                          const std::function<void()>& add) {
+  if (names.count(name)) {
+    if (!replace)
+      throw std::invalid_argument(std::string(what) + " '" + name +
+                                  "' is registered already, by Python: pass replace=True to replace it");
+    unregister(name);
+  }
+  const std::string origin = loading_plugin() ? loading_plugin()->library() : std::string("python");
+  {
+    const PluginLoad as_python(origin);  // registered under its origin, errors collected
+    add();
+    if (!as_python.errors().empty()) throw std::invalid_argument(as_python.errors().front());
+  }
+  names.insert(name);
+}
+
 // names registered from Python: unregistered when the interpreter exits, before its objects go
 std::set<std::string>& python_names() {
   static auto* names = new std::set<std::string>();  // leaked: outlives every static destructor
@@ -238,13 +270,7 @@ std::set<std::string>& python_names() {
 void register_python_controller(const std::string& name, const py::object& factory, bool replace) {
   if (!PyCallable_Check(factory.ptr()))
     throw py::type_error("register_controller('" + name + "', factory): the factory must be callable, f(params)");
-  // the factory lives as long as the registry holds it; its reference is dropped with the GIL
-  auto held = std::shared_ptr<py::object>(new py::object(factory), [](py::object* p) {
-    if (Py_IsInitialized()) {
-      py::gil_scoped_acquire gil;
-      delete p;
-    }  // else: the interpreter is gone and took the object with it
-  });
+  const std::shared_ptr<py::object> held = held_by_registry(factory);
   ControllerFactory make = [held, name](const ControllerParams& params) -> std::unique_ptr<Controller> {
     py::gil_scoped_acquire gil;
     try {
@@ -254,20 +280,8 @@ void register_python_controller(const std::string& name, const py::object& facto
       rethrow(e);
     }
   };
-  if (python_names().count(name)) {
-    if (!replace)
-      throw std::invalid_argument("controller '" + name +
-                                  "' is registered already, by Python: pass replace=True to replace it");
-    unregister_controller(name);
-  }
-  // the laws of `swarmbox --plugin laws.py` are that file's; the rest Python's
-  const std::string origin = loading_plugin() ? loading_plugin()->library() : std::string("python");
-  {
-    const PluginLoad as_python(origin);  // registered under its origin, errors collected
-    register_controller(name, std::move(make));
-    if (!as_python.errors().empty()) throw std::invalid_argument(as_python.errors().front());
-  }
-  python_names().insert(name);
+  register_from_python("controller", name, replace, python_names(), unregister_controller,
+                       [&] { register_controller(name, std::move(make)); });
 }
 
 std::set<std::string>& python_metric_names() {
@@ -279,12 +293,7 @@ std::set<std::string>& python_metric_names() {
 void register_python_metric(const std::string& name, const py::object& f, bool replace) {
   if (!PyCallable_Check(f.ptr()))
     throw py::type_error("register_metric('" + name + "', f): f must be callable, f(sim) -> number");
-  auto held = std::shared_ptr<py::object>(new py::object(f), [](py::object* p) {
-    if (Py_IsInitialized()) {
-      py::gil_scoped_acquire gil;
-      delete p;
-    }
-  });
+  const std::shared_ptr<py::object> held = held_by_registry(f);
   MetricFunction metric = [held, name](const World& world, const State& state) -> double {
     py::gil_scoped_acquire gil;
     auto* view = new LawView();
@@ -308,18 +317,8 @@ void register_python_metric(const std::string& name, const py::object& f, bool r
       throw std::runtime_error("returned " + py::str(py::repr(value)).cast<std::string>() + ", not a number");
     }
   };
-  if (python_metric_names().count(name)) {
-    if (!replace)
-      throw std::invalid_argument("metric '" + name + "' is registered already, by Python: pass replace=True to replace it");
-    unregister_metric(name);
-  }
-  const std::string origin = loading_plugin() ? loading_plugin()->library() : std::string("python");
-  {
-    const PluginLoad as_python(origin);
-    register_metric(name, std::move(metric));
-    if (!as_python.errors().empty()) throw std::invalid_argument(as_python.errors().front());
-  }
-  python_metric_names().insert(name);
+  register_from_python("metric", name, replace, python_metric_names(), unregister_metric,
+                       [&] { register_metric(name, std::move(metric)); });
 }
 
 }  // namespace
