@@ -60,6 +60,7 @@ add_library(swarmbox SHARED
   src/analysis/analysis_plan.cpp
   src/analysis/user_metrics.cpp
   src/analysis/builtin_analyses.cpp
+  src/analysis/expectations.cpp
   src/sim/record.cpp
   src/sim/frame_record.cpp
   src/control/builtin.cpp
@@ -93,6 +94,7 @@ add_library(swarmbox SHARED
   src/outputs/summary_tables.cpp
   src/outputs/world_json.cpp
   src/outputs/simulation_outputs.cpp
+  src/outputs/junit_xml.cpp
   src/render/color.cpp
   src/render/image.cpp
   src/render/draw_list.cpp
@@ -138,6 +140,7 @@ add_library(swarmbox_cli STATIC
   src/cli/sweep_command.cpp
   src/cli/compare_command.cpp
   src/cli/merge_command.cpp
+  src/cli/test_command.cpp
   src/cli/mpi_study.cpp
   src/cli/progress.cpp
   src/cli/plugins.cpp

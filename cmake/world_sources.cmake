@@ -12,6 +12,7 @@ set(SWARMBOX_WORLD_SOURCES
   ${swarmbox_root}/src/world_files/initial_conditions.cpp
   ${swarmbox_root}/src/world_files/network_reader.cpp
   ${swarmbox_root}/src/world_files/world_loader.cpp
+  ${swarmbox_root}/src/world_files/expect_reader.cpp
   ${swarmbox_root}/src/world_files/controller_readers.cpp
   ${swarmbox_root}/src/world_files/flocking_reader.cpp
   ${swarmbox_root}/src/world_files/controller_params.cpp

@@ -75,6 +75,7 @@ Simulation::Impl::Impl(World w)
   if (plan.flocking) attach("flocking");
   attach("metrics");
   for (const std::string& name : plan.registered) attach(name);
+  if (world.expect) attach("expectations");
 }
 
 void Simulation::Impl::ensure_running() const {

@@ -19,6 +19,7 @@
 
 #include "swarmbox/analysis/analysis_plan.hpp"
 #include "swarmbox/analysis/consensus_metrics.hpp"
+#include "swarmbox/analysis/expectations.hpp"
 #include "swarmbox/analysis/flocking_metrics.hpp"
 #include "swarmbox/analysis/navigation_metrics.hpp"
 #include "swarmbox/analysis/user_metrics.hpp"
@@ -59,6 +60,8 @@ struct RunResult {
   std::vector<MetricSeries> metrics;                  ///< the user's own: the world's metrics, the controller's
   /// What the world's registered analyses (analysis.hpp) concluded, each under its name: summary.json's analyses
   std::vector<std::pair<std::string, Json>> analyses;
+  /// What the run showed for each check of the world's `expect:` (check_expectations judges it)
+  std::vector<CheckEvidence> expectations;
   std::vector<std::string> warnings;
 };
 

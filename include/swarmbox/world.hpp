@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "swarmbox/controller_params.hpp"
+#include "swarmbox/expectation.hpp"
 #include "swarmbox/vec2.hpp"
 
 namespace swarmbox {
@@ -283,6 +284,7 @@ struct World {
   std::optional<std::vector<AnalysisRequest>> analyses;  ///< `analysis: none` is the empty list
   std::vector<WorldMetric> metrics;  ///< `metrics:`, in the file's order
   std::vector<DrawItem> draw;        ///< `draw:`, in the file's order
+  std::optional<ExpectSpec> expect;  ///< `expect:`: what the run must show (`swarmbox test`)
   /// The `--set KEY=VALUE` overrides applied to the file, in order (figures' subtitles name them).
   std::vector<std::string> sets;
   /// The document as run: the file's text when nothing was overridden, else the overridden YAML

@@ -62,6 +62,8 @@ class MetricsAnalysis final : public Analysis {
 
 }  // namespace
 
+std::unique_ptr<Analysis> make_expectations_analysis(const World& world);  // expectations.cpp
+
 AnalysisFactory find_analysis(const std::string& name) {
   if (name == "navigation")
     return [](const World& w, const AnalysisPlan& p) -> std::unique_ptr<Analysis> {
@@ -79,6 +81,8 @@ AnalysisFactory find_analysis(const std::string& name) {
     return [](const World& w, const AnalysisPlan& p) -> std::unique_ptr<Analysis> {
       return std::make_unique<MetricsAnalysis>(w, p);
     };
+  if (name == "expectations")
+    return [](const World& w, const AnalysisPlan&) { return make_expectations_analysis(w); };
   return find_registered_analysis(name);
 }
 

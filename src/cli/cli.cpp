@@ -134,6 +134,21 @@ int run_cli(int argc, const char* const* argv) {
   compare_app->add_flag("--svg", compare.svg, "each figure also as SVG");
   compare_app->add_option("--plugin", compare.plugins, "a shared library whose controllers the runs' worlds name");
 
+  TestArgs test;
+  CLI::App* test_app = app.add_subcommand(
+      "test", "run every world with an expect: block under the paths, judge each against its checks (exit 1 if any fails)");
+  test_app->add_option("paths", test.paths, "world files and folders (searched recursively for *.yaml)")->required();
+  test_app->add_option("--set", test.sets, "override a key in every world (repeatable)")->take_all();
+  test_app->add_option("--plugin", test.plugins, "a shared library or Python file registering laws the worlds name");
+  test_app->add_option("-j,--jobs", test.jobs, "scenarios run at once (default: the machine's cores)")
+      ->check(kAtLeastOne);
+  test_app->add_option("-k", test.pattern, "only the worlds whose file or name contains PATTERN");
+  test_app->add_option("--junit", test.junit, "write a JUnit XML report (GitLab, Jenkins, GitHub test reporters)");
+  test_app->add_option("--out", test.out, "keep each failing scenario's outputs (figures, report.html) here");
+  test_app->add_flag("--video-on-failure", test.video_on_failure, "with --out: a failing scenario's video too");
+  test_app->add_option("--max-memory", test.max_memory, "memory a run may use, e.g. 8G");
+  test_app->add_flag("--quiet,-q", test.quiet, "print only failures and the totals");
+
   // every argument may end up in a JSON, HTML or SVG output (paths, labels, values): refuse what is
   // not UTF-8 before anything runs, not when the outputs are written
   for (int k = 1; k < argc; ++k)
@@ -152,6 +167,7 @@ int run_cli(int argc, const char* const* argv) {
                      : *sweep_app   ? sweep_command(sweep)
                      : *compare_app ? compare_command(compare)
                      : *merge_app   ? merge_command(merge)
+                     : *test_app    ? test_command(test)
                                     : check_command(check);
   release_python_plugins();  // --plugin laws.py: its laws go while the interpreter is there
   return status;

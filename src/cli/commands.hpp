@@ -70,6 +70,19 @@ struct CompareArgs {
   std::vector<std::string> plugins;
 };
 
+struct TestArgs {
+  std::vector<std::string> paths;  ///< world files and folders (searched recursively)
+  std::vector<std::string> sets;   ///< --set, applied to every world
+  std::vector<std::string> plugins;
+  std::string max_memory;
+  int jobs = 0;             ///< parallel scenarios; 0: the machine's cores
+  std::string pattern;      ///< -k: only worlds whose file or name contains it
+  std::string junit;        ///< --junit FILE
+  std::string out;          ///< --out DIR: each failing scenario's outputs
+  bool video_on_failure = false;
+  bool quiet = false;       ///< only the failures and the totals
+};
+
 /// Runs a command body and turns what it throws into the documented exit status, with the
 /// message on stderr (cli.hpp lists the statuses).
 int with_exit_status(const std::function<int()>& body);
@@ -89,5 +102,6 @@ int graph_command(const GraphArgs& args);
 int check_command(const CheckArgs& args);
 int compare_command(const CompareArgs& args);
 int merge_command(const MergeArgs& args);
+int test_command(const TestArgs& args);
 
 }  // namespace swarmbox::cli

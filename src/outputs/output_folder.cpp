@@ -36,6 +36,8 @@ const char* kind_name(OutputKind kind) {
       return "a study";
     case OutputKind::comparison:
       return "a comparison";
+    case OutputKind::test_report:
+      return "a test report";
   }
   return "?";
 }
@@ -129,6 +131,7 @@ std::string describe_output_folder(const fs::path& folder) {
       fs::is_regular_file(folder / "study.json", ec))
     return "an unfinished study's journal (its --resume goes on from it)";
   if (fs::is_regular_file(folder / "study.json", ec)) return "a study";
+  if (fs::is_regular_file(folder / "tests.json", ec)) return "a test report";  // swarmbox test --out
   if (fs::is_regular_file(folder / "summary.json", ec)) {
     std::ifstream in(folder / "summary.json");
     std::string head(256, '\0');

@@ -541,6 +541,15 @@ Json summary_json(const World& world, const RunResult& r) {
     for (const auto& [name, block] : r.analyses) analyses[name] = block;
     j["analyses"] = analyses;
   }
+  if (world.expect && r.expectations.size() == world.expect->checks.size()) {
+    Json checks = Json::array();
+    bool all = true;
+    for (const CheckResult& c : check_expectations(world, r)) {
+      checks.push_back(Json{{"check", c.name}, {"passed", c.passed}, {"message", c.message}});
+      all = all && c.passed;
+    }
+    j["expectations"] = Json{{"passed", all}, {"checks", checks}};
+  }
   j["warnings"] = r.warnings;
   return j;
 }

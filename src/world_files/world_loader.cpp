@@ -10,6 +10,7 @@
 
 #include "controller_params_impl.hpp"
 #include "controller_readers.hpp"
+#include "expect_reader.hpp"
 #include "initial_conditions.hpp"
 #include "network_reader.hpp"
 #include "override.hpp"
@@ -153,26 +154,6 @@ SweepSpec read_axis(const YamlSource& src, MapReader& m, const std::string& path
   return axis;
 }
 
-// seeds: 1:30 (from 1 to 30), or a list [1, 5, 9]
-std::vector<std::uint64_t> read_seeds(const YamlSource& src, const YAML::Node& node) {
-  if (node.IsSequence()) {
-    std::vector<std::uint64_t> seeds;
-    for (std::size_t i = 0; i < node.size(); ++i) {
-      const long long s = read_integer(src, node[i], index_path("sweep.seeds", i));
-      if (s < 0) src.fail(node[i], index_path("sweep.seeds", i), "must be ≥ 0, got " + node[i].Scalar());
-      seeds.push_back(static_cast<std::uint64_t>(s));
-    }
-    if (seeds.empty()) src.fail(node, "sweep.seeds", "must not be empty");
-    return seeds;
-  }
-  if (!node.IsScalar()) src.fail(node, "sweep.seeds", "must be FIRST:LAST or a list of seeds, got " + describe(node));
-  try {
-    return parse_seeds(node.Scalar());
-  } catch (const std::invalid_argument& e) {
-    src.fail(node, "sweep.seeds", e.what());
-  }
-}
-
 // sweep: {key, values, labels} for one key, or {vary: [{key, values, labels}, ...]}; seeds with either
 std::optional<StudySpec> read_sweep(const YamlSource& src, const YAML::Node& node) {
   if (!node.IsDefined()) return std::nullopt;
@@ -192,7 +173,7 @@ std::optional<StudySpec> read_sweep(const YamlSource& src, const YAML::Node& nod
     study.axes.push_back(read_axis(src, m, "sweep"));
   }
   const YAML::Node seeds = m.optional("seeds");
-  if (seeds.IsDefined()) study.seeds = read_seeds(src, seeds);
+  if (seeds.IsDefined()) study.seeds = read_seeds(src, seeds, "sweep.seeds");
   m.finish();
   return study;
 }
@@ -442,6 +423,7 @@ World read_world(const YamlSource& src, const YAML::Node& root) {
   world.analyses = read_analyses(src, m.optional("analysis"), world);
   world.metrics = read_metrics(src, m.optional("metrics"));
   world.draw = read_draw(src, m.optional("draw"), world);
+  world.expect = read_expect(src, m.optional("expect"), world);
   m.finish();
 
   check_models(src, robots, world);

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "number_expression.hpp"
+#include "override.hpp"
 #include "suggest.hpp"
 
 namespace swarmbox {
@@ -212,6 +213,26 @@ Vec2 read_vec2(const YamlSource& src, const YAML::Node& node, const std::string&
              "must be a point [x, y], got " + describe(node) +
                  (node.IsSequence() ? " of " + std::to_string(node.size()) + " items" : ""));
   return {read_finite(src, node[0], index_path(path, 0)), read_finite(src, node[1], index_path(path, 1))};
+}
+
+// seeds: 1:30 (from 1 to 30), or a list [1, 5, 9]
+std::vector<std::uint64_t> read_seeds(const YamlSource& src, const YAML::Node& node, const std::string& path) {
+  if (node.IsSequence()) {
+    std::vector<std::uint64_t> seeds;
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      const long long s = read_integer(src, node[i], index_path(path, i));
+      if (s < 0) src.fail(node[i], index_path(path, i), "must be ≥ 0, got " + node[i].Scalar());
+      seeds.push_back(static_cast<std::uint64_t>(s));
+    }
+    if (seeds.empty()) src.fail(node, path, "must not be empty");
+    return seeds;
+  }
+  if (!node.IsScalar()) src.fail(node, path, "must be FIRST:LAST or a list of seeds, got " + describe(node));
+  try {
+    return parse_seeds(node.Scalar());
+  } catch (const std::invalid_argument& e) {
+    src.fail(node, path, e.what());
+  }
 }
 
 }  // namespace swarmbox

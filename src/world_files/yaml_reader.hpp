@@ -3,6 +3,7 @@
 // file, line, column and key; a mapping rejects the keys nobody asked for.
 #include <yaml-cpp/yaml.h>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -75,6 +76,9 @@ bool read_bool(const YamlSource& src, const YAML::Node& node, const std::string&
 std::string read_choice(const YamlSource& src, const YAML::Node& node, const std::string& path,
                         const std::vector<std::string>& choices);
 Vec2 read_vec2(const YamlSource& src, const YAML::Node& node, const std::string& path);
+
+/// Seeds: FIRST:LAST (from FIRST to LAST) or a list [1, 5, 9], each ≥ 0, none twice.
+std::vector<std::uint64_t> read_seeds(const YamlSource& src, const YAML::Node& node, const std::string& path);
 
 /// A short, quoted rendering of a node for messages: `-1`, `"abc"`, `a mapping`.
 std::string describe(const YAML::Node& node);

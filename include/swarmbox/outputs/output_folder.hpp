@@ -27,7 +27,7 @@ struct Resumable {
 /// only into a folder that is absent, empty, or holds output of its own kind (a run replaces a run,
 /// a study a study, a comparison a comparison); never into a folder that is one of its inputs,
 /// holds one, or lies inside an input folder; never into a study's folder or one of its runs.
-enum class OutputKind { run, study, comparison };
+enum class OutputKind { run, study, comparison, test_report };
 
 struct OutputClaim {
   OutputKind kind = OutputKind::run;

@@ -1,0 +1,28 @@
+#pragma once
+// JUnit XML, the report CI systems read (GitLab, Jenkins, GitHub's test reporters): one testsuite
+// per world file, one testcase per scenario (world and seed), a failure naming every check that
+// failed with what was measured, system-out with the run's verdicts.
+#include <string>
+#include <vector>
+
+#include "swarmbox/expectation.hpp"
+
+namespace swarmbox {
+
+/// One scenario of `swarmbox test`: a world file run with one seed.
+struct ScenarioReport {
+  std::string file;                 ///< the world file, as given
+  std::string name;                 ///< "worlds/x.yaml", or "worlds/x.yaml [seed 3]"
+  std::string seed;                 ///< the seed it ran with
+  bool skipped = false;             ///< the world has no expect:
+  std::string error;                ///< the run failed (a blow-up, a law's exception): not a check's failure
+  std::vector<CheckResult> checks;  ///< each check, judged
+  std::vector<std::string> verdicts;
+  double seconds = 0.0;
+  bool passed() const;
+};
+
+/// The report's text (UTF-8, escaped); `seconds`: the whole session's wall time.
+std::string junit_xml(const std::vector<ScenarioReport>& scenarios, double seconds);
+
+}  // namespace swarmbox

@@ -1,0 +1,111 @@
+#include "swarmbox/outputs/junit_xml.hpp"
+
+#include <cstdio>
+#include <map>
+
+namespace swarmbox {
+namespace {
+
+std::string escape(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        // XML 1.0 has no place for the other control characters
+        if (static_cast<unsigned char>(c) < 0x20 && c != '\n' && c != '\t' && c != '\r')
+          out += ' ';
+        else
+          out += c;
+    }
+  }
+  return out;
+}
+
+std::string seconds_text(double s) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3f", s);
+  return text;
+}
+
+}  // namespace
+
+bool ScenarioReport::passed() const {
+  if (skipped || !error.empty()) return skipped;
+  for (const CheckResult& c : checks)
+    if (!c.passed) return false;
+  return true;
+}
+
+std::string junit_xml(const std::vector<ScenarioReport>& scenarios, double seconds) {
+  // the files in the order they first appear
+  std::vector<std::string> files;
+  std::map<std::string, std::vector<const ScenarioReport*>> by_file;
+  for (const ScenarioReport& s : scenarios) {
+    if (!by_file.count(s.file)) files.push_back(s.file);
+    by_file[s.file].push_back(&s);
+  }
+  std::size_t failures = 0, errors = 0, skipped = 0;
+  for (const ScenarioReport& s : scenarios) {
+    skipped += s.skipped;
+    errors += !s.error.empty();
+    failures += !s.skipped && s.error.empty() && !s.passed();
+  }
+  std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  out += "<testsuites name=\"swarmbox test\" tests=\"" + std::to_string(scenarios.size()) + "\" failures=\"" +
+         std::to_string(failures) + "\" errors=\"" + std::to_string(errors) + "\" skipped=\"" +
+         std::to_string(skipped) + "\" time=\"" + seconds_text(seconds) + "\">\n";
+  for (const std::string& file : files) {
+    const auto& cases = by_file[file];
+    std::size_t f = 0, e = 0, k = 0;
+    double t = 0.0;
+    for (const ScenarioReport* s : cases) {
+      k += s->skipped;
+      e += !s->error.empty();
+      f += !s->skipped && s->error.empty() && !s->passed();
+      t += s->seconds;
+    }
+    out += "  <testsuite name=\"" + escape(file) + "\" tests=\"" + std::to_string(cases.size()) + "\" failures=\"" +
+           std::to_string(f) + "\" errors=\"" + std::to_string(e) + "\" skipped=\"" + std::to_string(k) +
+           "\" time=\"" + seconds_text(t) + "\">\n";
+    for (const ScenarioReport* s : cases) {
+      out += "    <testcase classname=\"" + escape(file) + "\" name=\"" + escape(s->name) + "\" time=\"" +
+             seconds_text(s->seconds) + "\">\n";
+      if (s->skipped) {
+        out += "      <skipped message=\"the world has no expect: block\"/>\n";
+      } else if (!s->error.empty()) {
+        out += "      <error message=\"" + escape(s->error) + "\" type=\"run\">" + escape(s->error) + "</error>\n";
+      } else if (!s->passed()) {
+        std::string first, all;
+        for (const CheckResult& c : s->checks) {
+          if (c.passed) continue;
+          if (first.empty()) first = c.name + ": " + c.message;
+          all += c.name + ": " + c.message + "\n";
+        }
+        out += "      <failure message=\"" + escape(first) + "\" type=\"expectation\">" + escape(all) + "</failure>\n";
+      }
+      std::string lines;
+      for (const CheckResult& c : s->checks)
+        lines += std::string(c.passed ? "pass " : "FAIL ") + c.name + ": " + c.message + "\n";
+      for (const std::string& v : s->verdicts) lines += v + "\n";
+      if (!lines.empty()) out += "      <system-out>" + escape(lines) + "</system-out>\n";
+      out += "    </testcase>\n";
+    }
+    out += "  </testsuite>\n";
+  }
+  out += "</testsuites>\n";
+  return out;
+}
+
+}  // namespace swarmbox
