@@ -11,6 +11,7 @@ packages=(
   clang-14 libclang-rt-14-dev
   chromium
   openmpi-bin libopenmpi-dev
+  libxml2-utils
 )
 
 missing=()

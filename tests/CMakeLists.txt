@@ -34,6 +34,7 @@ add_executable(swarmbox_tests
   test_nothing_lost.cpp
   test_analyses.cpp
   test_user_drawings.cpp
+  test_expectations.cpp
 )
 target_link_libraries(swarmbox_tests PRIVATE swarmbox swarmbox_cli doctest::doctest PkgConfig::FFMPEG)
 target_include_directories(swarmbox_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
@@ -43,7 +44,7 @@ add_dependencies(swarmbox_tests swarmbox_app)
 swarmbox_warnings(swarmbox_tests)
 # GCC 12's <regex> trips its own -Wmaybe-uninitialized inside std::function when built at -O1 with
 # the sanitizers (scripts/sanitize.sh): a false positive in libstdc++, not in these tests
-set_source_files_properties(test_report.cpp test_svg.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+set_source_files_properties(test_report.cpp test_svg.cpp test_expectations.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 doctest_discover_tests(swarmbox_tests WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # plugins that misbehave (test_nothing_lost.cpp loads them into the swarmbox program)
@@ -65,6 +66,10 @@ add_test(NAME "the example project builds against the installed package and its 
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/installed_example.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties("the example project builds against the installed package and its collision test passes"
                      PROPERTIES TIMEOUT 600)
+
+# the shipped worlds' expect: blocks: what the lab states, held by every build
+add_test(NAME "swarmbox test worlds/ passes: every shipped world shows what the lab states"
+         COMMAND swarmbox_app test ${PROJECT_SOURCE_DIR}/worlds -q)
 
 # studies under mpirun (Debian's openmpi-bin): byte-identical to the serial study, whatever the ranks
 find_program(SWARMBOX_MPIRUN mpirun)

@@ -51,7 +51,7 @@ double collinear_offset_from_goal(double alpha, double beta, double L, double R)
   return 0.5 * (lo + hi) - L;
 }
 
-struct Expectation {
+struct NavigationExpectation {
   std::string file;
   double approx_distance;  // the issue's rounded figure, as a sanity bound
   double tolerance;
@@ -70,7 +70,7 @@ TEST_CASE("the collinear lab worlds' minima lie where the one-dimensional balanc
 }
 
 TEST_CASE("every navigation world ends at rest at the minimum of U found independently") {
-  const std::vector<Expectation> worlds = {
+  const std::vector<NavigationExpectation> worlds = {
       {"single_integrator_point_obstacle.yaml", 0.115, 0.002},
       {"unicycle_point_obstacle.yaml", 0.115, 0.002},
       {"unicycle_point_obstacle_backwards.yaml", 0.115, 0.002},
@@ -78,7 +78,7 @@ TEST_CASE("every navigation world ends at rest at the minimum of U found indepen
       {"unicycle_two_obstacles.yaml", -1.0, 0.0},  // no figure given: only the independent solution
       {"unicycle_strong_repulsion.yaml", -1.0, 0.0},
   };
-  for (const Expectation& e : worlds) {
+  for (const NavigationExpectation& e : worlds) {
     for (const char* physics : {"euler", "box2d"}) {
       CAPTURE(e.file);
       CAPTURE(physics);

@@ -12,3 +12,5 @@ robots:
     position: {normal: {mean: [0, 0], std: 1}}
 network: {type: complete}
 controller: {type: consensus, gain: 1}
+# what the lab states, checked by `swarmbox test worlds/`
+expect: [{consensus: {within: 2, tolerance: 1e-3}}]

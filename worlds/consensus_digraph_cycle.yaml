@@ -13,3 +13,5 @@ network:
   directed: true
   named: cycle
 controller: {type: consensus, gain: 1}
+# what the lab states, checked by `swarmbox test worlds/`
+expect: [{consensus: {within: 10, tolerance: 1e-3}}]

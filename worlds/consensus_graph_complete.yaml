@@ -12,3 +12,5 @@ network:
   type: graph
   named: complete
 controller: {type: consensus, gain: 1}
+# what the lab states, checked by `swarmbox test worlds/`
+expect: [{consensus: {within: 2.5, tolerance: 1e-3}}]

@@ -12,3 +12,5 @@ network:
   type: graph
   named: cycle
 controller: {type: consensus, gain: 1}
+# what the lab states, checked by `swarmbox test worlds/`
+expect: [{consensus: {within: 5, tolerance: 1e-3}}]

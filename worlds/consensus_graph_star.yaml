@@ -12,3 +12,5 @@ network:
   type: graph
   named: star
 controller: {type: consensus, gain: 1}
+# what the lab states, checked by `swarmbox test worlds/`
+expect: [{consensus: {within: 10, tolerance: 1e-3}}]

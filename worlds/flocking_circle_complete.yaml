@@ -18,3 +18,5 @@ controller:
   gamma: 1
   separation: {kind: power, n: 1}
   reference: {type: circle, radius: 20, omega: 1, gain: 5}
+# what the lab states, checked by `swarmbox test worlds/`
+expect: [no_collision, {flock: {aligned: {within: 20, tolerance: 1e-3}}}]

@@ -13,3 +13,5 @@ robots:
     velocity: {uniform: {min: [-1, -1], max: [1, 1]}}
 network: {type: radius, rho: 8.4}
 controller: {type: flocking, law: olfati_saber, d: 7, r: 8.4, c1_gamma: 0.05, goal: {position: [150, 100]}}
+# what the lab states, checked by `swarmbox test worlds/`
+expect: [no_collision, {flock: {aligned: {within: 50, tolerance: 1e-3}}}]

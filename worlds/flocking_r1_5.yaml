@@ -10,3 +10,5 @@ robots:
     velocity: {normal: {mean: [1, 0.5], std: 1}}
 network: {type: complete}
 controller: {type: flocking, alpha: 1, beta: 0, gamma: 0}
+# what the lab states, checked by `swarmbox test worlds/`
+expect: [no_collision, {flock: {aligned: {within: 2, tolerance: 1e-3}}}]

@@ -10,3 +10,5 @@ robots:
     velocity: {normal: {mean: [1, 0.5], std: 1}}
 network: {type: complete}
 controller: {type: flocking, alpha: 1, beta: 1, gamma: 1, separation: {kind: power, n: 1}}
+# what the lab states, checked by `swarmbox test worlds/`
+expect: [no_collision, {flock: {aligned: {within: 20, tolerance: 1e-3}}}]

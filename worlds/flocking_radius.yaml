@@ -15,3 +15,5 @@ controller: {type: flocking, alpha: 1, beta: 0.5, gamma: 0.5, separation: {kind:
 sweep:
   key: network.rho
   values: [2, 3, 4.5]
+# what the lab states, checked by `swarmbox test worlds/`
+expect: [no_collision, {flock: {connected: true}}]

@@ -17,3 +17,5 @@ controller:
   beta: 1
   attractive: quadratic
   repulsive: {kind: power, n: 1}
+# what the lab states, checked by `swarmbox test worlds/`
+expect: [no_collision, {reach_goal: {within: 5}}]

@@ -18,3 +18,5 @@ sweep:
   key: robots[0].heading
   values: [pi/4, pi]
   labels: [θ(0) = π/4, θ(0) = π]
+# what the lab states, checked by `swarmbox test worlds/`
+expect: [no_collision, {reach_goal: {within: 4}}]

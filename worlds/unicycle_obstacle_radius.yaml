@@ -18,3 +18,5 @@ sweep:
   key: obstacles[0].radius
   values: [0.2, 0.5, 1.0]
   labels: [R = 0.2 m, R = 0.5 m, R = 1.0 m]
+# what the lab states, checked by `swarmbox test worlds/`
+expect: [no_collision]

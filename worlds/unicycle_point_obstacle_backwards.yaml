@@ -18,3 +18,5 @@ controller:
   beta: 1
   k1: 1
   k2: 10
+# what the lab states, checked by `swarmbox test worlds/`
+expect: [no_collision, {reach_goal: {within: 4}}]

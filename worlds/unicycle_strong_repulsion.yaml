@@ -19,3 +19,5 @@ controller:
   beta: 20
   k1: 1
   k2: 10
+# what the lab states, checked by `swarmbox test worlds/`
+expect: [no_collision, {min_clearance: {at_least: 2}}]

@@ -66,6 +66,19 @@ void bind_world(py::module_& m) {
             return out;
           },
           "A (a_ij > 0: robot i hears robot j), at t = 0 for radius networks; None without a network")
+      .def_property_readonly(
+          "expect",
+          [](const World& w) -> py::object {
+            if (!w.expect) return py::none();
+            py::list checks;
+            for (const Expectation& e : w.expect->checks) checks.append(e.name);
+            py::dict d;
+            d["checks"] = checks;
+            d["seeds"] = w.expect->seeds;
+            return d;
+          },
+          "the world's expect: block, {'checks': [names], 'seeds': [...]} (seeds empty: its own), or None; "
+          "summary()['expectations'] judges a run against it")
       .def("__repr__", [](const World& w) {
         return "<swarmbox.World '" + w.name + "': " + std::to_string(w.robots.size()) + " robots, " +
                controller_type(w.controller) + ", " + to_string(w.physics) + ">";

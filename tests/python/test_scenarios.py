@@ -1,0 +1,65 @@
+"""Scenario tests for CI (issue 22): `swarmbox test`'s JUnit report read back and validated against
+the common JUnit schema; world files with expect: collected by the pytest plugin; swarmbox.testing's
+assertions."""
+import shutil
+import subprocess
+import sys
+import xml.etree.ElementTree as ET
+
+import pytest
+
+import swarmbox as sb
+from conftest import SOURCE, world_path
+from swarmbox import testing
+
+PASSES = open(world_path("unicycle_point_obstacle.yaml")).read()
+FAILS = PASSES.replace("expect: [no_collision, {reach_goal: {within: 4}}]",
+                       "expect: {seeds: 1:2, checks: [{reach_goal: {within: 1}}]}")
+
+
+def test_the_junit_report_reads_back_and_validates(binary, tmp_path):
+    (tmp_path / "worlds").mkdir()
+    (tmp_path / "worlds" / "passes.yaml").write_text(PASSES)
+    (tmp_path / "worlds" / "fails.yaml").write_text(FAILS)
+    (tmp_path / "worlds" / "plain.yaml").write_text(open(world_path("consensus_graph_two_pairs.yaml")).read())
+    report = tmp_path / "report.xml"
+    done = subprocess.run([binary, "test", str(tmp_path / "worlds"), "--junit", str(report)], capture_output=True,
+                          text=True)
+    assert done.returncode == 1, done.stderr
+    assert done.stdout.splitlines()[-1] == "1 passed, 2 failed, 1 skipped"
+    root = ET.parse(report).getroot()
+    assert root.tag == "testsuites" and root.get("tests") == "4" and root.get("failures") == "2"
+    cases = {c.get("name"): c for c in root.iter("testcase")}
+    failing = cases[f"{tmp_path / 'worlds' / 'fails.yaml'} [seed 2]"]
+    assert "reach_goal within 1 s: robot 0" in failing.find("failure").get("message")
+    assert "reached the goal" in failing.find("system-out").text  # the run's verdicts
+    assert cases[str(tmp_path / "worlds" / "plain.yaml")].find("skipped") is not None
+    if shutil.which("xmllint") is None:
+        pytest.skip("no xmllint (Debian's libxml2-utils)")
+    valid = subprocess.run(["xmllint", "--noout", "--schema", str(SOURCE / "tests" / "junit.xsd"), str(report)],
+                           capture_output=True, text=True)
+    assert valid.returncode == 0, valid.stderr
+
+
+def test_the_pytest_plugin_collects_worlds_with_expectations(tmp_path):
+    (tmp_path / "passes.yaml").write_text(PASSES)
+    (tmp_path / "fails.yaml").write_text(FAILS)
+    (tmp_path / "plain.yaml").write_text(open(world_path("consensus_graph_two_pairs.yaml")).read())
+    done = subprocess.run([sys.executable, "-m", "pytest", "-p", "swarmbox.pytest_plugin", "-p", "no:cacheprovider",
+                           "-q", str(tmp_path), "--swarmbox-set", "physics=euler"],
+                          capture_output=True, text=True, cwd=tmp_path)
+    assert done.returncode == 1, done.stdout + done.stderr
+    assert "2 failed, 1 passed" in done.stdout
+    assert "fails.yaml [seed 1]:" in done.stdout and "reach_goal within 1 s: robot 0" in done.stdout
+
+
+def test_the_testing_assertions_say_what_failed():
+    summary = sb.Simulation(sb.load_world(world_path("unicycle_point_obstacle.yaml"))).run()
+    testing.assert_no_collision(summary)
+    testing.assert_reaches(summary, within=4.0)
+    testing.assert_expectations(summary)
+    with pytest.raises(AssertionError, match="after 1"):
+        testing.assert_reaches(summary, within=1.0)
+    crash = sb.Simulation(sb.load_world(world_path("collision_no_repulsion.yaml"))).run()
+    with pytest.raises(AssertionError, match="contact episodes"):
+        testing.assert_no_collision(crash)
