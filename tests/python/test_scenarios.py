@@ -63,3 +63,15 @@ def test_the_testing_assertions_say_what_failed():
     crash = sb.Simulation(sb.load_world(world_path("collision_no_repulsion.yaml"))).run()
     with pytest.raises(AssertionError, match="contact episodes"):
         testing.assert_no_collision(crash)
+
+
+def test_the_example_ci_project_passes_its_scenarios_and_fails_the_failing_one(binary):
+    ci = SOURCE / "examples" / "ci"
+    good = subprocess.run([binary, "test", str(ci / "scenarios"), "-q"], capture_output=True, text=True)
+    assert good.returncode == 0, good.stdout + good.stderr
+    assert good.stdout.splitlines()[-1] == "12 passed, 0 failed"
+    bad = subprocess.run([binary, "test", str(ci / "failing")], capture_output=True, text=True)
+    assert bad.returncode == 1 and "reach_goal within 1 s" in bad.stdout
+    for workflow in (ci / ".gitlab-ci.yml", ci / ".github" / "workflows" / "scenarios.yml"):
+        text = workflow.read_text()
+        assert "swarmbox test scenarios/ --junit report.xml --out failures" in text
