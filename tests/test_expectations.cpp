@@ -61,6 +61,10 @@ TEST_CASE("every kind of check holds where the run shows it and fails where it d
   CHECK_FALSE(judged("collision_no_repulsion.yaml", "[no_collision]")[0].passed);
   CHECK(has(judged("collision_no_repulsion.yaml", "[no_collision]")[0].message, "between robot 0 and obstacle 0"));
   CHECK(judged("collision_no_repulsion.yaml", "[{no_collision: {between: robots}}]")[0].passed);
+  CHECK_FALSE(judged("collision_no_repulsion.yaml", "[{no_collision: {between: obstacles}}]")[0].passed);
+  const auto packed = judged("flocking_r1r2_5.yaml", "[{no_collision: {between: robots}}]");  // R2 packs them
+  CHECK_FALSE(packed[0].passed);
+  CHECK(has(packed[0].message, "robot-robot"));
   holds_then_fails("unicycle_point_obstacle.yaml", "{min_clearance: {at_least: 0.01}}",
                    "{min_clearance: {at_least: 5}}", "closest clearance");
   holds_then_fails("unicycle_point_obstacle.yaml", "{reach_goal: {tolerance: 0.2}}",
