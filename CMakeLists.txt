@@ -120,7 +120,11 @@ add_library(swarmbox SHARED
   src/render/stb_implementation.cpp
 )
 add_library(swarmbox::swarmbox ALIAS swarmbox)
+configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/swarmbox/version.hpp @ONLY)
+# a consumer compiles swarmbox's headers as C++20 without being told (std::span, concepts)
+target_compile_features(swarmbox PUBLIC cxx_std_20)
 target_include_directories(swarmbox PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                           $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
                                     PRIVATE src)
 target_link_libraries(swarmbox
@@ -205,6 +209,8 @@ install(TARGETS swarmbox EXPORT swarmboxTargets
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS swarmbox_app RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/swarmbox DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${PROJECT_BINARY_DIR}/include/swarmbox/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/swarmbox)
+install(FILES LICENSE CITATION.cff DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(EXPORT swarmboxTargets NAMESPACE swarmbox:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/swarmbox)
 configure_package_config_file(cmake/swarmboxConfig.cmake.in ${PROJECT_BINARY_DIR}/swarmboxConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/swarmbox)

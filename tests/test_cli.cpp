@@ -6,6 +6,7 @@
 
 #include "support.hpp"
 #include "swarmbox/outputs/trajectory_csv.hpp"
+#include "swarmbox/version.hpp"
 
 using namespace swarmbox;
 using namespace swarmbox::testing;
@@ -172,4 +173,17 @@ TEST_CASE("check prints every warning run gives that the world alone tells") {
   CHECK(warnings >= 1);
   // a stable dt warns of nothing
   CHECK(swarmbox_cli({"check", world_path("consensus_all_to_all_5.yaml")}).err.find("warning") == std::string::npos);
+}
+
+TEST_CASE("swarmbox --version says the version, and a mistyped command gets the nearest one") {
+  const Outcome version = swarmbox_cli({"--version"});
+  CHECK(version.status == 0);
+  CHECK(version.out == std::string("swarmbox ") + SWARMBOX_VERSION_STRING + "\n");
+  const Outcome typo = swarmbox_cli({"rn", "worlds/x.yaml"});
+  CHECK(typo.status == 2);
+  CHECK(has(typo.err, "'rn' is not a swarmbox command (did you mean 'run'?)"));
+  CHECK(has(typo.err, "test"));
+  // the citation file names the version the build says
+  CHECK(has(read_text(std::string(SWARMBOX_SOURCE_DIR) + "/CITATION.cff"),
+            std::string("version: ") + SWARMBOX_VERSION_STRING + "\n"));
 }

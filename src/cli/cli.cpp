@@ -1,11 +1,15 @@
 #include "cli.hpp"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <functional>
 #include <iostream>
 #include <sstream>
 
 #include "commands.hpp"
 #include "python_plugins.hpp"
+#include "../world_files/suggest.hpp"
+#include "swarmbox/version.hpp"
 #include "swarmbox/world_files/text_file.hpp"
 
 namespace swarmbox::cli {
@@ -52,11 +56,29 @@ void add_world_options(CLI::App* app, WorldArgs& args, const char* set_help) {
                   "up front");
 }
 
+std::vector<std::string> command_names(const CLI::App& app) {
+  std::vector<std::string> names;
+  const std::function<bool(const CLI::App*)> every = [](const CLI::App*) { return true; };
+  for (const CLI::App* sub : app.get_subcommands(every)) names.push_back(sub->get_name());
+  return names;
+}
+
+// "swarmbox rn": the nearest command, as git and cargo say it
+int unknown_command(const std::vector<std::string>& names, const std::string& word) {
+  const std::string guess = nearest_word(word, names);
+  std::cerr << "error: '" << word << "' is not a swarmbox command" << (guess.empty() ? "" : " (did you mean '" + guess + "'?)")
+            << "; the commands: " << join(names, ", ") << " (swarmbox --help)\n";
+  return kBadInput;
+}
+
 }  // namespace
 
 int run_cli(int argc, const char* const* argv) {
   CLI::App app{"swarmbox: a 2-D multi-robot simulator (potential fields, consensus, flocking) on Box2D"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", "swarmbox " SWARMBOX_VERSION_STRING);
+  app.footer("exit status: 0 done; 1 an I/O or internal error, or a failed check (test); 2 bad input; 3 a collision "
+             "with --fail-on-collision; 130 interrupted");
 
   RunArgs run;
   CLI::App* run_app = app.add_subcommand("run", "simulate a world and write trajectory.csv and summary.json");
@@ -156,6 +178,9 @@ int run_cli(int argc, const char* const* argv) {
       std::cerr << "error: argument " << k << " is not UTF-8 text; swarmbox writes its arguments into its outputs\n";
       return kBadInput;
     }
+  if (const std::vector<std::string> names = command_names(app);
+      argc > 1 && argv[1][0] != '-' && std::find(names.begin(), names.end(), argv[1]) == names.end())
+    return unknown_command(names, argv[1]);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
