@@ -59,6 +59,8 @@ void load_python_plugin(const std::string& path) {
 }
 
 void release_python_plugins() {}
+PythonReleased::PythonReleased() = default;
+PythonReleased::~PythonReleased() = default;
 #endif
 
 namespace {

@@ -66,6 +66,14 @@ void load_python_plugin(const std::string& path) {
   if (!loading.errors().empty()) throw std::invalid_argument("--plugin " + path + ": " + loading.errors().front());
 }
 
+PythonReleased::PythonReleased() {
+  if (g_started && PyGILState_Check()) state_ = PyEval_SaveThread();
+}
+
+PythonReleased::~PythonReleased() {
+  if (state_) PyEval_RestoreThread(static_cast<PyThreadState*>(state_));
+}
+
 void release_python_plugins() {
   if (!g_started) return;
   const py::gil_scoped_acquire gil;

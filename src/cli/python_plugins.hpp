@@ -11,6 +11,20 @@ namespace swarmbox::cli {
 /// swarmbox was built without Python.
 void load_python_plugin(const std::string& path);
 
+/// While it lives, this thread does not hold Python's GIL (when the program started an
+/// interpreter): other threads running Python laws take it in turn. For a thread that waits on
+/// workers (swarmbox test), which would otherwise hold it through their whole run.
+class PythonReleased {
+ public:
+  PythonReleased();
+  ~PythonReleased();
+  PythonReleased(const PythonReleased&) = delete;
+  PythonReleased& operator=(const PythonReleased&) = delete;
+
+ private:
+  void* state_ = nullptr;  // the thread's saved Python state
+};
+
 /// Drops the laws Python registered (before the process ends, while the interpreter is alive).
 void release_python_plugins();
 

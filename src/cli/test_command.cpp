@@ -17,6 +17,7 @@
 #include "commands.hpp"
 #include "interrupts.hpp"
 #include "plugins.hpp"
+#include "python_plugins.hpp"
 #include "swarmbox/outputs/atomic_file.hpp"
 #include "swarmbox/outputs/junit_xml.hpp"
 #include "swarmbox/outputs/output_folder.hpp"
@@ -183,6 +184,7 @@ int test_command(const TestArgs& args) {
     std::condition_variable done;
     std::atomic<std::size_t> next{0};
     const fs::path folder = out ? out->folder() : fs::path();
+    const PythonReleased python;  // the workers' Python laws take the GIL; this thread only waits
     std::vector<std::thread> workers;
     for (std::size_t w = 0; w < jobs && !scenarios.empty(); ++w)
       workers.emplace_back([&] {

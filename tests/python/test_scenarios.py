@@ -75,3 +75,16 @@ def test_the_example_ci_project_passes_its_scenarios_and_fails_the_failing_one(b
     for workflow in (ci / ".gitlab-ci.yml", ci / ".github" / "workflows" / "scenarios.yml"):
         text = workflow.read_text()
         assert "swarmbox test scenarios/ --junit report.xml --out failures" in text
+
+
+def test_swarmbox_test_runs_python_laws_on_several_workers(binary, tmp_path):
+    # the main thread waits without the GIL: each worker's Python law takes it in turn
+    world = (SOURCE / "examples" / "python" / "consensus_path.yaml").read_text()
+    for k in range(3):
+        (tmp_path / f"law_{k}.yaml").write_text(world + "expect: {seeds: 1:2, checks: [{consensus: {within: 30, "
+                                                        "tolerance: 0.001}}]}\n")
+    done = subprocess.run([binary, "test", str(tmp_path), "-j", "2", "--plugin",
+                           str(SOURCE / "examples" / "python" / "consensus.py")], capture_output=True, text=True,
+                          timeout=120)
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert done.stdout.splitlines()[-1] == "6 passed, 0 failed"
