@@ -43,6 +43,10 @@ add_library(swarmbox SHARED
   ${SWARMBOX_WORLD_SOURCES}
   src/state.cpp
   src/sim/dynamics.cpp
+  src/sim/drive.cpp
+  src/control/unicycle_mapping.cpp
+  src/control/barrier.cpp
+  src/control/safety_filter.cpp
   src/control/potential.cpp
   src/sim/spatial_grid.cpp
   src/sim/obstacle_grid.cpp
@@ -65,6 +69,7 @@ add_library(swarmbox SHARED
   src/sim/frame_record.cpp
   src/control/builtin.cpp
   src/control/navigation.cpp
+  src/control/go_to_goal.cpp
   src/sim/backend.cpp
   src/sim/backend_euler.cpp
   src/sim/backend_box2d.cpp

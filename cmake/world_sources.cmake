@@ -15,6 +15,8 @@ set(SWARMBOX_WORLD_SOURCES
   ${swarmbox_root}/src/world_files/expect_reader.cpp
   ${swarmbox_root}/src/world_files/controller_readers.cpp
   ${swarmbox_root}/src/world_files/flocking_reader.cpp
+  ${swarmbox_root}/src/world_files/drive_reader.cpp
+  ${swarmbox_root}/src/world_files/safety_reader.cpp
   ${swarmbox_root}/src/world_files/controller_params.cpp
   ${swarmbox_root}/src/sim/resources.cpp
   ${swarmbox_root}/src/outputs/output_options.cpp
@@ -31,4 +33,5 @@ set(SWARMBOX_READBACK_SOURCES
   ${swarmbox_root}/src/sim/record.cpp
   ${swarmbox_root}/src/state.cpp
   ${swarmbox_root}/src/sim/dynamics.cpp
+  ${swarmbox_root}/src/sim/drive.cpp
 )

@@ -24,6 +24,7 @@ pybind11_add_module(_swarmbox MODULE NO_EXTRAS  # no LTO: the bindings are not t
   src/simulation_binding.cpp
   src/law_binding.cpp
   src/study_binding.cpp
+  src/robot_models_binding.cpp
 )
 target_link_libraries(_swarmbox PRIVATE swarmbox)
 target_compile_definitions(_swarmbox PRIVATE SWARMBOX_VERSION="${PROJECT_VERSION}")

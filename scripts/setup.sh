@@ -7,7 +7,7 @@ packages=(
   build-essential cmake pkg-config
   libbox2d-dev libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev doctest-dev libbenchmark-dev
   libosmesa6-dev libstb-dev fonts-dejavu-core zlib1g-dev libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
-  python3-dev python3-pybind11 python3-numpy python3-pytest python3-scipy
+  python3-dev python3-pybind11 python3-numpy python3-pytest python3-scipy python3-cvxopt
   clang-14 libclang-rt-14-dev
   chromium
   openmpi-bin libopenmpi-dev

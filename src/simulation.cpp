@@ -8,6 +8,8 @@
 #include "swarmbox/analysis/start_warnings.hpp"
 #include "swarmbox/control/builtin.hpp"
 #include "swarmbox/sim/backend.hpp"
+#include "swarmbox/control/unicycle_mapping.hpp"
+#include "swarmbox/sim/drive.hpp"
 #include "swarmbox/sim/dynamics.hpp"
 #include "swarmbox/sim/network.hpp"
 #include "swarmbox/sim/parallel.hpp"
@@ -54,7 +56,13 @@ Simulation::Impl::Impl(World w)
       plan(plan_analyses(world)) {
   backend = make_backend(world, state);
   if (world.network) network.emplace(*world.network, state.size());
-  controller = make_controller(world, network ? &*network : nullptr);
+  if (world.mapping) {
+    law_world = world;
+    for (Robot& r : law_world->robots) r.model = Model::single_integrator;
+    law_u = Controls(state.size());
+  }
+  controller = make_controller(law_world ? *law_world : world, network ? &*network : nullptr);
+  if (world.safety) safety.emplace(world);
   if (const auto* custom = std::get_if<CustomControllerSpec>(&world.controller)) {
     custom_type = custom->type;
     const std::string origin = controller_origin(custom->type);
@@ -93,15 +101,32 @@ void Simulation::Impl::sense() {
 void Simulation::Impl::compute_own_controls(Controls& out) {
   if (!controller) throw std::logic_error("the world names no controller: give the controls yourself, step(u)");
   sense();
-  const std::size_t n = state.size();
+  if (!law_world) return compute_law(world, state, out);
+  // through the mapping: the law moves the points l ahead of the axles as single integrators
+  const double l = world.mapping->projection_distance;
+  law_state = state;
+  for (std::size_t i = 0; i < state.size(); ++i) {
+    const Vec2 q = projected_point(state.position(i), state.heading[i], l);
+    law_state.x[i] = q.x;
+    law_state.y[i] = q.y;
+  }
+  compute_law(*law_world, law_state, law_u);
+  for (std::size_t i = 0; i < state.size(); ++i) {
+    const Model model = world.robots[i].model;
+    out.set(i, input_for(drive_of(world, i), model, si_to_unicycle(state.heading[i], law_u[i], l)));
+  }
+}
+
+void Simulation::Impl::compute_law(const World& law_world_, const State& law_state_, Controls& out) {
+  const std::size_t n = law_state_.size();
   if (custom_type.empty()) {
-    controller->compute(world, state, out);
+    controller->compute(law_world_, law_state_, out);
     return;
   }
   // a user's law: whatever it throws is this run's error, and its controls are checked for size
   try {
     const RunningController running(running_note.c_str());
-    controller->compute(world, state, out);
+    controller->compute(law_world_, law_state_, out);
   } catch (const std::exception&) {
     throw;
   } catch (...) {
@@ -118,12 +143,15 @@ void Simulation::Impl::compute_own_controls(Controls& out) {
   }
 }
 
-void Simulation::Impl::advance(const Controls& controls, bool own) {
+void Simulation::Impl::advance(const Controls& nominal, bool own) {
   try {
-    check_controls(state, controls);
+    check_controls(state, nominal);
+    if (safety) safety->apply(state, nominal, filtered);
+    const Controls& controls = safety ? filtered : nominal;  // what the robots get, and every record
     const std::int64_t k = state.step;
     parallel_for(state.size(), [&](std::size_t first, std::size_t last) {
-      for (std::size_t i = first; i < last; ++i) apply_commanded_velocity(world.robots[i].model, i, controls, state);
+      for (std::size_t i = first; i < last; ++i)
+        apply_commanded_velocity(world.robots[i].model, i, controls, state, drive_of(world, i));
     });
     if (k == 0) initial = state;
 
@@ -260,6 +288,7 @@ RunResult Simulation::result() const {
   r.final = m.state;
   r.final_controls = m.observed_any ? m.last_controls : Controls(size());
   r.collisions = m.collisions.report();
+  if (m.safety) r.safety = m.safety->report();
   if (m.world.physics == Physics::box2d) r.box2d = cross_check(r.collisions, m.backend->contact_begins());
   for (const std::unique_ptr<Analysis>& analysis : m.analyses) analysis->conclude(m.state, r);
   // whose predictions they are depends on who drove the run, known by now (drive_with, step(u))

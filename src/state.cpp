@@ -70,6 +70,10 @@ State initial_state(const World& world) {
       case Model::double_integrator:
         set_velocity(i, r.init.velocity, s);
         break;
+      case Model::unicycle_kinematic:
+      case Model::differential_drive:
+        s.heading[i] = r.init.heading;  // its speed is the input's, known once the controller has run
+        break;
     }
   }
   return s;

@@ -10,6 +10,10 @@ const char* to_string(Model model) {
       return "unicycle";
     case Model::double_integrator:
       return "double_integrator";
+    case Model::unicycle_kinematic:
+      return "unicycle_kinematic";
+    case Model::differential_drive:
+      return "differential_drive";
   }
   return "?";
 }
@@ -21,6 +25,7 @@ std::string controller_type(const ControllerSpec& spec) {
     std::string operator()(const FlockingSpec&) const { return "flocking"; }
     std::string operator()(const CustomControllerSpec& c) const { return c.type; }
     std::string operator()(const NoController&) const { return "none"; }
+    std::string operator()(const GoToGoalSpec&) const { return "go_to_goal"; }
   };
   return std::visit(Name{}, spec);
 }
@@ -59,6 +64,23 @@ const char* to_string(AnalysisRequest::Kind kind) {
 
 const char* to_string(Physics physics) {
   return physics == Physics::box2d ? "box2d" : "euler";
+}
+
+double WallSegment::inward_distance(Vec2 p) const {
+  const Vec2 d = to - from;
+  return (d.x * (p.y - from.y) - d.y * (p.x - from.x)) / norm(d);
+}
+
+std::vector<WallSegment> wall_segments(const World& world) {
+  if (!world.arena) return {};
+  const Vec2 a = world.arena->min, c = world.arena->max;
+  return {{{a.x, a.y}, {c.x, a.y}}, {{c.x, a.y}, {c.x, c.y}}, {{c.x, c.y}, {a.x, c.y}}, {{a.x, c.y}, {a.x, a.y}}};
+}
+
+std::string wall_name(std::size_t w) {
+  static const char* sides[] = {"the arena's bottom wall", "the arena's right wall", "the arena's top wall",
+                                "the arena's left wall"};
+  return w < 4 ? sides[w] : "wall " + std::to_string(w);
 }
 
 std::string driver_of(const World& world) {

@@ -35,6 +35,7 @@ add_executable(swarmbox_tests
   test_analyses.cpp
   test_user_drawings.cpp
   test_expectations.cpp
+  test_robotarium_models.cpp
 )
 target_link_libraries(swarmbox_tests PRIVATE swarmbox swarmbox_cli doctest::doctest PkgConfig::FFMPEG)
 target_include_directories(swarmbox_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -31,7 +31,7 @@ struct Expectation {
   std::string name;  ///< how reports name it: "reach_goal", "metric formation_error final", ...
   std::string where;  ///< file:line:column of its entry, for messages
   // no_collision
-  bool robots_with_robots = true, robots_with_obstacles = true;
+  bool robots_with_robots = true, robots_with_obstacles = true, robots_with_walls = true;
   // reach_goal, consensus, flock.aligned
   double within = std::numeric_limits<double>::infinity();  ///< [s]; ∞: by the end of the run
   double tolerance = 0.0;                                    ///< [m] or [m/s]

@@ -24,6 +24,7 @@
 #include "swarmbox/analysis/navigation_metrics.hpp"
 #include "swarmbox/analysis/user_metrics.hpp"
 #include "swarmbox/cancel.hpp"
+#include "swarmbox/control/safety_filter.hpp"
 #include "swarmbox/outputs/output_options.hpp"
 #include "swarmbox/sim/collision.hpp"
 #include "swarmbox/sim/network.hpp"
@@ -62,6 +63,7 @@ struct RunResult {
   std::vector<std::pair<std::string, Json>> analyses;
   /// What the run showed for each check of the world's `expect:` (check_expectations judges it)
   std::vector<CheckEvidence> expectations;
+  std::optional<SafetyReport> safety;  ///< what the `safety:` filter did
   std::vector<std::string> warnings;
 };
 

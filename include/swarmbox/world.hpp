@@ -18,9 +18,37 @@ namespace swarmbox {
 
 /// Robot motion models; each is discretized with explicit Euler, x(k+1) = x(k) + dt·f(x(k), u(k)).
 enum class Model {
-  single_integrator,  ///< state p; ṗ = u
-  unicycle,           ///< state (x, y, v, θ); ẋ = v cos θ, ẏ = v sin θ, v̇ = u₁, θ̇ = u₂
-  double_integrator,  ///< state (p, v); ṗ = v, v̇ = u
+  single_integrator,    ///< state p; ṗ = u
+  unicycle,             ///< state (x, y, v, θ); ẋ = v cos θ, ẏ = v sin θ, v̇ = u₁, θ̇ = u₂
+  double_integrator,    ///< state (p, v); ṗ = v, v̇ = u
+  unicycle_kinematic,   ///< state (x, y, θ); ẋ = v cos θ, ẏ = v sin θ, θ̇ = ω; inputs (v, ω)
+  differential_drive,   ///< a kinematic unicycle driven by its wheels' speeds (DriveSpec)
+};
+
+/// A model whose inputs are velocities along and about its heading (directly or through wheels).
+inline bool is_kinematic_unicycle(Model m) {
+  return m == Model::unicycle_kinematic || m == Model::differential_drive;
+}
+
+/// A model whose heading is its own state (drawn as a triangle; speed and heading plotted).
+inline bool has_heading(Model m) {
+  return m == Model::unicycle || is_kinematic_unicycle(m);
+}
+
+/// What a kinematic unicycle or a differential drive can do, for one `robots:` entry (docs/worlds.md).
+/// Every input is first read as (v, ω): a differential drive's wheel speeds (ω_L, ω_R) [rad/s] give
+/// v = r (ω_L + ω_R)/2 and ω = r (ω_R − ω_L)/L. Then v and ω are clipped to their limits, and a
+/// differential drive's wheel speeds to theirs.
+struct DriveSpec {
+  double wheel_radius = 0.0;  ///< r [m], > 0 (differential drive)
+  double axle_length = 0.0;   ///< L, the distance between the wheels [m], > 0 (differential drive)
+  bool wheel_inputs = true;   ///< differential drive: inputs are (ω_L, ω_R); false: (v, ω)
+  double speed_limit = std::numeric_limits<double>::infinity();       ///< |v| ≤ [m/s]
+  double turn_rate_limit = std::numeric_limits<double>::infinity();   ///< |ω| ≤ [rad/s]
+  double wheel_speed_limit = std::numeric_limits<double>::infinity(); ///< |ω_L|, |ω_R| ≤ [rad/s]
+  /// scale: both wheels by one factor, keeping the path's curvature; clip: each on its own (Robotarium)
+  enum class WheelSaturation { scale, clip } wheel_saturation = WheelSaturation::scale;
+  std::string preset;  ///< "gritsbot" when the numbers came from the preset
 };
 
 /// How the state is advanced.
@@ -168,6 +196,18 @@ struct FlockingSpec {
   double tolerance = 1e-3;
 };
 
+/// Each robot to its own goal (`type: go_to_goal`, Robotarium's position controllers):
+/// single integrators u = k (g_i − p_i), its norm clipped to `speed_limit`; kinematic unicycles
+/// (without a mapping) v = k d cos(α − θ), ω = k_θ d sin(α − θ), with d = ‖g_i − p_i‖ and α the
+/// bearing of g_i.
+struct GoToGoalSpec {
+  std::vector<Vec2> goals;  ///< one per robot [m]
+  double gain = 1.0;        ///< k [1/s], > 0
+  double turn_gain = 3.0;   ///< k_θ [1/(m·s)], > 0 (kinematic unicycles)
+  double speed_limit = std::numeric_limits<double>::infinity();  ///< [m/s], > 0
+  double tolerance = 0.05;  ///< a robot "arrived" within this distance of its goal [m]
+};
+
 class Controller;
 /// Builds a user controller from its keys (controller.hpp).
 using ControllerFactory = std::function<std::unique_ptr<Controller>(const ControllerParams& params)>;
@@ -223,8 +263,8 @@ struct DrawItem {
 struct NoController {};
 
 /// The controller of every robot in the world.
-using ControllerSpec =
-    std::variant<PotentialFieldSpec, ConsensusSpec, FlockingSpec, CustomControllerSpec, NoController>;
+using ControllerSpec = std::variant<PotentialFieldSpec, ConsensusSpec, FlockingSpec, CustomControllerSpec,
+                                    NoController, GoToGoalSpec>;
 
 /// The controller's type as a world file names it ("none" for NoController).
 std::string controller_type(const ControllerSpec& spec);
@@ -265,6 +305,31 @@ struct StudySpec {
   std::vector<std::uint64_t> seeds;
 };
 
+/// The near-identity diffeomorphism that runs a single-integrator law on kinematic unicycles: the
+/// law sees each robot at the point l ahead of its axle, p + l (cos θ, sin θ), and its velocity
+/// u for that point becomes v = cos θ uₓ + sin θ u_y, ω = (−sin θ uₓ + cos θ u_y)/l.
+struct SiToUnicycleMapping {
+  double projection_distance = 0.05;  ///< l [m], > 0
+};
+
+/// The arena: a rectangle of static walls (Box2D edges), validated like obstacles and used by the
+/// barrier certificate's boundary constraints.
+struct ArenaSpec {
+  Vec2 min, max;  ///< [m], min < max in both coordinates
+};
+
+/// A barrier-certificate safety filter applied to every step's controls, whoever computed them:
+/// each robot i solves min ‖u_i − û_i‖² over its neighbours' half-planes (docs/worlds.md).
+struct BarrierSpec {
+  double gain = 100.0;           ///< γ
+  double safety_radius = 0.15;   ///< r, the distance kept between robots' (projected) centres [m], > 0
+  double magnitude_limit = 0.2;  ///< s, the speed octagon's radius [m/s], > 0; ∞: none
+  bool boundary = false;         ///< keep robots inside the arena too (needs `arena:`)
+  /// pairs farther apart than this get no constraint [m]; 0: as far as a constraint could bind
+  double sensing_radius = 0.0;
+  double projection_distance = 0.05;  ///< l for kinematic unicycles when the controller has no mapping [m]
+};
+
 struct World {
   std::string name;        ///< human-readable title
   std::string source;      ///< the file it was loaded from
@@ -273,9 +338,15 @@ struct World {
   Physics physics = Physics::box2d;
   std::vector<Obstacle> obstacles;
   std::vector<Robot> robots;
+  /// Each `robots:` entry's drive (kinematic unicycles and differential drives; default elsewhere).
+  std::vector<DriveSpec> drives;
   /// Each `robots:` entry's `label` (figures' legends name its robots by it); empty where none.
   std::vector<std::string> group_labels;
   ControllerSpec controller;
+  /// `controller.mapping`: the single-integrator law drives kinematic unicycles through it
+  std::optional<SiToUnicycleMapping> mapping;
+  std::optional<ArenaSpec> arena;     ///< `arena:`
+  std::optional<BarrierSpec> safety;  ///< `safety: {barrier: ...}`
   std::optional<NetworkSpec> network;  ///< unset: robots sense no one
   std::optional<ViewSpec> view;        ///< unset: pictures fit everything the run visits
   std::optional<StudySpec> sweep;      ///< only `swarmbox sweep` reads it
@@ -295,6 +366,19 @@ struct World {
   /// output names it, and says the world's law was not used.
   std::string driven_by;
 };
+
+/// A wall: a segment with the side robots belong on to its left (the arena's sides run
+/// counter-clockwise, so left is inside).
+struct WallSegment {
+  Vec2 from, to;  ///< [m]
+  /// Distance from p to the wall's line, positive on its left (inside the arena) [m].
+  double inward_distance(Vec2 p) const;
+};
+
+/// The world's walls, in the order contacts name them: the arena's bottom, right, top and left sides.
+std::vector<WallSegment> wall_segments(const World& world);
+/// "bottom wall", "right wall", ... for wall w.
+std::string wall_name(std::size_t w);
 
 /// What drove the run, as outputs name it: `driven_by`, else the world's controller type.
 std::string driver_of(const World& world);

@@ -9,5 +9,6 @@ void bind_world(pybind11::module_& m);
 void bind_simulation(pybind11::module_& m);
 void bind_laws(pybind11::module_& m);
 void bind_studies(pybind11::module_& m);
+void bind_robot_models(pybind11::module_& m);
 
 }  // namespace swarmbox::python

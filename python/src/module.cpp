@@ -10,4 +10,5 @@ PYBIND11_MODULE(_swarmbox, m) {
   swarmbox::python::bind_simulation(m);
   swarmbox::python::bind_laws(m);
   swarmbox::python::bind_studies(m);
+  swarmbox::python::bind_robot_models(m);
 }

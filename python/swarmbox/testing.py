@@ -16,7 +16,9 @@ def assert_no_collision(run):
     """No contact episode over the run."""
     c = _summary(run)["collisions"]
     assert c["count"] == 0, (f"{c['count']} contact episodes ({c['robot_robot']} robot-robot, "
-                             f"{c['robot_obstacle']} robot-obstacle), the first at t = {c['first_time']} s")
+                             f"{c['robot_obstacle']} robot-obstacle"
+                             + (f", {c['robot_wall']} robot-wall" if "robot_wall" in c else "")
+                             + f"), the first at t = {c['first_time']} s")
 
 
 def assert_reaches(run, within=None):

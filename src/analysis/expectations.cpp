@@ -107,8 +107,9 @@ std::string num(double v) {
 }
 
 std::string pair_text(const BodyPair& p) {
-  return p.kind == PairKind::robot_robot ? "robots " + std::to_string(p.a) + " and " + std::to_string(p.b)
-                                         : "robot " + std::to_string(p.a) + " and obstacle " + std::to_string(p.b);
+  if (p.kind == PairKind::robot_robot) return "robots " + std::to_string(p.a) + " and " + std::to_string(p.b);
+  if (p.kind == PairKind::robot_wall) return "robot " + std::to_string(p.a) + " and " + wall_name(p.b);
+  return "robot " + std::to_string(p.a) + " and obstacle " + std::to_string(p.b);
 }
 
 std::string bound_text(const Bound& b) {
@@ -120,18 +121,23 @@ CheckResult no_collision(const World& world, const Expectation& c, const RunResu
   const CollisionReport& k = r.collisions;
   const std::int64_t robot_robot = c.robots_with_robots ? k.robot_robot : 0;
   const std::int64_t robot_obstacle = c.robots_with_obstacles ? k.robot_obstacle : 0;
-  CheckResult out{c.name, robot_robot + robot_obstacle == 0, ""};
+  const std::int64_t robot_wall = c.robots_with_walls ? k.robot_wall : 0;
+  const std::int64_t total = robot_robot + robot_obstacle + robot_wall;
+  CheckResult out{c.name, total == 0, ""};
   if (out.passed) {
     const auto clearance = k.min_clearance();
     out.message = "no contact" + (clearance ? " (closest clearance " + num(*clearance) + " m)" : std::string());
     return out;
   }
   const auto first = std::find_if(k.pairs.begin(), k.pairs.end(), [&](const PairContacts& p) {
-    return p.pair.kind == PairKind::robot_robot ? c.robots_with_robots : c.robots_with_obstacles;
+    return p.pair.kind == PairKind::robot_robot    ? c.robots_with_robots
+           : p.pair.kind == PairKind::robot_wall ? c.robots_with_walls
+                                                 : c.robots_with_obstacles;
   });
   std::ostringstream m;
-  m << robot_robot + robot_obstacle << " contact episode" << (robot_robot + robot_obstacle == 1 ? "" : "s") << " ("
-    << robot_robot << " robot-robot, " << robot_obstacle << " robot-obstacle)";
+  m << total << " contact episode" << (total == 1 ? "" : "s") << " (" << robot_robot << " robot-robot, "
+    << robot_obstacle << " robot-obstacle" << (world.arena ? ", " + std::to_string(robot_wall) + " robot-wall" : "")
+    << ")";
   if (first != k.pairs.end())
     m << ", the first at t = " << static_cast<double>(first->first_step) * world.time.dt << " s between "
       << pair_text(first->pair) << " (overlap " << -first->min_clearance << " m)";
@@ -141,9 +147,10 @@ CheckResult no_collision(const World& world, const Expectation& c, const RunResu
 
 CheckResult min_clearance(const World& world, const Expectation& c, const RunResult& r) {
   const CollisionReport& k = r.collisions;
-  const ClosestApproach& closest = k.closest_robot_obstacle.clearance <= k.closest_robot_robot.clearance
-                                       ? k.closest_robot_obstacle
-                                       : k.closest_robot_robot;
+  const ClosestApproach* closest_of = &k.closest_robot_robot;
+  if (k.closest_robot_obstacle.clearance <= closest_of->clearance) closest_of = &k.closest_robot_obstacle;
+  if (k.closest_robot_wall.clearance < closest_of->clearance) closest_of = &k.closest_robot_wall;
+  const ClosestApproach& closest = *closest_of;
   if (!closest.measured()) return {c.name, true, "nothing to measure: one robot and no obstacles"};
   std::ostringstream m;
   m << "closest clearance " << closest.clearance << " m at t = " << static_cast<double>(closest.step) * world.time.dt

@@ -5,6 +5,7 @@
 
 #include "swarmbox/control/consensus.hpp"
 #include "swarmbox/control/flocking.hpp"
+#include "swarmbox/control/go_to_goal.hpp"
 #include "swarmbox/control/navigation.hpp"
 
 namespace swarmbox {
@@ -45,6 +46,8 @@ void compute_controls(const World& world, const State& state, const Network* net
           consensus_controls(spec, state, *network, u);  // the loader guarantees the network
         } else if constexpr (std::is_same_v<Spec, FlockingSpec>) {
           flocking_controls(spec, world.obstacles, state, *network, u);
+        } else if constexpr (std::is_same_v<Spec, GoToGoalSpec>) {
+          go_to_goal_controls(spec, world, state, u);
         } else {
           throw std::logic_error("the world's controller '" + controller_type(world.controller) + "' is not built in");
         }

@@ -57,7 +57,9 @@ std::string robots_csv(const World& world, const RunResult& r) {
 std::string contacts_csv(const World& world, const CollisionReport& c) {
   std::string out = "kind,a,b,episodes,first_time,steps_in_contact,min_clearance\n";
   for (const PairContacts& p : c.pairs) {
-    out += p.pair.kind == PairKind::robot_obstacle ? "robot_obstacle," : "robot_robot,";
+    out += p.pair.kind == PairKind::robot_obstacle ? "robot_obstacle,"
+           : p.pair.kind == PairKind::robot_robot  ? "robot_robot,"
+                                                   : "robot_wall,";
     out += std::to_string(p.pair.a) + ',' + std::to_string(p.pair.b) + ',' + std::to_string(p.episodes) + ',';
     append_number(out, static_cast<double>(p.first_step) * world.time.dt);
     out += ',' + std::to_string(p.steps_in_contact) + ',';

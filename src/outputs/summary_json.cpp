@@ -19,7 +19,7 @@ Json robot_state(const State& s, std::size_t i) {
 }
 
 const char* kind_name(PairKind k) {
-  return k == PairKind::robot_obstacle ? "robot_obstacle" : "robot_robot";
+  return k == PairKind::robot_obstacle ? "robot_obstacle" : k == PairKind::robot_robot ? "robot_robot" : "robot_wall";
 }
 
 Json pair_json(const BodyPair& p) {
@@ -27,6 +27,9 @@ Json pair_json(const BodyPair& p) {
   if (p.kind == PairKind::robot_obstacle) {
     j["robot"] = p.a;
     j["obstacle"] = p.b;
+  } else if (p.kind == PairKind::robot_wall) {
+    j["robot"] = p.a;
+    j["wall"] = p.b;
   } else {
     j["robots"] = Json::array({p.a, p.b});
   }
@@ -37,6 +40,8 @@ std::string pair_text(const BodyPair& p) {
   std::ostringstream out;
   if (p.kind == PairKind::robot_obstacle)
     out << "robot " << p.a << " and obstacle " << p.b;
+  else if (p.kind == PairKind::robot_wall)
+    out << "robot " << p.a << " and " << wall_name(p.b);
   else
     out << "robots " << p.a << " and " << p.b;
   return out.str();
@@ -56,6 +61,34 @@ Json closest_json(const ClosestApproach& c, double dt) {
   return j;
 }
 
+// How often and how much the barrier certificate changed the inputs, and any step it could not solve.
+Json safety_json(const SafetyReport& s, double dt) {
+  const BarrierSpec& b = s.spec;
+  Json j{{"filter", "barrier_certificate"},
+         {"form", "decentralized: each robot's own QP over its neighbours' half-planes, solved exactly"},
+         {"gain", b.gain},
+         {"safety_radius", b.safety_radius},
+         {"magnitude_limit", std::isfinite(b.magnitude_limit) ? Json(b.magnitude_limit) : Json("none")},
+         {"boundary", b.boundary},
+         {"pair_cutoff", std::isfinite(s.cutoff) ? Json(s.cutoff) : Json("all pairs")},
+         {"steps", s.steps},
+         {"steps_changed", s.steps_changed},
+         {"inputs_changed", s.robot_steps_changed},
+         {"fraction_changed", s.steps > 0 ? static_cast<double>(s.steps_changed) / static_cast<double>(s.steps) : 0.0},
+         {"mean_change", s.robot_steps_changed > 0 ? s.total_change / static_cast<double>(s.robot_steps_changed) : 0.0},
+         {"max_change", s.max_change},
+         {"infeasible", s.infeasible}};
+  if (s.max_change_step >= 0)
+    j["max_change_at"] = Json{{"step", s.max_change_step}, {"time", static_cast<double>(s.max_change_step) * dt},
+                              {"robot", s.max_change_robot}};
+  if (s.first_infeasible_step)
+    j["first_infeasible"] =
+        Json{{"step", *s.first_infeasible_step}, {"time", static_cast<double>(*s.first_infeasible_step) * dt},
+             {"robot", s.first_infeasible_robot},
+             {"then", "every bound relaxed to no approach (b ≥ 0), the input the closest to the nominal that allows"}};
+  return j;
+}
+
 Json collisions_json(const World& world, const RunResult& r) {
   const CollisionReport& c = r.collisions;
   const double dt = world.time.dt;
@@ -72,6 +105,7 @@ Json collisions_json(const World& world, const RunResult& r) {
   Json j{{"count", c.episodes},          {"robot_obstacle", c.robot_obstacle},
          {"robot_robot", c.robot_robot}, {"first_time", optional_time(c.first_step, dt)},
          {"pair_count", c.pairs.size()}, {"pairs", pairs}};
+  if (world.arena) j["robot_wall"] = c.robot_wall;
   if (pairs_in_own_file(c))
     j["pairs_listed"] = "the " + std::to_string(kSummaryListed) + " closest of " + std::to_string(c.pairs.size()) +
                         " pairs; every pair in " + kContactsFile;
@@ -472,8 +506,9 @@ std::string collision_verdict(const World& world, const RunResult& r) {
     out << "no collisions";
   } else {
     out << c.episodes << " collision episode" << (c.episodes == 1 ? "" : "s") << " (" << c.robot_obstacle
-        << " robot-obstacle, " << c.robot_robot
-        << " robot-robot); first at t = " << static_cast<double>(*c.first_step) * world.time.dt << " s between "
+        << " robot-obstacle, " << c.robot_robot << " robot-robot"
+        << (world.arena ? ", " + std::to_string(c.robot_wall) + " robot-wall" : std::string())
+        << "); first at t = " << static_cast<double>(*c.first_step) * world.time.dt << " s between "
         << pair_text(c.pairs.front().pair);
   }
   if (const auto m = c.min_clearance()) out << "; minimum clearance " << *m << " m";
@@ -518,6 +553,8 @@ Json summary_json(const World& world, const RunResult& r) {
          {"min_clearance", min_clearance ? Json(*min_clearance) : Json(nullptr)},
          {"clearance", Json{{"robot_obstacle", closest_json(r.collisions.closest_robot_obstacle, dt)},
                             {"robot_robot", closest_json(r.collisions.closest_robot_robot, dt)}}}};
+  if (world.arena) j["clearance"]["robot_wall"] = closest_json(r.collisions.closest_robot_wall, dt);
+  if (r.safety) j["safety"] = safety_json(*r.safety, dt);
   j["controller"] = driver_of(world);
   j["controller_params"] = world.driven_by.empty() ? controller_json(world.controller) : Json(nullptr);
   if (!world.driven_by.empty() && !std::holds_alternative<NoController>(world.controller))

@@ -6,6 +6,28 @@
 #include "swarmbox/outputs/summary_json.hpp"
 
 namespace swarmbox {
+namespace {
+
+// How often and how much the barrier certificate stepped in, and where it could not.
+std::string safety_verdict(const World& world, const SafetyReport& s) {
+  std::ostringstream out;
+  const double dt = world.time.dt;
+  out << "barrier certificate: changed the inputs at " << s.steps_changed << " of " << s.steps << " steps";
+  if (s.robot_steps_changed > 0)
+    out << " (" << s.robot_steps_changed << " robot inputs, mean change "
+        << s.total_change / static_cast<double>(s.robot_steps_changed) << " m/s, largest " << s.max_change
+        << " m/s at t = " << static_cast<double>(s.max_change_step) * dt << " s, robot " << s.max_change_robot << ")";
+  if (s.infeasible == 0) {
+    out << "; every QP feasible";
+  } else {
+    out << "; " << s.infeasible << " robot QP" << (s.infeasible == 1 ? "" : "s")
+        << " infeasible, the first at t = " << static_cast<double>(*s.first_infeasible_step) * dt << " s (robot "
+        << s.first_infeasible_robot << "): its bounds relaxed to no approach";
+  }
+  return out.str();
+}
+
+}  // namespace
 
 std::vector<std::string> run_verdicts(const World& world, const RunResult& result) {
   std::vector<std::string> lines{collision_verdict(world, result)};
@@ -15,6 +37,7 @@ std::vector<std::string> run_verdicts(const World& world, const RunResult& resul
     for (std::string& line : navigation_verdicts(world, *result.navigation)) lines.push_back(std::move(line));
   if (result.consensus) lines.push_back(consensus_verdict(*result.consensus));
   if (result.flocking) lines.push_back(flocking_verdict(*result.flocking));
+  if (result.safety) lines.push_back(safety_verdict(world, *result.safety));
   return lines;
 }
 

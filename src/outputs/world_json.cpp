@@ -99,6 +99,16 @@ struct ControllerJson {
   }
   Json operator()(const CustomControllerSpec& s) const { return params_json(s.params); }
   Json operator()(const NoController&) const { return Json{{"type", "none"}}; }
+  Json operator()(const GoToGoalSpec& s) const {
+    Json goals = Json::array();
+    for (Vec2 g : s.goals) goals.push_back(point(g));
+    return Json{{"type", "go_to_goal"},
+                {"goals", goals},
+                {"gain", s.gain},
+                {"turn_gain", s.turn_gain},
+                {"speed_limit", std::isfinite(s.speed_limit) ? Json(s.speed_limit) : Json("none")},
+                {"tolerance", s.tolerance}};
+  }
 };
 
 }  // namespace

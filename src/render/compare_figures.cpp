@@ -384,7 +384,7 @@ std::vector<Figure> compare_figures(const std::vector<RunOnDisk>& runs, const st
                                      &Record::x, "x(t) [m]", &Record::y, "y(t) [m]", false, subtitle));
   const bool unicycles = std::all_of(runs.begin(), runs.end(), [](const RunOnDisk& r) {
     return std::all_of(r.world.robots.begin(), r.world.robots.end(),
-                       [](const Robot& b) { return b.model == Model::unicycle; });
+                       [](const Robot& b) { return has_heading(b.model); });
   });
   if (unicycles)
     figures.push_back(series_multiples(runs, labels, width, height, "compare_velocities.png",

@@ -38,6 +38,7 @@ std::string value_text(const Json& v) {
   if (v.is_number()) return number_text(v.get<double>());
   if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
   if (v.is_string()) return v.get<std::string>();
+  if (v.is_array() && v.size() > 3 && v[0].is_array()) return std::to_string(v.size()) + " points";
   if (v.is_array()) {
     std::string text = "(";
     for (std::size_t k = 0; k < v.size(); ++k) text += (k ? ", " : "") + value_text(v[k]);
@@ -77,6 +78,10 @@ std::string describe_parameters(const World& w) {
     if (w.network->type == NetworkSpec::Type::radius) text += " ρ " + number_text(w.network->rho) + " m";
     if (w.network->directed) text += ", directed";
   }
+  if (w.mapping) text += " · through si_to_unicycle, l " + number_text(w.mapping->projection_distance) + " m";
+  if (w.safety)
+    text += " · barrier γ " + number_text(w.safety->gain) + ", r " + number_text(w.safety->safety_radius) + " m" +
+            (w.safety->boundary ? ", in the arena" : "");
   for (const std::string& set : w.sets) text += " · --set " + set;
   return text;
 }

@@ -50,6 +50,7 @@ const PotentialFieldSpec* potential_field(const World& w) {
 }
 
 void draw_obstacles_and_goal(DrawList& list, const World& world, const Axes& axes) {
+  for (const WallSegment& w : wall_segments(world)) draw_wall(list, axes.to_pixel(w.from), axes.to_pixel(w.to));
   for (const Obstacle& o : world.obstacles)
     draw_obstacle(list, axes.to_pixel(o.center), o.radius * axes.pixels_per_unit(), o.radius == 0.0);
   if (const auto goal = goal_of(world)) draw_goal(list, axes.to_pixel(*goal));
@@ -84,7 +85,7 @@ std::vector<LegendEntry> scene_legend(const World& world, const std::vector<std:
   std::vector<LegendEntry> entries;
   if (robots.size() <= kLegendRobots)
     for (std::size_t i : robots) entries.push_back({robot_label(world, i), robot_color(i), LegendEntry::line});
-  const bool unicycles = world.robots[0].model == Model::unicycle;
+  const bool unicycles = has_heading(world.robots[0].model);
   entries.push_back({"start", colors::axis, unicycles ? LegendEntry::hollow_triangle : LegendEntry::ring});
   entries.push_back({"end", colors::axis, unicycles ? LegendEntry::triangle : LegendEntry::disc});
   if (goal_of(world)) entries.push_back({"goal", colors::goal, LegendEntry::target});
@@ -210,6 +211,10 @@ Range2 world_extent(const World& world, const Record& r) {
     e.y.include(goal->y);
   }
   include_user_shapes(world, e.x, e.y);
+  for (const WallSegment& w : wall_segments(world)) {
+    e.x.include(w.from.x), e.y.include(w.from.y);
+    e.x.include(w.to.x), e.y.include(w.to.y);
+  }
   // the same margin on both axes, from the larger span
   const double span = std::max(e.x.hi - e.x.lo, e.y.hi - e.y.lo);
   const double margin = std::max(0.08 * span, 0.25);
@@ -250,7 +255,7 @@ Figure positions_figure(const World& world, const Record& r, int width, int heig
 
 Figure velocities_figure(const World& world, const Record& r, int width, int height, bool unwrap_angles) {
   const bool unicycles =
-      std::all_of(world.robots.begin(), world.robots.end(), [](const Robot& b) { return b.model == Model::unicycle; });
+      std::all_of(world.robots.begin(), world.robots.end(), [](const Robot& b) { return has_heading(b.model); });
   if (unicycles)
     return two_panel_figure(world, r, width, height, "velocities.png", "Speed and heading over time", r.speed,
                             "speed v(t) [m/s]", r.heading,

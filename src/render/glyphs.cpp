@@ -17,7 +17,7 @@ double robot_glyph_size(double radius_px) {
 
 void draw_robot(DrawList& list, Model model, Vec2 p, double size, double theta, Color color, bool filled) {
   const double angle = -theta;  // screen y points down
-  if (model == Model::unicycle) {
+  if (has_heading(model)) {
     const double s = 1.5 * size;
     if (filled) {
       list.oriented_triangle(p, s, angle, color);
@@ -43,6 +43,10 @@ void draw_obstacle(DrawList& list, Vec2 p, double radius, bool point) {
   }
   list.disc(p, radius, colors::obstacle);
   list.circle(p, radius, 1.5, mix(colors::obstacle, colors::black, 0.4));
+}
+
+void draw_wall(DrawList& list, Vec2 a, Vec2 b) {
+  list.line(a, b, 3.0, mix(colors::obstacle, colors::black, 0.4));
 }
 
 void draw_goal(DrawList& list, Vec2 p) {

@@ -76,7 +76,7 @@ struct Pen {
   // a filled robot glyph, as draw_robot draws it
   void robot(Model model, Vec2 p, double size, double theta, Color c) {
     if (!layer) return draw_robot(list, model, p, size, theta, c, true);
-    if (model == Model::unicycle)
+    if (has_heading(model))
       layer->oriented_triangle(p, 1.5 * size, -theta, c);
     else
       layer->disc(p, size, c);
@@ -143,6 +143,7 @@ void scene(DrawList& list, SplatLayer* layer, const World& world, const std::vec
            const Viewport& view, const SceneOptions& options) {
   const FrameState& now = *frames.back();
   const double ppm = view.pixels_per_metre();
+  for (const WallSegment& w : wall_segments(world)) draw_wall(list, view.to_pixel(w.from), view.to_pixel(w.to));
   for (const Obstacle& o : world.obstacles)
     draw_obstacle(list, view.to_pixel(o.center), o.radius * ppm, o.radius == 0.0);
   if (const auto goal = goal_of(world)) draw_goal(list, view.to_pixel(*goal));

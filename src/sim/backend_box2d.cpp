@@ -5,13 +5,16 @@
 #include <limits>
 #include <sstream>
 
+#include "swarmbox/sim/drive.hpp"
 #include "swarmbox/sim/dynamics.hpp"
 
 namespace swarmbox {
 namespace {
 
-// Fixture user data: index + 1, with a tag bit for obstacles (0 means "not ours").
+// Fixture user data: index + 1, with a tag bit for obstacles and one for walls (0 means "not ours").
 constexpr std::uintptr_t kObstacleTag = std::uintptr_t{1} << 62;
+constexpr std::uintptr_t kWallTag = std::uintptr_t{1} << 61;
+constexpr std::uintptr_t kStaticTags = kObstacleTag | kWallTag;
 
 // Robots touch without friction or bounce: the contact only removes the approaching motion.
 b2FixtureDef circle_fixture(const b2CircleShape& shape, std::uintptr_t tag) {
@@ -43,6 +46,26 @@ Box2DBackend::Box2DBackend(const World& world, const State& initial) : world_(wo
     body->CreateFixture(&fixture);
   }
 
+  // the arena's sides as edges of one static body: a robot meets them like a wall, not a box
+  const std::vector<WallSegment> walls = wall_segments(world);
+  if (!walls.empty()) {
+    b2BodyDef def;
+    def.type = b2_staticBody;
+    b2Body* body = b2world_->CreateBody(&def);
+    for (std::size_t w = 0; w < walls.size(); ++w) {
+      b2EdgeShape edge;
+      edge.SetTwoSided(b2Vec2(static_cast<float>(walls[w].from.x), static_cast<float>(walls[w].from.y)),
+                       b2Vec2(static_cast<float>(walls[w].to.x), static_cast<float>(walls[w].to.y)));
+      edge.m_radius = 0.0f;  // no skin: contact begins where geometry says it does, as for circles
+      b2FixtureDef fixture;
+      fixture.shape = &edge;
+      fixture.friction = 0.0f;
+      fixture.restitution = 0.0f;
+      fixture.userData.pointer = kWallTag | (w + 1);
+      body->CreateFixture(&fixture);
+    }
+  }
+
   bodies_.reserve(world.robots.size());
   for (std::size_t i = 0; i < world.robots.size(); ++i) {
     b2BodyDef def;
@@ -65,9 +88,13 @@ void Box2DBackend::ContactQueue::BeginContact(b2Contact* contact) {
   const std::uintptr_t a = contact->GetFixtureA()->GetUserData().pointer;
   const std::uintptr_t b = contact->GetFixtureB()->GetUserData().pointer;
   if (a == 0 || b == 0) return;
-  const auto index = [](std::uintptr_t tag) { return static_cast<std::uint32_t>((tag & ~kObstacleTag) - 1); };
-  if ((a & kObstacleTag) && (b & kObstacleTag)) return;  // static bodies never touch
-  if (a & kObstacleTag) {
+  const auto index = [](std::uintptr_t tag) { return static_cast<std::uint32_t>((tag & ~kStaticTags) - 1); };
+  if ((a & kStaticTags) && (b & kStaticTags)) return;  // static bodies never touch
+  if (a & kWallTag) {
+    begins.push_back({PairKind::robot_wall, index(b), index(a)});
+  } else if (b & kWallTag) {
+    begins.push_back({PairKind::robot_wall, index(a), index(b)});
+  } else if (a & kObstacleTag) {
     begins.push_back({PairKind::robot_obstacle, index(b), index(a)});
   } else if (b & kObstacleTag) {
     begins.push_back({PairKind::robot_obstacle, index(a), index(b)});
@@ -113,7 +140,7 @@ void Box2DBackend::step(const Controls& u, State& state) {
     if (model == Model::double_integrator &&
         (v.x != static_cast<float>(state.vx[i]) || v.y != static_cast<float>(state.vy[i])))
       set_velocity(i, {v.x, v.y}, state);
-    advance_internal(model, dt, i, u, state);
+    advance_internal(model, dt, i, u, state, drive_of(world_, i));
   }
 }
 

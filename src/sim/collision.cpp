@@ -8,17 +8,18 @@
 namespace swarmbox {
 
 std::uint64_t BodyPair::key() const {
-  return (static_cast<std::uint64_t>(kind) << 63) | (static_cast<std::uint64_t>(a) << 32) | b;
+  return (static_cast<std::uint64_t>(kind) << 62) | (static_cast<std::uint64_t>(a) << 32) | b;
 }
 
 BodyPair BodyPair::from_key(std::uint64_t key) {
-  return {static_cast<PairKind>(key >> 63), static_cast<std::uint32_t>((key >> 32) & 0x7FFFFFFFu),
+  return {static_cast<PairKind>(key >> 62), static_cast<std::uint32_t>((key >> 32) & 0x3FFFFFFFu),
           static_cast<std::uint32_t>(key & 0xFFFFFFFFu)};
 }
 
 std::optional<double> CollisionReport::min_clearance() const {
-  if (!closest_robot_obstacle.measured() && !closest_robot_robot.measured()) return std::nullopt;
-  return std::min(closest_robot_obstacle.clearance, closest_robot_robot.clearance);
+  if (!closest_robot_obstacle.measured() && !closest_robot_robot.measured() && !closest_robot_wall.measured())
+    return std::nullopt;
+  return std::min({closest_robot_obstacle.clearance, closest_robot_robot.clearance, closest_robot_wall.clearance});
 }
 
 CollisionMonitor::CollisionMonitor(const World& world) : world_(world) {
@@ -28,6 +29,7 @@ CollisionMonitor::CollisionMonitor(const World& world) : world_(world) {
   }
   obstacle_reach_ = std::max(5.0, 10.0 * max_radius_);
   if (!world.obstacles.empty()) near_obstacles_ = ObstacleGrid(world.obstacles, obstacle_reach_);
+  walls_ = wall_segments(world);
 }
 
 namespace {
@@ -42,6 +44,7 @@ void CollisionMonitor::observe(const State& s) {
   step_contacts_.clear();
   check_robot_obstacle(s);
   check_robot_robot(s);
+  check_robot_wall(s);
 
   // a pair touching now that did not touch at the last step starts an episode; one touching at
   // both steps is found by walking both sorted lists together and keeps its record's index (in a
@@ -67,7 +70,9 @@ void CollisionMonitor::observe(const State& s) {
     if (going_on) continue;
     ++p.episodes;
     ++report_.episodes;
-    ++(p.pair.kind == PairKind::robot_obstacle ? report_.robot_obstacle : report_.robot_robot);
+    ++(p.pair.kind == PairKind::robot_obstacle ? report_.robot_obstacle
+       : p.pair.kind == PairKind::robot_robot  ? report_.robot_robot
+                                               : report_.robot_wall);
     if (!report_.first_step) report_.first_step = s.step;
   }
   std::swap(touching_, touching_before_);
@@ -99,6 +104,19 @@ void CollisionMonitor::check_robot_obstacle(const State& s) {
       const double clearance = norm(s.position(i) - o.center) - o.radius - radius_[i];
       approach(report_.closest_robot_obstacle, {PairKind::robot_obstacle, static_cast<std::uint32_t>(i), j}, clearance,
                s.step);
+    }
+}
+
+void CollisionMonitor::check_robot_wall(const State& s) {
+  if (walls_.empty()) return;
+  // clearance = the signed distance from the arena's side, inward, less the robot's radius: a
+  // robot outside the arena is in contact however far it went
+  for (std::size_t i = 0; i < s.size(); ++i)
+    for (std::uint32_t w = 0; w < walls_.size(); ++w) {
+      const double clearance = walls_[w].inward_distance(s.position(i)) - radius_[i];
+      const BodyPair pair{PairKind::robot_wall, static_cast<std::uint32_t>(i), w};
+      approach(report_.closest_robot_wall, pair, clearance, s.step);
+      if (clearance < 0.0) step_contacts_.push_back({pair.key(), clearance});
     }
 }
 
@@ -152,6 +170,9 @@ std::vector<std::uint8_t> robots_in_contact(const World& world, const State& s) 
         if (norm(s.position(i) - o.center) - o.radius - world.robots[i].radius < 0.0) touching[i] = 1;
       });
   }
+  for (const WallSegment& w : wall_segments(world))
+    for (std::size_t i = 0; i < s.size(); ++i)
+      if (w.inward_distance(s.position(i)) - world.robots[i].radius < 0.0) touching[i] = 1;
   if (s.size() < 2) return touching;
   // every touching pair is closer than 2·r_max: one grid pass at that cell size finds them all
   SpatialGrid grid;

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "swarmbox/sim/drive.hpp"
+
 namespace swarmbox {
 
 void set_velocity(std::size_t i, Vec2 v, State& s) {
@@ -12,13 +14,27 @@ void set_velocity(std::size_t i, Vec2 v, State& s) {
   if (v.x != 0.0 || v.y != 0.0) s.heading[i] = std::atan2(v.y, v.x);
 }
 
-void apply_commanded_velocity(Model model, std::size_t i, const Controls& u, State& s) {
+void apply_commanded_velocity(Model model, std::size_t i, const Controls& u, State& s, const DriveSpec& drive) {
   // ṗ = u
   if (model == Model::single_integrator) set_velocity(i, {u.ux[i], u.uy[i]}, s);
+  // ṗ = v (cos θ, sin θ), with v after the drive's limits
+  if (is_kinematic_unicycle(model)) {
+    const double v = drive_velocity(drive, model, u[i]).v;
+    s.speed[i] = v;
+    s.vx[i] = v * std::cos(s.heading[i]);
+    s.vy[i] = v * std::sin(s.heading[i]);
+  }
 }
 
-void advance_internal(Model model, double dt, std::size_t i, const Controls& u, State& s) {
+void advance_internal(Model model, double dt, std::size_t i, const Controls& u, State& s, const DriveSpec& drive) {
   switch (model) {
+    case Model::unicycle_kinematic:
+    case Model::differential_drive: {
+      // θ(k+1) = θ + dt·ω, kept in (−π, π] as Robotarium does
+      const double theta = s.heading[i] + dt * drive_velocity(drive, model, u[i]).omega;
+      s.heading[i] = std::atan2(std::sin(theta), std::cos(theta));
+      return;
+    }
     case Model::single_integrator:
       return;
     case Model::unicycle: {
@@ -36,11 +52,11 @@ void advance_internal(Model model, double dt, std::size_t i, const Controls& u, 
   }
 }
 
-void euler_step(Model model, double dt, std::size_t i, const Controls& u, State& s) {
+void euler_step(Model model, double dt, std::size_t i, const Controls& u, State& s, const DriveSpec& drive) {
   // p(k+1) = p + dt·v(k)
   s.x[i] += dt * s.vx[i];
   s.y[i] += dt * s.vy[i];
-  advance_internal(model, dt, i, u, s);
+  advance_internal(model, dt, i, u, s, drive);
 }
 
 }  // namespace swarmbox

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "swarmbox/analysis/analysis.hpp"
+#include "swarmbox/control/safety_filter.hpp"
 #include "swarmbox/controller.hpp"
 #include "swarmbox/sim/backend.hpp"
 #include "swarmbox/simulation.hpp"
@@ -21,6 +22,8 @@ struct Simulation::Impl {
   // the network follows the state once per step, before anyone reads it
   void sense();
   void compute_own_controls(Controls& out);
+  // the controller on this world and state (the run's own, or the mapping's view), its failures named
+  void compute_law(const World& law_world, const State& law_state, Controls& out);
   // u(k) is known: observe state k, then advance it (or end the run at the final step); `own`:
   // the world's controller computed them (its metrics are measured too)
   void advance(const Controls& controls, bool own);
@@ -35,6 +38,13 @@ struct Simulation::Impl {
   std::unique_ptr<Backend> backend;
   std::optional<Network> network;
   std::unique_ptr<Controller> controller;
+  // controller.mapping: the law sees this world (single integrators) and this state (the points l
+  // ahead of the axles), and computes these controls
+  std::optional<World> law_world;
+  State law_state;
+  Controls law_u;
+  std::optional<SafetyFilter> safety;  // `safety:`, between any controls and the robots
+  Controls filtered;
   CollisionMonitor collisions;
   AnalysisPlan plan;  // before the trackers, which keep references to its specs
   std::vector<std::unique_ptr<Analysis>> analyses;  // built-in and registered, through analysis.hpp's door

@@ -14,6 +14,7 @@ struct ControllerParams::Impl {
   Impl(YamlSource source_, const YAML::Node& node, std::string path_, std::string type_)
       : source(std::move(source_)), type(std::move(type_)), reader(source, node, std::move(path_)) {
     reader.optional("type");
+    reader.optional("mapping");  // the world's (controller.mapping), not the law's
   }
   YamlSource source;
   std::string type;

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "initial_conditions.hpp"
+
 namespace swarmbox {
 
 double read_gain(MapReader& m, const std::string& key, double fallback, bool allow_zero) {
@@ -81,6 +83,26 @@ ConsensusSpec read_consensus(MapReader& m) {
     spec.repulsion.beta = read_gain(r, "beta", 1.0);
     spec.repulsion.potential = read_repulsive_fields(r);
     r.finish();
+  }
+  spec.tolerance = read_gain(m, "tolerance", spec.tolerance, false);
+  return spec;
+}
+
+GoToGoalSpec read_go_to_goal(MapReader& m, std::size_t robot_count, std::uint64_t seed) {
+  const YamlSource& src = m.source();
+  GoToGoalSpec spec;
+  const YAML::Node goal = m.optional("goal"), goals = m.optional("goals");
+  if (goal.IsDefined() == goals.IsDefined())
+    src.fail(m.node(), m.path(), goal.IsDefined() ? "give `goal` (one for every robot) or `goals` (one each), not both"
+                                                  : "needs `goal: [x, y]` or `goals:` (one per robot)");
+  if (goal.IsDefined()) spec.goals.assign(robot_count, read_vec2(src, goal, m.path_of("goal")));
+  // goals drawn at random have a stream of their own, apart from every group's
+  if (goals.IsDefined()) spec.goals = read_target_points(src, goals, m.path_of("goals"), robot_count, seed, 1u << 20);
+  spec.gain = read_gain(m, "gain", spec.gain, false);
+  spec.turn_gain = read_gain(m, "turn_gain", spec.turn_gain, false);
+  if (const YAML::Node limit = m.optional("speed_limit"); limit.IsDefined()) {
+    spec.speed_limit = read_finite(src, limit, m.path_of("speed_limit"), true);
+    if (!(spec.speed_limit > 0.0)) src.fail(limit, m.path_of("speed_limit"), "must be > 0, got " + limit.Scalar());
   }
   spec.tolerance = read_gain(m, "tolerance", spec.tolerance, false);
   return spec;

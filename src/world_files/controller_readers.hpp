@@ -19,5 +19,7 @@ PotentialFieldSpec read_potential_field(MapReader& m);
 ConsensusSpec read_consensus(MapReader& m);
 /// Reynolds' law or Olfati-Saber's (`law`), with their keys.
 FlockingSpec read_flocking(MapReader& m);
+/// `goal: [x, y]` for every robot or `goals:` one per robot (any form a position takes).
+GoToGoalSpec read_go_to_goal(MapReader& m, std::size_t robot_count, std::uint64_t seed);
 
 }  // namespace swarmbox

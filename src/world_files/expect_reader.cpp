@@ -108,9 +108,12 @@ Expectation read_check(const YamlSource& src, const YAML::Node& entry, const std
       MapReader m(src, options, at);
       const YAML::Node between = m.optional("between");
       if (between.IsDefined()) {
-        const std::string what = read_choice(src, between, m.path_of("between"), {"robots", "obstacles"});
+        const std::string what = read_choice(src, between, m.path_of("between"), {"robots", "obstacles", "walls"});
         e.robots_with_obstacles = what == "obstacles";
         e.robots_with_robots = what == "robots";
+        e.robots_with_walls = what == "walls";
+        if (what == "walls" && !world.arena)
+          src.fail(between, m.path_of("between"), "the world has no walls to keep clear of: add arena: {x: [..], y: [..]}");
         e.name += " between " + what;
         if (what == "obstacles" && world.obstacles.empty())
           src.fail(between, m.path_of("between"), "the world has no obstacles to keep clear of");

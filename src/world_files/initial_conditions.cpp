@@ -1,9 +1,11 @@
 #include "initial_conditions.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <optional>
 #include <sstream>
 
+#include "drive_reader.hpp"
 #include "random.hpp"
 #include "suggest.hpp"
 #include "swarmbox/sim/resources.hpp"
@@ -25,7 +27,8 @@ bool is_point(const YAML::Node& node) {
 std::pair<std::string, YAML::Node> distribution(const YamlSource& src, const YAML::Node& node, const std::string& path,
                                                 bool points) {
   const std::vector<std::string> kinds =
-      points ? std::vector<std::string>{"normal", "uniform", "lattice"} : std::vector<std::string>{"normal", "uniform"};
+      points ? std::vector<std::string>{"normal", "uniform", "lattice", "circle"}
+             : std::vector<std::string>{"normal", "uniform"};
   if (node.size() != 1) src.fail(node, path, "a distribution is a mapping with one key: " + join(kinds, ", "));
   const auto entry = *node.begin();
   const std::string name = read_choice(src, entry.first, child_path(path, entry.first.Scalar()), kinds);
@@ -81,7 +84,19 @@ std::vector<Vec2> read_points(const YamlSource& src, const YAML::Node& node, con
   const std::size_t n = count.value_or(1);
   count = n;
   std::vector<Vec2> points(n);
-  if (name == "normal") {
+  if (name == "circle") {
+    // evenly round a circle from the angle `phase`: point k at c + R (cos(φ + 2πk/n), sin(φ + 2πk/n))
+    const Vec2 c = read_vec2(src, m.required("center"), m.path_of("center"));
+    const YAML::Node radius_node = m.required("radius");
+    const double radius = read_finite(src, radius_node, m.path_of("radius"));
+    if (!(radius > 0.0)) src.fail(radius_node, m.path_of("radius"), "must be > 0, got " + radius_node.Scalar());
+    const YAML::Node phase_node = m.optional("phase");
+    const double phase = phase_node.IsDefined() ? read_finite(src, phase_node, m.path_of("phase")) : 0.0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const double a = phase + 2.0 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(n);
+      points[k] = {c.x + radius * std::cos(a), c.y + radius * std::sin(a)};
+    }
+  } else if (name == "normal") {
     const Vec2 mean = read_vec2(src, m.required("mean"), m.path_of("mean"));
     const YAML::Node std_node = m.required("std");
     Vec2 sd;
@@ -148,26 +163,39 @@ std::vector<double> read_values(const YamlSource& src, const YAML::Node& node, c
 }
 
 Model read_model(const YamlSource& src, const YAML::Node& node, const std::string& path) {
-  const std::string model = read_choice(src, node, path, {"single_integrator", "unicycle", "double_integrator"});
+  const std::string model = read_choice(
+      src, node, path,
+      {"single_integrator", "unicycle", "double_integrator", "unicycle_kinematic", "differential_drive"});
   if (model == "unicycle") return Model::unicycle;
   if (model == "double_integrator") return Model::double_integrator;
+  if (model == "unicycle_kinematic") return Model::unicycle_kinematic;
+  if (model == "differential_drive") return Model::differential_drive;
   return Model::single_integrator;
 }
 
 }  // namespace
 
+std::vector<Vec2> read_target_points(const YamlSource& src, const YAML::Node& node, const std::string& path,
+                                     std::size_t count, std::uint64_t seed, std::uint64_t stream) {
+  std::optional<std::size_t> n = count;
+  return read_points(src, node, path, n, true, Random(seed, stream));
+}
+
 std::vector<Robot> read_robot_groups(const YamlSource& src, const YAML::Node& node, std::uint64_t seed,
-                                     std::vector<std::string>& labels) {
+                                     std::vector<std::string>& labels, std::vector<DriveSpec>& drives) {
   if (!node.IsSequence() || node.size() == 0)
     src.fail(node, "robots", "must be a non-empty list of robot groups, got " + describe(node));
   std::vector<Robot> robots;
   for (std::size_t g = 0; g < node.size(); ++g) {
     MapReader m(src, node[g], index_path("robots", g));
-    const Model model = read_model(src, m.required("model"), m.path_of("model"));
+    // a preset names its model: `preset: gritsbot` is a differential drive
+    const Model model = m.has("preset") && !m.has("model") ? Model::differential_drive
+                                                            : read_model(src, m.required("model"), m.path_of("model"));
+    drives.push_back(read_drive(m, model));
     const YAML::Node label = m.optional("label");
     labels.push_back(label.IsDefined() ? read_string(src, label, m.path_of("label")) : "");
     const YAML::Node radius_node = m.optional("radius");
-    double radius = 0.05;
+    double radius = drives.back().preset == "gritsbot" ? kGritsbotRadius : 0.05;
     if (radius_node.IsDefined()) {
       radius = read_finite(src, radius_node, m.path_of("radius"));
       if (radius < 0.0) src.fail(radius_node, m.path_of("radius"), "must be ≥ 0, got " + radius_node.Scalar());
@@ -197,11 +225,15 @@ std::vector<Robot> read_robot_groups(const YamlSource& src, const YAML::Node& no
     for (std::size_t i = 0; i < n; ++i) init[i].position = positions[i];
 
     const std::string model_name = to_string(model);
-    if (model == Model::unicycle) {
-      const YAML::Node speed = m.optional("speed"), heading = m.optional("heading");
-      if (speed.IsDefined()) {
-        const auto v = read_values(src, speed, m.path_of("speed"), n, Random(seed, stream_of(g, kSpeed)));
-        for (std::size_t i = 0; i < n; ++i) init[i].speed = v[i];
+    if (model == Model::unicycle || is_kinematic_unicycle(model)) {
+      const YAML::Node heading = m.optional("heading");
+      if (model == Model::unicycle) {
+        if (const YAML::Node speed = m.optional("speed"); speed.IsDefined()) {
+          const auto v = read_values(src, speed, m.path_of("speed"), n, Random(seed, stream_of(g, kSpeed)));
+          for (std::size_t i = 0; i < n; ++i) init[i].speed = v[i];
+        }
+      } else {
+        m.forbid("speed", "a " + model_name + " robot's speed is its input's; it has no speed state");
       }
       if (heading.IsDefined()) {
         const auto th = read_values(src, heading, m.path_of("heading"), n, Random(seed, stream_of(g, kHeading)));
@@ -209,7 +241,7 @@ std::vector<Robot> read_robot_groups(const YamlSource& src, const YAML::Node& no
       }
     } else {
       m.forbid("speed", "only unicycle robots take 'speed' (this group is " + model_name + ")");
-      m.forbid("heading", "only unicycle robots take 'heading' (this group is " + model_name + ")");
+      m.forbid("heading", "only unicycle-type robots take 'heading' (this group is " + model_name + ")");
     }
     if (model == Model::double_integrator) {
       const YAML::Node velocity = m.optional("velocity");

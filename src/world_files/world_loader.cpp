@@ -14,6 +14,7 @@
 #include "initial_conditions.hpp"
 #include "network_reader.hpp"
 #include "override.hpp"
+#include "safety_reader.hpp"
 #include "suggest.hpp"
 #include "swarmbox/analysis/analysis.hpp"
 #include "swarmbox/controller.hpp"
@@ -82,12 +83,14 @@ CustomControllerSpec read_custom_controller(const YamlSource& src, const YAML::N
   return spec;
 }
 
-ControllerSpec read_controller(const YamlSource& src, const YAML::Node& node) {
+ControllerSpec read_controller(const YamlSource& src, const YAML::Node& node, std::size_t robot_count,
+                               std::uint64_t seed) {
   if (!node.IsDefined() || node.IsNull()) return NoController{};
   MapReader m(src, node, "controller");
+  m.optional("mapping");  // read_mapping's
   const YAML::Node type_node = m.required("type");
   const std::string type = read_string(src, type_node, "controller.type");
-  const std::vector<std::string> builtin = {"potential_field", "consensus", "flocking", "none"};
+  const std::vector<std::string> builtin = {"potential_field", "consensus", "flocking", "go_to_goal", "none"};
   if (std::find(builtin.begin(), builtin.end(), type) == builtin.end()) {
     if (ControllerFactory factory = find_controller(type))
       return read_custom_controller(src, node, type, std::move(factory));
@@ -109,6 +112,8 @@ ControllerSpec read_controller(const YamlSource& src, const YAML::Node& node) {
     spec = read_consensus(m);
   else if (type == "flocking")
     spec = read_flocking(m);
+  else if (type == "go_to_goal")
+    spec = read_go_to_goal(m, robot_count, seed);
   else
     spec = NoController{};
   m.finish();
@@ -331,7 +336,7 @@ std::vector<DrawItem> read_draw(const YamlSource& src, const YAML::Node& node, c
 
 bool is_builtin(const ControllerSpec& spec) {
   return std::holds_alternative<PotentialFieldSpec>(spec) || std::holds_alternative<ConsensusSpec>(spec) ||
-         std::holds_alternative<FlockingSpec>(spec);
+         std::holds_alternative<FlockingSpec>(spec) || std::holds_alternative<GoToGoalSpec>(spec);
 }
 
 // The built-in laws each drive particular models; user controllers and none take any.
@@ -339,23 +344,32 @@ void check_models(const YamlSource& src, const YAML::Node& robots, const World& 
   if (!is_builtin(world.controller)) return;
   const bool consensus = std::holds_alternative<ConsensusSpec>(world.controller);
   const bool flocking = std::holds_alternative<FlockingSpec>(world.controller);
+  const bool go_to_goal = std::holds_alternative<GoToGoalSpec>(world.controller);
   for (const Robot& r : world.robots) {
+    if (go_to_goal && (r.model == Model::single_integrator || is_kinematic_unicycle(r.model))) continue;
+    if (world.mapping) continue;  // the law drives single integrators, the mapping the robots
     const bool fits = consensus  ? r.model == Model::single_integrator
                       : flocking ? r.model == Model::double_integrator
-                                 : r.model != Model::double_integrator;
+                                 : r.model == Model::single_integrator || r.model == Model::unicycle;
     if (fits) continue;
     const std::string path = index_path("robots", static_cast<std::size_t>(r.group));
     const std::string got = to_string(r.model);
-    src.fail(robots[r.group]["model"], child_path(path, "model"),
-             consensus  ? "the consensus controller drives single_integrator robots, not " + got
+    const YAML::Node model = robots[r.group]["model"];
+    src.fail(model.IsDefined() ? model : robots[r.group], child_path(path, "model"),
+             (go_to_goal ? "the go_to_goal controller drives single_integrator, unicycle_kinematic and differential_drive robots, not " + got
+              : consensus  ? "the consensus controller drives single_integrator robots, not " + got
              : flocking ? "the flocking controller drives double_integrator robots, not " + got
-                        : "the potential_field controller drives single_integrator and unicycle robots, not " + got);
+                        : "the potential_field controller drives single_integrator and unicycle robots, not " + got) +
+                 (is_kinematic_unicycle(r.model)
+                      ? "; run it through controller.mapping: {si_to_unicycle: {projection_distance: 0.05}}"
+                      : ""));
   }
 }
 
 void check_network(const YamlSource& src, const YAML::Node& root, const World& world) {
   if (!is_builtin(world.controller)) return;  // a user's law may listen to a network, or not
-  const bool needs = !std::holds_alternative<PotentialFieldSpec>(world.controller);
+  const bool needs = std::holds_alternative<ConsensusSpec>(world.controller) ||
+                     std::holds_alternative<FlockingSpec>(world.controller);
   if (needs && !world.network)
     src.fail(root, "network", "this controller needs a network (type: complete, graph or radius)");
   if (!needs && world.network)
@@ -414,8 +428,12 @@ World read_world(const YamlSource& src, const YAML::Node& root) {
         read_choice(src, physics, "physics", {"box2d", "euler"}) == "box2d" ? Physics::box2d : Physics::euler;
   world.obstacles = read_obstacles(src, m.optional("obstacles"));
   const YAML::Node robots = m.required("robots");
-  world.robots = read_robot_groups(src, robots, world.seed, world.group_labels);
-  world.controller = read_controller(src, m.optional("controller"));
+  world.robots = read_robot_groups(src, robots, world.seed, world.group_labels, world.drives);
+  const YAML::Node controller = m.optional("controller");
+  world.controller = read_controller(src, controller, world.robots.size(), world.seed);
+  world.mapping = read_mapping(src, controller, world);
+  world.arena = read_arena(src, m.optional("arena"), world);
+  world.safety = read_safety(src, m.optional("safety"), world);
   const YAML::Node network = m.optional("network");
   if (network.IsDefined()) world.network = read_network(src, network, world.robots.size());
   world.view = read_view(src, m.optional("view"));

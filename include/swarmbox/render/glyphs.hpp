@@ -13,6 +13,9 @@ void draw_robot(DrawList& list, Model model, Vec2 p, double size, double theta, 
 /// An obstacle of `radius` pixels at p; a point obstacle (radius 0 in the world) is a cross.
 void draw_obstacle(DrawList& list, Vec2 p, double radius, bool point);
 
+/// The world's walls (the arena's sides), each from pixel a to pixel b.
+void draw_wall(DrawList& list, Vec2 a, Vec2 b);
+
 /// The goal: a ring with a cross.
 void draw_goal(DrawList& list, Vec2 p);
 

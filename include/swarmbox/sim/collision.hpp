@@ -16,9 +16,10 @@
 
 namespace swarmbox {
 
-enum class PairKind : std::uint8_t { robot_obstacle, robot_robot };
+enum class PairKind : std::uint8_t { robot_obstacle, robot_robot, robot_wall };
 
-/// A robot and what it touched: obstacle index b, or robot b (then a < b).
+/// A robot and what it touched: obstacle index b, robot b (then a < b), or wall b (wall_segments()).
+/// Robot indices take 30 bits of the key (the loader refuses more than 10^8 robots).
 struct BodyPair {
   PairKind kind = PairKind::robot_obstacle;
   std::uint32_t a = 0, b = 0;
@@ -44,11 +45,11 @@ struct ClosestApproach {
 };
 
 struct CollisionReport {
-  std::int64_t episodes = 0, robot_obstacle = 0, robot_robot = 0;
+  std::int64_t episodes = 0, robot_obstacle = 0, robot_robot = 0, robot_wall = 0;
   std::optional<std::int64_t> first_step;
   std::vector<PairContacts> pairs;  ///< in order of first contact
-  ClosestApproach closest_robot_obstacle, closest_robot_robot;
-  /// min over both kinds; nullopt when there is nothing to measure (one robot, no obstacles)
+  ClosestApproach closest_robot_obstacle, closest_robot_robot, closest_robot_wall;
+  /// min over every kind; nullopt when there is nothing to measure (one robot, no obstacles, no walls)
   std::optional<double> min_clearance() const;
 };
 
@@ -69,9 +70,11 @@ class CollisionMonitor {
   };
   void check_robot_obstacle(const State& s);
   void check_robot_robot(const State& s);
+  void check_robot_wall(const State& s);
 
   const World& world_;
   std::vector<double> radius_;  // each robot's, read in the innermost loop
+  std::vector<WallSegment> walls_;
   double max_radius_ = 0.0;
   CollisionReport report_;
   std::unordered_map<std::uint64_t, std::size_t> pair_index_;  // key → report_.pairs

@@ -1,0 +1,108 @@
+#include "safety_reader.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace swarmbox {
+namespace {
+
+// [lo, hi] with lo < hi
+std::pair<double, double> read_interval(const YamlSource& src, const YAML::Node& node, const std::string& path) {
+  if (!node.IsSequence() || node.size() != 2)
+    src.fail(node, path, "must be [min, max], two numbers");
+  const double lo = read_finite(src, node[0], index_path(path, 0));
+  const double hi = read_finite(src, node[1], index_path(path, 1));
+  if (!(lo < hi)) src.fail(node, path, "min must be below max, got [" + node[0].Scalar() + ", " + node[1].Scalar() + "]");
+  return {lo, hi};
+}
+
+double read_positive(MapReader& m, const std::string& key, double fallback, bool allow_infinity = false) {
+  const YAML::Node node = m.optional(key);
+  if (!node.IsDefined()) return fallback;
+  const double v = read_finite(m.source(), node, m.path_of(key), allow_infinity);
+  if (!(v > 0.0)) m.source().fail(node, m.path_of(key), "must be > 0, got " + node.Scalar());
+  return v;
+}
+
+std::string robot_group_path(const Robot& r) {
+  return index_path("robots", static_cast<std::size_t>(r.group));
+}
+
+}  // namespace
+
+std::optional<ArenaSpec> read_arena(const YamlSource& src, const YAML::Node& node, const World& world) {
+  if (!node.IsDefined()) return std::nullopt;
+  MapReader m(src, node, "arena");
+  const auto [x0, x1] = read_interval(src, m.required("x"), "arena.x");
+  const auto [y0, y1] = read_interval(src, m.required("y"), "arena.y");
+  m.finish();
+  const ArenaSpec arena{{x0, y0}, {x1, y1}};
+  for (std::size_t i = 0; i < world.robots.size(); ++i) {
+    const Robot& r = world.robots[i];
+    const Vec2 p = r.init.position;
+    if (p.x - r.radius >= x0 && p.x + r.radius <= x1 && p.y - r.radius >= y0 && p.y + r.radius <= y1) continue;
+    std::ostringstream msg;
+    msg << "robot " << i << " (" << robot_group_path(r) << ") starts at (" << p.x << ", " << p.y << ") with radius "
+        << r.radius << ", not inside the arena [" << x0 << ", " << x1 << "] × [" << y0 << ", " << y1 << "]";
+    src.fail(node, "arena", msg.str());
+  }
+  return arena;
+}
+
+std::optional<BarrierSpec> read_safety(const YamlSource& src, const YAML::Node& node, const World& world) {
+  if (!node.IsDefined() || node.IsNull()) return std::nullopt;
+  MapReader top(src, node, "safety");
+  const YAML::Node barrier = top.required("barrier");
+  top.finish();
+  MapReader m(src, barrier, "safety.barrier");
+  BarrierSpec b;
+  b.gain = read_positive(m, "gain", b.gain);
+  b.safety_radius = read_positive(m, "safety_radius", b.safety_radius);
+  b.magnitude_limit = read_positive(m, "magnitude_limit", b.magnitude_limit, true);
+  if (const YAML::Node boundary = m.optional("boundary"); boundary.IsDefined()) {
+    b.boundary = read_bool(src, boundary, "safety.barrier.boundary");
+    if (b.boundary && !world.arena)
+      src.fail(boundary, "safety.barrier.boundary", "keeping robots inside needs an arena: add arena: {x: [min, max], y: [min, max]}");
+  }
+  b.sensing_radius = read_positive(m, "sensing_radius", 0.0, true);
+  if (const YAML::Node l = m.optional("projection_distance"); l.IsDefined()) {
+    if (world.mapping)
+      src.fail(l, "safety.barrier.projection_distance",
+               "the controller's mapping sets the projection distance (controller.mapping.si_to_unicycle.projection_distance)");
+    b.projection_distance = read_positive(m, "projection_distance", b.projection_distance);
+  }
+  if (world.mapping) b.projection_distance = world.mapping->projection_distance;
+  m.finish();
+  for (const Robot& r : world.robots) {
+    if (r.model == Model::single_integrator || is_kinematic_unicycle(r.model)) continue;
+    src.fail(barrier, "safety.barrier",
+             std::string("a barrier certificate filters velocity inputs: single_integrator, unicycle_kinematic and "
+                         "differential_drive robots, not ") +
+                 to_string(r.model) + " (" + robot_group_path(r) + ")");
+  }
+  return b;
+}
+
+std::optional<SiToUnicycleMapping> read_mapping(const YamlSource& src, const YAML::Node& controller,
+                                                const World& world) {
+  if (!controller.IsDefined() || !controller.IsMap() || !controller["mapping"].IsDefined()) return std::nullopt;
+  const YAML::Node node = controller["mapping"];
+  MapReader top(src, node, "controller.mapping");
+  const YAML::Node si = top.required("si_to_unicycle");
+  top.finish();
+  SiToUnicycleMapping mapping;
+  if (!si.IsNull()) {
+    MapReader m(src, si, "controller.mapping.si_to_unicycle");
+    mapping.projection_distance = read_positive(m, "projection_distance", mapping.projection_distance);
+    m.finish();
+  }
+  for (const Robot& r : world.robots) {
+    if (is_kinematic_unicycle(r.model)) continue;
+    src.fail(node, "controller.mapping",
+             std::string("si_to_unicycle drives unicycle_kinematic and differential_drive robots, not ") +
+                 to_string(r.model) + " (" + robot_group_path(r) + ")");
+  }
+  return mapping;
+}
+
+}  // namespace swarmbox

@@ -1,0 +1,127 @@
+"""The Robotarium-class worlds against an independent reference of their equations, written here
+in numpy with cvxopt's QP solver (nothing of swarmbox's C++): the go_to_goal laws, the
+single-integrator ↔ unicycle map, the decentralized barrier certificate with the arena's boundary
+and the speed octagon, the GRITSbot's wheel clipping and the Euler step. Positions must agree to
+1e-6 m at every step."""
+import math
+import pathlib
+
+import numpy as np
+import pytest
+
+import swarmbox as sb
+
+cvxopt = pytest.importorskip("cvxopt")
+cvxopt.solvers.options.update(show_progress=False, abstol=1e-13, reltol=1e-13, feastol=1e-13)
+
+WORLDS = pathlib.Path(__file__).resolve().parents[2] / "worlds" / "robotarium"
+
+
+def barrier(q, u_hat, offsets, gain, radius, limit, arena):
+    """Each robot's own QP: min ‖u − û‖² s.t. −2 (q_i − q_j)ᵀ u ≤ γ/2 h³ (h = ‖q_i − q_j‖² − (r + l_i + l_j)²),
+    the boundary u_y ≤ 0.4 γ (y_max − r/2 − l_i − y)³ and so on, and a_mᵀ u ≤ s cos(π/8)."""
+    n = len(q)
+    out = np.empty_like(u_hat)
+    for i in range(n):
+        rows, bounds = [], []
+        for m in range(8):
+            a = m * math.pi / 4
+            rows.append([math.cos(a), math.sin(a)])
+            bounds.append(limit * math.cos(math.pi / 8))
+        keep = radius / 2 + offsets[i]
+        (x0, x1), (y0, y1) = arena
+        x, y = q[i]
+        for a, b in (([0, 1], (y1 - keep - y) ** 3), ([0, -1], (y - y0 - keep) ** 3),
+                     ([1, 0], (x1 - keep - x) ** 3), ([-1, 0], (x - x0 - keep) ** 3)):
+            rows.append(a)
+            bounds.append(0.4 * gain * b)
+        for j in range(n):
+            if j == i:
+                continue
+            e = q[i] - q[j]
+            h = e @ e - (radius + offsets[i] + offsets[j]) ** 2
+            rows.append(list(-2 * e))
+            bounds.append(gain / 2 * h ** 3)
+        sol = cvxopt.solvers.qp(cvxopt.matrix(2 * np.eye(2)), cvxopt.matrix(-2 * u_hat[i]),
+                                cvxopt.matrix(np.array(rows, dtype=float)), cvxopt.matrix(np.array(bounds, dtype=float)))
+        assert sol["status"] == "optimal"
+        out[i] = np.array(sol["x"]).ravel()
+    return out
+
+
+def go_to_goal(points, goals, gain, limit):
+    u = gain * (goals - points)
+    norms = np.linalg.norm(u, axis=1)
+    over = norms > limit
+    u[over] *= (limit / norms[over])[:, None]
+    return u
+
+
+def circle(n, radius, phase):
+    a = phase + 2 * math.pi * np.arange(n) / n
+    return np.stack([radius * np.cos(a), radius * np.sin(a)], axis=1)
+
+
+def run_swarmbox(world):
+    sim = sb.Simulation(world)
+    positions = [sim.positions.copy()]
+    while not sim.done:
+        sim.step()
+        positions.append(sim.positions.copy())
+    return np.array(positions[:-1]), sim
+
+
+def test_si_barriers_agrees_with_the_reference():
+    world = sb.load_world(str(WORLDS / "si_barriers.yaml"))
+    ours, _ = run_swarmbox(world)
+    n, dt = 8, 0.033
+    p = circle(n, 0.8, 0.1)
+    goals = circle(n, 0.8, 0.1 + math.pi)
+    worst = 0.0
+    for k in range(len(ours)):
+        worst = max(worst, np.abs(ours[k] - p).max())
+        u = barrier(p, go_to_goal(p, goals, 1.0, 0.15), np.zeros(n), 100, 0.17, 0.2, ((-1.6, 1.6), (-1.0, 1.0)))
+        p = p + dt * u
+    assert worst < 1e-6, worst
+
+
+def test_uni_barriers_on_gritsbots_agrees_with_the_reference():
+    world = sb.load_world(str(WORLDS / "uni_barriers.yaml"))
+    ours, sim = run_swarmbox(world)
+    n, dt, l = 8, 0.033, 0.03
+    r_wheel, base, max_wheel = 0.016, 0.11, 0.2 / 0.016  # Robotarium's GRITSbot
+    p = circle(n, 0.8, 0.0)
+    theta = np.array([0.3, 1.2, 2.0, 2.9, 3.5, 4.4, 5.2, 6.0])
+    goals = circle(n, 0.8, math.pi)
+    worst = 0.0
+    for k in range(len(ours)):
+        worst = max(worst, np.abs(ours[k] - p).max())
+        c, s = np.cos(theta), np.sin(theta)
+        q = p + l * np.stack([c, s], axis=1)
+        dxi = barrier(q, go_to_goal(q, goals, 1.0, 0.15), np.full(n, l), 150, 0.12, 0.2, ((-1.6, 1.6), (-1.0, 1.0)))
+        v = c * dxi[:, 0] + s * dxi[:, 1]
+        w = (-s * dxi[:, 0] + c * dxi[:, 1]) / l
+        # Robotarium's _threshold: each wheel clipped on its own
+        left = np.clip((2 * v - base * w) / (2 * r_wheel), -max_wheel, max_wheel)
+        right = np.clip((2 * v + base * w) / (2 * r_wheel), -max_wheel, max_wheel)
+        v, w = r_wheel * (left + right) / 2, r_wheel * (right - left) / base
+        p = p + dt * np.stack([v * c, v * s], axis=1)
+        theta = np.arctan2(np.sin(theta + dt * w), np.cos(theta + dt * w))
+    assert worst < 1e-6, worst
+    safety = sim.summary()["safety"]
+    assert safety["steps_changed"] > 0 and safety["infeasible"] == 0
+
+
+def test_the_maps_as_numpy_functions():
+    rng = np.random.default_rng(4)
+    theta = rng.uniform(-3, 3, 50)
+    u = rng.normal(size=(50, 2))
+    vw = sb.si_to_unicycle(theta, u, 0.05)
+    assert np.allclose(vw[:, 0], np.cos(theta) * u[:, 0] + np.sin(theta) * u[:, 1], atol=1e-15)
+    assert np.allclose(sb.unicycle_to_si(theta, vw, 0.05), u, atol=1e-12)
+    q = sb.projected_points(np.zeros((50, 2)), theta, 0.05)
+    assert np.allclose(q, 0.05 * np.stack([np.cos(theta), np.sin(theta)], axis=1))
+    with pytest.raises(ValueError, match="projection distance must be > 0"):
+        sb.si_to_unicycle(theta, u, 0.0)
+    with pytest.raises(ValueError, match="N×2"):
+        sb.si_to_unicycle(theta, u[:10], 0.05)

@@ -1,0 +1,244 @@
+// Robotarium-class robots: kinematic unicycles and differential drives with their limits, the
+// single-integrator ↔ unicycle maps, go_to_goal, the arena's walls and the barrier certificate,
+// each against its equations and each bad key refused at its line.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <random>
+
+#include "support.hpp"
+#include "swarmbox/control/barrier.hpp"
+#include "swarmbox/control/unicycle_mapping.hpp"
+#include "swarmbox/sim/drive.hpp"
+#include "swarmbox/swarmbox.hpp"
+
+using namespace swarmbox;
+using namespace swarmbox::testing;
+
+namespace {
+
+DriveSpec wheels(double r, double L) {
+  DriveSpec d;
+  d.wheel_radius = r;
+  d.axle_length = L;
+  return d;
+}
+
+// the brute-force optimum over the half-planes: the target if feasible, else the best of every
+// projection onto one line and every vertex of two, among the feasible ones
+std::optional<Vec2> brute_force(Vec2 target, const std::vector<HalfPlane>& planes) {
+  const auto feasible = [&](Vec2 u) {
+    for (const HalfPlane& h : planes)
+      if (dot(h.a, u) > h.b + 1e-9) return false;
+    return true;
+  };
+  std::vector<Vec2> candidates{target};
+  for (const HalfPlane& h : planes) candidates.push_back(target - ((dot(h.a, target) - h.b) / dot(h.a, h.a)) * h.a);
+  for (std::size_t i = 0; i < planes.size(); ++i)
+    for (std::size_t j = i + 1; j < planes.size(); ++j) {
+      const Vec2 a = planes[i].a, b = planes[j].a;
+      const double det = a.x * b.y - a.y * b.x;
+      if (std::abs(det) < 1e-12) continue;
+      candidates.push_back({(planes[i].b * b.y - a.y * planes[j].b) / det, (a.x * planes[j].b - planes[i].b * b.x) / det});
+    }
+  std::optional<Vec2> best;
+  for (Vec2 c : candidates)
+    if (feasible(c) && (!best || norm(c - target) < norm(*best - target))) best = c;
+  return best;
+}
+
+std::string swap_world(int n, double radius, const std::string& physics, bool boundary) {
+  return "name: swap\ntime: {dt: 0.033, duration: 15}\nphysics: " + physics +
+         "\narena: {x: [-1.6, 1.6], y: [-1.0, 1.0]}\n"
+         "robots:\n  - model: single_integrator\n    radius: 0.005\n    count: " + std::to_string(n) +
+         "\n    position: {circle: {center: [0, 0], radius: " + std::to_string(radius) + "}}\n"
+         "controller:\n  type: go_to_goal\n  goals: {circle: {center: [0, 0], radius: " + std::to_string(radius) +
+         ", phase: pi}}\n  speed_limit: 0.2\n"
+         "safety:\n  barrier: {gain: 100, safety_radius: 0.03, magnitude_limit: 0.2, boundary: " +
+         (boundary ? "true" : "false") + "}\n";
+}
+
+}  // namespace
+
+TEST_CASE("a differential drive's wheels give v = r(ω_L + ω_R)/2 and ω = r(ω_R − ω_L)/L, and back") {
+  const DriveSpec d = wheels(0.016, 0.11);
+  const UnicycleVelocity vw = from_wheel_speeds(d, 3.0, 5.0);
+  CHECK(vw.v == doctest::Approx(0.016 * 8.0 / 2.0));
+  CHECK(vw.omega == doctest::Approx(0.016 * 2.0 / 0.11));
+  const Vec2 back = to_wheel_speeds(d, vw);
+  CHECK(back.x == doctest::Approx(3.0));
+  CHECK(back.y == doctest::Approx(5.0));
+}
+
+TEST_CASE("wheel-speed saturation scales both wheels by one factor, or clips each as Robotarium does") {
+  DriveSpec d = wheels(0.016, 0.11);
+  d.wheel_inputs = false;
+  d.wheel_speed_limit = 12.5;
+  const Vec2 asked{0.3, 3.0};  // (v, ω): the right wheel far past 12.5 rad/s
+  const Vec2 w = to_wheel_speeds(d, {asked.x, asked.y});
+  const UnicycleVelocity scaled = drive_velocity(d, Model::differential_drive, asked);
+  const Vec2 ws = to_wheel_speeds(d, scaled);
+  CHECK(std::max(std::abs(ws.x), std::abs(ws.y)) == doctest::Approx(12.5));
+  CHECK(ws.x / ws.y == doctest::Approx(w.x / w.y));  // the curvature ω/v is kept
+  CHECK(scaled.omega / scaled.v == doctest::Approx(asked.y / asked.x));
+  d.wheel_saturation = DriveSpec::WheelSaturation::clip;
+  const Vec2 wc = to_wheel_speeds(d, drive_velocity(d, Model::differential_drive, asked));
+  CHECK(wc.x == doctest::Approx(w.x));  // the slower wheel untouched
+  CHECK(wc.y == doctest::Approx(12.5));
+  // speed and turn-rate limits clip v and ω
+  DriveSpec k;
+  k.speed_limit = 0.1;
+  k.turn_rate_limit = 1.0;
+  const UnicycleVelocity c = drive_velocity(k, Model::unicycle_kinematic, {-0.5, 4.0});
+  CHECK(c.v == -0.1);
+  CHECK(c.omega == 1.0);
+}
+
+TEST_CASE("a kinematic unicycle moves with its commanded v at once (no lag) and wraps its heading") {
+  const World w = world_from_yaml(
+      "time: {dt: 0.1, duration: 1}\nphysics: euler\nrobots:\n  - model: unicycle_kinematic\n    position: [0, 0]\n"
+      "    heading: 3.0\n",
+      "t.yaml");
+  Simulation sim(w);
+  sim.step(Controls({0.5}, {2.0}));
+  CHECK(sim.state().x[0] == doctest::Approx(0.1 * 0.5 * std::cos(3.0)).epsilon(1e-14));
+  CHECK(sim.state().y[0] == doctest::Approx(0.1 * 0.5 * std::sin(3.0)).epsilon(1e-14));
+  CHECK(sim.state().heading[0] == doctest::Approx(3.2 - 2.0 * M_PI));
+}
+
+TEST_CASE("the gritsbot preset carries Robotarium's numbers") {
+  const World w = world_from_yaml(
+      "time: {dt: 0.033, duration: 1}\nrobots:\n  - preset: gritsbot\n    position: [0, 0]\n", "t.yaml");
+  REQUIRE(w.robots[0].model == Model::differential_drive);
+  CHECK(w.robots[0].radius == 0.055);
+  const DriveSpec& d = drive_of(w, 0);
+  CHECK(d.wheel_radius == 0.016);
+  CHECK(d.axle_length == 0.11);
+  CHECK(d.wheel_speed_limit == doctest::Approx(12.5));
+  CHECK(!d.wheel_inputs);
+  // the wheel limit caps v at 0.2 m/s
+  CHECK(drive_velocity(d, Model::differential_drive, {1.0, 0.0}).v == doctest::Approx(0.2));
+}
+
+TEST_CASE("si_to_unicycle and unicycle_to_si are inverse, and the projected point moves as asked") {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> any(-2.0, 2.0);
+  for (int k = 0; k < 100; ++k) {
+    const double theta = any(rng), l = 0.05;
+    const Vec2 u{any(rng), any(rng)};
+    const Vec2 back = unicycle_to_si(theta, si_to_unicycle(theta, u, l), l);
+    CHECK(norm(back - u) < 1e-12);
+  }
+  // one Euler step: the projected point moves by dt·u to first order
+  const double dt = 1e-5, theta = 0.7, l = 0.05;
+  const Vec2 p{1.0, 2.0}, u{0.3, -0.2};
+  const UnicycleVelocity vw = si_to_unicycle(theta, u, l);
+  const Vec2 p1 = p + dt * vw.v * Vec2{std::cos(theta), std::sin(theta)};
+  const Vec2 moved = projected_point(p1, theta + dt * vw.omega, l) - projected_point(p, theta, l);
+  CHECK(norm(moved - dt * u) < 1e-9);
+}
+
+TEST_CASE("the half-plane QP is exact: it agrees with brute force on random problems") {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> any(-1.0, 1.0);
+  int feasible = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    std::vector<HalfPlane> planes;
+    const int m = 1 + trial % 9;
+    for (int k = 0; k < m; ++k) planes.push_back({{any(rng), any(rng)}, 0.5 * any(rng)});
+    const Vec2 target{2.0 * any(rng), 2.0 * any(rng)};
+    const auto exact = closest_in_half_planes(target, planes);
+    const auto brute = brute_force(target, planes);
+    CAPTURE(trial);
+    REQUIRE(exact.has_value() == brute.has_value());
+    if (!exact) continue;
+    ++feasible;
+    CHECK(norm(*exact - *brute) < 1e-7);
+  }
+  CHECK(feasible > 500);
+}
+
+TEST_CASE("the barrier keeps every pair of a 100-robot swap through the centre at least r apart") {
+  for (const std::string physics : {"euler", "box2d"}) {
+    CAPTURE(physics);
+    const World w = world_from_yaml(swap_world(100, 0.9, physics, true), "t.yaml");
+    Simulation sim(w);
+    double closest = INFINITY;
+    while (!sim.done()) {
+      sim.step();
+      const State& s = sim.state();
+      for (std::size_t i = 0; i < s.size(); ++i)
+        for (std::size_t j = i + 1; j < s.size(); ++j) closest = std::min(closest, norm(s.position(i) - s.position(j)));
+    }
+    CHECK(closest >= 0.03 - 1e-3);
+    const RunResult r = sim.result();
+    REQUIRE(r.safety);
+    CHECK(r.safety->steps_changed > 0);
+    CHECK(r.safety->infeasible == 0);
+    CHECK(r.collisions.episodes == 0);
+  }
+  // without the filter the same swap collides: the check can fail
+  const World bare = world_from_yaml(swap_world(100, 0.9, "euler", true), "t.yaml", {{"safety", "null"}});
+  CHECK(simulate(bare).collisions.robot_robot > 0);
+}
+
+TEST_CASE("with boundary: true the barrier keeps robots inside the arena; without it they leave") {
+  const std::string yaml =
+      "time: {dt: 0.05, duration: 8}\nphysics: euler\narena: {x: [-1, 1], y: [-1, 1]}\nrobots:\n"
+      "  - model: single_integrator\n    radius: 0.05\n    count: 4\n    position: [[0, 0], [0.3, 0], [0, 0.3], [-0.3, -0.3]]\n"
+      "controller: {type: go_to_goal, goal: [3, 2], speed_limit: 0.5}\n"
+      "safety: {barrier: {gain: 100, safety_radius: 0.1, magnitude_limit: 0.5, boundary: true}}\n";
+  const RunResult kept = simulate(world_from_yaml(yaml, "t.yaml"));
+  for (std::size_t i = 0; i < kept.final.size(); ++i) {
+    CHECK(kept.final.x[i] <= 1.0);
+    CHECK(kept.final.y[i] <= 1.0);
+  }
+  CHECK(kept.collisions.robot_wall == 0);
+  const RunResult left = simulate(world_from_yaml(yaml, "t.yaml", {{"safety.barrier.boundary", "false"}}));
+  CHECK(left.collisions.robot_wall > 0);  // the walls are validated like obstacles (euler has no walls to stop them)
+  const RunResult walled = simulate(world_from_yaml(yaml, "t.yaml", {{"safety", "null"}, {"physics", "box2d"}}));
+  for (std::size_t i = 0; i < walled.final.size(); ++i) CHECK(walled.final.x[i] <= 1.0 + 1e-3);  // Box2D's walls hold
+}
+
+TEST_CASE("go_to_goal drives single integrators to their own goals at the clipped speed") {
+  const World w = world_from_yaml(
+      "time: {dt: 0.01, duration: 20}\nphysics: euler\nrobots:\n  - model: single_integrator\n    count: 2\n"
+      "    position: [[0, 0], [1, 0]]\ncontroller: {type: go_to_goal, goals: [[2, 0], [1, 3]], gain: 2, speed_limit: 0.5}\n",
+      "t.yaml");
+  Simulation sim(w);
+  sim.step();
+  CHECK(sim.state().vx[0] == doctest::Approx(0.5));  // k‖g − p‖ = 4 > 0.5: clipped
+  while (!sim.done()) sim.step();
+  CHECK(norm(sim.state().position(0) - Vec2{2, 0}) < 1e-6);
+  CHECK(norm(sim.state().position(1) - Vec2{1, 3}) < 1e-6);
+}
+
+TEST_CASE("Robotarium-class keys are refused at their line with the reason") {
+  const std::string head = "time: {dt: 0.1, duration: 1}\nrobots:\n";
+  CHECK(has(world_error_of(head + "  - model: differential_drive\n    position: [0, 0]\n").what(), "needs wheel_radius"));
+  CHECK(has(world_error_of(head + "  - model: differential_drive\n    wheel_radius: -1\n    axle_length: 0.1\n    position: [0, 0]\n").what(),
+            "t.yaml:4:19: robots[0].wheel_radius: must be > 0"));
+  CHECK(has(world_error_of(head + "  - model: single_integrator\n    position: [0, 0]\n    limits: {speed: 1}\n").what(),
+            "only unicycle_kinematic and differential_drive robots take 'limits'"));
+  CHECK(has(world_error_of(head + "  - model: unicycle_kinematic\n    position: [0, 0]\n    limits: {wheel_speed: 1}\n").what(),
+            "only differential_drive robots have wheels"));
+  CHECK(has(world_error_of(head + "  - model: single_integrator\n    position: [3, 0]\narena: {x: [-1, 1], y: [-1, 1]}\n").what(),
+            "not inside the arena"));
+  CHECK(has(world_error_of(head + "  - model: single_integrator\n    position: [0, 0]\narena: {x: [1, -1], y: [-1, 1]}\n").what(),
+            "arena.x: min must be below max"));
+  CHECK(has(world_error_of(head + "  - model: single_integrator\n    position: [0, 0]\nsafety: {barrier: {safety_radius: -0.1}}\n").what(),
+            "safety.barrier.safety_radius: must be > 0"));
+  CHECK(has(world_error_of(head + "  - model: single_integrator\n    position: [0, 0]\nsafety: {barrier: {boundary: true}}\n").what(),
+            "needs an arena"));
+  CHECK(has(world_error_of(head + "  - model: double_integrator\n    position: [0, 0]\nsafety: {barrier: {}}\n").what(),
+            "filters velocity inputs"));
+  CHECK(has(world_error_of(head + "  - model: single_integrator\n    position: [0, 0]\n"
+                                  "controller: {type: go_to_goal, goal: [1, 1], mapping: {si_to_unicycle: {}}}\n").what(),
+            "si_to_unicycle drives unicycle_kinematic and differential_drive robots"));
+  CHECK(has(world_error_of(head + "  - model: unicycle_kinematic\n    position: [0, 0]\n"
+                                  "controller: {type: potential_field, goal: [1, 1]}\n").what(),
+            "run it through controller.mapping"));
+  CHECK(has(world_error_of(head + "  - model: single_integrator\n    count: 2\n    position: [[0, 0], [1, 0]]\n"
+                                  "controller: {type: go_to_goal, goals: [[1, 1]]}\n").what(),
+            "lists 1 points for count 2"));
+}
