@@ -52,6 +52,7 @@ add_library(swarmbox SHARED
   src/sim/obstacle_grid.cpp
   src/sim/collision.cpp
   src/analysis/navigation_metrics.cpp
+  src/analysis/arrival.cpp
   src/sim/network.cpp
   src/sim/parallel.cpp
   src/analysis/spectral.cpp

@@ -79,6 +79,7 @@ Simulation::Impl::Impl(World w)
     analyses.push_back(std::move(analysis));
   };
   if (plan.navigation) attach("navigation");
+  if (plan.arrival) attach("arrival");
   if (plan.consensus) attach("consensus");
   if (plan.flocking) attach("flocking");
   attach("metrics");

@@ -26,6 +26,7 @@ std::string controller_type(const ControllerSpec& spec) {
     std::string operator()(const CustomControllerSpec& c) const { return c.type; }
     std::string operator()(const NoController&) const { return "none"; }
     std::string operator()(const GoToGoalSpec&) const { return "go_to_goal"; }
+    std::string operator()(const GoToPoseSpec&) const { return "go_to_pose"; }
   };
   return std::visit(Name{}, spec);
 }
@@ -46,6 +47,18 @@ std::optional<Vec2> goal_of(const World& world) {
   if (const auto* flock = std::get_if<FlockingSpec>(&world.controller); flock && flock->goal)
     return flock->goal->position;
   return std::nullopt;
+}
+
+std::vector<Vec2> robot_goals(const World& world) {
+  if (const auto* g = std::get_if<GoToGoalSpec>(&world.controller)) return g->goals;
+  if (const auto* p = std::get_if<GoToPoseSpec>(&world.controller)) return p->positions;
+  return {};
+}
+
+std::optional<Vec2> goal_of(const World& world, std::size_t robot) {
+  if (const auto* g = std::get_if<GoToGoalSpec>(&world.controller)) return g->goals.at(robot);
+  if (const auto* p = std::get_if<GoToPoseSpec>(&world.controller)) return p->positions.at(robot);
+  return goal_of(world);
 }
 
 const char* to_string(AnalysisRequest::Kind kind) {

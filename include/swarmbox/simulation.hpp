@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "swarmbox/analysis/analysis_plan.hpp"
+#include "swarmbox/analysis/arrival.hpp"
 #include "swarmbox/analysis/consensus_metrics.hpp"
 #include "swarmbox/analysis/expectations.hpp"
 #include "swarmbox/analysis/flocking_metrics.hpp"
@@ -55,6 +56,7 @@ struct RunResult {
   CollisionReport collisions;
   std::optional<Box2DCrossCheck> box2d;  ///< Box2D's own contact events, beside geometry's
   std::optional<NavigationOutcome> navigation;
+  std::optional<ArrivalOutcome> arrival;  ///< each robot and its own target (go_to_goal, go_to_pose)
   std::optional<ConsensusOutcome> consensus;
   std::optional<FlockingOutcome> flocking;
   std::optional<PotentialFieldSpec> navigation_spec;  ///< the goal and field the navigation analysis judged by

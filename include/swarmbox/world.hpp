@@ -208,6 +208,31 @@ struct GoToGoalSpec {
   double tolerance = 0.05;  ///< a robot "arrived" within this distance of its goal [m]
 };
 
+/// Each kinematic unicycle to its own pose [x, y, θ] (`type: go_to_pose`): Robotarium's
+/// control-Lyapunov pose law or its hybrid approach-then-rotate law (docs/worlds.md has both).
+struct GoToPoseSpec {
+  enum class Law { clf, hybrid };
+  Law law = Law::clf;
+  std::vector<Vec2> positions;  ///< one per robot [m]
+  std::vector<double> headings; ///< one per robot [rad]
+  // clf: v = γ e cos α, ω = k α + γ (cos α sin α / α)(α + h ϑ)
+  double approach_angle_gain = 1.0;  ///< γ
+  double desired_angle_gain = 2.7;   ///< k
+  double rotation_error_gain = 1.0;  ///< h
+  /// clf: (v, ω) scaled down together so that a differential drive's wheels stay within this [rad/s]
+  double wheel_speed_limit = std::numeric_limits<double>::infinity();
+  // hybrid
+  double linear_velocity_gain = 0.8;        ///< [1/s]
+  double angular_velocity_limit = 3.141592653589793;  ///< [rad/s]
+  double velocity_magnitude_limit = 0.15;  ///< [m/s]
+  double position_error = 0.03;            ///< [m]
+  double position_epsilon = 0.01;          ///< [m]
+  double rotation_error = 0.05;            ///< [rad]
+  // arrival
+  double tolerance = 0.05;          ///< a robot "arrived" within this distance [m] ...
+  double heading_tolerance = 0.2;   ///< ... and this heading error [rad]
+};
+
 class Controller;
 /// Builds a user controller from its keys (controller.hpp).
 using ControllerFactory = std::function<std::unique_ptr<Controller>(const ControllerParams& params)>;
@@ -264,7 +289,7 @@ struct NoController {};
 
 /// The controller of every robot in the world.
 using ControllerSpec = std::variant<PotentialFieldSpec, ConsensusSpec, FlockingSpec, CustomControllerSpec,
-                                    NoController, GoToGoalSpec>;
+                                    NoController, GoToGoalSpec, GoToPoseSpec>;
 
 /// The controller's type as a world file names it ("none" for NoController).
 std::string controller_type(const ControllerSpec& spec);
@@ -391,6 +416,10 @@ std::string robot_label(const World& world, std::size_t i);
 
 /// The point the world's robots head for: a potential field's goal, a flock's goal; none otherwise.
 std::optional<Vec2> goal_of(const World& world);
+/// Every robot's own goal (go_to_goal, go_to_pose), one per robot; empty for other laws.
+std::vector<Vec2> robot_goals(const World& world);
+/// Robot i's own goal: go_to_goal's and go_to_pose's per robot, else goal_of(world).
+std::optional<Vec2> goal_of(const World& world, std::size_t robot);
 
 const char* to_string(Model model);
 const char* to_string(Physics physics);

@@ -45,6 +45,8 @@ std::string with_gain(const std::string& law, double gain) {
 AnalysisPlan plan_analyses(const World& world) {
   AnalysisPlan plan;
   const bool world_law_ran = world.driven_by.empty();
+  // a law whose robots each have a target of their own: did each get there (whoever drove them)
+  if (!world.analyses) plan.arrival = arrival_spec_of(world);
   for (const AnalysisRequest& a : world.analyses ? *world.analyses : implied_analyses(world)) {
     switch (a.kind) {
       case AnalysisRequest::Kind::consensus: {

@@ -22,6 +22,16 @@ class NavigationAnalysis final : public Analysis {
   NavigationTracker tracker_;
 };
 
+class ArrivalAnalysis final : public Analysis {
+ public:
+  explicit ArrivalAnalysis(const ArrivalSpec& spec) : tracker_(spec) {}
+  void observe(const Observation& now) override { tracker_.observe(now.state); }
+  void conclude(const State& final_state, RunResult& r) const override { r.arrival = tracker_.finish(final_state); }
+
+ private:
+  ArrivalTracker tracker_;
+};
+
 class ConsensusAnalysis final : public Analysis {
  public:
   ConsensusAnalysis(const World& world, const ConsensusSpec& spec) : tracker_(world, spec) {}
@@ -68,6 +78,10 @@ AnalysisFactory find_analysis(const std::string& name) {
   if (name == "navigation")
     return [](const World& w, const AnalysisPlan& p) -> std::unique_ptr<Analysis> {
       return std::make_unique<NavigationAnalysis>(w, *p.navigation);
+    };
+  if (name == "arrival")
+    return [](const World&, const AnalysisPlan& p) -> std::unique_ptr<Analysis> {
+      return std::make_unique<ArrivalAnalysis>(*p.arrival);
     };
   if (name == "consensus")
     return [](const World& w, const AnalysisPlan& p) -> std::unique_ptr<Analysis> {

@@ -49,10 +49,11 @@ class ExpectationsAnalysis final : public Analysis {
       CheckEvidence& e = evidence_[k];
       switch (c.kind) {
         case Expectation::Kind::reach_goal: {
-          const Vec2 goal = c.goal ? *c.goal : *goal_of(world_);
+          // each robot's own goal unless the check names one
+          const auto goal_for = [&](std::size_t i) { return c.goal ? *c.goal : *goal_of(world_, i); };
           const std::vector<std::size_t> robots = checked_robots(world_, c);
           for (std::size_t j = 0; j < robots.size(); ++j) {
-            const double d = norm(s.position(robots[j]) - goal);
+            const double d = norm(s.position(robots[j]) - goal_for(robots[j]));
             if (!e.first_within[j] && d <= c.tolerance) e.first_within[j] = s.time;
             e.final_distance[j] = d;
           }

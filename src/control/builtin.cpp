@@ -34,6 +34,16 @@ class FlockingController final : public Controller {
   const Network* network_;
 };
 
+// the hybrid pose law remembers which robots are approaching
+class GoToPoseController final : public Controller {
+ public:
+  explicit GoToPoseController(const GoToPoseSpec& spec) : law_(spec) {}
+  void compute(const World& world, const State& state, Controls& u) override { law_.compute(world, state, u); }
+
+ private:
+  GoToPoseLaw law_;
+};
+
 }  // namespace
 
 void compute_controls(const World& world, const State& state, const Network* network, Controls& u) {
@@ -48,6 +58,8 @@ void compute_controls(const World& world, const State& state, const Network* net
           flocking_controls(spec, world.obstacles, state, *network, u);
         } else if constexpr (std::is_same_v<Spec, GoToGoalSpec>) {
           go_to_goal_controls(spec, world, state, u);
+        } else if constexpr (std::is_same_v<Spec, GoToPoseSpec>) {
+          GoToPoseLaw(spec).compute(world, state, u);  // a fresh law: every hybrid robot approaching
         } else {
           throw std::logic_error("the world's controller '" + controller_type(world.controller) + "' is not built in");
         }
@@ -71,6 +83,8 @@ std::unique_ptr<Controller> make_controller(const World& world, const Network* n
   }
   if (const auto* flocking = std::get_if<FlockingSpec>(&world.controller))
     return std::make_unique<FlockingController>(world, *flocking, network);
+  if (const auto* pose = std::get_if<GoToPoseSpec>(&world.controller))
+    return std::make_unique<GoToPoseController>(*pose);
   return std::make_unique<BuiltinController>(network);
 }
 

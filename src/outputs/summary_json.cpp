@@ -61,6 +61,33 @@ Json closest_json(const ClosestApproach& c, double dt) {
   return j;
 }
 
+// Each robot and its own target: reached, when, how far off at the end.
+Json arrival_json(const ArrivalOutcome& a) {
+  Json robots = Json::array();
+  for (std::size_t i = 0; i < a.robots.size(); ++i) {
+    const RobotArrival& r = a.robots[i];
+    Json j{{"robot", i},
+           {"goal", point(a.spec.goals[i])},
+           {"reached", r.reached},
+           {"time_reached", r.time_reached ? Json(*r.time_reached) : Json(nullptr)},
+           {"final_error", r.final_error}};
+    if (!a.spec.headings.empty()) {
+      j["goal_heading"] = a.spec.headings[i];
+      j["final_heading_error"] = *r.final_heading_error;
+    }
+    robots.push_back(j);
+  }
+  const auto all = a.time_all_reached();
+  Json j{{"tolerance", a.spec.tolerance},
+         {"reached", a.reached()},
+         {"of", a.robots.size()},
+         {"time_all_reached", all ? Json(*all) : Json(nullptr)},
+         {"max_final_error", a.max_final_error()},
+         {"robots", robots}};
+  if (!a.spec.headings.empty()) j["heading_tolerance"] = a.spec.heading_tolerance;
+  return j;
+}
+
 // How often and how much the barrier certificate changed the inputs, and any step it could not solve.
 Json safety_json(const SafetyReport& s, double dt) {
   const BarrierSpec& b = s.spec;
@@ -567,6 +594,7 @@ Json summary_json(const World& world, const RunResult& r) {
                                               ": its analyses measure this run, its predictions are for comparison"}};
   // the analyses that followed the run, whoever drove it (analysis_plan.hpp)
   if (r.navigation && r.navigation_spec) j["goal"] = goal_json(world, *r.navigation_spec, *r.navigation);
+  if (r.arrival) j["arrival"] = arrival_json(*r.arrival);
   if (r.flocking) j["flocking"] = flocking_json(*r.flocking);
   if (r.consensus) {
     j["graph"] = graph_json(r.consensus->graph);

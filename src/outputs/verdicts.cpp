@@ -1,5 +1,6 @@
 #include "swarmbox/outputs/verdicts.hpp"
 
+#include <algorithm>
 #include <sstream>
 
 #include "swarmbox/analysis/start_warnings.hpp"
@@ -27,6 +28,23 @@ std::string safety_verdict(const World& world, const SafetyReport& s) {
   return out.str();
 }
 
+std::string arrival_verdict(const ArrivalOutcome& a) {
+  std::ostringstream out;
+  const bool poses = !a.spec.headings.empty();
+  out << a.reached() << " of " << a.robots.size() << " robots at their " << (poses ? "poses" : "goals") << " (within "
+      << a.spec.tolerance << " m";
+  if (poses) out << " and " << a.spec.heading_tolerance << " rad";
+  out << ")";
+  if (const auto all = a.time_all_reached()) out << ", the last arriving at t = " << *all << " s";
+  out << "; largest final error " << a.max_final_error() << " m";
+  if (poses) {
+    double worst = 0.0;
+    for (const RobotArrival& r : a.robots) worst = std::max(worst, *r.final_heading_error);
+    out << ", heading " << worst << " rad";
+  }
+  return out.str();
+}
+
 }  // namespace
 
 std::vector<std::string> run_verdicts(const World& world, const RunResult& result) {
@@ -35,6 +53,7 @@ std::vector<std::string> run_verdicts(const World& world, const RunResult& resul
     lines.push_back("note: Box2D's contact events and the geometric check disagree on some pairs (see summary.json)");
   if (result.navigation)
     for (std::string& line : navigation_verdicts(world, *result.navigation)) lines.push_back(std::move(line));
+  if (result.arrival) lines.push_back(arrival_verdict(*result.arrival));
   if (result.consensus) lines.push_back(consensus_verdict(*result.consensus));
   if (result.flocking) lines.push_back(flocking_verdict(*result.flocking));
   if (result.safety) lines.push_back(safety_verdict(world, *result.safety));

@@ -99,6 +99,28 @@ struct ControllerJson {
   }
   Json operator()(const CustomControllerSpec& s) const { return params_json(s.params); }
   Json operator()(const NoController&) const { return Json{{"type", "none"}}; }
+  Json operator()(const GoToPoseSpec& s) const {
+    Json poses = Json::array();
+    for (std::size_t i = 0; i < s.positions.size(); ++i)
+      poses.push_back(Json::array({s.positions[i].x, s.positions[i].y, s.headings[i]}));
+    Json j{{"type", "go_to_pose"}, {"law", s.law == GoToPoseSpec::Law::clf ? "clf" : "hybrid"}, {"poses", poses}};
+    if (s.law == GoToPoseSpec::Law::clf) {
+      j["approach_angle_gain"] = s.approach_angle_gain;
+      j["desired_angle_gain"] = s.desired_angle_gain;
+      j["rotation_error_gain"] = s.rotation_error_gain;
+      j["wheel_speed_limit"] = std::isfinite(s.wheel_speed_limit) ? Json(s.wheel_speed_limit) : Json("none");
+    } else {
+      j["linear_velocity_gain"] = s.linear_velocity_gain;
+      j["angular_velocity_limit"] = s.angular_velocity_limit;
+      j["velocity_magnitude_limit"] = s.velocity_magnitude_limit;
+      j["position_error"] = s.position_error;
+      j["position_epsilon"] = s.position_epsilon;
+      j["rotation_error"] = s.rotation_error;
+    }
+    j["tolerance"] = s.tolerance;
+    j["heading_tolerance"] = s.heading_tolerance;
+    return j;
+  }
   Json operator()(const GoToGoalSpec& s) const {
     Json goals = Json::array();
     for (Vec2 g : s.goals) goals.push_back(point(g));

@@ -54,6 +54,7 @@ void draw_obstacles_and_goal(DrawList& list, const World& world, const Axes& axe
   for (const Obstacle& o : world.obstacles)
     draw_obstacle(list, axes.to_pixel(o.center), o.radius * axes.pixels_per_unit(), o.radius == 0.0);
   if (const auto goal = goal_of(world)) draw_goal(list, axes.to_pixel(*goal));
+  for (const Vec2& g : robot_goals(world)) draw_robot_goal(list, axes.to_pixel(g));
 }
 
 // the consensus point(s) theory predicts
@@ -211,6 +212,7 @@ Range2 world_extent(const World& world, const Record& r) {
     e.y.include(goal->y);
   }
   include_user_shapes(world, e.x, e.y);
+  for (const Vec2& g : robot_goals(world)) e.x.include(g.x), e.y.include(g.y);
   for (const WallSegment& w : wall_segments(world)) {
     e.x.include(w.from.x), e.y.include(w.from.y);
     e.x.include(w.to.x), e.y.include(w.to.y);

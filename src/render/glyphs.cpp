@@ -49,6 +49,11 @@ void draw_wall(DrawList& list, Vec2 a, Vec2 b) {
   list.line(a, b, 3.0, mix(colors::obstacle, colors::black, 0.4));
 }
 
+void draw_robot_goal(DrawList& list, Vec2 p) {
+  list.line(p - Vec2{5, 5}, p + Vec2{5, 5}, 2.0, colors::goal);
+  list.line(p - Vec2{5, -5}, p + Vec2{5, -5}, 2.0, colors::goal);
+}
+
 void draw_goal(DrawList& list, Vec2 p) {
   list.circle(p, 8.0, 2.5, colors::goal);
   list.line(p - Vec2{12, 0}, p + Vec2{12, 0}, 2.0, colors::goal);

@@ -147,6 +147,7 @@ void scene(DrawList& list, SplatLayer* layer, const World& world, const std::vec
   for (const Obstacle& o : world.obstacles)
     draw_obstacle(list, view.to_pixel(o.center), o.radius * ppm, o.radius == 0.0);
   if (const auto goal = goal_of(world)) draw_goal(list, view.to_pixel(*goal));
+  for (const Vec2& g : robot_goals(world)) draw_robot_goal(list, view.to_pixel(g));
   draw_user_shapes(list, world, [&](Vec2 p) { return view.to_pixel(p); });
   if (layer) {
     layer->draw(list, Font::standard());

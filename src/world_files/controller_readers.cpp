@@ -108,4 +108,49 @@ GoToGoalSpec read_go_to_goal(MapReader& m, std::size_t robot_count, std::uint64_
   return spec;
 }
 
+GoToPoseSpec read_go_to_pose(MapReader& m, std::size_t robot_count) {
+  const YamlSource& src = m.source();
+  GoToPoseSpec spec;
+  const YAML::Node poses = m.required("poses");
+  if (!poses.IsSequence() || poses.size() != robot_count)
+    src.fail(poses, m.path_of("poses"),
+             "must list one pose [x, y, θ] per robot (" + std::to_string(robot_count) + "), got " +
+                 (poses.IsSequence() ? std::to_string(poses.size()) + " entries" : describe(poses)));
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const std::string path = index_path(m.path_of("poses"), i);
+    if (!poses[i].IsSequence() || poses[i].size() != 3) src.fail(poses[i], path, "must be a pose [x, y, θ]");
+    spec.positions.push_back({read_finite(src, poses[i][0], index_path(path, 0)), read_finite(src, poses[i][1], index_path(path, 1))});
+    spec.headings.push_back(read_finite(src, poses[i][2], index_path(path, 2)));
+  }
+  if (const YAML::Node law = m.optional("law"); law.IsDefined())
+    spec.law = read_choice(src, law, m.path_of("law"), {"clf", "hybrid"}) == "clf" ? GoToPoseSpec::Law::clf
+                                                                                   : GoToPoseSpec::Law::hybrid;
+  const bool clf = spec.law == GoToPoseSpec::Law::clf;
+  const auto only = [&](const char* key, bool allowed, double& value, bool allow_zero) {
+    if (!allowed) {
+      m.forbid(key, std::string("'") + key + "' belongs to the " + (clf ? "hybrid" : "clf") + " law (law: " +
+                        (clf ? "clf" : "hybrid") + ")");
+      return;
+    }
+    value = read_gain(m, key, value, allow_zero);
+  };
+  only("approach_angle_gain", clf, spec.approach_angle_gain, false);
+  only("desired_angle_gain", clf, spec.desired_angle_gain, false);
+  only("rotation_error_gain", clf, spec.rotation_error_gain, true);
+  if (const YAML::Node w = m.optional("wheel_speed_limit"); w.IsDefined()) {
+    if (!clf) m.forbid("wheel_speed_limit", "'wheel_speed_limit' belongs to the clf law (law: hybrid)");
+    spec.wheel_speed_limit = read_finite(src, w, m.path_of("wheel_speed_limit"), true);
+    if (!(spec.wheel_speed_limit > 0.0)) src.fail(w, m.path_of("wheel_speed_limit"), "must be > 0, got " + w.Scalar());
+  }
+  only("linear_velocity_gain", !clf, spec.linear_velocity_gain, false);
+  only("angular_velocity_limit", !clf, spec.angular_velocity_limit, false);
+  only("velocity_magnitude_limit", !clf, spec.velocity_magnitude_limit, false);
+  only("position_error", !clf, spec.position_error, false);
+  only("position_epsilon", !clf, spec.position_epsilon, true);
+  only("rotation_error", !clf, spec.rotation_error, false);
+  spec.tolerance = read_gain(m, "tolerance", spec.tolerance, false);
+  spec.heading_tolerance = read_gain(m, "heading_tolerance", spec.heading_tolerance, false);
+  return spec;
+}
+
 }  // namespace swarmbox

@@ -86,6 +86,8 @@ std::optional<double> world_goal_tolerance(const World& world) {
   if (const auto* field = std::get_if<PotentialFieldSpec>(&world.controller)) return field->goal_tolerance;
   if (const auto* flock = std::get_if<FlockingSpec>(&world.controller); flock && flock->goal)
     return flock->goal->tolerance;
+  if (const auto* g = std::get_if<GoToGoalSpec>(&world.controller)) return g->tolerance;
+  if (const auto* p = std::get_if<GoToPoseSpec>(&world.controller)) return p->tolerance;
   return std::nullopt;
 }
 
@@ -132,7 +134,7 @@ Expectation read_check(const YamlSource& src, const YAML::Node& entry, const std
     e.kind = Expectation::Kind::reach_goal;
     const YAML::Node goal = m.optional("goal");
     if (goal.IsDefined()) e.goal = read_vec2(src, goal, m.path_of("goal"));
-    if (!e.goal && !goal_of(world))
+    if (!e.goal && !goal_of(world, 0))
       src.fail(entry, at, "the world has no goal to reach: give one, {reach_goal: {goal: [x, y], ...}}");
     const std::optional<double> fallback = world_goal_tolerance(world);
     if (m.has("tolerance") || !fallback)

@@ -90,7 +90,8 @@ ControllerSpec read_controller(const YamlSource& src, const YAML::Node& node, st
   m.optional("mapping");  // read_mapping's
   const YAML::Node type_node = m.required("type");
   const std::string type = read_string(src, type_node, "controller.type");
-  const std::vector<std::string> builtin = {"potential_field", "consensus", "flocking", "go_to_goal", "none"};
+  const std::vector<std::string> builtin = {"potential_field", "consensus", "flocking", "go_to_goal", "go_to_pose",
+                                            "none"};
   if (std::find(builtin.begin(), builtin.end(), type) == builtin.end()) {
     if (ControllerFactory factory = find_controller(type))
       return read_custom_controller(src, node, type, std::move(factory));
@@ -114,6 +115,8 @@ ControllerSpec read_controller(const YamlSource& src, const YAML::Node& node, st
     spec = read_flocking(m);
   else if (type == "go_to_goal")
     spec = read_go_to_goal(m, robot_count, seed);
+  else if (type == "go_to_pose")
+    spec = read_go_to_pose(m, robot_count);
   else
     spec = NoController{};
   m.finish();
@@ -336,7 +339,8 @@ std::vector<DrawItem> read_draw(const YamlSource& src, const YAML::Node& node, c
 
 bool is_builtin(const ControllerSpec& spec) {
   return std::holds_alternative<PotentialFieldSpec>(spec) || std::holds_alternative<ConsensusSpec>(spec) ||
-         std::holds_alternative<FlockingSpec>(spec) || std::holds_alternative<GoToGoalSpec>(spec);
+         std::holds_alternative<FlockingSpec>(spec) || std::holds_alternative<GoToGoalSpec>(spec) ||
+         std::holds_alternative<GoToPoseSpec>(spec);
 }
 
 // The built-in laws each drive particular models; user controllers and none take any.
@@ -345,7 +349,11 @@ void check_models(const YamlSource& src, const YAML::Node& robots, const World& 
   const bool consensus = std::holds_alternative<ConsensusSpec>(world.controller);
   const bool flocking = std::holds_alternative<FlockingSpec>(world.controller);
   const bool go_to_goal = std::holds_alternative<GoToGoalSpec>(world.controller);
+  const bool go_to_pose = std::holds_alternative<GoToPoseSpec>(world.controller);
+  if (world.mapping && go_to_pose)
+    src.fail(robots, "controller.mapping", "go_to_pose steers the unicycles' own headings: it takes no mapping");
   for (const Robot& r : world.robots) {
+    if (go_to_pose && is_kinematic_unicycle(r.model)) continue;
     if (go_to_goal && (r.model == Model::single_integrator || is_kinematic_unicycle(r.model))) continue;
     if (world.mapping) continue;  // the law drives single integrators, the mapping the robots
     const bool fits = consensus  ? r.model == Model::single_integrator
@@ -356,7 +364,8 @@ void check_models(const YamlSource& src, const YAML::Node& robots, const World& 
     const std::string got = to_string(r.model);
     const YAML::Node model = robots[r.group]["model"];
     src.fail(model.IsDefined() ? model : robots[r.group], child_path(path, "model"),
-             (go_to_goal ? "the go_to_goal controller drives single_integrator, unicycle_kinematic and differential_drive robots, not " + got
+             (go_to_pose ? "the go_to_pose controller drives unicycle_kinematic and differential_drive robots, not " + got
+              : go_to_goal ? "the go_to_goal controller drives single_integrator, unicycle_kinematic and differential_drive robots, not " + got
               : consensus  ? "the consensus controller drives single_integrator robots, not " + got
              : flocking ? "the flocking controller drives double_integrator robots, not " + got
                         : "the potential_field controller drives single_integrator and unicycle robots, not " + got) +

@@ -112,6 +112,101 @@ def test_uni_barriers_on_gritsbots_agrees_with_the_reference():
     assert safety["steps_changed"] > 0 and safety["infeasible"] == 0
 
 
+GRITSBOT = dict(r=0.016, base=0.11, max_wheel=0.2 / 0.016)  # Robotarium's robotarium_abc.py
+ARENA = ((-1.6, 1.6), (-1.0, 1.0))
+
+
+def wrap(a):
+    return np.arctan2(np.sin(a), np.cos(a))
+
+
+def gritsbot_step(p, theta, v, w, dt):
+    """Robotarium's _threshold (each wheel clipped) and its Euler step."""
+    g = GRITSBOT
+    left = np.clip((2 * v - g["base"] * w) / (2 * g["r"]), -g["max_wheel"], g["max_wheel"])
+    right = np.clip((2 * v + g["base"] * w) / (2 * g["r"]), -g["max_wheel"], g["max_wheel"])
+    v, w = g["r"] * (left + right) / 2, g["r"] * (right - left) / g["base"]
+    p = p + dt * np.stack([v * np.cos(theta), v * np.sin(theta)], axis=1)
+    return p, wrap(theta + dt * w)
+
+
+def unicycle_barrier(p, theta, v, w, l, gain, radius, limit):
+    """The barrier on the points l ahead of the axles: (v, ω) → q̇, filtered, and back."""
+    c, s = np.cos(theta), np.sin(theta)
+    q = p + l * np.stack([c, s], axis=1)
+    dxi = np.stack([v * c - l * w * s, v * s + l * w * c], axis=1)
+    dxi = barrier(q, dxi, np.full(len(p), l), gain, radius, limit, ARENA)
+    return c * dxi[:, 0] + s * dxi[:, 1], (-s * dxi[:, 0] + c * dxi[:, 1]) / l
+
+
+def clf_pose(p, theta, goals, goal_headings, wheel_limit):
+    """Robotarium's create_pose_controller_clf (γ = 1, k = 2.7, h = 1), scaled to the wheel limit."""
+    v, w = np.zeros(len(p)), np.zeros(len(p))
+    g = GRITSBOT
+    for i in range(len(p)):
+        th = goal_headings[i]
+        d = goals[i] - p[i]
+        err = np.array([math.cos(-th) * d[0] - math.sin(-th) * d[1], math.sin(-th) * d[0] + math.cos(-th) * d[1]])
+        e = np.linalg.norm(err)
+        vartheta = math.atan2(err[1], err[0])
+        alpha = wrap(vartheta - (theta[i] - th))
+        sinc = 1.0 if abs(alpha) < 1e-6 else math.sin(alpha) / alpha
+        v[i] = e * math.cos(alpha)
+        w[i] = 2.7 * alpha + math.cos(alpha) * sinc * (alpha + vartheta)
+        wheels = np.array([(2 * v[i] - g["base"] * w[i]) / (2 * g["r"]), (2 * v[i] + g["base"] * w[i]) / (2 * g["r"])])
+        fastest = np.abs(wheels).max()
+        if fastest > wheel_limit:
+            v[i] *= wheel_limit / fastest
+            w[i] *= wheel_limit / fastest
+    return v, w
+
+
+class HybridPose:
+    """Robotarium's create_pose_controller_hybrid with its defaults, approach flags kept."""
+
+    def __init__(self, n):
+        self.approaching = np.ones(n, dtype=bool)
+
+    def __call__(self, p, theta, goals, goal_headings):
+        v, w = np.zeros(len(p)), np.zeros(len(p))
+        for i in range(len(p)):
+            vec = goals[i] - p[i]
+            dist = np.linalg.norm(vec)
+            herr = wrap(goal_headings[i] - theta[i])
+            if self.approaching[i] and dist > 0.03 - 0.01:
+                if dist > 0.15:
+                    vec = 0.15 * vec / dist
+                along = math.cos(theta[i]) * vec[0] + math.sin(theta[i]) * vec[1]
+                across = -math.sin(theta[i]) * vec[0] + math.cos(theta[i]) * vec[1]
+                v[i] = 0.8 * along
+                w[i] = math.pi * math.atan2(across, along) / (math.pi / 2)
+            elif abs(herr) > 0.05:
+                self.approaching[i] = dist > 0.03
+                w[i] = 2 * herr
+        return v, w
+
+
+@pytest.mark.parametrize("law", ["clf", "hybrid"])
+def test_go_to_pose_agrees_with_the_reference(law):
+    world = sb.load_world(str(WORLDS / f"go_to_pose_{law}.yaml"))
+    ours, sim = run_swarmbox(world)
+    dt = 0.033
+    p = np.array([[-1.2, -0.6], [-0.6, 0.6], [0.0, -0.5], [0.7, 0.5], [1.2, -0.3]])
+    theta = np.array([0.0, -1.5, 2.0, math.pi, 1.0])
+    goals = np.array([[1.0, 0.5], [0.5, -0.6], [-0.8, 0.4], [-1.2, -0.5], [0.2, 0.7]])
+    goal_headings = np.array([0.0, math.pi / 2, math.pi, -math.pi / 2, 0.5])
+    hybrid = HybridPose(len(p))
+    worst = 0.0
+    for k in range(len(ours)):
+        worst = max(worst, np.abs(ours[k] - p).max())
+        v, w = clf_pose(p, theta, goals, goal_headings, 10.0) if law == "clf" else hybrid(p, theta, goals, goal_headings)
+        v, w = unicycle_barrier(p, theta, v, w, 0.03, 150, 0.12, 0.2)
+        p, theta = gritsbot_step(p, theta, v, w, dt)
+    assert worst < 1e-6, worst
+    arrival = sim.summary()["arrival"]
+    assert arrival["reached"] == 5, arrival
+
+
 def test_the_maps_as_numpy_functions():
     rng = np.random.default_rng(4)
     theta = rng.uniform(-3, 3, 50)

@@ -16,6 +16,9 @@ void draw_obstacle(DrawList& list, Vec2 p, double radius, bool point);
 /// The world's walls (the arena's sides), each from pixel a to pixel b.
 void draw_wall(DrawList& list, Vec2 a, Vec2 b);
 
+/// One robot's own goal (go_to_goal, go_to_pose): a small cross.
+void draw_robot_goal(DrawList& list, Vec2 p);
+
 /// The goal: a ring with a cross.
 void draw_goal(DrawList& list, Vec2 p);
 
