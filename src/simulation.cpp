@@ -55,7 +55,8 @@ Simulation::Impl::Impl(World w)
       collisions(world),
       plan(plan_analyses(world)) {
   backend = make_backend(world, state);
-  if (world.network) network.emplace(*world.network, state.size());
+  if (world.network) network.emplace(*world.network, state.size(), world.seed);
+  if (world.sensing) sensing_noise.emplace(world.seed, 0x73656e7365ull);  // a stream of its own
   if (world.mapping) {
     law_world = world;
     for (Robot& r : law_world->robots) r.model = Model::single_integrator;
@@ -95,26 +96,52 @@ void Simulation::Impl::ensure_running() const {
 }
 
 void Simulation::Impl::sense() {
-  if (network && sensed_step != state.step) network->update(state);
+  if (network && sensed_step != state.step) network->update(perceived());
   sensed_step = state.step;
+}
+
+const State& Simulation::Impl::perceived() {
+  const std::int64_t delay = world.network ? world.network->delay : 0;
+  const bool noisy = world.sensing && (world.sensing->position_noise > 0.0 || world.sensing->velocity_noise > 0.0);
+  if (delay == 0 && !noisy) return state;
+  if (perceived_step == state.step) return sensed;
+  perceived_step = state.step;
+  if (delay > 0) {
+    past.push_back(state);
+    while (static_cast<std::int64_t>(past.size()) > delay + 1) past.pop_front();
+    sensed = past.front();  // state 0 until the first message has arrived
+    sensed.step = state.step;  // what is late is what was heard, not the clock
+    sensed.time = state.time;
+  } else {
+    sensed = state;
+  }
+  if (noisy) {
+    const double sp = world.sensing->position_noise, sv = world.sensing->velocity_noise;
+    for (std::size_t i = 0; i < sensed.size(); ++i) {  // in robot order: the same draws on any number of threads
+      if (sp > 0.0) sensed.x[i] += sensing_noise->normal(0.0, sp), sensed.y[i] += sensing_noise->normal(0.0, sp);
+      if (sv > 0.0) sensed.vx[i] += sensing_noise->normal(0.0, sv), sensed.vy[i] += sensing_noise->normal(0.0, sv);
+    }
+  }
+  return sensed;
 }
 
 void Simulation::Impl::compute_own_controls(Controls& out) {
   if (!controller) throw std::logic_error("the world names no controller: give the controls yourself, step(u)");
   sense();
-  if (!law_world) return compute_law(world, state, out);
+  const State& seen = perceived();
+  if (!law_world) return compute_law(world, seen, out);
   // through the mapping: the law moves the points l ahead of the axles as single integrators
   const double l = world.mapping->projection_distance;
-  law_state = state;
+  law_state = seen;
   for (std::size_t i = 0; i < state.size(); ++i) {
-    const Vec2 q = projected_point(state.position(i), state.heading[i], l);
+    const Vec2 q = projected_point(seen.position(i), seen.heading[i], l);
     law_state.x[i] = q.x;
     law_state.y[i] = q.y;
   }
   compute_law(*law_world, law_state, law_u);
   for (std::size_t i = 0; i < state.size(); ++i) {
     const Model model = world.robots[i].model;
-    out.set(i, input_for(drive_of(world, i), model, si_to_unicycle(state.heading[i], law_u[i], l)));
+    out.set(i, input_for(drive_of(world, i), model, si_to_unicycle(seen.heading[i], law_u[i], l)));
   }
 }
 

@@ -1,5 +1,8 @@
 #include "swarmbox/world.hpp"
 
+#include <algorithm>
+#include <sstream>
+
 namespace swarmbox {
 
 const char* to_string(Model model) {
@@ -79,21 +82,56 @@ const char* to_string(Physics physics) {
   return physics == Physics::box2d ? "box2d" : "euler";
 }
 
-double WallSegment::inward_distance(Vec2 p) const {
+Vec2 WallSegment::closest_point(Vec2 p) const {
+  const Vec2 d = to - from;
+  const double t = std::clamp(dot(p - from, d) / dot(d, d), 0.0, 1.0);
+  return from + t * d;
+}
+
+double WallSegment::clearance_from(Vec2 p) const {
+  if (!one_sided) return norm(p - closest_point(p));
   const Vec2 d = to - from;
   return (d.x * (p.y - from.y) - d.y * (p.x - from.x)) / norm(d);
 }
 
 std::vector<WallSegment> wall_segments(const World& world) {
-  if (!world.arena) return {};
-  const Vec2 a = world.arena->min, c = world.arena->max;
-  return {{{a.x, a.y}, {c.x, a.y}}, {{c.x, a.y}, {c.x, c.y}}, {{c.x, c.y}, {a.x, c.y}}, {{a.x, c.y}, {a.x, a.y}}};
+  std::vector<WallSegment> walls;
+  if (world.arena) {
+    const Vec2 a = world.arena->min, c = world.arena->max;
+    walls = {{{a.x, a.y}, {c.x, a.y}, true}, {{c.x, a.y}, {c.x, c.y}, true}, {{c.x, c.y}, {a.x, c.y}, true},
+             {{a.x, c.y}, {a.x, a.y}, true}};
+  }
+  walls.insert(walls.end(), world.walls.begin(), world.walls.end());
+  return walls;
 }
 
-std::string wall_name(std::size_t w) {
+std::string wall_name(const World& world, std::size_t w) {
   static const char* sides[] = {"the arena's bottom wall", "the arena's right wall", "the arena's top wall",
                                 "the arena's left wall"};
-  return w < 4 ? sides[w] : "wall " + std::to_string(w);
+  if (world.arena && w < 4) return sides[w];
+  return "wall " + std::to_string(world.arena ? w - 4 : w);
+}
+
+std::string imperfections_of(const World& world) {
+  std::ostringstream out;
+  const auto add = [&](const std::string& what) { out << (out.tellp() > 0 ? "; " : "") << what; };
+  if (world.network && world.network->dropout > 0.0) {
+    std::ostringstream t;
+    t << "messages lost with p = " << world.network->dropout << " each step";
+    add(t.str());
+  }
+  if (world.network && world.network->delay > 0) add("heard " + std::to_string(world.network->delay) + " steps late");
+  if (world.sensing && world.sensing->position_noise > 0.0) {
+    std::ostringstream t;
+    t << "positions sensed with σ = " << world.sensing->position_noise << " m";
+    add(t.str());
+  }
+  if (world.sensing && world.sensing->velocity_noise > 0.0) {
+    std::ostringstream t;
+    t << "velocities sensed with σ = " << world.sensing->velocity_noise << " m/s";
+    add(t.str());
+  }
+  return out.str();
 }
 
 std::string driver_of(const World& world) {

@@ -36,6 +36,7 @@ add_executable(swarmbox_tests
   test_user_drawings.cpp
   test_expectations.cpp
   test_robotarium_models.cpp
+  test_imperfect_sensing.cpp
 )
 target_link_libraries(swarmbox_tests PRIVATE swarmbox swarmbox_cli doctest::doctest PkgConfig::FFMPEG)
 target_include_directories(swarmbox_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)

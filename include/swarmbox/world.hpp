@@ -63,6 +63,18 @@ struct Obstacle {
   double radius = 0.0;  ///< [m], ≥ 0
 };
 
+/// A wall: a segment from `from` to `to`. The arena's sides are one-sided (inside on their left,
+/// as they run counter-clockwise); a `walls:` segment is two-sided.
+struct WallSegment {
+  Vec2 from, to;  ///< [m]
+  bool one_sided = false;
+  /// The point of the segment closest to p.
+  Vec2 closest_point(Vec2 p) const;
+  /// How far p is from the wall [m]: for an arena side the signed distance from its line, positive
+  /// inside; for a segment the distance to its closest point.
+  double clearance_from(Vec2 p) const;
+};
+
 /// Initial state of one robot. Fields a model does not use are zero.
 struct RobotInit {
   Vec2 position;         ///< [m]
@@ -112,6 +124,8 @@ struct PotentialFieldSpec {
   double k2 = 10.0;                                       ///< unicycle heading gain [1/s]
   double vmax = std::numeric_limits<double>::infinity();  ///< speed saturation [m/s], > 0
   double goal_tolerance = 0.2;                            ///< the goal counts as reached within this distance [m]
+  /// the world's `walls:` segments: each repels like a point obstacle at its point closest to p
+  std::vector<WallSegment> walls;
 };
 
 /// Repulsion between robots that sense each other: each robot adds −∇ of the repulsive potential of
@@ -192,6 +206,9 @@ struct FlockingSpec {
   std::optional<CircleReference> reference;
   std::optional<ObstacleAvoidanceSpec> avoid;  ///< −β ∇U_rep(d_obs) over the obstacles
   std::optional<GoalFeedback> goal;            ///< −c₁ (p_i − g) − c₂ v_i
+  /// the world's `walls:` segments: `avoid` repels from, and Olfati-Saber's β-agents sit on, each
+  /// one's point closest to the robot
+  std::vector<WallSegment> walls;
   /// "aligned" when every velocity is within this of the mean velocity [m/s]
   double tolerance = 1e-3;
 };
@@ -308,6 +325,19 @@ struct NetworkSpec {
   /// graph: row-major N×N weights a_ij ≥ 0, zero diagonal
   std::vector<double> adjacency;
   double rho = 0.0;  ///< radius [m], > 0
+  /// Each message (i hears j) lost with this probability at each step, independently, seeded.
+  double dropout = 0.0;
+  /// What the world's controller hears is this many steps old (the whole sensed state, as in
+  /// Olfati-Saber & Murray's u_i = Σ_j a_ij (x_j(t − τ) − x_i(t − τ))).
+  std::int64_t delay = 0;
+  bool ideal() const { return dropout == 0.0 && delay == 0; }
+};
+
+/// What the world's controller senses: the true state plus seeded Gaussian noise, one draw per
+/// robot and coordinate at each step (the true state is what moves and what is validated).
+struct SensingSpec {
+  double position_noise = 0.0;  ///< σ [m], ≥ 0
+  double velocity_noise = 0.0;  ///< σ [m/s], ≥ 0
 };
 
 /// The region pictures show, when the world fixes it.
@@ -362,6 +392,7 @@ struct World {
   TimeSpec time;
   Physics physics = Physics::box2d;
   std::vector<Obstacle> obstacles;
+  std::vector<WallSegment> walls;  ///< `walls:` segments (two-sided), beside the arena's sides
   std::vector<Robot> robots;
   /// Each `robots:` entry's drive (kinematic unicycles and differential drives; default elsewhere).
   std::vector<DriveSpec> drives;
@@ -373,6 +404,7 @@ struct World {
   std::optional<ArenaSpec> arena;     ///< `arena:`
   std::optional<BarrierSpec> safety;  ///< `safety: {barrier: ...}`
   std::optional<NetworkSpec> network;  ///< unset: robots sense no one
+  std::optional<SensingSpec> sensing;  ///< `sensing:`; unset: the controller sees the true state
   std::optional<ViewSpec> view;        ///< unset: pictures fit everything the run visits
   std::optional<StudySpec> sweep;      ///< only `swarmbox sweep` reads it
   /// `analysis:`; empty: the world's built-in law's own analyses, or for any other law those its
@@ -392,18 +424,19 @@ struct World {
   std::string driven_by;
 };
 
-/// A wall: a segment with the side robots belong on to its left (the arena's sides run
-/// counter-clockwise, so left is inside).
-struct WallSegment {
-  Vec2 from, to;  ///< [m]
-  /// Distance from p to the wall's line, positive on its left (inside the arena) [m].
-  double inward_distance(Vec2 p) const;
-};
-
-/// The world's walls, in the order contacts name them: the arena's bottom, right, top and left sides.
+/// The world's walls, in the order contacts name them: the arena's bottom, right, top and left
+/// sides (when it has an arena), then its `walls:` segments.
 std::vector<WallSegment> wall_segments(const World& world);
-/// "bottom wall", "right wall", ... for wall w.
-std::string wall_name(std::size_t w);
+/// The world has an arena or `walls:`.
+inline bool has_walls(const World& world) {
+  return world.arena.has_value() || !world.walls.empty();
+}
+/// "the arena's bottom wall", ..., "wall 0" (of `walls:`) for wall w of wall_segments().
+std::string wall_name(const World& world, std::size_t w);
+
+/// "" for an ideal network and exact sensing; else what is imperfect, for outputs to say
+/// ("messages lost with p = 0.1 each step; heard 3 steps late; positions sensed with σ = 0.01 m").
+std::string imperfections_of(const World& world);
 
 /// What drove the run, as outputs name it: `driven_by`, else the world's controller type.
 std::string driver_of(const World& world);

@@ -107,9 +107,9 @@ std::string num(double v) {
   return out.str();
 }
 
-std::string pair_text(const BodyPair& p) {
+std::string pair_text(const World& world, const BodyPair& p) {
   if (p.kind == PairKind::robot_robot) return "robots " + std::to_string(p.a) + " and " + std::to_string(p.b);
-  if (p.kind == PairKind::robot_wall) return "robot " + std::to_string(p.a) + " and " + wall_name(p.b);
+  if (p.kind == PairKind::robot_wall) return "robot " + std::to_string(p.a) + " and " + wall_name(world, p.b);
   return "robot " + std::to_string(p.a) + " and obstacle " + std::to_string(p.b);
 }
 
@@ -137,11 +137,11 @@ CheckResult no_collision(const World& world, const Expectation& c, const RunResu
   });
   std::ostringstream m;
   m << total << " contact episode" << (total == 1 ? "" : "s") << " (" << robot_robot << " robot-robot, "
-    << robot_obstacle << " robot-obstacle" << (world.arena ? ", " + std::to_string(robot_wall) + " robot-wall" : "")
+    << robot_obstacle << " robot-obstacle" << (has_walls(world) ? ", " + std::to_string(robot_wall) + " robot-wall" : "")
     << ")";
   if (first != k.pairs.end())
     m << ", the first at t = " << static_cast<double>(first->first_step) * world.time.dt << " s between "
-      << pair_text(first->pair) << " (overlap " << -first->min_clearance << " m)";
+      << pair_text(world, first->pair) << " (overlap " << -first->min_clearance << " m)";
   out.message = m.str();
   return out;
 }
@@ -155,7 +155,7 @@ CheckResult min_clearance(const World& world, const Expectation& c, const RunRes
   if (!closest.measured()) return {c.name, true, "nothing to measure: one robot and no obstacles"};
   std::ostringstream m;
   m << "closest clearance " << closest.clearance << " m at t = " << static_cast<double>(closest.step) * world.time.dt
-    << " s between " << pair_text(closest.pair) << " (at least " << *c.bound.at_least << ")";
+    << " s between " << pair_text(world, closest.pair) << " (at least " << *c.bound.at_least << ")";
   return {c.name, closest.clearance >= *c.bound.at_least, m.str()};
 }
 

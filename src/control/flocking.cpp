@@ -154,7 +154,12 @@ void FlockingLaw::add_avoidance_and_goal(const State& s, Controls& u) const {
   parallel_for(s.size(), [&](std::size_t first, std::size_t last) {
     for (std::size_t i = first; i < last; ++i) {
       Vec2 f;
-      if (spec_.avoid) f += obstacle_repulsion(*spec_.avoid, obstacles_, near_ ? &*near_ : nullptr, s.position(i));
+      if (spec_.avoid) {
+        f += obstacle_repulsion(*spec_.avoid, obstacles_, near_ ? &*near_ : nullptr, s.position(i));
+        // a wall repels like a point obstacle at its point closest to the robot
+        for (const WallSegment& w : spec_.walls)
+          f += -repulsive_gradient(spec_.avoid->potential, spec_.avoid->beta, s.position(i) - w.closest_point(s.position(i)));
+      }
       if (spec_.goal) {
         // −c₁ (p_i − g) − c₂ v_i
         const GoalFeedback& g = *spec_.goal;

@@ -70,7 +70,18 @@ BetaAgent beta_agent(const Obstacle& o, Vec2 q, Vec2 p) {
 Vec2 OlfatiSaberConstants::beta_term(const Obstacle& o, Vec2 q, Vec2 p) const {
   // ‖q̂ − q‖ is the distance to the perimeter: the β-agent acts within r′
   if (norm(q - o.center) - o.radius >= spec.r_obstacle) return {};
-  const BetaAgent beta = beta_agent(o, q, p);
+  return beta_from(beta_agent(o, q, p), q, p);
+}
+
+Vec2 OlfatiSaberConstants::beta_term(const WallSegment& wall, Vec2 q, Vec2 p) const {
+  const Vec2 nearest = wall.closest_point(q);
+  const double distance = norm(q - nearest);
+  if (distance >= spec.r_obstacle || distance == 0.0) return {};
+  const Vec2 a = (1.0 / distance) * (q - nearest);
+  return beta_from({nearest, p - dot(a, p) * a}, q, p);
+}
+
+Vec2 OlfatiSaberConstants::beta_from(const BetaAgent& beta, Vec2 q, Vec2 p) const {
   const Vec2 z = beta.position - q;
   const double root = std::sqrt(1.0 + spec.epsilon * squared_norm(z));
   const double s = (root - 1.0) / spec.epsilon;
@@ -118,6 +129,7 @@ void olfati_saber_controls(const FlockingSpec& spec, const OlfatiSaberConstants&
         near->for_each_near(qi, beta);
       else
         for (std::uint32_t j = 0; j < obstacles.size(); ++j) beta(j);
+      for (const WallSegment& w : spec.walls) ui += k.beta_term(w, qi, pi);
       // γ: −c1γ (q_i − q_r) − c2γ (p_i − p_r)
       if (ref) ui += -o.c1_gamma * (qi - ref->position) - o.c2_gamma * (pi - ref->velocity);
       u.ux[i] = ui.x;

@@ -60,6 +60,7 @@ double potential(const PotentialFieldSpec& spec, const std::vector<Obstacle>& ob
   // β = 0 switches repulsion off outright (0·∞ would be NaN on a perimeter)
   if (spec.beta == 0.0) return u;
   for (const Obstacle& o : obstacles) u += repulsive_potential(spec.repulsive, spec.beta, obstacle_offset(p, o));
+  for (const WallSegment& w : spec.walls) u += repulsive_potential(spec.repulsive, spec.beta, p - w.closest_point(p));
   return u;
 }
 
@@ -67,6 +68,8 @@ Vec2 potential_gradient(const PotentialFieldSpec& spec, const std::vector<Obstac
   Vec2 g = attractive_gradient(spec, p);
   if (spec.beta == 0.0) return g;
   for (const Obstacle& o : obstacles) g += repulsive_gradient(spec.repulsive, spec.beta, obstacle_offset(p, o));
+  // a wall repels like a point obstacle at its point closest to p: d = p − c(p), ∂c/∂p ⟂ d
+  for (const WallSegment& w : spec.walls) g += repulsive_gradient(spec.repulsive, spec.beta, p - w.closest_point(p));
   return g;
 }
 

@@ -36,12 +36,12 @@ Json pair_json(const BodyPair& p) {
   return j;
 }
 
-std::string pair_text(const BodyPair& p) {
+std::string pair_text(const World& world, const BodyPair& p) {
   std::ostringstream out;
   if (p.kind == PairKind::robot_obstacle)
     out << "robot " << p.a << " and obstacle " << p.b;
   else if (p.kind == PairKind::robot_wall)
-    out << "robot " << p.a << " and " << wall_name(p.b);
+    out << "robot " << p.a << " and " << wall_name(world, p.b);
   else
     out << "robots " << p.a << " and " << p.b;
   return out.str();
@@ -132,7 +132,7 @@ Json collisions_json(const World& world, const RunResult& r) {
   Json j{{"count", c.episodes},          {"robot_obstacle", c.robot_obstacle},
          {"robot_robot", c.robot_robot}, {"first_time", optional_time(c.first_step, dt)},
          {"pair_count", c.pairs.size()}, {"pairs", pairs}};
-  if (world.arena) j["robot_wall"] = c.robot_wall;
+  if (has_walls(world)) j["robot_wall"] = c.robot_wall;
   if (pairs_in_own_file(c))
     j["pairs_listed"] = "the " + std::to_string(kSummaryListed) + " closest of " + std::to_string(c.pairs.size()) +
                         " pairs; every pair in " + kContactsFile;
@@ -534,9 +534,9 @@ std::string collision_verdict(const World& world, const RunResult& r) {
   } else {
     out << c.episodes << " collision episode" << (c.episodes == 1 ? "" : "s") << " (" << c.robot_obstacle
         << " robot-obstacle, " << c.robot_robot << " robot-robot"
-        << (world.arena ? ", " + std::to_string(c.robot_wall) + " robot-wall" : std::string())
+        << (has_walls(world) ? ", " + std::to_string(c.robot_wall) + " robot-wall" : std::string())
         << "); first at t = " << static_cast<double>(*c.first_step) * world.time.dt << " s between "
-        << pair_text(c.pairs.front().pair);
+        << pair_text(world, c.pairs.front().pair);
   }
   if (const auto m = c.min_clearance()) out << "; minimum clearance " << *m << " m";
   return out.str();
@@ -580,7 +580,7 @@ Json summary_json(const World& world, const RunResult& r) {
          {"min_clearance", min_clearance ? Json(*min_clearance) : Json(nullptr)},
          {"clearance", Json{{"robot_obstacle", closest_json(r.collisions.closest_robot_obstacle, dt)},
                             {"robot_robot", closest_json(r.collisions.closest_robot_robot, dt)}}}};
-  if (world.arena) j["clearance"]["robot_wall"] = closest_json(r.collisions.closest_robot_wall, dt);
+  if (has_walls(world)) j["clearance"]["robot_wall"] = closest_json(r.collisions.closest_robot_wall, dt);
   if (r.safety) j["safety"] = safety_json(*r.safety, dt);
   j["controller"] = driver_of(world);
   j["controller_params"] = world.driven_by.empty() ? controller_json(world.controller) : Json(nullptr);
@@ -599,6 +599,14 @@ Json summary_json(const World& world, const RunResult& r) {
   if (r.consensus) {
     j["graph"] = graph_json(r.consensus->graph);
     j["consensus"] = consensus_json(*r.consensus);
+  }
+  // a lossy or late network, noisy sensing: the analyses measured the run, their predictions are
+  // the ideal network's
+  if (const std::string imperfect = imperfections_of(world); !imperfect.empty()) {
+    j["imperfections"] = imperfect;
+    const Json note = imperfect + "; the predictions are the ideal network's, for comparison";
+    if (r.consensus) j["consensus"]["network_conditions"] = note;
+    if (r.flocking) j["flocking"]["network_conditions"] = note;
   }
   if (!r.metrics.empty()) j["metrics"] = metrics_json(r.metrics);
   if (!r.analyses.empty()) {

@@ -56,6 +56,8 @@ std::vector<std::string> run_verdicts(const World& world, const RunResult& resul
   if (result.arrival) lines.push_back(arrival_verdict(*result.arrival));
   if (result.consensus) lines.push_back(consensus_verdict(*result.consensus));
   if (result.flocking) lines.push_back(flocking_verdict(*result.flocking));
+  if (const std::string imperfect = imperfections_of(world); !imperfect.empty() && (result.consensus || result.flocking))
+    lines.push_back("over an imperfect network: " + imperfect + " (predictions are the ideal network's)");
   if (result.safety) lines.push_back(safety_verdict(world, *result.safety));
   return lines;
 }

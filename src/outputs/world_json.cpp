@@ -139,17 +139,28 @@ Json controller_json(const ControllerSpec& spec) {
   return std::visit(ControllerJson{}, spec);
 }
 
-Json network_json(const std::optional<NetworkSpec>& network) {
-  if (!network) return nullptr;
-  switch (network->type) {
+namespace {
+
+Json ideal_network_json(const NetworkSpec& network) {
+  switch (network.type) {
     case NetworkSpec::Type::complete:
       return Json{{"type", "complete"}};
     case NetworkSpec::Type::graph:
-      return Json{{"type", "graph"}, {"directed", network->directed}};
+      return Json{{"type", "graph"}, {"directed", network.directed}};
     case NetworkSpec::Type::radius:
-      return Json{{"type", "radius"}, {"rho", network->rho}};
+      return Json{{"type", "radius"}, {"rho", network.rho}};
   }
   return nullptr;
+}
+
+}  // namespace
+
+Json network_json(const std::optional<NetworkSpec>& network) {
+  if (!network) return nullptr;
+  Json j = ideal_network_json(*network);
+  if (network->dropout > 0.0) j["dropout"] = network->dropout;  // only then: ideal networks' bytes are unchanged
+  if (network->delay > 0) j["delay"] = network->delay;
+  return j;
 }
 
 }  // namespace swarmbox

@@ -77,7 +77,10 @@ std::string describe_parameters(const World& w) {
                                                                                        : "radius");
     if (w.network->type == NetworkSpec::Type::radius) text += " ρ " + number_text(w.network->rho) + " m";
     if (w.network->directed) text += ", directed";
+    if (w.network->dropout > 0.0) text += ", loses " + number_text(w.network->dropout);
+    if (w.network->delay > 0) text += ", " + std::to_string(w.network->delay) + " steps late";
   }
+  if (w.sensing && w.sensing->position_noise > 0.0) text += " · sensed σ " + number_text(w.sensing->position_noise) + " m";
   if (w.mapping) text += " · through si_to_unicycle, l " + number_text(w.mapping->projection_distance) + " m";
   if (w.safety)
     text += " · barrier γ " + number_text(w.safety->gain) + ", r " + number_text(w.safety->safety_radius) + " m" +

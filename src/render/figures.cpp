@@ -100,6 +100,8 @@ std::vector<LegendEntry> scene_legend(const World& world, const std::vector<std:
   const bool circles =
       std::any_of(world.obstacles.begin(), world.obstacles.end(), [](const Obstacle& o) { return o.radius > 0; });
   if (circles) entries.push_back({"obstacle", colors::obstacle, LegendEntry::disc});
+  if (has_walls(world))
+    entries.push_back({world.arena ? "arena wall" : "wall", mix(colors::obstacle, colors::black, 0.4), LegendEntry::line});
   if (points) entries.push_back({"point obstacle", colors::black, LegendEntry::cross});
   if (result && result->consensus && !result->consensus->predicted.points.empty())
     entries.push_back({"predicted meeting point", colors::meeting, LegendEntry::diamond});

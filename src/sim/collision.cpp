@@ -113,7 +113,7 @@ void CollisionMonitor::check_robot_wall(const State& s) {
   // robot outside the arena is in contact however far it went
   for (std::size_t i = 0; i < s.size(); ++i)
     for (std::uint32_t w = 0; w < walls_.size(); ++w) {
-      const double clearance = walls_[w].inward_distance(s.position(i)) - radius_[i];
+      const double clearance = walls_[w].clearance_from(s.position(i)) - radius_[i];
       const BodyPair pair{PairKind::robot_wall, static_cast<std::uint32_t>(i), w};
       approach(report_.closest_robot_wall, pair, clearance, s.step);
       if (clearance < 0.0) step_contacts_.push_back({pair.key(), clearance});
@@ -172,7 +172,7 @@ std::vector<std::uint8_t> robots_in_contact(const World& world, const State& s) 
   }
   for (const WallSegment& w : wall_segments(world))
     for (std::size_t i = 0; i < s.size(); ++i)
-      if (w.inward_distance(s.position(i)) - world.robots[i].radius < 0.0) touching[i] = 1;
+      if (w.clearance_from(s.position(i)) - world.robots[i].radius < 0.0) touching[i] = 1;
   if (s.size() < 2) return touching;
   // every touching pair is closer than 2·r_max: one grid pass at that cell size finds them all
   SpatialGrid grid;

@@ -39,9 +39,45 @@ Eigen::MatrixXd adjacency_matrix(const NetworkSpec& spec, const State& s) {
   return {};
 }
 
-Network::Network(const NetworkSpec& spec, std::size_t robots) : spec_(spec), robots_(robots) {
+Network::Network(const NetworkSpec& spec, std::size_t robots, std::uint64_t seed)
+    : spec_(spec), robots_(robots), losses_(seed ^ 0x6c6f7373u) {
   if (spec_.type == NetworkSpec::Type::graph) set_from_adjacency();
-  if (spec_.type == NetworkSpec::Type::complete) neighbors_.begin.assign(robots + 1, 0);
+  if (spec_.type == NetworkSpec::Type::complete) {
+    if (spec_.dropout > 0.0)
+      set_complete_rows();  // a lossy complete network is a graph whose links come and go
+    else
+      neighbors_.begin.assign(robots + 1, 0);
+  }
+  if (spec_.dropout > 0.0 && spec_.type != NetworkSpec::Type::radius) full_ = neighbors_;
+}
+
+void Network::set_complete_rows() {
+  neighbors_ = {};
+  neighbors_.begin.push_back(0);
+  for (std::size_t i = 0; i < robots_; ++i) {
+    for (std::size_t j = 0; j < robots_; ++j)
+      if (j != i) neighbors_.index.push_back(static_cast<std::uint32_t>(j)), neighbors_.weight.push_back(1.0);
+    neighbors_.begin.push_back(static_cast<std::uint32_t>(neighbors_.index.size()));
+  }
+}
+
+void Network::lose_messages() {
+  // one draw per link, rows in order: the same losses whatever the number of threads
+  neighbors_.begin.assign(1, 0);
+  neighbors_.index.clear();
+  neighbors_.weight.clear();
+  neighbors_.locality_order.clear();
+  neighbors_.locality_begin.clear();
+  neighbors_.locality_index.clear();
+  for (std::size_t i = 0; i + 1 < full_.begin.size(); ++i) {
+    for (std::uint32_t k = full_.begin[i]; k < full_.begin[i + 1]; ++k) {
+      const double u = static_cast<double>(losses_() >> 11) * 0x1.0p-53;  // [0, 1), portable
+      if (u < spec_.dropout) continue;
+      neighbors_.index.push_back(full_.index[k]);
+      neighbors_.weight.push_back(full_.weight.empty() ? 1.0 : full_.weight[k]);
+    }
+    neighbors_.begin.push_back(static_cast<std::uint32_t>(neighbors_.index.size()));
+  }
 }
 
 void Network::set_from_adjacency() {
@@ -59,8 +95,10 @@ void Network::set_from_adjacency() {
 }
 
 void Network::update(const State& s) {
-  if (spec_.type != NetworkSpec::Type::radius) return;
-  search_.find(s.x, s.y, spec_.rho, neighbors_, false);
+  if (spec_.type == NetworkSpec::Type::radius) {
+    search_.find(s.x, s.y, spec_.rho, spec_.dropout > 0.0 ? full_ : neighbors_, spec_.dropout > 0.0);
+  }
+  if (spec_.dropout > 0.0) lose_messages();
 }
 
 void NeighborSearch::find(std::span<const double> x, std::span<const double> y, double rho, Neighbors& out,

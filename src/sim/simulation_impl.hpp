@@ -1,6 +1,7 @@
 #pragma once
 // What one run holds, for the files that implement Simulation: the loop (src/simulation.cpp) and
 // the output layer's members (src/outputs/simulation_outputs.cpp), which reads what it records.
+#include <deque>
 #include <memory>
 #include <optional>
 #include <string>
@@ -11,6 +12,7 @@
 #include "swarmbox/controller.hpp"
 #include "swarmbox/sim/backend.hpp"
 #include "swarmbox/simulation.hpp"
+#include "world_files/random.hpp"
 
 namespace swarmbox {
 
@@ -21,6 +23,9 @@ struct Simulation::Impl {
   void ensure_running() const;
   // the network follows the state once per step, before anyone reads it
   void sense();
+  // what the world's controller senses at this step: the state `network.delay` steps ago plus
+  // `sensing` noise, drawn once per step; the true state itself when both are ideal
+  const State& perceived();
   void compute_own_controls(Controls& out);
   // the controller on this world and state (the run's own, or the mapping's view), its failures named
   void compute_law(const World& law_world, const State& law_state, Controls& out);
@@ -54,6 +59,10 @@ struct Simulation::Impl {
   Neighbors found;
   std::string custom_type, running_note;  // a registered controller's name, and what a crash says
   std::int64_t sensed_step = -1;
+  std::deque<State> past;  // network.delay: the states the controller will hear
+  State sensed;
+  std::int64_t perceived_step = -1;
+  std::optional<Random> sensing_noise;
   bool observed_any = false, finished = false;
   std::optional<std::string> failure;
 };

@@ -114,7 +114,7 @@ Expectation read_check(const YamlSource& src, const YAML::Node& entry, const std
         e.robots_with_obstacles = what == "obstacles";
         e.robots_with_robots = what == "robots";
         e.robots_with_walls = what == "walls";
-        if (what == "walls" && !world.arena)
+        if (what == "walls" && !has_walls(world))
           src.fail(between, m.path_of("between"), "the world has no walls to keep clear of: add arena: {x: [..], y: [..]}");
         e.name += " between " + what;
         if (what == "obstacles" && world.obstacles.empty())

@@ -130,6 +130,16 @@ NetworkSpec read_network(const YamlSource& src, const YAML::Node& node, std::siz
       }
     }
   }
+  if (const YAML::Node dropout = m.optional("dropout"); dropout.IsDefined()) {
+    spec.dropout = read_finite(src, dropout, m.path_of("dropout"));
+    if (!(spec.dropout >= 0.0 && spec.dropout < 1.0))
+      src.fail(dropout, m.path_of("dropout"), "must be a probability in [0, 1), got " + dropout.Scalar());
+  }
+  if (const YAML::Node delay = m.optional("delay"); delay.IsDefined()) {
+    const long long k = read_integer(src, delay, m.path_of("delay"));
+    if (k < 0 || k > 100000) src.fail(delay, m.path_of("delay"), "must be a number of steps from 0 to 100000, got " + delay.Scalar());
+    spec.delay = k;
+  }
   m.finish();
   return spec;
 }

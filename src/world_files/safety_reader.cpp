@@ -83,6 +83,20 @@ std::optional<BarrierSpec> read_safety(const YamlSource& src, const YAML::Node& 
   return b;
 }
 
+std::optional<SensingSpec> read_sensing(const YamlSource& src, const YAML::Node& node) {
+  if (!node.IsDefined() || node.IsNull()) return std::nullopt;
+  MapReader m(src, node, "sensing");
+  SensingSpec s;
+  for (auto [key, value] : {std::pair{"position_noise", &s.position_noise}, std::pair{"velocity_noise", &s.velocity_noise}}) {
+    const YAML::Node v = m.optional(key);
+    if (!v.IsDefined()) continue;
+    *value = read_finite(src, v, m.path_of(key));
+    if (*value < 0.0) src.fail(v, m.path_of(key), "must be ≥ 0 (a standard deviation), got " + v.Scalar());
+  }
+  m.finish();
+  return s;
+}
+
 std::optional<SiToUnicycleMapping> read_mapping(const YamlSource& src, const YAML::Node& controller,
                                                 const World& world) {
   if (!controller.IsDefined() || !controller.IsMap() || !controller["mapping"].IsDefined()) return std::nullopt;

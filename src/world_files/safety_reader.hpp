@@ -13,6 +13,9 @@ std::optional<ArenaSpec> read_arena(const YamlSource& src, const YAML::Node& nod
 /// projection_distance}}`; the robots must take velocity inputs.
 std::optional<BarrierSpec> read_safety(const YamlSource& src, const YAML::Node& node, const World& world);
 
+/// `sensing: {position_noise: σ, velocity_noise: σ}`, each ≥ 0.
+std::optional<SensingSpec> read_sensing(const YamlSource& src, const YAML::Node& node);
+
 /// `controller.mapping: {si_to_unicycle: {projection_distance: l}}`; every robot must be a
 /// kinematic unicycle or a differential drive.
 std::optional<SiToUnicycleMapping> read_mapping(const YamlSource& src, const YAML::Node& controller,

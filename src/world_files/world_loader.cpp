@@ -44,6 +44,23 @@ TimeSpec read_time(const YamlSource& src, const YAML::Node& node) {
   return t;
 }
 
+// `walls: [{from: [x, y], to: [x, y]}, ...]`: segments of length > 0
+std::vector<WallSegment> read_walls(const YamlSource& src, const YAML::Node& node) {
+  std::vector<WallSegment> walls;
+  if (!node.IsDefined() || node.IsNull()) return walls;
+  if (!node.IsSequence()) src.fail(node, "walls", "must be a list of {from: [x, y], to: [x, y]}, got " + describe(node));
+  for (std::size_t w = 0; w < node.size(); ++w) {
+    MapReader m(src, node[w], index_path("walls", w));
+    const YAML::Node from = m.required("from");
+    WallSegment wall{read_vec2(src, from, m.path_of("from")), read_vec2(src, m.required("to"), m.path_of("to")), false};
+    m.finish();
+    if (!(norm(wall.to - wall.from) > 0.0))
+      src.fail(node[w], index_path("walls", w), "a wall of zero length: from and to are the same point");
+    walls.push_back(wall);
+  }
+  return walls;
+}
+
 std::vector<Obstacle> read_obstacles(const YamlSource& src, const YAML::Node& node) {
   std::vector<Obstacle> obstacles;
   if (!node.IsDefined() || node.IsNull()) return obstacles;
@@ -418,6 +435,21 @@ void check_starts_outside_obstacles(const YamlSource& src, const YAML::Node& rob
   }
 }
 
+void check_starts_clear_of_walls(const YamlSource& src, const YAML::Node& robots, const World& world) {
+  for (std::size_t i = 0; i < world.robots.size(); ++i) {
+    const Robot& r = world.robots[i];
+    for (std::size_t w = 0; w < world.walls.size(); ++w) {
+      const double clearance = world.walls[w].clearance_from(r.init.position) - r.radius;
+      if (clearance >= 0.0) continue;
+      const std::string path = child_path(index_path("robots", static_cast<std::size_t>(r.group)), "position");
+      std::ostringstream msg;
+      msg << "robot " << i << " at (" << r.init.position.x << ", " << r.init.position.y << ") starts across wall " << w
+          << ": clearance " << clearance << " m";
+      src.fail(robots[r.group]["position"], path, msg.str());
+    }
+  }
+}
+
 World read_world(const YamlSource& src, const YAML::Node& root) {
   MapReader m(src, root, "");
   World world;
@@ -436,6 +468,7 @@ World read_world(const YamlSource& src, const YAML::Node& root) {
     world.physics =
         read_choice(src, physics, "physics", {"box2d", "euler"}) == "box2d" ? Physics::box2d : Physics::euler;
   world.obstacles = read_obstacles(src, m.optional("obstacles"));
+  world.walls = read_walls(src, m.optional("walls"));
   const YAML::Node robots = m.required("robots");
   world.robots = read_robot_groups(src, robots, world.seed, world.group_labels, world.drives);
   const YAML::Node controller = m.optional("controller");
@@ -443,6 +476,7 @@ World read_world(const YamlSource& src, const YAML::Node& root) {
   world.mapping = read_mapping(src, controller, world);
   world.arena = read_arena(src, m.optional("arena"), world);
   world.safety = read_safety(src, m.optional("safety"), world);
+  world.sensing = read_sensing(src, m.optional("sensing"));
   const YAML::Node network = m.optional("network");
   if (network.IsDefined()) world.network = read_network(src, network, world.robots.size());
   world.view = read_view(src, m.optional("view"));
@@ -457,6 +491,10 @@ World read_world(const YamlSource& src, const YAML::Node& root) {
   check_network(src, root, world);
   check_olfati_saber_range(src, root, world);
   check_starts_outside_obstacles(src, robots, world);
+  check_starts_clear_of_walls(src, robots, world);
+  // the laws that keep clear of obstacles keep clear of the walls too
+  if (auto* field = std::get_if<PotentialFieldSpec>(&world.controller)) field->walls = world.walls;
+  if (auto* flock = std::get_if<FlockingSpec>(&world.controller)) flock->walls = world.walls;
   return world;
 }
 

@@ -27,6 +27,12 @@ double sigma_1(double s);
 double bump(double s, double h);
 
 /// The law's constants, from its spec: r_α = ‖r‖_σ, d_α = ‖d‖_σ, d_β = ‖d′‖_σ, c = |a − b|/√(4ab).
+/// The β-agent of an obstacle for a robot at q moving at p: μ = R/‖q − y‖, a = (q − y)/‖q − y‖,
+/// q̂ = μ q + (1 − μ) y (the nearest point of the perimeter), p̂ = μ (I − a aᵀ) p (tangent).
+struct BetaAgent {
+  Vec2 position, velocity;
+};
+
 struct OlfatiSaberConstants {
   explicit OlfatiSaberConstants(const OlfatiSaberSpec& spec);
   OlfatiSaberSpec spec;
@@ -38,13 +44,14 @@ struct OlfatiSaberConstants {
   Vec2 alpha_term(Vec2 z, Vec2 w) const;
   /// The β-term on a robot at q with velocity p from one obstacle (zero beyond r′).
   Vec2 beta_term(const Obstacle& obstacle, Vec2 q, Vec2 p) const;
+  /// The β-term from a wall: its β-agent at the wall's point closest to q, moving at P p (the
+  /// velocity's part along the wall, P = I − a aᵀ, a the unit normal towards q).
+  Vec2 beta_term(const WallSegment& wall, Vec2 q, Vec2 p) const;
+
+ private:
+  Vec2 beta_from(const BetaAgent& beta, Vec2 q, Vec2 p) const;
 };
 
-/// The β-agent of an obstacle for a robot at q moving at p: μ = R/‖q − y‖, a = (q − y)/‖q − y‖,
-/// q̂ = μ q + (1 − μ) y (the nearest point of the perimeter), p̂ = μ (I − a aᵀ) p (tangent).
-struct BetaAgent {
-  Vec2 position, velocity;
-};
 BetaAgent beta_agent(const Obstacle& obstacle, Vec2 q, Vec2 p);
 
 /// The γ-term's reference (q_r, p_r) at time t: the goal at rest, or the point going round the

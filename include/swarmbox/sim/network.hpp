@@ -4,6 +4,7 @@
 // controllers use the mean instead of N² terms.
 #include <Eigen/Dense>
 #include <cstdint>
+#include <random>
 #include <utility>
 #include <vector>
 
@@ -72,18 +73,25 @@ Eigen::MatrixXd adjacency_matrix(const NetworkSpec& spec, const State& state);
 
 class Network {
  public:
-  explicit Network(const NetworkSpec& spec, std::size_t robots);
-  /// Brings the lists up to date with the state (only radius networks change).
+  /// `seed` draws the lost messages of a lossy network (`dropout`).
+  explicit Network(const NetworkSpec& spec, std::size_t robots, std::uint64_t seed = 0);
+  /// Brings the lists up to date with the state (radius networks change; a lossy network loses
+  /// each message afresh at each call, one call per step).
   void update(const State& state);
-  bool complete() const { return spec_.type == NetworkSpec::Type::complete; }
+  /// Everyone hears everyone at this step (a complete network that loses nothing).
+  bool complete() const { return spec_.type == NetworkSpec::Type::complete && spec_.dropout == 0.0; }
   const Neighbors& neighbors() const { return neighbors_; }
   const NetworkSpec& spec() const { return spec_; }
 
  private:
   void set_from_adjacency();
+  void set_complete_rows();
+  void lose_messages();  // neighbours_ = the links of full_ that survive this step
   NetworkSpec spec_;
   std::size_t robots_;
   Neighbors neighbors_;
+  Neighbors full_;  // a lossy network's links before this step's losses
+  std::mt19937_64 losses_;
   NeighborSearch search_;
 };
 
