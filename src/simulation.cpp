@@ -81,6 +81,7 @@ Simulation::Impl::Impl(World w)
   };
   if (plan.navigation) attach("navigation");
   if (plan.arrival) attach("arrival");
+  if (plan.formation) attach("formation");
   if (plan.consensus) attach("consensus");
   if (plan.flocking) attach("flocking");
   attach("metrics");
@@ -130,8 +131,9 @@ void Simulation::Impl::compute_own_controls(Controls& out) {
   sense();
   const State& seen = perceived();
   if (!law_world) return compute_law(world, seen, out);
-  // through the mapping: the law moves the points l ahead of the axles as single integrators
-  const double l = world.mapping->projection_distance;
+  // through the mapping: the law moves the points l ahead of the axles (or the axles, for the
+  // heading map) as single integrators; a barrier filters what it asks before the map
+  const double l = world.mapping->offset();
   law_state = seen;
   for (std::size_t i = 0; i < state.size(); ++i) {
     const Vec2 q = projected_point(seen.position(i), seen.heading[i], l);
@@ -139,9 +141,14 @@ void Simulation::Impl::compute_own_controls(Controls& out) {
     law_state.y[i] = q.y;
   }
   compute_law(*law_world, law_state, law_u);
+  if (safety) {
+    check_controls(state, law_u);
+    safety->apply_to_law(law_state, law_u);
+    filtered_at = state.step;
+  }
   for (std::size_t i = 0; i < state.size(); ++i) {
     const Model model = world.robots[i].model;
-    out.set(i, input_for(drive_of(world, i), model, si_to_unicycle(seen.heading[i], law_u[i], l)));
+    out.set(i, input_for(drive_of(world, i), model, map_to_unicycle(*world.mapping, seen.heading[i], law_u[i])));
   }
 }
 
@@ -174,8 +181,10 @@ void Simulation::Impl::compute_law(const World& law_world_, const State& law_sta
 void Simulation::Impl::advance(const Controls& nominal, bool own) {
   try {
     check_controls(state, nominal);
-    if (safety) safety->apply(state, nominal, filtered);
-    const Controls& controls = safety ? filtered : nominal;  // what the robots get, and every record
+    // a mapped law's controls were filtered before the map (compute_own_controls)
+    const bool filter = safety && !(own && filtered_at == state.step);
+    if (filter) safety->apply(state, nominal, filtered);
+    const Controls& controls = filter ? filtered : nominal;  // what the robots get, and every record
     const std::int64_t k = state.step;
     parallel_for(state.size(), [&](std::size_t first, std::size_t last) {
       for (std::size_t i = first; i < last; ++i)

@@ -30,6 +30,7 @@ std::string controller_type(const ControllerSpec& spec) {
     std::string operator()(const NoController&) const { return "none"; }
     std::string operator()(const GoToGoalSpec&) const { return "go_to_goal"; }
     std::string operator()(const GoToPoseSpec&) const { return "go_to_pose"; }
+    std::string operator()(const FormationSpec&) const { return "formation"; }
   };
   return std::visit(Name{}, spec);
 }

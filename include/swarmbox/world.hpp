@@ -250,6 +250,16 @@ struct GoToPoseSpec {
   double heading_tolerance = 0.2;   ///< ... and this heading error [rad]
 };
 
+/// Distance-based formation control of single integrators over the world's network (`type:
+/// formation`, Robotarium's formation_control example): u_i = k Σ_j a_ij (‖p_j − p_i‖² − d_ij²)(p_j − p_i),
+/// its norm clipped to `speed_limit`.
+struct FormationSpec {
+  double gain = 1.0;                  ///< k [1/(m²·s)], > 0
+  std::vector<double> distances;      ///< row-major N×N d_ij [m] ≥ 0 (read where a_ij > 0)
+  double speed_limit = std::numeric_limits<double>::infinity();  ///< [m/s], > 0
+  double tolerance = 0.01;            ///< "formed" when every listed |‖p_j − p_i‖ − d_ij| is below this [m]
+};
+
 class Controller;
 /// Builds a user controller from its keys (controller.hpp).
 using ControllerFactory = std::function<std::unique_ptr<Controller>(const ControllerParams& params)>;
@@ -306,7 +316,7 @@ struct NoController {};
 
 /// The controller of every robot in the world.
 using ControllerSpec = std::variant<PotentialFieldSpec, ConsensusSpec, FlockingSpec, CustomControllerSpec,
-                                    NoController, GoToGoalSpec, GoToPoseSpec>;
+                                    NoController, GoToGoalSpec, GoToPoseSpec, FormationSpec>;
 
 /// The controller's type as a world file names it ("none" for NoController).
 std::string controller_type(const ControllerSpec& spec);
@@ -364,7 +374,16 @@ struct StudySpec {
 /// law sees each robot at the point l ahead of its axle, p + l (cos θ, sin θ), and its velocity
 /// u for that point becomes v = cos θ uₓ + sin θ u_y, ω = (−sin θ uₓ + cos θ u_y)/l.
 struct SiToUnicycleMapping {
-  double projection_distance = 0.05;  ///< l [m], > 0
+  /// projection: the diffeomorphism above (si_to_unicycle); heading: Robotarium's
+  /// create_si_to_uni_dynamics (si_to_unicycle_heading), which sees each robot at its axle and turns
+  /// it towards u: v = k_v (cos θ, sin θ)·u, ω = ω_max atan2((−sin θ, cos θ)·u, (cos θ, sin θ)·u)/(π/2)
+  enum class Kind { projection, heading };
+  Kind kind = Kind::projection;
+  double projection_distance = 0.05;  ///< l [m], > 0 (projection)
+  double linear_velocity_gain = 1.0;  ///< k_v (heading)
+  double angular_velocity_limit = 3.141592653589793;  ///< ω_max [rad/s] (heading)
+  /// the distance ahead of the axle at which the law sees the robot: l, or 0 for heading
+  double offset() const { return kind == Kind::projection ? projection_distance : 0.0; }
 };
 
 /// The arena: a rectangle of static walls (Box2D edges), validated like obstacles and used by the

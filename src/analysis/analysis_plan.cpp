@@ -22,6 +22,7 @@ std::vector<AnalysisRequest> implied_analyses(const World& world) {
   if (std::holds_alternative<PotentialFieldSpec>(world.controller)) return {request(Kind::navigation)};
   if (std::holds_alternative<ConsensusSpec>(world.controller)) return {request(Kind::consensus)};
   if (std::holds_alternative<FlockingSpec>(world.controller)) return {request(Kind::flocking)};
+  if (std::holds_alternative<FormationSpec>(world.controller)) return {};  // its own: the formation analysis
   if (!world.network) return {};
   if (all_robots(world, Model::single_integrator)) return {request(Kind::consensus)};
   if (all_robots(world, Model::double_integrator)) return {request(Kind::flocking)};
@@ -47,6 +48,8 @@ AnalysisPlan plan_analyses(const World& world) {
   const bool world_law_ran = world.driven_by.empty();
   // a law whose robots each have a target of their own: did each get there (whoever drove them)
   if (!world.analyses) plan.arrival = arrival_spec_of(world);
+  if (const auto* formation = std::get_if<FormationSpec>(&world.controller); formation && !world.analyses)
+    plan.formation = *formation;
   for (const AnalysisRequest& a : world.analyses ? *world.analyses : implied_analyses(world)) {
     switch (a.kind) {
       case AnalysisRequest::Kind::consensus: {

@@ -1,6 +1,7 @@
 // The built-in analyses behind the one door of analysis.hpp: navigation, consensus and flocking
 // (the trackers of their own files, with the plan's parameters) and the user's metrics.
 #include <algorithm>
+#include <cmath>
 
 #include "swarmbox/analysis/analysis.hpp"
 #include "swarmbox/simulation.hpp"
@@ -30,6 +31,48 @@ class ArrivalAnalysis final : public Analysis {
 
  private:
   ArrivalTracker tracker_;
+};
+
+// How far the network's listed pairs are from their distances: max |‖p_j − p_i‖ − d_ij|, when it
+// first fell below the tolerance, and at the end (summary.json's analyses.formation).
+class FormationAnalysis final : public Analysis {
+ public:
+  explicit FormationAnalysis(const FormationSpec& spec) : spec_(spec) {}
+  void observe(const Observation& now) override {
+    error_ = worst_error(now);
+    if (!initial_) initial_ = error_;
+    if (!formed_at_ && error_ <= spec_.tolerance) formed_at_ = now.state.time;
+  }
+  void conclude(const State&, RunResult& r) const override {
+    r.analyses.emplace_back("formation", Json{{"tolerance", spec_.tolerance},
+                                              {"initial_error", initial_.value_or(0.0)},
+                                              {"final_error", error_},
+                                              {"formed", error_ <= spec_.tolerance},
+                                              {"time_formed", formed_at_ ? Json(*formed_at_) : Json(nullptr)}});
+  }
+
+ private:
+  double worst_error(const Observation& now) const {
+    const State& s = now.state;
+    const std::size_t n = s.size();
+    double worst = 0.0;
+    const auto pair = [&](std::size_t i, std::size_t j) {
+      worst = std::max(worst, std::abs(norm(s.position(j) - s.position(i)) - spec_.distances[i * n + j]));
+    };
+    if (!now.network || now.network->complete()) {
+      for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t j = 0; j < n; ++j)
+          if (i != j) pair(i, j);
+      return worst;
+    }
+    const Neighbors& nb = now.network->neighbors();
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::uint32_t e = nb.begin[i]; e < nb.begin[i + 1]; ++e) pair(i, nb.index[e]);
+    return worst;
+  }
+  const FormationSpec& spec_;
+  double error_ = 0.0;
+  std::optional<double> initial_, formed_at_;
 };
 
 class ConsensusAnalysis final : public Analysis {
@@ -82,6 +125,10 @@ AnalysisFactory find_analysis(const std::string& name) {
   if (name == "arrival")
     return [](const World&, const AnalysisPlan& p) -> std::unique_ptr<Analysis> {
       return std::make_unique<ArrivalAnalysis>(*p.arrival);
+    };
+  if (name == "formation")
+    return [](const World&, const AnalysisPlan& p) -> std::unique_ptr<Analysis> {
+      return std::make_unique<FormationAnalysis>(*p.formation);
     };
   if (name == "consensus")
     return [](const World& w, const AnalysisPlan& p) -> std::unique_ptr<Analysis> {

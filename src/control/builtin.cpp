@@ -58,6 +58,8 @@ void compute_controls(const World& world, const State& state, const Network* net
           flocking_controls(spec, world.obstacles, state, *network, u);
         } else if constexpr (std::is_same_v<Spec, GoToGoalSpec>) {
           go_to_goal_controls(spec, world, state, u);
+        } else if constexpr (std::is_same_v<Spec, FormationSpec>) {
+          formation_controls(spec, state, *network, u);  // the loader guarantees the network
         } else if constexpr (std::is_same_v<Spec, GoToPoseSpec>) {
           GoToPoseLaw(spec).compute(world, state, u);  // a fresh law: every hybrid robot approaching
         } else {

@@ -93,4 +93,26 @@ void GoToPoseLaw::compute(const World& world, const State& s, Controls& u) {
   }
 }
 
+void formation_controls(const FormationSpec& spec, const State& s, const Network& network, Controls& u) {
+  const std::size_t n = s.size();
+  const Neighbors& nb = network.neighbors();
+  for (std::size_t i = 0; i < n; ++i) {
+    Vec2 v;
+    const auto pull = [&](std::size_t j, double a) {
+      const Vec2 e = s.position(j) - s.position(i);
+      const double d = spec.distances[i * n + j];
+      v += (spec.gain * a * (dot(e, e) - d * d)) * e;
+    };
+    if (network.complete()) {
+      for (std::size_t j = 0; j < n; ++j)
+        if (j != i) pull(j, 1.0);
+    } else {
+      for (std::uint32_t e = nb.begin[i]; e < nb.begin[i + 1]; ++e) pull(nb.index[e], nb.weight.empty() ? 1.0 : nb.weight[e]);
+    }
+    const double speed = norm(v);
+    if (speed > spec.speed_limit) v = (spec.speed_limit / speed) * v;
+    u.set(i, v);
+  }
+}
+
 }  // namespace swarmbox

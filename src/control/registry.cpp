@@ -26,7 +26,7 @@ NamedRegistry<MetricFunction>& metrics() {
 }
 
 NamedRegistry<AnalysisFactory>& analyses() {
-  static NamedRegistry<AnalysisFactory> r("analysis", {"consensus", "flocking", "navigation", "arrival", "metrics", "expectations", "none"});
+  static NamedRegistry<AnalysisFactory> r("analysis", {"consensus", "flocking", "navigation", "arrival", "formation", "metrics", "expectations", "none"});
   return r;
 }
 

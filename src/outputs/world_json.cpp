@@ -99,6 +99,12 @@ struct ControllerJson {
   }
   Json operator()(const CustomControllerSpec& s) const { return params_json(s.params); }
   Json operator()(const NoController&) const { return Json{{"type", "none"}}; }
+  Json operator()(const FormationSpec& s) const {
+    return Json{{"type", "formation"},
+                {"gain", s.gain},
+                {"speed_limit", std::isfinite(s.speed_limit) ? Json(s.speed_limit) : Json("none")},
+                {"tolerance", s.tolerance}};
+  }
   Json operator()(const GoToPoseSpec& s) const {
     Json poses = Json::array();
     for (std::size_t i = 0; i < s.positions.size(); ++i)

@@ -81,7 +81,10 @@ std::string describe_parameters(const World& w) {
     if (w.network->delay > 0) text += ", " + std::to_string(w.network->delay) + " steps late";
   }
   if (w.sensing && w.sensing->position_noise > 0.0) text += " · sensed σ " + number_text(w.sensing->position_noise) + " m";
-  if (w.mapping) text += " · through si_to_unicycle, l " + number_text(w.mapping->projection_distance) + " m";
+  if (w.mapping)
+    text += w.mapping->kind == SiToUnicycleMapping::Kind::projection
+                ? " · through si_to_unicycle, l " + number_text(w.mapping->projection_distance) + " m"
+                : " · through si_to_unicycle_heading, k_v " + number_text(w.mapping->linear_velocity_gain);
   if (w.safety)
     text += " · barrier γ " + number_text(w.safety->gain) + ", r " + number_text(w.safety->safety_radius) + " m" +
             (w.safety->boundary ? ", in the arena" : "");

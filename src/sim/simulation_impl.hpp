@@ -50,6 +50,7 @@ struct Simulation::Impl {
   Controls law_u;
   std::optional<SafetyFilter> safety;  // `safety:`, between any controls and the robots
   Controls filtered;
+  std::int64_t filtered_at = -1;  // the step whose own controls the safety filter has already seen
   CollisionMonitor collisions;
   AnalysisPlan plan;  // before the trackers, which keep references to its specs
   std::vector<std::unique_ptr<Analysis>> analyses;  // built-in and registered, through analysis.hpp's door

@@ -153,4 +153,36 @@ GoToPoseSpec read_go_to_pose(MapReader& m, std::size_t robot_count) {
   return spec;
 }
 
+FormationSpec read_formation(MapReader& m, std::size_t n) {
+  const YamlSource& src = m.source();
+  FormationSpec spec;
+  const YAML::Node distances = m.required("distances");
+  const std::string path = m.path_of("distances");
+  if (distances.IsScalar()) {
+    const double d = read_finite(src, distances, path);
+    if (d < 0.0) src.fail(distances, path, "must be ≥ 0 [m], got " + distances.Scalar());
+    spec.distances.assign(n * n, d);
+  } else {
+    if (!distances.IsSequence() || distances.size() != n)
+      src.fail(distances, path, "must be one distance for every pair, or an N×N matrix (N = " + std::to_string(n) + ")");
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::string row = index_path(path, i);
+      if (!distances[i].IsSequence() || distances[i].size() != n)
+        src.fail(distances[i], row, "must be a row of " + std::to_string(n) + " distances");
+      for (std::size_t j = 0; j < n; ++j) {
+        const double d = read_finite(src, distances[i][j], index_path(row, j));
+        if (d < 0.0) src.fail(distances[i][j], index_path(row, j), "must be ≥ 0 [m]");
+        spec.distances.push_back(d);
+      }
+    }
+  }
+  spec.gain = read_gain(m, "gain", spec.gain, false);
+  if (const YAML::Node limit = m.optional("speed_limit"); limit.IsDefined()) {
+    spec.speed_limit = read_finite(src, limit, m.path_of("speed_limit"), true);
+    if (!(spec.speed_limit > 0.0)) src.fail(limit, m.path_of("speed_limit"), "must be > 0, got " + limit.Scalar());
+  }
+  spec.tolerance = read_gain(m, "tolerance", spec.tolerance, false);
+  return spec;
+}
+
 }  // namespace swarmbox

@@ -21,6 +21,8 @@ ConsensusSpec read_consensus(MapReader& m);
 FlockingSpec read_flocking(MapReader& m);
 /// `goal: [x, y]` for every robot or `goals:` one per robot (any form a position takes).
 GoToGoalSpec read_go_to_goal(MapReader& m, std::size_t robot_count, std::uint64_t seed);
+/// `distances:` one number for every pair or an N×N matrix, `gain`, `speed_limit`, `tolerance`.
+FormationSpec read_formation(MapReader& m, std::size_t robot_count);
 /// `poses: [[x, y, θ], ...]`, one per robot, and the law's gains.
 GoToPoseSpec read_go_to_pose(MapReader& m, std::size_t robot_count);
 

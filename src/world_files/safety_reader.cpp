@@ -71,7 +71,7 @@ std::optional<BarrierSpec> read_safety(const YamlSource& src, const YAML::Node& 
                "the controller's mapping sets the projection distance (controller.mapping.si_to_unicycle.projection_distance)");
     b.projection_distance = read_positive(m, "projection_distance", b.projection_distance);
   }
-  if (world.mapping) b.projection_distance = world.mapping->projection_distance;
+  if (world.mapping) b.projection_distance = world.mapping->offset();
   m.finish();
   for (const Robot& r : world.robots) {
     if (r.model == Model::single_integrator || is_kinematic_unicycle(r.model)) continue;
@@ -102,13 +102,24 @@ std::optional<SiToUnicycleMapping> read_mapping(const YamlSource& src, const YAM
   if (!controller.IsDefined() || !controller.IsMap() || !controller["mapping"].IsDefined()) return std::nullopt;
   const YAML::Node node = controller["mapping"];
   MapReader top(src, node, "controller.mapping");
-  const YAML::Node si = top.required("si_to_unicycle");
-  top.finish();
   SiToUnicycleMapping mapping;
-  if (!si.IsNull()) {
-    MapReader m(src, si, "controller.mapping.si_to_unicycle");
+  const YAML::Node projection = top.optional("si_to_unicycle"), heading = top.optional("si_to_unicycle_heading");
+  if (projection.IsDefined() == heading.IsDefined())
+    src.fail(node, "controller.mapping", "give one of si_to_unicycle: {projection_distance} or si_to_unicycle_heading: {linear_velocity_gain, angular_velocity_limit}");
+  top.finish();
+  if (projection.IsDefined() && !projection.IsNull()) {
+    MapReader m(src, projection, "controller.mapping.si_to_unicycle");
     mapping.projection_distance = read_positive(m, "projection_distance", mapping.projection_distance);
     m.finish();
+  }
+  if (heading.IsDefined()) {
+    mapping.kind = SiToUnicycleMapping::Kind::heading;
+    if (!heading.IsNull()) {
+      MapReader m(src, heading, "controller.mapping.si_to_unicycle_heading");
+      mapping.linear_velocity_gain = read_positive(m, "linear_velocity_gain", mapping.linear_velocity_gain);
+      mapping.angular_velocity_limit = read_positive(m, "angular_velocity_limit", mapping.angular_velocity_limit);
+      m.finish();
+    }
   }
   for (const Robot& r : world.robots) {
     if (is_kinematic_unicycle(r.model)) continue;

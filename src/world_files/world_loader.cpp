@@ -107,8 +107,8 @@ ControllerSpec read_controller(const YamlSource& src, const YAML::Node& node, st
   m.optional("mapping");  // read_mapping's
   const YAML::Node type_node = m.required("type");
   const std::string type = read_string(src, type_node, "controller.type");
-  const std::vector<std::string> builtin = {"potential_field", "consensus", "flocking", "go_to_goal", "go_to_pose",
-                                            "none"};
+  const std::vector<std::string> builtin = {"potential_field", "consensus", "flocking", "go_to_goal",
+                                            "go_to_pose",      "formation", "none"};
   if (std::find(builtin.begin(), builtin.end(), type) == builtin.end()) {
     if (ControllerFactory factory = find_controller(type))
       return read_custom_controller(src, node, type, std::move(factory));
@@ -134,6 +134,8 @@ ControllerSpec read_controller(const YamlSource& src, const YAML::Node& node, st
     spec = read_go_to_goal(m, robot_count, seed);
   else if (type == "go_to_pose")
     spec = read_go_to_pose(m, robot_count);
+  else if (type == "formation")
+    spec = read_formation(m, robot_count);
   else
     spec = NoController{};
   m.finish();
@@ -357,13 +359,14 @@ std::vector<DrawItem> read_draw(const YamlSource& src, const YAML::Node& node, c
 bool is_builtin(const ControllerSpec& spec) {
   return std::holds_alternative<PotentialFieldSpec>(spec) || std::holds_alternative<ConsensusSpec>(spec) ||
          std::holds_alternative<FlockingSpec>(spec) || std::holds_alternative<GoToGoalSpec>(spec) ||
-         std::holds_alternative<GoToPoseSpec>(spec);
+         std::holds_alternative<GoToPoseSpec>(spec) || std::holds_alternative<FormationSpec>(spec);
 }
 
 // The built-in laws each drive particular models; user controllers and none take any.
 void check_models(const YamlSource& src, const YAML::Node& robots, const World& world) {
   if (!is_builtin(world.controller)) return;
-  const bool consensus = std::holds_alternative<ConsensusSpec>(world.controller);
+  const bool consensus =
+      std::holds_alternative<ConsensusSpec>(world.controller) || std::holds_alternative<FormationSpec>(world.controller);
   const bool flocking = std::holds_alternative<FlockingSpec>(world.controller);
   const bool go_to_goal = std::holds_alternative<GoToGoalSpec>(world.controller);
   const bool go_to_pose = std::holds_alternative<GoToPoseSpec>(world.controller);
@@ -383,7 +386,7 @@ void check_models(const YamlSource& src, const YAML::Node& robots, const World& 
     src.fail(model.IsDefined() ? model : robots[r.group], child_path(path, "model"),
              (go_to_pose ? "the go_to_pose controller drives unicycle_kinematic and differential_drive robots, not " + got
               : go_to_goal ? "the go_to_goal controller drives single_integrator, unicycle_kinematic and differential_drive robots, not " + got
-              : consensus  ? "the consensus controller drives single_integrator robots, not " + got
+              : consensus  ? "the " + controller_type(world.controller) + " controller drives single_integrator robots, not " + got
              : flocking ? "the flocking controller drives double_integrator robots, not " + got
                         : "the potential_field controller drives single_integrator and unicycle robots, not " + got) +
                  (is_kinematic_unicycle(r.model)
@@ -395,7 +398,8 @@ void check_models(const YamlSource& src, const YAML::Node& robots, const World& 
 void check_network(const YamlSource& src, const YAML::Node& root, const World& world) {
   if (!is_builtin(world.controller)) return;  // a user's law may listen to a network, or not
   const bool needs = std::holds_alternative<ConsensusSpec>(world.controller) ||
-                     std::holds_alternative<FlockingSpec>(world.controller);
+                     std::holds_alternative<FlockingSpec>(world.controller) ||
+                     std::holds_alternative<FormationSpec>(world.controller);
   if (needs && !world.network)
     src.fail(root, "network", "this controller needs a network (type: complete, graph or radius)");
   if (!needs && world.network)

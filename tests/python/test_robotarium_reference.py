@@ -12,7 +12,7 @@ import pytest
 import swarmbox as sb
 
 cvxopt = pytest.importorskip("cvxopt")
-cvxopt.solvers.options.update(show_progress=False, abstol=1e-13, reltol=1e-13, feastol=1e-13)
+cvxopt.solvers.options.update(show_progress=False, abstol=1e-11, reltol=1e-11, feastol=1e-11, refinement=2)
 
 WORLDS = pathlib.Path(__file__).resolve().parents[2] / "worlds" / "robotarium"
 
@@ -42,9 +42,14 @@ def barrier(q, u_hat, offsets, gain, radius, limit, arena):
             h = e @ e - (radius + offsets[i] + offsets[j]) ** 2
             rows.append(list(-2 * e))
             bounds.append(gain / 2 * h ** 3)
+        # a bound beyond |a|·s cannot bind inside the speed octagon (|u| ≤ s): leaving it out keeps
+        # cvxopt well scaled (γ h³ reaches 10⁵ across the arena) and changes no optimum
+        keep = [k for k in range(len(rows)) if k < 8 or bounds[k] <= np.linalg.norm(rows[k]) * limit * 1.01]
+        rows = [rows[k] for k in keep]
+        bounds = [bounds[k] for k in keep]
         sol = cvxopt.solvers.qp(cvxopt.matrix(2 * np.eye(2)), cvxopt.matrix(-2 * u_hat[i]),
                                 cvxopt.matrix(np.array(rows, dtype=float)), cvxopt.matrix(np.array(bounds, dtype=float)))
-        assert sol["status"] == "optimal"
+        assert sol["status"] == "optimal", sol["status"]
         out[i] = np.array(sol["x"]).ravel()
     return out
 
@@ -205,6 +210,75 @@ def test_go_to_pose_agrees_with_the_reference(law):
     assert worst < 1e-6, worst
     arrival = sim.summary()["arrival"]
     assert arrival["reached"] == 5, arrival
+
+
+def si_to_uni_projection(theta, dxi, l):
+    c, s = np.cos(theta), np.sin(theta)
+    return c * dxi[:, 0] + s * dxi[:, 1], (-s * dxi[:, 0] + c * dxi[:, 1]) / l
+
+
+def test_consensus_on_gritsbots_agrees_with_the_reference():
+    world = sb.load_world(str(WORLDS / "consensus.yaml"))
+    ours, _ = run_swarmbox(world)
+    n, dt, l = 12, 0.033, 0.05
+    p = circle(n, 0.8, 0.2)
+    theta = np.array([0.0, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0, -2.5, -2.0, -1.5, -1.0, -0.5])
+    worst = 0.0
+    for k in range(len(ours)):
+        worst = max(worst, np.abs(ours[k] - p).max())
+        q = p + l * np.stack([np.cos(theta), np.sin(theta)], axis=1)
+        # Robotarium's cycleGL: each robot hears the one before and the one after
+        dxi = (np.roll(q, 1, axis=0) - q) + (np.roll(q, -1, axis=0) - q)
+        v, w = si_to_uni_projection(theta, dxi, l)
+        p, theta = gritsbot_step(p, theta, v, w, dt)
+    assert worst < 1e-6, worst
+
+
+def test_go_to_point_uni_agrees_with_the_reference():
+    world = sb.load_world(str(WORLDS / "go_to_point_uni.yaml"))
+    ours, _ = run_swarmbox(world)
+    dt, l = 0.033, 0.03
+    p = np.array([[-1.2, 0.6], [-0.5, -0.5], [0.1, 0.6], [0.6, -0.6], [1.2, 0.4], [1.1, -0.3]])
+    theta = np.array([0.3, -2.0, 1.2, 3.0, -0.7, 2.2])
+    goals = np.array([[0.9, -0.5], [1.0, 0.5], [-0.6, -0.6], [-1.1, 0.4], [-0.2, -0.1], [0.3, 0.1]])
+    worst = 0.0
+    for k in range(len(ours)):
+        worst = max(worst, np.abs(ours[k] - p).max())
+        q = p + l * np.stack([np.cos(theta), np.sin(theta)], axis=1)
+        dxi = barrier(q, go_to_goal(q, goals, 0.8, 0.15), np.full(len(p), l), 150, 0.12, 0.2, ARENA)
+        v, w = si_to_uni_projection(theta, dxi, l)
+        p, theta = gritsbot_step(p, theta, v, w, dt)
+    assert worst < 1e-6, worst
+
+
+def test_formation_control_agrees_with_the_reference():
+    world = sb.load_world(str(WORLDS / "formation_control.yaml"))
+    ours, sim = run_swarmbox(world)
+    dt = 0.033
+    p = np.array([[0.78, 0.13], [0.29, 0.22], [-0.44, 0.49], [-0.34, -0.07], [-0.56, -0.51], [0.37, -0.27]])
+    theta = np.array([0.0, 1.0, 2.0, 3.0, -2.0, -1.0])
+    d, d_long = 0.5, 1.0
+    weights = np.array([[0, d, 0, d_long, 0, d], [d, 0, d, 0, d_long, 0], [0, d, 0, d, 0, d_long],
+                        [d_long, 0, d, 0, d, 0], [0, d_long, 0, d, 0, d], [d, 0, d_long, 0, d, 0]])
+    worst = 0.0
+    for k in range(len(ours)):
+        worst = max(worst, np.abs(ours[k] - p).max())
+        dxi = np.zeros((6, 2))
+        for i in range(6):
+            for j in range(6):
+                if weights[i, j] > 0:
+                    e = p[j] - p[i]
+                    dxi[i] += 10 * (e @ e - weights[i, j] ** 2) * e
+        norms = np.linalg.norm(dxi, axis=1)
+        over = norms > 0.15
+        dxi[over] *= (0.15 / norms[over])[:, None]
+        dxi = barrier(p, dxi, np.zeros(6), 100, 0.15, 0.2, ARENA)
+        # create_si_to_uni_dynamics(linear_velocity_gain=0.5, angular_velocity_limit=π/2)
+        c, s = np.cos(theta), np.sin(theta)
+        along, across = c * dxi[:, 0] + s * dxi[:, 1], -s * dxi[:, 0] + c * dxi[:, 1]
+        p, theta = gritsbot_step(p, theta, 0.5 * along, (math.pi / 2) * np.arctan2(across, along) / (math.pi / 2), dt)
+    assert worst < 1e-6, worst
+    assert sim.summary()["analyses"]["formation"]["formed"]
 
 
 def test_the_maps_as_numpy_functions():

@@ -22,12 +22,13 @@ struct AnalysisPlan {
   std::optional<ConsensusSpec> consensus;
   std::optional<FlockingSpec> flocking;
   std::optional<ArrivalSpec> arrival;  ///< go_to_goal's and go_to_pose's own targets
+  std::optional<FormationSpec> formation;  ///< the formation law's distances
   /// Whose predictions the analyses show: "" when the world's own law drove the run (they are its
   /// own), else e.g. "the Laplacian protocol u = −k L p (k = 1)", shown "for comparison".
   std::string consensus_prediction_of, flocking_prediction_of;
   /// The world's analyses registered by the user (register_analysis, analysis.hpp), in its order.
   std::vector<std::string> registered;
-  bool empty() const { return !navigation && !consensus && !flocking && !arrival && registered.empty(); }
+  bool empty() const { return !navigation && !consensus && !flocking && !arrival && !formation && registered.empty(); }
 };
 
 AnalysisPlan plan_analyses(const World& world);

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "swarmbox/sim/drive.hpp"
+#include "swarmbox/sim/network.hpp"
 #include "swarmbox/state.hpp"
 #include "swarmbox/world.hpp"
 
@@ -13,6 +14,10 @@ namespace swarmbox {
 /// u_i for every robot of `world` at state s: single integrators (or the law's view through a
 /// mapping) a clipped proportional velocity; kinematic unicycles (v, ω) as their inputs take it.
 void go_to_goal_controls(const GoToGoalSpec& spec, const World& world, const State& s, Controls& u);
+
+/// u_i = k Σ_j a_ij (‖p_j − p_i‖² − d_ij²)(p_j − p_i) over the network's lists, clipped to the
+/// speed limit (FormationSpec).
+void formation_controls(const FormationSpec& spec, const State& s, const Network& network, Controls& u);
 
 /// Robotarium's pose laws (create_pose_controller_clf, create_pose_controller_hybrid); the hybrid
 /// one keeps each robot's phase (approaching, or turning on the spot) from step to step.

@@ -31,13 +31,17 @@ struct SafetyReport {
 class SafetyFilter {
  public:
   explicit SafetyFilter(const World& world);
-  /// `out` = the filtered `nominal` inputs for state s.
+  /// `out` = the filtered `nominal` inputs (the robots' own) for state s.
   void apply(const State& s, const Controls& nominal, Controls& out);
+  /// Filters a mapped law's single-integrator velocities in place, at the points it sees
+  /// (controller.mapping): before the map, as Robotarium's examples do.
+  void apply_to_law(const State& law_state, Controls& law_u);
   const SafetyReport& report() const { return report_; }
 
  private:
+  void record(std::int64_t step);  // the step's outcomes_ into the report
   const World& world_;
-  BarrierCertificate barrier_;
+  BarrierCertificate law_barrier_, native_barrier_;
   std::vector<double> qx_, qy_;
   std::vector<Vec2> u_;
   std::vector<BarrierOutcome> outcomes_;

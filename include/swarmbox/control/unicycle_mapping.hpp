@@ -4,6 +4,7 @@
 // heading θ is seen as the point l ahead of its axle, which moves like a single integrator.
 #include "swarmbox/sim/drive.hpp"
 #include "swarmbox/vec2.hpp"
+#include "swarmbox/world.hpp"
 
 namespace swarmbox {
 
@@ -13,6 +14,10 @@ Vec2 projected_point(Vec2 position, double heading, double l);
 /// The (v, ω) that moves the projected point with velocity u:
 /// v = cos θ uₓ + sin θ u_y, ω = (−sin θ uₓ + cos θ u_y)/l.
 UnicycleVelocity si_to_unicycle(double heading, Vec2 u, double l);
+
+/// The (v, ω) that the mapping makes of u: si_to_unicycle for a projection, else the heading map
+/// v = k_v (cos θ, sin θ)·u, ω = ω_max atan2((−sin θ, cos θ)·u, (cos θ, sin θ)·u)/(π/2).
+UnicycleVelocity map_to_unicycle(const SiToUnicycleMapping& mapping, double heading, Vec2 u);
 
 /// The projected point's velocity under (v, ω): (v cos θ − l ω sin θ, v sin θ + l ω cos θ).
 Vec2 unicycle_to_si(double heading, UnicycleVelocity u, double l);
