@@ -95,6 +95,10 @@ double WallSegment::clearance_from(Vec2 p) const {
   return (d.x * (p.y - from.y) - d.y * (p.x - from.x)) / norm(d);
 }
 
+bool has_footprint_offsets(const World& world) {
+  return std::any_of(world.drives.begin(), world.drives.end(), [](const DriveSpec& d) { return d.footprint_offset > 0.0; });
+}
+
 std::vector<WallSegment> wall_segments(const World& world) {
   std::vector<WallSegment> walls;
   if (world.arena) {

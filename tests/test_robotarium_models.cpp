@@ -110,7 +110,8 @@ TEST_CASE("the gritsbot preset carries Robotarium's numbers") {
   const World w = world_from_yaml(
       "time: {dt: 0.033, duration: 1}\nrobots:\n  - preset: gritsbot\n    position: [0, 0]\n", "t.yaml");
   REQUIRE(w.robots[0].model == Model::differential_drive);
-  CHECK(w.robots[0].radius == 0.055);
+  CHECK(w.robots[0].radius == 0.0675);  // COLLISION_DIAMETER / 2
+  CHECK(drive_of(w, 0).footprint_offset == 0.025);  // COLLISION_OFFSET
   const DriveSpec& d = drive_of(w, 0);
   CHECK(d.wheel_radius == 0.016);
   CHECK(d.axle_length == 0.11);
@@ -241,4 +242,36 @@ TEST_CASE("Robotarium-class keys are refused at their line with the reason") {
   CHECK(has(world_error_of(head + "  - model: single_integrator\n    count: 2\n    position: [[0, 0], [1, 0]]\n"
                                   "controller: {type: go_to_goal, goals: [[1, 1]]}\n").what(),
             "lists 1 points for count 2"));
+}
+
+TEST_CASE("a footprint ahead of the axle is where collisions are measured and where Box2D's body sits") {
+  // two GRITSbots 0.16 m apart, axle to axle: facing each other their circles (0.025 m ahead,
+  // radius 0.0675) overlap; facing away they do not
+  const auto contacts = [](const std::string& headings, const std::string& physics) {
+    const World w = world_from_yaml("time: {dt: 0.033, duration: 0.1}\nphysics: " + physics +
+                                        "\nrobots:\n  - preset: gritsbot\n    count: 2\n    position: [[0, 0], [0.16, 0]]\n"
+                                        "    heading: " + headings + "\n",
+                                    "t.yaml");
+    Simulation sim(w);
+    while (!sim.done()) sim.step(Controls(2));
+    return sim.result();
+  };
+  CHECK(contacts("[0, pi]", "euler").collisions.robot_robot == 1);
+  CHECK(contacts("[pi, 0]", "euler").collisions.robot_robot == 0);
+  // in Box2D the bodies sit at the circles: facing away nothing touches and nothing moves
+  const RunResult apart = contacts("[pi, 0]", "box2d");
+  CHECK(apart.collisions.robot_robot == 0);
+  CHECK(apart.final.x[1] == doctest::Approx(0.16).epsilon(1e-6));
+  // a turning robot's axle follows the model exactly: the body is moved to where the circle goes
+  const World w = world_from_yaml(
+      "time: {dt: 0.033, duration: 3}\nrobots:\n  - preset: gritsbot\n    position: [0, 0]\n", "t.yaml");
+  Simulation box(w), euler(world_from_yaml(w.yaml, "t.yaml", {{"physics", "euler"}}));
+  while (!box.done()) {
+    box.step(Controls({0.1}, {1.0}));
+    euler.step(Controls({0.1}, {1.0}));
+  }
+  CHECK(norm(box.state().position(0) - euler.state().position(0)) < 1e-5);
+  CHECK(has(world_error_of("time: {dt: 0.1, duration: 1}\nrobots:\n  - model: single_integrator\n    position: [0, 0]\n"
+                           "    footprint_offset: 0.1\n").what(),
+            "only unicycle_kinematic and differential_drive robots take 'footprint_offset'"));
 }

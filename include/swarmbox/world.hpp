@@ -48,8 +48,12 @@ struct DriveSpec {
   double wheel_speed_limit = std::numeric_limits<double>::infinity(); ///< |ω_L|, |ω_R| ≤ [rad/s]
   /// scale: both wheels by one factor, keeping the path's curvature; clip: each on its own (Robotarium)
   enum class WheelSaturation { scale, clip } wheel_saturation = WheelSaturation::scale;
+  /// The collision circle's centre is this far ahead of the axle [m], ≥ 0: the body Box2D moves
+  /// and collision validation measures sits at p + offset (cos θ, sin θ).
+  double footprint_offset = 0.0;
   std::string preset;  ///< "gritsbot" when the numbers came from the preset
 };
+
 
 /// How the state is advanced.
 enum class Physics {
@@ -468,6 +472,8 @@ std::string robot_label(const World& world, std::size_t i);
 
 /// The point the world's robots head for: a potential field's goal, a flock's goal; none otherwise.
 std::optional<Vec2> goal_of(const World& world);
+/// Some robot's collision circle is ahead of its axle (footprint_of, sim/drive.hpp).
+bool has_footprint_offsets(const World& world);
 /// Every robot's own goal (go_to_goal, go_to_pose), one per robot; empty for other laws.
 std::vector<Vec2> robot_goals(const World& world);
 /// Robot i's own goal: go_to_goal's and go_to_pose's per robot, else goal_of(world).

@@ -72,7 +72,8 @@ Box2DBackend::Box2DBackend(const World& world, const State& initial) : world_(wo
     def.type = b2_dynamicBody;
     def.fixedRotation = true;  // the heading is the model's, not the body's
     def.allowSleep = false;
-    def.position.Set(static_cast<float>(initial.x[i]), static_cast<float>(initial.y[i]));
+    const Vec2 at = footprint_of(world, initial, i);  // the collision circle, ahead of a GRITSbot's axle
+    def.position.Set(static_cast<float>(at.x), static_cast<float>(at.y));
     b2Body* body = b2world_->CreateBody(&def);
     b2CircleShape shape;
     shape.m_radius = static_cast<float>(world.robots[i].radius);
@@ -121,7 +122,16 @@ void Box2DBackend::step(const Controls& u, State& state) {
     const double per_step = std::abs(state.speed[i]) * dt;
     longest = std::max(longest, per_step);
     if (!warned_cap_ && per_step > 0.5 * b2_maxTranslation) warn_near_translation_cap(state.step, i, per_step);
-    bodies_[i]->SetLinearVelocity(b2Vec2(static_cast<float>(state.vx[i]), static_cast<float>(state.vy[i])));
+    Vec2 v{state.vx[i], state.vy[i]};
+    if (const double d = drive_of(world_, i).footprint_offset; d > 0.0) {
+      // a circle ahead of the axle goes where the axle's step and the turn put it
+      const Model model = world_.robots[i].model;
+      const double theta = state.heading[i] + dt * drive_velocity(drive_of(world_, i), model, u[i]).omega;
+      const b2Vec2 now = bodies_[i]->GetPosition();
+      v = {(state.x[i] + dt * state.vx[i] + d * std::cos(theta) - now.x) / dt,
+           (state.y[i] + dt * state.vy[i] + d * std::sin(theta) - now.y) / dt};
+    }
+    bodies_[i]->SetLinearVelocity(b2Vec2(static_cast<float>(v.x), static_cast<float>(v.y)));
   }
   b2world_->SetContinuousPhysics(!(longest < tunnel_from_));
 
@@ -141,6 +151,10 @@ void Box2DBackend::step(const Controls& u, State& state) {
         (v.x != static_cast<float>(state.vx[i]) || v.y != static_cast<float>(state.vy[i])))
       set_velocity(i, {v.x, v.y}, state);
     advance_internal(model, dt, i, u, state, drive_of(world_, i));
+    if (const double d = drive_of(world_, i).footprint_offset; d > 0.0) {
+      state.x[i] = p.x - d * std::cos(state.heading[i]);
+      state.y[i] = p.y - d * std::sin(state.heading[i]);
+    }
   }
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "swarmbox/sim/drive.hpp"
 #include "swarmbox/sim/parallel.hpp"
 
 namespace swarmbox {
@@ -40,7 +41,24 @@ void approach(ClosestApproach& closest, BodyPair pair, double clearance, std::in
 
 }  // namespace
 
-void CollisionMonitor::observe(const State& s) {
+namespace {
+
+// the state with each robot at its collision circle's centre (footprint_offset)
+const State& at_footprints(const World& world, const State& s, State& scratch) {
+  if (!has_footprint_offsets(world)) return s;
+  scratch = s;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const Vec2 c = footprint_of(world, s, i);
+    scratch.x[i] = c.x;
+    scratch.y[i] = c.y;
+  }
+  return scratch;
+}
+
+}  // namespace
+
+void CollisionMonitor::observe(const State& state) {
+  const State& s = at_footprints(world_, state, footprints_);
   step_contacts_.clear();
   check_robot_obstacle(s);
   check_robot_robot(s);
@@ -157,7 +175,9 @@ void CollisionMonitor::check_robot_robot(const State& s) {
   }
 }
 
-std::vector<std::uint8_t> robots_in_contact(const World& world, const State& s) {
+std::vector<std::uint8_t> robots_in_contact(const World& world, const State& state) {
+  State scratch;
+  const State& s = at_footprints(world, state, scratch);
   std::vector<std::uint8_t> touching(s.size(), 0);
   double max_radius = 0.0;
   for (std::size_t i = 0; i < s.size(); ++i) max_radius = std::max(max_radius, world.robots[i].radius);

@@ -11,6 +11,12 @@ const DriveSpec& drive_of(const World& world, std::size_t i) {
   return group < world.drives.size() ? world.drives[group] : none;
 }
 
+Vec2 footprint_of(const World& world, const State& s, std::size_t i) {
+  const double d = drive_of(world, i).footprint_offset;
+  if (d == 0.0) return s.position(i);
+  return {s.x[i] + d * std::cos(s.heading[i]), s.y[i] + d * std::sin(s.heading[i])};
+}
+
 UnicycleVelocity from_wheel_speeds(const DriveSpec& d, double left, double right) {
   return {d.wheel_radius * (left + right) / 2.0, d.wheel_radius * (right - left) / d.axle_length};
 }

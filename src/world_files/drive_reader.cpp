@@ -16,6 +16,7 @@ DriveSpec gritsbot() {
   d.wheel_speed_limit = 0.2 / 0.016;
   d.wheel_saturation = DriveSpec::WheelSaturation::clip;
   d.wheel_inputs = false;
+  d.footprint_offset = 0.025;  // COLLISION_OFFSET: _validate() measures robots' distance from here
   d.preset = "gritsbot";
   return d;
 }
@@ -55,6 +56,15 @@ DriveSpec read_drive(MapReader& m, Model model) {
       d.wheel_saturation = read_choice(src, sat, m.path_of("wheel_saturation"), {"scale", "clip"}) == "scale"
                                ? DriveSpec::WheelSaturation::scale
                                : DriveSpec::WheelSaturation::clip;
+  }
+  if (kinematic) {
+    if (const YAML::Node offset = m.optional("footprint_offset"); offset.IsDefined()) {
+      d.footprint_offset = read_finite(src, offset, m.path_of("footprint_offset"));
+      if (d.footprint_offset < 0.0)
+        src.fail(offset, m.path_of("footprint_offset"), "must be ≥ 0 [m], got " + offset.Scalar());
+    }
+  } else {
+    m.forbid("footprint_offset", "only unicycle_kinematic and differential_drive robots take 'footprint_offset' (this group is " + name + ")");
   }
   const YAML::Node limits = m.optional("limits");
   if (limits.IsDefined() && !kinematic)

@@ -6,8 +6,9 @@
 
 namespace swarmbox {
 
-/// Robotarium's GRITSbot (rps/robotarium_abc.py): body radius [m] of the preset.
-constexpr double kGritsbotRadius = 0.055;
+/// Robotarium's GRITSbot (rps/robotarium_abc.py): its collision radius [m], COLLISION_DIAMETER / 2
+/// (what _validate() counts robots too close by), centred COLLISION_OFFSET ahead of the axle.
+constexpr double kGritsbotRadius = 0.135 / 2.0;
 
 /// The drive of one group of `model` robots; keys a model does not take are refused.
 DriveSpec read_drive(MapReader& m, Model model);

@@ -75,6 +75,7 @@ class CollisionMonitor {
   const World& world_;
   std::vector<double> radius_;  // each robot's, read in the innermost loop
   std::vector<WallSegment> walls_;
+  State footprints_;  // the state at the robots' collision circles, when any is ahead of its axle
   double max_radius_ = 0.0;
   CollisionReport report_;
   std::unordered_map<std::uint64_t, std::size_t> pair_index_;  // key → report_.pairs

@@ -3,6 +3,7 @@
 // (DriveSpec, world.hpp). The wheel equations are those of Robotarium's GRITSbot (docs/worlds.md).
 #include <cstddef>
 
+#include "swarmbox/state.hpp"
 #include "swarmbox/vec2.hpp"
 #include "swarmbox/world.hpp"
 
@@ -16,6 +17,9 @@ struct UnicycleVelocity {
 
 /// The drive of robot i: its group's, or the default (no limits) where the world lists none.
 const DriveSpec& drive_of(const World& world, std::size_t i);
+
+/// Where robot i's collision circle is: its position, or ahead of its axle by its footprint offset.
+Vec2 footprint_of(const World& world, const State& s, std::size_t i);
 
 /// (v, ω) = (r (ω_L + ω_R)/2, r (ω_R − ω_L)/L).
 UnicycleVelocity from_wheel_speeds(const DriveSpec& d, double left, double right);
