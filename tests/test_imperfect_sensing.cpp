@@ -143,3 +143,15 @@ TEST_CASE("a wall repels like a point obstacle at its nearest point; Box2D's wal
   REQUIRE(!euler.collisions.pairs.empty());
   CHECK(euler.collisions.pairs[0].pair.kind == PairKind::robot_wall);
 }
+
+TEST_CASE("the walls_corridor world: every robot goes through the gap without touching a wall") {
+  const World w = lab_world("walls_corridor.yaml");
+  StateLog log;
+  const RunResult r = run_logged(w, log);
+  CHECK(r.collisions.robot_wall == 0);
+  REQUIRE(r.navigation);
+  CHECK(r.navigation->all_reached());
+  for (const State& s : log.states)
+    for (std::size_t i = 0; i < s.size(); ++i)
+      if (std::abs(s.x[i] - 2.0) < 0.1) CHECK(std::abs(s.y[i]) < 0.6 - 0.1);  // in the gap, clear of its edges
+}

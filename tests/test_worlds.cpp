@@ -26,6 +26,7 @@ TEST_CASE("every world file starts with a comment and loads and is covered by a 
                         "circle_complete", "circle_radius", "swarm_1000", "swarm_10000", "obstacles_reynolds",
                         "olfati_saber_free", "olfati_saber_goal", "olfati_saber_obstacles"})
     covered.push_back(std::string("flocking_") + w + ".yaml");  // tests/test_flocking*.cpp
+  covered.push_back("walls_corridor.yaml");  // tests/test_imperfect_sensing.cpp
   int seen = 0;
   for (const auto& entry : std::filesystem::directory_iterator(std::string(SWARMBOX_SOURCE_DIR) + "/worlds")) {
     if (entry.path().extension() != ".yaml") continue;
@@ -37,6 +38,21 @@ TEST_CASE("every world file starts with a comment and loads and is covered by a 
     CHECK(std::find(covered.begin(), covered.end(), name) != covered.end());
   }
   CHECK(seen == static_cast<int>(covered.size()));
+  // Robotarium's examples: each is run against the numpy reference (tests/python/test_robotarium_reference.py)
+  const std::string reference = read_text(std::string(SWARMBOX_SOURCE_DIR) + "/tests/python/test_robotarium_reference.py");
+  int ported = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(SWARMBOX_SOURCE_DIR) + "/worlds/robotarium")) {
+    const std::string name = entry.path().filename().string();
+    CAPTURE(name);
+    ++ported;
+    CHECK(read_text(entry.path()).rfind("# ", 0) == 0);
+    CHECK_NOTHROW(lab_world("robotarium/" + name));
+    const std::string stem = entry.path().stem().string();
+    const bool pose = stem.rfind("go_to_pose_", 0) == 0;  // one parametrized test, law by law
+    const bool tested = pose ? has(reference, "\"" + stem.substr(11) + "\"") : has(reference, stem + ".yaml");
+    CHECK(tested);
+  }
+  CHECK(ported >= 8);
 }
 
 TEST_CASE("the 1000-robot swarm world runs in box2d with bodies stopping each other") {

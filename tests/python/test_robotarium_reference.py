@@ -234,13 +234,18 @@ def test_consensus_on_gritsbots_agrees_with_the_reference():
     assert worst < 1e-6, worst
 
 
+def go_to_point_start():
+    """The go_to_point worlds' starts (positions, headings) and goals."""
+    return (np.array([[-1.2, 0.6], [-0.5, -0.5], [0.1, 0.6], [0.6, -0.6], [1.2, 0.4], [1.1, -0.3]]),
+            np.array([0.3, -2.0, 1.2, 3.0, -0.7, 2.2]),
+            np.array([[0.9, -0.5], [1.0, 0.5], [-0.6, -0.6], [-1.1, 0.4], [-0.2, -0.1], [0.3, 0.1]]))
+
+
 def test_go_to_point_uni_agrees_with_the_reference():
     world = sb.load_world(str(WORLDS / "go_to_point_uni.yaml"))
     ours, _ = run_swarmbox(world)
     dt, l = 0.033, 0.03
-    p = np.array([[-1.2, 0.6], [-0.5, -0.5], [0.1, 0.6], [0.6, -0.6], [1.2, 0.4], [1.1, -0.3]])
-    theta = np.array([0.3, -2.0, 1.2, 3.0, -0.7, 2.2])
-    goals = np.array([[0.9, -0.5], [1.0, 0.5], [-0.6, -0.6], [-1.1, 0.4], [-0.2, -0.1], [0.3, 0.1]])
+    p, theta, goals = go_to_point_start()
     worst = 0.0
     for k in range(len(ours)):
         worst = max(worst, np.abs(ours[k] - p).max())
@@ -249,6 +254,28 @@ def test_go_to_point_uni_agrees_with_the_reference():
         v, w = si_to_uni_projection(theta, dxi, l)
         p, theta = gritsbot_step(p, theta, v, w, dt)
     assert worst < 1e-6, worst
+
+
+def heading_map(theta, dxi, gain, limit):
+    """create_si_to_uni_dynamics: v = k (cos θ, sin θ)·u, ω = ω_max atan2(across, along)/(π/2)."""
+    c, s = np.cos(theta), np.sin(theta)
+    along, across = c * dxi[:, 0] + s * dxi[:, 1], -s * dxi[:, 0] + c * dxi[:, 1]
+    return gain * along, limit * np.arctan2(across, along) / (math.pi / 2)
+
+
+def test_go_to_point_si_agrees_with_the_reference():
+    world = sb.load_world(str(WORLDS / "go_to_point_si.yaml"))
+    ours, sim = run_swarmbox(world)
+    dt = 0.033
+    p, theta, goals = go_to_point_start()
+    worst = 0.0
+    for k in range(len(ours)):
+        worst = max(worst, np.abs(ours[k] - p).max())
+        dxi = barrier(p, go_to_goal(p, goals, 0.8, 0.15), np.zeros(len(p)), 100, 0.15, 0.2, ARENA)
+        v, w = heading_map(theta, dxi, 1.0, math.pi)
+        p, theta = gritsbot_step(p, theta, v, w, dt)
+    assert worst < 1e-6, worst
+    assert sim.summary()["safety"]["steps_changed"] > 0
 
 
 def test_formation_control_agrees_with_the_reference():
@@ -274,9 +301,8 @@ def test_formation_control_agrees_with_the_reference():
         dxi[over] *= (0.15 / norms[over])[:, None]
         dxi = barrier(p, dxi, np.zeros(6), 100, 0.15, 0.2, ARENA)
         # create_si_to_uni_dynamics(linear_velocity_gain=0.5, angular_velocity_limit=π/2)
-        c, s = np.cos(theta), np.sin(theta)
-        along, across = c * dxi[:, 0] + s * dxi[:, 1], -s * dxi[:, 0] + c * dxi[:, 1]
-        p, theta = gritsbot_step(p, theta, 0.5 * along, (math.pi / 2) * np.arctan2(across, along) / (math.pi / 2), dt)
+        v, w = heading_map(theta, dxi, 0.5, math.pi / 2)
+        p, theta = gritsbot_step(p, theta, v, w, dt)
     assert worst < 1e-6, worst
     assert sim.summary()["analyses"]["formation"]["formed"]
 
