@@ -63,6 +63,19 @@ Simulation::Impl::Impl(World w)
     law_u = Controls(state.size());
   }
   controller = make_controller(law_world ? *law_world : world, network ? &*network : nullptr);
+  // groups with a law of their own: each law sees the whole world, and drives its group's rows
+  for (const GroupController& g : world.group_controllers) {
+    auto own = std::make_unique<World>(law_world ? *law_world : world);
+    own->controller = g.spec;
+    own->group_controllers.clear();
+    GroupLaw law;
+    for (std::size_t i = 0; i < world.robots.size(); ++i)
+      if (world.robots[i].group == g.group) law.robots.push_back(i);
+    law.controller = make_controller(*own, network ? &*network : nullptr);
+    law.world = std::move(own);
+    law.u = Controls(state.size());
+    group_laws.push_back(std::move(law));
+  }
   if (world.safety) safety.emplace(world);
   if (const auto* custom = std::get_if<CustomControllerSpec>(&world.controller)) {
     custom_type = custom->type;
@@ -127,7 +140,8 @@ const State& Simulation::Impl::perceived() {
 }
 
 void Simulation::Impl::compute_own_controls(Controls& out) {
-  if (!controller) throw std::logic_error("the world names no controller: give the controls yourself, step(u)");
+  if (!controller && group_laws.empty())
+    throw std::logic_error("the world names no controller: give the controls yourself, step(u)");
   sense();
   const State& seen = perceived();
   if (!law_world) return compute_law(world, seen, out);
@@ -141,7 +155,7 @@ void Simulation::Impl::compute_own_controls(Controls& out) {
     law_state.y[i] = q.y;
   }
   compute_law(*law_world, law_state, law_u);
-  if (safety) {
+  if (safety && !world.safety->on_inputs) {
     check_controls(state, law_u);
     safety->apply_to_law(law_state, law_u);
     filtered_at = state.step;
@@ -153,6 +167,14 @@ void Simulation::Impl::compute_own_controls(Controls& out) {
 }
 
 void Simulation::Impl::compute_law(const World& law_world_, const State& law_state_, Controls& out) {
+  if (controller) compute_world_law(law_world_, law_state_, out);
+  for (GroupLaw& g : group_laws) {
+    g.controller->compute(*g.world, law_state_, g.u);
+    for (std::size_t i : g.robots) out.set(i, g.u[i]);
+  }
+}
+
+void Simulation::Impl::compute_world_law(const World& law_world_, const State& law_state_, Controls& out) {
   const std::size_t n = law_state_.size();
   if (custom_type.empty()) {
     controller->compute(law_world_, law_state_, out);

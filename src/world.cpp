@@ -54,13 +54,16 @@ std::optional<Vec2> goal_of(const World& world) {
 }
 
 std::vector<Vec2> robot_goals(const World& world) {
-  if (const auto* g = std::get_if<GoToGoalSpec>(&world.controller)) return g->goals;
+  if (const auto* g = std::get_if<GoToGoalSpec>(&world.controller); g && g->waypoints.empty()) return g->goals;
   if (const auto* p = std::get_if<GoToPoseSpec>(&world.controller)) return p->positions;
   return {};
 }
 
 std::optional<Vec2> goal_of(const World& world, std::size_t robot) {
-  if (const auto* g = std::get_if<GoToGoalSpec>(&world.controller)) return g->goals.at(robot);
+  if (const auto* g = std::get_if<GoToGoalSpec>(&world.controller)) {
+    if (!g->waypoints.empty()) return std::nullopt;
+    return g->goals.at(robot);
+  }
   if (const auto* p = std::get_if<GoToPoseSpec>(&world.controller)) return p->positions.at(robot);
   return goal_of(world);
 }

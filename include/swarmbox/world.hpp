@@ -223,6 +223,8 @@ struct FlockingSpec {
 /// bearing of g_i.
 struct GoToGoalSpec {
   std::vector<Vec2> goals;  ///< one per robot [m]
+  /// instead of goals: every robot goes round these in turn, to the next once within `tolerance`
+  std::vector<Vec2> waypoints;
   double gain = 1.0;        ///< k [1/s], > 0
   double turn_gain = 3.0;   ///< k_θ [1/(m·s)], > 0 (kinematic unicycles)
   double speed_limit = std::numeric_limits<double>::infinity();  ///< [m/s], > 0
@@ -322,6 +324,13 @@ struct NoController {};
 using ControllerSpec = std::variant<PotentialFieldSpec, ConsensusSpec, FlockingSpec, CustomControllerSpec,
                                     NoController, GoToGoalSpec, GoToPoseSpec, FormationSpec>;
 
+/// A `robots:` entry's own law (`robots[g].controller`): it drives that group's robots in place
+/// of the world's controller, seeing the whole world and network.
+struct GroupController {
+  int group = 0;
+  ControllerSpec spec;  ///< per-robot targets indexed by the world's robots (the group's filled)
+};
+
 /// The controller's type as a world file names it ("none" for NoController).
 std::string controller_type(const ControllerSpec& spec);
 
@@ -406,6 +415,9 @@ struct BarrierSpec {
   /// pairs farther apart than this get no constraint [m]; 0: as far as a constraint could bind
   double sensing_radius = 0.0;
   double projection_distance = 0.05;  ///< l for kinematic unicycles when the controller has no mapping [m]
+  /// With a mapping: filter the law's single-integrator velocities before the map (false), or the
+  /// robots' unicycle inputs after it, through the point l ahead of the axle (true: `acts_on: inputs`).
+  bool on_inputs = false;
 };
 
 struct World {
@@ -424,6 +436,7 @@ struct World {
   ControllerSpec controller;
   /// `controller.mapping`: the single-integrator law drives kinematic unicycles through it
   std::optional<SiToUnicycleMapping> mapping;
+  std::vector<GroupController> group_controllers;  ///< groups with a law of their own
   std::optional<ArenaSpec> arena;     ///< `arena:`
   std::optional<BarrierSpec> safety;  ///< `safety: {barrier: ...}`
   std::optional<NetworkSpec> network;  ///< unset: robots sense no one

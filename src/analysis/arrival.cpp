@@ -13,7 +13,8 @@ double heading_error(double theta, double goal) {
 }  // namespace
 
 std::optional<ArrivalSpec> arrival_spec_of(const World& world) {
-  if (const auto* g = std::get_if<GoToGoalSpec>(&world.controller)) return ArrivalSpec{g->goals, {}, g->tolerance, 0.0};
+  if (const auto* g = std::get_if<GoToGoalSpec>(&world.controller); g && g->waypoints.empty())
+    return ArrivalSpec{g->goals, {}, g->tolerance, 0.0};
   if (const auto* p = std::get_if<GoToPoseSpec>(&world.controller))
     return ArrivalSpec{p->positions, p->headings, p->tolerance, p->heading_tolerance};
   return std::nullopt;

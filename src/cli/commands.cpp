@@ -116,7 +116,7 @@ World load(const WorldArgs& args) {
 }
 
 void require_controller(const World& world, const WorldArgs& args) {
-  if (std::holds_alternative<NoController>(world.controller))
+  if (std::holds_alternative<NoController>(world.controller) && world.group_controllers.empty())
     throw WorldError(args.world, "controller",
                      "the world names no controller: this command needs one (a built-in type, or one a --plugin "
                      "registers)");

@@ -34,6 +34,24 @@ class FlockingController final : public Controller {
   const Network* network_;
 };
 
+// go_to_goal round waypoints: each robot remembers which it is heading for
+class WaypointController final : public Controller {
+ public:
+  explicit WaypointController(const GoToGoalSpec& spec) : spec_(spec) {}
+  void compute(const World& world, const State& state, Controls& u) override {
+    next_.resize(state.size(), 0);
+    for (std::size_t i = 0; i < state.size(); ++i) spec_.goals[i] = spec_.waypoints[next_[i]];
+    go_to_goal_controls(spec_, world, state, u);
+    // on to the next once within tolerance of this one (the law above still aimed at this one)
+    for (std::size_t i = 0; i < state.size(); ++i)
+      if (norm(state.position(i) - spec_.goals[i]) < spec_.tolerance) next_[i] = (next_[i] + 1) % spec_.waypoints.size();
+  }
+
+ private:
+  GoToGoalSpec spec_;
+  std::vector<std::size_t> next_;
+};
+
 // the hybrid pose law remembers which robots are approaching
 class GoToPoseController final : public Controller {
  public:
@@ -87,6 +105,8 @@ std::unique_ptr<Controller> make_controller(const World& world, const Network* n
     return std::make_unique<FlockingController>(world, *flocking, network);
   if (const auto* pose = std::get_if<GoToPoseSpec>(&world.controller))
     return std::make_unique<GoToPoseController>(*pose);
+  if (const auto* goal = std::get_if<GoToGoalSpec>(&world.controller); goal && !goal->waypoints.empty())
+    return std::make_unique<WaypointController>(*goal);
   return std::make_unique<BuiltinController>(network);
 }
 

@@ -29,6 +29,7 @@ struct Simulation::Impl {
   void compute_own_controls(Controls& out);
   // the controller on this world and state (the run's own, or the mapping's view), its failures named
   void compute_law(const World& law_world, const State& law_state, Controls& out);
+  void compute_world_law(const World& law_world, const State& law_state, Controls& out);
   // u(k) is known: observe state k, then advance it (or end the run at the final step); `own`:
   // the world's controller computed them (its metrics are measured too)
   void advance(const Controls& controls, bool own);
@@ -48,6 +49,13 @@ struct Simulation::Impl {
   std::optional<World> law_world;
   State law_state;
   Controls law_u;
+  struct GroupLaw {
+    std::vector<std::size_t> robots;  // the group's, in the world's order
+    std::unique_ptr<World> world;     // the world with this law as its controller (laws keep references)
+    std::unique_ptr<Controller> controller;
+    Controls u;
+  };
+  std::vector<GroupLaw> group_laws;  // robots[g].controller
   std::optional<SafetyFilter> safety;  // `safety:`, between any controls and the robots
   Controls filtered;
   std::int64_t filtered_at = -1;  // the step whose own controls the safety filter has already seen

@@ -91,10 +91,16 @@ ConsensusSpec read_consensus(MapReader& m) {
 GoToGoalSpec read_go_to_goal(MapReader& m, std::size_t robot_count, std::uint64_t seed) {
   const YamlSource& src = m.source();
   GoToGoalSpec spec;
-  const YAML::Node goal = m.optional("goal"), goals = m.optional("goals");
-  if (goal.IsDefined() == goals.IsDefined())
-    src.fail(m.node(), m.path(), goal.IsDefined() ? "give `goal` (one for every robot) or `goals` (one each), not both"
-                                                  : "needs `goal: [x, y]` or `goals:` (one per robot)");
+  const YAML::Node goal = m.optional("goal"), goals = m.optional("goals"), waypoints = m.optional("waypoints");
+  if (goal.IsDefined() + goals.IsDefined() + waypoints.IsDefined() != 1)
+    src.fail(m.node(), m.path(), "give one of `goal: [x, y]` (one for every robot), `goals:` (one per robot) or `waypoints:` (gone round in turn)");
+  if (waypoints.IsDefined()) {
+    if (!waypoints.IsSequence() || waypoints.size() == 0)
+      src.fail(waypoints, m.path_of("waypoints"), "must be a list of points [[x, y], ...]");
+    for (std::size_t k = 0; k < waypoints.size(); ++k)
+      spec.waypoints.push_back(read_vec2(src, waypoints[k], index_path(m.path_of("waypoints"), k)));
+    spec.goals.assign(robot_count, spec.waypoints.front());
+  }
   if (goal.IsDefined()) spec.goals.assign(robot_count, read_vec2(src, goal, m.path_of("goal")));
   // goals drawn at random have a stream of their own, apart from every group's
   if (goals.IsDefined()) spec.goals = read_target_points(src, goals, m.path_of("goals"), robot_count, seed, 1u << 20);

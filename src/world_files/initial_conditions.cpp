@@ -192,6 +192,7 @@ std::vector<Robot> read_robot_groups(const YamlSource& src, const YAML::Node& no
     const Model model = m.has("preset") && !m.has("model") ? Model::differential_drive
                                                             : read_model(src, m.required("model"), m.path_of("model"));
     drives.push_back(read_drive(m, model));
+    m.optional("controller");  // the group's own law: read with the world's controller
     const YAML::Node label = m.optional("label");
     labels.push_back(label.IsDefined() ? read_string(src, label, m.path_of("label")) : "");
     const YAML::Node radius_node = m.optional("radius");

@@ -65,13 +65,20 @@ std::optional<BarrierSpec> read_safety(const YamlSource& src, const YAML::Node& 
       src.fail(boundary, "safety.barrier.boundary", "keeping robots inside needs an arena: add arena: {x: [min, max], y: [min, max]}");
   }
   b.sensing_radius = read_positive(m, "sensing_radius", 0.0, true);
+  if (const YAML::Node on = m.optional("acts_on"); on.IsDefined()) {
+    b.on_inputs = read_choice(src, on, "safety.barrier.acts_on", {"law", "inputs"}) == "inputs";
+    if (!world.mapping)
+      src.fail(on, "safety.barrier.acts_on", "without a controller.mapping the barrier acts on the robots' inputs already");
+  }
+  const bool at_laws_points = world.mapping && !b.on_inputs;
   if (const YAML::Node l = m.optional("projection_distance"); l.IsDefined()) {
-    if (world.mapping)
+    if (at_laws_points)
       src.fail(l, "safety.barrier.projection_distance",
-               "the controller's mapping sets the projection distance (controller.mapping.si_to_unicycle.projection_distance)");
+               "the barrier acts where the mapped law sees the robots (the mapping's l); `acts_on: inputs` filters "
+               "the unicycle inputs through a projection distance of its own");
     b.projection_distance = read_positive(m, "projection_distance", b.projection_distance);
   }
-  if (world.mapping) b.projection_distance = world.mapping->offset();
+  if (at_laws_points) b.projection_distance = world.mapping->offset();
   m.finish();
   for (const Robot& r : world.robots) {
     if (r.model == Model::single_integrator || is_kinematic_unicycle(r.model)) continue;

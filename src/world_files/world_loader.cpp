@@ -83,40 +83,43 @@ std::vector<Obstacle> read_obstacles(const YamlSource& src, const YAML::Node& no
 // A registered controller: its factory runs once here, so a bad key fails at load time with its
 // line, like any other world error.
 CustomControllerSpec read_custom_controller(const YamlSource& src, const YAML::Node& node, const std::string& type,
-                                            ControllerFactory factory) {
-  CustomControllerSpec spec{type, controller_params(src, node, "controller", type), std::move(factory)};
+                                            ControllerFactory factory, const std::string& path) {
+  CustomControllerSpec spec{type, controller_params(src, node, path, type), std::move(factory)};
   std::unique_ptr<Controller> probe;
   try {
     probe = spec.factory(spec.params);
   } catch (const WorldError&) {
     throw;
   } catch (const std::exception& e) {
-    src.fail(node, "controller", "the '" + type + "' controller refused its keys: " + e.what());
+    src.fail(node, path, "the '" + type + "' controller refused its keys: " + e.what());
   } catch (...) {
-    src.fail(node, "controller", "the '" + type + "' controller's factory threw an exception that is not a std::exception");
+    src.fail(node, path, "the '" + type + "' controller's factory threw an exception that is not a std::exception");
   }
-  if (!probe) src.fail(node, "controller", "the '" + type + "' controller's factory returned no controller");
+  if (!probe) src.fail(node, path, "the '" + type + "' controller's factory returned no controller");
   spec.params.finish();
   return spec;
 }
 
 ControllerSpec read_controller(const YamlSource& src, const YAML::Node& node, std::size_t robot_count,
-                               std::uint64_t seed) {
+                               std::uint64_t seed, const std::string& path = "controller") {
   if (!node.IsDefined() || node.IsNull()) return NoController{};
-  MapReader m(src, node, "controller");
-  m.optional("mapping");  // read_mapping's
+  MapReader m(src, node, path);
+  if (path == "controller")
+    m.optional("mapping");  // read_mapping's
+  else
+    m.forbid("mapping", "the mapping is the world's: give it under the top-level controller");
   const YAML::Node type_node = m.required("type");
-  const std::string type = read_string(src, type_node, "controller.type");
+  const std::string type = read_string(src, type_node, m.path_of("type"));
   const std::vector<std::string> builtin = {"potential_field", "consensus", "flocking", "go_to_goal",
                                             "go_to_pose",      "formation", "none"};
   if (std::find(builtin.begin(), builtin.end(), type) == builtin.end()) {
     if (ControllerFactory factory = find_controller(type))
-      return read_custom_controller(src, node, type, std::move(factory));
+      return read_custom_controller(src, node, type, std::move(factory), path);
     const std::vector<std::string> registered = registered_controllers();
     std::vector<std::string> known = builtin;
     known.insert(known.end(), registered.begin(), registered.end());
     const std::string guess = nearest_word(type, known);
-    src.fail(type_node, "controller.type",
+    src.fail(type_node, m.path_of("type"),
              "unknown controller type '" + type + "'" + (guess.empty() ? "" : " (did you mean '" + guess + "'?)") +
                  "; built in: " + join(builtin, " | ") +
                  "; registered: " + (registered.empty() ? "none" : join(registered, " | ")) +
@@ -454,6 +457,38 @@ void check_starts_clear_of_walls(const YamlSource& src, const YAML::Node& robots
   }
 }
 
+// `robots[g].controller`: a group's own law. It is read for the group's robots (goals and poses one
+// per robot of the group) and kept with one entry per robot of the world, the others unused.
+std::vector<GroupController> read_group_controllers(const YamlSource& src, const YAML::Node& robots,
+                                                    const World& world) {
+  std::vector<GroupController> out;
+  for (std::size_t g = 0; g < robots.size(); ++g) {
+    const YAML::Node node = robots[g]["controller"];
+    if (!node.IsDefined() || node.IsNull()) continue;
+    std::vector<std::size_t> members;
+    for (std::size_t i = 0; i < world.robots.size(); ++i)
+      if (world.robots[i].group == static_cast<int>(g)) members.push_back(i);
+    const std::string path = child_path(index_path("robots", g), "controller");
+    ControllerSpec spec = read_controller(src, node, members.size(), world.seed, path);
+    const auto spread = [&](auto& values, auto fill) {
+      auto all = std::vector<std::decay_t<decltype(values[0])>>(world.robots.size(), fill);
+      for (std::size_t k = 0; k < members.size(); ++k) all[members[k]] = values[k];
+      values = std::move(all);
+    };
+    if (auto* g2 = std::get_if<GoToGoalSpec>(&spec)) spread(g2->goals, Vec2{});
+    if (auto* p = std::get_if<GoToPoseSpec>(&spec)) {
+      spread(p->positions, Vec2{});
+      spread(p->headings, 0.0);
+    }
+    if (auto* f = std::get_if<FormationSpec>(&spec); f && f->distances.size() != world.robots.size() * world.robots.size())
+      src.fail(node["distances"], child_path(path, "distances"),
+               "a group's formation takes one distance for every pair (its robots may hear any robot of the world)");
+    if (std::holds_alternative<NoController>(spec)) continue;
+    out.push_back({static_cast<int>(g), std::move(spec)});
+  }
+  return out;
+}
+
 World read_world(const YamlSource& src, const YAML::Node& root) {
   MapReader m(src, root, "");
   World world;
@@ -478,6 +513,7 @@ World read_world(const YamlSource& src, const YAML::Node& root) {
   const YAML::Node controller = m.optional("controller");
   world.controller = read_controller(src, controller, world.robots.size(), world.seed);
   world.mapping = read_mapping(src, controller, world);
+  world.group_controllers = read_group_controllers(src, robots, world);
   world.arena = read_arena(src, m.optional("arena"), world);
   world.safety = read_safety(src, m.optional("safety"), world);
   world.sensing = read_sensing(src, m.optional("sensing"));

@@ -17,6 +17,22 @@ cvxopt.solvers.options.update(show_progress=False, abstol=1e-11, reltol=1e-11, f
 WORLDS = pathlib.Path(__file__).resolve().parents[2] / "worlds" / "robotarium"
 
 
+def polish(x, target, a, b):
+    """cvxopt's interior point stops within its tolerance of the optimum; the optimum itself is the
+    target's projection onto the constraints active there (one line, or the vertex of two): solved
+    exactly, kept when feasible, so that 2,000 steps of a chaotic swarm do not add up its error."""
+    scale = 1e-7 * np.maximum(1.0, np.abs(b))
+    active = np.flatnonzero(b - a @ x < scale)
+    if len(active) == 0:
+        exact = target
+    elif len(active) == 1:
+        k = active[0]
+        exact = target - (a[k] @ target - b[k]) / (a[k] @ a[k]) * a[k]
+    else:
+        exact = np.linalg.lstsq(a[active], b[active], rcond=None)[0]
+    return exact if np.all(a @ exact <= b + 1e-9 * np.maximum(1.0, np.abs(b))) else x
+
+
 def barrier(q, u_hat, offsets, gain, radius, limit, arena):
     """Each robot's own QP: min ‖u − û‖² s.t. −2 (q_i − q_j)ᵀ u ≤ γ/2 h³ (h = ‖q_i − q_j‖² − (r + l_i + l_j)²),
     the boundary u_y ≤ 0.4 γ (y_max − r/2 − l_i − y)³ and so on, and a_mᵀ u ≤ s cos(π/8)."""
@@ -50,7 +66,7 @@ def barrier(q, u_hat, offsets, gain, radius, limit, arena):
         sol = cvxopt.solvers.qp(cvxopt.matrix(2 * np.eye(2)), cvxopt.matrix(-2 * u_hat[i]),
                                 cvxopt.matrix(np.array(rows, dtype=float)), cvxopt.matrix(np.array(bounds, dtype=float)))
         assert sol["status"] == "optimal", sol["status"]
-        out[i] = np.array(sol["x"]).ravel()
+        out[i] = polish(np.array(sol["x"]).ravel(), u_hat[i], np.array(rows, dtype=float), np.array(bounds))
     return out
 
 
@@ -276,6 +292,37 @@ def test_go_to_point_si_agrees_with_the_reference():
         p, theta = gritsbot_step(p, theta, v, w, dt)
     assert worst < 1e-6, worst
     assert sim.summary()["safety"]["steps_changed"] > 0
+
+
+def test_leader_follower_agrees_with_the_reference():
+    world = sb.load_world(str(WORLDS / "leader_follower.yaml"))
+    ours, _ = run_swarmbox(world)
+    dt = 0.033
+    p = np.array([[0.0, 0.0], [0.35, 0.3], [0.4, -0.3], [-0.3, 0.35]])
+    theta = np.array([0.0, 1.0, -2.0, 2.5])
+    waypoints = np.array([[-1, 0.8], [-1, -0.8], [1, -0.8], [1, 0.8]])
+    hears = {1: [0, 2, 3], 2: [1, 3], 3: [1, 2]}  # Robotarium's L: followers complete, follower 1 hears the leader
+    state = 0
+    worst = 0.0
+    for k in range(len(ours)):
+        worst = max(worst, np.abs(ours[k] - p).max())
+        dxi = np.zeros((4, 2))
+        for i, neighbours in hears.items():
+            for j in neighbours:
+                e = p[j] - p[i]
+                dxi[i] += 10 * (e @ e - 0.2 ** 2) * e
+        norms = np.linalg.norm(dxi, axis=1)
+        over = norms > 0.15
+        over[0] = False
+        dxi[over] *= (0.15 / norms[over])[:, None]
+        dxi[0] = go_to_goal(p[:1], waypoints[state][None, :], 0.8, 0.1)[0]
+        if np.linalg.norm(p[0] - waypoints[state]) < 0.05:
+            state = (state + 1) % 4
+        v, w = heading_map(theta, dxi, 0.8, math.pi)
+        v, w = unicycle_barrier(p, theta, v, w, 0.03, 150, 0.12, 0.2)
+        p, theta = gritsbot_step(p, theta, v, w, dt)
+    assert worst < 1e-6, worst
+    assert state > 0  # the leader went round
 
 
 def test_formation_control_agrees_with_the_reference():
