@@ -275,3 +275,38 @@ TEST_CASE("a footprint ahead of the axle is where collisions are measured and wh
                            "    footprint_offset: 0.1\n").what(),
             "only unicycle_kinematic and differential_drive robots take 'footprint_offset'"));
 }
+
+TEST_CASE("a group's own controller drives its robots; waypoints are gone round in turn") {
+  const std::string yaml =
+      "time: {dt: 0.05, duration: 40}\nphysics: euler\nrobots:\n"
+      "  - label: leader\n    model: single_integrator\n    position: [[0, 0]]\n"
+      "    controller: {type: go_to_goal, waypoints: [[1, 0], [1, 1], [0, 1]], speed_limit: 0.5, tolerance: 0.05}\n"
+      "  - label: followers\n    model: single_integrator\n    count: 2\n    position: [[-1, 0], [-1, -1]]\n"
+      "    controller: {type: go_to_goal, goals: [[3, 3], [4, 4]], gain: 2}\n";
+  const World w = world_from_yaml(yaml, "t.yaml");
+  REQUIRE(w.group_controllers.size() == 2);
+  Simulation sim(w);
+  std::vector<bool> visited(3, false);
+  const Vec2 waypoints[] = {{1, 0}, {1, 1}, {0, 1}};
+  while (!sim.done()) {
+    sim.step();
+    for (int k = 0; k < 3; ++k) visited[k] = visited[k] || norm(sim.state().position(0) - waypoints[k]) < 0.06;
+  }
+  CHECK(visited[0]);
+  CHECK(visited[1]);
+  CHECK(visited[2]);
+  CHECK(norm(sim.state().position(1) - Vec2{3, 3}) < 1e-6);  // each follower to its own goal
+  CHECK(norm(sim.state().position(2) - Vec2{4, 4}) < 1e-6);
+  CHECK(has(world_error_of("time: {dt: 0.1, duration: 1}\nrobots:\n  - model: single_integrator\n    count: 2\n"
+                           "    position: [[0, 0], [1, 0]]\n    controller: {type: go_to_goal, goals: [[1, 1]]}\n")
+                .what(),
+            "robots[0].controller.goals: lists 1 points for count 2"));
+  CHECK(has(world_error_of("time: {dt: 0.1, duration: 1}\nrobots:\n  - model: single_integrator\n    position: [0, 0]\n"
+                           "    controller: {type: go_to_goal, goal: [1, 1], mapping: {si_to_unicycle: {}}}\n")
+                .what(),
+            "the mapping is the world's"));
+  CHECK(has(world_error_of("time: {dt: 0.1, duration: 1}\nrobots:\n  - model: single_integrator\n    position: [0, 0]\n"
+                           "safety: {barrier: {acts_on: inputs}}\n")
+                .what(),
+            "safety.barrier.acts_on: without a controller.mapping"));
+}

@@ -47,3 +47,26 @@ TEST_CASE("a run gives the same bytes on 1, 2 and 3 worker threads") {
   CHECK(run_with_threads(dir.path(), world, 2) == one);
   CHECK(run_with_threads(dir.path(), world, 3) == one);
 }
+
+TEST_CASE("a barrier-filtered swarm over a lossy, delayed, noisy network gives the same bytes on 1, 2 and 3 threads") {
+  ScratchFolder dir("threads_barrier");
+  const fs::path world = dir.path() / "swap.yaml";
+  write_text(world, R"(# 2,500 robots swap across a crowd through the barrier
+seed: 9
+time: {dt: 0.033, duration: 0.5}
+physics: euler
+arena: {x: [-30, 30], y: [-30, 30]}
+robots:
+  - model: single_integrator
+    radius: 0.02
+    count: 2500
+    position: {lattice: {min: [-10, -10], max: [10, 10], jitter: 0.5}}
+controller: {type: consensus, gain: 0.2}
+network: {type: radius, rho: 1.0, dropout: 0.2, delay: 2}
+sensing: {position_noise: 0.01}
+safety: {barrier: {gain: 100, safety_radius: 0.3, magnitude_limit: 0.2, boundary: true}}
+)");
+  const std::string one = run_with_threads(dir.path(), world, 1);
+  CHECK(run_with_threads(dir.path(), world, 2) == one);
+  CHECK(run_with_threads(dir.path(), world, 3) == one);
+}
