@@ -27,6 +27,7 @@ set(SWARMBOX_WORLD_SOURCES
 set(SWARMBOX_READBACK_SOURCES
   ${swarmbox_root}/src/study/study.cpp
   ${swarmbox_root}/src/analysis/analysis_plan.cpp
+  ${swarmbox_root}/src/analysis/arrival.cpp
   ${swarmbox_root}/src/study/study_journal.cpp
   ${swarmbox_root}/src/study/sweep_spec.cpp
   ${swarmbox_root}/src/study/run_folder.cpp
