@@ -27,6 +27,7 @@ find_package(ZLIB REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil libswscale)
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)  # Debian's serial, thread-safe build
 
 function(swarmbox_warnings target)
   # -Wno-restrict: g++ 12 reports false positives in std::string concatenation (GCC bug 105329)
@@ -91,6 +92,8 @@ add_library(swarmbox SHARED
   src/outputs/output_folder.cpp
   src/outputs/atomic_file.cpp
   src/outputs/trajectory_csv.cpp
+  src/outputs/trajectory_hdf5.cpp
+  src/outputs/trajectory_hdf5_reader.cpp
   src/analysis/start_warnings.cpp
   src/outputs/summary_detail.cpp
   src/outputs/summary_json.cpp
@@ -135,7 +138,7 @@ target_include_directories(swarmbox PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DI
                                     PRIVATE src)
 target_link_libraries(swarmbox
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE box2d::box2d yaml-cpp PkgConfig::OSMESA PkgConfig::FFMPEG ZLIB::ZLIB)
+  PRIVATE box2d::box2d yaml-cpp PkgConfig::OSMESA PkgConfig::FFMPEG PkgConfig::HDF5 ZLIB::ZLIB)
 # calls inside the library may be inlined as in a static one: nothing interposes its symbols; and
 # nothing reads errno after maths, so a square root is one instruction, not one and a guarded call
 target_compile_options(swarmbox PRIVATE -fno-semantic-interposition -fno-math-errno)
@@ -190,6 +193,10 @@ if(benchmark_FOUND)
   target_link_libraries(swarmbox_bench_uniform PRIVATE swarmbox box2d::box2d benchmark::benchmark)
   target_compile_definitions(swarmbox_bench_uniform PRIVATE SWARMBOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   swarmbox_warnings(swarmbox_bench_uniform)
+  add_executable(swarmbox_bench_trajectory bench/bench_trajectory_formats.cpp)
+  target_link_libraries(swarmbox_bench_trajectory PRIVATE swarmbox)
+  target_compile_definitions(swarmbox_bench_trajectory PRIVATE SWARMBOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  swarmbox_warnings(swarmbox_bench_trajectory)
   add_executable(swarmbox_bench_render bench/bench_render.cpp)
   target_link_libraries(swarmbox_bench_render PRIVATE swarmbox benchmark::benchmark)
   target_compile_definitions(swarmbox_bench_render PRIVATE SWARMBOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -31,6 +31,7 @@ set(SWARMBOX_READBACK_SOURCES
   ${swarmbox_root}/src/study/study_journal.cpp
   ${swarmbox_root}/src/study/sweep_spec.cpp
   ${swarmbox_root}/src/study/run_folder.cpp
+  ${swarmbox_root}/src/outputs/trajectory_hdf5_reader.cpp
   ${swarmbox_root}/src/sim/record.cpp
   ${swarmbox_root}/src/state.cpp
   ${swarmbox_root}/src/sim/dynamics.cpp

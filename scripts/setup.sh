@@ -12,6 +12,7 @@ packages=(
   chromium
   openmpi-bin libopenmpi-dev
   libxml2-utils
+  libhdf5-dev python3-h5py
 )
 
 missing=()

@@ -31,9 +31,9 @@ controller: {type: flocking, alpha: 0.5, beta: 0.05, gamma: 0.1, separation: {ki
 std::string run_with_threads(const fs::path& dir, const fs::path& world, int threads) {
   const fs::path out = dir / ("out" + std::to_string(threads));
   const std::string command = "SWARMBOX_THREADS=" + std::to_string(threads) + " " SWARMBOX_BINARY " run " +
-                              world.string() + " --out " + out.string() + " -q --no-plots --every 10 > /dev/null";
+                              world.string() + " --out " + out.string() + " -q --no-plots --every 10 --format csv,hdf5 > /dev/null";
   REQUIRE(std::system(command.c_str()) == 0);
-  return read_text(out / "trajectory.csv") + read_text(out / "summary.json");
+  return read_text(out / "trajectory.csv") + read_text(out / "trajectory.h5") + read_text(out / "summary.json");
 }
 
 }  // namespace

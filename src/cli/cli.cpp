@@ -89,6 +89,8 @@ int run_cli(int argc, const char* const* argv) {
                    "record every K-th step in trajectory.csv (the last is always recorded); default every step, "
                    "thinned for swarms to stay under 10 million rows")
       ->check(kAtLeastOne);
+  run_app->add_option("--format", run.format, "trajectory file formats: csv, hdf5 (trajectory.h5) or csv,hdf5")
+      ->capture_default_str();
   run_app->add_flag("--quiet,-q", run.quiet, "no progress bar");
   run_app->add_flag("--fail-on-collision", run.fail_on_collision, "exit with status 3 when anything touched");
   run_app->add_flag("!--no-plots", run.plots, "skip the figures (trajectories.png, positions.png, ...)");

@@ -38,6 +38,7 @@ fs::path default_output_folder(const std::string& world_file) {
 OutputOptions output_options(const RunArgs& args) {
   OutputOptions o;
   o.every = args.every;
+  set_trajectory_formats(o, args.format);
   o.plots = args.plots;
   o.svg = args.svg;
   o.unwrap_angles = args.unwrap_angles;
@@ -75,8 +76,10 @@ int simulate_and_write(const World& world, const RunArgs& args) {
   const OutputsWritten written = sim.write_outputs(folder, outputs, cancel);
 
   const PicturesWritten& drawn = written.pictures;
-  std::cout << "wrote " << written.trajectory.string() << "\n"
-            << "wrote " << written.summary.string() << "\n";
+  std::cout << "wrote " << written.trajectory.string() << "\n";
+  if (!written.trajectory_h5.empty() && written.trajectory_h5 != written.trajectory)
+    std::cout << "wrote " << written.trajectory_h5.string() << "\n";
+  std::cout << "wrote " << written.summary.string() << "\n";
   if (!written.world.empty()) std::cout << "wrote " << written.world.string() << "\n";
   for (const fs::path& f : written.details) std::cout << "wrote " << f.string() << "\n";
   for (const fs::path& f : drawn.figures) std::cout << "wrote " << f.string() << "\n";

@@ -24,6 +24,7 @@ struct RunArgs : WorldArgs {
   std::int64_t every = 0;  ///< 0: every step, unless that passes kMaxCsvRows (then the smallest K that does not)
   bool quiet = false;
   bool fail_on_collision = false;
+  std::string format = "csv";  ///< trajectory formats: csv, hdf5 or csv,hdf5
   bool plots = true;           ///< trajectories.png, positions.png, ...
   bool svg = false;            ///< each figure also as NAME.svg
   bool unwrap_angles = false;  ///< figures plot headings unwrapped

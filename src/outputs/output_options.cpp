@@ -6,6 +6,19 @@
 
 namespace swarmbox {
 
+void set_trajectory_formats(OutputOptions& o, const std::string& formats) {
+  o.csv = o.hdf5 = false;
+  std::size_t from = 0;
+  do {
+    const std::size_t comma = std::min(formats.find(',', from), formats.size());
+    const std::string name = formats.substr(from, comma - from);
+    if (name == "csv") o.csv = true;
+    else if (name == "hdf5" || name == "h5") o.hdf5 = true;
+    else throw std::invalid_argument("trajectory format '" + name + "': the formats are csv and hdf5 (or csv,hdf5)");
+    from = comma + 1;
+  } while (from <= formats.size());
+}
+
 std::int64_t csv_stride(const World& world, std::int64_t every) {
   if (every < 0) throw std::invalid_argument("every must be ≥ 1 (or 0 for the default), got " + std::to_string(every));
   if (every > 0) return every;

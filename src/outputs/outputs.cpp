@@ -9,6 +9,7 @@
 #include "swarmbox/outputs/summary_detail.hpp"
 #include "swarmbox/outputs/summary_json.hpp"
 #include "swarmbox/outputs/trajectory_csv.hpp"
+#include "swarmbox/outputs/trajectory_hdf5.hpp"
 #include "swarmbox/render/pictures.hpp"
 
 namespace swarmbox {
@@ -31,14 +32,19 @@ OutputRecorder::OutputRecorder(const World& world, const OutputOptions& options)
     if (!(options.fps > 0.0) || !(options.speed > 0.0)) throw std::invalid_argument("fps and speed must be > 0");
     frames_.emplace(world, options.fps, options.speed);
   }
-  spool_ = std::make_unique<SpoolFile>();
-  csv_ = std::make_unique<TrajectoryCsvWriter>(spool_->stream(), every_, world.time.steps);
+  if (!options.csv && !options.hdf5) throw std::invalid_argument("a run writes its trajectory as csv, hdf5 or both");
+  if (options.csv) {
+    spool_ = std::make_unique<SpoolFile>();
+    csv_ = std::make_unique<TrajectoryCsvWriter>(spool_->stream(), every_, world.time.steps);
+  }
+  if (options.hdf5) hdf5_ = std::make_unique<TrajectoryHdf5Writer>(world, every_);
 }
 
 OutputRecorder::~OutputRecorder() = default;
 
 void OutputRecorder::observe(const State& state, const Controls& u) {
-  csv_->observe(state, u);
+  if (csv_) csv_->observe(state, u);
+  if (hdf5_) hdf5_->observe(state, u);
   if (record_) record_->observe(state, u);
   if (frames_) frames_->observe(state, u);
 }
@@ -50,6 +56,9 @@ OutputsWritten OutputRecorder::write(const fs::path& folder, const OutputOptions
   if (every != every_)
     throw std::invalid_argument("trajectory.csv was recorded every " + std::to_string(every_) + " steps, not every " +
                                 std::to_string(every) + ": ask for it when recording");
+  if ((o.csv && !csv_) || (o.hdf5 && !hdf5_))
+    throw std::invalid_argument(std::string("trajectory.") + (o.csv && !csv_ ? "csv" : "h5") +
+                                " was not recorded: ask for its format when recording");
   if (o.frames || o.video) {
     if (!frames_)
       throw std::invalid_argument(
@@ -65,9 +74,16 @@ OutputsWritten OutputRecorder::write(const fs::path& folder, const OutputOptions
   written.every = every;
   if (record_)
     written.pictures = write_pictures(world, *record_, frames_ ? &*frames_ : nullptr, result, o, folder, cancel);
-  written.trajectory = folder / "trajectory.csv";
-  csv_->flush();
-  spool_->copy_to(written.trajectory, cancel);
+  if (o.csv) {
+    written.trajectory = folder / "trajectory.csv";
+    csv_->flush();
+    spool_->copy_to(written.trajectory, cancel);
+  }
+  if (o.hdf5) {
+    written.trajectory_h5 = folder / "trajectory.h5";
+    hdf5_->copy_to(written.trajectory_h5, cancel);
+    if (!o.csv) written.trajectory = written.trajectory_h5;
+  }
   if (!world.yaml.empty()) {  // empty for a World built in code rather than read from YAML
     written.world = folder / "world.yaml";
     write_file_atomically(written.world, world.yaml);

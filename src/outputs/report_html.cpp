@@ -66,6 +66,8 @@ std::string video_html(const OutputsWritten& written) {
 
 std::string files_html(const OutputsWritten& written) {
   std::vector<fs::path> files{written.trajectory, written.summary, written.world};
+  if (!written.trajectory_h5.empty() && written.trajectory_h5 != written.trajectory)
+    files.insert(files.begin() + 1, written.trajectory_h5);
   files.insert(files.end(), written.details.begin(), written.details.end());
   files.push_back(written.pictures.video);
   std::string out = "<ul class=\"files\">\n";

@@ -70,6 +70,7 @@ OutputsWritten Simulation::write_outputs(OutputTransaction& into, const OutputOp
     return p.empty() ? p : into.target() / p.lexically_relative(into.folder());
   };
   written.trajectory = moved(written.trajectory);
+  written.trajectory_h5 = moved(written.trajectory_h5);
   written.summary = moved(written.summary);
   written.world = moved(written.world);
   for (auto& f : written.details) f = moved(f);

@@ -39,6 +39,8 @@ SpoolFile::SpoolFile() {
   ::unlink(name.c_str());  // nameless from now on: it goes when the descriptor does
 }
 
+SpoolFile::SpoolFile(int fd) { buffer_.fd = fd; }
+
 SpoolFile::~SpoolFile() {
   if (buffer_.fd >= 0) ::close(buffer_.fd);
 }

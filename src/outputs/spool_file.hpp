@@ -13,6 +13,9 @@ namespace swarmbox {
 class SpoolFile {
  public:
   SpoolFile();
+  /// Takes over an open descriptor of a file without a name (trajectory.h5's, as the HDF5 library
+  /// writes it), closed with the spool.
+  explicit SpoolFile(int fd);
   ~SpoolFile();
   SpoolFile(const SpoolFile&) = delete;
   SpoolFile& operator=(const SpoolFile&) = delete;

@@ -53,7 +53,8 @@ ResourceEstimate estimate_run(const World& world, const OutputOptions* outputs) 
     }
     const double steps = static_cast<double>(world.time.steps) + 1.0;
     const double every = static_cast<double>(csv_stride(world, outputs->every));
-    e.trajectory_bytes = std::ceil(steps / every) * n * kCsvBytesPerRow;
+    e.trajectory_bytes = std::ceil(steps / every) * n *
+                         ((outputs->csv ? kCsvBytesPerRow : 0.0) + (outputs->hdf5 ? kHdf5BytesPerRow : 0.0));
   }
   return e;
 }

@@ -9,6 +9,7 @@
 
 #include "swarmbox/world_files/text_file.hpp"
 #include "swarmbox/outputs/trajectory_csv.hpp"
+#include "swarmbox/outputs/trajectory_hdf5.hpp"
 #include "swarmbox/world_files/world_loader.hpp"
 
 namespace swarmbox {
@@ -201,7 +202,10 @@ RunOnDisk read_run_folder(const fs::path& folder, std::size_t max_samples) {
     unreadable(folder / "summary.json", e.what());
   }
   check_summary(folder / "summary.json", summary);
-  Record record = read_trajectory(folder / "trajectory.csv", world, max_samples);
+  // trajectory.csv, or trajectory.h5 when the run wrote only that (--format hdf5)
+  const bool csv = fs::exists(folder / "trajectory.csv") || !fs::exists(folder / "trajectory.h5");
+  Record record = csv ? read_trajectory(folder / "trajectory.csv", world, max_samples)
+                      : read_trajectory_hdf5(folder / "trajectory.h5", world, max_samples);
   auto metrics = read_metrics(folder / "metrics.csv");
   // the column compare draws for the run's analysis
   const char* needed = summary.contains("consensus")  ? "disagreement"

@@ -16,6 +16,8 @@ struct OutputOptions {
   /// trajectory.csv keeps every K-th step and always the last; 0: every step, unless that passes
   /// kMaxCsvRows rows (then the smallest K that does not)
   std::int64_t every = 0;
+  bool csv = true;                 ///< trajectory.csv (text, one row per robot per recorded step)
+  bool hdf5 = false;               ///< trajectory.h5 (arrays, compressed: trajectory_hdf5.hpp)
   bool plots = true;               ///< trajectories.png, positions.png, velocities.png and the controller's own
   bool svg = false;                ///< each figure also as NAME.svg beside NAME.png
   bool frames = false;             ///< frames/frame_NNNNNN.png
@@ -25,6 +27,10 @@ struct OutputOptions {
   int width = 1280, height = 720;  ///< pixels, of figures, frames and video (even numbers)
   bool unwrap_angles = false;      ///< figures plot headings unwrapped rather than in (−π, π]
 };
+
+/// Sets o.csv and o.hdf5 from "csv", "hdf5" or "csv,hdf5" (--format); throws std::invalid_argument
+/// naming the formats there are.
+void set_trajectory_formats(OutputOptions& o, const std::string& formats);
 
 /// The K trajectory.csv uses for `every` (0 resolves as documented above).
 std::int64_t csv_stride(const World& world, std::int64_t every);

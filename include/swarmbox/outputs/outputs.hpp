@@ -18,7 +18,8 @@
 namespace swarmbox {
 
 struct OutputsWritten {
-  std::filesystem::path trajectory, summary;
+  std::filesystem::path trajectory, summary;   ///< trajectory: trajectory.csv, or trajectory.h5 without it
+  std::filesystem::path trajectory_h5;         ///< trajectory.h5 when asked for (OutputOptions::hdf5)
   std::filesystem::path world;                 ///< world.yaml: the document as run (World::yaml)
   std::filesystem::path report;                ///< report.html: the page showing all of the above (report_html.hpp)
   std::vector<std::filesystem::path> details;  ///< robots.csv, contacts.csv: for big swarms (summary_detail.hpp)
@@ -28,9 +29,10 @@ struct OutputsWritten {
 
 class SpoolFile;
 class TrajectoryCsvWriter;
+class TrajectoryHdf5Writer;
 
-/// Keeps what the outputs need while the run goes: trajectory.csv's rows (spooled to a temporary
-/// file, never all in memory), the figures' decimated series, and the video frames' states.
+/// Keeps what the outputs need while the run goes: trajectory.csv's rows and trajectory.h5's chunks
+/// (each in a temporary file, never all in memory), the figures' decimated series, and the video frames' states.
 class OutputRecorder final : public StepObserver {
  public:
   OutputRecorder(const World& world, const OutputOptions& options);
@@ -52,6 +54,7 @@ class OutputRecorder final : public StepObserver {
   std::int64_t every_;
   std::unique_ptr<SpoolFile> spool_;
   std::unique_ptr<TrajectoryCsvWriter> csv_;
+  std::unique_ptr<TrajectoryHdf5Writer> hdf5_;
   std::optional<Record> record_;  // the figures' series: only when pictures were asked for
   std::optional<FrameRecord> frames_;
 };

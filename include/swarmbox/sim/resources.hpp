@@ -21,6 +21,8 @@ inline constexpr double kFrameBytesPerRobot = 21.0;
 inline constexpr double kFrameBytesPerFrame = 16.0;
 /// One trajectory.csv row, on disk (typical: eleven numbers in shortest form).
 inline constexpr double kCsvBytesPerRow = 120.0;
+/// One robot-step in trajectory.h5 (nine float64 numbers, shuffled and deflated: about 60% of 72).
+inline constexpr double kHdf5BytesPerRow = 45.0;
 
 /// The memory a run may use: what the system reports available (MemAvailable), unless set.
 double memory_limit();
@@ -32,7 +34,7 @@ struct ResourceEstimate {
   double robots_memory = 0.0;     ///< of which the robots'
   double frames_memory = 0.0;     ///< of which the video frames' (their states are spooled to disk)
   double frames = 0.0;            ///< frames to be drawn (0 without frames or video)
-  double trajectory_bytes = 0.0;  ///< trajectory.csv on disk
+  double trajectory_bytes = 0.0;  ///< trajectory.csv and trajectory.h5 on disk
 };
 
 /// The run's needs: with `outputs`, what recording them adds.

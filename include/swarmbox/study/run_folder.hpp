@@ -16,7 +16,7 @@ struct RunOnDisk {
   std::filesystem::path folder;
   World world;    ///< from world.yaml
   Json summary;   ///< summary.json
-  Record record;  ///< trajectory.csv, at most `max_samples` evenly spaced times (first and last kept)
+  Record record;  ///< trajectory.csv (or trajectory.h5 without it), at most `max_samples` evenly spaced times (first and last kept)
   /// metrics.csv by column ("t", "disagreement", ...); empty when the run has none
   std::map<std::string, std::vector<double>> metrics;
 };

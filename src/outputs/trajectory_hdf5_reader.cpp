@@ -1,0 +1,120 @@
+// trajectory.h5 read back (compare, merge and the figures of runs written earlier).
+#include <array>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "hdf5_handle.hpp"
+#include "swarmbox/outputs/trajectory_hdf5.hpp"
+
+namespace swarmbox {
+namespace fs = std::filesystem;
+using hdf5::Handle;
+
+namespace {
+
+[[noreturn]] void unreadable(const fs::path& file, const std::string& why) {
+  throw std::invalid_argument("cannot read " + file.string() + ": " + why);
+}
+
+std::string string_attribute(const fs::path& file, hid_t on, const char* name) {
+  if (H5Aexists(on, name) <= 0) unreadable(file, std::string("it has no attribute ") + name +
+                                                     " (is it a swarmbox trajectory.h5?)");
+  Handle attribute{H5Aopen(on, name, H5P_DEFAULT), H5Aclose};
+  Handle type{H5Aget_type(attribute.get()), H5Tclose};
+  if (H5Tget_class(type.get()) != H5T_STRING || H5Tis_variable_str(type.get()) <= 0)
+    unreadable(file, std::string("its attribute ") + name + " is not text");
+  char* text = nullptr;
+  if (H5Aread(attribute.get(), type.get(), &text) < 0 || text == nullptr)
+    unreadable(file, std::string("its attribute ") + name + " does not read");
+  std::string value = text;
+  H5free_memory(text);
+  return value;
+}
+
+struct Dataset {
+  Handle set;
+  std::vector<hsize_t> dims;
+};
+
+Dataset open_dataset(const fs::path& file, hid_t root, const char* name, int rank) {
+  if (H5Lexists(root, name, H5P_DEFAULT) <= 0) unreadable(file, std::string("it has no dataset ") + name);
+  Dataset d{Handle{H5Dopen2(root, name, H5P_DEFAULT), H5Dclose}, {}};
+  if (!d.set.valid()) unreadable(file, std::string("its dataset ") + name + " does not open");
+  Handle space{H5Dget_space(d.set.get()), H5Sclose};
+  if (H5Sget_simple_extent_ndims(space.get()) != rank)
+    unreadable(file, std::string("its dataset ") + name + " is not of rank " + std::to_string(rank));
+  d.dims.resize(static_cast<std::size_t>(rank));
+  H5Sget_simple_extent_dims(space.get(), d.dims.data(), nullptr);
+  return d;
+}
+
+// row `row` of a (T, N[, c]) dataset into `out` (N · c numbers)
+void read_row(const fs::path& file, const Dataset& d, hsize_t row, std::vector<double>& out) {
+  std::vector<hsize_t> start(d.dims.size(), 0), count = d.dims;
+  start[0] = row;
+  count[0] = 1;
+  hsize_t numbers = 1;
+  for (std::size_t k = 1; k < count.size(); ++k) numbers *= count[k];
+  out.resize(numbers);
+  Handle space{H5Dget_space(d.set.get()), H5Sclose};
+  H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr);
+  Handle memory{H5Screate_simple(1, &numbers, nullptr), H5Sclose};
+  if (H5Dread(d.set.get(), H5T_NATIVE_DOUBLE, memory.get(), space.get(), H5P_DEFAULT, out.data()) < 0)
+    unreadable(file, "a row of its data does not read (is the file cut short?)");
+}
+
+}  // namespace
+
+Record read_trajectory_hdf5(const fs::path& file, const World& world, std::size_t max_samples) {
+  hdf5::quiet_errors();
+  if (!fs::exists(file)) unreadable(file, "there is no such file");
+  if (H5Fis_hdf5(file.c_str()) <= 0) unreadable(file, "it is not an HDF5 file");
+  Handle h5{H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose};
+  if (!h5.valid()) unreadable(file, "it does not open as HDF5");
+  const hid_t root = h5.get();
+  if (const std::string schema = string_attribute(file, root, "schema"); schema != kTrajectoryHdf5Schema)
+    unreadable(file, "its schema is " + schema + ", this swarmbox reads " + kTrajectoryHdf5Schema);
+  const std::size_t n = world.robots.size();
+  const Dataset t = open_dataset(file, root, "t", 1), step = open_dataset(file, root, "step", 1);
+  const std::array<Dataset, 5> fields{open_dataset(file, root, "position", 3), open_dataset(file, root, "velocity", 3),
+                                      open_dataset(file, root, "heading", 2), open_dataset(file, root, "speed", 2),
+                                      open_dataset(file, root, "control", 3)};
+  const hsize_t rows = t.dims[0];
+  if (rows == 0) unreadable(file, "it holds no step");
+  if (step.dims[0] != rows) unreadable(file, "its datasets t and step differ in length");
+  for (const Dataset& d : fields)
+    if (d.dims[0] != rows || d.dims[1] != n || (d.dims.size() == 3 && d.dims[2] != 2))
+      unreadable(file, "its per-robot datasets are not (" + std::to_string(rows) + ", " + std::to_string(n) +
+                           "[, 2]) as the world's " + std::to_string(n) + " robots need");
+  std::vector<double> times(rows), steps(rows);
+  if (H5Dread(t.set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, times.data()) < 0 ||
+      H5Dread(step.set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, steps.data()) < 0)
+    unreadable(file, "its datasets t and step do not read");
+  // the same samples as trajectory.csv's reader keeps: every keep_every-th row and the last
+  const std::size_t most = std::max<std::size_t>(2, max_samples);
+  const hsize_t keep_every = std::max<hsize_t>(1, (rows - 1 + most - 2) / (most - 1));
+  Record record(n);
+  State state(n);
+  Controls u(n);
+  std::vector<double> buffer;
+  for (hsize_t r = 0; r < rows; ++r) {
+    if (r % keep_every != 0 && r != rows - 1) continue;
+    state.step = static_cast<std::int64_t>(steps[r]);
+    state.time = times[r];
+    read_row(file, fields[0], r, buffer);
+    for (std::size_t i = 0; i < n; ++i) state.x[i] = buffer[2 * i], state.y[i] = buffer[2 * i + 1];
+    read_row(file, fields[1], r, buffer);
+    for (std::size_t i = 0; i < n; ++i) state.vx[i] = buffer[2 * i], state.vy[i] = buffer[2 * i + 1];
+    read_row(file, fields[2], r, buffer);
+    std::copy(buffer.begin(), buffer.end(), state.heading.begin());
+    read_row(file, fields[3], r, buffer);
+    std::copy(buffer.begin(), buffer.end(), state.speed.begin());
+    read_row(file, fields[4], r, buffer);
+    for (std::size_t i = 0; i < n; ++i) u.ux[i] = buffer[2 * i], u.uy[i] = buffer[2 * i + 1];
+    record.observe(state, u);
+  }
+  return record;
+}
+
+}  // namespace swarmbox
