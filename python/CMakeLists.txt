@@ -34,11 +34,14 @@ swarmbox_warnings(_swarmbox)
 set(SWARMBOX_PYTHON_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages"
     CACHE STRING "where cmake --install puts the swarmbox Python package, relative to the prefix")
 file(RELATIVE_PATH to_lib "/${SWARMBOX_PYTHON_INSTALL_DIR}/swarmbox" "/${CMAKE_INSTALL_LIBDIR}")
+# a wheel (python/build_backend) puts the library inside the package: it says "$ORIGIN/lib" here
+set(SWARMBOX_PYTHON_RPATH "$ORIGIN/${to_lib}" CACHE STRING "the installed module's rpath to libswarmbox")
 set_target_properties(_swarmbox PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${SWARMBOX_PYTHON_PACKAGE}
-                                           INSTALL_RPATH "$ORIGIN/${to_lib}")
+                                           INSTALL_RPATH "${SWARMBOX_PYTHON_RPATH}")
 
 # the pure-Python files, copied beside the extension whenever they change
-file(GLOB SWARMBOX_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/swarmbox/*.py)
+file(GLOB SWARMBOX_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/swarmbox/*.py
+                                                  ${CMAKE_CURRENT_SOURCE_DIR}/swarmbox/py.typed)
 set(copies "")
 foreach(file ${SWARMBOX_PYTHON_FILES})
   get_filename_component(name ${file} NAME)
@@ -48,6 +51,23 @@ foreach(file ${SWARMBOX_PYTHON_FILES})
   list(APPEND copies ${SWARMBOX_PYTHON_PACKAGE}/${name})
 endforeach()
 add_custom_target(swarmbox_python_files ALL DEPENDS ${copies})
+
+# the extension's type stubs (_swarmbox.pyi), from Debian's stubgen (python3-mypy) run on the built
+# module; without mypy the package works untyped
+execute_process(COMMAND ${Python_EXECUTABLE} -c "import mypy.stubgen" RESULT_VARIABLE no_stubgen
+                OUTPUT_QUIET ERROR_QUIET)
+if(no_stubgen EQUAL 0)
+  set(stubs ${SWARMBOX_PYTHON_PACKAGE}/_swarmbox.pyi)
+  add_custom_command(OUTPUT ${stubs}
+                     COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/make_stubs.py
+                             ${PROJECT_BINARY_DIR}/python
+                     DEPENDS _swarmbox ${copies} ${CMAKE_CURRENT_SOURCE_DIR}/tools/make_stubs.py
+                     COMMENT "stubgen: swarmbox/_swarmbox.pyi")
+  add_custom_target(swarmbox_python_stubs ALL DEPENDS ${stubs})
+  install(FILES ${stubs} DESTINATION ${SWARMBOX_PYTHON_INSTALL_DIR}/swarmbox)
+else()
+  message(STATUS "swarmbox: no mypy.stubgen (python3-mypy): the module is built without .pyi stubs")
+endif()
 
 install(TARGETS _swarmbox LIBRARY DESTINATION ${SWARMBOX_PYTHON_INSTALL_DIR}/swarmbox)
 install(FILES ${SWARMBOX_PYTHON_FILES} DESTINATION ${SWARMBOX_PYTHON_INSTALL_DIR}/swarmbox)

@@ -60,20 +60,20 @@ void bind_params(py::module_& m) {
   py::class_<ControllerParams>(m, "ControllerParams",
                                "The keys of a registered controller's block. Each getter's error is a WorldError "
                                "naming the file, line, column and key; keys nobody asks for are refused.")
-      .def_property_readonly("type", &ControllerParams::type)
-      .def("has", &ControllerParams::has, py::arg("key"))
+      .def_property_readonly("type", &ControllerParams::type, "the block's type: the registered name")
+      .def("has", &ControllerParams::has, py::arg("key"), "whether the block sets the key")
       .def(
           "number",
           [](const ControllerParams& p, const std::string& key, std::optional<double> fallback) {
             return fallback ? p.number(key, *fallback) : p.number(key);
           },
-          py::arg("key"), py::arg("default") = py::none(), "a finite number (required without a default)")
+          py::arg("key"), py::arg("default") = py::none(), "a finite number; without a default the key is required")
       .def(
           "integer",
           [](const ControllerParams& p, const std::string& key, std::optional<std::int64_t> fallback) {
             return fallback ? p.integer(key, *fallback) : p.integer(key);
           },
-          py::arg("key"), py::arg("default") = py::none())
+          py::arg("key"), py::arg("default") = py::none(), "a whole number; without a default the key is required")
       .def(
           "point",
           [](const ControllerParams& p, const std::string& key, std::optional<std::pair<double, double>> fallback) {
@@ -87,7 +87,7 @@ void bind_params(py::module_& m) {
           [](const ControllerParams& p, const std::string& key, std::optional<std::string> fallback) {
             return fallback ? p.text(key, *fallback) : p.text(key);
           },
-          py::arg("key"), py::arg("default") = py::none())
+          py::arg("key"), py::arg("default") = py::none(), "a string; without a default the key is required")
       .def(
           "choice",
           [](const ControllerParams& p, const std::string& key, const std::vector<std::string>& choices,
@@ -95,7 +95,7 @@ void bind_params(py::module_& m) {
             return fallback ? p.choice(key, choices, *fallback) : p.choice(key, choices);
           },
           py::arg("key"), py::arg("choices"), py::arg("default") = py::none(), "one of the words; near misses suggested")
-      .def("flag", &ControllerParams::flag, py::arg("key"), py::arg("default"))
+      .def("flag", &ControllerParams::flag, py::arg("key"), py::arg("default"), "true or false")
       .def("fail", &ControllerParams::fail, py::arg("key"), py::arg("problem"),
            "raises a WorldError located at the key: for checks of the law's own");
 }
@@ -104,21 +104,26 @@ void bind_view(py::module_& m) {
   py::class_<LawView>(m, "LawView",
                       "What a registered law sees of the run at step k: the Simulation's read-only properties "
                       "(copies), valid while the law computes.")
-      .def_property_readonly("positions", [](const LawView& v) { return pairs(v.now().x, v.now().y); })
-      .def_property_readonly("velocities", [](const LawView& v) { return pairs(v.now().vx, v.now().vy); })
-      .def_property_readonly("headings", [](const LawView& v) { return column(v.now().heading); })
-      .def_property_readonly("speeds", [](const LawView& v) { return column(v.now().speed); })
-      .def_property_readonly("t", [](const LawView& v) { return v.now().time; })
-      .def_property_readonly("step_index", [](const LawView& v) { return v.now().step; })
-      .def_property_readonly("n", [](const LawView& v) { return v.now().size(); })
-      .def_property_readonly("dt", [](const LawView& v) { return (v.now(), v.world->time.dt); })
-      .def_property_readonly("steps", [](const LawView& v) { return (v.now(), v.world->time.steps); })
+      .def_property_readonly("positions", [](const LawView& v) { return pairs(v.now().x, v.now().y); },
+                             "(N, 2) positions [m]")
+      .def_property_readonly("velocities", [](const LawView& v) { return pairs(v.now().vx, v.now().vy); },
+                             "(N, 2) velocities [m/s]")
+      .def_property_readonly("headings", [](const LawView& v) { return column(v.now().heading); },
+                             "(N,) headings [rad]")
+      .def_property_readonly("speeds", [](const LawView& v) { return column(v.now().speed); }, "(N,) speeds [m/s]")
+      .def_property_readonly("t", [](const LawView& v) { return v.now().time; }, "time [s]")
+      .def_property_readonly("step_index", [](const LawView& v) { return v.now().step; }, "the step k")
+      .def_property_readonly("n", [](const LawView& v) { return v.now().size(); }, "number of robots")
+      .def_property_readonly("dt", [](const LawView& v) { return (v.now(), v.world->time.dt); }, "time step [s]")
+      .def_property_readonly("steps", [](const LawView& v) { return (v.now(), v.world->time.steps); },
+                             "K, the number of steps")
       .def_property_readonly("world",
                              [](LawView& v) {
                                v.now();
                                if (!v.world_copy) v.world_copy = py::cast(*v.world);
                                return v.world_copy;
-                             })
+                             },
+                             "the World being run")
       .def(
           "neighbors",
           [](LawView& v, double rho) {

@@ -247,15 +247,20 @@ void bind_simulation(py::module_& m) {
                              "(N,) view: a unicycle's v; an integrator's ‖v‖ [m/s]")
       .def_property_readonly(
           "t", [](const PySimulation& s) { return s.sim.state().time; }, "time [s]")
-      .def_property_readonly("step_index", [](const PySimulation& s) { return s.sim.state().step; })
-      .def_property_readonly("dt", [](const PySimulation& s) { return s.sim.world().time.dt; })
-      .def_property_readonly("n", [](const PySimulation& s) { return s.sim.size(); })
       .def_property_readonly(
-          "steps", [](const PySimulation& s) { return s.sim.steps(); }, "K: step() runs K + 1 times")
-      .def_property_readonly("done", [](const PySimulation& s) { return s.sim.done(); })
+          "step_index", [](const PySimulation& s) { return s.sim.state().step; }, "the step k of the state shown")
+      .def_property_readonly(
+          "dt", [](const PySimulation& s) { return s.sim.world().time.dt; }, "time step [s]")
+      .def_property_readonly(
+          "n", [](const PySimulation& s) { return s.sim.size(); }, "number of robots")
+      .def_property_readonly(
+          "steps", [](const PySimulation& s) { return s.sim.steps(); },
+          "K, the number of steps (step() runs K + 1 times)")
+      .def_property_readonly(
+          "done", [](const PySimulation& s) { return s.sim.done(); }, "whether the run has ended")
       .def_property_readonly(
           "world", [](const PySimulation& s) -> const World& { return s.sim.world(); },
-          py::return_value_policy::reference_internal)
+          py::return_value_policy::reference_internal, "the World being run")
       .def(
           "controls",
           [](PySimulation& s) {

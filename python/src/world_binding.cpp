@@ -13,14 +13,17 @@ namespace py = pybind11;
 
 void bind_world(py::module_& m) {
   py::class_<World>(m, "World", "A validated world file: robots, obstacles, controller, network, time.")
-      .def_readonly("name", &World::name)
+      .def_readonly("name", &World::name, "the world's name")
       .def_readonly("source", &World::source, "the file it was loaded from")
-      .def_readonly("seed", &World::seed)
-      .def_property_readonly("dt", [](const World& w) { return w.time.dt; })
-      .def_property_readonly("duration", [](const World& w) { return w.time.duration; })
+      .def_readonly("seed", &World::seed, "the random seed")
       .def_property_readonly(
-          "steps", [](const World& w) { return w.time.steps; }, "K: states 0..K")
-      .def_property_readonly("physics", [](const World& w) { return std::string(to_string(w.physics)); })
+          "dt", [](const World& w) { return w.time.dt; }, "time step [s]")
+      .def_property_readonly(
+          "duration", [](const World& w) { return w.time.duration; }, "simulated time [s]")
+      .def_property_readonly(
+          "steps", [](const World& w) { return w.time.steps; }, "K, the number of steps (states 0..K)")
+      .def_property_readonly(
+          "physics", [](const World& w) { return std::string(to_string(w.physics)); }, "the physics backend")
       .def_property_readonly(
           "n", [](const World& w) { return w.robots.size(); }, "number of robots")
       .def_property_readonly("models",
@@ -28,7 +31,8 @@ void bind_world(py::module_& m) {
                                std::vector<std::string> models;
                                for (const Robot& r : w.robots) models.emplace_back(to_string(r.model));
                                return models;
-                             })
+                             },
+                             "each robot's model")
       .def_property_readonly("radii",
                              [](const World& w) {
                                py::array_t<double> radii(static_cast<py::ssize_t>(w.robots.size()));
@@ -36,7 +40,8 @@ void bind_world(py::module_& m) {
                                for (std::size_t i = 0; i < w.robots.size(); ++i)
                                  r(static_cast<py::ssize_t>(i)) = w.robots[i].radius;
                                return radii;
-                             })
+                             },
+                             "(N,) radii [m]")
       .def_property_readonly(
           "obstacles",
           [](const World& w) {
@@ -53,7 +58,8 @@ void bind_world(py::module_& m) {
       .def_property_readonly(
           "controller", [](const World& w) { return to_python(controller_json(w.controller)); },
           "the controller's type and every parameter, defaults filled in")
-      .def_property_readonly("network", [](const World& w) { return to_python(network_json(w.network)); })
+      .def_property_readonly(
+          "network", [](const World& w) { return to_python(network_json(w.network)); }, "the network block as a dict")
       .def(
           "adjacency",
           [](const World& w) -> py::object {

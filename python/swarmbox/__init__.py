@@ -10,6 +10,7 @@
 
 See docs/python.md.
 """
+from . import _preload  # noqa: F401  (a wheel's libswarmbox, before the extension needs it)
 from ._swarmbox import (  # noqa: F401
     ControllerParams,
     LawView,
@@ -32,6 +33,9 @@ from ._swarmbox import (  # noqa: F401
     unregister_metric,
     world_from_yaml,
 )
+from . import _notebook, _signatures
+from ._notebook import RunSummary, display
+
 
 __all__ = [
     "ControllerParams",
@@ -41,7 +45,9 @@ __all__ = [
     "Simulation",
     "World",
     "WorldError",
+    "RunSummary",
     "compare",
+    "display",
     "load_world",
     "projected_points",
     "register_controller",
@@ -92,3 +98,9 @@ def load_run(folder):
         table = np.genfromtxt(metrics, delimiter=",", names=True)
         run["metrics"] = {name: np.atleast_1d(table[name]) for name in table.dtype.names}
     return run
+
+
+# inspect.signature() and help() for the extension's functions, the notebook display of runs
+_signatures.install(globals(), [ControllerParams, LawView, Simulation, World],
+                    [n for n in __all__ if n not in ("load_run", "display")])
+_notebook.remember_folders(Simulation)
