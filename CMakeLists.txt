@@ -83,6 +83,7 @@ add_library(swarmbox SHARED
   src/study/statistics.cpp
   src/study/study_outputs.cpp
   src/study/serial_executor.cpp
+  src/study/thread_executor.cpp
   src/study/sweep.cpp
   src/study/run_folder.cpp
   src/study/compare.cpp
@@ -156,6 +157,7 @@ add_library(swarmbox_cli STATIC
   src/cli/test_command.cpp
   src/cli/mpi_study.cpp
   src/cli/progress.cpp
+  src/cli/completion.cpp
   src/cli/plugins.cpp
   src/cli/interrupts.cpp
 )
@@ -230,6 +232,28 @@ configure_package_config_file(cmake/swarmboxConfig.cmake.in ${PROJECT_BINARY_DIR
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/swarmboxConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/swarmboxConfig.cmake ${PROJECT_BINARY_DIR}/swarmboxConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/swarmbox)
+configure_file(cmake/swarmbox.pc.in ${PROJECT_BINARY_DIR}/swarmbox.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/swarmbox.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+# ---- the shell's view: bash completion and the man page, both written from the program itself -----
+add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/swarmbox.bash
+                   COMMAND swarmbox_app completion bash > ${PROJECT_BINARY_DIR}/swarmbox.bash
+                   DEPENDS swarmbox_app COMMENT "bash completion from swarmbox's own options")
+find_program(SWARMBOX_HELP2MAN help2man)
+set(shell_files ${PROJECT_BINARY_DIR}/swarmbox.bash)
+if(SWARMBOX_HELP2MAN)
+  add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/swarmbox.1
+                     COMMAND bash ${PROJECT_SOURCE_DIR}/cmake/man_page.sh $<TARGET_FILE:swarmbox_app>
+                             ${PROJECT_BINARY_DIR}/swarmbox.1
+                     DEPENDS swarmbox_app ${PROJECT_SOURCE_DIR}/cmake/man_page.sh COMMENT "man page (help2man)")
+  list(APPEND shell_files ${PROJECT_BINARY_DIR}/swarmbox.1)
+  install(FILES ${PROJECT_BINARY_DIR}/swarmbox.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+else()
+  message(STATUS "swarmbox: no help2man: no man page (scripts/setup.sh installs it)")
+endif()
+add_custom_target(swarmbox_shell_files ALL DEPENDS ${shell_files})
+install(FILES ${PROJECT_BINARY_DIR}/swarmbox.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+        RENAME swarmbox)
 
 # ---- tests ---------------------------------------------------------------------------------------
 if(SWARMBOX_TESTS)

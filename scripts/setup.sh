@@ -12,7 +12,9 @@ packages=(
   chromium
   openmpi-bin libopenmpi-dev
   libxml2-utils
-  libhdf5-dev python3-h5py
+  libhdf5-dev python3-h5py python3-jsonschema
+  help2man
+  python3-venv python3-pip python3-mypy jupyter-nbconvert python3-ipykernel python3-nbformat python3-nbclient
 )
 
 missing=()

@@ -29,6 +29,7 @@ add_executable(swarmbox_tests
   test_controllers.cpp
   test_compare.cpp
   test_trajectory_hdf5.cpp
+  test_sweep_jobs.cpp
   test_report.cpp
   test_study.cpp
   test_video_frames.cpp

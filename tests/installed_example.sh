@@ -5,7 +5,15 @@
 set -euo pipefail
 build=$1 source=$2
 work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+# cmake --install writes install_manifest.txt into the build tree, where the user's own install
+# listed its files (for uninstalling): this scratch install must leave it as it was
+manifest="$build/install_manifest.txt"
+[ -f "$manifest" ] && cp "$manifest" "$work/manifest.kept"
+restore() {
+  if [ -f "$work/manifest.kept" ]; then cp "$work/manifest.kept" "$manifest"; else rm -f "$manifest"; fi
+  rm -rf "$work"
+}
+trap restore EXIT
 cmake --install "$build" --prefix "$work/prefix" > "$work/install.log"
 cmake -S "$source/examples/cpp" -B "$work/example" -DCMAKE_PREFIX_PATH="$work/prefix" > "$work/configure.log" ||
   { cat "$work/configure.log"; exit 1; }
@@ -47,6 +55,16 @@ YAML
 cmake -S "$work/doc" -B "$work/doc/build" -DCMAKE_PREFIX_PATH="$work/prefix" > /dev/null
 cmake --build "$work/doc/build" > "$work/doc/build.log" 2>&1 || { tail -n 40 "$work/doc/build.log"; exit 1; }
 (cd "$work/doc" && ./build/doc_example && test -s renders/mine/summary.json)
+# pkg-config, as docs/api.md says: the same program, without CMake
+PKG_CONFIG_PATH="$work/prefix/lib/pkgconfig" pkg-config --modversion swarmbox | grep -qx "$("$work/prefix/bin/swarmbox" --version | cut -d' ' -f2)"
+# shellcheck disable=SC2046
+c++ "$work/doc/main.cpp" -o "$work/doc/pkg_example" $(PKG_CONFIG_PATH="$work/prefix/lib/pkgconfig" pkg-config --cflags --libs swarmbox)
+(cd "$work/doc" && rm -rf renders && ./pkg_example && test -s renders/mine/summary.json)
+# the shell's files: completion and, where help2man was there at build time, the man page
+test -s "$work/prefix/share/bash-completion/completions/swarmbox"
+if [ -f "$build/swarmbox.1" ]; then
+  grep -q "swarmbox sweep" "$work/prefix/share/man/man1/swarmbox.1"
+fi
 if [ -d "$work/prefix/lib/python3"*/dist-packages/swarmbox ]; then
   (cd "$work" && PYTHONPATH=$(echo "$work"/prefix/lib/python3*/dist-packages) /usr/bin/python3 -c \
     "import swarmbox; assert swarmbox.__file__.startswith('$work/prefix'); print('python: ok', swarmbox.__file__)")

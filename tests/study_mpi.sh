@@ -64,7 +64,7 @@ for signal in INT TERM; do
   done_rows=$(($(wc -l < "$work/long.partial/sweep.csv") - 1))
   echo "SIG$signal: interrupted (exit $status) after $done_rows of 72 runs"
   # shellcheck disable=SC2046
-  "${mpi[@]}" -n 2 "$bin" $(long_study --resume --out "$work/long") > /dev/null 2> "$work/resume.err"
+  "${mpi[@]}" -n 2 "$bin" $(long_study --resume --out "$work/long" | sed 's/ --quiet//') > /dev/null 2> "$work/resume.err"
   grep -q "resuming: " "$work/resume.err"
   diff -r -x sweep_timing.csv "$work/long_serial" "$work/long"
 done

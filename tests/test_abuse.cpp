@@ -165,7 +165,7 @@ TEST_CASE("an over-packed crowd is warned about up front, by check and by run, w
   CHECK(checked.err.find("warning: robots[0]: 20000 bodies cover 2.73× the 10.3 × 50.3 m they start in") !=
         std::string::npos);
   ScratchFolder dir("abuse-crowd");
-  std::vector<std::string> run = {"run", crowd, "--out", (dir.path() / "o").string(), "-q", "--no-plots"};
+  std::vector<std::string> run = {"run", crowd, "--out", (dir.path() / "o").string(), "--no-plots"};
   run.insert(run.end(), packed.begin(), packed.end());
   const Outcome ran = swarmbox_cli(run);
   CHECK(ran.status == cli::kOk);

@@ -4,6 +4,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include <chrono>
+#include <cstdio>
+#include <thread>
+
+#include "progress.hpp"
 #include "support.hpp"
 #include "swarmbox/outputs/trajectory_csv.hpp"
 #include "swarmbox/version.hpp"
@@ -26,11 +31,11 @@ controller: {type: potential_field, goal: [0, 0], beta: 0}
 
 TEST_CASE("run writes trajectory.csv and summary.json with the documented layout") {
   ScratchFolder dir("run");
-  const Outcome o = swarmbox_cli({"run", world_path("unicycle_point_obstacle.yaml"), "--out", dir / "out", "--quiet"});
+  const Outcome o = swarmbox_cli({"run", world_path("unicycle_point_obstacle.yaml"), "--out", dir / "out"});
   REQUIRE(o.status == cli::kOk);
   CHECK(listing(dir.path() / "out") == std::vector<std::string>{"field.png", "positions.png", "report.html",
-                                                                "summary.json", "trajectories.png", "trajectory.csv",
-                                                                "velocities.png", "world.yaml"});
+                                                                "robots.csv", "summary.json", "trajectories.png",
+                                                                "trajectory.csv", "velocities.png", "world.yaml"});
   const std::string csv = read_text(dir.path() / "out" / "trajectory.csv");
   CHECK(csv.rfind(std::string(kTrajectoryHeader) + "\n0,0,0,2,1,0.7853981633974483,1,", 0) == 0);
   CHECK(count_lines(csv) == 1 + 3001);  // header, steps 0..3000
@@ -76,7 +81,7 @@ TEST_CASE("--fail-on-collision exits with status 3 when anything touched and 0 o
   CHECK(hit.err.find("robot 0 and obstacle 0") != std::string::npos);
   // the outputs of a finished run are still written
   CHECK(listing(dir.path() / "hit") ==
-        std::vector<std::string>{"report.html", "summary.json", "trajectory.csv", "world.yaml"});
+        std::vector<std::string>{"report.html", "robots.csv", "summary.json", "trajectory.csv", "world.yaml"});
   CHECK(swarmbox_cli(
             {"run", world_path("unicycle_circular_obstacle.yaml"), "--out", dir / "ok", "-q", "--fail-on-collision"})
             .status == cli::kOk);
@@ -133,7 +138,7 @@ TEST_CASE("the same world and seed give byte-identical outputs") {
 
 TEST_CASE("--video and --frames write a video and a folder of frames") {
   ScratchFolder dir("pictures");
-  const Outcome o = swarmbox_cli({"run", world_path("unicycle_point_obstacle.yaml"), "--out", dir / "o", "-q",
+  const Outcome o = swarmbox_cli({"run", world_path("unicycle_point_obstacle.yaml"), "--out", dir / "o",
                                   "--no-plots", "--video", "--frames", "--fps", "10", "--speed", "3", "--size",
                                   "320x240", "--set", "time.duration=6"});
   REQUIRE(o.status == cli::kOk);
@@ -157,7 +162,7 @@ TEST_CASE("check prints every warning run gives that the world alone tells") {
   CHECK(c.err.find("exceeds the consensus stability bound") != std::string::npos);
 
   ScratchFolder dir("check-warnings");
-  std::vector<std::string> run = {"run", world_path("consensus_all_to_all_5.yaml"), "--out", dir / "o", "-q",
+  std::vector<std::string> run = {"run", world_path("consensus_all_to_all_5.yaml"), "--out", dir / "o",
                                   "--no-plots"};
   run.insert(run.end(), unstable.begin(), unstable.end());
   const Outcome r = swarmbox_cli(run);
@@ -186,4 +191,52 @@ TEST_CASE("swarmbox --version says the version, and a mistyped command gets the 
   // the citation file names the version the build says
   CHECK(has(read_text(std::string(SWARMBOX_SOURCE_DIR) + "/CITATION.cff"),
             std::string("version: ") + SWARMBOX_VERSION_STRING + "\n"));
+}
+
+TEST_CASE("-q prints errors only; without it the files, verdicts and notes") {
+  ScratchFolder dir("quiet");
+  const std::vector<std::string> run{"run", world_path("consensus_all_to_all_5.yaml"), "--no-plots", "--set",
+                                     "time.dt=0.5"};  // past the stability bound: a warning
+  auto with = [&](std::vector<std::string> extra, const std::string& out) {
+    std::vector<std::string> args = run;
+    args.insert(args.end(), {"--out", dir / out});
+    args.insert(args.end(), extra.begin(), extra.end());
+    return swarmbox_cli(args);
+  };
+  const Outcome loud = with({}, "loud");
+  CHECK(loud.out.find("wrote ") != std::string::npos);
+  CHECK(loud.err.find("warning: ") != std::string::npos);
+  const Outcome quiet = with({"-q"}, "quiet");
+  CHECK(quiet.status == loud.status);
+  CHECK(quiet.out.empty());
+  CHECK(quiet.err.empty());
+  CHECK(read_text(dir.path() / "quiet" / "summary.json").size() > 100);  // the same files, said nothing of
+  // an error still is said
+  const Outcome bad = with({"-q", "--set", "time.dt=-1"}, "bad");
+  CHECK(bad.status == cli::kBadInput);
+  CHECK(bad.err.find("time.dt: must be > 0") != std::string::npos);
+}
+
+TEST_CASE("progress goes through every phase: a bar on a terminal, plain lines in a log") {
+  // the sink of the library's phases (figures, frames, video) and the stepping, in the log's form
+  char* text = nullptr;
+  std::size_t size = 0;
+  FILE* log = open_memstream(&text, &size);
+  REQUIRE(log != nullptr);
+  FILE* saved = stderr;
+  stderr = log;
+  {
+    cli::Progress progress(false, cli::Progress::Mode::lines);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1100));  // short commands stay silent
+    progress.update(64, 128);
+    progress.progress("figures", 1, 9);
+    progress.progress("video", 10, 300);
+  }
+  stderr = saved;
+  std::fclose(log);
+  const std::string lines(text, size);
+  std::free(text);
+  CHECK(lines == "stepping: 64/128 (50%)\nfigures: 1/9 (11%)\nvideo: 10/300 (3%)\n");
+  CHECK(lines.find('\r') == std::string::npos);
+  CHECK(lines.find('\033') == std::string::npos);
 }

@@ -75,7 +75,7 @@ TEST_CASE("a run folder reads back: the world as run, the summary, the trajector
   CHECK(run.record.time.front() == 0.0);
   CHECK(run.record.time.back() == doctest::Approx(5.0));
   // the last sample is the final state of summary.json, to float precision
-  const auto& final0 = run.summary["robots"][0]["final"];
+  const auto& final0 = run.summary["robots"]["list"][0]["final"];
   const std::size_t last = run.record.at(run.record.samples() - 1, 0);
   CHECK(run.record.x[last] == doctest::Approx(final0["x"].get<double>()).epsilon(1e-6));
   REQUIRE(run.metrics.count("disagreement"));
@@ -132,7 +132,7 @@ TEST_CASE("compare draws runs together, runs of different laws included") {
 TEST_CASE("a sweep over graph blocks keeps each run's outputs and shows categories by name") {
   ScratchFolder dir("sweep-graphs");
   const Outcome o =
-      swarmbox_cli({"sweep", world_path("consensus_graph_star.yaml"), "--quiet", "--set", "time.duration=4", "--vary",
+      swarmbox_cli({"sweep", world_path("consensus_graph_star.yaml"), "--set", "time.duration=4", "--vary",
                     "network={type: graph, named: path},{type: graph, named: star},{type: graph, named: empty}",
                     "--labels", "path,star,empty graph", "--out", dir / "graphs"});
   INFO(o.err);
@@ -168,7 +168,7 @@ TEST_CASE("a sweep over graph blocks keeps each run's outputs and shows categori
 
 TEST_CASE("a sweep over points: a key holding a point (x, y) sweeps, each variant in its folder") {
   ScratchFolder dir("sweep-points");
-  const Outcome o = swarmbox_cli({"sweep", world_path("single_integrator_point_obstacle.yaml"), "--quiet", "--vary",
+  const Outcome o = swarmbox_cli({"sweep", world_path("single_integrator_point_obstacle.yaml"), "--vary",
                                   "obstacles[0].center=[3,3],[5,5]", "--out", dir / "points"});
   INFO(o.err);
   REQUIRE(o.status == cli::kOk);

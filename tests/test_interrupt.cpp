@@ -162,7 +162,7 @@ TEST_CASE("a second run into a folder in use fails at once and a killed run's le
   REQUIRE(waitpid(first, &status, 0) == first);
   CHECK(fs::exists(temporary_of(out, first)));
   // ... until the next run into that folder removes it, and says so
-  const Outcome next = swarmbox_cli({"run", world_path("consensus_graph_path.yaml"), "--out", out.string(), "-q"});
+  const Outcome next = swarmbox_cli({"run", world_path("consensus_graph_path.yaml"), "--out", out.string()});
   CHECK(next.status == 0);
   CHECK(next.err.find("left by an interrupted run") != std::string::npos);
   CHECK(listing(dir.path()) == std::vector<std::string>{"long.yaml", "out", "tmp"});

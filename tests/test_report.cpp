@@ -140,7 +140,7 @@ TEST_CASE("report.html holds the run's world, verdicts, warnings, summary and ev
   ScratchFolder scratch("report-page");
   const std::string out = scratch / "run";
   const Outcome run = swarmbox_cli({"run", world_path("consensus_graph_star.yaml"), "--out", out, "--set",
-                                    "time.duration=2", "--set", "name=Star <S4> & \"friends\"", "--quiet"});
+                                    "time.duration=2", "--set", "name=Star <S4> & \"friends\""});
   REQUIRE_MESSAGE(run.status == 0, run.err);
   CHECK(run.out.find("wrote " + (fs::path(out) / "report.html").string() + "\n") != std::string::npos);
   const std::string page = read_text(fs::path(out) / "report.html");
@@ -232,7 +232,7 @@ TEST_CASE("report.html renders in headless Chromium: every image loads and the v
   const fs::path out = scratch.path() / "run";
   const Outcome run =
       swarmbox_cli({"run", world_path("consensus_graph_star.yaml"), "--out", out.string(), "--set", "time.duration=3",
-                    "--video", "--frames", "--fps", "10", "--size", "640x360", "--quiet"});
+                    "--video", "--frames", "--fps", "10", "--size", "640x360"});
   REQUIRE_MESSAGE(run.status == 0, run.err);
   const std::size_t figures = wrote_files(run.out, ".png").size();
   REQUIRE(figures >= 3);

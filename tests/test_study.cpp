@@ -237,7 +237,9 @@ TEST_CASE("a grid study with seeds: one row per run, statistics per grid point, 
   const Outcome refused = swarmbox_cli(grid_study(dir / "resumed"));
   CHECK(refused.status == cli::kBadInput);
   CHECK(has(refused.err, "--resume"));
-  const Outcome resumed = swarmbox_cli(grid_study(dir / "resumed", {"--resume"}));
+  std::vector<std::string> resume = grid_study(dir / "resumed", {"--resume"});
+  std::erase(resume, std::string("--quiet"));  // -q would keep "resuming: ..." to itself
+  const Outcome resumed = swarmbox_cli(resume);
   INFO(resumed.err);
   REQUIRE(resumed.status == cli::kOk);
   CHECK(has(resumed.err, "resuming: 9 runs already done"));

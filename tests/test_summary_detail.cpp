@@ -6,6 +6,8 @@
 #include <sstream>
 
 #include "support.hpp"
+#include "swarmbox/outputs/summary_json.hpp"
+#include "swarmbox/version.hpp"
 #include "swarmbox/outputs/summary_detail.hpp"
 
 using namespace swarmbox;
@@ -42,7 +44,7 @@ TEST_CASE("past 1,000 robots and pairs the detail goes to robots.csv and contact
   write_text(dir.path() / "crowd.yaml", kCrowd);
   const fs::path out = dir.path() / "out";
   const Outcome run =
-      swarmbox_cli({"run", (dir.path() / "crowd.yaml").string(), "--out", out.string(), "-q", "--no-plots"});
+      swarmbox_cli({"run", (dir.path() / "crowd.yaml").string(), "--out", out.string(), "--no-plots"});
   REQUIRE(run.status == cli::kOk);
   CHECK(run.out.find("wrote " + (out / "robots.csv").string()) != std::string::npos);
   const std::string summary_text = read_text(out / "summary.json");
@@ -50,6 +52,7 @@ TEST_CASE("past 1,000 robots and pairs the detail goes to robots.csv and contact
   const auto summary = nlohmann::json::parse(summary_text);
   CHECK(summary["robots"]["count"] == 2000);
   CHECK(summary["robots"]["file"] == "robots.csv");
+  CHECK_FALSE(summary["robots"].contains("list"));  // past the cap: the file only
 
   // robots.csv: a row per robot whose final state is the trajectory's last step
   const auto robots = lines_of(read_text(out / "robots.csv"));
@@ -85,14 +88,17 @@ TEST_CASE("past 1,000 robots and pairs the detail goes to robots.csv and contact
   CHECK(deeper_than_listed <= kSummaryListed + 5);
 }
 
-TEST_CASE("small runs keep every robot and pair in summary.json and write no detail files") {
+TEST_CASE("small runs list every robot and pair in summary.json too, in the same shape as big ones") {
   ScratchFolder dir("summary-small");
   const fs::path out = dir.path() / "out";
   REQUIRE(swarmbox_cli({"run", world_path("consensus_all_to_all_5.yaml"), "--out", out.string(), "-q", "--no-plots"})
               .status == cli::kOk);
   const auto summary = nlohmann::json::parse(read_text(out / "summary.json"));
-  CHECK(summary["robots"].is_array());
-  CHECK(summary["robots"].size() == 5);
-  CHECK(!fs::exists(out / "robots.csv"));
+  CHECK(summary["robots"]["count"] == 5);
+  CHECK(summary["robots"]["file"] == "robots.csv");
+  CHECK(summary["robots"]["list"].size() == 5);
+  CHECK(summary["schema_version"] == kSummarySchemaVersion);
+  CHECK(summary["swarmbox_version"] == SWARMBOX_VERSION_STRING);
+  CHECK(lines_of(read_text(out / "robots.csv")).size() == 6);
   CHECK(!fs::exists(out / "contacts.csv"));
 }

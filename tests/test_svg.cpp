@@ -229,7 +229,7 @@ TEST_CASE("a real figure gives a well-formed SVG with every label as text") {
 TEST_CASE("run --svg writes NAME.svg beside each figure's PNG") {
   ScratchFolder dir("run-svg");
   const fs::path out = dir.path() / "out";
-  const Outcome o = swarmbox_cli({"run", world_path("unicycle_point_obstacle.yaml"), "--out", out.string(), "-q",
+  const Outcome o = swarmbox_cli({"run", world_path("unicycle_point_obstacle.yaml"), "--out", out.string(),
                                   "--svg", "--size", "640x360", "--set", "time.duration=3"});
   REQUIRE(o.status == cli::kOk);
   std::size_t pngs = 0;

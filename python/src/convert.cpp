@@ -74,7 +74,16 @@ OutputOptions output_options(const py::dict& kwargs, OutputOptions o) {
     const std::string name = py::str(key).cast<std::string>();
     if (name == "every")
       o.every = value.cast<std::int64_t>();
-    else if (name == "plots")
+    else if (name == "format") {
+      // "csv", "hdf5", "csv,hdf5" or a list of those names
+      std::string formats;
+      if (py::isinstance<py::str>(value)) {
+        formats = value.cast<std::string>();
+      } else {
+        for (const auto& f : value.cast<py::list>()) formats += (formats.empty() ? "" : ",") + f.cast<std::string>();
+      }
+      set_trajectory_formats(o, formats);
+    } else if (name == "plots")
       o.plots = value.cast<bool>();
     else if (name == "frames")
       o.frames = value.cast<bool>();
@@ -98,7 +107,7 @@ OutputOptions output_options(const py::dict& kwargs, OutputOptions o) {
       }
     } else {
       throw py::type_error("unknown output option '" + name +
-                           "' (every, plots, frames, video, fps, speed, size, svg, unwrap_angles)");
+                           "' (every, format, plots, frames, video, fps, speed, size, svg, unwrap_angles)");
     }
   }
   return o;

@@ -176,6 +176,7 @@ py::array_t<double> as_array(const Controls& u) {
 py::dict written_dict(const OutputsWritten& w) {
   py::dict d;
   d["trajectory"] = w.trajectory;
+  d["trajectory_h5"] = w.trajectory_h5.empty() ? py::object(py::none()) : py::cast(w.trajectory_h5);
   d["summary"] = w.summary;
   d["figures"] = w.pictures.figures;
   d["frames"] = w.pictures.frames;

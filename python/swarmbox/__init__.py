@@ -66,15 +66,60 @@ __all__ = [
 def load_run(folder):
     """A run's folder (what `swarmbox run` or `run(out=...)` wrote) as numpy arrays, the shape
     `Simulation.history()` gives: t (T,), step (T,), positions (T, N, 2), velocities (T, N, 2),
-    headings (T, N), controls (T, N, 2) for the steps trajectory.csv holds; with `summary` (the
-    parsed summary.json) and `metrics` (metrics.csv's columns, when the run has one)."""
+    headings (T, N), speeds (T, N), controls (T, N, 2) for the steps the trajectory holds
+    (trajectory.h5 when there is one and h5py is installed, else trajectory.csv); with `summary`
+    (the parsed summary.json) and `metrics` (metrics.csv's columns, when the run has one)."""
     import json
     import pathlib
 
     import numpy as np
 
     folder = pathlib.Path(folder)
-    csv = folder / "trajectory.csv"
+    h5 = folder / "trajectory.h5"
+    if h5.exists() and (_has_h5py() or not (folder / "trajectory.csv").exists()):
+        run = _read_trajectory_h5(h5)
+    else:
+        run = _read_trajectory_csv(folder / "trajectory.csv")
+    run["summary"] = json.loads((folder / "summary.json").read_text())
+    metrics = folder / "metrics.csv"
+    if metrics.exists():
+        table = np.genfromtxt(metrics, delimiter=",", names=True)
+        run["metrics"] = {name: np.atleast_1d(table[name]) for name in table.dtype.names}
+    return run
+
+
+def _has_h5py():
+    try:
+        import h5py  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+def _read_trajectory_h5(path):
+    """trajectory.h5 (docs/outputs.md) as load_run's arrays."""
+    try:
+        import h5py
+    except ImportError as e:
+        raise ImportError(f"{path}: reading trajectory.h5 needs h5py (Debian: python3-h5py)") from e
+    with h5py.File(path, "r") as f:
+        if f.attrs.get("schema") != "swarmbox-trajectory/1":
+            raise ValueError(f"{path}: not a swarmbox trajectory (schema {f.attrs.get('schema')!r})")
+        return {
+            "t": f["t"][:],
+            "step": f["step"][:],
+            "positions": f["position"][:],
+            "velocities": f["velocity"][:],
+            "headings": f["heading"][:],
+            "speeds": f["speed"][:],
+            "controls": f["control"][:],
+        }
+
+
+def _read_trajectory_csv(csv):
+    """trajectory.csv as load_run's arrays."""
+    import numpy as np
+
     with open(csv) as f:
         header = f.readline().strip()
     if header != "step,t,robot,x,y,theta,v,vx,vy,ux,uy":
@@ -84,20 +129,15 @@ def load_run(folder):
     if robots == 0 or len(data) % robots:
         raise ValueError(f"{csv}: {len(data)} rows are not whole steps of {robots} robots")
     steps = data.reshape(-1, robots, 11)
-    run = {
+    return {
         "t": steps[:, 0, 1].copy(),
         "step": steps[:, 0, 0].astype(np.int64),
         "positions": steps[:, :, 3:5].copy(),
         "velocities": steps[:, :, 7:9].copy(),
         "headings": steps[:, :, 5].copy(),
+        "speeds": steps[:, :, 6].copy(),
         "controls": steps[:, :, 9:11].copy(),
-        "summary": json.loads((folder / "summary.json").read_text()),
     }
-    metrics = folder / "metrics.csv"
-    if metrics.exists():
-        table = np.genfromtxt(metrics, delimiter=",", names=True)
-        run["metrics"] = {name: np.atleast_1d(table[name]) for name in table.dtype.names}
-    return run
 
 
 # inspect.signature() and help() for the extension's functions, the notebook display of runs

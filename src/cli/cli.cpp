@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "completion.hpp"
 #include "python_plugins.hpp"
 #include "../world_files/suggest.hpp"
 #include "swarmbox/version.hpp"
@@ -74,8 +75,9 @@ int unknown_command(const std::vector<std::string>& names, const std::string& wo
 }  // namespace
 
 int run_cli(int argc, const char* const* argv) {
-  CLI::App app{"swarmbox: a 2-D multi-robot simulator (potential fields, consensus, flocking) on Box2D"};
+  CLI::App app{"swarmbox: a 2-D multi-robot simulator (potential fields, consensus, flocking) on Box2D", "swarmbox"};
   app.require_subcommand(1);
+  app.option_defaults()->always_capture_default();  // --help shows each option's default
   app.set_version_flag("--version", "swarmbox " SWARMBOX_VERSION_STRING);
   app.footer("exit status: 0 done; 1 an I/O or internal error, or a failed check (test); 2 bad input; 3 a collision "
              "with --fail-on-collision; 130 interrupted");
@@ -91,7 +93,7 @@ int run_cli(int argc, const char* const* argv) {
       ->check(kAtLeastOne);
   run_app->add_option("--format", run.format, "trajectory file formats: csv, hdf5 (trajectory.h5) or csv,hdf5")
       ->capture_default_str();
-  run_app->add_flag("--quiet,-q", run.quiet, "no progress bar");
+  run_app->add_flag("--quiet,-q", run.quiet, "errors only: no progress, no list of files, no verdicts or warnings");
   run_app->add_flag("--fail-on-collision", run.fail_on_collision, "exit with status 3 when anything touched");
   run_app->add_flag("!--no-plots", run.plots, "skip the figures (trajectories.png, positions.png, ...)");
   run_app->add_flag("--svg", run.svg, "also write each figure as SVG (trajectories.svg, ...) beside its PNG");
@@ -136,7 +138,10 @@ int run_cli(int argc, const char* const* argv) {
   sweep_app->add_option("--size", sweep.size, "picture size WxH in pixels (default 1280x720)");
   sweep_app->add_flag("--svg", sweep.svg, "every figure also as SVG");
   sweep_app->add_option("--out", sweep.out, "output folder (default: renders/<world file stem>/)");
-  sweep_app->add_flag("--quiet,-q", sweep.quiet, "no progress");
+  sweep_app->add_option("-j,--jobs", sweep.jobs, "runs at once on this machine (the files are the serial study's)")
+      ->check(kAtLeastOne)
+      ->capture_default_str();
+  sweep_app->add_flag("--quiet,-q", sweep.quiet, "errors only: no progress, no table, no list of files");
 
   MergeArgs merge;
   CLI::App* merge_app =
@@ -173,6 +178,11 @@ int run_cli(int argc, const char* const* argv) {
   test_app->add_option("--max-memory", test.max_memory, "memory a run may use, e.g. 8G");
   test_app->add_flag("--quiet,-q", test.quiet, "print only failures and the totals");
 
+  std::string shell;
+  CLI::App* completion_app = app.add_subcommand("completion", "print the shell completion script (bash)");
+  completion_app->add_option("shell", shell, "the shell")->check(CLI::IsMember({"bash"}))->required();
+  completion_app->group("");  // hidden from --help: packagers run it, users source what it wrote
+
   // every argument may end up in a JSON, HTML or SVG output (paths, labels, values): refuse what is
   // not UTF-8 before anything runs, not when the outputs are written
   for (int k = 1; k < argc; ++k)
@@ -188,6 +198,10 @@ int run_cli(int argc, const char* const* argv) {
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? kOk : kBadInput;
+  }
+  if (*completion_app) {
+    std::cout << bash_completion(app);
+    return kOk;
   }
   const int status = *run_app       ? run_command(run)
                      : *graph_app   ? graph_command(graph)

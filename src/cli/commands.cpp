@@ -53,43 +53,48 @@ OutputOptions output_options(const RunArgs& args) {
 int simulate_and_write(const World& world, const RunArgs& args) {
   require_controller(world, args);
   const OutputOptions outputs = output_options(args);
-  const CancelFlag cancel(InterruptGuard::flag());
+  Progress progress(args.quiet);
+  // --quiet: errors only (they reach stderr from the command's caller)
+  std::ostream nowhere(nullptr);
+  std::ostream& say = args.quiet ? nowhere : std::cout;
+  std::ostream& note = args.quiet ? nowhere : std::cerr;
+  const CancelFlag cancel(InterruptGuard::flag(), &progress);
   check_resources(world, &outputs);  // before anything is allocated
   // lock the output folder before the run, so a second run into it stops at once
   OutputTransaction folder(args.out.empty() ? default_output_folder(args.world) : fs::path(args.out),
                            {OutputKind::run, inputs_of(args)});
   for (const fs::path& stale : folder.stale_removed())
-    std::cerr << "note: removed " << stale.string() << ", left by an interrupted run\n";
+    note << "note: removed " << stale.string() << ", left by an interrupted run\n";
   const std::vector<std::string> up_front = start_warnings(world);
-  for (const std::string& w : up_front) std::cerr << "warning: " << w << "\n";
+  for (const std::string& w : up_front) note << "warning: " << w << "\n";
   Simulation sim(world, outputs);
-  if (const std::string note = csv_stride_note(world, outputs.every); !note.empty())
-    std::cerr << "note: " << note << "\n";
+  if (const std::string thinned = csv_stride_note(world, outputs.every); !thinned.empty())
+    note << "note: " << thinned << "\n";
   {
-    ProgressBar progress(world.time.steps, !args.quiet);
     RunOptions options;
-    options.on_step = [&](std::int64_t k) { progress.update(k); };
+    options.on_step = [&](std::int64_t k) { progress.update(k, world.time.steps); };
     options.cancel = InterruptGuard::flag();
     sim.run(options);
   }
   const RunResult result = sim.result();
   const OutputsWritten written = sim.write_outputs(folder, outputs, cancel);
+  progress.clear();
 
   const PicturesWritten& drawn = written.pictures;
-  std::cout << "wrote " << written.trajectory.string() << "\n";
+  say << "wrote " << written.trajectory.string() << "\n";
   if (!written.trajectory_h5.empty() && written.trajectory_h5 != written.trajectory)
-    std::cout << "wrote " << written.trajectory_h5.string() << "\n";
-  std::cout << "wrote " << written.summary.string() << "\n";
-  if (!written.world.empty()) std::cout << "wrote " << written.world.string() << "\n";
-  for (const fs::path& f : written.details) std::cout << "wrote " << f.string() << "\n";
-  for (const fs::path& f : drawn.figures) std::cout << "wrote " << f.string() << "\n";
+    say << "wrote " << written.trajectory_h5.string() << "\n";
+  say << "wrote " << written.summary.string() << "\n";
+  if (!written.world.empty()) say << "wrote " << written.world.string() << "\n";
+  for (const fs::path& f : written.details) say << "wrote " << f.string() << "\n";
+  for (const fs::path& f : drawn.figures) say << "wrote " << f.string() << "\n";
   if (drawn.frames)
-    std::cout << "wrote " << drawn.frames << " frames in " << (folder.target() / "frames").string() << "\n";
-  if (!drawn.video.empty()) std::cout << "wrote " << drawn.video.string() << " (" << drawn.encoder << ")\n";
-  if (!written.report.empty()) std::cout << "wrote " << written.report.string() << "\n";
-  for (const std::string& line : run_verdicts(world, result)) std::cout << line << "\n";
+    say << "wrote " << drawn.frames << " frames in " << (folder.target() / "frames").string() << "\n";
+  if (!drawn.video.empty()) say << "wrote " << drawn.video.string() << " (" << drawn.encoder << ")\n";
+  if (!written.report.empty()) say << "wrote " << written.report.string() << "\n";
+  for (const std::string& line : run_verdicts(world, result)) say << line << "\n";
   for (const std::string& w : run_warnings(world, result))
-    if (std::find(up_front.begin(), up_front.end(), w) == up_front.end()) std::cerr << "warning: " << w << "\n";
+    if (std::find(up_front.begin(), up_front.end(), w) == up_front.end()) note << "warning: " << w << "\n";
 
   if (args.fail_on_collision && result.collisions.episodes > 0) {
     std::cerr << "error: --fail-on-collision: " << collision_verdict(world, result) << "\n";

@@ -52,6 +52,7 @@ struct SweepArgs : WorldArgs {
   std::string size = "1280x720";
   bool svg = false;
   bool quiet = false;
+  int jobs = 1;  ///< runs at once on this machine (threads); under mpirun each rank runs one
 };
 
 struct MergeArgs {

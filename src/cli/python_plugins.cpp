@@ -16,14 +16,15 @@ namespace {
 
 bool g_started = false;
 
-// the swarmbox module that belongs to this program: beside it in the build tree, or where
-// `cmake --install` put it; else whatever sys.path finds
+// the swarmbox module that belongs to this program: beside it in the build tree, where
+// `cmake --install` put it, or the wheel's package the program sits in (swarmbox/bin/swarmbox);
+// else whatever sys.path finds
 fs::path module_folder() {
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   if (ec) return {};
-  for (const fs::path& candidate :
-       {exe.parent_path() / "python", exe.parent_path().parent_path() / SWARMBOX_PYTHON_INSTALL_DIR})
+  for (const fs::path& candidate : {exe.parent_path() / "python", exe.parent_path().parent_path() / SWARMBOX_PYTHON_INSTALL_DIR,
+                                    exe.parent_path().parent_path().parent_path()})
     if (fs::exists(candidate / "swarmbox" / "__init__.py", ec)) return candidate;
   return {};
 }
@@ -77,6 +78,8 @@ PythonReleased::~PythonReleased() {
 void release_python_plugins() {
   if (!g_started) return;
   const py::gil_scoped_acquire gil;
+  // the module never imported (a --plugin whose import failed, already said): nothing to release
+  if (!py::module_::import("sys").attr("modules").contains("swarmbox._swarmbox")) return;
   py::module_::import("swarmbox._swarmbox").attr("_release_python_laws")();
 }
 

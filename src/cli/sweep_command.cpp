@@ -12,6 +12,8 @@
 #include <sstream>
 
 #include "cli.hpp"
+#include "progress.hpp"
+#include "python_plugins.hpp"
 #include "commands.hpp"
 #include "interrupts.hpp"
 #include "mpi_study.hpp"
@@ -51,7 +53,7 @@ Study study_of(const SweepArgs& args, bool notes = true) {
   require_controller(base, args);
   StudySpec spec;
   if (!args.vary.empty()) {
-    if (base.sweep && notes) std::cerr << "note: --vary replaces the world's own sweep\n";
+    if (base.sweep && notes && !args.quiet) std::cerr << "note: --vary replaces the world's own sweep\n";
     if (args.labels.size() > args.vary.size())
       throw WorldError(
           "--labels", "sweep",
@@ -201,9 +203,9 @@ int sweep_command(const SweepArgs& args) {
                                     " holds another study (its world, --set, keys, values, seeds or shard differ): "
                                     "resume with the command that started it, or remove it");
       done = read_study_folder(*study, partial);
-      std::cerr << "resuming: " << done.size() << " runs already done\n";
+      if (!args.quiet) std::cerr << "resuming: " << done.size() << " runs already done\n";
     } else {
-      if (args.resume) std::cerr << "note: nothing to resume in " << partial.string() << ": starting the study\n";
+      if (args.resume && !args.quiet) std::cerr << "note: nothing to resume in " << partial.string() << ": starting the study\n";
       write_file_atomically(partial / "study.json", unfinished.dump(2) + "\n");
       write_file_atomically(partial / "sweep.csv", study->csv_header() + "\n");
       write_file_atomically(partial / "sweep_timing.csv", "run,rank,wall_s\n");
@@ -222,6 +224,9 @@ int sweep_command(const SweepArgs& args) {
   }
   if (started != kOk) return started;
 
+  if (mpi.active() && args.jobs > 1 && !args.quiet)
+    std::cerr << "note: under mpirun each rank runs one run at a time; -j " << args.jobs << " is for one machine\n";
+  Progress progress(args.quiet);
   return with_exit_status([&] {
     const std::size_t total = todo.size() + done.size();
     std::size_t finished = done.size();
@@ -239,24 +244,29 @@ int sweep_command(const SweepArgs& args) {
         throw StudyFailure("cannot journal run " + std::to_string(row.index) + " in " + journal_file.string() + ": " +
                            (errno ? std::strerror(errno) : "write failed"));
       ++finished;
-      if (!args.quiet) std::cerr << "\rrun " << finished << "/" << total << std::flush;
+      progress.progress("runs", finished, total);
     };
     std::vector<StudyRow> rows;
     try {
-      rows = run_over_ranks(mpi, *study, todo, options);
+      if (mpi.active() || args.jobs <= 1) {
+        rows = run_over_ranks(mpi, *study, todo, options);
+      } else {
+        const PythonReleased python;  // the threads' Python laws take the GIL; this thread only waits
+        rows = run_in_threads(*study, todo, options, static_cast<std::size_t>(args.jobs));
+      }
     } catch (const RunCancelled&) {
-      if (!args.quiet) std::cerr << "\r\033[K";
+      progress.clear();
       std::cerr << "interrupted after " << finished << " of " << total << " runs; they are kept in "
                 << out->folder().string() << ": the same command with --resume goes on\n";
       throw;
     } catch (const StudyFailure& e) {
-      if (!args.quiet) std::cerr << "\r\033[K";
+      progress.clear();
       std::cerr << "error: " << e.what() << "\nthe study stopped after " << finished << " of " << total
                 << " runs; they are kept in " << out->folder().string()
                 << ": once the cause is fixed, the same command with --resume goes on\n";
       return static_cast<int>(kFailure);
     }
-    if (!args.quiet) std::cerr << "\r\033[K";
+    progress.clear();
     journal.close();
     timing.close();
     rows.insert(rows.end(), done.begin(), done.end());
@@ -280,12 +290,14 @@ int sweep_command(const SweepArgs& args) {
                   << "\nevery run is kept there: once the cause is fixed, the same command with --resume writes them\n";
         return static_cast<int>(kFailure);
       }
-      print_table(study_table(*study, grid_statistics(*study, rows)));
+      if (!args.quiet) print_table(study_table(*study, grid_statistics(*study, rows)));
     }
     out->commit();
 
     if (failed > 0) std::cerr << failed << " of " << rows.size() << " runs failed: their errors are in sweep.csv\n";
-    if (shard.count > 1) {
+    if (args.quiet) {
+      // errors only
+    } else if (shard.count > 1) {
       std::cout << "shard " << shard.index << "/" << shard.count << ": " << rows.size() << " of " << study->size()
                 << " runs in " << out->target().string() << "/ (join the shards with swarmbox merge)\n";
     } else {

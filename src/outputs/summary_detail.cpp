@@ -85,7 +85,7 @@ std::vector<std::size_t> listed_pairs(const CollisionReport& c) {
 
 std::vector<std::pair<std::string, std::string>> summary_detail_files(const World& world, const RunResult& r) {
   std::vector<std::pair<std::string, std::string>> files;
-  if (robots_in_own_file(world)) files.emplace_back(kRobotsFile, robots_csv(world, r));
+  files.emplace_back(kRobotsFile, robots_csv(world, r));  // at any N: summary.json names it always
   if (pairs_in_own_file(r.collisions)) files.emplace_back(kContactsFile, contacts_csv(world, r.collisions));
   return files;
 }

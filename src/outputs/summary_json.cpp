@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "swarmbox/outputs/summary_detail.hpp"
+#include "swarmbox/version.hpp"
 #include "swarmbox/outputs/world_json.hpp"
 
 namespace swarmbox {
@@ -148,9 +149,17 @@ Json collisions_json(const World& world, const RunResult& r) {
   return j;
 }
 
+// Per-robot entries in one shape at any N: their count and robots.csv always, the list itself only
+// up to kSummaryDetailLimit robots (docs/outputs.md)
+Json robot_listing(std::size_t count, Json list) {
+  Json j{{"count", count}, {"file", kRobotsFile}};
+  if (!list.is_null()) j["list"] = std::move(list);
+  return j;
+}
+
 Json goal_json(const World& world, const PotentialFieldSpec& spec, const NavigationOutcome& nav) {
   const bool own_file = robots_in_own_file(world);
-  Json robots = own_file ? Json{{"count", nav.robots.size()}, {"file", kRobotsFile}} : Json::array();
+  Json robots = own_file ? Json(nullptr) : Json::array();
   for (std::size_t i = 0; i < nav.robots.size() && !own_file; ++i) {
     const RobotNavigation& r = nav.robots[i];
     Json j{{"robot", i},
@@ -194,7 +203,7 @@ Json goal_json(const World& world, const PotentialFieldSpec& spec, const Navigat
               {"stalled_away_from_goal", stalled},
               {"stalled_count", stalled_count},
               {"verdicts", navigation_verdicts(world, nav)},
-              {"robots", robots}};
+              {"robots", robot_listing(nav.robots.size(), std::move(robots))}};
 }
 
 }  // namespace
@@ -560,7 +569,7 @@ Json metrics_json(const std::vector<MetricSeries>& metrics) {
 
 Json summary_json(const World& world, const RunResult& r) {
   const bool own_file = robots_in_own_file(world);
-  Json robots = own_file ? Json{{"count", world.robots.size()}, {"file", kRobotsFile}} : Json::array();
+  Json robots = own_file ? Json(nullptr) : Json::array();
   for (std::size_t i = 0; i < world.robots.size() && !own_file; ++i) {
     robots.push_back(Json{{"robot", i},
                           {"model", to_string(world.robots[i].model)},
@@ -570,12 +579,14 @@ Json summary_json(const World& world, const RunResult& r) {
   }
   const double dt = world.time.dt;
   const auto min_clearance = r.collisions.min_clearance();
-  Json j{{"world", Json{{"name", world.name}, {"file", world.source}, {"seed", world.seed}}},
+  Json j{{"swarmbox_version", SWARMBOX_VERSION_STRING},
+         {"schema_version", kSummarySchemaVersion},
+         {"world", Json{{"name", world.name}, {"file", world.source}, {"seed", world.seed}}},
          {"physics", to_string(world.physics)},
          {"dt", dt},
          {"duration", world.time.duration},
          {"steps", world.time.steps},
-         {"robots", robots},
+         {"robots", robot_listing(world.robots.size(), std::move(robots))},
          {"collisions", collisions_json(world, r)},
          {"min_clearance", min_clearance ? Json(*min_clearance) : Json(nullptr)},
          {"clearance", Json{{"robot_obstacle", closest_json(r.collisions.closest_robot_obstacle, dt)},

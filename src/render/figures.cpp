@@ -442,6 +442,7 @@ std::vector<std::filesystem::path> write_figures(const std::vector<Figure>& figu
   Image image;
   for (const Figure& f : figures) {
     cancel.check();
+    cancel.progress("figures", written.size() / (svg ? 2 : 1), figures.size());
     canvas.render(f.list, colors::background, image);
     write_png(folder / f.file, image, PngCompression::small);
     written.push_back(folder / f.file);

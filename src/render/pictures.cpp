@@ -138,6 +138,7 @@ void render_frames_and_video(const World& world, const Record& record, const Fra
   try {
     for (std::size_t j = 0; j < frames.frames(); ++j) {
       cancel.check();
+      cancel.progress(o.video ? "video" : "frames", j, frames.frames());
       // reuse the oldest frame's buffers once it is out of the trails' reach
       const double t = frames.time(j);
       FrameState next;
@@ -169,6 +170,7 @@ void render_frames_and_video(const World& world, const Record& record, const Fra
   if (failure) std::rethrow_exception(failure);
 
   if (o.video) {
+    cancel.progress("video", frames.frames(), frames.frames());
     encoder->finish();
     fs::rename(video_file.path, folder / "video.mp4");
     video_file.kept = true;
@@ -199,6 +201,7 @@ PicturesWritten write_pictures(const World& world, const Record& record, const F
                                CancelFlag cancel) {
   PicturesWritten written;
   if (o.plots) {
+    cancel.progress("figures", 0, 1);  // drawing them starts before the first is written
     auto canvas = make_canvas(o.width, o.height);
     written.renderer = canvas->description();
     written.figures = write_figures(all_figures(world, record, result, o.width, o.height, o.unwrap_angles), folder,

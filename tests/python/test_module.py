@@ -115,7 +115,7 @@ def test_a_python_controller_run_matches_the_builtin_and_writes_video(tmp_path):
     assert "for comparison" in mine["consensus"]["predicted"].pop("for_comparison")
     assert mine["consensus"] == builtin["consensus"]
     assert (tmp_path / "video.mp4").stat().st_size > 1000
-    assert sorted(os.listdir(tmp_path)) == ["metrics.csv", "report.html", "summary.json", "trajectory.csv",
+    assert sorted(os.listdir(tmp_path)) == ["metrics.csv", "report.html", "robots.csv", "summary.json", "trajectory.csv",
                                             "video.mp4", "world.yaml"]
 
 
@@ -154,7 +154,7 @@ def test_summary_so_far_and_world_properties():
     for _ in range(10):
         sim.step()
     s = sim.summary()
-    assert s["controller"] == "consensus" and s["robots"][0]["final"]["x"] == sim.positions[0, 0]
+    assert s["controller"] == "consensus" and s["robots"]["list"][0]["final"]["x"] == sim.positions[0, 0]
 
 
 def test_ctrl_c_interrupts_a_long_run():

@@ -88,3 +88,20 @@ def test_swarmbox_test_runs_python_laws_on_several_workers(binary, tmp_path):
                           timeout=120)
     assert done.returncode == 0, done.stdout + done.stderr
     assert done.stdout.splitlines()[-1] == "6 passed, 0 failed"
+
+
+def test_sweep_runs_python_laws_on_several_threads_to_the_serial_bytes(binary, tmp_path):
+    # -j 2 with a Python law: the threads take the GIL in turn; the files are the serial study's
+    world = SOURCE / "examples" / "python" / "consensus_path.yaml"
+    law = str(SOURCE / "examples" / "python" / "consensus.py")
+    outs = {}
+    for jobs in ("1", "2"):
+        out = tmp_path / f"j{jobs}"
+        done = subprocess.run([binary, "sweep", str(world), "--plugin", law, "--vary", "controller.gain=0.5,1,2,4",
+                               "-j", jobs, "-q",
+                               "--set", "time.duration=2", "--out", str(out)], capture_output=True, text=True,
+                              timeout=120)
+        assert done.returncode == 0, done.stdout + done.stderr
+        outs[jobs] = {p.relative_to(out): p.read_bytes() for p in sorted(out.rglob("*"))
+                      if p.is_file() and p.name != "sweep_timing.csv"}
+    assert len(outs["1"]) > 4 and outs["1"] == outs["2"]

@@ -1,8 +1,8 @@
 #pragma once
-// What summary.json leaves to files of their own for big swarms, so that it stays a few kilobytes
-// whatever N: past kSummaryDetailLimit robots, each robot's initial and final state (and its
-// navigation outcome) go to robots.csv; past kSummaryDetailLimit contact pairs, every pair goes to
-// contacts.csv and summary.json keeps the kSummaryListed closest ones.
+// What summary.json leaves to files of their own, so that it stays a few kilobytes whatever N:
+// each robot's initial and final state (and its navigation outcome) are in robots.csv at any N, and
+// summary.json lists them too only up to kSummaryDetailLimit robots; past kSummaryDetailLimit
+// contact pairs, every pair goes to contacts.csv and summary.json keeps the kSummaryListed closest.
 #include <cstddef>
 #include <string>
 #include <vector>

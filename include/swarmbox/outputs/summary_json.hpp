@@ -10,6 +10,10 @@
 
 namespace swarmbox {
 
+/// summary.json's `schema_version`: raised when a key is renamed, removed or changes shape (adding
+/// keys keeps it). docs/summary.schema.json is the schema; docs/outputs.md explains it.
+inline constexpr int kSummarySchemaVersion = 1;
+
 Json summary_json(const World& world, const RunResult& result);
 
 /// One sentence per robot on how its navigation ended, e.g. that it rests at a local minimum.

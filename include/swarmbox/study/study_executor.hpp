@@ -1,5 +1,5 @@
 #pragma once
-// Who runs a study's runs: this process one after another (here), or every rank of an MPI job
+// Who runs a study's runs: this process one after another or on N threads (here), or every rank of an MPI job
 // (the command line's src/cli/mpi_study.hpp). Either way each finished row is handed to on_row as it arrives (rank 0's
 // journal) and the rows come back in run order, so what is written never depends on the executor.
 #include <functional>
@@ -19,5 +19,11 @@ struct ExecutorOptions {
 /// Runs `todo` (run indices) in this process; the rows in run order.
 std::vector<StudyRow> run_serially(const Study& study, const std::vector<std::size_t>& todo,
                                    const ExecutorOptions& options);
+
+/// The same on `jobs` threads at once (swarmbox sweep -j N); the same rows. on_row is called from
+/// those threads, one call at a time. An exception (RunCancelled, StudyFailure) stops every thread
+/// after its current run and is rethrown; rows finished meanwhile are dropped, not journaled.
+std::vector<StudyRow> run_in_threads(const Study& study, const std::vector<std::size_t>& todo,
+                                     const ExecutorOptions& options, std::size_t jobs);
 
 }  // namespace swarmbox
