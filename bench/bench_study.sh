@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Two 48-run studies serially and under `mpirun -n 2`, side by side, best of REPEATS each
+# Two 48-run studies serially, under `mpirun -n 2` and with `-j 2` (two threads of one process),
+# side by side, best of REPEATS each
 # (interleaved, since this machine's speed drifts), checking that both write the same files:
 #  - a flock of 1,000: worlds/flocking_swarm_1000.yaml (euler, 20 s) over 4 gamma × 12 seeds,
 #    --summary-only: runs of about half a second, all compute;
@@ -33,18 +34,21 @@ best() { printf '%s\n' "$@" | sort -g | head -n 1; }
 compare() {  # a name, then the study's arguments
   local name=$1
   shift
-  local serial=() mpi=()
+  local serial=() mpi=() jobs=()
   for _ in $(seq "$repeats"); do
-    rm -rf "$work/serial" "$work/mpi"
+    rm -rf "$work/serial" "$work/mpi" "$work/jobs"
     serial+=("$(seconds "$bin" "$@" --out "$work/serial")")
     mpi+=("$(seconds mpirun -n 2 "$bin" "$@" --out "$work/mpi")")
+    jobs+=("$(seconds "$bin" "$@" -j 2 --out "$work/jobs")")
   done
   diff -r -x sweep_timing.csv "$work/serial" "$work/mpi" > /dev/null || { echo "serial and mpirun outputs differ" >&2; exit 1; }
-  local s m
+  diff -r -x sweep_timing.csv "$work/serial" "$work/jobs" > /dev/null || { echo "serial and -j 2 outputs differ" >&2; exit 1; }
+  local s m j
   s=$(best "${serial[@]}")
   m=$(best "${mpi[@]}")
-  printf '48 runs, %-34s serial %6.2f s   mpirun -n 2 %6.2f s   speed-up %.2f×   (outputs identical)\n' \
-    "$name:" "$s" "$m" "$(echo "$s / $m" | bc -l)"
+  j=$(best "${jobs[@]}")
+  printf '48 runs, %-34s serial %6.2f s   mpirun -n 2 %6.2f s (%.2f×)   -j 2 %6.2f s (%.2f×)   (outputs identical)\n' \
+    "$name:" "$s" "$m" "$(echo "$s / $m" | bc -l)" "$j" "$(echo "$s / $j" | bc -l)"
 }
 
 compare "1,000-robot flock, summary-only" "${flock[@]}"
