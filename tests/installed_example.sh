@@ -37,10 +37,10 @@ status=0
 # docs/api.md's opening example builds against the package and runs a world with its controller
 mkdir -p "$work/doc"
 awk '/^```cpp/{f=1;next} /^```/{if(f){exit}} f' "$source/docs/api.md" > "$work/doc/main.cpp"
+# exactly docs/api.md's two lines, nothing else: the package says it needs C++20
 cat > "$work/doc/CMakeLists.txt" <<'CMAKE'
 cmake_minimum_required(VERSION 3.22)
 project(doc_example LANGUAGES CXX)
-set(CMAKE_CXX_STANDARD 20)
 find_package(swarmbox CONFIG REQUIRED)
 add_executable(doc_example main.cpp)
 target_link_libraries(doc_example PRIVATE swarmbox::swarmbox)

@@ -188,6 +188,22 @@ TEST_CASE("swarmbox --version says the version, and a mistyped command gets the 
   CHECK(typo.status == 2);
   CHECK(has(typo.err, "'rn' is not a swarmbox command (did you mean 'run'?)"));
   CHECK(has(typo.err, "test"));
+  // a mistyped option, the nearest of that command's own; a negative number is a value, not one
+  const Outcome option = swarmbox_cli({"run", world_path("consensus_all_to_all_5.yaml"), "--evry", "2"});
+  CHECK(option.status == 2);
+  CHECK(has(option.err, "unknown option '--evry' for swarmbox run (did you mean '--every'?)"));
+  const Outcome jobs = swarmbox_cli({"sweep", world_path("consensus_all_to_all_5.yaml"), "--jbos", "2"});
+  CHECK(has(jobs.err, "did you mean '--jobs'?"));
+  // --help: the defaults and the exit statuses
+  const Outcome help = swarmbox_cli({"run", "--help"});
+  CHECK(has(help.out, "--format TEXT=csv"));
+  CHECK(has(help.out, "--size TEXT=1280x720"));
+  CHECK(has(help.out, "exit status: 0 done"));
+  // the bash completion script names every command and a command's options
+  const Outcome completion = swarmbox_cli({"completion", "bash"});
+  CHECK(has(completion.out, "complete -o filenames -o bashdefault -F _swarmbox swarmbox"));
+  CHECK(has(completion.out, "sweep) options=\"") );
+  CHECK(has(completion.out, "--jobs"));
   // the citation file names the version the build says
   CHECK(has(read_text(std::string(SWARMBOX_SOURCE_DIR) + "/CITATION.cff"),
             std::string("version: ") + SWARMBOX_VERSION_STRING + "\n"));

@@ -1,8 +1,10 @@
 // Controllers of the user's own: registered by name, named in world files, their keys read with
 // located errors like every other world key, and driven by Simulation and swarmbox run alike.
 #include <doctest/doctest.h>
+#include <nlohmann/json.hpp>
 
 #include "support.hpp"
+#include "swarmbox/outputs/summary_json.hpp"
 #include "swarmbox/swarmbox.hpp"
 
 using namespace swarmbox;

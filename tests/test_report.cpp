@@ -1,6 +1,7 @@
 // report.html: what the page holds (from the run's own files) and, in headless Chromium, that it
 // renders: every image loads and the video has a duration.
 #include <doctest/doctest.h>
+#include <nlohmann/json.hpp>
 
 #include <array>
 #include <cmath>

@@ -1,11 +1,13 @@
 // The Simulation object, driven by hand: the same run as swarmbox run, step by step, with the
 // world's controller or the caller's, the same output bytes, and clear errors when misused.
 #include <doctest/doctest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <random>
 
 #include "support.hpp"
+#include "swarmbox/outputs/summary_json.hpp"
 #include "swarmbox/outputs/outputs.hpp"
 #include "swarmbox/swarmbox.hpp"
 

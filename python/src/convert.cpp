@@ -1,5 +1,7 @@
 #include "convert.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <pybind11/numpy.h>
 
 #include <string>

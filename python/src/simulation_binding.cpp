@@ -1,6 +1,8 @@
 // sb.Simulation: the loop, stepped from Python. The state is shown as numpy views (no copy) that
 // follow the run; controls go in as (N, 2) arrays; the GIL is released while C++ steps.
 #include <pybind11/numpy.h>
+
+#include <nlohmann/json.hpp>
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 

@@ -1,5 +1,7 @@
 // sb.World and the loaders: a world as the loader validated it, read-only.
 #include <pybind11/numpy.h>
+
+#include <nlohmann/json.hpp>
 #include <pybind11/stl.h>
 
 #include "bindings.hpp"

@@ -1,6 +1,8 @@
 // The built-in analyses behind the one door of analysis.hpp: navigation, consensus and flocking
 // (the trackers of their own files, with the plan's parameters) and the user's metrics.
 #include <algorithm>
+
+#include <nlohmann/json.hpp>
 #include <cmath>
 
 #include "swarmbox/analysis/analysis.hpp"

@@ -1,5 +1,7 @@
 #include "swarmbox/analysis/spectral.hpp"
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <cmath>
 #include <functional>

@@ -72,6 +72,33 @@ int unknown_command(const std::vector<std::string>& names, const std::string& wo
   return kBadInput;
 }
 
+// "swarmbox run w.yaml --evry 2": the option meant, as git and cargo say it; empty when every
+// option is known (the error is then CLI11's own)
+std::string unknown_option(const CLI::App& app, int argc, const char* const* argv) {
+  const CLI::App* command = &app;
+  if (argc > 1) {
+    try {
+      command = app.get_subcommand(argv[1]);
+    } catch (const CLI::OptionNotFound&) {
+    }
+  }
+  std::vector<std::string> names;
+  for (const CLI::Option* o : command->get_options()) {
+    for (const std::string& n : o->get_lnames()) names.push_back("--" + n);
+    for (const std::string& n : o->get_snames()) names.push_back("-" + n);
+  }
+  for (int k = command == &app ? 1 : 2; k < argc; ++k) {
+    const std::string word = std::string(argv[k]).substr(0, std::string(argv[k]).find('='));
+    if (word.size() < 2 || word[0] != '-' || std::find(names.begin(), names.end(), word) != names.end()) continue;
+    if (word.find_first_not_of("-0123456789.e") == std::string::npos) continue;  // a negative number
+    const std::string guess = nearest_word(word, names);
+    const std::string where = command == &app ? "swarmbox" : "swarmbox " + command->get_name();
+    return "unknown option '" + word + "' for " + where + (guess.empty() ? "" : " (did you mean '" + guess + "'?)") +
+           "; " + where + " --help lists them";
+  }
+  return "";
+}
+
 }  // namespace
 
 int run_cli(int argc, const char* const* argv) {
@@ -80,7 +107,7 @@ int run_cli(int argc, const char* const* argv) {
   app.option_defaults()->always_capture_default();  // --help shows each option's default
   app.set_version_flag("--version", "swarmbox " SWARMBOX_VERSION_STRING);
   app.footer("exit status: 0 done; 1 an I/O or internal error, or a failed check (test); 2 bad input; 3 a collision "
-             "with --fail-on-collision; 130 interrupted");
+             "with --fail-on-collision; 130 interrupted\n");
 
   RunArgs run;
   CLI::App* run_app = app.add_subcommand("run", "simulate a world and write trajectory.csv and summary.json");
@@ -178,6 +205,10 @@ int run_cli(int argc, const char* const* argv) {
   test_app->add_option("--max-memory", test.max_memory, "memory a run may use, e.g. 8G");
   test_app->add_flag("--quiet,-q", test.quiet, "print only failures and the totals");
 
+  // an empty list says nothing: repeatable options show no default
+  for (CLI::App* sub : {run_app, check_app, graph_app, sweep_app, merge_app, compare_app, test_app})
+    for (CLI::Option* o : sub->get_options())
+      if (o->get_default_str() == "[]") o->default_str("");
   std::string shell;
   CLI::App* completion_app = app.add_subcommand("completion", "print the shell completion script (bash)");
   completion_app->add_option("shell", shell, "the shell")->check(CLI::IsMember({"bash"}))->required();
@@ -196,6 +227,11 @@ int run_cli(int argc, const char* const* argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
+    if (dynamic_cast<const CLI::ExtrasError*>(&e))
+      if (const std::string hint = unknown_option(app, argc, argv); !hint.empty()) {
+        std::cerr << "error: " << hint << "\n";
+        return kBadInput;
+      }
     const int code = app.exit(e);
     return code == 0 ? kOk : kBadInput;
   }

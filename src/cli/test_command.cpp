@@ -3,6 +3,8 @@
 // order of the files (whatever finishes first), then "N passed, N failed, N skipped"; --junit
 // writes the report CI systems read, --out keeps each failing scenario's outputs.
 #include <algorithm>
+
+#include <nlohmann/json.hpp>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>

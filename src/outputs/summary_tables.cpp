@@ -1,5 +1,7 @@
 #include "summary_tables.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cctype>
 #include <cstdio>

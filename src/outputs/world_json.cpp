@@ -1,5 +1,7 @@
 #include "swarmbox/outputs/world_json.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 
 #include "../world_files/controller_params_impl.hpp"

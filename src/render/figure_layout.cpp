@@ -1,5 +1,7 @@
 #include "figure_layout.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <iomanip>
 #include <map>

@@ -1,5 +1,7 @@
 #include "swarmbox/controller_params.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 
 #include "controller_params_impl.hpp"

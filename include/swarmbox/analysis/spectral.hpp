@@ -1,7 +1,7 @@
 #pragma once
 // The graph theory behind consensus: degree and Laplacian matrices, the Laplacian's spectrum,
 // connectivity, and what they predict — where the robots meet, and how fast.
-#include <Eigen/Dense>
+#include <Eigen/Core>  // the matrix types only: the solvers are spectral.cpp's
 #include <complex>
 #include <optional>
 #include <string>

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "swarmbox/outputs/verdicts.hpp"  // collision_verdict, once declared here
 #include "swarmbox/simulation.hpp"
 #include "swarmbox/world.hpp"
 
@@ -32,7 +33,5 @@ std::string consensus_verdict(const ConsensusOutcome& outcome);
 Json flocking_json(const FlockingOutcome& outcome);
 std::string flocking_verdict(const FlockingOutcome& outcome);
 
-/// One sentence on collisions: "no collisions; minimum clearance 0.73 m" or the first contact.
-std::string collision_verdict(const World& world, const RunResult& result);
 
 }  // namespace swarmbox

@@ -9,6 +9,9 @@
 
 namespace swarmbox {
 
+/// One sentence on collisions: "no collisions; minimum clearance 0.73 m" or the first contact.
+std::string collision_verdict(const World& world, const RunResult& result);
+
 /// The verdict lines, in the order `swarmbox run` prints them: collisions, a note when Box2D's
 /// contact events disagree with geometry, each robot's navigation, consensus, flocking.
 std::vector<std::string> run_verdicts(const World& world, const RunResult& result);

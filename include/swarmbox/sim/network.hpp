@@ -2,7 +2,7 @@
 // Who hears whom, at each step: fixed graphs keep their neighbour lists, radius networks rebuild
 // theirs from the spatial grid (O(N) for bounded density), complete networks list nobody — the
 // controllers use the mean instead of N² terms.
-#include <Eigen/Dense>
+#include <Eigen/Core>  // the matrix types only: a consumer's file does not pay for the solvers
 #include <cstdint>
 #include <random>
 #include <utility>
