@@ -148,3 +148,33 @@ TEST_CASE("the closest robot-robot approach is exact whatever the spacing") {
     CHECK(monitor.report().robot_robot == touching);
   }
 }
+
+TEST_CASE("point robots that meet: the first coincidence is the record, later steps say 0 or the true gap") {
+  const World world = world_from_yaml(R"(
+time: {dt: 0.1, duration: 1}
+physics: euler
+robots:
+  - {model: single_integrator, radius: 0, position: [[0, 0], [1, 0], [3, 0], [7, 0]]}
+)",
+                                      "t.yaml");
+  CollisionMonitor monitor(world);
+  State s(4);
+  auto at = [&](std::int64_t step, std::vector<double> x) {
+    s.step = step;
+    for (std::size_t i = 0; i < 4; ++i) s.x[i] = x[i], s.y[i] = 0.0;
+    monitor.observe(s);
+    return monitor.step_robot_clearance();
+  };
+  CHECK(at(0, {0, 1, 3, 7}) == 1.0);
+  CHECK(at(1, {0, 0, 3, 7}) == 0.0);  // robots 0 and 1 meet: the record
+  CHECK(at(2, {2, 2, 2, 2}) == 0.0);  // all of them: still 0, the record kept
+  CHECK(at(3, {2, 2, 5, 9}) == 0.0);
+  CHECK(at(4, {0, 0.5, 5, 9}) == 0.5);  // apart again: the true gap, not a stale 0
+  CHECK(at(5, {1, 1, 5, 9}) == 0.0);
+  const ClosestApproach& record = monitor.report().closest_robot_robot;
+  CHECK(record.clearance == 0.0);
+  CHECK(record.step == 1);
+  CHECK(record.pair.a == 0);
+  CHECK(record.pair.b == 1);
+  CHECK(monitor.report().episodes == 0);  // point robots never touch
+}

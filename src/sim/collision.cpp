@@ -138,8 +138,20 @@ void CollisionMonitor::check_robot_wall(const State& s) {
     }
 }
 
+// Point robots that met (consensus): their clearance cannot go below 0, so once the run's closest
+// approach is 0 a step can only tell whether some two still coincide — found by sorting, O(N log N),
+// where the grid would put them all in one cell and try every pair.
+bool CollisionMonitor::points_still_coincide(const State& s) {
+  if (max_radius_ > 0.0 || step_closest_ != 0.0 || report_.closest_robot_robot.clearance > 0.0) return false;
+  coincident_.resize(s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) coincident_[i] = {s.x[i], s.y[i]};
+  std::sort(coincident_.begin(), coincident_.end());
+  return std::adjacent_find(coincident_.begin(), coincident_.end()) != coincident_.end();
+}
+
 void CollisionMonitor::check_robot_robot(const State& s) {
   if (s.size() < 2) return;
+  if (points_still_coincide(s)) return;  // step_closest_ stays 0; the record cannot change
   // Pairs closer than the cell size h are all found; any other pair is at least h − 2·r_max apart
   // surface to surface. So the closest found pair is exact once its clearance is ≤ h − 2·r_max;
   // otherwise h doubles. Starting from last step's closest approach, one pass is the rule.

@@ -70,6 +70,7 @@ class CollisionMonitor {
   };
   void check_robot_obstacle(const State& s);
   void check_robot_robot(const State& s);
+  bool points_still_coincide(const State& s);
   void check_robot_wall(const State& s);
 
   const World& world_;
@@ -86,6 +87,7 @@ class CollisionMonitor {
   };
   std::vector<Touching> touching_, touching_before_;               // sorted by key, at this / the last step
   double step_closest_ = std::numeric_limits<double>::infinity();  // robot–robot, last step: the next guess
+  std::vector<std::pair<double, double>> coincident_;              // point robots' positions, sorted
   SpatialGrid grid_;
   struct alignas(64) PartResult {  // what one part of the grid found, on its own worker (and cache line)
     std::vector<StepContact> contacts;
