@@ -21,8 +21,8 @@ using hdf5::Handle;
 
 namespace {
 
-// deflate level 1 after the byte shuffle: most of what a higher level would save (measured in
-// bench/hdf5_write), at a fraction of the time
+// deflate level 1 after the byte shuffle: level 6 saves 2% more of a swarm's file (BENCHMARKS.md,
+// Trajectory formats), at several times the time
 constexpr int kDeflateLevel = 1;
 constexpr std::size_t kChunkDoubles = 1 << 16;  // 512 kB per chunk, uncompressed
 constexpr std::size_t kMaxRobotsPerChunk = 8192;
@@ -36,15 +36,14 @@ constexpr std::array<Field, 5> kFields{{{"position", 2}, {"velocity", 2}, {"head
 
 Handle property_list(hid_t kind) { return {checked(H5Pcreate(kind), "cannot create an HDF5 property list"), H5Pclose}; }
 
-// a dataset creation list: chunked, no times stored (they would change the bytes of every run)
-Handle chunked(const std::vector<hsize_t>& chunk, bool compressed) {
+// a dataset creation list: chunked, shuffled and deflated, no times stored (they would change the
+// bytes of every run)
+Handle chunked(const std::vector<hsize_t>& chunk) {
   Handle dcpl = property_list(H5P_DATASET_CREATE);
   H5Pset_chunk(dcpl.get(), static_cast<int>(chunk.size()), chunk.data());
   H5Pset_obj_track_times(dcpl.get(), false);
-  if (compressed) {
-    H5Pset_shuffle(dcpl.get());
-    H5Pset_deflate(dcpl.get(), kDeflateLevel);
-  }
+  H5Pset_shuffle(dcpl.get());
+  H5Pset_deflate(dcpl.get(), kDeflateLevel);
   return dcpl;
 }
 
@@ -177,7 +176,7 @@ void TrajectoryHdf5Writer::File::create(const World& world) {
   // one per step: step and t
   const hsize_t zero = 0, unlimited = H5S_UNLIMITED, time_chunk = 4096;
   Handle series_space{H5Screate_simple(1, &zero, &unlimited), H5Sclose};
-  Handle series_dcpl = chunked({time_chunk}, true);
+  Handle series_dcpl = chunked({time_chunk});
   step_set = Handle{checked(H5Dcreate2(root, "step", H5T_STD_I64LE, series_space.get(), H5P_DEFAULT, series_dcpl.get(),
                                        H5P_DEFAULT),
                             "cannot create the dataset step"),
@@ -194,7 +193,7 @@ void TrajectoryHdf5Writer::File::create(const World& world) {
     Handle space{H5Screate_simple(rank, dims, max), H5Sclose};
     std::vector<hsize_t> chunk{steps_per_chunk, per_chunk, c};
     chunk.resize(static_cast<std::size_t>(rank));
-    Handle dcpl = chunked(chunk, true);
+    Handle dcpl = chunked(chunk);
     sets[f] = Handle{checked(H5Dcreate2(root, kFields[f].name, H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, dcpl.get(),
                                         H5P_DEFAULT),
                              std::string("cannot create the dataset ") + kFields[f].name),
@@ -209,7 +208,7 @@ void TrajectoryHdf5Writer::File::create(const World& world) {
   Handle model_type = utf8_string(longest);
   const hsize_t n = robots, model_chunk = std::max<hsize_t>(1, std::min<hsize_t>(robots, 1 << 16));
   Handle model_space{H5Screate_simple(1, &n, nullptr), H5Sclose};
-  Handle model_dcpl = chunked({model_chunk}, true);
+  Handle model_dcpl = chunked({model_chunk});
   Handle model_set{checked(H5Dcreate2(root, "model", model_type.get(), model_space.get(), H5P_DEFAULT,
                                       model_dcpl.get(), H5P_DEFAULT),
                            "cannot create the dataset model"),
@@ -306,24 +305,15 @@ void TrajectoryHdf5Writer::observe(const State& s, const Controls& u) {
   if (!f.file.valid()) throw std::logic_error("trajectory.h5 was already written");
   if (s.step % f.every != 0 && s.step != f.last_step) return;
   const std::size_t n = f.robots;
-  auto append = [&](std::vector<double>& into, const auto& a, const auto* b) {
-    const std::size_t at = into.size();
-    into.resize(at + n * (b ? 2 : 1));
-    double* out = into.data() + at;
-    if (b) {
-      for (std::size_t i = 0; i < n; ++i) {
-        out[2 * i] = a[i];
-        out[2 * i + 1] = (*b)[i];
-      }
-    } else {
-      std::copy_n(a.data(), n, out);
-    }
+  // (T, N, 2) fields: the two columns interleaved, robot by robot
+  auto pairs = [n](std::vector<double>& into, const auto& a, const auto& b) {
+    for (std::size_t i = 0; i < n; ++i) into.insert(into.end(), {a[i], b[i]});
   };
-  append(f.rows[0], s.x, &s.y);
-  append(f.rows[1], s.vx, &s.vy);
-  append(f.rows[2], s.heading, static_cast<const Column*>(nullptr));
-  append(f.rows[3], s.speed, static_cast<const Column*>(nullptr));
-  append(f.rows[4], u.ux, &u.uy);
+  pairs(f.rows[0], s.x, s.y);
+  pairs(f.rows[1], s.vx, s.vy);
+  f.rows[2].insert(f.rows[2].end(), s.heading.begin(), s.heading.end());
+  f.rows[3].insert(f.rows[3].end(), s.speed.begin(), s.speed.end());
+  pairs(f.rows[4], u.ux, u.uy);
   f.steps.push_back(s.step);
   f.times.push_back(s.time);
   if (f.steps.size() == f.steps_per_chunk) f.flush();
