@@ -55,6 +55,8 @@ add_library(swarmbox SHARED
   src/analysis/navigation_metrics.cpp
   src/analysis/arrival.cpp
   src/sim/network.cpp
+  src/sim/adjacency.cpp
+  src/sim/pairs.cpp
   src/sim/parallel.cpp
   src/analysis/spectral.cpp
   src/analysis/consensus_metrics.cpp

@@ -31,6 +31,12 @@ def flocking_kdtree(sim):
     return flocking.law_over_pairs(sim, i, j)
 
 
+def flocking_kdtree_pairs(sim):
+    """The law over each pair once, the pairs from a k-d tree instead of sim.pairs."""
+    pairs = cKDTree(sim.positions).query_pairs(sim.world.network["rho"], output_type="ndarray")
+    return flocking.law_over_unique_pairs(sim, pairs[:, 0], pairs[:, 1])
+
+
 def seconds_per_step(world, steps, controller):
     """Wall time per step of `steps` steps driven by controller (None: the world's own)."""
     sim = sb.Simulation(world)
@@ -68,7 +74,26 @@ def flocking_benchmark(steps, rounds):
           f"cKDTree.query_pairs {neighbours_tree * 1e3:7.2f} ms   ({neighbours_tree / neighbours_grid:.2f}x)")
     print(f"  whole step (law + sim.step): over sim.neighbors {grid * 1e3:7.2f} ms   "
           f"over cKDTree {tree * 1e3:7.2f} ms   -> {tree / grid:.2f}x faster with sim.neighbors")
+    pairs_benchmark(world, probe, steps, rounds)
     return tree / grid
+
+
+def pairs_benchmark(world, probe, steps, rounds):
+    """Each pair once: the law over sim.pairs against the same law over cKDTree.query_pairs."""
+    difference = np.max(np.abs(flocking.flocking_over_pairs(probe) - flocking_kdtree_pairs(probe)))
+    assert difference < 1e-12, difference
+    rho = world.network["rho"]
+    search = best_of(rounds, lambda: timed(lambda: probe.pairs(rho), 20))
+    search_tree = best_of(rounds, lambda: timed(
+        lambda: cKDTree(probe.positions).query_pairs(rho, output_type="ndarray"), 20))
+    grid = tree = float("inf")
+    for _ in range(rounds):
+        grid = min(grid, seconds_per_step(world, steps, flocking.flocking_over_pairs))
+        tree = min(tree, seconds_per_step(world, steps, flocking_kdtree_pairs))
+    print(f"  each pair once:   sim.pairs {search * 1e3:7.2f} ms   cKDTree.query_pairs {search_tree * 1e3:7.2f} ms   "
+          f"({search_tree / search:.2f}x)")
+    print(f"  whole step (law over pairs + sim.step): over sim.pairs {grid * 1e3:7.2f} ms   "
+          f"over cKDTree {tree * 1e3:7.2f} ms   -> {tree / grid:.2f}x faster with sim.pairs")
 
 
 def timed(f, repeats):

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "swarmbox/outputs/outputs.hpp"
+#include "swarmbox/run_result.hpp"
 #include "swarmbox/simulation.hpp"
 #include "swarmbox/world_files/world_loader.hpp"
 

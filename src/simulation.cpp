@@ -7,6 +7,7 @@
 #include "sim/simulation_impl.hpp"
 #include "swarmbox/analysis/start_warnings.hpp"
 #include "swarmbox/control/builtin.hpp"
+#include "swarmbox/run_result.hpp"
 #include "swarmbox/sim/backend.hpp"
 #include "swarmbox/control/unicycle_mapping.hpp"
 #include "swarmbox/sim/drive.hpp"
@@ -326,6 +327,11 @@ const Neighbors& Simulation::neighbors(double rho) {
     m.search.find(m.state.x, m.state.y, rho, m.found, true);
   }
   return m.found;
+}
+
+void Simulation::pairs(double rho, NeighborPairs& out, bool distances) {
+  Impl& m = *impl_;
+  m.pair_search.find(m.state.x, m.state.y, rho, out, distances);
 }
 
 void Simulation::add_observer(StepObserver& observer) {

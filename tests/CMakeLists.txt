@@ -18,6 +18,7 @@ add_executable(swarmbox_tests
   test_pictures.cpp
   test_svg.cpp
   test_consensus.cpp
+  test_pairs.cpp
   test_flocking.cpp
   test_contact_verdicts.cpp
   test_flocking_obstacles.cpp
@@ -70,6 +71,11 @@ add_test(NAME "the example project builds against the installed package and its 
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/installed_example.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties("the example project builds against the installed package and its collision test passes"
                      PROPERTIES TIMEOUT 600)
+
+# the core umbrella parses neither Eigen nor the JSON library; the heavier headers stand alone
+add_test(NAME "swarmbox.hpp stays light: no Eigen, no JSON library; run_result.hpp and all.hpp compile alone"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/core_header.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CXX_COMPILER})
 
 # the shipped worlds' expect: blocks: what the lab states, held by every build
 add_test(NAME "swarmbox test worlds/ passes: every shipped world shows what the lab states"

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "cli.hpp"
+#include "swarmbox/run_result.hpp"
 #include "swarmbox/world_files/world_loader.hpp"
 #include "swarmbox/simulation.hpp"
 

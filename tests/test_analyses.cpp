@@ -9,8 +9,9 @@
 #include "swarmbox/outputs/metrics_csv.hpp"
 #include "swarmbox/outputs/summary_json.hpp"
 #include "swarmbox/outputs/trajectory_csv.hpp"
+#include "swarmbox/run_result.hpp"
 #include "swarmbox/study/study.hpp"
-#include "swarmbox/swarmbox.hpp"
+#include "swarmbox/all.hpp"
 
 using namespace swarmbox;
 using namespace swarmbox::testing;

@@ -7,6 +7,7 @@
 
 #include "support.hpp"
 #include "swarmbox/analysis/spectral.hpp"
+#include "swarmbox/sim/adjacency.hpp"
 #include "swarmbox/sim/network.hpp"
 #include "swarmbox/study/sweep.hpp"
 

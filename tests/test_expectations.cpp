@@ -7,7 +7,7 @@
 
 #include "support.hpp"
 #include "swarmbox/metric.hpp"
-#include "swarmbox/swarmbox.hpp"
+#include "swarmbox/all.hpp"
 
 using namespace swarmbox;
 using namespace swarmbox::testing;

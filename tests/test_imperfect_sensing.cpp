@@ -8,7 +8,7 @@
 #include "support.hpp"
 #include "swarmbox/control/potential.hpp"
 #include "swarmbox/controller.hpp"
-#include "swarmbox/swarmbox.hpp"
+#include "swarmbox/all.hpp"
 
 using namespace swarmbox;
 using namespace swarmbox::testing;

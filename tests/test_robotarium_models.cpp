@@ -10,7 +10,7 @@
 #include "swarmbox/control/barrier.hpp"
 #include "swarmbox/control/unicycle_mapping.hpp"
 #include "swarmbox/sim/drive.hpp"
-#include "swarmbox/swarmbox.hpp"
+#include "swarmbox/all.hpp"
 
 using namespace swarmbox;
 using namespace swarmbox::testing;

@@ -9,7 +9,7 @@
 #include "support.hpp"
 #include "swarmbox/outputs/summary_json.hpp"
 #include "swarmbox/outputs/outputs.hpp"
-#include "swarmbox/swarmbox.hpp"
+#include "swarmbox/all.hpp"
 
 using namespace swarmbox;
 using namespace swarmbox::testing;

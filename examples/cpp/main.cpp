@@ -2,6 +2,8 @@
 //   run_rendezvous [WORLD] [OUT]   (default: rendezvous.yaml, renders/rendezvous)
 #include <iostream>
 
+#include <swarmbox/run_result.hpp>  // sim.result(): what the run concludes
+
 #include "rendezvous.hpp"
 
 int main(int argc, char** argv) {

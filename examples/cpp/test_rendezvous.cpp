@@ -2,6 +2,8 @@
 #define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
+#include <nlohmann/json.hpp>  // sim.summary()
+
 #include "rendezvous.hpp"
 
 using namespace swarmbox;

@@ -1,5 +1,6 @@
 """The lab's flocking part written as a student would: R1 alignment, R2 cohesion and R3 separation
-over a radius network, the neighbours from swarmbox's grid (sim.neighbors) instead of all pairs:
+over a radius network, the neighbours from swarmbox's grid (sim.neighbors, or sim.pairs: each pair
+once) instead of all pairs:
 u_i = sum_{j: |p_j - p_i| < rho} alpha (v_j - v_i) + beta (p_j - p_i) + gamma s(p_i - p_j),
 s(d) = -grad U_rep(d) = d / |d|^(n+2) for the power repulsion 1/(n |d|^n).
 
@@ -38,6 +39,32 @@ def flocking(sim, c=None):
     indptr, j = sim.neighbors(sim.world.network["rho"])
     i = np.repeat(np.arange(sim.n), np.diff(indptr))  # the row of each neighbour pair
     return law_over_pairs(sim, i, j, c)
+
+
+def law_over_unique_pairs(sim, i, j, c=None):
+    """The same law over each pair once (i < j). Every term is antisymmetric — robot j's term from
+    i is minus robot i's from j — so it is computed once, added to i and taken from j: half the
+    arithmetic of the rows, and no np.repeat."""
+    c = sim.world.controller if c is None else c
+    alpha, beta, gamma, n = c["alpha"], c["beta"], c["gamma"], c["separation"]["n"]
+    x, y = sim.positions[:, 0], sim.positions[:, 1]
+    vx, vy = sim.velocities[:, 0], sim.velocities[:, 1]
+    dx, dy = x[j] - x[i], y[j] - y[i]  # p_j - p_i
+    tx = alpha * (vx[j] - vx[i]) + beta * dx
+    ty = alpha * (vy[j] - vy[i]) + beta * dy
+    if gamma != 0:
+        r = np.sqrt(dx * dx + dy * dy)
+        push = gamma / r ** (n + 2)
+        tx -= push * dx
+        ty -= push * dy
+    return np.column_stack([np.bincount(i, tx, sim.n) - np.bincount(j, tx, sim.n),
+                            np.bincount(i, ty, sim.n) - np.bincount(j, ty, sim.n)])
+
+
+def flocking_over_pairs(sim, c=None):
+    """flocking() over sim.pairs: each pair once, from the grid's own buffers."""
+    i, j = sim.pairs(sim.world.network["rho"])
+    return law_over_unique_pairs(sim, i, j, c)
 
 
 def named_flocking(params):

@@ -6,35 +6,34 @@
 //   swarmbox::Simulation sim(swarmbox::load_world("worlds/consensus_graph_path.yaml"));
 //   while (!sim.done()) sim.step();               // or sim.step(my_controls)
 //   std::cout << sim.summary().dump(2);
+//
+// This header is kept light (a consumer's file parses it in about a second): what a run concludes
+// is swarmbox/run_result.hpp, summary() needs <nlohmann/json.hpp>; swarmbox/swarmbox.hpp has both.
 #include <atomic>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <memory>
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "swarmbox/analysis/analysis_plan.hpp"
-#include "swarmbox/analysis/arrival.hpp"
-#include "swarmbox/analysis/consensus_metrics.hpp"
-#include "swarmbox/analysis/expectations.hpp"
-#include "swarmbox/analysis/flocking_metrics.hpp"
-#include "swarmbox/analysis/navigation_metrics.hpp"
-#include "swarmbox/analysis/user_metrics.hpp"
 #include "swarmbox/cancel.hpp"
-#include "swarmbox/control/safety_filter.hpp"
 #include "swarmbox/outputs/output_options.hpp"
-#include "swarmbox/sim/collision.hpp"
-#include "swarmbox/sim/network.hpp"
 #include "swarmbox/state.hpp"
 #include "swarmbox/world.hpp"
 
 namespace swarmbox {
 
 using Json = nlohmann::ordered_json;  // keys keep their order, so output is stable
+
+struct AnalysisPlan;
+struct CollisionReport;
+struct Neighbors;
+struct NeighborPairs;
+struct RunResult;  // swarmbox/run_result.hpp
 
 /// Sees every state of a run, once its controls u(k) are known.
 class StepObserver {
@@ -47,26 +46,6 @@ struct RunOptions {
   std::vector<StepObserver*> observers;
   std::function<void(std::int64_t step)> on_step;  ///< progress reporting, called after every step
   const std::atomic<bool>* cancel = nullptr;       ///< checked before every step
-};
-
-/// What a run concludes (so far, while it goes).
-struct RunResult {
-  State initial, final;
-  Controls final_controls;  ///< u at the last state observed (at the end: evaluated at the final state)
-  CollisionReport collisions;
-  std::optional<Box2DCrossCheck> box2d;  ///< Box2D's own contact events, beside geometry's
-  std::optional<NavigationOutcome> navigation;
-  std::optional<ArrivalOutcome> arrival;  ///< each robot and its own target (go_to_goal, go_to_pose)
-  std::optional<ConsensusOutcome> consensus;
-  std::optional<FlockingOutcome> flocking;
-  std::optional<PotentialFieldSpec> navigation_spec;  ///< the goal and field the navigation analysis judged by
-  std::vector<MetricSeries> metrics;                  ///< the user's own: the world's metrics, the controller's
-  /// What the world's registered analyses (analysis.hpp) concluded, each under its name: summary.json's analyses
-  std::vector<std::pair<std::string, Json>> analyses;
-  /// What the run showed for each check of the world's `expect:` (check_expectations judges it)
-  std::vector<CheckEvidence> expectations;
-  std::optional<SafetyReport> safety;  ///< what the `safety:` filter did
-  std::vector<std::string> warnings;
 };
 
 /// A NaN or infinity appeared: the run cannot go on.
@@ -118,6 +97,9 @@ class Simulation {
   /// Every robot's neighbours strictly within ρ at the current state, as sorted CSR rows, through
   /// the O(N) grid (the buffers are reused by the next call).
   const Neighbors& neighbors(double rho);
+  /// Every pair of robots closer than ρ at the current state, each pair once (i < j), into `out`
+  /// (sim/pairs.hpp; its buffers are reused when `out` is), with the distances when asked for.
+  void pairs(double rho, NeighborPairs& out, bool distances = false);
 
   /// Sees every state from now on (not owned; must outlive the run).
   void add_observer(StepObserver& observer);

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "swarmbox/render/pictures.hpp"
+#include "swarmbox/sim/pairs.hpp"
 
 namespace swarmbox::python {
 
@@ -131,6 +132,20 @@ void read_controls(const py::handle& value, std::size_t n, Controls& u) {
     u.ux[i] = r(static_cast<py::ssize_t>(i), 0);
     u.uy[i] = r(static_cast<py::ssize_t>(i), 1);
   }
+}
+
+py::tuple pairs_to_numpy(std::unique_ptr<NeighborPairs> found, bool distances) {
+  NeighborPairs* raw = found.release();
+  const py::capsule owner(raw, [](void* p) { delete static_cast<NeighborPairs*>(p); });
+  const auto n = static_cast<py::ssize_t>(raw->size());
+  // a zero-size array still needs a pointer: an empty vector's may be null
+  static std::int64_t no_index = 0;
+  static double no_distance = 0.0;
+  std::int64_t* i = n > 0 ? raw->i.data() : &no_index;
+  std::int64_t* j = n > 0 ? raw->j.data() : &no_index;
+  py::array_t<std::int64_t> ia(n, i, owner), ja(n, j, owner);
+  if (!distances) return py::make_tuple(ia, ja);
+  return py::make_tuple(ia, ja, py::array_t<double>(n, n > 0 ? raw->distance.data() : &no_distance, owner));
 }
 
 }  // namespace swarmbox::python

@@ -3,9 +3,11 @@
 // arguments to OutputOptions.
 #include <pybind11/pybind11.h>
 
+#include <memory>
 #include <vector>
 
 #include "swarmbox/outputs/output_options.hpp"
+#include "swarmbox/sim/pairs.hpp"
 #include "swarmbox/world_files/world_loader.hpp"
 #include "swarmbox/simulation.hpp"
 
@@ -24,6 +26,9 @@ std::vector<Override> overrides_from(const py::object& set);
 
 /// An (N, 2) array-like of controls into `u` (resized to N); ValueError naming the shape.
 void read_controls(const py::handle& value, std::size_t n, Controls& u);
+
+/// (i, j) or (i, j, d) as numpy arrays viewing `found`'s buffers, which the arrays then own.
+py::tuple pairs_to_numpy(std::unique_ptr<NeighborPairs> found, bool distances);
 
 /// every, plots, frames, video, fps, speed, size=(w, h) or "WxH", over `base`; unknown names are
 /// a TypeError.

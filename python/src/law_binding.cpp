@@ -17,6 +17,7 @@
 #include "convert.hpp"
 #include "swarmbox/controller.hpp"
 #include "swarmbox/sim/network.hpp"
+#include "swarmbox/sim/pairs.hpp"
 
 namespace swarmbox::python {
 namespace py = pybind11;
@@ -31,6 +32,7 @@ struct LawView {
   const State* state = nullptr;
   NeighborSearch search;
   Neighbors found;
+  PairSearch pair_search;
   py::object world_copy;  // sb.World, made on first use
 
   const State& now() const {
@@ -135,7 +137,16 @@ void bind_view(py::module_& m) {
             std::copy(v.found.index.begin(), v.found.index.end(), indices.mutable_data());
             return py::make_tuple(indptr, indices);
           },
-          py::arg("rho"), "(indptr, indices), as Simulation.neighbors");
+          py::arg("rho"), "(indptr, indices), as Simulation.neighbors")
+      .def(
+          "pairs",
+          [](LawView& v, double rho, bool distances) {
+            const State& s = v.now();
+            auto found = std::make_unique<NeighborPairs>();
+            v.pair_search.find(s.x, s.y, rho, *found, distances);
+            return pairs_to_numpy(std::move(found), distances);
+          },
+          py::arg("rho"), py::kw_only(), py::arg("distances") = false, "(i, j) or (i, j, d), as Simulation.pairs");
 }
 
 // A Python exception that is a WorldError becomes the C++ WorldError it was (file, line, key kept)

@@ -19,6 +19,8 @@
 #include "interruptible.hpp"
 #include "swarmbox/outputs/output_folder.hpp"
 #include "swarmbox/outputs/outputs.hpp"
+#include "swarmbox/run_result.hpp"
+#include "swarmbox/sim/pairs.hpp"
 #include "swarmbox/sim/resources.hpp"
 #include "swarmbox/simulation.hpp"
 
@@ -303,6 +305,24 @@ void bind_simulation(py::module_& m) {
           },
           py::arg("rho"),
           "(indptr, indices): robot i's neighbours strictly within rho are indices[indptr[i]:indptr[i+1]], sorted")
+      .def(
+          "pairs",
+          [](PySimulation& s, double rho, bool distances) {
+            const InUse held(s);
+            // a fresh set of buffers per call, owned by the arrays: numpy views what the search
+            // wrote, and a later call cannot change arrays the caller still holds
+            auto found = std::make_unique<NeighborPairs>();
+            {
+              py::gil_scoped_release unlocked;
+              s.sim.pairs(rho, *found, distances);
+            }
+            return pairs_to_numpy(std::move(found), distances);
+          },
+          py::arg("rho"), py::kw_only(), py::arg("distances") = false,
+          "(i, j): every pair of robots closer than rho, each once with i < j, as int64 arrays in the grid's order "
+          "(deterministic, not sorted); with distances=True, (i, j, d), d = |p_j - p_i|. The arrays are the "
+          "search's own buffers (no copy), fresh at each call. A law over pairs adds its term to i and subtracts "
+          "it from j: np.bincount(i, t, n) - np.bincount(j, t, n) for an antisymmetric term t")
       .def(
           "run",
           [](const py::object& self, const py::object& controller, const py::object& out, bool record,

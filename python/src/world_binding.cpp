@@ -8,6 +8,7 @@
 #include "convert.hpp"
 #include "swarmbox/outputs/world_json.hpp"
 #include "swarmbox/world_files/world_loader.hpp"
+#include "swarmbox/sim/adjacency.hpp"
 #include "swarmbox/sim/network.hpp"
 
 namespace swarmbox::python {

@@ -6,6 +6,8 @@
 #include <cmath>
 
 #include "swarmbox/analysis/analysis.hpp"
+#include "swarmbox/run_result.hpp"
+#include "swarmbox/sim/network.hpp"
 #include "swarmbox/simulation.hpp"
 
 namespace swarmbox {

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "swarmbox/analysis/contact_evidence.hpp"
+#include "swarmbox/sim/adjacency.hpp"
 #include "swarmbox/sim/network.hpp"
 
 namespace swarmbox {

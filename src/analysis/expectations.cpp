@@ -7,6 +7,7 @@
 
 #include "swarmbox/analysis/analysis.hpp"
 #include "swarmbox/analysis/lattice_metrics.hpp"
+#include "swarmbox/run_result.hpp"
 #include "swarmbox/sim/collision.hpp"
 #include "swarmbox/sim/network.hpp"
 #include "swarmbox/simulation.hpp"

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "swarmbox/analysis/spectral.hpp"
+#include "swarmbox/sim/adjacency.hpp"
 #include "swarmbox/sim/network.hpp"
 #include "swarmbox/state.hpp"
 

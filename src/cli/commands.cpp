@@ -23,6 +23,7 @@
 #include "swarmbox/outputs/verdicts.hpp"
 #include "swarmbox/world_files/world_loader.hpp"
 #include "swarmbox/render/pictures.hpp"
+#include "swarmbox/sim/adjacency.hpp"
 #include "swarmbox/sim/network.hpp"
 #include "swarmbox/simulation.hpp"
 #include "swarmbox/study/study.hpp"

@@ -25,6 +25,7 @@
 #include "swarmbox/outputs/output_folder.hpp"
 #include "swarmbox/outputs/outputs.hpp"
 #include "swarmbox/outputs/verdicts.hpp"
+#include "swarmbox/run_result.hpp"
 #include "swarmbox/sim/resources.hpp"
 #include "swarmbox/simulation.hpp"
 

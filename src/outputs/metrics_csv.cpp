@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "swarmbox/outputs/trajectory_csv.hpp"
+#include "swarmbox/run_result.hpp"
 
 namespace swarmbox {
 namespace {

@@ -5,6 +5,7 @@
 
 #include "swarmbox/outputs/trajectory_csv.hpp"
 #include "swarmbox/outputs/world_json.hpp"
+#include "swarmbox/run_result.hpp"
 
 namespace swarmbox {
 

@@ -19,26 +19,6 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs_within(std::span<cons
   return pairs;
 }
 
-Eigen::MatrixXd adjacency_matrix(const NetworkSpec& spec, const State& s) {
-  const auto n = static_cast<Eigen::Index>(s.size());
-  switch (spec.type) {
-    case NetworkSpec::Type::complete: {
-      Eigen::MatrixXd a = Eigen::MatrixXd::Ones(n, n);
-      a.diagonal().setZero();
-      return a;
-    }
-    case NetworkSpec::Type::graph:
-      return Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
-          spec.adjacency.data(), n, n);
-    case NetworkSpec::Type::radius: {
-      Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n);
-      for (auto [i, j] : pairs_within(s.x, s.y, spec.rho)) a(i, j) = a(j, i) = 1.0;
-      return a;
-    }
-  }
-  return {};
-}
-
 Network::Network(const NetworkSpec& spec, std::size_t robots, std::uint64_t seed)
     : spec_(spec), robots_(robots), losses_(seed ^ 0x6c6f7373u) {
   if (spec_.type == NetworkSpec::Type::graph) set_from_adjacency();

@@ -11,6 +11,8 @@
 #include "swarmbox/control/safety_filter.hpp"
 #include "swarmbox/controller.hpp"
 #include "swarmbox/sim/backend.hpp"
+#include "swarmbox/sim/network.hpp"
+#include "swarmbox/sim/pairs.hpp"
 #include "swarmbox/simulation.hpp"
 #include "world_files/random.hpp"
 
@@ -65,6 +67,7 @@ struct Simulation::Impl {
   std::vector<StepObserver*> observers;
   std::unique_ptr<StepObserver> recorder;  // what write_outputs() needs (outputs/outputs.hpp)
   NeighborSearch search;  // for neighbors(ρ)
+  PairSearch pair_search;  // for pairs(ρ)
   Neighbors found;
   std::string custom_type, running_note;  // a registered controller's name, and what a crash says
   std::int64_t sensed_step = -1;

@@ -5,6 +5,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "swarmbox/analysis/analysis_plan.hpp"
+#include "swarmbox/run_result.hpp"
 #include "swarmbox/study/sweep.hpp"
 
 namespace swarmbox {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "swarmbox/outputs/verdicts.hpp"  // collision_verdict, once declared here
+#include "swarmbox/run_result.hpp"
 #include "swarmbox/simulation.hpp"
 #include "swarmbox/world.hpp"
 

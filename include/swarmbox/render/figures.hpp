@@ -9,6 +9,7 @@
 #include "swarmbox/cancel.hpp"
 #include "swarmbox/render/canvas.hpp"
 #include "swarmbox/render/plot.hpp"
+#include "swarmbox/run_result.hpp"
 #include "swarmbox/sim/record.hpp"
 #include "swarmbox/simulation.hpp"
 #include "swarmbox/world.hpp"

@@ -2,9 +2,9 @@
 // Who hears whom, at each step: fixed graphs keep their neighbour lists, radius networks rebuild
 // theirs from the spatial grid (O(N) for bounded density), complete networks list nobody — the
 // controllers use the mean instead of N² terms.
-#include <Eigen/Core>  // the matrix types only: a consumer's file does not pay for the solvers
 #include <cstdint>
 #include <random>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -67,9 +67,6 @@ Neighbors neighbors(const State& state, double rho);
 /// Every pair i < j with ‖p_i − p_j‖ < rho, found through the grid; sorted.
 std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs_within(std::span<const double> x, std::span<const double> y,
                                                                   double rho);
-
-/// The N×N adjacency of a network spec at a state (a_ij: i hears j).
-Eigen::MatrixXd adjacency_matrix(const NetworkSpec& spec, const State& state);
 
 class Network {
  public:

@@ -13,6 +13,7 @@
 
 #include "swarmbox/cancel.hpp"
 #include "swarmbox/outputs/output_options.hpp"
+#include "swarmbox/run_result.hpp"
 #include "swarmbox/world_files/world_loader.hpp"
 #include "swarmbox/simulation.hpp"
 #include "swarmbox/study/study.hpp"
