@@ -1,6 +1,7 @@
 // trajectory.csv beside trajectory.h5, in the same run: both recorders observe the same states of a
-// 10,000-robot flock (worlds/flocking_swarm_10000.yaml, 2 s, euler), each timed while it records
-// and while it writes its file; then the files' sizes. Run: build/swarmbox_bench_trajectory [robots]
+// 10,000-robot flock (worlds/flocking_swarm_10000.yaml, 2 s, euler unless told), each timed while
+// it records and while it writes its file; then the files' sizes.
+//   build/swarmbox_bench_trajectory [robots] [physics: euler | box2d, the world's own]
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -41,9 +42,9 @@ OutputOptions only(bool csv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::string robots = argc > 1 ? argv[1] : "10000";
+  const std::string robots = argc > 1 ? argv[1] : "10000", physics = argc > 2 ? argv[2] : "euler";
   const World world = load_world(std::string(SWARMBOX_SOURCE_DIR) + "/worlds/flocking_swarm_10000.yaml",
-                                 {parse_override("physics=euler"), parse_override("time.duration=2"),
+                                 {parse_override("physics=" + physics), parse_override("time.duration=2"),
                                   parse_override("robots[0].count=" + robots)});
   Timed csv(world, only(true)), hdf5(world, only(false));
   RunOptions options;
@@ -52,8 +53,8 @@ int main(int argc, char** argv) {
   const fs::path folder = fs::temp_directory_path() / "swarmbox_bench_trajectory";
   fs::remove_all(folder);
   const double rows = static_cast<double>(world.robots.size()) * static_cast<double>(world.time.steps + 1);
-  std::printf("%zu robots x %lld steps (%.0f robot-steps)\n", world.robots.size(),
-              static_cast<long long>(world.time.steps + 1), rows);
+  std::printf("%zu robots x %lld steps (%.0f robot-steps), physics %s\n", world.robots.size(),
+              static_cast<long long>(world.time.steps + 1), rows, physics.c_str());
   std::printf("%-16s %12s %12s %12s %14s %10s\n", "format", "record s", "write s", "bytes", "robot-steps/s", "bytes/row");
   for (Timed* timed : {&csv, &hdf5}) {
     const bool is_csv = timed == &csv;

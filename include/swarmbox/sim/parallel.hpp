@@ -10,7 +10,7 @@
 namespace swarmbox {
 
 /// Below this many robots a split costs more than it saves.
-inline constexpr std::size_t kParallelFrom = 4096;
+inline constexpr std::size_t kParallelFrom = 1000;
 
 /// One worker's slot in a per-part array, on a cache line of its own: workers writing neighbouring
 /// slots would otherwise take the line from each other at every write.
