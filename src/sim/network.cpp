@@ -90,25 +90,8 @@ void NeighborSearch::find(std::span<const double> x, std::span<const double> y, 
   grid_.build(x, y, rho);
   // the pairs found on parallel workers, one list per part of the grid, joined in part order
   pairs_.resize(n >= kParallelFrom ? worker_threads() : 1);
-  for (auto& part : pairs_) part.value.clear();
-  const auto px = grid_.sorted_x(), py = grid_.sorted_y();
+  grid_.close_slot_pairs(rho, pairs_);
   const auto id = grid_.order();
-  const double rho2 = rho * rho;
-  grid_.for_each_candidate_range(pairs_.size(),
-                                 [&](std::size_t part, std::uint32_t a, std::uint32_t first, std::uint32_t last) {
-                                   // without a branch per pair (about a third are neighbours: a branch would mispredict
-                                   // often): every candidate is written, and the end moves past the close ones
-                                   auto& found = pairs_[part].value;
-                                   std::size_t size = found.size();
-                                   found.resize(size + (last - first));
-                                   const double xa = px[a], ya = py[a];
-                                   for (std::uint32_t b = first; b < last; ++b) {
-                                     const double dx = px[b] - xa, dy = py[b] - ya;
-                                     found[size] = {a, b};
-                                     size += dx * dx + dy * dy < rho2;
-                                   }
-                                   found.resize(size);
-                                 });
   // rows in the grid's cell order first (the pairs are slots of it: counting and filling touch
   // nearby memory), then the same rows by robot id
   std::vector<std::uint32_t>& sbegin = out.locality_begin;

@@ -11,23 +11,8 @@ void PairSearch::find(std::span<const double> x, std::span<const double> y, doub
   if (!(rho > 0.0)) throw std::invalid_argument("pair radius must be > 0");
   grid_.build(x, y, rho);
   parts_.resize(x.size() >= kParallelFrom ? worker_threads() : 1);
-  for (auto& part : parts_) part.value.clear();
+  grid_.close_slot_pairs(rho, parts_);
   const auto px = grid_.sorted_x(), py = grid_.sorted_y();
-  const double rho2 = rho * rho;
-  grid_.for_each_candidate_range(parts_.size(), [&](std::size_t part, std::uint32_t a, std::uint32_t first,
-                                                    std::uint32_t last) {
-    // every candidate written, the end moved past the close ones: no branch to mispredict
-    auto& found = parts_[part].value;
-    std::size_t size = found.size();
-    found.resize(size + (last - first));
-    const double xa = px[a], ya = py[a];
-    for (std::uint32_t b = first; b < last; ++b) {
-      const double dx = px[b] - xa, dy = py[b] - ya;
-      found[size] = {a, b};
-      size += dx * dx + dy * dy < rho2;
-    }
-    found.resize(size);
-  });
   // the parts joined in part order (the order of a serial pass), slots turned into robot ids
   std::vector<std::size_t> offset(parts_.size() + 1, 0);
   for (std::size_t p = 0; p < parts_.size(); ++p) offset[p + 1] = offset[p] + parts_[p].value.size();

@@ -148,4 +148,24 @@ void SpatialGrid::build_hashed(std::span<const double> x, std::span<const double
   copy_coordinates(x, y);
 }
 
+void SpatialGrid::close_slot_pairs(
+    double within, std::vector<PerWorker<std::vector<std::pair<std::uint32_t, std::uint32_t>>>>& parts) const {
+  for (auto& part : parts) part.value.clear();
+  const double within2 = within * within;
+  for_each_candidate_range(parts.size(), [&](std::size_t part, std::uint32_t a, std::uint32_t first, std::uint32_t last) {
+    // without a branch per pair (about a third are neighbours: a branch would mispredict often):
+    // every candidate is written, and the end moves past the close ones
+    auto& found = parts[part].value;
+    std::size_t size = found.size();
+    found.resize(size + (last - first));
+    const double xa = px_[a], ya = py_[a];
+    for (std::uint32_t b = first; b < last; ++b) {
+      const double dx = px_[b] - xa, dy = py_[b] - ya;
+      found[size] = {a, b};
+      size += dx * dx + dy * dy < within2;
+    }
+    found.resize(size);
+  });
+}
+
 }  // namespace swarmbox

@@ -44,6 +44,10 @@ class SpatialGrid {
   /// a point's candidates are two ranges (the rest of its row, the row above).
   template <class G>
   void for_each_candidate_range(std::size_t parts, G&& g) const;
+  /// Every slot pair (a, b) closer than `within` (≤ the cell size) into parts[p] for the cells of
+  /// part p (parts.size() parts, each cleared first): what the neighbour and pair searches share.
+  void close_slot_pairs(double within,
+                        std::vector<PerWorker<std::vector<std::pair<std::uint32_t, std::uint32_t>>>>& parts) const;
   std::span<const std::uint32_t> order() const { return order_; }
   std::span<const double> sorted_x() const { return px_; }
   std::span<const double> sorted_y() const { return py_; }
