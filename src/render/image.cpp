@@ -3,6 +3,9 @@
 #include <stb/stb_image.h>
 #include <stb/stb_image_write.h>
 
+#include <zlib.h>
+
+#include <cmath>
 #include <stdexcept>
 
 #include "swarmbox/outputs/atomic_file.hpp"
@@ -29,6 +32,27 @@ namespace {
 void append_bytes(void* context, void* data, int size) {
   static_cast<std::string*>(context)->append(static_cast<const char*>(data), static_cast<std::size_t>(size));
 }
+
+void put_u32(std::string& out, std::uint32_t v) {
+  for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<char>((v >> shift) & 0xff));
+}
+
+// A pHYs chunk (pixels per metre, both axes) to go right after IHDR, which PNG allows before IDAT.
+std::string resolution_chunk(double dpi) {
+  const auto per_metre = static_cast<std::uint32_t>(std::lround(dpi / 0.0254));
+  std::string chunk;
+  put_u32(chunk, 9);
+  std::string body = "pHYs";
+  put_u32(body, per_metre);
+  put_u32(body, per_metre);
+  body.push_back(1);  // the unit is the metre
+  chunk += body;
+  put_u32(chunk, static_cast<std::uint32_t>(
+                     crc32(0, reinterpret_cast<const Bytef*>(body.data()), static_cast<uInt>(body.size()))));
+  return chunk;
+}
+
+constexpr std::size_t kAfterHeader = 8 + 25;  // the signature, then IHDR (length, type, 13 bytes, CRC)
 }  // namespace
 
 std::string encode_png(const Image& image, PngCompression compression) {
@@ -40,6 +64,7 @@ std::string encode_png(const Image& image, PngCompression compression) {
   png_zlib_level = compression == PngCompression::fast ? 1 : 6;
   if (!stbi_write_png_to_func(append_bytes, &bytes, image.width, image.height, 4, image.rgba.data(), image.width * 4))
     throw std::runtime_error("PNG encoding failed");
+  if (image.dpi > 0.0) bytes.insert(kAfterHeader, resolution_chunk(image.dpi));
   return bytes;
 }
 

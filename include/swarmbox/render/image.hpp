@@ -12,6 +12,9 @@ namespace swarmbox {
 struct Image {
   int width = 0, height = 0;
   std::vector<std::uint8_t> rgba;  ///< width·height·4 bytes, row 0 at the top
+  /// the resolution its PNG states (pHYs): matplotlib's default 100 dpi, so that a 1280×720 figure
+  /// lands in a document 12.8 × 7.2 in wide rather than at whatever the reader assumes
+  double dpi = 100.0;
 
   Image() = default;
   Image(int w, int h, Color fill = colors::white);
@@ -21,7 +24,7 @@ struct Image {
 /// fast: zlib level 1, for frames by the hundred; small: level 6, for figures kept and shared.
 enum class PngCompression { fast, small };
 
-/// PNG bytes of the image (stb_image_write, compressed by zlib).
+/// PNG bytes of the image (stb_image_write, compressed by zlib), with its dpi as a pHYs chunk.
 std::string encode_png(const Image& image, PngCompression compression = PngCompression::fast);
 
 /// Writes the PNG atomically (temporary file, then rename).
