@@ -16,10 +16,9 @@ import numpy as np
 import swarmbox as sb
 
 
-def law_over_pairs(sim, i, j, c=None):
-    """u from the directed pairs (i hears j), one entry per pair, summed per robot (c: the gains,
-    the world's flocking block by default). Written per coordinate: gathering 1-D arrays is numpy's
-    fast path."""
+def pair_terms(sim, i, j, c=None):
+    """The law's term of each pair (robot i's from j), per coordinate (c: the gains, the world's
+    flocking block by default). Written per coordinate: gathering 1-D arrays is numpy's fast path."""
     c = sim.world.controller if c is None else c
     alpha, beta, gamma, n = c["alpha"], c["beta"], c["gamma"], c["separation"]["n"]
     x, y = sim.positions[:, 0], sim.positions[:, 1]
@@ -32,6 +31,12 @@ def law_over_pairs(sim, i, j, c=None):
         push = gamma / r ** (n + 2)  # s(p_i - p_j) = (p_i - p_j) / |p_i - p_j|^(n+2)
         tx -= push * dx
         ty -= push * dy
+    return tx, ty
+
+
+def law_over_pairs(sim, i, j, c=None):
+    """u from the directed pairs (i hears j), one entry per pair, summed per robot."""
+    tx, ty = pair_terms(sim, i, j, c)
     return np.column_stack([np.bincount(i, tx, sim.n), np.bincount(i, ty, sim.n)])
 
 
@@ -45,18 +50,7 @@ def law_over_unique_pairs(sim, i, j, c=None):
     """The same law over each pair once (i < j). Every term is antisymmetric — robot j's term from
     i is minus robot i's from j — so it is computed once, added to i and taken from j: half the
     arithmetic of the rows, and no np.repeat."""
-    c = sim.world.controller if c is None else c
-    alpha, beta, gamma, n = c["alpha"], c["beta"], c["gamma"], c["separation"]["n"]
-    x, y = sim.positions[:, 0], sim.positions[:, 1]
-    vx, vy = sim.velocities[:, 0], sim.velocities[:, 1]
-    dx, dy = x[j] - x[i], y[j] - y[i]  # p_j - p_i
-    tx = alpha * (vx[j] - vx[i]) + beta * dx
-    ty = alpha * (vy[j] - vy[i]) + beta * dy
-    if gamma != 0:
-        r = np.sqrt(dx * dx + dy * dy)
-        push = gamma / r ** (n + 2)
-        tx -= push * dx
-        ty -= push * dy
+    tx, ty = pair_terms(sim, i, j, c)
     return np.column_stack([np.bincount(i, tx, sim.n) - np.bincount(j, tx, sim.n),
                             np.bincount(i, ty, sim.n) - np.bincount(j, ty, sim.n)])
 
