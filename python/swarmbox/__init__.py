@@ -98,20 +98,27 @@ def _has_h5py():
 
 def _read_trajectory_h5(path):
     """trajectory.h5 (docs/outputs.md) as load_run's arrays."""
+    import numpy as np
+
     try:
         import h5py
     except ImportError as e:
         raise ImportError(f"{path}: reading trajectory.h5 needs h5py (Debian: python3-h5py)") from e
     with h5py.File(path, "r") as f:
-        if f.attrs.get("schema") != "swarmbox-trajectory/1":
-            raise ValueError(f"{path}: not a swarmbox trajectory (schema {f.attrs.get('schema')!r})")
+        schema = f.attrs.get("schema")
+        if schema not in ("swarmbox-trajectory/2", "swarmbox-trajectory/1"):
+            raise ValueError(f"{path}: not a swarmbox trajectory (schema {schema!r})")
+        velocities = f["velocity"][:]
+        # /2 stores speed only where it is a state (unicycles); an integrator's is ‖v‖, computed
+        # as swarmbox does (x² + y², then the square root: the same bits)
+        speeds = f["speed"][:] if "speed" in f else np.sqrt(velocities[..., 0] ** 2 + velocities[..., 1] ** 2)
         return {
             "t": f["t"][:],
             "step": f["step"][:],
             "positions": f["position"][:],
-            "velocities": f["velocity"][:],
+            "velocities": velocities,
             "headings": f["heading"][:],
-            "speeds": f["speed"][:],
+            "speeds": speeds,
             "controls": f["control"][:],
         }
 

@@ -5,13 +5,14 @@
 #include <zlib.h>
 
 #include <algorithm>
-#include <array>
+#include <bit>
 #include <cstring>
 #include <stdexcept>
 
 #include "hdf5_handle.hpp"
 #include "spool_file.hpp"
 #include "swarmbox/sim/parallel.hpp"
+#include "swarmbox/vec2.hpp"
 #include "swarmbox/version.hpp"
 
 namespace swarmbox {
@@ -32,7 +33,9 @@ struct Field {
   const char* name;
   int components;
 };
-constexpr std::array<Field, 5> kFields{{{"position", 2}, {"velocity", 2}, {"heading", 1}, {"speed", 1}, {"control", 2}}};
+constexpr Field kPosition{"position", 2}, kVelocity{"velocity", 2}, kHeading{"heading", 1}, kSpeed{"speed", 1},
+    kControl{"control", 2};
+
 
 Handle property_list(hid_t kind) { return {checked(H5Pcreate(kind), "cannot create an HDF5 property list"), H5Pclose}; }
 
@@ -108,6 +111,14 @@ void deflate_planes(const std::vector<unsigned char>& shuffled, std::size_t plan
 
 }  // namespace
 
+// An integrator's speed is ‖v‖ (set_velocity), which every reader recomputes bit for bit from
+// velocity: the file stores speed only where a robot's speed is a state of its own (unicycles).
+bool speed_is_velocity_norm(const World& world) {
+  return std::all_of(world.robots.begin(), world.robots.end(), [](const Robot& r) {
+    return r.model == Model::single_integrator || r.model == Model::double_integrator;
+  });
+}
+
 std::pair<std::size_t, std::size_t> TrajectoryHdf5Writer::chunk_shape(std::size_t robots) {
   // blocks of equal size: they compress in about equal times
   const std::size_t blocks = std::max<std::size_t>(1, (robots + kMaxRobotsPerChunk - 1) / kMaxRobotsPerChunk);
@@ -120,12 +131,14 @@ struct TrajectoryHdf5Writer::File {
   std::unique_ptr<SpoolFile> spool;
   Handle file;
   Handle step_set, time_set;
-  std::array<Handle, kFields.size()> sets;
+  std::vector<Field> fields;  // the per-robot datasets, in the order of observe()'s rows
+  std::vector<Handle> sets;
+  bool speed_stored = true;
   std::size_t robots, per_chunk, steps_per_chunk, blocks;
   std::int64_t every, last_step;
   hsize_t rows_written = 0;
   // the rows not yet written: [row · robots + robot] · components + component, per field
-  std::array<std::vector<double>, kFields.size()> rows;
+  std::vector<std::vector<double>> rows;
   std::vector<std::int64_t> steps;
   std::vector<double> times;
   // one compressed chunk per (field, block): made on the workers, written in order
@@ -186,17 +199,17 @@ void TrajectoryHdf5Writer::File::create(const World& world) {
                             "cannot create the dataset t"),
                     H5Dclose};
   // one per robot per step
-  for (std::size_t f = 0; f < kFields.size(); ++f) {
-    const auto c = static_cast<hsize_t>(kFields[f].components);
+  for (std::size_t f = 0; f < fields.size(); ++f) {
+    const auto c = static_cast<hsize_t>(fields[f].components);
     const int rank = c == 1 ? 2 : 3;
     const hsize_t dims[3] = {0, robots, c}, max[3] = {H5S_UNLIMITED, robots, c};
     Handle space{H5Screate_simple(rank, dims, max), H5Sclose};
     std::vector<hsize_t> chunk{steps_per_chunk, per_chunk, c};
     chunk.resize(static_cast<std::size_t>(rank));
     Handle dcpl = chunked(chunk);
-    sets[f] = Handle{checked(H5Dcreate2(root, kFields[f].name, H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, dcpl.get(),
+    sets[f] = Handle{checked(H5Dcreate2(root, fields[f].name, H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, dcpl.get(),
                                         H5P_DEFAULT),
-                             std::string("cannot create the dataset ") + kFields[f].name),
+                             std::string("cannot create the dataset ") + fields[f].name),
                      H5Dclose};
     rows[f].reserve(steps_per_chunk * robots * c);
   }
@@ -216,14 +229,14 @@ void TrajectoryHdf5Writer::File::create(const World& world) {
   if (robots > 0)
     checked(H5Dwrite(model_set.get(), model_type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, models.data()),
             "cannot write the dataset model", "trajectory.h5");
-  chunks.resize(kFields.size() * blocks);
+  chunks.resize(fields.size() * blocks);
   // the largest chunks first, each to the worker with the fewest bytes so far
   shares.resize(robots < 256 ? 1 : std::min(worker_threads(), chunks.size()));
   std::vector<std::size_t> order(chunks.size()), load(shares.size(), 0);
   for (std::size_t t = 0; t < order.size(); ++t) order[t] = t;
   const auto bytes = [&](std::size_t task) {
     const std::size_t block = task % blocks;
-    return std::min(per_chunk, robots - block * per_chunk) * static_cast<std::size_t>(kFields[task / blocks].components);
+    return std::min(per_chunk, robots - block * per_chunk) * static_cast<std::size_t>(fields[task / blocks].components);
   };
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return bytes(a) > bytes(b); });
   for (std::size_t task : order) {
@@ -242,7 +255,7 @@ void TrajectoryHdf5Writer::File::flush() {
   run_chunks(shares.size(), [&](std::size_t share) {
     for (std::size_t task : shares[share]) {
       const std::size_t f = task / blocks, block = task % blocks;
-      const std::size_t c = static_cast<std::size_t>(kFields[f].components);
+      const std::size_t c = static_cast<std::size_t>(fields[f].components);
       Chunk& chunk = chunks[task];
       const std::size_t first = block * per_chunk, count = std::min(per_chunk, robots - first);
       const std::size_t elements = steps_per_chunk * per_chunk * c;
@@ -261,8 +274,8 @@ void TrajectoryHdf5Writer::File::flush() {
       deflate_planes(chunk.shuffled, elements, chunk.compressed);
     }
   });
-  for (std::size_t f = 0; f < kFields.size(); ++f) {
-    const hsize_t c = static_cast<hsize_t>(kFields[f].components), dims[3] = {total, robots, c};
+  for (std::size_t f = 0; f < fields.size(); ++f) {
+    const hsize_t c = static_cast<hsize_t>(fields[f].components), dims[3] = {total, robots, c};
     checked(H5Dset_extent(sets[f].get(), dims), "cannot extend a dataset", "trajectory.h5");
     for (std::size_t block = 0; block < blocks; ++block) {
       const Chunk& chunk = chunks[f * blocks + block];
@@ -295,6 +308,12 @@ TrajectoryHdf5Writer::TrajectoryHdf5Writer(const World& world, std::int64_t ever
   f.blocks = std::max<std::size_t>(1, (f.robots + f.per_chunk - 1) / f.per_chunk);
   f.every = every;
   f.last_step = world.time.steps;
+  f.speed_stored = !speed_is_velocity_norm(world);
+  f.fields = {kPosition, kVelocity, kHeading};
+  if (f.speed_stored) f.fields.push_back(kSpeed);
+  f.fields.push_back(kControl);
+  f.sets.resize(f.fields.size());
+  f.rows.resize(f.fields.size());
   f.create(world);
 }
 
@@ -312,8 +331,16 @@ void TrajectoryHdf5Writer::observe(const State& s, const Controls& u) {
   pairs(f.rows[0], s.x, s.y);
   pairs(f.rows[1], s.vx, s.vy);
   f.rows[2].insert(f.rows[2].end(), s.heading.begin(), s.heading.end());
-  f.rows[3].insert(f.rows[3].end(), s.speed.begin(), s.speed.end());
-  pairs(f.rows[4], u.ux, u.uy);
+  if (f.speed_stored) {
+    f.rows[3].insert(f.rows[3].end(), s.speed.begin(), s.speed.end());
+  } else {
+    // what readers will recompute must be what the run had
+    for (std::size_t i = 0; i < n; ++i)
+      if (std::bit_cast<std::uint64_t>(s.speed[i]) != std::bit_cast<std::uint64_t>(norm({s.vx[i], s.vy[i]})))
+        throw std::logic_error("trajectory.h5: robot " + std::to_string(i) + "'s speed at step " +
+                               std::to_string(s.step) + " is not the norm of its velocity");
+  }
+  pairs(f.rows.back(), u.ux, u.uy);
   f.steps.push_back(s.step);
   f.times.push_back(s.time);
   if (f.steps.size() == f.steps_per_chunk) f.flush();

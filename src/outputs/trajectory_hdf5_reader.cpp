@@ -1,11 +1,11 @@
 // trajectory.h5 read back (compare, merge and the figures of runs written earlier).
-#include <array>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "hdf5_handle.hpp"
 #include "swarmbox/outputs/trajectory_hdf5.hpp"
+#include "swarmbox/vec2.hpp"
 
 namespace swarmbox {
 namespace fs = std::filesystem;
@@ -73,13 +73,22 @@ Record read_trajectory_hdf5(const fs::path& file, const World& world, std::size_
   Handle h5{H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose};
   if (!h5.valid()) unreadable(file, "it does not open as HDF5");
   const hid_t root = h5.get();
-  if (const std::string schema = string_attribute(file, root, "schema"); schema != kTrajectoryHdf5Schema)
-    unreadable(file, "its schema is " + schema + ", this swarmbox reads " + kTrajectoryHdf5Schema);
+  const std::string schema = string_attribute(file, root, "schema");
+  if (schema != kTrajectoryHdf5Schema && schema != kTrajectoryHdf5SchemaV1)
+    unreadable(file, "its schema is " + schema + ", this swarmbox reads " + kTrajectoryHdf5Schema + " and " +
+                         kTrajectoryHdf5SchemaV1);
   const std::size_t n = world.robots.size();
   const Dataset t = open_dataset(file, root, "t", 1), step = open_dataset(file, root, "step", 1);
-  const std::array<Dataset, 5> fields{open_dataset(file, root, "position", 3), open_dataset(file, root, "velocity", 3),
-                                      open_dataset(file, root, "heading", 2), open_dataset(file, root, "speed", 2),
-                                      open_dataset(file, root, "control", 3)};
+  // speed: always in /1; in /2 only where a robot's speed is a state, else ‖velocity‖
+  const bool has_speed = schema == kTrajectoryHdf5SchemaV1 || H5Lexists(root, "speed", H5P_DEFAULT) > 0;
+  std::vector<Dataset> fields;
+  fields.push_back(open_dataset(file, root, "position", 3));
+  fields.push_back(open_dataset(file, root, "velocity", 3));
+  fields.push_back(open_dataset(file, root, "heading", 2));
+  fields.push_back(open_dataset(file, root, "control", 3));
+  if (has_speed) fields.push_back(open_dataset(file, root, "speed", 2));
+  if (!has_speed && !speed_is_velocity_norm(world))
+    unreadable(file, "it has no dataset speed, which the world's unicycles need");
   const hsize_t rows = t.dims[0];
   if (rows == 0) unreadable(file, "it holds no step");
   if (step.dims[0] != rows) unreadable(file, "its datasets t and step differ in length");
@@ -109,9 +118,13 @@ Record read_trajectory_hdf5(const fs::path& file, const World& world, std::size_
     read_row(file, fields[2], r, buffer);
     std::copy(buffer.begin(), buffer.end(), state.heading.begin());
     read_row(file, fields[3], r, buffer);
-    std::copy(buffer.begin(), buffer.end(), state.speed.begin());
-    read_row(file, fields[4], r, buffer);
     for (std::size_t i = 0; i < n; ++i) u.ux[i] = buffer[2 * i], u.uy[i] = buffer[2 * i + 1];
+    if (has_speed) {
+      read_row(file, fields[4], r, buffer);
+      std::copy(buffer.begin(), buffer.end(), state.speed.begin());
+    } else {
+      for (std::size_t i = 0; i < n; ++i) state.speed[i] = norm({state.vx[i], state.vy[i]});
+    }
     record.observe(state, u);
   }
   return record;

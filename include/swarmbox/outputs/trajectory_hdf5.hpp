@@ -1,7 +1,8 @@
 #pragma once
 // trajectory.h5: the trajectory as HDF5 arrays (docs/outputs.md has the schema). Datasets
-//   step (T) int64, t (T), position (T, N, 2), velocity (T, N, 2), heading (T, N), speed (T, N),
-//   control (T, N, 2)   — float64, the same numbers as trajectory.csv's columns, bit for bit —
+//   step (T) int64, t (T), position (T, N, 2), velocity (T, N, 2), heading (T, N), control (T, N, 2),
+//   and speed (T, N) where a robot's speed is a state (a unicycle's; an integrator's is ‖velocity‖)
+//   — float64, the same numbers as trajectory.csv's columns, bit for bit —
 // chunked and compressed (shuffle + deflate, filters every HDF5 reader has: h5py, Matlab, pandas
 // through h5py), written chunk by chunk while the run goes: memory does not grow with T. The
 // file's attributes: name, dt, robots, every, model (one per robot), swarmbox_version, schema.
@@ -18,8 +19,15 @@
 
 namespace swarmbox {
 
-/// The `schema` attribute of the files this version writes; readers refuse any other.
-inline constexpr const char* kTrajectoryHdf5Schema = "swarmbox-trajectory/1";
+/// The `schema` attribute of the files this version writes. /2 stores `speed` only where some
+/// robot's speed is a state (a unicycle's); otherwise it is ‖velocity‖, which readers recompute.
+inline constexpr const char* kTrajectoryHdf5Schema = "swarmbox-trajectory/2";
+/// The schema of the files earlier versions wrote (speed always stored); still read.
+inline constexpr const char* kTrajectoryHdf5SchemaV1 = "swarmbox-trajectory/1";
+
+/// Whether every robot's speed is the norm of its velocity (integrators only): trajectory.h5 then
+/// has no speed dataset.
+bool speed_is_velocity_norm(const World& world);
 
 class TrajectoryHdf5Writer final : public StepObserver {
  public:
