@@ -20,6 +20,8 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 # Every dependency comes from a Debian package (scripts/setup.sh); nothing is downloaded.
 find_package(box2d REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
+# header-only, used privately (src/analysis/network_analysis.cpp): no consumer needs it
+find_path(SPECTRA_INCLUDE_DIR Spectra/SymEigsShiftSolver.h REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -59,6 +61,7 @@ add_library(swarmbox SHARED
   src/sim/pairs.cpp
   src/sim/parallel.cpp
   src/analysis/spectral.cpp
+  src/analysis/network_analysis.cpp
   src/analysis/consensus_metrics.cpp
   src/control/consensus.cpp
   src/control/flocking.cpp
@@ -139,6 +142,7 @@ target_include_directories(swarmbox PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DI
                                            $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
                                     PRIVATE src)
+target_include_directories(swarmbox SYSTEM PRIVATE ${SPECTRA_INCLUDE_DIR})
 target_link_libraries(swarmbox
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE box2d::box2d yaml-cpp PkgConfig::OSMESA PkgConfig::FFMPEG PkgConfig::HDF5 ZLIB::ZLIB)
@@ -201,6 +205,9 @@ if(benchmark_FOUND)
   target_link_libraries(swarmbox_bench_trajectory PRIVATE swarmbox)
   target_compile_definitions(swarmbox_bench_trajectory PRIVATE SWARMBOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   swarmbox_warnings(swarmbox_bench_trajectory)
+  add_executable(swarmbox_bench_spectrum bench/bench_spectrum.cpp)
+  target_link_libraries(swarmbox_bench_spectrum PRIVATE swarmbox benchmark::benchmark)
+  swarmbox_warnings(swarmbox_bench_spectrum)
   add_executable(swarmbox_bench_render bench/bench_render.cpp)
   target_link_libraries(swarmbox_bench_render PRIVATE swarmbox benchmark::benchmark)
   target_compile_definitions(swarmbox_bench_render PRIVATE SWARMBOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

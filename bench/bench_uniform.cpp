@@ -13,12 +13,9 @@
 #include <cmath>
 #include <ostream>
 #include <streambuf>
-#include <ostream>
-#include <streambuf>
 #include <string>
 
 #include "bare_box2d.hpp"
-#include "swarmbox/outputs/trajectory_csv.hpp"
 #include "swarmbox/outputs/trajectory_csv.hpp"
 #include "swarmbox/world_files/world_loader.hpp"
 #include "swarmbox/simulation.hpp"

@@ -18,6 +18,7 @@ add_executable(swarmbox_tests
   test_pictures.cpp
   test_svg.cpp
   test_consensus.cpp
+  test_network_analysis.cpp
   test_pairs.cpp
   test_flocking.cpp
   test_contact_verdicts.cpp

@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "swarmbox/analysis/contact_evidence.hpp"
-#include "swarmbox/sim/adjacency.hpp"
 #include "swarmbox/sim/network.hpp"
 
 namespace swarmbox {
@@ -44,7 +43,7 @@ ConsensusTracker::ConsensusTracker(const World& world, const ConsensusSpec& spec
     : world_(world), spec_(spec), stride_(stride_for(world.time.steps)) {
   const State s0 = initial_state(world);
   outcome_.tolerance = spec.tolerance;
-  outcome_.graph = analyze_graph(adjacency_matrix(*world.network, s0), world.network->directed);
+  outcome_.graph = analyze_network(*world.network, s0);
   std::vector<Vec2> p(s0.size());
   for (std::size_t i = 0; i < s0.size(); ++i) p[i] = s0.position(i);
   outcome_.predicted = predict_consensus(outcome_.graph, p, spec.gain, world.time.dt);

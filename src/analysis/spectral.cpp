@@ -7,15 +7,10 @@
 #include <functional>
 #include <sstream>
 
+#include "spectrum_tidy.hpp"
+
 namespace swarmbox {
 namespace {
-
-// eigenvalues this close to zero (relative to the largest) count as zero
-double zero_tolerance(const std::vector<std::complex<double>>& ev) {
-  double largest = 1.0;
-  for (const auto& l : ev) largest = std::max(largest, std::abs(l));
-  return 1e-9 * largest;
-}
 
 std::vector<std::vector<int>> connected_components(const Eigen::MatrixXd& a) {
   const int n = static_cast<int>(a.rows());
@@ -122,17 +117,9 @@ GraphAnalysis analyze_graph(const Eigen::MatrixXd& a, bool directed) {
     for (Eigen::Index k = 0; k < solver.eigenvalues().size(); ++k)
       g.eigenvalues.emplace_back(solver.eigenvalues()[k], 0.0);
   }
-  // tidy rounding: exact zeros, and real values where they are. A defective (repeated) eigenvalue
-  // comes out of the solver with an error near ε^(1/m), about 1e-8 for m = 2 or 3: imaginary parts
-  // that small are rounding.
-  const double zero = zero_tolerance(g.eigenvalues);
-  for (auto& l : g.eigenvalues) {
-    if (std::abs(l.real()) < zero) l.real(0.0);
-    if (std::abs(l.imag()) < 1e3 * zero) l.imag(0.0);
-  }
-  std::sort(g.eigenvalues.begin(), g.eigenvalues.end(),
-            [](auto x, auto y) { return x.real() != y.real() ? x.real() < y.real() : x.imag() < y.imag(); });
+  detail::tidy_spectrum(g.eigenvalues);
   g.algebraic_connectivity = g.n > 1 ? g.eigenvalues[1].real() : 0.0;
+  for (const auto& l : g.eigenvalues) g.largest_eigenvalue = std::max(g.largest_eigenvalue, l.real());
 
   if (directed) {
     g.components = strong_components(a);

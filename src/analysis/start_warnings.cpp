@@ -7,7 +7,6 @@
 #include <sstream>
 
 #include "swarmbox/analysis/spectral.hpp"
-#include "swarmbox/sim/adjacency.hpp"
 #include "swarmbox/sim/network.hpp"
 #include "swarmbox/state.hpp"
 
@@ -66,15 +65,15 @@ std::string consensus_dt_warning(double dt, double dt_bound) {
 std::vector<std::string> setup_warnings(const World& world) {
   std::vector<std::string> warnings = start_warnings(world);
   const auto* consensus = std::get_if<ConsensusSpec>(&world.controller);
-  // the spectrum of a dense N×N Laplacian: seconds at a few thousand robots, which `check` must not
-  // spend (the run, which computes it anyway, still warns)
-  constexpr std::size_t kMaxAnalyzed = 3000;
-  if (consensus && world.network && world.robots.size() <= kMaxAnalyzed) {
+  // a big digraph's spectrum is dense, seconds at a few thousand robots, which `check` must not
+  // spend (the run, which computes it anyway, still warns); an undirected one's is sparse
+  constexpr std::size_t kMaxAnalyzedDigraph = 3000;
+  if (consensus && world.network && (!world.network->directed || world.robots.size() <= kMaxAnalyzedDigraph)) {
     // what ConsensusMetrics predicts from when the run starts
     const State s0 = initial_state(world);
     std::vector<Vec2> p(s0.size());
     for (std::size_t i = 0; i < s0.size(); ++i) p[i] = s0.position(i);
-    const GraphAnalysis g = analyze_graph(adjacency_matrix(*world.network, s0), world.network->directed);
+    const GraphAnalysis g = analyze_network(*world.network, s0);
     const ConsensusPrediction c = predict_consensus(g, p, consensus->gain, world.time.dt);
     if (!c.stable) warnings.push_back(consensus_dt_warning(world.time.dt, c.dt_bound));
   }

@@ -23,7 +23,6 @@
 #include "swarmbox/outputs/verdicts.hpp"
 #include "swarmbox/world_files/world_loader.hpp"
 #include "swarmbox/render/pictures.hpp"
-#include "swarmbox/sim/adjacency.hpp"
 #include "swarmbox/sim/network.hpp"
 #include "swarmbox/simulation.hpp"
 #include "swarmbox/study/study.hpp"
@@ -187,7 +186,7 @@ int graph_command(const GraphArgs& args) {
     const World world = load(args);
     if (!world.network) throw WorldError(args.world, "network", "the world has no network to analyze");
     const State s0 = initial_state(world);
-    const GraphAnalysis g = analyze_graph(adjacency_matrix(*world.network, s0), world.network->directed);
+    const GraphAnalysis g = analyze_network(*world.network, s0);
     std::vector<Vec2> p(s0.size());
     for (std::size_t i = 0; i < s0.size(); ++i) p[i] = s0.position(i);
     const auto* spec = std::get_if<ConsensusSpec>(&world.controller);
@@ -215,14 +214,26 @@ int graph_command(const GraphArgs& args) {
       std::cout << " " << l.real();
       if (l.imag() != 0.0) std::cout << (l.imag() > 0 ? "+" : "") << l.imag() << "i";
     }
-    if (g.eigenvalues.size() > 12) std::cout << " ... (" << g.eigenvalues.size() << " in all)";
+    if (!g.spectrum_complete)
+      std::cout << " ... the largest " << g.largest_eigenvalue << " (of " << g.n << "; above " << kDenseSpectrumLimit
+                << " robots the sparse solver finds the smallest " << kSparseSmallest << " and the largest of each component)";
+    else if (g.eigenvalues.size() > 12)
+      std::cout << " ... (" << g.eigenvalues.size() << " in all, the largest " << g.largest_eigenvalue << ")";
     std::cout << "\nalgebraic connectivity (lambda2): " << g.algebraic_connectivity << "\n"
               << (g.directed ? "strongly connected components: " : "components: ") << g.components.size();
-    if (g.components.size() <= 12)
+    if (g.components.size() <= 12 && g.n <= 100) {
       for (const auto& comp : g.components) std::cout << " " << list(comp);
+    } else {
+      std::cout << " of sizes";
+      for (std::size_t k = 0; k < std::min<std::size_t>(g.components.size(), 12); ++k)
+        std::cout << " " << g.components[k].size();
+      if (g.components.size() > 12) std::cout << " ...";
+    }
     std::cout << "\n";
     if (g.directed)
-      std::cout << "rooted spanning tree: " << (g.spanning_tree ? "yes, roots " + list(g.roots) : "no") << "\n";
+      std::cout << "rooted spanning tree: " << (!g.spanning_tree           ? std::string("no")
+                                                  : g.roots.size() <= 12 ? "yes, roots " + list(g.roots)
+                                                                         : "yes, " + std::to_string(g.roots.size()) + " roots") << "\n";
     std::cout << "prediction: " << c.explanation << "\n";
     for (std::size_t k = 0; k < c.points.size(); ++k)
       std::cout << "  meets at (" << c.points[k].x << ", " << c.points[k].y << ")"

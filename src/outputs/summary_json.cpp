@@ -285,7 +285,14 @@ Json graph_json(const GraphAnalysis& g) {
     j["matrices"] = "omitted above " + std::to_string(kMatrixLimit) + " robots";
   }
   j["eigenvalues"] = eigenvalues;  // [real, imaginary]
-  if (big(n)) j["eigenvalues_listed"] = "the " + std::to_string(kSummaryListed) + " smallest of " + std::to_string(n);
+  if (!g.spectrum_complete)
+    j["eigenvalues_listed"] = "from a sparse solver (N > " + std::to_string(kDenseSpectrumLimit) + "): the " +
+                              std::to_string(kSparseSmallest) + " smallest and the largest of each component of over " +
+                              std::to_string(kDenseComponent) + " robots, all of the smaller ones'" +
+                              (eigenvalues.size() < g.eigenvalues.size() ? "; the first " + std::to_string(kSummaryListed) : "");
+  else if (big(n))
+    j["eigenvalues_listed"] = "the " + std::to_string(kSummaryListed) + " smallest of " + std::to_string(n);
+  j["largest_eigenvalue"] = g.largest_eigenvalue;
   j["algebraic_connectivity"] = g.algebraic_connectivity;
   j[g.directed ? "strongly_connected_components" : "components"] = groups_json(g.components, n);
   j["spanning_tree"] = g.spanning_tree;

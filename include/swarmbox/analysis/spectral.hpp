@@ -7,15 +7,22 @@
 #include <string>
 #include <vector>
 
+#include "swarmbox/state.hpp"
 #include "swarmbox/vec2.hpp"
+#include "swarmbox/world.hpp"
 
 namespace swarmbox {
 
 struct GraphAnalysis {
   std::size_t n = 0;
   bool directed = false;
-  Eigen::MatrixXd adjacency, degree, laplacian;   ///< A; D = diag(Σ_j a_ij); L = D − A
+  /// A; D = diag(Σ_j a_ij); L = D − A — from the dense analysis only (empty in the sparse one)
+  Eigen::MatrixXd adjacency, degree, laplacian;
   std::vector<std::complex<double>> eigenvalues;  ///< of L, by real part, then imaginary part
+  /// false: `eigenvalues` holds each large component's smallest kSparseSmallest and its largest,
+  /// from a sparse solver (all of the small components'); true: all N
+  bool spectrum_complete = true;
+  double largest_eigenvalue = 0.0;  ///< λ_N: the largest real part, known in either case
   /// λ₂: the second-smallest real part of L's eigenvalues (0 for N = 1)
   double algebraic_connectivity = 0.0;
   /// undirected: connected components; directed: strongly connected components. Each sorted,
@@ -29,8 +36,23 @@ struct GraphAnalysis {
   std::optional<Eigen::VectorXd> consensus_weights;
 };
 
-/// Analyzes the graph of adjacency A (a_ij: i hears j).
+/// Analyzes the graph of adjacency A (a_ij: i hears j), densely: the full spectrum.
 GraphAnalysis analyze_graph(const Eigen::MatrixXd& adjacency, bool directed);
+
+/// Up to this many robots (and for every digraph) a network is analyzed densely, its spectrum in
+/// full, as the lab shows it; above, sparsely: components from the edges, each large component's
+/// smallest eigenvalues by shift-invert Lanczos and its largest by Lanczos (Spectra), a small one's
+/// densely, a complete graph's in closed form (0 and N).
+inline constexpr std::size_t kDenseSpectrumLimit = 1000;
+/// The smallest eigenvalues found of each large component in the sparse analysis (its 0 among them).
+inline constexpr std::size_t kSparseSmallest = 6;
+/// In the sparse analysis, components up to this size are decomposed densely (all their eigenvalues).
+inline constexpr std::size_t kDenseComponent = 128;
+
+/// Analyzes a network at a state (a radius network's graph at those positions): densely up to
+/// `dense_limit` robots, sparsely above (see kDenseSpectrumLimit).
+GraphAnalysis analyze_network(const NetworkSpec& network, const State& state,
+                              std::size_t dense_limit = kDenseSpectrumLimit);
 
 struct ConsensusPrediction {
   enum class Kind {
