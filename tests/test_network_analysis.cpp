@@ -91,11 +91,17 @@ TEST_CASE("a big complete graph's spectrum is 0 and N, in closed form; an explic
   CHECK(g.algebraic_connectivity == 3000.0);
   CHECK(g.largest_eigenvalue == 3000.0);
   CHECK(g.components.size() == 1);
-  // the same graph through the dense path, at a size it can take
+  CHECK(g.adjacency.size() == 0);  // no 3000×3000 matrices
+  // at a size the dense analysis takes: the same, and the matrices
   const World small = radius_world(150, 1.0, 0.0, "{type: complete}");
-  const GraphAnalysis closed = analyze_network(*small.network, initial_state(small), 0);
-  const GraphAnalysis dense = analyze_network(*small.network, initial_state(small));
+  const GraphAnalysis closed = analyze_network(*small.network, initial_state(small));
+  const GraphAnalysis dense = analyze_graph(adjacency_matrix(*small.network, initial_state(small)), false);
   CHECK(closed.algebraic_connectivity == doctest::Approx(dense.algebraic_connectivity).epsilon(1e-12));
+  CHECK(closed.largest_eigenvalue == doctest::Approx(dense.largest_eigenvalue).epsilon(1e-12));
+  CHECK(closed.laplacian == dense.laplacian);
+  CHECK(closed.degree == dense.degree);
+  CHECK(closed.components == dense.components);
+  CHECK(*closed.consensus_weights == *dense.consensus_weights);
   // an explicit undirected graph (the path P_N) goes through its edges: λ₂ = 2 − 2 cos(π/N)
   const World path = radius_world(200, 1.0, 0.0, "{type: graph, named: path}");
   const GraphAnalysis p = analyze_network(*path.network, initial_state(path), 0);

@@ -147,10 +147,17 @@ GraphAnalysis sparse_undirected(std::size_t n, const std::vector<Edge>& edges) {
   return g;
 }
 
-// K_N: L = N·I − 11ᵀ, eigenvalues 0 and N (N − 1 times), exactly
-GraphAnalysis complete_graph(std::size_t n) {
+// K_N: L = N·I − 11ᵀ, eigenvalues 0 and N (N − 1 times), exactly; the matrices when they are
+// small enough to keep
+GraphAnalysis complete_graph(std::size_t n, bool matrices) {
   GraphAnalysis g;
   g.n = n;
+  if (matrices) {
+    const auto m = static_cast<Eigen::Index>(n);
+    g.adjacency = Eigen::MatrixXd::Ones(m, m) - Eigen::MatrixXd::Identity(m, m);
+    g.degree = static_cast<double>(n - 1) * Eigen::MatrixXd::Identity(m, m);
+    g.laplacian = g.degree - g.adjacency;
+  }
   const double big = static_cast<double>(n);
   g.eigenvalues.assign(n, {big, 0.0});
   g.eigenvalues[0] = 0.0;
@@ -169,11 +176,13 @@ GraphAnalysis complete_graph(std::size_t n) {
 
 GraphAnalysis analyze_network(const NetworkSpec& spec, const State& s, std::size_t dense_limit) {
   const std::size_t n = s.size();
+  // everyone hears everyone: the spectrum is known exactly, at any size
+  if (spec.type == NetworkSpec::Type::complete && n > 0) return complete_graph(n, n <= dense_limit);
   if (n <= dense_limit || spec.directed || n == 0) return analyze_graph(adjacency_matrix(spec, s), spec.directed);
   std::vector<Edge> edges;
   switch (spec.type) {
     case NetworkSpec::Type::complete:
-      return complete_graph(n);
+      break;  // above
     case NetworkSpec::Type::radius:
       for (auto [i, j] : pairs_within(s.x, s.y, spec.rho)) edges.push_back({static_cast<int>(i), static_cast<int>(j), 1.0});
       break;

@@ -315,6 +315,18 @@ std::string rate_caveat(const ConsensusOutcome& o) {
   return "too few samples between 1% of the initial disagreement and the arithmetic's floor to fit a rate";
 }
 
+// "predicted 4.08/s (k·λ = 4/s continuous)"; an infinite discrete rate is a factor of 0: with
+// dt·k·λ = 1 for every non-zero λ (all-to-all, dt·k·N = 1) the protocol lands on the point in one step
+std::string predicted_rate(const ConsensusPrediction& p) {
+  std::ostringstream out;
+  if (std::isinf(p.rate_discrete))
+    out << "predicted exact after one step, as dt·k·λ = 1";
+  else
+    out << "predicted " << p.rate_discrete << "/s";
+  out << " (k·λ = " << p.rate_continuous << "/s continuous)";
+  return out.str();
+}
+
 // "blocked by contact at 0.1 m: ...": what stopped the robots and what to change.
 std::string blocked_text(const ContactBlock& b) {
   std::ostringstream out;
@@ -372,8 +384,8 @@ std::string consensus_verdict(const ConsensusOutcome& o) {
         << (p.points.size() > 1 ? "s are" : " is") << " within " << o.point_error << " m of the predicted point"
         << (p.points.size() > 1 ? "s" : "");
     for (Vec2 q : p.points) out << " (" << q.x << ", " << q.y << ")";
-    out << ", but the robots did not meet: disagreement " << o.final_disagreement << " m at the end. Rate: predicted "
-        << p.rate_discrete << "/s (k·λ = " << p.rate_continuous << "/s continuous), measured ";
+    out << ", but the robots did not meet: disagreement " << o.final_disagreement << " m at the end. Rate: "
+        << predicted_rate(p) << ", measured ";
     if (o.measured_rate)
       out << *o.measured_rate << "/s";
     else
@@ -388,7 +400,7 @@ std::string consensus_verdict(const ConsensusOutcome& o) {
     for (Vec2 q : p.points) out << " (" << q.x << ", " << q.y << ")";
     out << ", reached within " << o.point_error << " m; disagreement " << o.final_disagreement << " m at the end";
     if (o.time_to_consensus) out << ", below tolerance from t = " << *o.time_to_consensus << " s";
-    out << ". Rate: predicted " << p.rate_discrete << "/s (k·λ = " << p.rate_continuous << "/s continuous), measured ";
+    out << ". Rate: " << predicted_rate(p) << ", measured ";
     if (o.measured_rate)
       out << *o.measured_rate << "/s";
     else

@@ -42,7 +42,7 @@ GraphAnalysis analyze_graph(const Eigen::MatrixXd& adjacency, bool directed);
 /// Up to this many robots (and for every digraph) a network is analyzed densely, its spectrum in
 /// full, as the lab shows it; above, sparsely: components from the edges, each large component's
 /// smallest eigenvalues by shift-invert Lanczos and its largest by Lanczos (Spectra), a small one's
-/// densely, a complete graph's in closed form (0 and N).
+/// densely. A complete network's is in closed form (0 and N) at any size.
 inline constexpr std::size_t kDenseSpectrumLimit = 1000;
 /// The smallest eigenvalues found of each large component in the sparse analysis (its 0 among them).
 inline constexpr std::size_t kSparseSmallest = 6;
