@@ -231,6 +231,15 @@ TEST_CASE("-q prints errors only; without it the files, verdicts and notes") {
   const Outcome bad = with({"-q", "--set", "time.dt=-1"}, "bad");
   CHECK(bad.status == cli::kBadInput);
   CHECK(bad.err.find("time.dt: must be > 0") != std::string::npos);
+  // compare, like run and sweep
+  const Outcome compare_loud = swarmbox_cli({"compare", dir / "loud", dir / "quiet", "--out", dir / "cmp-loud"});
+  CHECK(compare_loud.status == cli::kOk);
+  CHECK(compare_loud.out.find("wrote ") != std::string::npos);
+  const Outcome compare_quiet = swarmbox_cli({"compare", dir / "loud", dir / "quiet", "--out", dir / "cmp", "-q"});
+  CHECK(compare_quiet.status == cli::kOk);
+  CHECK(compare_quiet.out.empty());
+  CHECK(compare_quiet.err.empty());
+  CHECK(fs::exists(dir.path() / "cmp" / "summary.json"));
 }
 
 TEST_CASE("progress goes through every phase: a bar on a terminal, plain lines in a log") {

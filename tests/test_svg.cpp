@@ -124,7 +124,7 @@ TEST_CASE("an SVG of a hand-built draw list has exactly the expected elements") 
   CHECK(doc.rfind("<?xml version=\"1.0\" encoding=\"UTF-8\" standalone=\"no\"?>\n<svg ", 0) == 0);
   CHECK(doc.find("version=\"1.1\" width=\"200\" height=\"100\" viewBox=\"0 0 200 100\" font-family=\"DejaVu Sans\"") !=
         std::string::npos);
-  CHECK(doc.find("<rect x=\"0\" y=\"0\" width=\"200\" height=\"100\" fill=\"#fcfcfa\"/>") != std::string::npos);
+  CHECK(doc.find("<rect x=\"0\" y=\"0\" width=\"200\" height=\"100\" fill=\"#ffffff\"/>") != std::string::npos);
   // flat ends as the canvas draws them; round joins; opacity kept
   CHECK(doc.find(
             "<line x1=\"10\" y1=\"20\" x2=\"30.5\" y2=\"20\" fill=\"none\" stroke=\"#1e5ac8\" stroke-width=\"2\"/>") !=

@@ -178,6 +178,7 @@ int run_cli(int argc, const char* const* argv) {
   merge_app->add_option("--size", merge.size, "figure size WxH in pixels (default 1280x720)");
   merge_app->add_flag("--svg", merge.svg, "each figure also as SVG");
   merge_app->add_option("--plugin", merge.plugins, "a shared library whose controllers the study's world names");
+  merge_app->add_flag("--quiet,-q", merge.quiet, "errors only: no list of files");
 
   CompareArgs compare;
   CLI::App* compare_app = app.add_subcommand("compare", "draw runs together from their output folders (compare_*.png)");
@@ -189,6 +190,7 @@ int run_cli(int argc, const char* const* argv) {
   compare_app->add_option("--size", compare.size, "figure size WxH in pixels (default 1280x720)");
   compare_app->add_flag("--svg", compare.svg, "each figure also as SVG");
   compare_app->add_option("--plugin", compare.plugins, "a shared library whose controllers the runs' worlds name");
+  compare_app->add_flag("--quiet,-q", compare.quiet, "errors only: no list of files");
 
   TestArgs test;
   CLI::App* test_app = app.add_subcommand(

@@ -61,6 +61,7 @@ struct MergeArgs {
   std::string size = "1280x720";
   bool svg = false;
   std::vector<std::string> plugins;
+  bool quiet = false;  ///< errors only
 };
 
 struct CompareArgs {
@@ -70,6 +71,7 @@ struct CompareArgs {
   std::string size = "1280x720";
   bool svg = false;
   std::vector<std::string> plugins;
+  bool quiet = false;  ///< errors only
 };
 
 struct TestArgs {

@@ -30,8 +30,10 @@ int compare_command(const CompareArgs& args) {
     const auto written = write_comparison(runs, labels, out.folder(), options, cancel);
     write_file_atomically(out.folder() / "summary.json", comparison_json(runs, labels).dump(2) + "\n");
     out.commit();
-    for (const auto& f : written) std::cout << "wrote " << (out.target() / f.filename()).string() << "\n";
-    std::cout << "wrote " << (out.target() / "summary.json").string() << "\n";
+    if (!args.quiet) {
+      for (const auto& f : written) std::cout << "wrote " << (out.target() / f.filename()).string() << "\n";
+      std::cout << "wrote " << (out.target() / "summary.json").string() << "\n";
+    }
     return static_cast<int>(kOk);
   });
 }

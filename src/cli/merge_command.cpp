@@ -74,8 +74,10 @@ int merge_command(const MergeArgs& args) {
     outputs.svg = args.svg;
     const auto written = write_study_outputs(study, joined, out.folder(), outputs, cancel);
     out.commit();
-    std::cout << "merged " << joined.size() << " runs from " << args.folders.size() << " folders\n";
-    for (const fs::path& f : written) std::cout << "wrote " << (out.target() / f.filename()).string() << "\n";
+    if (!args.quiet) {
+      std::cout << "merged " << joined.size() << " runs from " << args.folders.size() << " folders\n";
+      for (const fs::path& f : written) std::cout << "wrote " << (out.target() / f.filename()).string() << "\n";
+    }
     return static_cast<int>(kOk);
   });
 }

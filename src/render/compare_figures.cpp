@@ -243,6 +243,7 @@ Figure disagreement_overlay(const std::vector<RunOnDisk>& runs, const std::vecto
     for (std::size_t k = 0; k < time.size(); ++k)
       if (std::isfinite(d[k])) curve.push_back({time[k], std::log10(std::max(d[k], kFloor))});
     std::string entry = labels[r];
+    std::vector<Vec2> predicted;  // dashed over the measured curve: visible where they agree
     if (consensus && runs[r].summary.contains("consensus")) {
       // the predicted decay, drawn through the measured curve where the fit window starts
       const Json& c = runs[r].summary["consensus"];
@@ -252,10 +253,8 @@ Figure disagreement_overlay(const std::vector<RunOnDisk>& runs, const std::vecto
       if (std::isfinite(rate) && rate > 0 && window.is_array() && window[0].is_number() && !curve.empty()) {
         std::size_t k0 = 0;
         while (k0 + 1 < curve.size() && curve[k0].x < window[0].get<double>()) ++k0;
-        std::vector<Vec2> predicted;
         for (double tt : {curve[k0].x, t.hi})
           predicted.push_back({tt, curve[k0].y - rate * (tt - curve[k0].x) / std::log(10.0)});
-        axes.draw_line(list, predicted, 4.0, with_alpha(run_color(r), 0.3));
         std::ostringstream s;
         s << std::setprecision(3) << " (predicted " << rate << "/s";
         // a rate set by contact, not the graph, is not put beside the prediction as if it were one
@@ -268,10 +267,10 @@ Figure disagreement_overlay(const std::vector<RunOnDisk>& runs, const std::vecto
       }
     }
     axes.draw_line(list, curve, 2.2, run_color(r));
+    axes.draw_line(list, predicted, 1.6, mix(run_color(r), colors::black, 0.35), Stroke::dashed);
     legend.push_back({entry, run_color(r), LegendEntry::line});
   }
-  if (consensus)
-    legend.push_back({"faint: each run's predicted decay", with_alpha(colors::axis, 0.4), LegendEntry::line});
+  if (consensus) legend.push_back({"dashed: each run's predicted decay", colors::axis, LegendEntry::dashed});
   axes.draw_frame(list, font(), "time t [s]",
                   consensus ? "disagreement max ‖p_i − centroid‖ [m]" : "velocity disagreement max ‖v_i − v̄‖ [m/s]");
   axes.draw_legend(list, font(), legend, true, true);  // decays leave the lower left empty

@@ -37,12 +37,29 @@ void DrawList::triangle(Vec2 a, Vec2 b, Vec2 c, Color color) {
 }
 
 void DrawList::fill_triangle(Vec2 a, Vec2 b, Vec2 c, Color color) {
+  fill_triangle(a, b, c, color, true, true, true);
+}
+
+void DrawList::fill_triangle(Vec2 a, Vec2 b, Vec2 c, Color color, bool smooth_bc, bool smooth_ca, bool smooth_ab) {
   // each vertex: its distance to the opposite edge, 0 to the two edges through it; interpolation
-  // gives every pixel its distance to all three edges
+  // gives every pixel its distance to all three edges. An edge not smoothed is far from everything.
   const double ha = edge_distance(b, c, a), hb = edge_distance(c, a, b), hc = edge_distance(a, b, c);
-  push(a, color, Shape::fill, f(ha), 0, 0, 0);
-  push(b, color, Shape::fill, 0, f(hb), 0, 0);
-  push(c, color, Shape::fill, 0, 0, f(hc), 0);
+  const float bc0 = smooth_bc ? 0 : kFar, ca0 = smooth_ca ? 0 : kFar, ab0 = smooth_ab ? 0 : kFar;
+  push(a, color, Shape::fill, smooth_bc ? f(ha) : kFar, ca0, ab0, 0);
+  push(b, color, Shape::fill, bc0, smooth_ca ? f(hb) : kFar, ab0, 0);
+  push(c, color, Shape::fill, bc0, ca0, smooth_ab ? f(hc) : kFar, 0);
+}
+
+void DrawList::band(const std::vector<Vec2>& lower, const std::vector<Vec2>& upper, Color color) {
+  const std::size_t n = std::min(lower.size(), upper.size());
+  if (n < 2) return;
+  if (keep_vector_) items_.emplace_back(BandItem{{lower.begin(), lower.begin() + n}, {upper.begin(), upper.begin() + n}, color});
+  // each piece two triangles, smooth along the band's outline: its lower and upper lines and its ends
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const Vec2 lo = lower[i], hi = upper[i], hi2 = upper[i + 1], lo2 = lower[i + 1];
+    fill_triangle(lo, hi, hi2, color, true, false, i == 0);       // edges hi–hi2 (upper), hi2–lo, lo–hi (start)
+    fill_triangle(lo, hi2, lo2, color, i + 2 == n, true, false);  // edges hi2–lo2 (end), lo2–lo (lower), lo–hi2
+  }
 }
 
 void DrawList::rectangle(Vec2 lo, Vec2 hi, Color color) {

@@ -20,6 +20,13 @@ namespace {
 
 // time series draw at most this many robots; legends list robots only up to kLegendRobots
 constexpr std::size_t kMaxSeries = 100, kLegendRobots = 8, kMaxPaths = 1000;
+// up to this many robots each line is read on its own: past ten colours they differ by stroke too;
+// more are a cloud, drawn solid
+constexpr std::size_t kStrokedRobots = 30;
+
+Stroke robot_stroke(std::size_t shown, std::size_t i) {
+  return shown <= kStrokedRobots ? series_stroke(i) : Stroke::solid;
+}
 
 std::string robots_note(std::size_t shown, std::size_t n) {
   if (shown == n) return "";
@@ -85,7 +92,8 @@ std::vector<LegendEntry> scene_legend(const World& world, const std::vector<std:
                                       const std::optional<ReferenceCircle>& reference = std::nullopt) {
   std::vector<LegendEntry> entries;
   if (robots.size() <= kLegendRobots)
-    for (std::size_t i : robots) entries.push_back({robot_label(world, i), robot_color(i), LegendEntry::line});
+    for (std::size_t i : robots)
+      entries.push_back({robot_label(world, i), robot_color(i), legend_kind(robot_stroke(robots.size(), i))});
   const bool unicycles = has_heading(world.robots[0].model);
   entries.push_back({"start", colors::axis, unicycles ? LegendEntry::hollow_triangle : LegendEntry::ring});
   entries.push_back({"end", colors::axis, unicycles ? LegendEntry::triangle : LegendEntry::disc});
@@ -156,9 +164,10 @@ Figure two_panel_figure(const World& world, const Record& r, int width, int heig
   const double line_width = robots.size() > 20 ? 1.2 : 2.2;
   for (std::size_t n = 0; n < robots.size(); ++n) {
     const std::size_t i = robots[n];
-    upper.draw_line(list, series(r, i, top), line_width, robot_color(i));
+    const Stroke stroke = robot_stroke(robots.size(), i);
+    upper.draw_line(list, series(r, i, top), line_width, robot_color(i), stroke);
     if (angles == Angles::none) {
-      lower.draw_line(list, series(r, i, bottom), line_width, robot_color(i));
+      lower.draw_line(list, series(r, i, bottom), line_width, robot_color(i), stroke);
       continue;
     }
     std::vector<std::vector<Vec2>> pieces;
@@ -168,13 +177,14 @@ Figure two_panel_figure(const World& world, const Record& r, int width, int heig
       pieces.emplace_back();
       for (std::size_t k = 0; k < r.samples(); ++k) pieces.back().push_back({r.time[k], headings[n][k]});
     }
-    for (const auto& piece : pieces) lower.draw_line(list, piece, line_width, robot_color(i));
+    for (const auto& piece : pieces) lower.draw_line(list, piece, line_width, robot_color(i), stroke);
   }
   upper.draw_frame(list, font(), "", top_title, false);
   lower.draw_frame(list, font(), "time t [s]", bottom_title);
   if (robots.size() <= kLegendRobots) {
     std::vector<LegendEntry> entries;
-    for (std::size_t i : robots) entries.push_back({robot_label(world, i), robot_color(i), LegendEntry::line});
+    for (std::size_t i : robots)
+      entries.push_back({robot_label(world, i), robot_color(i), legend_kind(robot_stroke(robots.size(), i))});
     if (entries.size() > 1) upper.draw_legend(list, font(), entries);
   }
   draw_title(list, font(), width, title + robots_note(robots.size(), r.robots()), describe_run(world));
@@ -235,7 +245,8 @@ Figure trajectories_figure(const World& world, const Record& r, int width, int h
   const double line_width = robots.size() > 50 ? 1.0 : 2.0;
   const std::optional<ReferenceCircle> reference = reference_circle(world, r);
   if (reference) draw_reference(list, *reference, axes);
-  for (std::size_t i : robots) axes.draw_line(list, path(r, i), line_width, with_alpha(robot_color(i), 0.9));
+  for (std::size_t i : robots)
+    axes.draw_line(list, path(r, i), line_width, with_alpha(robot_color(i), 0.9), robot_stroke(robots.size(), i));
   // obstacles over the paths: a path through an obstacle (euler, no repulsion) shows as such
   draw_obstacles_and_goal(list, world, axes);
   for (std::size_t i : robots) draw_start_and_end(list, world, r, axes, i);
@@ -343,8 +354,8 @@ Figure field_figure(const World& world, const PotentialFieldSpec& spec, const Re
   draw_obstacles_and_goal(list, world, axes);
   const auto robots = shown_robots(r.robots(), kMaxPaths);
   for (std::size_t i : robots) {
-    axes.draw_line(list, path(r, i), 4.5, with_alpha(colors::white, 0.8));
-    axes.draw_line(list, path(r, i), 2.5, robot_color(i));
+    axes.draw_line(list, path(r, i), 4.5, with_alpha(colors::white, 0.8), robot_stroke(robots.size(), i));
+    axes.draw_line(list, path(r, i), 2.5, robot_color(i), robot_stroke(robots.size(), i));
   }
   for (std::size_t i : robots) draw_start_and_end(list, world, r, axes, i);
   axes.draw_frame(list, font(), "x [m]", "y [m]");
@@ -386,6 +397,7 @@ Figure disagreement_figure(const World& world, const ConsensusOutcome& o, int wi
   axes.draw_background(list);
 
   std::vector<LegendEntry> legend{{"measured max ‖p_i − centroid‖", robot_color(0), LegendEntry::line}};
+  std::vector<Vec2> predicted;  // drawn dashed over the measurement: visible where the two agree
   const ConsensusPrediction& p = o.predicted;
   std::ostringstream rates;
   rates << std::setprecision(4);
@@ -394,13 +406,11 @@ Figure disagreement_figure(const World& world, const ConsensusOutcome& o, int wi
     std::size_t k0 = 0;
     while (k0 + 1 < o.times.size() && o.times[k0] < o.fit_from) ++k0;
     const double anchor = std::log10(std::max(o.disagreement[k0], kFloor));
-    std::vector<Vec2> predicted;
     for (double tt : {t.lo, t.hi})
       predicted.push_back({tt, anchor - p.rate_discrete * (tt - o.times[k0]) / std::log(10.0)});
-    axes.draw_line(list, predicted, 4.0, with_alpha(colors::goal, 0.55));
     legend.push_back({std::string(o.prediction_of.empty() ? "predicted" : "predicted for comparison") + ", rate " +
                           tick_label(p.rate_discrete, 0.001) + " /s",
-                      with_alpha(colors::goal, 0.55), LegendEntry::line});
+                      colors::goal, LegendEntry::dashed});
     rates << "measured rate " << *o.measured_rate << " /s over t = " << o.fit_from << "–" << o.fit_to
           << " s · predicted " << p.rate_discrete << " /s (discrete; k·λ₂ = " << p.rate_continuous << " /s)";
     if (!o.prediction_of.empty()) rates << "\npredicted for comparison: " << o.prediction_of << " did not drive the run";
@@ -408,6 +418,7 @@ Figure disagreement_figure(const World& world, const ConsensusOutcome& o, int wi
     rates << p.explanation;
   }
   axes.draw_line(list, measured, 2.2, robot_color(0));
+  axes.draw_line(list, predicted, 2.2, colors::goal, Stroke::dashed);
   if (tolerance > 0) {
     const double ly = std::log10(tolerance);
     axes.draw_line(list, {{t.lo, ly}, {t.hi, ly}}, 1.2, colors::axis);

@@ -40,11 +40,20 @@ std::vector<double> nice_ticks(double lo, double hi, int target) {
   std::vector<double> ticks;
   if (!(hi > lo) || !std::isfinite(lo) || !std::isfinite(hi)) return ticks;
   const double raw = (hi - lo) / std::max(1, target);
-  const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
+  double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
   const double f = raw / magnitude;
-  const double step = (f < 1.5 ? 1.0 : f < 3.0 ? 2.0 : f < 7.0 ? 5.0 : 10.0) * magnitude;
-  for (double v = std::ceil(lo / step - 1e-9) * step; v <= hi + 1e-9 * step; v += step)
-    ticks.push_back(std::abs(v) < 1e-12 * step ? 0.0 : v);
+  double mantissa = f < 1.5 ? 1.0 : f < 3.0 ? 2.0 : f < 7.0 ? 5.0 : 10.0;
+  // at least kMinTicks: a smaller step of the 1, 2, 5 sequence until they fit
+  constexpr std::size_t kMinTicks = 4;
+  for (int attempt = 0; attempt < 4; ++attempt) {
+    const double step = mantissa * magnitude;
+    ticks.clear();
+    for (double v = std::ceil(lo / step - 1e-9) * step; v <= hi + 1e-9 * step; v += step)
+      ticks.push_back(std::abs(v) < 1e-12 * step ? 0.0 : v);
+    if (ticks.size() >= kMinTicks) break;
+    if (mantissa == 1.0) mantissa = 5.0, magnitude /= 10.0;
+    else mantissa = mantissa == 10.0 ? 5.0 : mantissa == 5.0 ? 2.0 : 1.0;
+  }
   return ticks;
 }
 
@@ -111,15 +120,30 @@ std::string power_of_ten_label(int k) {
 std::vector<double> Axes::y_ticks() const {
   const auto ticks = nice_ticks(y_.lo, y_.hi, std::max(3, static_cast<int>(box_.height() / 70)));
   if (!log_y_) return ticks;
-  // whole powers only
+  // whole powers; over too few decades for four of them, 2 and 5 times them too, then every digit
   const double step = std::max(1.0, ticks.size() > 1 ? std::round(ticks[1] - ticks[0]) : 1.0);
   std::vector<double> powers;
   for (double k = std::ceil(y_.lo / step) * step; k <= y_.hi; k += step) powers.push_back(k);
+  for (const std::vector<int>& digits : {std::vector<int>{2, 5}, std::vector<int>{2, 3, 4, 5, 6, 7, 8, 9}}) {
+    if (powers.size() >= 4) break;
+    powers.clear();
+    for (double k = std::floor(y_.lo); k <= y_.hi; ++k)
+      for (int d = 1; d <= 9; ++d) {
+        const double t = k + std::log10(static_cast<double>(d));
+        if ((d == 1 || std::find(digits.begin(), digits.end(), d) != digits.end()) && t >= y_.lo && t <= y_.hi)
+          powers.push_back(t);
+      }
+  }
   return powers;
 }
 
 std::string Axes::y_label(double tick, double spacing) const {
-  return log_y_ ? power_of_ten_label(static_cast<int>(std::lround(tick))) : tick_label(tick, spacing);
+  if (!log_y_) return tick_label(tick, spacing);
+  // d·10ᵏ at a digit d between the powers
+  const double k = std::floor(tick + 1e-9);
+  const long digit = std::lround(std::pow(10.0, tick - k));
+  return digit <= 1 ? power_of_ten_label(static_cast<int>(k))
+                    : std::to_string(digit) + "×" + power_of_ten_label(static_cast<int>(k));
 }
 
 Vec2 Axes::to_pixel(Vec2 d) const {
@@ -211,12 +235,62 @@ std::vector<Vec2> simplify(const std::vector<Vec2>& points, double tolerance) {
 // a quarter pixel: invisible, and most of a smooth path's points go
 constexpr double kSimplifyTolerance = 0.25;
 
+// The "on" pieces of a polyline under a dash pattern (on, off lengths in pixels), the pattern
+// running on across its vertices.
+std::vector<std::vector<Vec2>> dash_pieces(const std::vector<Vec2>& line, double on, double off) {
+  std::vector<std::vector<Vec2>> pieces;
+  if (line.size() < 2) return pieces;
+  bool drawing = true;
+  double left = on;  // of the current dash or gap
+  std::vector<Vec2> piece{line[0]};
+  for (std::size_t i = 1; i < line.size(); ++i) {
+    Vec2 a = line[i - 1];
+    const Vec2 b = line[i];
+    double length = norm(b - a);
+    while (length > left) {
+      const Vec2 cut = a + (left / length) * (b - a);
+      if (drawing) {
+        piece.push_back(cut);
+        pieces.push_back(std::move(piece));
+        piece.clear();
+      } else {
+        piece = {cut};
+      }
+      length -= left;
+      a = cut;
+      drawing = !drawing;
+      left = drawing ? on : off;
+    }
+    left -= length;
+    if (drawing) piece.push_back(b);
+  }
+  if (drawing && piece.size() > 1) pieces.push_back(std::move(piece));
+  return pieces;
+}
+
 }  // namespace
 
-void Axes::draw_line(DrawList& list, const std::vector<Vec2>& data, double width, Color color) const {
+Stroke series_stroke(std::size_t i) {
+  constexpr Stroke kCycle[] = {Stroke::solid, Stroke::dashed, Stroke::dotted};
+  return kCycle[(i / 10) % 3];
+}
+
+LegendEntry::Kind legend_kind(Stroke stroke) {
+  return stroke == Stroke::dashed ? LegendEntry::dashed : stroke == Stroke::dotted ? LegendEntry::dotted
+                                                                                    : LegendEntry::line;
+}
+
+void Axes::draw_line(DrawList& list, const std::vector<Vec2>& data, double width, Color color, Stroke stroke) const {
   std::vector<Vec2> run;  // consecutive visible points, drawn as one polyline
+  // matplotlib's patterns, in line widths: dashed 3.7 on 1.6 off, dotted 1 on 1.65 off
+  const double on = stroke == Stroke::dashed ? 3.7 * width : width, off = stroke == Stroke::dashed ? 1.6 * width
+                                                                                                   : 1.65 * width;
   auto flush = [&] {
-    list.polyline(simplify(run, kSimplifyTolerance), width, color);
+    if (stroke == Stroke::solid)
+      list.polyline(simplify(run, kSimplifyTolerance), width, color);
+    else
+      for (const auto& piece : dash_pieces(simplify(run, kSimplifyTolerance), on, off))
+        list.polyline(piece, width, color);
     run.clear();
   };
   for (std::size_t i = 1; i < data.size(); ++i) {
@@ -284,6 +358,9 @@ void draw_legend_glyph(DrawList& list, const LegendEntry& e, Vec2 p) {
       break;
     case LegendEntry::dashed:
       for (double x = -11; x < 11; x += 8) list.line(p + Vec2{x, 0}, p + Vec2{std::min(x + 5, 11.0), 0}, 2.0, e.color);
+      break;
+    case LegendEntry::dotted:
+      for (double x = -11; x < 11; x += 4.5) list.line(p + Vec2{x, 0}, p + Vec2{std::min(x + 2, 11.0), 0}, 2.0, e.color);
       break;
   }
 }

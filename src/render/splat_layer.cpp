@@ -210,6 +210,11 @@ void SplatLayer::draw(const DrawList& list, const Font& font) {
     if (const auto* r = std::get_if<RingItem>(&item)) circle(r->center, r->radius, r->width, r->color);
     if (const auto* l = std::get_if<LineItem>(&item)) line(l->a, l->b, l->width, l->color);
     if (const auto* p = std::get_if<PolylineItem>(&item)) polyline(p->points, p->width, p->color);
+    if (const auto* b = std::get_if<BandItem>(&item))
+      for (std::size_t i = 0; i + 1 < b->lower.size(); ++i) {
+        triangle(b->lower[i], b->upper[i], b->upper[i + 1], b->color);
+        triangle(b->lower[i], b->upper[i + 1], b->lower[i + 1], b->color);
+      }
     if (const auto* a = std::get_if<ArrowItem>(&item)) {
       line(a->from, a->shaft_end, a->width, a->color);
       triangle(a->tip, a->left, a->right, a->color);

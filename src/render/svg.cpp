@@ -1,5 +1,6 @@
 #include "swarmbox/render/svg.hpp"
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -162,6 +163,11 @@ void write_item(std::string& out, const VectorItem& item) {
               flush();
           }
           flush();
+        } else if constexpr (std::is_same_v<T, BandItem>) {
+          std::vector<Vec2> outline(it.lower.begin(), it.lower.end());
+          outline.insert(outline.end(), it.upper.rbegin(), it.upper.rend());
+          if (std::all_of(outline.begin(), outline.end(), [](Vec2 p) { return finite(p); }))
+            out += "<polygon" + points(outline) + fill(it.color) + "/>\n";
         } else if constexpr (std::is_same_v<T, ArrowItem>) {
           if (!finite(it.from) || !finite(it.shaft_end) || !finite(it.tip) || !finite(it.left) || !finite(it.right))
             return;

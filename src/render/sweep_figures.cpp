@@ -28,7 +28,7 @@ struct Series {
   std::string name;
   Color color;
   std::vector<Point> points;
-  bool prediction = false;  // a wide faint line, no markers
+  bool prediction = false;  // a dashed line over the measurements, no markers
 };
 
 Range y_range(const std::vector<Series>& panel) {
@@ -58,39 +58,45 @@ void draw_panel(DrawList& list, const Axes& axes, const std::vector<Series>& pan
     std::vector<Vec2> present;
     for (const Point& p : s.points)
       if (p.y) present.push_back({p.x, *p.y});
-    if (s.prediction) {
-      if (categorical)
-        for (Vec2 p : present) axes.draw_line(list, {{p.x - 0.25, p.y}, {p.x + 0.25, p.y}}, 4.0, s.color);
-      else
-        axes.draw_line(list, present, 4.0, s.color);
-      continue;
-    }
+    if (s.prediction) continue;  // over the measurements, below
     // several measured series side by side at one category: spread them a little
     const double offset = categorical ? 0.12 * (static_cast<double>(k) - 0.5 * static_cast<double>(measured - 1)) : 0;
     ++k;
-    // the interval across seeds: a band between neighbouring points, or an error bar
+    // the interval across seeds: on a numeric axis a band (one shape: no seams) through each run of
+    // neighbouring points that have one; error bars on a categorical axis, and on every point of a
+    // series with a point no band can reach (every point or none)
     const Color band = with_alpha(s.color, measured > 2 ? 0.12 : 0.22);  // overlapping bands stay apart
-    for (std::size_t i = 0; i < s.points.size(); ++i) {
-      const Point& p = s.points[i];
-      if (!p.low || !p.high || !std::isfinite(*p.low) || !std::isfinite(*p.high)) continue;
-      const Vec2 lo = axes.to_pixel({p.x + offset, clamp_y(axes, *p.low)});
-      const Vec2 hi = axes.to_pixel({p.x + offset, clamp_y(axes, *p.high)});
-      if (categorical || i + 1 == s.points.size() || !s.points[i + 1].low || !std::isfinite(*s.points[i + 1].low) ||
-          !std::isfinite(*s.points[i + 1].high)) {
+    const auto has_interval = [](const Point& p) {
+      return p.low && p.high && std::isfinite(*p.low) && std::isfinite(*p.high);
+    };
+    bool bars = categorical;
+    if (!categorical) {
+      std::vector<Vec2> lower, upper;
+      const auto flush = [&] {
+        if (lower.size() >= 2) list.band(lower, upper, band);
+        bars |= lower.size() == 1;
+        lower.clear();
+        upper.clear();
+      };
+      for (const Point& p : s.points) {
+        if (!has_interval(p)) {
+          flush();
+          continue;
+        }
+        lower.push_back(axes.to_pixel({p.x, clamp_y(axes, *p.low)}));
+        upper.push_back(axes.to_pixel({p.x, clamp_y(axes, *p.high)}));
+      }
+      flush();
+    }
+    if (bars)
+      for (const Point& p : s.points) {
+        if (!has_interval(p)) continue;
+        const Vec2 lo = axes.to_pixel({p.x + offset, clamp_y(axes, *p.low)});
+        const Vec2 hi = axes.to_pixel({p.x + offset, clamp_y(axes, *p.high)});
         list.line(lo, hi, 1.6, s.color);
         list.line(lo - Vec2{5, 0}, lo + Vec2{5, 0}, 1.6, s.color);
         list.line(hi - Vec2{5, 0}, hi + Vec2{5, 0}, 1.6, s.color);
       }
-      if (!categorical && i + 1 < s.points.size()) {
-        const Point& q = s.points[i + 1];
-        if (q.low && q.high && std::isfinite(*q.low) && std::isfinite(*q.high)) {
-          const Vec2 lo2 = axes.to_pixel({q.x, clamp_y(axes, *q.low)}),
-                     hi2 = axes.to_pixel({q.x, clamp_y(axes, *q.high)});
-          list.triangle(lo, hi, hi2, band);
-          list.triangle(lo, hi2, lo2, band);
-        }
-      }
-    }
     if (!categorical) axes.draw_line(list, present, 2.0, s.color);
     for (const Point& p : s.points) {
       if (p.y) {
@@ -104,12 +110,23 @@ void draw_panel(DrawList& list, const Axes& axes, const std::vector<Series>& pan
       }
     }
   }
+  // predictions last, dashed: visible where the measurements agree with them
+  for (const Series& s : panel) {
+    if (!s.prediction) continue;
+    std::vector<Vec2> present;
+    for (const Point& p : s.points)
+      if (p.y) present.push_back({p.x, *p.y});
+    if (categorical)
+      for (Vec2 p : present) axes.draw_line(list, {{p.x - 0.25, p.y}, {p.x + 0.25, p.y}}, 2.2, s.color, Stroke::dashed);
+    else
+      axes.draw_line(list, present, 2.2, s.color, Stroke::dashed);
+  }
 }
 
 std::vector<LegendEntry> legend_of(const std::vector<Series>& panel) {
   std::vector<LegendEntry> entries;
   for (const Series& s : panel)
-    entries.push_back({s.name, s.color, s.prediction ? LegendEntry::line : LegendEntry::disc});
+    entries.push_back({s.name, s.color, s.prediction ? LegendEntry::dashed : LegendEntry::disc});
   return entries;
 }
 
@@ -147,8 +164,8 @@ struct PanelSpec {
 std::vector<PanelSpec> analysis_panels(const Study& study) {
   switch (study.kind()) {
     case StudyKind::consensus:
-      return {{{{"rate_continuous", "predicted, k·λ₂", with_alpha(colors::axis, 0.35), true},
-                {"rate_discrete", "predicted, discrete", with_alpha(colors::goal, 0.5), true},
+      return {{{{"rate_continuous", "predicted, k·λ₂", colors::axis, true},
+                {"rate_discrete", "predicted, discrete", colors::goal, true},
                 {"measured_rate", "measured", robot_color(0)}},
                "decay rate [1/s]",
                2},

@@ -44,8 +44,8 @@ const char* kind_name(StudyKind kind) {
 // The columns, in the order sweep.csv has them: what every run has, the analysis' own, then the
 // world's metrics (final, mean, min, max of each).
 std::vector<Metric> metrics_of(StudyKind kind, const World& world) {
-  std::vector<Metric> m{{"robots", "robots", false},
-                        {"collisions", "collision episodes", false},
+  std::vector<Metric> m{{"robots", "robots", false, true},
+                        {"collisions", "collision episodes", false, true},
                         {"collided", "runs with a collision", true},
                         {"min_clearance", "min clearance [m]", false}};
   if (kind == StudyKind::navigation)
@@ -69,8 +69,8 @@ std::vector<Metric> metrics_of(StudyKind kind, const World& world) {
                        {"min_separation_final", "min separation at the end [m]", false},
                        {"packed_by_contact", "runs packed by contact", true},
                        {"cohesion_radius", "cohesion radius [m]", false},
-                       {"final_components", "components at the end", false},
-                       {"max_components", "most components", false},
+                       {"final_components", "components at the end", false, true},
+                       {"max_components", "most components", false, true},
                        {"fragmented", "runs ending fragmented", true},
                        {"final_velocity_disagreement", "final velocity disagreement [m/s]", false}});
   for (const WorldMetric& user : world.metrics)

@@ -77,8 +77,12 @@ std::vector<GridPointStats> grid_statistics(const Study& study, const std::vecto
       if (const auto v = cell_value(row.metrics[m])) samples[row.index / study.seeds_per_point()][m].push_back(*v);
   }
   for (std::size_t g = 0; g < stats.size(); ++g)
-    for (std::size_t m = 0; m < columns; ++m)
-      stats[g].metrics.push_back(study.metrics()[m].flag ? proportion_spread(samples[g][m]) : spread_of(samples[g][m]));
+    for (std::size_t m = 0; m < columns; ++m) {
+      Spread s = study.metrics()[m].flag ? proportion_spread(samples[g][m]) : spread_of(samples[g][m]);
+      // a count's mean cannot be below 0: neither can its interval
+      if (study.metrics()[m].count && s.low < 0.0) s.low = 0.0;
+      stats[g].metrics.push_back(s);
+    }
   return stats;
 }
 

@@ -29,7 +29,7 @@ inline constexpr Color obstacle{120, 120, 128, 255};
 inline constexpr Color goal{214, 39, 40, 255};
 inline constexpr Color collision{230, 20, 20, 255};
 inline constexpr Color meeting{20, 20, 20, 255};  ///< predicted consensus points
-inline constexpr Color background{252, 252, 250, 255};
+inline constexpr Color background{255, 255, 255, 255};  // white: figures go on paper
 }  // namespace colors
 
 }  // namespace swarmbox

@@ -69,6 +69,9 @@ class DrawList {
   void arrow(Vec2 from, Vec2 to, double width, double head, Color color);
   /// A filled triangle pointing along `angle`, a screen angle in radians (x right, y down).
   void oriented_triangle(Vec2 center, double size, double angle, Color color);
+  /// The region between two polylines of as many points (a confidence band): one shape, smooth
+  /// along its outline only, so a translucent band shows no seams where its pieces meet.
+  void band(const std::vector<Vec2>& lower, const std::vector<Vec2>& upper, Color color);
 
  private:
   void push(Vec2 p, Color c, Shape s, float p0, float p1, float p2, float p3) {
@@ -76,6 +79,8 @@ class DrawList {
   }
   // the triangles alone, for calls built of other calls (they record one item, not several)
   void fill_triangle(Vec2 a, Vec2 b, Vec2 c, Color color);
+  // smooth only along the edges asked for: bc, ca, ab
+  void fill_triangle(Vec2 a, Vec2 b, Vec2 c, Color color, bool smooth_bc, bool smooth_ca, bool smooth_ab);
   void fill_ring(Vec2 center, double radius, double width, Color color);
   void fill_segment(Vec2 a, Vec2 b, double width, Color color);
 

@@ -37,10 +37,18 @@ std::vector<double> nice_ticks(double lo, double hi, int target);
 /// A tick's text: as many decimals as the spacing needs, "−" for minus.
 std::string tick_label(double value, double spacing);
 
+/// How a line is drawn. Predictions are dashed (drawn over what they predict, they stay visible
+/// where they agree with it); series past the tenth colour cycle again, dashed, then dotted.
+enum class Stroke { solid, dashed, dotted };
+/// The stroke of series i: solid for the first ten colours, dashed for the next ten, dotted for the
+/// ten after, then round again.
+Stroke series_stroke(std::size_t i);
+
 struct LegendEntry {
   /// Each the glyph figures draw: target is the goal's ring with a cross (glyphs.hpp), diamond the
-  /// predicted meeting point, dashed a dashed line (a reference path).
-  enum Kind { line, disc, ring, cross, star, triangle, hollow_triangle, arrow, diamond, target, dashed };
+  /// predicted meeting point, dashed and dotted lines (a reference path, a prediction, series past
+  /// the tenth).
+  enum Kind { line, disc, ring, cross, star, triangle, hollow_triangle, arrow, diamond, target, dashed, dotted };
   std::string label;
   Color color;
   Kind kind = line;
@@ -68,8 +76,9 @@ class Axes {
   /// Spines, ticks, tick labels and axis titles; call after the data.
   void draw_frame(DrawList& list, const Font& font, const std::string& x_title, const std::string& y_title,
                   bool x_tick_labels = true) const;
-  /// A data polyline, clipped to the plot box.
-  void draw_line(DrawList& list, const std::vector<Vec2>& data, double width, Color color) const;
+  /// A data polyline, clipped to the plot box; dashes follow the line's length in pixels.
+  void draw_line(DrawList& list, const std::vector<Vec2>& data, double width, Color color,
+                 Stroke stroke = Stroke::solid) const;
   /// Where draw_legend puts it, in pixels.
   Box legend_box(const Font& font, const std::vector<LegendEntry>& entries, bool left, bool bottom) const;
   /// A legend in the first corner (upper right, upper left, lower right, lower left) that covers
@@ -93,6 +102,9 @@ class Axes {
 
 /// "10" followed by k in superscript digits, e.g. 10⁻³.
 std::string power_of_ten_label(int k);
+
+/// A legend entry's glyph for a line of this stroke.
+LegendEntry::Kind legend_kind(Stroke stroke);
 
 /// Draws a legend glyph of the given kind centred at p.
 void draw_legend_glyph(DrawList& list, const LegendEntry& entry, Vec2 p);

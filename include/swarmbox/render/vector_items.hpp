@@ -69,6 +69,12 @@ struct PolylineItem {
   Color color;
 };
 
+/// The region between two polylines of as many points (a confidence band), filled as one shape.
+struct BandItem {
+  std::vector<Vec2> lower, upper;
+  Color color;
+};
+
 /// A shaft ending at `shaft_end` and a filled triangular head `tip`, `left`, `right`.
 struct ArrowItem {
   Vec2 from, shaft_end, tip, left, right;
@@ -90,6 +96,6 @@ struct TextItem {
 };
 
 using VectorItem = std::variant<TriangleItem, RectangleItem, ColormapItem, DiscItem, RingItem, LineItem, PolylineItem,
-                                ArrowItem, TextItem>;
+                                BandItem, ArrowItem, TextItem>;
 
 }  // namespace swarmbox
