@@ -100,6 +100,10 @@ OutputOptions output_options(const py::dict& kwargs, OutputOptions o) {
       o.svg = value.cast<bool>();
     else if (name == "unwrap_angles")
       o.unwrap_angles = value.cast<bool>();
+    else if (name == "dpi")
+      o.dpi = value.cast<double>();
+    else if (name == "font_scale")
+      o.font_scale = value.cast<double>();
     else if (name == "size") {
       if (py::isinstance<py::str>(value)) {
         std::tie(o.width, o.height) = parse_size(value.cast<std::string>());
@@ -110,9 +114,10 @@ OutputOptions output_options(const py::dict& kwargs, OutputOptions o) {
       }
     } else {
       throw py::type_error("unknown output option '" + name +
-                           "' (every, format, plots, frames, video, fps, speed, size, svg, unwrap_angles)");
+                           "' (every, format, plots, frames, video, fps, speed, size, dpi, font_scale, svg, unwrap_angles)");
     }
   }
+  if (o.plots) figure_scale(o);  // a size too small for its text at that dpi: refused now, not after the run
   return o;
 }
 

@@ -17,6 +17,16 @@ namespace swarmbox::cli {
 
 namespace {
 
+// --dpi and --font-scale, as every command that draws figures takes them (output_options.hpp)
+void add_figure_options(CLI::App* app, double& dpi, double& font_scale) {
+  app->add_option("--dpi", dpi, "the figures' pixels per inch: text and lines keep their size in points (matplotlib's 100)")
+      ->capture_default_str()
+      ->check(CLI::Range(10.0, 2400.0));
+  app->add_option("--font-scale", font_scale, "text, lines and markers of the figures this much larger")
+      ->capture_default_str()
+      ->check(CLI::Range(0.25, 8.0));
+}
+
 // range checks that say what is wanted (CLI11's own print the limits of a double)
 const CLI::Validator kAtLeastOne(
     [](std::string& text) {
@@ -131,6 +141,7 @@ int run_cli(int argc, const char* const* argv) {
       ->check(positive_number(240.0));
   run_app->add_option("--speed", run.speed, "simulated seconds per video second")->check(positive_number(1e308));
   run_app->add_option("--size", run.size, "picture size WxH in pixels (default 1280x720)");
+  add_figure_options(run_app, run.dpi, run.font_scale);
 
   CheckArgs check;
   CLI::App* check_app = app.add_subcommand("check", "validate a world file and exit");
@@ -163,6 +174,7 @@ int run_cli(int argc, const char* const* argv) {
   sweep_app->add_flag("--summary-only", sweep.summary_only, "no per-run folders: the study's own files only");
   sweep_app->add_flag("--resume", sweep.resume, "go on with the unfinished study in DIR.partial");
   sweep_app->add_option("--size", sweep.size, "picture size WxH in pixels (default 1280x720)");
+  add_figure_options(sweep_app, sweep.dpi, sweep.font_scale);
   sweep_app->add_flag("--svg", sweep.svg, "every figure also as SVG");
   sweep_app->add_option("--out", sweep.out, "output folder (default: renders/<world file stem>/)");
   sweep_app->add_option("-j,--jobs", sweep.jobs, "runs at once on this machine (the files are the serial study's)")
@@ -176,6 +188,7 @@ int run_cli(int argc, const char* const* argv) {
   merge_app->add_option("folders", merge.folders, "the shards' output folders")->required();
   merge_app->add_option("--out", merge.out, "output folder")->required();
   merge_app->add_option("--size", merge.size, "figure size WxH in pixels (default 1280x720)");
+  add_figure_options(merge_app, merge.dpi, merge.font_scale);
   merge_app->add_flag("--svg", merge.svg, "each figure also as SVG");
   merge_app->add_option("--plugin", merge.plugins, "a shared library whose controllers the study's world names");
   merge_app->add_flag("--quiet,-q", merge.quiet, "errors only: no list of files");
@@ -188,6 +201,7 @@ int run_cli(int argc, const char* const* argv) {
   compare_app->add_option("--out", compare.out, "output folder")->required();
   compare_app->add_option("--labels", compare.labels, "names of the runs in legends, a,b,... (default: folder names)");
   compare_app->add_option("--size", compare.size, "figure size WxH in pixels (default 1280x720)");
+  add_figure_options(compare_app, compare.dpi, compare.font_scale);
   compare_app->add_flag("--svg", compare.svg, "each figure also as SVG");
   compare_app->add_option("--plugin", compare.plugins, "a shared library whose controllers the runs' worlds name");
   compare_app->add_flag("--quiet,-q", compare.quiet, "errors only: no list of files");

@@ -33,6 +33,8 @@ struct RunArgs : WorldArgs {
   double fps = 30.0;
   double speed = 1.0;  ///< simulated seconds per video second
   std::string size = "1280x720";
+  double dpi = 100.0;         ///< the figures' resolution
+  double font_scale = 1.0;    ///< text and lines this much larger
 };
 
 struct CheckArgs : WorldArgs {};
@@ -50,6 +52,7 @@ struct SweepArgs : WorldArgs {
   bool resume = false;              ///< go on with DIR.partial
   std::string out;
   std::string size = "1280x720";
+  double dpi = 100.0, font_scale = 1.0;  ///< the figures' (OutputOptions)
   bool svg = false;
   bool quiet = false;
   int jobs = 1;  ///< runs at once on this machine (threads); under mpirun each rank runs one
@@ -59,6 +62,7 @@ struct MergeArgs {
   std::vector<std::string> folders;  ///< shard (or partial study) folders
   std::string out;
   std::string size = "1280x720";
+  double dpi = 100.0, font_scale = 1.0;  ///< the figures' (OutputOptions)
   bool svg = false;
   std::vector<std::string> plugins;
   bool quiet = false;  ///< errors only
@@ -69,6 +73,7 @@ struct CompareArgs {
   std::string out;
   std::string labels;  ///< "a,b,c"; empty: the folders' names
   std::string size = "1280x720";
+  double dpi = 100.0, font_scale = 1.0;  ///< the figures' (OutputOptions)
   bool svg = false;
   std::vector<std::string> plugins;
   bool quiet = false;  ///< errors only

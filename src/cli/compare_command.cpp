@@ -7,6 +7,7 @@
 #include "plugins.hpp"
 #include "swarmbox/outputs/atomic_file.hpp"
 #include "swarmbox/outputs/output_folder.hpp"
+#include "swarmbox/outputs/output_options.hpp"
 #include "swarmbox/render/pictures.hpp"
 #include "swarmbox/study/compare.hpp"
 
@@ -22,6 +23,9 @@ int compare_command(const CompareArgs& args) {
         args.labels.empty() ? default_labels(runs) : parse_labels(args.labels, runs.size());
     CompareOptions options;
     std::tie(options.width, options.height) = parse_size(args.size);
+    options.dpi = args.dpi;
+    options.font_scale = args.font_scale;
+    figure_scale(options.width, options.height, options.dpi, options.font_scale);  // refused before reading more
     options.svg = args.svg;
     std::vector<std::filesystem::path> inputs(args.runs.begin(), args.runs.end());
     inputs.insert(inputs.end(), args.plugins.begin(), args.plugins.end());

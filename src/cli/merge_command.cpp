@@ -71,6 +71,8 @@ int merge_command(const MergeArgs& args) {
     }
     StudyOutputOptions outputs;
     std::tie(outputs.width, outputs.height) = parse_size(args.size);
+    outputs.dpi = args.dpi;
+    outputs.font_scale = args.font_scale;
     outputs.svg = args.svg;
     const auto written = write_study_outputs(study, joined, out.folder(), outputs, cancel);
     out.commit();

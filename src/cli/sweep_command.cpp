@@ -19,6 +19,7 @@
 #include "mpi_study.hpp"
 #include "swarmbox/outputs/atomic_file.hpp"
 #include "swarmbox/outputs/output_folder.hpp"
+#include "swarmbox/outputs/output_options.hpp"
 #include "swarmbox/world_files/text_file.hpp"
 #include "swarmbox/render/pictures.hpp"
 #include "swarmbox/study/compare.hpp"
@@ -104,6 +105,9 @@ RunStudyOptions run_options(const SweepArgs& args, const fs::path& folder) {
   RunStudyOptions run;
   run.folder = args.summary_only ? fs::path() : folder;
   std::tie(run.outputs.width, run.outputs.height) = parse_size(args.size);
+  run.outputs.dpi = args.dpi;
+  run.outputs.font_scale = args.font_scale;
+  figure_scale(run.outputs);  // a size too small for its text: refused before the first run
   run.outputs.svg = args.svg;
   run.cancel = InterruptGuard::flag();
   return run;
@@ -280,6 +284,8 @@ int sweep_command(const SweepArgs& args) {
     } else {
       StudyOutputOptions outputs;
       std::tie(outputs.width, outputs.height) = parse_size(args.size);
+      outputs.dpi = args.dpi;
+      outputs.font_scale = args.font_scale;
       outputs.svg = args.svg;
       try {
         written = write_study_outputs(*study, rows, out->folder(), outputs, CancelFlag(InterruptGuard::flag()));

@@ -1,6 +1,8 @@
 #include "swarmbox/outputs/output_options.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -32,6 +34,27 @@ std::string csv_stride_note(const World& world, std::int64_t every) {
   if (every != 0 || k == 1) return "";
   return "trajectory.csv records one step in " + std::to_string(k) + " (" + std::to_string(world.robots.size()) +
          " robots); --every 1 records them all";
+}
+
+double figure_scale(const OutputOptions& o) {
+  return figure_scale(o.width, o.height, o.dpi, o.font_scale);
+}
+
+double figure_scale(int width, int height, double dpi, double font_scale) {
+  if (!(dpi >= 10.0 && dpi <= 2400.0)) throw std::invalid_argument("dpi must be from 10 to 2400");
+  if (!(font_scale >= 0.25 && font_scale <= 8.0)) throw std::invalid_argument("font scale must be from 0.25 to 8");
+  const double scale = dpi / 100.0 * font_scale;
+  // the layout room a figure needs, titles, ticks and labels around a plot box: a scale above 1
+  // may not take it under 320 × 180 (a figure of fewer pixels keeps its own at scale 1)
+  if (scale > 1.0 && (width / scale < std::min(320, width) || height / scale < std::min(180, height))) {
+    std::ostringstream why;
+    why << "a " << width << "x" << height << " figure at " << dpi << " dpi" << (font_scale != 1.0 ? " and font scale " : "");
+    if (font_scale != 1.0) why << font_scale;
+    why << " is too small for its text: make it at least " << static_cast<int>(std::ceil(320.0 * scale)) << "x"
+        << static_cast<int>(std::ceil(180.0 * scale)) << " pixels, or lower the dpi";
+    throw std::invalid_argument(why.str());
+  }
+  return scale;
 }
 
 }  // namespace swarmbox

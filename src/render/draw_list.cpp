@@ -27,6 +27,22 @@ double edge_distance(Vec2 a, Vec2 b, Vec2 c) {
 
 }  // namespace
 
+namespace {
+thread_local double figure_scale = 1.0;
+}  // namespace
+
+FigureScale::FigureScale(double scale) : previous_(figure_scale) {
+  figure_scale = scale;
+}
+
+FigureScale::~FigureScale() {
+  figure_scale = previous_;
+}
+
+double FigureScale::current() {
+  return figure_scale;
+}
+
 void DrawList::record_text(TextItem text) {
   if (keep_vector_) items_.emplace_back(std::move(text));
 }

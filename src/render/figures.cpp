@@ -448,9 +448,10 @@ std::vector<Figure> all_figures(const World& world, const Record& r, const RunRe
 
 std::vector<std::filesystem::path> write_figures(const std::vector<Figure>& figures,
                                                  const std::filesystem::path& folder, Canvas& canvas, CancelFlag cancel,
-                                                 bool svg) {
+                                                 bool svg, double dpi) {
   std::vector<std::filesystem::path> written;
   Image image;
+  image.dpi = dpi;
   for (const Figure& f : figures) {
     cancel.check();
     cancel.progress("figures", written.size() / (svg ? 2 : 1), figures.size());

@@ -120,18 +120,26 @@ void Font::draw(DrawList& list, const std::string& text, Vec2 at, float size, Co
   const std::size_t si = nearest_size(size);
   const float px = kSizes[si];
   if (list.keeps_vector()) list.record_text({text, at, px, em(px), color, align, valign, false});
+  // a list drawn s times finer samples a larger size's glyphs (2× oversampled: crisp up to twice
+  // their size), scaled to this one: the same layout, finer pixels
+  const double device = px * list.device_scale();
+  std::size_t source = si;
+  while (source + 1 < std::size(kSizes) && 2.0 * kSizes[source] < device) ++source;
+  const double shrink = px / kSizes[source];
   const double w = width(text, px);
-  float x = static_cast<float>(at.x - (align == Align::center ? w / 2 : align == Align::right ? w : 0.0));
-  float y = static_cast<float>(at.y + baseline_offset(valign, px));
+  const Vec2 origin{at.x - (align == Align::center ? w / 2 : align == Align::right ? w : 0.0),
+                    at.y + baseline_offset(valign, px)};
+  float x = 0, y = 0;
+  const auto place = [&](float qx, float qy) { return origin + shrink * Vec2{qx, qy}; };
   for (std::uint32_t cp : decode_utf8(text)) {
     int k = 0;
     std::size_t r = 0;
-    const stbtt_packedchar* pc = impl_->find(si, cp, &k, &r);
+    const stbtt_packedchar* pc = impl_->find(source, cp, &k, &r);
     if (!pc) continue;
     stbtt_aligned_quad q;
-    stbtt_GetPackedQuad(impl_->packed[si][r].data(), atlas_width_, atlas_height_, k, &x, &y, &q, 0);
-    list.glyph_quad({q.x0, q.y0}, {q.x1, q.y0}, {q.x1, q.y1}, {q.x0, q.y1}, {q.s0, q.t0}, {q.s1, q.t0}, {q.s1, q.t1},
-                    {q.s0, q.t1}, color);
+    stbtt_GetPackedQuad(impl_->packed[source][r].data(), atlas_width_, atlas_height_, k, &x, &y, &q, 0);
+    list.glyph_quad(place(q.x0, q.y0), place(q.x1, q.y0), place(q.x1, q.y1), place(q.x0, q.y1), {q.s0, q.t0},
+                    {q.s1, q.t0}, {q.s1, q.t1}, {q.s0, q.t1}, color);
   }
 }
 
@@ -139,6 +147,7 @@ void Font::draw_vertical(DrawList& list, const std::string& text, Vec2 at, float
   // lay the text out horizontally around the origin, then turn each glyph quad by −90°
   if (list.keeps_vector())
     list.record_text({text, at, kSizes[nearest_size(size)], em(size), color, Align::center, VAlign::middle, true});
+  const FigureScale same(list.device_scale());  // the glyphs the list's resolution needs
   DrawList flat;
   draw(flat, text, {0, 0}, size, color, Align::center, VAlign::middle);
   const auto& v = flat.vertices();

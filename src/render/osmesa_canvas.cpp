@@ -22,7 +22,7 @@ layout(location = 0) in vec2 position;  // pixels, y down
 layout(location = 1) in vec4 params;    // the shape's parameters (draw_list.hpp)
 layout(location = 2) in vec4 color;
 layout(location = 3) in float shape;
-uniform vec2 size;
+uniform vec2 size;  // the image, in the list's units (device pixels / DrawList::device_scale)
 out vec4 v_params;
 out vec4 v_color;
 flat out int v_shape;
@@ -40,8 +40,10 @@ in vec4 v_params;
 in vec4 v_color;
 flat in int v_shape;
 uniform sampler2D atlas;
+uniform float scale;
 out vec4 fragment;
-float cover(float distance_inside) { return clamp(distance_inside + 0.5, 0.0, 1.0); }
+// distances come in the list's units: the edge's soft pixel is a device pixel
+float cover(float distance_inside) { return clamp(distance_inside * scale + 0.5, 0.0, 1.0); }
 // viridis (matplotlib's values) at 9 evenly spaced points, linearly interpolated
 const vec3 viridis_table[9] = vec3[9](vec3(0.267, 0.005, 0.329), vec3(0.279, 0.175, 0.483), vec3(0.230, 0.322, 0.546),
                                       vec3(0.173, 0.449, 0.558), vec3(0.128, 0.567, 0.551), vec3(0.134, 0.659, 0.518),
@@ -132,7 +134,6 @@ class OsmesaCanvas final : public Canvas {
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
 
     glUseProgram(program_);
-    glUniform2f(glGetUniformLocation(program_, "size"), static_cast<float>(w), static_cast<float>(h));
     glUniform1i(glGetUniformLocation(program_, "atlas"), 0);
     glEnable(GL_BLEND);
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
@@ -150,6 +151,10 @@ class OsmesaCanvas final : public Canvas {
 
   void render(const DrawList& list, Color bg, Image& out) override {
     make_current();
+    const auto scale = static_cast<float>(list.device_scale());
+    glUniform2f(glGetUniformLocation(program_, "size"), static_cast<float>(width_) / scale,
+                static_cast<float>(height_) / scale);
+    glUniform1f(glGetUniformLocation(program_, "scale"), scale);
     glClearColor(bg.r / 255.0f, bg.g / 255.0f, bg.b / 255.0f, bg.a / 255.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     const auto& v = list.vertices();

@@ -204,8 +204,13 @@ PicturesWritten write_pictures(const World& world, const Record& record, const F
     cancel.progress("figures", 0, 1);  // drawing them starts before the first is written
     auto canvas = make_canvas(o.width, o.height);
     written.renderer = canvas->description();
-    written.figures = write_figures(all_figures(world, record, result, o.width, o.height, o.unwrap_angles), folder,
-                                    *canvas, cancel, o.svg);
+    // laid out at the size the pixels make at 100 dpi (their inches at the dpi asked for), drawn at
+    // the pixels asked for
+    const double scale = figure_scale(o);
+    const FigureScale drawn_finer(scale);
+    const int width = static_cast<int>(std::lround(o.width / scale)), height = static_cast<int>(std::lround(o.height / scale));
+    written.figures = write_figures(all_figures(world, record, result, width, height, o.unwrap_angles), folder,
+                                    *canvas, cancel, o.svg, o.dpi);
   }
   if (o.frames || o.video) {
     if (!frames) throw std::logic_error("frames or video asked for without a FrameRecord");

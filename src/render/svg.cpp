@@ -201,12 +201,15 @@ std::string svg_document(const DrawList& list, int width, int height, Color back
         "svg_document: the draw list did not keep its vector items (call keep_vector(true) "
         "before drawing)");
   const std::string w = std::to_string(width), h = std::to_string(height);
+  // the list's own units inside, the image's pixels outside (a figure laid out for 300 dpi)
+  const double scale = list.device_scale();
+  const std::string vw = scale == 1.0 ? w : number(width / scale), vh = scale == 1.0 ? h : number(height / scale);
   std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\" standalone=\"no\"?>\n";
   out +=
       "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" version=\"1.1\" "
       "width=\"" +
-      w + "\" height=\"" + h + "\" viewBox=\"0 0 " + w + " " + h + "\" font-family=\"DejaVu Sans\">\n";
-  out += "<rect x=\"0\" y=\"0\" width=\"" + w + "\" height=\"" + h + "\"" + fill(background) + "/>\n";
+      w + "\" height=\"" + h + "\" viewBox=\"0 0 " + vw + " " + vh + "\" font-family=\"DejaVu Sans\">\n";
+  out += "<rect x=\"0\" y=\"0\" width=\"" + vw + "\" height=\"" + vh + "\"" + fill(background) + "/>\n";
   // consecutive rectangles that need pixels share one image
   std::vector<const VectorItem*> pending;
   for (const VectorItem& item : list.vector_items()) {

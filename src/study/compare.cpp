@@ -1,9 +1,11 @@
 #include "swarmbox/study/compare.hpp"
 
+#include <cmath>
 #include <map>
 #include <memory>
 #include <stdexcept>
 
+#include "swarmbox/outputs/output_options.hpp"
 #include "swarmbox/render/canvas.hpp"
 #include "swarmbox/render/compare_figures.hpp"
 
@@ -49,16 +51,21 @@ std::vector<fs::path> write_comparison(const std::vector<RunOnDisk>& runs, const
       if (shared_analysis(runs).empty()) subtitle += " (no analysis in common: trajectories, positions and velocities)";
     }
   }
-  const std::vector<Figure> figures = compare_figures(runs, labels, options.width, options.height, subtitle);
+  // laid out for the size in inches, drawn at the pixels (output_options.hpp)
+  const double scale = figure_scale(options.width, options.height, options.dpi, options.font_scale);
+  const FigureScale drawn_finer(scale);
+  const std::vector<Figure> figures = compare_figures(runs, labels, static_cast<int>(std::lround(options.width / scale)),
+                                                      static_cast<int>(std::lround(options.height / scale)), subtitle);
   // small multiples are taller than the rest: one canvas per height
   std::map<int, std::unique_ptr<Canvas>> canvases;
   std::vector<fs::path> written;
   for (const Figure& f : figures) {
     cancel.check();
-    const int h = f.height > 0 ? f.height : options.height;
+    const int h = f.height > 0 ? static_cast<int>(std::lround(f.height * scale)) : options.height;
     auto& canvas = canvases[h];
     if (!canvas) canvas = make_canvas(options.width, h);
-    for (const fs::path& p : write_figures({f}, folder, *canvas, cancel, options.svg)) written.push_back(p);
+    for (const fs::path& p : write_figures({f}, folder, *canvas, cancel, options.svg, options.dpi))
+      written.push_back(p);
   }
   return written;
 }

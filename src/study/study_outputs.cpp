@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "swarmbox/outputs/atomic_file.hpp"
+#include "swarmbox/outputs/output_options.hpp"
 #include "swarmbox/outputs/report_html.hpp"
 #include "swarmbox/outputs/trajectory_csv.hpp"
 #include "swarmbox/render/canvas.hpp"
@@ -246,8 +247,14 @@ std::vector<fs::path> write_study_outputs(const Study& study, const std::vector<
   if (!study.base().yaml.empty()) write("world.yaml", study.base().yaml);
 
   auto canvas = make_canvas(options.width, options.height);
-  std::vector<Figure> figures = study_figures(study, stats, options.width, options.height);
-  std::vector<fs::path> drawn = write_figures(figures, folder, *canvas, cancel, options.svg);
+  std::vector<fs::path> drawn;
+  {
+    const double scale = figure_scale(options.width, options.height, options.dpi, options.font_scale);
+    const FigureScale drawn_finer(scale);  // laid out for the inches, drawn at the pixels
+    std::vector<Figure> figures = study_figures(study, stats, static_cast<int>(std::lround(options.width / scale)),
+                                                static_cast<int>(std::lround(options.height / scale)));
+    drawn = write_figures(figures, folder, *canvas, cancel, options.svg, options.dpi);
+  }
 
   // the runs drawn together, while that stays readable and their folders are there
   bool folders = rows.size() <= options.compare_up_to;
@@ -264,6 +271,8 @@ std::vector<fs::path> write_study_outputs(const Study& study, const std::vector<
     CompareOptions compare;
     compare.width = options.width;
     compare.height = options.height;
+    compare.dpi = options.dpi;
+    compare.font_scale = options.font_scale;
     compare.svg = options.svg;
     std::string keys;
     for (const SweepSpec& a : study.spec().axes) keys += (keys.empty() ? "" : ", ") + a.key;

@@ -26,7 +26,16 @@ struct OutputOptions {
   double speed = 1.0;              ///< simulated seconds per video second
   int width = 1280, height = 720;  ///< pixels, of figures, frames and video (even numbers)
   bool unwrap_angles = false;      ///< figures plot headings unwrapped rather than in (−π, π]
+  /// The figures' resolution: width/dpi inches wide, text and lines at their size in points
+  /// whatever the pixels (matplotlib's model; 100 is its default). The PNGs say it (pHYs).
+  double dpi = 100.0;
+  double font_scale = 1.0;  ///< text, lines and markers this much larger (the figure's layout too)
 };
+
+/// The figures' layout scale, dpi/100 · font_scale; throws std::invalid_argument when a scale above
+/// 1 would lay a figure of width × height pixels out under 320 × 180 (its text would not fit).
+double figure_scale(int width, int height, double dpi, double font_scale);
+double figure_scale(const OutputOptions& o);
 
 /// Sets o.csv and o.hdf5 from "csv", "hdf5" or "csv,hdf5" (--format); throws std::invalid_argument
 /// naming the formats there are.

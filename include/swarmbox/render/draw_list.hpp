@@ -29,8 +29,26 @@ struct Vertex {
   float shape;  ///< a Shape, as a float for the shader
 };
 
+/// While one lives, the DrawLists this thread makes are laid out for images `scale` times their
+/// size: a figure at 300 dpi is laid out as at 100 and drawn 3× finer (text, lines and markers
+/// keep their physical size whatever the dpi, as matplotlib's do). Nested: the innermost wins.
+class FigureScale {
+ public:
+  explicit FigureScale(double scale);
+  ~FigureScale();
+  FigureScale(const FigureScale&) = delete;
+  FigureScale& operator=(const FigureScale&) = delete;
+  /// The scale in force on this thread (1 outside any FigureScale).
+  static double current();
+
+ private:
+  double previous_;
+};
+
 class DrawList {
  public:
+  /// Device pixels per unit of this list's coordinates (FigureScale::current() when it was made).
+  double device_scale() const { return device_scale_; }
   void clear() {
     vertices_.clear();
     items_.clear();
@@ -87,6 +105,7 @@ class DrawList {
   std::vector<Vertex> vertices_;
   std::vector<VectorItem> items_;
   bool keep_vector_ = false;
+  double device_scale_ = FigureScale::current();
 };
 
 /// A DrawList that keeps its vector items from the start: a figure's, so it can also be SVG.

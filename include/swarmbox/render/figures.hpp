@@ -63,10 +63,11 @@ std::vector<Figure> all_figures(const World& world, const Record& record, const 
                                 int height, bool unwrap_angles = false);
 
 /// Renders and writes each figure into the folder; with `svg`, also as NAME.svg beside NAME.png
-/// (svg.hpp), drawn from the same list at the canvas's size. Returns the paths written. Stops with
-/// RunCancelled between figures when `cancel` is raised.
+/// (svg.hpp), drawn from the same list at the canvas's size. The PNGs state `dpi`. Figures made
+/// under a FigureScale (draw_list.hpp) are laid out at the canvas's size over that scale. Returns
+/// the paths written. Stops with RunCancelled between figures when `cancel` is raised.
 std::vector<std::filesystem::path> write_figures(const std::vector<Figure>& figures,
                                                  const std::filesystem::path& folder, Canvas& canvas,
-                                                 CancelFlag cancel = {}, bool svg = false);
+                                                 CancelFlag cancel = {}, bool svg = false, double dpi = 100.0);
 
 }  // namespace swarmbox
