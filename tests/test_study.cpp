@@ -333,5 +333,16 @@ TEST_CASE("the example studies: consensus time falls like 1/N; a short radius fr
     // rho = 1.5 (the first four grid points) fragments every flock; rho = 4.5 (the last four) none
     for (std::size_t g = 0; g < 4; ++g) CHECK(stats[g].find(*sweep.study, "fragmented")->mean == 1.0);
     for (std::size_t g = 12; g < 16; ++g) CHECK(stats[g].find(*sweep.study, "fragmented")->mean == 0.0);
+    // two seeds make wide t intervals (t = 12.7): what cannot be negative stops at 0, the rest does not
+    bool clipped = false;
+    for (const GridPointStats& point : stats)
+      for (const char* name : {"final_components", "cohesion_radius", "min_separation", "collisions"}) {
+        const Spread& s = *point.find(*sweep.study, name);
+        if (!std::isfinite(s.low)) continue;
+        CHECK(s.low >= 0.0);
+        const double half = (s.high - s.mean);
+        clipped = clipped || (s.low == 0.0 && s.mean - half < 0.0);
+      }
+    CHECK(clipped);  // some interval was cut, so the check above could fail
   }
 }

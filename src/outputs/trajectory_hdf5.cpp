@@ -111,14 +111,6 @@ void deflate_planes(const std::vector<unsigned char>& shuffled, std::size_t plan
 
 }  // namespace
 
-// An integrator's speed is ‖v‖ (set_velocity), which every reader recomputes bit for bit from
-// velocity: the file stores speed only where a robot's speed is a state of its own (unicycles).
-bool speed_is_velocity_norm(const World& world) {
-  return std::all_of(world.robots.begin(), world.robots.end(), [](const Robot& r) {
-    return r.model == Model::single_integrator || r.model == Model::double_integrator;
-  });
-}
-
 std::pair<std::size_t, std::size_t> TrajectoryHdf5Writer::chunk_shape(std::size_t robots) {
   // blocks of equal size: they compress in about equal times
   const std::size_t blocks = std::max<std::size_t>(1, (robots + kMaxRobotsPerChunk - 1) / kMaxRobotsPerChunk);

@@ -115,21 +115,23 @@ std::vector<Vec2> path(const Record& r, std::size_t robot) {
   return points;
 }
 
-std::vector<Axes> stacked_panels(DrawList& list, int width, int height, Range x, const std::vector<Range>& ys) {
+std::vector<Axes> stacked_panels(DrawList& list, int width, int height, Range x, const std::vector<Range>& ys,
+                                 double right) {
   constexpr double kGap = 24;  // between panels [px]
   const auto n = static_cast<double>(ys.size());
   const double panel = (height - kTop - kBottom - kGap * (n - 1)) / n;
   std::vector<Axes> panels;
   for (std::size_t k = 0; k < ys.size(); ++k) {
     const double top = kTop + static_cast<double>(k) * (panel + kGap);
-    panels.emplace_back(Box{kLeft, top, width - kRight, top + panel}, x, ys[k]);
+    panels.emplace_back(Box{kLeft, top, width - right, top + panel}, x, ys[k]);
     panels.back().draw_background(list);
   }
   return panels;
 }
 
-std::pair<Axes, Axes> stacked_axes(DrawList& list, int width, int height, Range x, Range top, Range bottom) {
-  const std::vector<Axes> panels = stacked_panels(list, width, height, x, {top, bottom});
+std::pair<Axes, Axes> stacked_axes(DrawList& list, int width, int height, Range x, Range top, Range bottom,
+                                   double right) {
+  const std::vector<Axes> panels = stacked_panels(list, width, height, x, {top, bottom}, right);
   return {panels[0], panels[1]};
 }
 

@@ -31,10 +31,13 @@ std::vector<std::size_t> shown_robots(std::size_t n, std::size_t limit);
 /// A robot's path through the record's samples.
 std::vector<Vec2> path(const Record& r, std::size_t robot);
 
-/// Panels stacked top to bottom, sharing the x axis, their backgrounds drawn.
-std::vector<Axes> stacked_panels(DrawList& list, int width, int height, Range x, const std::vector<Range>& ys);
+/// Panels stacked top to bottom, sharing the x axis, their backgrounds drawn; `right` pixels right
+/// of them (more than kRight leaves room for a legend outside: legend_room).
+std::vector<Axes> stacked_panels(DrawList& list, int width, int height, Range x, const std::vector<Range>& ys,
+                                 double right = kRight);
 
 /// Two of them.
-std::pair<Axes, Axes> stacked_axes(DrawList& list, int width, int height, Range x, Range top, Range bottom);
+std::pair<Axes, Axes> stacked_axes(DrawList& list, int width, int height, Range x, Range top, Range bottom,
+                                   double right = kRight);
 
 }  // namespace swarmbox

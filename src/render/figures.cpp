@@ -159,8 +159,22 @@ Figure two_panel_figure(const World& world, const Record& r, int width, int heig
     if (angles == Angles::wrapped) bottom_range = {-M_PI, M_PI};
     bottom_range = bottom_range.padded(0.05);
   }
+  // the legend in a corner clear of the upper panel's lines, else outside, right of the panels
+  std::vector<LegendEntry> entries;
+  if (robots.size() <= kLegendRobots && robots.size() > 1)
+    for (std::size_t i : robots)
+      entries.push_back({robot_label(world, i), robot_color(i), legend_kind(robot_stroke(robots.size(), i))});
+  std::vector<Vec2> upper_data;
+  for (std::size_t i : robots)
+    for (Vec2 p : series(r, i, top)) upper_data.push_back(p);
+  double right = kRight;
+  {
+    DrawList scratch;
+    const Axes trial = stacked_axes(scratch, width, height, time_range(r), value_range(r, robots, top), bottom_range).first;
+    if (!trial.legend_fits_clear_of(font(), entries, upper_data)) right = legend_room(font(), entries);
+  }
   const auto [upper, lower] =
-      stacked_axes(list, width, height, time_range(r), value_range(r, robots, top), bottom_range);
+      stacked_axes(list, width, height, time_range(r), value_range(r, robots, top), bottom_range, right);
   const double line_width = robots.size() > 20 ? 1.2 : 2.2;
   for (std::size_t n = 0; n < robots.size(); ++n) {
     const std::size_t i = robots[n];
@@ -181,12 +195,10 @@ Figure two_panel_figure(const World& world, const Record& r, int width, int heig
   }
   upper.draw_frame(list, font(), "", top_title, false);
   lower.draw_frame(list, font(), "time t [s]", bottom_title);
-  if (robots.size() <= kLegendRobots) {
-    std::vector<LegendEntry> entries;
-    for (std::size_t i : robots)
-      entries.push_back({robot_label(world, i), robot_color(i), legend_kind(robot_stroke(robots.size(), i))});
-    if (entries.size() > 1) upper.draw_legend(list, font(), entries);
-  }
+  if (right > kRight)
+    upper.draw_legend_outside(list, font(), entries);
+  else if (!entries.empty())
+    upper.draw_legend_clear_of(list, font(), entries, upper_data);
   draw_title(list, font(), width, title + robots_note(robots.size(), r.robots()), describe_run(world));
   return fig;
 }

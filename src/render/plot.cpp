@@ -378,19 +378,48 @@ Box Axes::legend_box(const Font& font, const std::vector<LegendEntry>& entries, 
   return {lo.x, lo.y, lo.x + w, lo.y + h};
 }
 
-void Axes::draw_legend_clear_of(DrawList& list, const Font& font, const std::vector<LegendEntry>& entries,
-                                const std::vector<Vec2>& data) const {
-  // the first corner whose legend covers none of the data, else the one covering least
-  const bool corners[4][2] = {{false, false}, {true, false}, {false, true}, {true, true}};
+namespace {
+constexpr bool kCorners[4][2] = {{false, false}, {true, false}, {false, true}, {true, true}};
+}  // namespace
+
+// the first corner whose legend covers none of the data, else the one covering least; and how many
+std::pair<std::size_t, std::size_t> Axes::clearest_corner(const Font& font, const std::vector<LegendEntry>& entries,
+                                                          const std::vector<Vec2>& data) const {
   std::size_t best = 0, least = SIZE_MAX;
   for (std::size_t c = 0; c < 4 && least > 0; ++c) {
-    Box b = legend_box(font, entries, corners[c][0], corners[c][1]);
+    Box b = legend_box(font, entries, kCorners[c][0], kCorners[c][1]);
     b = {b.x0 - 8, b.y0 - 8, b.x1 + 8, b.y1 + 8};  // not even touching: markers have a size
     std::size_t covered = 0;
     for (Vec2 p : data) covered += b.contains(to_pixel(p)) ? 1 : 0;
     if (covered < least) best = c, least = covered;
   }
-  draw_legend(list, font, entries, corners[best][0], corners[best][1]);
+  return {best, least};
+}
+
+void Axes::draw_legend_clear_of(DrawList& list, const Font& font, const std::vector<LegendEntry>& entries,
+                                const std::vector<Vec2>& data) const {
+  const std::size_t best = clearest_corner(font, entries, data).first;
+  draw_legend(list, font, entries, kCorners[best][0], kCorners[best][1]);
+}
+
+bool Axes::legend_fits_clear_of(const Font& font, const std::vector<LegendEntry>& entries,
+                                const std::vector<Vec2>& data) const {
+  return entries.empty() || clearest_corner(font, entries, data).second == 0;
+}
+
+double legend_room(const Font& font, const std::vector<LegendEntry>& entries) {
+  double widest = 0.0;
+  for (const LegendEntry& e : entries) widest = std::max(widest, font.width(e.label, kTickFont));
+  return 12 + kLegendPad * 2 + kLegendGlyph + widest + 8;
+}
+
+void Axes::draw_legend_outside(DrawList& list, const Font& font, const std::vector<LegendEntry>& entries) const {
+  // drawn where the upper right corner's legend would be, moved past the box's right edge
+  const Box inside = legend_box(font, entries, false, false);
+  const double shift = box_.x1 + 12 - inside.x0;
+  Axes moved = *this;
+  moved.box_ = {box_.x0 + shift, box_.y0 - 10, box_.x1 + shift, box_.y1 - 10};
+  moved.draw_legend(list, font, entries);
 }
 
 void Axes::draw_legend(DrawList& list, const Font& font, const std::vector<LegendEntry>& entries, bool left,

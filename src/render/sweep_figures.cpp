@@ -271,7 +271,17 @@ Figure lines_figure(const Study& study, const std::vector<GridPointStats>& stats
   x = numeric ? x.padded(0.04) : Range{x.lo - 0.6, x.hi + 0.6};
   std::vector<Range> ys;
   for (const auto& p : panels) ys.push_back(y_range(p));
-  std::vector<Axes> axes = stacked_panels(list, width, height, x, ys);
+  // a panel's legend in a corner clear of its data, else all of them outside, right of the panels
+  const auto has_legend = [&](std::size_t k) { return panels[k].size() > 1 && (lines.size() == 1 || k == 0); };
+  double right = kRight;
+  {
+    DrawList scratch;
+    const std::vector<Axes> trial = stacked_panels(scratch, width, height, x, ys);
+    for (std::size_t k = 0; k < panels.size(); ++k)
+      if (has_legend(k) && !trial[k].legend_fits_clear_of(font(), legend_of(panels[k]), data_points(panels[k])))
+        right = std::max(right, legend_room(font(), legend_of(panels[k])));
+  }
+  std::vector<Axes> axes = stacked_panels(list, width, height, x, ys, right);
   std::vector<std::string> names;
   for (std::size_t v = 0; v < study.spec().axes[0].values.size(); ++v) names.push_back(study.value_label(0, v));
   for (std::size_t k = 0; k < panels.size(); ++k) {
@@ -280,7 +290,9 @@ Figure lines_figure(const Study& study, const std::vector<GridPointStats>& stats
     const bool last = k + 1 == panels.size();
     axes[k].draw_frame(list, font(), last ? study.spec().axes[0].key : "", panels_of(study)[k].y_title, last);
     // one legend for lines that are the same in every panel (the other keys' values)
-    if (panels[k].size() > 1 && (lines.size() == 1 || k == 0))
+    if (has_legend(k) && right > kRight)
+      axes[k].draw_legend_outside(list, font(), legend_of(panels[k]));
+    else if (has_legend(k))
       axes[k].draw_legend_clear_of(list, font(), legend_of(panels[k]), data_points(panels[k]));
   }
   std::ostringstream subtitle;

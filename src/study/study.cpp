@@ -49,30 +49,30 @@ std::vector<Metric> metrics_of(StudyKind kind, const World& world) {
                         {"collided", "runs with a collision", true},
                         {"min_clearance", "min clearance [m]", false}};
   if (kind == StudyKind::navigation)
-    m.insert(m.end(), {{"final_distance", "final distance to the goal [m]", false},
+    m.insert(m.end(), {{"final_distance", "final distance to the goal [m]", false, true},
                        {"reached", "runs reaching the goal", true},
-                       {"time_reached", "time all reached [s]", false}});
+                       {"time_reached", "time all reached [s]", false, true}});
   if (kind == StudyKind::consensus)
-    m.insert(m.end(), {{"lambda2", "λ₂", false},
+    m.insert(m.end(), {{"lambda2", "λ₂", false, true},
                        {"rate_continuous", "predicted rate k·λ₂ [1/s]", false},
                        {"rate_discrete", "predicted rate, discrete [1/s]", false},
                        {"measured_rate", "measured rate [1/s]", false},
                        {"rate_comparable", "runs with a comparable rate", true},
-                       {"blocked_at", "blocked by contact at [m]", false},
+                       {"blocked_at", "blocked by contact at [m]", false, true},
                        {"nothing_to_agree_on", "runs with nothing to agree on", true},
                        {"converged", "runs reaching consensus", true},
-                       {"time_to_consensus", "time to consensus [s]", false},
-                       {"final_disagreement", "final disagreement [m]", false}});
+                       {"time_to_consensus", "time to consensus [s]", false, true},
+                       {"final_disagreement", "final disagreement [m]", false, true}});
   if (kind == StudyKind::flocking)
-    m.insert(m.end(), {{"min_separation", "min separation [m]", false},
-                       {"min_separation_last_quarter", "min separation, last quarter [m]", false},
-                       {"min_separation_final", "min separation at the end [m]", false},
+    m.insert(m.end(), {{"min_separation", "min separation [m]", false, true},
+                       {"min_separation_last_quarter", "min separation, last quarter [m]", false, true},
+                       {"min_separation_final", "min separation at the end [m]", false, true},
                        {"packed_by_contact", "runs packed by contact", true},
-                       {"cohesion_radius", "cohesion radius [m]", false},
+                       {"cohesion_radius", "cohesion radius [m]", false, true},
                        {"final_components", "components at the end", false, true},
                        {"max_components", "most components", false, true},
                        {"fragmented", "runs ending fragmented", true},
-                       {"final_velocity_disagreement", "final velocity disagreement [m/s]", false}});
+                       {"final_velocity_disagreement", "final velocity disagreement [m/s]", false, true}});
   for (const WorldMetric& user : world.metrics)
     for (const char* stat : kMetricStatistics) m.push_back({user.name + "_" + stat, user.name + ", " + stat, false});
   return m;

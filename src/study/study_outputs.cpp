@@ -80,8 +80,8 @@ std::vector<GridPointStats> grid_statistics(const Study& study, const std::vecto
   for (std::size_t g = 0; g < stats.size(); ++g)
     for (std::size_t m = 0; m < columns; ++m) {
       Spread s = study.metrics()[m].flag ? proportion_spread(samples[g][m]) : spread_of(samples[g][m]);
-      // a count's mean cannot be below 0: neither can its interval
-      if (study.metrics()[m].count && s.low < 0.0) s.low = 0.0;
+      // the mean of what cannot be negative cannot be: neither can its interval
+      if (study.metrics()[m].nonnegative && s.low < 0.0) s.low = 0.0;
       stats[g].metrics.push_back(s);
     }
   return stats;

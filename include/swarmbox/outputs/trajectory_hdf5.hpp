@@ -25,9 +25,13 @@ inline constexpr const char* kTrajectoryHdf5Schema = "swarmbox-trajectory/2";
 /// The schema of the files earlier versions wrote (speed always stored); still read.
 inline constexpr const char* kTrajectoryHdf5SchemaV1 = "swarmbox-trajectory/1";
 
-/// Whether every robot's speed is the norm of its velocity (integrators only): trajectory.h5 then
-/// has no speed dataset.
-bool speed_is_velocity_norm(const World& world);
+/// Whether every robot's speed is the norm of its velocity (integrators only: set_velocity):
+/// trajectory.h5 then has no speed dataset, which readers recompute bit for bit.
+inline bool speed_is_velocity_norm(const World& world) {
+  for (const Robot& r : world.robots)
+    if (r.model != Model::single_integrator && r.model != Model::double_integrator) return false;
+  return true;
+}
 
 class TrajectoryHdf5Writer final : public StepObserver {
  public:

@@ -85,12 +85,19 @@ class Axes {
   /// none of the data points (or the fewest).
   void draw_legend_clear_of(DrawList& list, const Font& font, const std::vector<LegendEntry>& entries,
                             const std::vector<Vec2>& data) const;
+  /// Whether some corner's legend would cover none of the data points.
+  bool legend_fits_clear_of(const Font& font, const std::vector<LegendEntry>& entries,
+                            const std::vector<Vec2>& data) const;
+  /// A legend outside the box, beside its upper right corner (where a figure left it room: legend_room).
+  void draw_legend_outside(DrawList& list, const Font& font, const std::vector<LegendEntry>& entries) const;
   /// A legend in a corner of the box: upper right unless told left or bottom.
   void draw_legend(DrawList& list, const Font& font, const std::vector<LegendEntry>& entries, bool left = false,
                    bool bottom = false) const;
 
  private:
   std::vector<double> y_ticks() const;
+  std::pair<std::size_t, std::size_t> clearest_corner(const Font& font, const std::vector<LegendEntry>& entries,
+                                                      const std::vector<Vec2>& data) const;
   std::string y_label(double tick, double spacing) const;
 
   Box box_;
@@ -99,6 +106,9 @@ class Axes {
   bool log_y_ = false;
   std::vector<std::string> x_categories_;
 };
+
+/// The width a legend drawn outside the axes needs right of them, gap included [px].
+double legend_room(const Font& font, const std::vector<LegendEntry>& entries);
 
 /// "10" followed by k in superscript digits, e.g. 10⁻³.
 std::string power_of_ten_label(int k);

@@ -30,7 +30,7 @@ struct Metric {
   std::string name;   ///< the column, e.g. time_to_consensus
   std::string title;  ///< for axes, e.g. "time to consensus [s]"
   bool flag = false;  ///< true/false cells; statistics treat them as 0/1 (a proportion)
-  bool count = false;  ///< a number of things (≥ 0): its interval is cut at 0
+  bool nonnegative = false;  ///< never below 0 (a count, a distance, a time): its interval is cut at 0
 };
 
 /// What run i of a study is.
