@@ -36,6 +36,10 @@ std::string csv_stride_note(const World& world, std::int64_t every) {
          " robots); --every 1 records them all";
 }
 
+std::pair<int, int> layout_size(int width, int height, double scale) {
+  return {static_cast<int>(std::lround(width / scale)), static_cast<int>(std::lround(height / scale))};
+}
+
 double figure_scale(const OutputOptions& o) {
   return figure_scale(o.width, o.height, o.dpi, o.font_scale);
 }

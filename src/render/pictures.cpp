@@ -208,7 +208,7 @@ PicturesWritten write_pictures(const World& world, const Record& record, const F
     // the pixels asked for
     const double scale = figure_scale(o);
     const FigureScale drawn_finer(scale);
-    const int width = static_cast<int>(std::lround(o.width / scale)), height = static_cast<int>(std::lround(o.height / scale));
+    const auto [width, height] = layout_size(o.width, o.height, scale);
     written.figures = write_figures(all_figures(world, record, result, width, height, o.unwrap_angles), folder,
                                     *canvas, cancel, o.svg, o.dpi);
   }

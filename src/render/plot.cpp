@@ -235,8 +235,8 @@ std::vector<Vec2> simplify(const std::vector<Vec2>& points, double tolerance) {
 // a quarter pixel: invisible, and most of a smooth path's points go
 constexpr double kSimplifyTolerance = 0.25;
 
-// The "on" pieces of a polyline under a dash pattern (on, off lengths in pixels), the pattern
-// running on across its vertices.
+}  // namespace
+
 std::vector<std::vector<Vec2>> dash_pieces(const std::vector<Vec2>& line, double on, double off) {
   std::vector<std::vector<Vec2>> pieces;
   if (line.size() < 2) return pieces;
@@ -267,8 +267,6 @@ std::vector<std::vector<Vec2>> dash_pieces(const std::vector<Vec2>& line, double
   if (drawing && piece.size() > 1) pieces.push_back(std::move(piece));
   return pieces;
 }
-
-}  // namespace
 
 Stroke series_stroke(std::size_t i) {
   constexpr Stroke kCycle[] = {Stroke::solid, Stroke::dashed, Stroke::dotted};

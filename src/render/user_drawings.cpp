@@ -18,29 +18,7 @@ Color drawing_color(std::size_t k) {
 // a polyline in pixels, as dashes of `dash` px with gaps of `gap` px
 void dashed(DrawList& list, const std::vector<Vec2>& points, double width, Color color, double dash = 9,
             double gap = 6) {
-  bool on = true;
-  double left = dash;
-  std::vector<Vec2> piece{points.front()};
-  for (std::size_t k = 1; k < points.size(); ++k) {
-    Vec2 a = points[k - 1];
-    const Vec2 b = points[k];
-    double length = norm(b - a);
-    while (length > left) {
-      const Vec2 cut = a + (left / length) * (b - a);
-      if (on) {
-        piece.push_back(cut);
-        list.polyline(piece, width, color);
-      }
-      piece.assign(1, cut);
-      length -= left;
-      a = cut;
-      on = !on;
-      left = on ? dash : gap;
-    }
-    left -= length;
-    if (on) piece.push_back(b);
-  }
-  if (on && piece.size() > 1) list.polyline(piece, width, color);
+  for (const auto& piece : dash_pieces(points, dash, gap)) list.polyline(piece, width, color);
 }
 
 std::vector<Vec2> circle_points(Vec2 center, double radius) {

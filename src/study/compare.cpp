@@ -54,8 +54,8 @@ std::vector<fs::path> write_comparison(const std::vector<RunOnDisk>& runs, const
   // laid out for the size in inches, drawn at the pixels (output_options.hpp)
   const double scale = figure_scale(options.width, options.height, options.dpi, options.font_scale);
   const FigureScale drawn_finer(scale);
-  const std::vector<Figure> figures = compare_figures(runs, labels, static_cast<int>(std::lround(options.width / scale)),
-                                                      static_cast<int>(std::lround(options.height / scale)), subtitle);
+  const auto [width, height] = layout_size(options.width, options.height, scale);
+  const std::vector<Figure> figures = compare_figures(runs, labels, width, height, subtitle);
   // small multiples are taller than the rest: one canvas per height
   std::map<int, std::unique_ptr<Canvas>> canvases;
   std::vector<fs::path> written;

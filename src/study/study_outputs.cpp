@@ -251,8 +251,8 @@ std::vector<fs::path> write_study_outputs(const Study& study, const std::vector<
   {
     const double scale = figure_scale(options.width, options.height, options.dpi, options.font_scale);
     const FigureScale drawn_finer(scale);  // laid out for the inches, drawn at the pixels
-    std::vector<Figure> figures = study_figures(study, stats, static_cast<int>(std::lround(options.width / scale)),
-                                                static_cast<int>(std::lround(options.height / scale)));
+    const auto [width, height] = layout_size(options.width, options.height, scale);
+    std::vector<Figure> figures = study_figures(study, stats, width, height);
     drawn = write_figures(figures, folder, *canvas, cancel, options.svg, options.dpi);
   }
 

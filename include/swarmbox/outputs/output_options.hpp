@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "swarmbox/world.hpp"
@@ -36,6 +37,8 @@ struct OutputOptions {
 /// 1 would lay a figure of width × height pixels out under 320 × 180 (its text would not fit).
 double figure_scale(int width, int height, double dpi, double font_scale);
 double figure_scale(const OutputOptions& o);
+/// The size a figure of width × height pixels is laid out at, under that scale (its size at 100 dpi).
+std::pair<int, int> layout_size(int width, int height, double scale);
 
 /// Sets o.csv and o.hdf5 from "csv", "hdf5" or "csv,hdf5" (--format); throws std::invalid_argument
 /// naming the formats there are.

@@ -107,6 +107,10 @@ class Axes {
   std::vector<std::string> x_categories_;
 };
 
+/// The "on" pieces of a polyline under a dash pattern (on, off lengths in pixels), the pattern
+/// running on across its vertices.
+std::vector<std::vector<Vec2>> dash_pieces(const std::vector<Vec2>& line, double on, double off);
+
 /// The width a legend drawn outside the axes needs right of them, gap included [px].
 double legend_room(const Font& font, const std::vector<LegendEntry>& entries);
 
