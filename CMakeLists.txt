@@ -30,6 +30,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil libswscale)
 pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)  # Debian's serial, thread-safe build
+pkg_check_modules(CMARK REQUIRED IMPORTED_TARGET libcmark)  # the report's notes (CommonMark)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-pdf)  # figures as PDF (--pdf)
 
 function(swarmbox_warnings target)
   # -Wno-restrict: g++ 12 reports false positives in std::string concatenation (GCC bug 105329)
@@ -110,11 +112,19 @@ add_library(swarmbox SHARED
   src/outputs/world_json.cpp
   src/outputs/simulation_outputs.cpp
   src/outputs/junit_xml.cpp
+  src/report/law_description.cpp
+  src/report/report_sources.cpp
+  src/report/report_notes.cpp
+  src/report/report_appendix.cpp
+  src/report/report_style.cpp
+  src/report/lab_report.cpp
+  src/report/pdf_print.cpp
   src/render/color.cpp
   src/render/image.cpp
   src/render/draw_list.cpp
   src/render/rectangle_raster.cpp
   src/render/svg.cpp
+  src/render/pdf_figure.cpp
   src/render/font.cpp
   src/render/plot.cpp
   src/render/glyphs.cpp
@@ -130,6 +140,7 @@ add_library(swarmbox SHARED
   src/render/scene.cpp
   src/render/splat_layer.cpp
   src/render/video.cpp
+  src/render/filmstrip.cpp
   src/render/pictures.cpp
   src/render/osmesa_canvas.cpp
   src/render/stb_implementation.cpp
@@ -145,7 +156,7 @@ target_include_directories(swarmbox PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DI
 target_include_directories(swarmbox SYSTEM PRIVATE ${SPECTRA_INCLUDE_DIR})
 target_link_libraries(swarmbox
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE box2d::box2d yaml-cpp PkgConfig::OSMESA PkgConfig::FFMPEG PkgConfig::HDF5 ZLIB::ZLIB)
+  PRIVATE box2d::box2d yaml-cpp PkgConfig::OSMESA PkgConfig::FFMPEG PkgConfig::HDF5 PkgConfig::CMARK PkgConfig::CAIRO ZLIB::ZLIB)
 # calls inside the library may be inlined as in a static one: nothing interposes its symbols; and
 # nothing reads errno after maths, so a square root is one instruction, not one and a guarded call
 target_compile_options(swarmbox PRIVATE -fno-semantic-interposition -fno-math-errno)
@@ -161,6 +172,7 @@ add_library(swarmbox_cli STATIC
   src/cli/compare_command.cpp
   src/cli/merge_command.cpp
   src/cli/test_command.cpp
+  src/cli/report_command.cpp
   src/cli/mpi_study.cpp
   src/cli/progress.cpp
   src/cli/completion.cpp

@@ -21,6 +21,8 @@ set(SWARMBOX_WORLD_SOURCES
   ${swarmbox_root}/src/sim/resources.cpp
   ${swarmbox_root}/src/outputs/output_options.cpp
   ${swarmbox_root}/src/world_files/text_file.cpp
+  ${swarmbox_root}/src/world_files/report_reader.cpp
+  ${swarmbox_root}/src/report/tex_mathml.cpp
 )
 
 # What reads a run's or a study's files back (compare, merge, --resume), beyond the world loader

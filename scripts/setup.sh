@@ -14,6 +14,7 @@ packages=(
   libxml2-utils
   libhdf5-dev python3-h5py python3-jsonschema
   libspectra-dev
+  libcmark-dev libcairo2-dev poppler-utils
   help2man
   python3-venv python3-pip python3-mypy jupyter-nbconvert python3-ipykernel python3-nbformat python3-nbclient
 )

@@ -29,6 +29,7 @@ add_executable(swarmbox_tests
   test_summary_detail.cpp
   test_simulation.cpp
   test_controllers.cpp
+  test_lab_report.cpp
   test_compare.cpp
   test_trajectory_hdf5.cpp
   test_sweep_jobs.cpp

@@ -275,6 +275,8 @@ struct CustomControllerSpec {
   std::string type;
   ControllerParams params;    ///< the keys of its `controller:` block
   ControllerFactory factory;  ///< the factory registered when the world loaded
+  /// `equation:` — the law as the report shows it: LaTeX-subset text or MathML (report/tex_mathml.hpp)
+  std::string equation;
 };
 
 struct World;
@@ -420,6 +422,19 @@ struct BarrierSpec {
   bool on_inputs = false;
 };
 
+/// `report:` in a world, or a report.yaml beside the runs: what heads `swarmbox report`'s document.
+struct ReportSpec {
+  std::string title;
+  std::vector<std::string> authors;  ///< "First Last"; the PDF is named after their last names
+  std::string course;
+  std::string date;
+  /// the students' discussion in Markdown, as written (relative to `source`'s folder)
+  std::string notes;
+  /// the lab's part in the PDF's name (BE_<lab>_LAST.pdf); empty: from the runs' laws
+  std::string lab;
+  std::string source;  ///< the file it was read from
+};
+
 struct World {
   std::string name;        ///< human-readable title
   std::string source;      ///< the file it was loaded from
@@ -449,6 +464,7 @@ struct World {
   std::vector<WorldMetric> metrics;  ///< `metrics:`, in the file's order
   std::vector<DrawItem> draw;        ///< `draw:`, in the file's order
   std::optional<ExpectSpec> expect;  ///< `expect:`: what the run must show (`swarmbox test`)
+  std::optional<ReportSpec> report;  ///< `report:`: the heading of `swarmbox report`'s document
   /// The `--set KEY=VALUE` overrides applied to the file, in order (figures' subtitles name them).
   std::vector<std::string> sets;
   /// The document as run: the file's text when nothing was overridden, else the overridden YAML

@@ -98,6 +98,8 @@ OutputOptions output_options(const py::dict& kwargs, OutputOptions o) {
       o.speed = value.cast<double>();
     else if (name == "svg")
       o.svg = value.cast<bool>();
+    else if (name == "pdf")
+      o.pdf = value.cast<bool>();
     else if (name == "unwrap_angles")
       o.unwrap_angles = value.cast<bool>();
     else if (name == "dpi")
@@ -114,7 +116,7 @@ OutputOptions output_options(const py::dict& kwargs, OutputOptions o) {
       }
     } else {
       throw py::type_error("unknown output option '" + name +
-                           "' (every, format, plots, frames, video, fps, speed, size, dpi, font_scale, svg, unwrap_angles)");
+                           "' (every, format, plots, frames, video, fps, speed, size, dpi, font_scale, svg, pdf, unwrap_angles)");
     }
   }
   if (o.plots) figure_scale(o);  // a size too small for its text at that dpi: refused now, not after the run

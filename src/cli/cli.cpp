@@ -134,6 +134,7 @@ int run_cli(int argc, const char* const* argv) {
   run_app->add_flag("--fail-on-collision", run.fail_on_collision, "exit with status 3 when anything touched");
   run_app->add_flag("!--no-plots", run.plots, "skip the figures (trajectories.png, positions.png, ...)");
   run_app->add_flag("--svg", run.svg, "also write each figure as SVG (trajectories.svg, ...) beside its PNG");
+  run_app->add_flag("--pdf", run.pdf, "each figure also as PDF (vector, for LaTeX and papers)");
   run_app->add_flag("--unwrap-angles", run.unwrap_angles, "plot headings unwrapped, not wrapped to (-pi, pi]");
   run_app->add_flag("--frames", run.frames, "write frames/frame_NNNNNN.png");
   run_app->add_flag("--video", run.video, "write video.mp4 (H.264)");
@@ -176,6 +177,7 @@ int run_cli(int argc, const char* const* argv) {
   sweep_app->add_option("--size", sweep.size, "picture size WxH in pixels (default 1280x720)");
   add_figure_options(sweep_app, sweep.dpi, sweep.font_scale);
   sweep_app->add_flag("--svg", sweep.svg, "every figure also as SVG");
+  sweep_app->add_flag("--pdf", sweep.pdf, "each figure also as PDF (vector, for LaTeX and papers)");
   sweep_app->add_option("--out", sweep.out, "output folder (default: renders/<world file stem>/)");
   sweep_app->add_option("-j,--jobs", sweep.jobs, "runs at once on this machine (the files are the serial study's)")
       ->check(kAtLeastOne)
@@ -190,6 +192,7 @@ int run_cli(int argc, const char* const* argv) {
   merge_app->add_option("--size", merge.size, "figure size WxH in pixels (default 1280x720)");
   add_figure_options(merge_app, merge.dpi, merge.font_scale);
   merge_app->add_flag("--svg", merge.svg, "each figure also as SVG");
+  merge_app->add_flag("--pdf", merge.pdf, "each figure also as PDF (vector, for LaTeX and papers)");
   merge_app->add_option("--plugin", merge.plugins, "a shared library whose controllers the study's world names");
   merge_app->add_flag("--quiet,-q", merge.quiet, "errors only: no list of files");
 
@@ -203,8 +206,20 @@ int run_cli(int argc, const char* const* argv) {
   compare_app->add_option("--size", compare.size, "figure size WxH in pixels (default 1280x720)");
   add_figure_options(compare_app, compare.dpi, compare.font_scale);
   compare_app->add_flag("--svg", compare.svg, "each figure also as SVG");
+  compare_app->add_flag("--pdf", compare.pdf, "each figure also as PDF (vector, for LaTeX and papers)");
   compare_app->add_option("--plugin", compare.plugins, "a shared library whose controllers the runs' worlds name");
   compare_app->add_flag("--quiet,-q", compare.quiet, "errors only: no list of files");
+
+  ReportArgs report;
+  CLI::App* report_app = app.add_subcommand(
+      "report", "one lab report (PDF or HTML) of run and sweep folders: title, equations, parameters, figures, notes");
+  report_app->add_option("folders", report.folders, "run and sweep output folders, in the report's order")->required();
+  report_app->add_option("--out", report.out,
+                         "FILE.pdf or FILE.html, or a folder (default: here), named BE_<lab>_<AUTHORS>.pdf when authors are given");
+  report_app->add_option("--config", report.config,
+                         "report.yaml: title, authors, course, date, notes, lab (default: one in or beside the folders)");
+  report_app->add_option("--plugin", report.plugins, "a shared library or Python file registering laws the worlds name");
+  report_app->add_flag("--quiet,-q", report.quiet, "errors only");
 
   TestArgs test;
   CLI::App* test_app = app.add_subcommand(
@@ -222,7 +237,7 @@ int run_cli(int argc, const char* const* argv) {
   test_app->add_flag("--quiet,-q", test.quiet, "print only failures and the totals");
 
   // an empty list says nothing: repeatable options show no default
-  for (CLI::App* sub : {run_app, check_app, graph_app, sweep_app, merge_app, compare_app, test_app})
+  for (CLI::App* sub : {run_app, check_app, graph_app, sweep_app, merge_app, compare_app, test_app, report_app})
     for (CLI::Option* o : sub->get_options())
       if (o->get_default_str() == "[]") o->default_str("");
   std::string shell;
@@ -261,6 +276,7 @@ int run_cli(int argc, const char* const* argv) {
                      : *compare_app ? compare_command(compare)
                      : *merge_app   ? merge_command(merge)
                      : *test_app    ? test_command(test)
+                     : *report_app  ? report_command(report)
                                     : check_command(check);
   release_python_plugins();  // --plugin laws.py: its laws go while the interpreter is there
   return status;

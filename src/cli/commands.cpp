@@ -41,6 +41,7 @@ OutputOptions output_options(const RunArgs& args) {
   set_trajectory_formats(o, args.format);
   o.plots = args.plots;
   o.svg = args.svg;
+  o.pdf = args.pdf;
   o.unwrap_angles = args.unwrap_angles;
   o.frames = args.frames;
   o.video = args.video;

@@ -27,6 +27,7 @@ struct RunArgs : WorldArgs {
   std::string format = "csv";  ///< trajectory formats: csv, hdf5 or csv,hdf5
   bool plots = true;           ///< trajectories.png, positions.png, ...
   bool svg = false;            ///< each figure also as NAME.svg
+  bool pdf = false;            ///< each figure also as NAME.pdf
   bool unwrap_angles = false;  ///< figures plot headings unwrapped
   bool frames = false;         ///< frames/frame_NNNNNN.png
   bool video = false;          ///< video.mp4
@@ -54,6 +55,7 @@ struct SweepArgs : WorldArgs {
   std::string size = "1280x720";
   double dpi = 100.0, font_scale = 1.0;  ///< the figures' (OutputOptions)
   bool svg = false;
+  bool pdf = false;
   bool quiet = false;
   int jobs = 1;  ///< runs at once on this machine (threads); under mpirun each rank runs one
 };
@@ -64,6 +66,7 @@ struct MergeArgs {
   std::string size = "1280x720";
   double dpi = 100.0, font_scale = 1.0;  ///< the figures' (OutputOptions)
   bool svg = false;
+  bool pdf = false;
   std::vector<std::string> plugins;
   bool quiet = false;  ///< errors only
 };
@@ -75,8 +78,17 @@ struct CompareArgs {
   std::string size = "1280x720";
   double dpi = 100.0, font_scale = 1.0;  ///< the figures' (OutputOptions)
   bool svg = false;
+  bool pdf = false;
   std::vector<std::string> plugins;
   bool quiet = false;  ///< errors only
+};
+
+struct ReportArgs {
+  std::vector<std::string> folders;  ///< run and sweep output folders, in the report's order
+  std::string out;                   ///< FILE.pdf, FILE.html, or a folder (the lab's file name in it)
+  std::string config;                ///< report.yaml; empty: one beside the folders, or a world's report:
+  std::vector<std::string> plugins;
+  bool quiet = false;
 };
 
 struct TestArgs {
@@ -112,5 +124,6 @@ int check_command(const CheckArgs& args);
 int compare_command(const CompareArgs& args);
 int merge_command(const MergeArgs& args);
 int test_command(const TestArgs& args);
+int report_command(const ReportArgs& args);
 
 }  // namespace swarmbox::cli

@@ -27,6 +27,7 @@ int compare_command(const CompareArgs& args) {
     options.font_scale = args.font_scale;
     figure_scale(options.width, options.height, options.dpi, options.font_scale);  // refused before reading more
     options.svg = args.svg;
+    options.pdf = args.pdf;
     std::vector<std::filesystem::path> inputs(args.runs.begin(), args.runs.end());
     inputs.insert(inputs.end(), args.plugins.begin(), args.plugins.end());
     OutputTransaction out(args.out, {OutputKind::comparison, inputs});

@@ -74,6 +74,7 @@ int merge_command(const MergeArgs& args) {
     outputs.dpi = args.dpi;
     outputs.font_scale = args.font_scale;
     outputs.svg = args.svg;
+    outputs.pdf = args.pdf;
     const auto written = write_study_outputs(study, joined, out.folder(), outputs, cancel);
     out.commit();
     if (!args.quiet) {

@@ -109,6 +109,7 @@ RunStudyOptions run_options(const SweepArgs& args, const fs::path& folder) {
   run.outputs.font_scale = args.font_scale;
   figure_scale(run.outputs);  // a size too small for its text: refused before the first run
   run.outputs.svg = args.svg;
+  run.outputs.pdf = args.pdf;
   run.cancel = InterruptGuard::flag();
   return run;
 }
@@ -287,6 +288,7 @@ int sweep_command(const SweepArgs& args) {
       outputs.dpi = args.dpi;
       outputs.font_scale = args.font_scale;
       outputs.svg = args.svg;
+      outputs.pdf = args.pdf;
       try {
         written = write_study_outputs(*study, rows, out->folder(), outputs, CancelFlag(InterruptGuard::flag()));
       } catch (const RunCancelled&) {

@@ -1,4 +1,5 @@
 #include "swarmbox/outputs/summary_json.hpp"
+#include "swarmbox/outputs/verdicts.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -653,6 +654,7 @@ Json summary_json(const World& world, const RunResult& r) {
     }
     j["expectations"] = Json{{"passed", all}, {"checks", checks}};
   }
+  j["verdicts"] = run_verdicts(world, r);  // the sentences `swarmbox run` prints: reports read them back
   j["warnings"] = r.warnings;
   return j;
 }

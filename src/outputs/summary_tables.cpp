@@ -160,7 +160,7 @@ std::string summary_tables(const Json& summary) {
   block_rows(glance, "", run);
   std::string out = "<h3>Run</h3>\n<table class=\"kv\">\n" + run + "</table>\n";
   for (const auto& [key, value] : summary.items()) {
-    if (glance.contains(key) || key == "warnings") continue;  // warnings are shown at the top
+    if (glance.contains(key) || key == "warnings" || key == "verdicts") continue;  // shown at the top
     out += "<h3>" + escape(heading(key)) + "</h3>\n";
     if (value.is_object()) {
       std::string rows;

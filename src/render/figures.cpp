@@ -13,6 +13,7 @@
 #include "swarmbox/outputs/atomic_file.hpp"
 #include "swarmbox/render/glyphs.hpp"
 #include "swarmbox/render/plot.hpp"
+#include "swarmbox/render/pdf_figure.hpp"
 #include "swarmbox/render/svg.hpp"
 
 namespace swarmbox {
@@ -460,19 +461,24 @@ std::vector<Figure> all_figures(const World& world, const Record& r, const RunRe
 
 std::vector<std::filesystem::path> write_figures(const std::vector<Figure>& figures,
                                                  const std::filesystem::path& folder, Canvas& canvas, CancelFlag cancel,
-                                                 bool svg, double dpi) {
+                                                 bool svg, double dpi, bool pdf) {
   std::vector<std::filesystem::path> written;
   Image image;
   image.dpi = dpi;
   for (const Figure& f : figures) {
     cancel.check();
-    cancel.progress("figures", written.size() / (svg ? 2 : 1), figures.size());
+    cancel.progress("figures", written.size() / (1 + svg + pdf), figures.size());
     canvas.render(f.list, colors::background, image);
     write_png(folder / f.file, image, PngCompression::small);
     written.push_back(folder / f.file);
     if (svg) {
       const auto file = (folder / f.file).replace_extension(".svg");
       write_file_atomically(file, svg_document(f.list, canvas.width(), canvas.height(), colors::background));
+      written.push_back(file);
+    }
+    if (pdf) {
+      const auto file = (folder / f.file).replace_extension(".pdf");
+      write_file_atomically(file, pdf_document(f.list, canvas.width(), canvas.height(), colors::background, dpi));
       written.push_back(file);
     }
   }

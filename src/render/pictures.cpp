@@ -1,4 +1,5 @@
 #include "swarmbox/render/pictures.hpp"
+#include "swarmbox/render/filmstrip.hpp"
 
 #include <unistd.h>
 
@@ -128,6 +129,7 @@ void render_frames_and_video(const World& world, const Record& record, const Fra
 
   SplatLayer layer;
   ImagePool pool;
+  Filmstrip strip(frames.frames(), o.width, o.height);  // the video in print
   // the frame shown and, for trails, the frames of the last trail_seconds: read back from the
   // record's spool one at a time, so memory does not grow with the number of frames
   const SceneOptions scene;
@@ -157,6 +159,7 @@ void render_frames_and_video(const World& world, const Record& record, const Fra
       splat_scene(layer, world, shown, view, scene);
       std::shared_ptr<Image> image = pool.take();
       layer.rasterize(colors::background, *image);
+      if (o.plots && strip.wants(j)) strip.add(j, t, *image);
       const SharedImage shared = pool.share(std::move(image));
       if (o.video) video_queue.push(shared);
       if (o.frames) png_queue.push({j, shared});
@@ -169,6 +172,12 @@ void render_frames_and_video(const World& world, const Record& record, const Fra
   for (auto& w : workers) w->join();  // rethrows an encoder's error
   if (failure) std::rethrow_exception(failure);
 
+  if (o.plots && frames.frames() > 0) {  // a figure: not with --no-plots
+    Image film = strip.compose();
+    film.dpi = o.dpi;
+    write_png(folder / "filmstrip.png", film, PngCompression::small);
+    written.figures.push_back(folder / "filmstrip.png");
+  }
   if (o.video) {
     cancel.progress("video", frames.frames(), frames.frames());
     encoder->finish();
@@ -210,7 +219,7 @@ PicturesWritten write_pictures(const World& world, const Record& record, const F
     const FigureScale drawn_finer(scale);
     const auto [width, height] = layout_size(o.width, o.height, scale);
     written.figures = write_figures(all_figures(world, record, result, width, height, o.unwrap_angles), folder,
-                                    *canvas, cancel, o.svg, o.dpi);
+                                    *canvas, cancel, o.svg, o.dpi, o.pdf);
   }
   if (o.frames || o.video) {
     if (!frames) throw std::logic_error("frames or video asked for without a FrameRecord");

@@ -64,7 +64,7 @@ std::vector<fs::path> write_comparison(const std::vector<RunOnDisk>& runs, const
     const int h = f.height > 0 ? static_cast<int>(std::lround(f.height * scale)) : options.height;
     auto& canvas = canvases[h];
     if (!canvas) canvas = make_canvas(options.width, h);
-    for (const fs::path& p : write_figures({f}, folder, *canvas, cancel, options.svg, options.dpi))
+    for (const fs::path& p : write_figures({f}, folder, *canvas, cancel, options.svg, options.dpi, options.pdf))
       written.push_back(p);
   }
   return written;

@@ -186,7 +186,7 @@ void check_summary(const fs::path& file, const Json& s) {
 
 }  // namespace
 
-RunOnDisk read_run_folder(const fs::path& folder, std::size_t max_samples) {
+RunOnDisk read_run_header(const fs::path& folder) {
   if (!fs::is_directory(folder))
     throw std::invalid_argument("cannot read the run in " + folder.string() + ": not a folder");
   const fs::path world_file = folder / "world.yaml";
@@ -202,6 +202,13 @@ RunOnDisk read_run_folder(const fs::path& folder, std::size_t max_samples) {
     unreadable(folder / "summary.json", e.what());
   }
   check_summary(folder / "summary.json", summary);
+  return {folder, std::move(world), std::move(summary), Record(0), {}};
+}
+
+RunOnDisk read_run_folder(const fs::path& folder, std::size_t max_samples) {
+  RunOnDisk header = read_run_header(folder);
+  World& world = header.world;
+  const Json& summary = header.summary;
   // trajectory.csv, or trajectory.h5 when the run wrote only that (--format hdf5)
   const bool csv = fs::exists(folder / "trajectory.csv") || !fs::exists(folder / "trajectory.h5");
   Record record = csv ? read_trajectory(folder / "trajectory.csv", world, max_samples)
@@ -215,7 +222,9 @@ RunOnDisk read_run_folder(const fs::path& folder, std::size_t max_samples) {
     unreadable(folder / "metrics.csv", std::string("it has no column ") + needed + ", which a run with the " +
                                            (summary.contains("consensus") ? "consensus" : "flocking") +
                                            " analysis has");
-  return {folder, std::move(world), std::move(summary), std::move(record), std::move(metrics)};
+  header.record = std::move(record);
+  header.metrics = std::move(metrics);
+  return header;
 }
 
 }  // namespace swarmbox

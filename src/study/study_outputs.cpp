@@ -253,7 +253,7 @@ std::vector<fs::path> write_study_outputs(const Study& study, const std::vector<
     const FigureScale drawn_finer(scale);  // laid out for the inches, drawn at the pixels
     const auto [width, height] = layout_size(options.width, options.height, scale);
     std::vector<Figure> figures = study_figures(study, stats, width, height);
-    drawn = write_figures(figures, folder, *canvas, cancel, options.svg, options.dpi);
+    drawn = write_figures(figures, folder, *canvas, cancel, options.svg, options.dpi, options.pdf);
   }
 
   // the runs drawn together, while that stays readable and their folders are there
@@ -274,6 +274,7 @@ std::vector<fs::path> write_study_outputs(const Study& study, const std::vector<
     compare.dpi = options.dpi;
     compare.font_scale = options.font_scale;
     compare.svg = options.svg;
+    compare.pdf = options.pdf;
     std::string keys;
     for (const SweepSpec& a : study.spec().axes) keys += (keys.empty() ? "" : ", ") + a.key;
     compare.subtitle = std::to_string(runs.size()) + " runs of " + study.base().name + ", " + keys + " varied";

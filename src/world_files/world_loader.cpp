@@ -11,6 +11,8 @@
 #include "controller_params_impl.hpp"
 #include "controller_readers.hpp"
 #include "expect_reader.hpp"
+#include "report_reader.hpp"
+#include "swarmbox/report/tex_mathml.hpp"
 #include "initial_conditions.hpp"
 #include "network_reader.hpp"
 #include "override.hpp"
@@ -84,7 +86,17 @@ std::vector<Obstacle> read_obstacles(const YamlSource& src, const YAML::Node& no
 // line, like any other world error.
 CustomControllerSpec read_custom_controller(const YamlSource& src, const YAML::Node& node, const std::string& type,
                                             ControllerFactory factory, const std::string& path) {
-  CustomControllerSpec spec{type, controller_params(src, node, path, type), std::move(factory)};
+  CustomControllerSpec spec{type, controller_params(src, node, path, type), std::move(factory), ""};
+  // `equation:` is the report's, whoever the law is: checked here, so a typo fails at its line
+  spec.equation = spec.params.text("equation", "");
+  if (!spec.equation.empty()) {
+    try {
+      tex_to_mathml(spec.equation);
+    } catch (const EquationError& e) {
+      src.fail(node["equation"], child_path(path, "equation"), std::string("the equation: ") + e.what() +
+                                                                 " (at character " + std::to_string(e.offset() + 1) + ")");
+    }
+  }
   std::unique_ptr<Controller> probe;
   try {
     probe = spec.factory(spec.params);
@@ -525,6 +537,7 @@ World read_world(const YamlSource& src, const YAML::Node& root) {
   world.metrics = read_metrics(src, m.optional("metrics"));
   world.draw = read_draw(src, m.optional("draw"), world);
   world.expect = read_expect(src, m.optional("expect"), world);
+  world.report = read_report(src, m.optional("report"), "report");
   m.finish();
 
   check_models(src, robots, world);

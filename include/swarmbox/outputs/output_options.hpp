@@ -21,6 +21,7 @@ struct OutputOptions {
   bool hdf5 = false;               ///< trajectory.h5 (arrays, compressed: trajectory_hdf5.hpp)
   bool plots = true;               ///< trajectories.png, positions.png, velocities.png and the controller's own
   bool svg = false;                ///< each figure also as NAME.svg beside NAME.png
+  bool pdf = false;                ///< each figure also as NAME.pdf (vector, for papers)
   bool frames = false;             ///< frames/frame_NNNNNN.png
   bool video = false;              ///< video.mp4 (H.264)
   double fps = 30.0;               ///< frames per video second

@@ -65,9 +65,10 @@ std::vector<Figure> all_figures(const World& world, const Record& record, const 
 /// Renders and writes each figure into the folder; with `svg`, also as NAME.svg beside NAME.png
 /// (svg.hpp), drawn from the same list at the canvas's size. The PNGs state `dpi`. Figures made
 /// under a FigureScale (draw_list.hpp) are laid out at the canvas's size over that scale. Returns
-/// the paths written. Stops with RunCancelled between figures when `cancel` is raised.
+/// the paths written. With `pdf`, also NAME.pdf (pdf_figure.hpp), the figure's inches at `dpi`. Stops with RunCancelled between figures when `cancel` is raised.
 std::vector<std::filesystem::path> write_figures(const std::vector<Figure>& figures,
                                                  const std::filesystem::path& folder, Canvas& canvas,
-                                                 CancelFlag cancel = {}, bool svg = false, double dpi = 100.0);
+                                                 CancelFlag cancel = {}, bool svg = false, double dpi = 100.0,
+                                                 bool pdf = false);
 
 }  // namespace swarmbox

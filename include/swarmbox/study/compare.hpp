@@ -14,6 +14,7 @@ struct CompareOptions {
   int width = 1280, height = 720;  ///< pixels; small multiples grow taller as they need
   double dpi = 100.0, font_scale = 1.0;  ///< as OutputOptions' (output_options.hpp)
   bool svg = false;                ///< each figure also as SVG
+  bool pdf = false;                ///< each figure also as PDF
   std::string subtitle;            ///< under every title; empty: what the runs share
 };
 

@@ -25,4 +25,8 @@ struct RunOnDisk {
 /// missing or does not read (e.g. a folder written before runs kept world.yaml).
 RunOnDisk read_run_folder(const std::filesystem::path& folder, std::size_t max_samples = 2000);
 
+/// world.yaml and summary.json only, checked as read_run_folder checks them (the record is empty):
+/// what a report needs of a run, whatever the size of its trajectory.
+RunOnDisk read_run_header(const std::filesystem::path& folder);
+
 }  // namespace swarmbox

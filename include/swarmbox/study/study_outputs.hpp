@@ -51,6 +51,7 @@ struct StudyOutputOptions {
   int width = 1280, height = 720;
   double dpi = 100.0, font_scale = 1.0;  ///< as OutputOptions' (output_options.hpp)
   bool svg = false;
+  bool pdf = false;
   std::size_t compare_up_to = 12;  ///< compare figures only for studies of at most this many runs
 };
 

@@ -1,0 +1,39 @@
+#pragma once
+// `swarmbox report`: one document for one or several runs and sweeps, as a lab report is — a title
+// block (report.yaml or a world's `report:`), then for each folder its law as an equation, its
+// parameters with symbols and units, its verdicts, its figures numbered and captioned, the
+// students' notes placed after the figures they name, and the summaries as labelled tables in an
+// appendix. The page is self-contained (figures inlined, no script), laid out for A4 print.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "swarmbox/report/report_sources.hpp"
+#include "swarmbox/world.hpp"
+
+namespace swarmbox {
+
+struct LabReportInput {
+  std::vector<ReportSource> sources;
+  ReportSpec spec;                   ///< title, authors, course, date (any may be empty)
+  std::string notes;                 ///< the notes' Markdown; empty: none
+  std::filesystem::path notes_file;  ///< where it was read (images resolve from its folder)
+  std::string date;                  ///< the footer's date (spec.date when given)
+};
+
+struct LabReport {
+  std::string html;
+  std::size_t figure_count = 0;
+};
+
+/// The whole page. Throws std::invalid_argument naming the notes' file, line and column when an
+/// image of the notes names no figure of the report, or names several.
+LabReport lab_report(const LabReportInput& input);
+
+/// The lab's name for the file: BE_<lab>_<LAST1>_<LAST2>.<extension> when the spec has authors
+/// (<lab> from spec.lab, else from the first folder's law: Navigation, Consensus, Flocking),
+/// else report.<extension>.
+std::string report_file_name(const ReportSpec& spec, const std::vector<ReportSource>& sources,
+                             const std::string& extension);
+
+}  // namespace swarmbox

@@ -1,0 +1,127 @@
+// swarmbox report FOLDER... --out FILE.pdf|FILE.html: a lab report of runs and sweeps.
+#include <unistd.h>
+
+#include <chrono>
+#include <ctime>
+#include <fstream>
+#include <iostream>
+
+#include "cli.hpp"
+#include "commands.hpp"
+#include "plugins.hpp"
+#include "swarmbox/outputs/atomic_file.hpp"
+#include "swarmbox/report/lab_report.hpp"
+#include "swarmbox/report/pdf_print.hpp"
+#include "swarmbox/world_files/report_file.hpp"
+#include "swarmbox/world_files/text_file.hpp"
+
+namespace swarmbox::cli {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr std::size_t kMaxNotesBytes = 1 << 20;
+
+// --config, else a report.yaml in a folder or beside it, else the first world's `report:`.
+ReportSpec find_spec(const ReportArgs& args, const std::vector<ReportSource>& sources) {
+  if (!args.config.empty()) return load_report_file(args.config);
+  for (const ReportSource& s : sources)
+    for (const fs::path& candidate : {s.folder / "report.yaml", s.folder.lexically_normal().parent_path() / "report.yaml"})
+      if (fs::is_regular_file(candidate)) return load_report_file(candidate);
+  for (const ReportSource& s : sources)
+    if (s.world.report) return *s.world.report;
+  return {};
+}
+
+// The notes, relative to the file that names them; a world's `report:` read from a run folder's
+// world.yaml also looks beside the world file the run was made from.
+fs::path find_notes(const ReportSpec& spec, const std::vector<ReportSource>& sources) {
+  const fs::path named(spec.notes);
+  if (named.is_absolute()) return named;
+  std::vector<fs::path> places{fs::path(spec.source).parent_path() / named};
+  for (const ReportSource& s : sources)
+    if (s.world.report && s.world.report->source == spec.source)
+      if (const auto f = s.summary.find("world"); f != s.summary.end() && f->contains("file"))
+        places.push_back(fs::path((*f)["file"].get<std::string>()).parent_path() / named);
+  for (const fs::path& p : places)
+    if (fs::is_regular_file(p)) return p;
+  throw WorldError(spec.source, "report.notes", "the notes " + spec.notes + " are not there (relative to " +
+                                                   fs::path(spec.source).filename().string() + "'s folder)");
+}
+
+std::string today() {
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char text[16];
+  std::strftime(text, sizeof text, "%Y-%m-%d", &utc);
+  return text;
+}
+
+std::string read_all(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// Where the report goes: the file --out names, or the lab's name in the folder it names (or here).
+fs::path target_of(const std::string& out, const ReportSpec& spec, const std::vector<ReportSource>& sources) {
+  const fs::path p(out);
+  const std::string ext = p.extension().string();
+  if (ext == ".pdf" || ext == ".html") return p;
+  if (!out.empty() && !fs::is_directory(p) && out.back() != '/')
+    throw std::invalid_argument("--out " + out + ": name a .pdf or .html file, or a folder for the lab's name (" +
+                                report_file_name(spec, sources, "pdf") + ")");
+  return (out.empty() ? fs::path(".") : p) / report_file_name(spec, sources, "pdf");
+}
+
+}  // namespace
+
+int report_command(const ReportArgs& args) {
+  return with_exit_status([&] {
+    load_plugins(args.plugins);  // the runs' worlds may name a plugin's law
+    std::vector<ReportSource> sources;
+    for (const std::string& folder : args.folders) sources.push_back(read_report_source(folder));
+    LabReportInput input;
+    input.spec = find_spec(args, sources);
+    input.date = input.spec.date.empty() ? today() : input.spec.date;
+    if (!input.spec.notes.empty()) {
+      input.notes_file = find_notes(input.spec, sources);
+      input.notes = read_text_file(input.notes_file, kMaxNotesBytes, "the report's notes");
+    }
+    const fs::path target = target_of(args.out, input.spec, sources);
+    if (!target.parent_path().empty() && !fs::is_directory(target.parent_path()))
+      throw std::invalid_argument("--out " + target.string() + ": the folder " + target.parent_path().string() +
+                                  " does not exist");
+    const std::size_t folders = sources.size();
+    input.sources = std::move(sources);
+    const LabReport report = lab_report(input);
+    if (target.extension() == ".html") {
+      write_file_atomically(target, report.html);
+    } else {
+      const std::string chromium = find_chromium();
+      if (chromium.empty())
+        throw std::runtime_error("a PDF is printed by headless Chromium, which is not installed (Debian: apt-get "
+                                 "install chromium; or set SWARMBOX_CHROMIUM); --out FILE.html writes the page alone");
+      std::string scratch_name = (fs::temp_directory_path() / "swarmbox-report-XXXXXX").string();
+      if (!mkdtemp(scratch_name.data())) throw std::runtime_error("cannot make a scratch folder for Chromium");
+      const fs::path scratch(scratch_name);
+      try {
+        // a neutral name: the PDF's title is the page's <title>, nothing of this folder
+        write_file_atomically(scratch / "report.html", report.html);
+        print_pdf(chromium, scratch / "report.html", scratch / "report.pdf", scratch);
+        write_file_atomically(target, read_all(scratch / "report.pdf"));
+      } catch (...) {
+        std::error_code ec;
+        fs::remove_all(scratch, ec);
+        throw;
+      }
+      std::error_code ec;
+      fs::remove_all(scratch, ec);
+    }
+    if (!args.quiet)
+      std::cout << "wrote " << target.string() << " (" << folders << " folder" << (folders == 1 ? "" : "s")
+                << ", " << report.figure_count << " figure" << (report.figure_count == 1 ? "" : "s") << ")\n";
+    return static_cast<int>(kOk);
+  });
+}
+
+}  // namespace swarmbox::cli

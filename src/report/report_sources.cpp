@@ -1,0 +1,121 @@
+#include "swarmbox/report/report_sources.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <stdexcept>
+
+#include "swarmbox/world_files/text_file.hpp"
+#include "swarmbox/world_files/world_loader.hpp"
+
+namespace swarmbox {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr std::size_t kMaxTableBytes = std::size_t{64} << 20;
+
+// The order a run (figures.cpp) and a sweep (compare_figures, sweep_figures) draw their figures in.
+const std::vector<std::string>& drawing_order() {
+  static const std::vector<std::string> order{
+      "trajectories.png",         "positions.png",         "velocities.png",         "field.png",
+      "disagreement.png",         "components.png",        "lattice.png",            "metrics.png",
+      "filmstrip.png",            "compare_trajectories.png", "compare_positions.png", "compare_velocities.png",
+      "compare_disagreement.png", "compare_metrics.png",   "sweep.png",              "sweep_heatmap.png"};
+  return order;
+}
+
+[[noreturn]] void unreadable(const fs::path& folder, const std::string& why) {
+  throw std::invalid_argument("cannot report " + folder.string() + ": " + why);
+}
+
+}  // namespace
+
+std::vector<std::string> csv_fields(const std::string& line) {
+  std::vector<std::string> fields(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        fields.back() += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        fields.back() += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      fields.emplace_back();
+    } else if (c != '\r') {
+      fields.back() += c;
+    }
+  }
+  return fields;
+}
+
+std::vector<std::string> figures_in(const fs::path& folder) {
+  std::vector<std::string> names;
+  for (const fs::directory_entry& e : fs::directory_iterator(folder))
+    if (e.is_regular_file() && e.path().extension() == ".png") names.push_back(e.path().filename().string());
+  const auto rank = [](const std::string& name) {
+    const auto& order = drawing_order();
+    return static_cast<std::size_t>(std::find(order.begin(), order.end(), name) - order.begin());
+  };
+  std::sort(names.begin(), names.end(), [&](const std::string& a, const std::string& b) {
+    return rank(a) != rank(b) ? rank(a) < rank(b) : a < b;
+  });
+  return names;
+}
+
+ReportSource read_report_source(const fs::path& folder) {
+  if (!fs::is_directory(folder)) unreadable(folder, "not a folder (give a run's or a sweep's output folder)");
+  ReportSource source;
+  source.folder = folder;
+  source.figures = figures_in(folder);
+  if (!fs::exists(folder / "study.json")) {
+    RunOnDisk run = read_run_header(folder);
+    source.world = std::move(run.world);
+    source.summary = std::move(run.summary);
+    return source;
+  }
+  source.sweep = true;
+  if (!fs::exists(folder / "world.yaml")) unreadable(folder, "the sweep has no world.yaml");
+  source.world = load_world((folder / "world.yaml").string());
+  try {
+    const Json study = Json::parse(read_text_file(folder / "study.json", kMaxTableBytes, "the sweep's study.json"));
+    for (const Json& axis : study.at("axes")) source.swept_keys.push_back(axis.at("key").get<std::string>());
+  } catch (const Json::exception& e) {
+    unreadable(folder, std::string("study.json does not read: ") + e.what());
+  }
+  if (fs::exists(folder / "summary.json"))
+    source.summary = Json::parse(read_text_file(folder / "summary.json", kMaxTableBytes, "the sweep's summary"), nullptr, false);
+  std::ifstream csv(folder / "sweep.csv");
+  if (!csv) unreadable(folder, "the sweep has no sweep.csv (it did not finish; `swarmbox sweep --resume` completes it)");
+  std::string line;
+  std::getline(csv, line);
+  source.table_header = csv_fields(line);
+  const auto column = [&](const char* name) {
+    const auto at = std::find(source.table_header.begin(), source.table_header.end(), name);
+    return at == source.table_header.end() ? std::string::npos
+                                           : static_cast<std::size_t>(at - source.table_header.begin());
+  };
+  const std::size_t label = column("label"), run_folder = column("folder");
+  if (run_folder == std::string::npos) unreadable(folder, "sweep.csv has no folder column");
+  while (std::getline(csv, line)) {
+    if (line.empty()) continue;
+    std::vector<std::string> row = csv_fields(line);
+    if (row.size() != source.table_header.size())
+      unreadable(folder, "a row of sweep.csv has " + std::to_string(row.size()) + " fields, its header " +
+                             std::to_string(source.table_header.size()));
+    const fs::path run = folder / row[run_folder];
+    const std::size_t error = column("error");
+    // a run that failed keeps its row (its error said why) but has no folder to read
+    if (error == std::string::npos || row[error].empty())
+      source.runs.push_back({label == std::string::npos ? row[run_folder] : row[label], read_run_header(run), figures_in(run)});
+    source.table_rows.push_back(std::move(row));
+  }
+  return source;
+}
+
+}  // namespace swarmbox

@@ -1,0 +1,156 @@
+"""`swarmbox report`: the lab's consensus part (K4, C4, S4, P4 and the all-to-all runs) with the
+students' notes, printed to a PDF and read back with poppler (pdfinfo, pdftotext, pdfimages)."""
+import os
+import re
+import shutil
+import subprocess
+
+import pytest
+
+from conftest import SOURCE, world_path
+
+NOTES = """We compare the four graphs on N = 4 robots from one shared initial condition.
+
+## Rate and algebraic connectivity
+
+The complete graph agrees first and the path last, as ![](compare_disagreement.png) shows: every
+measured rate matches its prediction to four digits.
+
+## The path alone
+
+On the path the two end robots are the last to move (![](four/3_path_P4/positions.png)).
+
+## All-to-all
+
+The rate grows with N: ![](a2a5/disagreement.png) against ![](a2a50/disagreement.png). <script>alert(1)</script>
+"""
+
+REPORT = """title: "Consensus over communication graphs"
+authors: [Ada Lovelace, Émile Borel]
+course: "Multi-robot systems, lab 2"
+date: "2026-12-18"
+notes: notes.md
+"""
+
+
+def poppler(tool):
+    found = shutil.which(tool)
+    if not found:
+        pytest.skip(f"{tool} (Debian poppler-utils) is not installed")
+    return found
+
+
+@pytest.fixture(scope="module")
+def lab(tmp_path_factory):
+    """The runs a student makes for the consensus part, with report.yaml and notes.md beside them."""
+    binary = os.environ.get("SWARMBOX_BINARY", str(SOURCE / "build" / "swarmbox"))
+    if not os.path.exists(binary):
+        pytest.skip("no swarmbox program at " + binary)
+    root = tmp_path_factory.mktemp("lab")
+    subprocess.run([binary, "sweep", world_path("consensus_four_graphs.yaml"), "--out", str(root / "four"), "-q"],
+                   check=True)
+    for n in (5, 50, 100):
+        subprocess.run([binary, "run", world_path(f"consensus_all_to_all_{n}.yaml"), "--out", str(root / f"a2a{n}"),
+                        "-q"], check=True)
+    (root / "report.yaml").write_text(REPORT)
+    (root / "notes.md").write_text(NOTES)
+    return root
+
+
+def report(binary, lab, *extra, check=True):
+    return subprocess.run([binary, "report", "four", "a2a5", "a2a50", "a2a100", *extra], cwd=lab,
+                          capture_output=True, text=True, check=check)
+
+
+def pdf_text(pdf, first=None, last=None):
+    args = [poppler("pdftotext"), "-layout"]
+    if first:
+        args += ["-f", str(first), "-l", str(last or first)]
+    return subprocess.run(args + [str(pdf), "-"], capture_output=True, text=True, check=True).stdout
+
+
+def test_the_consensus_lab_prints_to_at_most_six_a4_pages_with_every_figure(binary, lab):
+    if not shutil.which("chromium"):
+        pytest.skip("headless Chromium (Debian chromium) prints the PDF")
+    done = report(binary, lab, "--out", "./")
+    pdf = lab / "BE_Consensus_LOVELACE_BOREL.pdf"  # the lab's name, from the authors
+    assert pdf.exists(), done.stdout + done.stderr
+    info = subprocess.run([poppler("pdfinfo"), str(pdf)], capture_output=True, text=True, check=True).stdout
+    pages = int(re.search(r"Pages:\s+(\d+)", info).group(1))
+    assert 2 <= pages <= 6
+    assert re.search(r"Page size:\s+59[45]\.\d+ x 841\.\d+ pts \(A4\)", info)
+
+    # every figure the folders hold, and the one of a sweep's run the notes name, numbered once each
+    figures = [p for folder in ("four", "a2a5", "a2a50", "a2a100") for p in (lab / folder).glob("*.png")]
+    expected = len(figures) + 1
+    text = pdf_text(pdf)
+    numbers = sorted({int(n) for n in re.findall(r"Figure (\d+):", text)})
+    assert numbers == list(range(1, expected + 1))
+    listing = subprocess.run([poppler("pdfimages"), "-list", str(pdf)], capture_output=True, text=True,
+                             check=True).stdout
+    images = [line for line in listing.splitlines()[2:] if line.split()[2] == "image"]
+    assert len(images) >= expected
+
+    first = pdf_text(pdf, 1)
+    assert "Consensus over communication graphs" in first
+    assert "Ada Lovelace" in first and "Émile Borel" in first
+    assert "Multi-robot systems, lab 2" in first
+    # the notes, in the students' words, and their images as references to the numbered figures
+    flat = " ".join(text.split())
+    assert "the two end robots are the last to move" in flat
+    assert re.search(r"as Figure \d+ shows", flat)
+    # verdicts at four significant figures, parameters with their units, page numbers and version
+    assert "0.5858" in flat and "0.585786" not in flat
+    assert re.search(r"page 1 of %d" % pages, flat)
+    assert "swarmbox 0." in flat
+    # no machine's path anywhere: not in the text, not in the file
+    for where in (str(lab), "/tmp/", "/work/", "/root/", "/home/"):
+        assert where not in text
+    assert str(lab).encode() not in pdf.read_bytes()
+
+
+def test_the_html_report_is_one_self_contained_page_that_runs_nothing(binary, lab):
+    report(binary, lab, "--out", "page.html")
+    page = (lab / "page.html").read_text()
+    assert page.count("<script") == 0  # the notes' <script> is shown as text
+    assert "&lt;script&gt;" in page
+    assert not re.search(r'src="(?!data:)', page)  # figures inlined: the page travels alone
+    assert str(lab) not in page
+    assert page.count("<math") >= 3  # the law and the symbols as MathML
+    assert "<mfrac>" not in page or "</mfrac>" in page
+    assert "λ" in page and "1/s" in page
+
+
+@pytest.mark.parametrize("notes, message", [
+    ("See ![](nowhere.png).\n", r"notes\.md:1:5: !\[\]\(nowhere\.png\) names no figure"),
+    ("See ![](disagreement.png).\n", r"notes\.md:1:5: .*in several of the report's folders"),
+    ("See ![](/etc/x.png).\n", r"must name a figure by a relative path"),
+])
+def test_a_note_naming_no_single_figure_is_refused_at_its_line(binary, lab, tmp_path, notes, message):
+    (tmp_path / "notes.md").write_text(notes)
+    (tmp_path / "r.yaml").write_text("notes: notes.md\n")
+    done = report(binary, lab, "--config", str(tmp_path / "r.yaml"), "--out", str(tmp_path / "x.html"), check=False)
+    assert done.returncode == 2
+    assert re.search(message, done.stderr), done.stderr
+    assert not (tmp_path / "x.html").exists()
+
+
+def test_a_bad_report_file_names_its_line_and_key(binary, lab, tmp_path):
+    (tmp_path / "r.yaml").write_text("title: x\nauthor: [A B]\n")
+    done = report(binary, lab, "--config", str(tmp_path / "r.yaml"), "--out", str(tmp_path / "x.html"), check=False)
+    assert done.returncode == 2
+    assert "r.yaml:2:1" in done.stderr and "author" in done.stderr and "authors" in done.stderr
+
+
+def test_a_worlds_report_block_heads_the_page(binary, tmp_path):
+    world = (tmp_path / "w.yaml")
+    world.write_text(open(world_path("consensus_graph_star.yaml")).read() +
+                     "report: {title: Star lab, authors: Grace Hopper, course: MRS}\n")
+    subprocess.run([binary, "run", str(world), "--out", str(tmp_path / "run"), "-q"], check=True)
+    subprocess.run([binary, "report", str(tmp_path / "run"), "--out", str(tmp_path / "r.html"), "-q"], check=True)
+    page = (tmp_path / "r.html").read_text()
+    assert "<h1>Star lab</h1>" in page and "Grace Hopper" in page
+    # given a folder, the report is named as the lab asks, after the law and the author
+    if shutil.which("chromium"):
+        subprocess.run([binary, "report", str(tmp_path / "run"), "--out", str(tmp_path) + "/", "-q"], check=True)
+        assert (tmp_path / "BE_Consensus_HOPPER.pdf").exists()
