@@ -41,4 +41,13 @@ cp "$out/rho/sweep.png" renders/gallery/flocking_rho_sweep.png
 sweep worlds/study_flocking_fragmentation.yaml --summary-only --out "$out/fragmentation"
 cp "$out/fragmentation/sweep.png" renders/gallery/study_fragmentation_sweep.png
 cp "$out/fragmentation/sweep_heatmap.png" renders/gallery/study_fragmentation_heatmap.png
+# the lab report of the consensus part (README, "A report to hand in"): its first page
+sweep worlds/consensus_four_graphs.yaml --out "$out/lab/four"
+for n in 5 50 100; do run "worlds/consensus_all_to_all_$n.yaml" --out "$out/lab/a2a$n"; done
+./build/swarmbox report "$out/lab/four" "$out/lab/a2a5" "$out/lab/a2a50" "$out/lab/a2a100" \
+  --config examples/report/report.yaml --out "$out/lab/report.pdf" -q
+pdftoppm -r 72 -png -f 1 -l 1 -singlefile "$out/lab/report.pdf" "$out/lab/page1"
+cp "$out/lab/page1.png" renders/gallery/report_consensus_page1.png
+run worlds/unicycle_two_obstacles.yaml --out "$out/film" --video --fps 10
+cp "$out/film/filmstrip.png" renders/gallery/two_obstacles_filmstrip.png
 ls -l renders/gallery

@@ -117,6 +117,10 @@ int report_command(const ReportArgs& args) {
       std::error_code ec;
       fs::remove_all(scratch, ec);
     }
+    if (!args.quiet && report.smallest_print_scale < 0.5)
+      std::cerr << "note: figures print " << 3.35 << " in wide, at " << static_cast<int>(report.smallest_print_scale * 100 + 0.5)
+                << "% of the size they were drawn for: their text is that much smaller than its size in points. "
+                   "Runs meant for print read better drawn smaller, e.g. --size 1280x720 --dpi 200.\n";
     if (!args.quiet)
       std::cout << "wrote " << target.string() << " (" << folders << " folder" << (folders == 1 ? "" : "s")
                 << ", " << report.figure_count << " figure" << (report.figure_count == 1 ? "" : "s") << ")\n";

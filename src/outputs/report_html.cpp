@@ -6,6 +6,9 @@
 #include "html_page.hpp"
 #include "summary_tables.hpp"
 #include "swarmbox/outputs/verdicts.hpp"
+#include "report/report_appendix.hpp"
+#include "swarmbox/report/law_description.hpp"
+#include "swarmbox/report/tex_mathml.hpp"
 
 namespace swarmbox {
 namespace fs = std::filesystem;
@@ -49,6 +52,18 @@ std::string header_html(const std::string& title, const std::string& subtitle) {
          "</p>\n</header>\n";
 }
 
+// The law as the lab report shows it: its equations and a table of its parameters.
+std::string law_html(const World& world) {
+  const LawDescription law = describe_law(world);
+  std::string out = "<p>" + html::escape(law.title) + "</p>\n";
+  for (const std::string& eq : law.equations) out += tex_to_mathml(eq, true) + "\n";
+  std::string rows;
+  for (const ParameterRow& p : law.parameters)
+    rows += "<tr><td>" + symbol_html(p.symbol) + "</td><td>" + html::escape(p.value) + "</td><td>" + html::escape(p.unit) +
+            "</td><td>" + html::escape(p.meaning) + "</td></tr>\n";
+  return out + "<table>\n<tr><th>symbol</th><th>value</th><th>unit</th><th>meaning</th></tr>\n" + rows + "</table>\n";
+}
+
 std::string video_html(const OutputsWritten& written) {
   std::string out;
   if (!written.pictures.video.empty()) {
@@ -86,6 +101,7 @@ std::string run_report_html(const World& world, const RunResult& result, const J
   std::string body = header_html(world.name, run_subtitle(world));
   body += html::section("Verdicts", lines_html(run_verdicts(world, result), "verdicts", "No verdicts."), "verdicts");
   body += html::section("Warnings", lines_html(run_warnings(world, result), "warnings", "No warnings."), "warnings");
+  body += html::section("Law", law_html(world), "law");
   body += html::section("World", world_html(world.yaml), "world");
   body += html::section("Figures", html::figures(figures), "figures");
   body += html::section("Video and frames", video_html(written), "video");

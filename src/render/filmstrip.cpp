@@ -67,6 +67,14 @@ Image Filmstrip::compose() const {
     for (int y = 0; y < t.height; ++y)
       std::copy_n(&t.rgba[static_cast<std::size_t>(y) * t.width * 4], static_cast<std::size_t>(t.width) * 4,
                   &strip.rgba[(static_cast<std::size_t>(y0 + y) * strip.width + x0) * 4]);
+    // a hairline round each frame: white frames on a white page need their edges
+    const auto grey = [&](int x, int y) {
+      std::uint8_t* px = &strip.rgba[(static_cast<std::size_t>(y) * strip.width + x) * 4];
+      px[0] = px[1] = px[2] = 170;
+      px[3] = 255;
+    };
+    for (int x = x0 - 1; x <= x0 + t.width; ++x) grey(x, y0 - 1), grey(x, y0 + t.height);
+    for (int y = y0 - 1; y <= y0 + t.height; ++y) grey(x0 - 1, y), grey(x0 + t.width, y);
     char label[48];
     std::snprintf(label, sizeof label, "t = %.3g s", kept_[k].time);
     const float size = std::clamp(static_cast<float>(width_) / 64.0f, 13.0f, 26.0f);  // 20 px on a 1280 px strip

@@ -20,6 +20,23 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr std::size_t kMaxTableColumns = 8;
+constexpr double kFigurePrintWidth = 3.35;  // inches: half of A4's text width, less the gap
+
+// A PNG's width in inches, from IHDR and pHYs (100 dpi when it states none).
+double png_inches(const std::string& bytes) {
+  const auto be32 = [&](std::size_t at) {
+    return static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[at])) << 24 |
+           static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[at + 1])) << 16 |
+           static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[at + 2])) << 8 |
+           static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[at + 3]));
+  };
+  if (bytes.size() < 24 || bytes.compare(12, 4, "IHDR") != 0) return 0.0;
+  const double width = be32(16);
+  double dpi = 100.0;
+  if (const std::size_t p = bytes.find("pHYs"); p != std::string::npos && p + 13 <= bytes.size() && bytes[p + 12] == 1)
+    dpi = be32(p + 4) * 0.0254;  // pixels per metre
+  return dpi > 0 ? width / dpi : 0.0;
+}
 
 struct PlacedFigure {
   fs::path file;
@@ -77,10 +94,14 @@ std::string key_parameters(const World& world) {
   return out;
 }
 
+std::string read_bytes(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw std::invalid_argument("cannot read the figure " + file.string());
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
 std::string data_uri(const fs::path& png) {
-  std::ifstream in(png, std::ios::binary);
-  if (!in) throw std::invalid_argument("cannot read the figure " + png.string());
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string bytes = read_bytes(png);
   static const char* alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
   std::string out = "data:image/" + std::string(png.extension() == ".png" ? "png" : "jpeg") + ";base64,";
   out.reserve(out.size() + bytes.size() * 4 / 3 + 4);
@@ -138,6 +159,14 @@ class Document {
   }
 
   std::size_t figure_count() const { return figures_.size(); }
+
+  double smallest_print_scale() const {
+    double smallest = 1.0;
+    for (const PlacedFigure& f : figures_)
+      if (const double inches = png_inches(read_bytes(f.file)); inches > 0)
+        smallest = std::min(smallest, kFigurePrintWidth / inches);
+    return smallest;
+  }
 
  private:
   void add_figure(std::size_t s, const fs::path& file, const World& world, const std::string& run_label) {
@@ -453,6 +482,12 @@ class Document {
 
   std::string appendix() const {
     std::string out = "<section class=\"appendix\">\n<h2>Appendix: the runs' summaries</h2>\n";
+    std::vector<std::pair<std::string, const Json*>> glance;
+    for (const ReportSource& src : in_.sources) {
+      if (!src.sweep) glance.emplace_back(src.world.name, &src.summary);
+      for (const ReportSource::Run& r : src.runs) glance.emplace_back(r.label, &r.run.summary);
+    }
+    out += runs_glance_html(glance);
     for (std::size_t s = 0; s < in_.sources.size(); ++s) {
       const ReportSource& src = in_.sources[s];
       out += "<h3>A." + std::to_string(s + 1) + " " + html::escape(src.world.name) + "</h3>\n<div class=\"tables\">\n";
@@ -513,7 +548,7 @@ std::string last_name(const std::string& author) {
 LabReport lab_report(const LabReportInput& input) {
   if (input.sources.empty()) throw std::invalid_argument("a report needs at least one run or sweep folder");
   const Document doc(input);
-  return {doc.html(), doc.figure_count()};
+  return {doc.html(), doc.figure_count(), doc.smallest_print_scale()};
 }
 
 std::string report_file_name(const ReportSpec& spec, const std::vector<ReportSource>& sources,

@@ -62,22 +62,6 @@ void add(std::vector<Row>& rows, const std::string& label, const Json* value, co
   rows.push_back({label, number(*value) + (unit.empty() || value->is_null() ? "" : " " + unit)});
 }
 
-std::string run_table(const Json& s) {
-  std::vector<Row> rows;
-  if (const Json* w = at(s, {"world"})) {
-    add(rows, "world", at(*w, {"name"}));
-    if (const Json* f = at(*w, {"file"}); f && f->is_string())  // its name only: no machine's path in a report
-      rows.push_back({"file", html::escape(std::filesystem::path(f->get<std::string>()).filename().string())});
-    add(rows, "seed", at(*w, {"seed"}));
-  }
-  add(rows, "physics", at(s, {"physics"}));
-  add(rows, symbol_html("\\Delta t"), at(s, {"dt"}), "s");
-  add(rows, symbol_html("T"), at(s, {"duration"}), "s");
-  add(rows, "steps", at(s, {"steps"}));
-  add(rows, "controller", at(s, {"controller"}));
-  add(rows, "swarmbox", at(s, {"swarmbox_version"}));
-  return table("Run", {}, rows, "kv");
-}
 
 std::string robots_table(const Json& s) {
   const Json* list = at(s, {"robots", "list"});
@@ -98,20 +82,6 @@ std::string robots_table(const Json& s) {
                rows, "num");
 }
 
-std::string collisions_table(const Json& s) {
-  std::vector<Row> rows;
-  add(rows, "contacts", at(s, {"collisions", "count"}));
-  add(rows, "robot–robot", at(s, {"collisions", "robot_robot"}));
-  add(rows, "robot–obstacle", at(s, {"collisions", "robot_obstacle"}));
-  add(rows, "robot–wall", at(s, {"collisions", "robot_wall"}));
-  add(rows, "first contact", at(s, {"collisions", "first_time"}), "s");
-  add(rows, "minimum clearance", at(s, {"min_clearance"}), "m");
-  if (const Json* rr = at(s, {"clearance", "robot_robot"}); rr && rr->is_object() && rr->contains("robots"))
-    rows.push_back({"closest robots", number((*rr)["robots"]) + " at t = " + number(rr->value("time", Json())) + " s"});
-  if (const Json* ro = at(s, {"clearance", "robot_obstacle"}); ro && ro->is_object() && ro->contains("min"))
-    rows.push_back({"closest to an obstacle", number((*ro)["min"]) + " m at t = " + number(ro->value("time", Json())) + " s"});
-  return table("Collisions", {}, rows, "kv");
-}
 
 std::string eigenvalue_cell(const Json& e) {
   if (!e.is_array() || e.size() != 2) return number(e);
@@ -167,26 +137,21 @@ std::string network_tables(const Json& s) {
   return out;
 }
 
+// What the glance table leaves out: the prediction's reasoning and the points.
 std::string consensus_tables(const Json& s) {
   const Json* c = at(s, {"consensus"});
   if (!c) return "";
-  std::vector<Row> p, m;
-  add(p, "outcome", at(*c, {"predicted", "explanation"}));
+  std::vector<Row> p;
+  add(p, "predicted", at(*c, {"predicted", "explanation"}));
   if (const Json* pts = at(*c, {"predicted", "points"}); pts && pts->is_array() && pts->size() <= 4)
     for (const Json& pt : *pts) p.push_back({"meeting point", number(pt) + " m"});
-  add(p, "continuous rate " + symbol_html("k \\lambda_2"), at(*c, {"predicted", "rate_continuous"}), "1/s");
   add(p, "step factor", at(*c, {"predicted", "step_factor"}));
-  add(p, "discrete rate", at(*c, {"predicted", "rate_discrete"}), "1/s");
-  add(p, "stable", at(*c, {"predicted", "stable"}));
   add(p, "stable for " + symbol_html("\\Delta t") + " below", at(*c, {"predicted", "dt_bound"}), "s");
-  add(m, "final centroid", at(*c, {"measured", "final_centroid"}), "m");
-  add(m, "distance to the predicted point", at(*c, {"measured", "point_error"}), "m");
-  add(m, "initial disagreement", at(*c, {"measured", "initial_disagreement"}), "m");
-  add(m, "final disagreement", at(*c, {"measured", "final_disagreement"}), "m");
-  add(m, "time to consensus", at(*c, {"measured", "time_to_consensus"}), "s");
-  add(m, "measured rate", at(*c, {"measured", "rate"}), "1/s");
-  add(m, "rate fitted over", at(*c, {"measured", "fit_window"}), "s");
-  return table("Consensus: predicted", {}, p, "kv") + table("Consensus: measured", {}, m, "kv");
+  add(p, "final centroid", at(*c, {"measured", "final_centroid"}), "m");
+  add(p, "distance to the predicted point", at(*c, {"measured", "point_error"}), "m");
+  add(p, "initial disagreement", at(*c, {"measured", "initial_disagreement"}), "m");
+  add(p, "rate fitted over", at(*c, {"measured", "fit_window"}), "s");
+  return table("Consensus", {}, p, "kv");
 }
 
 std::string label_of(std::string key) {
@@ -225,8 +190,40 @@ std::string symbol_html(const std::string& tex) {
   return tex.empty() ? "" : tex_to_mathml(tex, false);
 }
 
+std::string runs_glance_html(const std::vector<std::pair<std::string, const Json*>>& runs) {
+  bool consensus = false;
+  for (const auto& r : runs) consensus = consensus || at(*r.second, {"consensus"});
+  Row header{"run", symbol_html("N"), symbol_html("\\Delta t") + " [s]", symbol_html("T") + " [s]", "contacts",
+             "min. clearance [m]"};
+  if (consensus)
+    for (const std::string& h : {symbol_html("\\lambda_2"), std::string("predicted rate [1/s]"), std::string("measured rate [1/s]"),
+                                 std::string("time to consensus [s]"), std::string("final disagreement [m]")})
+      header.push_back(h);
+  std::vector<Row> rows;
+  for (const auto& [name, s] : runs) {
+    const auto cell = [&](std::initializer_list<const char*> path) {
+      const Json* v = at(*s, path);
+      return v ? number(*v) : "—";
+    };
+    Row row{html::escape(name), cell({"robots", "count"}), cell({"dt"}), cell({"duration"}), cell({"collisions", "count"}),
+            cell({"min_clearance"})};
+    if (consensus)
+      for (const auto& path : std::vector<std::vector<const char*>>{{"graph", "algebraic_connectivity"},
+                                                                   {"consensus", "predicted", "rate_discrete"},
+                                                                   {"consensus", "measured", "rate"},
+                                                                   {"consensus", "measured", "time_to_consensus"},
+                                                                   {"consensus", "measured", "final_disagreement"}}) {
+        const Json* v = s;
+        for (const char* key : path) v = v && v->is_object() && v->contains(key) ? &(*v)[key] : nullptr;
+        row.push_back(v ? number(*v) : "—");
+      }
+    rows.push_back(row);
+  }
+  return table("The runs at a glance", header, rows, "num glance");
+}
+
 std::string run_appendix_html(const Json& s) {
-  std::string out = run_table(s) + collisions_table(s) + robots_table(s) + network_tables(s) + consensus_tables(s);
+  std::string out = robots_table(s) + network_tables(s) + consensus_tables(s);
   for (const char* block : {"flocking", "navigation", "arrival", "safety"})
     if (const Json* b = at(s, {block})) out += generic_tables(label_of(block), *b);
   if (const Json* analyses = at(s, {"analyses"}); analyses && analyses->is_object())
@@ -254,13 +251,6 @@ std::string sweep_appendix_html(const ReportSource& sweep) {
   for (std::size_t k = 0; k < n; ++k) header.push_back(symbol_html("\\lambda_{" + std::to_string(k + 1) + "}"));
   for (Row& row : eigen_rows) row.resize(header.size(), "");
   out += table("Eigenvalues of each run's Laplacian", header, eigen_rows, "num");
-  for (const ReportSource::Run& r : sweep.runs) {
-    const Json* verdicts = at(r.run.summary, {"verdicts"});
-    if (!verdicts || !verdicts->is_array()) continue;
-    out += "<h4>" + html::escape(r.label) + "</h4><ul class=\"verdicts\">";
-    for (const Json& v : *verdicts) out += "<li>" + html::escape(tidy_numbers(v.get<std::string>())) + "</li>";
-    out += "</ul>\n";
-  }
   return out;
 }
 

@@ -24,6 +24,9 @@ struct LabReportInput {
 struct LabReport {
   std::string html;
   std::size_t figure_count = 0;
+  /// The smallest share of its own size a figure prints at (its PNG's inches against the half page
+  /// it gets): a 1280 px figure at 100 dpi prints at 0.26, its text a quarter of its size in points.
+  double smallest_print_scale = 1.0;
 };
 
 /// The whole page. Throws std::invalid_argument naming the notes' file, line and column when an
