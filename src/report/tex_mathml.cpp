@@ -120,6 +120,7 @@ class Parser {
   // Items up to the end, or a '}' (consumed) when in a group; "\right" ends a \left's row.
   std::string parse_row(bool in_group) {
     std::string out;
+    after_operator_ = true;
     while (true) {
       skip_space();
       if (i_ >= s_.size()) {
@@ -135,7 +136,11 @@ class Parser {
         if (!in_left_) fail("\\right without \\left");
         return out;
       }
-      out += scripted();
+      const std::string item = scripted();
+      // a minus or plus after an operator (or first) is a sign: no space around it
+      after_operator_ = item.rfind("<mo", 0) == 0 && item != "<mo stretchy=\"false\">)</mo>" &&
+                        item != "<mo stretchy=\"false\">]</mo>";
+      out += item;
     }
   }
 
@@ -285,11 +290,13 @@ class Parser {
     }
     ++i_;
     switch (c) {
-      case '-': return "<mo>−</mo>";
+      case '-': return after_operator_ ? "<mo form=\"prefix\">−</mo>" : "<mo>−</mo>";
+      case '(': case ')': case '[': case ']': case '|':  // as TeX: only \left and \right stretch
+        return "<mo stretchy=\"false\">" + std::string(1, c) + "</mo>";
       case '<': return "<mo>&lt;</mo>";
       case '>': return "<mo>&gt;</mo>";
       case '\'': return "<mo>′</mo>";
-      case '+': case '=': case '(': case ')': case '[': case ']': case ',': case '.': case '|': case '/':
+      case '+': case '=': case ',': case '.': case '/':
       case '!': case ':': case ';': case '*':
         return "<mo>" + std::string(1, c) + "</mo>";
       case '}': --i_; fail("a '}' with nothing to close");
@@ -311,6 +318,7 @@ class Parser {
   std::size_t i_ = 0;
   bool display_ = true;
   bool in_left_ = false;
+  bool after_operator_ = true;
 };
 
 std::string checked_mathml(std::string_view text) {
