@@ -20,6 +20,7 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr std::size_t kMaxTableColumns = 8;
+constexpr std::size_t kMaxTableRows = 24;  // a study of hundreds of runs: its sweep.csv has them all
 constexpr double kFigurePrintWidth = 3.35;  // inches: half of A4's text width, less the gap
 
 // A PNG's width in inches, from IHDR and pHYs (100 dpi when it states none).
@@ -178,7 +179,7 @@ class Document {
     std::string name = html::escape(world.name);
     if (src.sweep && run_label.empty()) {
       std::string labels;
-      for (const ReportSource::Run& r : src.runs) labels += (labels.empty() ? "" : ", ") + r.label;
+      for (const std::string& v : src.swept_values) labels += (labels.empty() ? "" : "; ") + v;
       f.context = name + " (" + html::escape(labels) + ")";
     } else {
       const std::string parameters = key_parameters(world);
@@ -326,9 +327,8 @@ class Document {
         law.parameters.erase(std::remove_if(law.parameters.begin(), law.parameters.end(), [](const ParameterRow& p) {
                                return p.meaning.find("network") != std::string::npos || p.meaning.find("message") != std::string::npos;
                              }), law.parameters.end());
-      std::string values;
-      for (const ReportSource::Run& r : src.runs) values += (values.empty() ? "" : ", ") + r.label;
-      law.parameters.push_back({"", "swept", "", key + ": " + values});
+      const std::size_t k = static_cast<std::size_t>(&key - src.swept_keys.data());
+      law.parameters.push_back({"", "swept", "", key + ": " + (k < src.swept_values.size() ? src.swept_values[k] : "")});
     }
     return law;
   }
@@ -346,7 +346,7 @@ class Document {
         });
         if (same == earlier.parameters.end() || same->value != p.value)
           changes.push_back(p.value.empty()    ? html::escape(p.meaning)  // "all-to-all network"
-                            : p.symbol.empty() ? html::escape(p.meaning) + " " + html::escape(p.value)
+                            : p.symbol.empty() ? html::escape(p.meaning) + ": " + html::escape(p.value)
                                                : symbol_html(p.symbol) + " = " + html::escape(p.value) +
                                                      (p.unit.empty() ? "" : " " + html::escape(p.unit)));
       }
@@ -383,8 +383,7 @@ class Document {
     return out;
   }
 
-  // sweep.csv as a table: the run's label, then its outcomes under symbols and units.
-  std::string sweep_table(const ReportSource& src) const {
+  static const std::vector<std::pair<std::string, std::string>>& known_outcomes() {
     static const std::vector<std::pair<std::string, std::string>> known{
         {"lambda2", symbol_html("\\lambda_2")},
         {"rate_continuous", symbol_html("k \\lambda_2") + " [1/s]"},
@@ -394,6 +393,45 @@ class Document {
         {"final_disagreement", "final disagreement [m]"},
         {"collisions", "contacts"},
         {"min_clearance", "min. clearance [m]"}};
+    return known;
+  }
+
+  // A study over seeds: sweep_stats.csv, each grid point's mean and 95% interval of each outcome.
+  std::string stats_table(const ReportSource& src) const {
+    const auto& h = src.stats_header;
+    const auto column = [&](const std::string& name) {
+      return static_cast<std::size_t>(std::find(h.begin(), h.end(), name) - h.begin());
+    };
+    std::vector<std::pair<std::string, std::string>> shown;
+    for (const auto& [name, header] : known_outcomes())
+      if (column(name + "_mean") < h.size() && shown.size() < kMaxTableColumns - 2) shown.emplace_back(name, header);
+    std::string out = "<table class=\"data results num\"><caption>Results: mean [95% interval] over " +
+                      std::to_string(src.seeds) + " seeds</caption><tr><th>" + html::escape(src.swept_keys.empty() ? "" : src.swept_keys[0]) +
+                      "</th><th>runs</th>";
+    for (const auto& s : shown) out += "<th>" + s.second + "</th>";
+    out += "</tr>";
+    const std::size_t label = column("label"), runs = column("runs");
+    for (std::size_t r = 0; r < src.stats_rows.size() && r < kMaxTableRows; ++r) {
+      const auto& row = src.stats_rows[r];
+      const auto at = [&](std::size_t c) { return c < row.size() ? row[c] : std::string(); };
+      out += "<tr><td>" + html::escape(at(label)) + "</td><td>" + html::escape(at(runs)) + "</td>";
+      for (const auto& s : shown) {
+        const std::string mean = at(column(s.first + "_mean"));
+        out += "<td>" + cell(mean);
+        const std::string lo = at(column(s.first + "_ci95_low")), hi = at(column(s.first + "_ci95_high"));
+        if (!lo.empty() && !mean.empty() && cell(lo) != cell(hi))  // no spread across seeds: the mean says it
+          out += " [" + cell(lo) + ", " + cell(hi) + "]";
+        out += "</td>";
+      }
+      out += "</tr>";
+    }
+    return out + "</table>\n";
+  }
+
+  // sweep.csv as a table: the run's label, then its outcomes under symbols and units.
+  std::string sweep_table(const ReportSource& src) const {
+    if (!src.stats_rows.empty()) return stats_table(src);
+    const auto& known = known_outcomes();
     static const std::vector<std::string> skipped{"run", "label", "folder", "error", "verdict", "rate_comparable",
                                                   "blocked_at", "nothing_to_agree_on", "collided", "seed", "robots"};
     const auto& h = src.table_header;
@@ -423,7 +461,13 @@ class Document {
     for (const std::string& hd : headers) out += "<th>" + hd + "</th>";
     out += "</tr>";
     const std::size_t label = column("label");
-    for (const auto& row : src.table_rows) {
+    for (std::size_t r = 0; r < src.table_rows.size(); ++r) {
+      const auto& row = src.table_rows[r];
+      if (r == kMaxTableRows) {
+        out += "<tr><td colspan=\"" + std::to_string(columns.size() + 1) + "\">… and " +
+               std::to_string(src.table_rows.size() - r) + " more runs, in sweep.csv</td></tr>";
+        break;
+      }
       out += "<tr><td>" + html::escape(label < row.size() ? row[label] : "") + "</td>";
       for (std::size_t c : columns) out += "<td>" + cell(row[c]) + "</td>";
       out += "</tr>";
@@ -469,7 +513,9 @@ class Document {
       std::string keys;
       for (const std::string& k : src.swept_keys) keys += (keys.empty() ? "" : ", ") + k;
       out = "A sweep of " + html::escape(keys) + " over " + std::to_string(src.table_rows.size()) + " runs: ";
-      for (std::size_t i = 0; i < src.runs.size(); ++i) out += (i ? ", " : "") + html::escape(src.runs[i].label);
+      for (std::size_t k = 0; k < src.swept_values.size(); ++k)
+        out += (k ? "; " : "") + html::escape(src.swept_keys[k]) + " = " + html::escape(src.swept_values[k]);
+      if (src.seeds > 1) out += ", each with " + std::to_string(src.seeds) + " seeds";
       out += ". ";
     }
     const std::string file = w.source.empty() ? "" : fs::path(w.source).filename().string();
@@ -487,13 +533,16 @@ class Document {
       if (!src.sweep) glance.emplace_back(src.world.name, &src.summary);
       for (const ReportSource::Run& r : src.runs) glance.emplace_back(r.label, &r.run.summary);
     }
+    const std::size_t empty = out.size();
     out += runs_glance_html(glance);
     for (std::size_t s = 0; s < in_.sources.size(); ++s) {
       const ReportSource& src = in_.sources[s];
-      out += "<h3>A." + std::to_string(s + 1) + " " + html::escape(src.world.name) + "</h3>\n<div class=\"tables\">\n";
-      out += src.sweep ? sweep_appendix_html(src) : run_appendix_html(src.summary);
-      out += "</div>\n";
+      const std::string tables = src.sweep ? sweep_appendix_html(src) : run_appendix_html(src.summary);
+      if (tables.empty()) continue;  // the glance said it all
+      out += "<h3>A." + std::to_string(s + 1) + " " + html::escape(src.world.name) + "</h3>\n<div class=\"tables\">\n" +
+             tables + "</div>\n";
     }
+    if (out.size() == empty) return "";  // a study that kept no run folders: its table said it all
     return out + "</section>\n";
   }
 

@@ -262,6 +262,8 @@ std::string tidy_numbers(const std::string& sentence) {
     begin = m[2].second;
   }
   out.append(begin, sentence.cend());
+  // the terminal's arrows as the page's
+  for (std::size_t at = out.find(" -> "); at != std::string::npos; at = out.find(" -> ", at)) out.replace(at, 4, " → ");
   return out;
 }
 

@@ -200,7 +200,14 @@ std::string runs_glance_html(const std::vector<std::pair<std::string, const Json
                                  std::string("time to consensus [s]"), std::string("final disagreement [m]")})
       header.push_back(h);
   std::vector<Row> rows;
+  constexpr std::size_t kMaxRows = 30;
   for (const auto& [name, s] : runs) {
+    if (rows.size() == kMaxRows) {
+      Row more(header.size(), "");
+      more[0] = "… " + std::to_string(runs.size() - kMaxRows) + " more (sweep.csv)";
+      rows.push_back(more);
+      break;
+    }
     const auto cell = [&](std::initializer_list<const char*> path) {
       const Json* v = at(*s, path);
       return v ? number(*v) : "—";
@@ -239,7 +246,7 @@ std::string sweep_appendix_html(const ReportSource& sweep) {
   std::size_t n = 0;
   for (const ReportSource::Run& r : sweep.runs) {
     const Json* values = at(r.run.summary, {"graph", "eigenvalues"});
-    if (!values || !values->is_array() || values->size() > kMaxEigenvalues) {
+    if (!values || !values->is_array() || values->size() > kMaxEigenvalues || eigen_rows.size() == kMaxRobotRows * 2) {
       eigen_rows.clear();
       break;
     }

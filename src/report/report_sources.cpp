@@ -84,12 +84,26 @@ ReportSource read_report_source(const fs::path& folder) {
   source.world = load_world((folder / "world.yaml").string());
   try {
     const Json study = Json::parse(read_text_file(folder / "study.json", kMaxTableBytes, "the sweep's study.json"));
-    for (const Json& axis : study.at("axes")) source.swept_keys.push_back(axis.at("key").get<std::string>());
+    for (const Json& axis : study.at("axes")) {
+      source.swept_keys.push_back(axis.at("key").get<std::string>());
+      const Json& named = axis.contains("labels") && !axis["labels"].empty() ? axis["labels"] : axis.at("values");
+      std::string values;
+      for (const Json& v : named) values += (values.empty() ? "" : ", ") + v.get<std::string>();
+      source.swept_values.push_back(values);
+    }
+    if (study.contains("seeds")) source.seeds = study["seeds"].size();
   } catch (const Json::exception& e) {
     unreadable(folder, std::string("study.json does not read: ") + e.what());
   }
   if (fs::exists(folder / "summary.json"))
     source.summary = Json::parse(read_text_file(folder / "summary.json", kMaxTableBytes, "the sweep's summary"), nullptr, false);
+  if (std::ifstream stats(folder / "sweep_stats.csv"); stats && source.seeds > 1) {
+    std::string line;
+    std::getline(stats, line);
+    source.stats_header = csv_fields(line);
+    while (std::getline(stats, line))
+      if (!line.empty()) source.stats_rows.push_back(csv_fields(line));
+  }
   std::ifstream csv(folder / "sweep.csv");
   if (!csv) unreadable(folder, "the sweep has no sweep.csv (it did not finish; `swarmbox sweep --resume` completes it)");
   std::string line;
@@ -111,7 +125,8 @@ ReportSource read_report_source(const fs::path& folder) {
     const fs::path run = folder / row[run_folder];
     const std::size_t error = column("error");
     // a run that failed keeps its row (its error said why) but has no folder to read
-    if (error == std::string::npos || row[error].empty())
+    // a sweep run with --summary-only keeps no run folders: its rows are all there is
+    if ((error == std::string::npos || row[error].empty()) && !row[run_folder].empty() && fs::is_directory(run))
       source.runs.push_back({label == std::string::npos ? row[run_folder] : row[label], read_run_header(run), figures_in(run)});
     source.table_rows.push_back(std::move(row));
   }

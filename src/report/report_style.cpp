@@ -44,6 +44,7 @@ ul.verdicts, ul.warnings { margin: 1mm 0 1.5mm; padding-left: 5mm; }
 ul.warnings li { color: #8a4b00; }
 table.data { border-collapse: collapse; font: 8pt/1.3 "DejaVu Sans", sans-serif; margin: 1.5mm 0; break-inside: avoid; }
 table.data caption { text-align: left; font-weight: bold; padding-bottom: 0.6mm; caption-side: top; }
+table.results { break-inside: auto; }
 table.data th, table.data td { padding: 0.35mm 2mm 0.35mm 0; border-bottom: 0.4pt solid #ccc; text-align: left; vertical-align: top; }
 table.data tr:first-child th { border-bottom: 0.8pt solid #666; }
 table.num td, td.num { font-variant-numeric: tabular-nums; }

@@ -154,3 +154,15 @@ def test_a_worlds_report_block_heads_the_page(binary, tmp_path):
     if shutil.which("chromium"):
         subprocess.run([binary, "report", str(tmp_path / "run"), "--out", str(tmp_path) + "/", "-q"], check=True)
         assert (tmp_path / "BE_Consensus_HOPPER.pdf").exists()
+
+
+def test_a_study_over_seeds_reports_its_means_and_intervals_even_without_run_folders(binary, tmp_path):
+    study = tmp_path / "study"
+    subprocess.run([binary, "sweep", world_path("study_consensus_time_vs_n.yaml"), "--seeds", "1:3", "--set",
+                    "time.duration=0.5", "--summary-only", "-q", "--out", str(study)], check=True)
+    subprocess.run([binary, "report", str(study), "--out", str(tmp_path / "r.html"), "-q"], check=True)
+    page = (tmp_path / "r.html").read_text()
+    assert "mean [95% interval] over 3 seeds" in page
+    assert "robots[0].count = 5, 10, 20, 50, 100, each with 3 seeds" in page
+    assert page.count("<tr>") >= 6  # a row per grid point under the header
+    assert "Appendix" not in page  # no run folders: nothing more to lay out

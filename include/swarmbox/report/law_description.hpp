@@ -30,7 +30,8 @@ LawDescription describe_law(const World& world);
 std::string significant(double value, int digits = 4);
 
 /// Every decimal number in a sentence rewritten by significant(); integers (counts, robot numbers,
-/// steps) are left as written: "reached within 8.88178e-16 m" → "reached within 8.882×10⁻¹⁶ m".
+/// steps) are left as written: "reached within 8.88178e-16 m" → "reached within 8.882×10⁻¹⁶ m";
+/// " -> " becomes " → ".
 std::string tidy_numbers(const std::string& sentence);
 
 }  // namespace swarmbox

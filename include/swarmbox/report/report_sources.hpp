@@ -20,6 +20,11 @@ struct ReportSource {
   std::vector<std::string> table_header;
   std::vector<std::vector<std::string>> table_rows;
   std::vector<std::string> swept_keys;  ///< the sweep's keys ("network")
+  std::vector<std::string> swept_values;  ///< each key's values as its labels name them ("K4, C4")
+  std::size_t seeds = 0;                  ///< seeds per grid point (0: the world's own, once)
+  /// sweep_stats.csv (per grid point: mean, interval) when the sweep ran several seeds
+  std::vector<std::string> stats_header;
+  std::vector<std::vector<std::string>> stats_rows;
   struct Run {
     std::string label;
     RunOnDisk run;  ///< world and summary (no trajectory)
