@@ -39,6 +39,11 @@ TEST_CASE("equations in the LaTeX subset become MathML Chromium renders without 
   CHECK(tex_to_mathml("<math><mi>x</mi></math>") == "<math><mi>x</mi></math>");
   CHECK_THROWS_AS(tex_to_mathml("<math><mi onclick=\"x()\">x</mi></math>"), EquationError);
   CHECK_THROWS_AS(tex_to_mathml("<math><script>x</script></math>"), EquationError);
+  // an <mtext> holds HTML in a browser: only MathML elements and presentation attributes pass
+  CHECK_THROWS_AS(tex_to_mathml("<math><mtext><img src=x/onerror=alert(1)></mtext></math>"), EquationError);
+  CHECK_THROWS_AS(tex_to_mathml("<math><mtext><a href=\"javascript&colon;x\">x</a></mtext></math>"), EquationError);
+  CHECK_THROWS_AS(tex_to_mathml("<math><!-- x --><mi>x</mi></math>"), EquationError);
+  CHECK(has(tex_to_mathml("<math display=\"block\"><mi mathvariant=\"normal\">x</mi></math>"), "mathvariant"));
 }
 
 TEST_CASE("an equation outside the subset is refused at the character it goes wrong") {
@@ -53,6 +58,14 @@ TEST_CASE("an equation outside the subset is refused at the character it goes wr
   CHECK_THROWS_AS(tex_to_mathml("x_1_2"), EquationError);
   CHECK_THROWS_AS(tex_to_mathml("   "), EquationError);
   CHECK_THROWS_AS(tex_to_mathml("\\left( x"), EquationError);
+  CHECK_THROWS_AS(tex_to_mathml(std::string(1000, '{') + std::string(1000, '}')), EquationError);  // not a stack overflow
+}
+
+TEST_CASE("a minus is a sign only where no operand precedes it") {
+  CHECK(has(tex_to_mathml("-x"), "<mo form=\"prefix\">−</mo>"));
+  CHECK(has(tex_to_mathml("a = -x"), "<mo form=\"prefix\">−</mo>"));
+  for (const char* binary : {"\\dot{x} - y", "|x| - 1", "x' - y", "(a) - b", "\\|e\\| - r", "x_i - y"})
+    CHECK_FALSE(has(tex_to_mathml(binary), "prefix"));
 }
 
 TEST_CASE("numbers print at four significant figures, powers of ten as superscripts") {
@@ -65,6 +78,8 @@ TEST_CASE("numbers print at four significant figures, powers of ten as superscri
   CHECK(tidy_numbers("reached within 8.88178e-16 m; rate 4.08220/s at t = 1.98 s, robot 12, step 600") ==
         "reached within 8.882×10⁻¹⁶ m; rate 4.082/s at t = 1.98 s, robot 12, step 600");
   CHECK(tidy_numbers("swarmbox 0.2.0, r2.5x") == "swarmbox 0.2.0, r2.5x");  // versions and names stay
+  CHECK_NOTHROW(tidy_numbers("subnormal 4.94066e-324 and past the range 1e400"));
+  CHECK(tidy_numbers("1.903 -> 4.452e-05 m/s") == "1.903 → 4.452×10⁻⁵ m/s");
 }
 
 TEST_CASE("a law is described with its world's own parameters, symbols and units") {

@@ -2,6 +2,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <ctime>
 #include <fstream>
 #include <iostream>
@@ -24,9 +25,12 @@ constexpr std::size_t kMaxNotesBytes = 1 << 20;
 // --config, else a report.yaml in a folder or beside it, else the first world's `report:`.
 ReportSpec find_spec(const ReportArgs& args, const std::vector<ReportSource>& sources) {
   if (!args.config.empty()) return load_report_file(args.config);
-  for (const ReportSource& s : sources)
-    for (const fs::path& candidate : {s.folder / "report.yaml", s.folder.lexically_normal().parent_path() / "report.yaml"})
+  for (const ReportSource& s : sources) {
+    fs::path folder = s.folder.lexically_normal();
+    if (folder.filename().empty()) folder = folder.parent_path();  // "runs/a/" as shells complete it
+    for (const fs::path& candidate : {folder / "report.yaml", folder.parent_path() / "report.yaml"})
       if (fs::is_regular_file(candidate)) return load_report_file(candidate);
+  }
   for (const ReportSource& s : sources)
     if (s.world.report) return *s.world.report;
   return {};
@@ -48,8 +52,10 @@ fs::path find_notes(const ReportSpec& spec, const std::vector<ReportSource>& sou
                                                    fs::path(spec.source).filename().string() + "'s folder)");
 }
 
+// Today (UTC), or the day of SOURCE_DATE_EPOCH when set: reproducible builds of a report.
 std::string today() {
-  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  if (const char* epoch = std::getenv("SOURCE_DATE_EPOCH"); epoch && *epoch) now = static_cast<std::time_t>(std::strtoll(epoch, nullptr, 10));
   std::tm utc{};
   gmtime_r(&now, &utc);
   char text[16];

@@ -14,6 +14,7 @@ namespace {
 constexpr int kColumns = 3;
 constexpr int kGap = 10;      // pixels between frames and around them
 constexpr int kLabel = 30;    // the band above each frame holding its time
+constexpr int kMinThumbnail = 8;
 
 // An area-averaged reduction (each output pixel the mean of the input pixels it covers).
 Image reduced(const Image& in, int w, int h) {
@@ -46,6 +47,7 @@ Filmstrip::Filmstrip(std::size_t frame_count, int width, int height) : width_(wi
 }
 
 bool Filmstrip::wants(std::size_t j) const {
+  if (thumb_width_ < kMinThumbnail) return false;  // frames too small to reduce
   return std::binary_search(chosen_.begin(), chosen_.end(), j);
 }
 
@@ -76,7 +78,7 @@ Image Filmstrip::compose() const {
     for (int x = x0 - 1; x <= x0 + t.width; ++x) grey(x, y0 - 1), grey(x, y0 + t.height);
     for (int y = y0 - 1; y <= y0 + t.height; ++y) grey(x0 - 1, y), grey(x0 + t.width, y);
     char label[48];
-    std::snprintf(label, sizeof label, "t = %.3g s", kept_[k].time);
+    std::snprintf(label, sizeof label, kept_[k].time < 1000 ? "t = %.3g s" : "t = %.0f s", kept_[k].time);
     const float size = std::clamp(static_cast<float>(width_) / 64.0f, 13.0f, 26.0f);  // 20 px on a 1280 px strip
     Font::standard().draw(text, label, {static_cast<double>(x0), static_cast<double>(y0 - 8)}, size, colors::text);
   }

@@ -48,6 +48,11 @@ void draw_patch(cairo_t* cr, const std::vector<const VectorItem*>& rectangles) {
   const RasterPatch patch = rasterize_rectangles(rectangles);
   if (patch.image.width == 0) return;
   cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, patch.image.width, patch.image.height);
+  if (cairo_surface_status(img) != CAIRO_STATUS_SUCCESS) {
+    cairo_surface_destroy(img);
+    throw std::runtime_error("Cairo cannot hold a " + std::to_string(patch.image.width) + " × " +
+                             std::to_string(patch.image.height) + " colour map (more than 32767 pixels a side)");
+  }
   cairo_surface_flush(img);
   unsigned char* data = cairo_image_surface_get_data(img);
   const int stride = cairo_image_surface_get_stride(img);
@@ -179,20 +184,27 @@ std::string pdf_document(const DrawList& list, int width, int height, Color back
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);  // flat ends, as the canvas draws them
   source(cr, background);
   cairo_paint(cr);
-  std::vector<const VectorItem*> pending;
-  for (const VectorItem& item : list.vector_items()) {
-    if (needs_pixels(item)) {
-      pending.push_back(&item);
-      continue;
+  try {
+    std::vector<const VectorItem*> pending;
+    for (const VectorItem& item : list.vector_items()) {
+      if (needs_pixels(item)) {
+        pending.push_back(&item);
+        continue;
+      }
+      if (!pending.empty()) draw_patch(cr, pending), pending.clear();
+      draw_item(cr, item);
     }
-    if (!pending.empty()) draw_patch(cr, pending), pending.clear();
-    draw_item(cr, item);
+    if (!pending.empty()) draw_patch(cr, pending);
+  } catch (...) {
+    cairo_destroy(cr);
+    cairo_surface_destroy(surface);
+    throw;
   }
-  if (!pending.empty()) draw_patch(cr, pending);
   cairo_show_page(cr);
-  const cairo_status_t status = cairo_status(cr);
+  cairo_status_t status = cairo_status(cr);
   cairo_destroy(cr);
-  cairo_surface_finish(surface);
+  cairo_surface_finish(surface);  // fonts are subset and written here: its errors count too
+  if (status == CAIRO_STATUS_SUCCESS) status = cairo_surface_status(surface);
   cairo_surface_destroy(surface);
   if (status != CAIRO_STATUS_SUCCESS) throw std::runtime_error(std::string("Cairo could not draw the PDF: ") + cairo_status_to_string(status));
   return bytes;

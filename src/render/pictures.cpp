@@ -172,7 +172,7 @@ void render_frames_and_video(const World& world, const Record& record, const Fra
   for (auto& w : workers) w->join();  // rethrows an encoder's error
   if (failure) std::rethrow_exception(failure);
 
-  if (o.plots && frames.frames() > 0) {  // a figure: not with --no-plots
+  if (o.plots && strip.wants(0)) {  // a figure: not with --no-plots, nor for frames too small to reduce
     Image film = strip.compose();
     film.dpi = o.dpi;
     write_png(folder / "filmstrip.png", film, PngCompression::small);

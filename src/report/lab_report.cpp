@@ -104,7 +104,7 @@ std::string read_bytes(const fs::path& file) {
 std::string data_uri(const fs::path& png) {
   const std::string bytes = read_bytes(png);
   static const char* alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out = "data:image/" + std::string(png.extension() == ".png" ? "png" : "jpeg") + ";base64,";
+  std::string out = "data:image/" + std::string(bytes.rfind("\xff\xd8", 0) == 0 ? "jpeg" : "png") + ";base64,";
   out.reserve(out.size() + bytes.size() * 4 / 3 + 4);
   std::size_t i = 0;
   for (; i + 2 < bytes.size(); i += 3) {
@@ -245,6 +245,10 @@ class Document {
     }
     if (runs.size() > 1) notes_error(image, "is a figure of several runs: name its run's folder too, e.g. RUN/" + url.filename().string());
     if (fs::is_regular_file(dir / url, ec)) {
+      // a picture of the students' own: PNG or JPEG by its bytes, not by its name
+      const std::string head = read_bytes(dir / url).substr(0, 8);
+      if (head.rfind("\x89PNG\r\n\x1a\n", 0) != 0 && head.rfind("\xff\xd8\xff", 0) != 0)
+        notes_error(image, "is neither a figure of the report nor a PNG or JPEG picture");
       own_pictures_[image.url] = dir / url;
       return -1;
     }
@@ -372,12 +376,14 @@ class Document {
     std::string out;
     if (const auto v = src.summary.find("verdicts"); v != src.summary.end() && v->is_array()) {
       out += "<ul class=\"verdicts\">";
-      for (const Json& line : *v) out += "<li>" + html::escape(tidy_numbers(line.get<std::string>())) + "</li>";
+      for (const Json& line : *v)
+        if (line.is_string()) out += "<li>" + html::escape(tidy_numbers(line.get<std::string>())) + "</li>";
       out += "</ul>\n";
     }
     if (const auto w = src.summary.find("warnings"); w != src.summary.end() && w->is_array() && !w->empty()) {
       out += "<ul class=\"warnings\">";
-      for (const Json& line : *w) out += "<li>warning: " + html::escape(tidy_numbers(line.get<std::string>())) + "</li>";
+      for (const Json& line : *w)
+        if (line.is_string()) out += "<li>warning: " + html::escape(tidy_numbers(line.get<std::string>())) + "</li>";
       out += "</ul>\n";
     }
     return out;
@@ -425,6 +431,9 @@ class Document {
       }
       out += "</tr>";
     }
+    if (src.stats_rows.size() > kMaxTableRows)
+      out += "<tr><td colspan=\"" + std::to_string(shown.size() + 2) + "\">… and " +
+             std::to_string(src.stats_rows.size() - kMaxTableRows) + " more, in sweep_stats.csv</td></tr>";
     return out + "</table>\n";
   }
 
@@ -550,7 +559,10 @@ class Document {
     std::string footer = "swarmbox " + std::string(SWARMBOX_VERSION_STRING) + " · " + in_.date;
     if (!in_.spec.course.empty()) footer += " · " + in_.spec.course;
     std::string title = in_.spec.title.empty() ? "swarmbox report" : in_.spec.title;
-    return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" + html::escape(title) +
+    return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+           // nothing but the page itself: no script, no fetch (its figures are data: URIs); Chromium's
+           // own switch for scripts also stops it printing, so the page says it
+           "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; img-src data:; style-src 'unsafe-inline'\">\n<title>" + html::escape(title) +
            "</title>\n<style>\n" + report_stylesheet(footer) + "</style>\n</head>\n<body>\n" + body +
            "<footer class=\"screen-only\">" + html::escape(footer) + "</footer>\n</body>\n</html>\n";
   }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <regex>
 
 #include "swarmbox/controller_params.hpp"
@@ -258,7 +259,7 @@ std::string tidy_numbers(const std::string& sentence) {
   std::smatch m;
   while (std::regex_search(begin, sentence.cend(), m, number)) {
     out.append(begin, m[2].first);
-    out += significant(std::stod(m[2].str()));
+    out += significant(std::strtod(m[2].str().c_str(), nullptr));  // ±HUGE_VAL or 0 past double's range, never a throw
     begin = m[2].second;
   }
   out.append(begin, sentence.cend());

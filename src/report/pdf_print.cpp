@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
@@ -25,6 +26,22 @@ std::string tail_of(const fs::path& log, std::size_t lines) {
   std::string out;
   for (std::size_t i = all.size() > lines ? all.size() - lines : 0; i < all.size(); ++i) out += "\n  " + all[i];
   return out;
+}
+
+// A file: URL, the characters a URL gives meaning to percent-encoded (a TMPDIR with '#' or '%').
+std::string file_url(const fs::path& file) {
+  static const char* hex = "0123456789ABCDEF";
+  std::string url = "file://";
+  for (unsigned char c : file.string()) {
+    if (std::isalnum(c) || c == '/' || c == '-' || c == '_' || c == '.' || c == '~') {
+      url += static_cast<char>(c);
+    } else {
+      url += '%';
+      url += hex[c >> 4];
+      url += hex[c & 15];
+    }
+  }
+  return url;
 }
 
 }  // namespace
@@ -51,7 +68,7 @@ void print_pdf(const std::string& chromium, const fs::path& html, const fs::path
                                 "--no-pdf-header-footer",  // the page's own footer, not the file's path
                                 "--user-data-dir=" + (scratch / "profile").string(),
                                 "--print-to-pdf=" + pdf.string(),
-                                "file://" + fs::absolute(html).string()};
+                                file_url(fs::absolute(html))};
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

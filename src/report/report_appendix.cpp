@@ -84,7 +84,7 @@ std::string robots_table(const Json& s) {
 
 
 std::string eigenvalue_cell(const Json& e) {
-  if (!e.is_array() || e.size() != 2) return number(e);
+  if (!e.is_array() || e.size() != 2 || !e[0].is_number() || !e[1].is_number()) return number(e);
   const double re = e[0].get<double>(), im = e[1].get<double>();
   if (im == 0.0) return significant(re);
   return significant(re) + (im < 0 ? " − " : " + ") + significant(std::abs(im)) + "i";

@@ -35,6 +35,19 @@ std::vector<cmark_node*> nodes_of(cmark_node* root, cmark_node_type type) {
   return found;
 }
 
+// The images of a tree that are not inside another image (an image's alt text may hold one; it
+// goes with its outer image).
+std::vector<cmark_node*> outer_images(cmark_node* root) {
+  std::vector<cmark_node*> found;
+  for (cmark_node* image : nodes_of(root, CMARK_NODE_IMAGE)) {
+    bool nested = false;
+    for (cmark_node* up = cmark_node_parent(image); up && up != root; up = cmark_node_parent(up))
+      nested = nested || cmark_node_get_type(up) == CMARK_NODE_IMAGE;
+    if (!nested) found.push_back(image);
+  }
+  return found;
+}
+
 // Raw HTML becomes the text it is (the page runs nothing of the notes'); headings go two levels
 // down, under the report's own section headings.
 void make_safe(cmark_node* document) {
@@ -76,7 +89,7 @@ std::size_t Notes::part_count() const {
 std::vector<NotesImage> Notes::images(std::size_t p) const {
   std::vector<NotesImage> out;
   for (cmark_node* block : impl_->parts.at(p))
-    for (cmark_node* image : nodes_of(block, CMARK_NODE_IMAGE)) {
+    for (cmark_node* image : outer_images(block)) {
       const char* url = cmark_node_get_url(image);
       out.push_back({url ? url : "", cmark_node_get_start_line(image), cmark_node_get_start_column(image)});
     }
@@ -86,7 +99,7 @@ std::vector<NotesImage> Notes::images(std::size_t p) const {
 std::string Notes::part_html(std::size_t p, const std::function<std::string(const std::string& url)>& image_html) const {
   std::string html;
   for (cmark_node* block : impl_->parts.at(p)) {
-    for (cmark_node* image : nodes_of(block, CMARK_NODE_IMAGE)) {
+    for (cmark_node* image : outer_images(block)) {
       const char* url = cmark_node_get_url(image);
       cmark_node* ours = cmark_node_new(CMARK_NODE_HTML_INLINE);
       cmark_node_set_literal(ours, image_html(url ? url : "").c_str());

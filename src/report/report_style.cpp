@@ -1,15 +1,25 @@
 #include "report_style.hpp"
 
+#include <cctype>
+
 namespace swarmbox {
 namespace {
 
-// CSS string content: quotes and backslashes escaped
+// A CSS string of any text: every ASCII character but letters, digits, space and . , - as a CSS
+// escape, so nothing in it can end the string or the <style> element (UTF-8 beyond ASCII is safe).
 std::string css_string(const std::string& text) {
+  static const char* hex = "0123456789abcdef";
   std::string out = "\"";
   for (char c : text) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (c == '\n') continue;
-    out += c;
+    const unsigned char u = static_cast<unsigned char>(c);
+    if (u >= 0x80 || std::isalnum(u) || c == ' ' || c == '.' || c == ',' || c == '-') {
+      out += c;
+    } else {
+      out += '\\';
+      out += hex[u >> 4];
+      out += hex[u & 15];
+      out += ' ';
+    }
   }
   return out + "\"";
 }

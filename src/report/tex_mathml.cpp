@@ -4,6 +4,7 @@
 #include <cctype>
 #include <map>
 #include <regex>
+#include <vector>
 
 namespace swarmbox {
 namespace {
@@ -100,6 +101,20 @@ std::string script_capital(char c) {
   return utf8(0x1D49C + static_cast<char32_t>(c - 'A'));
 }
 
+// An <mo> (not an <mover> or <mover accent>): what a sign may follow.
+bool is_operator(const std::string& item) {
+  return item.rfind("<mo>", 0) == 0 || item.rfind("<mo ", 0) == 0;
+}
+
+// Operators that end an operand: after them a minus is binary.
+bool closes(const std::string& item) {
+  for (const char* closer : {")", "]", "|", "‖", "′", "}", "⟩"})
+    if (item.find(std::string(">") + closer + "</mo>") != std::string::npos) return true;
+  return false;
+}
+
+constexpr int kMaxDepth = 100;  // groups within groups: deeper is an error, not a stack overflow
+
 class Parser {
  public:
   Parser(std::string_view text, bool display) : s_(text), display_(display) {}
@@ -119,6 +134,11 @@ class Parser {
 
   // Items up to the end, or a '}' (consumed) when in a group; "\right" ends a \left's row.
   std::string parse_row(bool in_group) {
+    if (++depth_ > kMaxDepth) fail("groups nest more than " + std::to_string(kMaxDepth) + " deep");
+    struct Leave {
+      int& d;
+      ~Leave() { --d; }
+    } leave{depth_};
     std::string out;
     after_operator_ = true;
     while (true) {
@@ -138,8 +158,7 @@ class Parser {
       }
       const std::string item = scripted();
       // a minus or plus after an operator (or first) is a sign: no space around it
-      after_operator_ = item.rfind("<mo", 0) == 0 && item != "<mo stretchy=\"false\">)</mo>" &&
-                        item != "<mo stretchy=\"false\">]</mo>";
+      after_operator_ = is_operator(item) && !closes(item);
       out += item;
     }
   }
@@ -319,17 +338,42 @@ class Parser {
   bool display_ = true;
   bool in_left_ = false;
   bool after_operator_ = true;
+  int depth_ = 0;
 };
 
+// MathML given as it is: every tag an allowed MathML element, every attribute a presentation
+// attribute — so no HTML (an <mtext> holds HTML in a browser), no script, no link, no fetch.
 std::string checked_mathml(std::string_view text) {
+  static const std::vector<std::string> elements{
+      "math", "mrow", "mi", "mn", "mo", "ms", "mtext", "mspace", "msub", "msup", "msubsup", "munder", "mover",
+      "munderover", "mfrac", "msqrt", "mroot", "mstyle", "mtable", "mtr", "mtd", "mpadded", "mphantom", "menclose",
+      "semantics", "annotation", "mmultiscripts", "mprescripts", "none", "merror"};
+  static const std::vector<std::string> attributes{
+      "display", "mathvariant", "stretchy", "largeop", "movablelimits", "accent", "accentunder", "form", "fence",
+      "separator", "lspace", "rspace", "width", "height", "depth", "linethickness", "displaystyle", "scriptlevel",
+      "columnalign", "rowalign", "columnspacing", "rowspacing", "xmlns", "encoding", "notation", "mathsize",
+      "minsize", "maxsize", "symmetric", "voffset", "columnspan", "rowspan"};
   const std::string s(text);
-  static const std::regex unsafe(R"((<\s*(script|iframe|object|embed|foreignobject|style)\b)|(\son[a-z]+\s*=)|(javascript:))",
-                                 std::regex::icase);
-  std::smatch m;
-  if (std::regex_search(s, m, unsafe))
-    throw EquationError(static_cast<std::size_t>(m.position(0)), "MathML with scripts, styles or event handlers is refused");
+  static const std::regex tag(R"re(<(/?)([A-Za-z][A-Za-z0-9]*)((?:\s+[A-Za-z][A-Za-z0-9-]*\s*=\s*"[^"<>&]*")*)\s*(/?)>)re");
+  static const std::regex attribute(R"(([A-Za-z][A-Za-z0-9-]*)\s*=)");
+  std::size_t at = 0;
+  while ((at = s.find('<', at)) != std::string::npos) {
+    std::smatch m;
+    const std::string rest = s.substr(at);
+    if (!std::regex_search(rest, m, tag, std::regex_constants::match_continuous))
+      throw EquationError(at, "MathML here is not a plain tag of MathML elements with quoted attributes");
+    if (std::find(elements.begin(), elements.end(), m[2].str()) == elements.end())
+      throw EquationError(at, "<" + m[2].str() + "> is not a MathML element the report shows");
+    const std::string attrs = m[3].str();
+    for (auto it = std::sregex_iterator(attrs.begin(), attrs.end(), attribute); it != std::sregex_iterator(); ++it)
+      if (std::find(attributes.begin(), attributes.end(), (*it)[1].str()) == attributes.end())
+        throw EquationError(at, "the attribute " + (*it)[1].str() + " is not a MathML presentation attribute");
+    at += static_cast<std::size_t>(m.length(0));
+  }
+  if (s.find('>') != std::string::npos && std::count(s.begin(), s.end(), '>') != std::count(s.begin(), s.end(), '<'))
+    throw EquationError(0, "a '>' outside a tag (write &gt;)");
   const std::size_t last = s.rfind("</math>");
-  if (last == std::string::npos || s.find_first_not_of(" \t\r\n", last + 7) != std::string::npos)
+  if (s.rfind("<math", 0) != 0 || last == std::string::npos || s.find_first_not_of(" \t\r\n", last + 7) != std::string::npos)
     throw EquationError(s.size(), "MathML must be one <math> element, ending in </math>");
   return s;
 }

@@ -166,3 +166,18 @@ def test_a_study_over_seeds_reports_its_means_and_intervals_even_without_run_fol
     assert "robots[0].count = 5, 10, 20, 50, 100, each with 3 seeds" in page
     assert page.count("<tr>") >= 6  # a row per grid point under the header
     assert "Appendix" not in page  # no run folders: nothing more to lay out
+
+
+def test_what_a_student_writes_cannot_run_in_the_page(binary, lab, tmp_path):
+    """The heading's fields sit in the stylesheet's footer and the page; the notes may nest images."""
+    (tmp_path / "notes.md").write_text("![see ![](compare_positions.png)](compare_trajectories.png) and "
+                                       "[a link](javascript:alert(1))\n")
+    (tmp_path / "r.yaml").write_text('title: "<b>T</b>"\ncourse: "x</style><img src=x onerror=alert(1)>"\n'
+                                     'date: "2026\\"}"\nnotes: notes.md\n')
+    done = report(binary, lab, "--config", str(tmp_path / "r.yaml"), "--out", str(tmp_path / "x.html"))
+    page = (tmp_path / "x.html").read_text()
+    assert "<img src=x" not in page and "</style><img" not in page
+    assert page.count("</style>") == 1
+    assert "&lt;b&gt;T&lt;/b&gt;" in page
+    assert "javascript:" not in page
+    assert re.search(r'<a href="#figure-\d+">Figure \d+</a>', page), done.stderr
