@@ -163,6 +163,10 @@ target_compile_options(swarmbox PRIVATE -fno-semantic-interposition -fno-math-er
 set_target_properties(swarmbox PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 swarmbox_warnings(swarmbox)
 set_source_files_properties(src/render/stb_implementation.cpp PROPERTIES COMPILE_OPTIONS "-w")
+# GCC 12's <regex> trips its own -Wmaybe-uninitialized inside std::function at -O1 with the
+# sanitizers (scripts/sanitize.sh): a false positive in libstdc++ (tests/CMakeLists.txt does the same)
+set_source_files_properties(src/report/tex_mathml.cpp src/report/law_description.cpp PROPERTIES COMPILE_OPTIONS
+                            -Wno-maybe-uninitialized)
 
 # ---- the command line: a library (the tests drive it in-process) and the executable ------------
 add_library(swarmbox_cli STATIC
@@ -224,6 +228,12 @@ if(benchmark_FOUND)
   target_link_libraries(swarmbox_bench_render PRIVATE swarmbox benchmark::benchmark)
   target_compile_definitions(swarmbox_bench_render PRIVATE SWARMBOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   swarmbox_warnings(swarmbox_bench_render)
+  # the roofline: a tight kernel of the flocking law beside swarmbox's whole run (BENCHMARKS.md)
+  add_executable(swarmbox_bench_limit bench/bench_limit.cpp)
+  target_link_libraries(swarmbox_bench_limit PRIVATE swarmbox)
+  # the kernel as tight as this machine allows (its vector width); swarmbox is built for any x86-64
+  target_compile_options(swarmbox_bench_limit PRIVATE -march=native)
+  swarmbox_warnings(swarmbox_bench_limit)
   add_executable(swarmbox_bench_study bench/bench_study.cpp)
   target_link_libraries(swarmbox_bench_study PRIVATE swarmbox benchmark::benchmark)
   target_compile_definitions(swarmbox_bench_study PRIVATE SWARMBOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,202 @@
+// The roofline of a flocking step (issue 25): a tight kernel of the same law on the same worlds,
+// beside swarmbox's whole euler run, in ns per robot-step, at 1,000, 10,000 and 100,000 robots.
+//
+// The kernel: Reynolds flocking of double integrators (α = 0.5, β = 0.05, γ = 0.1, s(d) = d/‖d‖³)
+// over a radius network ρ = 1.7 m, 1 robot per m², uniform random starts — each step a counting
+// sort of the robots into ρ-cells, each robot's candidates as three contiguous runs of the sorted
+// arrays (its row of cells above, its own, below) in one branch-free loop of 8 lanes the compiler
+// vectorises, the collision check (pairs closer than 2r, the closest clearance) fused into that
+// loop, the Euler step, all on swarmbox's own workers. It keeps no neighbour lists, no components,
+// no metrics, no trajectory: the floor any simulator of this law pays. It is checked against
+// swarmbox's trajectory (the largest position difference after the first steps, printed).
+//
+// Run: build/swarmbox_bench_limit [N ...]
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "swarmbox/sim/parallel.hpp"
+#include "swarmbox/run_result.hpp"
+#include "swarmbox/sim/record.hpp"
+#include "swarmbox/simulation.hpp"
+#include "swarmbox/world_files/world_loader.hpp"
+
+using namespace swarmbox;
+
+namespace {
+
+constexpr double kRho = 1.7, kRadius = 0.1, kAlpha = 0.5, kBeta = 0.05, kGamma = 0.1, kDt = 0.01;
+
+World flock(std::size_t n, std::int64_t steps) {
+  const double side = std::sqrt(static_cast<double>(n));
+  const std::string box = "[" + std::to_string(side) + ", " + std::to_string(side) + "]";
+  const std::string yaml = "name: limit\nseed: 1\ntime: {dt: 0.01, duration: " +
+                           std::to_string(static_cast<double>(steps) * kDt) +
+                           "}\nphysics: euler\nrobots:\n  - model: double_integrator\n    radius: 0.1\n    count: " +
+                           std::to_string(n) + "\n    position: {uniform: {min: [0, 0], max: " + box +
+                           "}}\n    velocity: {normal: {mean: [1, 0.3], std: 0.5}}\n"
+                           "network: {type: radius, rho: 1.7}\ncontroller: {type: flocking, alpha: 0.5, beta: 0.05, "
+                           "gamma: 0.1, separation: {kind: power, n: 1}}\n";
+  return world_from_yaml(yaml, "limit.yaml");
+}
+
+class TightKernel {
+ public:
+  explicit TightKernel(const State& s)
+      : n_(s.size()), x_(s.x.begin(), s.x.end()), y_(s.y.begin(), s.y.end()), vx_(s.vx.begin(), s.vx.end()),
+        vy_(s.vy.begin(), s.vy.end()), id_(n_) {
+    for (std::size_t i = 0; i < n_; ++i) id_[i] = static_cast<std::uint32_t>(i);
+  }
+
+  void step() {
+    sort_into_cells();
+    const std::size_t parts = std::max<std::size_t>(1, worker_threads());
+    std::vector<PerWorker<std::pair<std::size_t, double>>> found(parts, {{0, INFINITY}});
+    ux_.assign(n_, 0.0);
+    uy_.assign(n_, 0.0);
+    const std::size_t chunk = (n_ + parts - 1) / parts;
+    run_chunks(parts, [&](std::size_t c) {
+      const std::size_t first = std::min(n_, c * chunk), last = std::min(n_, first + chunk);
+      for (std::size_t k = first; k < last; ++k) robot(k, found[c].value);
+    });
+    for (std::size_t k = 0; k < n_; ++k) {  // p(k+1) = p + dt v(k), v(k+1) = v + dt u
+      sx_[k] += kDt * svx_[k];
+      sy_[k] += kDt * svy_[k];
+      svx_[k] += kDt * ux_[k];
+      svy_[k] += kDt * uy_[k];
+    }
+    std::swap(x_, sx_), std::swap(y_, sy_), std::swap(vx_, svx_), std::swap(vy_, svy_), std::swap(id_, sid_);
+    contacts_ = 0;
+    clearance_ = INFINITY;
+    for (const auto& f : found) contacts_ += f.value.first, clearance_ = std::min(clearance_, f.value.second);
+  }
+
+  // positions back in the robots' own order
+  std::vector<double> x() const { return unsorted(x_); }
+  std::vector<double> y() const { return unsorted(y_); }
+  std::size_t contacts() const { return contacts_; }
+  double clearance() const { return clearance_; }
+
+ private:
+  std::vector<double> unsorted(const std::vector<double>& v) const {
+    std::vector<double> out(n_);
+    for (std::size_t k = 0; k < n_; ++k) out[id_[k]] = v[k];
+    return out;
+  }
+
+  // a counting sort of the robots into ρ-cells, rows of cells contiguous
+  void sort_into_cells() {
+    const auto [xmin, xmax] = std::minmax_element(x_.begin(), x_.end());
+    const auto [ymin, ymax] = std::minmax_element(y_.begin(), y_.end());
+    x0_ = *xmin, y0_ = *ymin;
+    nx_ = static_cast<std::size_t>((*xmax - x0_) / kRho) + 1;
+    const std::size_t ny = static_cast<std::size_t>((*ymax - y0_) / kRho) + 1;
+    start_.assign(nx_ * ny + 1, 0);
+    cell_.resize(n_);
+    for (std::size_t i = 0; i < n_; ++i) {
+      cell_[i] = static_cast<std::uint32_t>(static_cast<std::size_t>((x_[i] - x0_) / kRho) +
+                                            nx_ * static_cast<std::size_t>((y_[i] - y0_) / kRho));
+      ++start_[cell_[i] + 1];
+    }
+    for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
+    std::vector<std::uint32_t> at(start_.begin(), start_.end() - 1);
+    sx_.resize(n_), sy_.resize(n_), svx_.resize(n_), svy_.resize(n_), sid_.resize(n_), scell_.resize(n_);
+    for (std::size_t i = 0; i < n_; ++i) {
+      const std::uint32_t k = at[cell_[i]]++;
+      sx_[k] = x_[i], sy_[k] = y_[i], svx_[k] = vx_[i], svy_[k] = vy_[i], sid_[k] = id_[i], scell_[k] = cell_[i];
+    }
+  }
+
+  // robot k's law and its collision check over its three runs of candidates
+  void robot(std::size_t k, std::pair<std::size_t, double>& found) {
+    constexpr int L = 8;
+    const double xi = sx_[k], yi = sy_[k], vxi = svx_[k], vyi = svy_[k];
+    const std::size_t cx = scell_[k] % nx_, cy = scell_[k] / nx_;
+    const std::size_t rows = (start_.size() - 1) / nx_;
+    double ax[L] = {}, ay[L] = {}, close[L];
+    std::size_t touch[L] = {};
+    std::fill(close, close + L, INFINITY);
+    for (std::size_t row = cy == 0 ? 0 : cy - 1; row <= std::min(rows - 1, cy + 1); ++row) {
+      const std::size_t from = start_[row * nx_ + (cx == 0 ? 0 : cx - 1)];
+      const std::size_t to = start_[row * nx_ + std::min(nx_ - 1, cx + 1) + 1];
+      std::size_t j = from;
+      const auto lane = [&](int l, std::size_t m) {
+        const double dx = sx_[m] - xi, dy = sy_[m] - yi, d2 = dx * dx + dy * dy;
+        const bool in = d2 < kRho * kRho && m != k;
+        const double w = in ? 1.0 : 0.0, r = std::sqrt(in ? d2 : 1.0), p = r * r * r;
+        ax[l] += w * (kAlpha * (svx_[m] - vxi) + kBeta * dx) + w * kGamma * (-dx / p);
+        ay[l] += w * (kAlpha * (svy_[m] - vyi) + kBeta * dy) + w * kGamma * (-dy / p);
+        const bool pair = in && m > k;  // each pair once
+        touch[l] += pair && d2 < 4 * kRadius * kRadius;
+        close[l] = std::min(close[l], pair ? r - 2 * kRadius : INFINITY);
+      };
+      for (; j + L <= to; j += L)
+        for (int l = 0; l < L; ++l) lane(l, j + static_cast<std::size_t>(l));
+      for (int l = 0; j < to; ++j, ++l) lane(l, j);
+    }
+    double sx = 0, sy = 0;
+    for (int l = 0; l < L; ++l) sx += ax[l], sy += ay[l], found.first += touch[l], found.second = std::min(found.second, close[l]);
+    ux_[k] = sx;
+    uy_[k] = sy;
+  }
+
+  std::size_t n_, nx_ = 1, contacts_ = 0;
+  double x0_ = 0, y0_ = 0, clearance_ = INFINITY;
+  std::vector<double> x_, y_, vx_, vy_, sx_, sy_, svx_, svy_, ux_, uy_;
+  std::vector<std::uint32_t> id_, sid_, cell_, scell_, start_;
+};
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::size_t> sizes{1000, 10000, 100000};
+  if (argc > 1) {
+    sizes.clear();
+    for (int a = 1; a < argc; ++a) sizes.push_back(static_cast<std::size_t>(std::strtoull(argv[a], nullptr, 10)));
+  }
+  std::printf("%9s %7s %16s %16s %7s %14s   %s\n", "robots", "steps", "kernel ns/r-step", "swarmbox ns/r-s",
+              "ratio", "max |dp| [m]", "kernel's last step: contacts, clearance [m]");
+  for (const std::size_t n : sizes) {
+    const std::int64_t steps = std::max<std::int64_t>(20, static_cast<std::int64_t>(2'000'000 / n));
+    // agreement: the first 20 steps of both from the same start
+    constexpr std::int64_t kCheck = 20;
+    const World check = flock(n, kCheck);
+    Simulation reference(check);
+    TightKernel kernel(reference.state());
+    reference.run();
+    for (std::int64_t k = 0; k < kCheck; ++k) kernel.step();
+    double worst = 0;
+    const std::vector<double> kx = kernel.x(), ky = kernel.y();
+    for (std::size_t i = 0; i < n; ++i)
+      worst = std::max({worst, std::abs(kx[i] - reference.state().x[i]), std::abs(ky[i] - reference.state().y[i])});
+
+    // swarmbox's whole run: network, law, collision monitor, components, metrics, Euler, the
+    // trajectory thinned as a run records it
+    const World world = flock(n, steps);
+    Record record(world);
+    RunOptions options;
+    options.observers = {&record};
+    auto t0 = std::chrono::steady_clock::now();
+    simulate(world, options);
+    const double whole = seconds_since(t0);
+
+    TightKernel timed(Simulation(world).state());
+    t0 = std::chrono::steady_clock::now();
+    for (std::int64_t k = 0; k < steps; ++k) timed.step();
+    const double tight = seconds_since(t0);
+
+    const double robot_steps = static_cast<double>(n) * static_cast<double>(steps);
+    std::printf("%9zu %7lld %16.1f %16.1f %7.2f %14.2e %5zu %6.3f\n", n, static_cast<long long>(steps),
+                tight / robot_steps * 1e9, whole / robot_steps * 1e9, whole / tight, worst, timed.contacts(),
+                timed.clearance());
+  }
+  return 0;
+}
