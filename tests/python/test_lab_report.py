@@ -79,6 +79,23 @@ def test_the_consensus_lab_prints_to_at_most_six_a4_pages_with_every_figure(bina
     pages = int(re.search(r"Pages:\s+(\d+)", info).group(1))
     assert 2 <= pages <= 6
     assert re.search(r"Page size:\s+59[45]\.\d+ x 841\.\d+ pts \(A4\)", info)
+    # every page renders (pdftoppm) and none is blank; page 1 is not half empty
+    rendered = lab / "pages"
+    rendered.mkdir(exist_ok=True)
+    subprocess.run([poppler("pdftoppm"), "-r", "30", "-gray", str(pdf), str(rendered / "p")], check=True)
+    pictures = sorted(rendered.glob("p-*.pgm"))
+    assert len(pictures) == pages
+    for picture in pictures:
+        data = picture.read_bytes()
+        width, height = map(int, data.split(b"\n")[1].split())
+        ink = [b < 200 for b in data[-width * height:]]
+        assert sum(ink) > 0.01 * width * height, picture.name
+    first_page = pictures[0].read_bytes()
+    width, height = map(int, first_page.split(b"\n")[1].split())
+    rows = first_page[-width * height:]
+    body = int(0.93 * height)  # the footer sits in the bottom margin (16 of 297 mm)
+    lowest = max(y for y in range(body) if any(b < 200 for b in rows[y * width:(y + 1) * width]))
+    assert lowest > 0.75 * height  # page 1 is filled down to its last quarter
 
     # every figure the folders hold, and the one of a sweep's run the notes name, numbered once each
     figures = [p for folder in ("four", "a2a5", "a2a50", "a2a100") for p in (lab / folder).glob("*.png")]
