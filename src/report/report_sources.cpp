@@ -4,6 +4,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "swarmbox/study/study.hpp"
 #include "swarmbox/world_files/text_file.hpp"
 #include "swarmbox/world_files/world_loader.hpp"
 
@@ -28,31 +29,6 @@ const std::vector<std::string>& drawing_order() {
 }
 
 }  // namespace
-
-std::vector<std::string> csv_fields(const std::string& line) {
-  std::vector<std::string> fields(1);
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        fields.back() += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        fields.back() += c;
-      }
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      fields.emplace_back();
-    } else if (c != '\r') {
-      fields.back() += c;
-    }
-  }
-  return fields;
-}
 
 std::vector<std::string> figures_in(const fs::path& folder) {
   std::vector<std::string> names;
@@ -100,15 +76,15 @@ ReportSource read_report_source(const fs::path& folder) {
   if (std::ifstream stats(folder / "sweep_stats.csv"); stats && source.seeds > 1) {
     std::string line;
     std::getline(stats, line);
-    source.stats_header = csv_fields(line);
+    source.stats_header = split_csv_line(line);
     while (std::getline(stats, line))
-      if (!line.empty()) source.stats_rows.push_back(csv_fields(line));
+      if (!line.empty()) source.stats_rows.push_back(split_csv_line(line));
   }
   std::ifstream csv(folder / "sweep.csv");
   if (!csv) unreadable(folder, "the sweep has no sweep.csv (it did not finish; `swarmbox sweep --resume` completes it)");
   std::string line;
   std::getline(csv, line);
-  source.table_header = csv_fields(line);
+  source.table_header = split_csv_line(line);
   const auto column = [&](const char* name) {
     const auto at = std::find(source.table_header.begin(), source.table_header.end(), name);
     return at == source.table_header.end() ? std::string::npos
@@ -118,7 +94,7 @@ ReportSource read_report_source(const fs::path& folder) {
   if (run_folder == std::string::npos) unreadable(folder, "sweep.csv has no folder column");
   while (std::getline(csv, line)) {
     if (line.empty()) continue;
-    std::vector<std::string> row = csv_fields(line);
+    std::vector<std::string> row = split_csv_line(line);
     if (row.size() != source.table_header.size())
       unreadable(folder, "a row of sweep.csv has " + std::to_string(row.size()) + " fields, its header " +
                              std::to_string(source.table_header.size()));

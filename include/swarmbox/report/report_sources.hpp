@@ -40,7 +40,4 @@ ReportSource read_report_source(const std::filesystem::path& folder);
 /// The PNG figures in a folder (not frames/), in the order runs and sweeps write them.
 std::vector<std::string> figures_in(const std::filesystem::path& folder);
 
-/// One line of CSV: fields split at commas, "quoted" fields unquoted ("" inside is one ").
-std::vector<std::string> csv_fields(const std::string& line);
-
 }  // namespace swarmbox
