@@ -4,8 +4,8 @@
 // The kernel: Reynolds flocking of double integrators (α = 0.5, β = 0.05, γ = 0.1, s(d) = d/‖d‖³)
 // over a radius network ρ = 1.7 m, 1 robot per m², uniform random starts — each step a counting
 // sort of the robots into ρ-cells, each robot's candidates as three contiguous runs of the sorted
-// arrays (its row of cells above, its own, below) in one branch-free loop of 8 lanes the compiler
-// vectorises, the collision check (pairs closer than 2r, the closest clearance) fused into that
+// arrays (its row of cells above, its own, below) in explicit vector lanes (xsimd: 8 doubles with
+// AVX-512), the collision check (pairs closer than 2r, the closest clearance) fused into that
 // loop, the Euler step, all on swarmbox's own workers. It keeps no neighbour lists, no components,
 // no metrics, no trajectory: the floor any simulator of this law pays. It is checked against
 // swarmbox's trajectory (the largest position difference after the first steps, printed).
@@ -19,6 +19,8 @@
 #include <string>
 #include <vector>
 
+#include <xsimd/xsimd.hpp>
+
 #include "swarmbox/sim/parallel.hpp"
 #include "swarmbox/run_result.hpp"
 #include "swarmbox/sim/record.hpp"
@@ -28,6 +30,8 @@
 using namespace swarmbox;
 
 namespace {
+
+using B = xsimd::batch<double>;  // the widest this machine has (-march=native)
 
 constexpr double kRho = 1.7, kRadius = 0.1, kAlpha = 0.5, kBeta = 0.05, kGamma = 0.1, kDt = 0.01;
 
@@ -50,6 +54,9 @@ class TightKernel {
       : n_(s.size()), x_(s.x.begin(), s.x.end()), y_(s.y.begin(), s.y.end()), vx_(s.vx.begin(), s.vx.end()),
         vy_(s.vy.begin(), s.vy.end()), id_(n_) {
     for (std::size_t i = 0; i < n_; ++i) id_[i] = static_cast<std::uint32_t>(i);
+    alignas(64) double lanes[B::size];
+    for (std::size_t l = 0; l < B::size; ++l) lanes[l] = static_cast<double>(l);
+    iota_ = B::load_aligned(lanes);
   }
 
   void step() {
@@ -90,8 +97,8 @@ class TightKernel {
 
   // a counting sort of the robots into ρ-cells, rows of cells contiguous
   void sort_into_cells() {
-    const auto [xmin, xmax] = std::minmax_element(x_.begin(), x_.end());
-    const auto [ymin, ymax] = std::minmax_element(y_.begin(), y_.end());
+    const auto [xmin, xmax] = std::minmax_element(x_.begin(), x_.begin() + static_cast<std::ptrdiff_t>(n_));
+    const auto [ymin, ymax] = std::minmax_element(y_.begin(), y_.begin() + static_cast<std::ptrdiff_t>(n_));
     x0_ = *xmin, y0_ = *ymin;
     nx_ = static_cast<std::size_t>((*xmax - x0_) / kRho) + 1;
     const std::size_t ny = static_cast<std::size_t>((*ymax - y0_) / kRho) + 1;
@@ -104,48 +111,52 @@ class TightKernel {
     }
     for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
     std::vector<std::uint32_t> at(start_.begin(), start_.end() - 1);
-    sx_.resize(n_), sy_.resize(n_), svx_.resize(n_), svy_.resize(n_), sid_.resize(n_), scell_.resize(n_);
+    // padded: a run's last lanes may read past the end (masked out)
+    sx_.resize(n_ + B::size), sy_.resize(n_ + B::size), svx_.resize(n_ + B::size), svy_.resize(n_ + B::size);
+    sid_.resize(n_), scell_.resize(n_);
     for (std::size_t i = 0; i < n_; ++i) {
       const std::uint32_t k = at[cell_[i]]++;
       sx_[k] = x_[i], sy_[k] = y_[i], svx_[k] = vx_[i], svy_[k] = vy_[i], sid_[k] = id_[i], scell_[k] = cell_[i];
     }
   }
 
-  // robot k's law and its collision check over its three runs of candidates
+  // robot k's law and its collision check over its three runs of candidates, B::size lanes at a
+  // time: a lane is in when it lies inside the run, within ρ and is not k itself
   void robot(std::size_t k, std::pair<std::size_t, double>& found) {
-    constexpr int L = 8;
-    const double xi = sx_[k], yi = sy_[k], vxi = svx_[k], vyi = svy_[k];
+    const B xi(sx_[k]), yi(sy_[k]), vxi(svx_[k]), vyi(svy_[k]), kd(static_cast<double>(k));
+    const B zero(0.0), one(1.0), inf(INFINITY), rho2(kRho * kRho), contact2(4 * kRadius * kRadius);
     const std::size_t cx = scell_[k] % nx_, cy = scell_[k] / nx_;
     const std::size_t rows = (start_.size() - 1) / nx_;
-    double ax[L] = {}, ay[L] = {}, close[L];
-    std::size_t touch[L] = {};
-    std::fill(close, close + L, INFINITY);
+    B ax(0.0), ay(0.0), close(INFINITY), touch(0.0);
     for (std::size_t row = cy == 0 ? 0 : cy - 1; row <= std::min(rows - 1, cy + 1); ++row) {
       const std::size_t from = start_[row * nx_ + (cx == 0 ? 0 : cx - 1)];
       const std::size_t to = start_[row * nx_ + std::min(nx_ - 1, cx + 1) + 1];
-      std::size_t j = from;
-      const auto lane = [&](int l, std::size_t m) {
-        const double dx = sx_[m] - xi, dy = sy_[m] - yi, d2 = dx * dx + dy * dy;
-        const bool in = d2 < kRho * kRho && m != k;
-        const double w = in ? 1.0 : 0.0, r = std::sqrt(in ? d2 : 1.0), p = r * r * r;
-        ax[l] += w * (kAlpha * (svx_[m] - vxi) + kBeta * dx) + w * kGamma * (-dx / p);
-        ay[l] += w * (kAlpha * (svy_[m] - vyi) + kBeta * dy) + w * kGamma * (-dy / p);
-        const bool pair = in && m > k;  // each pair once
-        touch[l] += pair && d2 < 4 * kRadius * kRadius;
-        close[l] = std::min(close[l], pair ? r - 2 * kRadius : INFINITY);
-      };
-      for (; j + L <= to; j += L)
-        for (int l = 0; l < L; ++l) lane(l, j + static_cast<std::size_t>(l));
-      for (int l = 0; j < to; ++j, ++l) lane(l, j);
+      const B end(static_cast<double>(to));
+      for (std::size_t j = from; j < to; j += B::size) {  // the arrays are padded by B::size
+        const B dx = B::load_unaligned(&sx_[j]) - xi, dy = B::load_unaligned(&sy_[j]) - yi;
+        const B d2 = dx * dx + dy * dy, m = iota_ + B(static_cast<double>(j));
+        const auto in = (d2 < rho2) & (m != kd) & (m < end);
+        const B r = xsimd::sqrt(xsimd::select(in, d2, one)), inv = one / (r * r * r);
+        const B fx = kAlpha * (B::load_unaligned(&svx_[j]) - vxi) + kBeta * dx - kGamma * dx * inv;
+        const B fy = kAlpha * (B::load_unaligned(&svy_[j]) - vyi) + kBeta * dy - kGamma * dy * inv;
+        ax += xsimd::select(in, fx, zero);
+        ay += xsimd::select(in, fy, zero);
+        const auto pair = in & (m > kd);  // each pair once
+        touch += xsimd::select(pair & (d2 < contact2), one, zero);
+        close = xsimd::min(close, xsimd::select(pair, r - 2 * kRadius, inf));
+      }
     }
-    double sx = 0, sy = 0;
-    for (int l = 0; l < L; ++l) sx += ax[l], sy += ay[l], found.first += touch[l], found.second = std::min(found.second, close[l]);
-    ux_[k] = sx;
-    uy_[k] = sy;
+    alignas(64) double lanes[B::size];
+    close.store_aligned(lanes);
+    for (const double c : lanes) found.second = std::min(found.second, c);
+    found.first += static_cast<std::size_t>(xsimd::hadd(touch));
+    ux_[k] = xsimd::hadd(ax);
+    uy_[k] = xsimd::hadd(ay);
   }
 
   std::size_t n_, nx_ = 1, contacts_ = 0;
   double x0_ = 0, y0_ = 0, clearance_ = INFINITY;
+  B iota_;  // 0, 1, …, B::size − 1
   std::vector<double> x_, y_, vx_, vy_, sx_, sy_, svx_, svy_, ux_, uy_;
   std::vector<std::uint32_t> id_, sid_, cell_, scell_, start_;
 };

@@ -6,12 +6,14 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "swarmbox/world_files/world_loader.hpp"
 #include "swarmbox/render/canvas.hpp"
 #include "swarmbox/render/figures.hpp"
 #include "swarmbox/render/pictures.hpp"
 #include "swarmbox/render/scene.hpp"
+#include "swarmbox/render/video.hpp"
 #include "swarmbox/sim/record.hpp"
 #include "swarmbox/simulation.hpp"
 
@@ -140,6 +142,30 @@ void BM_FlockFrame(benchmark::State& st) {
   st.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
 }
 
+// The anchor of BM_FlockVideo: the same flock's frames, drawn beforehand and kept in memory, through
+// the same encoder alone (what the video would cost if drawing were free).
+void BM_EncodeOnly(benchmark::State& st) {
+  const FlockRun run(st.range(0), st.range(1) != 0);
+  const Viewport view(world_extent(run.world, *run.record), 1280, 720);
+  SplatLayer layer;
+  FrameState frame;
+  std::vector<Image> images(run.frames->frames());
+  for (std::size_t j = 0; j < images.size(); ++j) {
+    run.frames->read(j, frame);
+    splat_scene(layer, run.world, {&frame}, view);
+    layer.rasterize(colors::background, images[j]);
+  }
+  const fs::path file = fs::temp_directory_path() / "swarmbox-bench-encode.mp4";
+  for (auto _ : st) {
+    VideoEncoder encoder(file, 1280, 720, 30.0);
+    for (const Image& image : images) encoder.add(image);
+    encoder.finish();
+  }
+  fs::remove(file);
+  st.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(images.size()) * static_cast<double>(st.iterations()),
+                                                   benchmark::Counter::kIsRate);
+}
+
 void BM_TrajectoriesFigure(benchmark::State& st) {
   const Run& run = swarm_run();
   auto canvas = make_canvas(1280, 720);
@@ -166,6 +192,8 @@ BENCHMARK(BM_FlockVideo)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(1);
+
+BENCHMARK(BM_EncodeOnly)->Args({10000, 0})->Args({100000, 1})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 BENCHMARK(BM_FlockFrame)
     ->Args({1000, 0})

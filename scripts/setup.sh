@@ -13,7 +13,7 @@ packages=(
   openmpi-bin libopenmpi-dev
   libxml2-utils
   libhdf5-dev python3-h5py python3-jsonschema
-  libspectra-dev
+  libspectra-dev libxsimd-dev
   libcmark-dev libcairo2-dev poppler-utils
   help2man
   python3-venv python3-pip python3-mypy jupyter-nbconvert python3-ipykernel python3-nbformat python3-nbclient

@@ -70,3 +70,22 @@ safety: {barrier: {gain: 100, safety_radius: 0.3, magnitude_limit: 0.2, boundary
   CHECK(run_with_threads(dir.path(), world, 2) == one);
   CHECK(run_with_threads(dir.path(), world, 3) == one);
 }
+
+TEST_CASE("a video is the same bytes on 1 and 3 worker threads, and from one run to the next") {
+  // the encoder's own threads are fixed (video.cpp), not the machine's: x264's frame threads give
+  // the same stream for the same count
+  ScratchFolder dir("threads_video");
+  const fs::path world = dir.path() / "flock.yaml";
+  write_text(world, std::string(kUniformFlock).replace(std::string(kUniformFlock).find("count: 6000"), 11, "count: 1500"));
+  auto video = [&](int threads, const std::string& name) {
+    const fs::path out = dir.path() / name;
+    const std::string command = "SWARMBOX_THREADS=" + std::to_string(threads) + " " SWARMBOX_BINARY " run " +
+                                world.string() + " --out " + out.string() + " -q --no-plots --video --set time.duration=1 > /dev/null";
+    REQUIRE(std::system(command.c_str()) == 0);
+    return read_text(out / "video.mp4");
+  };
+  const std::string one = video(1, "a");
+  CHECK(one.size() > 10'000);
+  CHECK(video(3, "b") == one);
+  CHECK(video(3, "c") == one);
+}

@@ -19,6 +19,8 @@ std::string av_message(int code) {
   return text;
 }
 
+constexpr int kEncoderThreads = 4;
+
 void check(int code, const char* what) {
   if (code < 0) throw VideoError(std::string(what) + ": " + av_message(code));
 }
@@ -91,6 +93,10 @@ VideoEncoder::VideoEncoder(const std::filesystem::path& file, int width, int hei
   av_opt_set(v.codec->priv_data, "preset", "superfast", 0);
   av_opt_set(v.codec->priv_data, "crf", "23", 0);
   av_opt_set(v.codec->priv_data, "profile", "high", 0);
+  // x264's frame threads: a fixed number, not the machine's, since the stream depends on it (the
+  // same count gives the same bytes); 4 keeps a many-core machine's encoder ahead of the drawing
+  v.codec->thread_count = kEncoderThreads;
+  v.codec->thread_type = FF_THREAD_FRAME;
   check(avcodec_open2(v.codec, h264, nullptr), "cannot open the H.264 encoder");
   check(avcodec_parameters_from_context(v.stream->codecpar, v.codec), "cannot configure the video stream");
   v.stream->time_base = v.codec->time_base;
