@@ -173,8 +173,8 @@ int main(int argc, char** argv) {
     sizes.clear();
     for (int a = 1; a < argc; ++a) sizes.push_back(static_cast<std::size_t>(std::strtoull(argv[a], nullptr, 10)));
   }
-  std::printf("%9s %7s %16s %16s %7s %14s   %s\n", "robots", "steps", "kernel ns/r-step", "swarmbox ns/r-s",
-              "ratio", "max |dp| [m]", "kernel's last step: contacts, clearance [m]");
+  std::printf("%9s %7s %16s %16s %7s %14s %9s %9s   %s\n", "robots", "steps", "kernel ns/r-step", "swarmbox ns/r-s",
+              "ratio", "max |dp| [m]", "set-up ms", "result ms", "kernel's last step: contacts, clearance [m]");
   for (const std::size_t n : sizes) {
     const std::int64_t steps = std::max<std::int64_t>(20, static_cast<std::int64_t>(2'000'000 / n));
     // agreement: the first 20 steps of both from the same start
@@ -189,15 +189,23 @@ int main(int argc, char** argv) {
     for (std::size_t i = 0; i < n; ++i)
       worst = std::max({worst, std::abs(kx[i] - reference.state().x[i]), std::abs(ky[i] - reference.state().y[i])});
 
-    // swarmbox's whole run: network, law, collision monitor, components, metrics, Euler, the
-    // trajectory thinned as a run records it
+    // swarmbox's steps: network, law, collision monitor, components, metrics, Euler, the trajectory
+    // thinned as a run records it
+    // (set-up — copying the world, the initial states — and the summary at the end timed apart: the
+    // kernel's set-up is not timed either)
     const World world = flock(n, steps);
     Record record(world);
     RunOptions options;
     options.observers = {&record};
     auto t0 = std::chrono::steady_clock::now();
-    simulate(world, options);
-    const double whole = seconds_since(t0);
+    Simulation sim(world);
+    const double set_up = seconds_since(t0);
+    t0 = std::chrono::steady_clock::now();
+    sim.run(options);
+    const double stepping = seconds_since(t0);
+    t0 = std::chrono::steady_clock::now();
+    sim.result();
+    const double summary = seconds_since(t0);
 
     TightKernel timed(Simulation(world).state());
     t0 = std::chrono::steady_clock::now();
@@ -205,9 +213,9 @@ int main(int argc, char** argv) {
     const double tight = seconds_since(t0);
 
     const double robot_steps = static_cast<double>(n) * static_cast<double>(steps);
-    std::printf("%9zu %7lld %16.1f %16.1f %7.2f %14.2e %5zu %6.3f\n", n, static_cast<long long>(steps),
-                tight / robot_steps * 1e9, whole / robot_steps * 1e9, whole / tight, worst, timed.contacts(),
-                timed.clearance());
+    std::printf("%9zu %7lld %16.1f %16.1f %7.2f %14.2e %9.1f %9.1f %5zu %6.3f\n", n, static_cast<long long>(steps),
+                tight / robot_steps * 1e9, stepping / robot_steps * 1e9, stepping / tight, worst, set_up * 1e3,
+                summary * 1e3, timed.contacts(), timed.clearance());
   }
   return 0;
 }

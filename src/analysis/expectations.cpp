@@ -66,7 +66,7 @@ class ExpectationsAnalysis final : public Analysis {
         case Expectation::Kind::flock:
           if (c.aligned) below(e, spread(s, true), c.tolerance, s.time);
           if (c.connected && now.network && !now.network->complete()) {
-            const int pieces = connected_components(now.network->neighbors(), s.size(), parent_);
+            const int pieces = connected_components(now.network->rows(), s.size(), parent_);
             if (pieces > 1 && !e.split_at) e.split_at = s.time;
             e.max_components = std::max(e.max_components, pieces);
           }

@@ -36,7 +36,7 @@ double velocity_disagreement(const State& s) {
 // connected components of the network (complete: one)
 int components(const Network& net, std::size_t n, std::vector<std::uint32_t>& parent) {
   if (net.complete() || n == 0) return n == 0 ? 0 : 1;
-  return connected_components(net.neighbors(), n, parent);  // hearing is mutual here
+  return connected_components(net.rows(), n, parent);  // hearing is mutual here
 }
 
 // The mean velocity obeys v̄(k+1) = (1 − a) v̄ + a v_ref(k), a = k·dt (every other term cancels in

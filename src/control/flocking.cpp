@@ -179,7 +179,7 @@ void FlockingLaw::compute(const State& s, const Network& net, Controls& u) const
   if (net.complete())
     complete_network(spec_, s, u);
   else
-    listed_network(spec_, s, net.neighbors(), local_, u);
+    listed_network(spec_, s, net.rows(), local_, u);
   if (spec_.reference) {
     // k (v_ref(t) − v_i)
     const Vec2 ref = circle_reference_velocity(*spec_.reference, s.time);

@@ -76,13 +76,29 @@ void Network::set_from_adjacency() {
 
 void Network::update(const State& s) {
   if (spec_.type == NetworkSpec::Type::radius) {
-    search_.find(s.x, s.y, spec_.rho, spec_.dropout > 0.0 ? full_ : neighbors_, spec_.dropout > 0.0);
+    if (spec_.dropout > 0.0) {
+      search_.find(s.x, s.y, spec_.rho, full_, true);
+    } else {
+      // the rows by id wait until someone asks (neighbors()): the step's own passes read them by slot
+      search_.find_by_slot(s.x, s.y, spec_.rho, neighbors_);
+      by_id_ready_.store(false, std::memory_order_release);
+    }
   }
   if (spec_.dropout > 0.0) lose_messages();
 }
 
-void NeighborSearch::find(std::span<const double> x, std::span<const double> y, double rho, Neighbors& out,
-                          bool sorted) {
+const Neighbors& Network::neighbors() const {
+  if (!by_id_ready_.load(std::memory_order_acquire)) {
+    std::lock_guard lock(by_id_);
+    if (!by_id_ready_.load(std::memory_order_relaxed)) {
+      rows_by_id(neighbors_);
+      by_id_ready_.store(true, std::memory_order_release);
+    }
+  }
+  return neighbors_;
+}
+
+void NeighborSearch::find_by_slot(std::span<const double> x, std::span<const double> y, double rho, Neighbors& out) {
   if (!(rho > 0.0)) throw std::invalid_argument("neighbour radius must be > 0");
   // ρ-disc neighbours through the grid, in the grid's order (no sorting: the rows are built by
   // counting), then each robot's row filled from the pairs
@@ -110,19 +126,33 @@ void NeighborSearch::find(std::span<const double> x, std::span<const double> y, 
       out.locality_index[fill_[b]++] = a;
     }
   out.locality_order.assign(id.begin(), id.end());
+  out.begin.clear();  // by id: not yet (rows_by_id)
+  out.index.clear();
+}
 
+void rows_by_id(Neighbors& out) {
+  const std::size_t n = out.locality_order.size();
+  const std::vector<std::uint32_t>& id = out.locality_order;
+  const std::vector<std::uint32_t>& sbegin = out.locality_begin;
   std::vector<std::uint32_t>& begin = out.begin;
   begin.assign(n + 1, 0);
   for (std::size_t k = 0; k < n; ++k) begin[id[k] + 1] = sbegin[k + 1] - sbegin[k];
   for (std::size_t i = 0; i < n; ++i) begin[i + 1] += begin[i];
-  out.index.resize(2 * count);
-  out.weight.resize(2 * count, 1.0);  // every weight is 1: only new slots need writing
+  const std::size_t entries = out.locality_index.size();
+  out.index.resize(entries);
+  out.weight.resize(entries, 1.0);  // every weight is 1: only new slots need writing
   parallel_for(n, [&](std::size_t first, std::size_t last) {
     for (std::size_t k = first; k < last; ++k) {
       std::uint32_t into = begin[id[k]];
       for (std::uint32_t e = sbegin[k]; e < sbegin[k + 1]; ++e) out.index[into++] = id[out.locality_index[e]];
     }
   });
+}
+
+void NeighborSearch::find(std::span<const double> x, std::span<const double> y, double rho, Neighbors& out,
+                          bool sorted) {
+  find_by_slot(x, y, rho, out);
+  rows_by_id(out);
   if (sorted) {
     sort_rows(out);
     // the rows by id no longer follow the cell-ordered ones

@@ -2,7 +2,9 @@
 // Who hears whom, at each step: fixed graphs keep their neighbour lists, radius networks rebuild
 // theirs from the spatial grid (O(N) for bounded density), complete networks list nobody — the
 // controllers use the mean instead of N² terms.
+#include <atomic>
 #include <cstdint>
+#include <mutex>
 #include <random>
 #include <span>
 #include <utility>
@@ -34,6 +36,9 @@ class NeighborSearch {
   /// Rows of every robot within ρ (strictly) of each robot, weights 1. `sorted`: each row in
   /// ascending index order (otherwise the grid's order, which is deterministic but arbitrary).
   void find(std::span<const double> x, std::span<const double> y, double rho, Neighbors& out, bool sorted);
+  /// The same rows by slot of the cell order only (locality_*); begin, index and weight are left
+  /// empty until rows_by_id fills them.
+  void find_by_slot(std::span<const double> x, std::span<const double> y, double rho, Neighbors& out);
 
  private:
   SpatialGrid grid_;
@@ -57,6 +62,9 @@ class LocalityCopy {
   std::vector<Robot> packed_;
 };
 
+/// Fills the rows by robot id (begin, index, weight) from the rows by slot (find_by_slot).
+void rows_by_id(Neighbors& rows);
+
 /// Puts each row in ascending index order (rows are short: insertion sort).
 void sort_rows(Neighbors& rows);
 
@@ -77,7 +85,13 @@ class Network {
   void update(const State& state);
   /// Everyone hears everyone at this step (a complete network that loses nothing).
   bool complete() const { return spec_.type == NetworkSpec::Type::complete && spec_.dropout == 0.0; }
-  const Neighbors& neighbors() const { return neighbors_; }
+  /// Every row, by robot id (and, for a radius network that loses nothing, by slot of the cell
+  /// order too). Safe to call from several threads.
+  const Neighbors& neighbors() const;
+  /// The rows as the step's own passes read them: for a radius network that loses nothing, by slot
+  /// only (locality_*; begin and index filled only once neighbors() has been asked this step);
+  /// otherwise the same as neighbors().
+  const Neighbors& rows() const { return neighbors_; }
   const NetworkSpec& spec() const { return spec_; }
 
  private:
@@ -86,7 +100,9 @@ class Network {
   void lose_messages();  // neighbours_ = the links of full_ that survive this step
   NetworkSpec spec_;
   std::size_t robots_;
-  Neighbors neighbors_;
+  mutable Neighbors neighbors_;  // its rows by id filled on demand (neighbors())
+  mutable std::mutex by_id_;
+  mutable std::atomic<bool> by_id_ready_{true};
   Neighbors full_;  // a lossy network's links before this step's losses
   std::mt19937_64 losses_;
   NeighborSearch search_;
