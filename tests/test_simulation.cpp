@@ -1,6 +1,7 @@
 // The Simulation object, driven by hand: the same run as swarmbox run, step by step, with the
 // world's controller or the caller's, the same output bytes, and clear errors when misused.
 #include <doctest/doctest.h>
+#include <sys/stat.h>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -97,6 +98,40 @@ TEST_CASE("write_outputs writes the bytes swarmbox run writes") {
     CAPTURE(f);
     CHECK(read_text(dir.path() / "cli" / f) == read_text(dir.path() / "api" / f));
   }
+}
+
+TEST_CASE("outputs written mid-run stay as written while the run goes on, and each folder has its own file") {
+  // trajectory.csv is the run's spool given a name where it can be (no copy): the run's next rows
+  // must not reach a file already written, nor a second folder share the first one's file
+  ScratchFolder dir("sim-outputs-midway");
+  OutputOptions o;
+  o.plots = false;
+  Simulation sim(load_world(world_path("consensus_graph_path.yaml")), o);
+  for (int k = 0; k < 50; ++k) sim.step();
+  sim.write_outputs(dir.path() / "a");
+  const std::string a = read_text(dir.path() / "a" / "trajectory.csv");
+  sim.write_outputs(dir.path() / "b");
+  CHECK(read_text(dir.path() / "b" / "trajectory.csv") == a);
+  for (int k = 0; k < 50; ++k) sim.step();
+  sim.write_outputs(dir.path() / "c");
+  const std::string c = read_text(dir.path() / "c" / "trajectory.csv");
+  CHECK(read_text(dir.path() / "a" / "trajectory.csv") == a);  // untouched by the 50 steps after it
+  CHECK(read_text(dir.path() / "b" / "trajectory.csv") == a);
+  CHECK(c.size() > a.size());
+  CHECK(c.compare(0, a.size(), a) == 0);  // the same rows, then the new ones
+  struct stat sa, sb, sc;
+  REQUIRE(::stat((dir.path() / "a" / "trajectory.csv").c_str(), &sa) == 0);
+  REQUIRE(::stat((dir.path() / "b" / "trajectory.csv").c_str(), &sb) == 0);
+  REQUIRE(::stat((dir.path() / "c" / "trajectory.csv").c_str(), &sc) == 0);
+  CHECK(sa.st_ino != sb.st_ino);
+  CHECK(sa.st_ino != sc.st_ino);
+  CHECK(sa.st_nlink == 1);
+  // and the whole run's, from a run of its own, is the same file
+  while (!sim.done()) sim.step();
+  sim.write_outputs(dir.path() / "d");
+  REQUIRE(swarmbox_cli({"run", world_path("consensus_graph_path.yaml"), "--out", dir / "cli", "-q", "--no-plots"}).status ==
+          cli::kOk);
+  CHECK(read_text(dir.path() / "d" / "trajectory.csv") == read_text(dir.path() / "cli" / "trajectory.csv"));
 }
 
 TEST_CASE("write_outputs refuses what was not recorded and says how to record it") {

@@ -1,7 +1,8 @@
 #pragma once
-// A temporary file without a name: created in the system's temporary folder and unlinked at once,
-// so a killed process leaves nothing behind. A run streams trajectory.csv into one and copies it
-// into the output folder when the outputs are written.
+// A temporary file without a name: created in the system's temporary folder without one (or
+// unlinked at once), so a killed process leaves nothing behind. A run streams trajectory.csv into
+// one and, when the outputs are written, names it in the output folder (same file system) or
+// copies it there.
 #include <filesystem>
 #include <ostream>
 #include <streambuf>
@@ -21,14 +22,17 @@ class SpoolFile {
   SpoolFile& operator=(const SpoolFile&) = delete;
 
   std::ostream& stream() { return stream_; }
-  /// Copies everything written so far to `target`, atomically (temporary sibling, then rename);
-  /// stops with RunCancelled when the flag is raised.
+  /// Puts everything written so far in `target`, atomically (temporary sibling, then rename):
+  /// the first time, on the spool's own file system, by giving the spool that name (no copy);
+  /// otherwise by copying. Stops with RunCancelled when the flag is raised.
   void copy_to(const std::filesystem::path& target, CancelFlag cancel = {});
 
  private:
   // unbuffered: the CSV writer hands over megabyte chunks
   struct Buffer : std::streambuf {
     int fd = -1;
+    bool linkable = false;   // made with O_TMPFILE: it can be given a name
+    bool published = false;  // it has one: an output file, not to be written again
     int_type overflow(int_type c) override;
     std::streamsize xsputn(const char* s, std::streamsize n) override;
   };
