@@ -1,5 +1,5 @@
 // The roofline of a flocking step (issue 25): a tight kernel of the same law on the same worlds,
-// beside swarmbox's whole euler run, in ns per robot-step, at 1,000, 10,000 and 100,000 robots.
+// beside the steps of swarmbox's euler run, in ns per robot-step, at 1,000, 10,000 and 100,000 robots.
 //
 // The kernel: Reynolds flocking of double integrators (α = 0.5, β = 0.05, γ = 0.1, s(d) = d/‖d‖³)
 // over a radius network ρ = 1.7 m, 1 robot per m², uniform random starts — each step a counting

@@ -124,8 +124,15 @@ void BM_RenderOnly(benchmark::State& st) {
   st.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
 }
 
-// One flock frame read back, drawn and rasterized on the CPU (splat_layer.hpp), nothing encoded:
-// the part of BM_FlockVideo that grows with the swarm.
+// Frame j of a flock read back, drawn and rasterized on the CPU (splat_layer.hpp), as a video's are.
+void draw_flock_frame(const FlockRun& run, const Viewport& view, std::size_t j, SplatLayer& layer, FrameState& frame,
+                      Image& image) {
+  run.frames->read(j, frame);
+  splat_scene(layer, run.world, {&frame}, view);
+  layer.rasterize(colors::background, image);
+}
+
+// One flock frame drawn, nothing encoded: the part of BM_FlockVideo that grows with the swarm.
 void BM_FlockFrame(benchmark::State& st) {
   const FlockRun run(st.range(0), st.range(1) != 0);
   const Viewport view(world_extent(run.world, *run.record), 1280, 720);
@@ -133,11 +140,7 @@ void BM_FlockFrame(benchmark::State& st) {
   FrameState frame;
   Image image;
   std::size_t j = 0;
-  for (auto _ : st) {
-    run.frames->read(j++ % run.frames->frames(), frame);
-    splat_scene(layer, run.world, {&frame}, view);
-    layer.rasterize(colors::background, image);
-  }
+  for (auto _ : st) draw_flock_frame(run, view, j++ % run.frames->frames(), layer, frame, image);
   st.counters["shapes"] = static_cast<double>(layer.shapes());
   st.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
 }
@@ -150,11 +153,7 @@ void BM_EncodeOnly(benchmark::State& st) {
   SplatLayer layer;
   FrameState frame;
   std::vector<Image> images(run.frames->frames());
-  for (std::size_t j = 0; j < images.size(); ++j) {
-    run.frames->read(j, frame);
-    splat_scene(layer, run.world, {&frame}, view);
-    layer.rasterize(colors::background, images[j]);
-  }
+  for (std::size_t j = 0; j < images.size(); ++j) draw_flock_frame(run, view, j, layer, frame, images[j]);
   const fs::path file = fs::temp_directory_path() / "swarmbox-bench-encode.mp4";
   for (auto _ : st) {
     VideoEncoder encoder(file, 1280, 720, 30.0);

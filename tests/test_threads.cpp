@@ -76,11 +76,12 @@ TEST_CASE("a video is the same bytes on 1 and 3 worker threads, and from one run
   // the same stream for the same count
   ScratchFolder dir("threads_video");
   const fs::path world = dir.path() / "flock.yaml";
-  write_text(world, std::string(kUniformFlock).replace(std::string(kUniformFlock).find("count: 6000"), 11, "count: 1500"));
+  write_text(world, kUniformFlock);
   auto video = [&](int threads, const std::string& name) {
     const fs::path out = dir.path() / name;
     const std::string command = "SWARMBOX_THREADS=" + std::to_string(threads) + " " SWARMBOX_BINARY " run " +
-                                world.string() + " --out " + out.string() + " -q --no-plots --video --set time.duration=1 > /dev/null";
+                                world.string() + " --out " + out.string() +
+                                " -q --no-plots --video --set 'robots[0].count=1500' --set time.duration=1 > /dev/null";
     REQUIRE(std::system(command.c_str()) == 0);
     return read_text(out / "video.mp4");
   };
