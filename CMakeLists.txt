@@ -67,6 +67,7 @@ add_library(swarmbox SHARED
   src/analysis/consensus_metrics.cpp
   src/control/consensus.cpp
   src/control/flocking.cpp
+  src/control/lanes/flocking_lanes.cpp
   src/control/olfati_saber.cpp
   src/analysis/flocking_metrics.cpp
   src/analysis/lattice_metrics.cpp
@@ -162,6 +163,21 @@ target_link_libraries(swarmbox
 target_compile_options(swarmbox PRIVATE -fno-semantic-interposition -fno-math-errno)
 set_target_properties(swarmbox PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 swarmbox_warnings(swarmbox)
+# Vector lanes for the flocking rows (Debian's libxsimd-dev, header-only; its CMake package would
+# also ask for xtl, which the headers alone do not need): on x86-64, one file for AVX-512 and one
+# for AVX2, chosen at run time; the library itself stays built for any x86-64. No fused
+# multiply-adds there: the lanes give the same bits as the rows summed one by one.
+find_path(XSIMD_INCLUDE_DIR xsimd/xsimd.hpp)
+if(XSIMD_INCLUDE_DIR AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
+  target_sources(swarmbox PRIVATE src/control/lanes/flocking_lanes_avx512.cpp src/control/lanes/flocking_lanes_avx2.cpp)
+  target_include_directories(swarmbox SYSTEM PRIVATE ${XSIMD_INCLUDE_DIR})
+  target_compile_definitions(swarmbox PRIVATE SWARMBOX_HAVE_LANES)
+  # (GCC 12 warns of its own AVX-512 intrinsics' undefined registers: a known false positive)
+  set_source_files_properties(src/control/lanes/flocking_lanes_avx512.cpp PROPERTIES COMPILE_OPTIONS
+                              "-mavx512f;-ffp-contract=off;-Wno-maybe-uninitialized")
+  set_source_files_properties(src/control/lanes/flocking_lanes_avx2.cpp PROPERTIES COMPILE_OPTIONS
+                              "-mavx2;-ffp-contract=off")
+endif()
 set_source_files_properties(src/render/stb_implementation.cpp PROPERTIES COMPILE_OPTIONS "-w")
 # GCC 12's <regex> trips its own -Wmaybe-uninitialized inside std::function at -O1 with the
 # sanitizers (scripts/sanitize.sh): a false positive in libstdc++ (tests/CMakeLists.txt does the same)
@@ -229,9 +245,10 @@ if(benchmark_FOUND)
   target_compile_definitions(swarmbox_bench_render PRIVATE SWARMBOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   swarmbox_warnings(swarmbox_bench_render)
   # the roofline: a tight kernel of the flocking law beside swarmbox's whole run (BENCHMARKS.md)
-  # explicit vector lanes for the kernel: Debian's libxsimd-dev, header-only (its CMake package
-  # would also ask for xtl, which the headers alone do not need)
-  find_path(XSIMD_INCLUDE_DIR xsimd/xsimd.hpp REQUIRED)
+  # explicit vector lanes for the kernel (libxsimd-dev, found for the library above)
+  if(NOT XSIMD_INCLUDE_DIR)
+    message(FATAL_ERROR "the benchmarks need xsimd's headers (Debian: libxsimd-dev)")
+  endif()
   add_executable(swarmbox_bench_limit bench/bench_limit.cpp)
   target_include_directories(swarmbox_bench_limit SYSTEM PRIVATE ${XSIMD_INCLUDE_DIR})
   target_link_libraries(swarmbox_bench_limit PRIVATE swarmbox)

@@ -2,11 +2,16 @@
 // contacts, circle tracking, and fragmentation of radius networks.
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstdlib>
 #include <random>
 
 #include "support.hpp"
 #include "swarmbox/analysis/lattice_metrics.hpp"
+#include "swarmbox/control/flocking.hpp"
+#include "swarmbox/control/potential.hpp"
 #include "swarmbox/sim/network.hpp"
 #include "swarmbox/study/sweep.hpp"
 
@@ -185,4 +190,89 @@ TEST_CASE("a radius network's components, counted on the workers, are those a br
   CHECK(searched > 1000);
   CHECK(searched < 19'000);
   CHECK(counted == searched);
+
+  // counted again in a walk over the grid, as the flocking law walks it (rows never laid out)
+  Network walked(spec, s.size());
+  walked.update(s);
+  CHECK_FALSE(walked.walked_components().has_value());
+  SlotCopy slots;
+  slots.gather(s, walked.walk_order());
+  const SlotState p = slots.state(spec.rho);
+  std::atomic<std::size_t> rows_seen = 0, edges = 0;  // the rows come from parallel workers
+  REQUIRE(walked.walk_rows([&](const StencilRow& row, std::uint32_t* forward) {
+    ++rows_seen;
+    std::uint32_t found = 0;
+    for (int r = 0; r < row.count; ++r)
+      for (std::uint32_t c = row.ranges[r].first; c < row.ranges[r].second; ++c) {
+        const double dx = p.x[c] - p.x[row.slot], dy = p.y[c] - p.y[row.slot];
+        if (c > row.slot && dx * dx + dy * dy < p.rho2) forward[found++] = c;
+      }
+    edges += found;
+    return found;
+  }));
+  CHECK(rows_seen == s.size());
+  CHECK(2 * edges == rows.index.size());  // the candidates hold every neighbour
+  REQUIRE(walked.walked_components().has_value());
+  CHECK(*walked.walked_components() == searched);
+  walked.update(s);  // a new step: the count is the walk's of that step only
+  CHECK_FALSE(walked.walked_components().has_value());
+}
+
+TEST_CASE("the flocking law walking the grid's candidates gives the same bits in vector lanes or not and the rows' sums to 1e-14") {
+  // uniform starts at 1 robot per m² (overlaps and all), enough robots for the workers' split
+  const std::size_t n = 3000;
+  std::mt19937_64 random(11);
+  std::uniform_real_distribution<double> coordinate(0.0, std::sqrt(static_cast<double>(n)));
+  std::normal_distribution<double> speed(0.5, 0.7);
+  State s(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    s.x[i] = coordinate(random), s.y[i] = coordinate(random);
+    s.vx[i] = speed(random), s.vy[i] = speed(random);
+  }
+  NetworkSpec net_spec;
+  net_spec.type = NetworkSpec::Type::radius;
+  net_spec.rho = 1.7;
+  for (const double power : {1.0, 2.0, 0.5}) {  // 0.5: not a whole power, no vector lanes for it
+    CAPTURE(power);
+    FlockingSpec spec;
+    spec.alpha = 0.5, spec.beta = 0.05, spec.gamma = 0.1;
+    spec.separation.n = power;
+
+    // the rows as stored, by robot id, each summed in its own order; and each sum's scale, Σ|term|
+    Network stored(net_spec, n);
+    stored.update(s);
+    const Neighbors& rows = stored.neighbors();
+    Controls expected(n), scale(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::uint32_t k = rows.begin[i]; k < rows.begin[i + 1]; ++k) {
+        const std::uint32_t j = rows.index[k];
+        const double dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i];
+        const Vec2 sep = -repulsive_gradient(spec.separation, 1.0, Vec2{-dx, -dy});
+        const Vec2 term{spec.alpha * (s.vx[j] - s.vx[i]) + spec.beta * dx + spec.gamma * sep.x,
+                        spec.alpha * (s.vy[j] - s.vy[i]) + spec.beta * dy + spec.gamma * sep.y};
+        expected.ux[i] += term.x, expected.uy[i] += term.y;
+        scale.ux[i] += std::abs(term.x), scale.uy[i] += std::abs(term.y);
+      }
+    }
+    std::vector<Controls> walked;
+    for (const char* lanes : {"", "avx2", "off"}) {
+      CAPTURE(lanes);
+      if (*lanes) setenv("SWARMBOX_LANES", lanes, 1);
+      const FlockingLaw law(spec, {});
+      unsetenv("SWARMBOX_LANES");
+      Network net(net_spec, n);
+      net.update(s);
+      Controls& u = walked.emplace_back(n);
+      law.compute(s, net, u);
+      CHECK(net.walked_components().has_value());  // the law walked the grid
+      double worst = 0.0;  // |u − expected| / Σ|term|: the sums' order differs, nothing else
+      for (std::size_t i = 0; i < n; ++i)
+        worst = std::max({worst, std::abs(u.ux[i] - expected.ux[i]) / std::max(scale.ux[i], 1e-300),
+                          std::abs(u.uy[i] - expected.uy[i]) / std::max(scale.uy[i], 1e-300)});
+      CHECK(worst < 1e-14);
+      CHECK(worst > 0.0);  // (the orders do differ: this is not the same sum)
+      CHECK(u.ux == walked.front().ux);  // the same bits on every path
+      CHECK(u.uy == walked.front().uy);
+    }
+  }
 }

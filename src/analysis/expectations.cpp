@@ -66,7 +66,8 @@ class ExpectationsAnalysis final : public Analysis {
         case Expectation::Kind::flock:
           if (c.aligned) below(e, spread(s, true), c.tolerance, s.time);
           if (c.connected && now.network && !now.network->complete()) {
-            const int pieces = connected_components(now.network->rows(), s.size(), parent_);
+            const auto walked = now.network->walked_components();  // counted as the law walked the pairs
+            const int pieces = walked ? *walked : connected_components(now.network->rows(), s.size(), parent_);
             if (pieces > 1 && !e.split_at) e.split_at = s.time;
             e.max_components = std::max(e.max_components, pieces);
           }

@@ -36,6 +36,7 @@ double velocity_disagreement(const State& s) {
 // connected components of the network (complete: one)
 int components(const Network& net, std::size_t n, std::vector<std::uint32_t>& parent) {
   if (net.complete() || n == 0) return n == 0 ? 0 : 1;
+  if (const auto walked = net.walked_components()) return *walked;  // counted as the law walked the pairs
   return connected_components(net.rows(), n, parent);  // hearing is mutual here
 }
 

@@ -3,16 +3,9 @@
 #include <algorithm>
 
 #include "swarmbox/sim/parallel.hpp"
+#include "swarmbox/sim/union_find.hpp"
 
 namespace swarmbox {
-namespace {
-
-std::uint32_t root(std::vector<std::uint32_t>& parent, std::uint32_t i) {
-  while (parent[i] != i) i = parent[i] = parent[parent[i]];
-  return i;
-}
-
-}  // namespace
 
 int connected_components(const Neighbors& rows, std::size_t n, std::vector<std::uint32_t>& parent) {
   // rows in cell order where the network has them (a neighbour's entry is then near in memory);
@@ -23,12 +16,7 @@ int connected_components(const Neighbors& rows, std::size_t n, std::vector<std::
   parent.resize(n);
   // each edge once (from its lower end), the larger root under the smaller: with path halving the
   // trees stay a hop or two deep
-  auto join = [&](std::uint32_t i, std::uint32_t j) {
-    const std::uint32_t a = root(parent, i), b = root(parent, j);
-    if (a == b) return 0;
-    parent[std::max(a, b)] = std::min(a, b);
-    return 1;
-  };
+  auto join = [&](std::uint32_t i, std::uint32_t j) { return union_find_join(parent, i, j); };
   const std::size_t threads = worker_threads();
   if (!by_slot || n < kParallelFrom || threads == 1) {
     for (std::uint32_t i = 0; i < n; ++i) parent[i] = i;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "swarmbox/control/flocking_pair_term.hpp"
 #include "swarmbox/control/potential.hpp"
 #include "swarmbox/sim/parallel.hpp"
 
@@ -42,13 +43,10 @@ void complete_network(const FlockingSpec& spec, const State& s, Controls& u) {
 // s(d) for the lab's whole exponents, r^(n+2) multiplied out as power_of does: the same numbers as
 // separation(), without its choice of kind and exponent at every neighbour
 template <int E>
-Vec2 whole_power_separation(Vec2 d) {
-  const double r = norm(d);
-  double p = r;
-  if constexpr (E == 2) p = r * r;
-  if constexpr (E == 3) p = r * r * r;
-  if constexpr (E == 4) p = (r * r) * (r * r);
-  return -((-1.0 / p) * d);
+Vec2 whole_power(Vec2 d) {
+  Vec2 s;
+  whole_power_separation<E>(d.x, d.y, s.x, s.y);
+  return s;
 }
 
 // body(sep) with sep(d) = s(d) of the spec, chosen once per step
@@ -57,10 +55,10 @@ void with_separation(const FlockingSpec& spec, Body&& body) {
   const RepulsiveSpec& rep = spec.separation;
   if (rep.kind == RepulsiveKind::power) {
     const double e = rep.n + 2.0;
-    if (e == 1.0) return body([](Vec2 d) { return whole_power_separation<1>(d); });
-    if (e == 2.0) return body([](Vec2 d) { return whole_power_separation<2>(d); });
-    if (e == 3.0) return body([](Vec2 d) { return whole_power_separation<3>(d); });
-    if (e == 4.0) return body([](Vec2 d) { return whole_power_separation<4>(d); });
+    if (e == 1.0) return body([](Vec2 d) { return whole_power<1>(d); });
+    if (e == 2.0) return body([](Vec2 d) { return whole_power<2>(d); });
+    if (e == 3.0) return body([](Vec2 d) { return whole_power<3>(d); });
+    if (e == 4.0) return body([](Vec2 d) { return whole_power<4>(d); });
   }
   body([&](Vec2 d) { return separation(spec, d); });
 }
@@ -74,8 +72,8 @@ Vec2 row_sum(const FlockingSpec& spec, Separation&& sep, std::uint32_t from, std
   for (std::uint32_t e = from; e < to; ++e) {
     const auto [w, q] = neighbour(e);
     const double dx = q.x - me.x, dy = q.y - me.y;
-    ax += w * (spec.alpha * (q.vx - me.vx) + spec.beta * dx);
-    ay += w * (spec.alpha * (q.vy - me.vy) + spec.beta * dy);
+    ax += w * flocking_attraction(spec.alpha, spec.beta, q.vx - me.vx, dx);
+    ay += w * flocking_attraction(spec.alpha, spec.beta, q.vy - me.vy, dy);
     if (spec.gamma != 0.0) {
       const Vec2 f = sep(Vec2{-dx, -dy});
       ax += w * spec.gamma * f.x;
@@ -85,8 +83,58 @@ Vec2 row_sum(const FlockingSpec& spec, Separation&& sep, std::uint32_t from, std
   return {ax, ay};
 }
 
-void listed_network(const FlockingSpec& spec, const State& s, const Neighbors& nb, LocalityCopy& local, Controls& u) {
+// The same sum over a robot's grid candidates as the lanes take it (flocking_lanes.hpp): lane l
+// of eight sums the candidates l, l + 8, ... of each range that are neighbours, in order, and
+// lane_total adds the lanes up — any separation, one candidate at a time
+template <class Separation>
+Vec2 candidate_sum(const FlockingSpec& spec, Separation&& sep, const SlotState& p, const StencilRow& row,
+                   std::uint32_t* forward, std::uint32_t& found) {
+  const std::uint32_t a = row.slot;
+  double ax[kLaneGroup] = {}, ay[kLaneGroup] = {};
+  for (int r = 0; r < row.count; ++r) {
+    const auto [first, last] = row.ranges[r];
+    for (std::uint32_t c = first; c < last; ++c) {
+      const double dx = p.x[c] - p.x[a], dy = p.y[c] - p.y[a];
+      if (c == a || !(dx * dx + dy * dy < p.rho2)) continue;
+      const std::uint32_t l = (c - first) % kLaneGroup;
+      ax[l] += flocking_attraction(spec.alpha, spec.beta, p.vx[c] - p.vx[a], dx);
+      ay[l] += flocking_attraction(spec.alpha, spec.beta, p.vy[c] - p.vy[a], dy);
+      if (spec.gamma != 0.0) {
+        const Vec2 f = sep(Vec2{-dx, -dy});
+        ax[l] += spec.gamma * f.x;
+        ay[l] += spec.gamma * f.y;
+      }
+      if (c > a) forward[found++] = c;
+    }
+  }
+  return {lane_total(ax), lane_total(ay)};
+}
+
+void listed_network(const FlockingSpec& spec, const State& s, const Network& net, const FlockingLanes& lanes,
+                    FlockingScratch& scratch, Controls& u) {
   with_separation(spec, [&](auto&& sep) {
+    // a radius network on a compact box: each robot's sum straight off the grid's candidates, no
+    // neighbour lists (weights are 1) — the sums in eight lanes, one order on every path
+    if (net.walkable()) {
+      const std::span<const std::uint32_t> order = net.walk_order();
+      scratch.slots.gather(s, order);
+      const SlotState p = scratch.slots.state(net.spec().rho);
+      net.walk_rows([&](const StencilRow& row, std::uint32_t* forward) {
+        Vec2 a;
+        std::uint32_t found = 0;
+        if (lanes.sum)
+          found = lanes.sum(lanes.law, p, row, a.x, a.y, forward);
+        else
+          a = candidate_sum(spec, sep, p, row, forward, found);
+        const std::uint32_t i = order[row.slot];
+        u.ux[i] = a.x;
+        u.uy[i] = a.y;
+        return found;
+      });
+      return;
+    }
+    LocalityCopy& local = scratch.local;
+    const Neighbors& nb = net.rows();
     if (nb.locality_order.size() == s.size()) {
       // rows by slot of the cell order, neighbours from the cell-ordered copy (weights are 1)
       local.gather(s, nb);
@@ -136,8 +184,22 @@ Vec2 obstacle_repulsion(const ObstacleAvoidanceSpec& avoid, const std::vector<Ob
   return f;
 }
 
+FlockingLanes FlockingLanes::for_law(const FlockingSpec& spec) {
+  // the lanes cover the lab's whole power separations (and none at all)
+  FlockingLanes lanes;
+  lanes.law = {spec.alpha, spec.beta, spec.gamma, 3};
+  if (spec.gamma != 0.0) {
+    const RepulsiveSpec& rep = spec.separation;
+    const double e = rep.n + 2.0;
+    if (rep.kind != RepulsiveKind::power || !(e == 1.0 || e == 2.0 || e == 3.0 || e == 4.0)) return lanes;
+    lanes.law.exponent = static_cast<int>(e);
+  }
+  lanes.sum = flocking_row_sum(lanes.law);
+  return lanes;
+}
+
 FlockingLaw::FlockingLaw(const FlockingSpec& spec, const std::vector<Obstacle>& obstacles)
-    : spec_(spec), obstacles_(obstacles) {
+    : spec_(spec), obstacles_(obstacles), lanes_(FlockingLanes::for_law(spec)) {
   if (spec.law == FlockingSpec::Law::olfati_saber) {
     olfati_.emplace(spec.olfati);
     if (!obstacles.empty()) near_.emplace(obstacles, spec.olfati.r_obstacle);  // the β-agents act within r′
@@ -179,7 +241,7 @@ void FlockingLaw::compute(const State& s, const Network& net, Controls& u) const
   if (net.complete())
     complete_network(spec_, s, u);
   else
-    listed_network(spec_, s, net.rows(), local_, u);
+    listed_network(spec_, s, net, lanes_, scratch_, u);
   if (spec_.reference) {
     // k (v_ref(t) − v_i)
     const Vec2 ref = circle_reference_velocity(*spec_.reference, s.time);

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "swarmbox/sim/parallel.hpp"
+#include "swarmbox/sim/union_find.hpp"
 
 namespace swarmbox {
 
@@ -79,35 +80,63 @@ void Network::update(const State& s) {
     if (spec_.dropout > 0.0) {
       search_.find(s.x, s.y, spec_.rho, full_, true);
     } else {
-      // the rows by id wait until someone asks (neighbors()): the step's own passes read them by slot
-      search_.find_by_slot(s.x, s.y, spec_.rho, neighbors_);
-      by_id_ready_.store(false, std::memory_order_release);
+      // the rows wait until someone asks (rows(), neighbors()); a walk needs only the grid
+      search_.bin(s.x, s.y, spec_.rho);
+      layout_.store(kBinned, std::memory_order_release);
     }
   }
+  components_walked_.store(false, std::memory_order_release);
   if (spec_.dropout > 0.0) lose_messages();
 }
 
-const Neighbors& Network::neighbors() const {
-  if (!by_id_ready_.load(std::memory_order_acquire)) {
-    std::lock_guard lock(by_id_);
-    if (!by_id_ready_.load(std::memory_order_relaxed)) {
-      rows_by_id(neighbors_);
-      by_id_ready_.store(true, std::memory_order_release);
-    }
-  }
+void Network::lay_out(Layout wanted) const {
+  if (layout_.load(std::memory_order_acquire) >= wanted) return;
+  std::lock_guard lock(laying_out_);
+  int now = layout_.load(std::memory_order_relaxed);
+  if (now < kBySlot) search_.lay_out_rows(spec_.rho, neighbors_), now = kBySlot;
+  if (now < wanted) rows_by_id(neighbors_), now = kById;
+  layout_.store(now, std::memory_order_release);
+}
+
+const Neighbors& Network::rows() const {
+  lay_out(kBySlot);
   return neighbors_;
 }
 
+const Neighbors& Network::neighbors() const {
+  lay_out(kById);
+  return neighbors_;
+}
+
+bool Network::walkable() const {
+  return spec_.type == NetworkSpec::Type::radius && spec_.dropout == 0.0 && search_.walkable();
+}
+
+void Network::walk_impl(void* context, NeighborSearch::RowCallback row) const {
+  // one walk at a time: the search's scratch is shared (a run's laws are called one after another)
+  std::lock_guard lock(laying_out_);
+  walked_components_ = search_.walk(context, row);
+  components_walked_.store(true, std::memory_order_release);
+}
+
 void NeighborSearch::find_by_slot(std::span<const double> x, std::span<const double> y, double rho, Neighbors& out) {
+  bin(x, y, rho);
+  lay_out_rows(rho, out);
+}
+
+void NeighborSearch::bin(std::span<const double> x, std::span<const double> y, double rho) {
   if (!(rho > 0.0)) throw std::invalid_argument("neighbour radius must be > 0");
+  grid_.build(x, y, rho);
+}
+
+void NeighborSearch::lay_out_rows(double rho, Neighbors& out) {
   // ρ-disc neighbours through the grid, in the grid's order (no sorting: the rows are built by
   // counting), then each robot's row filled from the pairs
-  const std::size_t n = x.size();
-  grid_.build(x, y, rho);
+  const auto id = grid_.order();
+  const std::size_t n = id.size();
   // the pairs found on parallel workers, one list per part of the grid, joined in part order
   pairs_.resize(n >= kParallelFrom ? worker_threads() : 1);
   grid_.close_slot_pairs(rho, pairs_);
-  const auto id = grid_.order();
   // rows in the grid's cell order first (the pairs are slots of it: counting and filling touch
   // nearby memory), then the same rows by robot id
   std::vector<std::uint32_t>& sbegin = out.locality_begin;
@@ -128,6 +157,43 @@ void NeighborSearch::find_by_slot(std::span<const double> x, std::span<const dou
   out.locality_order.assign(id.begin(), id.end());
   out.begin.clear();  // by id: not yet (rows_by_id)
   out.index.clear();
+}
+
+int NeighborSearch::walk(void* context, RowCallback row) {
+  const std::size_t n = grid_.order().size();
+  const std::size_t parts = grid_.part_count(n >= kParallelFrom ? worker_threads() : 1);
+  walk_.resize(parts);
+  parent_.resize(n);
+  for (std::uint32_t k = 0; k < n; ++k) parent_[k] = k;
+  std::vector<std::uint32_t> part_end(parts);
+  for (std::size_t p = 0; p < parts; ++p) part_end[p] = grid_.part_slots(p, parts).second;
+  for (auto& w : walk_) w.value.between.clear(), w.value.joined = 0;
+  grid_.for_each_stencil(
+      parts,
+      [&](std::size_t part, std::uint32_t a, const std::pair<std::uint32_t, std::uint32_t>* ranges, int count) {
+        WalkPart& w = walk_[part].value;
+        StencilRow candidates;
+        candidates.slot = a, candidates.count = count;
+        std::size_t room = 0;
+        for (int r = 0; r < count; ++r) candidates.ranges[r] = ranges[r], room += ranges[r].second - ranges[r].first;
+        if (w.forward.size() < room + StencilRow::kSpare) w.forward.resize(2 * room + StencilRow::kSpare);
+        const std::uint32_t found = row(context, candidates, w.forward.data());
+        // components: an edge inside this part is joined at once (its trees stay in its slots, so
+        // parts never touch the same entry), one leaving it afterwards
+        for (std::uint32_t e = 0; e < found; ++e) {
+          const std::uint32_t c = w.forward[e];
+          if (c < part_end[part])
+            w.joined += union_find_join(parent_, a, c);
+          else
+            w.between.emplace_back(a, c);
+        }
+      });
+  int components = static_cast<int>(n);
+  for (auto& w : walk_) {
+    components -= w.value.joined;
+    for (auto [a, b] : w.value.between) components -= union_find_join(parent_, a, b);
+  }
+  return components;
 }
 
 void rows_by_id(Neighbors& out) {
@@ -162,8 +228,29 @@ void NeighborSearch::find(std::span<const double> x, std::span<const double> y, 
   }
 }
 
-void LocalityCopy::gather(const State& s, const Neighbors& rows) {
-  const std::vector<std::uint32_t>& order = rows.locality_order;
+void SlotCopy::gather(const State& s, std::span<const std::uint32_t> order) {
+  const std::size_t n = order.size();
+  stride_ = n + SlotState::kSlotPadding;
+  values_.resize(4 * stride_);
+  double *x = values_.data(), *y = x + stride_, *vx = y + stride_, *vy = vx + stride_;
+  for (double* array : {x, y, vx, vy})  // the padding: read by a group's last loads, always masked out
+    std::fill(array + n, array + stride_, 0.0);
+  parallel_for(n, [&](std::size_t first, std::size_t last) {
+    for (std::size_t k = first; k < last; ++k) {
+      const std::uint32_t i = order[k];
+      x[k] = s.x[i], y[k] = s.y[i], vx[k] = s.vx[i], vy[k] = s.vy[i];
+    }
+  });
+}
+
+SlotState SlotCopy::state(double rho) const {
+  SlotState p;
+  p.x = values_.data(), p.y = p.x + stride_, p.vx = p.y + stride_, p.vy = p.vx + stride_;
+  p.rho2 = rho * rho;
+  return p;
+}
+
+void LocalityCopy::gather(const State& s, std::span<const std::uint32_t> order) {
   packed_.resize(order.size());
   parallel_for(order.size(), [&](std::size_t first, std::size_t last) {
     for (std::size_t k = first; k < last; ++k) {

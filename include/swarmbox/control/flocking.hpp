@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "swarmbox/control/flocking_lanes.hpp"
 #include "swarmbox/control/olfati_saber.hpp"
 #include "swarmbox/sim/network.hpp"
 #include "swarmbox/sim/obstacle_grid.hpp"
@@ -20,6 +21,12 @@ Vec2 circle_reference_velocity(const CircleReference& reference, double t);
 
 /// The damping c₂ a goal feedback uses: as given, or 2√c₁ (critical damping) when unset (< 0).
 double goal_damping(const GoalFeedback& goal);
+
+/// The state copied in the network's cell order, as each way of summing reads it.
+struct FlockingScratch {
+  SlotCopy slots;      // a walk over the grid
+  LocalityCopy local;  // the rows by slot
+};
 
 /// The flocking law of one world, with what it precomputes once (the obstacle grid).
 class FlockingLaw {
@@ -35,7 +42,8 @@ class FlockingLaw {
   const std::vector<Obstacle>& obstacles_;
   std::optional<ObstacleGrid> near_;            // the obstacles within a finite range of each robot
   std::optional<OlfatiSaberConstants> olfati_;  // law: olfati_saber
-  mutable LocalityCopy local_;                  // scratch: the state in the network's cell order
+  FlockingLanes lanes_;                         // the sums in vector lanes, where they cover the law
+  mutable FlockingScratch scratch_;
 };
 
 /// −β ∇U_rep(d) summed over the obstacles that act on a robot at p.

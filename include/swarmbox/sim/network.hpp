@@ -5,6 +5,8 @@
 #include <atomic>
 #include <cstdint>
 #include <mutex>
+#include <optional>
+#include <type_traits>
 #include <random>
 #include <span>
 #include <utility>
@@ -12,6 +14,7 @@
 
 #include "swarmbox/sim/parallel.hpp"
 #include "swarmbox/sim/spatial_grid.hpp"
+#include "swarmbox/sim/stencil_row.hpp"
 #include "swarmbox/state.hpp"
 #include "swarmbox/world.hpp"
 
@@ -40,8 +43,33 @@ class NeighborSearch {
   /// empty until rows_by_id fills them.
   void find_by_slot(std::span<const double> x, std::span<const double> y, double rho, Neighbors& out);
 
+  /// The two halves of find_by_slot: binning the points (the grid only) ...
+  void bin(std::span<const double> x, std::span<const double> y, double rho);
+  /// ... and laying out the rows by slot of the points last binned.
+  void lay_out_rows(double rho, Neighbors& out);
+
+  /// What a walk asks at each robot: the law's sum over its candidates, which writes to forward[0 ..
+  /// k) those within ρ at slots above its own and returns k (room for every candidate and StencilRow::kSpare more; the walk
+  /// joins them into components).
+  using RowCallback = std::uint32_t (*)(void* context, const StencilRow& row, std::uint32_t* forward);
+  /// Whether walk can run on the points last binned: their grid is a dense array.
+  bool walkable() const { return grid_.dense(); }
+  /// Calls row(context, candidates, forward) for every slot, from parallel workers, straight off
+  /// the grid (no pairs, no rows laid out), and returns the connected components of the edges the
+  /// rows reported.
+  int walk(void* context, RowCallback row);
+  std::span<const std::uint32_t> order() const { return grid_.order(); }
+
  private:
+  // one worker's part of a walk: a row's edges, the edges leaving the part's slots, its joins
+  struct WalkPart {
+    std::vector<std::uint32_t> forward;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> between;
+    int joined = 0;
+  };
   SpatialGrid grid_;
+  std::vector<PerWorker<WalkPart>> walk_;
+  std::vector<std::uint32_t> parent_;
   std::vector<PerWorker<std::vector<std::pair<std::uint32_t, std::uint32_t>>>> pairs_;  // per part of the grid
   std::vector<std::uint32_t> fill_;
 };
@@ -49,13 +77,27 @@ class NeighborSearch {
 /// The robots' positions and velocities copied in a network's cell order (its locality_order), so
 /// that a row's neighbours are read from nearby memory rather than from four arrays in random
 /// places: what keeps the cost per robot flat from 1,000 to 100,000 robots on random starts.
+/// The state copied in the walk's slot order, one array per coordinate (SlotState).
+class SlotCopy {
+ public:
+  /// Copies s in the given order of robots (slot k is robot order[k]).
+  void gather(const State& s, std::span<const std::uint32_t> order);
+  SlotState state(double rho) const;
+
+ private:
+  std::vector<double> values_;  // x, y, vx, vy: each n entries and the padding
+  std::size_t stride_ = 0;
+};
+
 class LocalityCopy {
  public:
   struct Robot {
     double x, y, vx, vy;
   };
   /// Copies s in rows.locality_order (which must list every robot).
-  void gather(const State& s, const Neighbors& rows);
+  void gather(const State& s, const Neighbors& rows) { gather(s, rows.locality_order); }
+  /// Copies s in the given order of robots (slot k is robot order[k]).
+  void gather(const State& s, std::span<const std::uint32_t> order);
   const Robot& at(std::uint32_t slot) const { return packed_[slot]; }
 
  private:
@@ -90,22 +132,55 @@ class Network {
   const Neighbors& neighbors() const;
   /// The rows as the step's own passes read them: for a radius network that loses nothing, by slot
   /// only (locality_*; begin and index filled only once neighbors() has been asked this step);
-  /// otherwise the same as neighbors().
-  const Neighbors& rows() const { return neighbors_; }
+  /// otherwise the same as neighbors(). Laid out on first asking in a step; safe from several threads.
+  const Neighbors& rows() const;
   const NetworkSpec& spec() const { return spec_; }
 
+  /// For a radius network that loses nothing and whose robots lie in a compact box (a dense grid):
+  /// calls row(candidates, forward) for every robot, from parallel workers, with the slots of the
+  /// cell order (robot walk_order()[k] at slot k) that may lie within ρ of it — the law tells those
+  /// within ρ apart, writes those at higher slots to forward[0 .. k) (room for every candidate and
+  /// StencilRow::kSpare more) and returns k — and counts the connected
+  /// components of those edges on the way (walked_components()). No rows are laid out. Returns
+  /// false, calling nothing, otherwise: then read rows().
+  template <class Row>
+  bool walk_rows(Row&& row) const {
+    if (!walkable()) return false;  // (checked again: the caller may gather for the walk first)
+    using R = std::remove_reference_t<Row>;
+    walk_impl(const_cast<void*>(static_cast<const void*>(&row)),
+              [](void* c, const StencilRow& candidates, std::uint32_t* forward) -> std::uint32_t {
+                return (*static_cast<R*>(c))(candidates, forward);
+              });
+    return true;
+  }
+  /// Whether walk_rows runs at this step.
+  bool walkable() const;
+  /// The robots in slot order for walk_rows.
+  std::span<const std::uint32_t> walk_order() const { return search_.order(); }
+  /// The number of connected components, when a walk of this step has counted them.
+  std::optional<int> walked_components() const {
+    return components_walked_.load(std::memory_order_acquire) ? std::optional<int>(walked_components_) : std::nullopt;
+  }
+
  private:
+  void walk_impl(void* context, NeighborSearch::RowCallback row) const;
   void set_from_adjacency();
   void set_complete_rows();
   void lose_messages();  // neighbours_ = the links of full_ that survive this step
   NetworkSpec spec_;
   std::size_t robots_;
-  mutable Neighbors neighbors_;  // its rows by id filled on demand (neighbors())
-  mutable std::mutex by_id_;
-  mutable std::atomic<bool> by_id_ready_{true};
+  // A lossless radius network's rows are laid out on demand: after update() only its grid exists
+  // (kBinned); rows() lays out the rows by slot (kBySlot), neighbors() the rows by id (kById).
+  enum Layout : int { kBinned, kBySlot, kById };
+  void lay_out(Layout wanted) const;
+  mutable Neighbors neighbors_;
+  mutable std::mutex laying_out_;
+  mutable std::atomic<int> layout_{kById};
   Neighbors full_;  // a lossy network's links before this step's losses
   std::mt19937_64 losses_;
-  NeighborSearch search_;
+  mutable NeighborSearch search_;  // its scratch serves the walks too
+  mutable int walked_components_ = 0;
+  mutable std::atomic<bool> components_walked_{false};
 };
 
 }  // namespace swarmbox

@@ -48,6 +48,18 @@ class SpatialGrid {
   /// part p (parts.size() parts, each cleared first): what the neighbour and pair searches share.
   void close_slot_pairs(double within,
                         std::vector<PerWorker<std::vector<std::pair<std::uint32_t, std::uint32_t>>>>& parts) const;
+  /// Dense grids only (dense()): calls g(part, a, ranges, count) for every slot a, where
+  /// ranges[0 .. count) are the slot ranges of the 3 × 3 cells around a's cell, in ascending slot
+  /// order, a itself among them: each point's whole neighbourhood, so every unordered pair is seen
+  /// from both ends. The cells are cut into parts as in for_each_candidate_range; part p holds the
+  /// slots part_slots(p, parts), visited in ascending order.
+  template <class G>
+  void for_each_stencil(std::size_t parts, G&& g) const;
+  std::pair<std::uint32_t, std::uint32_t> part_slots(std::size_t part, std::size_t parts) const;
+  /// How many parts the cells are cut into when `parts` are asked for (never more than the cells).
+  std::size_t part_count(std::size_t parts) const { return std::max<std::size_t>(1, std::min(parts, cell_count())); }
+  /// The cells are a dense array (a compact bounding box): the layout for_each_stencil needs.
+  bool dense() const { return dense_; }
   std::span<const std::uint32_t> order() const { return order_; }
   std::span<const double> sorted_x() const { return px_; }
   std::span<const double> sorted_y() const { return py_; }
@@ -114,7 +126,7 @@ void SpatialGrid::for_each_forward_cell(std::size_t k, G&& g) const {
 template <class G>
 void SpatialGrid::for_each_candidate_range(std::size_t parts, G&& g) const {
   const std::size_t cells = cell_count();
-  parts = std::max<std::size_t>(1, std::min(parts, cells));
+  parts = part_count(parts);
   auto visit = [&](std::size_t part) {
     const std::size_t first = cells * part / parts, last = cells * (part + 1) / parts;
     for (std::size_t k = first; k < last; ++k) {
@@ -147,6 +159,39 @@ void SpatialGrid::for_each_candidate_range(std::size_t parts, G&& g) const {
     visit(0);
   else
     run_chunks(parts, visit);
+}
+
+template <class G>
+void SpatialGrid::for_each_stencil(std::size_t parts, G&& g) const {
+  const std::size_t cells = cell_count();
+  parts = part_count(parts);
+  auto visit = [&](std::size_t part) {
+    const std::size_t first = cells * part / parts, last = cells * (part + 1) / parts;
+    for (std::size_t k = first; k < last; ++k) {
+      if (start_[k] == start_[k + 1]) continue;
+      // a row's three cells are consecutive slots: one range for the row below, this row, above
+      const std::int64_t cx = static_cast<std::int64_t>(k) % nx_, cy = static_cast<std::int64_t>(k) / nx_;
+      const std::size_t left = cx > 0 ? 1 : 0, right = cx + 1 < nx_ ? 2 : 1;
+      const auto row = static_cast<std::size_t>(nx_);
+      std::pair<std::uint32_t, std::uint32_t> ranges[3];
+      int count = 0;
+      if (cy > 0) ranges[count++] = {start_[k - row - left], start_[k - row + right]};
+      ranges[count++] = {start_[k - left], start_[k + right]};
+      if (cy + 1 < ny_) ranges[count++] = {start_[k + row - left], start_[k + row + right]};
+      for (std::uint32_t a = start_[k]; a < start_[k + 1]; ++a) g(part, a, ranges, count);
+    }
+  };
+  if (parts == 1)
+    visit(0);
+  else
+    run_chunks(parts, visit);
+}
+
+inline std::pair<std::uint32_t, std::uint32_t> SpatialGrid::part_slots(std::size_t part, std::size_t parts) const {
+  const std::size_t cells = cell_count();
+  parts = part_count(parts);
+  const std::size_t first = cells * part / parts, last = cells * (part + 1) / parts;
+  return {start_[first], start_[last]};  // dense grids: cell k's slots are start_[k] .. start_[k + 1]
 }
 
 template <class F>

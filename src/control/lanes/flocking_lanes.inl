@@ -1,0 +1,105 @@
+// The body of flocking_lanes_avx512.cpp and flocking_lanes_avx2.cpp: included once in each, with
+// SWARMBOX_LANES_ARCH (an xsimd architecture) and SWARMBOX_LANES_ENTRY (the function's name) set.
+// Everything but the entry has internal linkage, so nothing built here for the wider unit can stand
+// in for code the rest of the library runs on any x86-64.
+#include <xsimd/xsimd.hpp>
+
+#include "control/lanes/flocking_lanes.hpp"
+#include "swarmbox/control/flocking_pair_term.hpp"
+
+namespace swarmbox {
+namespace {
+
+using Lanes = xsimd::batch<double, SWARMBOX_LANES_ARCH>;
+constexpr std::uint32_t kWidth = static_cast<std::uint32_t>(Lanes::size);
+constexpr std::uint32_t kRegisters = kLaneGroup / kWidth;  // registers a group of eight candidates
+static_assert(kLaneGroup % kWidth == 0, "a group is a whole number of vector registers");
+static_assert(kWidth <= StencilRow::kSpare, "a register's forward writes fit the spare entries");
+
+// The lanes of a mask as bits, lane l at bit l: the one place this file reaches below xsimd (an
+// AVX-512 mask is those bits already; AVX2 keeps a mask as doubles of all ones)
+template <class Mask>
+unsigned lane_bits(const Mask& m) {
+  if constexpr (kWidth == 4)
+    return static_cast<unsigned>(_mm256_movemask_pd(m));
+  else
+    return static_cast<unsigned>(static_cast<typename Mask::register_type>(m));
+}
+
+// For each mask of kWidth ≤ 8 lanes, its set lanes in ascending order, then zeros
+struct Compress {
+  std::uint8_t lanes[256][8] = {};
+  constexpr Compress() {
+    for (unsigned m = 0; m < 256; ++m)
+      for (unsigned l = 0, k = 0; l < 8; ++l)
+        if (m >> l & 1U) lanes[m][k++] = static_cast<std::uint8_t>(l);
+  }
+};
+constexpr Compress kCompress;
+
+// Lane l of register h adds, for each of its candidates in turn that is a neighbour,
+// α dv + β d and then γ s(−d) (w = 1 on a radius network); the others add +0.0, which leaves a
+// sum's bits alone (a sum started at +0.0 is never −0.0) — as the one-at-a-time path skips them.
+template <int E, bool Separate>
+std::uint32_t row_sum(const FlockingLaneLaw& law, const SlotState& p, const StencilRow& row, double& out_x,
+                      double& out_y, std::uint32_t* forward) {
+  const std::uint32_t a = row.slot;
+  const Lanes mx(p.x[a]), my(p.y[a]), mvx(p.vx[a]), mvy(p.vy[a]);
+  const Lanes me(static_cast<double>(a)), rho2(p.rho2), zero(0.0), one(1.0), gamma(law.gamma);
+  alignas(64) double iota[kWidth];
+  for (std::uint32_t l = 0; l < kWidth; ++l) iota[l] = l;
+  const Lanes lane = Lanes::load_aligned(iota);
+  std::uint32_t found = 0;
+  Lanes ax[kRegisters], ay[kRegisters];
+  for (std::uint32_t h = 0; h < kRegisters; ++h) ax[h] = zero, ay[h] = zero;
+  for (int r = 0; r < row.count; ++r) {
+    const auto [first, last] = row.ranges[r];
+    const Lanes end(static_cast<double>(last));
+    for (std::uint32_t group = first; group < last; group += kLaneGroup)
+      for (std::uint32_t h = 0; h < kRegisters; ++h) {
+        const std::uint32_t base = group + h * kWidth;
+        const Lanes slot = Lanes(static_cast<double>(base)) + lane;
+        const Lanes dx = Lanes::load_unaligned(p.x + base) - mx, dy = Lanes::load_unaligned(p.y + base) - my;
+        const auto in = (slot < end) & (slot != me) & (dx * dx + dy * dy < rho2);
+        const Lanes dvx = Lanes::load_unaligned(p.vx + base) - mvx, dvy = Lanes::load_unaligned(p.vy + base) - mvy;
+        ax[h] = ax[h] + xsimd::select(in, flocking_attraction(law.alpha, law.beta, dvx, dx), zero);
+        ay[h] = ay[h] + xsimd::select(in, flocking_attraction(law.alpha, law.beta, dvy, dy), zero);
+        if constexpr (Separate) {
+          Lanes sx, sy;  // s(p_i − p_j); a lane that is out sees (1, 0), not 0/0
+          whole_power_separation<E>(xsimd::select(in, -dx, one), xsimd::select(in, -dy, zero), sx, sy);
+          ax[h] = ax[h] + xsimd::select(in, gamma * sx, zero);
+          ay[h] = ay[h] + xsimd::select(in, gamma * sy, zero);
+        }
+        // the neighbours above, packed to the front of kWidth entries written without a branch
+        const unsigned up = lane_bits(in & (slot > me));
+        const std::uint8_t* set = kCompress.lanes[up];
+        for (std::uint32_t l = 0; l < kWidth; ++l) forward[found + l] = base + set[l];
+        found += static_cast<std::uint32_t>(__builtin_popcount(up));
+      }
+  }
+  alignas(64) double sx[kLaneGroup], sy[kLaneGroup];
+  for (std::uint32_t h = 0; h < kRegisters; ++h) ax[h].store_aligned(sx + h * kWidth), ay[h].store_aligned(sy + h * kWidth);
+  out_x = lane_total(sx);
+  out_y = lane_total(sy);
+  return found;
+}
+
+template <int E>
+FlockingRowSum for_exponent(bool separate) {
+  return separate ? &row_sum<E, true> : &row_sum<E, false>;
+}
+
+}  // namespace
+
+FlockingRowSum SWARMBOX_LANES_ENTRY(const FlockingLaneLaw& law) {
+  const bool separate = law.gamma != 0.0;
+  switch (law.exponent) {
+    case 1: return for_exponent<1>(separate);
+    case 2: return for_exponent<2>(separate);
+    case 3: return for_exponent<3>(separate);
+    case 4: return for_exponent<4>(separate);
+    default: return nullptr;
+  }
+}
+
+}  // namespace swarmbox
