@@ -163,18 +163,19 @@ target_link_libraries(swarmbox
 target_compile_options(swarmbox PRIVATE -fno-semantic-interposition -fno-math-errno)
 set_target_properties(swarmbox PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 swarmbox_warnings(swarmbox)
-# Vector lanes for the flocking rows (Debian's libxsimd-dev, header-only; its CMake package would
-# also ask for xtl, which the headers alone do not need): on x86-64, one file for AVX-512 and one
-# for AVX2, chosen at run time; the library itself stays built for any x86-64. No fused
-# multiply-adds there: the lanes give the same bits as the rows summed one by one.
+# Vector lanes for the flocking law's walk (Debian's libxsimd-dev, header-only; its CMake package
+# would also ask for xtl, which the headers alone do not need): on x86-64, one file for AVX-512 and
+# one for AVX2, chosen at run time; the library itself stays built for any x86-64. No fused
+# multiply-adds there: the lanes give the same bits as the candidates summed one at a time.
 find_path(XSIMD_INCLUDE_DIR xsimd/xsimd.hpp)
 if(XSIMD_INCLUDE_DIR AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
   target_sources(swarmbox PRIVATE src/control/lanes/flocking_lanes_avx512.cpp src/control/lanes/flocking_lanes_avx2.cpp)
   target_include_directories(swarmbox SYSTEM PRIVATE ${XSIMD_INCLUDE_DIR})
   target_compile_definitions(swarmbox PRIVATE SWARMBOX_HAVE_LANES)
-  # (GCC 12 warns of its own AVX-512 intrinsics' undefined registers: a known false positive)
+  # (GCC 12 warns of its own AVX-512 intrinsics' undefined registers, as maybe-uninitialized at -O2
+  # and as uninitialized at the sanitizers' -O1: a known false positive)
   set_source_files_properties(src/control/lanes/flocking_lanes_avx512.cpp PROPERTIES COMPILE_OPTIONS
-                              "-mavx512f;-ffp-contract=off;-Wno-maybe-uninitialized")
+                              "-mavx512f;-ffp-contract=off;-Wno-maybe-uninitialized;-Wno-uninitialized")
   set_source_files_properties(src/control/lanes/flocking_lanes_avx2.cpp PROPERTIES COMPILE_OPTIONS
                               "-mavx2;-ffp-contract=off")
 endif()

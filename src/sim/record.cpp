@@ -2,8 +2,41 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 namespace swarmbox {
+namespace {
+
+// one sample of a quantity for every robot, appended as floats: one loop the compiler vectorises,
+// where a push_back per value checked the capacity eight times a robot
+template <class Values>
+void append(std::vector<float>& series, const Values& values, std::size_t robots) {
+  const std::size_t at = series.size();
+  series.resize(at + robots);
+  float* out = series.data() + at;
+  for (std::size_t i = 0; i < robots; ++i) out[i] = static_cast<float>(values[i]);
+}
+
+// The series are written a sample at a time, first page to last, and every new 4 KiB page is a
+// page fault: asking for 2 MiB pages where the system offers them (transparent huge pages on
+// madvise) makes those 512 times fewer. Only the pages wholly inside the reserve are asked for.
+void prefer_huge_pages(const std::vector<float>& series) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
+  const auto begin = reinterpret_cast<std::uintptr_t>(series.data());
+  const std::uintptr_t first = (begin + kHuge - 1) & ~(kHuge - 1);
+  const std::uintptr_t last = (begin + series.capacity() * sizeof(float)) & ~(kHuge - 1);
+  if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);  // advice only
+#else
+  (void)series;
+#endif
+}
+
+}  // namespace
 
 Record::Record(const World& world, std::size_t max_samples, std::size_t budget)
     : robots_(world.robots.size()), last_step_(world.time.steps) {
@@ -13,7 +46,10 @@ Record::Record(const World& world, std::size_t max_samples, std::size_t budget)
   // the whole series up front: growing it step by step copied it over and over
   const auto recorded = static_cast<std::size_t>(world.time.steps / stride_) + 2;
   time.reserve(recorded);
-  for (std::vector<float>* series : {&x, &y, &heading, &speed, &vx, &vy, &ux, &uy}) series->reserve(recorded * robots_);
+  for (std::vector<float>* series : {&x, &y, &heading, &speed, &vx, &vy, &ux, &uy}) {
+    series->reserve(recorded * robots_);
+    prefer_huge_pages(*series);
+  }
 }
 
 Record::Record(std::size_t robots) : robots_(robots), stride_(1), last_step_(0) {}
@@ -21,16 +57,10 @@ Record::Record(std::size_t robots) : robots_(robots), stride_(1), last_step_(0) 
 void Record::observe(const State& s, const Controls& u) {
   if (s.step % stride_ != 0 && s.step != last_step_) return;
   time.push_back(s.time);
-  for (std::size_t i = 0; i < robots_; ++i) {
-    x.push_back(static_cast<float>(s.x[i]));
-    y.push_back(static_cast<float>(s.y[i]));
-    heading.push_back(static_cast<float>(s.heading[i]));
-    speed.push_back(static_cast<float>(s.speed[i]));
-    vx.push_back(static_cast<float>(s.vx[i]));
-    vy.push_back(static_cast<float>(s.vy[i]));
-    ux.push_back(static_cast<float>(u.ux[i]));
-    uy.push_back(static_cast<float>(u.uy[i]));
-  }
+  append(x, s.x, robots_), append(y, s.y, robots_);
+  append(heading, s.heading, robots_), append(speed, s.speed, robots_);
+  append(vx, s.vx, robots_), append(vy, s.vy, robots_);
+  append(ux, u.ux, robots_), append(uy, u.uy, robots_);
 }
 
 }  // namespace swarmbox
