@@ -13,6 +13,9 @@
 namespace swarmbox {
 namespace {
 
+// "1 run", "3 runs": the titles count what they draw
+std::string runs_of(std::size_t n) { return std::to_string(n) + (n == 1 ? " run" : " runs"); }
+
 // at most this many robots' paths per run in an overlay, and series per panel
 constexpr std::size_t kOverlayPaths = 400, kPanelSeries = 50;
 constexpr std::size_t kColumns = 4;  // small multiples per row
@@ -127,7 +130,7 @@ Figure overlaid_trajectories(const std::vector<RunOnDisk>& runs, const std::vect
   if (!shared) legend.push_back({"obstacles: each run's, in its colour", colors::obstacle, LegendEntry::ring});
   axes.draw_frame(list, font(), "x [m]", "y [m]");
   axes.draw_legend(list, font(), legend);
-  draw_title(list, font(), width, "Trajectories of " + std::to_string(runs.size()) + " runs", subtitle);
+  draw_title(list, font(), width, "Trajectories of " + runs_of(runs.size()), subtitle);
   return fig;
 }
 
@@ -275,8 +278,8 @@ Figure disagreement_overlay(const std::vector<RunOnDisk>& runs, const std::vecto
                   consensus ? "disagreement max ‖p_i − centroid‖ [m]" : "velocity disagreement max ‖v_i − v̄‖ [m/s]");
   axes.draw_legend(list, font(), legend, true, true);  // decays leave the lower left empty
   draw_title(list, font(), width,
-             consensus ? "Disagreement of " + std::to_string(runs.size()) + " runs"
-                       : "Velocity disagreement of " + std::to_string(runs.size()) + " runs",
+             consensus ? "Disagreement of " + runs_of(runs.size())
+                       : "Velocity disagreement of " + runs_of(runs.size()),
              subtitle);
   return fig;
 }
@@ -320,7 +323,7 @@ Figure metrics_overlay(const std::vector<RunOnDisk>& runs, const std::vector<std
   }
   std::string note = subtitle;
   if (names.size() > shown) note += " · " + std::to_string(names.size() - shown) + " more metrics in each metrics.csv";
-  draw_title(list, font(), width, "Metrics of " + std::to_string(runs.size()) + " runs", note);
+  draw_title(list, font(), width, "Metrics of " + runs_of(runs.size()), note);
   return fig;
 }
 

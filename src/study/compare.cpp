@@ -44,7 +44,7 @@ std::vector<fs::path> write_comparison(const std::vector<RunOnDisk>& runs, const
   if (subtitle.empty()) {
     const std::string kind = comparison_kind(runs);
     if (kind != "mixed") {
-      subtitle = std::to_string(runs.size()) + " runs of " + kind;
+      subtitle = std::to_string(runs.size()) + (runs.size() == 1 ? " run of " : " runs of ") + kind;
     } else {
       subtitle = std::to_string(runs.size()) + " runs of";
       for (std::size_t r = 0; r < runs.size(); ++r) subtitle += (r ? ", " : " ") + driver_of(runs[r]);
