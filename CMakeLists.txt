@@ -48,6 +48,7 @@ add_library(swarmbox SHARED
   ${SWARMBOX_WORLD_SOURCES}
   src/state.cpp
   src/sim/dynamics.cpp
+  src/sim/pending_headings.cpp
   src/sim/drive.cpp
   src/control/unicycle_mapping.cpp
   src/control/barrier.cpp

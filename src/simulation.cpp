@@ -53,9 +53,11 @@ Simulation::Impl::Impl(World w)
       state(initial_state(world)),
       u(state.size()),
       initial(state),
+      pending(state.size()),
       collisions(world),
       plan(plan_analyses(world)) {
   backend = make_backend(world, state);
+  backend->defer_headings(&pending);
   if (world.network) network.emplace(*world.network, state.size(), world.seed);
   if (world.sensing) sensing_noise.emplace(world.seed, 0x73656e7365ull);  // a stream of its own
   if (world.mapping) {
@@ -82,6 +84,18 @@ Simulation::Impl::Impl(World w)
     custom_type = custom->type;
     const std::string origin = controller_origin(custom->type);
     running_note = "controller '" + custom->type + "'" + (origin.empty() ? "" : " of plugin " + origin);
+  }
+  // the built-in laws read an integrator's position and velocity, never its heading
+  law_reads_headings = !custom_type.empty() || !group_laws.empty() || law_world || safety;
+  footprints_read_headings = has_footprint_offsets(world);
+  // a walk over the radius network sees the robots where the collision monitor checks them when the
+  // law hears the true state at its axles: then the walk's pairs serve the monitor too
+  const bool ideal_sensing = !world.sensing || (world.sensing->position_noise == 0.0 && world.sensing->velocity_noise == 0.0);
+  if (network && world.network->type == NetworkSpec::Type::radius && world.network->delay == 0 && ideal_sensing &&
+      !law_world && !footprints_read_headings) {
+    std::vector<double> radius;
+    for (const Robot& r : world.robots) radius.push_back(r.radius);
+    network->check_contacts(std::move(radius));
   }
   // analyses attach by the question (analysis_plan.hpp), built-in or registered alike
   const auto attach = [&](const std::string& name) {
@@ -144,6 +158,7 @@ void Simulation::Impl::compute_own_controls(Controls& out) {
   if (!controller && group_laws.empty())
     throw std::logic_error("the world names no controller: give the controls yourself, step(u)");
   sense();
+  if (law_reads_headings) settle_headings();
   const State& seen = perceived();
   if (!law_world) return compute_law(world, seen, out);
   // through the mapping: the law moves the points l ahead of the axles (or the axles, for the
@@ -211,12 +226,14 @@ void Simulation::Impl::advance(const Controls& nominal, bool own) {
     const std::int64_t k = state.step;
     parallel_for(state.size(), [&](std::size_t first, std::size_t last) {
       for (std::size_t i = first; i < last; ++i)
-        apply_commanded_velocity(world.robots[i].model, i, controls, state, drive_of(world, i));
+        apply_commanded_velocity(world.robots[i].model, i, controls, state, drive_of(world, i), &pending);
     });
+    headings_noted = true;
+    if (k == 0 || k == world.time.steps || headings_read_at(k)) settle_headings();
     if (k == 0) initial = state;
 
     // observe
-    collisions.observe(state);
+    collisions.observe(state, network ? network->walked_contacts() : nullptr);
     observe_analyses(controls, own);
     for (StepObserver* o : observers) o->observe(state, controls);
     last_controls = controls;
@@ -229,6 +246,7 @@ void Simulation::Impl::advance(const Controls& nominal, bool own) {
 
     // actuate and step
     backend->step(controls, state);
+    headings_noted = true;
     state.step = k + 1;
     state.time = static_cast<double>(k + 1) * world.time.dt;
     check_state(state);
@@ -236,6 +254,27 @@ void Simulation::Impl::advance(const Controls& nominal, bool own) {
     failure = e.what();
     throw;
   }
+}
+
+void Simulation::Impl::settle_headings() {
+  if (!headings_noted) return;
+  pending.settle(state);
+  headings_noted = false;
+}
+
+bool Simulation::Impl::headings_read_at(std::int64_t k) const {
+  if (law_reads_headings || footprints_read_headings) return true;
+  for (const std::unique_ptr<Analysis>& analysis : analyses)
+    if (analysis->reads_headings(k)) return true;
+  for (const StepObserver* o : observers)
+    if (o->reads_headings(k)) return true;
+  return false;
+}
+
+void Simulation::Impl::step_own() {
+  ensure_running();
+  compute_own_controls(u);
+  advance(u, true);
 }
 
 void Simulation::Impl::observe_analyses(const Controls& controls, bool own) {
@@ -268,6 +307,7 @@ const World& Simulation::world() const {
 }
 
 const State& Simulation::state() const {
+  impl_->settle_headings();  // what the caller sees is whole
   return impl_->state;
 }
 
@@ -280,9 +320,8 @@ bool Simulation::done() const {
 }
 
 void Simulation::step() {
-  impl_->ensure_running();
-  impl_->compute_own_controls(impl_->u);
-  impl_->advance(impl_->u, true);
+  impl_->step_own();
+  impl_->settle_headings();  // a caller stepping by hand may hold the state between steps
 }
 
 void Simulation::drive_with(std::string label) {
@@ -298,6 +337,7 @@ void Simulation::step(const Controls& u) {
                                 " robots");
   impl_->sense();  // observers (metrics on a radius network) read the network too
   impl_->advance(u, false);
+  impl_->settle_headings();
 }
 
 void Simulation::run(const RunOptions& options) {
@@ -305,9 +345,10 @@ void Simulation::run(const RunOptions& options) {
   while (!done()) {
     if (options.cancel && options.cancel->load(std::memory_order_relaxed)) throw RunCancelled();
     const std::int64_t k = impl_->state.step;
-    step();
+    impl_->step_own();  // headings settled where read (state() settles them for on_step)
     if (options.on_step) options.on_step(k);
   }
+  impl_->settle_headings();
 }
 
 Controls Simulation::controls() {
@@ -347,6 +388,7 @@ const CollisionReport& Simulation::collisions() const {
 }
 
 RunResult Simulation::result() const {
+  impl_->settle_headings();
   const Impl& m = *impl_;
   RunResult r;
   r.initial = m.initial;

@@ -5,6 +5,7 @@ add_executable(swarmbox_tests
   main.cpp
   test_potential.cpp
   test_dynamics.cpp
+  test_pending_headings.cpp
   test_world_loader.cpp
   test_number_expressions.cpp
   test_lab_figures.cpp

@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <cstring>
 #include <random>
 
 #include "support.hpp"
@@ -177,4 +178,64 @@ robots:
   CHECK(record.pair.a == 0);
   CHECK(record.pair.b == 1);
   CHECK(monitor.report().episodes == 0);  // point robots never touch
+}
+
+namespace {
+
+bool same_bits(double a, double b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+void check_same_record(const CollisionReport& a, const CollisionReport& b) {
+  CHECK(a.episodes == b.episodes);
+  CHECK(a.robot_robot == b.robot_robot);
+  CHECK(a.first_step == b.first_step);
+  REQUIRE(a.pairs.size() == b.pairs.size());
+  for (std::size_t k = 0; k < a.pairs.size(); ++k) {
+    CAPTURE(k);
+    CHECK(a.pairs[k].pair == b.pairs[k].pair);
+    CHECK(a.pairs[k].episodes == b.pairs[k].episodes);
+    CHECK(a.pairs[k].first_step == b.pairs[k].first_step);
+    CHECK(a.pairs[k].steps_in_contact == b.pairs[k].steps_in_contact);
+    CHECK(same_bits(a.pairs[k].min_clearance, b.pairs[k].min_clearance));
+  }
+  CHECK(same_bits(a.closest_robot_robot.clearance, b.closest_robot_robot.clearance));
+  CHECK(a.closest_robot_robot.step == b.closest_robot_robot.step);
+  CHECK(a.closest_robot_robot.pair == b.closest_robot_robot.pair);
+}
+
+}  // namespace
+
+TEST_CASE("a flock's contacts taken from the law's walk over the grid are the monitor's own, to the bit") {
+  // uniform starts overlap (contacts from the first step), two radii, an exact lattice (every
+  // closest pair tied with many others: the pair named must not depend on the search's order)
+  const std::string flock = R"(name: walked contacts
+seed: 9
+time: {dt: 0.02, duration: 2}
+robots:
+  - {model: double_integrator, radius: 0.1, count: 250, position: {uniform: {min: [0, 0], max: [14, 14]}},
+     velocity: {normal: {mean: [0.5, 0.2], std: 0.6}}}
+  - {model: double_integrator, radius: 0.17, count: 150, position: {uniform: {min: [0, 0], max: [14, 14]}},
+     velocity: {normal: {mean: [0.5, 0.2], std: 0.6}}}
+network: {type: radius, rho: 1.7}
+controller: {type: flocking, alpha: 0.5, beta: 0.05, gamma: 0.1, separation: {kind: power, n: 1}}
+)";
+  const std::string lattice = R"(name: walked contacts on a lattice
+time: {dt: 0.02, duration: 1}
+robots:
+  - {model: double_integrator, radius: 0.3, count: 400, position: {lattice: {min: [0, 0], max: [9.5, 9.5]}}}
+network: {type: radius, rho: 1.7}
+controller: {type: flocking, alpha: 0.5, beta: 0.05, gamma: 0.1, separation: {kind: power, n: 1}}
+)";
+  for (const std::string& text : {flock, lattice})
+    for (const char* physics : {"euler", "box2d"}) {
+      CAPTURE(physics);
+      const World world = world_from_yaml(text, "walked.yaml", {parse_override(std::string("physics=") + physics)});
+      StateLog log;
+      const RunResult walked = run_logged(world, log);
+      REQUIRE(walked.collisions.robot_robot > 0);  // the walk did find contacts
+      CollisionMonitor own(world);  // a search of its own at each state the run went through
+      for (const State& s : log.states) own.observe(s);
+      check_same_record(walked.collisions, own.report());
+    }
 }

@@ -40,6 +40,12 @@ class StepObserver {
  public:
   virtual ~StepObserver() = default;
   virtual void observe(const State& state, const Controls& u) = 0;
+  /// Whether observe() reads integrators' headings at this step: the engine works them out only
+  /// for steps where someone does (pending_headings.hpp). By default, every step.
+  virtual bool reads_headings(std::int64_t step) const {
+    (void)step;
+    return true;
+  }
 };
 
 struct RunOptions {

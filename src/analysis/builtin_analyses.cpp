@@ -21,6 +21,7 @@ class NavigationAnalysis final : public Analysis {
     r.navigation = tracker_.finish(final_state);
     r.navigation_spec = spec_;
   }
+  bool reads_headings(std::int64_t) const override { return false; }
 
  private:
   const PotentialFieldSpec& spec_;
@@ -54,6 +55,7 @@ class FormationAnalysis final : public Analysis {
                                               {"formed", error_ <= spec_.tolerance},
                                               {"time_formed", formed_at_ ? Json(*formed_at_) : Json(nullptr)}});
   }
+  bool reads_headings(std::int64_t) const override { return false; }
 
  private:
   double worst_error(const Observation& now) const {
@@ -86,6 +88,7 @@ class ConsensusAnalysis final : public Analysis {
     tracker_.observe(now.state, now.collisions.step_robot_clearance());
   }
   void conclude(const State& final_state, RunResult& r) const override { r.consensus = tracker_.finish(final_state); }
+  bool reads_headings(std::int64_t) const override { return false; }
 
  private:
   ConsensusTracker tracker_;
@@ -99,6 +102,7 @@ class FlockingAnalysis final : public Analysis {
                      now.collisions.report().robot_obstacle);
   }
   void conclude(const State& final_state, RunResult& r) const override { r.flocking = tracker_.finish(final_state); }
+  bool reads_headings(std::int64_t) const override { return false; }
 
  private:
   FlockingTracker tracker_;
@@ -109,12 +113,17 @@ class MetricsAnalysis final : public Analysis {
  public:
   MetricsAnalysis(const World& world, const AnalysisPlan& plan)
       : tracker_(world, plan.consensus ? ConsensusTracker::stride_for(world.time.steps)
-                                       : FlockingTracker::stride_for(world.time.steps)) {}
+                                       : FlockingTracker::stride_for(world.time.steps)),
+        user_metrics_(!world.metrics.empty()) {}
   void observe(const Observation& now) override { tracker_.observe(now.state, now.law); }
   void conclude(const State&, RunResult& r) const override { r.metrics = tracker_.finish(); }
+  // the world's metrics are the user's functions; a law's own metrics come from a law the engine
+  // already settles the headings for (a user's: Simulation::Impl::law_reads_headings)
+  bool reads_headings(std::int64_t) const override { return user_metrics_; }
 
  private:
   MetricsTracker tracker_;
+  bool user_metrics_;
 };
 
 }  // namespace

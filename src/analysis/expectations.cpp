@@ -84,6 +84,7 @@ class ExpectationsAnalysis final : public Analysis {
   }
 
   void conclude(const State&, RunResult& r) const override { r.expectations = evidence_; }
+  bool reads_headings(std::int64_t) const override { return false; }  // positions, velocities, the network
 
  private:
   static void below(CheckEvidence& e, double value, double tolerance, double t) {

@@ -42,6 +42,11 @@ OutputRecorder::OutputRecorder(const World& world, const OutputOptions& options)
 
 OutputRecorder::~OutputRecorder() = default;
 
+bool OutputRecorder::reads_headings(std::int64_t step) const {
+  return (csv_ && csv_->reads_headings(step)) || (hdf5_ && hdf5_->reads_headings(step)) ||
+         (record_ && record_->reads_headings(step)) || (frames_ && frames_->reads_headings(step));
+}
+
 void OutputRecorder::observe(const State& state, const Controls& u) {
   if (csv_) csv_->observe(state, u);
   if (hdf5_) hdf5_->observe(state, u);

@@ -37,7 +37,7 @@ TrajectoryCsvWriter::TrajectoryCsvWriter(std::ostream& out, std::int64_t every, 
 }
 
 void TrajectoryCsvWriter::observe(const State& s, const Controls& u) {
-  if (s.step % every_ != 0 && s.step != last_step_) return;
+  if (!reads_headings(s.step)) return;  // not a written step
   // "step,t," is the same on every row of the step: written once
   std::string prefix;
   append_integer(prefix, s.step);

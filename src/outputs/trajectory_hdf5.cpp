@@ -311,10 +311,14 @@ TrajectoryHdf5Writer::TrajectoryHdf5Writer(const World& world, std::int64_t ever
 
 TrajectoryHdf5Writer::~TrajectoryHdf5Writer() = default;
 
+bool TrajectoryHdf5Writer::reads_headings(std::int64_t step) const {
+  return step % file_->every == 0 || step == file_->last_step;
+}
+
 void TrajectoryHdf5Writer::observe(const State& s, const Controls& u) {
   File& f = *file_;
   if (!f.file.valid()) throw std::logic_error("trajectory.h5 was already written");
-  if (s.step % f.every != 0 && s.step != f.last_step) return;
+  if (!reads_headings(s.step)) return;  // not a recorded step
   const std::size_t n = f.robots;
   // (T, N, 2) fields: the two columns interleaved, robot by robot
   auto pairs = [n](std::vector<double>& into, const auto& a, const auto& b) {

@@ -149,8 +149,8 @@ void Box2DBackend::step(const Controls& u, State& state) {
     const b2Vec2 v = body.GetLinearVelocity();
     if (model == Model::double_integrator &&
         (v.x != static_cast<float>(state.vx[i]) || v.y != static_cast<float>(state.vy[i])))
-      set_velocity(i, {v.x, v.y}, state);
-    advance_internal(model, dt, i, u, state, drive_of(world_, i));
+      set_velocity(i, {v.x, v.y}, state, pending_);
+    advance_internal(model, dt, i, u, state, drive_of(world_, i), pending_);
     if (const double d = drive_of(world_, i).footprint_offset; d > 0.0) {
       state.x[i] = p.x - d * std::cos(state.heading[i]);
       state.y[i] = p.y - d * std::sin(state.heading[i]);

@@ -57,11 +57,14 @@ const State& at_footprints(const World& world, const State& s, State& scratch) {
 
 }  // namespace
 
-void CollisionMonitor::observe(const State& state) {
+void CollisionMonitor::observe(const State& state, const WalkedContacts* walked) {
   const State& s = at_footprints(world_, state, footprints_);
   step_contacts_.clear();
   check_robot_obstacle(s);
-  check_robot_robot(s);
+  if (walked && walked->exact && s.size() >= 2)
+    take_robot_robot(*walked, s.step);
+  else
+    check_robot_robot(s);
   check_robot_wall(s);
 
   // a pair touching now that did not touch at the last step starts an episode; one touching at
@@ -160,31 +163,37 @@ void CollisionMonitor::check_robot_robot(const State& s) {
   parts_.resize(s.size() >= kParallelFrom ? worker_threads() : 1);
   while (true) {
     grid_.build_within(s.x, s.y, h);
-    for (PartResult& p : parts_) p.contacts.clear(), p.best = std::numeric_limits<double>::infinity();
+    for (PartResult& p : parts_) p.contacts.clear(), p.best = {};
     // only pairs closer than h: any other is at least h − 2·r_max apart surface to surface
     grid_.for_each_close_pair(h, parts_.size(),
                               [&](std::size_t part, std::uint32_t i, std::uint32_t j, double, double, double d2) {
                                 PartResult& p = parts_[part];
-                                const double clearance = std::sqrt(d2) - radius_[i] - radius_[j];
-                                if (clearance >= p.best && clearance >= 0.0) return;
-                                const BodyPair pair{PairKind::robot_robot, std::min(i, j), std::max(i, j)};
-                                if (clearance < p.best) p.best = clearance, p.best_pair = pair;
-                                if (clearance < 0.0) p.contacts.push_back({pair.key(), clearance});
+                                // the radii in id order: the same bits however the pair was met
+                                const std::uint32_t a = std::min(i, j), b = std::max(i, j);
+                                const double clearance = std::sqrt(d2) - radius_[a] - radius_[b];
+                                if (clearance > p.best.clearance && clearance >= 0.0) return;
+                                if (clearance < 0.0) p.contacts.push_back({BodyPair{PairKind::robot_robot, a, b}.key(), clearance});
+                                p.best.meet(clearance, d2, a, b);
                               });
-    // parts joined in order: the first closest pair of a serial pass
-    double best = std::numeric_limits<double>::infinity();
-    BodyPair best_pair;
-    for (const PartResult& p : parts_)
-      if (p.best < best) best = p.best, best_pair = p.best_pair;
-    if (best <= h - 2.0 * max_radius_) {
+    ClosestPair best;
+    for (const PartResult& p : parts_) best.meet(p.best);
+    if (best.clearance <= h - 2.0 * max_radius_) {
       for (const PartResult& p : parts_)
         step_contacts_.insert(step_contacts_.end(), p.contacts.begin(), p.contacts.end());
-      step_closest_ = best;
-      approach(report_.closest_robot_robot, best_pair, best, s.step);
+      step_closest_ = best.clearance;
+      approach(report_.closest_robot_robot, {PairKind::robot_robot, best.a, best.b}, best.clearance, s.step);
       return;
     }
     h *= 2.0;
   }
+}
+
+void CollisionMonitor::take_robot_robot(const WalkedContacts& walked, std::int64_t step) {
+  for (const WalkedContacts::Contact& c : walked.contacts)
+    step_contacts_.push_back({BodyPair{PairKind::robot_robot, c.a, c.b}.key(), c.clearance});
+  step_closest_ = walked.closest.clearance;
+  approach(report_.closest_robot_robot, {PairKind::robot_robot, walked.closest.a, walked.closest.b},
+           walked.closest.clearance, step);
 }
 
 std::vector<std::uint8_t> robots_in_contact(const World& world, const State& state) {

@@ -68,7 +68,7 @@ FrameRecord::~FrameRecord() {
 }
 
 void FrameRecord::observe(const State& s, const Controls&) {
-  if (next_ >= frame_steps_.size() || frame_steps_[next_] != s.step) return;
+  if (!reads_headings(s.step)) return;  // not a frame's step
   const std::vector<std::uint8_t> contact = robots_in_contact(world_, s);
   // the frame's bytes: five float columns, then the contact flags
   const std::size_t n = robots_;

@@ -1,6 +1,7 @@
 #include "swarmbox/sim/network.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "swarmbox/sim/parallel.hpp"
@@ -167,7 +168,7 @@ int NeighborSearch::walk(void* context, RowCallback row) {
   for (std::uint32_t k = 0; k < n; ++k) parent_[k] = k;
   std::vector<std::uint32_t> part_end(parts);
   for (std::size_t p = 0; p < parts; ++p) part_end[p] = grid_.part_slots(p, parts).second;
-  for (auto& w : walk_) w.value.between.clear(), w.value.joined = 0;
+  for (auto& w : walk_) w.value.between.clear(), w.value.joined = 0, w.value.contacts.clear(), w.value.closest = {};
   grid_.for_each_stencil(
       parts,
       [&](std::size_t part, std::uint32_t a, const std::pair<std::uint32_t, std::uint32_t>* ranges, int count) {
@@ -178,14 +179,23 @@ int NeighborSearch::walk(void* context, RowCallback row) {
         for (int r = 0; r < count; ++r) candidates.ranges[r] = ranges[r], room += ranges[r].second - ranges[r].first;
         if (w.forward.size() < room + StencilRow::kSpare) w.forward.resize(2 * room + StencilRow::kSpare);
         const std::uint32_t found = row(context, candidates, w.forward.data());
+        if (!radius_.empty()) check_edges(w, a, w.forward.data(), found);
         // components: an edge inside this part is joined at once (its trees stay in its slots, so
         // parts never touch the same entry), one leaving it afterwards
+        std::uint32_t root = found > 0 ? union_find_root(parent_, a) : a;
         for (std::uint32_t e = 0; e < found; ++e) {
           const std::uint32_t c = w.forward[e];
-          if (c < part_end[part])
-            w.joined += union_find_join(parent_, a, c);
-          else
+          if (c >= part_end[part]) {
             w.between.emplace_back(a, c);
+            continue;
+          }
+          const std::uint32_t other = union_find_root(parent_, c);
+          if (other == root) continue;
+          ++w.joined;
+          if (other < root)
+            parent_[root] = other, root = other;
+          else
+            parent_[other] = root;
         }
       });
   int components = static_cast<int>(n);
@@ -193,7 +203,45 @@ int NeighborSearch::walk(void* context, RowCallback row) {
     components -= w.value.joined;
     for (auto [a, b] : w.value.between) components -= union_find_join(parent_, a, b);
   }
+  if (!radius_.empty()) {
+    contacts_.contacts.clear();
+    contacts_.closest = {};
+    for (const auto& w : walk_) {
+      contacts_.contacts.insert(contacts_.contacts.end(), w.value.contacts.begin(), w.value.contacts.end());
+      contacts_.closest.meet(w.value.closest);
+    }
+    contacts_.exact = 2.0 * max_radius_ <= rho_ && contacts_.closest.clearance <= rho_ - 2.0 * max_radius_;
+  }
   return components;
+}
+
+void NeighborSearch::check_contacts(std::vector<double> radius, double rho) {
+  radius_ = std::move(radius);
+  rho_ = rho;
+  max_radius_ = radius_.empty() ? 0.0 : *std::max_element(radius_.begin(), radius_.end());
+  const bool uniform = std::all_of(radius_.begin(), radius_.end(), [&](double r) { return r == max_radius_; });
+  uniform_radius_ = uniform ? max_radius_ : -1.0;
+  // a touching pair's d² lies below (2r)² (a hair more, for the rounding of √d² − r − r)
+  touching2_ = 4.0 * max_radius_ * max_radius_ * (1.0 + 1e-9);
+}
+
+void NeighborSearch::check_edges(WalkPart& w, std::uint32_t a, const std::uint32_t* forward,
+                                 std::uint32_t found) const {
+  // clearance = √d² − r_a − r_b, the radii in id order, as the collision monitor takes it; with
+  // equal radii it grows with d², so a pair farther than the closest so far and not touching is
+  // passed over without its square root
+  const std::span<const double> x = grid_.sorted_x(), y = grid_.sorted_y();
+  const std::span<const std::uint32_t> id = grid_.order();
+  const double xa = x[a], ya = y[a];
+  for (std::uint32_t e = 0; e < found; ++e) {
+    const std::uint32_t c = forward[e];
+    const double dx = x[c] - xa, dy = y[c] - ya, d2 = dx * dx + dy * dy;
+    if (uniform_radius_ >= 0.0 && d2 > w.closest.d2 && d2 >= touching2_) continue;
+    const std::uint32_t i = std::min(id[a], id[c]), j = std::max(id[a], id[c]);
+    const double clearance = std::sqrt(d2) - radius_[i] - radius_[j];
+    if (clearance < 0.0) w.contacts.push_back({i, j, clearance});
+    w.closest.meet(clearance, d2, i, j);
+  }
 }
 
 void rows_by_id(Neighbors& out) {

@@ -55,7 +55,7 @@ Record::Record(const World& world, std::size_t max_samples, std::size_t budget)
 Record::Record(std::size_t robots) : robots_(robots), stride_(1), last_step_(0) {}
 
 void Record::observe(const State& s, const Controls& u) {
-  if (s.step % stride_ != 0 && s.step != last_step_) return;
+  if (!samples_at(s.step)) return;
   time.push_back(s.time);
   append(x, s.x, robots_), append(y, s.y, robots_);
   append(heading, s.heading, robots_), append(speed, s.speed, robots_);

@@ -37,6 +37,12 @@ struct Simulation::Impl {
   void advance(const Controls& controls, bool own);
   // every analysis sees state k and u(k)
   void observe_analyses(const Controls& controls, bool own);
+  // one step of the world's own controller (compute, then advance)
+  void step_own();
+  // integrators' headings, for whoever reads them next (pending_headings.hpp)
+  void settle_headings();
+  // whether someone reads integrators' headings at the observation of step k
+  bool headings_read_at(std::int64_t k) const;
 
   World world;
   State state;
@@ -61,6 +67,12 @@ struct Simulation::Impl {
   std::optional<SafetyFilter> safety;  // `safety:`, between any controls and the robots
   Controls filtered;
   std::int64_t filtered_at = -1;  // the step whose own controls the safety filter has already seen
+  // integrators' headings noted by the backend and the commanded velocities, settled only where
+  // read: by a law other than the built-in ones, an observer or analysis that asks, the caller
+  PendingHeadings pending;
+  bool headings_noted = false;       // something may be pending since the last settle
+  bool law_reads_headings = false;   // a user's law, group laws, a mapping or a safety filter
+  bool footprints_read_headings = false;  // robots' collision circles ahead of their axles
   CollisionMonitor collisions;
   AnalysisPlan plan;  // before the trackers, which keep references to its specs
   std::vector<std::unique_ptr<Analysis>> analyses;  // built-in and registered, through analysis.hpp's door

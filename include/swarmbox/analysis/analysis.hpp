@@ -45,6 +45,11 @@ class Analysis {
   /// What the run concludes so far, written into the result: the built-ins fill their fields, a
   /// user's analysis adds its block to RunResult::analyses.
   virtual void conclude(const State& final_state, RunResult& result) const = 0;
+  /// Whether observe() reads integrators' headings at this step (as StepObserver::reads_headings).
+  virtual bool reads_headings(std::int64_t step) const {
+    (void)step;
+    return true;
+  }
 };
 
 /// Builds an analysis for one run of a world (the plan says with what parameters).

@@ -38,6 +38,7 @@ class OutputRecorder final : public StepObserver {
   OutputRecorder(const World& world, const OutputOptions& options);
   ~OutputRecorder() override;
   void observe(const State& state, const Controls& u) override;
+  bool reads_headings(std::int64_t step) const override;
 
   const OutputOptions& options() const { return options_; }
   std::int64_t every() const { return every_; }

@@ -19,6 +19,7 @@ class TrajectoryCsvWriter final : public StepObserver {
   /// Records every `every`-th step, and always the last one (step `last_step`).
   TrajectoryCsvWriter(std::ostream& out, std::int64_t every, std::int64_t last_step);
   void observe(const State& state, const Controls& u) override;
+  bool reads_headings(std::int64_t step) const override { return step % every_ == 0 || step == last_step_; }
   /// Writes what is buffered to the stream.
   void flush();
 

@@ -42,6 +42,7 @@ class TrajectoryHdf5Writer final : public StepObserver {
   TrajectoryHdf5Writer(const TrajectoryHdf5Writer&) = delete;
   TrajectoryHdf5Writer& operator=(const TrajectoryHdf5Writer&) = delete;
   void observe(const State& state, const Controls& u) override;
+  bool reads_headings(std::int64_t step) const override;  ///< at the recorded steps
   /// Completes the file (the steps still buffered, the library's last writes) and copies it to
   /// `target` atomically. Once only: the file is closed after.
   void copy_to(const std::filesystem::path& target, CancelFlag cancel = {});

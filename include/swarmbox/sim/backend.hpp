@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "swarmbox/sim/collision.hpp"
+#include "swarmbox/sim/pending_headings.hpp"
 #include "swarmbox/state.hpp"
 #include "swarmbox/world.hpp"
 
@@ -27,8 +28,13 @@ class Backend {
   /// Things the user should know about the run, found while stepping.
   const std::vector<std::string>& warnings() const { return warnings_; }
 
+  /// From now on integrators' headings are noted in `pending` (which must outlive the backend),
+  /// not taken at every step.
+  void defer_headings(PendingHeadings* pending) { pending_ = pending; }
+
  protected:
   std::vector<std::string> warnings_;
+  PendingHeadings* pending_ = nullptr;
 };
 
 /// The backend the world asks for, with bodies placed at the initial state.

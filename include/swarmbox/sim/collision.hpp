@@ -11,6 +11,7 @@
 
 #include "swarmbox/sim/obstacle_grid.hpp"
 #include "swarmbox/sim/spatial_grid.hpp"
+#include "swarmbox/sim/walked_contacts.hpp"
 #include "swarmbox/state.hpp"
 #include "swarmbox/world.hpp"
 
@@ -56,8 +57,10 @@ struct CollisionReport {
 class CollisionMonitor {
  public:
   explicit CollisionMonitor(const World& world);
-  /// Checks every pair at the state's step.
-  void observe(const State& state);
+  /// Checks every pair at the state's step. `walked`: the robot–robot contacts a walk over a radius
+  /// network found at this very state (robots at their positions), taken instead of a search
+  /// when it is exact.
+  void observe(const State& state, const WalkedContacts* walked = nullptr);
   const CollisionReport& report() const { return report_; }
   /// The closest robot–robot clearance at the last observed step (+∞ with fewer than two robots).
   double step_robot_clearance() const { return step_closest_; }
@@ -70,6 +73,7 @@ class CollisionMonitor {
   };
   void check_robot_obstacle(const State& s);
   void check_robot_robot(const State& s);
+  void take_robot_robot(const WalkedContacts& walked, std::int64_t step);
   bool points_still_coincide(const State& s);
   void check_robot_wall(const State& s);
 
@@ -91,8 +95,7 @@ class CollisionMonitor {
   SpatialGrid grid_;
   struct alignas(64) PartResult {  // what one part of the grid found, on its own worker (and cache line)
     std::vector<StepContact> contacts;
-    double best;
-    BodyPair best_pair;
+    ClosestPair best;
   };
   std::vector<PartResult> parts_;
   ObstacleGrid near_obstacles_;  // the obstacles within obstacle_reach_ of a point

@@ -15,6 +15,7 @@
 #include "swarmbox/sim/parallel.hpp"
 #include "swarmbox/sim/spatial_grid.hpp"
 #include "swarmbox/sim/stencil_row.hpp"
+#include "swarmbox/sim/walked_contacts.hpp"
 #include "swarmbox/state.hpp"
 #include "swarmbox/world.hpp"
 
@@ -59,6 +60,12 @@ class NeighborSearch {
   /// rows reported.
   int walk(void* context, RowCallback row);
   std::span<const std::uint32_t> order() const { return grid_.order(); }
+  /// From now on each walk also finds the robot–robot contacts among the edges the rows report
+  /// (walked_contacts()), for robots of these radii (by id); `rho` is the search's.
+  void check_contacts(std::vector<double> radius, double rho);
+  bool checks_contacts() const { return !radius_.empty(); }
+  /// What the last walk found (check_contacts).
+  const WalkedContacts& walked_contacts() const { return contacts_; }
 
  private:
   // one worker's part of a walk: a row's edges, the edges leaving the part's slots, its joins
@@ -66,7 +73,14 @@ class NeighborSearch {
     std::vector<std::uint32_t> forward;
     std::vector<std::pair<std::uint32_t, std::uint32_t>> between;
     int joined = 0;
+    std::vector<WalkedContacts::Contact> contacts;
+    ClosestPair closest;
   };
+  // the contacts and the closest pair among slot a's edges to forward[0 .. found)
+  void check_edges(WalkPart& w, std::uint32_t a, const std::uint32_t* forward, std::uint32_t found) const;
+  std::vector<double> radius_;  // check_contacts: by robot id
+  double uniform_radius_ = -1.0, touching2_ = 0.0, max_radius_ = 0.0, rho_ = 0.0;
+  WalkedContacts contacts_;
   SpatialGrid grid_;
   std::vector<PerWorker<WalkPart>> walk_;
   std::vector<std::uint32_t> parent_;
@@ -160,6 +174,13 @@ class Network {
   /// The number of connected components, when a walk of this step has counted them.
   std::optional<int> walked_components() const {
     return components_walked_.load(std::memory_order_acquire) ? std::optional<int>(walked_components_) : std::nullopt;
+  }
+  /// Each walk from now on also finds the robot–robot contacts of the robots it walks (radii by
+  /// id), which the collision monitor takes instead of searching itself (walked_contacts()).
+  void check_contacts(std::vector<double> radius) { search_.check_contacts(std::move(radius), spec_.rho); }
+  /// The contacts a walk of this step found, when check_contacts asked for them; nullptr otherwise.
+  const WalkedContacts* walked_contacts() const {
+    return walked_components() && search_.checks_contacts() ? &search_.walked_contacts() : nullptr;
   }
 
  private:

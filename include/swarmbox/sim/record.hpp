@@ -19,6 +19,7 @@ class Record final : public StepObserver {
   /// Keeps every state it observes, for series read back from a run's trajectory.csv.
   explicit Record(std::size_t robots);
   void observe(const State& state, const Controls& u) override;
+  bool reads_headings(std::int64_t step) const override { return samples_at(step); }
 
   std::size_t robots() const { return robots_; }
   std::size_t samples() const { return time.size(); }
@@ -28,6 +29,7 @@ class Record final : public StepObserver {
   std::vector<float> x, y, heading, speed, vx, vy, ux, uy;  ///< [sample · robots + robot]
 
  private:
+  bool samples_at(std::int64_t step) const { return step % stride_ == 0 || step == last_step_; }
   std::size_t robots_;
   std::int64_t stride_, last_step_;
 };
@@ -55,6 +57,9 @@ class FrameRecord final : public StepObserver {
   FrameRecord(const FrameRecord&) = delete;
   FrameRecord& operator=(const FrameRecord&) = delete;
   void observe(const State& state, const Controls& u) override;
+  bool reads_headings(std::int64_t step) const override {
+    return next_ < frame_steps_.size() && frame_steps_[next_] == step;
+  }
 
   std::size_t robots() const { return robots_; }
   /// Frames recorded so far.
