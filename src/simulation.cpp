@@ -88,6 +88,9 @@ Simulation::Impl::Impl(World w)
   // the built-in laws read an integrator's position and velocity, never its heading
   law_reads_headings = !custom_type.empty() || !group_laws.empty() || law_world || safety;
   footprints_read_headings = has_footprint_offsets(world);
+  velocity_commanded = std::any_of(world.robots.begin(), world.robots.end(), [](const Robot& r) {
+    return r.model == Model::single_integrator || is_kinematic_unicycle(r.model);
+  });
   // a walk over the radius network sees the robots where the collision monitor checks them when the
   // law hears the true state at its axles: then the walk's pairs serve the monitor too
   const bool ideal_sensing = !world.sensing || (world.sensing->position_noise == 0.0 && world.sensing->velocity_noise == 0.0);
@@ -224,10 +227,11 @@ void Simulation::Impl::advance(const Controls& nominal, bool own) {
     if (filter) safety->apply(state, nominal, filtered);
     const Controls& controls = filter ? filtered : nominal;  // what the robots get, and every record
     const std::int64_t k = state.step;
-    parallel_for(state.size(), [&](std::size_t first, std::size_t last) {
-      for (std::size_t i = first; i < last; ++i)
-        apply_commanded_velocity(world.robots[i].model, i, controls, state, drive_of(world, i), &pending);
-    });
+    if (velocity_commanded)
+      parallel_for(state.size(), [&](std::size_t first, std::size_t last) {
+        for (std::size_t i = first; i < last; ++i)
+          apply_commanded_velocity(world.robots[i].model, i, controls, state, drive_of(world, i), &pending);
+      });
     headings_noted = true;
     if (k == 0 || k == world.time.steps || headings_read_at(k)) settle_headings();
     if (k == 0) initial = state;

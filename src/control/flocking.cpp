@@ -119,6 +119,10 @@ void listed_network(const FlockingSpec& spec, const State& s, const Network& net
       const std::span<const std::uint32_t> order = net.walk_order();
       scratch.slots.gather(s, order);
       const SlotState p = scratch.slots.state(net.spec().rho);
+      // the sums by slot, each part's in its own stretch of memory: written by robot id, the
+      // workers' random writes shared cache lines (at 1,000 robots that cost more than the
+      // second worker saved)
+      scratch.sum_x.resize(order.size()), scratch.sum_y.resize(order.size());
       net.walk_rows([&](const StencilRow& row, std::uint32_t* forward) {
         Vec2 a;
         std::uint32_t found = 0;
@@ -126,11 +130,14 @@ void listed_network(const FlockingSpec& spec, const State& s, const Network& net
           found = lanes.sum(lanes.law, p, row, a.x, a.y, forward);
         else
           a = candidate_sum(spec, sep, p, row, forward, found);
-        const std::uint32_t i = order[row.slot];
-        u.ux[i] = a.x;
-        u.uy[i] = a.y;
+        scratch.sum_x[row.slot] = a.x;
+        scratch.sum_y[row.slot] = a.y;
         return found;
       });
+      for (std::size_t k = 0; k < order.size(); ++k) {
+        u.ux[order[k]] = scratch.sum_x[k];
+        u.uy[order[k]] = scratch.sum_y[k];
+      }
       return;
     }
     LocalityCopy& local = scratch.local;

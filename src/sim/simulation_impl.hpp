@@ -73,6 +73,7 @@ struct Simulation::Impl {
   bool headings_noted = false;       // something may be pending since the last settle
   bool law_reads_headings = false;   // a user's law, group laws, a mapping or a safety filter
   bool footprints_read_headings = false;  // robots' collision circles ahead of their axles
+  bool velocity_commanded = false;  // some robot's velocity is its control (apply_commanded_velocity)
   CollisionMonitor collisions;
   AnalysisPlan plan;  // before the trackers, which keep references to its specs
   std::vector<std::unique_ptr<Analysis>> analyses;  // built-in and registered, through analysis.hpp's door

@@ -22,6 +22,15 @@ class PendingHeadings {
     x_[i] = v.x;
     y_[i] = v.y;
   }
+  /// note() for each robot in [first, last) whose velocity (vx[i], vy[i]) is not (0, 0), in one
+  /// loop without branches.
+  void note_moving(std::size_t first, std::size_t last, const double* vx, const double* vy) {
+    for (std::size_t i = first; i < last; ++i) {
+      const bool moving = vx[i] != 0.0 || vy[i] != 0.0;
+      x_[i] = moving ? vx[i] : x_[i];
+      y_[i] = moving ? vy[i] : y_[i];
+    }
+  }
   /// Each robot noted since the last settle gets the heading of the last velocity noted for it;
   /// the others keep theirs.
   void settle(State& s);
