@@ -49,6 +49,7 @@ add_library(swarmbox SHARED
   src/state.cpp
   src/sim/dynamics.cpp
   src/sim/pending_headings.cpp
+  src/sim/huge_pages.cpp
   src/sim/drive.cpp
   src/control/unicycle_mapping.cpp
   src/control/barrier.cpp

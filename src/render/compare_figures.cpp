@@ -162,7 +162,7 @@ Figure trajectory_multiples(const std::vector<RunOnDisk>& runs, const std::vecto
 
 // Two quantities of every robot over time, one cell per run, the upper and lower panels sharing
 // their ranges across all runs.
-using Column = std::vector<float> Record::*;
+using Column = Record::Series Record::*;
 
 // One robot's series as the lines a panel draws; headings as the run's own figures show them, held
 // at rest and wrapped, cut where they pass ±π.

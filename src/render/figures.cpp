@@ -36,13 +36,13 @@ std::string robots_note(std::size_t shown, std::size_t n) {
   return s.str();
 }
 
-std::vector<Vec2> series(const Record& r, std::size_t robot, const std::vector<float>& values) {
+std::vector<Vec2> series(const Record& r, std::size_t robot, const Record::Series& values) {
   std::vector<Vec2> points(r.samples());
   for (std::size_t k = 0; k < r.samples(); ++k) points[k] = {r.time[k], values[r.at(k, robot)]};
   return points;
 }
 
-Range value_range(const Record& r, const std::vector<std::size_t>& robots, const std::vector<float>& values) {
+Range value_range(const Record& r, const std::vector<std::size_t>& robots, const Record::Series& values) {
   Range range;
   for (std::size_t k = 0; k < r.samples(); ++k)
     for (std::size_t i : robots) range.include(values[r.at(k, i)]);
@@ -142,8 +142,8 @@ enum class Angles { none, wrapped, unwrapped };
 // Two stacked panels sharing the time axis. With `angles`, the bottom series are headings as
 // shown_headings() gives them, wrapped ones cut where they pass ±π.
 Figure two_panel_figure(const World& world, const Record& r, int width, int height, const std::string& file,
-                        const std::string& title, const std::vector<float>& top, const std::string& top_title,
-                        const std::vector<float>& bottom, const std::string& bottom_title,
+                        const std::string& title, const Record::Series& top, const std::string& top_title,
+                        const Record::Series& bottom, const std::string& bottom_title,
                         Angles angles = Angles::none) {
   Figure fig{file, {}};
   DrawList& list = fig.list;

@@ -4,36 +4,17 @@
 #include <cmath>
 #include <cstdint>
 
-#if defined(__linux__)
-#include <sys/mman.h>
-#endif
-
 namespace swarmbox {
 namespace {
 
 // one sample of a quantity for every robot, appended as floats: one loop the compiler vectorises,
 // where a push_back per value checked the capacity eight times a robot
 template <class Values>
-void append(std::vector<float>& series, const Values& values, std::size_t robots) {
+void append(Record::Series& series, const Values& values, std::size_t robots) {
   const std::size_t at = series.size();
   series.resize(at + robots);
   float* out = series.data() + at;
   for (std::size_t i = 0; i < robots; ++i) out[i] = static_cast<float>(values[i]);
-}
-
-// The series are written a sample at a time, first page to last, and every new 4 KiB page is a
-// page fault: asking for 2 MiB pages where the system offers them (transparent huge pages on
-// madvise) makes those 512 times fewer. Only the pages wholly inside the reserve are asked for.
-void prefer_huge_pages(const std::vector<float>& series) {
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
-  const auto begin = reinterpret_cast<std::uintptr_t>(series.data());
-  const std::uintptr_t first = (begin + kHuge - 1) & ~(kHuge - 1);
-  const std::uintptr_t last = (begin + series.capacity() * sizeof(float)) & ~(kHuge - 1);
-  if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);  // advice only
-#else
-  (void)series;
-#endif
 }
 
 }  // namespace
@@ -46,10 +27,7 @@ Record::Record(const World& world, std::size_t max_samples, std::size_t budget)
   // the whole series up front: growing it step by step copied it over and over
   const auto recorded = static_cast<std::size_t>(world.time.steps / stride_) + 2;
   time.reserve(recorded);
-  for (std::vector<float>* series : {&x, &y, &heading, &speed, &vx, &vy, &ux, &uy}) {
-    series->reserve(recorded * robots_);
-    prefer_huge_pages(*series);
-  }
+  for (Series* series : {&x, &y, &heading, &speed, &vx, &vy, &ux, &uy}) series->reserve(recorded * robots_);
 }
 
 Record::Record(std::size_t robots) : robots_(robots), stride_(1), last_step_(0) {}

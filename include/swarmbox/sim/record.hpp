@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "swarmbox/sim/huge_pages.hpp"
 #include "swarmbox/simulation.hpp"
 #include "swarmbox/world.hpp"
 
@@ -25,8 +26,10 @@ class Record final : public StepObserver {
   std::size_t samples() const { return time.size(); }
   std::size_t at(std::size_t sample, std::size_t robot) const { return sample * robots_ + robot; }
 
+  /// One quantity's samples, robot by robot ([sample · robots + robot]), in huge pages.
+  using Series = std::vector<float, HugePageAllocator<float>>;
   std::vector<double> time;
-  std::vector<float> x, y, heading, speed, vx, vy, ux, uy;  ///< [sample · robots + robot]
+  Series x, y, heading, speed, vx, vy, ux, uy;
 
  private:
   bool samples_at(std::int64_t step) const { return step % stride_ == 0 || step == last_step_; }

@@ -1,0 +1,29 @@
+#pragma once
+// Big buffers written once, first page to last (the figures' series): each is allocated on 2 MiB
+// boundaries with transparent huge pages asked for, so that its first touch costs one page fault
+// per 2 MiB rather than 512. On a virtual machine a 4 KiB fault took 9 µs here, which made
+// recording a 10,000-robot flock's series cost as much as its law; only the 2 MiB blocks wholly
+// inside a buffer of the allocator's C library can be advised, hence the alignment.
+#include <cstddef>
+#include <vector>
+
+namespace swarmbox {
+
+/// At least `bytes` bytes; 2 MiB-aligned and advised for huge pages from 2 MiB up. Throws
+/// std::bad_alloc.
+void* allocate_huge_pages(std::size_t bytes);
+/// Frees what allocate_huge_pages(bytes) returned.
+void free_huge_pages(void* p, std::size_t bytes) noexcept;
+
+template <class T>
+struct HugePageAllocator {
+  using value_type = T;
+  HugePageAllocator() = default;
+  template <class U>
+  HugePageAllocator(const HugePageAllocator<U>&) noexcept {}
+  T* allocate(std::size_t n) { return static_cast<T*>(allocate_huge_pages(n * sizeof(T))); }
+  void deallocate(T* p, std::size_t n) noexcept { free_huge_pages(p, n * sizeof(T)); }
+  friend bool operator==(const HugePageAllocator&, const HugePageAllocator&) { return true; }
+};
+
+}  // namespace swarmbox
