@@ -58,6 +58,21 @@ inline RunResult run_logged(const World& world, StateLog& log) {
   return simulate(world, options);
 }
 
+/// A flock of double integrators from uniform random starts over a side × side square (overlaps
+/// and all), on a 1.7 m radius network, the lab's R1 + R2 + R3 law: the walked path at scale.
+inline std::string uniform_flock_yaml(int count, double side, const std::string& physics, int seed, double dt,
+                                      double duration) {
+  std::ostringstream w;
+  w << "name: uniform flock\nseed: " << seed << "\nphysics: " << physics << "\ntime: {dt: " << dt
+    << ", duration: " << duration << "}\n"
+    << "robots:\n  - model: double_integrator\n    radius: 0.1\n    count: " << count
+    << "\n    position: {uniform: {min: [0, 0], max: [" << side << ", " << side << "]}}\n"
+    << "    velocity: {normal: {mean: [1, 0.3], std: 0.5}}\n"
+    << "network: {type: radius, rho: 1.7}\n"
+    << "controller: {type: flocking, alpha: 0.5, beta: 0.05, gamma: 0.1, separation: {kind: power, n: 1}}\n";
+  return w.str();
+}
+
 /// A fresh, empty folder under the system's temporary directory, removed afterwards.
 class ScratchFolder {
  public:

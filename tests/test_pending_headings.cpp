@@ -126,19 +126,7 @@ controller: {type: consensus, gain: 1}
   for (const char* physics : {"euler", "box2d"}) {
     SUBCASE(physics) {
       // double integrators flocking on a radius network (the walked path), uniform starts, overlaps
-      check_lazily_read_headings_match(world_from_yaml(std::string(R"(name: flock
-seed: 4
-time: {dt: 0.02, duration: 3}
-physics: )") + physics + R"(
-robots:
-  - model: double_integrator
-    radius: 0.1
-    count: 300
-    position: {uniform: {min: [0, 0], max: [17, 17]}}
-    velocity: {normal: {mean: [0.5, 0.2], std: 0.5}}
-network: {type: radius, rho: 1.7}
-controller: {type: flocking, alpha: 0.5, beta: 0.05, gamma: 0.1, separation: {kind: power, n: 1}}
-)"));
+      check_lazily_read_headings_match(world_from_yaml(uniform_flock_yaml(300, 17, physics, 4, 0.02, 3)));
     }
   }
 }

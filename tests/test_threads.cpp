@@ -14,19 +14,7 @@ namespace {
 
 // A flock big enough to be split (uniform random starts, overlaps and all), with a collision
 // check at a scale of its own and a network of 1.7 m.
-constexpr const char* kUniformFlock = R"(name: uniform flock
-seed: 11
-physics: euler
-time: {dt: 0.01, duration: 0.3}
-robots:
-  - model: double_integrator
-    radius: 0.1
-    count: 6000
-    position: {uniform: {min: [0, 0], max: [77, 77]}}
-    velocity: {normal: {mean: [1, 0.3], std: 0.5}}
-network: {type: radius, rho: 1.7}
-controller: {type: flocking, alpha: 0.5, beta: 0.05, gamma: 0.1, separation: {kind: power, n: 1}}
-)";
+const std::string kUniformFlock = uniform_flock_yaml(6000, 77, "euler", 11, 0.01, 0.3);
 
 std::string run_with_threads(const fs::path& dir, const fs::path& world, int threads) {
   const fs::path out = dir / ("out" + std::to_string(threads));
