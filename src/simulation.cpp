@@ -138,6 +138,7 @@ const State& Simulation::Impl::perceived() {
   if (delay == 0 && !noisy) return state;
   if (perceived_step == state.step) return sensed;
   perceived_step = state.step;
+  if (law_reads_headings) settle_headings();  // what is heard now is what the law reads later
   if (delay > 0) {
     past.push_back(state);
     while (static_cast<std::int64_t>(past.size()) > delay + 1) past.pop_front();
@@ -160,8 +161,8 @@ const State& Simulation::Impl::perceived() {
 void Simulation::Impl::compute_own_controls(Controls& out) {
   if (!controller && group_laws.empty())
     throw std::logic_error("the world names no controller: give the controls yourself, step(u)");
-  sense();
   if (law_reads_headings) settle_headings();
+  sense();
   const State& seen = perceived();
   if (!law_world) return compute_law(world, seen, out);
   // through the mapping: the law moves the points l ahead of the axles (or the axles, for the
@@ -324,8 +325,8 @@ bool Simulation::done() const {
 }
 
 void Simulation::step() {
+  const Impl::SettleOnExit settle{*impl_};
   impl_->step_own();
-  impl_->settle_headings();  // a caller stepping by hand may hold the state between steps
 }
 
 void Simulation::drive_with(std::string label) {
@@ -339,12 +340,13 @@ void Simulation::step(const Controls& u) {
     throw std::invalid_argument("step(u): u has " + std::to_string(u.ux.size()) + " and " +
                                 std::to_string(u.uy.size()) + " inputs, the world " + std::to_string(size()) +
                                 " robots");
+  const Impl::SettleOnExit settle{*impl_};
   impl_->sense();  // observers (metrics on a radius network) read the network too
   impl_->advance(u, false);
-  impl_->settle_headings();
 }
 
 void Simulation::run(const RunOptions& options) {
+  const Impl::SettleOnExit settle{*impl_};
   for (StepObserver* o : options.observers) add_observer(*o);
   while (!done()) {
     if (options.cancel && options.cancel->load(std::memory_order_relaxed)) throw RunCancelled();
@@ -352,7 +354,6 @@ void Simulation::run(const RunOptions& options) {
     impl_->step_own();  // headings settled where read (state() settles them for on_step)
     if (options.on_step) options.on_step(k);
   }
-  impl_->settle_headings();
 }
 
 Controls Simulation::controls() {

@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "support.hpp"
+#include "swarmbox/controller.hpp"
 #include "swarmbox/sim/dynamics.hpp"
 #include "swarmbox/sim/pending_headings.hpp"
 
@@ -80,7 +81,52 @@ void check_lazily_read_headings_match(const World& world) {
   }
 }
 
+// A law of the user's own: it reads the headings it hears (as a user's law may) and pushes each
+// robot along a fixed direction of its own, so that its velocity turns at every step
+std::vector<std::vector<double>> heard;
+struct HeadingReader : Controller {
+  explicit HeadingReader(const ControllerParams&) {}
+  void compute(const World&, const State& s, Controls& u) override {
+    heard.emplace_back(s.heading.begin(), s.heading.end());
+    for (std::size_t i = 0; i < s.size(); ++i) u.set(i, {0.3 * std::cos(double(i)), 0.3 * std::sin(double(i))});
+  }
+};
+const bool reader_registered = (register_controller<HeadingReader>("test_heading_reader"), true);
+
 }  // namespace
+
+TEST_CASE("a user's law hearing the state late or noisily hears the headings of the state it hears") {
+  for (const char* sensing : {"network: {type: complete, delay: 3}",
+                              "network: {type: complete}\nsensing: {velocity_noise: 0.05}",
+                              "network: {type: radius, rho: 2, delay: 2}"}) {
+    CAPTURE(sensing);
+    heard.clear();
+    const World world = world_from_yaml(std::string(R"(name: late
+seed: 2
+time: {dt: 0.1, duration: 2}
+physics: euler
+robots:
+  - {model: double_integrator, radius: 0.1, count: 6, position: {uniform: {min: [0, 0], max: [3, 3]}},
+     velocity: {normal: {mean: [0.2, 0.1], std: 0.3}}}
+)") + sensing + "\ncontroller: {type: test_heading_reader}\n");
+    StateLog log;
+    run_logged(world, log);
+    const std::vector<std::vector<double>> expected = headings_by_definition(world, log);
+    const std::int64_t delay = world.network->delay;
+    const bool noisy = world.sensing.has_value();
+    REQUIRE(heard.size() == expected.size());
+    for (std::size_t k = 0; k < heard.size(); ++k)
+      for (std::size_t i = 0; i < world.robots.size(); ++i) {
+        CAPTURE(k);
+        CAPTURE(i);
+        // what is heard at step k is the state of step k − delay, its heading as that state had it
+        // (noise is drawn on the positions and velocities heard, not on the heading)
+        const std::size_t at = k >= static_cast<std::size_t>(delay) ? k - static_cast<std::size_t>(delay) : 0;
+        CHECK(same_bits(heard[k][i], expected[at][i]));
+      }
+    CHECK((delay > 0 || noisy));
+  }
+}
 
 TEST_CASE("a heading noted but not settled is the last noted velocity's; at rest the last one stays") {
   State s(3);
@@ -150,4 +196,19 @@ controller: {type: flocking, alpha: 1, beta: 0, gamma: 0}
   Simulation run(world);
   run.run();
   for (std::size_t i = 0; i < 2; ++i) CHECK(run.state().heading[i] == std::atan2(run.state().vy[i], run.state().vx[i]));
+}
+
+TEST_CASE("a run thrown out of mid-way leaves the state it holds with its headings settled") {
+  struct FailsAtStep3 : StepObserver {
+    void observe(const State& s, const Controls&) override {
+      if (s.step == 3) throw std::runtime_error("an observer's failure");
+    }
+    bool reads_headings(std::int64_t) const override { return false; }
+  } failing;
+  Simulation sim(world_from_yaml(uniform_flock_yaml(50, 7, "euler", 5, 0.05, 1)));
+  const State& held = sim.state();
+  RunOptions options;
+  options.observers = {&failing};
+  CHECK_THROWS_WITH_AS(sim.run(options), "an observer's failure", std::runtime_error);
+  for (std::size_t i = 0; i < held.size(); ++i) CHECK(held.heading[i] == std::atan2(held.vy[i], held.vx[i]));
 }

@@ -109,6 +109,21 @@ struct PySimulation {
   // the thread using it now: the GIL is released while C++ steps, so two threads could otherwise
   // step one run at once and corrupt it
   std::atomic<std::thread::id> owner{};
+  const State* as_it_stands = nullptr;  // the run's state, for reading it without settling anything
+
+  // The state to show: with its integrators' headings settled (Simulation::state() writes them),
+  // unless another thread is stepping the run this moment — then as it stands, written to by no one
+  // but that step (settling now would race with it)
+  const State& shown() {
+    std::thread::id none;
+    const std::thread::id me = std::this_thread::get_id();
+    if (owner.compare_exchange_strong(none, me)) {
+      const State& s = sim.state();
+      owner.store(std::thread::id());
+      return s;
+    }
+    return none == me ? sim.state() : *as_it_stands;  // me: a law of this thread reading it mid-run
+  }
 };
 
 // Holds a Simulation for one call. The same thread may enter again (a Python law calling
@@ -162,7 +177,7 @@ py::array view(const py::handle& owner, const double* data, std::size_t n, bool 
 // a property showing a column of the state (two_columns: it and the next one, as (N, 2))
 auto state_view(Column State::*column, bool two_columns) {
   return [column, two_columns](const py::object& self) {
-    const State& s = self.cast<PySimulation&>().sim.state();
+    const State& s = self.cast<PySimulation&>().shown();
     return view(self, (s.*column).data(), s.size(), two_columns);
   };
 }
@@ -224,6 +239,7 @@ void bind_simulation(py::module_& m) {
       .def(py::init([](const World& world, const py::object& outputs, bool record) {
              const std::optional<OutputOptions> o = outputs_argument(outputs);
              auto* s = o ? new PySimulation{Simulation(world, *o), {}, {}} : new PySimulation{Simulation(world), {}, {}};
+             s->as_it_stands = &s->sim.state();
              if (record) start_history(*s);
              return s;
            }),
@@ -251,9 +267,9 @@ void bind_simulation(py::module_& m) {
       .def_property_readonly("speeds", state_view(&State::speed, false),
                              "(N,) view: a unicycle's v; an integrator's ‖v‖ [m/s]")
       .def_property_readonly(
-          "t", [](const PySimulation& s) { return s.sim.state().time; }, "time [s]")
+          "t", [](PySimulation& s) { return s.shown().time; }, "time [s]")
       .def_property_readonly(
-          "step_index", [](const PySimulation& s) { return s.sim.state().step; }, "the step k of the state shown")
+          "step_index", [](PySimulation& s) { return s.shown().step; }, "the step k of the state shown")
       .def_property_readonly(
           "dt", [](const PySimulation& s) { return s.sim.world().time.dt; }, "time step [s]")
       .def_property_readonly(
@@ -377,8 +393,8 @@ void bind_simulation(py::module_& m) {
                 write_interruptibly(s.sim, out, kwargs.size() > 0 ? output_options(kwargs, *recorded) : *recorded));
           },
           py::arg("out"), "Writes trajectory.csv, summary.json, figures (frames, video) as recorded, into out.")
-      .def("__repr__", [](const PySimulation& s) {
-        return "<swarmbox.Simulation '" + s.sim.world().name + "': step " + std::to_string(s.sim.state().step) +
+      .def("__repr__", [](PySimulation& s) {
+        return "<swarmbox.Simulation '" + s.sim.world().name + "': step " + std::to_string(s.shown().step) +
                " of " + std::to_string(s.sim.steps()) + (s.sim.done() ? ", done>" : ">");
       });
 }

@@ -41,6 +41,16 @@ struct Simulation::Impl {
   void step_own();
   // integrators' headings, for whoever reads them next (pending_headings.hpp)
   void settle_headings();
+  // settles them when a step or a run ends, thrown out of or not: a caller may hold the state
+  struct SettleOnExit {
+    Impl& m;
+    ~SettleOnExit() {
+      try {
+        m.settle_headings();
+      } catch (...) {  // (only a worker's allocation could fail: the headings stay as they were)
+      }
+    }
+  };
   // whether someone reads integrators' headings at the observation of step k
   bool headings_read_at(std::int64_t k) const;
 
