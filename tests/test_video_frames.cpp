@@ -93,6 +93,70 @@ TEST_CASE("shapes off the layer, or not finite, are dropped") {
   for (std::uint8_t byte : layer.pixels()) CHECK(byte == 0);
 }
 
+TEST_CASE("a layer drawn in parts on the workers is the layer drawn on one thread") {
+  const Color red{200, 0, 0, 255}, blue{0, 0, 200, 160};
+  // shape k of 600: discs, segments, triangles and rings, overlapping, some off the layer
+  auto draw = [&](SplatLayer& into, int k) {
+    const double x = std::fmod(k * 7.3, 130.0) - 5, y = std::fmod(k * 3.1, 70.0);
+    switch (k % 4) {
+      case 0: into.disc({x, y}, 1 + k % 5, red); break;
+      case 1: into.line({x, y}, {x + 9, y + k % 7}, 0.8, blue); break;
+      case 2: into.triangle({x, y}, {x + 4, y + 1}, {x + 1, y + 5}, red); break;
+      default: into.circle({x, y}, 3, 1.5, blue);
+    }
+  };
+  SplatLayer serial;
+  serial.reset(121, 67);  // a width that is no multiple of four
+  serial.disc({60, 30}, 20, with_alpha(colors::black, 0.3));
+  for (int k = 0; k < 600; ++k) draw(serial, k);
+  serial.disc({10, 10}, 4, red);
+  serial.rasterize();
+  for (const std::size_t parts : {1, 2, 3, 5}) {
+    CAPTURE(parts);
+    SplatLayer layer;
+    layer.reset(121, 67);
+    layer.disc({60, 30}, 20, with_alpha(colors::black, 0.3));
+    layer.begin_parts(parts);
+    std::vector<int> order(parts);
+    for (std::size_t p = 0; p < parts; ++p) order[p] = static_cast<int>(parts - 1 - p);  // last part first
+    for (const int p : order)
+      for (int k = 600 * p / static_cast<int>(parts); k < 600 * (p + 1) / static_cast<int>(parts); ++k)
+        draw(layer.piece(static_cast<std::size_t>(p)), k);
+    layer.end_parts();
+    layer.disc({10, 10}, 4, red);
+    CHECK(layer.shapes() == serial.shapes());
+    layer.rasterize();
+    CHECK(layer.pixels() == serial.pixels());
+  }
+}
+
+TEST_CASE("shapes at a layer's right edge are cut there, not spilled or changed") {
+  // the same shapes on a layer 37 px wide and on one 64 px wide: the first 37 columns agree
+  const Color red{200, 0, 0, 255}, blue{0, 0, 200, 128};
+  auto shapes = [&](SplatLayer& layer) {
+    layer.disc({35.3, 5}, 3, red);                // small: drawn over its box's whole rows
+    layer.line({30, 12}, {40, 15}, 0.8, blue);    // small, crossing the edge
+    layer.line({5, 20}, {45, 26}, 1.5, blue);     // long: its span narrowed row by row
+    layer.circle({34, 30}, 6, 1.5, red);          // a ring with a hole
+    layer.triangle({33, 2}, {39, 4}, {34, 9}, blue);
+  };
+  SplatLayer narrow, wide;
+  narrow.reset(37, 34);
+  wide.reset(64, 34);
+  shapes(narrow);
+  shapes(wide);
+  narrow.rasterize();
+  wide.rasterize();
+  int drawn = 0;
+  for (int y = 0; y < 34; ++y)
+    for (int x = 0; x < 37; ++x) {
+      const Pixel a = at(narrow, x, y), b = at(wide, x, y);
+      CHECK((a.r == b.r && a.g == b.g && a.b == b.b && a.a == b.a));
+      drawn += a.a > 0;
+    }
+  CHECK(drawn > 100);
+}
+
 TEST_CASE("a frame splatted on the CPU looks like the canvas's own triangles, labels included") {
   const World world = world_from_yaml(flock_yaml(400, 19, 0.3), "flock.yaml");
   Record record(world);

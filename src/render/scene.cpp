@@ -9,6 +9,7 @@
 #include "swarmbox/render/glyphs.hpp"
 #include "swarmbox/render/splat_layer.hpp"
 #include "swarmbox/sim/network.hpp"
+#include "swarmbox/sim/parallel.hpp"
 #include "swarmbox/sim/spatial_grid.hpp"
 
 namespace swarmbox {
@@ -83,6 +84,12 @@ struct Pen {
   }
 };
 
+// How many workers record the swarm's shapes: with a CPU layer and a big swarm one per core (their
+// pieces are joined in order, so the layer is one thread's), else one.
+std::size_t shape_parts(const Pen& pen, std::size_t robots) {
+  return pen.layer && robots >= kParallelFrom ? worker_threads() : 1;
+}
+
 // Communication edges at this frame: who hears whom. Directed edges are arrows in the direction
 // information flows, from the robot heard to the robot hearing it.
 void draw_edges(Pen& pen, const World& world, const FrameState& r, const Viewport& view) {
@@ -120,10 +127,25 @@ void draw_edges(Pen& pen, const World& world, const FrameState& r, const Viewpor
       std::vector<double> x(r.x.begin(), r.x.end()), y(r.y.begin(), r.y.end());
       SpatialGrid grid;
       grid.build(x, y, net.rho);
-      grid.for_each_close_pair(net.rho, 1, [&](std::size_t, std::uint32_t i, std::uint32_t j, double, double, double) {
+      auto draw = [&](Pen& into, std::uint32_t i, std::uint32_t j) {
         const Vec2 a = at(i), b = at(j);
-        if (squared_norm(b - a) >= kShortestEdge * kShortestEdge) pen.line(a, b, width, edge);
-      });
+        if (squared_norm(b - a) >= kShortestEdge * kShortestEdge) into.line(a, b, width, edge);
+      };
+      const std::size_t parts = grid.part_count(shape_parts(pen, n));
+      if (parts == 1) {
+        grid.for_each_close_pair(net.rho, 1, [&](std::size_t, std::uint32_t i, std::uint32_t j, double, double, double) {
+          draw(pen, i, j);
+        });
+        return;
+      }
+      // the cells cut into consecutive ranges, one piece each: joined, the serial pass's order
+      pen.layer->begin_parts(parts);
+      grid.for_each_close_pair(net.rho, parts,
+                               [&](std::size_t part, std::uint32_t i, std::uint32_t j, double, double, double) {
+                                 Pen piece{pen.list, &pen.layer->piece(part)};
+                                 draw(piece, i, j);
+                               });
+      pen.layer->end_parts();
       return;
     }
   }
@@ -136,6 +158,28 @@ bool scene_draws_trails(std::size_t robots, const SceneOptions& options) {
 }
 
 namespace {
+
+// Robot i at this frame: its contact ring, its glyph and, for double integrators, its velocity.
+void draw_robot_marks(Pen& pen, const World& world, const FrameState& now, const Viewport& view, std::size_t i,
+                      double glyph_limit) {
+  const std::size_t n = now.x.size();
+  const double ppm = view.pixels_per_metre();
+  const Robot& robot = world.robots[i];
+  const Vec2 p = view.to_pixel({now.x[i], now.y[i]});
+  const double size = std::min(robot_glyph_size(robot.radius * ppm), std::max(robot.radius * ppm, glyph_limit));
+  if (now.in_contact[i]) pen.circle(p, size + 2.5, n > 200 ? 1.5 : 3.0, colors::collision);
+  pen.robot(robot.model, p, size, now.heading[i], robot_color(i));
+  if (robot.model == Model::double_integrator) {
+    // the distance covered in one second, capped so fast robots do not cross the frame; in dense
+    // swarms (glyphs shrunk) none that would hardly leave its glyph, and the others capped at four
+    // glyph sizes, not across a dozen neighbours: a clutter of heads is unreadable
+    Vec2 v{now.vx[i] * ppm, -now.vy[i] * ppm};
+    const double length = norm(v), cap = glyph_limit >= 6 ? 60.0 : 4 * glyph_limit;
+    if (length > cap) v = (cap / length) * v;
+    if (length > 1 && (glyph_limit >= 6 || length > 2 * size + 2))
+      pen.arrow(p, p + v, 1.5, 6, mix(robot_color(i), colors::black, 0.35));
+  }
+}
 
 // The scene into `list`, or with a layer, into the layer: the obstacles, the goal and the labels
 // go through `list` (a VectorDrawList then) and are replayed into the layer in their turn.
@@ -179,22 +223,18 @@ void scene(DrawList& list, SplatLayer* layer, const World& world, const std::vec
   }
 
   const double glyph_limit = dense_glyph_limit(view, n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const Robot& robot = world.robots[i];
-    const Vec2 p = view.to_pixel({now.x[i], now.y[i]});
-    const double size = std::min(robot_glyph_size(robot.radius * ppm), std::max(robot.radius * ppm, glyph_limit));
-    if (now.in_contact[i]) pen.circle(p, size + 2.5, n > 200 ? 1.5 : 3.0, colors::collision);
-    pen.robot(robot.model, p, size, now.heading[i], robot_color(i));
-    if (robot.model == Model::double_integrator) {
-      // the distance covered in one second, capped so fast robots do not cross the frame; in
-      // dense swarms (glyphs shrunk) none that would hardly leave its glyph, and the others capped
-      // at four glyph sizes, not across a dozen neighbours: a clutter of heads is unreadable
-      Vec2 v{now.vx[i] * ppm, -now.vy[i] * ppm};
-      const double length = norm(v), cap = glyph_limit >= 6 ? 60.0 : 4 * glyph_limit;
-      if (length > cap) v = (cap / length) * v;
-      if (length > 1 && (glyph_limit >= 6 || length > 2 * size + 2))
-        pen.arrow(p, p + v, 1.5, 6, mix(robot_color(i), colors::black, 0.35));
-    }
+  const std::size_t parts = shape_parts(pen, n);
+  if (parts == 1) {
+    for (std::size_t i = 0; i < n; ++i) draw_robot_marks(pen, world, now, view, i, glyph_limit);
+  } else {
+    // consecutive robots per piece: joined, the serial loop's order
+    pen.layer->begin_parts(parts);
+    run_chunks(parts, [&](std::size_t part) {
+      Pen piece{pen.list, &pen.layer->piece(part)};
+      for (std::size_t i = n * part / parts; i < n * (part + 1) / parts; ++i)
+        draw_robot_marks(piece, world, now, view, i, glyph_limit);
+    });
+    pen.layer->end_parts();
   }
   if (options.time_label) {
     char text[48];

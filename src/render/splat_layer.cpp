@@ -21,17 +21,44 @@ namespace {
 constexpr int kBandRows = 8;
 // Shapes are drawn where the coverage may be above zero: half a pixel beyond their edge.
 constexpr double kReach = 0.5;
+// Shapes whose box is narrower than this many pixels are drawn without narrowing each row's span.
+constexpr int kSmallBox = 8;
 
 float f(double v) {
   return static_cast<float>(v);
 }
 
-// Four floats in one register (GCC's vector extension): a pixel's premultiplied r, g, b, a.
+// Four floats in one register (GCC's vector extension): four neighbouring pixels' values of one
+// channel, or one pixel's premultiplied r, g, b, a.
 typedef float Float4 __attribute__((vector_size(16)));
 
-// premultiplied "over": the colour (premultiplied, 0..1) at coverage `coverage` over the pixel
-inline void blend(Float4* px, Float4 color, float coverage) {
-  *px = color * coverage + *px * (1.0f - color[3] * coverage);
+inline Float4 load4(const float* p) {
+  Float4 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline void store4(float* p, Float4 v) {
+  std::memcpy(p, &v, sizeof v);
+}
+
+// A band is drawn in four planes (r, g, b, a: premultiplied, 0..1), each row `stride` floats with
+// room past the width for a group of four: four neighbouring pixels are one register a channel.
+// Premultiplied "over" of the colour at coverage c, channel by channel:
+//   px = colour·c + px·(1 − colour_a·c)
+
+// the pixels at px[0 .. lanes) (of four) covered c, the others left as they were: a coverage of 0
+// leaves a pixel's bits as they are (colour·0 = +0, px·1 = px), so the masked lanes blend too
+inline void blend4(float* px, std::size_t plane, Float4 color, Float4 c, int lanes) {
+  const Float4 lane{0.0f, 1.0f, 2.0f, 3.0f}, zero{0.0f, 0.0f, 0.0f, 0.0f};
+  c = (c > zero) & (lane < static_cast<float>(lanes)) ? c : zero;
+  const Float4 keep = 1.0f - color[3] * c;
+  for (std::size_t ch = 0; ch < 4; ++ch) store4(px + ch * plane, color[ch] * c + load4(px + ch * plane) * keep);
+}
+
+// one pixel covered c > 0
+inline void blend1(float* px, std::size_t plane, Float4 color, float c) {
+  const float keep = 1.0f - color[3] * c;
+  for (std::size_t ch = 0; ch < 4; ++ch) px[ch * plane] = color[ch] * c + px[ch * plane] * keep;
 }
 
 inline Float4 min4(Float4 a, Float4 b) {
@@ -99,12 +126,17 @@ void SplatLayer::reset(int width, int height) {
   width_ = width;
   height_ = height;
   shapes_.clear();
+  runs_.clear();
+  open_ = piece_shapes_ = pieces_used_ = parts_ = 0;
   font_ = nullptr;
 }
 
 void SplatLayer::add(Shape s, double lo_x, double lo_y, double hi_x, double hi_y) {
-  for (const float v : s.p)
-    if (!std::isfinite(v)) return;  // a NaN corner, an infinite slope: nothing to draw
+  // a NaN corner, an infinite slope: nothing to draw (all exponent bits set; one branch, not twelve)
+  std::uint32_t bits[12], infinite = 0;
+  std::memcpy(bits, s.p, sizeof bits);
+  for (const std::uint32_t b : bits) infinite |= static_cast<std::uint32_t>((b & 0x7f800000u) == 0x7f800000u);
+  if (infinite) return;
   lo_x = std::max(0.0, std::floor(lo_x - kReach));
   lo_y = std::max(0.0, std::floor(lo_y - kReach));
   hi_x = std::min(width_ - 1.0, std::floor(hi_x + kReach));
@@ -115,6 +147,35 @@ void SplatLayer::add(Shape s, double lo_x, double lo_y, double hi_x, double hi_y
   s.x1 = static_cast<std::int16_t>(hi_x);
   s.y1 = static_cast<std::int16_t>(hi_y);
   shapes_.push_back(s);
+}
+
+void SplatLayer::close_run() {
+  if (shapes_.size() > open_) runs_.push_back({&shapes_, open_, shapes_.size()});
+  open_ = shapes_.size();
+}
+
+void SplatLayer::begin_parts(std::size_t parts) {
+  // fresh pieces each time: the pieces of an earlier call this frame still hold their shapes
+  first_piece_ = pieces_used_;
+  pieces_used_ += parts;
+  while (pieces_.size() < pieces_used_) pieces_.push_back(std::make_unique<SplatLayer>());
+  for (std::size_t part = 0; part < parts; ++part) piece(part).reset(width_, height_);
+  parts_ = parts;
+}
+
+void SplatLayer::end_parts() {
+  close_run();
+  for (std::size_t part = 0; part < parts_; ++part) {
+    const SplatLayer& p = piece(part);
+    if (p.font_ && font_ && p.font_ != font_)
+      throw std::invalid_argument("a SplatLayer's glyphs must all come from one font");
+    if (p.font_) font_ = p.font_;
+    if (!p.runs_.empty()) throw std::logic_error("a SplatLayer's pieces do not draw in parts");
+    if (p.shapes_.empty()) continue;
+    runs_.push_back({&p.shapes_, 0, p.shapes_.size()});
+    piece_shapes_ += p.shapes_.size();
+  }
+  parts_ = 0;
 }
 
 void SplatLayer::triangle(Vec2 a, Vec2 b, Vec2 c, Color color) {
@@ -233,7 +294,7 @@ void SplatLayer::draw(const DrawList& list, const Font& font) {
   }
 }
 
-void SplatLayer::draw_rows(int y0, int y1, const std::vector<std::uint32_t>& order, const float* background,
+void SplatLayer::draw_rows(int y0, int y1, const Shape* const* order, std::size_t count, const float* background,
                            std::uint8_t* target) {
   // the band in floats while it is drawn (premultiplied, 0..1), then rounded to bytes
   const auto w = static_cast<std::size_t>(width_);
@@ -241,7 +302,7 @@ void SplatLayer::draw_rows(int y0, int y1, const std::vector<std::uint32_t>& ord
       background ? Float4{background[0], background[1], background[2], background[3]} : Float4{0, 0, 0, 0};
   std::uint8_t* out = target + static_cast<std::size_t>(y0) * w * 4;
   const std::size_t pixels = w * static_cast<std::size_t>(y1 - y0);
-  if (order.empty()) {
+  if (count == 0) {
     const std::uint8_t bytes[4] = {static_cast<std::uint8_t>(std::nearbyint(clear[0] * 255.0f)),
                                    static_cast<std::uint8_t>(std::nearbyint(clear[1] * 255.0f)),
                                    static_cast<std::uint8_t>(std::nearbyint(clear[2] * 255.0f)),
@@ -249,39 +310,58 @@ void SplatLayer::draw_rows(int y0, int y1, const std::vector<std::uint32_t>& ord
     for (std::size_t i = 0; i < pixels; ++i) std::memcpy(out + 4 * i, bytes, 4);
     return;
   }
-  thread_local std::vector<Float4> band;
-  band.assign(pixels, clear);
+  const std::size_t stride = w + 4, plane = stride * static_cast<std::size_t>(y1 - y0);
+  thread_local std::vector<float> band;
+  band.resize(4 * plane);
+  for (std::size_t ch = 0; ch < 4; ++ch)
+    std::fill(band.begin() + static_cast<std::ptrdiff_t>(ch * plane),
+              band.begin() + static_cast<std::ptrdiff_t>((ch + 1) * plane), clear[ch]);
   const std::uint8_t* atlas = font_ ? font_->atlas().data() : nullptr;
   const int atlas_w = font_ ? font_->atlas_width() : 0, atlas_h = font_ ? font_->atlas_height() : 0;
-  for (const std::uint32_t index : order) {
-    const Shape& s = shapes_[index];
+  for (std::size_t k = 0; k < count; ++k) {
+    const Shape& s = *order[k];
     const int top = std::max<int>(y0, s.y0), bottom = std::min<int>(y1 - 1, s.y1);
     const float* p = s.p;
     const Float4 color = premultiplied(s.color);
+    // a small shape (a big swarm's glyphs and edges) is evaluated over its whole box row: cheaper
+    // than narrowing the span, and the same bytes, since the pixels the narrowing would skip have
+    // zero coverage (blend4 leaves them as they are)
+    const bool small = s.x1 - s.x0 < kSmallBox;
     for (int y = top; y <= bottom; ++y) {
-      Float4* row = band.data() + static_cast<std::size_t>(y - y0) * w;
+      float* row = band.data() + static_cast<std::size_t>(y - y0) * stride;
       const float py = static_cast<float>(y) + 0.5f;
       // the span of the row the shape may cover, within its box
       float lo = static_cast<float>(s.x0) + 0.5f, hi = static_cast<float>(s.x1) + 0.5f;
       switch (s.kind) {
         case Kind::triangle: {
-          for (int e = 0; e < 3; ++e) clip_span(p[3 * e + 1] * py + p[3 * e + 2], p[9 + e], -0.5f, 1e9f, lo, hi);
-          int first, last;
-          pixel_span(lo, hi, first, last);
+          int first = s.x0, last = s.x1;
+          if (!small) {
+            for (int e = 0; e < 3; ++e) clip_span(p[3 * e + 1] * py + p[3 * e + 2], p[9 + e], -0.5f, 1e9f, lo, hi);
+            pixel_span(lo, hi, first, last);
+          }
           const Float4 lanes{0.5f, 1.5f, 2.5f, 3.5f};
           for (int x = first; x <= last; x += 4) {
             const Float4 px = lanes + static_cast<float>(x);
             const Float4 d =
                 min4(min4(p[0] * px + p[1] * py + p[2], p[3] * px + p[4] * py + p[5]), p[6] * px + p[7] * py + p[8]);
             const Float4 c = cover4(d);
-            const int lanes_used = std::min(4, last - x + 1);
-            for (int k = 0; k < lanes_used; ++k)
-              if (c[k] > 0.0f) blend(row + x + k, color, c[k]);
+            blend4(row + x, plane, color, c, last - x + 1);
           }
           break;
         }
         case Kind::ring: {
-          const float dy = py - p[1], reach = p[2] + 0.5f, w2 = reach * reach - dy * dy;
+          const float dy = py - p[1];
+          const Float4 lanes{0.5f, 1.5f, 2.5f, 3.5f};
+          if (small) {
+            for (int x = s.x0; x <= s.x1; x += 4) {
+              const Float4 dx = (lanes + static_cast<float>(x)) - p[0];
+              const Float4 r = sqrt4(dx * dx + dy * dy);
+              const Float4 c = p[3] > 0.0f ? cover4(p[2] - r) * cover4(r - p[3]) : cover4(p[2] - r);
+              blend4(row + x, plane, color, c, s.x1 - x + 1);
+            }
+            break;
+          }
+          const float reach = p[2] + 0.5f, w2 = reach * reach - dy * dy;
           if (w2 <= 0.0f) break;
           const float half_width = std::sqrt(w2);
           lo = std::max(lo, p[0] - half_width - 0.01f);
@@ -296,15 +376,12 @@ void SplatLayer::draw_rows(int y0, int y1, const std::vector<std::uint32_t>& ord
             pixel_span(std::max(p[0] - h + 0.01f, 0.5f), p[0] + h - 0.01f, hole_first, hole_last);
             if (hole_first > hole_last) hole_first = last + 1, hole_last = last;
           }
-          const Float4 lanes{0.5f, 1.5f, 2.5f, 3.5f};
           auto span = [&](int from, int to) {
             for (int x = from; x <= to; x += 4) {
               const Float4 dx = (lanes + static_cast<float>(x)) - p[0];
               const Float4 r = sqrt4(dx * dx + dy * dy);
               const Float4 c = p[3] > 0.0f ? cover4(p[2] - r) * cover4(r - p[3]) : cover4(p[2] - r);
-              const int lanes_used = std::min(4, to - x + 1);
-              for (int k = 0; k < lanes_used; ++k)
-                if (c[k] > 0.0f) blend(row + x + k, color, c[k]);
+              blend4(row + x, plane, color, c, to - x + 1);
             }
           };
           span(first, std::min(last, hole_first - 1));
@@ -331,49 +408,57 @@ void SplatLayer::draw_rows(int y0, int y1, const std::vector<std::uint32_t>& ord
             const float top_row = texel(u0, v0) + (texel(u0 + 1, v0) - texel(u0, v0)) * fu;
             const float bottom_row = texel(u0, v0 + 1) + (texel(u0 + 1, v0 + 1) - texel(u0, v0 + 1)) * fu;
             const float c = (top_row + (bottom_row - top_row) * fv) / 255.0f;
-            if (c > 0.0f) blend(row + x, color, c);
+            if (c > 0.0f) blend1(row + x, plane, color, c);
           }
           break;
         }
         case Kind::segment: {
           // along = (q − a)·u, across = (q − a)·n with n = (−u_y, u_x), at pixel centre q
           const float ry = py - p[1];
-          clip_span(p[3] * ry - p[2] * p[0], p[6], -0.5f, p[5] + 0.5f, lo, hi);         // along
-          clip_span(p[2] * ry + p[3] * p[0], p[7], -p[4] - 0.5f, p[4] + 0.5f, lo, hi);  // across
-          int first, last;
-          pixel_span(lo, hi, first, last);
+          int first = s.x0, last = s.x1;
+          if (!small) {
+            clip_span(p[3] * ry - p[2] * p[0], p[6], -0.5f, p[5] + 0.5f, lo, hi);         // along
+            clip_span(p[2] * ry + p[3] * p[0], p[7], -p[4] - 0.5f, p[4] + 0.5f, lo, hi);  // across
+            pixel_span(lo, hi, first, last);
+          }
           // four pixels at a time: the same arithmetic as one at a time, in one register
           const Float4 lanes{0.5f, 1.5f, 2.5f, 3.5f};
           for (int x = first; x <= last; x += 4) {
             const Float4 rx = (lanes + static_cast<float>(x)) - p[0];
             const Float4 along = rx * p[2] + ry * p[3], across = ry * p[2] - rx * p[3];
             const Float4 c = cover4(p[4] - abs4(across)) * cover4(min4(along, p[5] - along));
-            const int lanes_used = std::min(4, last - x + 1);
-            for (int k = 0; k < lanes_used; ++k)
-              if (c[k] > 0.0f) blend(row + x + k, color, c[k]);
+            blend4(row + x, plane, color, c, last - x + 1);
           }
           break;
         }
       }
     }
   }
-  std::size_t i = 0;
+  // rounded to the nearest, saturated to 0..255, row by row
+  for (std::size_t y = 0; y < static_cast<std::size_t>(y1 - y0); ++y) {
+    const float* row = band.data() + y * stride;
+    std::uint8_t* bytes = out + y * w * 4;
+    std::size_t x = 0;
 #if defined(__SSE2__)
-  // four pixels at a time: rounded to the nearest, saturated to 0..255
-  const __m128 scale = _mm_set1_ps(255.0f);
-  for (; i + 4 <= band.size(); i += 4) {
-    const __m128i a = _mm_cvtps_epi32(_mm_mul_ps(reinterpret_cast<__m128>(band[i]), scale));
-    const __m128i b = _mm_cvtps_epi32(_mm_mul_ps(reinterpret_cast<__m128>(band[i + 1]), scale));
-    const __m128i c = _mm_cvtps_epi32(_mm_mul_ps(reinterpret_cast<__m128>(band[i + 2]), scale));
-    const __m128i d = _mm_cvtps_epi32(_mm_mul_ps(reinterpret_cast<__m128>(band[i + 3]), scale));
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + 4 * i),
-                     _mm_packus_epi16(_mm_packs_epi32(a, b), _mm_packs_epi32(c, d)));
-  }
+    // four pixels at a time: each channel's four values, then interleaved to r, g, b, a per pixel
+    const __m128 scale = _mm_set1_ps(255.0f);
+    for (; x + 4 <= w; x += 4) {
+      __m128i channel[4];
+      for (std::size_t ch = 0; ch < 4; ++ch)
+        channel[ch] = _mm_cvtps_epi32(_mm_mul_ps(_mm_loadu_ps(row + ch * plane + x), scale));
+      const __m128i rg_lo = _mm_unpacklo_epi32(channel[0], channel[1]), rg_hi = _mm_unpackhi_epi32(channel[0], channel[1]);
+      const __m128i ba_lo = _mm_unpacklo_epi32(channel[2], channel[3]), ba_hi = _mm_unpackhi_epi32(channel[2], channel[3]);
+      const __m128i p0 = _mm_unpacklo_epi64(rg_lo, ba_lo), p1 = _mm_unpackhi_epi64(rg_lo, ba_lo);
+      const __m128i p2 = _mm_unpacklo_epi64(rg_hi, ba_hi), p3 = _mm_unpackhi_epi64(rg_hi, ba_hi);
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(bytes + 4 * x),
+                       _mm_packus_epi16(_mm_packs_epi32(p0, p1), _mm_packs_epi32(p2, p3)));
+    }
 #endif
-  for (; i < band.size(); ++i)
-    for (int c = 0; c < 4; ++c)
-      out[4 * i + static_cast<std::size_t>(c)] =
-          static_cast<std::uint8_t>(std::clamp(std::nearbyint(band[i][c] * 255.0f), 0.0f, 255.0f));
+    for (; x < w; ++x)
+      for (std::size_t ch = 0; ch < 4; ++ch)
+        bytes[4 * x + ch] =
+            static_cast<std::uint8_t>(std::clamp(std::nearbyint(row[ch * plane + x] * 255.0f), 0.0f, 255.0f));
+  }
 }
 
 void SplatLayer::rasterize() {
@@ -392,22 +477,32 @@ void SplatLayer::rasterize(Color background, Image& out) {
 void SplatLayer::rasterize_into(const float* background, std::uint8_t* target) {
   const int bands = (height_ + kBandRows - 1) / kBandRows;
   // each band's shapes, in drawing order (a counting sort by band)
-  std::vector<std::uint32_t> count(static_cast<std::size_t>(bands), 0);
-  for (const Shape& s : shapes_)
-    for (int b = s.y0 / kBandRows; b <= s.y1 / kBandRows; ++b) ++count[static_cast<std::size_t>(b)];
-  std::vector<std::vector<std::uint32_t>> bins(static_cast<std::size_t>(bands));
-  for (int b = 0; b < bands; ++b) bins[static_cast<std::size_t>(b)].reserve(count[static_cast<std::size_t>(b)]);
-  for (std::size_t i = 0; i < shapes_.size(); ++i)
-    for (int b = shapes_[i].y0 / kBandRows; b <= shapes_[i].y1 / kBandRows; ++b)
-      bins[static_cast<std::size_t>(b)].push_back(static_cast<std::uint32_t>(i));
+  close_run();
+  band_start_.assign(static_cast<std::size_t>(bands) + 1, 0);
+  for (const Run& run : runs_)
+    for (std::size_t i = run.begin; i < run.end; ++i) {
+      const Shape& s = (*run.shapes)[i];
+      for (int b = s.y0 / kBandRows; b <= s.y1 / kBandRows; ++b) ++band_start_[static_cast<std::size_t>(b) + 1];
+    }
+  for (std::size_t b = 1; b < band_start_.size(); ++b) band_start_[b] += band_start_[b - 1];
+  band_shapes_.resize(band_start_.back());
+  {
+    std::vector<std::uint32_t> next(band_start_.begin(), band_start_.end() - 1);
+    for (const Run& run : runs_)
+      for (std::size_t i = run.begin; i < run.end; ++i) {
+        const Shape& s = (*run.shapes)[i];
+        for (int b = s.y0 / kBandRows; b <= s.y1 / kBandRows; ++b) band_shapes_[next[static_cast<std::size_t>(b)]++] = &s;
+      }
+  }
   auto band = [&](std::size_t b) {
     const int y0 = static_cast<int>(b) * kBandRows;
-    draw_rows(y0, std::min(height_, y0 + kBandRows), bins[b], background, target);
+    draw_rows(y0, std::min(height_, y0 + kBandRows), band_shapes_.data() + band_start_[b],
+              band_start_[b + 1] - band_start_[b], background, target);
   };
-  if (shapes_.size() < 500 || worker_threads() == 1) {
-    for (std::size_t b = 0; b < bins.size(); ++b) band(b);
+  if (shapes() < 500 || worker_threads() == 1) {
+    for (std::size_t b = 0; b < static_cast<std::size_t>(bands); ++b) band(b);
   } else {
-    run_chunks(bins.size(), band);
+    run_chunks(static_cast<std::size_t>(bands), band);
   }
 }
 

@@ -19,8 +19,11 @@ namespace {
 thread_local bool inside_task = false;
 
 // Spins this long for the next task or the last chunk before sleeping: the steps of a run call
-// several times per step, and waking a sleeping thread costs more than a short wait.
+// several times per step, and waking a sleeping thread costs more than a short wait. A waiter
+// whose last wait outlasted the spin (a video's frames, whose serial parts take milliseconds)
+// spins only kShortSpin next time, leaving the core to threads with work (the video's encoder).
 constexpr auto kSpin = std::chrono::microseconds(300);
+constexpr auto kShortSpin = std::chrono::microseconds(20);
 
 // tells the core this is a wait loop, leaving its pipeline to a sibling hyperthread
 inline void pause() {
@@ -31,17 +34,35 @@ inline void pause() {
 #endif
 }
 
-template <class Ready>
-bool spin_until(Ready ready) {
-  const auto until = std::chrono::steady_clock::now() + kSpin;
-  do {
-    for (int k = 0; k < 64; ++k) {
-      if (ready()) return true;
-      pause();
-    }
-  } while (std::chrono::steady_clock::now() < until);
-  return ready();
-}
+// How long one waiter spins: the whole spin while waits stay within it, a short one after a wait
+// that did not.
+class SpinBudget {
+ public:
+  // true when ready() came true within the spin; else the caller sleeps and then calls waited()
+  template <class Ready>
+  bool spin_until(Ready ready) {
+    start_ = std::chrono::steady_clock::now();
+    const auto until = start_ + (long_ ? kSpin : kShortSpin);
+    do {
+      for (int k = 0; k < 64; ++k) {
+        if (ready()) {
+          long_ = true;
+          return true;
+        }
+        pause();
+      }
+    } while (std::chrono::steady_clock::now() < until);
+    if (!ready()) return false;
+    long_ = true;
+    return true;
+  }
+  // after sleeping: whether the whole spin would have caught it
+  void waited() { long_ = std::chrono::steady_clock::now() - start_ <= kSpin; }
+
+ private:
+  std::chrono::steady_clock::time_point start_;
+  bool long_ = true;
+};
 
 // Workers that live as long as the process: starting threads for every step cost more than the
 // work they shared at 10,000 robots.
@@ -64,9 +85,10 @@ class WorkerPool {
     }
     wake_.notify_all();
     run_own(0, task);
-    if (!spin_until([&] { return pending_.load() == 0; })) {
+    if (!caller_spin_.spin_until([&] { return pending_.load() == 0; })) {
       std::unique_lock lock(mutex_);
       done_.wait(lock, [&] { return pending_.load() == 0; });
+      caller_spin_.waited();
     }
     std::lock_guard lock(mutex_);
     task_ = nullptr;
@@ -89,10 +111,12 @@ class WorkerPool {
 
   void serve(std::size_t number) {
     std::uint64_t seen = 0;
+    SpinBudget spin;
     for (;;) {
-      if (!spin_until([&] { return generation_.load() != seen; })) {
+      if (!spin.spin_until([&] { return generation_.load() != seen; })) {
         std::unique_lock lock(mutex_);
         wake_.wait(lock, [&] { return generation_.load() != seen; });
+        spin.waited();
       }
       const std::function<void(std::size_t)>* task;
       {
@@ -114,6 +138,7 @@ class WorkerPool {
   std::atomic<std::size_t> pending_{0};
   std::atomic<std::uint64_t> generation_{0};
   std::exception_ptr error_;
+  SpinBudget caller_spin_;  // the caller's wait for the last chunk (one caller at a time: busy_)
 };
 
 // A forked child has none of its parent's threads: it abandons the parent's pool (whose locks may

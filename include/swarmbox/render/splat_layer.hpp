@@ -8,11 +8,14 @@
 // same; and since each pixel sees the shapes in the order they were drawn, the bytes are the same
 // whatever the number of threads.
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <vector>
 
 #include "swarmbox/render/color.hpp"
 #include "swarmbox/render/draw_list.hpp"
 #include "swarmbox/render/image.hpp"
+#include "swarmbox/sim/huge_pages.hpp"
 #include "swarmbox/vec2.hpp"
 
 namespace swarmbox {
@@ -25,8 +28,8 @@ class SplatLayer {
   void reset(int width, int height);
   int width() const { return width_; }
   int height() const { return height_; }
-  std::size_t shapes() const { return shapes_.size(); }
-  bool empty() const { return shapes_.empty(); }
+  std::size_t shapes() const { return shapes_.size() + piece_shapes_; }
+  bool empty() const { return shapes() == 0; }
 
   /// The shapes, as DrawList draws them (pixel coordinates, x right, y down).
   void triangle(Vec2 a, Vec2 b, Vec2 c, Color color);
@@ -50,6 +53,15 @@ class SplatLayer {
   /// items (rectangles, colour maps) are not drawn.
   void draw(const DrawList& list, const Font& font);
 
+  /// Shapes recorded by parallel workers: begin_parts(parts) readies `parts` pieces, layers of
+  /// this one's size for workers to draw into (piece(p) for part p, each from one thread at a
+  /// time); end_parts() appends the pieces' shapes in part order, so the layer ends as if the parts
+  /// had been drawn one after another on one thread: the same bytes whatever the number of threads.
+  /// (The pieces' shapes stay where they were drawn, in order with the layer's own: no copy.)
+  void begin_parts(std::size_t parts);
+  SplatLayer& piece(std::size_t part) { return *pieces_[first_piece_ + part]; }
+  void end_parts();
+
   /// Draws the shapes, in the order given, over a transparent layer: pixels() is premultiplied.
   void rasterize();
   /// Draws the shapes over an opaque background straight into `out` (resized to the layer).
@@ -67,13 +79,29 @@ class SplatLayer {
   };
   void add(Shape s, double lo_x, double lo_y, double hi_x, double hi_y);
   void fill_ring(Vec2 center, double outer, double inner, Color color);
-  void draw_rows(int y0, int y1, const std::vector<std::uint32_t>& order, const float* background, std::uint8_t* out);
+  using Shapes = std::vector<Shape, HugePageAllocator<Shape>>;
+  // shapes [begin, end) of one list (the layer's own or a piece's), in drawing order with the others
+  struct Run {
+    const Shapes* shapes;
+    std::size_t begin, end;
+  };
+  void close_run();
+  void draw_rows(int y0, int y1, const Shape* const* order, std::size_t count, const float* background,
+                 std::uint8_t* out);
   void rasterize_into(const float* background, std::uint8_t* out);
 
   int width_ = 0, height_ = 0;
   const Font* font_ = nullptr;
-  std::vector<Shape> shapes_;
+  // a 100,000-robot frame's shapes are tens of megabytes: huge pages spare their first touches
+  Shapes shapes_;
+  std::vector<Run> runs_;         // the shapes in drawing order, up to shapes_[open_ ..)
+  std::size_t open_ = 0;          // where the layer's own shapes not yet in runs_ begin
+  std::size_t piece_shapes_ = 0;  // shapes held by the pieces in runs_
+  std::vector<std::uint32_t> band_start_;  // rasterize's bins: each band's shapes
+  std::vector<const Shape*> band_shapes_;
   std::vector<std::uint8_t> pixels_;
+  std::vector<std::unique_ptr<SplatLayer>> pieces_;  // begin_parts's, kept with their capacity
+  std::size_t pieces_used_ = 0, first_piece_ = 0, parts_ = 0;
 };
 
 }  // namespace swarmbox
