@@ -124,27 +124,38 @@ void draw_edges(Pen& pen, const World& world, const FrameState& r, const Viewpor
       if (net.rho * view.pixels_per_metre() < kShortestEdge) return;
       // in the grid's cell order (one serial pass: the same order every time, and neighbouring
       // edges drawn together), not sorted by robot
-      std::vector<double> x(r.x.begin(), r.x.end()), y(r.y.begin(), r.y.end());
-      SpatialGrid grid;
-      grid.build(x, y, net.rho);
-      auto draw = [&](Pen& into, std::uint32_t i, std::uint32_t j) {
-        const Vec2 a = at(i), b = at(j);
-        if (squared_norm(b - a) >= kShortestEdge * kShortestEdge) into.line(a, b, width, edge);
+      // kept from frame to frame: a video's frames would otherwise touch fresh pages each time
+      // (references: the workers below must see this thread's, not their own)
+      struct Scratch {
+        std::vector<double> x, y;
+        SpatialGrid grid;
+        std::vector<Vec2> pixel;
       };
+      thread_local Scratch kept;
+      std::vector<double>&x = kept.x, &y = kept.y;  // (not bindings: clang 14 cannot capture those)
+      SpatialGrid& grid = kept.grid;
+      std::vector<Vec2>& pixel = kept.pixel;
+      x.assign(r.x.begin(), r.x.end());
+      y.assign(r.y.begin(), r.y.end());
+      grid.build(x, y, net.rho);
+      // the robots' pixels in the grid's slot order (a pair's ends read in sequence, not by id)
+      const auto sx = grid.sorted_x(), sy = grid.sorted_y();
+      pixel.resize(sx.size());
+      for (std::size_t a = 0; a < pixel.size(); ++a) pixel[a] = view.to_pixel({sx[a], sy[a]});
+      const double within2 = net.rho * net.rho;
       const std::size_t parts = grid.part_count(shape_parts(pen, n));
-      if (parts == 1) {
-        grid.for_each_close_pair(net.rho, 1, [&](std::size_t, std::uint32_t i, std::uint32_t j, double, double, double) {
-          draw(pen, i, j);
-        });
-        return;
-      }
-      // the cells cut into consecutive ranges, one piece each: joined, the serial pass's order
-      pen.layer->begin_parts(parts);
-      grid.for_each_close_pair(net.rho, parts,
-                               [&](std::size_t part, std::uint32_t i, std::uint32_t j, double, double, double) {
-                                 Pen piece{pen.list, &pen.layer->piece(part)};
-                                 draw(piece, i, j);
-                               });
+      if (parts > 1) pen.layer->begin_parts(parts);
+      grid.for_each_candidate_range(parts, [&](std::size_t part, std::uint32_t a, std::uint32_t first,
+                                               std::uint32_t last) {
+        Pen piece{pen.list, parts > 1 ? &pen.layer->piece(part) : pen.layer};
+        for (std::uint32_t b = first; b < last; ++b) {
+          const double dx = sx[b] - sx[a], dy = sy[b] - sy[a];
+          if (dx * dx + dy * dy >= within2) continue;
+          if (squared_norm(pixel[b] - pixel[a]) >= kShortestEdge * kShortestEdge)
+            piece.line(pixel[a], pixel[b], width, edge);
+        }
+      });
+      if (parts == 1) return;
       pen.layer->end_parts();
       return;
     }

@@ -131,22 +131,29 @@ void SplatLayer::reset(int width, int height) {
   font_ = nullptr;
 }
 
-void SplatLayer::add(Shape s, double lo_x, double lo_y, double hi_x, double hi_y) {
-  // a NaN corner, an infinite slope: nothing to draw (all exponent bits set; one branch, not twelve)
-  std::uint32_t bits[12], infinite = 0;
-  std::memcpy(bits, s.p, sizeof bits);
-  for (const std::uint32_t b : bits) infinite |= static_cast<std::uint32_t>((b & 0x7f800000u) == 0x7f800000u);
-  if (infinite) return;
+SplatLayer::Shape& SplatLayer::emplace(Kind kind, Color color) {
+  Shape& s = shapes_.emplace_back();  // zeroed: the kind's unused parameters are 0
+  s.kind = kind;
+  s.color = color;
+  return s;
+}
+
+void SplatLayer::place(double lo_x, double lo_y, double hi_x, double hi_y) {
+  Shape& s = shapes_.back();
+  bool finite = true;  // a NaN corner, an infinite slope: nothing to draw
+  for (const float v : s.p) finite = finite && std::isfinite(v);
   lo_x = std::max(0.0, std::floor(lo_x - kReach));
   lo_y = std::max(0.0, std::floor(lo_y - kReach));
   hi_x = std::min(width_ - 1.0, std::floor(hi_x + kReach));
   hi_y = std::min(height_ - 1.0, std::floor(hi_y + kReach));
-  if (!(lo_x <= hi_x && lo_y <= hi_y)) return;  // off the layer (or NaN)
+  if (!finite || !(lo_x <= hi_x && lo_y <= hi_y)) {  // off the layer (or NaN)
+    shapes_.pop_back();
+    return;
+  }
   s.x0 = static_cast<std::int16_t>(lo_x);
   s.y0 = static_cast<std::int16_t>(lo_y);
   s.x1 = static_cast<std::int16_t>(hi_x);
   s.y1 = static_cast<std::int16_t>(hi_y);
-  shapes_.push_back(s);
 }
 
 void SplatLayer::close_run() {
@@ -180,26 +187,32 @@ void SplatLayer::end_parts() {
 
 void SplatLayer::triangle(Vec2 a, Vec2 b, Vec2 c, Color color) {
   // each edge as n·p + k, its distance inside (positive towards the third corner)
-  Shape s{Kind::triangle, color, 0, 0, 0, 0, {}};
   const Vec2 corners[3] = {a, b, c};
+  double lengths[3];
+  for (int e = 0; e < 3; ++e)
+    if ((lengths[e] = norm(corners[(e + 1) % 3] - corners[e])) == 0.0) return;
+  float* p = emplace(Kind::triangle, color).p;
   for (int e = 0; e < 3; ++e) {
-    const Vec2 p = corners[e], q = corners[(e + 1) % 3], r = corners[(e + 2) % 3];
-    const Vec2 d = q - p;
-    const double length = norm(d);
-    if (length == 0.0) return;
+    const Vec2 from = corners[e], to = corners[(e + 1) % 3], r = corners[(e + 2) % 3];
+    const Vec2 d = to - from;
+    const double length = lengths[e];
     Vec2 n{-d.y / length, d.x / length};
-    if (dot(n, r - p) < 0) n = -1.0 * n;
-    s.p[3 * e] = f(n.x);
-    s.p[3 * e + 1] = f(n.y);
-    s.p[3 * e + 2] = f(-dot(n, p));
-    s.p[9 + e] = inverse(n.x);
+    if (dot(n, r - from) < 0) n = -1.0 * n;
+    p[3 * e] = f(n.x);
+    p[3 * e + 1] = f(n.y);
+    p[3 * e + 2] = f(-dot(n, from));
+    p[9 + e] = inverse(n.x);
   }
-  add(s, std::min({a.x, b.x, c.x}), std::min({a.y, b.y, c.y}), std::max({a.x, b.x, c.x}), std::max({a.y, b.y, c.y}));
+  place(std::min({a.x, b.x, c.x}), std::min({a.y, b.y, c.y}), std::max({a.x, b.x, c.x}), std::max({a.y, b.y, c.y}));
 }
 
 void SplatLayer::fill_ring(Vec2 center, double outer, double inner, Color color) {
-  Shape s{Kind::ring, color, 0, 0, 0, 0, {f(center.x), f(center.y), f(outer), f(inner)}};
-  add(s, center.x - outer, center.y - outer, center.x + outer, center.y + outer);
+  float* p = emplace(Kind::ring, color).p;
+  p[0] = f(center.x);
+  p[1] = f(center.y);
+  p[2] = f(outer);
+  p[3] = f(inner);
+  place(center.x - outer, center.y - outer, center.x + outer, center.y + outer);
 }
 
 void SplatLayer::disc(Vec2 center, double radius, Color color) {
@@ -216,16 +229,17 @@ void SplatLayer::line(Vec2 a, Vec2 b, double width, Color color) {
   if (length == 0.0) return;
   const Vec2 u = (1.0 / length) * d;
   const double half = width / 2;
-  Shape s{Kind::segment,
-          color,
-          0,
-          0,
-          0,
-          0,
-          {f(a.x), f(a.y), f(u.x), f(u.y), f(half), f(length), inverse(u.x), inverse(-u.y)}};
-
+  float* p = emplace(Kind::segment, color).p;
+  p[0] = f(a.x);
+  p[1] = f(a.y);
+  p[2] = f(u.x);
+  p[3] = f(u.y);
+  p[4] = f(half);
+  p[5] = f(length);
+  p[6] = inverse(u.x);
+  p[7] = inverse(-u.y);
   const double ex = std::fabs(u.y) * half, ey = std::fabs(u.x) * half;
-  add(s, std::min(a.x, b.x) - ex, std::min(a.y, b.y) - ey, std::max(a.x, b.x) + ex, std::max(a.y, b.y) + ey);
+  place(std::min(a.x, b.x) - ex, std::min(a.y, b.y) - ey, std::max(a.x, b.x) + ex, std::max(a.y, b.y) + ey);
 }
 
 void SplatLayer::polyline(const std::vector<Vec2>& points, double width, Color color) {
@@ -253,15 +267,17 @@ void SplatLayer::glyph(Vec2 lo, Vec2 hi, Vec2 tex_lo, Vec2 tex_hi, Color color, 
   // atlas texels at the pixel centre x: s = s0 + (x − x0)·ds, in texels (GL_LINEAR's centres at +0.5)
   const double aw = font.atlas_width(), ah = font.atlas_height();
   const double ds = (tex_hi.x - tex_lo.x) / (hi.x - lo.x) * aw, dt = (tex_hi.y - tex_lo.y) / (hi.y - lo.y) * ah;
-  Shape s{Kind::glyph,
-          color,
-          0,
-          0,
-          0,
-          0,
-          {f(lo.x), f(lo.y), f(hi.x), f(hi.y), f(tex_lo.x * aw), f(tex_lo.y * ah), f(ds), f(dt)}};
+  float* p = emplace(Kind::glyph, color).p;
+  p[0] = f(lo.x);
+  p[1] = f(lo.y);
+  p[2] = f(hi.x);
+  p[3] = f(hi.y);
+  p[4] = f(tex_lo.x * aw);
+  p[5] = f(tex_lo.y * ah);
+  p[6] = f(ds);
+  p[7] = f(dt);
   // GL draws the pixels whose centres lie inside the quad: the box need not reach beyond it
-  add(s, lo.x + kReach, lo.y + kReach, hi.x - kReach, hi.y - kReach);
+  place(lo.x + kReach, lo.y + kReach, hi.x - kReach, hi.y - kReach);
 }
 
 void SplatLayer::draw(const DrawList& list, const Font& font) {

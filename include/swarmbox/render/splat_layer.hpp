@@ -77,7 +77,11 @@ class SplatLayer {
     std::int16_t x0, y0, x1, y1;  // pixels that may be covered: [x0, x1] × [y0, y1]
     float p[12];                  // the kind's parameters (splat_layer.cpp)
   };
-  void add(Shape s, double lo_x, double lo_y, double hi_x, double hi_y);
+  // A new shape written in place at the end of the list, then given its box by place() (or
+  // dropped there: off the layer, not finite). Built elsewhere and copied in, a shape was read back
+  // in 16-byte pieces from its narrower stores, each load stalled until they retired.
+  Shape& emplace(Kind kind, Color color);
+  void place(double lo_x, double lo_y, double hi_x, double hi_y);
   void fill_ring(Vec2 center, double outer, double inner, Color color);
   using Shapes = std::vector<Shape, HugePageAllocator<Shape>>;
   // shapes [begin, end) of one list (the layer's own or a piece's), in drawing order with the others
