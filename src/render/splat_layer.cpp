@@ -18,7 +18,7 @@ namespace swarmbox {
 namespace {
 
 // Rows per band: the unit of work of rasterize(). Shapes are binned by band, in drawing order.
-constexpr int kBandRows = 8;
+constexpr int kBandRows = 16;
 // Shapes are drawn where the coverage may be above zero: half a pixel beyond their edge.
 constexpr double kReach = 0.5;
 // Shapes whose box is narrower than this many pixels are drawn without narrowing each row's span.
