@@ -125,8 +125,9 @@ TEST_CASE("a layer drawn in parts on the workers is the layer drawn on one threa
     layer.end_parts();
     layer.disc({10, 10}, 4, red);
     CHECK(layer.shapes() == serial.shapes());
-    layer.rasterize();
-    CHECK(layer.pixels() == serial.pixels());
+    SplatLayer moved = std::move(layer);  // a layer moved keeps its pieces' shapes in order
+    moved.rasterize();
+    CHECK(moved.pixels() == serial.pixels());
   }
 }
 

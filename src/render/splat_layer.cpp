@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <ranges>
 #include <stdexcept>
 #include <variant>
 
@@ -157,7 +158,7 @@ void SplatLayer::place(double lo_x, double lo_y, double hi_x, double hi_y) {
 }
 
 void SplatLayer::close_run() {
-  if (shapes_.size() > open_) runs_.push_back({&shapes_, open_, shapes_.size()});
+  if (shapes_.size() > open_) runs_.push_back({kOwn, open_, shapes_.size()});
   open_ = shapes_.size();
 }
 
@@ -179,7 +180,7 @@ void SplatLayer::end_parts() {
     if (p.font_) font_ = p.font_;
     if (!p.runs_.empty()) throw std::logic_error("a SplatLayer's pieces do not draw in parts");
     if (p.shapes_.empty()) continue;
-    runs_.push_back({&p.shapes_, 0, p.shapes_.size()});
+    runs_.push_back({first_piece_ + part, 0, p.shapes_.size()});
     piece_shapes_ += p.shapes_.size();
   }
   parts_ = 0;
@@ -496,8 +497,8 @@ void SplatLayer::rasterize_into(const float* background, std::uint8_t* target) {
   close_run();
   band_start_.assign(static_cast<std::size_t>(bands) + 1, 0);
   for (const Run& run : runs_)
-    for (std::size_t i = run.begin; i < run.end; ++i) {
-      const Shape& s = (*run.shapes)[i];
+    for (const Shapes& list = shapes_of(run); const std::size_t i : std::views::iota(run.begin, run.end)) {
+      const Shape& s = list[i];
       for (int b = s.y0 / kBandRows; b <= s.y1 / kBandRows; ++b) ++band_start_[static_cast<std::size_t>(b) + 1];
     }
   for (std::size_t b = 1; b < band_start_.size(); ++b) band_start_[b] += band_start_[b - 1];
@@ -505,8 +506,8 @@ void SplatLayer::rasterize_into(const float* background, std::uint8_t* target) {
   {
     std::vector<std::uint32_t> next(band_start_.begin(), band_start_.end() - 1);
     for (const Run& run : runs_)
-      for (std::size_t i = run.begin; i < run.end; ++i) {
-        const Shape& s = (*run.shapes)[i];
+      for (const Shapes& list = shapes_of(run); const std::size_t i : std::views::iota(run.begin, run.end)) {
+        const Shape& s = list[i];
         for (int b = s.y0 / kBandRows; b <= s.y1 / kBandRows; ++b) band_shapes_[next[static_cast<std::size_t>(b)]++] = &s;
       }
   }

@@ -84,11 +84,13 @@ class SplatLayer {
   void place(double lo_x, double lo_y, double hi_x, double hi_y);
   void fill_ring(Vec2 center, double outer, double inner, Color color);
   using Shapes = std::vector<Shape, HugePageAllocator<Shape>>;
-  // shapes [begin, end) of one list (the layer's own or a piece's), in drawing order with the others
+  // shapes [begin, end) of one list, in drawing order with the others: the layer's own (kOwn) or
+  // piece `source`'s (an index, not a pointer: a layer moved keeps its runs)
+  static constexpr std::size_t kOwn = static_cast<std::size_t>(-1);
   struct Run {
-    const Shapes* shapes;
-    std::size_t begin, end;
+    std::size_t source, begin, end;
   };
+  const Shapes& shapes_of(const Run& run) const { return run.source == kOwn ? shapes_ : pieces_[run.source]->shapes_; }
   void close_run();
   void draw_rows(int y0, int y1, const Shape* const* order, std::size_t count, const float* background,
                  std::uint8_t* out);
