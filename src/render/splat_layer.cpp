@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <ranges>
 #include <stdexcept>
 #include <variant>
 
@@ -51,7 +50,7 @@ inline void store4(float* p, Float4 v) {
 // leaves a pixel's bits as they are (colour·0 = +0, px·1 = px), so the masked lanes blend too
 inline void blend4(float* px, std::size_t plane, Float4 color, Float4 c, int lanes) {
   const Float4 lane{0.0f, 1.0f, 2.0f, 3.0f}, zero{0.0f, 0.0f, 0.0f, 0.0f};
-  c = (c > zero) & (lane < static_cast<float>(lanes)) ? c : zero;
+  c = ((c > zero) & (lane < static_cast<float>(lanes))) ? c : zero;
   const Float4 keep = 1.0f - color[3] * c;
   for (std::size_t ch = 0; ch < 4; ++ch) store4(px + ch * plane, color[ch] * c + load4(px + ch * plane) * keep);
 }
@@ -98,9 +97,14 @@ float inverse(double m) {
 // Narrows [x_lo, x_hi] (pixel centres) to where lo < k + m·x < hi (inv_m = 1/m, or 0 where m is
 // about 0), give or take a hundredth of a pixel: pixels just outside get zero coverage anyway,
 // so rounding cannot drop one that counts.
+// Where m is about 0 the test is k alone, which leaves m·x out (up to 1e-6 x): not conservative, so
+// small shapes, drawn without narrowing, still make it (the same rows drawn, the same bytes).
+inline bool flat_excludes(float k, float inv_m, float lo, float hi) {
+  return inv_m == 0.0f && !(k > lo - 1e-3f && k < hi + 1e-3f);
+}
 inline void clip_span(float k, float inv_m, float lo, float hi, float& x_lo, float& x_hi) {
   if (inv_m == 0.0f) {
-    if (!(k > lo - 1e-3f && k < hi + 1e-3f)) x_lo = 1.0f, x_hi = 0.0f;
+    if (flat_excludes(k, inv_m, lo, hi)) x_lo = 1.0f, x_hi = 0.0f;
     return;
   }
   float a = (lo - k) * inv_m, b = (hi - k) * inv_m;
@@ -172,13 +176,18 @@ void SplatLayer::begin_parts(std::size_t parts) {
 }
 
 void SplatLayer::end_parts() {
+  // checked before anything is joined: a throw leaves the layer as it was
+  const Font* font = font_;
+  for (std::size_t part = 0; part < parts_; ++part) {
+    const SplatLayer& p = piece(part);
+    if (p.font_ && font && p.font_ != font) throw std::invalid_argument("a SplatLayer's glyphs must all come from one font");
+    if (p.font_) font = p.font_;
+    if (!p.runs_.empty()) throw std::logic_error("a SplatLayer's pieces do not draw in parts");
+  }
+  font_ = font;
   close_run();
   for (std::size_t part = 0; part < parts_; ++part) {
     const SplatLayer& p = piece(part);
-    if (p.font_ && font_ && p.font_ != font_)
-      throw std::invalid_argument("a SplatLayer's glyphs must all come from one font");
-    if (p.font_) font_ = p.font_;
-    if (!p.runs_.empty()) throw std::logic_error("a SplatLayer's pieces do not draw in parts");
     if (p.shapes_.empty()) continue;
     runs_.push_back({first_piece_ + part, 0, p.shapes_.size()});
     piece_shapes_ += p.shapes_.size();
@@ -341,8 +350,9 @@ void SplatLayer::draw_rows(int y0, int y1, const Shape* const* order, std::size_
     const float* p = s.p;
     const Float4 color = premultiplied(s.color);
     // a small shape (a big swarm's glyphs and edges) is evaluated over its whole box row: cheaper
-    // than narrowing the span, and the same bytes, since the pixels the narrowing would skip have
-    // zero coverage (blend4 leaves them as they are)
+    // than narrowing the span, and the same bytes, since the narrowing, by its margin, skips only
+    // pixels of zero coverage (blend4 leaves them as they are); its tests that skip a whole row
+    // and are not conservative (flat_excludes, a ring's reach) are kept
     const bool small = s.x1 - s.x0 < kSmallBox;
     for (int y = top; y <= bottom; ++y) {
       float* row = band.data() + static_cast<std::size_t>(y - y0) * stride;
@@ -355,6 +365,10 @@ void SplatLayer::draw_rows(int y0, int y1, const Shape* const* order, std::size_
           if (!small) {
             for (int e = 0; e < 3; ++e) clip_span(p[3 * e + 1] * py + p[3 * e + 2], p[9 + e], -0.5f, 1e9f, lo, hi);
             pixel_span(lo, hi, first, last);
+          } else if (flat_excludes(p[1] * py + p[2], p[9], -0.5f, 1e9f) ||
+                     flat_excludes(p[4] * py + p[5], p[10], -0.5f, 1e9f) ||
+                     flat_excludes(p[7] * py + p[8], p[11], -0.5f, 1e9f)) {
+            break;
           }
           const Float4 lanes{0.5f, 1.5f, 2.5f, 3.5f};
           for (int x = first; x <= last; x += 4) {
@@ -369,6 +383,8 @@ void SplatLayer::draw_rows(int y0, int y1, const Shape* const* order, std::size_
         case Kind::ring: {
           const float dy = py - p[1];
           const Float4 lanes{0.5f, 1.5f, 2.5f, 3.5f};
+          const float reach = p[2] + 0.5f, w2 = reach * reach - dy * dy;
+          if (w2 <= 0.0f) break;
           if (small) {
             for (int x = s.x0; x <= s.x1; x += 4) {
               const Float4 dx = (lanes + static_cast<float>(x)) - p[0];
@@ -378,8 +394,6 @@ void SplatLayer::draw_rows(int y0, int y1, const Shape* const* order, std::size_
             }
             break;
           }
-          const float reach = p[2] + 0.5f, w2 = reach * reach - dy * dy;
-          if (w2 <= 0.0f) break;
           const float half_width = std::sqrt(w2);
           lo = std::max(lo, p[0] - half_width - 0.01f);
           hi = std::min(hi, p[0] + half_width + 0.01f);
@@ -437,6 +451,9 @@ void SplatLayer::draw_rows(int y0, int y1, const Shape* const* order, std::size_
             clip_span(p[3] * ry - p[2] * p[0], p[6], -0.5f, p[5] + 0.5f, lo, hi);         // along
             clip_span(p[2] * ry + p[3] * p[0], p[7], -p[4] - 0.5f, p[4] + 0.5f, lo, hi);  // across
             pixel_span(lo, hi, first, last);
+          } else if (flat_excludes(p[3] * ry - p[2] * p[0], p[6], -0.5f, p[5] + 0.5f) ||
+                     flat_excludes(p[2] * ry + p[3] * p[0], p[7], -p[4] - 0.5f, p[4] + 0.5f)) {
+            break;
           }
           // four pixels at a time: the same arithmetic as one at a time, in one register
           const Float4 lanes{0.5f, 1.5f, 2.5f, 3.5f};
@@ -496,20 +513,21 @@ void SplatLayer::rasterize_into(const float* background, std::uint8_t* target) {
   // each band's shapes, in drawing order (a counting sort by band)
   close_run();
   band_start_.assign(static_cast<std::size_t>(bands) + 1, 0);
-  for (const Run& run : runs_)
-    for (const Shapes& list = shapes_of(run); const std::size_t i : std::views::iota(run.begin, run.end)) {
-      const Shape& s = list[i];
-      for (int b = s.y0 / kBandRows; b <= s.y1 / kBandRows; ++b) ++band_start_[static_cast<std::size_t>(b) + 1];
-    }
+  for (const Run& run : runs_) {
+    const Shapes& list = shapes_of(run);
+    for (std::size_t i = run.begin; i < run.end; ++i)
+      for (int b = list[i].y0 / kBandRows; b <= list[i].y1 / kBandRows; ++b) ++band_start_[static_cast<std::size_t>(b) + 1];
+  }
   for (std::size_t b = 1; b < band_start_.size(); ++b) band_start_[b] += band_start_[b - 1];
   band_shapes_.resize(band_start_.back());
   {
     std::vector<std::uint32_t> next(band_start_.begin(), band_start_.end() - 1);
-    for (const Run& run : runs_)
-      for (const Shapes& list = shapes_of(run); const std::size_t i : std::views::iota(run.begin, run.end)) {
-        const Shape& s = list[i];
-        for (int b = s.y0 / kBandRows; b <= s.y1 / kBandRows; ++b) band_shapes_[next[static_cast<std::size_t>(b)]++] = &s;
-      }
+    for (const Run& run : runs_) {
+      const Shapes& list = shapes_of(run);
+      for (std::size_t i = run.begin; i < run.end; ++i)
+        for (int b = list[i].y0 / kBandRows; b <= list[i].y1 / kBandRows; ++b)
+          band_shapes_[next[static_cast<std::size_t>(b)]++] = &list[i];
+    }
   }
   auto band = [&](std::size_t b) {
     const int y0 = static_cast<int>(b) * kBandRows;
