@@ -90,6 +90,12 @@ std::size_t shape_parts(const Pen& pen, std::size_t robots) {
   return pen.layer && robots >= kParallelFrom ? worker_threads() : 1;
 }
 
+// What part `part` of `parts` draws with: its piece of the layer when the shapes are split, else
+// the pen itself (between the layer's begin_parts and end_parts when split).
+Pen part_pen(Pen& pen, std::size_t part, std::size_t parts) {
+  return parts > 1 ? Pen{pen.list, &pen.layer->piece(part)} : pen;
+}
+
 // Communication edges at this frame: who hears whom. Directed edges are arrows in the direction
 // information flows, from the robot heard to the robot hearing it.
 void draw_edges(Pen& pen, const World& world, const FrameState& r, const Viewport& view) {
@@ -122,8 +128,8 @@ void draw_edges(Pen& pen, const World& world, const FrameState& r, const Viewpor
     case NetworkSpec::Type::radius: {
       // an edge shorter than this lies under its robots' glyphs
       if (net.rho * view.pixels_per_metre() < kShortestEdge) return;
-      // in the grid's cell order (one serial pass: the same order every time, and neighbouring
-      // edges drawn together), not sorted by robot
+      // in the grid's cell order (the same order every time, whatever the number of parts, and
+      // neighbouring edges drawn together), not sorted by robot
       // kept from frame to frame: a video's frames would otherwise touch fresh pages each time
       // (references: the workers below must see this thread's, not their own)
       struct Scratch {
@@ -147,7 +153,7 @@ void draw_edges(Pen& pen, const World& world, const FrameState& r, const Viewpor
       if (parts > 1) pen.layer->begin_parts(parts);
       grid.for_each_candidate_range(parts, [&](std::size_t part, std::uint32_t a, std::uint32_t first,
                                                std::uint32_t last) {
-        Pen piece{pen.list, parts > 1 ? &pen.layer->piece(part) : pen.layer};
+        Pen piece = part_pen(pen, part, parts);
         for (std::uint32_t b = first; b < last; ++b) {
           const double dx = sx[b] - sx[a], dy = sy[b] - sy[a];
           if (dx * dx + dy * dy >= within2) continue;
@@ -155,8 +161,7 @@ void draw_edges(Pen& pen, const World& world, const FrameState& r, const Viewpor
             piece.line(pixel[a], pixel[b], width, edge);
         }
       });
-      if (parts == 1) return;
-      pen.layer->end_parts();
+      if (parts > 1) pen.layer->end_parts();
       return;
     }
   }
@@ -234,19 +239,15 @@ void scene(DrawList& list, SplatLayer* layer, const World& world, const std::vec
   }
 
   const double glyph_limit = dense_glyph_limit(view, n);
+  // consecutive robots per part: joined, the serial loop's order
   const std::size_t parts = shape_parts(pen, n);
-  if (parts == 1) {
-    for (std::size_t i = 0; i < n; ++i) draw_robot_marks(pen, world, now, view, i, glyph_limit);
-  } else {
-    // consecutive robots per piece: joined, the serial loop's order
-    pen.layer->begin_parts(parts);
-    run_chunks(parts, [&](std::size_t part) {
-      Pen piece{pen.list, &pen.layer->piece(part)};
-      for (std::size_t i = n * part / parts; i < n * (part + 1) / parts; ++i)
-        draw_robot_marks(piece, world, now, view, i, glyph_limit);
-    });
-    pen.layer->end_parts();
-  }
+  if (parts > 1) pen.layer->begin_parts(parts);
+  run_chunks(parts, [&](std::size_t part) {
+    Pen piece = part_pen(pen, part, parts);
+    for (std::size_t i = n * part / parts; i < n * (part + 1) / parts; ++i)
+      draw_robot_marks(piece, world, now, view, i, glyph_limit);
+  });
+  if (parts > 1) pen.layer->end_parts();
   if (options.time_label) {
     char text[48];
     std::snprintf(text, sizeof text, "t = %.2f s", now.time);

@@ -383,15 +383,18 @@ void SplatLayer::draw_rows(int y0, int y1, const Shape* const* order, std::size_
         case Kind::ring: {
           const float dy = py - p[1];
           const Float4 lanes{0.5f, 1.5f, 2.5f, 3.5f};
-          const float reach = p[2] + 0.5f, w2 = reach * reach - dy * dy;
-          if (w2 <= 0.0f) break;
-          if (small) {
-            for (int x = s.x0; x <= s.x1; x += 4) {
+          auto span = [&](int from, int to) {
+            for (int x = from; x <= to; x += 4) {
               const Float4 dx = (lanes + static_cast<float>(x)) - p[0];
               const Float4 r = sqrt4(dx * dx + dy * dy);
               const Float4 c = p[3] > 0.0f ? cover4(p[2] - r) * cover4(r - p[3]) : cover4(p[2] - r);
-              blend4(row + x, plane, color, c, s.x1 - x + 1);
+              blend4(row + x, plane, color, c, to - x + 1);
             }
+          };
+          const float reach = p[2] + 0.5f, w2 = reach * reach - dy * dy;
+          if (w2 <= 0.0f) break;
+          if (small) {
+            span(s.x0, s.x1);
             break;
           }
           const float half_width = std::sqrt(w2);
@@ -407,14 +410,6 @@ void SplatLayer::draw_rows(int y0, int y1, const Shape* const* order, std::size_
             pixel_span(std::max(p[0] - h + 0.01f, 0.5f), p[0] + h - 0.01f, hole_first, hole_last);
             if (hole_first > hole_last) hole_first = last + 1, hole_last = last;
           }
-          auto span = [&](int from, int to) {
-            for (int x = from; x <= to; x += 4) {
-              const Float4 dx = (lanes + static_cast<float>(x)) - p[0];
-              const Float4 r = sqrt4(dx * dx + dy * dy);
-              const Float4 c = p[3] > 0.0f ? cover4(p[2] - r) * cover4(r - p[3]) : cover4(p[2] - r);
-              blend4(row + x, plane, color, c, to - x + 1);
-            }
-          };
           span(first, std::min(last, hole_first - 1));
           span(std::max(first, hole_last + 1), last);
           break;

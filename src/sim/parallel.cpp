@@ -45,16 +45,11 @@ class SpinBudget {
     const auto until = start_ + (long_ ? kSpin : kShortSpin);
     do {
       for (int k = 0; k < 64; ++k) {
-        if (ready()) {
-          long_ = true;
-          return true;
-        }
+        if (ready()) return long_ = true;
         pause();
       }
     } while (std::chrono::steady_clock::now() < until);
-    if (!ready()) return false;
-    long_ = true;
-    return true;
+    return ready() && (long_ = true);
   }
   // after sleeping: whether the whole spin would have caught it
   void waited() { long_ = std::chrono::steady_clock::now() - start_ <= kSpin; }
