@@ -189,6 +189,7 @@ int NeighborSearch::walk(void* context, RowCallback row) {
             w.between.emplace_back(a, c);
             continue;
           }
+          if (parent_[c] == root) continue;  // joined already, most often by an earlier robot's edge
           const std::uint32_t other = union_find_root(parent_, c);
           if (other == root) continue;
           ++w.joined;

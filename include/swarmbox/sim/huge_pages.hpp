@@ -5,6 +5,8 @@
 // recording a 10,000-robot flock's series cost as much as its law; only the 2 MiB blocks wholly
 // inside a buffer of the allocator's C library can be advised, hence the alignment.
 #include <cstddef>
+#include <new>
+#include <utility>
 #include <vector>
 
 namespace swarmbox {
@@ -24,6 +26,30 @@ struct HugePageAllocator {
   T* allocate(std::size_t n) { return static_cast<T*>(allocate_huge_pages(n * sizeof(T))); }
   void deallocate(T* p, std::size_t n) noexcept { free_huge_pages(p, n * sizeof(T)); }
   friend bool operator==(const HugePageAllocator&, const HugePageAllocator&) { return true; }
+};
+
+/// HugePageAllocator whose vectors grow without filling: resize(n) leaves new numbers unset, for
+/// buffers that are written right after they grow (the figures' series: filled with zeros first,
+/// every sample was written twice).
+template <class T>
+struct HugePageAllocatorNoFill : HugePageAllocator<T> {
+  using value_type = T;
+  template <class U>
+  struct rebind {
+    using other = HugePageAllocatorNoFill<U>;
+  };
+  HugePageAllocatorNoFill() = default;
+  template <class U>
+  HugePageAllocatorNoFill(const HugePageAllocatorNoFill<U>&) noexcept {}
+  template <class U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;  // default-initialised: a number is left as it is
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+  friend bool operator==(const HugePageAllocatorNoFill&, const HugePageAllocatorNoFill&) { return true; }
 };
 
 }  // namespace swarmbox

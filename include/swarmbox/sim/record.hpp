@@ -27,7 +27,7 @@ class Record final : public StepObserver {
   std::size_t at(std::size_t sample, std::size_t robot) const { return sample * robots_ + robot; }
 
   /// One quantity's samples, robot by robot ([sample · robots + robot]), in huge pages.
-  using Series = std::vector<float, HugePageAllocator<float>>;
+  using Series = std::vector<float, HugePageAllocatorNoFill<float>>;
   std::vector<double> time;
   Series x, y, heading, speed, vx, vy, ux, uy;
 

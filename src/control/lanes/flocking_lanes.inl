@@ -16,8 +16,11 @@ constexpr std::uint32_t kRegisters = kLaneGroup / kWidth;  // registers a group 
 static_assert(kLaneGroup % kWidth == 0, "a group is a whole number of vector registers");
 static_assert(kWidth <= StencilRow::kSpare, "a register's forward writes fit the spare entries");
 
-// The lanes of a mask as bits, lane l at bit l: the one place this file reaches below xsimd (an
-// AVX-512 mask is those bits already; AVX2 keeps a mask as doubles of all ones)
+// The two places this file reaches below xsimd (8.1 has no compress): a mask as bits, and the
+// slots of a mask's lanes packed to the front.
+
+// The lanes of a mask as bits, lane l at bit l (an AVX-512 mask is those bits already; AVX2 keeps a
+// mask as doubles of all ones)
 template <class Mask>
 unsigned lane_bits(const Mask& m) {
   if constexpr (kWidth == 4)
@@ -36,6 +39,21 @@ struct Compress {
   }
 };
 constexpr Compress kCompress;
+
+// Writes base + l for each set lane l of `bits`, ascending, to out[0 ..), and kWidth entries in all
+// (those past the set lanes are scratch): one compress in a register and one store with AVX-512
+// (its compress straight to memory is slow on Zen 4), one entry at a time from the table otherwise
+void write_lanes(std::uint32_t* out, std::uint32_t base, unsigned bits) {
+  if constexpr (kWidth == 8) {
+    const __m512i slots = _mm512_add_epi32(_mm512_set1_epi32(static_cast<int>(base)),
+                                           _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 0, 0, 0, 0, 0, 0, 0, 0));
+    const __m512i packed = _mm512_maskz_compress_epi32(static_cast<__mmask16>(bits), slots);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(out), _mm512_castsi512_si256(packed));
+  } else {
+    const std::uint8_t* set = kCompress.lanes[bits];
+    for (std::uint32_t l = 0; l < kWidth; ++l) out[l] = base + set[l];
+  }
+}
 
 // Lane l of register h adds, for each of its candidates in turn that is a neighbour,
 // α dv + β d and then γ s(−d) (w = 1 on a radius network); the others add +0.0, which leaves a
@@ -60,20 +78,21 @@ std::uint32_t row_sum(const FlockingLaneLaw& law, const SlotState& p, const Sten
         const std::uint32_t base = group + h * kWidth;
         const Lanes slot = Lanes(static_cast<double>(base)) + lane;
         const Lanes dx = Lanes::load_unaligned(p.x + base) - mx, dy = Lanes::load_unaligned(p.y + base) - my;
-        const auto in = (slot < end) & (slot != me) & (dx * dx + dy * dy < rho2);
+        const Lanes d2 = dx * dx + dy * dy;
+        const auto in = (slot < end) & (slot != me) & (d2 < rho2);
         const Lanes dvx = Lanes::load_unaligned(p.vx + base) - mvx, dvy = Lanes::load_unaligned(p.vy + base) - mvy;
         ax[h] = ax[h] + xsimd::select(in, flocking_attraction(law.alpha, law.beta, dvx, dx), zero);
         ay[h] = ay[h] + xsimd::select(in, flocking_attraction(law.alpha, law.beta, dvy, dy), zero);
         if constexpr (Separate) {
-          Lanes sx, sy;  // s(p_i − p_j); a lane that is out sees (1, 0), not 0/0
-          whole_power_separation<E>(xsimd::select(in, -dx, one), xsimd::select(in, -dy, zero), sx, sy);
-          ax[h] = ax[h] + xsimd::select(in, gamma * sx, zero);
-          ay[h] = ay[h] + xsimd::select(in, gamma * sy, zero);
+          // s(p_i − p_j) = q (p_j − p_i), the same bits as whole_power_separation's −(q (p_i − p_j));
+          // a lane that is out sees d² = 1, not 0/0
+          const Lanes q = whole_power_scale<E>(xsimd::select(in, d2, one));
+          ax[h] = ax[h] + xsimd::select(in, gamma * (q * dx), zero);
+          ay[h] = ay[h] + xsimd::select(in, gamma * (q * dy), zero);
         }
         // the neighbours above, packed to the front of kWidth entries written without a branch
         const unsigned up = lane_bits(in & (slot > me));
-        const std::uint8_t* set = kCompress.lanes[up];
-        for (std::uint32_t l = 0; l < kWidth; ++l) forward[found + l] = base + set[l];
+        write_lanes(forward + found, base, up);
         found += static_cast<std::uint32_t>(__builtin_popcount(up));
       }
   }
