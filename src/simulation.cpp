@@ -1,6 +1,7 @@
 #include "swarmbox/simulation.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <sstream>
 
@@ -35,8 +36,18 @@ void check_controls(const State& s, const Controls& u) {
 }
 
 void check_state(const State& s) {
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    if (std::isfinite(s.x[i]) && std::isfinite(s.y[i]) && std::isfinite(s.vx[i]) && std::isfinite(s.vy[i])) continue;
+  // the first robot (by id) that is not finite: each worker stops at the first of its own robots
+  const std::size_t n = s.size();
+  std::atomic<std::size_t> first_bad{n};
+  parallel_for(n, [&](std::size_t first, std::size_t last) {
+    for (std::size_t i = first; i < last; ++i) {
+      if (std::isfinite(s.x[i]) && std::isfinite(s.y[i]) && std::isfinite(s.vx[i]) && std::isfinite(s.vy[i])) continue;
+      for (std::size_t seen = first_bad.load(); i < seen && !first_bad.compare_exchange_weak(seen, i);) {
+      }
+      return;
+    }
+  });
+  if (const std::size_t i = first_bad.load(); i < n) {
     std::ostringstream what;
     what << "a non-finite state p = (" << s.x[i] << ", " << s.y[i] << "), v = (" << s.vx[i] << ", " << s.vy[i] << ")";
     throw NumericalBlowUp(s.step, s.time, i, what.str());

@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -176,6 +177,29 @@ TEST_CASE("a NaN in the caller's controls stops the run naming the step and robo
   CHECK_THROWS_AS(sim.step(Controls(sim.size())), std::logic_error);
   CHECK_THROWS_AS(sim.write_outputs(dir.path()), std::logic_error);
   CHECK(listing(dir.path()).empty());
+}
+
+TEST_CASE("a state that overflows names its first robot by id, whichever worker finds one first") {
+  // 3,000 robots: the check is split over the workers; robots in both halves overflow in one step
+  const std::string yaml = R"(name: overflow
+time: {dt: 0.1, duration: 1000}
+physics: euler
+robots:
+  - {model: single_integrator, count: 3000, position: {uniform: {min: [0, 0], max: [50, 50]}}}
+)";
+  for (const std::vector<std::size_t>& bad : {std::vector<std::size_t>{2900, 1600}, {2900, 1600, 700}}) {
+    Simulation sim(world_from_yaml(yaml));
+    Controls u(sim.size());
+    for (std::size_t i : bad) u.ux[i] = 1e308;  // x grows by 1e307 a step: past DBL_MAX in step 18
+    std::int64_t steps = 0;
+    try {
+      for (; steps < 100; ++steps) sim.step(u);
+      FAIL("expected a blow-up");
+    } catch (const NumericalBlowUp& e) {
+      CHECK(e.step > 1);
+      CHECK(e.robot == *std::min_element(bad.begin(), bad.end()));
+    }
+  }
 }
 
 TEST_CASE("a world without a controller is stepped with the caller's controls") {

@@ -183,13 +183,23 @@ int NeighborSearch::walk(void* context, RowCallback row) {
         // components: an edge inside this part is joined at once (its trees stay in its slots, so
         // parts never touch the same entry), one leaving it afterwards
         std::uint32_t root = found > 0 ? union_find_root(parent_, a) : a;
+        // most edges join robots joined already, by an earlier robot's edge: those whose robot
+        // hangs right under this tree's root are dropped first, without a branch (an edge leaving
+        // the part is kept, and its robot's entry, another worker's, is not read)
+        std::uint32_t* todo = w.forward.data();
+        const std::uint32_t end = part_end[part];
+        std::uint32_t kept = 0;
         for (std::uint32_t e = 0; e < found; ++e) {
-          const std::uint32_t c = w.forward[e];
-          if (c >= part_end[part]) {
+          const std::uint32_t c = todo[e];
+          todo[kept] = c;
+          kept += c >= end || parent_[c < end ? c : a] != root;
+        }
+        for (std::uint32_t e = 0; e < kept; ++e) {
+          const std::uint32_t c = todo[e];
+          if (c >= end) {
             w.between.emplace_back(a, c);
             continue;
           }
-          if (parent_[c] == root) continue;  // joined already, most often by an earlier robot's edge
           const std::uint32_t other = union_find_root(parent_, c);
           if (other == root) continue;
           ++w.joined;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "swarmbox/sim/parallel.hpp"
+
 namespace swarmbox {
 namespace {
 
@@ -82,7 +84,9 @@ void SpatialGrid::bin(std::span<const double> x, std::span<const double> y, doub
 void SpatialGrid::copy_coordinates(std::span<const double> x, std::span<const double> y) {
   px_.resize(order_.size());
   py_.resize(order_.size());
-  for (std::size_t k = 0; k < order_.size(); ++k) px_[k] = x[order_[k]], py_[k] = y[order_[k]];
+  parallel_for(order_.size(), [&](std::size_t first, std::size_t last) {
+    for (std::size_t k = first; k < last; ++k) px_[k] = x[order_[k]], py_[k] = y[order_[k]];
+  });
 }
 
 void SpatialGrid::build_dense(std::span<const double> x, std::span<const double> y) {
