@@ -227,15 +227,37 @@ robots:
 network: {type: radius, rho: 1.7}
 controller: {type: flocking, alpha: 0.5, beta: 0.05, gamma: 0.1, separation: {kind: power, n: 1}}
 )";
-  for (const std::string& text : {flock, lattice})
+  // equal radii on uniform starts, on both workers: the lanes' nearest edge lets the walk pass over
+  // most robots' contact checks
+  const std::string equal = R"(name: walked contacts of equal robots
+seed: 4
+time: {dt: 0.02, duration: 1}
+robots:
+  - {model: double_integrator, radius: 0.1, count: 1600, position: {uniform: {min: [0, 0], max: [40, 40]}},
+     velocity: {normal: {mean: [0.5, 0.2], std: 0.6}}}
+network: {type: radius, rho: 1.7}
+controller: {type: flocking, alpha: 0.5, beta: 0.05, gamma: 0.1, separation: {kind: power, n: 1}}
+)";
+  // and so small that none touch: the closest pair alone decides which robots are checked
+  std::string apart = equal;
+  apart.replace(apart.find("radius: 0.1"), 11, "radius: 0.002");
+  for (const std::string& text : {flock, lattice, equal, apart})
     for (const char* physics : {"euler", "box2d"}) {
       CAPTURE(physics);
       const World world = world_from_yaml(text, "walked.yaml", {parse_override(std::string("physics=") + physics)});
       StateLog log;
       const RunResult walked = run_logged(world, log);
-      REQUIRE(walked.collisions.robot_robot > 0);  // the walk did find contacts
+      REQUIRE((walked.collisions.robot_robot > 0) == (text != apart));  // the walk found the contacts there are
       CollisionMonitor own(world);  // a search of its own at each state the run went through
-      for (const State& s : log.states) own.observe(s);
+      REQUIRE(walked.flocking);
+      REQUIRE(walked.flocking->separation.size() == log.states.size());  // every step sampled
+      double largest = 0.0;
+      for (const Robot& r : world.robots) largest = std::max(largest, r.radius);
+      for (std::size_t k = 0; k < log.states.size(); ++k) {
+        own.observe(log.states[k]);
+        CAPTURE(k);  // each step's closest pair, not only the run's
+        CHECK(same_bits(walked.flocking->separation[k], own.step_robot_clearance() + 2.0 * largest));
+      }
       check_same_record(walked.collisions, own.report());
     }
 }

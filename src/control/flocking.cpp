@@ -123,12 +123,16 @@ void listed_network(const FlockingSpec& spec, const State& s, const Network& net
       // workers' random writes shared cache lines (at 1,000 robots that cost more than the
       // second worker saved)
       scratch.sum_x.resize(order.size()), scratch.sum_y.resize(order.size());
+      // the lanes' d² are the walk's own when s is what the network binned: then they tell the walk
+      // which robots have no edge to check for contacts
+      const bool binned_here = net.binned_from(s);
       net.walk_rows([&](const StencilRow& row, std::uint32_t* forward) {
         Vec2 a;
         std::uint32_t found = 0;
-        if (lanes.sum)
+        if (lanes.sum) {
           found = lanes.sum(lanes.law, p, row, a.x, a.y, forward);
-        else
+          if (!binned_here) row.nearest_d2 = -1.0;
+        } else
           a = candidate_sum(spec, sep, p, row, forward, found);
         scratch.sum_x[row.slot] = a.x;
         scratch.sum_y[row.slot] = a.y;

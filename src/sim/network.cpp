@@ -77,6 +77,8 @@ void Network::set_from_adjacency() {
 }
 
 void Network::update(const State& s) {
+  binned_from_ = &s;
+  binned_step_ = s.step;
   if (spec_.type == NetworkSpec::Type::radius) {
     if (spec_.dropout > 0.0) {
       search_.find(s.x, s.y, spec_.rho, full_, true);
@@ -179,7 +181,7 @@ int NeighborSearch::walk(void* context, RowCallback row) {
         for (int r = 0; r < count; ++r) candidates.ranges[r] = ranges[r], room += ranges[r].second - ranges[r].first;
         if (w.forward.size() < room + StencilRow::kSpare) w.forward.resize(2 * room + StencilRow::kSpare);
         const std::uint32_t found = row(context, candidates, w.forward.data());
-        if (!radius_.empty()) check_edges(w, a, w.forward.data(), found);
+        if (!radius_.empty() && !farther_than_closest(w, candidates.nearest_d2)) check_edges(w, a, w.forward.data(), found);
         // components: an edge inside this part is joined at once (its trees stay in its slots, so
         // parts never touch the same entry), one leaving it afterwards
         std::uint32_t root = found > 0 ? union_find_root(parent_, a) : a;
@@ -234,6 +236,14 @@ void NeighborSearch::check_contacts(std::vector<double> radius, double rho) {
   uniform_radius_ = uniform ? max_radius_ : -1.0;
   // a touching pair's d² lies below (2r)² (a hair more, for the rounding of √d² − r − r)
   touching2_ = 4.0 * max_radius_ * max_radius_ * (1.0 + 1e-9);
+}
+
+bool NeighborSearch::farther_than_closest(const WalkPart& w, double nearest_d2) const {
+  // every edge at least this far is passed over by check_edges: equal radii, farther than the
+  // closest pair so far and not touching (with a hair to spare, should the row's d² have been
+  // rounded otherwise)
+  constexpr double kSpare = 1.0 + 1e-9;
+  return uniform_radius_ >= 0.0 && nearest_d2 > w.closest.d2 * kSpare && nearest_d2 >= touching2_ * kSpare;
 }
 
 void NeighborSearch::check_edges(WalkPart& w, std::uint32_t a, const std::uint32_t* forward,

@@ -30,7 +30,8 @@ static_assert(kLaneGroup <= SlotState::kSlotPadding, "a group's loads stay insid
 inline double lane_total(const double* s) { return ((s[0] + s[1]) + (s[2] + s[3])) + ((s[4] + s[5]) + (s[6] + s[7])); }
 
 /// The law's sum for the robot at candidates.slot into ax, ay; writes its neighbours at higher
-/// slots to forward (room for every candidate and StencilRow::kSpare more) and returns their number.
+/// slots to forward (room for every candidate and StencilRow::kSpare more) and returns their number,
+/// and sets candidates.nearest_d2 from the state it read (+∞ with none).
 using FlockingRowSum = std::uint32_t (*)(const FlockingLaneLaw& law, const SlotState& state,
                                          const StencilRow& candidates, double& ax, double& ay, std::uint32_t* forward);
 

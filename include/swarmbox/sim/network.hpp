@@ -76,6 +76,8 @@ class NeighborSearch {
     std::vector<WalkedContacts::Contact> contacts;
     ClosestPair closest;
   };
+  // whether check_edges passes over every edge at least sqrt(nearest_d2) long
+  bool farther_than_closest(const WalkPart& w, double nearest_d2) const;
   // the contacts and the closest pair among slot a's edges to forward[0 .. found)
   void check_edges(WalkPart& w, std::uint32_t a, const std::uint32_t* forward, std::uint32_t found) const;
   std::vector<double> radius_;  // check_contacts: by robot id
@@ -169,6 +171,9 @@ class Network {
   }
   /// Whether walk_rows runs at this step.
   bool walkable() const;
+  /// Whether the last update() binned this very state at its step: then walk_rows' candidates
+  /// were binned from s's own positions (a row callback reading s may report nearest_d2).
+  bool binned_from(const State& s) const { return binned_from_ == &s && binned_step_ == s.step; }
   /// The robots in slot order for walk_rows.
   std::span<const std::uint32_t> walk_order() const { return search_.order(); }
   /// The number of connected components, when a walk of this step has counted them.
@@ -202,6 +207,8 @@ class Network {
   mutable NeighborSearch search_;  // its scratch serves the walks too
   mutable int walked_components_ = 0;
   mutable std::atomic<bool> components_walked_{false};
+  const State* binned_from_ = nullptr;  // what update() last binned, and at which step
+  std::int64_t binned_step_ = -1;
 };
 
 }  // namespace swarmbox

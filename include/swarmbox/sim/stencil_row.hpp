@@ -13,6 +13,10 @@ struct StencilRow {
   std::uint32_t slot = 0;  ///< the robot's slot in the cell order
   int count = 0;           ///< ranges[0 .. count): the candidates' slots, [first, second)
   std::pair<std::uint32_t, std::uint32_t> ranges[3] = {};
+  /// Written by a row callback that knows it: the least ‖p_c − p_slot‖² over the forward neighbours
+  /// it returns, from the walk's own coordinates (the points the network binned), so that the walk
+  /// can pass over their contact check at once. Negative: not known (every edge is checked).
+  mutable double nearest_d2 = -1.0;
 };
 
 /// The state in slot order of the cell order, for a walk's candidates to load several at once: each

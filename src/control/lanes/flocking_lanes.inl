@@ -2,6 +2,9 @@
 // SWARMBOX_LANES_ARCH (an xsimd architecture) and SWARMBOX_LANES_ENTRY (the function's name) set.
 // Everything but the entry has internal linkage, so nothing built here for the wider unit can stand
 // in for code the rest of the library runs on any x86-64.
+#include <algorithm>
+#include <cmath>
+
 #include <xsimd/xsimd.hpp>
 
 #include "control/lanes/flocking_lanes.hpp"
@@ -56,42 +59,48 @@ void write_lanes(std::uint32_t* out, std::uint32_t base, unsigned bits) {
 }
 
 // Lane l of register h adds, for each of its candidates in turn that is a neighbour,
-// α dv + β d and then γ s(−d) (w = 1 on a radius network); the others add +0.0, which leaves a
-// sum's bits alone (a sum started at +0.0 is never −0.0) — as the one-at-a-time path skips them.
+// α dv + β d and then γ s(−d) (w = 1 on a radius network); the others keep their sum — as the
+// one-at-a-time path skips them, and as adding +0.0 would (a sum started at +0.0 is never −0.0).
 template <int E, bool Separate>
 std::uint32_t row_sum(const FlockingLaneLaw& law, const SlotState& p, const StencilRow& row, double& out_x,
                       double& out_y, std::uint32_t* forward) {
+  // the state's arrays and the gains in registers for the whole row (read through the references,
+  // they were read again after every store to forward)
+  const double *const x = p.x, *const y = p.y, *const vx = p.vx, *const vy = p.vy;
+  const double alpha = law.alpha, beta = law.beta;
   const std::uint32_t a = row.slot;
-  const Lanes mx(p.x[a]), my(p.y[a]), mvx(p.vx[a]), mvy(p.vy[a]);
-  const Lanes me(static_cast<double>(a)), rho2(p.rho2), zero(0.0), one(1.0), gamma(law.gamma);
+  const Lanes mx(x[a]), my(y[a]), mvx(vx[a]), mvy(vy[a]);
+  const Lanes me(static_cast<double>(a)), rho2(p.rho2), zero(0.0), one(1.0), gamma(law.gamma), far(INFINITY);
   alignas(64) double iota[kWidth];
   for (std::uint32_t l = 0; l < kWidth; ++l) iota[l] = l;
   const Lanes lane = Lanes::load_aligned(iota);
   std::uint32_t found = 0;
-  Lanes ax[kRegisters], ay[kRegisters];
+  Lanes ax[kRegisters], ay[kRegisters], nearest = far;  // the least d² of a neighbour above, by lane
   for (std::uint32_t h = 0; h < kRegisters; ++h) ax[h] = zero, ay[h] = zero;
   for (int r = 0; r < row.count; ++r) {
     const auto [first, last] = row.ranges[r];
-    const Lanes end(static_cast<double>(last));
+    const Lanes end(static_cast<double>(last)), width(static_cast<double>(kWidth));
+    Lanes slot = Lanes(static_cast<double>(first)) + lane;  // each lane's slot, whole numbers: exact
     for (std::uint32_t group = first; group < last; group += kLaneGroup)
-      for (std::uint32_t h = 0; h < kRegisters; ++h) {
+      for (std::uint32_t h = 0; h < kRegisters; ++h, slot = slot + width) {
         const std::uint32_t base = group + h * kWidth;
-        const Lanes slot = Lanes(static_cast<double>(base)) + lane;
-        const Lanes dx = Lanes::load_unaligned(p.x + base) - mx, dy = Lanes::load_unaligned(p.y + base) - my;
+        const Lanes dx = Lanes::load_unaligned(x + base) - mx, dy = Lanes::load_unaligned(y + base) - my;
         const Lanes d2 = dx * dx + dy * dy;
         const auto in = (slot < end) & (slot != me) & (d2 < rho2);
-        const Lanes dvx = Lanes::load_unaligned(p.vx + base) - mvx, dvy = Lanes::load_unaligned(p.vy + base) - mvy;
-        ax[h] = ax[h] + xsimd::select(in, flocking_attraction(law.alpha, law.beta, dvx, dx), zero);
-        ay[h] = ay[h] + xsimd::select(in, flocking_attraction(law.alpha, law.beta, dvy, dy), zero);
+        const Lanes dvx = Lanes::load_unaligned(vx + base) - mvx, dvy = Lanes::load_unaligned(vy + base) - mvy;
+        ax[h] = xsimd::select(in, ax[h] + flocking_attraction(alpha, beta, dvx, dx), ax[h]);
+        ay[h] = xsimd::select(in, ay[h] + flocking_attraction(alpha, beta, dvy, dy), ay[h]);
         if constexpr (Separate) {
           // s(p_i − p_j) = q (p_j − p_i), the same bits as whole_power_separation's −(q (p_i − p_j));
           // a lane that is out sees d² = 1, not 0/0
           const Lanes q = whole_power_scale<E>(xsimd::select(in, d2, one));
-          ax[h] = ax[h] + xsimd::select(in, gamma * (q * dx), zero);
-          ay[h] = ay[h] + xsimd::select(in, gamma * (q * dy), zero);
+          ax[h] = xsimd::select(in, ax[h] + gamma * (q * dx), ax[h]);
+          ay[h] = xsimd::select(in, ay[h] + gamma * (q * dy), ay[h]);
         }
         // the neighbours above, packed to the front of kWidth entries written without a branch
-        const unsigned up = lane_bits(in & (slot > me));
+        const auto above = in & (slot > me);
+        nearest = xsimd::min(nearest, xsimd::select(above, d2, far));
+        const unsigned up = lane_bits(above);
         write_lanes(forward + found, base, up);
         found += static_cast<std::uint32_t>(__builtin_popcount(up));
       }
@@ -100,6 +109,9 @@ std::uint32_t row_sum(const FlockingLaneLaw& law, const SlotState& p, const Sten
   for (std::uint32_t h = 0; h < kRegisters; ++h) ax[h].store_aligned(sx + h * kWidth), ay[h].store_aligned(sy + h * kWidth);
   out_x = lane_total(sx);
   out_y = lane_total(sy);
+  alignas(64) double near[kWidth];
+  nearest.store_aligned(near);
+  row.nearest_d2 = *std::min_element(near, near + kWidth);
   return found;
 }
 
