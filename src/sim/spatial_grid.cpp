@@ -50,9 +50,14 @@ void SpatialGrid::build_within(std::span<const double> x, std::span<const double
 
 SpatialGrid::Box SpatialGrid::bounding_box(std::span<const double> x, std::span<const double> y) {
   if (x.empty()) return {};
-  const auto [xmin, xmax] = std::minmax_element(x.begin(), x.end());
-  const auto [ymin, ymax] = std::minmax_element(y.begin(), y.end());
-  return {*xmin, *xmax, *ymin, *ymax};
+  // one pass, no branch (minmax_element took two, with one): the same box, the least and the
+  // greatest being values, not positions
+  Box b{x[0], x[0], y[0], y[0]};
+  for (std::size_t i = 1; i < x.size(); ++i) {
+    b.xmin = x[i] < b.xmin ? x[i] : b.xmin, b.xmax = x[i] > b.xmax ? x[i] : b.xmax;
+    b.ymin = y[i] < b.ymin ? y[i] : b.ymin, b.ymax = y[i] > b.ymax ? y[i] : b.ymax;
+  }
+  return b;
 }
 
 void SpatialGrid::bin(std::span<const double> x, std::span<const double> y, double cell, const Box& box) {
