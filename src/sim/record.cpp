@@ -7,10 +7,14 @@
 namespace swarmbox {
 namespace {
 
-// one sample of a quantity for every robot, as floats: one loop the compiler vectorises, where a
-// push_back per value checked the capacity eight times a robot
+// one sample of a quantity for every robot, appended as floats: one loop the compiler vectorises,
+// where a push_back per value checked the capacity eight times a robot; the series grow unfilled,
+// so each value is written once (filled with zeros first, it was written twice)
 template <class Values>
-void fill(float* out, const Values& values, std::size_t robots) {
+void append(Record::Series& series, const Values& values, std::size_t robots) {
+  const std::size_t at = series.size();
+  series.resize(at + robots);
+  float* out = series.data() + at;
   for (std::size_t i = 0; i < robots; ++i) out[i] = static_cast<float>(values[i]);
 }
 
@@ -32,15 +36,10 @@ Record::Record(std::size_t robots) : robots_(robots), stride_(1), last_step_(0) 
 void Record::observe(const State& s, const Controls& u) {
   if (!samples_at(s.step)) return;
   time.push_back(s.time);
-  // the series grow unfilled: each sample is written once (filled with zeros first, it was
-  // written twice; split over the workers, their first touches of the same huge pages queued
-  // behind each other and a 100,000-robot run took longer)
-  const std::size_t at = x.size();
-  for (Series* series : {&x, &y, &heading, &speed, &vx, &vy, &ux, &uy}) series->resize(at + robots_);
-  fill(x.data() + at, s.x, robots_), fill(y.data() + at, s.y, robots_);
-  fill(heading.data() + at, s.heading, robots_), fill(speed.data() + at, s.speed, robots_);
-  fill(vx.data() + at, s.vx, robots_), fill(vy.data() + at, s.vy, robots_);
-  fill(ux.data() + at, u.ux, robots_), fill(uy.data() + at, u.uy, robots_);
+  append(x, s.x, robots_), append(y, s.y, robots_);
+  append(heading, s.heading, robots_), append(speed, s.speed, robots_);
+  append(vx, s.vx, robots_), append(vy, s.vy, robots_);
+  append(ux, u.ux, robots_), append(uy, u.uy, robots_);
 }
 
 }  // namespace swarmbox
