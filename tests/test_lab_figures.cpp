@@ -172,3 +172,53 @@ TEST_CASE("circle tracking draws the reference circle with a legend entry; legen
   draw_goal(plotted, {50, 50});
   CHECK(legend.vertices().size() == plotted.vertices().size());
 }
+
+TEST_CASE("without a heading series the record holds each robot's first heading and where it last moved, as a series would") {
+  // a series-keeping record of the same run (every step) says what the figures drew before
+  const auto same_ends = [](const World& world) {
+    CAPTURE(world.name);
+    const Record held = recorded_run(world);
+    REQUIRE_FALSE(held.heading_series());
+    CHECK(held.heading.empty());
+    CHECK(held.speed.empty());
+    Record series(world.robots.size());
+    RunOptions options;
+    options.observers.push_back(&series);
+    simulate(world, options);
+    REQUIRE(series.heading_series());
+    REQUIRE(series.samples() == held.samples());  // every step sampled: the same samples
+    std::size_t rested = 0;
+    for (std::size_t i = 0; i < world.robots.size(); ++i) {
+      CAPTURE(i);
+      CHECK(held.start_heading(i) == series.start_heading(i));
+      CHECK(held.end_heading(i) == series.end_heading(i));
+      CHECK(series.end_heading(i) == shown_headings(series, i, true).back());
+      rested += std::fabs(series.speed[series.at(series.samples() - 1, i)]) < kRestSpeed;
+    }
+    return rested;
+  };
+  // single integrators that come to rest at the consensus point
+  CHECK(same_ends(lab_world("consensus_all_to_all_5.yaml", {parse_override("time.duration=8")})) > 0);
+  // double integrators on box2d, whose contacts change velocities
+  same_ends(lab_world("flocking_radius.yaml", {parse_override("time.duration=3")}));
+  // unicycles (their heading is their state) beside single integrators, all at rest at their goals
+  const World mixed = world_from_yaml(R"(name: mixed
+time: {dt: 0.033, duration: 20}
+physics: euler
+robots:
+  - {model: single_integrator, radius: 0.05, count: 3, position: [[-1.2, 0.6], [-0.5, -0.5], [0.1, 0.6]]}
+  - model: unicycle_kinematic
+    radius: 0.05
+    count: 3
+    position: [[0.6, -0.6], [1.2, 0.4], [1.1, -0.3]]
+    heading: [3.0, -0.7, 2.2]
+controller:
+  type: go_to_goal
+  goals: [[0.9, -0.5], [1.0, 0.5], [-0.6, -0.6], [-1.1, 0.4], [-0.2, -0.1], [0.3, 0.1]]
+  gain: 0.8
+  speed_limit: 0.15
+)", "mixed.yaml");
+  CHECK(same_ends(mixed) > 0);
+  // a world of unicycles keeps its headings as a series
+  CHECK(Record(lab_world("unicycle_point_obstacle.yaml")).heading_series());
+}

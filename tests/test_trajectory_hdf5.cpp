@@ -41,8 +41,6 @@ void check_same_records(const Record& a, const Record& b) {
   CHECK(a.speed == b.speed);
   CHECK(a.vx == b.vx);
   CHECK(a.vy == b.vy);
-  CHECK(a.ux == b.ux);
-  CHECK(a.uy == b.uy);
 }
 
 }  // namespace

@@ -117,8 +117,6 @@ Record read_trajectory_hdf5(const fs::path& file, const World& world, std::size_
     for (std::size_t i = 0; i < n; ++i) state.vx[i] = buffer[2 * i], state.vy[i] = buffer[2 * i + 1];
     read_row(file, fields[2], r, buffer);
     std::copy(buffer.begin(), buffer.end(), state.heading.begin());
-    read_row(file, fields[3], r, buffer);
-    for (std::size_t i = 0; i < n; ++i) u.ux[i] = buffer[2 * i], u.uy[i] = buffer[2 * i + 1];
     if (has_speed) {
       read_row(file, fields[4], r, buffer);
       std::copy(buffer.begin(), buffer.end(), state.speed.begin());

@@ -124,11 +124,11 @@ void draw_start_and_end(DrawList& list, const World& world, const Record& r, con
   const std::size_t first = r.at(0, i), last = r.at(r.samples() - 1, i);
   const Color color = robot_color(i);
   const Vec2 p0 = axes.to_pixel({r.x[first], r.y[first]});
-  const double theta0 = r.heading[first];
+  const double theta0 = r.start_heading(i);
   list.arrow(p0, p0 + 3.2 * size * Vec2{std::cos(theta0), -std::sin(theta0)}, 1.8, 8, mix(color, colors::black, 0.3));
   draw_robot(list, model, p0, size, theta0, color, false);
   // the heading it had when it came to rest, not where a turning law spun it since
-  const double theta1 = shown_headings(r, i, true).back();
+  const double theta1 = r.end_heading(i);
   draw_robot(list, model, axes.to_pixel({r.x[last], r.y[last]}), size, theta1, color, true);
   if (model == Model::double_integrator) {
     const Vec2 p1 = axes.to_pixel({r.x[last], r.y[last]});

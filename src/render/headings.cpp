@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 namespace swarmbox {
 
@@ -12,6 +13,7 @@ double wrap_angle(double angle) {
 }
 
 std::vector<double> shown_headings(const Record& r, std::size_t robot, bool unwrap) {
+  if (!r.heading_series()) throw std::logic_error("this record keeps no heading series");
   std::vector<double> shown(r.samples());
   double held = 0.0;
   for (std::size_t k = 0; k < r.samples(); ++k) {

@@ -11,14 +11,14 @@
 namespace swarmbox {
 
 /// Below this speed [m/s] a robot counts as at rest.
-inline constexpr double kRestSpeed = 1e-3;
+inline constexpr double kRestSpeed = Record::kRestSpeed;
 
 /// An angle in (−π, π].
 double wrap_angle(double angle);
 
 /// Robot `robot`'s heading at every sample of the record, held at its last value while |v| <
 /// kRestSpeed (from the sample it comes to rest until it moves again), then wrapped to (−π, π]
-/// unless `unwrap`.
+/// unless `unwrap`. Throws std::logic_error for a record without a heading series.
 std::vector<double> shown_headings(const Record& record, std::size_t robot, bool unwrap = false);
 
 /// A wrapped angle series (t, θ) cut where it wraps, each piece reaching the ±π edge it leaves by,

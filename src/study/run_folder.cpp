@@ -115,8 +115,6 @@ Record read_trajectory(const fs::path& file, const World& world, std::size_t max
       state.speed[robot] = f[6];
       state.vx[robot] = f[7];
       state.vy[robot] = f[8];
-      u.ux[robot] = f[9];
-      u.uy[robot] = f[10];
     }
     if (++robot == n) {
       robot = 0;

@@ -3,6 +3,7 @@
 // and the states at the video's frame times (for frames and video). Both stay within a memory
 // budget however many robots and steps there are.
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "swarmbox/sim/huge_pages.hpp"
@@ -13,28 +14,56 @@ namespace swarmbox {
 
 /// Per-robot time series at evenly spaced steps (the first and last always included), stored as
 /// floats: pictures need no more.
+///
+/// Headings are a series only where a figure draws them over time, a world of robots that all have
+/// one (unicycles); elsewhere the figures draw a robot's heading at its start and its end only, and
+/// a series of them cost an atan2 per robot per sample (the integrators' headings are worked out
+/// only where read: PendingHeadings) and a fifth of the record's memory.
 class Record final : public StepObserver {
  public:
+  /// Below this speed [m/s] a robot counts as at rest: its heading is held.
+  static constexpr double kRestSpeed = 1e-3;
+
   /// At most `max_samples` samples per robot, and at most `budget` robot-samples in all.
   explicit Record(const World& world, std::size_t max_samples = 2000, std::size_t budget = 4'000'000);
-  /// Keeps every state it observes, for series read back from a run's trajectory.csv.
+  /// Keeps every state it observes, headings and speeds as series, for series read back from a
+  /// run's trajectory file.
   explicit Record(std::size_t robots);
   void observe(const State& state, const Controls& u) override;
-  bool reads_headings(std::int64_t step) const override { return samples_at(step); }
+  bool reads_headings(std::int64_t step) const override {
+    return samples_at(step) && (heading_series() || time.empty());
+  }
 
   std::size_t robots() const { return robots_; }
   std::size_t samples() const { return time.size(); }
   std::size_t at(std::size_t sample, std::size_t robot) const { return sample * robots_ + robot; }
+  /// Whether `heading` and `speed` hold series (else they are empty).
+  bool heading_series() const { return !held_; }
+  /// A robot's heading at the first sample.
+  double start_heading(std::size_t robot) const;
+  /// A robot's heading at the last sample it moved (|v| ≥ kRestSpeed; the first sample's if it
+  /// never did), not unwrapped: where it faced when it came to rest.
+  double end_heading(std::size_t robot) const;
 
   /// One quantity's samples, robot by robot ([sample · robots + robot]), in huge pages.
   using Series = std::vector<float, HugePageAllocatorNoFill<float>>;
   std::vector<double> time;
-  Series x, y, heading, speed, vx, vy, ux, uy;
+  Series x, y, heading, speed, vx, vy;
 
  private:
+  // without a heading series: each robot's heading at the first sample and where it last moved
+  struct Held {
+    std::vector<float> start, end;         // end: a heading model's own heading
+    std::vector<double> vx, vy;            // an integrator's last moving velocity: its heading
+    std::vector<std::uint8_t> by_velocity; // 1 once an integrator moved after the first sample
+    std::vector<std::uint8_t> has_heading; // a unicycle's heading is its state, never pending
+    bool integrators_only = true;
+  };
+  void hold(const State& s);
   bool samples_at(std::int64_t step) const { return step % stride_ == 0 || step == last_step_; }
   std::size_t robots_;
   std::int64_t stride_, last_step_;
+  std::optional<Held> held_;
 };
 
 /// One video frame's state, as FrameRecord reads it back.
