@@ -64,6 +64,7 @@ Simulation::Impl::Impl(World w)
       state(initial_state(world)),
       u(state.size()),
       initial(state),
+      last_controls(state.size()),  // sized now, as u is: copied into at every step
       pending(state.size()),
       collisions(world),
       plan(plan_analyses(world)) {

@@ -1,7 +1,9 @@
 #include "swarmbox/sim/huge_pages.hpp"
 
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <new>
 
 #if defined(__linux__)
@@ -13,6 +15,24 @@ namespace {
 
 constexpr std::size_t kHuge = std::size_t{2} << 20;
 
+// whether madvise(MADV_HUGEPAGE) gets huge pages here ("[always]" or "[madvise]"): else a scratch
+// array rounded up to whole 2 MiB and populated would back 4 KiB pages it never uses
+bool transparent_huge_pages() {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  static const bool on = [] {
+    std::FILE* f = std::fopen("/sys/kernel/mm/transparent_hugepage/enabled", "r");
+    if (!f) return false;
+    char line[128] = {};
+    const bool read = std::fgets(line, sizeof line, f) != nullptr;
+    std::fclose(f);
+    return read && std::strstr(line, "[never]") == nullptr;
+  }();
+  return on;
+#else
+  return false;
+#endif
+}
+
 }  // namespace
 
 void* allocate_huge_pages(std::size_t bytes) {
@@ -23,6 +43,34 @@ void* allocate_huge_pages(std::size_t bytes) {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
   ::madvise(p, whole, MADV_HUGEPAGE);  // advice: ignored where huge pages are off
 #endif
+  return p;
+}
+
+void populate_pages(void* p, std::size_t bytes) noexcept {
+#if defined(__linux__)
+  constexpr int kPopulateWrite = 23;  // MADV_POPULATE_WRITE (Linux 5.14), absent from older headers
+  constexpr std::uintptr_t kPage = 4096;
+  const auto first = reinterpret_cast<std::uintptr_t>(p) & ~(kPage - 1);
+  const auto last = reinterpret_cast<std::uintptr_t>(p) + bytes;
+  if (bytes > 0) ::madvise(reinterpret_cast<void*>(first), last - first, kPopulateWrite);  // EINVAL where unknown
+#else
+  (void)p, (void)bytes;
+#endif
+}
+
+void* allocate_scratch(std::size_t bytes) {
+  if (bytes < kScratchHugeFrom || !transparent_huge_pages()) {
+    void* p = std::malloc(bytes > 0 ? bytes : 1);
+    if (!p) throw std::bad_alloc();
+    return p;
+  }
+  const std::size_t whole = (bytes + kHuge - 1) / kHuge * kHuge;
+  void* p = std::aligned_alloc(kHuge, whole);
+  if (!p) throw std::bad_alloc();
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  ::madvise(p, whole, MADV_HUGEPAGE);
+#endif
+  populate_pages(p, whole);
   return p;
 }
 

@@ -3,19 +3,29 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <initializer_list>
+#include <utility>
+
+#include "swarmbox/sim/parallel.hpp"
 
 namespace swarmbox {
 namespace {
 
-// one sample of a quantity for every robot, appended as floats: one loop the compiler vectorises,
-// where a push_back per value checked the capacity eight times a robot; the series grow unfilled,
-// so each value is written once (filled with zeros first, it was written twice)
-template <class Values>
-void append(Record::Series& series, const Values& values, std::size_t robots) {
-  const std::size_t at = series.size();
-  series.resize(at + robots);
-  float* out = series.data() + at;
-  for (std::size_t i = 0; i < robots; ++i) out[i] = static_cast<float>(values[i]);
+// one sample of the quantities for every robot, appended as floats: the series grow unfilled (each
+// value written once; filled with zeros first, it was written twice) and are backed ahead of the
+// writes (populate_ahead), so the workers write their robots' stretches without faulting the same
+// pages in turn
+void append(std::initializer_list<std::pair<Record::Series*, const double*>> columns,
+            std::size_t robots) {
+  const std::size_t at = columns.begin()->first->size();
+  for (const auto& [series, values] : columns) series->resize(at + robots);
+  parallel_for(robots, [&](std::size_t first, std::size_t last) {
+    for (const auto& [series, values] : columns) {
+      float* out = series->data() + at;
+      const double* in = values;
+      for (std::size_t i = first; i < last; ++i) out[i] = static_cast<float>(in[i]);
+    }
+  });
 }
 
 // moving as a series says it: the float sample of the speed against the rest speed
@@ -43,8 +53,9 @@ Record::Record(const World& world, std::size_t max_samples, std::size_t budget)
   // the whole series up front: growing it step by step copied it over and over
   const auto recorded = static_cast<std::size_t>(world.time.steps / stride_) + 2;
   time.reserve(recorded);
+  reserved_ = recorded * robots_;
   for (Series* series : {&x, &y, &heading, &speed, &vx, &vy})
-    if (heading_series() || (series != &heading && series != &speed)) series->reserve(recorded * robots_);
+    if (heading_series() || (series != &heading && series != &speed)) series->reserve(reserved_);
 }
 
 Record::Record(std::size_t robots) : robots_(robots), stride_(1), last_step_(0) {}
@@ -52,10 +63,14 @@ Record::Record(std::size_t robots) : robots_(robots), stride_(1), last_step_(0) 
 void Record::observe(const State& s, const Controls&) {
   if (!samples_at(s.step)) return;
   if (held_) hold(s);
+  populate_ahead((time.size() + 1) * robots_);
   time.push_back(s.time);
-  append(x, s.x, robots_), append(y, s.y, robots_);
-  if (heading_series()) append(heading, s.heading, robots_), append(speed, s.speed, robots_);
-  append(vx, s.vx, robots_), append(vy, s.vy, robots_);
+  if (heading_series())
+    append({{&x, s.x.data()}, {&y, s.y.data()}, {&heading, s.heading.data()}, {&speed, s.speed.data()},
+            {&vx, s.vx.data()}, {&vy, s.vy.data()}},
+           robots_);
+  else
+    append({{&x, s.x.data()}, {&y, s.y.data()}, {&vx, s.vx.data()}, {&vy, s.vy.data()}}, robots_);
 }
 
 void Record::hold(const State& s) {
@@ -84,6 +99,18 @@ void Record::hold(const State& s) {
       h.by_velocity[i] = 1;
     }
   }
+}
+
+void Record::populate_ahead(std::size_t floats) {
+  // the series' memory is backed a huge page at a time as the samples reach it, each in one call:
+  // its first writes faulted it in at several times the cost (a flock's record cost as much as
+  // its law at 10,000 robots)
+  constexpr std::size_t kBlock = (std::size_t{2} << 20) / sizeof(float);
+  if (floats <= populated_ || reserved_ < kBlock) return;
+  const std::size_t upto = std::min(reserved_, (floats + kBlock - 1) / kBlock * kBlock);
+  for (Series* series : {&x, &y, &heading, &speed, &vx, &vy})
+    if (series->capacity() >= upto) populate_pages(series->data() + populated_, (upto - populated_) * sizeof(float));
+  populated_ = upto;
 }
 
 double Record::start_heading(std::size_t robot) const {

@@ -25,7 +25,7 @@ double goal_damping(const GoalFeedback& goal);
 /// The state copied in the network's cell order, as each way of summing reads it.
 struct FlockingScratch {
   SlotCopy slots;      // a walk over the grid
-  std::vector<double> sum_x, sum_y;  // the walk's sums by slot
+  ScratchVector<double> sum_x, sum_y;  // the walk's sums by slot
   LocalityCopy local;  // the rows by slot
 };
 

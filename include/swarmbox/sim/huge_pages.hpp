@@ -5,6 +5,7 @@
 // recording a 10,000-robot flock's series cost as much as its law; only the 2 MiB blocks wholly
 // inside a buffer of the allocator's C library can be advised, hence the alignment.
 #include <cstddef>
+#include <cstdlib>
 #include <new>
 #include <utility>
 #include <vector>
@@ -14,8 +15,20 @@ namespace swarmbox {
 /// At least `bytes` bytes; 2 MiB-aligned and advised for huge pages from 2 MiB up. Throws
 /// std::bad_alloc.
 void* allocate_huge_pages(std::size_t bytes);
+/// Backs [p, p + bytes) with memory now, in one call rather than a page fault per page: on a
+/// virtual machine a huge page populated so cost a fifth of one faulted in by its first write.
+/// Advice only: does nothing where the system cannot (no MADV_POPULATE_WRITE before Linux 5.14).
+void populate_pages(void* p, std::size_t bytes) noexcept;
 /// Frees what allocate_huge_pages(bytes) returned.
 void free_huge_pages(void* p, std::size_t bytes) noexcept;
+
+/// At least `bytes` bytes for a working array a run allocates once and then reuses every step
+/// (a grid's sorted copy, the law's sums): from kScratchHugeFrom up and where the system has
+/// transparent huge pages, whole 2 MiB pages backed at once (populate_pages). Faulted in 4 KiB at
+/// a time, a 100,000-robot flock's first steps took three times a later one's on a virtual machine.
+/// Throws std::bad_alloc; freed with std::free.
+void* allocate_scratch(std::size_t bytes);
+inline constexpr std::size_t kScratchHugeFrom = std::size_t{512} << 10;
 
 template <class T>
 struct HugePageAllocator {
@@ -51,5 +64,21 @@ struct HugePageAllocatorNoFill : HugePageAllocator<T> {
   }
   friend bool operator==(const HugePageAllocatorNoFill&, const HugePageAllocatorNoFill&) { return true; }
 };
+
+/// Allocator of allocate_scratch's arrays.
+template <class T>
+struct ScratchAllocator {
+  using value_type = T;
+  ScratchAllocator() = default;
+  template <class U>
+  ScratchAllocator(const ScratchAllocator<U>&) noexcept {}
+  T* allocate(std::size_t n) { return static_cast<T*>(allocate_scratch(n * sizeof(T))); }
+  void deallocate(T* p, std::size_t) noexcept { std::free(p); }
+  friend bool operator==(const ScratchAllocator&, const ScratchAllocator&) { return true; }
+};
+
+/// A working array of allocate_scratch's memory.
+template <class T>
+using ScratchVector = std::vector<T, ScratchAllocator<T>>;
 
 }  // namespace swarmbox

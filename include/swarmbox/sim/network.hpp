@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "swarmbox/sim/huge_pages.hpp"
 #include "swarmbox/sim/parallel.hpp"
 #include "swarmbox/sim/spatial_grid.hpp"
 #include "swarmbox/sim/stencil_row.hpp"
@@ -85,7 +86,7 @@ class NeighborSearch {
   WalkedContacts contacts_;
   SpatialGrid grid_;
   std::vector<PerWorker<WalkPart>> walk_;
-  std::vector<std::uint32_t> parent_;
+  ScratchVector<std::uint32_t> parent_;
   std::vector<PerWorker<std::vector<std::pair<std::uint32_t, std::uint32_t>>>> pairs_;  // per part of the grid
   std::vector<std::uint32_t> fill_;
 };
@@ -101,7 +102,7 @@ class SlotCopy {
   SlotState state(double rho) const;
 
  private:
-  std::vector<double> values_;  // x, y, vx, vy: each n entries and the padding
+  ScratchVector<double> values_;  // x, y, vx, vy: each n entries and the padding
   std::size_t stride_ = 0;
 };
 

@@ -60,10 +60,12 @@ class Record final : public StepObserver {
     bool integrators_only = true;
   };
   void hold(const State& s);
+  void populate_ahead(std::size_t floats);
   bool samples_at(std::int64_t step) const { return step % stride_ == 0 || step == last_step_; }
   std::size_t robots_;
   std::int64_t stride_, last_step_;
   std::optional<Held> held_;
+  std::size_t reserved_ = 0, populated_ = 0;  // floats per series reserved up front, backed so far
 };
 
 /// One video frame's state, as FrameRecord reads it back.

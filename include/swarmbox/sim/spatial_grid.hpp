@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "swarmbox/sim/huge_pages.hpp"
 #include "swarmbox/sim/parallel.hpp"
 
 namespace swarmbox {
@@ -93,11 +94,12 @@ class SpatialGrid {
   double x0_ = 0.0, y0_ = 0.0;
   std::vector<std::uint32_t> start_;
   std::vector<Cell> cells_;           // hashed mode: in order of first appearance (deterministic)
-  std::vector<std::uint32_t> order_;  // point indices grouped by cell
-  std::vector<double> px_, py_;       // the points' coordinates in the order of order_
+  // (the per-point arrays in scratch memory: see allocate_scratch)
+  ScratchVector<std::uint32_t> order_;  // point indices grouped by cell
+  ScratchVector<double> px_, py_;       // the points' coordinates in the order of order_
   std::vector<std::int32_t> table_;   // hashed mode: open-addressing hash, cell index or −1
   std::uint64_t mask_ = 0;
-  std::vector<std::int32_t> cell_of_;  // scratch: cell index of each point
+  ScratchVector<std::int32_t> cell_of_;  // scratch: cell index of each point
   std::vector<std::uint32_t> fill_;    // scratch: dense counting sort
 };
 
