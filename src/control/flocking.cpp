@@ -117,15 +117,16 @@ void listed_network(const FlockingSpec& spec, const State& s, const Network& net
     // neighbour lists (weights are 1) — the sums in eight lanes, one order on every path
     if (net.walkable()) {
       const std::span<const std::uint32_t> order = net.walk_order();
-      scratch.slots.gather(s, order);
-      const SlotState p = scratch.slots.state(net.spec().rho);
+      // the lanes' d² are the walk's own when s is what the network binned: then the positions are
+      // the grid's sorted copy, and they tell the walk which robots have no edge to check for contacts
+      const bool binned_here = net.binned_from(s);
+      scratch.slots.gather(s, order, !binned_here);
+      const SlotState p = binned_here ? scratch.slots.state(net.spec().rho, net.walk_x().data(), net.walk_y().data())
+                                      : scratch.slots.state(net.spec().rho);
       // the sums by slot, each part's in its own stretch of memory: written by robot id, the
       // workers' random writes shared cache lines (at 1,000 robots that cost more than the
       // second worker saved)
       scratch.sum_x.resize(order.size()), scratch.sum_y.resize(order.size());
-      // the lanes' d² are the walk's own when s is what the network binned: then they tell the walk
-      // which robots have no edge to check for contacts
-      const bool binned_here = net.binned_from(s);
       net.walk_rows([&](const StencilRow& row, std::uint32_t* forward) {
         Vec2 a;
         std::uint32_t found = 0;

@@ -297,24 +297,39 @@ void NeighborSearch::find(std::span<const double> x, std::span<const double> y, 
   }
 }
 
-void SlotCopy::gather(const State& s, std::span<const std::uint32_t> order) {
+void SlotCopy::gather(const State& s, std::span<const std::uint32_t> order, bool positions) {
+  static_assert(SlotState::kSlotPadding <= SpatialGrid::kCoordinatePadding, "the grid's copy pads a slot state's loads");
   const std::size_t n = order.size();
   stride_ = n + SlotState::kSlotPadding;
-  values_.resize(4 * stride_);
-  double *x = values_.data(), *y = x + stride_, *vx = y + stride_, *vy = vx + stride_;
-  for (double* array : {x, y, vx, vy})  // the padding: read by a group's last loads, always masked out
-    std::fill(array + n, array + stride_, 0.0);
+  const std::size_t arrays = positions ? 4 : 2;
+  values_.resize(arrays * stride_);
+  copied_positions_ = positions;
+  for (std::size_t a = 0; a < arrays; ++a)  // the padding: read by a group's last loads, always masked out
+    std::fill(values_.data() + a * stride_ + n, values_.data() + (a + 1) * stride_, 0.0);
+  double* vx = values_.data();
+  double* vy = vx + stride_;
+  double* x = vy + stride_;  // with the positions only
+  double* y = x + stride_;
   parallel_for(n, [&](std::size_t first, std::size_t last) {
     for (std::size_t k = first; k < last; ++k) {
       const std::uint32_t i = order[k];
-      x[k] = s.x[i], y[k] = s.y[i], vx[k] = s.vx[i], vy[k] = s.vy[i];
+      vx[k] = s.vx[i], vy[k] = s.vy[i];
     }
+    if (positions)
+      for (std::size_t k = first; k < last; ++k) {
+        const std::uint32_t i = order[k];
+        x[k] = s.x[i], y[k] = s.y[i];
+      }
   });
 }
 
-SlotState SlotCopy::state(double rho) const {
+SlotState SlotCopy::state(double rho, const double* x, const double* y) const {
   SlotState p;
-  p.x = values_.data(), p.y = p.x + stride_, p.vx = p.y + stride_, p.vy = p.vx + stride_;
+  p.vx = values_.data(), p.vy = p.vx + stride_;
+  if (copied_positions_)
+    p.x = p.vy + stride_, p.y = p.x + stride_;
+  else
+    p.x = x, p.y = y;
   p.rho2 = rho * rho;
   return p;
 }

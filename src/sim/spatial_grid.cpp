@@ -87,9 +87,12 @@ void SpatialGrid::bin(std::span<const double> x, std::span<const double> y, doub
 }
 
 void SpatialGrid::copy_coordinates(std::span<const double> x, std::span<const double> y) {
-  px_.resize(order_.size());
-  py_.resize(order_.size());
-  parallel_for(order_.size(), [&](std::size_t first, std::size_t last) {
+  const std::size_t n = order_.size();
+  px_.resize(n + kCoordinatePadding);
+  py_.resize(n + kCoordinatePadding);
+  std::fill(px_.begin() + static_cast<std::ptrdiff_t>(n), px_.end(), 0.0);
+  std::fill(py_.begin() + static_cast<std::ptrdiff_t>(n), py_.end(), 0.0);
+  parallel_for(n, [&](std::size_t first, std::size_t last) {
     for (std::size_t k = first; k < last; ++k) px_[k] = x[order_[k]], py_[k] = y[order_[k]];
   });
 }

@@ -28,7 +28,7 @@ void free_huge_pages(void* p, std::size_t bytes) noexcept;
 /// a time, a 100,000-robot flock's first steps took three times a later one's on a virtual machine.
 /// Throws std::bad_alloc; freed with std::free.
 void* allocate_scratch(std::size_t bytes);
-inline constexpr std::size_t kScratchHugeFrom = std::size_t{512} << 10;
+inline constexpr std::size_t kScratchHugeFrom = std::size_t{256} << 10;
 
 template <class T>
 struct HugePageAllocator {

@@ -61,6 +61,8 @@ class NeighborSearch {
   /// rows reported.
   int walk(void* context, RowCallback row);
   std::span<const std::uint32_t> order() const { return grid_.order(); }
+  std::span<const double> sorted_x() const { return grid_.sorted_x(); }
+  std::span<const double> sorted_y() const { return grid_.sorted_y(); }
   /// From now on each walk also finds the robot–robot contacts among the edges the rows report
   /// (walked_contacts()), for robots of these radii (by id); `rho` is the search's.
   void check_contacts(std::vector<double> radius, double rho);
@@ -97,13 +99,17 @@ class NeighborSearch {
 /// The state copied in the walk's slot order, one array per coordinate (SlotState).
 class SlotCopy {
  public:
-  /// Copies s in the given order of robots (slot k is robot order[k]).
-  void gather(const State& s, std::span<const std::uint32_t> order);
-  SlotState state(double rho) const;
+  /// Copies s in the given order of robots (slot k is robot order[k]); only the velocities when
+  /// the positions are at hand in that order already (`positions` false: Network::walk_x/walk_y).
+  void gather(const State& s, std::span<const std::uint32_t> order, bool positions = true);
+  /// The copy; its positions those given (each followed by SlotState::kSlotPadding readable
+  /// entries), when gather() copied none.
+  SlotState state(double rho, const double* x = nullptr, const double* y = nullptr) const;
 
  private:
-  ScratchVector<double> values_;  // x, y, vx, vy: each n entries and the padding
+  ScratchVector<double> values_;  // vx, vy, then x, y where copied: each n entries and the padding
   std::size_t stride_ = 0;
+  bool copied_positions_ = true;
 };
 
 class LocalityCopy {
@@ -177,6 +183,11 @@ class Network {
   bool binned_from(const State& s) const { return binned_from_ == &s && binned_step_ == s.step; }
   /// The robots in slot order for walk_rows.
   std::span<const std::uint32_t> walk_order() const { return search_.order(); }
+  /// The positions update() binned, in walk_order(), each array followed by
+  /// SpatialGrid::kCoordinatePadding zeros: a law walking the state binned (binned_from) needs no
+  /// copy of its own.
+  std::span<const double> walk_x() const { return search_.sorted_x(); }
+  std::span<const double> walk_y() const { return search_.sorted_y(); }
   /// The number of connected components, when a walk of this step has counted them.
   std::optional<int> walked_components() const {
     return components_walked_.load(std::memory_order_acquire) ? std::optional<int>(walked_components_) : std::nullopt;

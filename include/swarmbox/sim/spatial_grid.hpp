@@ -62,8 +62,11 @@ class SpatialGrid {
   /// The cells are a dense array (a compact bounding box): the layout for_each_stencil needs.
   bool dense() const { return dense_; }
   std::span<const std::uint32_t> order() const { return order_; }
-  std::span<const double> sorted_x() const { return px_; }
-  std::span<const double> sorted_y() const { return py_; }
+  std::span<const double> sorted_x() const { return std::span<const double>(px_).first(order_.size()); }
+  std::span<const double> sorted_y() const { return std::span<const double>(py_).first(order_.size()); }
+  /// sorted_x() and sorted_y() are each followed by this many readable zeros (vector loads past
+  /// the last point, masked out, as a walk's slot state needs).
+  static constexpr std::size_t kCoordinatePadding = 8;
 
  private:
   struct Cell {
