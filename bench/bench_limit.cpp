@@ -8,7 +8,8 @@
 // AVX-512), the collision check (pairs closer than 2r, the closest clearance) fused into that
 // loop, the Euler step, all on swarmbox's own workers. It keeps no neighbour lists, no components,
 // no metrics, no trajectory: the floor any simulator of this law pays. It is checked against
-// swarmbox's trajectory (the largest position difference after the first steps, printed).
+// swarmbox's trajectory (the largest position difference after the first steps, printed). It runs
+// twice, before swarmbox's run and after, and the faster counts.
 //
 // Run: build/swarmbox_bench_limit [N ...]
 #include <algorithm>
@@ -85,8 +86,7 @@ class TightKernel {
   // positions back in the robots' own order
   std::vector<double> x() const { return unsorted(x_); }
   std::vector<double> y() const { return unsorted(y_); }
-  std::size_t contacts() const { return contacts_; }
-  double clearance() const { return clearance_; }
+  std::pair<std::size_t, double> contacts_and_clearance() const { return {contacts_, clearance_}; }
 
  private:
   std::vector<double> unsorted(const std::vector<double>& v) const {
@@ -194,6 +194,15 @@ int main(int argc, char** argv) {
     // (set-up — copying the world, the initial states — and the summary at the end timed apart: the
     // kernel's set-up is not timed either)
     const World world = flock(n, steps);
+    // the kernel is timed before and after swarmbox's run and the faster kept: what ran before it
+    // in this process (which memory it freed, already backed) moved the kernel by up to 10%
+    const auto time_kernel = [&] {
+      TightKernel timed(Simulation(world).state());
+      const auto t = std::chrono::steady_clock::now();
+      for (std::int64_t k = 0; k < steps; ++k) timed.step();
+      return std::pair{seconds_since(t), timed.contacts_and_clearance()};
+    };
+    const auto before = time_kernel();
     Record record(world);
     RunOptions options;
     options.observers = {&record};
@@ -207,15 +216,13 @@ int main(int argc, char** argv) {
     sim.result();
     const double summary = seconds_since(t0);
 
-    TightKernel timed(Simulation(world).state());
-    t0 = std::chrono::steady_clock::now();
-    for (std::int64_t k = 0; k < steps; ++k) timed.step();
-    const double tight = seconds_since(t0);
+    const auto after = time_kernel();
+    const double tight = std::min(before.first, after.first);
 
     const double robot_steps = static_cast<double>(n) * static_cast<double>(steps);
     std::printf("%9zu %7lld %16.1f %16.1f %7.2f %14.2e %9.1f %9.1f %5zu %6.3f\n", n, static_cast<long long>(steps),
                 tight / robot_steps * 1e9, stepping / robot_steps * 1e9, stepping / tight, worst, set_up * 1e3,
-                summary * 1e3, timed.contacts(), timed.clearance());
+                summary * 1e3, after.second.first, after.second.second);
   }
   return 0;
 }
