@@ -64,6 +64,7 @@ add_library(swarmbox SHARED
   src/sim/adjacency.cpp
   src/sim/pairs.cpp
   src/sim/parallel.cpp
+  src/sim/serial_scope.cpp
   src/analysis/spectral.cpp
   src/analysis/network_analysis.cpp
   src/analysis/consensus_metrics.cpp

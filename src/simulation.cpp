@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <sstream>
 
@@ -66,6 +67,7 @@ Simulation::Impl::Impl(World w)
       initial(state),
       last_controls(state.size()),  // sized now, as u is: copied into at every step
       pending(state.size()),
+      split(state.size()),
       collisions(world),
       plan(plan_analyses(world)) {
   backend = make_backend(world, state);
@@ -290,8 +292,12 @@ bool Simulation::Impl::headings_read_at(std::int64_t k) const {
 
 void Simulation::Impl::step_own() {
   ensure_running();
+  const std::int64_t k = state.step;
+  const SerialScope alone(split.serial_at(k));
+  const auto start = std::chrono::steady_clock::now();
   compute_own_controls(u);
   advance(u, true);
+  if (split.trial_at(k)) split.took(k, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
 }
 
 void Simulation::Impl::observe_analyses(const Controls& controls, bool own) {

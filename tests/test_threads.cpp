@@ -3,8 +3,12 @@
 #include <doctest/doctest.h>
 
 #include <cstdlib>
+#include <thread>
+#include <vector>
 
 #include "support.hpp"
+#include "swarmbox/sim/parallel.hpp"
+#include "swarmbox/sim/serial_scope.hpp"
 
 using namespace swarmbox::testing;
 
@@ -77,4 +81,40 @@ TEST_CASE("a video is the same bytes on 1 and 3 worker threads, and from one run
   CHECK(one.size() > 10'000);
   CHECK(video(3, "b") == one);
   CHECK(video(3, "c") == one);
+}
+
+TEST_CASE("a serial scope runs every chunk on the calling thread, and a run keeps whichever split its trial steps timed faster") {
+  using namespace swarmbox;
+  {
+    const SerialScope alone;
+    std::vector<std::thread::id> ran(4);
+    run_chunks(ran.size(), [&](std::size_t c) { ran[c] = std::this_thread::get_id(); });
+    for (const std::thread::id& id : ran) CHECK(id == std::this_thread::get_id());
+  }
+  const auto trials = [](const SplitChooser& c, std::int64_t from, std::int64_t to) {
+    int n = 0;
+    for (std::int64_t k = from; k < to; ++k) n += c.trial_at(k);
+    return n;
+  };
+  SplitChooser small(500), large(20000), chooser(5000);
+  CHECK(trials(small, 0, 3000) == 0);
+  CHECK(trials(large, 0, 3000) == 0);
+  CHECK_FALSE(large.serial_at(100));
+  if (worker_threads() == 1) {
+    CHECK(trials(chooser, 0, 3000) == 0);
+    return;
+  }
+  CHECK(trials(chooser, 0, SplitChooser::kEvery) == SplitChooser::kTrials);
+  CHECK_FALSE(chooser.serial_at(1));  // the workers until timed
+  // the serial trials faster: the steps after them alone
+  for (std::int64_t k = 2; k < 2 + SplitChooser::kTrials; ++k) {
+    CHECK(chooser.serial_at(k) == (k >= 2 + SplitChooser::kTrials / 2));  // the workers' half first
+    chooser.took(k, chooser.serial_at(k) ? 1e-4 : 2e-4);
+  }
+  CHECK(chooser.serial_at(2 + SplitChooser::kTrials));
+  CHECK(chooser.serial_at(SplitChooser::kEvery - 1));
+  // timed again a period on, the workers faster: back to them
+  for (std::int64_t k = SplitChooser::kEvery + 2; k < SplitChooser::kEvery + 2 + SplitChooser::kTrials; ++k)
+    chooser.took(k, chooser.serial_at(k) ? 3e-4 : 1e-4);
+  CHECK_FALSE(chooser.serial_at(SplitChooser::kEvery + 2 + SplitChooser::kTrials));
 }

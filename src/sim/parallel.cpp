@@ -14,6 +14,9 @@
 #include <vector>
 
 namespace swarmbox {
+namespace detail {
+extern thread_local bool serial_here;  // a SerialScope's (serial_scope.cpp)
+}  // namespace detail
 namespace {
 
 thread_local bool inside_task = false;
@@ -164,7 +167,7 @@ std::size_t worker_threads() {
 }
 
 void run_chunks(std::size_t chunks, const std::function<void(std::size_t)>& task) {
-  if (inside_task || chunks <= 1 || !pool().try_run(chunks, task))
+  if (inside_task || detail::serial_here || chunks <= 1 || !pool().try_run(chunks, task))
     for (std::size_t c = 0; c < chunks; ++c) task(c);
 }
 

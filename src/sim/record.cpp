@@ -45,6 +45,7 @@ Record::Record(const World& world, std::size_t max_samples, std::size_t budget)
     held_->start.resize(robots_), held_->end.resize(robots_);
     held_->vx.resize(robots_), held_->vy.resize(robots_);
     held_->by_velocity.resize(robots_), held_->has_heading.resize(robots_);
+    held_->integrators_only = true;
     for (std::size_t i = 0; i < robots_; ++i) {
       held_->has_heading[i] = has_heading(world.robots[i].model);
       held_->integrators_only = held_->integrators_only && !held_->has_heading[i];

@@ -10,6 +10,7 @@
 #include "swarmbox/analysis/analysis.hpp"
 #include "swarmbox/control/safety_filter.hpp"
 #include "swarmbox/controller.hpp"
+#include "swarmbox/sim/serial_scope.hpp"
 #include "swarmbox/sim/backend.hpp"
 #include "swarmbox/sim/network.hpp"
 #include "swarmbox/sim/pairs.hpp"
@@ -80,6 +81,7 @@ struct Simulation::Impl {
   // integrators' headings noted by the backend and the commanded velocities, settled only where
   // read: by a law other than the built-in ones, an observer or analysis that asks, the caller
   PendingHeadings pending;
+  SplitChooser split;  // whether a step goes to the workers (timed at the run's first steps)
   bool headings_noted = false;       // something may be pending since the last settle
   bool law_reads_headings = false;   // a user's law, group laws, a mapping or a safety filter
   bool footprints_read_headings = false;  // robots' collision circles ahead of their axles

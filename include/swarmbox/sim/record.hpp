@@ -57,7 +57,7 @@ class Record final : public StepObserver {
     std::vector<double> vx, vy;            // an integrator's last moving velocity: its heading
     std::vector<std::uint8_t> by_velocity; // 1 once an integrator moved after the first sample
     std::vector<std::uint8_t> has_heading; // a unicycle's heading is its state, never pending
-    bool integrators_only = true;
+    bool integrators_only;                 // no member initialiser: optional<Held> in an incomplete Record
   };
   void hold(const State& s);
   void populate_ahead(std::size_t floats);
