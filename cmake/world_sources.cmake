@@ -36,6 +36,8 @@ set(SWARMBOX_READBACK_SOURCES
   ${swarmbox_root}/src/outputs/trajectory_hdf5_reader.cpp
   ${swarmbox_root}/src/sim/record.cpp
   ${swarmbox_root}/src/sim/huge_pages.cpp
+  ${swarmbox_root}/src/sim/parallel.cpp
+  ${swarmbox_root}/src/sim/serial_scope.cpp
   ${swarmbox_root}/src/state.cpp
   ${swarmbox_root}/src/sim/dynamics.cpp
   ${swarmbox_root}/src/sim/drive.cpp
