@@ -64,12 +64,9 @@ void* allocate_scratch(std::size_t bytes) {
     if (!p) throw std::bad_alloc();
     return p;
   }
+  // whole huge pages, as allocate_huge_pages gives them from 2 MiB (freed by std::free too)
   const std::size_t whole = (bytes + kHuge - 1) / kHuge * kHuge;
-  void* p = std::aligned_alloc(kHuge, whole);
-  if (!p) throw std::bad_alloc();
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-  ::madvise(p, whole, MADV_HUGEPAGE);
-#endif
+  void* p = allocate_huge_pages(whole);
   populate_pages(p, whole);
   return p;
 }

@@ -22,8 +22,7 @@ void append(std::initializer_list<std::pair<Record::Series*, const double*>> col
   parallel_for(robots, [&](std::size_t first, std::size_t last) {
     for (const auto& [series, values] : columns) {
       float* out = series->data() + at;
-      const double* in = values;
-      for (std::size_t i = first; i < last; ++i) out[i] = static_cast<float>(in[i]);
+      for (std::size_t i = first; i < last; ++i) out[i] = static_cast<float>(values[i]);
     }
   });
 }
