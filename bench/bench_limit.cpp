@@ -11,13 +11,14 @@
 // swarmbox's trajectory (the largest position difference after the first steps, printed). It runs
 // twice, before swarmbox's run and after, and the faster counts.
 //
-// Run: build/swarmbox_bench_limit [N ...]
+// Run: build/swarmbox_bench_limit [N[:steps] ...]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <xsimd/xsimd.hpp>
@@ -95,18 +96,47 @@ class TightKernel {
     return out;
   }
 
-  // a counting sort of the robots into ρ-cells, rows of cells contiguous
+  // [lo, hi] of the values but the outermost n/1024 at each end, to within a cell: a histogram of
+  // 4096 bins, again while its bins are wider than a cell
+  std::pair<double, double> core(const std::vector<double>& v, double lo, double hi) const {
+    constexpr std::size_t kBins = 4096;
+    const std::size_t spare = n_ / 1024;
+    std::vector<std::uint32_t> h(kBins);
+    for (int pass = 0; pass < 4 && hi > lo; ++pass) {
+      const double width = hi - lo, scale = kBins / width;
+      std::fill(h.begin(), h.end(), 0u);
+      for (std::size_t i = 0; i < n_; ++i) ++h[static_cast<std::size_t>(std::clamp((v[i] - lo) * scale, 0.0, kBins - 1.0))];
+      std::size_t first = 0, last = kBins - 1, below = 0, above = 0;
+      while (first < last && below + h[first] <= spare) below += h[first++];
+      while (last > first && above + h[last] <= spare) above += h[last--];
+      hi = std::min(hi, lo + static_cast<double>(last + 1) * width / kBins);
+      lo += static_cast<double>(first) * width / kBins;
+      if (width <= kBins * kRho) break;
+    }
+    return {lo, hi};
+  }
+
+  // a counting sort of the robots into ρ-cells, rows of cells contiguous; where a few far-flung
+  // robots (a crowd's overlaps fling some off) leave the bounding box mostly empty, the cells cover
+  // the box of all but the outermost and those are binned at its border (indices clamped)
   void sort_into_cells() {
     const auto [xmin, xmax] = std::minmax_element(x_.begin(), x_.begin() + static_cast<std::ptrdiff_t>(n_));
     const auto [ymin, ymax] = std::minmax_element(y_.begin(), y_.begin() + static_cast<std::ptrdiff_t>(n_));
-    x0_ = *xmin, y0_ = *ymin;
-    nx_ = static_cast<std::size_t>((*xmax - x0_) / kRho) + 1;
-    const std::size_t ny = static_cast<std::size_t>((*ymax - y0_) / kRho) + 1;
+    double x0 = *xmin, x1 = *xmax, y0 = *ymin, y1 = *ymax;
+    const auto cells = [](double w, double h) { return (std::floor(w / kRho) + 1) * (std::floor(h / kRho) + 1); };
+    if (cells(x1 - x0, y1 - y0) > 2.0 * static_cast<double>(n_)) {
+      std::tie(x0, x1) = core(x_, x0, x1);
+      std::tie(y0, y1) = core(y_, y0, y1);
+    }
+    x0_ = x0, y0_ = y0;
+    nx_ = static_cast<std::size_t>((x1 - x0) / kRho) + 1;
+    const std::size_t ny = static_cast<std::size_t>((y1 - y0) / kRho) + 1;
     start_.assign(nx_ * ny + 1, 0);
     cell_.resize(n_);
+    const double last_x = static_cast<double>(nx_ - 1), last_y = static_cast<double>(ny - 1);
     for (std::size_t i = 0; i < n_; ++i) {
-      cell_[i] = static_cast<std::uint32_t>(static_cast<std::size_t>((x_[i] - x0_) / kRho) +
-                                            nx_ * static_cast<std::size_t>((y_[i] - y0_) / kRho));
+      cell_[i] = static_cast<std::uint32_t>(static_cast<std::size_t>(std::clamp((x_[i] - x0_) / kRho, 0.0, last_x)) +
+                                            nx_ * static_cast<std::size_t>(std::clamp((y_[i] - y0_) / kRho, 0.0, last_y)));
       ++start_[cell_[i] + 1];
     }
     for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
@@ -168,15 +198,22 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::vector<std::size_t> sizes{1000, 10000, 100000};
+  // robots and steps: 2,000,000 robot-steps at each size, and a 100,000-robot flock over 2 s, long
+  // enough for the flock's own changes (some robots flung far, gathering) to weigh more than a run's
+  // first step and its final observation
+  std::vector<std::pair<std::size_t, std::int64_t>> runs{{1000, 0}, {10000, 0}, {100000, 0}, {100000, 200}};
   if (argc > 1) {
-    sizes.clear();
-    for (int a = 1; a < argc; ++a) sizes.push_back(static_cast<std::size_t>(std::strtoull(argv[a], nullptr, 10)));
+    runs.clear();
+    for (int a = 1; a < argc; ++a) {  // N or N:steps
+      char* end = nullptr;
+      const auto n = static_cast<std::size_t>(std::strtoull(argv[a], &end, 10));
+      runs.emplace_back(n, *end == ':' ? std::strtoll(end + 1, nullptr, 10) : 0);
+    }
   }
   std::printf("%9s %7s %16s %16s %7s %14s %9s %9s   %s\n", "robots", "steps", "kernel ns/r-step", "swarmbox ns/r-s",
               "ratio", "max |dp| [m]", "set-up ms", "result ms", "kernel's last step: contacts, clearance [m]");
-  for (const std::size_t n : sizes) {
-    const std::int64_t steps = std::max<std::int64_t>(20, static_cast<std::int64_t>(2'000'000 / n));
+  for (const auto& [n, asked] : runs) {
+    const std::int64_t steps = asked > 0 ? asked : std::max<std::int64_t>(20, static_cast<std::int64_t>(2'000'000 / n));
     // agreement: the first 20 steps of both from the same start
     constexpr std::int64_t kCheck = 20;
     const World check = flock(n, kCheck);

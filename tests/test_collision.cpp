@@ -122,6 +122,59 @@ TEST_CASE("grid pair search finds exactly the close pairs an all-pairs check fin
   }
 }
 
+TEST_CASE("a swarm with a few far-flung robots keeps a dense grid: every close pair, whole stencils, even parts") {
+  // robots flung off a crowd (the overlaps of uniform starts) grow the bounding box without bound:
+  // the grid must cover the swarm's core densely and bin the stragglers at its border
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 64.0);
+  std::vector<double> x, y;
+  for (int i = 0; i < 4096; ++i) x.push_back(u(rng)), y.push_back(u(rng));
+  // far away, two of them close to each other, one just outside the core
+  for (const auto& [px, py] : std::vector<std::pair<double, double>>{
+           {1e5, 0.0}, {1e5 + 0.3, 0.2}, {-3e4, 2e4}, {0.0, 5e4}, {-0.5, 30.0}, {5e7, -5e7}}) {
+    x.push_back(px), y.push_back(py);
+  }
+  const std::size_t n = x.size();
+  const double cell = 1.0;
+  SpatialGrid grid;
+  grid.build(x, y, cell);
+  REQUIRE(grid.dense());  // (a hash, without the border: its box has ~1e15 cells)
+  std::vector<std::vector<std::uint32_t>> close(n);
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> brute, found;
+  for (std::uint32_t i = 0; i < n; ++i)
+    for (std::uint32_t j = i + 1; j < n; ++j)
+      if (std::hypot(x[i] - x[j], y[i] - y[j]) < cell) brute.emplace_back(i, j), close[i].push_back(j), close[j].push_back(i);
+  grid.for_each_candidate_pair([&](std::uint32_t i, std::uint32_t j) {
+    if (std::hypot(x[i] - x[j], y[i] - y[j]) < cell) found.emplace_back(std::min(i, j), std::max(i, j));
+  });
+  std::sort(found.begin(), found.end());
+  CHECK(found == brute);
+  CHECK(std::count(brute.begin(), brute.end(), std::pair<std::uint32_t, std::uint32_t>{4096, 4097}) == 1);
+  // each point's stencil holds every point closer than a cell
+  std::vector<std::uint32_t> slot_of(n);
+  for (std::uint32_t a = 0; a < n; ++a) slot_of[grid.order()[a]] = a;
+  std::size_t missing = 0;
+  grid.for_each_stencil(2, [&](std::size_t, std::uint32_t a, const std::pair<std::uint32_t, std::uint32_t>* ranges,
+                               int count) {
+    for (const std::uint32_t j : close[grid.order()[a]]) {
+      bool in = false;
+      for (int r = 0; r < count; ++r) in = in || (ranges[r].first <= slot_of[j] && slot_of[j] < ranges[r].second);
+      missing += !in;
+    }
+  });
+  CHECK(missing == 0);
+  // two parts of about half the points each (cut at a cell's start), where the swarm fills the
+  // bottom of its box and a trail of robots the rest
+  std::vector<double> tx(x.begin(), x.begin() + 4096), ty(y.begin(), y.begin() + 4096);
+  for (int i = 0; i < 100; ++i) tx.push_back(u(rng)), ty.push_back(64.0 + 9.0 * i);
+  grid.build(tx, ty, cell);
+  REQUIRE(grid.dense());
+  const auto [first, last] = grid.part_slots(0, 2);
+  CHECK(first == 0);
+  CHECK(last >= tx.size() / 2);
+  CHECK(last <= tx.size() / 2 + 16);
+}
+
 TEST_CASE("the closest robot-robot approach is exact whatever the spacing") {
   std::mt19937_64 rng(7);
   for (double spread : {0.5, 5.0, 500.0}) {

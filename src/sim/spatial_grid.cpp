@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "swarmbox/sim/parallel.hpp"
 
@@ -19,6 +20,36 @@ std::int64_t cell_coordinate(double v, double cell) {
 
 // A dense array is used while it has at most this many cells per point.
 constexpr std::int64_t kDenseCellsPerPoint = 16;
+
+// A few robots flung far (a crowd's overlaps at the start make the separation term huge: at
+// 100,000 uniform starts four of them fly off at 100 m/s) would grow the box, and with it the cells
+// every step visits, until the grid turned into a hash and the walks over it were lost. Above
+// kTrimAbove cells per point, the dense cells cover the box of all but the outermost points
+// instead: at most one in kTrimFrom beyond each side, and only where that halves the cells. Those
+// points are binned into the border cells (a cell index is clamped into the array, which keeps it
+// monotone: points closer than a cell stay in the same or neighbouring cells, and every search
+// measures true distances), so they only add candidates there.
+constexpr double kTrimAbove = 2.0;
+constexpr std::size_t kTrimFrom = 1024;
+constexpr std::size_t kTrimBins = 4096;  // per axis and pass: 1/4096 of the box's width
+
+double cells_of(double width, double height, double cell) {
+  return (std::floor(width / cell) + 1) * (std::floor(height / cell) + 1);
+}
+
+// the bin of v among `bins` bins from lo, `scale` bins per unit (values outside in the end bins)
+std::size_t bin_of(double v, double lo, double scale, std::size_t bins) {
+  return static_cast<std::size_t>(std::clamp((v - lo) * scale, 0.0, static_cast<double>(bins - 1)));
+}
+
+// [lo, hi] narrowed past the end bins of h holding at most `spare` points in all, from each end
+std::pair<double, double> narrowed(const std::vector<std::uint32_t>& h, double lo, double hi, std::size_t spare) {
+  const double width = (hi - lo) / static_cast<double>(h.size());
+  std::size_t first = 0, last = h.size() - 1, below = 0, above = 0;
+  while (first < last && below + h[first] <= spare) below += h[first++];
+  while (last > first && above + h[last] <= spare) above += h[last--];
+  return {lo + static_cast<double>(first) * width, std::min(hi, lo + static_cast<double>(last + 1) * width)};
+}
 
 }  // namespace
 
@@ -73,17 +104,44 @@ void SpatialGrid::bin(std::span<const double> x, std::span<const double> y, doub
     py_.clear();
     return;
   }
-  const double span_x = (box.xmax - box.xmin) / cell, span_y = (box.ymax - box.ymin) / cell;
-  const double cells = (std::floor(span_x) + 1) * (std::floor(span_y) + 1);
+  Box dense = box;
+  double cells = cells_of(box.xmax - box.xmin, box.ymax - box.ymin, cell);
+  if (n >= kTrimFrom && std::isfinite(cells) && cells > kTrimAbove * static_cast<double>(n)) {
+    const Box core = core_box(x, y, box, cell, n / kTrimFrom);
+    const double core_cells = cells_of(core.xmax - core.xmin, core.ymax - core.ymin, cell);
+    if (2.0 * core_cells <= cells) dense = core, cells = core_cells;
+  }
   if (std::isfinite(cells) && cells <= static_cast<double>(kDenseCellsPerPoint * static_cast<std::int64_t>(n) + 64)) {
-    x0_ = box.xmin;
-    y0_ = box.ymin;
-    nx_ = static_cast<std::int64_t>(span_x) + 1;
-    ny_ = static_cast<std::int64_t>(span_y) + 1;
+    x0_ = dense.xmin;
+    y0_ = dense.ymin;
+    nx_ = static_cast<std::int64_t>((dense.xmax - dense.xmin) / cell) + 1;
+    ny_ = static_cast<std::int64_t>((dense.ymax - dense.ymin) / cell) + 1;
     build_dense(x, y);
   } else {
     build_hashed(x, y);
   }
+}
+
+SpatialGrid::Box SpatialGrid::core_box(std::span<const double> x, std::span<const double> y, Box box, double cell,
+                                       std::size_t spare) {
+  // a histogram of each axis narrows the box to its bins; another pass while a bin is wider than
+  // a cell (points outside the box counted in its end bins, so `spare` bounds all passes together)
+  std::vector<std::uint32_t> hx(kTrimBins), hy(kTrimBins);
+  for (int pass = 0; pass < 4; ++pass) {
+    const double width = box.xmax - box.xmin, height = box.ymax - box.ymin;
+    const double bins = static_cast<double>(kTrimBins);
+    const double sx = width > 0.0 ? bins / width : 0.0, sy = height > 0.0 ? bins / height : 0.0;
+    std::fill(hx.begin(), hx.end(), 0u);
+    std::fill(hy.begin(), hy.end(), 0u);
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      ++hx[bin_of(x[i], box.xmin, sx, kTrimBins)];
+      ++hy[bin_of(y[i], box.ymin, sy, kTrimBins)];
+    }
+    std::tie(box.xmin, box.xmax) = narrowed(hx, box.xmin, box.xmax, spare);
+    std::tie(box.ymin, box.ymax) = narrowed(hy, box.ymin, box.ymax, spare);
+    if (std::max(width, height) <= bins * cell) break;  // its bins were no wider than a cell
+  }
+  return box;
 }
 
 void SpatialGrid::copy_coordinates(std::span<const double> x, std::span<const double> y) {
@@ -105,8 +163,9 @@ void SpatialGrid::build_dense(std::span<const double> x, std::span<const double>
   const double inverse = 1.0 / cell_;
   // counting sort of the points by cell
   for (std::size_t i = 0; i < n; ++i) {
-    const auto cx = std::min<std::int64_t>(nx_ - 1, static_cast<std::int64_t>((x[i] - x0_) * inverse));
-    const auto cy = std::min<std::int64_t>(ny_ - 1, static_cast<std::int64_t>((y[i] - y0_) * inverse));
+    // (clamped into the array: a box that leaves the outermost points out bins them at its border)
+    const auto cx = static_cast<std::int64_t>(std::clamp((x[i] - x0_) * inverse, 0.0, static_cast<double>(nx_ - 1)));
+    const auto cy = static_cast<std::int64_t>(std::clamp((y[i] - y0_) * inverse, 0.0, static_cast<double>(ny_ - 1)));
     cell_of_[i] = static_cast<std::int32_t>(cy * nx_ + cx);
     ++start_[static_cast<std::size_t>(cell_of_[i]) + 1];
   }

@@ -2,8 +2,8 @@
 // A uniform grid of square cells. Finding every pair closer than the cell size costs O(N) for
 // bounded density, which is what lets collision checks and radius networks scale to 100,000
 // robots. Cells are a dense array when the points' bounding box is compact (the common case: fast,
-// no hashing), and a hash table otherwise, so memory follows the number of points and never the
-// extent of the world.
+// no hashing) or when it is compact but for a few far-flung points (binned at its border), and a
+// hash table otherwise, so memory follows the number of points and never the extent of the world.
 #include <algorithm>
 #include <cstdint>
 #include <span>
@@ -57,6 +57,8 @@ class SpatialGrid {
   template <class G>
   void for_each_stencil(std::size_t parts, G&& g) const;
   std::pair<std::uint32_t, std::uint32_t> part_slots(std::size_t part, std::size_t parts) const;
+  /// The cells [first, last) of part `part` of `parts`: consecutive, in order, about as many points each.
+  std::pair<std::size_t, std::size_t> part_cells(std::size_t part, std::size_t parts) const;
   /// How many parts the cells are cut into when `parts` are asked for (never more than the cells).
   std::size_t part_count(std::size_t parts) const { return std::max<std::size_t>(1, std::min(parts, cell_count())); }
   /// The cells are a dense array (a compact bounding box): the layout for_each_stencil needs.
@@ -77,6 +79,8 @@ class SpatialGrid {
     double xmin = 0, xmax = 0, ymin = 0, ymax = 0;
   };
   static Box bounding_box(std::span<const double> x, std::span<const double> y);
+  // the box of all but at most `spare` points beyond each side (the outermost on each axis)
+  static Box core_box(std::span<const double> x, std::span<const double> y, Box box, double cell, std::size_t spare);
   void bin(std::span<const double> x, std::span<const double> y, double cell, const Box& box);
   std::int64_t find(std::int64_t cx, std::int64_t cy) const;  // hashed mode: cell index or −1
   std::size_t cell_count() const { return dense_ ? static_cast<std::size_t>(nx_ * ny_) : cells_.size(); }
@@ -130,10 +134,9 @@ void SpatialGrid::for_each_forward_cell(std::size_t k, G&& g) const {
 
 template <class G>
 void SpatialGrid::for_each_candidate_range(std::size_t parts, G&& g) const {
-  const std::size_t cells = cell_count();
   parts = part_count(parts);
   auto visit = [&](std::size_t part) {
-    const std::size_t first = cells * part / parts, last = cells * (part + 1) / parts;
+    const auto [first, last] = part_cells(part, parts);
     for (std::size_t k = first; k < last; ++k) {
       const std::uint32_t begin = points_of(k).first, end = points_of(k).second;  // (clang 14 cannot capture bindings)
       if (begin == end) continue;
@@ -168,10 +171,9 @@ void SpatialGrid::for_each_candidate_range(std::size_t parts, G&& g) const {
 
 template <class G>
 void SpatialGrid::for_each_stencil(std::size_t parts, G&& g) const {
-  const std::size_t cells = cell_count();
   parts = part_count(parts);
   auto visit = [&](std::size_t part) {
-    const std::size_t first = cells * part / parts, last = cells * (part + 1) / parts;
+    const auto [first, last] = part_cells(part, parts);
     for (std::size_t k = first; k < last; ++k) {
       if (start_[k] == start_[k + 1]) continue;
       // a row's three cells are consecutive slots: one range for the row below, this row, above
@@ -193,10 +195,27 @@ void SpatialGrid::for_each_stencil(std::size_t parts, G&& g) const {
 }
 
 inline std::pair<std::uint32_t, std::uint32_t> SpatialGrid::part_slots(std::size_t part, std::size_t parts) const {
-  const std::size_t cells = cell_count();
-  parts = part_count(parts);
-  const std::size_t first = cells * part / parts, last = cells * (part + 1) / parts;
+  const auto [first, last] = part_cells(part, parts);
   return {start_[first], start_[last]};  // dense grids: cell k's slots are start_[k] .. start_[k + 1]
+}
+
+inline std::pair<std::size_t, std::size_t> SpatialGrid::part_cells(std::size_t part, std::size_t parts) const {
+  // cut where the points are split evenly, not the cells: a swarm that fills part of its box (a
+  // flock gathered on one side, far-flung robots) would otherwise leave a worker idle
+  const std::size_t cells = cell_count(), n = order_.size();
+  parts = part_count(parts);
+  const auto cut = [&](std::size_t p) -> std::size_t {
+    if (p == 0) return 0;
+    if (p == parts) return cells;
+    const std::size_t slot = n * p / parts;  // the first cell starting at or after it
+    std::size_t lo = 0, hi = cells;
+    while (lo < hi) {
+      const std::size_t mid = (lo + hi) / 2;
+      if (points_of(mid).first < slot) lo = mid + 1; else hi = mid;
+    }
+    return lo;
+  };
+  return {cut(part), cut(part + 1)};
 }
 
 template <class F>
