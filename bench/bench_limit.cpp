@@ -6,7 +6,8 @@
 // sort of the robots into ρ-cells, each robot's candidates as three contiguous runs of the sorted
 // arrays (its row of cells above, its own, below) in explicit vector lanes (xsimd: 8 doubles with
 // AVX-512), the collision check (pairs closer than 2r, the closest clearance) fused into that
-// loop, the Euler step, all on swarmbox's own workers. It keeps no neighbour lists, no components,
+// loop, the Euler step, all on swarmbox's own workers; a run of k steps checks its k + 1 states,
+// the last one too, as swarmbox's run observes them. It keeps no neighbour lists, no components,
 // no metrics, no trajectory: the floor any simulator of this law pays. It is checked against
 // swarmbox's trajectory (the largest position difference after the first steps, printed). It runs
 // twice, before swarmbox's run and after, and the faster counts.
@@ -62,6 +63,13 @@ class TightKernel {
   }
 
   void step() {
+    evaluate();
+    advance();
+  }
+
+  // the law and the collision check at this state, the robots sorted into cells (the last state of
+  // a run is checked too, without a step: a run of k steps sees k + 1 states, as swarmbox's does)
+  void evaluate() {
     sort_into_cells();
     const std::size_t parts = std::max<std::size_t>(1, worker_threads());
     std::vector<PerWorker<std::pair<std::size_t, double>>> found(parts, {{0, INFINITY}});
@@ -72,6 +80,12 @@ class TightKernel {
       const std::size_t first = std::min(n_, c * chunk), last = std::min(n_, first + chunk);
       for (std::size_t k = first; k < last; ++k) robot(k, found[c].value);
     });
+    contacts_ = 0;
+    clearance_ = INFINITY;
+    for (const auto& f : found) contacts_ += f.value.first, clearance_ = std::min(clearance_, f.value.second);
+  }
+
+  void advance() {
     for (std::size_t k = 0; k < n_; ++k) {  // p(k+1) = p + dt v(k), v(k+1) = v + dt u
       sx_[k] += kDt * svx_[k];
       sy_[k] += kDt * svy_[k];
@@ -79,9 +93,6 @@ class TightKernel {
       svy_[k] += kDt * uy_[k];
     }
     std::swap(x_, sx_), std::swap(y_, sy_), std::swap(vx_, svx_), std::swap(vy_, svy_), std::swap(id_, sid_);
-    contacts_ = 0;
-    clearance_ = INFINITY;
-    for (const auto& f : found) contacts_ += f.value.first, clearance_ = std::min(clearance_, f.value.second);
   }
 
   // positions back in the robots' own order
@@ -211,7 +222,7 @@ int main(int argc, char** argv) {
     }
   }
   std::printf("%9s %7s %16s %16s %7s %14s %9s %9s   %s\n", "robots", "steps", "kernel ns/r-step", "swarmbox ns/r-s",
-              "ratio", "max |dp| [m]", "set-up ms", "result ms", "kernel's last step: contacts, clearance [m]");
+              "ratio", "max |dp| [m]", "set-up ms", "result ms", "kernel's last state: contacts, clearance [m]");
   for (const auto& [n, asked] : runs) {
     const std::int64_t steps = asked > 0 ? asked : std::max<std::int64_t>(20, static_cast<std::int64_t>(2'000'000 / n));
     // agreement: the first 20 steps of both from the same start
@@ -237,6 +248,7 @@ int main(int argc, char** argv) {
       TightKernel timed(Simulation(world).state());
       const auto t = std::chrono::steady_clock::now();
       for (std::int64_t k = 0; k < steps; ++k) timed.step();
+      timed.evaluate();
       return std::pair{seconds_since(t), timed.contacts_and_clearance()};
     };
     const auto before = time_kernel();

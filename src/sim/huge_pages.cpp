@@ -59,9 +59,13 @@ void populate_pages(void* p, std::size_t bytes) noexcept {
 }
 
 void* allocate_scratch(std::size_t bytes) {
-  if (bytes < kScratchHugeFrom || !transparent_huge_pages()) {
+  if (bytes < kHuge || !transparent_huge_pages()) {
     void* p = std::malloc(bytes > 0 ? bytes : 1);
     if (!p) throw std::bad_alloc();
+    // below a huge page, its own 4 KiB pages backed in one call: rounded up to a whole huge page,
+    // a 400 KB array zeroed five times its size, and fresh huge pages were at times ten times
+    // slower to back than small ones (a virtual machine's host backing them anew)
+    if (bytes >= kScratchPopulateFrom) populate_pages(p, bytes);
     return p;
   }
   // whole huge pages, as allocate_huge_pages gives them from 2 MiB (freed by std::free too)

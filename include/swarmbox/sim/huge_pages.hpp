@@ -23,12 +23,12 @@ void populate_pages(void* p, std::size_t bytes) noexcept;
 void free_huge_pages(void* p, std::size_t bytes) noexcept;
 
 /// At least `bytes` bytes for a working array a run allocates once and then reuses every step
-/// (a grid's sorted copy, the law's sums): from kScratchHugeFrom up and where the system has
-/// transparent huge pages, whole 2 MiB pages backed at once (populate_pages). Faulted in 4 KiB at
-/// a time, a 100,000-robot flock's first steps took three times a later one's on a virtual machine.
-/// Throws std::bad_alloc; freed with std::free.
+/// (a grid's sorted copy, the law's sums), backed at once (populate_pages) from
+/// kScratchPopulateFrom up: from 2 MiB up and where the system has transparent huge pages, in
+/// whole huge pages. Faulted in 4 KiB at a time, a 100,000-robot flock's first steps took three
+/// times a later one's on a virtual machine. Throws std::bad_alloc; freed with std::free.
 void* allocate_scratch(std::size_t bytes);
-inline constexpr std::size_t kScratchHugeFrom = std::size_t{256} << 10;
+inline constexpr std::size_t kScratchPopulateFrom = std::size_t{256} << 10;
 
 template <class T>
 struct HugePageAllocator {
