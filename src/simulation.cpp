@@ -47,7 +47,7 @@ void check_state(const State& s) {
       }
       return;
     }
-  });
+  }, kParallelLightFrom);
   if (const std::size_t i = first_bad.load(); i < n) {
     std::ostringstream what;
     what << "a non-finite state p = (" << s.x[i] << ", " << s.y[i] << "), v = (" << s.vx[i] << ", " << s.vy[i] << ")";

@@ -52,7 +52,7 @@ void EulerBackend::step(const Controls& u, State& state) {
   parallel_for(state.size(), [&](std::size_t first, std::size_t last) {
     if (double_integrators_) return double_integrator_steps(dt, first, last, u, state, pending_);
     for (std::size_t i = first; i < last; ++i) euler_step(world_.robots[i].model, dt, i, u, state, drive_of(world_, i), pending_);
-  });
+  }, double_integrators_ ? kParallelLightFrom : kParallelFrom);
 }
 
 }  // namespace swarmbox

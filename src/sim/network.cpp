@@ -281,7 +281,7 @@ void rows_by_id(Neighbors& out) {
       std::uint32_t into = begin[id[k]];
       for (std::uint32_t e = sbegin[k]; e < sbegin[k + 1]; ++e) out.index[into++] = id[out.locality_index[e]];
     }
-  });
+  }, kParallelLightFrom);
 }
 
 void NeighborSearch::find(std::span<const double> x, std::span<const double> y, double rho, Neighbors& out,
@@ -320,7 +320,7 @@ void SlotCopy::gather(const State& s, std::span<const std::uint32_t> order, bool
         const std::uint32_t i = order[k];
         x[k] = s.x[i], y[k] = s.y[i];
       }
-  });
+  }, kParallelLightFrom);
 }
 
 SlotState SlotCopy::state(double rho, const double* x, const double* y) const {
@@ -341,7 +341,7 @@ void LocalityCopy::gather(const State& s, std::span<const std::uint32_t> order) 
       const std::uint32_t id = order[k];
       packed_[k] = {s.x[id], s.y[id], s.vx[id], s.vy[id]};
     }
-  });
+  }, kParallelLightFrom);
 }
 
 void sort_rows(Neighbors& rows) {

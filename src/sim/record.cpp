@@ -24,7 +24,7 @@ void append(std::initializer_list<std::pair<Record::Series*, const double*>> col
       float* out = series->data() + at;
       for (std::size_t i = first; i < last; ++i) out[i] = static_cast<float>(values[i]);
     }
-  });
+  }, kParallelLightFrom);
 }
 
 // moving as a series says it: the float sample of the speed against the rest speed

@@ -152,7 +152,7 @@ void SpatialGrid::copy_coordinates(std::span<const double> x, std::span<const do
   std::fill(py_.begin() + static_cast<std::ptrdiff_t>(n), py_.end(), 0.0);
   parallel_for(n, [&](std::size_t first, std::size_t last) {
     for (std::size_t k = first; k < last; ++k) px_[k] = x[order_[k]], py_[k] = y[order_[k]];
-  });
+  }, kParallelLightFrom);
 }
 
 void SpatialGrid::build_dense(std::span<const double> x, std::span<const double> y) {

@@ -27,11 +27,18 @@ std::size_t worker_threads();
 /// workers, it runs the chunks on the calling thread: never a deadlock, the same result.
 void run_chunks(std::size_t chunks, const std::function<void(std::size_t)>& task);
 
-/// Calls f(begin, end) over [0, n) in contiguous chunks, one per worker when n is large.
+/// Below this many robots a loop of a few operations per robot (a copy, a check, an Euler step)
+/// costs less on one thread than the workers' hand-over: at 1,000 robots such a loop takes about
+/// a microsecond, as long as waking the workers and waiting for them (measured: a 1,000-robot
+/// flock's step 5-8% faster with them on one thread, a 4,000-robot one 3% slower).
+inline constexpr std::size_t kParallelLightFrom = 2048;
+
+/// Calls f(begin, end) over [0, n) in contiguous chunks, one per worker when n is at least
+/// `from` (kParallelLightFrom for loops of a few operations per robot).
 template <class F>
-void parallel_for(std::size_t n, F&& f) {
+void parallel_for(std::size_t n, F&& f, std::size_t from = kParallelFrom) {
   const std::size_t threads = worker_threads();
-  if (n < kParallelFrom || threads == 1) {
+  if (n < from || threads == 1) {
     f(std::size_t{0}, n);
     return;
   }
