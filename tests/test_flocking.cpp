@@ -232,24 +232,35 @@ TEST_CASE("the flocking law walking the grid's candidates gives the same bits in
   NetworkSpec net_spec;
   net_spec.type = NetworkSpec::Type::radius;
   net_spec.rho = 1.7;
-  for (const double power : {1.0, 2.0, 0.5}) {  // 0.5: not a whole power, no vector lanes for it
+  // and with a few robots flung far off (as a crowd's overlaps fling them), two of them close: the
+  // grid keeps its dense core with those at its border, and the law still walks it
+  State flung = s;
+  const std::pair<double, double> far[] = {{1e4, 20.0}, {1e4 + 0.3, 20.2}, {-5e3, 30.0}, {40.0, 2e4}};
+  for (std::size_t k = 0; k < std::size(far); ++k) flung.x[k] = far[k].first, flung.y[k] = far[k].second;
+  const std::pair<double, const State*> runs[] = {{1.0, &s}, {2.0, &s}, {0.5, &s}, {1.0, &flung}};
+  for (const auto& run : runs) {  // (0.5: not a whole power, no vector lanes for it)
+    const double power = run.first;
+    const State* start = run.second;
     CAPTURE(power);
+    const bool far_flung = start == &flung;
+    CAPTURE(far_flung);
     FlockingSpec spec;
     spec.alpha = 0.5, spec.beta = 0.05, spec.gamma = 0.1;
     spec.separation.n = power;
 
     // the rows as stored, by robot id, each summed in its own order; and each sum's scale, Σ|term|
     Network stored(net_spec, n);
-    stored.update(s);
+    stored.update(*start);
     const Neighbors& rows = stored.neighbors();
     Controls expected(n), scale(n);
     for (std::size_t i = 0; i < n; ++i) {
       for (std::uint32_t k = rows.begin[i]; k < rows.begin[i + 1]; ++k) {
         const std::uint32_t j = rows.index[k];
-        const double dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i];
+        const State& at = *start;
+        const double dx = at.x[j] - at.x[i], dy = at.y[j] - at.y[i];
         const Vec2 sep = -repulsive_gradient(spec.separation, 1.0, Vec2{-dx, -dy});
-        const Vec2 term{spec.alpha * (s.vx[j] - s.vx[i]) + spec.beta * dx + spec.gamma * sep.x,
-                        spec.alpha * (s.vy[j] - s.vy[i]) + spec.beta * dy + spec.gamma * sep.y};
+        const Vec2 term{spec.alpha * (at.vx[j] - at.vx[i]) + spec.beta * dx + spec.gamma * sep.x,
+                        spec.alpha * (at.vy[j] - at.vy[i]) + spec.beta * dy + spec.gamma * sep.y};
         expected.ux[i] += term.x, expected.uy[i] += term.y;
         scale.ux[i] += std::abs(term.x), scale.uy[i] += std::abs(term.y);
       }
@@ -261,9 +272,9 @@ TEST_CASE("the flocking law walking the grid's candidates gives the same bits in
       const FlockingLaw law(spec, {});
       unsetenv("SWARMBOX_LANES");
       Network net(net_spec, n);
-      net.update(s);
+      net.update(*start);
       Controls& u = walked.emplace_back(n);
-      law.compute(s, net, u);
+      law.compute(*start, net, u);
       CHECK(net.walked_components().has_value());  // the law walked the grid
       double worst = 0.0;  // |u − expected| / Σ|term|: the sums' order differs, nothing else
       for (std::size_t i = 0; i < n; ++i)
