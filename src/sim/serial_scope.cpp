@@ -22,23 +22,28 @@ SplitChooser::SplitChooser(std::size_t robots)
 // not timed (the workers' spin and sleep carry over from the steps before: alternating step by step
 // timed that hand-over rather than the split)
 namespace {
-constexpr std::int64_t kHalf = SplitChooser::kTrials / 2, kSettle = 2;
+// trials from step 2 of every kEvery (after the first steps' fresh memory)
+constexpr std::int64_t kFirst = 2, kHalf = SplitChooser::kTrials / 2, kSettle = 2;
+
+// step k's place among the trials: 0 .. kTrials − 1 inside them
+std::int64_t trial_index(std::int64_t k) {
+  return k % SplitChooser::kEvery - kFirst;
+}
 }  // namespace
 
 bool SplitChooser::trial_at(std::int64_t k) const {
-  const std::int64_t at = k % kEvery;
-  return active_ && at >= 2 && at < 2 + kTrials;
+  const std::int64_t t = trial_index(k);
+  return active_ && t >= 0 && t < kTrials;
 }
 
 bool SplitChooser::serial_at(std::int64_t k) const {
-  return trial_at(k) ? (k % kEvery - 2 >= kHalf) : serial_;
+  return trial_at(k) ? trial_index(k) >= kHalf : serial_;
 }
 
 void SplitChooser::took(std::int64_t k, double seconds) {
   if (!trial_at(k)) return;
-  const std::int64_t in_half = (k % kEvery - 2) % kHalf;
-  if (in_half >= kSettle) (serial_at(k) ? serial_time_ : workers_time_) += seconds;
-  if (k % kEvery == 1 + kTrials) {  // the last trial: choose, and start afresh for the next ones
+  if (trial_index(k) % kHalf >= kSettle) (serial_at(k) ? serial_time_ : workers_time_) += seconds;
+  if (trial_index(k) == kTrials - 1) {  // the last trial: choose, and start afresh for the next ones
     serial_ = serial_time_ < workers_time_;
     serial_time_ = workers_time_ = 0.0;
   }
