@@ -18,6 +18,7 @@ endif()
 set(SWARMBOX_PYTHON_PACKAGE ${PROJECT_BINARY_DIR}/python/swarmbox)
 pybind11_add_module(_swarmbox MODULE NO_EXTRAS  # no LTO: the bindings are not the hot path
   src/module.cpp
+  src/allocator.cpp
   src/errors.cpp
   src/convert.cpp
   src/world_binding.cpp

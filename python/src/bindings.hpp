@@ -10,5 +10,6 @@ void bind_simulation(pybind11::module_& m);
 void bind_laws(pybind11::module_& m);
 void bind_studies(pybind11::module_& m);
 void bind_robot_models(pybind11::module_& m);
+void bind_allocator(pybind11::module_& m);  // numpy's temporaries kept on the heap (allocator.cpp)
 
 }  // namespace swarmbox::python

@@ -5,6 +5,7 @@
 PYBIND11_MODULE(_swarmbox, m) {
   m.doc() = "swarmbox: a 2-D multi-robot simulator (potential fields, consensus, flocking) on Box2D";
   m.attr("__version__") = SWARMBOX_VERSION;
+  swarmbox::python::bind_allocator(m);
   swarmbox::python::bind_errors(m);
   swarmbox::python::bind_world(m);
   swarmbox::python::bind_simulation(m);
