@@ -65,15 +65,15 @@ void BM_Pictures(benchmark::State& st, bool video, bool frames) {
 
 // Flocks on a radius network (edges drawn) at 1,000, 10,000 and 100,000 robots, to MP4: the
 // lattice starts of worlds/flocking_swarm_*.yaml (or, with `uniform`, uniform random starts over
-// the same square: overlaps, contact rings), euler, 5, 2 and 0.5 s of it.
+// the same square: overlaps, contact rings), euler, 5, 2 and 0.5 s of it (or `seconds`).
 struct FlockRun {
   World world;
   std::optional<Record> record;
   std::optional<FrameRecord> frames;
   RunResult result;
-  explicit FlockRun(std::int64_t n, bool uniform = false) {
+  explicit FlockRun(std::int64_t n, bool uniform = false, double seconds = 0.0) {
     const double side = std::sqrt(static_cast<double>(n)) - 1.0;
-    const double duration = n <= 1000 ? 5.0 : n <= 10000 ? 2.0 : 0.5;
+    const double duration = seconds > 0 ? seconds : n <= 1000 ? 5.0 : n <= 10000 ? 2.0 : 0.5;
     const std::string box = "min: [0, 0], max: [" + std::to_string(side) + ", " + std::to_string(side) + "]";
     world = world_from_yaml(
         "name: flock\nseed: 1\nphysics: euler\ntime: {dt: 0.01, duration: " + std::to_string(duration) +
@@ -91,9 +91,8 @@ struct FlockRun {
   }
 };
 
-// Arguments: robots, and 1 for uniform random starts (0: lattice).
-void BM_FlockVideo(benchmark::State& st) {
-  const FlockRun run(st.range(0), st.range(1) != 0);
+// The video of a flock's run: its frames drawn and encoded, as `swarmbox run --video` writes them.
+void flock_video(benchmark::State& st, const FlockRun& run) {
   const fs::path dir = fs::temp_directory_path() / "swarmbox-bench-render-flock";
   OutputOptions o;
   o.plots = false;
@@ -106,6 +105,17 @@ void BM_FlockVideo(benchmark::State& st) {
   fs::remove_all(dir);
   st.counters["frames_per_s"] = benchmark::Counter(
       static_cast<double>(run.frames->frames()) * static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
+}
+
+// Arguments: robots, and 1 for uniform random starts (0: lattice).
+void BM_FlockVideo(benchmark::State& st) {
+  flock_video(st, FlockRun(st.range(0), st.range(1) != 0));
+}
+
+// The same over 2 s of the flock (61 frames): the 100,000-robot row above is 16 frames, in which
+// the first frame (drawn into fresh memory) and the encoder's start and flush weigh a fifth.
+void BM_FlockVideoLong(benchmark::State& st) {
+  flock_video(st, FlockRun(st.range(0), st.range(1) != 0, 2.0));
 }
 
 // Drawing and rasterizing one frame alone (on the CPU, as video frames are), nothing encoded.
@@ -191,8 +201,9 @@ BENCHMARK(BM_FlockVideo)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(1);
+BENCHMARK(BM_FlockVideoLong)->Args({100000, 0})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
-BENCHMARK(BM_EncodeOnly)->Args({10000, 0})->Args({100000, 1})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_EncodeOnly)->Args({10000, 0})->Args({100000, 0})->Args({100000, 1})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 BENCHMARK(BM_FlockFrame)
     ->Args({1000, 0})
