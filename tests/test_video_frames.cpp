@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <random>
 
 #include "support.hpp"
 #include "swarmbox/render/canvas.hpp"
@@ -156,6 +157,47 @@ TEST_CASE("shapes at a layer's right edge are cut there, not spilled or changed"
       drawn += a.a > 0;
     }
   CHECK(drawn > 100);
+}
+
+TEST_CASE("discs and rings cut to where they can cover draw the same bytes as whole-pixel boxes") {
+  // thousands of them, of every size and subpixel offset, among segments at every angle (some
+  // reaching in from far off the layer) and polylines' round joins, translucent over one another:
+  // the pixels a cut box leaves out must all be ones the shape would have left as they were
+  std::mt19937 random(7);
+  auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(random); };
+  const Color colours[] = {{200, 0, 0, 255}, {0, 90, 200, 140}, {20, 160, 60, 60}, {40, 40, 40, 255}};
+  auto draw = [&](SplatLayer& layer, std::uint32_t seed) {
+    random.seed(seed);
+    for (int k = 0; k < 4000; ++k) {
+      const Vec2 a{uniform(-8, 139), uniform(-8, 105)};
+      const Color c = colours[k % 4];
+      switch (k % 5) {
+        case 0: layer.disc(a, uniform(0.05, 12), c); break;
+        case 1: layer.circle(a, uniform(0.3, 9), uniform(0.2, 3), c); break;
+        case 2: {  // short segments at any angle, and the axes' and diagonals' own
+          const double angle = k % 15 == 2 ? (k % 4) * 0.7853981633974483 : uniform(0, 6.283185307179586);
+          const double length = uniform(0.05, 9);
+          layer.line(a, a + Vec2{length * std::cos(angle), length * std::sin(angle)}, uniform(0.1, 4), c);
+          break;
+        }
+        case 3: layer.line(a, {uniform(-1e5, 1e5), uniform(-1e5, 1e5)}, uniform(0.2, 2), c); break;  // from far away
+        default: layer.polyline({a, a + Vec2{uniform(-6, 6), uniform(-6, 6)}, a + Vec2{uniform(-6, 6), uniform(-6, 6)}},
+                                uniform(0.5, 3), c);
+      }
+    }
+  };
+  for (const std::uint32_t seed : {1u, 2u, 3u}) {
+    CAPTURE(seed);
+    SplatLayer cut, whole;
+    cut.reset(131, 97);  // a width that is no multiple of four
+    whole.reset(131, 97);
+    whole.cut_boxes_to_support(false);
+    draw(cut, seed);
+    draw(whole, seed);
+    cut.rasterize();
+    whole.rasterize();
+    CHECK(cut.pixels() == whole.pixels());
+  }
 }
 
 TEST_CASE("a frame splatted on the CPU looks like the canvas's own triangles, labels included") {

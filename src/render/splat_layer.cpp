@@ -21,6 +21,12 @@ namespace {
 constexpr int kBandRows = 16;
 // Shapes are drawn where the coverage may be above zero: half a pixel beyond their edge.
 constexpr double kReach = 0.5;
+// How much further than exactly computed a shape's coverage may reach in the rasterizer's floats,
+// for coordinates and lengths up to `magnitude` pixels (24 bits: 6e-8 of them, a few times over),
+// and a hundredth of a pixel, as clip_span's margin.
+double rounding_slack(double magnitude) {
+  return 0.01 + 1e-6 * magnitude;
+}
 // Shapes whose box is narrower than this many pixels are drawn without narrowing each row's span.
 constexpr int kSmallBox = 8;
 
@@ -143,14 +149,24 @@ SplatLayer::Shape& SplatLayer::emplace(Kind kind, Color color) {
   return s;
 }
 
-void SplatLayer::place(double lo_x, double lo_y, double hi_x, double hi_y) {
+void SplatLayer::place(double lo_x, double lo_y, double hi_x, double hi_y, double support) {
   Shape& s = shapes_.back();
   bool finite = true;  // a NaN corner, an infinite slope: nothing to draw
   for (const float v : s.p) finite = finite && std::isfinite(v);
-  lo_x = std::max(0.0, std::floor(lo_x - kReach));
-  lo_y = std::max(0.0, std::floor(lo_y - kReach));
-  hi_x = std::min(width_ - 1.0, std::floor(hi_x + kReach));
-  hi_y = std::min(height_ - 1.0, std::floor(hi_y + kReach));
+  double x0 = std::floor(lo_x - kReach), y0 = std::floor(lo_y - kReach);
+  double x1 = std::floor(hi_x + kReach), y1 = std::floor(hi_y + kReach);
+  if (cut_to_support_ && support < kReach + 1.0) {
+    // only the pixels whose centres lie less than `support` beyond the extent: the others'
+    // coverage is 0, so leaving them out changes no byte
+    x0 = std::max(x0, std::floor(lo_x - support - 0.5) + 1.0);
+    y0 = std::max(y0, std::floor(lo_y - support - 0.5) + 1.0);
+    x1 = std::min(x1, std::ceil(hi_x + support - 0.5) - 1.0);
+    y1 = std::min(y1, std::ceil(hi_y + support - 0.5) - 1.0);
+  }
+  lo_x = std::max(0.0, x0);
+  lo_y = std::max(0.0, y0);
+  hi_x = std::min(width_ - 1.0, x1);
+  hi_y = std::min(height_ - 1.0, y1);
   if (!finite || !(lo_x <= hi_x && lo_y <= hi_y)) {  // off the layer (or NaN)
     shapes_.pop_back();
     return;
@@ -171,7 +187,10 @@ void SplatLayer::begin_parts(std::size_t parts) {
   first_piece_ = pieces_used_;
   pieces_used_ += parts;
   while (pieces_.size() < pieces_used_) pieces_.push_back(std::make_unique<SplatLayer>());
-  for (std::size_t part = 0; part < parts; ++part) piece(part).reset(width_, height_);
+  for (std::size_t part = 0; part < parts; ++part) {
+    piece(part).reset(width_, height_);
+    piece(part).cut_to_support_ = cut_to_support_;
+  }
   parts_ = parts;
 }
 
@@ -222,7 +241,9 @@ void SplatLayer::fill_ring(Vec2 center, double outer, double inner, Color color)
   p[1] = f(center.y);
   p[2] = f(outer);
   p[3] = f(inner);
-  place(center.x - outer, center.y - outer, center.x + outer, center.y + outer);
+  // coverage follows the distance to the centre alone: 0 from half a pixel beyond the outer edge
+  place(center.x - outer, center.y - outer, center.x + outer, center.y + outer,
+        kReach + rounding_slack(std::max(std::fabs(center.x), std::fabs(center.y)) + outer));
 }
 
 void SplatLayer::disc(Vec2 center, double radius, Color color) {

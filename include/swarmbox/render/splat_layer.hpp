@@ -53,6 +53,11 @@ class SplatLayer {
   /// items (rectangles, colour maps) are not drawn.
   void draw(const DrawList& list, const Font& font);
 
+  /// Whether discs' and rings' boxes are cut to where their coverage can be above 0 (the
+  /// default), or kept to whole pixels beyond their extent as other shapes' are: the same bytes
+  /// either way, which a test checks through this switch.
+  void cut_boxes_to_support(bool on) { cut_to_support_ = on; }
+
   /// Shapes recorded by parallel workers: begin_parts(parts) readies `parts` pieces, layers of
   /// this one's size for workers to draw into (piece(p) for part p, each from one thread at a
   /// time); end_parts() appends the pieces' shapes in part order, so the layer ends as if the parts
@@ -81,7 +86,16 @@ class SplatLayer {
   // dropped there: off the layer, not finite). Built elsewhere and copied in, a shape was read back
   // in 16-byte pieces from its narrower stores, each load stalled until they retired.
   Shape& emplace(Kind kind, Color color);
-  void place(double lo_x, double lo_y, double hi_x, double hi_y);
+  // The box of the shape just emplaced: the pixels within half a pixel of its extent [lo, hi]
+  // (whole pixels: floor(lo − ½) to floor(hi + ½)), and, where its coverage is known to be 0 at
+  // every pixel centre `support` or more beyond the extent, only the pixels whose centres lie
+  // closer. A ring's coverage follows the distance to its centre alone (support ½): a big swarm's
+  // discs lose a row and a column, blocks of four pixels the rasterizer would have evaluated to
+  // nothing. A triangle's or a segment's corner covers a little beyond half a pixel (its two
+  // edges' distances are each under the pixel's): they keep whole pixels. (Segments cut to their
+  // exact reach, ½ to 0.71, drew the same bytes but made a frame slower on two workers.)
+  void place(double lo_x, double lo_y, double hi_x, double hi_y, double support = kNoSupport);
+  static constexpr double kNoSupport = 1e300;
   void fill_ring(Vec2 center, double outer, double inner, Color color);
   using Shapes = std::vector<Shape, HugePageAllocator<Shape>>;
   // shapes [begin, end) of one list, in drawing order with the others: the layer's own (kOwn) or
@@ -97,6 +111,7 @@ class SplatLayer {
   void rasterize_into(const float* background, std::uint8_t* out);
 
   int width_ = 0, height_ = 0;
+  bool cut_to_support_ = true;
   const Font* font_ = nullptr;
   // a 100,000-robot frame's shapes are tens of megabytes: huge pages spare their first touches
   Shapes shapes_;
