@@ -137,6 +137,7 @@ void SplatLayer::reset(int width, int height) {
   width_ = width;
   height_ = height;
   shapes_.clear();
+  rows_.clear();
   runs_.clear();
   open_ = piece_shapes_ = pieces_used_ = parts_ = 0;
   font_ = nullptr;
@@ -175,6 +176,7 @@ void SplatLayer::place(double lo_x, double lo_y, double hi_x, double hi_y, doubl
   s.y0 = static_cast<std::int16_t>(lo_y);
   s.x1 = static_cast<std::int16_t>(hi_x);
   s.y1 = static_cast<std::int16_t>(hi_y);
+  rows_.push_back(static_cast<std::uint32_t>(s.y0) << 16 | static_cast<std::uint32_t>(s.y1));
 }
 
 void SplatLayer::close_run() {
@@ -530,9 +532,10 @@ void SplatLayer::rasterize_into(const float* background, std::uint8_t* target) {
   close_run();
   band_start_.assign(static_cast<std::size_t>(bands) + 1, 0);
   for (const Run& run : runs_) {
-    const Shapes& list = shapes_of(run);
+    const std::vector<std::uint32_t>& rows = rows_of(run);
     for (std::size_t i = run.begin; i < run.end; ++i)
-      for (int b = list[i].y0 / kBandRows; b <= list[i].y1 / kBandRows; ++b) ++band_start_[static_cast<std::size_t>(b) + 1];
+      for (std::uint32_t b = (rows[i] >> 16) / kBandRows; b <= (rows[i] & 0xffffu) / kBandRows; ++b)
+        ++band_start_[b + 1];
   }
   for (std::size_t b = 1; b < band_start_.size(); ++b) band_start_[b] += band_start_[b - 1];
   band_shapes_.resize(band_start_.back());
@@ -540,9 +543,10 @@ void SplatLayer::rasterize_into(const float* background, std::uint8_t* target) {
     std::vector<std::uint32_t> next(band_start_.begin(), band_start_.end() - 1);
     for (const Run& run : runs_) {
       const Shapes& list = shapes_of(run);
+      const std::vector<std::uint32_t>& rows = rows_of(run);
       for (std::size_t i = run.begin; i < run.end; ++i)
-        for (int b = list[i].y0 / kBandRows; b <= list[i].y1 / kBandRows; ++b)
-          band_shapes_[next[static_cast<std::size_t>(b)]++] = &list[i];
+        for (std::uint32_t b = (rows[i] >> 16) / kBandRows; b <= (rows[i] & 0xffffu) / kBandRows; ++b)
+          band_shapes_[next[b]++] = &list[i];
     }
   }
   auto band = [&](std::size_t b) {

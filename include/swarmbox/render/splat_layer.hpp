@@ -105,6 +105,9 @@ class SplatLayer {
     std::size_t source, begin, end;
   };
   const Shapes& shapes_of(const Run& run) const { return run.source == kOwn ? shapes_ : pieces_[run.source]->shapes_; }
+  const std::vector<std::uint32_t>& rows_of(const Run& run) const {
+    return run.source == kOwn ? rows_ : pieces_[run.source]->rows_;
+  }
   void close_run();
   void draw_rows(int y0, int y1, const Shape* const* order, std::size_t count, const float* background,
                  std::uint8_t* out);
@@ -115,6 +118,10 @@ class SplatLayer {
   const Font* font_ = nullptr;
   // a 100,000-robot frame's shapes are tens of megabytes: huge pages spare their first touches
   Shapes shapes_;
+  // each shape's first and last row (16 bits each), apart from the shape: binning the shapes by
+  // band reads these alone, so a shape's cache line is read only by the worker that draws its
+  // band (on two cores, rewriting 24 MB of lines the other core had read cost 12 ms, not 2)
+  std::vector<std::uint32_t> rows_;
   std::vector<Run> runs_;         // the shapes in drawing order, up to shapes_[open_ ..)
   std::size_t open_ = 0;          // where the layer's own shapes not yet in runs_ begin
   std::size_t piece_shapes_ = 0;  // shapes held by the pieces in runs_
