@@ -159,10 +159,10 @@ TEST_CASE("shapes at a layer's right edge are cut there, not spilled or changed"
   CHECK(drawn > 100);
 }
 
-TEST_CASE("discs and rings cut to where they can cover draw the same bytes as whole-pixel boxes") {
-  // thousands of them, of every size and subpixel offset, among segments at every angle (some
-  // reaching in from far off the layer) and polylines' round joins, translucent over one another:
-  // the pixels a cut box leaves out must all be ones the shape would have left as they were
+TEST_CASE("discs, rings and segments cut to where they can cover draw the same bytes as whole-pixel boxes") {
+  // thousands of them, of every size, angle and subpixel offset, from hairlines to wide strokes,
+  // some reaching in from far off the layer, polylines with their round joins, translucent over one
+  // another: the pixels a cut box leaves out must all be ones the shape would have left as they were
   std::mt19937 random(7);
   auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(random); };
   const Color colours[] = {{200, 0, 0, 255}, {0, 90, 200, 140}, {20, 160, 60, 60}, {40, 40, 40, 255}};

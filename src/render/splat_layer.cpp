@@ -272,7 +272,11 @@ void SplatLayer::line(Vec2 a, Vec2 b, double width, Color color) {
   p[6] = inverse(u.x);
   p[7] = inverse(-u.y);
   const double ex = std::fabs(u.y) * half, ey = std::fabs(u.x) * half;
-  place(std::min(a.x, b.x) - ex, std::min(a.y, b.y) - ey, std::max(a.x, b.x) + ex, std::max(a.y, b.y) + ey);
+  // coverage is 0 from half a pixel beyond the rectangle, across and along: the box of that
+  // rectangle grown by half a pixel reaches (|u_x| + |u_y|) / 2 beyond this one on every side
+  place(std::min(a.x, b.x) - ex, std::min(a.y, b.y) - ey, std::max(a.x, b.x) + ex, std::max(a.y, b.y) + ey,
+        0.5 * (std::fabs(u.x) + std::fabs(u.y)) +
+            rounding_slack(std::max(std::fabs(a.x), std::fabs(a.y)) + length + half));
 }
 
 void SplatLayer::polyline(const std::vector<Vec2>& points, double width, Color color) {

@@ -53,8 +53,8 @@ class SplatLayer {
   /// items (rectangles, colour maps) are not drawn.
   void draw(const DrawList& list, const Font& font);
 
-  /// Whether discs' and rings' boxes are cut to where their coverage can be above 0 (the
-  /// default), or kept to whole pixels beyond their extent as other shapes' are: the same bytes
+  /// Whether discs', rings' and segments' boxes are cut to where their coverage can be above 0
+  /// (the default), or kept to whole pixels beyond their extent as triangles' are: the same bytes
   /// either way, which a test checks through this switch.
   void cut_boxes_to_support(bool on) { cut_to_support_ = on; }
 
@@ -89,11 +89,11 @@ class SplatLayer {
   // The box of the shape just emplaced: the pixels within half a pixel of its extent [lo, hi]
   // (whole pixels: floor(lo − ½) to floor(hi + ½)), and, where its coverage is known to be 0 at
   // every pixel centre `support` or more beyond the extent, only the pixels whose centres lie
-  // closer. A ring's coverage follows the distance to its centre alone (support ½): a big swarm's
-  // discs lose a row and a column, blocks of four pixels the rasterizer would have evaluated to
-  // nothing. A triangle's or a segment's corner covers a little beyond half a pixel (its two
-  // edges' distances are each under the pixel's): they keep whole pixels. (Segments cut to their
-  // exact reach, ½ to 0.71, drew the same bytes but made a frame slower on two workers.)
+  // closer. A ring's coverage follows the distance to its centre alone (support ½), a segment's
+  // the distances across and along it (½ to 0.71 beyond its box, by its angle): a big swarm's discs
+  // and edges lose a row and a column, blocks of four pixels the rasterizer would have evaluated to
+  // nothing. A triangle's sharp corner covers further (its two edges' distances are each under the
+  // pixel's): it keeps whole pixels.
   void place(double lo_x, double lo_y, double hi_x, double hi_y, double support = kNoSupport);
   static constexpr double kNoSupport = 1e300;
   void fill_ring(Vec2 center, double outer, double inner, Color color);
