@@ -240,9 +240,9 @@ TEST_CASE("the flocking law walking the grid's candidates gives the same bits in
   const std::pair<double, const State*> runs[] = {{1.0, &s}, {2.0, &s}, {0.5, &s}, {1.0, &flung}};
   for (const auto& run : runs) {  // (0.5: not a whole power, no vector lanes for it)
     const double power = run.first;
-    const State* start = run.second;
+    const State& at = *run.second;
     CAPTURE(power);
-    const bool far_flung = start == &flung;
+    const bool far_flung = &at == &flung;
     CAPTURE(far_flung);
     FlockingSpec spec;
     spec.alpha = 0.5, spec.beta = 0.05, spec.gamma = 0.1;
@@ -250,13 +250,12 @@ TEST_CASE("the flocking law walking the grid's candidates gives the same bits in
 
     // the rows as stored, by robot id, each summed in its own order; and each sum's scale, Σ|term|
     Network stored(net_spec, n);
-    stored.update(*start);
+    stored.update(at);
     const Neighbors& rows = stored.neighbors();
     Controls expected(n), scale(n);
     for (std::size_t i = 0; i < n; ++i) {
       for (std::uint32_t k = rows.begin[i]; k < rows.begin[i + 1]; ++k) {
         const std::uint32_t j = rows.index[k];
-        const State& at = *start;
         const double dx = at.x[j] - at.x[i], dy = at.y[j] - at.y[i];
         const Vec2 sep = -repulsive_gradient(spec.separation, 1.0, Vec2{-dx, -dy});
         const Vec2 term{spec.alpha * (at.vx[j] - at.vx[i]) + spec.beta * dx + spec.gamma * sep.x,
@@ -272,9 +271,9 @@ TEST_CASE("the flocking law walking the grid's candidates gives the same bits in
       const FlockingLaw law(spec, {});
       unsetenv("SWARMBOX_LANES");
       Network net(net_spec, n);
-      net.update(*start);
+      net.update(at);
       Controls& u = walked.emplace_back(n);
-      law.compute(*start, net, u);
+      law.compute(at, net, u);
       CHECK(net.walked_components().has_value());  // the law walked the grid
       double worst = 0.0;  // |u − expected| / Σ|term|: the sums' order differs, nothing else
       for (std::size_t i = 0; i < n; ++i)

@@ -27,6 +27,16 @@ constexpr double kReach = 0.5;
 double rounding_slack(double magnitude) {
   return 0.01 + 1e-6 * magnitude;
 }
+// A shape's first and last row in 32 bits (SplatLayer::rows_), and the bands they fall in.
+std::uint32_t packed_rows(std::int16_t first, std::int16_t last) {
+  return static_cast<std::uint32_t>(first) << 16 | static_cast<std::uint32_t>(last);
+}
+std::uint32_t first_band(std::uint32_t rows) {
+  return (rows >> 16) / kBandRows;
+}
+std::uint32_t last_band(std::uint32_t rows) {
+  return (rows & 0xffffu) / kBandRows;
+}
 // Shapes whose box is narrower than this many pixels are drawn without narrowing each row's span.
 constexpr int kSmallBox = 8;
 
@@ -176,7 +186,7 @@ void SplatLayer::place(double lo_x, double lo_y, double hi_x, double hi_y, doubl
   s.y0 = static_cast<std::int16_t>(lo_y);
   s.x1 = static_cast<std::int16_t>(hi_x);
   s.y1 = static_cast<std::int16_t>(hi_y);
-  rows_.push_back(static_cast<std::uint32_t>(s.y0) << 16 | static_cast<std::uint32_t>(s.y1));
+  rows_.push_back(packed_rows(s.y0, s.y1));
 }
 
 void SplatLayer::close_run() {
@@ -538,8 +548,7 @@ void SplatLayer::rasterize_into(const float* background, std::uint8_t* target) {
   for (const Run& run : runs_) {
     const std::vector<std::uint32_t>& rows = rows_of(run);
     for (std::size_t i = run.begin; i < run.end; ++i)
-      for (std::uint32_t b = (rows[i] >> 16) / kBandRows; b <= (rows[i] & 0xffffu) / kBandRows; ++b)
-        ++band_start_[b + 1];
+      for (std::uint32_t b = first_band(rows[i]); b <= last_band(rows[i]); ++b) ++band_start_[b + 1];
   }
   for (std::size_t b = 1; b < band_start_.size(); ++b) band_start_[b] += band_start_[b - 1];
   band_shapes_.resize(band_start_.back());
@@ -549,8 +558,7 @@ void SplatLayer::rasterize_into(const float* background, std::uint8_t* target) {
       const Shapes& list = shapes_of(run);
       const std::vector<std::uint32_t>& rows = rows_of(run);
       for (std::size_t i = run.begin; i < run.end; ++i)
-        for (std::uint32_t b = (rows[i] >> 16) / kBandRows; b <= (rows[i] & 0xffffu) / kBandRows; ++b)
-          band_shapes_[next[b]++] = &list[i];
+        for (std::uint32_t b = first_band(rows[i]); b <= last_band(rows[i]); ++b) band_shapes_[next[b]++] = &list[i];
     }
   }
   auto band = [&](std::size_t b) {

@@ -8,6 +8,8 @@ import sys
 
 import pytest
 
+pytestmark = pytest.mark.skipif(not sys.platform.startswith("linux"), reason="glibc's allocator")
+
 # ten 320 KB arrays made and freed three times, as a 10,000-robot numpy law's temporaries are; then
 # what the heap keeps free at its top (glibc's mallinfo2().keepcost)
 HEAP_KEPT = """
@@ -33,16 +35,12 @@ def heap_kept(**environment):
 
 
 def test_the_freed_temporaries_stay_on_the_heap():
-    if not sys.platform.startswith("linux"):
-        pytest.skip("glibc's allocator")
     tuned, kept = heap_kept()
     assert tuned
     assert kept >= 3_000_000  # the ten arrays' 3.2 MB, ready for the next step
 
 
 def test_glibc_as_it_was_when_asked_or_when_the_user_tuned_it():
-    if not sys.platform.startswith("linux"):
-        pytest.skip("glibc's allocator")
     tuned, kept = heap_kept(SWARMBOX_TUNE_MALLOC="0")
     assert not tuned
     assert kept < 1_000_000  # glibc's default trims the top: the same arrays go back to the system
