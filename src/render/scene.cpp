@@ -133,14 +133,14 @@ void draw_edges(Pen& pen, const World& world, const FrameState& r, const Viewpor
       // kept from frame to frame: a video's frames would otherwise touch fresh pages each time
       // (references: the workers below must see this thread's, not their own)
       struct Scratch {
-        std::vector<double> x, y;
+        ScratchVector<double> x, y;
         SpatialGrid grid;
-        std::vector<Vec2> pixel;
+        ScratchVector<Vec2> pixel;
       };
       thread_local Scratch kept;
-      std::vector<double>&x = kept.x, &y = kept.y;  // (not bindings: clang 14 cannot capture those)
+      ScratchVector<double>&x = kept.x, &y = kept.y;  // (not bindings: clang 14 cannot capture those)
       SpatialGrid& grid = kept.grid;
-      std::vector<Vec2>& pixel = kept.pixel;
+      ScratchVector<Vec2>& pixel = kept.pixel;
       x.assign(r.x.begin(), r.x.end());
       y.assign(r.y.begin(), r.y.end());
       grid.build(x, y, net.rho);

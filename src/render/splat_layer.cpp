@@ -153,17 +153,13 @@ void SplatLayer::reset(int width, int height) {
   font_ = nullptr;
 }
 
-SplatLayer::Shape& SplatLayer::emplace(Kind kind, Color color) {
-  Shape& s = shapes_.emplace_back();  // zeroed: the kind's unused parameters are 0
-  s.kind = kind;
-  s.color = color;
-  return s;
-}
-
-void SplatLayer::place(double lo_x, double lo_y, double hi_x, double hi_y, double support) {
-  Shape& s = shapes_.back();
-  bool finite = true;  // a NaN corner, an infinite slope: nothing to draw
-  for (const float v : s.p) finite = finite && std::isfinite(v);
+void SplatLayer::place(Kind kind, Color color, const Params& p, double lo_x, double lo_y, double hi_x, double hi_y,
+                       double support) {
+  static_assert(sizeof(Shape) == 64 && alignof(Shape) <= __STDCPP_DEFAULT_NEW_ALIGNMENT__,
+                "a shape is one cache line, aligned by operator new (HugePageAllocator below 2 MiB)");
+  // a NaN corner, an infinite slope: nothing to draw (x − x is 0 for finite x alone)
+  const Params4 zero = (p.a - p.a) + (p.b - p.b) + (p.c - p.c);
+  if (!(zero[0] == 0.0f && zero[1] == 0.0f && zero[2] == 0.0f && zero[3] == 0.0f)) return;
   double x0 = std::floor(lo_x - kReach), y0 = std::floor(lo_y - kReach);
   double x1 = std::floor(hi_x + kReach), y1 = std::floor(hi_y + kReach);
   if (cut_to_support_ && support < kReach + 1.0) {
@@ -178,15 +174,29 @@ void SplatLayer::place(double lo_x, double lo_y, double hi_x, double hi_y, doubl
   lo_y = std::max(0.0, y0);
   hi_x = std::min(width_ - 1.0, x1);
   hi_y = std::min(height_ - 1.0, y1);
-  if (!finite || !(lo_x <= hi_x && lo_y <= hi_y)) {  // off the layer (or NaN)
-    shapes_.pop_back();
-    return;
-  }
-  s.x0 = static_cast<std::int16_t>(lo_x);
-  s.y0 = static_cast<std::int16_t>(lo_y);
-  s.x1 = static_cast<std::int16_t>(hi_x);
-  s.y1 = static_cast<std::int16_t>(hi_y);
-  rows_.push_back(packed_rows(s.y0, s.y1));
+  if (!(lo_x <= hi_x && lo_y <= hi_y)) return;  // off the layer (or NaN)
+  const auto box_x0 = static_cast<std::int16_t>(lo_x), box_y0 = static_cast<std::int16_t>(lo_y);
+  const auto box_x1 = static_cast<std::int16_t>(hi_x), box_y1 = static_cast<std::int16_t>(hi_y);
+  Shape* to = &shapes_.emplace_back();  // nothing written yet (HugePageAllocatorNoFill)
+  rows_.push_back(packed_rows(box_y0, box_y1));
+#if defined(__SSE2__)
+  // the line in four registers, written around the caches (a whole line at once, not first read)
+  static_assert(offsetof(Shape, rgba) == 1 && offsetof(Shape, x0) == 6 && offsetof(Shape, y0) == 8 &&
+                offsetof(Shape, x1) == 10 && offsetof(Shape, y1) == 12 && offsetof(Shape, p) == 16);
+  const auto u16 = [](std::int16_t v) { return static_cast<std::uint64_t>(static_cast<std::uint16_t>(v)); };
+  const std::uint64_t low = static_cast<std::uint64_t>(kind) | std::uint64_t{color.r} << 8 |
+                            std::uint64_t{color.g} << 16 | std::uint64_t{color.b} << 24 |
+                            std::uint64_t{color.a} << 32 | u16(box_x0) << 48;
+  const std::uint64_t high = u16(box_y0) | u16(box_x1) << 16 | u16(box_y1) << 32;
+  auto* line = reinterpret_cast<__m128i*>(to);
+  _mm_stream_si128(line, _mm_set_epi64x(static_cast<long long>(high), static_cast<long long>(low)));
+  _mm_stream_si128(line + 1, reinterpret_cast<__m128i>(p.a));
+  _mm_stream_si128(line + 2, reinterpret_cast<__m128i>(p.b));
+  _mm_stream_si128(line + 3, reinterpret_cast<__m128i>(p.c));
+#else
+  *to = Shape{kind, {color.r, color.g, color.b, color.a}, box_x0, box_y0, box_x1, box_y1, {}};
+  std::memcpy(to->p, &p, sizeof to->p);
+#endif
 }
 
 void SplatLayer::close_run() {
@@ -232,7 +242,7 @@ void SplatLayer::triangle(Vec2 a, Vec2 b, Vec2 c, Color color) {
   double lengths[3];
   for (int e = 0; e < 3; ++e)
     if ((lengths[e] = norm(corners[(e + 1) % 3] - corners[e])) == 0.0) return;
-  float* p = emplace(Kind::triangle, color).p;
+  float p[12];
   for (int e = 0; e < 3; ++e) {
     const Vec2 from = corners[e], to = corners[(e + 1) % 3], r = corners[(e + 2) % 3];
     const Vec2 d = to - from;
@@ -244,17 +254,14 @@ void SplatLayer::triangle(Vec2 a, Vec2 b, Vec2 c, Color color) {
     p[3 * e + 2] = f(-dot(n, from));
     p[9 + e] = inverse(n.x);
   }
-  place(std::min({a.x, b.x, c.x}), std::min({a.y, b.y, c.y}), std::max({a.x, b.x, c.x}), std::max({a.y, b.y, c.y}));
+  place(Kind::triangle, color,
+        Params{Params4{p[0], p[1], p[2], p[3]}, Params4{p[4], p[5], p[6], p[7]}, Params4{p[8], p[9], p[10], p[11]}},
+        std::min({a.x, b.x, c.x}), std::min({a.y, b.y, c.y}), std::max({a.x, b.x, c.x}), std::max({a.y, b.y, c.y}));
 }
 
 void SplatLayer::fill_ring(Vec2 center, double outer, double inner, Color color) {
-  float* p = emplace(Kind::ring, color).p;
-  p[0] = f(center.x);
-  p[1] = f(center.y);
-  p[2] = f(outer);
-  p[3] = f(inner);
   // coverage follows the distance to the centre alone: 0 from half a pixel beyond the outer edge
-  place(center.x - outer, center.y - outer, center.x + outer, center.y + outer,
+  place(Kind::ring, color, Params{Params4{f(center.x), f(center.y), f(outer), f(inner)}, Params4{}, Params4{}}, center.x - outer, center.y - outer, center.x + outer, center.y + outer,
         kReach + rounding_slack(std::max(std::fabs(center.x), std::fabs(center.y)) + outer));
 }
 
@@ -272,19 +279,12 @@ void SplatLayer::line(Vec2 a, Vec2 b, double width, Color color) {
   if (length == 0.0) return;
   const Vec2 u = (1.0 / length) * d;
   const double half = width / 2;
-  float* p = emplace(Kind::segment, color).p;
-  p[0] = f(a.x);
-  p[1] = f(a.y);
-  p[2] = f(u.x);
-  p[3] = f(u.y);
-  p[4] = f(half);
-  p[5] = f(length);
-  p[6] = inverse(u.x);
-  p[7] = inverse(-u.y);
+  const Params p{Params4{f(a.x), f(a.y), f(u.x), f(u.y)}, Params4{f(half), f(length), inverse(u.x), inverse(-u.y)},
+                 Params4{}};
   const double ex = std::fabs(u.y) * half, ey = std::fabs(u.x) * half;
   // coverage is 0 from half a pixel beyond the rectangle, across and along: the box of that
   // rectangle grown by half a pixel reaches (|u_x| + |u_y|) / 2 beyond this one on every side
-  place(std::min(a.x, b.x) - ex, std::min(a.y, b.y) - ey, std::max(a.x, b.x) + ex, std::max(a.y, b.y) + ey,
+  place(Kind::segment, color, p, std::min(a.x, b.x) - ex, std::min(a.y, b.y) - ey, std::max(a.x, b.x) + ex, std::max(a.y, b.y) + ey,
         0.5 * (std::fabs(u.x) + std::fabs(u.y)) +
             rounding_slack(std::max(std::fabs(a.x), std::fabs(a.y)) + length + half));
 }
@@ -314,17 +314,10 @@ void SplatLayer::glyph(Vec2 lo, Vec2 hi, Vec2 tex_lo, Vec2 tex_hi, Color color, 
   // atlas texels at the pixel centre x: s = s0 + (x − x0)·ds, in texels (GL_LINEAR's centres at +0.5)
   const double aw = font.atlas_width(), ah = font.atlas_height();
   const double ds = (tex_hi.x - tex_lo.x) / (hi.x - lo.x) * aw, dt = (tex_hi.y - tex_lo.y) / (hi.y - lo.y) * ah;
-  float* p = emplace(Kind::glyph, color).p;
-  p[0] = f(lo.x);
-  p[1] = f(lo.y);
-  p[2] = f(hi.x);
-  p[3] = f(hi.y);
-  p[4] = f(tex_lo.x * aw);
-  p[5] = f(tex_lo.y * ah);
-  p[6] = f(ds);
-  p[7] = f(dt);
+  const Params p{Params4{f(lo.x), f(lo.y), f(hi.x), f(hi.y)},
+                 Params4{f(tex_lo.x * aw), f(tex_lo.y * ah), f(ds), f(dt)}, Params4{}};
   // GL draws the pixels whose centres lie inside the quad: the box need not reach beyond it
-  place(lo.x + kReach, lo.y + kReach, hi.x - kReach, hi.y - kReach);
+  place(Kind::glyph, color, p, lo.x + kReach, lo.y + kReach, hi.x - kReach, hi.y - kReach);
 }
 
 void SplatLayer::draw(const DrawList& list, const Font& font) {
@@ -385,7 +378,7 @@ void SplatLayer::draw_rows(int y0, int y1, const Shape* const* order, std::size_
     const Shape& s = *order[k];
     const int top = std::max<int>(y0, s.y0), bottom = std::min<int>(y1 - 1, s.y1);
     const float* p = s.p;
-    const Float4 color = premultiplied(s.color);
+    const Float4 color = premultiplied({s.rgba[0], s.rgba[1], s.rgba[2], s.rgba[3]});
     // a small shape (a big swarm's glyphs and edges) is evaluated over its whole box row: cheaper
     // than narrowing the span, and the same bytes, since the narrowing, by its margin, skips only
     // pixels of zero coverage (blend4 leaves them as they are); its tests that skip a whole row
@@ -546,7 +539,7 @@ void SplatLayer::rasterize_into(const float* background, std::uint8_t* target) {
   close_run();
   band_start_.assign(static_cast<std::size_t>(bands) + 1, 0);
   for (const Run& run : runs_) {
-    const std::vector<std::uint32_t>& rows = rows_of(run);
+    const ScratchVector<std::uint32_t>& rows = rows_of(run);
     for (std::size_t i = run.begin; i < run.end; ++i)
       for (std::uint32_t b = first_band(rows[i]); b <= last_band(rows[i]); ++b) ++band_start_[b + 1];
   }
@@ -556,7 +549,7 @@ void SplatLayer::rasterize_into(const float* background, std::uint8_t* target) {
     std::vector<std::uint32_t> next(band_start_.begin(), band_start_.end() - 1);
     for (const Run& run : runs_) {
       const Shapes& list = shapes_of(run);
-      const std::vector<std::uint32_t>& rows = rows_of(run);
+      const ScratchVector<std::uint32_t>& rows = rows_of(run);
       for (std::size_t i = run.begin; i < run.end; ++i)
         for (std::uint32_t b = first_band(rows[i]); b <= last_band(rows[i]); ++b) band_shapes_[next[b]++] = &list[i];
     }

@@ -13,6 +13,10 @@
 #include <utility>
 #include <vector>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace swarmbox {
 namespace detail {
 extern thread_local bool serial_here;  // a SerialScope's (serial_scope.cpp)
@@ -27,6 +31,14 @@ thread_local bool inside_task = false;
 // spins only kShortSpin next time, leaving the core to threads with work (the video's encoder).
 constexpr auto kSpin = std::chrono::microseconds(300);
 constexpr auto kShortSpin = std::chrono::microseconds(20);
+
+// Stores that bypassed the caches (SplatLayer's shapes) made visible to other threads before a
+// task is reported done or handed out: the locks' ordering is not documented to cover them.
+inline void publish_streamed_stores() {
+#if defined(__SSE2__)
+  _mm_sfence();
+#endif
+}
 
 // tells the core this is a wait loop, leaving its pipeline to a sibling hyperthread
 inline void pause() {
@@ -74,6 +86,7 @@ class WorkerPool {
   bool try_run(std::size_t chunks, const std::function<void(std::size_t)>& task) {
     std::unique_lock busy(busy_, std::try_to_lock);
     if (!busy.owns_lock()) return false;
+    publish_streamed_stores();
     {
       std::lock_guard lock(mutex_);
       task_ = &task;
@@ -104,6 +117,7 @@ class WorkerPool {
       std::lock_guard lock(mutex_);
       if (!error_) error_ = std::current_exception();
     }
+    publish_streamed_stores();
     inside_task = false;
   }
 

@@ -76,28 +76,37 @@ class SplatLayer {
 
  private:
   enum class Kind : std::uint8_t { triangle, ring, segment, glyph };
-  struct Shape {
+  // one cache line; no member initialisers, so that the list grows without writing a shape twice
+  struct alignas(16) Shape {
     Kind kind;
-    Color color;
+    std::uint8_t rgba[4];
     std::int16_t x0, y0, x1, y1;  // pixels that may be covered: [x0, x1] × [y0, y1]
     float p[12];                  // the kind's parameters (splat_layer.cpp)
   };
-  // A new shape written in place at the end of the list, then given its box by place() (or
-  // dropped there: off the layer, not finite). Built elsewhere and copied in, a shape was read back
-  // in 16-byte pieces from its narrower stores, each load stalled until they retired.
-  Shape& emplace(Kind kind, Color color);
-  // The box of the shape just emplaced: the pixels within half a pixel of its extent [lo, hi]
-  // (whole pixels: floor(lo − ½) to floor(hi + ½)), and, where its coverage is known to be 0 at
-  // every pixel centre `support` or more beyond the extent, only the pixels whose centres lie
-  // closer. A ring's coverage follows the distance to its centre alone (support ½), a segment's
-  // the distances across and along it (½ to 0.71 beyond its box, by its angle): a big swarm's discs
+  // A shape's twelve parameters, four floats to a register (GCC's and Clang's vector extension):
+  // a shape is built in registers and written to the list whole (place).
+  typedef float Params4 __attribute__((vector_size(16)));
+  struct Params {
+    Params4 a, b, c;
+  };
+  // Appends a shape of these parameters whose box is the pixels within half a pixel of its
+  // extent [lo, hi] (whole pixels: floor(lo − ½) to floor(hi + ½)), and, where its coverage is
+  // known to be 0 at every pixel centre `support` or more beyond the extent, only the pixels whose
+  // centres lie closer; or drops it (off the layer, a parameter not finite).
+  // A ring's coverage follows the distance to its centre alone (support ½), a segment's the
+  // distances across and along it (½ to 0.71 beyond its box, by its angle): a big swarm's discs
   // and edges lose a row and a column, blocks of four pixels the rasterizer would have evaluated to
   // nothing. A triangle's sharp corner covers further (its two edges' distances are each under the
   // pixel's): it keeps whole pixels.
-  void place(double lo_x, double lo_y, double hi_x, double hi_y, double support = kNoSupport);
+  // The shape is written with stores that bypass the caches: a frame's shapes are read by
+  // whichever worker draws their band, and rewriting lines another core had read waits for that
+  // core's copies (24 MB of shapes: 9–12 ms on two cores here, against 1 ms streamed). The workers
+  // make such stores visible to each other at the end of each task (parallel.cpp).
+  void place(Kind kind, Color color, const Params& p, double lo_x, double lo_y, double hi_x, double hi_y,
+             double support = kNoSupport);
   static constexpr double kNoSupport = 1e300;
   void fill_ring(Vec2 center, double outer, double inner, Color color);
-  using Shapes = std::vector<Shape, HugePageAllocator<Shape>>;
+  using Shapes = std::vector<Shape, HugePageAllocatorNoFill<Shape>>;
   // shapes [begin, end) of one list, in drawing order with the others: the layer's own (kOwn) or
   // piece `source`'s (an index, not a pointer: a layer moved keeps its runs)
   static constexpr std::size_t kOwn = static_cast<std::size_t>(-1);
@@ -105,7 +114,7 @@ class SplatLayer {
     std::size_t source, begin, end;
   };
   const Shapes& shapes_of(const Run& run) const { return run.source == kOwn ? shapes_ : pieces_[run.source]->shapes_; }
-  const std::vector<std::uint32_t>& rows_of(const Run& run) const {
+  const ScratchVector<std::uint32_t>& rows_of(const Run& run) const {
     return run.source == kOwn ? rows_ : pieces_[run.source]->rows_;
   }
   void close_run();
@@ -121,12 +130,12 @@ class SplatLayer {
   // each shape's first and last row (16 bits each), apart from the shape: binning the shapes by
   // band reads these alone, so a shape's cache line is read only by the worker that draws its
   // band (on two cores, rewriting 24 MB of lines the other core had read cost 12 ms, not 2)
-  std::vector<std::uint32_t> rows_;
+  ScratchVector<std::uint32_t> rows_;
   std::vector<Run> runs_;         // the shapes in drawing order, up to shapes_[open_ ..)
   std::size_t open_ = 0;          // where the layer's own shapes not yet in runs_ begin
   std::size_t piece_shapes_ = 0;  // shapes held by the pieces in runs_
   std::vector<std::uint32_t> band_start_;  // rasterize's bins: each band's shapes
-  std::vector<const Shape*> band_shapes_;
+  ScratchVector<const Shape*> band_shapes_;
   std::vector<std::uint8_t> pixels_;
   std::vector<std::unique_ptr<SplatLayer>> pieces_;  // begin_parts's, kept with their capacity
   std::size_t pieces_used_ = 0, first_piece_ = 0, parts_ = 0;
