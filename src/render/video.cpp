@@ -97,6 +97,10 @@ VideoEncoder::VideoEncoder(const std::filesystem::path& file, int width, int hei
   // same count gives the same bytes); 4 keeps a many-core machine's encoder ahead of the drawing
   v.codec->thread_count = kEncoderThreads;
   v.codec->thread_type = FF_THREAD_FRAME;
+  // no lookahead thread, and no frames buffered for it: it decides nothing at this preset that the
+  // frame threads would not (the same bytes), but its buffered frames each cost fresh memory and
+  // a place in the queue the last frame waits behind
+  av_opt_set(v.codec->priv_data, "x264-params", "sync-lookahead=0", 0);
   check(avcodec_open2(v.codec, h264, nullptr), "cannot open the H.264 encoder");
   check(avcodec_parameters_from_context(v.stream->codecpar, v.codec), "cannot configure the video stream");
   v.stream->time_base = v.codec->time_base;
