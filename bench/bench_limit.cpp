@@ -9,8 +9,8 @@
 // loop, the Euler step, all on swarmbox's own workers; a run of k steps checks its k + 1 states,
 // the last one too, as swarmbox's run observes them. It keeps no neighbour lists, no components,
 // no metrics, no trajectory: the floor any simulator of this law pays. It is checked against
-// swarmbox's trajectory (the largest position difference after the first steps, printed). It runs
-// twice, before swarmbox's run and after, and the faster counts.
+// swarmbox's trajectory (the largest position difference after the first steps, printed). The two
+// are timed alternately, the kernel four times and swarmbox three, and each one's fastest counts.
 //
 // Run: build/swarmbox_bench_limit [N[:steps] ...]
 #include <algorithm>
@@ -242,8 +242,6 @@ int main(int argc, char** argv) {
     // (set-up — copying the world, the initial states — and the summary at the end timed apart: the
     // kernel's set-up is not timed either)
     const World world = flock(n, steps);
-    // the kernel is timed before and after swarmbox's run and the faster kept: what ran before it
-    // in this process (which memory it freed, already backed) moved the kernel by up to 10%
     const auto time_kernel = [&] {
       TightKernel timed(Simulation(world).state());
       const auto t = std::chrono::steady_clock::now();
@@ -251,22 +249,38 @@ int main(int argc, char** argv) {
       timed.evaluate();
       return std::pair{seconds_since(t), timed.contacts_and_clearance()};
     };
-    const auto before = time_kernel();
-    Record record(world);
-    RunOptions options;
-    options.observers = {&record};
-    auto t0 = std::chrono::steady_clock::now();
-    Simulation sim(world);
-    const double set_up = seconds_since(t0);
-    t0 = std::chrono::steady_clock::now();
-    sim.run(options);
-    const double stepping = seconds_since(t0);
-    t0 = std::chrono::steady_clock::now();
-    sim.result();
-    const double summary = seconds_since(t0);
-
-    const auto after = time_kernel();
-    const double tight = std::min(before.first, after.first);
+    struct Timed {
+      double set_up, stepping, summary;
+    };
+    const auto time_swarmbox = [&] {
+      Record record(world);
+      RunOptions options;
+      options.observers = {&record};
+      auto t0 = std::chrono::steady_clock::now();
+      Simulation sim(world);
+      const double set_up = seconds_since(t0);
+      t0 = std::chrono::steady_clock::now();
+      sim.run(options);
+      const double stepping = seconds_since(t0);
+      t0 = std::chrono::steady_clock::now();
+      sim.result();
+      return Timed{set_up, stepping, seconds_since(t0)};
+    };
+    // alternated, kernel first and last, and the fastest of each kept: what ran before the kernel in
+    // this process (which memory it freed, already backed) moved it by up to 10%, and a worker
+    // preempted once in a 10,000-robot run (6 ms in all) moved swarmbox's by 40%
+    constexpr int kRepeats = 3;
+    auto last = time_kernel();
+    double tight = last.first;
+    Timed best{0, 1e300, 0};
+    for (int r = 0; r < kRepeats; ++r) {
+      const Timed t = time_swarmbox();
+      if (t.stepping < best.stepping) best = t;
+      last = time_kernel();
+      tight = std::min(tight, last.first);
+    }
+    const double stepping = best.stepping, set_up = best.set_up, summary = best.summary;
+    const auto after = last;
 
     const double robot_steps = static_cast<double>(n) * static_cast<double>(steps);
     std::printf("%9zu %7lld %16.1f %16.1f %7.2f %14.2e %9.1f %9.1f %5zu %6.3f\n", n, static_cast<long long>(steps),
