@@ -97,9 +97,9 @@ VideoEncoder::VideoEncoder(const std::filesystem::path& file, int width, int hei
   // same count gives the same bytes); 4 keeps a many-core machine's encoder ahead of the drawing
   v.codec->thread_count = kEncoderThreads;
   v.codec->thread_type = FF_THREAD_FRAME;
-  // no lookahead thread, and no frames buffered for it: it decides nothing at this preset that the
-  // frame threads would not (the same bytes), but its buffered frames each cost fresh memory and
-  // a place in the queue the last frame waits behind
+  // x264's lookahead in the encoding calls, not a thread of its own with frames buffered for it:
+  // the same bytes (the reference worlds' videos compared), fewer frames held, each of them fresh
+  // pages to fault in, and fewer for the last frame to wait behind
   av_opt_set(v.codec->priv_data, "x264-params", "sync-lookahead=0", 0);
   check(avcodec_open2(v.codec, h264, nullptr), "cannot open the H.264 encoder");
   check(avcodec_parameters_from_context(v.stream->codecpar, v.codec), "cannot configure the video stream");
