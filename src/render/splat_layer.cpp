@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
+#include <utility>
 #include <variant>
 
 #if defined(__SSE2__)
@@ -37,6 +38,8 @@ std::uint32_t first_band(std::uint32_t rows) {
 std::uint32_t last_band(std::uint32_t rows) {
   return (rows & 0xffffu) / kBandRows;
 }
+// Frames of this many shapes are binned on the workers, a run each.
+constexpr std::size_t kParallelBinningFrom = 50000;
 // Shapes whose box is narrower than this many pixels are drawn without narrowing each row's span.
 constexpr int kSmallBox = 8;
 
@@ -535,25 +538,40 @@ void SplatLayer::rasterize(Color background, Image& out) {
 
 void SplatLayer::rasterize_into(const float* background, std::uint8_t* target) {
   const int bands = (height_ + kBandRows - 1) / kBandRows;
-  // each band's shapes, in drawing order (a counting sort by band)
+  // each band's shapes, in drawing order: a counting sort by band, each run counted and scattered
+  // on its own (in parallel for a big frame: a 100,000-robot frame's 1.5 ms, alone on one core)
   close_run();
-  band_start_.assign(static_cast<std::size_t>(bands) + 1, 0);
-  for (const Run& run : runs_) {
+  const auto nb = static_cast<std::size_t>(bands), runs = runs_.size();
+  bin_slots_.assign(runs * nb, 0);  // per run and band: its count, then where its shapes go
+  const auto by_run = [&](std::size_t chunk_count, auto&& work) {
+    if (piece_shapes_ + shapes_.size() < kParallelBinningFrom || worker_threads() == 1)
+      for (std::size_t r = 0; r < chunk_count; ++r) work(r);
+    else
+      run_chunks(chunk_count, work);
+  };
+  by_run(runs, [&](std::size_t r) {
+    const Run& run = runs_[r];
     const ScratchVector<std::uint32_t>& rows = rows_of(run);
+    std::uint32_t* count = bin_slots_.data() + r * nb;
     for (std::size_t i = run.begin; i < run.end; ++i)
-      for (std::uint32_t b = first_band(rows[i]); b <= last_band(rows[i]); ++b) ++band_start_[b + 1];
+      for (std::uint32_t b = first_band(rows[i]); b <= last_band(rows[i]); ++b) ++count[b];
+  });
+  band_start_.assign(nb + 1, 0);
+  std::uint32_t at = 0;
+  for (std::size_t b = 0; b < nb; ++b) {
+    band_start_[b] = at;
+    for (std::size_t r = 0; r < runs; ++r) at += std::exchange(bin_slots_[r * nb + b], at);
   }
-  for (std::size_t b = 1; b < band_start_.size(); ++b) band_start_[b] += band_start_[b - 1];
-  band_shapes_.resize(band_start_.back());
-  {
-    std::vector<std::uint32_t> next(band_start_.begin(), band_start_.end() - 1);
-    for (const Run& run : runs_) {
-      const Shapes& list = shapes_of(run);
-      const ScratchVector<std::uint32_t>& rows = rows_of(run);
-      for (std::size_t i = run.begin; i < run.end; ++i)
-        for (std::uint32_t b = first_band(rows[i]); b <= last_band(rows[i]); ++b) band_shapes_[next[b]++] = &list[i];
-    }
-  }
+  band_start_[nb] = at;
+  band_shapes_.resize(at);
+  by_run(runs, [&](std::size_t r) {
+    const Run& run = runs_[r];
+    const Shapes& list = shapes_of(run);
+    const ScratchVector<std::uint32_t>& rows = rows_of(run);
+    std::uint32_t* next = bin_slots_.data() + r * nb;
+    for (std::size_t i = run.begin; i < run.end; ++i)
+      for (std::uint32_t b = first_band(rows[i]); b <= last_band(rows[i]); ++b) band_shapes_[next[b]++] = &list[i];
+  });
   auto band = [&](std::size_t b) {
     const int y0 = static_cast<int>(b) * kBandRows;
     draw_rows(y0, std::min(height_, y0 + kBandRows), band_shapes_.data() + band_start_[b],

@@ -135,6 +135,7 @@ class SplatLayer {
   std::size_t open_ = 0;          // where the layer's own shapes not yet in runs_ begin
   std::size_t piece_shapes_ = 0;  // shapes held by the pieces in runs_
   std::vector<std::uint32_t> band_start_;  // rasterize's bins: each band's shapes
+  std::vector<std::uint32_t> bin_slots_;   // each run's count in each band, then its next slot there
   ScratchVector<const Shape*> band_shapes_;
   std::vector<std::uint8_t> pixels_;
   std::vector<std::unique_ptr<SplatLayer>> pieces_;  // begin_parts's, kept with their capacity
