@@ -155,6 +155,30 @@ TEST_CASE("a full disk names the output folder and the reason, and the previous 
   CHECK(files == std::vector<std::string>{"out"});
 }
 
+TEST_CASE("a video or frames that fill the disk stop the run with the reason, rather than hang it") {
+  // an encoder that failed mid-video stopped taking frames, and the renderer then waited for room in
+  // its queue for ever
+  for (const std::string pictures : {"--video", "--frames"}) {
+    CAPTURE(pictures);
+    ScratchFolder dir("abuse-full-pictures");
+    const fs::path tiny = dir.path() / "tiny";
+    fs::create_directories(tiny);
+    if (std::system(("mount -t tmpfs -o size=300k tmpfs " + tiny.string() + " 2>/dev/null").c_str()) != 0) {
+      MESSAGE("cannot mount a small tmpfs here: the full-disk case is not exercised");
+      return;
+    }
+    const std::string out = (tiny / "out").string();
+    const Outcome full = swarmbox_cli(
+        {"run", world_path("consensus_graph_path.yaml"), pictures, "--no-plots", "--every", "100", "--out", out, "-q"});
+    const std::vector<std::string> files = listing(tiny);
+    CHECK(std::system(("umount " + tiny.string()).c_str()) == 0);
+    CHECK(full.status == cli::kFailure);
+    CHECK(full.err.find("cannot write the outputs into " + out) != std::string::npos);
+    CHECK(full.err.find("No space left on device") != std::string::npos);
+    CHECK(files.empty());  // nothing half-written left behind
+  }
+}
+
 TEST_CASE("an over-packed crowd is warned about up front, by check and by run, with its packing fraction") {
   const std::string crowd = world_path("swarm_navigation.yaml");
   const std::vector<std::string> packed = {"--set", "robots[0].count=20000", "--set", "time.duration=0.02"};

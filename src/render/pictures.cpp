@@ -77,6 +77,21 @@ class Worker {
   std::thread thread_;
 };
 
+// A consumer's loop over a queue. One that fails closes the queue, so that the renderer's next
+// push is refused and the frames stop there, not blocked on a queue nobody empties (a full disk
+// hung the video here); the error is rethrown by its Worker's join.
+template <class T, class Each>
+auto consume(WorkQueue<T>& queue, Each each) {
+  return [&queue, each]() mutable {
+    try {
+      while (auto item = queue.pop()) each(*item);
+    } catch (...) {
+      queue.close();
+      throw;
+    }
+  };
+}
+
 fs::path temporary_sibling(const fs::path& target) {
   return target.parent_path() / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()));
 }
@@ -104,6 +119,7 @@ void render_frames_and_video(const World& world, const Record& record, const Fra
   if (o.frames) fs::create_directories(frames_dir.path);
 
   // encoding runs beside rendering: one thread for the video, one per core for PNGs
+  ImagePool pool;  // before the queues: what a failed encoder left in them goes back here
   std::unique_ptr<VideoEncoder> encoder;
   WorkQueue<SharedImage> video_queue(4);
   WorkQueue<std::pair<std::size_t, SharedImage>> png_queue(8);
@@ -111,24 +127,19 @@ void render_frames_and_video(const World& world, const Record& record, const Fra
   if (o.video) {
     encoder = std::make_unique<VideoEncoder>(video_file.path, o.width, o.height, o.fps);
     written.encoder = encoder->encoder_name();
-    workers.push_back(std::make_unique<Worker>([&] {
-      while (auto image = video_queue.pop()) encoder->add(**image);
-    }));
+    workers.push_back(std::make_unique<Worker>(consume(video_queue, [&](const SharedImage& image) { encoder->add(*image); })));
   }
   if (o.frames) {
     const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
     for (unsigned w = 0; w < cores; ++w)
-      workers.push_back(std::make_unique<Worker>([&] {
+      workers.push_back(std::make_unique<Worker>(consume(png_queue, [&](const std::pair<std::size_t, SharedImage>& job) {
         char name[32];
-        while (auto job = png_queue.pop()) {
-          std::snprintf(name, sizeof name, "frame_%06zu.png", job->first);
-          write_png(frames_dir.path / name, *job->second);
-        }
-      }));
+        std::snprintf(name, sizeof name, "frame_%06zu.png", job.first);
+        write_png(frames_dir.path / name, *job.second);
+      })));
   }
 
   SplatLayer layer;
-  ImagePool pool;
   Filmstrip strip(frames.frames(), o.width, o.height);  // the video in print
   // the frame shown and, for trails, the frames of the last trail_seconds: read back from the
   // record's spool one at a time, so memory does not grow with the number of frames
@@ -161,8 +172,8 @@ void render_frames_and_video(const World& world, const Record& record, const Fra
       layer.rasterize(colors::background, *image);
       if (o.plots && strip.wants(j)) strip.add(j, t, *image);
       const SharedImage shared = pool.share(std::move(image));
-      if (o.video) video_queue.push(shared);
-      if (o.frames) png_queue.push({j, shared});
+      if (o.video && !video_queue.push(shared)) break;  // the encoder failed: its error follows at join
+      if (o.frames && !png_queue.push({j, shared})) break;
     }
   } catch (...) {
     failure = std::current_exception();

@@ -13,11 +13,14 @@ class WorkQueue {
  public:
   explicit WorkQueue(std::size_t capacity) : capacity_(capacity) {}
 
-  void push(T item) {
+  /// false, the item dropped, once the queue is closed: its consumers stopped (one failed)
+  bool push(T item) {
     std::unique_lock lock(mutex_);
     not_full_.wait(lock, [&] { return items_.size() < capacity_ || closed_; });
+    if (closed_) return false;
     items_.push_back(std::move(item));
     not_empty_.notify_one();
+    return true;
   }
 
   /// The next item, or nullopt once the queue is closed and empty.
@@ -31,6 +34,7 @@ class WorkQueue {
     return item;
   }
 
+  /// No more items: pop() drains what is queued, then returns nullopt; push() refuses.
   void close() {
     std::lock_guard lock(mutex_);
     closed_ = true;
