@@ -80,10 +80,12 @@ class Worker {
 // A consumer's loop over a queue. One that fails closes the queue, so that the renderer's next
 // push is refused and the frames stop there, not blocked on a queue nobody empties (a full disk
 // hung the video here); the error is rethrown by its Worker's join.
-template <class T, class Each>
-auto consume(WorkQueue<T>& queue, Each each) {
-  return [&queue, each]() mutable {
+// `start` runs first, on the consumer's thread.
+template <class T, class Each, class Start = void (*)()>
+auto consume(WorkQueue<T>& queue, Each each, Start start = [] {}) {
+  return [&queue, each, start]() mutable {
     try {
+      start();
       while (auto item = queue.pop()) each(*item);
     } catch (...) {
       queue.close();
@@ -125,9 +127,11 @@ void render_frames_and_video(const World& world, const Record& record, const Fra
   WorkQueue<std::pair<std::size_t, SharedImage>> png_queue(8);
   std::vector<std::unique_ptr<Worker>> workers;
   if (o.video) {
-    encoder = std::make_unique<VideoEncoder>(video_file.path, o.width, o.height, o.fps);
-    written.encoder = encoder->encoder_name();
-    workers.push_back(std::make_unique<Worker>(consume(video_queue, [&](const SharedImage& image) { encoder->add(*image); })));
+    // the encoder opened on its own thread (6–10 ms, x264's threads started) while the first
+    // frame is drawn; one that cannot open stops the frames as a failed one does
+    workers.push_back(std::make_unique<Worker>(consume(
+        video_queue, [&](const SharedImage& image) { encoder->add(*image); },
+        [&] { encoder = std::make_unique<VideoEncoder>(video_file.path, o.width, o.height, o.fps); })));
   }
   if (o.frames) {
     const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
@@ -182,6 +186,7 @@ void render_frames_and_video(const World& world, const Record& record, const Fra
   png_queue.close();
   for (auto& w : workers) w->join();  // rethrows an encoder's error
   if (failure) std::rethrow_exception(failure);
+  if (encoder) written.encoder = encoder->encoder_name();
 
   if (o.plots && strip.wants(0)) {  // a figure: not with --no-plots, nor for frames too small to reduce
     Image film = strip.compose();
