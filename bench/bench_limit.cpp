@@ -10,7 +10,7 @@
 // the last one too, as swarmbox's run observes them. It keeps no neighbour lists, no components,
 // no metrics, no trajectory: the floor any simulator of this law pays. It is checked against
 // swarmbox's trajectory (the largest position difference after the first steps, printed). The two
-// are timed alternately, the kernel four times and swarmbox three, and each one's fastest counts.
+// are timed alternately, the kernel six times and swarmbox five, and each one's fastest counts.
 //
 // Run: build/swarmbox_bench_limit [N[:steps] ...]
 #include <algorithm>
@@ -269,7 +269,7 @@ int main(int argc, char** argv) {
     // alternated, kernel first and last, and the fastest of each kept: what ran before the kernel in
     // this process (which memory it freed, already backed) moved it by up to 10%, and a worker
     // preempted once in a 10,000-robot run (6 ms in all) moved swarmbox's by 40%
-    constexpr int kRepeats = 3;
+    constexpr int kRepeats = 5;
     auto last = time_kernel();
     double tight = last.first;
     Timed best{0, 1e300, 0};
