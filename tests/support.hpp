@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -90,6 +91,30 @@ class ScratchFolder {
 
  private:
   std::filesystem::path path_;
+};
+
+/// A small file system of its own at `where` (a tmpfs of `size`, such as "300k") for the full-disk
+/// cases; only root can mount one, so mounted() says whether it is there. Unmounted by unmount() or
+/// at the end.
+class SmallDisk {
+ public:
+  SmallDisk(const std::filesystem::path& where, const std::string& size) : where_(where) {
+    std::filesystem::create_directories(where_);
+    mounted_ = std::system(("mount -t tmpfs -o size=" + size + " tmpfs " + where_.string() + " 2>/dev/null").c_str()) == 0;
+  }
+  ~SmallDisk() { unmount(); }
+  SmallDisk(const SmallDisk&) = delete;
+  SmallDisk& operator=(const SmallDisk&) = delete;
+  bool mounted() const { return mounted_; }
+  bool unmount() {
+    if (!mounted_) return true;
+    mounted_ = false;
+    return std::system(("umount " + where_.string()).c_str()) == 0;
+  }
+
+ private:
+  std::filesystem::path where_;
+  bool mounted_ = false;
 };
 
 inline std::string read_text(const std::filesystem::path& file) {

@@ -132,9 +132,8 @@ TEST_CASE("a thinned trajectory says so in words") {
 TEST_CASE("a full disk names the output folder and the reason, and the previous run survives") {
   ScratchFolder dir("abuse-full");
   const fs::path tiny = dir.path() / "tiny";
-  fs::create_directories(tiny);
-  // a 400 kB file system of its own (root only; elsewhere the test says so and stops)
-  if (std::system(("mount -t tmpfs -o size=400k tmpfs " + tiny.string() + " 2>/dev/null").c_str()) != 0) {
+  SmallDisk disk(tiny, "400k");  // root only: elsewhere the test says so and stops
+  if (!disk.mounted()) {
     MESSAGE("cannot mount a small tmpfs here: the full-disk case is not exercised");
     return;
   }
@@ -145,7 +144,7 @@ TEST_CASE("a full disk names the output folder and the reason, and the previous 
   const Outcome full = swarmbox_cli({"run", world, "--out", out, "-q"});  // the figures do not fit
   const auto after = read_text(tiny / "out" / "summary.json");
   const std::vector<std::string> files = listing(tiny);
-  CHECK(std::system(("umount " + tiny.string()).c_str()) == 0);
+  CHECK(disk.unmount());
   CHECK(first.status == cli::kOk);
   CHECK(full.status == cli::kFailure);
   CHECK(full.err.find("cannot write the outputs into " + out) != std::string::npos);
@@ -162,8 +161,8 @@ TEST_CASE("a video or frames that fill the disk stop the run with the reason, ra
     CAPTURE(pictures);
     ScratchFolder dir("abuse-full-pictures");
     const fs::path tiny = dir.path() / "tiny";
-    fs::create_directories(tiny);
-    if (std::system(("mount -t tmpfs -o size=300k tmpfs " + tiny.string() + " 2>/dev/null").c_str()) != 0) {
+    SmallDisk disk(tiny, "300k");
+    if (!disk.mounted()) {
       MESSAGE("cannot mount a small tmpfs here: the full-disk case is not exercised");
       return;
     }
@@ -171,7 +170,7 @@ TEST_CASE("a video or frames that fill the disk stop the run with the reason, ra
     const Outcome full = swarmbox_cli(
         {"run", world_path("consensus_graph_path.yaml"), pictures, "--no-plots", "--every", "100", "--out", out, "-q"});
     const std::vector<std::string> files = listing(tiny);
-    CHECK(std::system(("umount " + tiny.string()).c_str()) == 0);
+    CHECK(disk.unmount());
     CHECK(full.status == cli::kFailure);
     CHECK(full.err.find("cannot write the outputs into " + out) != std::string::npos);
     CHECK(full.err.find("No space left on device") != std::string::npos);

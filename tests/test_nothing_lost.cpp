@@ -165,8 +165,8 @@ TEST_CASE("no command writes over its own inputs, another kind's output, or a st
 TEST_CASE("a study that cannot write stops with exit 1 and keeps its journal for --resume") {
   ScratchFolder dir("lost-full-disk");
   const fs::path tiny = dir.path() / "tiny";
-  fs::create_directories(tiny);
-  if (std::system(("mount -t tmpfs -o size=300k tmpfs " + tiny.string() + " 2>/dev/null").c_str()) != 0) {
+  SmallDisk disk(tiny, "300k");
+  if (!disk.mounted()) {
     MESSAGE("cannot mount a small tmpfs here: the full-disk case is not exercised");
     return;
   }
@@ -178,7 +178,7 @@ TEST_CASE("a study that cannot write stops with exit 1 and keeps its journal for
   const bool partial_kept = fs::exists(tiny / "study.partial" / "study.json");
   const std::string journal = read_text(tiny / "study.partial" / "sweep.csv");
   const bool finalized = fs::exists(out);
-  CHECK(std::system(("umount " + tiny.string()).c_str()) == 0);
+  CHECK(disk.unmount());
   CHECK(full.status == cli::kFailure);
   CHECK(has(full.err, "No space left on device"));
   CHECK(has(full.err, "--resume"));
