@@ -13,8 +13,8 @@
 
 #include "cli.hpp"
 #include "swarmbox/run_result.hpp"
-#include "swarmbox/world_files/world_loader.hpp"
 #include "swarmbox/simulation.hpp"
+#include "swarmbox/world_files/world_loader.hpp"
 
 namespace swarmbox::testing {
 
@@ -100,7 +100,8 @@ class SmallDisk {
  public:
   SmallDisk(const std::filesystem::path& where, const std::string& size) : where_(where) {
     std::filesystem::create_directories(where_);
-    mounted_ = std::system(("mount -t tmpfs -o size=" + size + " tmpfs " + where_.string() + " 2>/dev/null").c_str()) == 0;
+    mounted_ =
+        std::system(("mount -t tmpfs -o size=" + size + " tmpfs " + where_.string() + " 2>/dev/null").c_str()) == 0;
   }
   ~SmallDisk() { unmount(); }
   SmallDisk(const SmallDisk&) = delete;

@@ -81,8 +81,8 @@ class Worker {
 // push is refused and the frames stop there, not blocked on a queue nobody empties (a full disk
 // hung the video here); the error is rethrown by its Worker's join.
 // `start` runs first, on the consumer's thread.
-template <class T, class Each, class Start = void (*)()>
-auto consume(WorkQueue<T>& queue, Each each, Start start = [] {}) {
+template <class T, class Each, class Start>
+auto consume(WorkQueue<T>& queue, Each each, Start start) {
   return [&queue, each, start]() mutable {
     try {
       start();
@@ -136,11 +136,14 @@ void render_frames_and_video(const World& world, const Record& record, const Fra
   if (o.frames) {
     const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
     for (unsigned w = 0; w < cores; ++w)
-      workers.push_back(std::make_unique<Worker>(consume(png_queue, [&](const std::pair<std::size_t, SharedImage>& job) {
-        char name[32];
-        std::snprintf(name, sizeof name, "frame_%06zu.png", job.first);
-        write_png(frames_dir.path / name, *job.second);
-      })));
+      workers.push_back(std::make_unique<Worker>(consume(
+          png_queue,
+          [&](const std::pair<std::size_t, SharedImage>& job) {
+            char name[32];
+            std::snprintf(name, sizeof name, "frame_%06zu.png", job.first);
+            write_png(frames_dir.path / name, *job.second);
+          },
+          [] {})));
   }
 
   SplatLayer layer;

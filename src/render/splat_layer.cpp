@@ -188,8 +188,8 @@ void SplatLayer::place(Kind kind, Color color, const Params& p, double lo_x, dou
                 offsetof(Shape, x1) == 10 && offsetof(Shape, y1) == 12 && offsetof(Shape, p) == 16);
   const auto u16 = [](std::int16_t v) { return static_cast<std::uint64_t>(static_cast<std::uint16_t>(v)); };
   const std::uint64_t low = static_cast<std::uint64_t>(kind) | std::uint64_t{color.r} << 8 |
-                            std::uint64_t{color.g} << 16 | std::uint64_t{color.b} << 24 |
-                            std::uint64_t{color.a} << 32 | u16(box_x0) << 48;
+                            std::uint64_t{color.g} << 16 | std::uint64_t{color.b} << 24 | std::uint64_t{color.a} << 32 |
+                            u16(box_x0) << 48;
   const std::uint64_t high = u16(box_y0) | u16(box_x1) << 16 | u16(box_y1) << 32;
   auto* line = reinterpret_cast<__m128i*>(to);
   _mm_stream_si128(line, _mm_set_epi64x(static_cast<long long>(high), static_cast<long long>(low)));
@@ -264,7 +264,8 @@ void SplatLayer::triangle(Vec2 a, Vec2 b, Vec2 c, Color color) {
 
 void SplatLayer::fill_ring(Vec2 center, double outer, double inner, Color color) {
   // coverage follows the distance to the centre alone: 0 from half a pixel beyond the outer edge
-  place(Kind::ring, color, Params{Params4{f(center.x), f(center.y), f(outer), f(inner)}, Params4{}, Params4{}}, center.x - outer, center.y - outer, center.x + outer, center.y + outer,
+  place(Kind::ring, color, Params{Params4{f(center.x), f(center.y), f(outer), f(inner)}, Params4{}, Params4{}},
+        center.x - outer, center.y - outer, center.x + outer, center.y + outer,
         kReach + rounding_slack(std::max(std::fabs(center.x), std::fabs(center.y)) + outer));
 }
 
@@ -287,7 +288,8 @@ void SplatLayer::line(Vec2 a, Vec2 b, double width, Color color) {
   const double ex = std::fabs(u.y) * half, ey = std::fabs(u.x) * half;
   // coverage is 0 from half a pixel beyond the rectangle, across and along: the box of that
   // rectangle grown by half a pixel reaches (|u_x| + |u_y|) / 2 beyond this one on every side
-  place(Kind::segment, color, p, std::min(a.x, b.x) - ex, std::min(a.y, b.y) - ey, std::max(a.x, b.x) + ex, std::max(a.y, b.y) + ey,
+  place(Kind::segment, color, p, std::min(a.x, b.x) - ex, std::min(a.y, b.y) - ey, std::max(a.x, b.x) + ex,
+        std::max(a.y, b.y) + ey,
         0.5 * (std::fabs(u.x) + std::fabs(u.y)) +
             rounding_slack(std::max(std::fabs(a.x), std::fabs(a.y)) + length + half));
 }
@@ -317,8 +319,8 @@ void SplatLayer::glyph(Vec2 lo, Vec2 hi, Vec2 tex_lo, Vec2 tex_hi, Color color, 
   // atlas texels at the pixel centre x: s = s0 + (x − x0)·ds, in texels (GL_LINEAR's centres at +0.5)
   const double aw = font.atlas_width(), ah = font.atlas_height();
   const double ds = (tex_hi.x - tex_lo.x) / (hi.x - lo.x) * aw, dt = (tex_hi.y - tex_lo.y) / (hi.y - lo.y) * ah;
-  const Params p{Params4{f(lo.x), f(lo.y), f(hi.x), f(hi.y)},
-                 Params4{f(tex_lo.x * aw), f(tex_lo.y * ah), f(ds), f(dt)}, Params4{}};
+  const Params p{Params4{f(lo.x), f(lo.y), f(hi.x), f(hi.y)}, Params4{f(tex_lo.x * aw), f(tex_lo.y * ah), f(ds), f(dt)},
+                 Params4{}};
   // GL draws the pixels whose centres lie inside the quad: the box need not reach beyond it
   place(Kind::glyph, color, p, lo.x + kReach, lo.y + kReach, hi.x - kReach, hi.y - kReach);
 }
@@ -543,13 +545,13 @@ void SplatLayer::rasterize_into(const float* background, std::uint8_t* target) {
   close_run();
   const auto nb = static_cast<std::size_t>(bands), runs = runs_.size();
   bin_slots_.assign(runs * nb, 0);  // per run and band: its count, then where its shapes go
-  const auto by_run = [&](std::size_t chunk_count, auto&& work) {
-    if (piece_shapes_ + shapes_.size() < kParallelBinningFrom || worker_threads() == 1)
-      for (std::size_t r = 0; r < chunk_count; ++r) work(r);
+  const auto by_run = [&](auto&& work) {
+    if (shapes() < kParallelBinningFrom || worker_threads() == 1)
+      for (std::size_t r = 0; r < runs; ++r) work(r);
     else
-      run_chunks(chunk_count, work);
+      run_chunks(runs, work);
   };
-  by_run(runs, [&](std::size_t r) {
+  by_run([&](std::size_t r) {
     const Run& run = runs_[r];
     const ScratchVector<std::uint32_t>& rows = rows_of(run);
     std::uint32_t* count = bin_slots_.data() + r * nb;
@@ -564,7 +566,7 @@ void SplatLayer::rasterize_into(const float* background, std::uint8_t* target) {
   }
   band_start_[nb] = at;
   band_shapes_.resize(at);
-  by_run(runs, [&](std::size_t r) {
+  by_run([&](std::size_t r) {
     const Run& run = runs_[r];
     const Shapes& list = shapes_of(run);
     const ScratchVector<std::uint32_t>& rows = rows_of(run);
