@@ -36,13 +36,19 @@ void check_controls(const State& s, const Controls& u) {
   }
 }
 
+// Beyond this a number's square overflows: every distance, speed and metric of it is infinite
+constexpr double kLargestSquarable = 1e150;
+
+bool sound(double v) { return std::abs(v) < kLargestSquarable; }  // false for NaN and ±∞ too
+
 void check_state(const State& s) {
   // the first robot (by id) that is not finite: each worker stops at the first of its own robots
   const std::size_t n = s.size();
   std::atomic<std::size_t> first_bad{n};
   parallel_for(n, [&](std::size_t first, std::size_t last) {
     for (std::size_t i = first; i < last; ++i) {
-      if (std::isfinite(s.x[i]) && std::isfinite(s.y[i]) && std::isfinite(s.vx[i]) && std::isfinite(s.vy[i])) continue;
+      // below the bound, speeds (√(vx² + vy²)) and distances are finite too
+      if (sound(s.x[i]) && sound(s.y[i]) && sound(s.vx[i]) && sound(s.vy[i])) continue;
       for (std::size_t seen = first_bad.load(); i < seen && !first_bad.compare_exchange_weak(seen, i);) {
       }
       return;
@@ -50,7 +56,8 @@ void check_state(const State& s) {
   }, kParallelLightFrom);
   if (const std::size_t i = first_bad.load(); i < n) {
     std::ostringstream what;
-    what << "a non-finite state p = (" << s.x[i] << ", " << s.y[i] << "), v = (" << s.vx[i] << ", " << s.vy[i] << ")";
+    what << "a non-finite state p = (" << s.x[i] << ", " << s.y[i] << "), v = (" << s.vx[i] << ", " << s.vy[i]
+         << ") (beyond 1e150 counts: its square, and every distance and metric of it, is infinite)";
     throw NumericalBlowUp(s.step, s.time, i, what.str());
   }
 }

@@ -38,6 +38,7 @@ add_executable(swarmbox_tests
   test_study.cpp
   test_video_frames.cpp
   test_nothing_lost.cpp
+  test_output_rule.cpp
   test_analyses.cpp
   test_user_drawings.cpp
   test_expectations.cpp

@@ -2,7 +2,12 @@
 // Shared test helpers: paths to the project's worlds, recording observers, scratch folders.
 #include <doctest/doctest.h>
 
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <optional>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -167,5 +172,64 @@ inline std::vector<std::string> listing(const std::filesystem::path& folder) {
   std::sort(names.begin(), names.end());
   return names;
 }
+
+/// What the swarmbox program itself did (a crash, a signal or an exit handler needs the program).
+struct Ran {
+  int status = -1;  // exit status; -1 when killed by a signal
+  int signal = 0;   // the signal that killed it
+  std::string out, err;
+};
+
+// Runs the swarmbox program itself (what a plugin's crash or a signal needs), output captured.
+inline Ran run_program(const std::vector<std::string>& args, const std::filesystem::path& scratch) {
+  const std::filesystem::path out = scratch / "stdout.txt", err = scratch / "stderr.txt";
+  const pid_t child = fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    const int o = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int e = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(o, 1);
+    dup2(e, 2);
+    // under AddressSanitizer (scripts/sanitize.sh) the program's own crash handler is let in, as it
+    // is in every other build
+    const char* asan = std::getenv("ASAN_OPTIONS");
+    setenv("ASAN_OPTIONS", (std::string(asan ? asan : "") + ":allow_user_segv_handler=1").c_str(), 1);
+    std::vector<const char*> argv{"swarmbox"};
+    for (const std::string& a : args) argv.push_back(a.c_str());
+    argv.push_back(nullptr);
+    execv(SWARMBOX_BINARY, const_cast<char* const*>(argv.data()));
+    _exit(127);
+  }
+  int status = 0;
+  REQUIRE(waitpid(child, &status, 0) == child);
+  Ran r;
+  if (WIFEXITED(status)) r.status = WEXITSTATUS(status);
+  if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);
+  r.out = read_text(out);
+  r.err = read_text(err);
+  return r;
+}
+
+/// An environment variable set for a scope, and restored after it.
+class ScopedEnv {
+ public:
+  ScopedEnv(const char* name, const std::string& value) : name_(name) {
+    if (const char* old = std::getenv(name)) old_ = old;
+    setenv(name, value.c_str(), 1);
+  }
+  ~ScopedEnv() {
+    if (old_) {
+      setenv(name_, old_->c_str(), 1);
+    } else {
+      unsetenv(name_);
+    }
+  }
+  ScopedEnv(const ScopedEnv&) = delete;
+  ScopedEnv& operator=(const ScopedEnv&) = delete;
+
+ private:
+  const char* name_;
+  std::optional<std::string> old_;
+};
 
 }  // namespace swarmbox::testing

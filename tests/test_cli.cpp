@@ -33,7 +33,7 @@ TEST_CASE("run writes trajectory.csv and summary.json with the documented layout
   ScratchFolder dir("run");
   const Outcome o = swarmbox_cli({"run", world_path("unicycle_point_obstacle.yaml"), "--out", dir / "out"});
   REQUIRE(o.status == cli::kOk);
-  CHECK(listing(dir.path() / "out") == std::vector<std::string>{"field.png", "positions.png", "report.html",
+  CHECK(listing(dir.path() / "out") == std::vector<std::string>{".swarmbox-folder", "field.png", "positions.png", "report.html",
                                                                 "robots.csv", "summary.json", "trajectories.png",
                                                                 "trajectory.csv", "velocities.png", "world.yaml"});
   const std::string csv = read_text(dir.path() / "out" / "trajectory.csv");
@@ -81,7 +81,7 @@ TEST_CASE("--fail-on-collision exits with status 3 when anything touched and 0 o
   CHECK(hit.err.find("robot 0 and obstacle 0") != std::string::npos);
   // the outputs of a finished run are still written
   CHECK(listing(dir.path() / "hit") ==
-        std::vector<std::string>{"report.html", "robots.csv", "summary.json", "trajectory.csv", "world.yaml"});
+        std::vector<std::string>{".swarmbox-folder", "report.html", "robots.csv", "summary.json", "trajectory.csv", "world.yaml"});
   CHECK(swarmbox_cli(
             {"run", world_path("unicycle_circular_obstacle.yaml"), "--out", dir / "ok", "-q", "--fail-on-collision"})
             .status == cli::kOk);

@@ -97,7 +97,7 @@ TEST_CASE("compare draws runs together, runs of different laws included") {
       swarmbox_cli({"compare", dir / "star", dir / "path", "--out", dir / "both", "--labels", "star graph,path graph"});
   INFO(o.err);
   REQUIRE(o.status == cli::kOk);
-  CHECK(listing(dir.path() / "both") == std::vector<std::string>{"compare_disagreement.png", "compare_positions.png",
+  CHECK(listing(dir.path() / "both") == std::vector<std::string>{".swarmbox-folder", "compare_disagreement.png", "compare_positions.png",
                                                                  "compare_trajectories.png", "compare_velocities.png",
                                                                  "summary.json"});
   const auto summary = nlohmann::json::parse(read_text(dir.path() / "both" / "summary.json"));
@@ -118,7 +118,7 @@ TEST_CASE("compare draws runs together, runs of different laws included") {
   const Outcome mixed = swarmbox_cli({"compare", dir / "star", dir / "flock", "--out", dir / "mixed"});
   INFO(mixed.err);
   CHECK(mixed.status == cli::kOk);
-  CHECK(listing(dir.path() / "mixed") == std::vector<std::string>{"compare_positions.png", "compare_trajectories.png",
+  CHECK(listing(dir.path() / "mixed") == std::vector<std::string>{".swarmbox-folder", "compare_positions.png", "compare_trajectories.png",
                                                                   "compare_velocities.png", "summary.json"});
   const auto mixed_summary = nlohmann::json::parse(read_text(dir.path() / "mixed" / "summary.json"));
   CHECK(mixed_summary["comparison"]["kind"] == "mixed");

@@ -175,7 +175,7 @@ TEST_CASE("a folder that is not a swarmbox run's is never replaced") {
   write_text(dir.path() / "mine" / "thesis.tex", "precious");
   const Outcome o = swarmbox_cli({"run", world_path("consensus_graph_path.yaml"), "--out", dir / "mine", "-q"});
   CHECK(o.status == 2);
-  CHECK(o.err.find("not a swarmbox run's") != std::string::npos);
+  CHECK(o.err.find("files that swarmbox did not mark as its output") != std::string::npos);
   CHECK(read_text(dir.path() / "mine" / "thesis.tex") == "precious");
   // a link to nowhere names itself
   fs::create_symlink(dir.path() / "nowhere", dir.path() / "dangling");

@@ -21,42 +21,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Ran {
-  int status = -1;  // exit status; -1 when killed by a signal
-  int signal = 0;   // the signal that killed it
-  std::string out, err;
-};
-
-// Runs the swarmbox program itself (what a plugin's crash or a signal needs), output captured.
-Ran run_program(const std::vector<std::string>& args, const fs::path& scratch) {
-  const fs::path out = scratch / "stdout.txt", err = scratch / "stderr.txt";
-  const pid_t child = fork();
-  REQUIRE(child >= 0);
-  if (child == 0) {
-    const int o = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int e = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(o, 1);
-    dup2(e, 2);
-    // under AddressSanitizer (scripts/sanitize.sh) the program's own crash handler is let in, as it
-    // is in every other build
-    const char* asan = std::getenv("ASAN_OPTIONS");
-    setenv("ASAN_OPTIONS", (std::string(asan ? asan : "") + ":allow_user_segv_handler=1").c_str(), 1);
-    std::vector<const char*> argv{"swarmbox"};
-    for (const std::string& a : args) argv.push_back(a.c_str());
-    argv.push_back(nullptr);
-    execv(SWARMBOX_BINARY, const_cast<char* const*>(argv.data()));
-    _exit(127);
-  }
-  int status = 0;
-  REQUIRE(waitpid(child, &status, 0) == child);
-  Ran r;
-  if (WIFEXITED(status)) r.status = WEXITSTATUS(status);
-  if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);
-  r.out = read_text(out);
-  r.err = read_text(err);
-  return r;
-}
-
 std::string plugin(const std::string& name) {
   return std::string(SWARMBOX_TEST_PLUGINS) + "/libtest_plugin_" + name + ".so";
 }

@@ -153,7 +153,7 @@ TEST_CASE("write_outputs refuses what was not recorded and says how to record it
   OutputOptions fewer;
   fewer.plots = false;  // fewer pictures than recorded is fine
   recorded.write_outputs(dir.path(), fewer);
-  CHECK(listing(dir.path()) == std::vector<std::string>{"report.html", "robots.csv", "summary.json", "trajectory.csv", "world.yaml"});
+  CHECK(listing(dir.path()) == std::vector<std::string>{".swarmbox-folder", "report.html", "robots.csv", "summary.json", "trajectory.csv", "world.yaml"});
 
   Simulation late(world);
   late.step();

@@ -297,6 +297,50 @@ TEST_CASE("bad study arguments are refused before anything runs") {
   refused({"--vary", "controller.gain=3,4"}, "controller.gain is varied twice");
 }
 
+// Before (issue 50): `1,+1`, `1,(2-1)`, `euler,'euler'`, one network block spelled two ways, and
+// `--vary seed=1,2 --seeds 1:2` each ran one sample twice; a world's `sweep: {seeds: [1, 1, 2]}`
+// and `expect: {seeds: [1, 1]}` too; a label with '#' was cut at the comment, unsaid.
+TEST_CASE("one sample is counted once, however its value is spelled") {
+  ScratchFolder dir("study-identity");
+  const auto sweep = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args{"sweep", world_path("consensus_graph_path.yaml"), "--quiet", "--set",
+                                  "time.duration=1", "--out", dir / "s"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return swarmbox_cli(args);
+  };
+  for (const std::vector<std::string>& twice :
+       {std::vector<std::string>{"--vary", "controller.gain=1,+1"}, {"--vary", "controller.gain=1,(2-1)"},
+        {"--vary", "controller.gain=0.5,5e-1"}, {"--vary", "physics=euler,'euler'"},
+        {"--vary", "network={type: graph, named: path},{named: path, type: graph}"},
+        {"--vary", "controller.gain=1,2", "--vary", "physics=euler,\"euler\""}}) {
+    CAPTURE(twice.back());
+    const Outcome o = sweep(twice);
+    CHECK(o.status == cli::kBadInput);
+    CHECK((has(o.err, "are the same world with the same seed") || has(o.err, "is given twice")));
+    CHECK_FALSE(fs::exists(dir.path() / "s"));
+  }
+  Outcome o = sweep({"--vary", "seed=1,2", "--seeds", "1:2"});
+  CHECK(o.status == cli::kBadInput);
+  CHECK(has(o.err, "vary the seed or give seeds, not both"));
+  o = sweep({"--vary", "name=leader #1,leader #2"});
+  CHECK(o.status == cli::kBadInput);
+  CHECK(has(o.err, "'#1' is a comment"));
+  // quoted, the labels are whole, and two different worlds
+  o = sweep({"--vary", "name=\"leader #1\",\"leader #2\""});
+  CHECK(o.status == 0);
+  std::string second_world;  // the second run's world as it ran
+  for (const auto& entry : fs::directory_iterator(dir.path() / "s"))
+    if (entry.path().filename().string().rfind("1_", 0) == 0) second_world = read_text(entry.path() / "world.yaml");
+  CHECK(has(second_world, "leader #2"));
+  // seeds written twice in a world
+  const std::string base = read_text(world_path("consensus_graph_path.yaml"));
+  const std::string plain = base.substr(0, base.find("expect:"));
+  CHECK(has(world_error_of(plain + "sweep: {key: controller.gain, values: [1, 2], seeds: [1, 1, 2]}\n").what(),
+            "seed 1 is given twice"));
+  CHECK(has(world_error_of(plain + "expect: {seeds: [1, 1], checks: [{consensus: {within: 15}}]}\n").what(),
+            "seed 1 is given twice"));
+}
+
 TEST_CASE("the example studies: consensus time falls like 1/N; a short radius fragments the flock") {
   {
     const World w = lab_world("study_consensus_time_vs_n.yaml");

@@ -28,5 +28,8 @@ bool unregister_metric(const std::string& name);
 std::vector<std::string> registered_metrics();
 /// The metric registered under `name`, or an empty function.
 MetricFunction find_metric(const std::string& name);
+/// metrics.csv's own columns (t, disagreement, ...): names no metric may take, registered or a
+/// law's own (Controller::metrics).
+const std::vector<std::string>& builtin_metric_columns();
 
 }  // namespace swarmbox

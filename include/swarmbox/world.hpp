@@ -470,6 +470,10 @@ struct World {
   /// The document as run: the file's text when nothing was overridden, else the overridden YAML
   /// (each run folder keeps it as world.yaml, so the run can be read back and compared).
   std::string yaml;
+  /// The document as run, normalized: keys sorted, numbers evaluated (`1`, `+1`, `1.0` and `(2-1)`
+  /// alike), quoting dropped, and the seed left out. Two worlds with the same identity and seed
+  /// are one sample: a study refuses the second.
+  std::string sample_identity;
   /// What computed the controls when it was not the world's controller: "python: f" for
   /// run(controller=f), "caller's controls" for a loop of step(u); empty: the world's own. Every
   /// output names it, and says the world's law was not used.

@@ -4,6 +4,8 @@
 
 #include <pybind11/numpy.h>
 
+#include <algorithm>
+#include <cctype>
 #include <string>
 
 #include "swarmbox/render/pictures.hpp"
@@ -11,15 +13,35 @@
 
 namespace swarmbox::python {
 
-// what --set KEY=VALUE would say
+// A string as a YAML scalar that reads back as exactly that string: a plain word where YAML reads
+// it so (`euler`, as --set physics=euler writes it: the same bytes in study.json), else in JSON's
+// quoting, which is YAML's double-quoted style ("run #1" keeps its '#1', "leader: A" is no mapping,
+// "2" and "true" stay strings)
+std::string quoted(const std::string& text) {
+  auto word_char = [](unsigned char c) { return std::isalnum(c) || c == '_' || c == '-' || c == '.' || c == ' '; };
+  std::string lower;
+  for (unsigned char c : text) lower += static_cast<char>(std::tolower(c));
+  static const char* const special[] = {"true", "false", "yes", "no", "on", "off", "y", "n", "null",
+                                        "pi", "inf", "infinity", "nan"};  // read as booleans, null, numbers
+  bool plain = !text.empty() && (std::isalpha(static_cast<unsigned char>(text[0])) || text[0] == '_') &&
+               text.back() != ' ' && std::all_of(text.begin(), text.end(), word_char) &&
+               lower.rfind("pi", 0) != 0;  // `pi`, `pi/4`, `pi - 1`: number expressions
+  for (const char* word : special) plain = plain && lower != word;
+  return plain ? text : nlohmann::json(text).dump();
+}
+
+// The value as YAML text that reads back as that value: Python values are never re-parsed as YAML
+// (sb.Yaml is the one way to hand over YAML text)
 std::string yaml_text(const py::handle& value) {
   if (py::isinstance<py::bool_>(value)) return value.cast<bool>() ? "true" : "false";
-  if (py::isinstance<py::str>(value)) return value.cast<std::string>();
+  if (py::isinstance<py::str>(value))
+    return py::hasattr(value, "__swarmbox_yaml__") ? value.cast<std::string>() : quoted(value.cast<std::string>());
+  if (value.is_none()) return "null";
   if (py::isinstance<py::float_>(value)) return py::repr(value).cast<std::string>();
   if (py::isinstance<py::dict>(value)) {
     std::string text = "{";
     for (const auto& [k, v] : value.cast<py::dict>())
-      text += (text.size() > 1 ? ", " : "") + py::str(k).cast<std::string>() + ": " + yaml_text(v);
+      text += (text.size() > 1 ? ", " : "") + quoted(py::str(k).cast<std::string>()) + ": " + yaml_text(v);
     return text + "}";
   }
   if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value) || py::hasattr(value, "tolist")) {

@@ -8,6 +8,8 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <algorithm>
+
 #include "bindings.hpp"
 #include "convert.hpp"
 #include "interruptible.hpp"
@@ -28,14 +30,27 @@ StudySpec spec_from(const py::dict& vary, const py::object& seeds) {
     axis.key = py::str(key).cast<std::string>();
     if (py::isinstance<py::str>(values) || !py::isinstance<py::iterable>(values))
       throw py::type_error("vary={'" + axis.key + "': ...}: give a list of values, e.g. [0.5, 1, 2]");
-    for (const py::handle v : values) axis.values.push_back(yaml_text(v));
+    // a string is labelled as itself in sweep.csv and the figures, not as its quoted YAML
+    bool strings = false;
+    for (const py::handle v : values) {
+      axis.values.push_back(yaml_text(v));
+      axis.labels.push_back(py::isinstance<py::str>(v) ? v.cast<std::string>() : axis.values.back());
+      strings = strings || (py::isinstance<py::str>(v) && !py::hasattr(v, "__swarmbox_yaml__"));
+    }
+    if (!strings) axis.labels.clear();
     spec.axes.push_back(std::move(axis));
   }
   if (!seeds.is_none()) {
     if (py::isinstance<py::str>(seeds))
       spec.seeds = parse_seeds(seeds.cast<std::string>());
     else
-      for (const py::handle s : seeds) spec.seeds.push_back(s.cast<std::uint64_t>());
+      for (const py::handle s : seeds) {
+        spec.seeds.push_back(s.cast<std::uint64_t>());
+        // a seed twice would count one start as two samples: n and the intervals would lie
+        if (std::count(spec.seeds.begin(), spec.seeds.end(), spec.seeds.back()) > 1)
+          throw py::value_error("seeds=: seed " + std::to_string(spec.seeds.back()) +
+                                " is given twice (each seed is one sample: give it once)");
+      }
   }
   return spec;
 }

@@ -45,6 +45,7 @@ __all__ = [
     "Simulation",
     "World",
     "WorldError",
+    "Yaml",
     "RunSummary",
     "compare",
     "display",
@@ -61,6 +62,15 @@ __all__ = [
     "unregister_metric",
     "world_from_yaml",
 ]
+
+
+class Yaml(str):
+    """A value given as YAML text, read as `--set KEY=VALUE` reads it:
+    `set={"network": sb.Yaml("{type: radius, rho: 1.5}")}`. Every other value in `set=` and
+    `vary=` is taken as the Python value it is: a `str` is a string (`"run #1"` stays whole), a
+    dict a mapping, a list a sequence."""
+
+    __swarmbox_yaml__ = True
 
 
 def load_run(folder):

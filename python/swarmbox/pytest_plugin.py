@@ -30,7 +30,7 @@ def _overrides(config):
         key, sep, value = item.partition("=")
         if not sep or not key:
             raise pytest.UsageError(f"--swarmbox-set {item}: expected KEY=VALUE")
-        pairs[key] = value
+        pairs[key] = sb.Yaml(value)  # command-line text: YAML, as --set reads it
     return pairs
 
 

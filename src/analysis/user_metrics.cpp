@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "swarmbox/controller.hpp"
+#include "swarmbox/metric.hpp"
 
 namespace swarmbox {
 namespace {
@@ -63,6 +64,10 @@ void MetricsTracker::observe(const State& s, Controller* controller) {
   if (!controller_reported_) {
     if (values.empty()) return;
     for (const auto& [name, value] : values) {
+      const auto& builtin = builtin_metric_columns();
+      if (std::find(builtin.begin(), builtin.end(), name) != builtin.end())
+        throw std::runtime_error("the controller reports metric '" + name +
+                                 "', a name metrics.csv gives its own column: rename it");
       for (const MetricSeries& other : series_)
         if (other.name == name)
           throw std::runtime_error("the controller reports metric '" + name + "', which " +

@@ -9,7 +9,9 @@
 
 #include "cli.hpp"
 #include "commands.hpp"
+#include "interrupts.hpp"
 #include "plugins.hpp"
+#include "swarmbox/outputs/output_folder.hpp"
 #include "swarmbox/outputs/atomic_file.hpp"
 #include "swarmbox/report/lab_report.hpp"
 #include "swarmbox/report/pdf_print.hpp"
@@ -79,9 +81,22 @@ fs::path target_of(const std::string& out, const ReportSpec& spec, const std::ve
   return (out.empty() ? fs::path(".") : p) / report_file_name(spec, sources, "pdf");
 }
 
+
+// What --out may replace: a report this command wrote before (its page's generator, or a PDF
+// Chromium printed of one).
+bool is_report_file(const fs::path& file) {
+  std::error_code ec;
+  const auto size = fs::file_size(file, ec);
+  if (ec || size > (std::uintmax_t{256} << 20)) return false;
+  const std::string text = read_all(file);
+  if (file.extension() == ".html") return text.find(kReportGenerator) != std::string::npos;
+  return text.rfind("%PDF-", 0) == 0 && text.find("HeadlessChrome") != std::string::npos;
+}
+
 }  // namespace
 
 int report_command(const ReportArgs& args) {
+  const InterruptGuard interrupts;  // Chromium's printing stops with the command, its scratch removed
   return with_exit_status([&] {
     load_plugins(args.plugins);  // the runs' worlds may name a plugin's law
     std::vector<ReportSource> sources;
@@ -94,9 +109,10 @@ int report_command(const ReportArgs& args) {
       input.notes = read_text_file(input.notes_file, kMaxNotesBytes, "the report's notes");
     }
     const fs::path target = target_of(args.out, input.spec, sources);
-    if (!target.parent_path().empty() && !fs::is_directory(target.parent_path()))
-      throw std::invalid_argument("--out " + target.string() + ": the folder " + target.parent_path().string() +
-                                  " does not exist");
+    std::vector<fs::path> inputs(args.folders.begin(), args.folders.end());
+    if (!args.config.empty()) inputs.push_back(args.config);
+    if (!input.notes_file.empty()) inputs.push_back(input.notes_file);
+    check_output_file(target, {"a report", inputs, {}, is_report_file}, "--out");
     const std::size_t folders = sources.size();
     input.sources = std::move(sources);
     const LabReport report = lab_report(input);
@@ -113,7 +129,8 @@ int report_command(const ReportArgs& args) {
       try {
         // a neutral name: the PDF's title is the page's <title>, nothing of this folder
         write_file_atomically(scratch / "report.html", report.html);
-        print_pdf(chromium, scratch / "report.html", scratch / "report.pdf", scratch);
+        print_pdf(chromium, scratch / "report.html", scratch / "report.pdf", scratch, 180.0,
+                  CancelFlag(InterruptGuard::flag()));
         write_file_atomically(target, read_all(scratch / "report.pdf"));
       } catch (...) {
         std::error_code ec;

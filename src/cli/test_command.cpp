@@ -127,6 +127,15 @@ int test_command(const TestArgs& args) {
   std::size_t deselected = 0;
   std::unique_ptr<OutputTransaction> out;
   const int loaded = with_exit_status([&] {
+    std::vector<fs::path> inputs(args.paths.begin(), args.paths.end());
+    inputs.insert(inputs.end(), args.plugins.begin(), args.plugins.end());
+    // --junit is checked before anything runs: never over an input, never into a folder that is
+    // replaced whole (--out's, a run's), never into a folder that is not there
+    if (!args.junit.empty())
+      check_output_file(args.junit,
+                        {"a JUnit report", inputs, args.out.empty() ? std::vector<fs::path>{} : std::vector<fs::path>{args.out},
+                         is_junit_report},
+                        "--junit");
     set_memory_limit(args.max_memory.empty() ? 0.0 : parse_bytes(args.max_memory));
     load_plugins(args.plugins);
     std::vector<Override> sets;
@@ -167,8 +176,6 @@ int test_command(const TestArgs& args) {
     if (bad > 0)
       throw WorldError(std::to_string(bad) + " world file" + (bad == 1 ? "" : "s"), "", "did not load: nothing was run");
     if (!args.out.empty()) {
-      std::vector<fs::path> inputs(args.paths.begin(), args.paths.end());
-      inputs.insert(inputs.end(), args.plugins.begin(), args.plugins.end());
       out = std::make_unique<OutputTransaction>(args.out, OutputClaim{OutputKind::test_report, inputs});
     }
     return static_cast<int>(kOk);

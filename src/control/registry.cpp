@@ -19,9 +19,7 @@ NamedRegistry<ControllerFactory>& controllers() {
 }
 
 NamedRegistry<MetricFunction>& metrics() {
-  // metrics.csv's own columns
-  static NamedRegistry<MetricFunction> r("metric", {"t", "disagreement", "velocity_disagreement", "components",
-                                                    "min_separation"});
+  static NamedRegistry<MetricFunction> r("metric", builtin_metric_columns());
   return r;
 }
 
@@ -102,6 +100,12 @@ std::vector<std::string> registered_metrics() {
 
 MetricFunction find_metric(const std::string& name) {
   return metrics().find(name);
+}
+
+const std::vector<std::string>& builtin_metric_columns() {
+  static const std::vector<std::string> columns{"t", "disagreement", "velocity_disagreement", "components",
+                                                "min_separation"};
+  return columns;
 }
 
 void register_analysis(const std::string& name, AnalysisFactory factory) {

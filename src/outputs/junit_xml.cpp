@@ -1,6 +1,7 @@
 #include "swarmbox/outputs/junit_xml.hpp"
 
 #include <cstdio>
+#include <fstream>
 #include <map>
 
 #include "html_page.hpp"
@@ -22,6 +23,14 @@ std::string seconds_text(double s) {
 }
 
 }  // namespace
+
+bool is_junit_report(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::string head(160, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  return head.rfind("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"swarmbox test\"", 0) == 0;
+}
 
 bool ScenarioReport::passed() const {
   if (skipped || !error.empty()) return skipped;

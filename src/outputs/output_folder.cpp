@@ -5,12 +5,18 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cctype>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <iostream>
 #include <optional>
+#include <set>
 #include <system_error>
+
+#include <nlohmann/json.hpp>
 
 namespace swarmbox {
 namespace fs = std::filesystem;
@@ -42,6 +48,123 @@ const char* kind_name(OutputKind kind) {
   return "?";
 }
 
+const char* kind_key(OutputKind kind) {
+  switch (kind) {
+    case OutputKind::run:
+      return "run";
+    case OutputKind::study:
+      return "study";
+    case OutputKind::comparison:
+      return "comparison";
+    case OutputKind::test_report:
+      return "test_report";
+  }
+  return "?";
+}
+
+// Every entry under `folder` (files and folders, links not followed), relative to it, sorted; the
+// marker itself left out.
+std::vector<std::string> entries_below(const fs::path& folder) {
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (auto it = fs::recursive_directory_iterator(folder, fs::directory_options::none, ec);
+       !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+    const std::string name = it->path().lexically_relative(folder).generic_string();
+    if (name != kFolderMarker) names.push_back(name);
+  }
+  if (ec) throw std::runtime_error("cannot list " + folder.string() + ": " + ec.message());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+void write_marker(const fs::path& folder, OutputKind kind, bool complete, const std::vector<std::string>& files) {
+  nlohmann::ordered_json marker{{"swarmbox_folder", 1}, {"kind", kind_key(kind)}, {"complete", complete}};
+  if (complete) marker["files"] = files;
+  const fs::path file = folder / kFolderMarker;
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  out << marker.dump(1) << "\n";
+  out.close();
+  if (!out) throw std::runtime_error("cannot write " + file.string() + ": " + reason(errno));
+}
+
+// The marker of a folder, when it holds one swarmbox wrote (a regular file, not a link, that parses)
+std::optional<FolderMarker> marker_of(const fs::path& folder) {
+  const fs::path file = folder / kFolderMarker;
+  std::error_code ec;
+  const fs::file_status status = fs::symlink_status(file, ec);
+  if (ec || !fs::is_regular_file(status)) return std::nullopt;
+  const auto size = fs::file_size(file, ec);
+  if (ec || size > (std::uintmax_t{256} << 20)) return std::nullopt;
+  std::ifstream in(file, std::ios::binary);
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  if (!j.is_object() || j.value("swarmbox_folder", 0) != 1 || !j.contains("kind") || !j["kind"].is_string())
+    return std::nullopt;
+  FolderMarker m;
+  const std::string kind = j["kind"];
+  bool known = false;
+  for (OutputKind k : {OutputKind::run, OutputKind::study, OutputKind::comparison, OutputKind::test_report})
+    if (kind == kind_key(k)) m.kind = k, known = true;
+  if (!known) return std::nullopt;
+  m.complete = j.value("complete", false);
+  if (m.complete) {
+    if (!j.contains("files") || !j["files"].is_array()) return std::nullopt;
+    for (const auto& f : j["files"]) {
+      if (!f.is_string()) return std::nullopt;
+      m.files.push_back(f);
+    }
+  }
+  return m;
+}
+
+// The entries of a marked folder that its marker does not list: files someone else put there
+std::vector<std::string> foreign_entries(const fs::path& folder, const FolderMarker& marker) {
+  const std::set<std::string> ours(marker.files.begin(), marker.files.end());
+  std::vector<std::string> foreign;
+  for (const std::string& name : entries_below(folder))
+    if (!ours.count(name)) foreign.push_back(name);
+  return foreign;
+}
+
+std::string listed(const std::vector<std::string>& names) {
+  std::string text;
+  for (std::size_t k = 0; k < names.size() && k < 3; ++k) text += (k ? ", " : "") + names[k];
+  if (names.size() > 3) text += ", and " + std::to_string(names.size() - 3) + " more";
+  return text;
+}
+
+// Removes from a folder swarmbox wrote only what its marker lists (deepest first), then the folder
+// when nothing else is left; returns whether it is gone.
+bool remove_owned(const fs::path& folder, const FolderMarker& marker) {
+  std::error_code ec;
+  std::vector<std::string> files = marker.files;
+  std::sort(files.rbegin(), files.rend());  // "a/b" before "a"
+  for (const std::string& name : files) {
+    const fs::path p = folder / name;
+    const fs::file_status status = fs::symlink_status(p, ec);
+    if (fs::is_directory(status)) {
+      if (fs::is_empty(p, ec)) fs::remove(p, ec);
+    } else if (fs::exists(status)) {
+      fs::remove(p, ec);
+    }
+  }
+  fs::remove(folder / kFolderMarker, ec);
+  if (fs::is_empty(folder, ec)) fs::remove(folder, ec);
+  return !fs::exists(folder, ec);
+}
+
+// a killed run's temporary folder for this target: ".NAME.tmp-PID", marked as unfinished
+bool stale_temporary(const fs::directory_entry& entry, const std::string& prefix) {
+  const std::string name = entry.path().filename().string();
+  if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) return false;
+  if (!std::all_of(name.begin() + static_cast<std::ptrdiff_t>(prefix.size()), name.end(),
+                   [](unsigned char c) { return std::isdigit(c); }))
+    return false;
+  std::error_code ec;
+  if (!fs::is_directory(entry.symlink_status(ec))) return false;
+  const auto marker = marker_of(entry.path());
+  return marker && !marker->complete;
+}
+
 // "a run replaces only a run's folder"
 std::string replaces_only(OutputKind kind) {
   const std::string name = kind_name(kind);
@@ -70,6 +193,7 @@ std::optional<fs::path> enclosing_study(const fs::path& target) {
   std::error_code ec;
   for (fs::path p = target.parent_path(); !p.empty() && p != p.root_path(); p = p.parent_path())
     if (fs::is_regular_file(p / "study.json", ec)) return p;
+    else if (const auto m = marker_of(p); m && m->kind == OutputKind::study) return p;
   return std::nullopt;
 }
 
@@ -93,7 +217,14 @@ void check_claim(const fs::path& target, const OutputClaim& claim) {
       throw std::invalid_argument(target.string() + " lies inside the study in " + study->string() +
                                   " (it holds study.json): writing there would change the study; choose another --out");
   const std::string held = describe_output_folder(target);
-  if (held.empty() || held == kind_name(claim.kind)) return;
+  if (held.empty()) return;
+  if (held == kind_name(claim.kind)) {
+    if (const auto foreign = foreign_entries(target, *marker_of(target)); !foreign.empty())
+      throw std::invalid_argument(target.string() + " holds " + held + " and files swarmbox did not write there (" +
+                                  listed(foreign) + "): replacing the folder would delete them; move them out, or "
+                                  "choose another --out");
+    return;
+  }
   if (held.rfind("a ", 0) == 0 || held.rfind("an ", 0) == 0)
     throw std::invalid_argument(target.string() + " holds " + held + "; " + replaces_only(claim.kind) +
                                 ": choose a new or empty folder");
@@ -127,26 +258,60 @@ std::string describe_output_folder(const fs::path& folder) {
   std::error_code ec;
   if (!fs::is_directory(folder, ec) || fs::is_empty(folder, ec)) return "";
   const std::string name = normalized(folder).filename().string();
-  if (name.size() > 8 && name.compare(name.size() - 8, 8, ".partial") == 0 &&
-      fs::is_regular_file(folder / "study.json", ec))
+  const bool partial = name.size() > 8 && name.compare(name.size() - 8, 8, ".partial") == 0;
+  const auto marker = marker_of(folder);
+  if (partial && (marker ? marker->kind == OutputKind::study : fs::is_regular_file(folder / "study.json", ec)))
     return "an unfinished study's journal (its --resume goes on from it)";
-  if (fs::is_regular_file(folder / "study.json", ec)) return "a study";
-  if (fs::is_regular_file(folder / "tests.json", ec)) return "a test report";  // swarmbox test --out
-  if (fs::is_regular_file(folder / "summary.json", ec)) {
-    std::ifstream in(folder / "summary.json");
-    std::string head(256, '\0');
-    in.read(head.data(), static_cast<std::streamsize>(head.size()));
-    head.resize(static_cast<std::size_t>(in.gcount()));
-    // a comparison's summary opens with its key; a run's with the world's name
-    return head.find("\"comparison\"") != std::string::npos && head.find("\"comparison\"") < 16 ? "a comparison"
-                                                                                              : "a run";
-  }
-  std::string first;
+  if (marker && marker->complete) return kind_name(marker->kind);
+  // a swarmbox folder is one with its marker: a summary.json alone is anyone's file
+  std::vector<std::string> first;
   for (const auto& entry : fs::directory_iterator(folder, ec)) {
-    first = entry.path().filename().string();
-    break;
+    first.push_back(entry.path().filename().string());
+    if (first.size() == 2) break;
   }
-  return "files that are not a swarmbox run's (" + first + ", ...)";
+  std::sort(first.begin(), first.end());
+  return "files that swarmbox did not mark as its output (" + first.front() + (first.size() > 1 ? ", ..." : "") +
+         "; a swarmbox folder holds " + kFolderMarker + ")";
+}
+
+std::optional<FolderMarker> read_folder_marker(const fs::path& folder) { return marker_of(folder); }
+
+void check_output_file(const fs::path& file, const OutputFileClaim& claim, const std::string& option) {
+  const std::string shown = option + " " + file.string();
+  const std::string leaf = file.filename().string();
+  if (leaf.empty() || leaf == "." || leaf == "..") throw std::invalid_argument(shown + ": name a file, not a folder");
+  const fs::path out = resolved(file);
+  for (const fs::path& own : claim.own_folders)
+    if (within(out, resolved(own)))
+      throw std::invalid_argument(shown + " lies inside " + own.string() +
+                                  ", this command's --out, which is put in place whole at the end: choose a name "
+                                  "outside it");
+  std::error_code ec;
+  const fs::path parent = file.has_parent_path() ? file.parent_path() : fs::path(".");
+  if (!fs::is_directory(parent, ec))
+    throw std::invalid_argument(shown + ": the folder " + parent.string() + " does not exist; make it first");
+  const fs::file_status status = fs::symlink_status(file, ec);
+  if (fs::is_symlink(status))
+    throw std::invalid_argument(shown + " is a symbolic link: swarmbox writes a file of its own and follows no link "
+                                        "it did not make; remove the link or choose another name");
+  if (fs::exists(status) && !fs::is_regular_file(status))
+    throw std::invalid_argument(shown + " exists and is not a file: choose another name");
+  for (const fs::path& input : claim.inputs)
+    if (resolved(input) == out)
+      throw std::invalid_argument(shown + " is one of this command's inputs (" + input.string() +
+                                  "): writing there would replace it; choose another name");
+  for (fs::path p = out.parent_path(); !p.empty(); p = p.parent_path()) {
+    const auto marker = marker_of(p);
+    // folders swarmbox wrote before it marked them: their summary.json or study.json says so
+    if (marker || fs::is_regular_file(p / "summary.json", ec) || fs::is_regular_file(p / "study.json", ec))
+      throw std::invalid_argument(shown + " lies inside " + p.string() + ", " +
+                                  (marker ? kind_name(marker->kind) : "a swarmbox output") +
+                                  "'s folder: the next command into it replaces it whole; choose a name outside it");
+    if (p == p.root_path()) break;
+  }
+  if (fs::exists(status) && !(claim.replaceable && claim.replaceable(file)))
+    throw std::invalid_argument(shown + " exists and is not " + claim.what +
+                                " swarmbox wrote: writing there would replace it; remove it or choose another name");
 }
 
 OutputTransaction::OutputTransaction(fs::path target, OutputClaim claim)
@@ -155,7 +320,8 @@ OutputTransaction::OutputTransaction(fs::path target, OutputClaim claim)
 OutputTransaction::OutputTransaction(fs::path target, OutputClaim claim, Resumable mode)
     : OutputTransaction(std::move(target), claim, std::optional<Resumable>(mode)) {}
 
-OutputTransaction::OutputTransaction(fs::path target, const OutputClaim& claim, std::optional<Resumable> resumable) {
+OutputTransaction::OutputTransaction(fs::path target, const OutputClaim& claim, std::optional<Resumable> resumable)
+    : kind_(claim.kind) {
   target_ = normalized(std::move(target));
   std::error_code ec;
   const fs::file_status link = fs::symlink_status(target_, ec);
@@ -167,19 +333,38 @@ OutputTransaction::OutputTransaction(fs::path target, const OutputClaim& claim, 
   }
   if (fs::exists(target_, ec) && !fs::is_directory(target_, ec))
     throw std::invalid_argument(target_.string() + " exists and is not a folder");
-  const fs::path parent = target_.has_parent_path() ? target_.parent_path() : fs::path(".");
+  // every path this transaction touches is absolute from here on: a law that changes the working
+  // directory mid-run (os.chdir) moves nothing
+  absolute_target_ = fs::absolute(target_, ec);
+  if (ec) throw std::runtime_error("cannot find the output folder " + target_.string() + ": " + ec.message());
+  const fs::path parent = absolute_target_.parent_path();
   fs::create_directories(parent, ec);
   if (ec) throw std::runtime_error("cannot create the output folder " + target_.string() + ": " + ec.message());
   const std::string name = target_.filename().string();
 
   // one writer at a time: an advisory lock on a file beside the target, held until the end and
-  // removed then (a run that finds the file it locked unlinked under it tries again)
+  // removed then (a run that finds the file it locked unlinked under it tries again). Never through
+  // a link, and the pid written only into a file this run made: the lock's name is no way to
+  // write over someone's file.
   lock_path_ = parent / ("." + name + ".lock");
+  bool made_lock = false;
   for (int attempt = 0;; ++attempt) {
-    lock_ = ::open(lock_path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    lock_ = ::open(lock_path_.c_str(), O_RDWR | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+    made_lock = lock_ >= 0;
+    if (!made_lock && errno == EEXIST) lock_ = ::open(lock_path_.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
+    if (lock_ < 0 && errno == ELOOP)
+      throw std::invalid_argument(lock_path_.string() + " is a symbolic link, where swarmbox keeps the lock of " +
+                                  target_.string() + ": it follows no link it did not make; remove it");
     if (lock_ < 0)
       throw std::runtime_error("cannot write into " + parent.string() + " (for the output folder " + target_.string() +
                                "): " + reason(errno));
+    struct stat opened {};
+    if (::fstat(lock_, &opened) == 0 && !S_ISREG(opened.st_mode)) {
+      ::close(lock_);
+      lock_ = -1;
+      throw std::invalid_argument(lock_path_.string() + ", where swarmbox keeps the lock of " + target_.string() +
+                                  ", is not a file: remove it");
+    }
     if (::flock(lock_, LOCK_EX | LOCK_NB) != 0) {
       const int error = errno;
       const std::string holder = pid_in(lock_);
@@ -192,7 +377,7 @@ OutputTransaction::OutputTransaction(fs::path target, const OutputClaim& claim, 
     }
     struct stat held {
     }, named{};
-    if (::fstat(lock_, &held) == 0 && ::stat(lock_path_.c_str(), &named) == 0 && held.st_ino == named.st_ino &&
+    if (::fstat(lock_, &held) == 0 && ::lstat(lock_path_.c_str(), &named) == 0 && held.st_ino == named.st_ino &&
         held.st_dev == named.st_dev)
       break;
     ::close(lock_);  // its last holder removed it as we opened it
@@ -200,7 +385,7 @@ OutputTransaction::OutputTransaction(fs::path target, const OutputClaim& claim, 
     if (attempt == 10) throw std::runtime_error("cannot lock " + lock_path_.string() + ": it keeps being replaced");
   }
   const std::string pid = std::to_string(::getpid());
-  if (::ftruncate(lock_, 0) != 0 || ::pwrite(lock_, pid.data(), pid.size(), 0) < 0) {
+  if (made_lock && ::pwrite(lock_, pid.data(), pid.size(), 0) < 0) {
     // the pid is only for the message another run prints: not worth failing over
   }
 
@@ -221,8 +406,7 @@ void OutputTransaction::open_temporary(const fs::path& parent, const std::string
   // with the lock held, any temporary folder of this target belongs to a run that died
   const std::string prefix = "." + name + ".tmp-";
   for (const auto& entry : fs::directory_iterator(parent, ec)) {
-    const std::string entry_name = entry.path().filename().string();
-    if (entry_name.rfind(prefix, 0) != 0) continue;
+    if (!stale_temporary(entry, prefix)) continue;  // only a folder a killed run of this target made
     std::error_code ignored;
     fs::remove_all(entry.path(), ignored);
     stale_.push_back(entry.path());
@@ -232,7 +416,8 @@ void OutputTransaction::open_temporary(const fs::path& parent, const std::string
   if (resumable) {
     resumable_ = true;
     temporary_ = parent / (name + ".partial");
-    if (fs::is_directory(temporary_, ec) && !resumable->resume && journaled_rows(temporary_) == 0) {
+    if (fs::is_directory(temporary_, ec) && !resumable->resume && journaled_rows(temporary_) == 0 &&
+        marker_of(temporary_)) {
       // a study that stopped before its first run finished: nothing to resume, nothing to lose
       fs::remove_all(temporary_, ec);
       stale_.push_back(temporary_);
@@ -250,11 +435,13 @@ void OutputTransaction::open_temporary(const fs::path& parent, const std::string
   if (!fs::create_directory(temporary_, ec) || ec)
     throw std::runtime_error("cannot write into " + parent.string() + " (for the output folder " + target_.string() +
                              "): " + (ec ? ec.message() : std::string("a folder of that name exists")));
+  made_temporary_ = true;
+  write_marker(temporary_, claim.kind, false, {});  // unfinished: the next run may clear it if this one dies
 }
 
 OutputTransaction::~OutputTransaction() {
   std::error_code ignored;
-  if (!committed_ && !resumable_ && !temporary_.empty()) fs::remove_all(temporary_, ignored);
+  if (!committed_ && !resumable_ && made_temporary_) fs::remove_all(temporary_, ignored);
   if (lock_ >= 0) {
     ::unlink(lock_path_.c_str());  // before releasing it, so nobody locks a file about to vanish
     ::close(lock_);
@@ -263,26 +450,50 @@ OutputTransaction::~OutputTransaction() {
 
 void OutputTransaction::commit() {
   std::error_code ec;
-  if (fs::exists(target_, ec)) {
-    // swap the two folders in one step, then remove the old run (now at the temporary name)
-    if (::renameat2(AT_FDCWD, temporary_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) != 0) {
-      const int error = errno;
-      if (error != EINVAL && error != ENOSYS)
-        throw std::runtime_error("cannot put " + temporary_.string() + " in place of " + target_.string() + ": " +
-                                 reason(error));
-      // a file system without the exchange: two renames, the target briefly absent
-      const fs::path old = temporary_.string() + ".old";
-      fs::rename(target_, old);
-      fs::rename(temporary_, target_);
-      fs::rename(old, temporary_);
-    }
+  // what the folder holds, listed in its marker: what a later run may replace, and nothing else
+  write_marker(temporary_, kind_, true, entries_below(temporary_));
+  const fs::path& target = absolute_target_;
+  if (!fs::exists(fs::symlink_status(target, ec))) {
+    if (::rename(temporary_.c_str(), target.c_str()) != 0)
+      throw std::runtime_error("cannot rename " + temporary_.string() + " to " + target_.string() + ": " +
+                               reason(errno));
     committed_ = true;
+    return;
+  }
+  // what is there must still be what the claim allowed: files added while this ran stop the swap
+  const auto old = marker_of(target);
+  if (!fs::is_empty(target, ec)) {
+    if (!old || !old->complete || old->kind != kind_)
+      throw std::runtime_error(target_.string() + " changed while this ran: it no longer holds " + kind_name(kind_) +
+                               "; it is as it was, and the new outputs are not kept");
+    if (const auto foreign = foreign_entries(target, *old); !foreign.empty())
+      throw std::runtime_error("files appeared in " + target_.string() + " while this ran (" + listed(foreign) +
+                               "): it is as it was, and the new outputs are not kept; move them out and run again");
+  }
+  // swap the two folders in one step, then remove the old output (now at the temporary name)
+  if (::renameat2(AT_FDCWD, temporary_.c_str(), AT_FDCWD, target.c_str(), RENAME_EXCHANGE) != 0) {
+    const int error = errno;
+    if (error != EINVAL && error != ENOSYS)
+      throw std::runtime_error("cannot put " + temporary_.string() + " in place of " + target_.string() + ": " +
+                               reason(error));
+    // a file system without the exchange: two renames, the target briefly absent
+    const fs::path previous = temporary_.string() + ".old";
+    fs::rename(target, previous);
+    fs::rename(temporary_, target);
+    fs::rename(previous, temporary_);
+  }
+  committed_ = true;
+  if (!old) {  // it was empty
     fs::remove_all(temporary_, ec);
     return;
   }
-  if (::rename(temporary_.c_str(), target_.c_str()) != 0)
-    throw std::runtime_error("cannot rename " + temporary_.string() + " to " + target_.string() + ": " + reason(errno));
-  committed_ = true;
+  // only what the old output listed goes; anything that slipped in since the check above is kept
+  if (!remove_owned(temporary_, *old)) {
+    const fs::path kept = absolute_target_.string() + ".kept-" + std::to_string(::getpid());
+    fs::rename(temporary_, kept, ec);
+    std::cerr << "note: files that appeared in " << target_.string() << " during the swap are kept in "
+              << (ec ? temporary_ : kept).string() << "\n";
+  }
 }
 
 }  // namespace swarmbox

@@ -14,8 +14,17 @@ namespace swarmbox {
 namespace fs = std::filesystem;
 namespace {
 
+// a system_error: the machine's failure (a full disk), which a study stops for, not a run's
 [[noreturn]] void fail(const std::string& what) {
-  throw std::runtime_error(what + ": " + std::strerror(errno));
+  throw std::system_error(errno, std::generic_category(), what);
+}
+
+// what a failed write names: the scratch space is the user's to fix (TMPDIR), not the output folder
+std::string spool_name() {
+  std::error_code ec;
+  const fs::path folder = fs::temp_directory_path(ec);
+  return "the trajectory's temporary file in " + (ec ? std::string("the temporary folder") : folder.string()) +
+         " (set TMPDIR for another place)";
 }
 
 void write_all(int fd, const char* data, std::size_t size, const std::string& name) {
@@ -68,7 +77,7 @@ void copy_contents(int in_fd, int out, const std::string& name, CancelFlag cance
     const ssize_t n = ::pread(in_fd, chunk.data(), chunk.size(), offset);
     if (n < 0) {
       if (errno == EINTR) continue;
-      fail("cannot read the trajectory spool");
+      fail("cannot read " + spool_name());
     }
     if (n == 0) break;
     write_all(out, chunk.data(), static_cast<std::size_t>(n), name);
@@ -78,9 +87,17 @@ void copy_contents(int in_fd, int out, const std::string& name, CancelFlag cance
 
 }  // namespace
 
-SpoolFile::SpoolFile() { buffer_.fd = open_nameless(buffer_.linkable); }
+// A write that fails (the temporary folder full, an I/O error) throws out of the stream, not only
+// sets its badbit: the run stops with the reason instead of publishing a short trajectory.
+SpoolFile::SpoolFile() {
+  buffer_.fd = open_nameless(buffer_.linkable);
+  stream_.exceptions(std::ios::badbit | std::ios::failbit);
+}
 
-SpoolFile::SpoolFile(int fd) { buffer_.fd = fd; }
+SpoolFile::SpoolFile(int fd) {
+  buffer_.fd = fd;
+  stream_.exceptions(std::ios::badbit | std::ios::failbit);
+}
 
 SpoolFile::~SpoolFile() {
   if (buffer_.fd >= 0) ::close(buffer_.fd);
@@ -98,8 +115,8 @@ std::streamsize SpoolFile::Buffer::xsputn(const char* s, std::streamsize n) {
     bool copy_linkable = false;
     const int copy = open_nameless(copy_linkable);
     try {
-      copy_contents(fd, copy, "the trajectory spool", {});
-      if (::lseek(copy, 0, SEEK_END) < 0) fail("cannot write the trajectory spool");
+      copy_contents(fd, copy, spool_name(), {});
+      if (::lseek(copy, 0, SEEK_END) < 0) fail("cannot write " + spool_name());
     } catch (...) {
       ::close(copy);
       throw;
@@ -107,11 +124,12 @@ std::streamsize SpoolFile::Buffer::xsputn(const char* s, std::streamsize n) {
     ::close(fd);
     fd = copy, linkable = copy_linkable, published = false;
   }
-  write_all(fd, s, static_cast<std::size_t>(n), "the trajectory spool");
+  write_all(fd, s, static_cast<std::size_t>(n), spool_name());
   return n;
 }
 
 void SpoolFile::copy_to(const fs::path& target, CancelFlag cancel) {
+  stream_.flush();  // a failed write has thrown by now (the stream's exceptions)
   const fs::path temporary =
       target.parent_path() / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()));
   auto publish = [&] {

@@ -1,13 +1,16 @@
 #include "swarmbox/outputs/trajectory_hdf5.hpp"
 
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <unistd.h>
 #include <zlib.h>
 
 #include <algorithm>
 #include <bit>
+#include <cerrno>
 #include <cstring>
 #include <stdexcept>
+#include <system_error>
 
 #include "hdf5_handle.hpp"
 #include "spool_file.hpp"
@@ -119,6 +122,15 @@ std::pair<std::size_t, std::size_t> TrajectoryHdf5Writer::chunk_shape(std::size_
   return {per_chunk, steps};
 }
 
+// what a failed write names: the file grows in the temporary folder until the run is written out
+const std::string kSpoolName = "trajectory.h5 (its temporary file in $TMPDIR or /tmp)";
+
+// a system_error when the system said why (a full disk: the machine's failure, which a study stops for)
+[[noreturn]] void throw_write_error(const std::string& what) {
+  if (errno) throw std::system_error(errno, std::generic_category(), what);
+  throw std::runtime_error(what);
+}
+
 struct TrajectoryHdf5Writer::File {
   std::unique_ptr<SpoolFile> spool;
   Handle file;
@@ -139,10 +151,37 @@ struct TrajectoryHdf5Writer::File {
   };
   std::vector<Chunk> chunks;
   std::vector<std::vector<std::size_t>> shares;  // the chunks each worker makes
+  int library_fd = -1;                            // the descriptor the library writes through
 
+  File() = default;
+  File(const File&) = delete;
+  File& operator=(const File&) = delete;
+  ~File();
   void create(const World& world);
   void flush();
+  void discard();
 };
+
+// A file given up (a failed write, a cancelled run): the library's descriptor is pointed at an
+// anonymous memory file first, so that its closing writes succeed and its state is left clean. A
+// close that fails half-way (the disk full) leaves an identifier the library trips over when it
+// shuts down at exit (SIGSEGV, in a Python kernel too).
+void TrajectoryHdf5Writer::File::discard() {
+  if (!file.valid()) return;
+  if (library_fd >= 0) {
+    const int sink = ::memfd_create("swarmbox-discarded-h5", MFD_CLOEXEC);
+    if (sink >= 0) {
+      ::dup2(sink, library_fd);
+      ::close(sink);
+    }
+  }
+  for (Handle& set : sets) set.reset();
+  time_set.reset();
+  step_set.reset();
+  file.reset();
+}
+
+TrajectoryHdf5Writer::File::~File() { discard(); }
 
 void TrajectoryHdf5Writer::File::create(const World& world) {
   hdf5::quiet_errors();
@@ -164,7 +203,8 @@ void TrajectoryHdf5Writer::File::create(const World& world) {
     ::unlink(name.c_str());
     throw std::runtime_error("cannot reach the descriptor of " + name);
   }
-  const int kept = ::fcntl(*static_cast<int*>(handle), F_DUPFD_CLOEXEC, 0);
+  library_fd = *static_cast<int*>(handle);
+  const int kept = ::fcntl(library_fd, F_DUPFD_CLOEXEC, 0);
   ::unlink(name.c_str());
   if (kept < 0) throw std::runtime_error("cannot duplicate the descriptor of " + name);
   spool = std::make_unique<SpoolFile>(kept);
@@ -268,12 +308,13 @@ void TrajectoryHdf5Writer::File::flush() {
   });
   for (std::size_t f = 0; f < fields.size(); ++f) {
     const hsize_t c = static_cast<hsize_t>(fields[f].components), dims[3] = {total, robots, c};
-    checked(H5Dset_extent(sets[f].get(), dims), "cannot extend a dataset", "trajectory.h5");
+    checked(H5Dset_extent(sets[f].get(), dims), "cannot extend a dataset", kSpoolName);
     for (std::size_t block = 0; block < blocks; ++block) {
       const Chunk& chunk = chunks[f * blocks + block];
       const hsize_t offset[3] = {rows_written, block * per_chunk, 0};
-      checked(H5Dwrite_chunk(sets[f].get(), H5P_DEFAULT, 0, offset, chunk.compressed.size(), chunk.compressed.data()),
-              "cannot write a chunk", "trajectory.h5");
+      errno = 0;
+      if (H5Dwrite_chunk(sets[f].get(), H5P_DEFAULT, 0, offset, chunk.compressed.size(), chunk.compressed.data()) < 0)
+        throw_write_error("cannot write " + kSpoolName);
     }
     rows[f].clear();
   }
@@ -282,11 +323,11 @@ void TrajectoryHdf5Writer::File::flush() {
   Handle memory{H5Screate_simple(1, &count, nullptr), H5Sclose};
   for (auto [set, type, data] : {std::tuple{step_set.get(), H5T_NATIVE_INT64, static_cast<const void*>(steps.data())},
                                  std::tuple{time_set.get(), H5T_NATIVE_DOUBLE, static_cast<const void*>(times.data())}}) {
-    checked(H5Dset_extent(set, &total), "cannot extend a dataset", "trajectory.h5");
+    checked(H5Dset_extent(set, &total), "cannot extend a dataset", kSpoolName);
     Handle space{H5Dget_space(set), H5Sclose};
     H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, &rows_written, nullptr, &count, nullptr);
     checked(H5Dwrite(set, type, memory.get(), space.get(), H5P_DEFAULT, data), "cannot write a dataset",
-            "trajectory.h5");
+            kSpoolName);
   }
   steps.clear();
   times.clear();
@@ -346,10 +387,17 @@ void TrajectoryHdf5Writer::copy_to(const fs::path& target, CancelFlag cancel) {
   File& f = *file_;
   if (!f.file.valid()) throw std::logic_error("trajectory.h5 was already written");
   f.flush();
+  // everything on disk before the close, so that a full disk fails here, with the file still
+  // whole in the library's hands (discarded cleanly), not half-way through closing it
+  errno = 0;
+  if (H5Fflush(f.file.get(), H5F_SCOPE_GLOBAL) < 0) {
+    f.discard();
+    throw_write_error("cannot complete " + kSpoolName);
+  }
   f.step_set.reset();
   f.time_set.reset();
   for (Handle& set : f.sets) set.reset();
-  if (!f.file.reset()) throw std::runtime_error("cannot complete " + target.string());
+  if (!f.file.reset()) throw std::runtime_error("cannot complete " + kSpoolName);
   f.spool->copy_to(target, cancel);
 }
 

@@ -559,7 +559,8 @@ class Document {
     std::string footer = "swarmbox " + std::string(SWARMBOX_VERSION_STRING) + " · " + in_.date;
     if (!in_.spec.course.empty()) footer += " · " + in_.spec.course;
     std::string title = in_.spec.title.empty() ? "swarmbox report" : in_.spec.title;
-    return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+    return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n" + std::string(kReportGenerator) +
+           "\n"
            // nothing but the page itself: no script, no fetch (its figures are data: URIs); Chromium's
            // own switch for scripts also stops it printing, so the page says it
            "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; img-src data:; style-src 'unsafe-inline'\">\n<title>" + html::escape(title) +

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
 #include <chrono>
 #include <cstdlib>
@@ -44,6 +45,21 @@ std::string file_url(const fs::path& file) {
   return url;
 }
 
+// A PDF opens with "%PDF-" and ends with "%%EOF" (and perhaps an end of line)
+bool whole_pdf(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  char head[5] = {};
+  in.read(head, 5);
+  if (!in || std::string(head, 5) != "%PDF-") return false;
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  const std::streamoff tail = std::min<std::streamoff>(size, 32);
+  std::string end(static_cast<std::size_t>(tail), '\0');
+  in.seekg(size - tail);
+  in.read(end.data(), tail);
+  return in && end.find("%%EOF") != std::string::npos;
+}
+
 }  // namespace
 
 std::string find_chromium() {
@@ -57,7 +73,7 @@ std::string find_chromium() {
 }
 
 void print_pdf(const std::string& chromium, const fs::path& html, const fs::path& pdf, const fs::path& scratch,
-               double timeout_s) {
+               double timeout_s, CancelFlag cancel) {
   const fs::path log = scratch / "chromium.log";
   std::vector<std::string> args{chromium,
                                 "--headless",
@@ -87,6 +103,11 @@ void print_pdf(const std::string& chromium, const fs::path& html, const fs::path
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   int status = 0;
   while (waitpid(pid, &status, WNOHANG) == 0) {
+    if (cancel.raised()) {  // a signal: Chromium's whole group goes with the command
+      kill(-pid, SIGKILL);
+      waitpid(pid, &status, 0);
+      throw RunCancelled();
+    }
     if (std::chrono::steady_clock::now() > deadline) {
       kill(-pid, SIGKILL);
       waitpid(pid, &status, 0);
@@ -101,6 +122,9 @@ void print_pdf(const std::string& chromium, const fs::path& html, const fs::path
     throw std::runtime_error(std::string("Chromium (") + chromium + ") did not print the PDF" +
                              (WIFEXITED(status) ? " (exit status " + std::to_string(WEXITSTATUS(status)) + ")" : "") +
                              tail_of(log, 5));
+  if (!whole_pdf(pdf))
+    throw std::runtime_error(std::string("Chromium (") + chromium + ") wrote something that is not a whole PDF (no %PDF- "
+                             "header or no %%EOF at its end)" + tail_of(log, 5));
 }
 
 }  // namespace swarmbox

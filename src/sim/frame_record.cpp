@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <system_error>
 
 #include "swarmbox/sim/collision.hpp"
 #include "swarmbox/sim/record.hpp"
@@ -17,8 +18,9 @@
 namespace swarmbox {
 namespace {
 
+// a system_error: the machine's failure (a full disk), which a study stops for, not a run's
 [[noreturn]] void fail(const std::string& what) {
-  throw std::runtime_error(what + ": " + std::strerror(errno));
+  throw std::system_error(errno, std::generic_category(), what);
 }
 
 void write_at(int fd, const std::uint8_t* data, std::size_t size, off_t at) {

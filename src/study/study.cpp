@@ -1,8 +1,10 @@
 #include "swarmbox/study/study.hpp"
 
+#include <map>
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "swarmbox/analysis/analysis_plan.hpp"
@@ -134,6 +136,11 @@ Study::Study(std::string world_file, std::string world_text, std::vector<Overrid
       sets_(std::move(sets)),
       spec_(std::move(spec)) {
   if (spec_.axes.empty()) throw WorldError(world_file_, "sweep", "a study needs at least one key to vary");
+  for (const SweepSpec& axis : spec_.axes)
+    if (axis.key == "seed" && !spec_.seeds.empty())
+      throw WorldError(world_file_, "seed",
+                       "the seed is varied and seeds are given too: each run's seed would be set twice, and "
+                       "the same seeds counted under each value; vary the seed or give seeds, not both");
   base_ = world_from_yaml(world_text_, world_file_, sets_);
   for (const SweepSpec& axis : spec_.axes) {
     if (axis.values.empty()) throw WorldError(world_file_, axis.key, "no values to vary");
@@ -227,7 +234,23 @@ World Study::world(std::size_t index) const {
 }
 
 void Study::validate() const {
-  for (std::size_t g = 0; g < grid_points_; ++g) world(g * seeds_per_point());
+  // one identity per sample: the grid point's document as the reader takes it (however each value
+  // was spelled) and its seed. Two runs of one sample would count it twice: n and intervals lie.
+  std::map<std::pair<std::string, std::uint64_t>, std::size_t> first;
+  for (std::size_t g = 0; g < grid_points_; ++g) {
+    const World w = world(g * seeds_per_point());
+    for (std::size_t k = 0; k < std::max<std::size_t>(1, spec_.seeds.size()); ++k) {
+      const std::uint64_t seed = spec_.seeds.empty() ? w.seed : spec_.seeds[k];
+      const auto [at, fresh] = first.emplace(std::pair{w.sample_identity, seed}, g);
+      if (fresh) continue;
+      const std::size_t earlier = at->second * seeds_per_point() + k, later = g * seeds_per_point() + k;
+      throw WorldError(world_file_, spec_.axes.front().key,
+                       "runs " + std::to_string(earlier) + " (" + run(earlier).label + ") and " +
+                           std::to_string(later) + " (" + run(later).label +
+                           ") are the same world with the same seed: one sample counted twice would fake n and the "
+                           "intervals; give each value once");
+    }
+  }
 }
 
 Json Study::description() const {

@@ -103,8 +103,33 @@ Override parse_override(const std::string& assignment) {
   return o;
 }
 
+namespace {
+
+// Where a YAML comment starts in the value ('#' at the start or after a blank, outside quotes),
+// or npos: what follows it would be dropped without a word ("leader #1" read as "leader")
+std::size_t comment_at(const std::string& text) {
+  char quote = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (quote) {
+      if (c == quote) quote = 0;
+    } else if (c == '"' || c == '\'') {
+      if (i == 0 || std::string(" \t[{,:").find(text[i - 1]) != std::string::npos) quote = c;
+    } else if (c == '#' && (i == 0 || text[i - 1] == ' ' || text[i - 1] == '\t')) {
+      return i;
+    }
+  }
+  return std::string::npos;
+}
+
+}  // namespace
+
 std::string apply_override(YAML::Node& root, const Override& o) {
   const std::vector<Step> steps = parse_key(o);
+  if (const std::size_t at = comment_at(o.value); at != std::string::npos)
+    bad(o, "the value is read as YAML, where '" + o.value.substr(at) +
+               "' is a comment and would be dropped: quote the whole value to keep it, e.g. " + o.key + "='\"" +
+               o.value + "\"'");
   YAML::Node value;
   try {
     value = YAML::Load(o.value);

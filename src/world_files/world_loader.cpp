@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/depthguard.h>
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -22,6 +24,7 @@
 #include "swarmbox/controller.hpp"
 #include "swarmbox/metric.hpp"
 #include "swarmbox/world_files/text_file.hpp"
+#include "number_expression.hpp"
 #include "yaml_reader.hpp"
 
 namespace swarmbox {
@@ -391,9 +394,10 @@ void check_models(const YamlSource& src, const YAML::Node& robots, const World& 
     if (go_to_pose && is_kinematic_unicycle(r.model)) continue;
     if (go_to_goal && (r.model == Model::single_integrator || is_kinematic_unicycle(r.model))) continue;
     if (world.mapping) continue;  // the law drives single integrators, the mapping the robots
-    const bool fits = consensus  ? r.model == Model::single_integrator
-                      : flocking ? r.model == Model::double_integrator
-                                 : r.model == Model::single_integrator || r.model == Model::unicycle;
+    const bool fits = go_to_pose   ? false  // unicycles only: passed above
+                      : consensus  ? r.model == Model::single_integrator
+                      : flocking   ? r.model == Model::double_integrator
+                                   : r.model == Model::single_integrator || r.model == Model::unicycle;
     if (fits) continue;
     const std::string path = index_path("robots", static_cast<std::size_t>(r.group));
     const std::string got = to_string(r.model);
@@ -560,6 +564,36 @@ std::string effective_yaml(const YAML::Node& root, const std::string& source, co
   return text + "\n" + out.c_str() + "\n";
 }
 
+// A node as a value: what the reader would take it for, however it was spelled
+nlohmann::json canonical(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Map: {
+      nlohmann::json j = nlohmann::json::object();  // std::map: keys sorted
+      for (const auto& entry : node) j[entry.first.Scalar()] = canonical(entry.second);
+      return j;
+    }
+    case YAML::NodeType::Sequence: {
+      nlohmann::json j = nlohmann::json::array();
+      for (const auto& item : node) j.push_back(canonical(item));
+      return j;
+    }
+    case YAML::NodeType::Scalar: {
+      const std::string& text = node.Scalar();
+      if (const NumberExpression n = evaluate_number_expression(text); n.ok && std::isfinite(n.value))
+        return n.value + 0.0;  // -0 and 0 are one value
+      return text;
+    }
+    default:
+      return nullptr;
+  }
+}
+
+std::string sample_identity(YAML::Node root) {
+  nlohmann::json j = canonical(root);
+  j.erase("seed");
+  return j.dump();
+}
+
 World load(const std::string& text, const std::string& source, const std::vector<Override>& overrides) {
   // every output quotes the world (JSON, HTML, Python): a byte that is not UTF-8 is refused here
   if (const Utf8Error bad = find_invalid_utf8(text); bad.offset)
@@ -583,6 +617,7 @@ World load(const std::string& text, const std::string& source, const std::vector
   World world = read_world(YamlSource(source, replaced), root);
   for (const Override& o : overrides) world.sets.push_back(o.text());
   world.yaml = overrides.empty() ? text : effective_yaml(root, source, world.sets);
+  world.sample_identity = sample_identity(root);
   return world;
 }
 

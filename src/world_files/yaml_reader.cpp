@@ -222,6 +222,12 @@ std::vector<std::uint64_t> read_seeds(const YamlSource& src, const YAML::Node& n
     for (std::size_t i = 0; i < node.size(); ++i) {
       const long long s = read_integer(src, node[i], index_path(path, i));
       if (s < 0) src.fail(node[i], index_path(path, i), "must be ≥ 0, got " + node[i].Scalar());
+      // a seed twice would count one start as two samples: n and the intervals would lie
+      for (std::size_t j = 0; j < i; ++j)
+        if (seeds[j] == static_cast<std::uint64_t>(s))
+          src.fail(node[i], index_path(path, i),
+                   "seed " + std::to_string(s) + " is given twice (as " + index_path(path, j) +
+                       " too): each seed is one sample; give it once");
       seeds.push_back(static_cast<std::uint64_t>(s));
     }
     if (seeds.empty()) src.fail(node, path, "must not be empty");

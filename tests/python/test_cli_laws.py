@@ -2,6 +2,7 @@
 swarmbox program's embedded interpreter, whose registered laws the world names. Each example law
 gives the same bytes (a) from Python through its world file, (b) from `swarmbox run`, (c) in a
 sweep's run folder and (d) under `mpirun -n 2`; a law's exception is that run's error."""
+import ast
 import filecmp
 import os
 import shutil
@@ -46,7 +47,7 @@ def test_an_example_law_gives_the_same_bytes_from_python_the_program_a_sweep_and
         binary, tmp_path, world, laws, vary, overrides):
     world_file, laws_file = EXAMPLES / world, EXAMPLES / laws
     key, values = vary.split("=")
-    first = values.split(",")[0]
+    first = ast.literal_eval(values.split(",")[0])  # a number, as Python gives it (a str would be a string)
     # (a) from Python, through the world file
     sb.Simulation(sb.load_world(str(world_file), set={**overrides, key: first})).run(out=str(tmp_path / "a"))
     # (b) the program

@@ -115,8 +115,8 @@ def test_a_python_controller_run_matches_the_builtin_and_writes_video(tmp_path):
     assert "for comparison" in mine["consensus"]["predicted"].pop("for_comparison")
     assert mine["consensus"] == builtin["consensus"]
     assert (tmp_path / "video.mp4").stat().st_size > 1000
-    assert sorted(os.listdir(tmp_path)) == ["metrics.csv", "report.html", "robots.csv", "summary.json", "trajectory.csv",
-                                            "video.mp4", "world.yaml"]
+    assert sorted(os.listdir(tmp_path)) == [".swarmbox-folder", "metrics.csv", "report.html", "robots.csv",
+                                            "summary.json", "trajectory.csv", "video.mp4", "world.yaml"]
 
 
 def test_outputs_must_be_asked_for_before_the_run_begins(tmp_path):

@@ -92,3 +92,34 @@ def test_a_world_that_is_not_utf8_is_a_world_error_with_its_line(tmp_path):
     with pytest.raises(sb.WorldError) as e:
         sb.load_world(str(path))
     assert e.value.line == line and "UTF-8" in str(e.value)
+
+
+def test_values_from_python_are_values_never_yaml_text(tmp_path):
+    # before (issue 50): set={'name': 'run #1'} named the world "run"; 'leader: A' was refused as a
+    # mapping; vary= of two labels with '#' ran two identical worlds
+    world = world_path("consensus_graph_path.yaml")
+    assert sb.load_world(world, set={"name": "run #1"}).name == "run #1"
+    assert sb.load_world(world, set={"name": "leader: A"}).name == "leader: A"
+    # YAML text only when asked for
+    assert sb.load_world(world, set={"network": sb.Yaml("{type: complete}")}) is not None
+    with pytest.raises(sb.WorldError, match="must be a number"):
+        sb.load_world(world, set={"time.duration": "2"})  # a str is a string, not a number
+    rows = sb.sweep(world, vary={"name": ["leader #1", "leader #2"]}, set={"time.duration": 1},
+                    out=str(tmp_path / "s"))
+    assert [r["label"] for r in rows] == ["leader #1", "leader #2"]
+    names = sorted(sb.load_world(str(p / "world.yaml")).name for p in (tmp_path / "s").iterdir() if p.is_dir())
+    assert names == ["leader #1", "leader #2"]
+
+
+def test_a_sample_is_counted_once_from_python_too():
+    # before (issue 50): seeds=[1, 1, 2] and vary= values spelled two ways ran one sample twice
+    world = world_path("consensus_graph_path.yaml")
+    with pytest.raises(ValueError, match="seed 1 is given twice"):
+        sb.sweep(world, vary={"controller.gain": [1]}, seeds=[1, 1, 2], set={"time.duration": 1})
+    with pytest.raises(sb.WorldError, match="is given twice"):
+        sb.sweep(world, vary={"controller.gain": [1, 1.0]}, set={"time.duration": 1})
+    with pytest.raises(sb.WorldError, match="the same world with the same seed"):
+        sb.sweep(world, vary={"controller.gain": [1, sb.Yaml("(2-1)")]}, set={"time.duration": 1})
+    with pytest.raises(sb.WorldError, match="the same world with the same seed"):
+        sb.sweep(world, vary={"network": [{"type": "graph", "named": "path"}, {"named": "path", "type": "graph"}]},
+                 set={"time.duration": 1})

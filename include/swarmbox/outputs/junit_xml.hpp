@@ -2,6 +2,7 @@
 // JUnit XML, the report CI systems read (GitLab, Jenkins, GitHub's test reporters): one testsuite
 // per world file, one testcase per scenario (world and seed), a failure naming every check that
 // failed with what was measured, system-out with the run's verdicts.
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -24,5 +25,8 @@ struct ScenarioReport {
 
 /// The report's text (UTF-8, escaped); `seconds`: the whole session's wall time.
 std::string junit_xml(const std::vector<ScenarioReport>& scenarios, double seconds);
+
+/// Whether a file is a JUnit report `swarmbox test` wrote (what --junit may replace).
+bool is_junit_report(const std::filesystem::path& file);
 
 }  // namespace swarmbox

@@ -4,6 +4,7 @@
 // the previous one or the new one. A lock beside the target keeps a second writer out, and the
 // temporary folders a killed run left behind are removed by the next run into that target.
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -34,6 +35,35 @@ struct OutputClaim {
   std::vector<std::filesystem::path> inputs;  ///< files and folders the command reads
   bool inside_own_study = false;              ///< a study's run, written into the study's own folder
 };
+
+/// The file that makes a folder swarmbox's: written into every output folder, listing (once the
+/// folder is complete) every file and folder swarmbox wrote there. Only a folder with a complete
+/// marker is replaced, and only when it holds nothing the marker does not list.
+inline constexpr char kFolderMarker[] = ".swarmbox-folder";
+
+struct FolderMarker {
+  OutputKind kind = OutputKind::run;
+  bool complete = false;           ///< false while a run writes it (a killed run's temporary folder)
+  std::vector<std::string> files;  ///< relative, '/'-separated, sorted; the marker itself left out
+};
+
+/// The folder's marker, when it holds a valid one.
+std::optional<FolderMarker> read_folder_marker(const std::filesystem::path& folder);
+
+/// A command's output that is one file among the user's (test --junit FILE, report --out FILE): the
+/// folder rule for a single file, checked before any work is done.
+struct OutputFileClaim {
+  std::string what;                                    ///< "a JUnit report", for messages
+  std::vector<std::filesystem::path> inputs;           ///< files and folders the command reads
+  std::vector<std::filesystem::path> own_folders;      ///< the command's own --out (swapped in whole)
+  std::function<bool(const std::filesystem::path&)> replaceable;  ///< an existing file of this kind
+};
+
+/// Refuses (std::invalid_argument, naming `option` and the file) a file in a folder that does not
+/// exist, a symbolic link, one of the command's inputs, a file inside one of its own folders or
+/// inside any swarmbox output folder (the next command into that folder replaces it whole), and an
+/// existing file that `replaceable` does not take as this kind of output.
+void check_output_file(const std::filesystem::path& file, const OutputFileClaim& claim, const std::string& option);
 
 /// A run's claim: its world file (when it came from one) is its input.
 OutputClaim run_claim(const std::string& world_file);
@@ -75,10 +105,11 @@ class OutputTransaction {
   // after the lock: stale folders removed, the target checked, the temporary folder opened
   void open_temporary(const std::filesystem::path& parent, const std::string& name, const OutputClaim& claim,
                       const std::optional<Resumable>& resumable);
-  std::filesystem::path target_, temporary_, lock_path_;
+  OutputKind kind_;
+  std::filesystem::path target_, absolute_target_, temporary_, lock_path_;
   std::vector<std::filesystem::path> stale_;
   int lock_ = -1;
-  bool committed_ = false, resumable_ = false, resumed_ = false;
+  bool committed_ = false, resumable_ = false, resumed_ = false, made_temporary_ = false;
 };
 
 }  // namespace swarmbox

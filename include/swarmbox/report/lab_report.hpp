@@ -13,6 +13,9 @@
 
 namespace swarmbox {
 
+/// The page's generator tag: what marks a file as a report swarmbox wrote (and may replace).
+inline constexpr char kReportGenerator[] = "<meta name=\"generator\" content=\"swarmbox report\">";
+
 struct LabReportInput {
   std::vector<ReportSource> sources;
   ReportSpec spec;                   ///< title, authors, course, date (any may be empty)

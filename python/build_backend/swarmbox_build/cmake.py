@@ -9,7 +9,8 @@ import subprocess
 import sys
 
 # what the wheel holds: the library, the program, the module, its .py copies and stubs
-TARGETS = ["swarmbox", "swarmbox_app", "_swarmbox", "swarmbox_python_files"]
+TARGETS = ["swarmbox", "swarmbox_app", "_swarmbox", "swarmbox_python_files",
+           "swarmbox_shell_files"]  # the bash completion and man page: cmake --install installs them
 OPTIONAL_TARGETS = ["swarmbox_python_stubs"]  # only where stubgen (python3-mypy) was found
 
 # A fresh tree is configured so that every $ORIGIN rpath and the program's own search for the

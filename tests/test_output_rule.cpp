@@ -1,0 +1,227 @@
+// Nothing lost, third round (issue 50): scratch space, what makes a folder swarmbox's, and every
+// file a command writes beside the user's (--junit, report --out). Each case names what it did on
+// the main before the fix.
+#include <doctest/doctest.h>
+#include <unistd.h>
+
+#include "support.hpp"
+#include "swarmbox/outputs/junit_xml.hpp"
+#include "swarmbox/outputs/output_folder.hpp"
+
+using namespace swarmbox;
+using namespace swarmbox::testing;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<std::string> short_run(const fs::path& out, const std::vector<std::string>& more = {}) {
+  std::vector<std::string> args{"run", world_path("consensus_graph_path.yaml"), "--set", "time.duration=1", "--no-plots",
+                                "-q", "--out", out.string()};
+  args.insert(args.end(), more.begin(), more.end());
+  return args;
+}
+
+
+}  // namespace
+
+// Before: with $TMPDIR full, run printed "wrote o/trajectory.csv", exited 0 and the file was empty;
+// with --format hdf5 the error was right, then the process died of SIGSEGV at exit.
+TEST_CASE("a full scratch space fails the run, names TMPDIR, and writes nothing") {
+  ScratchFolder dir("rule-tmpdir");
+  const fs::path tiny = dir.path() / "tiny";
+  SmallDisk disk(tiny, "200k");
+  if (!disk.mounted()) {
+    MESSAGE("cannot mount a small tmpfs here: the full-scratch case is not exercised");
+    return;
+  }
+  const ScopedEnv tmpdir("TMPDIR", tiny.string());
+  for (const std::string format : {"csv", "hdf5", "csv,hdf5"}) {
+    CAPTURE(format);
+    const fs::path out = dir.path() / ("o_" + format);
+    // 2,000 steps of 50 robots: several MB of trajectory, far more than the scratch space holds
+    const Ran r = run_program({"run", world_path("consensus_all_to_all_50.yaml"), "--set", "time.duration=20",
+                               "--no-plots", "--format", format, "--out", out.string()},
+                              dir.path());
+    CHECK(r.signal == 0);  // no crash on the way out
+    CHECK(r.status == 1);
+    CHECK(has(r.err, "No space left on device"));
+    CHECK(has(r.err, "TMPDIR"));
+    CHECK_FALSE(has(r.out, "wrote"));
+    CHECK_FALSE(fs::exists(out));
+  }
+  // a sweep's runs spool too: the study stops, no run is recorded as done with an empty trajectory
+  const Ran sweep = run_program({"sweep", world_path("consensus_all_to_all_50.yaml"), "--quiet", "--set",
+                                 "time.duration=20", "--vary", "controller.gain=0.5,1", "--out",
+                                 (dir.path() / "study").string()},
+                                dir.path());
+  CHECK(sweep.signal == 0);
+  CHECK(sweep.status != 0);
+  CHECK_FALSE(fs::exists(dir.path() / "study"));
+}
+
+// Before: any folder holding a file named summary.json counted as a run and was replaced whole,
+// the user's other files with it.
+TEST_CASE("only a folder swarmbox marked is replaced, and never with files it did not write") {
+  ScratchFolder dir("rule-marker");
+  const fs::path lookalike = dir.path() / "lookalike";
+  fs::create_directories(lookalike);
+  write_text(lookalike / "summary.json", "");
+  write_text(lookalike / "model.weights", "precious");
+  Outcome o = swarmbox_cli(short_run(lookalike));
+  CHECK(o.status == 2);
+  CHECK(has(o.err, "did not mark as its output"));
+  CHECK(read_text(lookalike / "model.weights") == "precious");
+
+  // a real run, then a file of the user's added to it: the next run into it is refused
+  const fs::path run = dir.path() / "run";
+  REQUIRE(swarmbox_cli(short_run(run)).status == 0);
+  const auto marker = read_folder_marker(run);
+  REQUIRE(marker);
+  CHECK(marker->complete);
+  CHECK(std::find(marker->files.begin(), marker->files.end(), "summary.json") != marker->files.end());
+  fs::create_directories(run / "notes");
+  write_text(run / "notes" / "model.weights", "precious");
+  o = swarmbox_cli(short_run(run));
+  CHECK(o.status == 2);
+  CHECK(has(o.err, "files swarmbox did not write there (notes, notes/model.weights)"));
+  CHECK(read_text(run / "notes" / "model.weights") == "precious");
+  // taken out again, the run is the marked run it was: replaced as before
+  fs::remove_all(run / "notes");
+  CHECK(swarmbox_cli(short_run(run)).status == 0);
+  CHECK(fs::exists(run / "summary.json"));
+}
+
+// Before: leftover temporaries were matched by name prefix: a run into o deleted a user's
+// .o.tmp-notes/ and the live temporary folder of a concurrent run into o.tmp-1.
+TEST_CASE("a run removes only the temporary folders a killed run of its own target left") {
+  ScratchFolder dir("rule-stale");
+  const fs::path out = dir.path() / "o";
+  fs::create_directories(dir.path() / ".o.tmp-notes");
+  write_text(dir.path() / ".o.tmp-notes" / "mine.txt", "precious");
+  // what a run into o.tmp-1 writes into while it runs, marked as unfinished
+  const fs::path live = dir.path() / ".o.tmp-1.tmp-4242";
+  fs::create_directories(live);
+  write_text(live / kFolderMarker, "{\"swarmbox_folder\": 1, \"kind\": \"run\", \"complete\": false}\n");
+  // a killed run of o's own: removed
+  const fs::path dead = dir.path() / ".o.tmp-4243";
+  fs::create_directories(dead);
+  write_text(dead / kFolderMarker, "{\"swarmbox_folder\": 1, \"kind\": \"run\", \"complete\": false}\n");
+  write_text(dead / "trajectory.csv", "step,t\n");
+  const Outcome o = swarmbox_cli(short_run(out));
+  CHECK(o.status == 0);
+  CHECK(read_text(dir.path() / ".o.tmp-notes" / "mine.txt") == "precious");
+  CHECK(fs::exists(live / kFolderMarker));
+  CHECK_FALSE(fs::exists(dead));
+}
+
+// Before: the lock file beside --out followed links: a planted .o.lock -> victim was overwritten
+// with the run's pid; a hard link was truncated.
+TEST_CASE("the lock beside the output folder writes through no link") {
+  ScratchFolder dir("rule-lock");
+  const fs::path victim = dir.path() / "victim.txt";
+  write_text(victim, "precious");
+  fs::create_symlink(victim, dir.path() / ".o.lock");
+  Outcome o = swarmbox_cli(short_run(dir.path() / "o"));
+  CHECK(o.status == 2);
+  CHECK(has(o.err, "is a symbolic link"));
+  CHECK(read_text(victim) == "precious");
+  fs::remove(dir.path() / ".o.lock");
+  fs::create_hard_link(victim, dir.path() / ".o.lock");
+  o = swarmbox_cli(short_run(dir.path() / "o"));
+  CHECK(o.status == 0);
+  CHECK(read_text(victim) == "precious");
+}
+
+// Before: a law that called os.chdir() mid-run moved a relative --out.
+TEST_CASE("an output folder named relative to the working directory stays there when the directory changes") {
+  ScratchFolder dir("rule-chdir");
+  const fs::path home = fs::current_path();
+  fs::create_directories(dir.path() / "elsewhere");
+  fs::current_path(dir.path());
+  {
+    OutputTransaction into("relative", {});
+    write_text(into.folder() / "summary.json", "{}\n");
+    fs::current_path(dir.path() / "elsewhere");  // what os.chdir() in a law does
+    into.commit();
+  }
+  fs::current_path(home);
+  CHECK(fs::exists(dir.path() / "relative" / "summary.json"));
+  CHECK_FALSE(fs::exists(dir.path() / "elsewhere" / "relative"));
+}
+
+// Before: test --junit FILE overwrote whatever FILE was (the world under test, a run's
+// summary.json); --out tr --junit tr/custom.xml wrote into the old tr, which the swap then threw
+// away; a missing folder failed after every scenario ran.
+TEST_CASE("--junit writes only a file of its own, outside every folder swarmbox replaces") {
+  ScratchFolder dir("rule-junit");
+  const fs::path world = dir.path() / "w.yaml";
+  fs::copy_file(world_path("consensus_graph_path.yaml"), world);  // it has expect:
+  const std::string world_text = read_text(world);
+  auto test = [&](const std::string& junit, const std::vector<std::string>& more = {}) {
+    std::vector<std::string> args{"test", world.string(), "-q", "--junit", junit};
+    args.insert(args.end(), more.begin(), more.end());
+    return swarmbox_cli(args);
+  };
+  Outcome o = test(world.string());
+  CHECK(o.status == 2);
+  CHECK(has(o.err, "is one of this command's inputs"));
+  CHECK(read_text(world) == world_text);
+
+  const fs::path run = dir.path() / "run";
+  REQUIRE(swarmbox_cli(short_run(run)).status == 0);
+  const std::string summary = read_text(run / "summary.json");
+  o = test((run / "summary.json").string());
+  CHECK(o.status == 2);
+  CHECK(has(o.err, "a run's folder"));
+  CHECK(read_text(run / "summary.json") == summary);
+
+  o = test((dir.path() / "tr" / "custom.xml").string(), {"--out", (dir.path() / "tr").string()});
+  CHECK(o.status == 2);
+  CHECK(has(o.err, "this command's --out"));
+  CHECK_FALSE(fs::exists(dir.path() / "tr"));
+
+  o = test((dir.path() / "missing" / "junit.xml").string());
+  CHECK(o.status == 2);
+  CHECK(has(o.err, "does not exist"));
+  CHECK_FALSE(has(o.out, "passed"));  // refused before any scenario ran
+
+  const fs::path notes = dir.path() / "notes.xml";
+  write_text(notes, "<notes/>");
+  o = test(notes.string());
+  CHECK(o.status == 2);
+  CHECK(has(o.err, "is not a JUnit report swarmbox wrote"));
+  CHECK(read_text(notes) == "<notes/>");
+
+  // its own report it replaces
+  const fs::path junit = dir.path() / "junit.xml";
+  REQUIRE(test(junit.string()).status == 0);
+  CHECK(is_junit_report(junit));
+  CHECK(test(junit.string()).status == 0);
+}
+
+// Before: report RUN --out RUN/report.html replaced the run's own page; --out RUN/ put the PDF
+// where the next run into RUN deletes it.
+TEST_CASE("report --out writes neither into a run's folder nor over a file it did not write") {
+  ScratchFolder dir("rule-report");
+  const fs::path run = dir.path() / "run";
+  REQUIRE(swarmbox_cli(short_run(run)).status == 0);
+  const std::string page = read_text(run / "report.html");
+  Outcome o = swarmbox_cli({"report", run.string(), "--out", (run / "report.html").string(), "-q"});
+  CHECK(o.status == 2);
+  CHECK(has(o.err, "a run's folder"));
+  CHECK(read_text(run / "report.html") == page);
+  o = swarmbox_cli({"report", run.string(), "--out", run.string() + "/", "-q"});
+  CHECK(o.status == 2);
+  CHECK(has(o.err, "a run's folder"));
+
+  const fs::path thesis = dir.path() / "thesis.html";
+  write_text(thesis, "<p>my thesis</p>");
+  o = swarmbox_cli({"report", run.string(), "--out", thesis.string(), "-q"});
+  CHECK(o.status == 2);
+  CHECK(has(o.err, "is not a report swarmbox wrote"));
+  CHECK(read_text(thesis) == "<p>my thesis</p>");
+
+  const fs::path mine = dir.path() / "lab.html";
+  CHECK(swarmbox_cli({"report", run.string(), "--out", mine.string(), "-q"}).status == 0);
+  CHECK(swarmbox_cli({"report", run.string(), "--out", mine.string(), "-q"}).status == 0);  // its own: replaced
+}
