@@ -37,8 +37,23 @@ void BM_SparseSpectrum(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(analyze_network(*world.network, s0, 0));
 }
 
+// The named families whose spectrum crowds at both ends (λ₂ ≈ π²/N², λ_max just below 4): the
+// graphs the sparse solver once failed on (issue 50)
+void BM_NamedGraphSpectrum(benchmark::State& state, const char* named) {
+  const World world = world_from_yaml(
+      "name: bench\ntime: {dt: 0.01, duration: 1}\nphysics: euler\nrobots:\n"
+      "  - {model: single_integrator, radius: 0, count: " + std::to_string(state.range(0)) +
+          ", position: {uniform: {min: [0, 0], max: [100, 100]}}}\nnetwork: {type: graph, named: " + named +
+          "}\ncontroller: {type: consensus}\n",
+      "bench.yaml");
+  const State s0 = initial_state(world);
+  for (auto _ : state) benchmark::DoNotOptimize(analyze_network(*world.network, s0));
+}
+
 }  // namespace
 
+BENCHMARK_CAPTURE(BM_NamedGraphSpectrum, path, "path")->Arg(1500)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_NamedGraphSpectrum, cycle, "cycle")->Arg(1500)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DenseSpectrum)->Arg(500)->Arg(1000)->Arg(2000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SparseSpectrum)->Arg(500)->Arg(1000)->Arg(2000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -2,7 +2,8 @@
 # The Python package as users get it (issue 24): `pip install .` into a fresh venv through the
 # in-tree build backend, reusing the CMake tree already built (no second build), then the
 # console script, `python -m swarmbox`, mypy on the examples, the example notebook, signatures,
-# and `pip install -e .`. No network: Debian's packages only (pip --no-index).
+# and `pip install -e .`; then `pip install .` of a clean export (git archive), built afresh. No
+# network: Debian's packages only (pip --no-index).
 #
 #   scripts/python_packaging_test.sh [BUILD_DIR]     (default: build, as CI builds it)
 set -euo pipefail
@@ -108,4 +109,19 @@ assert swarmbox.__file__ == '$SOURCE/python/swarmbox/__init__.py', swarmbox.__fi
 assert ext.__file__.startswith('$BUILD/'), ext.__file__
 print('editable: the sources', swarmbox.__file__, 'and the extension', ext.__file__)"
 test "$("$work/dev/bin/swarmbox" --version)" = "swarmbox $VERSION"
+step "pip install . of a clean export, built afresh: what a new user's pip does (no tree reused)"
+# the tree above was built by CMake's ALL: a wheel build that makes only its own targets, from
+# nothing, is the one that finds an install step expecting a file nobody built
+mkdir "$work/export"
+git -C "$SOURCE" archive --format=tar HEAD | tar -x -C "$work/export"
+"$PY" -m venv --system-site-packages "$work/fresh"
+CMAKE_BUILD_PARALLEL_LEVEL=$(nproc) "$work/fresh/bin/pip" install --no-build-isolation "$work/export" \
+  >"$work/fresh.log" 2>&1 || { tail -n 80 "$work/fresh.log"; exit 1; }
+cd "$work"
+"$work/fresh/bin/python" -c "import swarmbox, sys; assert swarmbox.__file__.startswith(sys.prefix), swarmbox.__file__"
+test "$("$work/fresh/bin/swarmbox" --version)" = "swarmbox $VERSION"
+"$work/fresh/bin/swarmbox" run "$SOURCE/worlds/consensus_graph_path.yaml" --set time.duration=1 --out "$work/fresh_run" -q
+test -f "$work/fresh_run/summary.json"
+echo "a fresh wheel from $(du -sh "$work/export" | cut -f1) of sources: installed and runs"
+
 step "python packaging: all passed"

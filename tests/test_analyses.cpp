@@ -66,8 +66,15 @@ struct Arrival : Analysis {
   std::int64_t seen = 0;
 };
 
+// a law that names its own quantity after one of metrics.csv's columns
+struct ClaimsDisagreement : SumConsensus {
+  using SumConsensus::SumConsensus;
+  MetricValues metrics(const World&, const State&) override { return {{"disagreement", 0.0}}; }
+};
+
 struct Registered {
   Registered() {
+    register_controller<ClaimsDisagreement>("test_claims_disagreement");
     register_analysis("test_arrival", [](const World&, const AnalysisPlan&) { return std::make_unique<Arrival>(); });
     register_controller<SumConsensus>("test_sum_consensus");
     register_metric("test_spread", spread);
@@ -105,6 +112,16 @@ TEST_CASE("a user's consensus law gets the consensus analysis of the built-in la
   const std::string csv = metrics_csv(b);
   CHECK(csv.substr(0, csv.find('\n')) == "t,disagreement,mean_radius");
   CHECK(metrics_csv(a).substr(0, metrics_csv(a).find('\n')) == "t,disagreement");
+}
+
+// Before (issue 50): a law's metrics() could report `t` or `disagreement`: metrics.csv's header
+// read t,disagreement,radius,t.
+TEST_CASE("a law's own metric may not take a name metrics.csv gives its own column") {
+  std::vector<Override> sets = kEuler;
+  sets.push_back({"controller", "{type: test_claims_disagreement}"});
+  const World w = lab_world("consensus_graph_path.yaml", sets);
+  CHECK_THROWS_WITH_AS(simulate(w), doctest::Contains("a name metrics.csv gives its own column"), std::runtime_error);
+  CHECK_THROWS_AS(register_metric("t", spread), std::invalid_argument);
 }
 
 TEST_CASE("analysis: in a world chooses the analyses whatever the law; none switches them off") {

@@ -121,3 +121,56 @@ TEST_CASE("the shipped 10,000-robot radius network analyzes sparsely, the same e
   CHECK(a.algebraic_connectivity < a.largest_eigenvalue);
   CHECK(a.eigenvalues == b.eigenvalues);  // deterministic: a fixed start vector
 }
+
+// Before (issue 50): path and cycle graphs of 1,500 robots and more, and a 2,000-robot line on a
+// radius network, failed with "the sparse eigensolver did not converge" (check said ok, then run
+// and graph exited 1); a named graph of 10,000 robots held an N×N matrix (800 MB) and 100,000 ran
+// out of memory.
+TEST_CASE("the spectrum is found for path, cycle, star, complete and radius networks up to 100,000 robots") {
+  const double pi = std::acos(-1.0);
+  auto world_of = [](std::size_t n, const std::string& network, const std::string& position) {
+    return world_from_yaml("name: big\ntime: {dt: 0.01, duration: 0.01}\nphysics: euler\nrobots:\n"
+                           "  - {model: single_integrator, radius: 0, count: " + std::to_string(n) +
+                               ", position: " + position + "}\nnetwork: " + network + "\ncontroller: {type: consensus}\n",
+                           "big.yaml");
+  };
+  const std::string uniform = "{uniform: {min: [0, 0], max: [100, 100]}}";
+  for (const std::size_t n : {1500, 10000, 100000}) {
+    CAPTURE(n);
+    const double N = static_cast<double>(n);
+    struct Case {
+      std::string network;
+      double lambda2, largest;
+    };
+    // closed forms: a path's λ_k = 2 − 2 cos(kπ/N), a cycle's 2 − 2 cos(2kπ/N), a star's 1 and N,
+    // K_N's N
+    const std::vector<Case> cases{
+        {"{type: graph, named: path}", 2.0 - 2.0 * std::cos(pi / N), 2.0 + 2.0 * std::cos(pi / N)},
+        {"{type: graph, named: cycle}", 2.0 - 2.0 * std::cos(2.0 * pi / N), n % 2 ? 2.0 + 2.0 * std::cos(pi / N) : 4.0},
+        {"{type: graph, named: star}", 1.0, N},
+        {"{type: complete}", N, N}};
+    for (const Case& c : cases) {
+      CAPTURE(c.network);
+      const World w = world_of(n, c.network, uniform);
+      const GraphAnalysis g = analyze_network(*w.network, initial_state(w));
+      CHECK(g.components.size() == 1);
+      CHECK(g.algebraic_connectivity == doctest::Approx(c.lambda2).epsilon(1e-6));
+      CHECK(g.largest_eigenvalue == doctest::Approx(c.largest).epsilon(1e-9));
+      if (n > kDenseAdjacencyLimit) CHECK(w.network->adjacency.empty());  // the rows only
+    }
+    // a line of robots 1 m apart on a radius network of 1.5 m is the path
+    std::string points = "[";
+    for (std::size_t i = 0; i < n; ++i) points += (i ? ", [" : "[") + std::to_string(i) + ", 0]";
+    const World line = world_of(n, "{type: radius, rho: 1.5}", points + "]");
+    const GraphAnalysis g = analyze_network(*line.network, initial_state(line));
+    REQUIRE(g.components.size() == 1);
+    CHECK(g.algebraic_connectivity == doctest::Approx(2.0 - 2.0 * std::cos(pi / N)).epsilon(1e-6));
+    // a uniform crowd in pieces: every piece's spectrum, its zero exact (100,000 such robots take
+    // eight seconds, the sparse Cholesky of a 2-D mesh: BENCHMARKS.md, not a test's time)
+    if (n > 10000) continue;
+    const World crowd = world_of(n, "{type: radius, rho: 1.0}", uniform);
+    const GraphAnalysis pieces = analyze_network(*crowd.network, initial_state(crowd));
+    CHECK(pieces.eigenvalues.size() >= pieces.components.size());
+    CHECK(pieces.algebraic_connectivity == (pieces.components.size() > 1 ? 0.0 : pieces.algebraic_connectivity));
+  }
+}

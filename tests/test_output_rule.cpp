@@ -2,7 +2,11 @@
 // file a command writes beside the user's (--junit, report --out). Each case names what it did on
 // the main before the fix.
 #include <doctest/doctest.h>
+#include <signal.h>
 #include <unistd.h>
+
+#include <chrono>
+#include <thread>
 
 #include "support.hpp"
 #include "swarmbox/outputs/junit_xml.hpp"
@@ -224,4 +228,74 @@ TEST_CASE("report --out writes neither into a run's folder nor over a file it di
   const fs::path mine = dir.path() / "lab.html";
   CHECK(swarmbox_cli({"report", run.string(), "--out", mine.string(), "-q"}).status == 0);
   CHECK(swarmbox_cli({"report", run.string(), "--out", mine.string(), "-q"}).status == 0);  // its own: replaced
+}
+
+namespace {
+
+// a stand-in for Chromium: a shell script given as SWARMBOX_CHROMIUM
+fs::path fake_chromium(const fs::path& dir, const std::string& body) {
+  const fs::path script = dir / "chromium";
+  write_text(script, "#!/bin/sh\nfor a in \"$@\"; do case $a in --print-to-pdf=*) out=${a#--print-to-pdf=};; esac; done\n" +
+                         body);
+  fs::permissions(script, fs::perms::owner_all);
+  return script;
+}
+
+// a process is gone when it cannot be signalled or is a zombie waiting for its reaper
+bool gone(pid_t pid) {
+  if (::kill(pid, 0) != 0) return true;
+  const std::string stat = read_text("/proc/" + std::to_string(pid) + "/stat");
+  const auto close = stat.rfind(')');
+  return close != std::string::npos && close + 2 < stat.size() && stat[close + 2] == 'Z';
+}
+
+}  // namespace
+
+// Before: a fake Chromium writing garbage gave exit 0 and a non-PDF; SIGTERM while Chromium printed
+// left its processes and the scratch folders behind.
+TEST_CASE("report's PDF is a whole PDF, and a signal ends its Chromium and removes its scratch") {
+  ScratchFolder dir("rule-report-chromium");
+  const fs::path run = dir.path() / "run", scratch = dir.path() / "tmp";
+  fs::create_directories(scratch);
+  REQUIRE(swarmbox_cli(short_run(run)).status == 0);
+  const ScopedEnv tmpdir("TMPDIR", scratch.string());
+  {
+    const ScopedEnv chromium("SWARMBOX_CHROMIUM", fake_chromium(dir.path(), "echo garbage > \"$out\"\n").string());
+    const Outcome o = swarmbox_cli({"report", run.string(), "--out", (dir.path() / "lab.pdf").string(), "-q"});
+    CHECK(o.status == 1);
+    CHECK(has(o.err, "not a whole PDF"));
+    CHECK_FALSE(fs::exists(dir.path() / "lab.pdf"));
+    CHECK(listing(scratch).empty());
+  }
+  const fs::path pids = dir.path() / "pids";
+  const ScopedEnv chromium(
+      "SWARMBOX_CHROMIUM",
+      fake_chromium(dir.path(), "sleep 60 & echo $! >> " + pids.string() + "\necho $$ >> " + pids.string() + "\nwait\n")
+          .string());
+  const pid_t child = fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    const int quiet = ::open("/dev/null", O_WRONLY);
+    dup2(quiet, 1);
+    dup2(quiet, 2);
+    execl(SWARMBOX_BINARY, "swarmbox", "report", run.c_str(), "--out", (dir.path() / "lab.pdf").c_str(), "-q",
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  for (int i = 0; i < 2000 && count_lines(read_text(pids)) < 2; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  REQUIRE(count_lines(read_text(pids)) == 2);  // Chromium (the script) and a helper of its own
+  ::kill(child, SIGTERM);
+  int status = 0;
+  REQUIRE(waitpid(child, &status, 0) == child);
+  CHECK(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 128 + SIGTERM);
+  std::istringstream lines(read_text(pids));
+  for (pid_t pid; lines >> pid;) {
+    bool ended = false;
+    for (int i = 0; i < 200 && !(ended = gone(pid)); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    CHECK(ended);
+  }
+  CHECK(listing(scratch).empty());
+  CHECK_FALSE(fs::exists(dir.path() / "lab.pdf"));
 }

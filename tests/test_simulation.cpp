@@ -190,7 +190,7 @@ robots:
   for (const std::vector<std::size_t>& bad : {std::vector<std::size_t>{2900, 1600}, {2900, 1600, 700}}) {
     Simulation sim(world_from_yaml(yaml));
     Controls u(sim.size());
-    for (std::size_t i : bad) u.ux[i] = 1e308;  // x grows by 1e307 a step: past DBL_MAX in step 18
+    for (std::size_t i : bad) u.ux[i] = 9e149;  // x grows by 9e148 a step: past 1e150, where squares overflow, in step 12
     std::int64_t steps = 0;
     try {
       for (; steps < 100; ++steps) sim.step(u);
@@ -200,6 +200,27 @@ robots:
       CHECK(e.robot == *std::min_element(bad.begin(), bad.end()));
     }
   }
+}
+
+// Before (issue 50): a state of 1e300 is finite, so it ran on: speeds, distances and disagreement
+// came out infinite, written with exit 0 (sensing noise 1e300, or a law returning 1e300).
+TEST_CASE("a state whose square overflows is a blow-up, as NaN is") {
+  Simulation sim(world_from_yaml(kNoController));
+  Controls u(sim.size());
+  u.uy[2] = 1e300;
+  try {
+    sim.step(u);
+    FAIL("expected a blow-up");
+  } catch (const NumericalBlowUp& e) {
+    CHECK(e.robot == 2);
+    CHECK(has(e.what(), "beyond 1e150"));
+  }
+  ScratchFolder dir("sim-huge-noise");
+  const Outcome o = swarmbox_cli({"run", world_path("consensus_graph_path.yaml"), "--set",
+                                  "sensing={position_noise: 1e300}", "--out", dir / "o", "-q"});
+  CHECK(o.status == cli::kBlowUp);
+  CHECK(has(o.err, "numerical blow-up at step"));
+  CHECK_FALSE(fs::exists(dir.path() / "o"));
 }
 
 TEST_CASE("a world without a controller is stepped with the caller's controls") {

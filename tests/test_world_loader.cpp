@@ -138,6 +138,16 @@ TEST_CASE("missing keys and bad choices and duplicate keys are rejected") {
               "robots[0].position", "puts them on top of each other");
 }
 
+// Before (issue 50): go_to_pose on single integrators loaded, and the robot ended 46 m from its pose.
+TEST_CASE("go_to_pose is refused at load for robots it cannot steer") {
+  for (const std::string model : {"single_integrator", "unicycle", "double_integrator"}) {
+    CAPTURE(model);
+    const WorldError e = world_error_of("name: t\ntime: {dt: 0.01, duration: 1}\nrobots:\n  - model: " + model +
+                                        "\n    position: [[0, 0]]\ncontroller: {type: go_to_pose, poses: [[1, 1, 0]]}\n");
+    CHECK(testing::has(e.what(), "the go_to_pose controller drives unicycle_kinematic and differential_drive robots, not " + model));
+  }
+}
+
 TEST_CASE("--set overrides a value and passes the same validation") {
   const World w = world_from_yaml(kValid, "t.yaml",
                                   {parse_override("controller.beta=20"), parse_override("robots[0].heading=3.14159"),

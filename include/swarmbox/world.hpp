@@ -336,6 +336,9 @@ struct GroupController {
 /// The controller's type as a world file names it ("none" for NoController).
 std::string controller_type(const ControllerSpec& spec);
 
+/// The largest graph whose N×N adjacency NetworkSpec keeps beside its rows (128 MiB).
+inline constexpr std::size_t kDenseAdjacencyLimit = 4096;
+
 /// Who senses whom. Convention (docs/worlds.md): a_ij > 0 means robot i listens to robot j,
 /// i.e. i's control uses p_j; the degree matrix counts what each robot listens to,
 /// D_ii = Σ_j a_ij, and L = D − A, so every row of L sums to zero.
@@ -347,7 +350,12 @@ struct NetworkSpec {
   };
   Type type = Type::complete;
   bool directed = false;
-  /// graph: row-major N×N weights a_ij ≥ 0, zero diagonal
+  /// graph: who each robot hears, at any size: robot i hears heard[k] (ascending) with weight
+  /// heard_weight[k] > 0, for k from heard_begin[i] to heard_begin[i + 1] (N + 1 entries)
+  std::vector<std::uint32_t> heard_begin, heard;
+  std::vector<double> heard_weight;
+  /// graph of at most kDenseAdjacencyLimit robots: the same weights as a row-major N×N matrix,
+  /// a_ij ≥ 0 with a zero diagonal. Empty above (N² numbers need not fit): read the rows.
   std::vector<double> adjacency;
   double rho = 0.0;  ///< radius [m], > 0
   /// Each message (i hears j) lost with this probability at each step, independently, seeded.

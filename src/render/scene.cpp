@@ -113,8 +113,8 @@ void draw_edges(Pen& pen, const World& world, const FrameState& r, const Viewpor
       return;
     case NetworkSpec::Type::graph:
       for (std::size_t i = 0; i < n; ++i)
-        for (std::size_t j = 0; j < n; ++j) {
-          if (net.adjacency[i * n + j] <= 0.0) continue;
+        for (std::uint32_t k = net.heard_begin[i]; k < net.heard_begin[i + 1]; ++k) {
+          const std::size_t j = net.heard[k];
           if (!net.directed) {
             if (j > i) pen.line(at(i), at(j), width, edge);
             continue;

@@ -36,13 +36,17 @@ void draw_network(DrawList& list, const NetworkSpec& net, const std::vector<Vec2
                   const std::function<Vec2(Vec2)>& to_pixel, Color color) {
   constexpr std::size_t kPairsUpTo = 2000;  // robots whose pairs are checked for a radius network
   const std::size_t n = at.size();
-  if (net.type != NetworkSpec::Type::graph && n > (net.type == NetworkSpec::Type::complete ? 30 : kPairsUpTo)) return;
+  if (net.type == NetworkSpec::Type::graph) {
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::uint32_t k = net.heard_begin[i]; k < net.heard_begin[i + 1]; ++k)
+        if (net.directed || net.heard[k] > i) list.line(to_pixel(at[i]), to_pixel(at[net.heard[k]]), 1.4, color);
+    return;
+  }
+  if (n > (net.type == NetworkSpec::Type::complete ? 30 : kPairsUpTo)) return;
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = 0; j < n; ++j) {
       if (i == j) continue;
-      const bool hears = net.type == NetworkSpec::Type::complete ? true
-                         : net.type == NetworkSpec::Type::graph  ? net.adjacency[i * n + j] > 0.0
-                                                                 : norm(at[i] - at[j]) < net.rho;
+      const bool hears = net.type == NetworkSpec::Type::complete || norm(at[i] - at[j]) < net.rho;
       if (!hears || (!net.directed && j < i)) continue;
       list.line(to_pixel(at[i]), to_pixel(at[j]), 1.4, color);
     }

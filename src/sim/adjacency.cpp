@@ -12,9 +12,13 @@ Eigen::MatrixXd adjacency_matrix(const NetworkSpec& spec, const State& s) {
       a.diagonal().setZero();
       return a;
     }
-    case NetworkSpec::Type::graph:
-      return Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
-          spec.adjacency.data(), n, n);
+    case NetworkSpec::Type::graph: {
+      Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n);
+      for (Eigen::Index i = 0; i < n; ++i)
+        for (std::uint32_t k = spec.heard_begin[static_cast<std::size_t>(i)]; k < spec.heard_begin[static_cast<std::size_t>(i) + 1]; ++k)
+          a(i, spec.heard[k]) = spec.heard_weight[k];
+      return a;
+    }
     case NetworkSpec::Type::radius: {
       Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n);
       for (auto [i, j] : pairs_within(s.x, s.y, spec.rho)) a(i, j) = a(j, i) = 1.0;

@@ -63,17 +63,12 @@ void Network::lose_messages() {
 }
 
 void Network::set_from_adjacency() {
+  // the graph's own rows: who each robot hears, ascending, with the weights
   neighbors_ = {};
-  neighbors_.begin.push_back(0);
-  for (std::size_t i = 0; i < robots_; ++i) {
-    for (std::size_t j = 0; j < robots_; ++j) {
-      const double a = spec_.adjacency[i * robots_ + j];
-      if (a == 0.0) continue;
-      neighbors_.index.push_back(static_cast<std::uint32_t>(j));
-      neighbors_.weight.push_back(a);
-    }
-    neighbors_.begin.push_back(static_cast<std::uint32_t>(neighbors_.index.size()));
-  }
+  neighbors_.begin = spec_.heard_begin;
+  neighbors_.index = spec_.heard;
+  neighbors_.weight = spec_.heard_weight;
+  if (neighbors_.begin.empty()) neighbors_.begin.assign(robots_ + 1, 0);
 }
 
 void Network::update(const State& s) {

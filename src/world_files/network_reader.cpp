@@ -1,20 +1,53 @@
 #include "network_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace swarmbox {
 
-std::vector<double> named_adjacency(const std::string& name, std::size_t n, bool directed) {
-  std::vector<double> a(n * n, 0.0);
+namespace {
+
+// one entry of a graph as read: i hears j with weight w
+struct Hearing {
+  std::size_t i, j;
+  double weight;
+};
+
+// The rows (and, for a small graph, the N×N matrix) from what was read: a later entry for the
+// same pair replaces an earlier one, a zero weight is no edge
+void set_graph(NetworkSpec& spec, std::size_t n, std::vector<Hearing> entries) {
+  std::stable_sort(entries.begin(), entries.end(),
+                   [](const Hearing& a, const Hearing& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
+  spec.heard_begin.assign(n + 1, 0);
+  spec.heard.clear();
+  spec.heard_weight.clear();
+  for (std::size_t k = 0; k < entries.size(); ++k) {
+    if (k + 1 < entries.size() && entries[k + 1].i == entries[k].i && entries[k + 1].j == entries[k].j) continue;
+    if (entries[k].weight == 0.0) continue;
+    spec.heard.push_back(static_cast<std::uint32_t>(entries[k].j));
+    spec.heard_weight.push_back(entries[k].weight);
+    ++spec.heard_begin[entries[k].i + 1];
+  }
+  for (std::size_t i = 0; i < n; ++i) spec.heard_begin[i + 1] += spec.heard_begin[i];
+  spec.adjacency.clear();
+  if (n > kDenseAdjacencyLimit) return;
+  spec.adjacency.assign(n * n, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::uint32_t k = spec.heard_begin[i]; k < spec.heard_begin[i + 1]; ++k)
+      spec.adjacency[i * n + spec.heard[k]] = spec.heard_weight[k];
+}
+
+std::vector<Hearing> named_graph(const std::string& name, std::size_t n, bool directed) {
+  std::vector<Hearing> a;
   // i hears j
   auto hear = [&](std::size_t i, std::size_t j) {
-    a[i * n + j] = 1.0;
-    if (!directed) a[j * n + i] = 1.0;
+    a.push_back({i, j, 1.0});
+    if (!directed) a.push_back({j, i, 1.0});
   };
   if (name == "complete") {
     for (std::size_t i = 0; i < n; ++i)
       for (std::size_t j = 0; j < n; ++j)
-        if (i != j) a[i * n + j] = 1.0;
+        if (i != j) a.push_back({i, j, 1.0});
   } else if (name == "cycle") {
     for (std::size_t i = 0; i < n && n > 1; ++i) hear(i, (i + n - 1) % n);
   } else if (name == "path") {
@@ -25,16 +58,14 @@ std::vector<double> named_adjacency(const std::string& name, std::size_t n, bool
   return a;  // "empty": no edges
 }
 
-namespace {
-
-std::vector<double> read_edges(const YamlSource& src, MapReader& m, std::size_t n, bool directed) {
+std::vector<Hearing> read_edges(const YamlSource& src, MapReader& m, std::size_t n, bool directed) {
   const YAML::Node edges = m.optional("edges");
   const std::string path = m.path_of("edges");
   if (!edges.IsSequence()) src.fail(edges, path, "must be a list of [i, j] pairs, got " + describe(edges));
   const YAML::Node weights = m.optional("weights");
   if (weights.IsDefined() && (!weights.IsSequence() || weights.size() != edges.size()))
     src.fail(weights, m.path_of("weights"), "must list one weight per edge (" + std::to_string(edges.size()) + ")");
-  std::vector<double> a(n * n, 0.0);
+  std::vector<Hearing> a;
   for (std::size_t e = 0; e < edges.size(); ++e) {
     const YAML::Node edge = edges[e];
     const std::string epath = index_path(path, e);
@@ -54,8 +85,8 @@ std::vector<double> read_edges(const YamlSource& src, MapReader& m, std::size_t 
       if (w < 0.0) src.fail(weights[e], index_path(m.path_of("weights"), e), "must be ≥ 0, got " + weights[e].Scalar());
     }
     const auto i = static_cast<std::size_t>(ends[0]), j = static_cast<std::size_t>(ends[1]);
-    a[i * n + j] = w;  // [i, j]: i hears j
-    if (!directed) a[j * n + i] = w;
+    a.push_back({i, j, w});  // [i, j]: i hears j
+    if (!directed) a.push_back({j, i, w});
   }
   return a;
 }
@@ -92,6 +123,14 @@ std::vector<double> read_adjacency(const YamlSource& src, MapReader& m, std::siz
   return a;
 }
 
+std::vector<Hearing> dense_entries(const std::vector<double>& a, std::size_t n) {
+  std::vector<Hearing> entries;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < n; ++j)
+      if (a[i * n + j] != 0.0) entries.push_back({i, j, a[i * n + j]});
+  return entries;
+}
+
 }  // namespace
 
 NetworkSpec read_network(const YamlSource& src, const YAML::Node& node, std::size_t n) {
@@ -118,15 +157,21 @@ NetworkSpec read_network(const YamlSource& src, const YAML::Node& node, std::siz
     const int given = m.has("edges") + m.has("adjacency") + m.has("named");
     if (given != 1) src.fail(node, "network", "a graph needs exactly one of edges, adjacency or named");
     if (m.has("edges")) {
-      spec.adjacency = read_edges(src, m, n, spec.directed);
+      set_graph(spec, n, read_edges(src, m, n, spec.directed));
     } else {
       m.forbid("weights", "weights go with 'edges' (an adjacency matrix holds its own)");
       if (m.has("adjacency")) {
-        spec.adjacency = read_adjacency(src, m, n, spec.directed);
+        set_graph(spec, n, dense_entries(read_adjacency(src, m, n, spec.directed), n));
       } else {
         const std::string name =
             read_choice(src, m.optional("named"), m.path_of("named"), {"complete", "cycle", "path", "star", "empty"});
-        spec.adjacency = named_adjacency(name, n, spec.directed);
+        if (name == "complete" && n > kDenseAdjacencyLimit)
+          src.fail(m.optional("named"), m.path_of("named"),
+                   "a complete graph over " + std::to_string(n) + " robots lists N(N − 1) edges: write network: "
+                   "{type: complete}, which every part of swarmbox handles exactly at any size");
+        // the families' shapes: directed cycles and paths have robot i hear robot i − 1 (a path's
+        // robot 0 leads), a directed star every robot hear robot 0
+        set_graph(spec, n, named_graph(name, n, spec.directed));
       }
     }
   }
