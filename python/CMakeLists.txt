@@ -77,7 +77,8 @@ install(FILES ${SWARMBOX_PYTHON_FILES} DESTINATION ${SWARMBOX_PYTHON_INSTALL_DIR
 target_sources(swarmbox_cli PRIVATE ${PROJECT_SOURCE_DIR}/src/cli/python_plugins.cpp)
 target_link_libraries(swarmbox_cli PRIVATE pybind11::embed)
 target_compile_definitions(swarmbox_cli PRIVATE SWARMBOX_EMBED_PYTHON
-                                                SWARMBOX_PYTHON_INSTALL_DIR="${SWARMBOX_PYTHON_INSTALL_DIR}")
+                                                SWARMBOX_PYTHON_INSTALL_DIR="${SWARMBOX_PYTHON_INSTALL_DIR}"
+                                                SWARMBOX_PYTHON_EXECUTABLE="${Python_EXECUTABLE}")
 
 set(SWARMBOX_PYTHON_BUILT ON PARENT_SCOPE)
 set(SWARMBOX_PYTHON_EXECUTABLE ${Python_EXECUTABLE} PARENT_SCOPE)

@@ -299,3 +299,87 @@ TEST_CASE("report's PDF is a whole PDF, and a signal ends its Chromium and remov
   CHECK(listing(scratch).empty());
   CHECK_FALSE(fs::exists(dir.path() / "lab.pdf"));
 }
+
+// Before: --out '', --seeds '', --max-memory 99999999999999999999999G, SOURCE_DATE_EPOCH=yesterday
+// (dated 1970), notes: /etc/passwd (embedded), a non-UTF-8 notes file, and `test` of a folder with
+// no worlds (exit 0) were all accepted.
+TEST_CASE("arguments that say nothing, or too much, are refused before anything runs") {
+  ScratchFolder dir("rule-refusals");
+  const std::string world = world_path("consensus_graph_path.yaml");
+  Outcome o = swarmbox_cli({"run", world, "--out", "", "-q"});
+  CHECK(o.status == 2);
+  CHECK(has(o.err, "must not be empty"));
+  o = swarmbox_cli({"sweep", world, "--vary", "controller.gain=1,2", "--seeds", "", "--out", dir / "s", "-q"});
+  CHECK(o.status == 2);
+  CHECK_FALSE(fs::exists(dir.path() / "s"));
+  o = swarmbox_cli({"check", world, "--max-memory", "99999999999999999999999G"});
+  CHECK(o.status == 2);
+  CHECK(has(o.err, "more than any machine has"));
+
+  // swarmbox test of nothing: pytest's "no tests ran", exit 5
+  fs::create_directories(dir.path() / "empty");
+  o = swarmbox_cli({"test", (dir.path() / "empty").string()});
+  CHECK(o.status == cli::kNoTests);
+  CHECK(has(o.out, "no world to test"));
+  o = swarmbox_cli({"test", world, "-k", "no such world"});
+  CHECK(o.status == cli::kNoTests);
+
+  // the report's date and notes
+  const fs::path run = dir.path() / "run";
+  REQUIRE(swarmbox_cli(short_run(run)).status == 0);
+  {
+    const ScopedEnv epoch("SOURCE_DATE_EPOCH", "yesterday");
+    o = swarmbox_cli({"report", run.string(), "--out", (dir.path() / "r.html").string(), "-q"});
+    CHECK(o.status == 2);
+    CHECK(has(o.err, "SOURCE_DATE_EPOCH=yesterday"));
+  }
+  write_text(dir.path() / "passwd.yaml", "title: T\nnotes: /etc/passwd\n");
+  o = swarmbox_cli({"report", run.string(), "--config", (dir.path() / "passwd.yaml").string(), "--out",
+                    (dir.path() / "r.html").string(), "-q"});
+  CHECK(o.status == 2);
+  CHECK(has(o.err, "no absolute path"));
+  write_text(dir.path() / "latin1.yaml", "title: T\nnotes: latin1.md\n");
+  write_text(dir.path() / "latin1.md", "caf\xe9\n");
+  o = swarmbox_cli({"report", run.string(), "--config", (dir.path() / "latin1.yaml").string(), "--out",
+                    (dir.path() / "r.html").string(), "-q"});
+  CHECK(o.status == 2);
+  CHECK(has(o.err, "not UTF-8"));
+  CHECK_FALSE(fs::exists(dir.path() / "r.html"));
+}
+
+// Before: --plugin laws.py embedded whatever python3 came first on PATH (a pyenv 3.11 without
+// numpy: "No module named 'numpy'"); a plugin named json.py replaced the json module.
+TEST_CASE("a Python plugin runs in the Python swarmbox was built with, and shadows no module") {
+  ScratchFolder dir("rule-python");
+  // another Python first on PATH, as a pyenv's is: a prefix with a standard library and no numpy
+  // (Debian's own dist-packages are added only for /usr); Python took its prefix from it
+  fs::path stdlib;
+  for (const auto& entry : fs::directory_iterator("/usr/lib"))
+    if (entry.path().filename().string().rfind("python3.", 0) == 0 && fs::exists(entry.path() / "os.py"))
+      stdlib = entry.path();
+  REQUIRE_FALSE(stdlib.empty());
+  const fs::path prefix = dir.path() / "pyenv";
+  fs::create_directories(prefix / "bin");
+  fs::create_directories(prefix / "lib");
+  fs::create_directory_symlink(stdlib, prefix / "lib" / stdlib.filename());
+  write_text(prefix / "bin" / "python3", "#!/bin/sh\nexit 3\n");
+  fs::permissions(prefix / "bin" / "python3", fs::perms::owner_all);
+  const char* path = std::getenv("PATH");
+  const ScopedEnv shadowed("PATH", (prefix / "bin").string() + ":" + (path ? path : ""));
+  const std::string examples = std::string(SWARMBOX_SOURCE_DIR) + "/examples/python/";
+  Ran r = run_program({"run", examples + "consensus_path.yaml", "--plugin", examples + "consensus.py", "--set",
+                       "time.duration=1", "--out", (dir.path() / "o").string(), "-q"},
+                      dir.path());
+  CHECK(r.status == 0);
+  CHECK(fs::exists(dir.path() / "o" / "summary.json"));
+  // a plugin named json.py: its laws register, and json stays the standard library's
+  write_text(dir.path() / "json.py",
+             "import sys\nimport json as standard\nassert standard.__file__ != __file__, 'json.py shadowed json'\n"
+             "assert sys.modules['json'] is standard\n"
+             "exec(open('" + examples + "consensus.py').read().split('if __name__')[0])\n");
+  r = run_program({"run", examples + "consensus_path.yaml", "--plugin", (dir.path() / "json.py").string(), "--set",
+                   "time.duration=1", "--out", (dir.path() / "j").string(), "-q"},
+                  dir.path());
+  CHECK(r.status == 0);
+  CHECK(r.err == "");
+}

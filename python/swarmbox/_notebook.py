@@ -6,6 +6,7 @@ import html
 import json
 import os
 import pathlib
+import urllib.parse
 import weakref
 from typing import Any, Dict, List, Optional, Union
 
@@ -43,11 +44,13 @@ def _data_uri(path: pathlib.Path, mime: str) -> str:
 
 
 def _link(path: pathlib.Path) -> str:
-    # relative to the kernel's folder (the notebook's), as Jupyter serves files
+    # relative to the kernel's folder (the notebook's), as Jupyter serves files; percent-encoded, so
+    # that a folder named "x' onerror='..." is a path, not markup
     try:
-        return os.path.relpath(path)
+        relative = os.path.relpath(path)
     except ValueError:
-        return str(path)
+        relative = str(path)
+    return urllib.parse.quote(relative)
 
 
 def run_html(summary: Optional[Dict[str, Any]], folder: Optional[pathlib.Path], embed: bool = True) -> str:
@@ -66,12 +69,12 @@ def run_html(summary: Optional[Dict[str, Any]], folder: Optional[pathlib.Path], 
     if folder is not None:
         for png in sorted(folder.glob("*.png")):
             src = _data_uri(png, "image/png") if embed else _link(png)
-            parts.append(f"<figure style='display:inline-block;margin:4px'><img src='{src}' width='360' "
+            parts.append(f"<figure style='display:inline-block;margin:4px'><img src='{html.escape(src)}' width='360' "
                          f"alt='{html.escape(png.name)}'><figcaption>{html.escape(png.name)}</figcaption></figure>")
         for mp4 in sorted(folder.glob("*.mp4")):
             small = embed and mp4.stat().st_size <= VIDEO_EMBED_LIMIT
             src = _data_uri(mp4, "video/mp4") if small else _link(mp4)
-            parts.append(f"<div><video controls width='480' src='{src}'></video></div>")
+            parts.append(f"<div><video controls width='480' src='{html.escape(src)}'></video></div>")
         if (folder / "report.html").exists():
             report = html.escape(_link(folder / "report.html"))
             parts.append(f"<p><a href='{report}' target='_blank'>report.html</a> in {html.escape(str(folder))}</p>")

@@ -117,7 +117,7 @@ int run_cli(int argc, const char* const* argv) {
   app.option_defaults()->always_capture_default();  // --help shows each option's default
   app.set_version_flag("--version", "swarmbox " SWARMBOX_VERSION_STRING);
   app.footer("exit status: 0 done; 1 an I/O or internal error, or a failed check (test); 2 bad input; 3 a collision "
-             "with --fail-on-collision; 130 interrupted\n");
+             "with --fail-on-collision; 4 a numerical blow-up; 5 no world to test (test); 130 interrupted\n");
 
   RunArgs run;
   CLI::App* run_app = app.add_subcommand("run", "simulate a world and write trajectory.csv and summary.json");
@@ -237,9 +237,15 @@ int run_cli(int argc, const char* const* argv) {
   test_app->add_flag("--quiet,-q", test.quiet, "print only failures and the totals");
 
   // an empty list says nothing: repeatable options show no default
+  // "" names no folder, file, seed or key: refused as given, never read as "not given" (--out ''
+  // fell back to renders/<world>); -k '' selects everything, as pytest's does
+  const CLI::Validator not_empty(
+      [](std::string& value) { return value.empty() ? std::string("must not be empty") : std::string(); }, "");
   for (CLI::App* sub : {run_app, check_app, graph_app, sweep_app, merge_app, compare_app, test_app, report_app})
-    for (CLI::Option* o : sub->get_options())
+    for (CLI::Option* o : sub->get_options()) {
       if (o->get_default_str() == "[]") o->default_str("");
+      if (o->get_type_size_max() > 0 && o->get_name() != "-k") o->check(not_empty);
+    }
   std::string shell;
   CLI::App* completion_app = app.add_subcommand("completion", "print the shell completion script (bash)");
   completion_app->add_option("shell", shell, "the shell")->check(CLI::IsMember({"bash"}))->required();

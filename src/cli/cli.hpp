@@ -9,6 +9,7 @@ enum ExitStatus : int {
   kBadInput = 2,       ///< a malformed world, a bad --set, or bad command-line usage
   kCollided = 3,       ///< --fail-on-collision and something touched
   kBlowUp = 4,         ///< the state became NaN or infinite
+  kNoTests = 5,        ///< `swarmbox test` found no world to test (pytest's "no tests ran")
   kInterrupted = 130,  ///< SIGINT or SIGTERM; no output written
 };
 

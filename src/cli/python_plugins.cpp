@@ -34,8 +34,24 @@ void start_interpreter() {
     g_started = true;
     return;
   }
-  // swarmbox's own handlers stay: Ctrl-C stops a run between steps, a second one ends it
-  py::initialize_interpreter(false);
+  // pybind11's defaults (the environment read, not isolated), with swarmbox's own signal handlers
+  // kept (Ctrl-C stops a run between steps, a second one ends it) and the Python it was built
+  // against as the program: without it, Python looks for "python3" on PATH and takes its prefix
+  // (a pyenv 3.11 without numpy, first on PATH, gave "No module named 'numpy'")
+  PyConfig config;
+  PyConfig_InitIsolatedConfig(&config);
+  config.isolated = 0;
+  config.use_environment = 1;
+  config.install_signal_handlers = 0;
+  std::error_code ec;
+  if (fs::exists(SWARMBOX_PYTHON_EXECUTABLE, ec)) {
+    const PyStatus named = PyConfig_SetBytesString(&config, &config.program_name, SWARMBOX_PYTHON_EXECUTABLE);
+    if (PyStatus_Exception(named)) {
+      PyConfig_Clear(&config);
+      throw std::runtime_error("cannot start Python: " + std::string(named.err_msg ? named.err_msg : "?"));
+    }
+  }
+  py::initialize_interpreter(&config, 0, nullptr, false);
   g_started = true;
   const fs::path folder = module_folder();
   if (!folder.empty()) py::module_::import("sys").attr("path").attr("insert")(0, folder.string());
@@ -54,9 +70,23 @@ void load_python_plugin(const std::string& path) {
     start_interpreter();
     const fs::path file = fs::absolute(path);
     py::module_ sys = py::module_::import("sys");
-    sys.attr("path").attr("insert")(1, file.parent_path().string());  // its siblings import
     const py::module_ util = py::module_::import("importlib.util");
-    const std::string name = file.stem().string();
+    // a plugin named json.py or numpy.py must not replace the module of that name for everyone:
+    // such a one gets a name of its own, and its folder goes last on sys.path (its siblings import,
+    // and shadow nothing installed)
+    std::string name = file.stem().string();
+    bool taken = name.find('.') != std::string::npos || sys.attr("modules").contains(name);
+    try {
+      taken = taken || !util.attr("find_spec")(name).is_none();
+    } catch (const py::error_already_set&) {
+      taken = true;  // not a name find_spec takes: not one to give it either
+    }
+    if (taken) {
+      for (char& c : name)
+        if (c == '.') c = '_';
+      name = "swarmbox_plugin_" + name;
+    }
+    sys.attr("path").attr("append")(file.parent_path().string());
     const py::object spec = util.attr("spec_from_file_location")(name, file.string());
     const py::object module = util.attr("module_from_spec")(spec);
     sys.attr("modules")[py::str(name)] = module;

@@ -1,6 +1,7 @@
 // swarmbox report FOLDER... --out FILE.pdf|FILE.html: a lab report of runs and sweeps.
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstdlib>
 #include <ctime>
@@ -57,7 +58,16 @@ fs::path find_notes(const ReportSpec& spec, const std::vector<ReportSource>& sou
 // Today (UTC), or the day of SOURCE_DATE_EPOCH when set: reproducible builds of a report.
 std::string today() {
   std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-  if (const char* epoch = std::getenv("SOURCE_DATE_EPOCH"); epoch && *epoch) now = static_cast<std::time_t>(std::strtoll(epoch, nullptr, 10));
+  if (const char* epoch = std::getenv("SOURCE_DATE_EPOCH"); epoch && *epoch) {
+    // seconds since 1970, as reproducible-builds.org defines it: anything else would date it 1970
+    char* end = nullptr;
+    errno = 0;
+    const long long seconds = std::strtoll(epoch, &end, 10);
+    if (*end != '\0' || errno != 0 || seconds < 0)
+      throw std::invalid_argument(std::string("SOURCE_DATE_EPOCH=") + epoch +
+                                  ": must be a whole number of seconds since 1970-01-01 (date +%s prints it)");
+    now = static_cast<std::time_t>(seconds);
+  }
   std::tm utc{};
   gmtime_r(&now, &utc);
   char text[16];
@@ -107,6 +117,9 @@ int report_command(const ReportArgs& args) {
     if (!input.spec.notes.empty()) {
       input.notes_file = find_notes(input.spec, sources);
       input.notes = read_text_file(input.notes_file, kMaxNotesBytes, "the report's notes");
+      if (const Utf8Error bad = find_invalid_utf8(input.notes); bad.offset)
+        throw WorldError(input.notes_file.string(), bad.line, bad.column, "",
+                         "the notes are not UTF-8 text (byte " + std::to_string(bad.offset) + "): save them as UTF-8");
     }
     const fs::path target = target_of(args.out, input.spec, sources);
     std::vector<fs::path> inputs(args.folders.begin(), args.folders.end());

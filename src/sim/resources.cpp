@@ -102,6 +102,9 @@ double parse_bytes(const std::string& text) {
                                      : -1.0;
   if (scale < 0.0 || !(value > 0.0) || !std::isfinite(value))
     throw std::invalid_argument("--max-memory must look like 2G, 500M or 4096, got '" + text + "'");
+  // a limit no machine has is no limit: the check it stands for would be switched off unsaid
+  if (value * scale > 1e18)
+    throw std::invalid_argument("--max-memory " + text + " is more than any machine has (1,000,000 T at most)");
   return value * scale;
 }
 

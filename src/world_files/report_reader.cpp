@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <filesystem>
+
 #include "swarmbox/world_files/report_file.hpp"
 #include "swarmbox/world_files/text_file.hpp"
 
@@ -30,6 +32,17 @@ std::optional<ReportSpec> read_report(const YamlSource& src, const YAML::Node& n
   spec.course = read_text_key(src, m, "course");
   spec.date = read_text_key(src, m, "date");
   spec.notes = read_text_key(src, m, "notes");
+  // the notes are the author's, beside the world: a shared world naming /etc/passwd or ../../x
+  // would put another file of this machine into the report
+  if (!spec.notes.empty()) {
+    const std::filesystem::path named(spec.notes);
+    bool escapes = named.is_absolute();
+    for (const auto& part : named) escapes = escapes || part == "..";
+    if (escapes)
+      src.fail(m.optional("notes"), m.path_of("notes"),
+               "names a file relative to this file's folder and below it (no absolute path, no '..'), got " +
+                   spec.notes);
+  }
   spec.lab = read_text_key(src, m, "lab");
   for (char c : spec.lab)
     if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_')

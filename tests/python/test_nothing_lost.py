@@ -123,3 +123,15 @@ def test_a_sample_is_counted_once_from_python_too():
     with pytest.raises(sb.WorldError, match="the same world with the same seed"):
         sb.sweep(world, vary={"network": [{"type": "graph", "named": "path"}, {"named": "path", "type": "graph"}]},
                  set={"time.duration": 1})
+
+
+def test_the_notebook_page_escapes_every_path(tmp_path):
+    # before (issue 50): a folder's path went unescaped into src='...': a folder named
+    # x' onerror='alert(1) ran script in the notebook
+    from swarmbox import _notebook
+    folder = tmp_path / "x' onerror='alert(1)"
+    world = sb.load_world(world_path("consensus_graph_path.yaml"), set={"time.duration": 1})
+    sb.Simulation(world).run(out=str(folder))
+    for embed in (True, False):
+        page = _notebook.run_html(None, folder, embed=embed)
+        assert "onerror='alert" not in page and "<img src='" in page
