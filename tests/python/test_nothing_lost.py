@@ -135,3 +135,37 @@ def test_the_notebook_page_escapes_every_path(tmp_path):
     for embed in (True, False):
         page = _notebook.run_html(None, folder, embed=embed)
         assert "onerror='alert" not in page and "<img src='" in page
+
+
+def test_a_python_plugin_runs_in_the_python_swarmbox_was_built_with_and_shadows_no_module(tmp_path, binary):
+    # before (issue 50): --plugin laws.py embedded whatever python3 came first on PATH (a pyenv 3.11
+    # without numpy: "No module named 'numpy'"); a plugin named json.py replaced the json module
+    import pathlib
+    import subprocess
+    import sys
+    # another Python first on PATH, as a pyenv's is: a prefix with a standard library and no numpy
+    # (Debian's dist-packages are added only for /usr); Python took its prefix from it
+    prefix = tmp_path / "pyenv"
+    (prefix / "bin").mkdir(parents=True)
+    (prefix / "lib").mkdir()
+    stdlib = pathlib.Path(f"/usr/lib/python{sys.version_info.major}.{sys.version_info.minor}")
+    (prefix / "lib" / stdlib.name).symlink_to(stdlib)
+    (prefix / "bin" / "python3").write_text("#!/bin/sh\nexit 3\n")
+    (prefix / "bin" / "python3").chmod(0o755)
+    env = dict(os.environ, PATH=f"{prefix / 'bin'}:{os.environ.get('PATH', '')}")
+    examples = pathlib.Path(__file__).resolve().parents[2] / "examples" / "python"
+    done = subprocess.run([binary, "run", examples / "consensus_path.yaml", "--plugin", examples / "consensus.py",
+                           "--set", "time.duration=1", "--out", tmp_path / "o", "-q"],
+                          env=env, capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert (tmp_path / "o" / "summary.json").exists()
+    # a plugin named json.py: its laws register, and json stays the standard library's
+    laws = (examples / "consensus.py").read_text().split("if __name__")[0]
+    (tmp_path / "json.py").write_text(
+        "import sys\nimport json as standard\n"
+        "assert standard.__file__ != __file__, 'json.py shadowed json'\n"
+        "assert sys.modules['json'] is standard\n" + laws)
+    done = subprocess.run([binary, "run", examples / "consensus_path.yaml", "--plugin", tmp_path / "json.py",
+                           "--set", "time.duration=1", "--out", tmp_path / "j", "-q"],
+                          capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
