@@ -136,6 +136,8 @@ void bind_studies(py::module_& m) {
         "error, verdict. With out=, writes the study's folder as the command does.");
   m.def("compare", &compare, py::arg("folders"), py::arg("out"), py::arg("labels") = py::none(),
         "What swarmbox compare does: the runs' folders drawn together into out; returns its summary.json as a dict.");
+  m.def("_check_run_files", &check_run_files, py::arg("folder"), py::arg("trajectory"),
+        "sb.load_run's check: the run's files row by row as compare checks them; returns its robots per step.");
 }
 
 }  // namespace swarmbox::python

@@ -13,6 +13,7 @@ See docs/python.md.
 from . import _preload  # noqa: F401  (a wheel's libswarmbox, before the extension needs it)
 from ._swarmbox import (  # noqa: F401
     ControllerParams,
+    _check_run_files,
     LawView,
     NumericalBlowUp,
     Simulation,
@@ -85,11 +86,12 @@ def load_run(folder):
     import numpy as np
 
     folder = pathlib.Path(folder)
-    h5 = folder / "trajectory.h5"
-    if h5.exists() and (_has_h5py() or not (folder / "trajectory.csv").exists()):
-        run = _read_trajectory_h5(h5)
-    else:
-        run = _read_trajectory_csv(folder / "trajectory.csv")
+    h5, csv = folder / "trajectory.h5", folder / "trajectory.csv"
+    trajectory = h5 if h5.exists() and (_has_h5py() or not csv.exists()) else csv
+    # checked first as compare checks a run (every row, bounded reads, no device or endless file),
+    # then read whole
+    robots = _check_run_files(str(folder), str(trajectory))
+    run = _read_trajectory_h5(trajectory) if trajectory == h5 else _read_trajectory_csv(trajectory, robots)
     run["summary"] = json.loads((folder / "summary.json").read_text())
     metrics = folder / "metrics.csv"
     if metrics.exists():
@@ -133,8 +135,8 @@ def _read_trajectory_h5(path):
         }
 
 
-def _read_trajectory_csv(csv):
-    """trajectory.csv as load_run's arrays."""
+def _read_trajectory_csv(csv, robots):
+    """trajectory.csv, `robots` rows a step, as load_run's arrays."""
     import numpy as np
 
     with open(csv) as f:
@@ -142,8 +144,7 @@ def _read_trajectory_csv(csv):
     if header != "step,t,robot,x,y,theta,v,vx,vy,ux,uy":
         raise ValueError(f"{csv}: not a swarmbox trajectory (its header is {header[:60]!r})")
     data = np.loadtxt(csv, delimiter=",", skiprows=1, ndmin=2)
-    robots = int(data[:, 2].max()) + 1 if len(data) else 0
-    if robots == 0 or len(data) % robots:
+    if len(data) == 0 or len(data) % robots:
         raise ValueError(f"{csv}: {len(data)} rows are not whole steps of {robots} robots")
     steps = data.reshape(-1, robots, 11)
     return {

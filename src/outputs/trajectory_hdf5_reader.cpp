@@ -1,4 +1,5 @@
 // trajectory.h5 read back (compare, merge and the figures of runs written earlier).
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -67,6 +68,11 @@ void read_row(const fs::path& file, const Dataset& d, hsize_t row, std::vector<d
 }  // namespace
 
 Record read_trajectory_hdf5(const fs::path& file, const World& world, std::size_t max_samples) {
+  return read_trajectory_hdf5(file, TrajectoryShape{world.robots.size(), world.time.steps, speed_is_velocity_norm(world)},
+                              max_samples);
+}
+
+Record read_trajectory_hdf5(const fs::path& file, const TrajectoryShape& shape, std::size_t max_samples) {
   hdf5::quiet_errors();
   if (!fs::exists(file)) unreadable(file, "there is no such file");
   if (H5Fis_hdf5(file.c_str()) <= 0) unreadable(file, "it is not an HDF5 file");
@@ -77,7 +83,7 @@ Record read_trajectory_hdf5(const fs::path& file, const World& world, std::size_
   if (schema != kTrajectoryHdf5Schema && schema != kTrajectoryHdf5SchemaV1)
     unreadable(file, "its schema is " + schema + ", this swarmbox reads " + kTrajectoryHdf5Schema + " and " +
                          kTrajectoryHdf5SchemaV1);
-  const std::size_t n = world.robots.size();
+  const std::size_t n = shape.robots;
   const Dataset t = open_dataset(file, root, "t", 1), step = open_dataset(file, root, "step", 1);
   // speed: always in /1; in /2 only where a robot's speed is a state, else ‖velocity‖
   const bool has_speed = schema == kTrajectoryHdf5SchemaV1 || H5Lexists(root, "speed", H5P_DEFAULT) > 0;
@@ -87,7 +93,7 @@ Record read_trajectory_hdf5(const fs::path& file, const World& world, std::size_
   fields.push_back(open_dataset(file, root, "heading", 2));
   fields.push_back(open_dataset(file, root, "control", 3));
   if (has_speed) fields.push_back(open_dataset(file, root, "speed", 2));
-  if (!has_speed && !speed_is_velocity_norm(world))
+  if (!has_speed && !shape.speed_may_be_velocity_norm)
     unreadable(file, "it has no dataset speed, which the world's unicycles need");
   const hsize_t rows = t.dims[0];
   if (rows == 0) unreadable(file, "it holds no step");
@@ -100,6 +106,20 @@ Record read_trajectory_hdf5(const fs::path& file, const World& world, std::size_
   if (H5Dread(t.set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, times.data()) < 0 ||
       H5Dread(step.set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, steps.data()) < 0)
     unreadable(file, "its datasets t and step do not read");
+  // one row per recorded step, in order: a step written twice or out of place is not a run's
+  for (hsize_t r = 0; r < rows; ++r) {
+    const std::string row = "row " + std::to_string(r) + " of its dataset ";
+    if (!(steps[r] >= 0 && steps[r] <= static_cast<double>(shape.last_step)) || steps[r] != std::floor(steps[r]))
+      unreadable(file, row + "step is " + std::to_string(steps[r]) + ", not a step from 0 to the run's last, " +
+                           std::to_string(shape.last_step));
+    if (!std::isfinite(times[r])) unreadable(file, row + "t is not a finite time");
+    if (r > 0 && steps[r] <= steps[r - 1])
+      unreadable(file, row + "step (" + std::to_string(static_cast<std::int64_t>(steps[r])) +
+                           ") does not follow the row before (" + std::to_string(static_cast<std::int64_t>(steps[r - 1])) +
+                           "): a step is written twice or out of order");
+    if (r > 0 && !(times[r] > times[r - 1]))
+      unreadable(file, row + "t does not increase from the row before");
+  }
   // the same samples as trajectory.csv's reader keeps: every keep_every-th row and the last
   const std::size_t most = std::max<std::size_t>(2, max_samples);
   const hsize_t keep_every = std::max<hsize_t>(1, (rows - 1 + most - 2) / (most - 1));

@@ -68,45 +68,84 @@ bool parse_fields(const std::string& line, std::vector<double>& fields, bool emp
   }
 }
 
-// trajectory.csv, thinned to at most max_samples times: its rows come grouped by step, robots in order.
-Record read_trajectory(const fs::path& file, const World& world, std::size_t max_samples) {
+// A number as the file writes it (shortest round trip): 1.0000001, not 1.000000
+std::string as_written(double v) {
+  char text[32];
+  return std::string(text, std::to_chars(text, text + sizeof text, v).ptr);
+}
+
+// The leading `count` comma-separated numbers of a line (step, t, robot: what every row is checked
+// for, kept or not); false when one is not a number.
+bool parse_leading(const std::string& line, double* out, int count) {
+  const char* p = line.data();
+  const char* const end = p + line.size();
+  for (int k = 0; k < count; ++k) {
+    const char* comma = std::find(p, end, ',');
+    const auto r = std::from_chars(p, comma, out[k]);
+    if (r.ec != std::errc() || r.ptr != comma || comma == end) return false;
+    p = comma + 1;
+  }
+  return true;
+}
+
+// trajectory.csv, thinned to at most max_samples times: its rows come grouped by step, robots in
+// order, steps increasing. Every row is checked for its step, time and robot (a row swapped, a step
+// written twice or a robot column of zeros is refused wherever it is); the kept rows are read whole.
+Record read_trajectory(const fs::path& file, const TrajectoryShape& shape, std::size_t max_samples) {
   std::ifstream in = open(file);
   std::string line;
   if (!read_line(in, line, file, 1) || line != kTrajectoryHeader)
     unreadable(file, "the first line is not the header " + std::string(kTrajectoryHeader));
-  const std::size_t n = world.robots.size();
+  const std::size_t n = shape.robots;
   Record record(n);
   State state(n);
   Controls u(n);
   std::vector<double> f;
-  std::int64_t line_number = 1, stride = 0, keep_every = 1, recorded = 0, current = -1;
+  std::int64_t line_number = 1, first = -1, stride = 0, keep_every = 1, recorded = 0, current = -1;
+  double current_time = 0.0;
   std::size_t robot = 0;
   bool keep = true;
+  const auto refuse = [&](const std::string& why) { unreadable(file, "line " + std::to_string(line_number) + ": " + why); };
   while (read_line(in, line, file, line_number + 1)) {
     ++line_number;
-    const char* first = line.data();
-    std::int64_t step = 0;
-    const auto head = std::from_chars(first, first + line.size(), step);
-    if (head.ec != std::errc()) unreadable(file, "line " + std::to_string(line_number) + " does not start with a step");
-    if (step != current) {
-      if (robot != 0) unreadable(file, "step " + std::to_string(current) + " has " + std::to_string(robot) + " rows");
+    double lead[3];
+    if (!parse_leading(line, lead, 3)) refuse("it does not start with a step, a time and a robot");
+    const double step_field = lead[0], time = lead[1], robot_field = lead[2];
+    if (!(step_field >= 0 && step_field <= static_cast<double>(shape.last_step)) || step_field != std::floor(step_field))
+      refuse("the step " + as_written(step_field) + " is not a step from 0 to the run's last, " +
+             std::to_string(shape.last_step));
+    const auto step = static_cast<std::int64_t>(step_field);
+    if (robot == 0) {  // a step begins
+      if (current >= 0 && step <= current)
+        refuse("step " + std::to_string(step) + " after step " + std::to_string(current) +
+               ": a step is written twice or out of order");
+      if (!std::isfinite(time) || (current >= 0 && !(time > current_time)))
+        refuse("its time " + as_written(time) + " is not finite and later than the step before's");
       if (current >= 0 && stride == 0) {
-        // the file's stride is the second step; with it, how many times it holds and which to keep
-        stride = step;
-        const std::int64_t times = world.time.steps / stride + 1 + (world.time.steps % stride ? 1 : 0);
+        // the file's stride is between its first two steps; with it, how many times it holds and which to keep
+        stride = step - first;
+        const std::int64_t span = shape.last_step - first;
+        const std::int64_t times = span / stride + 1 + (span % stride ? 1 : 0);
         keep_every =
             std::max<std::int64_t>(1, (times + static_cast<std::int64_t>(max_samples) - 2) /
                                           std::max<std::int64_t>(1, static_cast<std::int64_t>(max_samples) - 1));
       }
+      if (first < 0) first = step;
       current = step;
-      keep = recorded % keep_every == 0 || step == world.time.steps;
+      current_time = time;
+      keep = recorded % keep_every == 0 || step == shape.last_step;
       ++recorded;
+    } else if (step != current) {
+      refuse("step " + std::to_string(current) + " has " + std::to_string(robot) + " rows, not one per robot (" +
+             std::to_string(n) + ")");
+    } else if (time != current_time) {
+      refuse("its time differs from the other rows of step " + std::to_string(step));
     }
+    if (robot_field != static_cast<double>(robot))
+      refuse("robot " + as_written(robot_field) + " where robot " + std::to_string(robot) +
+             " comes (rows go robot by robot, 0 to " + std::to_string(n - 1) + ")");
     if (keep) {
-      if (!parse_fields(line, f) || f.size() != 11)
-        unreadable(file, "line " + std::to_string(line_number) + " is not 11 numbers");
-      if (static_cast<std::size_t>(f[2]) != robot)
-        unreadable(file, "line " + std::to_string(line_number) + ": expected robot " + std::to_string(robot));
+      if (!parse_fields(line, f) || f.size() != 11) refuse("it is not 11 numbers");
       state.step = step;
       state.time = f[1];
       state.x[robot] = f[3];
@@ -184,12 +223,8 @@ void check_summary(const fs::path& file, const Json& s) {
 
 }  // namespace
 
-RunOnDisk read_run_header(const fs::path& folder) {
-  if (!fs::is_directory(folder))
-    throw std::invalid_argument("cannot read the run in " + folder.string() + ": not a folder");
-  const fs::path world_file = folder / "world.yaml";
-  open(world_file);  // a clear message when it is missing
-  World world = load_world(world_file.string());
+namespace {
+Json read_summary(const fs::path& folder) {
   Json summary;
   try {
     open(folder / "summary.json");  // a clear message when it is missing
@@ -200,6 +235,17 @@ RunOnDisk read_run_header(const fs::path& folder) {
     unreadable(folder / "summary.json", e.what());
   }
   check_summary(folder / "summary.json", summary);
+  return summary;
+}
+}  // namespace
+
+RunOnDisk read_run_header(const fs::path& folder) {
+  if (!fs::is_directory(folder))
+    throw std::invalid_argument("cannot read the run in " + folder.string() + ": not a folder");
+  const fs::path world_file = folder / "world.yaml";
+  open(world_file);  // a clear message when it is missing
+  World world = load_world(world_file.string());
+  Json summary = read_summary(folder);
   return {folder, std::move(world), std::move(summary), Record(0), {}};
 }
 
@@ -209,8 +255,9 @@ RunOnDisk read_run_folder(const fs::path& folder, std::size_t max_samples) {
   const Json& summary = header.summary;
   // trajectory.csv, or trajectory.h5 when the run wrote only that (--format hdf5)
   const bool csv = fs::exists(folder / "trajectory.csv") || !fs::exists(folder / "trajectory.h5");
-  Record record = csv ? read_trajectory(folder / "trajectory.csv", world, max_samples)
-                      : read_trajectory_hdf5(folder / "trajectory.h5", world, max_samples);
+  const TrajectoryShape shape{world.robots.size(), world.time.steps, speed_is_velocity_norm(world)};
+  Record record = csv ? read_trajectory(folder / "trajectory.csv", shape, max_samples)
+                      : read_trajectory_hdf5(folder / "trajectory.h5", shape, max_samples);
   auto metrics = read_metrics(folder / "metrics.csv");
   // the column compare draws for the run's analysis
   const char* needed = summary.contains("consensus")  ? "disagreement"
@@ -223,6 +270,27 @@ RunOnDisk read_run_folder(const fs::path& folder, std::size_t max_samples) {
   header.record = std::move(record);
   header.metrics = std::move(metrics);
   return header;
+}
+
+std::size_t check_run_files(const fs::path& folder, const fs::path& trajectory) {
+  if (!fs::is_directory(folder))
+    throw std::invalid_argument("cannot read the run in " + folder.string() + ": not a folder");
+  const Json summary = read_summary(folder);
+  const fs::path summary_file = folder / "summary.json";
+  const auto whole = [&](const Json& j) { return j.is_number_unsigned() || (j.is_number_integer() && j.get<std::int64_t>() >= 0); };
+  if (!summary.contains("robots") || !summary["robots"].is_object() || !summary["robots"].contains("count") ||
+      !whole(summary["robots"]["count"]) || summary["robots"]["count"].get<std::size_t>() == 0)
+    unreadable(summary_file, "robots.count is not a number of robots (is this a swarmbox run's summary.json?)");
+  if (!summary.contains("steps") || !whole(summary["steps"]))
+    unreadable(summary_file, "steps is not a number of steps (is this a swarmbox run's summary.json?)");
+  const TrajectoryShape shape{summary["robots"]["count"].get<std::size_t>(), summary["steps"].get<std::int64_t>(), true};
+  // every row is checked whatever is kept: two samples keep the reading light
+  if (trajectory.extension() == ".h5")
+    read_trajectory_hdf5(trajectory, shape, 2);
+  else
+    read_trajectory(trajectory, shape, 2);
+  read_metrics(folder / "metrics.csv");
+  return shape.robots;
 }
 
 }  // namespace swarmbox

@@ -169,3 +169,120 @@ def test_a_python_plugin_runs_in_the_python_swarmbox_was_built_with_and_shadows_
                            "--set", "time.duration=1", "--out", tmp_path / "j", "-q"],
                           capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
+
+
+def _trajectory_rows(folder):
+    lines = (folder / "trajectory.csv").read_text().splitlines()
+    return lines[0], [line.split(",") for line in lines[1:]]
+
+
+def _write_rows(folder, header, rows):
+    (folder / "trajectory.csv").write_text("\n".join([header] + [",".join(r) for r in rows]) + "\n")
+
+
+def _broken_csv_runs(good, tmp_path):
+    """Copies of a 3-robot run whose trajectory.csv is wrong in one way each: name -> folder."""
+    import shutil
+
+    def copy(name, edit):
+        folder = tmp_path / name
+        shutil.copytree(good, folder)
+        header, rows = _trajectory_rows(folder)
+        rows = edit(rows)
+        if rows is not None:
+            _write_rows(folder, header, rows)
+        return folder
+
+    def swap(i, j):
+        def edit(rows):
+            rows[i], rows[j] = rows[j], rows[i]
+            return rows
+        return edit
+
+    def column(c, value, only=None):
+        def edit(rows):
+            for k, r in enumerate(rows):
+                if only is None or k == only:
+                    r[c] = value
+            return rows
+        return edit
+
+    def device(rows):
+        (tmp_path / "devzero" / "trajectory.csv").unlink()
+        (tmp_path / "devzero" / "trajectory.csv").symlink_to("/dev/zero")
+
+    def long_line(rows):
+        with open(tmp_path / "long" / "trajectory.csv", "a") as f:
+            f.write("1" * (1 << 20))
+
+    return {
+        "swapped": copy("swapped", swap(3, 4)),
+        "swapped_late": copy("swapped_late", swap(31, 32)),
+        "step_twice": copy("step_twice", lambda r: r[:6] + r[3:6] + r[6:]),
+        "step_backwards": copy("step_backwards", lambda r: r[3:6] + r[:3] + r[6:]),
+        "robot_zeros": copy("robot_zeros", column(2, "0")),
+        "robot_half": copy("robot_half", column(2, "0.5", only=30)),
+        "time_backwards": copy("time_backwards", lambda r: [x if x[0] != "7" else x[:1] + ["0.1"] + x[2:] for x in r]),
+        "devzero": copy("devzero", device),
+        "long": copy("long", long_line),
+    }
+
+
+def test_load_run_refuses_what_compare_refuses_and_reads_bounded(binary, tmp_path):
+    # before: sb.load_run read every one of these (shapes (22, 3, 2), (63, 1, 2), ...) and hung
+    # on /dev/zero until memory ran out; compare took a step written twice, rows backwards
+    # (a division by zero) and a robot index of 0.5 as robot 0
+    import subprocess
+
+    world = sb.load_world(world_path("consensus_all_to_all_5.yaml"),
+                          set={"robots": [{"model": "single_integrator", "position": [x, y]}
+                                          for x, y in ((0, 0), (1, 0), (0, 1))], "time.duration": 2})
+    sb.Simulation(world).run(out=str(tmp_path / "good"))
+    good = sb.load_run(tmp_path / "good")
+    assert good["positions"].shape == (world.steps + 1, 3, 2)
+    for name, folder in _broken_csv_runs(tmp_path / "good", tmp_path).items():
+        started = time.monotonic()
+        with pytest.raises(ValueError, match="trajectory.csv"):
+            sb.load_run(folder)
+        assert time.monotonic() - started < 10, name
+        done = subprocess.run([binary, "compare", str(tmp_path / "good"), str(folder), "--out", str(tmp_path / "cmp"),
+                               "--quiet"], capture_output=True, text=True, timeout=60)
+        assert done.returncode == 2 and "trajectory.csv" in done.stderr, (name, done.stderr)
+        assert not (tmp_path / "cmp").exists()
+
+
+def test_load_run_refuses_an_hdf5_trajectory_compare_refuses(binary, tmp_path):
+    # before: a t shorter than position and a step written twice were read as they were
+    import shutil
+    import subprocess
+
+    h5py = pytest.importorskip("h5py")
+    world = sb.load_world(world_path("consensus_all_to_all_5.yaml"), set={"time.duration": 2})
+    sb.Simulation(world, outputs={"format": "hdf5", "plots": False}).run(out=str(tmp_path / "good"))
+    assert sb.load_run(tmp_path / "good")["t"].shape == (world.steps + 1,)
+
+    def short_t(f):
+        t = f["t"][:-3]
+        del f["t"]
+        f["t"] = t
+
+    def step_twice(f):
+        s = f["step"][:]
+        s[3] = s[2]
+        f["step"][:] = s
+
+    def fewer_robots(f):
+        p = f["position"][:, :2, :]
+        del f["position"]
+        f["position"] = p
+
+    for name, edit in {"short_t": short_t, "step_twice": step_twice, "fewer_robots": fewer_robots}.items():
+        folder = tmp_path / name
+        shutil.copytree(tmp_path / "good", folder)
+        with h5py.File(folder / "trajectory.h5", "r+") as f:
+            edit(f)
+        with pytest.raises(ValueError, match="trajectory.h5"):
+            sb.load_run(folder)
+        done = subprocess.run([binary, "compare", str(tmp_path / "good"), str(folder), "--out", str(tmp_path / "cmp"),
+                               "--quiet"], capture_output=True, text=True, timeout=60)
+        assert done.returncode == 2 and "trajectory.h5" in done.stderr, (name, done.stderr)

@@ -56,7 +56,18 @@ class TrajectoryHdf5Writer final : public StepObserver {
 };
 
 /// Reads trajectory.h5 into a Record, at most `max_samples` evenly spaced recorded steps (the
-/// first and last kept). Throws std::invalid_argument naming the file and what is wrong with it.
+/// first and last kept). Throws std::invalid_argument naming the file and what is wrong with it:
+/// datasets of other shapes than the world's robots, steps that do not increase or pass the
+/// world's last, times that are not finite and increasing.
 Record read_trajectory_hdf5(const std::filesystem::path& file, const World& world, std::size_t max_samples);
+
+/// What a trajectory file must hold, where its world is not loaded (sb.load_run): robots per
+/// step, the run's last step, and whether a missing speed dataset may stand for ‖velocity‖.
+struct TrajectoryShape {
+  std::size_t robots = 0;
+  std::int64_t last_step = 0;
+  bool speed_may_be_velocity_norm = true;
+};
+Record read_trajectory_hdf5(const std::filesystem::path& file, const TrajectoryShape& shape, std::size_t max_samples);
 
 }  // namespace swarmbox

@@ -29,4 +29,10 @@ RunOnDisk read_run_folder(const std::filesystem::path& folder, std::size_t max_s
 /// what a report needs of a run, whatever the size of its trajectory.
 RunOnDisk read_run_header(const std::filesystem::path& folder);
 
+/// summary.json, `trajectory` (the folder's trajectory.csv or trajectory.h5) and metrics.csv checked
+/// row by row as read_run_folder checks them, with the robots and steps summary.json gives and
+/// without loading world.yaml (whose law may be one only its author has registered): what
+/// sb.load_run checks before it reads the files whole. Returns the robots per step.
+std::size_t check_run_files(const std::filesystem::path& folder, const std::filesystem::path& trajectory);
+
 }  // namespace swarmbox
