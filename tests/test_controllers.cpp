@@ -166,6 +166,13 @@ TEST_CASE("built-in names and non-identifiers cannot be registered") {
   CHECK_THROWS_AS(register_controller<Counter>("flocking"), std::invalid_argument);
   CHECK_THROWS_AS(register_controller<Counter>("my law"), std::invalid_argument);
   CHECK_THROWS_AS(register_controller("empty", ControllerFactory{}), std::invalid_argument);
+  // before: a name of 100,000 characters was taken, and headed summaries and legends
+  CHECK_THROWS_WITH_AS(register_controller<Counter>(std::string(100'000, 'a')),
+                       doctest::Contains("is 100000 characters long: at most 64"), std::invalid_argument);
+  CHECK_THROWS_AS(register_metric(std::string(65, 'm'), [](const World&, const State&) { return 0.0; }),
+                  std::invalid_argument);
+  register_controller<Counter>(std::string(64, 'a'));
+  CHECK(unregister_controller(std::string(64, 'a')));
   register_controller<Counter>("test_temporary");
   const std::vector<std::string> names = registered_controllers();
   CHECK(std::find(names.begin(), names.end(), "test_temporary") != names.end());

@@ -315,6 +315,11 @@ TEST_CASE("arguments that say nothing, or too much, are refused before anything 
   o = swarmbox_cli({"check", world, "--max-memory", "99999999999999999999999G"});
   CHECK(o.status == 2);
   CHECK(has(o.err, "more than any machine has"));
+  // before: the run went to its end, then the H.264 encoder refused a time base of 0
+  o = swarmbox_cli({"run", world, "--video", "--fps", "1e-300", "--out", dir / "v", "-q"});
+  CHECK(o.status == 2);
+  CHECK(has(o.err, "fps 1e-300: frames per second must be from 0.001 to 240"));
+  CHECK_FALSE(fs::exists(dir.path() / "v"));
 
   // swarmbox test of nothing: pytest's "no tests ran", exit 5
   fs::create_directories(dir.path() / "empty");

@@ -242,7 +242,9 @@ TEST_CASE("a grid study with seeds: one row per run, statistics per grid point, 
   const Outcome resumed = swarmbox_cli(resume);
   INFO(resumed.err);
   REQUIRE(resumed.status == cli::kOk);
-  CHECK(has(resumed.err, "resuming: 9 runs already done"));
+  // runs 0 and 4 kept their folders; the journal's other seven rows lost theirs and run again
+  CHECK(has(resumed.err, "resuming: 2 runs already done"));
+  CHECK(has(resumed.err, "run 8's folder"));
   CHECK_FALSE(fs::exists(partial));
   for (const char* file : kReproducible) {
     CAPTURE(file);
@@ -300,6 +302,81 @@ TEST_CASE("bad study arguments are refused before anything runs") {
 // Before (issue 50): `1,+1`, `1,(2-1)`, `euler,'euler'`, one network block spelled two ways, and
 // `--vary seed=1,2 --seeds 1:2` each ran one sample twice; a world's `sweep: {seeds: [1, 1, 2]}`
 // and `expect: {seeds: [1, 1]}` too; a label with '#' was cut at the comment, unsaid.
+TEST_CASE("a shard resumes only as itself; a journal resumes, and shards merge, only as they were started") {
+  // before: --resume --shard 1/2 into shard 0's folder said "already holds this whole study" and
+  // shard 1 never ran; a --summary-only shard merged with a full one, and shards of two --size,
+  // mixed runs with and without folders; a shard's missing run folder was "filesystem error"
+  // (exit 1); a journal's missing run folder failed after every other run, with advice that looped;
+  // a label with a newline made the shards unmergeable; --out s/x/y inside a study left s/x
+  ScratchFolder dir("study-parts");
+  const auto sweep = [&](const fs::path& out, std::vector<std::string> extra) {
+    std::vector<std::string> args{"sweep", world_path("consensus_graph_path.yaml"), "--quiet", "--set",
+                                  "time.duration=1", "--vary", "controller.gain=0.5,1,2,4", "--labels",
+                                  "half\nslow,one,two,four", "--out", out.string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return swarmbox_cli(args);
+  };
+  REQUIRE(sweep(dir / "whole", {}).status == cli::kOk);
+  REQUIRE(sweep(dir / "s0", {"--shard", "0/2"}).status == cli::kOk);
+  const std::string shard0 = read_text(dir.path() / "s0" / "sweep.csv");
+  Outcome o = sweep(dir / "s0", {"--shard", "1/2", "--resume"});
+  CHECK(o.status == cli::kBadInput);
+  CHECK(has(o.err, "shard is \"0/2\" there and \"1/2\" here"));
+  CHECK(read_text(dir.path() / "s0" / "sweep.csv") == shard0);
+
+  const auto merge = [&](const fs::path& other) {
+    fs::remove_all(dir.path() / "m");
+    return swarmbox_cli({"merge", dir / "s0", other.string(), "--out", dir / "m", "--quiet"});
+  };
+  REQUIRE(sweep(dir / "lean", {"--shard", "1/2", "--summary-only"}).status == cli::kOk);
+  o = merge(dir / "lean");
+  CHECK(o.status == cli::kBadInput);
+  CHECK(has(o.err, "run_outputs.folders is true there and false here"));
+  CHECK_FALSE(fs::exists(dir.path() / "m"));
+  REQUIRE(sweep(dir / "small", {"--shard", "1/2", "--size", "640x480"}).status == cli::kOk);
+  o = merge(dir / "small");
+  CHECK(o.status == cli::kBadInput);
+  CHECK(has(o.err, "run_outputs.size is \"1280x720\" there and \"640x480\" here"));
+  REQUIRE(sweep(dir / "s1", {"--shard", "1/2"}).status == cli::kOk);
+  o = merge(dir / "s1");
+  INFO(o.err);
+  REQUIRE(o.status == cli::kOk);  // the newline label too
+  CHECK(read_text(dir.path() / "m" / "sweep.csv") == read_text(dir.path() / "whole" / "sweep.csv"));
+  fs::remove_all(dir.path() / "s1" / "1_one");
+  o = merge(dir / "s1");
+  CHECK(o.status == cli::kBadInput);
+  CHECK(has(o.err, "lacks 1_one/, the folder of run 1"));
+  CHECK_FALSE(fs::exists(dir.path() / "m"));
+
+  // a journal: runs 0 … 2 done, run 1's folder lost
+  const fs::path partial = dir.path() / "j.partial";
+  fs::create_directories(partial);
+  nlohmann::json started = nlohmann::json::parse(read_text(dir.path() / "s0" / "study.json"));
+  started.erase("shard");
+  write_text(partial / "study.json", started.dump(2) + "\n");
+  const std::string csv = read_text(dir.path() / "whole" / "sweep.csv");
+  write_text(partial / "sweep.csv", csv.substr(0, csv.find("\n3,") + 1));  // header and runs 0 … 2
+  for (const char* run : {"0_half_slow", "2_two"})
+    fs::copy(dir.path() / "whole" / run, partial / run, fs::copy_options::recursive);
+  o = sweep(dir / "j", {"--resume", "--summary-only"});
+  CHECK(o.status == cli::kBadInput);
+  CHECK(has(o.err, "started with other options (run_outputs.folders is true there and false here)"));
+  std::vector<std::string> resume{"--resume"};
+  o = sweep(dir / "j", resume);
+  INFO(o.err);
+  REQUIRE(o.status == cli::kOk);
+  CHECK(read_text(dir.path() / "j" / "sweep.csv") == csv);
+  CHECK(fs::exists(dir.path() / "j" / "1_one" / "trajectory.csv"));
+
+  // refused before any folder is made
+  o = sweep(dir.path() / "whole" / "x" / "y", {});
+  CHECK(o.status == cli::kBadInput);
+  CHECK_FALSE(fs::exists(dir.path() / "whole" / "x"));
+  o = sweep(dir.path() / "new" / "deeper", {"--size", "10x10"});
+  CHECK(o.status == cli::kBadInput);
+  CHECK_FALSE(fs::exists(dir.path() / "new"));
+}
+
 TEST_CASE("one sample is counted once, however its value is spelled") {
   ScratchFolder dir("study-identity");
   const auto sweep = [&](std::vector<std::string> extra) {

@@ -11,6 +11,7 @@
 #include "swarmbox/outputs/output_folder.hpp"
 #include "swarmbox/world_files/text_file.hpp"
 #include "swarmbox/render/pictures.hpp"
+#include "swarmbox/study/study_journal.hpp"
 #include "swarmbox/study/study_outputs.hpp"
 
 namespace swarmbox::cli {
@@ -34,10 +35,20 @@ int merge_command(const MergeArgs& args) {
   return with_exit_status([&] {
     load_plugins(args.plugins);  // the study's world may name a plugin's controller
     const Json description = read_description(args.folders.at(0));
-    for (const std::string& folder : args.folders)
-      if (read_description(folder) != description)
-        throw std::invalid_argument(folder + " is a shard of another study than " + args.folders[0] +
-                                    " (their study.json differ)");
+    const Json first_outputs = canonical_description(description.value("run_outputs", Json()));
+    for (const std::string& folder : args.folders) {
+      const Json d = read_description(folder);
+      if (study_identity(d) != study_identity(description))
+        throw std::invalid_argument(folder + " is a shard of another study than " + args.folders[0] + " (" +
+                                    description_difference(study_identity(description), study_identity(d)) + ")");
+      // one study's runs alike: all with their folders or none, their figures of one size
+      if (canonical_description(d.value("run_outputs", Json())) != first_outputs)
+        throw std::invalid_argument(folder + "'s runs were written with other options than " + args.folders[0] +
+                                    "'s (" + description_difference(Json{{"run_outputs", first_outputs}},
+                                                                    Json{{"run_outputs", d.value("run_outputs", Json())}}) +
+                                    "; \"there\" is " + args.folders[0] + "): run that shard again with the same "
+                                    "--summary-only, --size, --dpi, --font-scale, --svg and --pdf as the others");
+    }
     const Study study = Study::from_description(description, fs::path(args.folders.at(0)) / "study.json");
     std::map<std::size_t, std::pair<StudyRow, fs::path>> rows;  // run → its row and the folder holding it
     for (const std::string& folder : args.folders) {
@@ -55,6 +66,12 @@ int merge_command(const MergeArgs& args) {
                                   std::to_string(study.size()) + " runs are in none of these folders (the first: run " +
                                   std::to_string(first_missing) + "): merge every shard");
     }
+    // every run folder a shard's table lists is there, before anything is written
+    for (const auto& [index, entry] : rows)
+      if (entry.first.has_folder && !fs::is_directory(entry.second / study.run(index).folder))
+        throw std::invalid_argument(entry.second.string() + " lacks " + study.run(index).folder + "/, the folder of run " +
+                                    std::to_string(index) + " its sweep.csv lists: copy it back from where the shard "
+                                    "ran, or run that shard again");
     std::vector<fs::path> inputs(args.folders.begin(), args.folders.end());
     inputs.insert(inputs.end(), args.plugins.begin(), args.plugins.end());
     OutputTransaction out(args.out, {OutputKind::study, inputs});
@@ -65,7 +82,13 @@ int merge_command(const MergeArgs& args) {
       if (row.has_folder) {
         cancel.check();
         const std::string name = study.run(index).folder;
-        fs::copy(entry.second / name, out.folder() / name, fs::copy_options::recursive);
+        try {
+          fs::copy(entry.second / name, out.folder() / name, fs::copy_options::recursive);
+        } catch (const fs::filesystem_error& e) {
+          throw std::runtime_error("cannot copy run " + std::to_string(index) + "'s folder " +
+                                   (entry.second / name).string() + " into " + out.folder().string() + ": " +
+                                   e.code().message() + "; nothing written, " + args.out + " is as it was");
+        }
       }
       joined.push_back(row);
     }

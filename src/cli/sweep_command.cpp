@@ -2,6 +2,7 @@
 // here, in a shard (--shard i/n), or over the ranks of `mpirun`. Rows are journaled into
 // DIR.partial/sweep.csv as runs finish (so --resume can go on after any stop); at the end the
 // study's files are written beside every run's folder and DIR.partial becomes DIR in one step.
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -23,6 +24,7 @@
 #include "swarmbox/world_files/text_file.hpp"
 #include "swarmbox/render/pictures.hpp"
 #include "swarmbox/study/compare.hpp"
+#include "swarmbox/study/study_journal.hpp"
 #include "swarmbox/study/study_outputs.hpp"
 #include "swarmbox/study/sweep.hpp"
 
@@ -114,11 +116,30 @@ RunStudyOptions run_options(const SweepArgs& args, const fs::path& folder) {
   return run;
 }
 
+// What each run's folder is written with. A journal resumes, and shards merge, only with the same:
+// else one study would hold runs with and without folders, or figures of two sizes.
+Json run_outputs_of(const SweepArgs& args) {
+  const auto [width, height] = parse_size(args.size);
+  return Json{{"folders", !args.summary_only}, {"size", std::to_string(width) + "x" + std::to_string(height)},
+              {"dpi", args.dpi},           {"font_scale", args.font_scale},
+              {"svg", args.svg},           {"pdf", args.pdf}};
+}
+
+// The description a study's journal and its shards carry: the study, which shard, and how its
+// runs' folders are written (study_identity() leaves the last two out)
+Json part_description(const Study& study, const Shard& shard, const SweepArgs& args) {
+  Json d = study.description();
+  if (shard.count > 1) d["shard"] = std::to_string(shard.index) + "/" + std::to_string(shard.count);
+  d["run_outputs"] = run_outputs_of(args);
+  return d;
+}
+
 // A shard's folder: its rows and the study, for `swarmbox merge` to join.
-void write_shard(const Study& study, const std::vector<StudyRow>& rows, const Shard& shard, const fs::path& folder) {
+void write_shard(const Study& study, const std::vector<StudyRow>& rows, const Json& description,
+                 const Shard& shard, const fs::path& folder) {
   write_file_atomically(folder / "sweep.csv", study_csv(study, rows));
   write_file_atomically(folder / "sweep_timing.csv", study_timing_csv(rows));
-  write_file_atomically(folder / "study.json", study.description().dump(2) + "\n");
+  write_file_atomically(folder / "study.json", description.dump(2) + "\n");
   if (!study.base().yaml.empty()) write_file_atomically(folder / "world.yaml", study.base().yaml);
   Json summary{{"shard",
                 {{"index", shard.index},
@@ -170,26 +191,40 @@ int sweep_command(const SweepArgs& args) {
   std::vector<std::size_t> todo;
   Shard shard;
   const fs::path target = args.out.empty() ? fs::path("renders") / fs::path(args.world).stem() : fs::path(args.out);
+  Json unfinished_description;  // study.json of its journal and of a shard
   bool already_whole = false;
   const int started = with_exit_status([&] {
     study = std::make_unique<Study>(study_of(args));
     study->validate();  // every grid point, before anything runs: a bad value costs nothing
     shard = parse_shard(args.shard);
+    run_options(args, fs::path());  // --size, --dpi, --font-scale refused before any folder is made
+    unfinished_description = part_description(*study, shard, args);
+    const Json& unfinished = unfinished_description;
     if (args.resume && !fs::exists(fs::path(target.string() + ".partial")) && fs::exists(target / "study.json")) {
-      std::ifstream in(target / "study.json");
-      if (Json::parse(in, nullptr, false) == study->description() && fs::exists(target / "sweep.csv") &&
-          read_study_rows(*study, target / "sweep.csv").size() ==
-              (study->size() - shard.index + shard.count - 1) / shard.count) {  // the runs of this shard
-        already_whole = true;
-        return static_cast<int>(kOk);
+      const Json there = Json::parse(read_text_file(target / "study.json", kMaxWorldFileBytes * 2, "the study's description"),
+                                     nullptr, false);
+      if (study_identity(there) == study_identity(unfinished)) {
+        // this study, finished: as this shard, with these outputs, or refused (never run afresh over it)
+        const Json mine = Json{{"shard", unfinished.value("shard", Json())}, {"run_outputs", unfinished["run_outputs"]}};
+        Json theirs = Json{{"shard", there.value("shard", Json())}, {"run_outputs", there.value("run_outputs", Json())}};
+        if (theirs["run_outputs"].is_null()) theirs["run_outputs"] = mine["run_outputs"];  // a whole study's: not kept
+        if (canonical_description(theirs) != canonical_description(mine))
+          throw std::invalid_argument(target.string() + " holds this study, finished, with other options (" +
+                                      description_difference(theirs, mine) +
+                                      "): --resume with the options that wrote it, or give another --out");
+        if (fs::exists(target / "sweep.csv") &&
+            read_study_rows(*study, target / "sweep.csv").size() ==
+                (study->size() - shard.index + shard.count - 1) / shard.count) {  // the runs of this shard
+          already_whole = true;
+          return static_cast<int>(kOk);
+        }
       }
     }
     out = std::make_unique<OutputTransaction>(target, OutputClaim{OutputKind::study, inputs_of(args)},
                                               Resumable{args.resume});
     const fs::path partial = out->folder();
-    // the unfinished study's own description names its shard: a shard resumes only as itself
-    Json unfinished = study->description();
-    if (shard.count > 1) unfinished["shard"] = args.shard;
+    // the unfinished study's own description names its shard and its runs' outputs: a shard
+    // resumes only as itself, a journal only with the options that started it
     if (out->resumed()) {
       // the journal belongs to the study its study.json describes: without one it belongs to none
       const fs::path description = partial / "study.json";
@@ -203,11 +238,28 @@ int sweep_command(const SweepArgs& args) {
         throw std::invalid_argument(description.string() +
                                     " is not JSON (cut short?), so the journal beside it cannot be tied to this "
                                     "study: remove " + partial.string() + " to start afresh");
-      if (there != unfinished)
-        throw std::invalid_argument(partial.string() +
-                                    " holds another study (its world, --set, keys, values, seeds or shard differ): "
-                                    "resume with the command that started it, or remove it");
+      Json there_as_given = there;
+      if (there.is_object() && !there.contains("run_outputs"))  // a journal of swarmbox 0.2: they were not kept
+        there_as_given["run_outputs"] = unfinished["run_outputs"];
+      const Json& there_full = there_as_given;
+      if (study_identity(there) != study_identity(unfinished))
+        throw std::invalid_argument(partial.string() + " holds another study (its world, --set, keys, values or seeds "
+                                    "differ: " + description_difference(study_identity(there), study_identity(unfinished)) +
+                                    "): resume with the command that started it, or remove it");
+      if (canonical_description(there_full) != canonical_description(unfinished))
+        throw std::invalid_argument(partial.string() + " holds this study's runs, started with other options (" +
+                                    description_difference(there_full, unfinished) +
+                                    "): --resume with the options that started it, so that every run is written alike");
       done = read_study_folder(*study, partial);
+      // a run whose folder is gone from the journal runs again (not a failure after every other run)
+      const auto lost = std::remove_if(done.begin(), done.end(), [&](const StudyRow& row) {
+        if (!row.has_folder || fs::is_directory(partial / study->run(row.index).folder)) return false;
+        if (!args.quiet)
+          std::cerr << "note: run " << row.index << "'s folder " << (partial / study->run(row.index).folder).string()
+                    << " is missing: it runs again\n";
+        return true;
+      });
+      done.erase(lost, done.end());
       if (!args.quiet) std::cerr << "resuming: " << done.size() << " runs already done\n";
     } else {
       if (args.resume && !args.quiet) std::cerr << "note: nothing to resume in " << partial.string() << ": starting the study\n";
@@ -281,7 +333,7 @@ int sweep_command(const SweepArgs& args) {
     for (const StudyRow& row : rows) failed += row.error.empty() ? 0 : 1;
     std::vector<fs::path> written;
     if (shard.count > 1) {
-      write_shard(*study, rows, shard, out->folder());
+      write_shard(*study, rows, unfinished_description, shard, out->folder());
     } else {
       StudyOutputOptions outputs;
       std::tie(outputs.width, outputs.height) = parse_size(args.size);

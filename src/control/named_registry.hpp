@@ -16,6 +16,7 @@ namespace swarmbox {
 template <class Value>
 class NamedRegistry {
  public:
+  static constexpr std::size_t kLongestName = 64;
   /// `what` names an entry in messages: "controller", "metric".
   NamedRegistry(const char* what, std::vector<std::string> reserved) : what_(what), reserved_(std::move(reserved)) {}
 
@@ -24,6 +25,9 @@ class NamedRegistry {
                             std::all_of(name.begin(), name.end(), [](char c) {
                               return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
                             });
+    if (name.size() > kLongestName)  // it heads columns, legends and summaries: a name, not a text
+      throw std::invalid_argument(what_ + " name '" + name.substr(0, 20) + "…' is " + std::to_string(name.size()) +
+                                  " characters long: at most " + std::to_string(kLongestName));
     if (!identifier)
       throw std::invalid_argument(what_ + " name '" + name + "' must be an identifier (letters, digits, _)");
     if (std::find(reserved_.begin(), reserved_.end(), name) != reserved_.end())

@@ -338,8 +338,24 @@ OutputTransaction::OutputTransaction(fs::path target, const OutputClaim& claim, 
   absolute_target_ = fs::absolute(target_, ec);
   if (ec) throw std::runtime_error("cannot find the output folder " + target_.string() + ": " + ec.message());
   const fs::path parent = absolute_target_.parent_path();
+  // refused before any folder is made: a refused --out a/b/c leaves no a/b behind
+  check_claim(target_, claim);
+  std::vector<fs::path> made;  // the missing folders above the target, deepest first
+  for (fs::path p = parent; !p.empty() && !fs::exists(p, ec) && p != p.parent_path(); p = p.parent_path())
+    made.push_back(p);
   fs::create_directories(parent, ec);
   if (ec) throw std::runtime_error("cannot create the output folder " + target_.string() + ": " + ec.message());
+  try {
+    lock_and_open(parent, claim, resumable);
+  } catch (...) {
+    for (const fs::path& p : made) fs::remove(p, ec);  // only while empty: what this run made, nothing else
+    throw;
+  }
+}
+
+void OutputTransaction::lock_and_open(const fs::path& parent, const OutputClaim& claim,
+                                      const std::optional<Resumable>& resumable) {
+  std::error_code ec;
   const std::string name = target_.filename().string();
 
   // one writer at a time: an advisory lock on a file beside the target, held until the end and

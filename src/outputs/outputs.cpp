@@ -1,5 +1,6 @@
 #include "swarmbox/outputs/outputs.hpp"
 
+#include <sstream>
 #include <stdexcept>
 
 #include "spool_file.hpp"
@@ -30,6 +31,15 @@ OutputRecorder::OutputRecorder(const World& world, const OutputOptions& options)
   if (options.plots || options.frames || options.video) record_.emplace(world);
   if (options.frames || options.video) {
     if (!(options.fps > 0.0) || !(options.speed > 0.0)) throw std::invalid_argument("fps and speed must be > 0");
+    // refused before the run, not by the encoder after it: its time base is 1/fps as a fraction
+    // of whole numbers up to 100,000
+    if (!(options.fps >= kMinFps && options.fps <= kMaxFps))
+    {
+      std::ostringstream given;
+      given << "fps " << options.fps << ": frames per second must be from " << kMinFps << " to " << kMaxFps
+            << " (at most " << 1.0 / kMinFps << " s between frames)";
+      throw std::invalid_argument(given.str());
+    }
     frames_.emplace(world, options.fps, options.speed);
   }
   if (!options.csv && !options.hdf5) throw std::invalid_argument("a run writes its trajectory as csv, hdf5 or both");

@@ -625,8 +625,16 @@ std::string report_file_name(const ReportSpec& spec, const std::vector<ReportSou
                                                         : "Report";
   }
   std::string name = "BE_" + lab;
+  std::string first;
   for (const std::string& a : spec.authors)
-    if (const std::string last = last_name(a); !last.empty()) name += "_" + last;
+    if (const std::string last = last_name(a); !last.empty()) {
+      if (first.empty()) first = name + "_" + last;
+      name += "_" + last;
+    }
+  // a file's name has at most 255 bytes: past 120, the first author "et al." (never a name the
+  // disk refuses after Chromium printed), and a single name cut to fit
+  constexpr std::size_t kLongestStem = 120;
+  if (name.size() > kLongestStem) name = first.substr(0, kLongestStem - 6) + "_et_al";
   return name + "." + extension;
 }
 

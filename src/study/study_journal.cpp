@@ -2,6 +2,7 @@
 // interrupted. Everything is checked: a bad cell is an error naming the file, the line and the column.
 #include "swarmbox/study/study_journal.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <map>
 #include <set>
@@ -27,13 +28,19 @@ std::string read_back(const fs::path& file, const char* what) {
 std::vector<StudyRow> read_study_rows(const Study& study, const fs::path& csv) {
   const std::string text = read_back(csv, "the study's table");
   std::vector<StudyRow> rows;
-  std::size_t start = 0, line_number = 0;
+  std::size_t start = 0, line_number = 0, record_number = 0;
   while (start < text.size()) {
-    const std::size_t end = text.find('\n', start);
-    if (end == std::string::npos) break;  // torn: the study stopped while writing it
+    // a record ends at a newline outside quotes: a label, a value or an error may hold newlines
+    std::size_t end = start;
+    bool quoted = false;
+    for (; end < text.size() && (quoted || text[end] != '\n'); ++end)
+      if (text[end] == '"') quoted = !quoted;
+    if (end == text.size()) break;  // torn: the study stopped while writing it
     const std::string line = text.substr(start, end - start);
     start = end + 1;
-    if (line_number++ == 0) {
+    const std::size_t first_line = ++line_number;
+    line_number += static_cast<std::size_t>(std::count(line.begin(), line.end(), '\n'));
+    if (record_number++ == 0) {
       if (line != study.csv_header())
         throw std::invalid_argument(csv.string() + ": its columns are not this study's (" + line.substr(0, 80) + "…)");
       continue;
@@ -41,7 +48,7 @@ std::vector<StudyRow> read_study_rows(const Study& study, const fs::path& csv) {
     try {
       rows.push_back(study.parse_csv_line(line));
     } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(csv.string() + ":" + std::to_string(line_number) + ": " + e.what());
+      throw std::invalid_argument(csv.string() + ":" + std::to_string(first_line) + ": " + e.what());
     }
   }
   return rows;
@@ -87,6 +94,50 @@ std::vector<StudyRow> read_study_folder(const Study& study, const fs::path& fold
     rows.push_back(std::move(row));
   }
   return rows;
+}
+
+Json canonical_description(const Json& description) {
+  // keys in one order (a study.json rewritten by another tool may order them its own way)
+  return Json::parse(nlohmann::json::parse(description.dump()).dump());
+}
+
+Json study_identity(Json description) {
+  if (description.is_object()) {
+    description.erase("shard");
+    description.erase("run_outputs");
+  }
+  return canonical_description(description);
+}
+
+namespace {
+void differences(const Json& there, const Json& here, const std::string& prefix, std::vector<std::string>& out) {
+  if (there.is_object() && here.is_object()) {
+    std::set<std::string> keys;
+    for (const auto& [k, v] : there.items()) keys.insert(k);
+    for (const auto& [k, v] : here.items()) keys.insert(k);
+    for (const std::string& k : keys)
+      differences(there.contains(k) ? there[k] : Json(), here.contains(k) ? here[k] : Json(), prefix + k + ".", out);
+    return;
+  }
+  if (there.is_array() && here.is_array() && there.size() == here.size() && there != here) {
+    for (std::size_t i = 0; i < there.size(); ++i)
+      differences(there[i], here[i], prefix.substr(0, prefix.size() - 1) + "[" + std::to_string(i) + "].", out);
+    return;
+  }
+  if (there == here) return;
+  const std::string key = prefix.substr(0, prefix.size() - 1);
+  const auto text = [](const Json& j) { return j.is_null() ? std::string("not given") : j.dump(); };
+  const std::string a = text(there), b = text(here);
+  out.push_back(a.size() + b.size() > 60 ? key + " differs" : key + " is " + a + " there and " + b + " here");
+}
+}  // namespace
+
+std::string description_difference(const Json& there, const Json& here) {
+  std::vector<std::string> parts;
+  differences(there, here, "", parts);
+  std::string out;
+  for (const std::string& p : parts) out += (out.empty() ? "" : "; ") + p;
+  return out.empty() ? "nothing differs" : out;
 }
 
 }  // namespace swarmbox

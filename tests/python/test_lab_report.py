@@ -198,3 +198,20 @@ def test_what_a_student_writes_cannot_run_in_the_page(binary, lab, tmp_path):
     assert "&lt;b&gt;T&lt;/b&gt;" in page
     assert "javascript:" not in page
     assert re.search(r'<a href="#figure-\d+">Figure \d+</a>', page), done.stderr
+
+
+def test_two_hundred_authors_name_a_file_the_disk_takes(binary, tmp_path):
+    # before: BE_Consensus_A0_A1_…_A199.pdf is past 255 bytes: Chromium printed, then the copy failed
+    if not shutil.which("chromium"):
+        pytest.skip("no chromium")
+    world = tmp_path / "w.yaml"
+    world.write_text(open(world_path("consensus_graph_star.yaml")).read())
+    subprocess.run([binary, "run", str(world), "--out", str(tmp_path / "run"), "-q", "--set", "time.duration=2"],
+                   check=True)
+    authors = ", ".join(f"Author Number{k}" for k in range(200))
+    (tmp_path / "r.yaml").write_text(f"title: Many hands\nauthors: [{authors}]\n")
+    (tmp_path / "pdf").mkdir()
+    done = subprocess.run([binary, "report", str(tmp_path / "run"), "--config", str(tmp_path / "r.yaml"), "--out",
+                           str(tmp_path / "pdf") + "/", "-q"], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert [p.name for p in (tmp_path / "pdf").iterdir()] == ["BE_Consensus_NUMBER0_et_al.pdf"]

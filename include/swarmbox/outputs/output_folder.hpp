@@ -103,6 +103,8 @@ class OutputTransaction {
  private:
   OutputTransaction(std::filesystem::path target, const OutputClaim& claim, std::optional<Resumable> resumable);
   // after the lock: stale folders removed, the target checked, the temporary folder opened
+  void lock_and_open(const std::filesystem::path& parent, const OutputClaim& claim,
+                     const std::optional<Resumable>& resumable);
   void open_temporary(const std::filesystem::path& parent, const std::string& name, const OutputClaim& claim,
                       const std::optional<Resumable>& resumable);
   OutputKind kind_;

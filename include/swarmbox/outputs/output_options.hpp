@@ -13,6 +13,10 @@ namespace swarmbox {
 /// Rows of trajectory.csv a run writes unless told otherwise (about 1 GB of text).
 inline constexpr std::int64_t kMaxCsvRows = 10'000'000;
 
+/// The frame rates frames and video take: the encoder's time base is 1/fps in whole numbers up to
+/// 100,000, and no player shows more than 240.
+inline constexpr double kMinFps = 0.001, kMaxFps = 240.0;
+
 struct OutputOptions {
   /// trajectory.csv keeps every K-th step and always the last; 0: every step, unless that passes
   /// kMaxCsvRows rows (then the smallest K that does not)
@@ -24,7 +28,7 @@ struct OutputOptions {
   bool pdf = false;                ///< each figure also as NAME.pdf (vector, for papers)
   bool frames = false;             ///< frames/frame_NNNNNN.png
   bool video = false;              ///< video.mp4 (H.264)
-  double fps = 30.0;               ///< frames per video second
+  double fps = 30.0;               ///< frames per video second, kMinFps to kMaxFps
   double speed = 1.0;              ///< simulated seconds per video second
   int width = 1280, height = 720;  ///< pixels, of figures, frames and video (even numbers)
   bool unwrap_angles = false;      ///< figures plot headings unwrapped rather than in (−π, π]
