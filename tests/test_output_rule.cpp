@@ -351,3 +351,31 @@ TEST_CASE("arguments that say nothing, or too much, are refused before anything 
   CHECK(has(o.err, "not UTF-8"));
   CHECK_FALSE(fs::exists(dir.path() / "r.html"));
 }
+
+// Before: a failing scenario whose outputs did not fit turned from FAIL into ERROR, and the
+// folder was committed without them.
+TEST_CASE("a full disk under test --out keeps the FAIL a FAIL and the folder as it was") {
+  ScratchFolder dir("rule-test-out");
+  const fs::path tiny = dir.path() / "tiny";
+  SmallDisk disk(tiny, "300k");
+  if (!disk.mounted()) {
+    MESSAGE("cannot mount a small tmpfs here: the full-disk case of test --out is not exercised");
+    return;
+  }
+  // 50 robots for 20 s: a trajectory of several MB, which the disk cannot hold
+  const std::string world = read_text(world_path("consensus_all_to_all_50.yaml"));
+  fs::create_directories(dir.path() / "worlds");
+  write_text(dir.path() / "worlds" / "fails.yaml",
+             world.substr(0, world.find("expect:")) + "\nexpect: [{min_clearance: {at_least: 100}}]\n");
+  const Ran r = run_program({"test", (dir.path() / "worlds").string(), "--set", "time.duration=20", "--out",
+                             (tiny / "report").string(), "--junit", (dir.path() / "junit.xml").string()},
+                            dir.path());
+  CHECK(r.signal == 0);
+  CHECK(r.status == 1);
+  CHECK(has(r.out, "FAIL  "));
+  CHECK_FALSE(has(r.out, "ERROR"));
+  CHECK(has(r.err, "No space left on device"));
+  CHECK(has(r.err, "is as it was"));
+  CHECK_FALSE(fs::exists(tiny / "report"));
+  CHECK(has(read_text(dir.path() / "junit.xml"), "<failure"));
+}

@@ -91,8 +91,14 @@ ScenarioReport run_scenario(const Scenario& s, const TestArgs& args, const fs::p
     report.verdicts = run_verdicts(world, result);
     if (!report.passed() && !out_folder.empty()) {
       const std::lock_guard<std::mutex> one_at_a_time(writing);  // one renderer at a time
-      OutputTransaction into(out_folder / s.folder, {OutputKind::run, {}, true});
-      sim.write_outputs(into, failure_outputs(args), CancelFlag(InterruptGuard::flag()));
+      try {
+        OutputTransaction into(out_folder / s.folder, {OutputKind::run, {}, true});
+        sim.write_outputs(into, failure_outputs(args), CancelFlag(InterruptGuard::flag()));
+      } catch (const RunCancelled&) {
+        throw;
+      } catch (const std::exception& e) {
+        report.outputs_error = e.what();  // a FAIL stays a FAIL: only its outputs are lost
+      }
     }
   } catch (const RunCancelled&) {
     throw;
@@ -239,6 +245,18 @@ int test_command(const TestArgs& args) {
     all.insert(all.end(), skipped_reports.begin(), skipped_reports.end());
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (!args.junit.empty()) write_file_atomically(args.junit, junit_xml(all, seconds));
+    std::size_t unkept = 0;
+    for (const ScenarioReport& r : all)
+      if (!r.outputs_error.empty()) {
+        if (unkept++ == 0) std::cerr << "error: cannot keep the outputs of " << r.name << ": " << r.outputs_error << "\n";
+      }
+    if (unkept > 0) {
+      // the verdicts stand; a folder missing a failure's outputs is not committed as if whole
+      std::cout << passed << " passed, " << failed << " failed\n";
+      std::cerr << "the outputs of " << unkept << " failing scenario" << (unkept == 1 ? "" : "s") << " could not be kept: "
+                << args.out << " is as it was\n";
+      return static_cast<int>(kFailure);
+    }
     if (out) {
       Json summary{{"passed", passed}, {"failed", failed}, {"skipped", skipped_reports.size()}};
       write_file_atomically(out->folder() / "tests.json", Json{{"tests", summary}}.dump(2) + "\n");

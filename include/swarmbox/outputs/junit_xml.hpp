@@ -20,6 +20,9 @@ struct ScenarioReport {
   std::vector<CheckResult> checks;  ///< each check, judged
   std::vector<std::string> verdicts;
   double seconds = 0.0;
+  /// its outputs could not be kept under test --out (a full disk): the verdict stands, the folder
+  /// is not committed
+  std::string outputs_error;
   bool passed() const;
 };
 
