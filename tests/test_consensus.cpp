@@ -6,7 +6,9 @@
 #include <random>
 
 #include "support.hpp"
+#include "swarmbox/analysis/expectations.hpp"
 #include "swarmbox/analysis/spectral.hpp"
+#include "swarmbox/outputs/summary_json.hpp"
 #include "swarmbox/sim/adjacency.hpp"
 #include "swarmbox/sim/network.hpp"
 #include "swarmbox/study/sweep.hpp"
@@ -291,4 +293,61 @@ TEST_CASE("a step beyond the stability bound is flagged") {
   CHECK(r.consensus->predicted.dt_bound == doctest::Approx(0.04));
   CHECK(r.consensus->predicted.step_factor == doctest::Approx(1.5));
   CHECK(r.consensus->final_disagreement > r.consensus->initial_disagreement);  // it diverges, as predicted
+}
+
+// Before: "connected: all meet at the mean of the initial positions … reached within 0 m" for a
+// radius network that broke into two clusters ("reached" measured the centroid, which the law keeps)
+TEST_CASE("a radius network that splits is called split: its groups, their meeting points, and when") {
+  const std::string split_world =
+      "name: split\ntime: {dt: 0.01, duration: 20}\nphysics: euler\nrobots:\n  - model: single_integrator\n"
+      "    radius: 0\n    position: [[0, 0], [0.1, 0.1], [0.2, 0], [0.3, 0.1], [0.4, 0], [1.3, 0.1], [2.2, 0], "
+      "[2.3, 0.1], [2.4, 0]]\nnetwork: {type: radius, rho: 1}\ncontroller: {type: consensus}\n"
+      "expect: [{consensus: {within: 15, tolerance: 0.01}}]\n";
+  const World world = world_from_yaml(split_world, "split.yaml");
+  const RunResult r = simulate(world);
+  REQUIRE(r.consensus);
+  CHECK(r.consensus->graph.spanning_tree);  // connected at t = 0
+  REQUIRE(r.consensus->split);
+  const NetworkSplit& split = *r.consensus->split;
+  CHECK(split.groups == std::vector<std::vector<int>>{{0, 1, 2, 3, 4}, {5, 6, 7, 8}});
+  CHECK(split.at > 0.0);
+  CHECK(split.at < 1.0);
+  for (double spread : split.spreads) CHECK(spread < 1e-9);  // each group met
+  CHECK(norm(split.points[1] - split.points[0]) > 1.0);      // ... out of each other's range
+  CHECK(r.consensus->point_error > 0.5);                     // the robots, not the centroid
+  CHECK_FALSE(r.consensus->rate_comparable());
+  const std::string verdict = consensus_verdict(*r.consensus);
+  CHECK(has(verdict, "SPLIT: the network broke apart at t = "));
+  CHECK(has(verdict, "robots 0–4 meet at"));
+  CHECK(has(verdict, "robots 5–8 meet at"));
+  CHECK(has(verdict, "Predicted for the network at t = 0"));
+  CHECK_FALSE(has(verdict, "reached within"));
+  const Json summary = consensus_json(*r.consensus);
+  CHECK(summary["measured"]["split"]["groups"].size() == 2);
+  CHECK(has(summary["measured"]["rate_not_comparable_because"].get<std::string>(), "the network split at t = "));
+  const std::vector<CheckResult> checks = check_expectations(world, r);
+  REQUIRE(checks.size() == 1);
+  CHECK_FALSE(checks[0].passed);
+  CHECK(has(checks[0].message, "the network split at t = "));
+
+  // a radius network that holds keeps the plain verdict, its point reached by every robot
+  const World held = world_from_yaml(split_world.substr(0, split_world.find("expect:")) + "", "held.yaml");
+  World closer = held;
+  for (std::size_t i = 5; i < closer.robots.size(); ++i) closer.robots[i].init.position.x -= 0.8;
+  const RunResult c = simulate(closer);
+  CHECK_FALSE(c.consensus->split);
+  CHECK(c.consensus->point_error < 1e-9);
+  CHECK(has(consensus_verdict(*c.consensus), "reached within"));
+}
+
+// Before: "too few samples between 1% of the initial disagreement and the arithmetic's floor" for a
+// run whose disagreement never fell below 60% of its start
+TEST_CASE("a rate not fitted says how far the run got") {
+  const RunResult r = simulate(lab_world("consensus_graph_path.yaml", {parse_override("time.duration=0.5")}));
+  REQUIRE(r.consensus);
+  CHECK_FALSE(r.consensus->rate_comparable());
+  const std::string why = consensus_json(*r.consensus)["measured"]["rate_not_comparable_because"].get<std::string>();
+  CHECK(has(why, "the disagreement fell only to "));
+  CHECK(has(why, "run longer"));
+  CHECK_FALSE(has(why, "contact"));
 }

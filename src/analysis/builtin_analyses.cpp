@@ -85,7 +85,7 @@ class ConsensusAnalysis final : public Analysis {
  public:
   ConsensusAnalysis(const World& world, const ConsensusSpec& spec) : tracker_(world, spec) {}
   void observe(const Observation& now) override {
-    tracker_.observe(now.state, now.collisions.step_robot_clearance());
+    tracker_.observe(now.state, now.collisions.step_robot_clearance(), now.network);
   }
   void conclude(const State& final_state, RunResult& r) const override { r.consensus = tracker_.finish(final_state); }
   bool reads_headings(std::int64_t) const override { return false; }

@@ -4,7 +4,9 @@
 #include <cmath>
 
 #include "swarmbox/analysis/contact_evidence.hpp"
+#include "swarmbox/analysis/lattice_metrics.hpp"
 #include "swarmbox/sim/network.hpp"
+#include "swarmbox/sim/union_find.hpp"
 
 namespace swarmbox {
 namespace {
@@ -55,17 +57,55 @@ ConsensusTracker::ConsensusTracker(const World& world, const ConsensusSpec& spec
   outcome_.initial_centroid = centroid(s0, everyone(s0.size()));
   outcome_.initial_disagreement = disagreement(s0, outcome_.predicted.groups);
   for (const Robot& r : world.robots) max_radius_ = std::max(max_radius_, r.radius);
+  const NetworkSpec& net = *world.network;
+  tracks_components_ = net.type == NetworkSpec::Type::radius && net.dropout == 0.0 && !net.directed;
+  initial_components_ = static_cast<int>(outcome_.graph.components.size());
 }
 
-void ConsensusTracker::observe(const State& s, double robot_clearance) {
+namespace {
+// The components of the network's rows by robot id, each sorted, ordered by their first robot
+std::vector<std::vector<int>> components_of(const Neighbors& rows, std::size_t n, std::vector<std::uint32_t>& parent) {
+  parent.resize(n);
+  for (std::uint32_t i = 0; i < n; ++i) parent[i] = i;
+  for (std::uint32_t i = 0; i < n; ++i)
+    for (std::uint32_t e = rows.begin[i]; e < rows.begin[i + 1]; ++e) union_find_join(parent, i, rows.index[e]);
+  std::vector<std::vector<int>> groups;
+  std::vector<int> group_of(n, -1);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const std::uint32_t root = union_find_root(parent, i);  // the smallest member: seen first
+    if (group_of[root] < 0) group_of[root] = static_cast<int>(groups.size()), groups.emplace_back();
+    groups[static_cast<std::size_t>(group_of[root])].push_back(static_cast<int>(i));
+  }
+  return groups;
+}
+}  // namespace
+
+void ConsensusTracker::observe(const State& s, double robot_clearance, const Network* network) {
   const double d = disagreement(s, outcome_.predicted.groups);
+  const bool sampled = s.step % stride_ == 0 || s.step == world_.time.steps;
+  if (tracks_components_ && network && sampled) {
+    const int pieces = network->walked_components() ? *network->walked_components()
+                                                    : connected_components(network->rows(), s.size(), parent_);
+    if (pieces > initial_components_ && !split_) split_ = NetworkSplit{s.time, pieces, {}, {}, {}};
+    if (split_) split_->most_components = std::max(split_->most_components, pieces);
+    if (split_ && s.step == world_.time.steps) {
+      split_->groups = components_of(network->neighbors(), s.size(), parent_);
+      for (const auto& members : split_->groups) {
+        const Vec2 c = centroid(s, members);
+        double spread = 0.0;
+        for (int i : members) spread = std::max(spread, norm(s.position(static_cast<std::size_t>(i)) - c));
+        split_->points.push_back(c);
+        split_->spreads.push_back(spread);
+      }
+    }
+  }
   if (!at_contact_distance(robot_clearance, max_radius_))
     touching_since_.reset();
   else if (!touching_since_)
     touching_since_ = s.time;
   last_clearance_ = robot_clearance;
   if (!outcome_.time_to_consensus && d < spec_.tolerance) outcome_.time_to_consensus = s.time;
-  if (s.step % stride_ == 0 || s.step == world_.time.steps) {
+  if (sampled) {
     outcome_.times.push_back(s.time);
     outcome_.disagreement.push_back(d);
   }
@@ -92,8 +132,10 @@ ConsensusOutcome ConsensusTracker::finish(const State& s) const {
   for (std::size_t g = 0; g < o.predicted.groups.size(); ++g) {
     o.final_points.push_back(centroid(s, o.predicted.groups[g]));
     if (g < o.predicted.points.size())
-      o.point_error = std::max(o.point_error, norm(o.final_points[g] - o.predicted.points[g]));
+      for (int i : o.predicted.groups[g])  // the robots' distance, not their centroid's
+        o.point_error = std::max(o.point_error, norm(s.position(static_cast<std::size_t>(i)) - o.predicted.points[g]));
   }
+  if (split_ && !split_->groups.empty()) o.split = split_;
   // no decay to fit without consensus, nor with repulsion (the robots settle apart by design)
   if (o.predicted.kind == ConsensusPrediction::Kind::none || spec_.repulsion.beta > 0.0) return o;
   o.blocked = contact_block(o);

@@ -263,9 +263,18 @@ std::vector<CheckResult> check_expectations(const World& world, const RunResult&
       case Expectation::Kind::reach_goal:
         results.push_back(reach_goal(world, c, e));
         break;
-      case Expectation::Kind::consensus:
-        results.push_back(settles(c, e, "disagreement", "m"));
+      case Expectation::Kind::consensus: {
+        CheckResult settled = settles(c, e, "disagreement", "m");
+        if (r.consensus && r.consensus->split) {  // groups meeting apart are no consensus: said first
+          const NetworkSplit& split = *r.consensus->split;
+          std::ostringstream m;
+          m << "the network split at t = " << split.at << " s: " << split.groups.size() << " groups at the end; "
+            << settled.message;
+          settled = {c.name, false, m.str()};
+        }
+        results.push_back(settled);
         break;
+      }
       case Expectation::Kind::flock:
         results.push_back(flock(c, e));
         break;

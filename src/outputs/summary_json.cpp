@@ -309,11 +309,56 @@ std::string for_comparison(const std::string& prediction_of) {
 }
 
 // Why a measured rate cannot be set beside the predicted one.
+// "0–4, 7, 9–11": a group's robots as ranges, at most six of them before "… (N robots)"
+std::string members_text(const std::vector<int>& members) {
+  std::ostringstream out;
+  std::size_t ranges = 0, k = 0;
+  for (; k < members.size() && ranges < 6; ++ranges) {
+    std::size_t end = k;
+    while (end + 1 < members.size() && members[end + 1] == members[end] + 1) ++end;
+    out << (ranges ? ", " : "") << members[k];
+    if (end > k) out << "–" << members[end];
+    k = end + 1;
+  }
+  if (k < members.size()) out << ", … (" << members.size() << " robots)";
+  return out.str();
+}
+
+// "robots 0–4 meet at (0.269, 0.05) within 2e-07 m, robots 5–8 at (1.9, 0.05) within 1e-07 m"
+std::string split_groups_text(const NetworkSplit& split) {
+  std::ostringstream out;
+  constexpr std::size_t kShown = 5;
+  for (std::size_t g = 0; g < split.groups.size() && g < kShown; ++g) {
+    const bool alone = split.groups[g].size() == 1;
+    out << (g ? ", " : "") << (alone ? "robot " : "robots ") << members_text(split.groups[g])
+        << (alone ? " ends at (" : " meet at (") << split.points[g].x << ", " << split.points[g].y << ")";
+    if (!alone) out << " within " << split.spreads[g] << " m";
+  }
+  if (split.groups.size() > kShown) out << ", and " << split.groups.size() - kShown << " more groups";
+  return out.str();
+}
+
 std::string rate_caveat(const ConsensusOutcome& o) {
+  if (o.split) {
+    std::ostringstream out;
+    out << "the network split at t = " << o.split->at << " s (into " << o.split->most_components
+        << " components at most): the rate of the graph at t = 0 no longer applies";
+    return out.str();
+  }
   if (o.blocked) return "contact, not the graph, set the decay: the bodies stopped the robots before they met";
   if (o.predicted.kind == ConsensusPrediction::Kind::none) return "no consensus is predicted, so no rate";
   if (o.repulsion) return "with repulsion the robots settle apart: there is no decay to fit";
-  return "too few samples between 1% of the initial disagreement and the arithmetic's floor to fit a rate";
+  std::ostringstream out;
+  if (o.initial_disagreement > 0.0 && o.final_disagreement > 1e-2 * o.initial_disagreement) {
+    // measured: how far the run got, not a statement about samples it never reached
+    out << "the run ended before the decay could be fitted: the disagreement fell only to "
+        << 100.0 * o.final_disagreement / o.initial_disagreement << "% of its start (" << o.final_disagreement
+        << " of " << o.initial_disagreement << " m); run longer";
+    return out.str();
+  }
+  out << "too few samples between 1% of the initial disagreement and the arithmetic's floor to fit a rate ("
+      << o.times.size() << " samples in all)";
+  return out.str();
 }
 
 // "predicted 4.08/s (k·λ = 4/s continuous)"; an infinite discrete rate is a factor of 0: with
@@ -372,6 +417,20 @@ Json consensus_json(const ConsensusOutcome& o) {
                 {"blocked_since", o.blocked ? Json(o.blocked->since) : Json(nullptr)},
                 {"rate_comparable", o.rate_comparable()},
                 {"rate_not_comparable_because", o.rate_comparable() ? Json(nullptr) : Json(rate_caveat(o))}};
+  if (o.split) {
+    Json points_at_end = Json::array(), spreads = Json::array();
+    for (std::size_t k = 0; k < listed(o.split->points.size(), n); ++k) {
+      points_at_end.push_back(point(o.split->points[k]));
+      spreads.push_back(o.split->spreads[k]);
+    }
+    measured["split"] = Json{{"at", o.split->at},
+                             {"most_components", o.split->most_components},
+                             {"groups", groups_json(o.split->groups, n)},
+                             {"points", points_at_end},
+                             {"spreads", spreads}};
+  } else {
+    measured["split"] = nullptr;
+  }
   return Json{{"initial_centroid", point(o.initial_centroid)}, {"predicted", predicted}, {"measured", measured}};
 }
 
@@ -392,6 +451,20 @@ std::string consensus_verdict(const ConsensusOutcome& o) {
     else
       out << "n/a";
     out << ", not comparable: " << rate_caveat(o);
+    if (!p.stable) out << ". WARNING: dt exceeds the stability bound " << p.dt_bound << " s";
+    return out.str();
+  }
+  if (o.split) {
+    // what happened first; the prediction after it, as the graph at t = 0's
+    out << "consensus: SPLIT: the network broke apart at t = " << o.split->at << " s; at the end "
+        << o.split->groups.size() << " groups: " << split_groups_text(*o.split) << ". Predicted for the network at t = 0 ("
+        << p.explanation << ")";
+    if (p.kind != ConsensusPrediction::Kind::none) {
+      out << ": point" << (p.points.size() > 1 ? "s" : "");
+      for (Vec2 q : p.points) out << " (" << q.x << ", " << q.y << ")";
+      out << ", not reached: a robot ends " << o.point_error << " m from it";
+    }
+    out << ". Rate: " << predicted_rate(p) << ", not comparable: " << rate_caveat(o);
     if (!p.stable) out << ". WARNING: dt exceeds the stability bound " << p.dt_bound << " s";
     return out.str();
   }

@@ -262,8 +262,13 @@ Figure disagreement_overlay(const std::vector<RunOnDisk>& runs, const std::vecto
         s << std::setprecision(3) << " (predicted " << rate << "/s";
         // a rate set by contact, not the graph, is not put beside the prediction as if it were one
         const bool comparable = !c["measured"].contains("rate_comparable") || c["measured"]["rate_comparable"] == true;
-        if (!comparable)
+        const Json& m = c["measured"];
+        if (!comparable && m.value("blocked", false))
           s << ", blocked by contact";
+        else if (!comparable && m.contains("split") && m["split"].is_object() && m["split"]["at"].is_number())
+          s << ", network split at t = " << m["split"]["at"].get<double>() << " s";
+        else if (!comparable)
+          s << ", no rate fitted";
         else if (c["measured"]["rate"].is_number())
           s << ", measured " << c["measured"]["rate"].get<double>() << "/s";
         entry += s.str() + ")";

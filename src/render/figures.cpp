@@ -414,7 +414,11 @@ Figure disagreement_figure(const World& world, const ConsensusOutcome& o, int wi
   const ConsensusPrediction& p = o.predicted;
   std::ostringstream rates;
   rates << std::setprecision(4);
-  if (o.measured_rate && p.rate_discrete > 0 && std::isfinite(p.rate_discrete)) {
+  if (o.split) {
+    // what happened, not what the graph at t = 0 promised
+    rates << "network split at t = " << o.split->at << " s: " << o.split->groups.size()
+          << " groups at the end · the graph at t = 0 predicted: " << p.explanation;
+  } else if (o.measured_rate && p.rate_discrete > 0 && std::isfinite(p.rate_discrete)) {
     // the predicted decay, through the measured curve where the fit starts
     std::size_t k0 = 0;
     while (k0 + 1 < o.times.size() && o.times[k0] < o.fit_from) ++k0;

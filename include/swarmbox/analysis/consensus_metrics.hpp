@@ -12,6 +12,8 @@
 
 namespace swarmbox {
 
+class Network;
+
 /// Bodies in contact, not the network, stopped consensus: through the last quarter of the run the
 /// closest robots sat at the sum of their radii while the disagreement stayed above tolerance and
 /// decayed at under half the predicted rate.
@@ -21,11 +23,24 @@ struct ContactBlock {
   double since = 0.0;     ///< the closest robots touched from this time on [s]
 };
 
+/// A radius network that broke apart as the robots moved: the prediction from t = 0's graph no
+/// longer holds, and the robots meet (if at all) group by group.
+struct NetworkSplit {
+  double at = 0.0;                       ///< first sampled time the network had more components than at t = 0 [s]
+  int most_components = 0;               ///< the most it was in
+  std::vector<std::vector<int>> groups;  ///< the components at the end, each sorted, by their first robot
+  std::vector<Vec2> points;              ///< each group's centroid at the end [m]
+  std::vector<double> spreads;           ///< each group's max distance of a robot from its centroid at the end [m]
+};
+
 struct ConsensusOutcome {
   GraphAnalysis graph;             ///< of the network at t = 0
   ConsensusPrediction predicted;   ///< from that graph and the initial positions
   std::vector<Vec2> final_points;  ///< the centroid of each predicted group at the end
-  double point_error = 0.0;        ///< max distance between a predicted point and its group's final centroid [m]
+  /// max over the robots of the distance from a robot to its predicted group's point at the end [m]:
+  /// the robots, not their centroid (which the law keeps wherever they go)
+  double point_error = 0.0;
+  std::optional<NetworkSplit> split;  ///< set when a radius network broke apart during the run
   Vec2 initial_centroid, final_centroid;
   /// max_i ‖p_i − centroid of i's group‖ [m]
   double initial_disagreement = 0.0, final_disagreement = 0.0;
@@ -41,7 +56,7 @@ struct ConsensusOutcome {
   std::string prediction_of;
   /// The fitted rate measures the graph (and can be set beside the prediction) only when there is
   /// one and the bodies let the robots meet.
-  bool rate_comparable() const { return measured_rate && !blocked; }
+  bool rate_comparable() const { return measured_rate && !blocked && !split; }
   /// Every robot starts where its group meets (e.g. robots that listen to no one, each its own
   /// group): there is no decay to fit and no time to consensus to speak of.
   bool nothing_to_agree_on() const { return initial_disagreement == 0.0; }
@@ -55,7 +70,9 @@ class ConsensusTracker {
   ConsensusTracker(const World& world, const ConsensusSpec& spec);
   /// `robot_clearance`: the step's closest robot–robot clearance (the collision monitor's), the
   /// evidence of contact; +∞ when not known.
-  void observe(const State& state, double robot_clearance = INFINITY);
+  /// `network`: the world's network at this step (nullptr: none); a lossless radius network's
+  /// components are counted at every sample, so a split is seen when it happens.
+  void observe(const State& state, double robot_clearance = INFINITY, const Network* network = nullptr);
   ConsensusOutcome finish(const State& final_state) const;
 
   /// Every stride()-th step (and the last) is sampled for the series.
@@ -73,6 +90,10 @@ class ConsensusTracker {
   double max_radius_ = 0.0;
   std::optional<double> touching_since_;  // the closest robots have sat at contact distance since then [s]
   double last_clearance_ = INFINITY;      // at the last observed step [m]
+  bool tracks_components_ = false;        // a lossless radius network: its pieces change as robots move
+  int initial_components_ = 1;
+  std::optional<NetworkSplit> split_;     // at its first sign; groups filled at the last step
+  std::vector<std::uint32_t> parent_;
 };
 
 }  // namespace swarmbox
