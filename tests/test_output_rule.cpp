@@ -379,3 +379,73 @@ TEST_CASE("a full disk under test --out keeps the FAIL a FAIL and the folder as 
   CHECK_FALSE(fs::exists(tiny / "report"));
   CHECK(has(read_text(dir.path() / "junit.xml"), "<failure"));
 }
+
+// Found by the abuse run after the first increment: each deleted or claimed a user's file, or
+// reported success for nothing.
+TEST_CASE("no link, forged marker, journal or shard makes a command delete or claim a user's file") {
+  ScratchFolder dir("rule-claims");
+  const fs::path photos = dir.path() / "photos";
+  fs::create_directories(photos);
+  write_text(photos / "frame_000000.png", "mine");
+  // a folder of the run's replaced by a link: the link goes, not what it points at
+  REQUIRE(swarmbox_cli(short_run(dir.path() / "r", {"--frames"})).status == 0);
+  fs::remove_all(dir.path() / "r" / "frames");
+  fs::create_directory_symlink(photos, dir.path() / "r" / "frames");
+  CHECK(swarmbox_cli(short_run(dir.path() / "r", {"--frames"})).status == 0);
+  CHECK(read_text(photos / "frame_000000.png") == "mine");
+  // a marker naming files outside its folder is no marker of swarmbox's
+  write_text(dir.path() / "victim.txt", "mine");
+  REQUIRE(swarmbox_cli(short_run(dir.path() / "r2")).status == 0);
+  std::string marker = read_text(dir.path() / "r2" / ".swarmbox-folder");
+  marker.insert(marker.find("\"files\": [") + 10, "\"../victim.txt\", \"" + (dir.path() / "victim.txt").string() + "\",");
+  write_text(dir.path() / "r2" / ".swarmbox-folder", marker);
+  CHECK(swarmbox_cli(short_run(dir.path() / "r2")).status == cli::kBadInput);
+  CHECK(read_text(dir.path() / "victim.txt") == "mine");
+
+  // a shard's run folder holding a user's file, or a link, is not merged
+  const auto shard = [&](const char* index, const fs::path& out) {
+    return swarmbox_cli({"sweep", world_path("consensus_graph_path.yaml"), "-q", "--set", "time.duration=1", "--vary",
+                         "controller.gain=1,2", "--shard", index, "--out", out.string()});
+  };
+  REQUIRE(shard("0/2", dir.path() / "sh0").status == 0);
+  REQUIRE(shard("1/2", dir.path() / "sh1").status == 0);
+  write_text(dir.path() / "sh0" / "0_1" / "mine.txt", "mine");
+  Outcome o = swarmbox_cli({"merge", dir / "sh0", dir / "sh1", "--out", dir / "m", "-q"});
+  CHECK(o.status == cli::kBadInput);
+  CHECK(has(o.err, "holds files its run did not write (mine.txt)"));
+  fs::remove_all(dir.path() / "sh0" / "0_1");
+  fs::create_directory_symlink(dir.path() / "sh1" / "1_2", dir.path() / "sh0" / "0_1");
+  o = swarmbox_cli({"merge", dir / "sh0", dir / "sh1", "--out", dir / "m", "-q"});
+  CHECK(o.status == cli::kBadInput);
+  CHECK(has(o.err, "is a symbolic link"));
+  CHECK_FALSE(fs::exists(dir.path() / "m"));
+
+  // a journal holding a user's file is not resumed (the study would list it, the next run delete it)
+  REQUIRE(shard("0/2", dir.path() / "j0").status == 0);
+  fs::rename(dir.path() / "j0", dir.path() / "j.partial");
+  write_text(dir.path() / "j.partial" / "notes.txt", "mine");
+  o = swarmbox_cli({"sweep", world_path("consensus_graph_path.yaml"), "-q", "--set", "time.duration=1", "--vary",
+                    "controller.gain=1,2", "--shard", "0/2", "--resume", "--out", dir / "j"});
+  CHECK(o.status == cli::kBadInput);
+  CHECK(has(o.err, "holds files swarmbox did not write (notes.txt)"));
+  CHECK(read_text(dir.path() / "j.partial" / "notes.txt") == "mine");
+}
+
+TEST_CASE("a study none of whose runs ran, and a test of worlds none of which expects anything, are no success") {
+  ScratchFolder dir("rule-nothing-measured");
+  // before: exit 0, "2 of 2 runs failed"
+  Outcome o = swarmbox_cli({"sweep", world_path("consensus_graph_path.yaml"), "-q", "--set", "time.duration=1",
+                            "--vary", "controller.gain=1e308,1e307", "--out", dir / "s"});
+  CHECK(o.status == cli::kFailure);
+  CHECK(has(o.err, "every run of the study failed"));
+  // before: "0 passed, 0 failed, 1 skipped", exit 0: a CI job green with no test
+  o = swarmbox_cli({"test", world_path("consensus_graph_two_pairs.yaml")});
+  CHECK(o.status == cli::kNoTests);
+  CHECK(has(o.out, "without an expect: block"));
+  // before: the --set was recorded in study.json and every run took the sweep's value
+  o = swarmbox_cli({"sweep", world_path("consensus_graph_path.yaml"), "-q", "--vary", "controller.gain=1,2", "--set",
+                    "controller.gain=5", "--out", dir / "t"});
+  CHECK(o.status == cli::kBadInput);
+  CHECK(has(o.err, "name the same value"));
+  CHECK_FALSE(fs::exists(dir.path() / "t"));
+}

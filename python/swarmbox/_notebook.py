@@ -132,8 +132,17 @@ def remember_folders(cls: Any) -> None:
 
     run, write = cls.run, cls.write_outputs
 
+    def as_path(out: Any) -> str:
+        # str, bytes or os.PathLike, read before the run (a wrong type is no error after it)
+        return os.fsdecode(os.fspath(out))
+
     @functools.wraps(run)
     def run_and_note(self: Any, *args: Any, **kwargs: Any) -> RunSummary:
+        args = list(args)
+        if "out" in kwargs and kwargs["out"] is not None:
+            kwargs["out"] = as_path(kwargs["out"])
+        elif len(args) > 1 and args[1] is not None:
+            args[1] = as_path(args[1])
         result = RunSummary(run(self, *args, **kwargs))
         out = kwargs.get("out", args[1] if len(args) > 1 else None)
         if out is not None:
@@ -142,6 +151,7 @@ def remember_folders(cls: Any) -> None:
 
     @functools.wraps(write)
     def write_and_note(self: Any, out: Any, **kwargs: Any) -> Any:
+        out = as_path(out)
         written = write(self, out, **kwargs)
         _folders[self] = pathlib.Path(out)
         return written

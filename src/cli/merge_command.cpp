@@ -67,11 +67,23 @@ int merge_command(const MergeArgs& args) {
                                   std::to_string(first_missing) + "): merge every shard");
     }
     // every run folder a shard's table lists is there, before anything is written
-    for (const auto& [index, entry] : rows)
-      if (entry.first.has_folder && !fs::is_directory(entry.second / study.run(index).folder))
+    for (const auto& [index, entry] : rows) {
+      if (!entry.first.has_folder) continue;
+      const fs::path run = entry.second / study.run(index).folder;
+      std::error_code ec;
+      if (fs::is_symlink(fs::symlink_status(run, ec)))
+        throw std::invalid_argument(run.string() + ", the folder of run " + std::to_string(index) +
+                                    ", is a symbolic link: merge copies run folders a shard wrote, and follows no link");
+      if (!fs::is_directory(run, ec))
         throw std::invalid_argument(entry.second.string() + " lacks " + study.run(index).folder + "/, the folder of run " +
                                     std::to_string(index) + " its sweep.csv lists: copy it back from where the shard "
                                     "ran, or run that shard again");
+      // only what the shard's run wrote is copied into the study, which a later merge replaces whole
+      if (const auto foreign = unmarked_entries(run); !foreign.empty())
+        throw std::invalid_argument(run.string() + " holds files its run did not write (" + foreign.front() +
+                                    (foreign.size() > 1 ? ", and " + std::to_string(foreign.size() - 1) + " more" : "") +
+                                    "): move them out of the shard, then merge");
+    }
     std::vector<fs::path> inputs(args.folders.begin(), args.folders.end());
     inputs.insert(inputs.end(), args.plugins.begin(), args.plugins.end());
     OutputTransaction out(args.out, {OutputKind::study, inputs});

@@ -134,6 +134,41 @@ Json part_description(const Study& study, const Shard& shard, const SweepArgs& a
   return d;
 }
 
+// The files a study writes beside its run folders (the journal, and the end's outputs that a
+// stopped end may have left)
+bool study_writes(const std::string& name) {
+  static const std::set<std::string> fixed = {"study.json",     "sweep.csv",    "sweep_timing.csv", "sweep_stats.csv",
+                                              "world.yaml",     "summary.json", "report.html",      kFolderMarker};
+  if (fixed.count(name)) return true;
+  const fs::path p(name);
+  const std::string stem = p.stem().string(), ext = p.extension().string();
+  return (ext == ".png" || ext == ".svg" || ext == ".pdf") && (stem.rfind("sweep", 0) == 0 || stem.rfind("compare_", 0) == 0);
+}
+
+// What a journal holds that swarmbox did not write: the resume would list it as the study's, and
+// the next run into the study would delete it
+std::vector<std::string> foreign_in_journal(const fs::path& partial) {
+  std::vector<std::string> foreign;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(partial, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.is_symlink(ec)) {
+      foreign.push_back(name);
+    } else if (entry.is_directory(ec)) {
+      const auto marker = read_folder_marker(entry.path());
+      if (!marker) {
+        foreign.push_back(name + "/");
+      } else if (marker->complete) {
+        for (const std::string& inner : unmarked_entries(entry.path())) foreign.push_back(name + "/" + inner);
+      }  // else a run's temporary folder, cut short: the run is done again
+    } else if (!study_writes(name) && !(name.front() == '.' && fs::path(name).extension() == ".lock")) {
+      foreign.push_back(name);
+    }
+  }
+  std::sort(foreign.begin(), foreign.end());
+  return foreign;
+}
+
 // A shard's folder: its rows and the study, for `swarmbox merge` to join.
 void write_shard(const Study& study, const std::vector<StudyRow>& rows, const Json& description,
                  const Shard& shard, const fs::path& folder) {
@@ -250,6 +285,13 @@ int sweep_command(const SweepArgs& args) {
         throw std::invalid_argument(partial.string() + " holds this study's runs, started with other options (" +
                                     description_difference(there_full, unfinished) +
                                     "): --resume with the options that started it, so that every run is written alike");
+      if (const auto foreign = foreign_in_journal(partial); !foreign.empty()) {
+        std::string names;
+        for (std::size_t k = 0; k < foreign.size() && k < 3; ++k) names += (k ? ", " : "") + foreign[k];
+        if (foreign.size() > 3) names += ", and " + std::to_string(foreign.size() - 3) + " more";
+        throw std::invalid_argument(partial.string() + " holds files swarmbox did not write (" + names +
+                                    "): the finished study would list them as its own; move them out, then --resume");
+      }
       done = read_study_folder(*study, partial);
       // a run whose folder is gone from the journal runs again (not a failure after every other run)
       const auto lost = std::remove_if(done.begin(), done.end(), [&](const StudyRow& row) {
@@ -355,6 +397,8 @@ int sweep_command(const SweepArgs& args) {
     out->commit();
 
     if (failed > 0) std::cerr << failed << " of " << rows.size() << " runs failed: their errors are in sweep.csv\n";
+    // a study none of whose runs ran measured nothing: not a success, whatever it wrote
+    const bool none_ran = failed > 0 && failed == rows.size();
     if (args.quiet) {
       // errors only
     } else if (shard.count > 1) {
@@ -366,7 +410,8 @@ int sweep_command(const SweepArgs& args) {
           if (row.has_folder) std::cout << "wrote " << (out->target() / study->run(row.index).folder).string() << "/\n";
       for (const fs::path& f : written) std::cout << "wrote " << (out->target() / f.filename()).string() << "\n";
     }
-    return static_cast<int>(kOk);
+    if (none_ran) std::cerr << "error: every run of the study failed (the first: " << rows.front().error << ")\n";
+    return static_cast<int>(none_ran ? kFailure : kOk);
   });
 }
 

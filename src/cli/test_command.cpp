@@ -181,12 +181,17 @@ int test_command(const TestArgs& args) {
     }
     if (bad > 0)
       throw WorldError(std::to_string(bad) + " world file" + (bad == 1 ? "" : "s"), "", "did not load: nothing was run");
-    if (scenarios.empty() && skipped_reports.empty()) {
-      // as pytest: nothing collected is no success (a CI job pointed at the wrong folder)
+    if (scenarios.empty()) {
+      // as pytest: nothing collected is no success (a CI job pointed at the wrong folder, or at
+      // worlds none of which says what to expect)
       std::string where;
       for (const std::string& p : args.paths) where += (where.empty() ? "" : ", ") + p;
       std::cout << "no world to test in " << where
-                << (deselected > 0 ? " (" + std::to_string(deselected) + " deselected by -k)" : std::string(" (no *.yaml or *.yml)"))
+                << (!skipped_reports.empty()
+                        ? " (" + std::to_string(skipped_reports.size()) + " world" + (skipped_reports.size() == 1 ? "" : "s") +
+                              " without an expect: block)"
+                        : deselected > 0 ? " (" + std::to_string(deselected) + " deselected by -k)"
+                                         : std::string(" (no *.yaml or *.yml)"))
                 << "\n0 passed, 0 failed\n";
       return static_cast<int>(kNoTests);
     }

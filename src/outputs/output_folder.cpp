@@ -12,6 +12,7 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <optional>
 #include <set>
 #include <system_error>
@@ -77,6 +78,41 @@ std::vector<std::string> entries_below(const fs::path& folder) {
   return names;
 }
 
+std::optional<FolderMarker> marker_of(const fs::path& folder);
+
+// What a folder swarmbox filled holds of its own: every entry, except that inside a subfolder with a
+// complete marker (a run's folder in a study) only what that marker lists counts, and nothing
+// below a link. A file a user added there (or a shard brought along) is never listed, so never
+// removed by the next run: it stops it instead.
+std::vector<std::string> owned_entries(const fs::path& folder) {
+  std::vector<std::string> names;
+  std::map<fs::path, std::optional<FolderMarker>> markers;  // each subfolder's, read once
+  std::error_code ec;
+  for (auto it = fs::recursive_directory_iterator(folder, fs::directory_options::none, ec);
+       !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+    const fs::path path = it->path();
+    const std::string name = path.lexically_relative(folder).generic_string();
+    if (name == kFolderMarker) continue;
+    // the nearest marked folder above this entry, below `folder`, decides
+    bool listed = true;
+    for (fs::path up = path.parent_path(); up != folder && up.has_relative_path() && up != up.parent_path();
+         up = up.parent_path()) {
+      auto cached = markers.find(up);
+      if (cached == markers.end()) cached = markers.emplace(up, marker_of(up)).first;
+      if (const auto& sub = cached->second; sub && sub->complete) {
+        const std::string inner = path.lexically_relative(up).generic_string();
+        listed = inner == kFolderMarker || std::binary_search(sub->files.begin(), sub->files.end(), inner);
+        break;
+      }
+    }
+    if (listed) names.push_back(name);
+    else if (it->is_directory(ec) && !it->is_symlink(ec)) it.disable_recursion_pending();
+  }
+  if (ec) throw std::runtime_error("cannot list " + folder.string() + ": " + ec.message());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
 void write_marker(const fs::path& folder, OutputKind kind, bool complete, const std::vector<std::string>& files) {
   nlohmann::ordered_json marker{{"swarmbox_folder", 1}, {"kind", kind_key(kind)}, {"complete", complete}};
   if (complete) marker["files"] = files;
@@ -85,6 +121,33 @@ void write_marker(const fs::path& folder, OutputKind kind, bool complete, const 
   out << marker.dump(1) << "\n";
   out.close();
   if (!out) throw std::runtime_error("cannot write " + file.string() + ": " + reason(errno));
+}
+
+// "a/b.png": relative, '/'-separated, no empty, "." or ".." part
+bool plain_relative(const std::string& name) {
+  if (name.empty() || name.front() == '/' || name.back() == '/') return false;
+  std::size_t start = 0;
+  while (start <= name.size()) {
+    const std::size_t end = std::min(name.find('/', start), name.size());
+    const std::string part = name.substr(start, end - start);
+    if (part.empty() || part == "." || part == ".." || part.find('\0') != std::string::npos) return false;
+    start = end + 1;
+  }
+  return true;
+}
+
+// Whether a path below `folder` passes through a symbolic link on its way (its last part aside):
+// removing it would remove a file somewhere else
+bool through_link(const fs::path& folder, const std::string& name) {
+  std::error_code ec;
+  fs::path p = folder;
+  const fs::path relative(name);
+  for (auto part = relative.begin(); part != relative.end(); ++part) {
+    if (std::next(part) == relative.end()) break;
+    p /= *part;
+    if (fs::is_symlink(fs::symlink_status(p, ec)) || ec) return true;
+  }
+  return false;
 }
 
 // The marker of a folder, when it holds one swarmbox wrote (a regular file, not a link, that parses)
@@ -109,7 +172,9 @@ std::optional<FolderMarker> marker_of(const fs::path& folder) {
   if (m.complete) {
     if (!j.contains("files") || !j["files"].is_array()) return std::nullopt;
     for (const auto& f : j["files"]) {
-      if (!f.is_string()) return std::nullopt;
+      // a name below the folder, as swarmbox writes them: never absolute, never through "..",
+      // so a forged marker cannot make a run delete anything outside its folder
+      if (!f.is_string() || !plain_relative(f.get<std::string>())) return std::nullopt;
       m.files.push_back(f);
     }
   }
@@ -139,6 +204,7 @@ bool remove_owned(const fs::path& folder, const FolderMarker& marker) {
   std::vector<std::string> files = marker.files;
   std::sort(files.rbegin(), files.rend());  // "a/b" before "a"
   for (const std::string& name : files) {
+    if (through_link(folder, name)) continue;  // a folder of ours replaced by a link: what it points at is not ours
     const fs::path p = folder / name;
     const fs::file_status status = fs::symlink_status(p, ec);
     if (fs::is_directory(status)) {
@@ -275,6 +341,12 @@ std::string describe_output_folder(const fs::path& folder) {
 }
 
 std::optional<FolderMarker> read_folder_marker(const fs::path& folder) { return marker_of(folder); }
+
+std::vector<std::string> unmarked_entries(const fs::path& folder) {
+  const auto marker = marker_of(folder);
+  if (!marker || !marker->complete) return entries_below(folder);
+  return foreign_entries(folder, *marker);
+}
 
 void check_output_file(const fs::path& file, const OutputFileClaim& claim, const std::string& option) {
   const std::string shown = option + " " + file.string();
@@ -467,7 +539,7 @@ OutputTransaction::~OutputTransaction() {
 void OutputTransaction::commit() {
   std::error_code ec;
   // what the folder holds, listed in its marker: what a later run may replace, and nothing else
-  write_marker(temporary_, kind_, true, entries_below(temporary_));
+  write_marker(temporary_, kind_, true, owned_entries(temporary_));
   const fs::path& target = absolute_target_;
   if (!fs::exists(fs::symlink_status(target, ec))) {
     if (::rename(temporary_.c_str(), target.c_str()) != 0)

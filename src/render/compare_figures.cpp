@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <iostream>
 #include <sstream>
 #include <stdexcept>
 
@@ -401,8 +402,20 @@ std::vector<Figure> compare_figures(const std::vector<RunOnDisk>& runs, const st
     figures.push_back(series_multiples(runs, labels, width, height, "compare_velocities.png", "Velocities over time",
                                        &Record::vx, "vx(t) [m/s]", &Record::vy, "vy(t) [m/s]", false, subtitle));
   // the disagreement of every run, when they all carry the same analysis, whoever drove them
-  if (const std::string shared = shared_analysis(runs); !shared.empty())
+  if (const std::string shared = shared_analysis(runs); !shared.empty()) {
     figures.push_back(disagreement_overlay(runs, labels, width, height, subtitle, shared == "consensus"));
+  } else {
+    // said, not silently left out: which runs keep the figure from being drawn
+    std::string with, without;
+    for (std::size_t r = 0; r < runs.size(); ++r) {
+      std::string& list = analysis_of(runs[r]).empty() ? without : with;
+      list += (list.empty() ? "" : ", ") + labels[r];
+    }
+    if (!with.empty())
+      std::cerr << "note: no compare_disagreement.png: " << without
+                << " carries no consensus or flocking disagreement (metrics.csv with its column) that " << with
+                << " does\n";
+  }
   if (const std::vector<std::string> names = shared_metrics(runs); !names.empty())
     figures.push_back(metrics_overlay(runs, labels, names, width, height, subtitle));
   return figures;

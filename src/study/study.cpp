@@ -234,6 +234,17 @@ World Study::world(std::size_t index) const {
 }
 
 void Study::validate() const {
+  // a --set the sweep's values replace would be recorded in study.json and change nothing
+  for (const Override& set : sets_)
+    for (const SweepSpec& axis : spec_.axes) {
+      const std::string& k = axis.key;
+      const bool inside = set.key == k || (set.key.size() > k.size() && set.key.compare(0, k.size(), k) == 0 &&
+                                           (set.key[k.size()] == '.' || set.key[k.size()] == '['));
+      if (inside)
+        throw WorldError(world_file_, k,
+                         "--set " + set.text() + " and the swept key " + k + " name the same value: every run takes "
+                         "the sweep's, so the --set would change nothing; drop one");
+    }
   // one identity per sample: the grid point's document as the reader takes it (however each value
   // was spelled) and its seed. Two runs of one sample would count it twice: n and intervals lie.
   std::map<std::pair<std::string, std::uint64_t>, std::size_t> first;

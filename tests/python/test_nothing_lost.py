@@ -286,3 +286,15 @@ def test_load_run_refuses_an_hdf5_trajectory_compare_refuses(binary, tmp_path):
         done = subprocess.run([binary, "compare", str(tmp_path / "good"), str(folder), "--out", str(tmp_path / "cmp"),
                                "--quiet"], capture_output=True, text=True, timeout=60)
         assert done.returncode == 2 and "trajectory.h5" in done.stderr, (name, done.stderr)
+
+
+def test_an_out_path_is_read_before_the_run(tmp_path):
+    # before: run(out=b"o") ran to the end, wrote o/, then raised TypeError in pathlib
+    world = sb.load_world(world_path("consensus_graph_path.yaml"), set={"time.duration": 1})
+    done = sb.Simulation(world).run(out=os.fsencode(str(tmp_path / "bytes")))
+    assert done.folder == tmp_path / "bytes" and (tmp_path / "bytes" / "summary.json").exists()
+    sim = sb.Simulation(world)
+    with pytest.raises(TypeError, match="os.PathLike"):
+        sim.run(out=5)
+    assert not sim.done
+    assert not (tmp_path / "5").exists()

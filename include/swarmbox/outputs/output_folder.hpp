@@ -47,8 +47,12 @@ struct FolderMarker {
   std::vector<std::string> files;  ///< relative, '/'-separated, sorted; the marker itself left out
 };
 
-/// The folder's marker, when it holds a valid one.
+/// The folder's marker, when it holds a valid one (its names plain and relative: no "/..." or "..").
 std::optional<FolderMarker> read_folder_marker(const std::filesystem::path& folder);
+
+/// What a folder holds that its complete marker does not list (everything, without one): the
+/// files swarmbox did not write there.
+std::vector<std::string> unmarked_entries(const std::filesystem::path& folder);
 
 /// A command's output that is one file among the user's (test --junit FILE, report --out FILE): the
 /// folder rule for a single file, checked before any work is done.
