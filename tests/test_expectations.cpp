@@ -133,7 +133,7 @@ TEST_CASE("swarmbox test: one line per scenario, a failing seed named, the same 
   // -k selects; all passing is exit 0; a world that does not load is bad input, nothing run
   const Outcome only = swarmbox_cli({"test", dir.path().string(), "-k", "a_path"});
   CHECK(only.status == 0);
-  CHECK(has(only.out, "1 passed, 0 failed, 2 deselected"));
+  CHECK(has(only.out, "1 passed, 0 failed, 7 deselected"));  // scenarios: b_random's six seeds and c_plain
   write_text(dir.path() / "d_broken.yaml", "name: broken\ntime: {dt: -1, duration: 1}\n");
   const Outcome bad = swarmbox_cli({"test", dir.path().string()});
   CHECK(bad.status == 2);
@@ -155,4 +155,19 @@ TEST_CASE("swarmbox test --out keeps what a failing scenario wrote, and only tha
   CHECK(has(read_text(dir.path() / "report" / "junit.xml"), "<failure message=\"no_collision: "));
   // the report folder is the test report's: a run is not written there
   CHECK(swarmbox_cli({"run", dir / "holds.yaml", "--out", dir / "report", "-q"}).status == 2);
+}
+
+// Before: -k matched files only (a seed could not be picked) and counted files as deselected
+TEST_CASE("swarmbox test -k picks scenarios by their id, seeds included, and counts scenarios") {
+  const ScratchFolder dir("swarmbox-test-k");
+  write_text(dir.path() / "random.yaml",
+             "name: random starts\ntime: {dt: 0.1, duration: 1}\nphysics: euler\nrobots:\n"
+             "  - {model: single_integrator, radius: 0, count: 4, position: {uniform: {min: [0, 0], max: [3, 3]}}}\n"
+             "controller: {type: consensus, gain: 0.1}\nnetwork: {type: complete}\n"
+             "expect: {seeds: 1:4, checks: [{min_clearance: {at_least: 0}}]}\n");
+  const Outcome one = swarmbox_cli({"test", dir.path().string(), "-k", "[seed 3]"});
+  CHECK(one.status == 0);
+  CHECK(has(one.out, "[seed 3]"));
+  CHECK_FALSE(has(one.out, "[seed 2]"));
+  CHECK(has(one.out, "1 passed, 0 failed, 3 deselected"));
 }

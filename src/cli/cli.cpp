@@ -228,8 +228,10 @@ int run_cli(int argc, const char* const* argv) {
   test_app->add_option("--set", test.sets, "override a key in every world (repeatable)")->take_all();
   test_app->add_option("--plugin", test.plugins, "a shared library or Python file registering laws the worlds name");
   test_app->add_option("-j,--jobs", test.jobs, "scenarios run at once (default: the machine's cores)")
-      ->check(kAtLeastOne);
-  test_app->add_option("-k", test.pattern, "only the worlds whose file or name contains PATTERN");
+      ->check(kAtLeastOne)
+      ->default_str("");  // 0 stands for "the cores": no "=0" in the help
+  test_app->add_option("-k", test.pattern,
+                       "only the scenarios whose id (FILE, or FILE [seed S]) or world name contains PATTERN");
   test_app->add_option("--junit", test.junit, "write a JUnit XML report (GitLab, Jenkins, GitHub test reporters)");
   test_app->add_option("--out", test.out, "keep each failing scenario's outputs (figures, report.html) here");
   test_app->add_flag("--video-on-failure", test.video_on_failure, "with --out: a failing scenario's video too");

@@ -157,23 +157,28 @@ int test_command(const TestArgs& args) {
         ++bad;
         continue;
       }
-      if (!selected(args.pattern, file, world->name)) {
-        ++deselected;
-        continue;
-      }
       if (!world->expect) {
+        if (!selected(args.pattern, file, world->name)) {
+          ++deselected;
+          continue;
+        }
         ScenarioReport skip;
         skip.file = skip.name = file;
         skip.skipped = true;
         skipped_reports.push_back(skip);
         continue;
       }
+      // -k picks scenarios, as pytest picks test ids: "crowded.yaml [seed 3]" by its seed too
       const std::vector<std::uint64_t>& seeds = world->expect->seeds;
       for (std::size_t k = 0; k < std::max<std::size_t>(1, seeds.size()); ++k) {
         Scenario s;
         s.file = file;
         if (!seeds.empty()) s.seed = seeds[k];
         s.name = file + (seeds.empty() ? "" : " [seed " + std::to_string(seeds[k]) + "]");
+        if (!selected(args.pattern, s.name, world->name)) {
+          ++deselected;
+          continue;
+        }
         s.folder = std::to_string(scenarios.size()) + "_" + fs::path(file).stem().string() +
                    (seeds.empty() ? "" : "_seed_" + std::to_string(seeds[k]));
         scenarios.push_back(s);
