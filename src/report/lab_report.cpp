@@ -412,7 +412,8 @@ class Document {
     for (const auto& [name, header] : known_outcomes())
       if (column(name + "_mean") < h.size() && shown.size() < kMaxTableColumns - 2) shown.emplace_back(name, header);
     std::string out = "<table class=\"data results num\"><caption>Results: mean [95% interval] over " +
-                      std::to_string(src.seeds) + " seeds</caption><tr><th>" + html::escape(src.swept_keys.empty() ? "" : src.swept_keys[0]) +
+                      std::to_string(src.seeds) +
+                      " seeds, or over the n of them that reached a quantity where fewer did</caption><tr><th>" + html::escape(src.swept_keys.empty() ? "" : src.swept_keys[0]) +
                       "</th><th>runs</th>";
     for (const auto& s : shown) out += "<th>" + s.second + "</th>";
     out += "</tr>";
@@ -427,6 +428,9 @@ class Document {
         const std::string lo = at(column(s.first + "_ci95_low")), hi = at(column(s.first + "_ci95_high"));
         if (!lo.empty() && !mean.empty() && cell(lo) != cell(hi))  // no spread across seeds: the mean says it
           out += " [" + cell(lo) + ", " + cell(hi) + "]";
+        // a statistic over a subset says so: "(n = 2 of 10)", never the seeds' count alone
+        if (const std::string n = at(column(s.first + "_n")); !mean.empty() && !n.empty() && n != at(runs))
+          out += " <span class=\"n\">(n = " + html::escape(n) + " of " + html::escape(at(runs)) + ")</span>";
         out += "</td>";
       }
       out += "</tr>";

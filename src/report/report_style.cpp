@@ -41,6 +41,7 @@ footer.screen-only { margin-top: 8mm; font: 8pt "DejaVu Sans", sans-serif; color
 header.title { margin: 0 0 3mm; }
 h1 { font: bold 17pt/1.2 "DejaVu Serif", serif; margin: 0 0 1.5mm; }
 p.authors { font-size: 11pt; margin: 0; }
+span.n { font-size: 85%; color: #444; white-space: nowrap; }
 p.meta { font: 8.5pt "DejaVu Sans", sans-serif; color: #444; margin: 0.8mm 0 0; }
 ol.contents { font-size: 9pt; margin: 2mm 0 0; padding-left: 6mm; }
 h2 { font: bold 12pt/1.25 "DejaVu Sans", sans-serif; margin: 5mm 0 1.5mm; break-after: avoid; }

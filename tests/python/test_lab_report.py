@@ -215,3 +215,21 @@ def test_two_hundred_authors_name_a_file_the_disk_takes(binary, tmp_path):
                            str(tmp_path / "pdf") + "/", "-q"], capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
     assert [p.name for p in (tmp_path / "pdf").iterdir()] == ["BE_Consensus_NUMBER0_et_al.pdf"]
+
+
+def test_a_statistic_over_fewer_seeds_than_ran_says_its_n(binary, tmp_path):
+    # before: "Results: mean [95% interval] over 6 seeds" over the 3 seeds that converged
+    (tmp_path / "w.yaml").write_text(
+        "name: random radius\ntime: {dt: 0.05, duration: 2}\nphysics: euler\nrobots:\n"
+        "  - {model: single_integrator, radius: 0, count: 5, position: {uniform: {min: [0, 0], max: [3, 3]}}}\n"
+        "controller: {type: consensus}\nnetwork: {type: radius, rho: 0.9}\n")
+    subprocess.run([binary, "sweep", str(tmp_path / "w.yaml"), "--vary", "controller.gain=1,2", "--seeds", "1:6",
+                    "--summary-only", "-q", "--out", str(tmp_path / "st")], check=True)
+    stats = (tmp_path / "st" / "sweep_stats.csv").read_text().splitlines()
+    header = stats[0].split(",")
+    first = dict(zip(header, stats[1].split(",")))
+    assert first["runs"] == "6" and int(first["time_to_consensus_n"]) < 6  # some seeds never met in 2 s
+    subprocess.run([binary, "report", str(tmp_path / "st"), "--out", str(tmp_path / "r.html"), "-q"], check=True)
+    page = (tmp_path / "r.html").read_text()
+    assert f"(n = {first['time_to_consensus_n']} of 6)" in page
+    assert "or over the n of them that reached a quantity where fewer did" in page
