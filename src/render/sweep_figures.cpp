@@ -22,6 +22,7 @@ struct Point {
   double x;
   std::optional<double> y, low, high;
   std::string missing;  // what to write where y is absent: "never", "n/a"
+  std::string of;       // where y is over fewer runs than the point ran: "n = 3/6"
 };
 
 struct Series {
@@ -103,6 +104,11 @@ void draw_panel(DrawList& list, const Axes& axes, const std::vector<Series>& pan
         const Vec2 at = axes.to_pixel({p.x + offset, *p.y});
         if (categorical) list.line(axes.to_pixel({p.x + offset, std::max(axes.y_range().lo, 0.0)}), at, 2.0, s.color);
         list.disc(at, 4.5, s.color);
+        if (!p.of.empty()) {  // right of the point, or left of it at the panel's right edge
+          const bool room = axes.to_pixel({axes.x_range().hi, 0}).x - at.x > 60;
+          font().draw(list, p.of, at + Vec2{room ? 7.0 : -7.0, -9}, 11, s.color, room ? Align::left : Align::right,
+                      VAlign::middle);
+        }
       } else if (!p.missing.empty()) {
         const Vec2 at = axes.to_pixel({p.x + offset, top});
         list.circle(at, 4.5, 1.8, s.color);
@@ -232,9 +238,11 @@ Series series_of(const Study& study, const std::vector<const GridPointStats*>& p
   Series s{std::move(name), color, {}, spec.prediction};
   for (const GridPointStats* p : points) {
     const Spread* m = p->find(study, spec.metric);
-    Point point{study.x(0, p->values[0]), std::nullopt, std::nullopt, std::nullopt, ""};
+    Point point{study.x(0, p->values[0]), std::nullopt, std::nullopt, std::nullopt, "", ""};
     if (m && m->n > 0) {
       point.y = m->mean;
+      // a mean over the runs that reached the quantity says over how many
+      if (static_cast<std::size_t>(m->n) < p->runs) point.of = "n = " + std::to_string(m->n) + "/" + std::to_string(p->runs);
       if (m->n > 1) {
         point.low = m->low;
         point.high = m->high;
@@ -299,7 +307,7 @@ Figure lines_figure(const Study& study, const std::vector<GridPointStats>& stats
   subtitle << study.size() << " runs of " << study.base().name;
   if (study.seeds_per_point() > 1)
     subtitle << " · " << study.grid_points() << " grid points × " << study.seeds_per_point()
-             << " seeds · mean and 95% interval";
+             << " seeds · mean and 95% interval (n = k/" << study.seeds_per_point() << ": over the k that reached it)";
   if (!numeric) subtitle << " · categorical values";
   std::string title = panels_of(study).size() > 0 && study.kind() == StudyKind::consensus ? "Convergence"
                       : study.kind() == StudyKind::flocking                               ? "Flock"

@@ -224,7 +224,7 @@ def test_a_statistic_over_fewer_seeds_than_ran_says_its_n(binary, tmp_path):
         "  - {model: single_integrator, radius: 0, count: 5, position: {uniform: {min: [0, 0], max: [3, 3]}}}\n"
         "controller: {type: consensus}\nnetwork: {type: radius, rho: 0.9}\n")
     subprocess.run([binary, "sweep", str(tmp_path / "w.yaml"), "--vary", "controller.gain=1,2", "--seeds", "1:6",
-                    "--summary-only", "-q", "--out", str(tmp_path / "st")], check=True)
+                    "--summary-only", "--svg", "-q", "--out", str(tmp_path / "st")], check=True)
     stats = (tmp_path / "st" / "sweep_stats.csv").read_text().splitlines()
     header = stats[0].split(",")
     first = dict(zip(header, stats[1].split(",")))
@@ -233,3 +233,5 @@ def test_a_statistic_over_fewer_seeds_than_ran_says_its_n(binary, tmp_path):
     page = (tmp_path / "r.html").read_text()
     assert f"(n = {first['time_to_consensus_n']} of 6)" in page
     assert "or over the n of them that reached a quantity where fewer did" in page
+    # and on the figure, beside each such point
+    assert f"n = {first['time_to_consensus_n']}/6" in (tmp_path / "st" / "sweep.svg").read_text()
