@@ -378,6 +378,8 @@ TEST_CASE("a full disk under test --out keeps the FAIL a FAIL and the folder as 
   CHECK(has(r.err, "is as it was"));
   CHECK_FALSE(fs::exists(tiny / "report"));
   CHECK(has(read_text(dir.path() / "junit.xml"), "<failure"));
+  // ... and leaves no temporary folder behind (one whose marker did not fit could not be told apart)
+  CHECK(listing(tiny).empty());
 }
 
 // Found by the abuse run after the first increment: each deleted or claimed a user's file, or
@@ -419,10 +421,28 @@ TEST_CASE("no link, forged marker, journal or shard makes a command delete or cl
   CHECK(o.status == cli::kBadInput);
   CHECK(has(o.err, "is a symbolic link"));
   CHECK_FALSE(fs::exists(dir.path() / "m"));
+  // ... nor a file in it replaced by a link (copied, it would bring the file it points at along)
+  fs::remove(dir.path() / "sh0" / "0_1");
+  REQUIRE(shard("0/2", dir.path() / "sh0").status == 0);
+  fs::remove(dir.path() / "sh0" / "0_1" / "summary.json");
+  fs::create_symlink(dir.path() / "victim.txt", dir.path() / "sh0" / "0_1" / "summary.json");
+  o = swarmbox_cli({"merge", dir / "sh0", dir / "sh1", "--out", dir / "m", "-q"});
+  CHECK(o.status == cli::kBadInput);
+  CHECK(has(o.err, "summary.json is a symbolic link"));
+  CHECK_FALSE(fs::exists(dir.path() / "m"));
+
+  // a run inside another run's folder: the next run into that one would replace it whole
+  o = swarmbox_cli(short_run(dir.path() / "r2b"));
+  REQUIRE(o.status == 0);
+  o = swarmbox_cli(short_run(dir.path() / "r2b" / "sub"));
+  CHECK(o.status == cli::kBadInput);
+  CHECK(has(o.err, "lies inside a run's folder"));
+  CHECK_FALSE(fs::exists(dir.path() / "r2b" / "sub"));
 
   // a journal holding a user's file is not resumed (the study would list it, the next run delete it)
   REQUIRE(shard("0/2", dir.path() / "j0").status == 0);
   fs::rename(dir.path() / "j0", dir.path() / "j.partial");
+  for (const char* end_output : {"summary.json", "world.yaml"}) fs::remove(dir.path() / "j.partial" / end_output);
   write_text(dir.path() / "j.partial" / "notes.txt", "mine");
   o = swarmbox_cli({"sweep", world_path("consensus_graph_path.yaml"), "-q", "--set", "time.duration=1", "--vary",
                     "controller.gain=1,2", "--shard", "0/2", "--resume", "--out", dir / "j"});

@@ -358,6 +358,7 @@ TEST_CASE("a shard resumes only as itself; a journal resumes, and shards merge, 
   write_text(partial / "sweep.csv", csv.substr(0, csv.find("\n3,") + 1));  // header and runs 0 … 2
   for (const char* run : {"0_half_slow", "2_two"})
     fs::copy(dir.path() / "whole" / run, partial / run, fs::copy_options::recursive);
+  write_text(partial / "2_two" / "summary.json", "");  // cut short: the end would fail to read it
   o = sweep(dir / "j", {"--resume", "--summary-only"});
   CHECK(o.status == cli::kBadInput);
   CHECK(has(o.err, "started with other options (run_outputs.folders is true there and false here)"));
@@ -367,6 +368,7 @@ TEST_CASE("a shard resumes only as itself; a journal resumes, and shards merge, 
   REQUIRE(o.status == cli::kOk);
   CHECK(read_text(dir.path() / "j" / "sweep.csv") == csv);
   CHECK(fs::exists(dir.path() / "j" / "1_one" / "trajectory.csv"));
+  CHECK(read_text(dir.path() / "j" / "2_two" / "summary.json") == read_text(dir.path() / "whole" / "2_two" / "summary.json"));
 
   // refused before any folder is made
   o = sweep(dir.path() / "whole" / "x" / "y", {});

@@ -388,7 +388,10 @@ void bind_simulation(py::module_& m) {
           [](PySimulation& s, const std::filesystem::path& out, const py::kwargs& kwargs) {
             const InUse held(s);
             const std::optional<OutputOptions> recorded = s.sim.recorded_outputs();
-            if (!recorded) s.sim.write_outputs(out);  // says that nothing was recorded
+            if (!recorded)  // said in Python's terms, not the C++ API's
+              throw std::logic_error(
+                  "write_outputs(): nothing was recorded: create the Simulation with outputs=True (or "
+                  "outputs={...}, e.g. {\"plots\": False}) before its first step, or give run() an out=");
             return written_dict(
                 write_interruptibly(s.sim, out, kwargs.size() > 0 ? output_options(kwargs, *recorded) : *recorded));
           },

@@ -82,9 +82,9 @@ py::list rows_to_python(const Study& study, const std::vector<StudyRow>& rows) {
   return out;
 }
 
-py::list sweep(const std::string& world, const py::dict& vary, const py::object& seeds, const py::object& set,
+py::list sweep(const std::filesystem::path& world, const py::dict& vary, const py::object& seeds, const py::object& set,
                const py::object& out) {
-  const Study study(world, overrides_from(set), spec_from(vary, seeds));
+  const Study study(world.string(), overrides_from(set), spec_from(vary, seeds));
   study.validate();  // every grid point, before anything runs
   std::vector<std::size_t> todo(study.size());
   for (std::size_t i = 0; i < todo.size(); ++i) todo[i] = i;

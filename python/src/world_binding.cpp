@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
 
 #include "bindings.hpp"
 #include "convert.hpp"
@@ -95,7 +96,9 @@ void bind_world(py::module_& m) {
 
   m.def(
       "load_world",
-      [](const std::string& path, const py::object& set) { return load_world(path, overrides_from(set)); },
+      [](const std::filesystem::path& path, const py::object& set) {  // str or os.PathLike
+        return load_world(path.string(), overrides_from(set));
+      },
       py::arg("path"), py::arg("set") = py::none(),
       "Loads and validates a world file; set={'physics': 'euler'} overrides keys as --set does. Raises "
       "WorldError naming the file, line, column and key.");

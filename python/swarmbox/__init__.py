@@ -89,9 +89,18 @@ def load_run(folder):
     h5, csv = folder / "trajectory.h5", folder / "trajectory.csv"
     trajectory = h5 if h5.exists() and (_has_h5py() or not csv.exists()) else csv
     # checked first as compare checks a run (every row, bounded reads, no device or endless file),
-    # then read whole
+    # both trajectories where there are two (compare reads the csv: they must agree), then read whole
     robots = _check_run_files(str(folder), str(trajectory))
+    if trajectory == h5 and csv.exists():
+        _check_run_files(str(folder), str(csv))
     run = _read_trajectory_h5(trajectory) if trajectory == h5 else _read_trajectory_csv(trajectory, robots)
+    for key in ("t", "positions", "velocities", "headings", "speeds", "controls"):
+        if not np.all(np.isfinite(run[key])):
+            raise ValueError(f"cannot read the run in {folder}: {trajectory.name}: its {key} hold a number that is not "
+                             "finite (a run stops at its first)")
+        if len(run[key]) != len(run["step"]):
+            raise ValueError(f"cannot read the run in {folder}: {trajectory.name}: {key} has {len(run[key])} rows "
+                             f"for {len(run['step'])} steps")
     run["summary"] = json.loads((folder / "summary.json").read_text())
     metrics = folder / "metrics.csv"
     if metrics.exists():

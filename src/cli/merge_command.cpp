@@ -78,6 +78,11 @@ int merge_command(const MergeArgs& args) {
         throw std::invalid_argument(entry.second.string() + " lacks " + study.run(index).folder + "/, the folder of run " +
                                     std::to_string(index) + " its sweep.csv lists: copy it back from where the shard "
                                     "ran, or run that shard again");
+      for (auto it = fs::recursive_directory_iterator(run, ec); !ec && it != fs::recursive_directory_iterator();
+           it.increment(ec))
+        if (it->is_symlink(ec))  // copied, it would bring the file it points at into the study
+          throw std::invalid_argument(it->path().string() + " is a symbolic link: a run writes none, and merge "
+                                      "follows no link; put the run's own file back, or run that shard again");
       // only what the shard's run wrote is copied into the study, which a later merge replaces whole
       if (const auto foreign = unmarked_entries(run); !foreign.empty())
         throw std::invalid_argument(run.string() + " holds files its run did not write (" + foreign.front() +

@@ -24,6 +24,7 @@
 #include "swarmbox/world_files/text_file.hpp"
 #include "swarmbox/render/pictures.hpp"
 #include "swarmbox/study/compare.hpp"
+#include "swarmbox/study/run_folder.hpp"
 #include "swarmbox/study/study_journal.hpp"
 #include "swarmbox/study/study_outputs.hpp"
 #include "swarmbox/study/sweep.hpp"
@@ -134,15 +135,28 @@ Json part_description(const Study& study, const Shard& shard, const SweepArgs& a
   return d;
 }
 
-// The files a study writes beside its run folders (the journal, and the end's outputs that a
-// stopped end may have left)
-bool study_writes(const std::string& name) {
-  static const std::set<std::string> fixed = {"study.json",     "sweep.csv",    "sweep_timing.csv", "sweep_stats.csv",
-                                              "world.yaml",     "summary.json", "report.html",      kFolderMarker};
-  if (fixed.count(name)) return true;
-  const fs::path p(name);
-  const std::string stem = p.stem().string(), ext = p.extension().string();
-  return (ext == ".png" || ext == ".svg" || ext == ".pdf") && (stem.rfind("sweep", 0) == 0 || stem.rfind("compare_", 0) == 0);
+// The files of a study's journal beside its run folders (the end's outputs are removed when the
+// end fails: anything else there is not swarmbox's)
+bool is_journal_file(const std::string& name) {
+  return name == "study.json" || name == "sweep.csv" || name == "sweep_timing.csv" || name == kFolderMarker;
+}
+
+// A run folder of the journal as its run left it: its marker complete, every file it lists there
+// (none a link), nothing else, its summary readable. Else the run runs again.
+bool run_folder_whole(const fs::path& folder) {
+  const auto marker = read_folder_marker(folder);
+  if (!marker || !marker->complete || !unmarked_entries(folder).empty()) return false;
+  std::error_code ec;
+  for (const std::string& name : marker->files) {
+    const fs::file_status status = fs::symlink_status(folder / name, ec);
+    if (ec || fs::is_symlink(status) || !fs::exists(status)) return false;
+  }
+  try {
+    read_run_header(folder);
+  } catch (const std::exception&) {
+    return false;
+  }
+  return true;
 }
 
 // What a journal holds that swarmbox did not write: the resume would list it as the study's, and
@@ -161,7 +175,7 @@ std::vector<std::string> foreign_in_journal(const fs::path& partial) {
       } else if (marker->complete) {
         for (const std::string& inner : unmarked_entries(entry.path())) foreign.push_back(name + "/" + inner);
       }  // else a run's temporary folder, cut short: the run is done again
-    } else if (!study_writes(name) && !(name.front() == '.' && fs::path(name).extension() == ".lock")) {
+    } else if (!is_journal_file(name) && !(name.front() == '.' && fs::path(name).extension() == ".lock")) {
       foreign.push_back(name);
     }
   }
@@ -293,12 +307,14 @@ int sweep_command(const SweepArgs& args) {
                                     "): the finished study would list them as its own; move them out, then --resume");
       }
       done = read_study_folder(*study, partial);
-      // a run whose folder is gone from the journal runs again (not a failure after every other run)
+      // a run whose folder is gone from the journal, or not as its run left it, runs again (not a
+      // failure after every other run)
       const auto lost = std::remove_if(done.begin(), done.end(), [&](const StudyRow& row) {
-        if (!row.has_folder || fs::is_directory(partial / study->run(row.index).folder)) return false;
+        const fs::path folder = partial / study->run(row.index).folder;
+        if (!row.has_folder || run_folder_whole(folder)) return false;
         if (!args.quiet)
-          std::cerr << "note: run " << row.index << "'s folder " << (partial / study->run(row.index).folder).string()
-                    << " is missing: it runs again\n";
+          std::cerr << "note: run " << row.index << "'s folder " << folder.string()
+                    << (fs::exists(folder) ? " is not as its run left it" : " is missing") << ": it runs again\n";
         return true;
       });
       done.erase(lost, done.end());
@@ -388,6 +404,10 @@ int sweep_command(const SweepArgs& args) {
       } catch (const RunCancelled&) {
         throw;
       } catch (const std::exception& e) {
+        // what the end wrote goes (the journal and the runs stay): a --resume finds only the journal
+        std::error_code ec;
+        for (const auto& entry : fs::directory_iterator(out->folder(), ec))
+          if (!entry.is_directory(ec) && !is_journal_file(entry.path().filename().string())) fs::remove(entry.path(), ec);
         std::cerr << "error: cannot write the study's files in " << out->folder().string() << ": " << e.what()
                   << "\nevery run is kept there: once the cause is fixed, the same command with --resume writes them\n";
         return static_cast<int>(kFailure);

@@ -278,10 +278,17 @@ void check_claim(const fs::path& target, const OutputClaim& claim) {
       throw std::invalid_argument(target.string() + " lies inside " + input.string() +
                                   ", one of this command's inputs: writing there would change it; choose another --out");
   }
-  if (!claim.inside_own_study)
+  if (!claim.inside_own_study) {
     if (const auto study = enclosing_study(out))
       throw std::invalid_argument(target.string() + " lies inside the study in " + study->string() +
                                   " (it holds study.json): writing there would change the study; choose another --out");
+    // any other folder swarmbox wrote: the next command into it replaces it whole, and refuses the
+    // folder it does not list
+    for (fs::path p = out.parent_path(); !p.empty() && p != p.root_path(); p = p.parent_path())
+      if (const auto m = marker_of(p); m && m->complete)
+        throw std::invalid_argument(target.string() + " lies inside " + kind_name(m->kind) + "'s folder " + p.string() +
+                                    ", which the next command into it replaces whole; choose another --out");
+  }
   const std::string held = describe_output_folder(target);
   if (held.empty()) return;
   if (held == kind_name(claim.kind)) {
@@ -524,7 +531,12 @@ void OutputTransaction::open_temporary(const fs::path& parent, const std::string
     throw std::runtime_error("cannot write into " + parent.string() + " (for the output folder " + target_.string() +
                              "): " + (ec ? ec.message() : std::string("a folder of that name exists")));
   made_temporary_ = true;
-  write_marker(temporary_, claim.kind, false, {});  // unfinished: the next run may clear it if this one dies
+  try {
+    write_marker(temporary_, claim.kind, false, {});  // unfinished: the next run may clear it if this one dies
+  } catch (...) {
+    fs::remove_all(temporary_, ec);  // a constructor that throws runs no destructor: a full disk leaves nothing
+    throw;
+  }
 }
 
 OutputTransaction::~OutputTransaction() {

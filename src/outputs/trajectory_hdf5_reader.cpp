@@ -1,4 +1,5 @@
 // trajectory.h5 read back (compare, merge and the figures of runs written earlier).
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -102,6 +103,24 @@ Record read_trajectory_hdf5(const fs::path& file, const TrajectoryShape& shape, 
     if (d.dims[0] != rows || d.dims[1] != n || (d.dims.size() == 3 && d.dims[2] != 2))
       unreadable(file, "its per-robot datasets are not (" + std::to_string(rows) + ", " + std::to_string(n) +
                            "[, 2]) as the world's " + std::to_string(n) + " robots need");
+  // the file's own account of its robots agrees with its datasets and the run's
+  if (H5Aexists(root, "robots") > 0) {
+    Handle attribute{H5Aopen(root, "robots", H5P_DEFAULT), H5Aclose};
+    std::int64_t robots = -1;
+    if (H5Aread(attribute.get(), H5T_NATIVE_INT64, &robots) < 0 || robots != static_cast<std::int64_t>(n))
+      unreadable(file, "its attribute robots (" + std::to_string(robots) + ") is not the run's " + std::to_string(n) +
+                           " robots");
+  }
+  for (const char* per_robot : {"model", "radius"})
+    if (H5Lexists(root, per_robot, H5P_DEFAULT) > 0) {
+      Handle set{H5Dopen2(root, per_robot, H5P_DEFAULT), H5Dclose};
+      Handle space{H5Dget_space(set.get()), H5Sclose};
+      hsize_t dims[4] = {0, 0, 0, 0};
+      if (H5Sget_simple_extent_ndims(space.get()) < 1 || H5Sget_simple_extent_dims(space.get(), dims, nullptr) < 1 ||
+          dims[0] != n)
+        unreadable(file, std::string("its dataset ") + per_robot + " does not hold one entry per robot (" +
+                             std::to_string(n) + ")");
+    }
   std::vector<double> times(rows), steps(rows);
   if (H5Dread(t.set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, times.data()) < 0 ||
       H5Dread(step.set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, steps.data()) < 0)
@@ -132,6 +151,9 @@ Record read_trajectory_hdf5(const fs::path& file, const TrajectoryShape& shape, 
     state.step = static_cast<std::int64_t>(steps[r]);
     state.time = times[r];
     read_row(file, fields[0], r, buffer);
+    // a run stops at its first non-finite number: a file holding one is not a run's
+    if (!std::all_of(buffer.begin(), buffer.end(), [](double v) { return std::isfinite(v); }))
+      unreadable(file, "row " + std::to_string(r) + " of its dataset position holds a number that is not finite");
     for (std::size_t i = 0; i < n; ++i) state.x[i] = buffer[2 * i], state.y[i] = buffer[2 * i + 1];
     read_row(file, fields[1], r, buffer);
     for (std::size_t i = 0; i < n; ++i) state.vx[i] = buffer[2 * i], state.vy[i] = buffer[2 * i + 1];

@@ -110,6 +110,9 @@ Record read_trajectory(const fs::path& file, const TrajectoryShape& shape, std::
     ++line_number;
     double lead[3];
     if (!parse_leading(line, lead, 3)) refuse("it does not start with a step, a time and a robot");
+    // to_chars writes only digits, '.', '-', 'e' and commas for finite numbers: an 'n' is "nan" or
+    // "inf", which no run writes (it stops at its first non-finite number)
+    if (line.find_first_of("nN") != std::string::npos) refuse("it holds a number that is not finite (nan or inf)");
     const double step_field = lead[0], time = lead[1], robot_field = lead[2];
     if (!(step_field >= 0 && step_field <= static_cast<double>(shape.last_step)) || step_field != std::floor(step_field))
       refuse("the step " + as_written(step_field) + " is not a step from 0 to the run's last, " +

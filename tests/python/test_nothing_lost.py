@@ -223,6 +223,8 @@ def _broken_csv_runs(good, tmp_path):
         "robot_zeros": copy("robot_zeros", column(2, "0")),
         "robot_half": copy("robot_half", column(2, "0.5", only=30)),
         "time_backwards": copy("time_backwards", lambda r: [x if x[0] != "7" else x[:1] + ["0.1"] + x[2:] for x in r]),
+        "nan_x": copy("nan_x", column(3, "nan", only=7)),
+        "inf_v": copy("inf_v", column(6, "inf", only=40)),
         "devzero": copy("devzero", device),
         "long": copy("long", long_line),
     }
@@ -256,6 +258,8 @@ def test_load_run_refuses_an_hdf5_trajectory_compare_refuses(binary, tmp_path):
     import shutil
     import subprocess
 
+    import numpy as np
+
     h5py = pytest.importorskip("h5py")
     world = sb.load_world(world_path("consensus_all_to_all_5.yaml"), set={"time.duration": 2})
     sb.Simulation(world, outputs={"format": "hdf5", "plots": False}).run(out=str(tmp_path / "good"))
@@ -276,7 +280,17 @@ def test_load_run_refuses_an_hdf5_trajectory_compare_refuses(binary, tmp_path):
         del f["position"]
         f["position"] = p
 
-    for name, edit in {"short_t": short_t, "step_twice": step_twice, "fewer_robots": fewer_robots}.items():
+    def robots_attribute(f):
+        f.attrs["robots"] = np.int64(4)
+
+    def nan_position(f):
+        p = f["position"][:]
+        p[5, 1, 0] = np.nan
+        f["position"][:] = p
+
+    edits = {"short_t": short_t, "step_twice": step_twice, "fewer_robots": fewer_robots,
+             "robots_attribute": robots_attribute}
+    for name, edit in edits.items():
         folder = tmp_path / name
         shutil.copytree(tmp_path / "good", folder)
         with h5py.File(folder / "trajectory.h5", "r+") as f:
@@ -286,6 +300,14 @@ def test_load_run_refuses_an_hdf5_trajectory_compare_refuses(binary, tmp_path):
         done = subprocess.run([binary, "compare", str(tmp_path / "good"), str(folder), "--out", str(tmp_path / "cmp"),
                                "--quiet"], capture_output=True, text=True, timeout=60)
         assert done.returncode == 2 and "trajectory.h5" in done.stderr, (name, done.stderr)
+
+    # a NaN in an HDF5 row load_run reads (compare reads only the rows it draws)
+    folder = tmp_path / "nan_position"
+    shutil.copytree(tmp_path / "good", folder)
+    with h5py.File(folder / "trajectory.h5", "r+") as f:
+        nan_position(f)
+    with pytest.raises(ValueError, match="not finite"):
+        sb.load_run(folder)
 
 
 def test_an_out_path_is_read_before_the_run(tmp_path):
@@ -298,3 +320,32 @@ def test_an_out_path_is_read_before_the_run(tmp_path):
         sim.run(out=5)
     assert not sim.done
     assert not (tmp_path / "5").exists()
+
+
+def test_python_paths_and_messages_are_pythons(tmp_path):
+    # before: load_world(pathlib.Path) was a TypeError; write_outputs() without a record named the
+    # C++ API ("construct the Simulation with OutputOptions (or call record_outputs() ...)")
+    import pathlib
+
+    path = pathlib.Path(world_path("consensus_graph_path.yaml"))
+    world = sb.load_world(path, set={"time.duration": 1})
+    assert world.steps == 100
+    rows = sb.sweep(path, vary={"controller.gain": [1, 2]}, set={"time.duration": 1})
+    assert len(rows) == 2
+    sim = sb.Simulation(world)
+    sim.run()
+    with pytest.raises(RuntimeError, match=r"outputs=True") as e:
+        sim.write_outputs(tmp_path / "o")
+    assert "OutputOptions" not in str(e.value) and "record_outputs" not in str(e.value)
+
+
+def test_load_run_checks_both_trajectories_where_there_are_two(tmp_path):
+    # before: with trajectory.h5 beside it, a corrupted trajectory.csv (which compare reads) was ignored
+    pytest.importorskip("h5py")
+    world = sb.load_world(world_path("consensus_all_to_all_5.yaml"), set={"time.duration": 1})
+    sb.Simulation(world, outputs={"format": ["csv", "hdf5"], "plots": False}).run(out=str(tmp_path / "both"))
+    header, rows = _trajectory_rows(tmp_path / "both")
+    rows[3], rows[4] = rows[4], rows[3]
+    _write_rows(tmp_path / "both", header, rows)
+    with pytest.raises(ValueError, match="trajectory.csv"):
+        sb.load_run(tmp_path / "both")

@@ -30,7 +30,8 @@ def test_the_extensions_functions_have_real_signatures_and_docstrings():
     assert list(run.parameters) == ["self", "controller", "out", "record", "kwargs"]
     assert run.parameters["record"].default is False and run.parameters["out"].default is None
     assert list(inspect.signature(sb.Simulation).parameters) == ["world", "outputs", "record"]
-    assert str(inspect.signature(sb.load_world)) == "(path: 'str', set: 'object' = None) -> 'World'"
+    # a str or any os.PathLike (pathlib.Path)
+    assert str(inspect.signature(sb.load_world)) == "(path: 'os.PathLike', set: 'object' = None) -> 'World'"
     assert "Steps to the end" in sb.Simulation.run.__doc__ and "->" not in sb.Simulation.run.__doc__[:20]
     for cls in (sb.Simulation, sb.World, sb.ControllerParams, sb.LawView):
         for name, member in vars(cls).items():
