@@ -25,11 +25,12 @@ class NamedRegistry {
                             std::all_of(name.begin(), name.end(), [](char c) {
                               return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
                             });
+    if (!identifier)
+      throw std::invalid_argument(what_ + " name '" + name.substr(0, 64) + (name.size() > 64 ? "…" : "") +
+                                  "' must be an identifier (letters, digits, _)");
     if (name.size() > kLongestName)  // it heads columns, legends and summaries: a name, not a text
       throw std::invalid_argument(what_ + " name '" + name.substr(0, 20) + "…' is " + std::to_string(name.size()) +
                                   " characters long: at most " + std::to_string(kLongestName));
-    if (!identifier)
-      throw std::invalid_argument(what_ + " name '" + name + "' must be an identifier (letters, digits, _)");
     if (std::find(reserved_.begin(), reserved_.end(), name) != reserved_.end())
       throw std::invalid_argument(what_ + " name '" + name + "' is built in");
     if (!value) throw std::invalid_argument("register_" + what_ + "('" + name + "'): the function is empty");
