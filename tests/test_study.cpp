@@ -342,6 +342,18 @@ TEST_CASE("a shard resumes only as itself; a journal resumes, and shards merge, 
   INFO(o.err);
   REQUIRE(o.status == cli::kOk);  // the newline label too
   CHECK(read_text(dir.path() / "m" / "sweep.csv") == read_text(dir.path() / "whole" / "sweep.csv"));
+  // a row of a shard that keeps run folders, its folder cell blanked: refused, not merged without it
+  fs::copy(dir.path() / "s1", dir.path() / "s1b", fs::copy_options::recursive);
+  {
+    std::string rows = read_text(dir.path() / "s1b" / "sweep.csv");
+    const std::size_t cell = rows.find(",1_one,");
+    REQUIRE(cell != std::string::npos);
+    write_text(dir.path() / "s1b" / "sweep.csv", rows.replace(cell, 7, ",,"));
+  }
+  o = merge(dir / "s1b");
+  CHECK(o.status == cli::kBadInput);
+  CHECK(has(o.err, "its row names no folder"));
+  CHECK_FALSE(fs::exists(dir.path() / "m"));
   fs::remove_all(dir.path() / "s1" / "1_one");
   o = merge(dir / "s1");
   CHECK(o.status == cli::kBadInput);
@@ -355,7 +367,10 @@ TEST_CASE("a shard resumes only as itself; a journal resumes, and shards merge, 
   started.erase("shard");
   write_text(partial / "study.json", started.dump(2) + "\n");
   const std::string csv = read_text(dir.path() / "whole" / "sweep.csv");
-  write_text(partial / "sweep.csv", csv.substr(0, csv.find("\n3,") + 1));  // header and runs 0 … 2
+  // header and runs 0 … 2, run 0's folder cell blanked (its folder is there): run 0 runs again
+  std::string journal = csv.substr(0, csv.find("\n3,") + 1);
+  journal.replace(journal.find(",0_half_slow,"), 13, ",,");
+  write_text(partial / "sweep.csv", journal);
   for (const char* run : {"0_half_slow", "2_two"})
     fs::copy(dir.path() / "whole" / run, partial / run, fs::copy_options::recursive);
   write_text(partial / "2_two" / "summary.json", "");  // cut short: the end would fail to read it

@@ -133,8 +133,9 @@ def remember_folders(cls: Any) -> None:
     run, write = cls.run, cls.write_outputs
 
     def as_path(out: Any) -> str:
-        # str, bytes or os.PathLike, read before the run (a wrong type is no error after it)
-        return os.fsdecode(os.fspath(out))
+        # str, bytes or os.PathLike, read before the run (a wrong type is no error after it), and
+        # absolute from the start: a law that calls os.chdir() moves nothing
+        return os.path.abspath(os.fsdecode(os.fspath(out)))
 
     @functools.wraps(run)
     def run_and_note(self: Any, *args: Any, **kwargs: Any) -> RunSummary:

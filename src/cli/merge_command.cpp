@@ -67,7 +67,13 @@ int merge_command(const MergeArgs& args) {
                                   std::to_string(first_missing) + "): merge every shard");
     }
     // every run folder a shard's table lists is there, before anything is written
+    const bool with_folders = first_outputs.is_object() && first_outputs.value("folders", false);
     for (const auto& [index, entry] : rows) {
+      // shards that keep run folders keep one for every run that ran
+      if (!entry.first.has_folder && with_folders && entry.first.error.empty())
+        throw std::invalid_argument((entry.second / "sweep.csv").string() + ": run " + std::to_string(index) +
+                                    " ran, but its row names no folder, which every run of this study has: run "
+                                    "that shard again");
       if (!entry.first.has_folder) continue;
       const fs::path run = entry.second / study.run(index).folder;
       std::error_code ec;

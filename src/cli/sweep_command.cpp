@@ -311,13 +311,23 @@ int sweep_command(const SweepArgs& args) {
       // failure after every other run)
       const auto lost = std::remove_if(done.begin(), done.end(), [&](const StudyRow& row) {
         const fs::path folder = partial / study->run(row.index).folder;
-        if (!row.has_folder || run_folder_whole(folder)) return false;
+        // a run that ran has its folder (unless the study keeps none): a row without one runs again
+        if (!row.has_folder && (args.summary_only || !row.error.empty())) return false;
+        if (row.has_folder && run_folder_whole(folder)) return false;
         if (!args.quiet)
           std::cerr << "note: run " << row.index << "'s folder " << folder.string()
                     << (fs::exists(folder) ? " is not as its run left it" : " is missing") << ": it runs again\n";
         return true;
       });
-      done.erase(lost, done.end());
+      if (lost != done.end()) {
+        done.erase(lost, done.end());
+        // the journal without them: their new rows are then the only ones (a row kept beside a
+        // different one would make the next --resume refuse the journal)
+        std::vector<StudyRow> kept = done;
+        std::sort(kept.begin(), kept.end(), [](const StudyRow& a, const StudyRow& b) { return a.index < b.index; });
+        write_file_atomically(partial / "sweep.csv", study_csv(*study, kept));
+        write_file_atomically(partial / "sweep_timing.csv", study_timing_csv(kept));
+      }
       if (!args.quiet) std::cerr << "resuming: " << done.size() << " runs already done\n";
     } else {
       if (args.resume && !args.quiet) std::cerr << "note: nothing to resume in " << partial.string() << ": starting the study\n";
@@ -399,15 +409,19 @@ int sweep_command(const SweepArgs& args) {
       outputs.font_scale = args.font_scale;
       outputs.svg = args.svg;
       outputs.pdf = args.pdf;
-      try {
-        written = write_study_outputs(*study, rows, out->folder(), outputs, CancelFlag(InterruptGuard::flag()));
-      } catch (const RunCancelled&) {
-        throw;
-      } catch (const std::exception& e) {
-        // what the end wrote goes (the journal and the runs stay): a --resume finds only the journal
+      // what a stopped end wrote goes (the journal and the runs stay): a --resume finds only the journal
+      const auto remove_end_outputs = [&] {
         std::error_code ec;
         for (const auto& entry : fs::directory_iterator(out->folder(), ec))
           if (!entry.is_directory(ec) && !is_journal_file(entry.path().filename().string())) fs::remove(entry.path(), ec);
+      };
+      try {
+        written = write_study_outputs(*study, rows, out->folder(), outputs, CancelFlag(InterruptGuard::flag()));
+      } catch (const RunCancelled&) {
+        remove_end_outputs();
+        throw;
+      } catch (const std::exception& e) {
+        remove_end_outputs();
         std::cerr << "error: cannot write the study's files in " << out->folder().string() << ": " << e.what()
                   << "\nevery run is kept there: once the cause is fixed, the same command with --resume writes them\n";
         return static_cast<int>(kFailure);

@@ -349,3 +349,19 @@ def test_load_run_checks_both_trajectories_where_there_are_two(tmp_path):
     _write_rows(tmp_path / "both", header, rows)
     with pytest.raises(ValueError, match="trajectory.csv"):
         sb.load_run(tmp_path / "both")
+
+
+def test_a_law_that_changes_directory_moves_no_output(tmp_path, monkeypatch):
+    # before: run(out="rel") was resolved after the run, in the directory the law had moved to
+    (tmp_path / "here").mkdir()
+    (tmp_path / "elsewhere").mkdir()
+    monkeypatch.chdir(tmp_path / "here")
+    world = sb.load_world(world_path("consensus_graph_path.yaml"), set={"time.duration": 0.1})
+
+    def wandering(sim):
+        os.chdir(tmp_path / "elsewhere")
+        return -sim.positions
+
+    sb.Simulation(world).run(controller=wandering, out="rel", plots=False)
+    assert (tmp_path / "here" / "rel" / "summary.json").exists()
+    assert not (tmp_path / "elsewhere" / "rel").exists()
