@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <tuple>
 #include <nlohmann/json.hpp>
 
 #include "cli.hpp"
@@ -71,7 +72,7 @@ TEST_CASE("Student's t quantiles match the tables") {
   CHECK_THROWS_AS(student_t_quantile(1.0, 3), std::invalid_argument);
 }
 
-TEST_CASE("a spread is the mean, the sample deviation and the t interval; a proportion's interval is Wilson's") {
+TEST_CASE("a spread is the mean, the sample deviation and the t interval, a proportion's interval is Wilson's") {
   const Spread s = spread_of({1.0, 2.0, 4.0, 9.0});
   CHECK(s.n == 4);
   CHECK(s.mean == 4.0);
@@ -108,7 +109,7 @@ TEST_CASE("seeds are FIRST:LAST or a list") {
   }
 }
 
-TEST_CASE("a world's sweep block lists several keys and the seeds; bad seeds name their line") {
+TEST_CASE("a world's sweep block lists several keys and the seeds, bad seeds name their line") {
   const std::string base = R"(name: s
 time: {dt: 0.01, duration: 1}
 robots: [{model: single_integrator, radius: 0, count: 3, position: {uniform: {min: [0, 0], max: [1, 1]}}}]
@@ -152,7 +153,9 @@ TEST_CASE("a study numbers its runs: the first key slowest, the seed fastest") {
   row.index = 13;
   row.seed = "2";
   row.metrics.assign(study.metrics().size(), "");
-  row.metrics[0] = "10";
+  row.metrics[0] = "10";  // robots, collisions, collided: what every run that did not fail writes
+  row.metrics[1] = "0";
+  row.metrics[2] = "false";
   row.verdict = "consensus: \"quoted\", with commas";
   const std::string line = study.csv_line(row);
   const StudyRow back = study.parse_csv_line(line);
@@ -302,7 +305,7 @@ TEST_CASE("bad study arguments are refused before anything runs") {
 // Before (issue 50): `1,+1`, `1,(2-1)`, `euler,'euler'`, one network block spelled two ways, and
 // `--vary seed=1,2 --seeds 1:2` each ran one sample twice; a world's `sweep: {seeds: [1, 1, 2]}`
 // and `expect: {seeds: [1, 1]}` too; a label with '#' was cut at the comment, unsaid.
-TEST_CASE("a shard resumes only as itself; a journal resumes, and shards merge, only as they were started") {
+TEST_CASE("a shard resumes only as itself, a journal resumes, and shards merge, only as they were started") {
   // before: --resume --shard 1/2 into shard 0's folder said "already holds this whole study" and
   // shard 1 never ran; a --summary-only shard merged with a full one, and shards of two --size,
   // mixed runs with and without folders; a shard's missing run folder was "filesystem error"
@@ -394,6 +397,88 @@ TEST_CASE("a shard resumes only as itself; a journal resumes, and shards merge, 
   CHECK_FALSE(fs::exists(dir.path() / "new"));
 }
 
+TEST_CASE("a hand-edited row is refused by its column's kind, a report reads labels with newlines, refuses a comparison") {
+  // before: merge and --resume took a seed cell changed in a study without a seed list, a blanked
+  // collisions cell and a count of 1.5; csv_field left a label's \r bare; report of a study whose
+  // labels hold a newline exited 2 ("a row of sweep.csv has 4 fields"); report of a run folder
+  // missing two of its figures said nothing and left them out
+  ScratchFolder dir("study-cells");
+  const auto sweep = [&](const fs::path& out, std::vector<std::string> extra) {
+    std::vector<std::string> args{"sweep", world_path("consensus_graph_path.yaml"), "--quiet", "--set",
+                                  "time.duration=1", "--vary", "controller.gain=0.5,1", "--labels", "half\nslow,one",
+                                  "--out", out.string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return swarmbox_cli(args);
+  };
+  REQUIRE(sweep(dir / "s0", {"--shard", "0/2"}).status == cli::kOk);
+  REQUIRE(sweep(dir / "s1", {"--shard", "1/2"}).status == cli::kOk);
+  const std::string csv = read_text(dir.path() / "s1" / "sweep.csv");
+  const std::vector<std::string> header = split_csv_line(csv.substr(0, csv.find('\n')));
+  const auto edited = [&](const std::string& name, const std::string& cell) {
+    const std::size_t at = static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+    REQUIRE(at < header.size());
+    const std::size_t start = csv.find("\n1,") + 1;
+    std::vector<std::string> row = split_csv_line(csv.substr(start, csv.find('\n', start) - start));
+    row[at] = cell;
+    std::string line;
+    for (const std::string& f : row) line += (line.empty() ? "" : ",") + csv_field(f);
+    fs::remove_all(dir.path() / "e");
+    fs::copy(dir.path() / "s1", dir.path() / "e", fs::copy_options::recursive);
+    write_text(dir.path() / "e" / "sweep.csv", csv.substr(0, start) + line + "\n");
+    fs::remove_all(dir.path() / "m");
+    return swarmbox_cli({"merge", dir / "s0", dir / "e", "--out", dir / "m", "--quiet"});
+  };
+  for (const auto& [name, cell, said] :
+       std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"seed", "7", "has seed 7, this study's"},
+           {"collisions", "", "column collisions: blank"},
+           {"collisions", "1.5", "'1.5' is not a count"},
+           {"robots", "-4", "'-4' is not a count"},
+           {"converged", "", "column converged: blank"},
+           {"collided", "yes", "'yes' is not true or false"}}) {
+    const Outcome o = edited(name, cell);
+    INFO(name << " = '" << cell << "': " << o.err);
+    CHECK(o.status == cli::kBadInput);
+    CHECK(has(o.err, said));
+    CHECK_FALSE(fs::exists(dir.path() / "m"));
+  }
+  // the same row untouched merges: the check refuses edits, not what a run writes
+  Outcome o = edited("label", "one");
+  INFO(o.err);
+  REQUIRE(o.status == cli::kOk);
+
+  CHECK(csv_field("a\rb") == "\"a\rb\"");
+  const CsvRecords records = split_csv_records("h\n1,\"a\nb\",c\n2,d\n3,torn");
+  REQUIRE(records.records.size() == 3);
+  CHECK(records.records[1].text == "1,\"a\nb\",c");
+  CHECK(records.records[2].line == 4);
+  CHECK(records.unterminated == "3,torn");
+
+  o = swarmbox_cli({"report", dir / "m", "--out", dir / "study.html"});
+  INFO(o.err);
+  CHECK(o.status == cli::kOk);
+  CHECK(has(read_text(dir.path() / "study.html"), "half"));
+  // a run folder whose marker lists figures it no longer holds: refused, naming them
+  fs::copy(dir.path() / "m" / "1_one", dir.path() / "run", fs::copy_options::recursive);
+  REQUIRE(fs::remove(dir.path() / "run" / "trajectories.png"));
+  REQUIRE(fs::remove(dir.path() / "run" / "disagreement.png"));
+  o = swarmbox_cli({"report", dir / "run", "--out", dir / "run.html"});
+  CHECK(o.status == cli::kBadInput);
+  CHECK(has(o.err, "are missing"));
+  CHECK(has(o.err, "trajectories.png"));
+  CHECK_FALSE(fs::exists(dir.path() / "run.html"));
+  // a comparison is not a run whose world.yaml went missing: it is said what it is, and what to give
+  REQUIRE(swarmbox_cli({"compare", (dir.path() / "m" / "0_half_slow").string(), (dir.path() / "m" / "1_one").string(),
+                        "--out", dir / "cmp", "-q"})
+              .status == cli::kOk);
+  o = swarmbox_cli({"report", dir / "cmp", "--out", dir / "cmp.html"});
+  CHECK(o.status == cli::kBadInput);
+  CHECK(has(o.err, "a comparison (swarmbox compare's output)"));
+  CHECK(has(o.err, "1_one"));
+  CHECK_FALSE(has(o.err, "world.yaml"));
+  CHECK_FALSE(fs::exists(dir.path() / "cmp.html"));
+}
+
 TEST_CASE("one sample is counted once, however its value is spelled") {
   ScratchFolder dir("study-identity");
   const auto sweep = [&](std::vector<std::string> extra) {
@@ -435,7 +520,7 @@ TEST_CASE("one sample is counted once, however its value is spelled") {
             "seed 1 is given twice"));
 }
 
-TEST_CASE("the example studies: consensus time falls like 1/N; a short radius fragments the flock") {
+TEST_CASE("the example studies: consensus time falls like 1/N, a short radius fragments the flock") {
   {
     const World w = lab_world("study_consensus_time_vs_n.yaml");
     REQUIRE(w.sweep);

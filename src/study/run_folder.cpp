@@ -29,7 +29,7 @@ std::ifstream open(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in)
     unreadable(file, file.filename() == "world.yaml"
-                         ? "missing (runs keep the world they ran as world.yaml since swarmbox 0.3; run it again)"
+                         ? "missing (a run's folder keeps the world it ran as world.yaml; is this a run's folder?)"
                          : "missing");
   return in;
 }

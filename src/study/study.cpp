@@ -1,10 +1,11 @@
 #include "swarmbox/study/study.hpp"
 
-#include <map>
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "swarmbox/analysis/analysis_plan.hpp"
@@ -75,8 +76,16 @@ std::vector<Metric> metrics_of(StudyKind kind, const World& world) {
                        {"max_components", "most components", false, true},
                        {"fragmented", "runs ending fragmented", true},
                        {"final_velocity_disagreement", "final velocity disagreement [m/s]", false, true}});
-  for (const WorldMetric& user : world.metrics)
-    for (const char* stat : kMetricStatistics) m.push_back({user.name + "_" + stat, user.name + ", " + stat, false});
+  for (std::size_t k = 4; k < m.size(); ++k) m[k].group = 1;
+  for (Metric& column : m)
+    column.count = column.name == "robots" || column.name == "collisions" || column.name == "final_components" ||
+                   column.name == "max_components";
+  for (std::size_t u = 0; u < world.metrics.size(); ++u)
+    for (const char* stat : kMetricStatistics) {
+      const std::string& name = world.metrics[u].name;
+      m.push_back({name + "_" + stat, name + ", " + stat});
+      m.back().group = 2 + u;
+    }
   return m;
 }
 
@@ -96,7 +105,7 @@ std::string one_line(std::string text) {
 }  // namespace
 
 std::string csv_field(const std::string& text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
   std::string quoted = "\"";
   for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
   return quoted + "\"";
@@ -125,6 +134,26 @@ std::vector<std::string> split_csv_line(const std::string& line) {
     }
   }
   return fields;
+}
+
+CsvRecords split_csv_records(const std::string& text) {
+  CsvRecords out;
+  std::size_t start = 0, line = 1;
+  while (start < text.size()) {
+    std::size_t end = start;
+    bool quoted = false;
+    for (; end < text.size() && (quoted || text[end] != '\n'); ++end)
+      if (text[end] == '"') quoted = !quoted;
+    if (end == text.size()) {
+      out.unterminated = text.substr(start);
+      break;
+    }
+    CsvRecord record{text.substr(start, end - start), line};
+    line += 1 + static_cast<std::size_t>(std::count(record.text.begin(), record.text.end(), '\n'));
+    out.records.push_back(std::move(record));
+    start = end + 1;
+  }
+  return out;
 }
 
 Study::Study(std::string world_file, std::vector<Override> sets, StudySpec spec)
@@ -315,12 +344,15 @@ StudyRow Study::parse_csv_line(const std::string& line) const {
       throw std::invalid_argument("run " + f[0] + " has " + spec_.axes[a].key + " = " + f[1 + a] + ", this study's " +
                                   spec_.axes[a].values[r.values[a]]);
   row.seed = f[1 + axes];
-  if (r.seed && row.seed != std::to_string(*r.seed))
-    throw std::invalid_argument("run " + f[0] + " has seed " + row.seed + ", this study's " + std::to_string(*r.seed));
   std::uint64_t seed = 0;
   if (const auto s = std::from_chars(row.seed.data(), row.seed.data() + row.seed.size(), seed);
       row.seed.empty() || s.ec != std::errc() || s.ptr != row.seed.data() + row.seed.size())
     throw std::invalid_argument("run " + f[0] + ", column seed: '" + row.seed + "' is not a seed");
+  // the seed the run takes: the study's, or else its world's (the base's, unless the seed is swept)
+  const std::uint64_t expected_seed = r.seed ? *r.seed : seed_swept() ? world(index).seed : base_.seed;
+  if (seed != expected_seed)
+    throw std::invalid_argument("run " + f[0] + " has seed " + row.seed + ", this study's " +
+                                std::to_string(expected_seed));
   if (f[2 + axes] != r.label)
     throw std::invalid_argument("run " + f[0] + ", column label: '" + f[2 + axes] + "', this study's '" + r.label + "'");
   row.has_folder = !f[3 + axes].empty();
@@ -331,20 +363,48 @@ StudyRow Study::parse_csv_line(const std::string& line) const {
                      f.begin() + static_cast<long>(4 + axes + metrics_.size()));
   row.error = f[expected - 2];
   row.verdict = f[expected - 1];
-  // every cell the statistics read: a number, true/false, or empty (nothing to measure)
-  for (std::size_t m = 0; m < metrics_.size(); ++m) {
-    const std::string& cell = row.metrics[m];
-    if (cell.empty()) continue;
-    if (!row.error.empty())
-      throw std::invalid_argument("run " + f[0] + ", column " + metrics_[m].name + ": '" + cell +
-                                  "' beside an error (a failed run measures nothing)");
-    double v = 0.0;
-    const bool ok = metrics_[m].flag ? (cell == "true" || cell == "false") : is_number(cell, v) && std::isfinite(v);
-    if (!ok)
-      throw std::invalid_argument("run " + f[0] + ", column " + metrics_[m].name + ": '" + cell + "' is not " +
-                                  (metrics_[m].flag ? "true or false" : "a number"));
-  }
+  check_metric_cells(row, f[0]);
   return row;
+}
+
+// every cell the statistics read, by its column's kind: a flag, a count, a number, or empty where
+// the run measured nothing. A run that failed measures nothing; one that did not writes group 0
+// whole, and every flag and count of any other group it wrote.
+void Study::check_metric_cells(const StudyRow& row, const std::string& run) const {
+  std::set<std::size_t> written{0};
+  if (row.error.empty())
+    for (std::size_t m = 0; m < metrics_.size(); ++m)
+      if (!row.metrics[m].empty()) written.insert(metrics_[m].group);
+  for (std::size_t m = 0; m < metrics_.size(); ++m) {
+    const Metric& column = metrics_[m];
+    const std::string& cell = row.metrics[m];
+    const std::string where = "run " + run + ", column " + column.name + ": ";
+    if (!row.error.empty()) {
+      if (!cell.empty()) throw std::invalid_argument(where + "'" + cell + "' beside an error (a failed run measures nothing)");
+      continue;
+    }
+    if (cell.empty()) {
+      if ((column.flag || column.count) && written.count(column.group))
+        throw std::invalid_argument(where + "blank, where every run that did not fail writes " +
+                                    (column.flag ? "true or false" : "a count"));
+      continue;
+    }
+    double v = 0.0;
+    std::uint64_t whole = 0;
+    const auto counted = std::from_chars(cell.data(), cell.data() + cell.size(), whole);
+    const bool ok = column.flag    ? cell == "true" || cell == "false"
+                    : column.count ? counted.ec == std::errc() && counted.ptr == cell.data() + cell.size()
+                                   : is_number(cell, v) && std::isfinite(v);
+    if (!ok)
+      throw std::invalid_argument(where + "'" + cell + "' is not " +
+                                  (column.flag    ? "true or false"
+                                   : column.count ? "a count (a whole number, 0 or more)"
+                                                  : "a number"));
+  }
+}
+
+bool Study::seed_swept() const {
+  return std::any_of(spec_.axes.begin(), spec_.axes.end(), [](const SweepSpec& a) { return a.key == "seed"; });
 }
 
 }  // namespace swarmbox

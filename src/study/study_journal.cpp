@@ -28,27 +28,20 @@ std::string read_back(const fs::path& file, const char* what) {
 std::vector<StudyRow> read_study_rows(const Study& study, const fs::path& csv) {
   const std::string text = read_back(csv, "the study's table");
   std::vector<StudyRow> rows;
-  std::size_t start = 0, line_number = 0, record_number = 0;
-  while (start < text.size()) {
-    // a record ends at a newline outside quotes: a label, a value or an error may hold newlines
-    std::size_t end = start;
-    bool quoted = false;
-    for (; end < text.size() && (quoted || text[end] != '\n'); ++end)
-      if (text[end] == '"') quoted = !quoted;
-    if (end == text.size()) break;  // torn: the study stopped while writing it
-    const std::string line = text.substr(start, end - start);
-    start = end + 1;
-    const std::size_t first_line = ++line_number;
-    line_number += static_cast<std::size_t>(std::count(line.begin(), line.end(), '\n'));
-    if (record_number++ == 0) {
-      if (line != study.csv_header())
-        throw std::invalid_argument(csv.string() + ": its columns are not this study's (" + line.substr(0, 80) + "…)");
+  // a torn last record is the study stopping while writing it: that run runs again
+  const std::vector<CsvRecord> records = split_csv_records(text).records;
+  for (std::size_t r = 0; r < records.size(); ++r) {
+    const CsvRecord& record = records[r];
+    if (r == 0) {
+      if (record.text != study.csv_header())
+        throw std::invalid_argument(csv.string() + ": its columns are not this study's (" + record.text.substr(0, 80) +
+                                    "…)");
       continue;
     }
     try {
-      rows.push_back(study.parse_csv_line(line));
+      rows.push_back(study.parse_csv_line(record.text));
     } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(csv.string() + ":" + std::to_string(first_line) + ": " + e.what());
+      throw std::invalid_argument(csv.string() + ":" + std::to_string(record.line) + ": " + e.what());
     }
   }
   return rows;

@@ -31,6 +31,11 @@ struct Metric {
   std::string title;  ///< for axes, e.g. "time to consensus [s]"
   bool flag = false;  ///< true/false cells; statistics treat them as 0/1 (a proportion)
   bool nonnegative = false;  ///< never below 0 (a count, a distance, a time): its interval is cut at 0
+  bool count = false;        ///< a whole number of things (robots, episodes, components)
+  /// Cells a run writes together: 0, written by every run that did not fail; 1, its analysis's (all
+  /// blank where the analysis did not run); 2 + k, the world's k-th own metric. Within a written
+  /// group, flags and counts are never blank: a reader of a hand-edited row can tell.
+  std::size_t group = 0;
 };
 
 /// What run i of a study is.
@@ -106,6 +111,8 @@ class Study {
   StudyRow parse_csv_line(const std::string& line) const;
 
  private:
+  void check_metric_cells(const StudyRow& row, const std::string& run) const;
+  bool seed_swept() const;
   Study(std::string world_file, std::string world_text, std::vector<Override> sets, StudySpec spec);
   static Study from_json(const Json& description);
   std::string world_file_, world_text_;
@@ -137,5 +144,19 @@ StudyRow run_study_run(const Study& study, std::size_t index, const RunStudyOpti
 std::string csv_field(const std::string& text);
 /// A CSV line split into fields (quotes undone).
 std::vector<std::string> split_csv_line(const std::string& line);
+
+/// One record of a CSV text: it ends at a newline outside quotes (a label, a value or an error
+/// may hold newlines), so it may span lines; `line` is the line it starts on, from 1.
+struct CsvRecord {
+  std::string text;
+  std::size_t line = 0;
+};
+/// The records of a CSV text, header first. What follows the last newline (a record torn by a stop
+/// while writing it, or a file whose end was edited) is `unterminated`, not a record.
+struct CsvRecords {
+  std::vector<CsvRecord> records;
+  std::string unterminated;
+};
+CsvRecords split_csv_records(const std::string& text);
 
 }  // namespace swarmbox
