@@ -55,6 +55,8 @@ swarmbox_warnings(swarmbox_tests)
 # the sanitizers (scripts/sanitize.sh): a false positive in libstdc++, not in these tests
 set_source_files_properties(test_report.cpp test_svg.cpp test_expectations.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 doctest_discover_tests(swarmbox_tests WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+add_test(NAME "every doctest case runs under ctest: no name holds a semicolon"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_names.sh $<TARGET_FILE:swarmbox_tests>)
 
 # plugins that misbehave (test_nothing_lost.cpp loads them into the swarmbox program)
 foreach(plugin misbehaving_laws bad_registration)

@@ -20,8 +20,8 @@ study() {  # seeds, then more arguments
     --vary 'robots[0].count=5,10' --vary controller.gain=0.5,1,2 --seeds "$seeds" "$@"
 }
 
-long_study() {  # 72 runs of 100 and 200 robots: about 7 s on two ranks
-  echo sweep "$src/worlds/consensus_convergence_vs_n.yaml" --quiet --set time.duration=5 \
+long_study() {  # 72 runs of 100 and 200 robots: about 4 s on two ranks, the signal lands seconds before its end
+  echo sweep "$src/worlds/consensus_convergence_vs_n.yaml" --quiet --set time.duration=20 \
     --vary 'robots[0].count=100,200' --vary controller.gain=0.5,1,2 --seeds 1:12 --summary-only "$@"
 }
 

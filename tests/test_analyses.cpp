@@ -124,7 +124,7 @@ TEST_CASE("a law's own metric may not take a name metrics.csv gives its own colu
   CHECK_THROWS_AS(register_metric("t", spread), std::invalid_argument);
 }
 
-TEST_CASE("analysis: in a world chooses the analyses whatever the law; none switches them off") {
+TEST_CASE("analysis: in a world chooses the analyses whatever the law, none switches them off") {
   std::vector<Override> sets = kEuler;
   sets.push_back({"controller", "{type: test_sum_consensus}"});
   sets.push_back({"analysis", "[{consensus: {gain: 2, tolerance: 0.01}}, {navigation: {goal: [1, 2]}}]"});

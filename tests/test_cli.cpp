@@ -209,7 +209,7 @@ TEST_CASE("swarmbox --version says the version, and a mistyped command gets the 
             std::string("version: ") + SWARMBOX_VERSION_STRING + "\n"));
 }
 
-TEST_CASE("-q prints errors only; without it the files, verdicts and notes") {
+TEST_CASE("-q prints errors only, without it the files, verdicts and notes") {
   ScratchFolder dir("quiet");
   const std::vector<std::string> run{"run", world_path("consensus_all_to_all_5.yaml"), "--no-plots", "--set",
                                      "time.dt=0.5"};  // past the stability bound: a warning
@@ -256,12 +256,15 @@ TEST_CASE("progress goes through every phase: a bar on a terminal, plain lines i
     progress.update(64, 128);
     progress.progress("figures", 1, 9);
     progress.progress("video", 10, 300);
+    progress.progress("video", 11, 300);  // within 5 s of the last line: not shown
+    progress.progress("video", 300, 300);  // its end: always shown, once
+    progress.progress("video", 300, 300);
   }
   stderr = saved;
   std::fclose(log);
   const std::string lines(text, size);
   std::free(text);
-  CHECK(lines == "stepping: 64/128 (50%)\nfigures: 1/9 (11%)\nvideo: 10/300 (3%)\n");
+  CHECK(lines == "stepping: 64/128 (50%)\nfigures: 1/9 (11%)\nvideo: 10/300 (3%)\nvideo: 300/300 (100%)\n");
   CHECK(lines.find('\r') == std::string::npos);
   CHECK(lines.find('\033') == std::string::npos);
 }

@@ -123,7 +123,7 @@ TEST_CASE("swarmbox test: one line per scenario, a failing seed named, the same 
   CHECK(one.status == 1);
   CHECK(has(one.out, "pass  " + (dir / "a_path.yaml")));
   CHECK(has(one.out, "[seed 1]"));
-  CHECK(has(one.out, "FAIL  " + (dir / "b_random.yaml") + " [seed"));
+  CHECK(has(one.out, "FAIL  " + (dir / "b_random.yaml") + "[seed"));
   CHECK(has(one.out, "min_clearance ≥ 0.4 m: closest clearance"));
   CHECK(has(one.out, "1 skipped"));
   const std::regex times(R"(\(\d+\.\d\d s\)|time="[0-9.]+")");

@@ -12,6 +12,7 @@
 #include "swarmbox/analysis/lattice_metrics.hpp"
 #include "swarmbox/control/flocking.hpp"
 #include "swarmbox/control/potential.hpp"
+#include "swarmbox/outputs/summary_json.hpp"
 #include "swarmbox/sim/network.hpp"
 #include "swarmbox/study/sweep.hpp"
 
@@ -113,6 +114,60 @@ TEST_CASE("a smaller radius breaks the flock into more pieces") {
   CHECK(sweep.rows.back().result.flocking->final_components == 1);
   for (std::size_t k = 1; k < sweep.rows.size(); ++k)
     CHECK(sweep.rows[k].result.flocking->final_components <= sweep.rows[k - 1].result.flocking->final_components);
+}
+
+TEST_CASE("a flock whose network breaks apart is called fragmented: its groups, how they move, and when") {
+  // before: the verdict led with the flock's alignment and predicted velocity as if it were one,
+  // and said "2 components at the end" last; summary.json named no group
+  // two trios flying apart: one network at t = 0, two soon after
+  const RunResult r = simulate(world_from_yaml(
+      "time: {dt: 0.01, duration: 5}\nphysics: euler\nrobots:\n"
+      "  - {model: double_integrator, radius: 0, position: [[0, 0], [0.5, 0.3], [0.5, -0.3]], velocity: [-1, 0]}\n"
+      "  - {model: double_integrator, radius: 0, position: [[1.5, 0], [2, 0.3], [2, -0.3]], velocity: [1, 0]}\n"
+      "network: {type: radius, rho: 1.2}\ncontroller: {type: flocking, alpha: 0.2, beta: 0.1, gamma: 0}\n",
+      "apart.yaml"));
+  const FlockingOutcome& f = *r.flocking;
+  REQUIRE(f.final_components > 1);
+  REQUIRE(f.fragments.size() == static_cast<std::size_t>(f.final_components));
+  REQUIRE(f.fragmented_at);
+  CHECK(f.initial_components == 1);
+  // the groups partition the robots, and no robot hears one of another group at the end
+  std::vector<int> group_of(r.final.size(), -1);
+  for (std::size_t g = 0; g < f.fragments.size(); ++g) {
+    Vec2 v;
+    for (int i : f.fragments[g].robots) {
+      CHECK(group_of[static_cast<std::size_t>(i)] == -1);
+      group_of[static_cast<std::size_t>(i)] = static_cast<int>(g);
+      v += r.final.velocity(static_cast<std::size_t>(i));
+    }
+    v = (1.0 / static_cast<double>(f.fragments[g].robots.size())) * v;
+    CHECK(norm(v - f.fragments[g].mean_velocity) < 1e-12);
+  }
+  for (std::size_t i = 0; i < r.final.size(); ++i) {
+    CHECK(group_of[i] >= 0);
+    for (std::size_t j = i + 1; j < r.final.size(); ++j)
+      if (group_of[i] != group_of[j]) CHECK(norm(r.final.position(i) - r.final.position(j)) > 1.2);
+  }
+  const std::string verdict = flocking_verdict(f);
+  INFO(verdict);
+  CHECK(verdict.rfind("flocking: FRAGMENTED: the network broke apart at t = ", 0) == 0);
+  CHECK(has(verdict, "groups: robots "));
+  CHECK(has(verdict, "not one they share"));
+  const Json j = flocking_json(f);
+  REQUIRE(j["fragmented"].is_object());
+  CHECK(j["fragmented"]["groups"].size() == f.fragments.size());
+  CHECK(j["fragmented"]["at"] == *f.fragmented_at);
+
+  CHECK(f.fragments.size() == 2);
+  // a lattice too sparse for ρ = 2 starts in pieces: said so, not "broke apart"
+  const RunResult sparse = simulate(lab_world("flocking_radius.yaml", {{"network.rho", "2"}}));
+  REQUIRE(sparse.flocking->initial_components > 1);
+  CHECK(has(flocking_verdict(*sparse.flocking), "FRAGMENTED: the network started in " +
+                                                    std::to_string(sparse.flocking->initial_components) + " pieces"));
+  const RunResult whole = simulate(lab_world("flocking_radius.yaml"));
+  CHECK(whole.flocking->final_components == 1);
+  CHECK(flocking_json(*whole.flocking)["fragmented"].is_null());
+  CHECK_FALSE(has(flocking_verdict(*whole.flocking), "FRAGMENTED"));
 }
 
 TEST_CASE("the separation gain study spaces the flock wider as gamma grows") {

@@ -120,7 +120,7 @@ TEST_CASE("bad sensing and network values are refused at their key") {
   CHECK(has(world_error_of(head + "walls: [{from: [0, -1], to: [0, 1]}]\n").what(), "starts across wall 0"));
 }
 
-TEST_CASE("a wall repels like a point obstacle at its nearest point; Box2D's walls stop robots; contacts are counted") {
+TEST_CASE("a wall repels like a point obstacle at its nearest point, Box2D's walls stop robots, contacts are counted") {
   PotentialFieldSpec spec;
   spec.alpha = 0.0;
   spec.walls = {{{0.0, -1.0}, {0.0, 1.0}, false}};

@@ -147,7 +147,7 @@ controller: {type: flocking, alpha: 1}
   }
 }
 
-TEST_CASE("circle tracking draws the reference circle with a legend entry; legend glyphs match the plot's") {
+TEST_CASE("circle tracking draws the reference circle with a legend entry, legend glyphs match the plot's") {
   const World world = lab_world("flocking_circle_complete.yaml");
   const Record r = recorded_run(world);
   const auto circle = reference_circle(world, r);

@@ -81,7 +81,7 @@ TEST_CASE("the sparse analysis of a network in pieces: a big component, small on
   check_against_dense(radius_world(700, 40.0, 1.5));
 }
 
-TEST_CASE("a big complete graph's spectrum is 0 and N, in closed form; an explicit graph's edges are read") {
+TEST_CASE("a big complete graph's spectrum is 0 and N, in closed form, an explicit graph's edges are read") {
   const World world = radius_world(3000, 1.0, 0.0, "{type: complete}");
   const GraphAnalysis g = analyze_network(*world.network, initial_state(world));
   CHECK(g.spectrum_complete);

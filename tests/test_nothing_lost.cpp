@@ -379,7 +379,7 @@ TEST_CASE("a second Ctrl-C ends a run whose law is stuck") {
 
 // Before: `nohup swarmbox sweep ... &` died on SIGHUP: swarmbox installed its handler over the
 // inherited "ignore".
-TEST_CASE("a signal the parent ignores stays ignored; the others still stop the run cleanly") {
+TEST_CASE("a signal the parent ignores stays ignored, the others still stop the run cleanly") {
   ScratchFolder dir("lost-nohup");
   write_text(dir.path() / "long.yaml", R"(name: long
 time: {dt: 0.001, duration: 1000000}

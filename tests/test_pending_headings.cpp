@@ -128,7 +128,7 @@ robots:
   }
 }
 
-TEST_CASE("a heading noted but not settled is the last noted velocity's; at rest the last one stays") {
+TEST_CASE("a heading noted but not settled is the last noted velocity's, at rest the last one stays") {
   State s(3);
   s.heading[0] = 0.5, s.heading[1] = 0.25, s.heading[2] = -1.0;
   PendingHeadings pending(3);

@@ -183,7 +183,7 @@ TEST_CASE("the barrier keeps every pair of a 100-robot swap through the centre a
   CHECK(simulate(bare).collisions.robot_robot > 0);
 }
 
-TEST_CASE("with boundary: true the barrier keeps robots inside the arena; without it they leave") {
+TEST_CASE("with boundary: true the barrier keeps robots inside the arena, without it they leave") {
   const std::string yaml =
       "time: {dt: 0.05, duration: 8}\nphysics: euler\narena: {x: [-1, 1], y: [-1, 1]}\nrobots:\n"
       "  - model: single_integrator\n    radius: 0.05\n    count: 4\n    position: [[0, 0], [0.3, 0], [0, 0.3], [-0.3, -0.3]]\n"
@@ -276,7 +276,7 @@ TEST_CASE("a footprint ahead of the axle is where collisions are measured and wh
             "only unicycle_kinematic and differential_drive robots take 'footprint_offset'"));
 }
 
-TEST_CASE("a group's own controller drives its robots; waypoints are gone round in turn") {
+TEST_CASE("a group's own controller drives its robots, waypoints are gone round in turn") {
   const std::string yaml =
       "time: {dt: 0.05, duration: 40}\nphysics: euler\nrobots:\n"
       "  - label: leader\n    model: single_integrator\n    position: [[0, 0]]\n"
@@ -309,4 +309,47 @@ TEST_CASE("a group's own controller drives its robots; waypoints are gone round 
                            "safety: {barrier: {acts_on: inputs}}\n")
                 .what(),
             "safety.barrier.acts_on: without a controller.mapping"));
+}
+
+TEST_CASE("through a mapping, consensus and formation are measured at the points the law drives") {
+  // before: worlds/robotarium/consensus.yaml measured the axles, 0.05 m behind the points the law
+  // moves: a rate of 0.058/s against 0.269 predicted, the disagreement floored at 0.05 m
+  const World w = load_world(world_path("robotarium/consensus.yaml"));
+  const RunResult r = simulate(w);
+  REQUIRE(r.consensus);
+  const ConsensusOutcome& c = *r.consensus;
+  CHECK(c.measured_ahead == 0.05);
+  REQUIRE(c.measured_rate);
+  CHECK(std::abs(*c.measured_rate / c.predicted.rate_discrete - 1.0) < 0.01);
+  CHECK(c.final_disagreement < 1e-3);
+  CHECK(c.time_to_consensus);
+  // the initial disagreement is the points', not the axles': recomputed here from the start
+  const State s0 = initial_state(w);
+  State points = s0;
+  for (std::size_t i = 0; i < s0.size(); ++i) {
+    const Vec2 q = projected_point(s0.position(i), s0.heading[i], 0.05);
+    points.x[i] = q.x, points.y[i] = q.y;
+  }
+  CHECK(c.initial_disagreement == doctest::Approx(disagreement(points, c.predicted.groups)).epsilon(1e-12));
+  CHECK(has(consensus_verdict(c), "Measured at the points 0.05 m ahead of the axles"));
+
+  // formation through a projection: its error is the points' too
+  World f = load_world(world_path("robotarium/formation_control.yaml"),
+                       {{"controller.mapping", "{si_to_unicycle: {projection_distance: 0.05}}"}});
+  Simulation sim(f);
+  while (!sim.done()) sim.step();
+  const RunResult fr = sim.result();
+  const auto formation = std::find_if(fr.analyses.begin(), fr.analyses.end(), [](const auto& a) { return a.first == "formation"; });
+  REQUIRE(formation != fr.analyses.end());
+  CHECK(formation->second["measured_ahead"] == 0.05);
+  const State& end = sim.state();
+  const FormationSpec& spec = *sim.analyses().formation;
+  double worst = 0.0;
+  const std::size_t n = end.size();
+  const auto q = [&](std::size_t i) { return projected_point(end.position(i), end.heading[i], 0.05); };
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < n; ++j)
+      if (i != j && spec.distances[i * n + j] > 0.0)
+        worst = std::max(worst, std::abs(norm(q(j) - q(i)) - spec.distances[i * n + j]));
+  CHECK(formation->second["final_error"].get<double>() == doctest::Approx(worst).epsilon(1e-12));
 }

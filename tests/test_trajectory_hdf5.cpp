@@ -105,7 +105,7 @@ TEST_CASE("a file that is not a swarmbox trajectory.h5 is refused, naming it") {
                        doctest::Contains("robots need"), std::invalid_argument);
 }
 
-TEST_CASE("--format names the trajectory files; anything else is refused with the formats there are") {
+TEST_CASE("--format names the trajectory files, anything else is refused with the formats there are") {
   OutputOptions o;
   set_trajectory_formats(o, "hdf5");
   CHECK((!o.csv && o.hdf5));
