@@ -87,7 +87,7 @@ class Scenario(pytest.Item):
 
     def repr_failure(self, excinfo):
         if isinstance(excinfo.value, ScenarioFailed):
-            return f"{self.path}{'' if self.seed is None else f' [seed {self.seed}]'}:\n{excinfo.value}"
+            return f"{self.path}{'' if self.seed is None else f'[seed {self.seed}]'}:\n{excinfo.value}"
         return super().repr_failure(excinfo)
 
     def reportinfo(self):

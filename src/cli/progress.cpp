@@ -30,7 +30,7 @@ void Progress::clear() {
 
 void Progress::update(std::int64_t step, std::int64_t total) {
   // reading the clock is cheap, but not free: look every 64 steps
-  if (mode_ == Mode::off || (step & 63) != 0) return;
+  if (mode_ == Mode::off || ((step & 63) != 0 && step != total)) return;
   show("stepping", static_cast<double>(step), static_cast<double>(total));
 }
 
@@ -44,10 +44,15 @@ void Progress::show(const char* phase, double done, double total) {
   const bool new_phase = phase_ != phase;
   if (new_phase) {
     phase_ = phase;
+    ended_.clear();
     phase_start_ = now;
   }
   if (std::chrono::duration<double>(now - start_).count() < kQuietStart) return;
-  if (mode_ == Mode::terminal ? now - last_draw_ < kRedraw : !new_phase && now - last_draw_ < kLogLine) return;
+  // a phase's end is always shown, once: the last line says it got there, not "0/1 (0%)"
+  const bool ends = total > 0 && done >= total && ended_ != phase_;
+  if (ends) ended_ = phase_;
+  if (!ends && (mode_ == Mode::terminal ? now - last_draw_ < kRedraw : !new_phase && now - last_draw_ < kLogLine))
+    return;
   last_draw_ = now;
   const double fraction = total > 0 ? std::min(1.0, done / total) : 1.0;
   const double elapsed = std::chrono::duration<double>(now - phase_start_).count();

@@ -33,6 +33,7 @@ class Progress final : public ProgressSink {
   Mode mode_;
   bool shown_ = false;
   std::string phase_;
+  std::string ended_;  // the phase whose end was last shown
   Clock::time_point start_, phase_start_, last_draw_;
 };
 

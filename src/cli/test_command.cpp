@@ -168,13 +168,13 @@ int test_command(const TestArgs& args) {
         skipped_reports.push_back(skip);
         continue;
       }
-      // -k picks scenarios, as pytest picks test ids: "crowded.yaml [seed 3]" by its seed too
+      // -k picks scenarios, as pytest picks test ids: "crowded.yaml[seed 3]" by its seed too
       const std::vector<std::uint64_t>& seeds = world->expect->seeds;
       for (std::size_t k = 0; k < std::max<std::size_t>(1, seeds.size()); ++k) {
         Scenario s;
         s.file = file;
         if (!seeds.empty()) s.seed = seeds[k];
-        s.name = file + (seeds.empty() ? "" : " [seed " + std::to_string(seeds[k]) + "]");
+        s.name = file + (seeds.empty() ? "" : "[seed " + std::to_string(seeds[k]) + "]");
         if (!selected(args.pattern, s.name, world->name)) {
           ++deselected;
           continue;

@@ -1,6 +1,7 @@
 #include "swarmbox/outputs/junit_xml.hpp"
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
 
@@ -20,6 +21,14 @@ std::string seconds_text(double s) {
   char text[32];
   std::snprintf(text, sizeof text, "%.3f", s);
   return text;
+}
+
+// its id within its file, as the pytest plugin names it: "crowded", "crowded[seed 3]"
+std::string case_name(const ScenarioReport& s) {
+  const std::string stem = std::filesystem::path(s.file).stem().string();
+  return s.name.size() > s.file.size() && s.name.compare(0, s.file.size(), s.file) == 0
+             ? stem + s.name.substr(s.file.size())
+             : stem;
 }
 
 }  // namespace
@@ -71,7 +80,8 @@ std::string junit_xml(const std::vector<ScenarioReport>& scenarios, double secon
            std::to_string(f) + "\" errors=\"" + std::to_string(e) + "\" skipped=\"" + std::to_string(k) +
            "\" time=\"" + seconds_text(t) + "\">\n";
     for (const ScenarioReport* s : cases) {
-      out += "    <testcase classname=\"" + escape(file) + "\" name=\"" + escape(s->name) + "\" time=\"" +
+      // as pytest's: the class is the file, the case its id within it ("crowded[seed 3]")
+      out += "    <testcase classname=\"" + escape(file) + "\" name=\"" + escape(case_name(*s)) + "\" time=\"" +
              seconds_text(s->seconds) + "\">\n";
       if (s->skipped) {
         out += "      <skipped message=\"the world has no expect: block\"/>\n";

@@ -486,6 +486,7 @@ std::vector<std::filesystem::path> write_figures(const std::vector<Figure>& figu
       written.push_back(file);
     }
   }
+  cancel.progress("figures", figures.size(), figures.size());
   return written;
 }
 

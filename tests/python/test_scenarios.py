@@ -29,11 +29,14 @@ def test_the_junit_report_reads_back_and_validates(binary, tmp_path):
     assert done.stdout.splitlines()[-1] == "1 passed, 2 failed, 1 skipped"
     root = ET.parse(report).getroot()
     assert root.tag == "testsuites" and root.get("tests") == "4" and root.get("failures") == "2"
+    # as pytest's JUnit: the class is the file, the name the case's id within it
     cases = {c.get("name"): c for c in root.iter("testcase")}
-    failing = cases[f"{tmp_path / 'worlds' / 'fails.yaml'} [seed 2]"]
+    assert sorted(cases) == ["fails[seed 1]", "fails[seed 2]", "passes", "plain"]
+    failing = cases["fails[seed 2]"]
+    assert failing.get("classname") == str(tmp_path / "worlds" / "fails.yaml")
     assert "reach_goal within 1 s: robot 0" in failing.find("failure").get("message")
     assert "reached the goal" in failing.find("system-out").text  # the run's verdicts
-    assert cases[str(tmp_path / "worlds" / "plain.yaml")].find("skipped") is not None
+    assert cases["plain"].find("skipped") is not None
     if shutil.which("xmllint") is None:
         pytest.skip("no xmllint (Debian's libxml2-utils)")
     valid = subprocess.run(["xmllint", "--noout", "--schema", str(SOURCE / "tests" / "junit.xsd"), str(report)],
@@ -50,7 +53,7 @@ def test_the_pytest_plugin_collects_worlds_with_expectations(tmp_path):
                           capture_output=True, text=True, cwd=tmp_path)
     assert done.returncode == 1, done.stdout + done.stderr
     assert "2 failed, 1 passed" in done.stdout
-    assert "fails.yaml [seed 1]:" in done.stdout and "reach_goal within 1 s: robot 0" in done.stdout
+    assert "fails.yaml[seed 1]:" in done.stdout and "reach_goal within 1 s: robot 0" in done.stdout
 
 
 def test_the_testing_assertions_say_what_failed():

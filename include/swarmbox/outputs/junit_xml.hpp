@@ -13,7 +13,7 @@ namespace swarmbox {
 /// One scenario of `swarmbox test`: a world file run with one seed.
 struct ScenarioReport {
   std::string file;                 ///< the world file, as given
-  std::string name;                 ///< "worlds/x.yaml", or "worlds/x.yaml [seed 3]"
+  std::string name;                 ///< its id: "worlds/x.yaml", or "worlds/x.yaml[seed 3]"
   std::string seed;                 ///< the seed it ran with
   bool skipped = false;             ///< the world has no expect:
   std::string error;                ///< the run failed (a blow-up, a law's exception): not a check's failure
