@@ -42,7 +42,7 @@ class ArrivalAnalysis final : public Analysis {
 // first fell below the tolerance, and at the end (summary.json's analyses.formation).
 class FormationAnalysis final : public Analysis {
  public:
-  explicit FormationAnalysis(const FormationSpec& spec) : spec_(spec) {}
+  FormationAnalysis(const World& world, const FormationSpec& spec) : spec_(spec), points_(world) {}
   void observe(const Observation& now) override {
     error_ = worst_error(now);
     if (!initial_) initial_ = error_;
@@ -53,13 +53,14 @@ class FormationAnalysis final : public Analysis {
                                               {"initial_error", initial_.value_or(0.0)},
                                               {"final_error", error_},
                                               {"formed", error_ <= spec_.tolerance},
-                                              {"time_formed", formed_at_ ? Json(*formed_at_) : Json(nullptr)}});
+                                              {"time_formed", formed_at_ ? Json(*formed_at_) : Json(nullptr)},
+                                              {"measured_ahead", points_.ahead()}});
   }
-  bool reads_headings(std::int64_t) const override { return false; }
+  bool reads_headings(std::int64_t) const override { return points_.ahead() > 0.0; }
 
  private:
-  double worst_error(const Observation& now) const {
-    const State& s = now.state;
+  double worst_error(const Observation& now) {
+    const State& s = points_.of(now.state);  // the points the law drives
     const std::size_t n = s.size();
     double worst = 0.0;
     const auto pair = [&](std::size_t i, std::size_t j) {
@@ -77,6 +78,7 @@ class FormationAnalysis final : public Analysis {
     return worst;
   }
   const FormationSpec& spec_;
+  LawPoints points_;
   double error_ = 0.0;
   std::optional<double> initial_, formed_at_;
 };
@@ -88,7 +90,7 @@ class ConsensusAnalysis final : public Analysis {
     tracker_.observe(now.state, now.collisions.step_robot_clearance(), now.network);
   }
   void conclude(const State& final_state, RunResult& r) const override { r.consensus = tracker_.finish(final_state); }
-  bool reads_headings(std::int64_t) const override { return false; }
+  bool reads_headings(std::int64_t) const override { return tracker_.reads_headings(); }
 
  private:
   ConsensusTracker tracker_;
@@ -140,8 +142,8 @@ AnalysisFactory find_analysis(const std::string& name) {
       return std::make_unique<ArrivalAnalysis>(*p.arrival);
     };
   if (name == "formation")
-    return [](const World&, const AnalysisPlan& p) -> std::unique_ptr<Analysis> {
-      return std::make_unique<FormationAnalysis>(*p.formation);
+    return [](const World& w, const AnalysisPlan& p) -> std::unique_ptr<Analysis> {
+      return std::make_unique<FormationAnalysis>(w, *p.formation);
     };
   if (name == "consensus")
     return [](const World& w, const AnalysisPlan& p) -> std::unique_ptr<Analysis> {

@@ -42,8 +42,10 @@ std::int64_t ConsensusTracker::stride_for(std::int64_t steps) {
 }
 
 ConsensusTracker::ConsensusTracker(const World& world, const ConsensusSpec& spec)
-    : world_(world), spec_(spec), stride_(stride_for(world.time.steps)) {
-  const State s0 = initial_state(world);
+    : world_(world), spec_(spec), stride_(stride_for(world.time.steps)), points_(world) {
+  const State initial = initial_state(world);
+  const State& s0 = points_.of(initial);
+  outcome_.measured_ahead = points_.ahead();
   outcome_.tolerance = spec.tolerance;
   outcome_.graph = analyze_network(*world.network, s0);
   std::vector<Vec2> p(s0.size());
@@ -62,25 +64,9 @@ ConsensusTracker::ConsensusTracker(const World& world, const ConsensusSpec& spec
   initial_components_ = static_cast<int>(outcome_.graph.components.size());
 }
 
-namespace {
-// The components of the network's rows by robot id, each sorted, ordered by their first robot
-std::vector<std::vector<int>> components_of(const Neighbors& rows, std::size_t n, std::vector<std::uint32_t>& parent) {
-  parent.resize(n);
-  for (std::uint32_t i = 0; i < n; ++i) parent[i] = i;
-  for (std::uint32_t i = 0; i < n; ++i)
-    for (std::uint32_t e = rows.begin[i]; e < rows.begin[i + 1]; ++e) union_find_join(parent, i, rows.index[e]);
-  std::vector<std::vector<int>> groups;
-  std::vector<int> group_of(n, -1);
-  for (std::uint32_t i = 0; i < n; ++i) {
-    const std::uint32_t root = union_find_root(parent, i);  // the smallest member: seen first
-    if (group_of[root] < 0) group_of[root] = static_cast<int>(groups.size()), groups.emplace_back();
-    groups[static_cast<std::size_t>(group_of[root])].push_back(static_cast<int>(i));
-  }
-  return groups;
-}
-}  // namespace
 
-void ConsensusTracker::observe(const State& s, double robot_clearance, const Network* network) {
+void ConsensusTracker::observe(const State& robots, double robot_clearance, const Network* network) {
+  const State& s = points_.of(robots);
   const double d = disagreement(s, outcome_.predicted.groups);
   const bool sampled = s.step % stride_ == 0 || s.step == world_.time.steps;
   if (tracks_components_ && network && sampled) {
@@ -89,7 +75,7 @@ void ConsensusTracker::observe(const State& s, double robot_clearance, const Net
     if (pieces > initial_components_ && !split_) split_ = NetworkSplit{s.time, pieces, {}, {}, {}};
     if (split_) split_->most_components = std::max(split_->most_components, pieces);
     if (split_ && s.step == world_.time.steps) {
-      split_->groups = components_of(network->neighbors(), s.size(), parent_);
+      split_->groups = component_groups(network->neighbors(), s.size(), parent_);
       for (const auto& members : split_->groups) {
         const Vec2 c = centroid(s, members);
         double spread = 0.0;
@@ -125,7 +111,8 @@ std::optional<ContactBlock> ConsensusTracker::contact_block(const ConsensusOutco
   return ContactBlock{last_clearance_ + 2.0 * max_radius_, 2.0 * max_radius_, *touching_since_};
 }
 
-ConsensusOutcome ConsensusTracker::finish(const State& s) const {
+ConsensusOutcome ConsensusTracker::finish(const State& robots) const {
+  const State& s = points_.of(robots);
   ConsensusOutcome o = outcome_;
   o.final_centroid = centroid(s, everyone(s.size()));
   o.final_disagreement = disagreement(s, o.predicted.groups);

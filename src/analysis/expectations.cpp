@@ -7,6 +7,7 @@
 
 #include "swarmbox/analysis/analysis.hpp"
 #include "swarmbox/analysis/lattice_metrics.hpp"
+#include "swarmbox/analysis/law_points.hpp"
 #include "swarmbox/run_result.hpp"
 #include "swarmbox/sim/collision.hpp"
 #include "swarmbox/sim/network.hpp"
@@ -33,7 +34,8 @@ double spread(const State& s, bool velocities) {
 // Watches every step for what the world's checks need.
 class ExpectationsAnalysis final : public Analysis {
  public:
-  explicit ExpectationsAnalysis(const World& world) : world_(world), evidence_(world.expect->checks.size()) {
+  explicit ExpectationsAnalysis(const World& world)
+      : world_(world), evidence_(world.expect->checks.size()), points_(world) {
     for (std::size_t k = 0; k < evidence_.size(); ++k) {
       const Expectation& c = world.expect->checks[k];
       if (c.kind != Expectation::Kind::reach_goal) continue;
@@ -60,8 +62,8 @@ class ExpectationsAnalysis final : public Analysis {
           }
           break;
         }
-        case Expectation::Kind::consensus:
-          below(e, spread(s, false), c.tolerance, s.time);
+        case Expectation::Kind::consensus:  // of the points the law drives, as the consensus analysis
+          below(e, spread(points_.of(s), false), c.tolerance, s.time);
           break;
         case Expectation::Kind::flock:
           if (c.aligned) below(e, spread(s, true), c.tolerance, s.time);
@@ -73,8 +75,8 @@ class ExpectationsAnalysis final : public Analysis {
           }
           break;
         case Expectation::Kind::metric:
-          if (c.metric == "disagreement" || c.metric == "velocity_disagreement")
-            statistics(e, spread(s, c.metric == "velocity_disagreement"));
+          if (c.metric == "disagreement") statistics(e, spread(points_.of(s), false));
+          if (c.metric == "velocity_disagreement") statistics(e, spread(s, true));
           break;
         case Expectation::Kind::no_collision:
         case Expectation::Kind::min_clearance:
@@ -84,7 +86,8 @@ class ExpectationsAnalysis final : public Analysis {
   }
 
   void conclude(const State&, RunResult& r) const override { r.expectations = evidence_; }
-  bool reads_headings(std::int64_t) const override { return false; }  // positions, velocities, the network
+  // positions, velocities, the network; the headings only to place the law's points
+  bool reads_headings(std::int64_t) const override { return points_.ahead() > 0.0; }
 
  private:
   static void below(CheckEvidence& e, double value, double tolerance, double t) {
@@ -102,6 +105,7 @@ class ExpectationsAnalysis final : public Analysis {
   const World& world_;
   std::vector<CheckEvidence> evidence_;
   std::vector<std::uint32_t> parent_;  // union–find scratch
+  LawPoints points_;  // consensus and disagreement: of the points the law drives
 };
 
 std::string num(double v) {

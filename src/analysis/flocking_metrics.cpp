@@ -91,6 +91,26 @@ void FlockingTracker::observe(const State& s, const Network& net, double robot_c
   const int pieces = components(net, s.size(), parent_);
   outcome_.max_components = std::max(outcome_.max_components, pieces);
   outcome_.final_components = pieces;
+  if (s.step == 0) outcome_.initial_components = pieces;
+  if (pieces > outcome_.initial_components && !outcome_.fragmented_at) outcome_.fragmented_at = s.time;
+  if (s.step == world_.time.steps && pieces > 1) {
+    outcome_.fragments.clear();
+    for (std::vector<int>& members : component_groups(net.neighbors(), s.size(), parent_)) {
+      FlockFragment piece;
+      for (int i : members) {
+        piece.centroid += s.position(static_cast<std::size_t>(i));
+        piece.mean_velocity += s.velocity(static_cast<std::size_t>(i));
+      }
+      const double k = 1.0 / static_cast<double>(members.size());
+      piece.centroid = k * piece.centroid;
+      piece.mean_velocity = k * piece.mean_velocity;
+      for (int i : members)
+        piece.velocity_spread =
+            std::max(piece.velocity_spread, norm(s.velocity(static_cast<std::size_t>(i)) - piece.mean_velocity));
+      piece.robots = std::move(members);
+      outcome_.fragments.push_back(std::move(piece));
+    }
+  }
   if (std::isfinite(robot_clearance)) {
     outcome_.min_clearance = std::min(outcome_.min_clearance, robot_clearance);
     // equal radii in the lab's worlds; with mixed radii this is a lower bound on the centre distance

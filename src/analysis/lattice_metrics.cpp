@@ -7,6 +7,21 @@
 
 namespace swarmbox {
 
+std::vector<std::vector<int>> component_groups(const Neighbors& rows, std::size_t n, std::vector<std::uint32_t>& parent) {
+  parent.resize(n);
+  for (std::uint32_t i = 0; i < n; ++i) parent[i] = i;
+  for (std::uint32_t i = 0; i < n; ++i)
+    for (std::uint32_t e = rows.begin[i]; e < rows.begin[i + 1]; ++e) union_find_join(parent, i, rows.index[e]);
+  std::vector<std::vector<int>> groups;
+  std::vector<int> group_of(n, -1);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const std::uint32_t root = union_find_root(parent, i);  // the smallest member: seen first
+    if (group_of[root] < 0) group_of[root] = static_cast<int>(groups.size()), groups.emplace_back();
+    groups[static_cast<std::size_t>(group_of[root])].push_back(static_cast<int>(i));
+  }
+  return groups;
+}
+
 int connected_components(const Neighbors& rows, std::size_t n, std::vector<std::uint32_t>& parent) {
   // rows in cell order where the network has them (a neighbour's entry is then near in memory);
   // the number of pieces is the same either way

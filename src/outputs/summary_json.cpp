@@ -416,7 +416,8 @@ Json consensus_json(const ConsensusOutcome& o) {
                 {"blocked_at", o.blocked ? Json(o.blocked->distance) : Json(nullptr)},
                 {"blocked_since", o.blocked ? Json(o.blocked->since) : Json(nullptr)},
                 {"rate_comparable", o.rate_comparable()},
-                {"rate_not_comparable_because", o.rate_comparable() ? Json(nullptr) : Json(rate_caveat(o))}};
+                {"rate_not_comparable_because", o.rate_comparable() ? Json(nullptr) : Json(rate_caveat(o))},
+                {"measured_ahead", o.measured_ahead}};
   if (o.split) {
     Json points_at_end = Json::array(), spreads = Json::array();
     for (std::size_t k = 0; k < listed(o.split->points.size(), n); ++k) {
@@ -434,7 +435,24 @@ Json consensus_json(const ConsensusOutcome& o) {
   return Json{{"initial_centroid", point(o.initial_centroid)}, {"predicted", predicted}, {"measured", measured}};
 }
 
+namespace {
+// where the positions of a consensus verdict are: the law's points, when they are not the axles
+std::string measured_where(const ConsensusOutcome& o) {
+  if (o.measured_ahead == 0.0) return "";
+  std::ostringstream out;
+  out << ". Measured at the points " << o.measured_ahead
+      << " m ahead of the axles, the ones the law drives through controller.mapping";
+  return out.str();
+}
+std::string consensus_verdict_text(const ConsensusOutcome& o);
+}  // namespace
+
 std::string consensus_verdict(const ConsensusOutcome& o) {
+  return consensus_verdict_text(o) + measured_where(o);
+}
+
+namespace {
+std::string consensus_verdict_text(const ConsensusOutcome& o) {
   std::ostringstream out;
   const ConsensusPrediction& p = o.predicted;
   if (!o.prediction_of.empty()) out << "(" << for_comparison(o.prediction_of) << ") ";
@@ -485,6 +503,7 @@ std::string consensus_verdict(const ConsensusOutcome& o) {
   if (!p.stable) out << ". WARNING: dt exceeds the stability bound " << p.dt_bound << " s";
   return out.str();
 }
+}  // namespace
 
 namespace {
 
@@ -532,6 +551,24 @@ Json flocking_json(const FlockingOutcome& o) {
          {"centroid_path_radius", optional_number(o.centroid_path_radius)},
          {"predicted_path_radius", optional_number(o.predicted_path_radius)}};
   if (!o.prediction_of.empty()) j["predictions_for_comparison"] = for_comparison(o.prediction_of);
+  j["fragmented"] = nullptr;
+  if (o.final_components > 1) {
+    std::size_t n = 0;
+    std::vector<std::vector<int>> groups;
+    for (const FlockFragment& f : o.fragments) n += f.robots.size(), groups.push_back(f.robots);
+    Json centroids = Json::array(), velocities = Json::array(), spreads = Json::array();
+    for (std::size_t k = 0; k < listed(o.fragments.size(), n); ++k) {
+      centroids.push_back(point(o.fragments[k].centroid));
+      velocities.push_back(point(o.fragments[k].mean_velocity));
+      spreads.push_back(o.fragments[k].velocity_spread);
+    }
+    j["fragmented"] = Json{{"at", optional_number(o.fragmented_at)},
+                           {"initial_components", o.initial_components},
+                           {"groups", groups_json(groups, n)},
+                           {"centroids", centroids},
+                           {"mean_velocities", velocities},
+                           {"velocity_spreads", spreads}};
+  }
   if (o.lattice) {
     const LatticeOutcome& l = *o.lattice;
     auto measures = [](const LatticeMeasures& m) {
@@ -558,16 +595,46 @@ Json flocking_json(const FlockingOutcome& o) {
   return j;
 }
 
+namespace {
+// "the network broke apart at t = 2.1 s; at the end 2 groups: robots 0–4 at (1, 2) moving (0.5, 0)
+// within 1e-3 m/s, robots 5–8 at ..."
+std::string fragments_text(const FlockingOutcome& o) {
+  std::ostringstream out;
+  if (o.initial_components == 1)
+    out << "the network broke apart at t = " << (o.fragmented_at ? *o.fragmented_at : NAN) << " s";
+  else
+  {
+    out << "the network started in " << o.initial_components << " pieces";
+    if (o.fragmented_at) out << ", and broke further apart at t = " << *o.fragmented_at << " s";
+  }
+  out << "; at the end " << o.final_components << " groups";
+  constexpr std::size_t kShown = 5;
+  for (std::size_t g = 0; g < o.fragments.size() && g < kShown; ++g) {
+    const FlockFragment& f = o.fragments[g];
+    const bool alone = f.robots.size() == 1;
+    out << (g ? ", " : ": ") << (alone ? "robot " : "robots ") << members_text(f.robots) << " at (" << f.centroid.x
+        << ", " << f.centroid.y << ") moving (" << f.mean_velocity.x << ", " << f.mean_velocity.y << ")";
+    if (!alone) out << " within " << f.velocity_spread << " m/s";
+  }
+  if (o.fragments.size() > kShown) out << ", and " << o.fragments.size() - kShown << " more groups";
+  return out.str();
+}
+}  // namespace
+
 std::string flocking_verdict(const FlockingOutcome& o) {
   std::ostringstream out;
   if (!o.prediction_of.empty()) out << "(" << for_comparison(o.prediction_of) << ") ";
-  out << "flocking: velocity disagreement " << o.initial_velocity_disagreement << " -> "
-      << o.final_velocity_disagreement << " m/s";
+  // what happened first: a flock in pieces is no flock, however its mean moves
+  const bool fragmented = o.final_components > 1;
+  out << "flocking: ";
+  if (fragmented) out << "FRAGMENTED: " << fragments_text(o) << ". Over all the robots: ";
+  out << "velocity disagreement " << o.initial_velocity_disagreement << " -> " << o.final_velocity_disagreement
+      << " m/s";
   if (o.time_aligned) out << " (aligned from t = " << *o.time_aligned << " s)";
   out << "; mean velocity (" << o.final_mean_velocity.x << ", " << o.final_mean_velocity.y << ")";
   if (o.predicted_velocity)
     out << ", predicted (" << o.predicted_velocity->x << ", " << o.predicted_velocity->y << "), off by "
-        << o.velocity_error;
+        << o.velocity_error << (fragmented ? " (the mean of the groups' velocities, not one they share)" : "");
   if (o.packed_since)
     out << "; " << packing_text(o);
   else
@@ -575,8 +642,12 @@ std::string flocking_verdict(const FlockingOutcome& o) {
   if (std::isfinite(o.min_separation))
     out << "; closest robots " << o.min_separation << " m apart over the run, " << o.min_separation_final
         << " m at the end, " << o.min_separation_last_quarter << " m at the closest over the last quarter";
-  out << "; " << o.final_components << " component" << (o.final_components == 1 ? "" : "s") << " at the end";
-  if (o.max_components > o.final_components) out << " (up to " << o.max_components << ")";
+  if (!fragmented) {
+    out << "; " << o.final_components << " component at the end";
+    if (o.max_components > o.final_components) out << " (up to " << o.max_components << ", joined again)";
+  } else if (o.max_components > o.final_components) {
+    out << "; up to " << o.max_components << " components during the run";
+  }
   if (o.tracking_error)
     out << "; tracking error " << *o.tracking_error << " m/s (" << *o.steady_state_error
         << " m/s beyond the first-order lag), centroid circle radius "

@@ -50,9 +50,19 @@ Figure components_figure(const World& world, const FlockingOutcome& o, int width
   lower.draw_frame(list, font(), "time t [s]", "separation [m]");
   lower.draw_legend(list, font(), legend);
   std::ostringstream note;
-  note << describe_run(world);
-  if (world.network && world.network->type == NetworkSpec::Type::radius)
-    note << " · ρ = " << world.network->rho << " m";
+  note << describe_run(world);  // the network's radius among the rest
+  // what the upper panel shows, in words: the outcome, not the setting
+  if (o.final_components > 1) {
+    note << " · fragmented: " << o.final_components << " groups at the end";
+    if (o.initial_components > 1)
+      note << ", " << o.initial_components << " at the start";
+    else if (o.fragmented_at)
+      note << ", apart from t = " << *o.fragmented_at << " s";
+  } else if (o.max_components > 1) {
+    note << " · in up to " << o.max_components << " pieces, whole again at the end";
+  } else {
+    note << " · connected throughout";
+  }
   draw_title(list, font(), width, "Fragmentation and separation", note.str());
   return fig;
 }

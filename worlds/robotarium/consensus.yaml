@@ -18,4 +18,4 @@ network: {type: graph, named: cycle}
 analysis: [{consensus: {tolerance: 0.01}}]
 expect:
   - no_collision: {between: walls}
-  - consensus: {within: 33, tolerance: 0.1}
+  - consensus: {within: 33, tolerance: 0.01}  # measured at the points the law drives: below 0.01 m from t ≈ 17 s

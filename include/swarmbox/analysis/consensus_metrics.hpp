@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "swarmbox/analysis/law_points.hpp"
 #include "swarmbox/analysis/spectral.hpp"
 #include "swarmbox/state.hpp"
 #include "swarmbox/world.hpp"
@@ -51,6 +52,9 @@ struct ConsensusOutcome {
   bool repulsion = false;                   ///< the robots repel each other: they settle apart, no decay to fit
   std::optional<ContactBlock> blocked;      ///< set when contact, not the graph, stopped the robots
   double tolerance = 0.0;                   ///< "consensus reached" within this [m]
+  /// Every position above is of the points this far ahead of the axles, the ones the law drives
+  /// through controller.mapping [m]; 0: of the robots' positions
+  double measured_ahead = 0.0;
   /// Whose prediction `predicted` is, when that law did not drive the run (analysis_plan.hpp);
   /// "" when it did
   std::string prediction_of;
@@ -74,6 +78,8 @@ class ConsensusTracker {
   /// components are counted at every sample, so a split is seen when it happens.
   void observe(const State& state, double robot_clearance = INFINITY, const Network* network = nullptr);
   ConsensusOutcome finish(const State& final_state) const;
+  /// whether it reads the robots' headings (to place the law's points ahead of the axles)
+  bool reads_headings() const { return points_.ahead() > 0.0; }
 
   /// Every stride()-th step (and the last) is sampled for the series.
   std::int64_t stride() const { return stride_; }
@@ -94,6 +100,7 @@ class ConsensusTracker {
   int initial_components_ = 1;
   std::optional<NetworkSplit> split_;     // at its first sign; groups filled at the last step
   std::vector<std::uint32_t> parent_;
+  mutable LawPoints points_;              // what it measures: the points the law drives (its scratch)
 };
 
 }  // namespace swarmbox

@@ -12,6 +12,14 @@
 
 namespace swarmbox {
 
+/// One piece of a flock whose network broke apart: its robots and how they move at the end.
+struct FlockFragment {
+  std::vector<int> robots;   ///< sorted
+  Vec2 centroid;             ///< [m]
+  Vec2 mean_velocity;        ///< [m/s]
+  double velocity_spread = 0.0;  ///< max ‖v_i − its mean‖ over its robots [m/s]
+};
+
 struct FlockingOutcome {
   Vec2 initial_mean_velocity, final_mean_velocity;
   /// The common velocity theory predicts: with symmetric neighbours and no reference every term of
@@ -36,6 +44,11 @@ struct FlockingOutcome {
   std::optional<double> packed_since;
   int final_components = 1;  ///< of the network at the end
   int max_components = 1;    ///< the most pieces it was ever in
+  int initial_components = 1;  ///< of the network at t = 0
+  std::optional<double> fragmented_at;  ///< first time it had more pieces than at t = 0 [s]
+  /// the pieces at the end, when the network ended in more than one: each aligns (if at all) on its
+  /// own, and the flock's prediction holds only for the mean of them all
+  std::vector<FlockFragment> fragments;
   // reference tracking, when there is one
   std::optional<double> tracking_error;  ///< ‖v̄ − v_ref‖ at the end [m/s]
   /// ‖v̄ − H v_ref‖ at the end, H ≈ k/(k + iω) (its exact discrete form): the error left once the

@@ -24,6 +24,9 @@ LatticeMeasures measure_lattice(const State& state, const Neighbors& within_rang
 
 /// Connected components of symmetric rows (each edge listed both ways), by union–find.
 int connected_components(const Neighbors& rows, std::size_t n, std::vector<std::uint32_t>& parent);
+/// The components themselves, from rows by robot id (Network::neighbors()): each sorted, ordered by
+/// their first robot.
+std::vector<std::vector<int>> component_groups(const Neighbors& rows, std::size_t n, std::vector<std::uint32_t>& parent);
 
 /// The measures over a run: at the start, at the end, and decimated in time (lattice.png).
 struct LatticeOutcome {
