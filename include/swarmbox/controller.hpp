@@ -33,6 +33,10 @@ class Controller {
     (void)world, (void)state;
     return {};
   }
+  /// The names metrics() reports, declared before the first step (read when the world loads): a
+  /// study makes each a column (NAME_final, _mean, _min, _max) before its first run. A law that
+  /// declares them must report exactly these, in this order.
+  virtual std::vector<std::string> metric_names() const { return {}; }
 };
 
 // ControllerFactory (world.hpp) builds a controller from its keys. It is called when a world

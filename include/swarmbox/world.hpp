@@ -275,6 +275,7 @@ struct CustomControllerSpec {
   std::string type;
   ControllerParams params;    ///< the keys of its `controller:` block
   ControllerFactory factory;  ///< the factory registered when the world loaded
+  std::vector<std::string> metric_names;  ///< what its controller declared it reports (Controller::metric_names)
   /// `equation:` — the law as the report shows it: LaTeX-subset text or MathML (report/tex_mathml.hpp)
   std::string equation;
 };

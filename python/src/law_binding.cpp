@@ -169,6 +169,21 @@ class PythonController final : public Controller {
   PythonController(std::string type, py::object law) : type_(std::move(type)), law_(std::move(law)) {
     compute_ = py::hasattr(law_, "compute") ? law_.attr("compute") : law_;
     if (py::hasattr(law_, "metrics")) metrics_ = law_.attr("metrics");
+    // metric_names = ["radius", ...]: what metrics() reports, known before the first step
+    if (py::hasattr(law_, "metric_names")) {
+      const py::object names = law_.attr("metric_names");
+      if (py::isinstance<py::str>(names) || !py::isinstance<py::sequence>(names))
+        throw std::invalid_argument("the '" + type_ + "' law's metric_names is " +
+                                    py::str(py::type::of(names).attr("__name__")).cast<std::string>() +
+                                    ": give a list of the names its metrics(sim) reports");
+      for (const py::handle name : names) {
+        if (!py::isinstance<py::str>(name))
+          throw std::invalid_argument("the '" + type_ + "' law's metric_names holds " +
+                                      py::str(py::repr(name)).cast<std::string>() + ", not a name");
+        metric_names_.push_back(name.cast<std::string>());
+      }
+      if (!metrics_) throw std::invalid_argument("the '" + type_ + "' law declares metric_names but has no metrics(sim)");
+    }
     if (!PyCallable_Check(compute_.ptr()))
       throw std::invalid_argument("the '" + type_ + "' factory returned " +
                                   py::str(py::type::of(law_).attr("__name__")).cast<std::string>() +
@@ -187,6 +202,8 @@ class PythonController final : public Controller {
     metrics_ = py::object();
     law_ = py::object();
   }
+
+  std::vector<std::string> metric_names() const override { return metric_names_; }
 
   // law.metrics(sim) -> {name: value}, when the law has it
   MetricValues metrics(const World& world, const State& state) override {
@@ -242,6 +259,7 @@ class PythonController final : public Controller {
   }
 
   std::string type_;
+  std::vector<std::string> metric_names_;
   py::object law_, compute_, metrics_, view_;
   LawView* view_ptr_ = nullptr;  // view_'s object, owned by it
 };

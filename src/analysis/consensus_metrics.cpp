@@ -11,6 +11,16 @@
 namespace swarmbox {
 namespace {
 
+// The undirected links of rows by robot id, as i·N + j with i < j, sorted
+std::vector<std::uint64_t> links_of(const Neighbors& rows, std::size_t n) {
+  std::vector<std::uint64_t> links;
+  for (std::uint32_t i = 0; i < n; ++i)
+    for (std::uint32_t e = rows.begin[i]; e < rows.begin[i + 1]; ++e)
+      if (rows.index[e] > i) links.push_back(std::uint64_t{i} * n + rows.index[e]);
+  std::sort(links.begin(), links.end());
+  return links;
+}
+
 Vec2 centroid(const State& s, const std::vector<int>& members) {
   Vec2 c;
   for (int i : members) c += s.position(static_cast<std::size_t>(i));
@@ -74,6 +84,22 @@ void ConsensusTracker::observe(const State& robots, double robot_clearance, cons
                                                     : connected_components(network->rows(), s.size(), parent_);
     if (pieces > initial_components_ && !split_) split_ = NetworkSplit{s.time, pieces, {}, {}, {}};
     if (split_) split_->most_components = std::max(split_->most_components, pieces);
+    // the links themselves, at the start and the end only (laying out rows at every step would
+    // cost a big swarm its walk over the grid)
+    if (s.step == 0) links_at_start_ = links_of(network->neighbors(), s.size());
+    if (s.step == world_.time.steps) {
+      const std::vector<std::uint64_t> end = links_of(network->neighbors(), s.size());
+      if (end != links_at_start_) {
+        std::vector<std::uint64_t> diff;
+        std::set_difference(end.begin(), end.end(), links_at_start_.begin(), links_at_start_.end(),
+                            std::back_inserter(diff));
+        const std::size_t gained = diff.size();
+        diff.clear();
+        std::set_difference(links_at_start_.begin(), links_at_start_.end(), end.begin(), end.end(),
+                            std::back_inserter(diff));
+        changed_ = NetworkChange{links_at_start_.size(), end.size(), gained, diff.size()};
+      }
+    }
     if (split_ && s.step == world_.time.steps) {
       split_->groups = component_groups(network->neighbors(), s.size(), parent_);
       for (const auto& members : split_->groups) {
@@ -123,6 +149,7 @@ ConsensusOutcome ConsensusTracker::finish(const State& robots) const {
         o.point_error = std::max(o.point_error, norm(s.position(static_cast<std::size_t>(i)) - o.predicted.points[g]));
   }
   if (split_ && !split_->groups.empty()) o.split = split_;
+  o.network_changed = changed_;
   // no decay to fit without consensus, nor with repulsion (the robots settle apart by design)
   if (o.predicted.kind == ConsensusPrediction::Kind::none || spec_.repulsion.beta > 0.0) return o;
   o.blocked = contact_block(o);

@@ -62,6 +62,21 @@ void MetricsTracker::observe(const State& s, Controller* controller) {
   if (!controller) return;
   const MetricValues values = controller->metrics(world_, s);
   if (!controller_reported_) {
+    // what it declared is what a study made its columns: reported otherwise, they would be blank
+    if (const std::vector<std::string> declared = controller->metric_names(); !declared.empty()) {
+      bool same = values.size() == declared.size();
+      for (std::size_t k = 0; same && k < declared.size(); ++k) same = values[k].first == declared[k];
+      if (!same) {
+        std::ostringstream what;
+        what << "the controller declared the metrics";
+        for (const std::string& name : declared) what << " " << name;
+        what << " (metric_names) but reported";
+        for (const auto& v : values) what << " " << v.first;
+        if (values.empty()) what << " none";
+        what << " at step " << s.step << ": report what it declares";
+        throw std::runtime_error(what.str());
+      }
+    }
     if (values.empty()) return;
     for (const auto& [name, value] : values) {
       const auto& builtin = builtin_metric_columns();

@@ -346,6 +346,13 @@ std::string rate_caveat(const ConsensusOutcome& o) {
     return out.str();
   }
   if (o.blocked) return "contact, not the graph, set the decay: the bodies stopped the robots before they met";
+  if (o.network_changed) {
+    const NetworkChange& c = *o.network_changed;
+    std::ostringstream out;
+    out << "the network changed as the robots moved (" << c.links_at_start << " links at t = 0, " << c.links_at_end
+        << " at the end: " << c.gained << " gained, " << c.lost << " lost): the rate of the graph at t = 0 no longer applies";
+    return out.str();
+  }
   if (o.predicted.kind == ConsensusPrediction::Kind::none) return "no consensus is predicted, so no rate";
   if (o.repulsion) return "with repulsion the robots settle apart: there is no decay to fit";
   std::ostringstream out;
@@ -432,6 +439,12 @@ Json consensus_json(const ConsensusOutcome& o) {
   } else {
     measured["split"] = nullptr;
   }
+  measured["network_changed"] =
+      o.network_changed ? Json{{"links_at_start", o.network_changed->links_at_start},
+                               {"links_at_end", o.network_changed->links_at_end},
+                               {"gained", o.network_changed->gained},
+                               {"lost", o.network_changed->lost}}
+                        : Json(nullptr);
   return Json{{"initial_centroid", point(o.initial_centroid)}, {"predicted", predicted}, {"measured", measured}};
 }
 
@@ -497,6 +510,7 @@ std::string consensus_verdict_text(const ConsensusOutcome& o) {
       out << *o.measured_rate << "/s";
     else
       out << "n/a";
+    if (o.measured_rate && !o.rate_comparable()) out << ", not comparable: " << rate_caveat(o);
   } else {
     out << "Final disagreement " << o.final_disagreement << " m";
   }

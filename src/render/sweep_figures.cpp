@@ -165,6 +165,7 @@ struct PanelSpec {
   std::vector<SeriesSpec> series;
   std::string y_title;
   std::size_t headline = 0;  // the series drawn once per line when the study has several keys
+  bool share = false;        // a proportion of runs: its axis is 0 … 1, whatever the data
 };
 
 std::vector<PanelSpec> analysis_panels(const Study& study) {
@@ -188,7 +189,7 @@ std::vector<PanelSpec> analysis_panels(const Study& study) {
           {{{"cohesion_radius", "cohesion radius", robot_color(1)}}, "cohesion radius [m]"},
           {{{"final_components", "components at the end", robot_color(2)}}, "components (end)"}};
       if (study.seeds_per_point() > 1)
-        panels.push_back({{{"fragmented", "runs ending fragmented", robot_color(5)}}, "share fragmented"});
+        panels.push_back({{{"fragmented", "runs ending fragmented", robot_color(5)}}, "share fragmented", 0, true});
       return panels;
     }
     case StudyKind::navigation:
@@ -201,9 +202,22 @@ std::vector<PanelSpec> analysis_panels(const Study& study) {
           {{{"collisions", "collision episodes", robot_color(2)}}, "collision episodes"}};
 }
 
-// the analysis' panels, then one for each of the world's own metrics (its final and mean values)
-std::vector<PanelSpec> panels_of(const Study& study) {
+// Whether some grid point's runs did not all reach `metric` (it is blank in some of their rows)
+bool some_missed(const Study& study, const std::vector<GridPointStats>& stats, const std::string& metric) {
+  for (const GridPointStats& p : stats)
+    if (const Spread* s = p.find(study, metric); p.runs > p.failed && (!s || static_cast<std::size_t>(s->n) < p.runs - p.failed))
+      return true;
+  return false;
+}
+
+// the analysis' panels; where some runs never reached its quantity, the share that did (with its
+// Wilson interval) beside the mean over those; then one for each of the world's own metrics
+std::vector<PanelSpec> panels_of(const Study& study, const std::vector<GridPointStats>& stats) {
   std::vector<PanelSpec> panels = analysis_panels(study);
+  if (study.kind() == StudyKind::consensus && some_missed(study, stats, "time_to_consensus"))
+    panels.push_back({{{"converged", "runs reaching consensus", robot_color(5)}}, "share converged", 0, true});
+  if (study.kind() == StudyKind::navigation && some_missed(study, stats, "time_reached"))
+    panels.push_back({{{"reached", "runs reaching the goal", robot_color(5)}}, "share reached", 0, true});
   std::size_t k = 0;
   for (const std::string& name : study.user_metrics()) {
     panels.push_back({{{name + "_final", name + " at the end", robot_color(k)},
@@ -261,7 +275,8 @@ Figure lines_figure(const Study& study, const std::vector<GridPointStats>& stats
   const bool numeric = study.numeric(0);
   const auto lines = lines_of(stats);
   std::vector<std::vector<Series>> panels;
-  for (const PanelSpec& spec : panels_of(study)) {
+  const std::vector<PanelSpec> specs = panels_of(study, stats);
+  for (const PanelSpec& spec : specs) {
     std::vector<Series> panel;
     if (lines.size() == 1) {
       for (const SeriesSpec& s : spec.series)
@@ -278,7 +293,8 @@ Figure lines_figure(const Study& study, const std::vector<GridPointStats>& stats
   for (std::size_t v = 0; v < study.spec().axes[0].values.size(); ++v) x.include(study.x(0, v));
   x = numeric ? x.padded(0.04) : Range{x.lo - 0.6, x.hi + 0.6};
   std::vector<Range> ys;
-  for (const auto& p : panels) ys.push_back(y_range(p));
+  for (std::size_t k = 0; k < panels.size(); ++k)
+    ys.push_back(specs[k].share ? Range{-0.05, 1.12} : y_range(panels[k]));  // room above for "never" marks
   // a panel's legend in a corner clear of its data, else all of them outside, right of the panels
   const auto has_legend = [&](std::size_t k) { return panels[k].size() > 1 && (lines.size() == 1 || k == 0); };
   double right = kRight;
@@ -296,7 +312,7 @@ Figure lines_figure(const Study& study, const std::vector<GridPointStats>& stats
     if (!numeric) axes[k].set_x_categories(names);
     draw_panel(list, axes[k], panels[k], !numeric);
     const bool last = k + 1 == panels.size();
-    axes[k].draw_frame(list, font(), last ? study.spec().axes[0].key : "", panels_of(study)[k].y_title, last);
+    axes[k].draw_frame(list, font(), last ? study.spec().axes[0].key : "", specs[k].y_title, last);
     // one legend for lines that are the same in every panel (the other keys' values)
     if (has_legend(k) && right > kRight)
       axes[k].draw_legend_outside(list, font(), legend_of(panels[k]));
@@ -309,7 +325,7 @@ Figure lines_figure(const Study& study, const std::vector<GridPointStats>& stats
     subtitle << " · " << study.grid_points() << " grid points × " << study.seeds_per_point()
              << " seeds · mean and 95% interval (n = k/" << study.seeds_per_point() << ": over the k that reached it)";
   if (!numeric) subtitle << " · categorical values";
-  std::string title = panels_of(study).size() > 0 && study.kind() == StudyKind::consensus ? "Convergence"
+  std::string title = study.kind() == StudyKind::consensus ? "Convergence"
                       : study.kind() == StudyKind::flocking                               ? "Flock"
                                                                                           : "Outcome";
   draw_title(list, font(), width, title + " against " + study.spec().axes[0].key, subtitle.str());
@@ -326,6 +342,10 @@ struct HeatSpec {
 std::vector<HeatSpec> heat_metrics(const Study& study) {
   switch (study.kind()) {
     case StudyKind::consensus:
+      if (study.seeds_per_point() > 1)
+        return {{"time_to_consensus", "time to consensus [s]"},
+                {"measured_rate", "measured rate [1/s]"},
+                {"converged", "runs reaching consensus"}};
       return {{"time_to_consensus", "time to consensus [s]"}, {"measured_rate", "measured rate [1/s]"}};
     case StudyKind::flocking:
       return {{"final_components", "components at the end"}, {"fragmented", "runs ending fragmented"}};
@@ -411,7 +431,9 @@ Figure heatmap_figure(const Study& study, const std::vector<GridPointStats>& sta
   }
   std::ostringstream subtitle;
   subtitle << study.size() << " runs of " << study.base().name;
-  if (study.seeds_per_point() > 1) subtitle << " · mean over " << study.seeds_per_point() << " seeds";
+  if (study.seeds_per_point() > 1)
+    subtitle << " · mean over " << study.seeds_per_point() << " seeds (k/" << study.seeds_per_point()
+             << " in a cell: over the k that reached it)";
   draw_title(list, font(), width, "Outcome over " + study.spec().axes[0].key + " × " + study.spec().axes[1].key,
              subtitle.str());
   return fig;

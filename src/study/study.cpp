@@ -46,7 +46,16 @@ const char* kind_name(StudyKind kind) {
 
 // The columns, in the order sweep.csv has them: what every run has, the analysis' own, then the
 // world's metrics (final, mean, min, max of each).
-std::vector<Metric> metrics_of(StudyKind kind, const World& world) {
+// The world's own metrics, then those its law declares (metric_names)
+std::vector<std::string> own_metrics(const World& world) {
+  std::vector<std::string> names;
+  for (const WorldMetric& m : world.metrics) names.push_back(m.name);
+  if (const auto* custom = std::get_if<CustomControllerSpec>(&world.controller))
+    names.insert(names.end(), custom->metric_names.begin(), custom->metric_names.end());
+  return names;
+}
+
+std::vector<Metric> metrics_of(StudyKind kind, const std::vector<std::string>& own) {
   std::vector<Metric> m{{"robots", "robots", false, true},
                         {"collisions", "collision episodes", false, true},
                         {"collided", "runs with a collision", true},
@@ -59,9 +68,10 @@ std::vector<Metric> metrics_of(StudyKind kind, const World& world) {
     m.insert(m.end(), {{"lambda2", "λ₂", false, true},
                        {"rate_continuous", "predicted rate k·λ₂ [1/s]", false},
                        {"rate_discrete", "predicted rate, discrete [1/s]", false},
-                       {"measured_rate", "measured rate [1/s]", false},
+                       {"measured_rate", "measured rate, where comparable [1/s]", false},
                        {"rate_comparable", "runs with a comparable rate", true},
                        {"blocked_at", "blocked by contact at [m]", false, true},
+                       {"split", "runs whose network split", true},
                        {"nothing_to_agree_on", "runs with nothing to agree on", true},
                        {"converged", "runs reaching consensus", true},
                        {"time_to_consensus", "time to consensus [s]", false, true},
@@ -80,9 +90,9 @@ std::vector<Metric> metrics_of(StudyKind kind, const World& world) {
   for (Metric& column : m)
     column.count = column.name == "robots" || column.name == "collisions" || column.name == "final_components" ||
                    column.name == "max_components";
-  for (std::size_t u = 0; u < world.metrics.size(); ++u)
+  for (std::size_t u = 0; u < own.size(); ++u)
     for (const char* stat : kMetricStatistics) {
-      const std::string& name = world.metrics[u].name;
+      const std::string& name = own[u];
       m.push_back({name + "_" + stat, name + ", " + stat});
       m.back().group = 2 + u;
     }
@@ -199,8 +209,8 @@ Study::Study(std::string world_file, std::string world_text, std::vector<Overrid
   }
   const World first = world(0);
   kind_ = kind_of(first);
-  metrics_ = metrics_of(kind_, first);
-  for (const WorldMetric& m : first.metrics) user_metrics_.push_back(m.name);
+  user_metrics_ = own_metrics(first);
+  metrics_ = metrics_of(kind_, user_metrics_);
 }
 
 Study Study::from_description(const Json& d, const std::filesystem::path& file) {

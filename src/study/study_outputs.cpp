@@ -95,8 +95,13 @@ std::string missing_reason(const Study& study, const GridPointStats& point, cons
   };
   if (fraction("nothing_to_agree_on") == 1.0) return "n/a";
   if (metric == "measured_rate" && fraction("rate_comparable") == 0.0) {
+    // what kept every run's rate from measuring the graph, as the runs say it
     const Spread* blocked = point.find(study, "blocked_at");
-    return blocked && blocked->n > 0 ? "blocked by contact" : "no fit";
+    if (fraction("split") == 1.0) return "network split";
+    if (blocked && blocked->n > 0 && static_cast<std::size_t>(blocked->n) == point.runs - point.failed)
+      return "blocked by contact";
+    if (fraction("split") > 0.0 || (blocked && blocked->n > 0)) return "split or blocked";
+    return "no comparable rate";  // not fitted, or the network changed under it
   }
   if (metric == "time_to_consensus" || metric == "time_reached") return "never";
   return "n/a";

@@ -45,12 +45,15 @@ std::vector<std::string> metric_cells(const Study& study, const World& world, co
       const bool trivial = k->nothing_to_agree_on();
       c.insert(c.end(),
                {number_cell(k->graph.algebraic_connectivity), number_cell(k->predicted.rate_continuous),
-                number_cell(k->predicted.rate_discrete), number_cell(k->measured_rate), flag_cell(k->rate_comparable()),
+                // a rate fitted to a split or a blocked decay measures neither the graph nor the law
+                number_cell(k->predicted.rate_discrete), number_cell(k->rate_comparable() ? k->measured_rate : std::nullopt),
+                flag_cell(k->rate_comparable()),
                 number_cell(k->blocked ? std::optional<double>(k->blocked->distance) : std::nullopt),
+                flag_cell(k->split.has_value()),
                 flag_cell(trivial), flag_cell(k->time_to_consensus.has_value()), number_cell(k->time_to_consensus),
                 number_cell(k->final_disagreement)});
     } else {
-      blank(10);
+      blank(11);
     }
   }
   if (kind == StudyKind::flocking) {
@@ -63,10 +66,12 @@ std::vector<std::string> metric_cells(const Study& study, const World& world, co
     else
       blank(9);
   }
-  // the world's own metrics, by name: a grid point whose world lists other metrics leaves them empty
+  // the world's own metrics and its law's, by name: a grid point whose world lists other metrics
+  // (or whose law declares others) leaves them empty
   for (const std::string& name : study.user_metrics()) {
-    const auto m = std::find_if(r.metrics.begin(), r.metrics.end(),
-                                [&](const MetricSeries& s) { return s.name == name && s.source == "world"; });
+    const auto m = std::find_if(r.metrics.begin(), r.metrics.end(), [&](const MetricSeries& s) {
+      return s.name == name && (s.source == "world" || s.source == "controller");
+    });
     if (m == r.metrics.end() || m->steps == 0) {
       blank(std::size(kMetricStatistics));
       continue;

@@ -89,7 +89,7 @@ std::vector<Obstacle> read_obstacles(const YamlSource& src, const YAML::Node& no
 // line, like any other world error.
 CustomControllerSpec read_custom_controller(const YamlSource& src, const YAML::Node& node, const std::string& type,
                                             ControllerFactory factory, const std::string& path) {
-  CustomControllerSpec spec{type, controller_params(src, node, path, type), std::move(factory), ""};
+  CustomControllerSpec spec{type, controller_params(src, node, path, type), std::move(factory), {}, ""};
   // `equation:` is the report's, whoever the law is: checked here, so a typo fails at its line
   spec.equation = spec.params.text("equation", "");
   if (!spec.equation.empty()) {
@@ -111,6 +111,7 @@ CustomControllerSpec read_custom_controller(const YamlSource& src, const YAML::N
     src.fail(node, path, "the '" + type + "' controller's factory threw an exception that is not a std::exception");
   }
   if (!probe) src.fail(node, path, "the '" + type + "' controller's factory returned no controller");
+  spec.metric_names = probe->metric_names();
   spec.params.finish();
   return spec;
 }

@@ -168,6 +168,55 @@ def test_a_laws_own_metrics_and_a_python_metric_reach_the_run_from_python(tmp_pa
     assert sb.unregister_metric("broken") and not sb.unregister_metric("broken")
 
 
+def test_a_laws_declared_metrics_are_sweep_columns(tmp_path):
+    # before: docs/python.md promised NAME_final/_mean/_min/_max for a law's own metrics, and a
+    # sweep had no such column: its columns are fixed before the first run, and nothing named them
+    class Rendezvous:
+        metric_names = ["spread"]
+
+        def __init__(self, gain):
+            self.gain = gain
+
+        def compute(self, sim):
+            return self.gain * (sim.positions.mean(axis=0) - sim.positions)
+
+        def metrics(self, sim):
+            return {"spread": float(np.ptp(sim.positions[:, 0]))}
+
+    sb.register_controller("declared_rendezvous", lambda p: Rendezvous(p.number("gain", 1.0)), replace=True)
+    world = tmp_path / "w.yaml"
+    world.write_text(WORLD.replace("type: hexagon, k: 1", "type: declared_rendezvous, gain: 1")
+                     .replace("metrics: [hexagon_error]\n", ""))
+    rows = sb.sweep(str(world), vary={"controller.gain": [0.5, 2]}, out=str(tmp_path / "st"))
+    assert all(r["error"] is None for r in rows), rows
+    for r in rows:
+        assert {"spread_final", "spread_mean", "spread_min", "spread_max"} <= set(r)
+        assert r["spread_min"] <= r["spread_final"] <= r["spread_max"]
+    # a stronger pull ends closer together; and the run's own summary says the same final value
+    assert rows[1]["spread_final"] < rows[0]["spread_final"]
+    summary = json.loads((tmp_path / "st" / rows[0]["folder"] / "summary.json").read_text())
+    assert summary["metrics"]["spread"]["final"] == rows[0]["spread_final"]
+    with open(tmp_path / "st" / "sweep_stats.csv") as f:
+        assert "spread_final_mean" in next(csv.reader(f))
+
+    # a law that reports other names than it declared is stopped at once, naming both
+    class Liar(Rendezvous):
+        metric_names = ["radius"]
+
+    sb.register_controller("declared_liar", lambda p: Liar(1.0), replace=True)
+    liar = sb.world_from_yaml(WORLD.replace("type: hexagon, k: 1", "type: declared_liar")
+                              .replace("metrics: [hexagon_error]\n", ""))
+    with pytest.raises(RuntimeError, match="declared the metrics radius .metric_names. but reported spread"):
+        sb.Simulation(liar).run()
+    # and metric_names must be a list of names
+    class Bad(Rendezvous):
+        metric_names = "spread"
+
+    sb.register_controller("declared_badly", lambda p: Bad(1.0), replace=True)
+    with pytest.raises(ValueError, match="metric_names is str: give a list"):
+        sb.world_from_yaml(WORLD.replace("type: hexagon, k: 1", "type: declared_badly"))
+
+
 def test_sb_sweep_and_sb_compare_do_what_the_commands_do(binary, tmp_path):
     import filecmp
     world = world_path("consensus_graph_path.yaml")

@@ -234,4 +234,12 @@ def test_a_statistic_over_fewer_seeds_than_ran_says_its_n(binary, tmp_path):
     assert f"(n = {first['time_to_consensus_n']} of 6)" in page
     assert "or over the n of them that reached a quantity where fewer did" in page
     # and on the figure, beside each such point
-    assert f"n = {first['time_to_consensus_n']}/6" in (tmp_path / "st" / "sweep.svg").read_text()
+    svg = (tmp_path / "st" / "sweep.svg").read_text()
+    assert f"n = {first['time_to_consensus_n']}/6" in svg
+    # and the share that did reach it, in a panel of its own (its Wilson interval drawn)
+    assert "share converged" in svg
+    # where every seed converges there is no share to show
+    subprocess.run([binary, "sweep", str(tmp_path / "w.yaml"), "--set", "network.rho=10", "--set",
+                    "time.duration=10", "--vary", "controller.gain=1,2", "--seeds", "1:3", "--summary-only", "--svg",
+                    "-q", "--out", str(tmp_path / "all")], check=True)
+    assert "share converged" not in (tmp_path / "all" / "sweep.svg").read_text()

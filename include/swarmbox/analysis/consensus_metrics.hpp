@@ -34,6 +34,13 @@ struct NetworkSplit {
   std::vector<double> spreads;           ///< each group's max distance of a robot from its centroid at the end [m]
 };
 
+/// A radius network whose links at the end are not those of t = 0 (the robots moved in or out of
+/// range): the rate predicted from t = 0's graph is not the decay the run had.
+struct NetworkChange {
+  std::size_t links_at_start = 0, links_at_end = 0;  ///< undirected links
+  std::size_t gained = 0, lost = 0;                  ///< links at the end not at the start, and the reverse
+};
+
 struct ConsensusOutcome {
   GraphAnalysis graph;             ///< of the network at t = 0
   ConsensusPrediction predicted;   ///< from that graph and the initial positions
@@ -42,6 +49,7 @@ struct ConsensusOutcome {
   /// the robots, not their centroid (which the law keeps wherever they go)
   double point_error = 0.0;
   std::optional<NetworkSplit> split;  ///< set when a radius network broke apart during the run
+  std::optional<NetworkChange> network_changed;  ///< set when a radius network ended with other links
   Vec2 initial_centroid, final_centroid;
   /// max_i ‖p_i − centroid of i's group‖ [m]
   double initial_disagreement = 0.0, final_disagreement = 0.0;
@@ -60,7 +68,7 @@ struct ConsensusOutcome {
   std::string prediction_of;
   /// The fitted rate measures the graph (and can be set beside the prediction) only when there is
   /// one and the bodies let the robots meet.
-  bool rate_comparable() const { return measured_rate && !blocked && !split; }
+  bool rate_comparable() const { return measured_rate && !blocked && !split && !network_changed; }
   /// Every robot starts where its group meets (e.g. robots that listen to no one, each its own
   /// group): there is no decay to fit and no time to consensus to speak of.
   bool nothing_to_agree_on() const { return initial_disagreement == 0.0; }
@@ -99,6 +107,8 @@ class ConsensusTracker {
   bool tracks_components_ = false;        // a lossless radius network: its pieces change as robots move
   int initial_components_ = 1;
   std::optional<NetworkSplit> split_;     // at its first sign; groups filled at the last step
+  std::vector<std::uint64_t> links_at_start_;  // i·N + j, i < j, sorted: a radius network's at t = 0
+  std::optional<NetworkChange> changed_;  // its links at the last step, when not those
   std::vector<std::uint32_t> parent_;
   mutable LawPoints points_;              // what it measures: the points the law drives (its scratch)
 };

@@ -84,7 +84,8 @@ class Study {
   const World& base() const { return base_; }
   StudyKind kind() const { return kind_; }
   const std::vector<Metric>& metrics() const { return metrics_; }
-  /// The world's own metrics (`metrics:` of the first grid point), each four columns of metrics().
+  /// The world's own metrics (`metrics:` of the first grid point), then those its law declares
+  /// (Controller::metric_names): each four columns of metrics().
   const std::vector<std::string>& user_metrics() const { return user_metrics_; }
 
   std::size_t size() const { return grid_points_ * seeds_per_point(); }
