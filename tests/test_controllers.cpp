@@ -4,7 +4,9 @@
 #include <nlohmann/json.hpp>
 
 #include "support.hpp"
+#include "render/figure_layout.hpp"
 #include "swarmbox/outputs/summary_json.hpp"
+#include "swarmbox/study/study.hpp"
 #include "swarmbox/all.hpp"
 
 using namespace swarmbox;
@@ -56,8 +58,20 @@ struct Everything : Controller {
   bool verbose;
 };
 
+// reports the spread of its robots, declared up front
+struct SpreadReporter : Rendezvous {
+  using Rendezvous::Rendezvous;
+  std::vector<std::string> metric_names() const override { return {"spread"}; }
+  MetricValues metrics(const World&, const State& s) override {
+    double lo = s.x[0], hi = s.x[0];
+    for (std::size_t i = 0; i < s.size(); ++i) lo = std::min(lo, s.x[i]), hi = std::max(hi, s.x[i]);
+    return {{"spread", hi - lo}};
+  }
+};
+
 struct Registered {
   Registered() {
+    register_controller<SpreadReporter>("test_spread_reporter");
     register_controller<Rendezvous>("test_rendezvous");
     register_controller<Counter>("test_counter");
     register_controller<Everything>("test_everything");
@@ -101,6 +115,42 @@ TEST_CASE("a registered controller drives a world file like the built-in law it 
   CHECK(std::abs(b.final.x[0] - b.final.x[4]) < 1e-9);  // they met
   const Json summary = summary_json(mine, b);
   CHECK(summary["controller"] == "test_rendezvous");
+}
+
+TEST_CASE("a law's declared metrics are a study's columns, and its equation is no figure caption") {
+  // before: a law's metrics() were in metrics.csv but never sweep columns (nothing named them
+  // before the first run); a figure's subtitle printed the law's raw TeX equation
+  const std::string yaml = read_text(world_path("consensus_all_to_all_5.yaml"));
+  const std::vector<Override> sets{{"controller.type", "test_spread_reporter"}};
+  const Study study(world_path("consensus_all_to_all_5.yaml"), sets, {{{"controller.gain", {"0.5", "2"}, {}}}, {}});
+  const std::vector<std::string> columns{"spread_final", "spread_mean", "spread_min", "spread_max"};
+  for (const std::string& c : columns) {
+    const auto& m = study.metrics();
+    CHECK(std::find_if(m.begin(), m.end(), [&](const Metric& x) { return x.name == c; }) != m.end());
+  }
+  RunResult result;
+  RunStudyOptions options;
+  options.result = &result;
+  const StudyRow row = run_study_run(study, 1, options);
+  REQUIRE(row.error.empty());
+  const auto at = static_cast<std::size_t>(
+      std::find_if(study.metrics().begin(), study.metrics().end(), [](const Metric& x) { return x.name == "spread_final"; }) -
+      study.metrics().begin());
+  const auto spread = std::find_if(result.metrics.begin(), result.metrics.end(),
+                                   [](const MetricSeries& s) { return s.name == "spread"; });
+  REQUIRE(spread != result.metrics.end());
+  CHECK(std::stod(row.metrics[at]) == spread->final);
+  CHECK(spread->final < 1e-6);  // they met
+
+  std::string with_equation = yaml;
+  with_equation.replace(with_equation.find("{type: consensus, gain: 1}"), 26,
+                        "{type: test_spread_reporter, gain: 1, equation: 'u_i = \\sum_j (p_j - p_i)'}");
+  const World w = world_from_yaml(with_equation, "w.yaml");
+  const std::string caption = describe_parameters(w);
+  INFO(caption);
+  CHECK(has(caption, "test_spread_reporter"));
+  CHECK_FALSE(has(caption, "\\sum"));
+  CHECK_FALSE(has(caption, "equation"));
 }
 
 TEST_CASE("every getter reads its kind of key, with defaults for the optional ones") {

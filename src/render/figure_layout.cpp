@@ -68,7 +68,8 @@ std::string describe_parameters(const World& w) {
     text = controller.value("type", std::string("controller"));
     std::string items;
     for (const auto& [key, value] : controller.items()) {
-      if (key == "type") continue;
+      // the law's equation is the report's (rendered there); its TeX source is no caption
+      if (key == "type" || key == "equation") continue;
       items += (items.empty() ? " " : " · ") + symbol(key) + (value.is_object() ? ": " : " ") + value_text(value);
     }
     text += items.empty() ? "" : ":" + items;
