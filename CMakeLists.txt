@@ -78,6 +78,7 @@ add_library(swarmbox SHARED
   src/analysis/user_metrics.cpp
   src/analysis/builtin_analyses.cpp
   src/analysis/expectations.cpp
+  src/analysis/unchecked_outcomes.cpp
   src/sim/record.cpp
   src/sim/frame_record.cpp
   src/control/builtin.cpp

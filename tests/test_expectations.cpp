@@ -158,6 +158,26 @@ TEST_CASE("swarmbox test --out keeps what a failing scenario wrote, and only tha
 }
 
 // Before: -k matched files only (a seed could not be picked) and counted files as deselected
+TEST_CASE("a pass says which of its analyses' failing verdicts no check holds the run to") {
+  // before: worlds/robotarium/leader_follower.yaml passed while its own formation analysis said
+  // formed: false, and nothing in the report said so
+  const ScratchFolder dir("swarmbox-test-own-verdicts");
+  std::string world = without_expect("consensus_graph_path.yaml");
+  world.replace(world.find("duration: 40"), 12, "duration: 0.5");  // too short to meet
+  write_text(dir.path() / "short.yaml", world + "expect: [no_collision]\n");
+  const Outcome o = swarmbox_cli({"test", dir / "short.yaml", "--junit", dir / "j.xml"});
+  INFO(o.out);
+  CHECK(o.status == 0);
+  CHECK(has(o.out, "pass  " + (dir / "short.yaml")));
+  CHECK(has(o.out, "unchecked: its consensus analysis: no consensus within the run (disagreement "));
+  CHECK(has(read_text(dir.path() / "j.xml"), "unchecked: its consensus analysis"));
+  // held to it, the same run fails, and nothing is left unchecked
+  write_text(dir.path() / "short.yaml", world + "expect: [no_collision, {consensus: {tolerance: 0.01}}]\n");
+  const Outcome held = swarmbox_cli({"test", dir / "short.yaml"});
+  CHECK(held.status == 1);
+  CHECK_FALSE(has(held.out, "unchecked:"));
+}
+
 TEST_CASE("swarmbox test -k picks scenarios by their id, seeds included, and counts scenarios") {
   const ScratchFolder dir("swarmbox-test-k");
   write_text(dir.path() / "random.yaml",

@@ -20,6 +20,7 @@
 #include "interrupts.hpp"
 #include "plugins.hpp"
 #include "python_plugins.hpp"
+#include "swarmbox/analysis/expectations.hpp"
 #include "swarmbox/outputs/atomic_file.hpp"
 #include "swarmbox/outputs/junit_xml.hpp"
 #include "swarmbox/outputs/output_folder.hpp"
@@ -89,6 +90,7 @@ ScenarioReport run_scenario(const Scenario& s, const TestArgs& args, const fs::p
     const RunResult result = sim.result();
     report.checks = check_expectations(world, result);
     report.verdicts = run_verdicts(world, result);
+    report.unchecked = unchecked_outcomes(world, result);
     if (!report.passed() && !out_folder.empty()) {
       const std::lock_guard<std::mutex> one_at_a_time(writing);  // one renderer at a time
       try {
@@ -116,6 +118,8 @@ std::string line_of(const ScenarioReport& r) {
   if (!r.error.empty()) out << "\n      " << r.error;
   for (const CheckResult& c : r.checks)
     if (!c.passed) out << "\n      " << c.name << ": " << c.message;
+  // a pass says what it did not hold the run to
+  for (const std::string& u : r.unchecked) out << "\n      unchecked: " << u;
   return out.str();
 }
 

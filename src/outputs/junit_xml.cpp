@@ -100,6 +100,7 @@ std::string junit_xml(const std::vector<ScenarioReport>& scenarios, double secon
       for (const CheckResult& c : s->checks)
         lines += std::string(c.passed ? "pass " : "FAIL ") + c.name + ": " + c.message + "\n";
       for (const std::string& v : s->verdicts) lines += v + "\n";
+      for (const std::string& u : s->unchecked) lines += "unchecked: " + u + "\n";
       if (!lines.empty()) out += "      <system-out>" + escape(lines) + "</system-out>\n";
       out += "    </testcase>\n";
     }

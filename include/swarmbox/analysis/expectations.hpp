@@ -7,6 +7,7 @@
 //   const RunResult r = swarmbox::simulate(world);
 //   for (const CheckResult& c : swarmbox::check_expectations(world, r)) CHECK_MESSAGE(c.passed, c.message);
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "swarmbox/expectation.hpp"
@@ -32,6 +33,11 @@ struct CheckEvidence {
 /// Each check of the world's `expect:` judged on the run: passed, and what was measured against
 /// the bound. Empty when the world expects nothing.
 std::vector<CheckResult> check_expectations(const World& world, const RunResult& result);
+
+/// What the world's own analyses measured as not achieved that no check of its `expect:` holds it
+/// to: "its formation analysis: not formed (…)". swarmbox test prints each under the scenario, so a
+/// pass never hides an analysis' failing verdict (unchecked_outcomes.cpp).
+std::vector<std::string> unchecked_outcomes(const World& world, const RunResult& result);
 
 /// The checked robots of a reach_goal check: its list, or every robot.
 std::vector<std::size_t> checked_robots(const World& world, const Expectation& check);

@@ -19,6 +19,8 @@ struct ScenarioReport {
   std::string error;                ///< the run failed (a blow-up, a law's exception): not a check's failure
   std::vector<CheckResult> checks;  ///< each check, judged
   std::vector<std::string> verdicts;
+  /// what its analyses judged not achieved that no check holds it to (unchecked_outcomes)
+  std::vector<std::string> unchecked;
   double seconds = 0.0;
   /// its outputs could not be kept under test --out (a full disk): the verdict stands, the folder
   /// is not committed
