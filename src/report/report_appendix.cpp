@@ -142,7 +142,11 @@ std::string consensus_tables(const Json& s) {
   const Json* c = at(s, {"consensus"});
   if (!c) return "";
   std::vector<Row> p;
-  add(p, "predicted", at(*c, {"predicted", "explanation"}));
+  const Json* whose = at(*c, {"predicted", "for_comparison"});
+  add(p, whose && whose->is_string() ? "predicted (" + html::escape(whose->get<std::string>()) + ")" : "predicted",
+      at(*c, {"predicted", "explanation"}));
+  if (const Json* why = at(*c, {"measured", "rate_not_comparable_because"}); why && why->is_string())
+    p.push_back({"rate not comparable", html::escape(why->get<std::string>())});
   if (const Json* pts = at(*c, {"predicted", "points"}); pts && pts->is_array() && pts->size() <= 4)
     for (const Json& pt : *pts) p.push_back({"meeting point", number(pt) + " m"});
   add(p, "step factor", at(*c, {"predicted", "step_factor"}));
@@ -222,7 +226,14 @@ std::string runs_glance_html(const std::vector<std::pair<std::string, const Json
                                                                    {"consensus", "measured", "final_disagreement"}}) {
         const Json* v = s;
         for (const char* key : path) v = v && v->is_object() && v->contains(key) ? &(*v)[key] : nullptr;
-        row.push_back(v ? number(*v) : "—");
+        std::string text = v ? number(*v) : "—";
+        // a prediction of a law that did not drive the run, a rate that does not measure the graph: said
+        if (v && !v->is_null() && std::string(path.back()) == "rate_discrete" && at(*s, {"consensus", "predicted", "for_comparison"}))
+          text += " (for comparison)";
+        if (v && !v->is_null() && std::string(path.back()) == "rate")
+          if (const Json* ok = at(*s, {"consensus", "measured", "rate_comparable"}); ok && ok->is_boolean() && !ok->get<bool>())
+            text += " (not comparable)";
+        row.push_back(text);
       }
     rows.push_back(row);
   }

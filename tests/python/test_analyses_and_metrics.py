@@ -22,7 +22,7 @@ def columns(path):
     return {k: [r[k] for r in rows] for k in rows[0]}
 
 
-def test_a_python_consensus_law_gets_the_builtin_analysis_to_1e_12(tmp_path):
+def test_a_python_consensus_law_gets_the_builtin_analysis_to_1e_12(binary, tmp_path):
     overrides = {"time.duration": 20}
     mine = sb.Simulation(sb.load_world(str(EXAMPLES / "consensus_path.yaml"), set=overrides)).run(
         out=str(tmp_path / "mine"))
@@ -42,6 +42,12 @@ def test_a_python_consensus_law_gets_the_builtin_analysis_to_1e_12(tmp_path):
     report = (tmp_path / "mine" / "report.html").read_text()
     assert "laplacian_consensus" in report and "for comparison" in report
     assert (tmp_path / "mine" / "disagreement.png").stat().st_size > 1000
+    # the lab report's tables mark the prediction too (before: a bare "predicted rate" cell)
+    subprocess.run([binary, "report", tmp_path / "mine", "--plugin", EXAMPLES / "consensus.py", "--out",
+                    tmp_path / "lab.html", "-q"], check=True)
+    lab = (tmp_path / "lab.html").read_text()
+    assert f"{predicted['rate_discrete']:.4g} (for comparison)" in lab
+    assert "predicted (predicted by the Laplacian protocol" in lab
 
 
 LAWS = '''import numpy as np
