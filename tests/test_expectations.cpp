@@ -105,6 +105,17 @@ TEST_CASE("a check that cannot apply to the world is refused at its key") {
   CHECK(e.key_path() == "expect[0].consensus.tolerance");
   CHECK(e.line() == 5);
   CHECK(has(problem("{seeds: 1:3}").problem(), "checks"));
+  // before: "must be a list of checks (...), got a list"
+  CHECK(has(problem("[]").problem(), "is an empty list"));
+  CHECK(has(problem("{seeds: 1:3, checks: []}").problem(), "is an empty list"));
+  // and swarmbox graph of a world where no robot hears another: not "stable (dt < 0 s)"
+  const ScratchFolder dir("graph-of-one");
+  write_text(dir.path() / "one.yaml", base + "controller: {type: consensus}\nnetwork: {type: graph, edges: []}\n");
+  const Outcome g = swarmbox_cli({"graph", dir / "one.yaml"});
+  INFO(g.out << g.err);
+  CHECK(g.status == 0);
+  CHECK(has(g.out, "stable for any dt (no robot hears another"));
+  CHECK_FALSE(has(g.out, "dt < 0 s"));
 }
 
 TEST_CASE("swarmbox test: one line per scenario, a failing seed named, the same report at -j 1 and -j 2") {

@@ -244,7 +244,11 @@ int graph_command(const GraphArgs& args) {
                 << (c.points.size() > 1 ? " for robots " + list(c.groups[k]) : "") << "\n";
     std::cout << "rate: continuous k*lambda = " << c.rate_continuous << " /s; discrete (dt = " << world.time.dt
               << " s): factor " << c.step_factor << " per step = " << c.rate_discrete << " /s; "
-              << (c.stable ? "stable" : "UNSTABLE") << " (dt < " << c.dt_bound << " s)\n";
+              << (c.stable ? "stable" : "UNSTABLE");
+    if (c.dt_bound > 0.0)
+      std::cout << " (dt < " << c.dt_bound << " s)\n";
+    else
+      std::cout << " for any dt (no robot hears another: nothing moves)\n";
     return static_cast<int>(kOk);
   });
 }

@@ -209,7 +209,10 @@ std::optional<ExpectSpec> read_expect(const YamlSource& src, const YAML::Node& n
   // (bound once: a YAML::Node assigned to rewrites the node it refers to)
   const YAML::Node checks = with_seeds ? block->required("checks") : node;
   if (block) block->finish();
-  if (!checks.IsSequence() || checks.size() == 0)
+  if (checks.IsSequence() && checks.size() == 0)
+    src.fail(checks, path, "is an empty list: a world that expects nothing has no expect: (give at least one check, "
+                           "no_collision, {reach_goal: {...}}, ...)");
+  if (!checks.IsSequence())
     src.fail(checks, path, "must be a list of checks (no_collision, {reach_goal: {...}}, ...), got " + describe(checks));
   for (std::size_t i = 0; i < checks.size(); ++i)
     spec.checks.push_back(read_check(src, checks[i], index_path(path, i), world));
