@@ -222,3 +222,23 @@ controller:
   // a world of unicycles keeps its headings as a series
   CHECK(Record(lab_world("unicycle_point_obstacle.yaml")).heading_series());
 }
+
+TEST_CASE("disagreement.png draws the prediction from the initial disagreement and says when it is not comparable") {
+  // before: the dashed prediction started at the fit window (0.04 m), not at d₀; a radius network
+  // that gained links was drawn and captioned as if the rate of t = 0's graph applied
+  const World path = lab_world("consensus_graph_path.yaml");
+  const RunResult p = simulate(path);
+  const Figure f = disagreement_figure(path, *p.consensus, 1280, 720);
+  CHECK(has_text(f, "predicted d₀·e^(−"));
+  CHECK_FALSE(has_text(f, "not comparable"));
+  // five robots on a radius network that draw closer: a link gained, the rate no longer the graph's
+  const World moving = world_from_yaml(
+      "time: {dt: 0.05, duration: 2}\nseed: 2\nphysics: euler\nrobots:\n"
+      "  - {model: single_integrator, radius: 0, count: 5, position: {uniform: {min: [0, 0], max: [3, 3]}}}\n"
+      "controller: {type: consensus}\nnetwork: {type: radius, rho: 0.9}\n",
+      "moving.yaml");
+  const RunResult m = simulate(moving);
+  REQUIRE(m.consensus->network_changed);
+  CHECK_FALSE(m.consensus->rate_comparable());
+  CHECK(has_text(disagreement_figure(moving, *m.consensus, 1280, 720), "not comparable: the network changed"));
+}

@@ -464,6 +464,10 @@ std::string consensus_verdict(const ConsensusOutcome& o) {
   return consensus_verdict_text(o) + measured_where(o);
 }
 
+std::string rate_not_comparable_because(const ConsensusOutcome& o) {
+  return rate_caveat(o);
+}
+
 namespace {
 std::string consensus_verdict_text(const ConsensusOutcome& o) {
   std::ostringstream out;

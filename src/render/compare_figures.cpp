@@ -249,16 +249,14 @@ Figure disagreement_overlay(const std::vector<RunOnDisk>& runs, const std::vecto
     std::string entry = labels[r];
     std::vector<Vec2> predicted;  // dashed over the measured curve: visible where they agree
     if (consensus && runs[r].summary.contains("consensus")) {
-      // the predicted decay, drawn through the measured curve where the fit window starts
+      // the predicted decay from where the run started, d₀·e^(−rate·t), as disagreement.png draws it
       const Json& c = runs[r].summary["consensus"];
       const double rate =
           c["predicted"]["rate_discrete"].is_number() ? c["predicted"]["rate_discrete"].get<double>() : NAN;
       const Json& window = c["measured"]["fit_window"];
       if (std::isfinite(rate) && rate > 0 && window.is_array() && window[0].is_number() && !curve.empty()) {
-        std::size_t k0 = 0;
-        while (k0 + 1 < curve.size() && curve[k0].x < window[0].get<double>()) ++k0;
-        for (double tt : {curve[k0].x, t.hi})
-          predicted.push_back({tt, curve[k0].y - rate * (tt - curve[k0].x) / std::log(10.0)});
+        for (double tt : {curve.front().x, t.hi})
+          predicted.push_back({tt, curve.front().y - rate * (tt - curve.front().x) / std::log(10.0)});
         std::ostringstream s;
         s << std::setprecision(3) << " (predicted " << rate << "/s";
         // a rate set by contact, not the graph, is not put beside the prediction as if it were one
@@ -268,6 +266,8 @@ Figure disagreement_overlay(const std::vector<RunOnDisk>& runs, const std::vecto
           s << ", blocked by contact";
         else if (!comparable && m.contains("split") && m["split"].is_object() && m["split"]["at"].is_number())
           s << ", network split at t = " << m["split"]["at"].get<double>() << " s";
+        else if (!comparable && m.contains("network_changed") && m["network_changed"].is_object())
+          s << ", network changed";
         else if (!comparable)
           s << ", no rate fitted";
         else if (c["measured"]["rate"].is_number())

@@ -11,6 +11,7 @@
 #include "reference_path.hpp"
 #include "swarmbox/control/potential.hpp"
 #include "swarmbox/outputs/atomic_file.hpp"
+#include "swarmbox/outputs/summary_json.hpp"
 #include "swarmbox/render/glyphs.hpp"
 #include "swarmbox/render/plot.hpp"
 #include "swarmbox/render/pdf_figure.hpp"
@@ -418,18 +419,17 @@ Figure disagreement_figure(const World& world, const ConsensusOutcome& o, int wi
     // what happened, not what the graph at t = 0 promised
     rates << "network split at t = " << o.split->at << " s: " << o.split->groups.size()
           << " groups at the end · the graph at t = 0 predicted: " << p.explanation;
-  } else if (o.measured_rate && p.rate_discrete > 0 && std::isfinite(p.rate_discrete)) {
-    // the predicted decay, through the measured curve where the fit starts
-    std::size_t k0 = 0;
-    while (k0 + 1 < o.times.size() && o.times[k0] < o.fit_from) ++k0;
-    const double anchor = std::log10(std::max(o.disagreement[k0], kFloor));
+  } else if (o.measured_rate && p.rate_discrete > 0 && std::isfinite(p.rate_discrete) && !o.times.empty()) {
+    // the predicted decay from where the run started: d₀·e^(−rate·t), the slowest mode's envelope
+    const double anchor = std::log10(std::max(o.initial_disagreement, kFloor));
     for (double tt : {t.lo, t.hi})
-      predicted.push_back({tt, anchor - p.rate_discrete * (tt - o.times[k0]) / std::log(10.0)});
-    legend.push_back({std::string(o.prediction_of.empty() ? "predicted" : "predicted for comparison") + ", rate " +
-                          tick_label(p.rate_discrete, 0.001) + " /s",
+      predicted.push_back({tt, anchor - p.rate_discrete * (tt - o.times.front()) / std::log(10.0)});
+    legend.push_back({std::string(o.prediction_of.empty() ? "predicted" : "predicted for comparison") + " d₀·e^(−" +
+                          tick_label(p.rate_discrete, 0.001) + " t)",
                       colors::goal, LegendEntry::dashed});
     rates << "measured rate " << *o.measured_rate << " /s over t = " << o.fit_from << "–" << o.fit_to
           << " s · predicted " << p.rate_discrete << " /s (discrete; k·λ₂ = " << p.rate_continuous << " /s)";
+    if (!o.rate_comparable()) rates << "\nnot comparable: " << rate_not_comparable_because(o);
     if (!o.prediction_of.empty()) rates << "\npredicted for comparison: " << o.prediction_of << " did not drive the run";
   } else {
     rates << p.explanation;

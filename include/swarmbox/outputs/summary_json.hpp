@@ -29,6 +29,9 @@ Json consensus_json(const ConsensusOutcome& outcome);
 
 /// One sentence comparing the consensus run with its prediction.
 std::string consensus_verdict(const ConsensusOutcome& outcome);
+/// Why the measured rate cannot be set beside the predicted one (summary.json's
+/// rate_not_comparable_because): computed from the run, for every place that says it.
+std::string rate_not_comparable_because(const ConsensusOutcome& outcome);
 
 /// The flocking block: alignment against the prediction, separation, fragmentation, tracking.
 Json flocking_json(const FlockingOutcome& outcome);
