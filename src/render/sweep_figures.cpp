@@ -173,7 +173,7 @@ std::vector<PanelSpec> analysis_panels(const Study& study) {
     case StudyKind::consensus:
       return {{{{"rate_continuous", "predicted, k·λ₂", colors::axis, true},
                 {"rate_discrete", "predicted, discrete", colors::goal, true},
-                {"measured_rate", "measured", robot_color(0)}},
+                {"measured_rate", "measured, where comparable", robot_color(0)}},
                "decay rate [1/s]",
                2},
               {{{"time_to_consensus", "time to consensus", robot_color(2)}}, "time to consensus [s]"}};
@@ -344,9 +344,9 @@ std::vector<HeatSpec> heat_metrics(const Study& study) {
     case StudyKind::consensus:
       if (study.seeds_per_point() > 1)
         return {{"time_to_consensus", "time to consensus [s]"},
-                {"measured_rate", "measured rate [1/s]"},
-                {"converged", "runs reaching consensus"}};
-      return {{"time_to_consensus", "time to consensus [s]"}, {"measured_rate", "measured rate [1/s]"}};
+                {"measured_rate", "measured rate, where comparable [1/s]"},
+                {"converged", "share of runs reaching consensus"}};
+      return {{"time_to_consensus", "time to consensus [s]"}, {"measured_rate", "measured rate, where comparable [1/s]"}};
     case StudyKind::flocking:
       return {{"final_components", "components at the end"}, {"fragmented", "runs ending fragmented"}};
     case StudyKind::navigation:
