@@ -77,6 +77,10 @@ add_library(swarmbox SHARED
   src/analysis/analysis_plan.cpp
   src/analysis/user_metrics.cpp
   src/analysis/builtin_analyses.cpp
+  src/analysis/findings.cpp
+  src/analysis/consensus_findings.cpp
+  src/analysis/flocking_findings.cpp
+  src/analysis/navigation_findings.cpp
   src/analysis/expectations.cpp
   src/analysis/unchecked_outcomes.cpp
   src/sim/record.cpp

@@ -432,6 +432,7 @@ RunResult Simulation::result() const {
   const AnalysisPlan labels = plan_analyses(m.world);
   if (r.consensus) r.consensus->prediction_of = labels.consensus_prediction_of;
   if (r.flocking) r.flocking->prediction_of = labels.flocking_prediction_of;
+  r.findings = findings_of(m.world, r);
   r.warnings = start_warnings(m.world);
   for (const std::string& w : m.backend->warnings()) r.warnings.push_back(w);
   return r;

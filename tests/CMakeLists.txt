@@ -23,6 +23,7 @@ add_executable(swarmbox_tests
   test_pairs.cpp
   test_flocking.cpp
   test_contact_verdicts.cpp
+  test_findings.cpp
   test_flocking_obstacles.cpp
   test_olfati_saber.cpp
   test_abuse.cpp

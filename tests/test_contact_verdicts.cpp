@@ -44,7 +44,7 @@ TEST_CASE("a consensus jammed by Box2D bodies is reported blocked at the radii a
   CHECK(contains(verdict, "BLOCKED by contact at 0.09"));
   CHECK(contains(verdict, "the bodies' radii stop consensus"));
   CHECK(contains(verdict, "use radius: 0 or physics: euler"));
-  CHECK(contains(verdict, "the robots did not meet"));
+  CHECK(contains(verdict, "The robots did not meet"));
   CHECK(contains(verdict, "not comparable"));
   CHECK_FALSE(contains(verdict, "reached within"));
 
@@ -53,6 +53,7 @@ TEST_CASE("a consensus jammed by Box2D bodies is reported blocked at the radii a
   CHECK(measured["blocked_at"].get<double>() == doctest::Approx(o.blocked->distance));
   CHECK(measured["rate_comparable"] == false);
   CHECK(contains(measured["rate_not_comparable_because"].get<std::string>(), "contact"));
+  CHECK(measured["rate_not_comparable_label"] == "blocked by contact");  // compare's legend
   CHECK(measured["rate"].get<double>() == doctest::Approx(*o.measured_rate));  // the old keys stay
 }
 
@@ -67,8 +68,9 @@ TEST_CASE("point robots, or bodies that pass through each other, meet and keep t
     CHECK(o.rate_comparable());
     CHECK(o.time_to_consensus.has_value());
     const std::string verdict = consensus_verdict(o);
-    CHECK(verdict.rfind("consensus: connected: all meet at the mean of the initial positions. Predicted point (", 0) ==
-          0);
+    // what the robots did first, then the prediction
+    CHECK(verdict.rfind("consensus: reached: the disagreement fell from ", 0) == 0);
+    CHECK(contains(verdict, "Predicted (connected: all meet at the mean of the initial positions): point ("));
     CHECK(contains(verdict, "reached within"));
     CHECK_FALSE(contains(verdict, "BLOCKED"));
     CHECK_FALSE(contains(verdict, "not comparable"));

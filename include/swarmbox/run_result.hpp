@@ -11,7 +11,9 @@
 #include "swarmbox/analysis/arrival.hpp"
 #include "swarmbox/analysis/consensus_metrics.hpp"
 #include "swarmbox/analysis/expectations.hpp"
+#include "swarmbox/analysis/findings.hpp"
 #include "swarmbox/analysis/flocking_metrics.hpp"
+#include "swarmbox/analysis/formation_outcome.hpp"
 #include "swarmbox/analysis/navigation_metrics.hpp"
 #include "swarmbox/analysis/user_metrics.hpp"
 #include "swarmbox/control/safety_filter.hpp"
@@ -32,6 +34,7 @@ struct RunResult {
   std::optional<ArrivalOutcome> arrival;  ///< each robot and its own target (go_to_goal, go_to_pose)
   std::optional<ConsensusOutcome> consensus;
   std::optional<FlockingOutcome> flocking;
+  std::optional<FormationOutcome> formation;  ///< the network's pairs against the world's distances
   std::optional<PotentialFieldSpec> navigation_spec;  ///< the goal and field the navigation analysis judged by
   std::vector<MetricSeries> metrics;                  ///< the user's own: the world's metrics, the controller's
   /// What the world's registered analyses (analysis.hpp) concluded, each under its name: summary.json's analyses
@@ -39,6 +42,8 @@ struct RunResult {
   /// What the run showed for each check of the world's `expect:` (check_expectations judges it)
   std::vector<CheckEvidence> expectations;
   std::optional<SafetyReport> safety;  ///< what the `safety:` filter did
+  /// What each analysis concluded, in its own words (findings.hpp): every surface prints these
+  std::vector<Finding> findings;
   std::vector<std::string> warnings;
 };
 

@@ -49,12 +49,18 @@ class FormationAnalysis final : public Analysis {
     if (!formed_at_ && error_ <= spec_.tolerance) formed_at_ = now.state.time;
   }
   void conclude(const State&, RunResult& r) const override {
-    r.analyses.emplace_back("formation", Json{{"tolerance", spec_.tolerance},
-                                              {"initial_error", initial_.value_or(0.0)},
-                                              {"final_error", error_},
-                                              {"formed", error_ <= spec_.tolerance},
-                                              {"time_formed", formed_at_ ? Json(*formed_at_) : Json(nullptr)},
-                                              {"measured_ahead", points_.ahead()}});
+    FormationOutcome& o = r.formation.emplace();
+    o.tolerance = spec_.tolerance;
+    o.initial_error = initial_.value_or(0.0);
+    o.final_error = error_;
+    o.time_formed = formed_at_;
+    o.measured_ahead = points_.ahead();
+    r.analyses.emplace_back("formation", Json{{"tolerance", o.tolerance},
+                                              {"initial_error", o.initial_error},
+                                              {"final_error", o.final_error},
+                                              {"formed", o.formed()},
+                                              {"time_formed", o.time_formed ? Json(*o.time_formed) : Json(nullptr)},
+                                              {"measured_ahead", o.measured_ahead}});
   }
   bool reads_headings(std::int64_t) const override { return points_.ahead() > 0.0; }
 

@@ -211,29 +211,6 @@ Json goal_json(const World& world, const PotentialFieldSpec& spec, const Navigat
 
 namespace {
 
-// One sentence for a whole swarm: how many reached, rest elsewhere, are stuck, still move.
-std::string swarm_verdict(const NavigationOutcome& nav) {
-  std::size_t reached = 0, stalled = 0, blocked = 0, moving = 0;
-  for (const RobotNavigation& r : nav.robots) {
-    if (r.reached)
-      ++reached;
-    else if (r.rest_point)
-      ++stalled;
-    else if (r.blocked)
-      ++blocked;
-    else
-      ++moving;
-  }
-  std::ostringstream out;
-  out << reached << " of " << nav.robots.size() << " robots reached the goal; " << stalled
-      << " came to rest at a stationary point of U away from it; " << blocked << " are stuck against a contact; "
-      << moving << " are still moving (largest final distance " << nav.max_final_distance() << " m)";
-  return out.str();
-}
-
-// Beyond this many robots the verdict is one sentence for all.
-constexpr std::size_t kVerdictPerRobot = 10;
-
 Json matrix_json(const Eigen::MatrixXd& m) {
   Json rows = Json::array();
   for (Eigen::Index i = 0; i < m.rows(); ++i) {
@@ -301,96 +278,6 @@ Json graph_json(const GraphAnalysis& g) {
   return j;
 }
 
-namespace {
-
-// The label of predictions that belong to a law that did not drive the run.
-std::string for_comparison(const std::string& prediction_of) {
-  return "predicted by " + prediction_of + ", for comparison: another law drove the run";
-}
-
-// Why a measured rate cannot be set beside the predicted one.
-// "0–4, 7, 9–11": a group's robots as ranges, at most six of them before "… (N robots)"
-std::string members_text(const std::vector<int>& members) {
-  std::ostringstream out;
-  std::size_t ranges = 0, k = 0;
-  for (; k < members.size() && ranges < 6; ++ranges) {
-    std::size_t end = k;
-    while (end + 1 < members.size() && members[end + 1] == members[end] + 1) ++end;
-    out << (ranges ? ", " : "") << members[k];
-    if (end > k) out << "–" << members[end];
-    k = end + 1;
-  }
-  if (k < members.size()) out << ", … (" << members.size() << " robots)";
-  return out.str();
-}
-
-// "robots 0–4 meet at (0.269, 0.05) within 2e-07 m, robots 5–8 at (1.9, 0.05) within 1e-07 m"
-std::string split_groups_text(const NetworkSplit& split) {
-  std::ostringstream out;
-  constexpr std::size_t kShown = 5;
-  for (std::size_t g = 0; g < split.groups.size() && g < kShown; ++g) {
-    const bool alone = split.groups[g].size() == 1;
-    out << (g ? ", " : "") << (alone ? "robot " : "robots ") << members_text(split.groups[g])
-        << (alone ? " ends at (" : " meet at (") << split.points[g].x << ", " << split.points[g].y << ")";
-    if (!alone) out << " within " << split.spreads[g] << " m";
-  }
-  if (split.groups.size() > kShown) out << ", and " << split.groups.size() - kShown << " more groups";
-  return out.str();
-}
-
-std::string rate_caveat(const ConsensusOutcome& o) {
-  if (o.split) {
-    std::ostringstream out;
-    out << "the network split at t = " << o.split->at << " s (into " << o.split->most_components
-        << " components at most): the rate of the graph at t = 0 no longer applies";
-    return out.str();
-  }
-  if (o.blocked) return "contact, not the graph, set the decay: the bodies stopped the robots before they met";
-  if (o.network_changed) {
-    const NetworkChange& c = *o.network_changed;
-    std::ostringstream out;
-    out << "the network changed as the robots moved (" << c.links_at_start << " links at t = 0, " << c.links_at_end
-        << " at the end: " << c.gained << " gained, " << c.lost << " lost): the rate of the graph at t = 0 no longer applies";
-    return out.str();
-  }
-  if (o.predicted.kind == ConsensusPrediction::Kind::none) return "no consensus is predicted, so no rate";
-  if (o.repulsion) return "with repulsion the robots settle apart: there is no decay to fit";
-  std::ostringstream out;
-  if (o.initial_disagreement > 0.0 && o.final_disagreement > 1e-2 * o.initial_disagreement) {
-    // measured: how far the run got, not a statement about samples it never reached
-    out << "the run ended before the decay could be fitted: the disagreement fell only to "
-        << 100.0 * o.final_disagreement / o.initial_disagreement << "% of its start (" << o.final_disagreement
-        << " of " << o.initial_disagreement << " m); run longer";
-    return out.str();
-  }
-  out << "too few samples between 1% of the initial disagreement and the arithmetic's floor to fit a rate ("
-      << o.times.size() << " samples in all)";
-  return out.str();
-}
-
-// "predicted 4.08/s (k·λ = 4/s continuous)"; an infinite discrete rate is a factor of 0: with
-// dt·k·λ = 1 for every non-zero λ (all-to-all, dt·k·N = 1) the protocol lands on the point in one step
-std::string predicted_rate(const ConsensusPrediction& p) {
-  std::ostringstream out;
-  if (std::isinf(p.rate_discrete))
-    out << "predicted exact after one step, as dt·k·λ = 1";
-  else
-    out << "predicted " << p.rate_discrete << "/s";
-  out << " (k·λ = " << p.rate_continuous << "/s continuous)";
-  return out.str();
-}
-
-// "blocked by contact at 0.1 m: ...": what stopped the robots and what to change.
-std::string blocked_text(const ContactBlock& b) {
-  std::ostringstream out;
-  out << "BLOCKED by contact at " << b.distance << " m (the bodies' radii sum " << b.radii
-      << " m): the bodies' radii stop consensus (the closest robots touch from t = " << b.since
-      << " s on while the disagreement stalls); use radius: 0 or physics: euler for the lab's point robots";
-  return out.str();
-}
-
-}  // namespace
-
 Json consensus_json(const ConsensusOutcome& o) {
   const ConsensusPrediction& p = o.predicted;
   const char* kind = p.kind == ConsensusPrediction::Kind::point           ? "point"
@@ -423,7 +310,8 @@ Json consensus_json(const ConsensusOutcome& o) {
                 {"blocked_at", o.blocked ? Json(o.blocked->distance) : Json(nullptr)},
                 {"blocked_since", o.blocked ? Json(o.blocked->since) : Json(nullptr)},
                 {"rate_comparable", o.rate_comparable()},
-                {"rate_not_comparable_because", o.rate_comparable() ? Json(nullptr) : Json(rate_caveat(o))},
+                {"rate_not_comparable_because", o.rate_comparable() ? Json(nullptr) : Json(rate_not_comparable_because(o))},
+                {"rate_not_comparable_label", o.rate_comparable() ? Json(nullptr) : Json(rate_not_comparable_label(o))},
                 {"measured_ahead", o.measured_ahead}};
   if (o.split) {
     Json points_at_end = Json::array(), spreads = Json::array();
@@ -449,99 +337,9 @@ Json consensus_json(const ConsensusOutcome& o) {
 }
 
 namespace {
-// where the positions of a consensus verdict are: the law's points, when they are not the axles
-std::string measured_where(const ConsensusOutcome& o) {
-  if (o.measured_ahead == 0.0) return "";
-  std::ostringstream out;
-  out << ". Measured at the points " << o.measured_ahead
-      << " m ahead of the axles, the ones the law drives through controller.mapping";
-  return out.str();
-}
-std::string consensus_verdict_text(const ConsensusOutcome& o);
-}  // namespace
-
-std::string consensus_verdict(const ConsensusOutcome& o) {
-  return consensus_verdict_text(o) + measured_where(o);
-}
-
-std::string rate_not_comparable_because(const ConsensusOutcome& o) {
-  return rate_caveat(o);
-}
-
-namespace {
-std::string consensus_verdict_text(const ConsensusOutcome& o) {
-  std::ostringstream out;
-  const ConsensusPrediction& p = o.predicted;
-  if (!o.prediction_of.empty()) out << "(" << for_comparison(o.prediction_of) << ") ";
-  if (o.blocked) {
-    // every claim below is what happened, not what the graph promised
-    out << "consensus: predicted " << p.explanation << "; " << blocked_text(*o.blocked) << ". The centroid"
-        << (p.points.size() > 1 ? "s are" : " is") << " within " << o.point_error << " m of the predicted point"
-        << (p.points.size() > 1 ? "s" : "");
-    for (Vec2 q : p.points) out << " (" << q.x << ", " << q.y << ")";
-    out << ", but the robots did not meet: disagreement " << o.final_disagreement << " m at the end. Rate: "
-        << predicted_rate(p) << ", measured ";
-    if (o.measured_rate)
-      out << *o.measured_rate << "/s";
-    else
-      out << "n/a";
-    out << ", not comparable: " << rate_caveat(o);
-    if (!p.stable) out << ". WARNING: dt exceeds the stability bound " << p.dt_bound << " s";
-    return out.str();
-  }
-  if (o.split) {
-    // what happened first; the prediction after it, as the graph at t = 0's
-    out << "consensus: SPLIT: the network broke apart at t = " << o.split->at << " s; at the end "
-        << o.split->groups.size() << " groups: " << split_groups_text(*o.split) << ". Predicted for the network at t = 0 ("
-        << p.explanation << ")";
-    if (p.kind != ConsensusPrediction::Kind::none) {
-      out << ": point" << (p.points.size() > 1 ? "s" : "");
-      for (Vec2 q : p.points) out << " (" << q.x << ", " << q.y << ")";
-      out << ", not reached: a robot ends " << o.point_error << " m from it";
-    }
-    out << ". Rate: " << predicted_rate(p) << ", not comparable: " << rate_caveat(o);
-    if (!p.stable) out << ". WARNING: dt exceeds the stability bound " << p.dt_bound << " s";
-    return out.str();
-  }
-  out << "consensus: " << p.explanation << ". ";
-  if (p.kind != ConsensusPrediction::Kind::none) {
-    out << "Predicted point" << (p.points.size() > 1 ? "s" : "");
-    for (Vec2 q : p.points) out << " (" << q.x << ", " << q.y << ")";
-    out << ", reached within " << o.point_error << " m; disagreement " << o.final_disagreement << " m at the end";
-    if (o.time_to_consensus) out << ", below tolerance from t = " << *o.time_to_consensus << " s";
-    out << ". Rate: " << predicted_rate(p) << ", measured ";
-    if (o.measured_rate)
-      out << *o.measured_rate << "/s";
-    else
-      out << "n/a";
-    if (o.measured_rate && !o.rate_comparable()) out << ", not comparable: " << rate_caveat(o);
-  } else {
-    out << "Final disagreement " << o.final_disagreement << " m";
-  }
-  if (!p.stable) out << ". WARNING: dt exceeds the stability bound " << p.dt_bound << " s";
-  return out.str();
-}
-}  // namespace
-
-namespace {
 
 Json finite_or_null(double v) {
   return std::isfinite(v) ? Json(v) : Json(nullptr);
-}
-
-// What contact did to the flock, said instead of what the law alone would have done.
-std::string packing_text(const FlockingOutcome& o) {
-  std::ostringstream out;
-  out << "contact, not the law, set the final packing: the closest robots sit at " << o.min_separation_final
-      << " m, the bodies' radii sum " << o.contact_distance << " m, from t = " << *o.packed_since << " s on";
-  if (!o.law_separates)
-    out << " (R2 cohesion without separation draws point robots to one point; use radius: 0 or physics: euler for "
-           "the lab's point robots)";
-  else
-    out << " (the law's separation did not hold the bodies apart)";
-  out << ", so the cohesion radius " << o.cohesion_radius << " m is the bodies' packing";
-  if (!o.time_aligned) out << "; the velocities never aligned within tolerance while the bodies touched";
-  return out.str();
 }
 
 }  // namespace
@@ -611,110 +409,6 @@ Json flocking_json(const FlockingOutcome& o) {
                      {"reached", *o.goal_distance <= o.goal_tolerance},
                      {"time_reached", optional_number(o.time_at_goal)}};
   return j;
-}
-
-namespace {
-// "the network broke apart at t = 2.1 s; at the end 2 groups: robots 0–4 at (1, 2) moving (0.5, 0)
-// within 1e-3 m/s, robots 5–8 at ..."
-std::string fragments_text(const FlockingOutcome& o) {
-  std::ostringstream out;
-  if (o.initial_components == 1)
-    out << "the network broke apart at t = " << (o.fragmented_at ? *o.fragmented_at : NAN) << " s";
-  else
-  {
-    out << "the network started in " << o.initial_components << " pieces";
-    if (o.fragmented_at) out << ", and broke further apart at t = " << *o.fragmented_at << " s";
-  }
-  out << "; at the end " << o.final_components << " groups";
-  constexpr std::size_t kShown = 5;
-  for (std::size_t g = 0; g < o.fragments.size() && g < kShown; ++g) {
-    const FlockFragment& f = o.fragments[g];
-    const bool alone = f.robots.size() == 1;
-    out << (g ? ", " : ": ") << (alone ? "robot " : "robots ") << members_text(f.robots) << " at (" << f.centroid.x
-        << ", " << f.centroid.y << ") moving (" << f.mean_velocity.x << ", " << f.mean_velocity.y << ")";
-    if (!alone) out << " within " << f.velocity_spread << " m/s";
-  }
-  if (o.fragments.size() > kShown) out << ", and " << o.fragments.size() - kShown << " more groups";
-  return out.str();
-}
-}  // namespace
-
-std::string flocking_verdict(const FlockingOutcome& o) {
-  std::ostringstream out;
-  if (!o.prediction_of.empty()) out << "(" << for_comparison(o.prediction_of) << ") ";
-  // what happened first: a flock in pieces is no flock, however its mean moves
-  const bool fragmented = o.final_components > 1;
-  out << "flocking: ";
-  if (fragmented) out << "FRAGMENTED: " << fragments_text(o) << ". Over all the robots: ";
-  out << "velocity disagreement " << o.initial_velocity_disagreement << " -> " << o.final_velocity_disagreement
-      << " m/s";
-  if (o.time_aligned) out << " (aligned from t = " << *o.time_aligned << " s)";
-  out << "; mean velocity (" << o.final_mean_velocity.x << ", " << o.final_mean_velocity.y << ")";
-  if (o.predicted_velocity)
-    out << ", predicted (" << o.predicted_velocity->x << ", " << o.predicted_velocity->y << "), off by "
-        << o.velocity_error << (fragmented ? " (the mean of the groups' velocities, not one they share)" : "");
-  if (o.packed_since)
-    out << "; " << packing_text(o);
-  else
-    out << "; cohesion radius " << o.cohesion_radius << " m";
-  if (std::isfinite(o.min_separation))
-    out << "; closest robots " << o.min_separation << " m apart over the run, " << o.min_separation_final
-        << " m at the end, " << o.min_separation_last_quarter << " m at the closest over the last quarter";
-  if (!fragmented) {
-    out << "; " << o.final_components << " component at the end";
-    if (o.max_components > o.final_components) out << " (up to " << o.max_components << ", joined again)";
-  } else if (o.max_components > o.final_components) {
-    out << "; up to " << o.max_components << " components during the run";
-  }
-  if (o.tracking_error)
-    out << "; tracking error " << *o.tracking_error << " m/s (" << *o.steady_state_error
-        << " m/s beyond the first-order lag), centroid circle radius "
-        << (o.centroid_path_radius ? *o.centroid_path_radius : NAN) << " m (predicted " << *o.predicted_path_radius
-        << ")";
-  if (o.lattice) {
-    const LatticeOutcome& l = *o.lattice;
-    out << "; α-lattice: deviation energy " << l.initial.deviation_energy << " -> " << l.final.deviation_energy
-        << " m², neighbours " << l.final.mean_neighbor_distance << " m apart on average (d = " << l.d
-        << "), relative connectivity " << l.final.relative_connectivity;
-  }
-  if (o.goal_distance) {
-    out << "; centroid " << *o.goal_distance << " m from the goal";
-    if (o.time_at_goal) out << " (within " << o.goal_tolerance << " m from t = " << *o.time_at_goal << " s)";
-  }
-  return out.str();
-}
-
-std::vector<std::string> navigation_verdicts(const World& world, const NavigationOutcome& nav) {
-  (void)world;
-  std::vector<std::string> lines;
-  if (nav.robots.size() > kVerdictPerRobot) return {swarm_verdict(nav)};
-  for (std::size_t i = 0; i < nav.robots.size(); ++i) {
-    const RobotNavigation& r = nav.robots[i];
-    std::ostringstream out;
-    out << "robot " << i << ": ";
-    if (r.reached) {
-      out << "reached the goal (final distance " << r.final_distance << " m";
-      if (r.time_reached) out << ", first within tolerance at t = " << *r.time_reached << " s";
-      out << ")";
-      if (r.rest_point && r.final_distance > 1e-3)
-        out << "; it rests at a " << r.rest_point->kind << " of U " << r.final_distance
-            << " m from the goal, where the obstacles' repulsion balances the attraction";
-    } else if (r.rest_point) {
-      const StationaryPoint& p = *r.rest_point;
-      out << "did NOT reach the goal: it came to rest at a "
-          << (std::string(p.kind) == "minimum" ? "local minimum" : p.kind) << " of U at (" << p.position.x << ", "
-          << p.position.y << "), " << p.distance_to_goal
-          << " m from the goal, where the repulsion cancels the attraction";
-    } else if (r.blocked) {
-      out << "did not reach the goal: it is stuck, at rest where the field still pushes it (|grad U| "
-          << r.final_gradient_norm << "), held by a contact; final distance " << r.final_distance << " m";
-    } else {
-      out << "did not reach the goal and is still moving at the end (final distance " << r.final_distance
-          << " m, speed " << r.final_speed << " m/s, |grad U| " << r.final_gradient_norm << "): run longer";
-    }
-    lines.push_back(out.str());
-  }
-  return lines;
 }
 
 std::string collision_verdict(const World& world, const RunResult& r) {
@@ -817,6 +511,15 @@ Json summary_json(const World& world, const RunResult& r) {
     j["expectations"] = Json{{"passed", all}, {"checks", checks}};
   }
   j["verdicts"] = run_verdicts(world, r);  // the sentences `swarmbox run` prints: reports read them back
+  Json findings = Json::array();  // the same, each analysis's as data
+  for (const Finding& f : r.findings)
+    findings.push_back(Json{{"analysis", f.analysis},
+                            {"outcome", f.outcome},
+                            {"achieved", f.achieved},
+                            {"statements", f.statements},
+                            {"shortfall", f.achieved ? Json(nullptr) : Json(f.shortfall)},
+                            {"assumptions", f.assumptions}});
+  j["findings"] = findings;
   j["warnings"] = r.warnings;
   return j;
 }

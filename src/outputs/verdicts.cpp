@@ -28,34 +28,17 @@ std::string safety_verdict(const World& world, const SafetyReport& s) {
   return out.str();
 }
 
-std::string arrival_verdict(const ArrivalOutcome& a) {
-  std::ostringstream out;
-  const bool poses = !a.spec.headings.empty();
-  out << a.reached() << " of " << a.robots.size() << " robots at their " << (poses ? "poses" : "goals") << " (within "
-      << a.spec.tolerance << " m";
-  if (poses) out << " and " << a.spec.heading_tolerance << " rad";
-  out << ")";
-  if (const auto all = a.time_all_reached()) out << ", the last arriving at t = " << *all << " s";
-  out << "; largest final error " << a.max_final_error() << " m";
-  if (poses) {
-    double worst = 0.0;
-    for (const RobotArrival& r : a.robots) worst = std::max(worst, *r.final_heading_error);
-    out << ", heading " << worst << " rad";
-  }
-  return out.str();
-}
-
 }  // namespace
 
 std::vector<std::string> run_verdicts(const World& world, const RunResult& result) {
   std::vector<std::string> lines{collision_verdict(world, result)};
   if (result.box2d && !result.box2d->agrees())
     lines.push_back("note: Box2D's contact events and the geometric check disagree on some pairs (see summary.json)");
-  if (result.navigation)
-    for (std::string& line : navigation_verdicts(world, *result.navigation)) lines.push_back(std::move(line));
-  if (result.arrival) lines.push_back(arrival_verdict(*result.arrival));
-  if (result.consensus) lines.push_back(consensus_verdict(*result.consensus));
-  if (result.flocking) lines.push_back(flocking_verdict(*result.flocking));
+  // each analysis's own words, then what it assumed (findings.hpp)
+  for (const Finding& f : result.findings) {
+    lines.insert(lines.end(), f.statements.begin(), f.statements.end());
+    for (const std::string& a : f.assumptions) lines.push_back(f.analysis + " analysis: " + a);
+  }
   if (const std::string imperfect = imperfections_of(world); !imperfect.empty() && (result.consensus || result.flocking))
     lines.push_back("over an imperfect network: " + imperfect + " (predictions are the ideal network's)");
   if (result.safety) lines.push_back(safety_verdict(world, *result.safety));

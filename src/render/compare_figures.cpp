@@ -262,14 +262,11 @@ Figure disagreement_overlay(const std::vector<RunOnDisk>& runs, const std::vecto
         // a rate set by contact, not the graph, is not put beside the prediction as if it were one
         const bool comparable = !c["measured"].contains("rate_comparable") || c["measured"]["rate_comparable"] == true;
         const Json& m = c["measured"];
-        if (!comparable && m.value("blocked", false))
-          s << ", blocked by contact";
-        else if (!comparable && m.contains("split") && m["split"].is_object() && m["split"]["at"].is_number())
-          s << ", network split at t = " << m["split"]["at"].get<double>() << " s";
-        else if (!comparable && m.contains("network_changed") && m["network_changed"].is_object())
-          s << ", network changed";
+        // the consensus analysis's own words for why (rate_not_comparable_label)
+        if (!comparable && m.contains("rate_not_comparable_label") && m["rate_not_comparable_label"].is_string())
+          s << ", " << m["rate_not_comparable_label"].get<std::string>();
         else if (!comparable)
-          s << ", no rate fitted";
+          s << ", not comparable";
         else if (c["measured"]["rate"].is_number())
           s << ", measured " << c["measured"]["rate"].get<double>() << "/s";
         entry += s.str() + ")";

@@ -1,0 +1,148 @@
+// One author for each verdict (issue 43): every analysis states its outcome, what fell short and
+// what it assumed once (RunResult::findings); `swarmbox run`'s lines, summary.json and `swarmbox
+// test`'s unchecked lines are those words, never composed again from the outcome's fields.
+#include <doctest/doctest.h>
+
+#include <string>
+
+#include "support.hpp"
+#include "swarmbox/analysis/expectations.hpp"
+#include "swarmbox/outputs/summary_json.hpp"
+
+using namespace swarmbox;
+using namespace swarmbox::testing;
+
+namespace {
+
+const Finding* finding(const RunResult& r, const std::string& analysis) {
+  for (const Finding& f : r.findings)
+    if (f.analysis == analysis) return &f;
+  return nullptr;
+}
+
+// The verdict lines are the findings' statements and assumptions, in order, between the collision
+// line (first) and the barrier's (last, when there is one).
+void check_lines_are_findings(const World& world, const RunResult& r) {
+  std::vector<std::string> expected;
+  for (const Finding& f : r.findings) {
+    expected.insert(expected.end(), f.statements.begin(), f.statements.end());
+    for (const std::string& a : f.assumptions) expected.push_back(f.analysis + " analysis: " + a);
+  }
+  const std::vector<std::string> lines = run_verdicts(world, r);
+  REQUIRE(lines.size() >= expected.size() + 1);
+  CHECK(std::equal(expected.begin(), expected.end(), lines.begin() + 1));
+  const Json s = summary_json(world, r);
+  REQUIRE(s["findings"].size() == r.findings.size());
+  for (std::size_t k = 0; k < r.findings.size(); ++k) {
+    CHECK(s["findings"][k]["analysis"] == r.findings[k].analysis);
+    CHECK(s["findings"][k]["outcome"] == r.findings[k].outcome);
+    CHECK(s["findings"][k]["achieved"] == r.findings[k].achieved);
+    CHECK(s["findings"][k]["statements"] == r.findings[k].statements);
+  }
+}
+
+}  // namespace
+
+// Before: leader_follower's formation analysis measured formed: false in summary.json's analyses,
+// and neither `swarmbox run` nor report.html said a word of it.
+TEST_CASE("the formation analysis states its verdict: formed, or not formed and by how much") {
+  const World formed_world = lab_world("robotarium/formation_control.yaml");
+  const RunResult formed = simulate(formed_world);
+  const Finding* f = finding(formed, "formation");
+  REQUIRE(f);
+  CHECK(f->achieved);
+  CHECK(f->outcome == "formed");
+  CHECK(has(f->statements.at(0), "formation: formed: every listed pair within 0.02 m of its distance"));
+  check_lines_are_findings(formed_world, formed);
+
+  const World leader = lab_world("robotarium/leader_follower.yaml", {{"time.duration", "10"}});
+  const RunResult lagging = simulate(leader);
+  f = finding(lagging, "formation");
+  REQUIRE(f);
+  CHECK_FALSE(f->achieved);
+  CHECK(f->outcome == "not_formed");
+  CHECK(has(f->statements.at(0), "formation: NOT formed: a listed pair is "));
+  CHECK(has(f->shortfall, "not formed (error "));
+  check_lines_are_findings(leader, lagging);
+  const std::vector<std::string> unchecked = unchecked_outcomes(leader, lagging);
+  REQUIRE(unchecked.size() == 1);
+  CHECK(unchecked[0] == "its formation analysis: " + f->shortfall);
+}
+
+// Before: a hexagon formation driven by step(u) read "consensus: connected: all meet at the mean …
+// Predicted point (…), reached within 0.55 m": a meeting that never happened, stated first.
+TEST_CASE("an analysis attached by default to the caller's controls says why, what it assumes, and what happened") {
+  const World w = world_from_yaml(
+      "name: square\ntime: {dt: 0.02, duration: 4}\nphysics: euler\nrobots:\n  - model: single_integrator\n"
+      "    radius: 0\n    position: [[1, 0], [0, 1], [-1, 0], [0, -1]]\n"
+      "network: {type: graph, edges: [[0, 1], [1, 2], [2, 3], [3, 0]]}\n",
+      "square.yaml");
+  Simulation sim(w);
+  sim.drive_with("caller's controls");
+  while (!sim.done()) sim.step(Controls(sim.size()));  // the robots hold their square
+  const RunResult r = sim.result();
+  const Finding* f = finding(r, "consensus");
+  REQUIRE(f);
+  CHECK_FALSE(f->achieved);
+  CHECK(f->outcome == "not_reached");
+  const std::string& verdict = f->statements.at(0);
+  CAPTURE(verdict);
+  CHECK(verdict.rfind("consensus: NOT reached within the run: the disagreement went from 1 to 1 m (100%)", 0) == 0);
+  CHECK(has(verdict, "not reached: a robot ends 1 m from it"));
+  CHECK_FALSE(has(verdict, ", reached within"));
+  REQUIRE(f->assumptions.size() == 1);
+  CHECK(has(f->assumptions[0], "attached by default: the world has a network of single-integrator robots"));
+  CHECK(has(f->assumptions[0], "it assumes the robots follow the Laplacian protocol u = −k L p (k = 1)"));
+  check_lines_are_findings(sim.world(), r);
+  CHECK(unchecked_outcomes(sim.world(), r).at(0) == "its consensus analysis: " + f->shortfall);
+}
+
+TEST_CASE("a split, a contact block and a met consensus are each stated once, in the finding's words") {
+  const std::string split_world =
+      "name: split\ntime: {dt: 0.01, duration: 20}\nphysics: euler\nrobots:\n  - model: single_integrator\n"
+      "    radius: 0\n    position: [[0, 0], [0.1, 0.1], [0.2, 0], [0.3, 0.1], [0.4, 0], [1.3, 0.1], [2.2, 0], "
+      "[2.3, 0.1], [2.4, 0]]\nnetwork: {type: radius, rho: 1}\ncontroller: {type: consensus}\n";
+  const World world = world_from_yaml(split_world, "split.yaml");
+  const RunResult r = simulate(world);
+  const Finding* f = finding(r, "consensus");
+  REQUIRE(f);
+  CHECK(f->outcome == "split");
+  CHECK_FALSE(f->achieved);
+  CHECK(has(f->shortfall, "the network split at t = "));
+  CHECK(has(f->shortfall, "2 groups at the end"));
+  CHECK(f->assumptions.empty());  // the world's own law drove it
+  check_lines_are_findings(world, r);
+  CHECK(summary_json(world, r)["consensus"]["measured"]["rate_not_comparable_label"].get<std::string>().rfind(
+            "network split at t = ", 0) == 0);
+
+  const World met = lab_world("consensus_all_to_all_5.yaml", {{"physics", "euler"}});
+  const RunResult m = simulate(met);
+  f = finding(m, "consensus");
+  REQUIRE(f);
+  CHECK(f->outcome == "reached");
+  CHECK(f->achieved);
+  CHECK(f->shortfall.empty());
+  CHECK(unchecked_outcomes(met, m).empty());
+  CHECK(summary_json(met, m)["findings"][0]["shortfall"].is_null());
+}
+
+TEST_CASE("a flock that never aligns is said so, and swarmbox test lists it unless a check holds it") {
+  for (const bool held : {true, false}) {
+    CAPTURE(held);
+    std::vector<Override> sets{{"time.duration", "2"}, {"physics", "euler"}};
+    if (!held) sets.push_back({"expect", "[no_collision]"});
+    const World w = lab_world("flocking_circle_complete.yaml", sets);  // its expect: holds it to alignment
+    Simulation sim(w);
+    sim.drive_with("python: zeros");
+    while (!sim.done()) sim.step(Controls(sim.size()));
+    const RunResult r = sim.result();
+    const Finding* f = finding(r, "flocking");
+    REQUIRE(f);
+    CHECK(f->outcome == "not_aligned");
+    CHECK(has(f->shortfall, "the velocities never aligned within "));
+    REQUIRE(f->assumptions.size() == 1);
+    CHECK(has(f->assumptions[0], "the world's own flocking law did not drive the run (python: zeros did)"));
+    check_lines_are_findings(sim.world(), r);
+    CHECK(unchecked_outcomes(sim.world(), r).size() == (held ? 0u : 1u));
+  }
+}
