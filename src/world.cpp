@@ -68,6 +68,13 @@ std::optional<Vec2> goal_of(const World& world, std::size_t robot) {
   return goal_of(world);
 }
 
+const std::vector<double>* formation_targets(const World& world) {
+  if (const auto* f = std::get_if<FormationSpec>(&world.controller)) return &f->distances;
+  if (const auto* c = std::get_if<CustomControllerSpec>(&world.controller); c && !c->formation_distances.empty())
+    return &c->formation_distances;
+  return nullptr;
+}
+
 const char* to_string(AnalysisRequest::Kind kind) {
   switch (kind) {
     case AnalysisRequest::Kind::consensus:
@@ -76,6 +83,8 @@ const char* to_string(AnalysisRequest::Kind kind) {
       return "flocking";
     case AnalysisRequest::Kind::navigation:
       return "navigation";
+    case AnalysisRequest::Kind::formation:
+      return "formation";
     case AnalysisRequest::Kind::registered:
       return "registered";
   }

@@ -6,8 +6,10 @@
 #include <string>
 
 #include "support.hpp"
+#include "swarmbox/all.hpp"
 #include "swarmbox/analysis/expectations.hpp"
 #include "swarmbox/outputs/summary_json.hpp"
+#include "swarmbox/world_files/world_error.hpp"
 
 using namespace swarmbox;
 using namespace swarmbox::testing;
@@ -41,7 +43,65 @@ void check_lines_are_findings(const World& world, const RunResult& r) {
   }
 }
 
+// A user's formation law: it reads target distances (a single one here) and, for the test, holds
+// the robots where they are.
+struct HoldFormation : Controller {
+  explicit HoldFormation(const ControllerParams& p) { (void)p.number("distances"); }
+  void compute(const World&, const State&, Controls& u) override { u = Controls(u.size()); }
+};
+const bool registered = (register_controller<HoldFormation>("test_hold_formation"), true);
+
+// four robots on a square of side √2 around the origin, its sides the network's links
+std::string square(const std::string& rest) {
+  return "name: square\ntime: {dt: 0.02, duration: 2}\nphysics: euler\nrobots:\n  - model: single_integrator\n"
+         "    radius: 0\n    position: [[1, 0], [0, 1], [-1, 0], [0, -1]]\n"
+         "network: {type: graph, edges: [[0, 1], [1, 2], [2, 3], [3, 0]]}\n" + rest;
+}
+
 }  // namespace
+
+// Before: a formation world driven by a user's law got a consensus verdict and a predicted meeting
+// point; a world could not ask for the formation analysis at all.
+TEST_CASE("a formation world gets the formation analysis: asked for by analysis:, or by a law that reads distances") {
+  REQUIRE(registered);
+  // a user's law with a distances key: the formation analysis, not a meeting point
+  const World by_law = world_from_yaml(square("controller: {type: test_hold_formation, distances: 1.4142135623730951}\n"),
+                                       "square.yaml");
+  Simulation sim(by_law);
+  CHECK(sim.analyses().formation);
+  CHECK_FALSE(sim.analyses().consensus);
+  sim.run();
+  RunResult r = sim.result();
+  const Finding* f = finding(r, "formation");
+  REQUIRE(f);
+  CHECK(f->outcome == "formed");
+  REQUIRE(f->assumptions.size() == 1);
+  CHECK(has(f->assumptions[0], "attached by default: the 'test_hold_formation' law reads target distances"));
+  CHECK_FALSE(finding(r, "consensus"));
+  check_lines_are_findings(by_law, r);
+
+  // the caller's controls, with the distances in the world's analysis: (one per pair, or a matrix)
+  const World asked = world_from_yaml(square("analysis: [{formation: {distances: 1, tolerance: 0.05}}]\n"), "asked.yaml");
+  Simulation driven(asked);
+  driven.drive_with("caller's controls");
+  while (!driven.done()) driven.step(Controls(driven.size()));
+  r = driven.result();
+  f = finding(r, "formation");
+  REQUIRE(f);
+  CHECK(f->outcome == "not_formed");
+  CHECK(has(f->statements.at(0), "a listed pair is 0.414214 m off its distance"));
+  CHECK(has(f->assumptions.at(0), "requested by the world's analysis: it holds this run's pairs to the distances given there"));
+  CHECK_FALSE(finding(r, "consensus"));  // analysis: lists only the formation
+
+  // no distances anywhere: refused where the analysis is asked for
+  try {
+    (void)world_from_yaml(square("analysis: [formation]\n"), "bare.yaml");
+    FAIL("a formation analysis without distances loaded");
+  } catch (const WorldError& e) {
+    CHECK(has(e.what(), "bare.yaml:"));
+    CHECK(has(e.what(), "the formation analysis needs each pair's distance"));
+  }
+}
 
 // Before: leader_follower's formation analysis measured formed: false in summary.json's analyses,
 // and neither `swarmbox run` nor report.html said a word of it.

@@ -278,6 +278,9 @@ struct CustomControllerSpec {
   std::vector<std::string> metric_names;  ///< what its controller declared it reports (Controller::metric_names)
   /// `equation:` — the law as the report shows it: LaTeX-subset text or MathML (report/tex_mathml.hpp)
   std::string equation;
+  /// its `distances` key, when it reads as a formation's (one distance, or N×N) [m]: the law drives
+  /// a formation, so the formation analysis attaches by default, not a meeting point
+  std::vector<double> formation_distances;
 };
 
 struct World;
@@ -294,12 +297,13 @@ struct WorldMetric {
 /// An analysis a world asks for under `analysis:`, whatever law drives its robots. Unset fields
 /// take the world's own law's values when it is that analysis's law, else the defaults.
 struct AnalysisRequest {
-  enum class Kind { consensus, flocking, navigation, registered };
+  enum class Kind { consensus, flocking, navigation, formation, registered };
   Kind kind = Kind::consensus;
   std::string name;                 ///< registered: the name it was registered under (register_analysis)
   std::optional<Vec2> goal;         ///< navigation: the goal [m]
-  std::optional<double> tolerance;  ///< consensus [m], flocking [m/s], navigation [m]
+  std::optional<double> tolerance;  ///< consensus [m], flocking [m/s], navigation [m], formation [m]
   std::optional<double> gain;       ///< consensus: k of the Laplacian protocol whose rate is predicted
+  std::vector<double> distances;    ///< formation: row-major N×N d_ij [m]; empty: the law's own
 };
 const char* to_string(AnalysisRequest::Kind kind);
 
@@ -514,6 +518,10 @@ std::string robot_label(const World& world, std::size_t i);
 
 /// The point the world's robots head for: a potential field's goal, a flock's goal; none otherwise.
 std::optional<Vec2> goal_of(const World& world);
+
+/// The target distances of the world's formation, row-major N×N [m]: its formation law's, or a
+/// user law's `distances` key; nullptr when its law drives no formation.
+const std::vector<double>* formation_targets(const World& world);
 /// Some robot's collision circle is ahead of its axle (footprint_of, sim/drive.hpp).
 bool has_footprint_offsets(const World& world);
 /// Every robot's own goal (go_to_goal, go_to_pose), one per robot; empty for other laws.

@@ -22,7 +22,8 @@ std::vector<AnalysisRequest> implied_analyses(const World& world) {
   if (std::holds_alternative<PotentialFieldSpec>(world.controller)) return {request(Kind::navigation)};
   if (std::holds_alternative<ConsensusSpec>(world.controller)) return {request(Kind::consensus)};
   if (std::holds_alternative<FlockingSpec>(world.controller)) return {request(Kind::flocking)};
-  if (std::holds_alternative<FormationSpec>(world.controller)) return {};  // its own: the formation analysis
+  // a formation law (the built-in one, or a user's that reads target distances): the formation analysis
+  if (formation_targets(world)) return {request(Kind::formation)};
   if (!world.network) return {};
   if (all_robots(world, Model::single_integrator)) return {request(Kind::consensus)};
   if (all_robots(world, Model::double_integrator)) return {request(Kind::flocking)};
@@ -48,8 +49,6 @@ AnalysisPlan plan_analyses(const World& world) {
   const bool world_law_ran = world.driven_by.empty();
   // a law whose robots each have a target of their own: did each get there (whoever drove them)
   if (!world.analyses) plan.arrival = arrival_spec_of(world);
-  if (const auto* formation = std::get_if<FormationSpec>(&world.controller); formation && !world.analyses)
-    plan.formation = *formation;
   for (const AnalysisRequest& a : world.analyses ? *world.analyses : implied_analyses(world)) {
     switch (a.kind) {
       case AnalysisRequest::Kind::consensus: {
@@ -71,6 +70,17 @@ AnalysisPlan plan_analyses(const World& world) {
         if (!own || !world_law_ran)
           plan.flocking_prediction_of = own ? "the world's flocking law" : "a symmetric law with no outside input";
         plan.flocking = spec;
+        break;
+      }
+      case AnalysisRequest::Kind::formation: {
+        const FormationSpec* own = std::get_if<FormationSpec>(&world.controller);
+        FormationSpec spec = own ? *own : FormationSpec{};
+        if (!a.distances.empty())
+          spec.distances = a.distances;
+        else if (!own && formation_targets(world))
+          spec.distances = *formation_targets(world);
+        if (a.tolerance) spec.tolerance = *a.tolerance;
+        plan.formation = spec;
         break;
       }
       case AnalysisRequest::Kind::registered:

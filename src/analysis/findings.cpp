@@ -30,6 +30,22 @@ std::string attached_because(const World& world, AnalysisRequest::Kind kind, con
   return out.str();
 }
 
+// Whose distances the formation analysis holds the run to, when not its own formation law's as it ran.
+std::string formation_assumption(const World& world) {
+  const bool own_law = std::holds_alternative<FormationSpec>(world.controller);
+  if (world.analyses)
+    for (const AnalysisRequest& a : *world.analyses)
+      if (a.kind == AnalysisRequest::Kind::formation && !a.distances.empty())
+        return "requested by the world's analysis: it holds this run's pairs to the distances given there";
+  if (own_law && !world.driven_by.empty())
+    return "the world's formation law did not drive the run (" + world.driven_by +
+           " did): it holds this run's pairs to that law's distances";
+  if (const auto* law = std::get_if<CustomControllerSpec>(&world.controller); law && !law->formation_distances.empty())
+    return "attached by default: the '" + law->type + "' law reads target distances (its distances key), so the run " +
+           "is judged as a formation, max |‖p_j − p_i‖ − d_ij| over the network's pairs, not as a meeting";
+  return "";
+}
+
 std::string formation_verdict(const FormationOutcome& o) {
   std::ostringstream out;
   out << "formation: ";
@@ -57,9 +73,7 @@ Finding formation_finding(const World& world, const FormationOutcome& o) {
     why << "not formed (error " << o.final_error << " m at the end, tolerance " << o.tolerance << " m)";
     f.shortfall = why.str();
   }
-  if (!world.driven_by.empty())
-    f.assumptions.push_back("the world's formation law did not drive the run (" + world.driven_by +
-                            " did): it measures this run against the world's distances");
+  if (const std::string why = formation_assumption(world); !why.empty()) f.assumptions.push_back(why);
   return f;
 }
 

@@ -159,15 +159,13 @@ GoToPoseSpec read_go_to_pose(MapReader& m, std::size_t robot_count) {
   return spec;
 }
 
-FormationSpec read_formation(MapReader& m, std::size_t n) {
-  const YamlSource& src = m.source();
-  FormationSpec spec;
-  const YAML::Node distances = m.required("distances");
-  const std::string path = m.path_of("distances");
+std::vector<double> read_formation_distances(const YamlSource& src, const YAML::Node& distances,
+                                             const std::string& path, std::size_t n) {
+  std::vector<double> out;
   if (distances.IsScalar()) {
     const double d = read_finite(src, distances, path);
     if (d < 0.0) src.fail(distances, path, "must be ≥ 0 [m], got " + distances.Scalar());
-    spec.distances.assign(n * n, d);
+    out.assign(n * n, d);
   } else {
     if (!distances.IsSequence() || distances.size() != n)
       src.fail(distances, path, "must be one distance for every pair, or an N×N matrix (N = " + std::to_string(n) + ")");
@@ -178,10 +176,17 @@ FormationSpec read_formation(MapReader& m, std::size_t n) {
       for (std::size_t j = 0; j < n; ++j) {
         const double d = read_finite(src, distances[i][j], index_path(row, j));
         if (d < 0.0) src.fail(distances[i][j], index_path(row, j), "must be ≥ 0 [m]");
-        spec.distances.push_back(d);
+        out.push_back(d);
       }
     }
   }
+  return out;
+}
+
+FormationSpec read_formation(MapReader& m, std::size_t n) {
+  FormationSpec spec;
+  spec.distances = read_formation_distances(m.source(), m.required("distances"), m.path_of("distances"), n);
+  const YamlSource& src = m.source();
   spec.gain = read_gain(m, "gain", spec.gain, false);
   if (const YAML::Node limit = m.optional("speed_limit"); limit.IsDefined()) {
     spec.speed_limit = read_finite(src, limit, m.path_of("speed_limit"), true);

@@ -23,6 +23,9 @@ FlockingSpec read_flocking(MapReader& m);
 GoToGoalSpec read_go_to_goal(MapReader& m, std::size_t robot_count, std::uint64_t seed);
 /// `distances:` one number for every pair or an N×N matrix, `gain`, `speed_limit`, `tolerance`.
 FormationSpec read_formation(MapReader& m, std::size_t robot_count);
+/// `distances`: one for every pair, or an N×N matrix (row-major d_ij ≥ 0) [m]
+std::vector<double> read_formation_distances(const YamlSource& src, const YAML::Node& distances,
+                                             const std::string& path, std::size_t robot_count);
 /// `poses: [[x, y, θ], ...]`, one per robot, and the law's gains.
 GoToPoseSpec read_go_to_pose(MapReader& m, std::size_t robot_count);
 

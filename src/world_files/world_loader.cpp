@@ -88,8 +88,9 @@ std::vector<Obstacle> read_obstacles(const YamlSource& src, const YAML::Node& no
 // A registered controller: its factory runs once here, so a bad key fails at load time with its
 // line, like any other world error.
 CustomControllerSpec read_custom_controller(const YamlSource& src, const YAML::Node& node, const std::string& type,
-                                            ControllerFactory factory, const std::string& path) {
-  CustomControllerSpec spec{type, controller_params(src, node, path, type), std::move(factory), {}, ""};
+                                            ControllerFactory factory, const std::string& path,
+                                            std::size_t robot_count) {
+  CustomControllerSpec spec{type, controller_params(src, node, path, type), std::move(factory), {}, "", {}};
   // `equation:` is the report's, whoever the law is: checked here, so a typo fails at its line
   spec.equation = spec.params.text("equation", "");
   if (!spec.equation.empty()) {
@@ -113,6 +114,14 @@ CustomControllerSpec read_custom_controller(const YamlSource& src, const YAML::N
   if (!probe) src.fail(node, path, "the '" + type + "' controller's factory returned no controller");
   spec.metric_names = probe->metric_names();
   spec.params.finish();
+  // a law that reads target distances drives a formation: its analysis is the formation's
+  if (const YAML::Node distances = node["distances"]; distances.IsDefined() && spec.params.has("distances")) {
+    try {
+      spec.formation_distances = read_formation_distances(src, distances, path + ".distances", robot_count);
+    } catch (const WorldError&) {
+      spec.formation_distances.clear();  // the law's own key, in a shape of its own: not a formation's
+    }
+  }
   return spec;
 }
 
@@ -130,7 +139,7 @@ ControllerSpec read_controller(const YamlSource& src, const YAML::Node& node, st
                                             "go_to_pose",      "formation", "none"};
   if (std::find(builtin.begin(), builtin.end(), type) == builtin.end()) {
     if (ControllerFactory factory = find_controller(type))
-      return read_custom_controller(src, node, type, std::move(factory), path);
+      return read_custom_controller(src, node, type, std::move(factory), path, robot_count);
     const std::vector<std::string> registered = registered_controllers();
     std::vector<std::string> known = builtin;
     known.insert(known.end(), registered.begin(), registered.end());
@@ -234,7 +243,7 @@ std::optional<std::vector<AnalysisRequest>> read_analyses(const YamlSource& src,
   if (node.IsScalar() && node.Scalar() == "none") return analyses;
   if (!node.IsSequence())
     src.fail(node, "analysis", "must be a list of analyses (consensus, flocking, {navigation: {goal: [x, y]}}) or none, got " + describe(node));
-  const std::vector<std::string> kinds = {"consensus", "flocking", "navigation"};
+  const std::vector<std::string> kinds = {"consensus", "flocking", "navigation", "formation"};
   for (std::size_t i = 0; i < node.size(); ++i) {
     const std::string path = index_path("analysis", i);
     const YAML::Node entry = node[i];
@@ -250,6 +259,7 @@ std::optional<std::vector<AnalysisRequest>> read_analyses(const YamlSource& src,
     a.kind = kind == "consensus"    ? AnalysisRequest::Kind::consensus
              : kind == "flocking"   ? AnalysisRequest::Kind::flocking
              : kind == "navigation" ? AnalysisRequest::Kind::navigation
+             : kind == "formation"  ? AnalysisRequest::Kind::formation
                                     : AnalysisRequest::Kind::registered;
     a.name = kind;
     for (const AnalysisRequest& other : analyses)
@@ -277,7 +287,20 @@ std::optional<std::vector<AnalysisRequest>> read_analyses(const YamlSource& src,
         const YAML::Node goal = m.optional("goal");
         if (goal.IsDefined()) a.goal = read_vec2(src, goal, m.path_of("goal"));
       }
+      if (a.kind == AnalysisRequest::Kind::formation) {
+        const YAML::Node distances = m.optional("distances");
+        if (distances.IsDefined())
+          a.distances = read_formation_distances(src, distances, m.path_of("distances"), world.robots.size());
+      }
       m.finish();
+    }
+    if (a.kind == AnalysisRequest::Kind::formation) {
+      // its pairs are the network's (every pair without one); its targets the request's or the law's
+      if (a.distances.empty() && !formation_targets(world))
+        src.fail(entry, at, "the formation analysis needs each pair's distance: {formation: {distances: D or an N×N matrix}}"
+                            " (or a formation law's own)");
+      analyses.push_back(a);
+      continue;
     }
     if (a.kind != AnalysisRequest::Kind::navigation && !world.network)
       src.fail(entry, at, "the " + kind + " analysis follows who listens to whom: the world needs a network");
