@@ -40,8 +40,10 @@ set(SWARMBOX_PYTHON_RPATH "$ORIGIN/${to_lib}" CACHE STRING "the installed module
 set_target_properties(_swarmbox PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${SWARMBOX_PYTHON_PACKAGE}
                                            INSTALL_RPATH "${SWARMBOX_PYTHON_RPATH}")
 
-# the pure-Python files, copied beside the extension whenever they change
+# the pure-Python files and the extension's hand-kept type stubs (_swarmbox.pyi, checked against the
+# built module by tests/python/test_stubs.py), copied beside the extension whenever they change
 file(GLOB SWARMBOX_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/swarmbox/*.py
+                                                  ${CMAKE_CURRENT_SOURCE_DIR}/swarmbox/*.pyi
                                                   ${CMAKE_CURRENT_SOURCE_DIR}/swarmbox/py.typed)
 set(copies "")
 foreach(file ${SWARMBOX_PYTHON_FILES})
@@ -52,23 +54,6 @@ foreach(file ${SWARMBOX_PYTHON_FILES})
   list(APPEND copies ${SWARMBOX_PYTHON_PACKAGE}/${name})
 endforeach()
 add_custom_target(swarmbox_python_files ALL DEPENDS ${copies})
-
-# the extension's type stubs (_swarmbox.pyi), from Debian's stubgen (python3-mypy) run on the built
-# module; without mypy the package works untyped
-execute_process(COMMAND ${Python_EXECUTABLE} -c "import mypy.stubgen" RESULT_VARIABLE no_stubgen
-                OUTPUT_QUIET ERROR_QUIET)
-if(no_stubgen EQUAL 0)
-  set(stubs ${SWARMBOX_PYTHON_PACKAGE}/_swarmbox.pyi)
-  add_custom_command(OUTPUT ${stubs}
-                     COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/make_stubs.py
-                             ${PROJECT_BINARY_DIR}/python
-                     DEPENDS _swarmbox ${copies} ${CMAKE_CURRENT_SOURCE_DIR}/tools/make_stubs.py
-                     COMMENT "stubgen: swarmbox/_swarmbox.pyi")
-  add_custom_target(swarmbox_python_stubs ALL DEPENDS ${stubs})
-  install(FILES ${stubs} DESTINATION ${SWARMBOX_PYTHON_INSTALL_DIR}/swarmbox)
-else()
-  message(STATUS "swarmbox: no mypy.stubgen (python3-mypy): the module is built without .pyi stubs")
-endif()
 
 install(TARGETS _swarmbox LIBRARY DESTINATION ${SWARMBOX_PYTHON_INSTALL_DIR}/swarmbox)
 install(FILES ${SWARMBOX_PYTHON_FILES} DESTINATION ${SWARMBOX_PYTHON_INSTALL_DIR}/swarmbox)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The Python package as users get it (issue 24): `pip install .` into a fresh venv through the
 # in-tree build backend, reusing the CMake tree already built (no second build), then the
-# console script, `python -m swarmbox`, mypy on the examples, the example notebook, signatures,
+# console script, `python -m swarmbox`, mypy --strict on the examples, the example notebook, signatures,
 # and `pip install -e .`; then `pip install .` of a clean export (git archive), built afresh. No
 # network: Debian's packages only (pip --no-index).
 #
@@ -33,8 +33,11 @@ for need in ["swarmbox/__init__.py", "swarmbox/__main__.py", "swarmbox/py.typed"
              "swarmbox/bin/swarmbox", "swarmbox/lib/libswarmbox.so.0"]:
     assert need in names, f"the wheel lacks {need}"
 assert any(n.startswith("swarmbox/_swarmbox.cpython-") and n.endswith(".so") for n in names)
-stubs = z.read("swarmbox/_swarmbox.pyi").decode()  # the extension's own methods, not the wrappers
-assert "    def run(self, controller: object" in stubs and "ClassVar[function]" not in stubs, stubs[:400]
+# the hand-kept stubs (python/swarmbox/_swarmbox.pyi, checked against the module by
+# tests/python/test_stubs.py) and the types they name, as written: the extension's own methods
+stubs = z.read("swarmbox/_swarmbox.pyi").decode()
+assert stubs == open("python/swarmbox/_swarmbox.pyi").read(), stubs[:400]
+assert "    def run(self, controller: Optional[Callable[" in stubs and "class Summary(" in z.read("swarmbox/_types.py").decode()
 info = next(n.split("/")[0] for n in names if n.endswith(".dist-info/RECORD"))
 meta = z.read(f"{info}/METADATA").decode()
 assert "Name: swarmbox" in meta and "Requires-Dist: numpy" in meta, meta[:300]
@@ -67,6 +70,7 @@ echo "swarmbox, python -m swarmbox, exit status, --plugin laws.py: ok"
 step "signatures and docstrings"
 "$V/python" - <<'PYEOF'
 import inspect
+import typing
 import swarmbox as sb
 sig = inspect.signature(sb.Simulation.run)
 assert list(sig.parameters)[:4] == ["self", "controller", "out", "record"], sig
@@ -74,6 +78,8 @@ print("Simulation.run", sig)
 print("Simulation", inspect.signature(sb.Simulation))
 for name in sb.__all__:
     obj = getattr(sb, name)
+    if typing.get_origin(obj) is not None:
+        continue  # a type alias (sb.Law, sb.RunView): nothing to call
     members = [obj] if not isinstance(obj, type) else \
         [getattr(obj, m) for m in vars(obj) if not m.startswith("_") and callable(getattr(obj, m))]
     for f in members:
@@ -85,9 +91,9 @@ for name in sb.__all__:
 print("every public function has a docstring and a signature")
 PYEOF
 
-step "mypy on examples/python (the wheel's stubs and py.typed)"
+step "mypy --strict on examples/python (the wheel's stubs and py.typed)"
 cd "$SOURCE"
-"$V/python" -m mypy --cache-dir="$work/mypy" --check-untyped-defs examples/python/*.py
+"$V/python" -m mypy --cache-dir="$work/mypy" --strict examples/python/*.py
 
 step "the example notebook"
 # its kernel is this venv's python (Debian's python3 kernel is /usr/bin/python3, without the wheel)

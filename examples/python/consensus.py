@@ -7,16 +7,19 @@ Both are registered by name, so a world can say `controller: {type: laplacian_co
 """
 import functools
 import sys
+from typing import Callable, Optional
 
 import numpy as np
+import numpy.typing as npt
 
 import swarmbox as sb
 
 
-def sum_form(sim, k=None):
+def sum_form(sim: sb.RunView, k: Optional[float] = None) -> npt.NDArray[np.float64]:
     """u_i = k sum_j a_ij (p_j - p_i), robot by robot (k: the world's consensus gain by default)."""
     k = sim.world.controller["gain"] if k is None else k
     A = sim.world.adjacency()
+    assert A is not None, "consensus needs the world's network"
     p = sim.positions
     u = np.zeros_like(p)
     for i in range(sim.n):
@@ -24,15 +27,16 @@ def sum_form(sim, k=None):
     return k * u
 
 
-def laplacian_form(sim, k=None):
+def laplacian_form(sim: sb.RunView, k: Optional[float] = None) -> npt.NDArray[np.float64]:
     """U = -k L P, L = D - A."""
     k = sim.world.controller["gain"] if k is None else k
     A = sim.world.adjacency()
+    assert A is not None, "consensus needs the world's network"
     L = np.diag(A.sum(axis=1)) - A
     return -k * (L @ sim.positions)
 
 
-def named(form):
+def named(form: Callable[..., npt.NDArray[np.float64]]) -> sb.ControllerFactory:
     """The factory a world's block {type: NAME, gain: k} calls: the law with its gain."""
     return lambda params: functools.partial(form, k=params.number("gain", 1.0))
 

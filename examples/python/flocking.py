@@ -10,13 +10,26 @@ beta: 0.5, gamma: 0.05, n: 2}` over its radius network (examples/python/flocking
     PYTHONPATH=build/python /usr/bin/python3 examples/python/flocking.py [WORLD]
 """
 import sys
+from typing import Any, Dict, Optional, Tuple
 
 import numpy as np
+import numpy.typing as npt
 
 import swarmbox as sb
 
+Array = npt.NDArray[np.float64]
+Indices = npt.NDArray[np.int64]
+Gains = Optional[Dict[str, Any]]  # alpha, beta, gamma, separation: {n}; None: the world's own
 
-def pair_terms(sim, i, j, c=None):
+
+def radius(sim: sb.RunView) -> float:
+    """rho, the world's radius network's."""
+    network = sim.world.network
+    assert network is not None, "flocking over neighbours needs the world's radius network"
+    return float(network["rho"])
+
+
+def pair_terms(sim: sb.RunView, i: Indices, j: Indices, c: Gains = None) -> Tuple[Array, Array]:
     """The law's term of each pair (robot i's from j), per coordinate (c: the gains, the world's
     flocking block by default). Written per coordinate: gathering 1-D arrays is numpy's fast path."""
     c = sim.world.controller if c is None else c
@@ -34,19 +47,19 @@ def pair_terms(sim, i, j, c=None):
     return tx, ty
 
 
-def law_over_pairs(sim, i, j, c=None):
+def law_over_pairs(sim: sb.RunView, i: Indices, j: Indices, c: Gains = None) -> Array:
     """u from the directed pairs (i hears j), one entry per pair, summed per robot."""
     tx, ty = pair_terms(sim, i, j, c)
     return np.column_stack([np.bincount(i, tx, sim.n), np.bincount(i, ty, sim.n)])
 
 
-def flocking(sim, c=None):
-    indptr, j = sim.neighbors(sim.world.network["rho"])
+def flocking(sim: sb.RunView, c: Gains = None) -> Array:
+    indptr, j = sim.neighbors(radius(sim))
     i = np.repeat(np.arange(sim.n), np.diff(indptr))  # the row of each neighbour pair
     return law_over_pairs(sim, i, j, c)
 
 
-def law_over_unique_pairs(sim, i, j, c=None):
+def law_over_unique_pairs(sim: sb.RunView, i: Indices, j: Indices, c: Gains = None) -> Array:
     """The same law over each pair once (i < j). Every term is antisymmetric — robot j's term from
     i is minus robot i's from j — so it is computed once, added to i and taken from j: half the
     arithmetic of the rows, and no np.repeat."""
@@ -55,13 +68,13 @@ def law_over_unique_pairs(sim, i, j, c=None):
                             np.bincount(i, ty, sim.n) - np.bincount(j, ty, sim.n)])
 
 
-def flocking_over_pairs(sim, c=None):
+def flocking_over_pairs(sim: sb.RunView, c: Gains = None) -> Array:
     """flocking() over sim.pairs: each pair once, from the grid's own buffers."""
-    i, j = sim.pairs(sim.world.network["rho"])
+    i, j = sim.pairs(radius(sim))
     return law_over_unique_pairs(sim, i, j, c)
 
 
-def named_flocking(params):
+def named_flocking(params: sb.ControllerParams) -> sb.Law:
     """The factory of {type: student_flocking, alpha, beta, gamma, n}: the built-in's defaults."""
     c = {"alpha": params.number("alpha", 1.0), "beta": params.number("beta", 0.0),
          "gamma": params.number("gamma", 0.0), "separation": {"n": params.number("n", 1.0)}}

@@ -10,16 +10,21 @@ U = alpha/2 |p - g|^2 + sum over obstacles of beta / (n |d|^n), with d = (p - c)
 the vector from the obstacle's perimeter (d = p - c for a point obstacle).
 """
 import sys
+from typing import Any, Callable, Dict, Optional
 
 import numpy as np
+import numpy.typing as npt
 
 import swarmbox as sb
 
+Array = npt.NDArray[np.float64]
+Gains = Optional[Dict[str, Any]]  # goal, alpha, beta, repulsive: {n}, k1, k2, vmax; None: the world's own
 
-def gradient(sim, p, c=None):
+
+def gradient(sim: sb.RunView, p: Array, c: Gains = None) -> Array:
     """grad U at the robots' positions p, (N, 2) (c: the gains, the world's block by default)."""
     c = sim.world.controller if c is None else c
-    g = c["alpha"] * (p - np.asarray(c["goal"]))
+    g: Array = c["alpha"] * (p - np.asarray(c["goal"]))
     if c["beta"] == 0:
         return g
     n = c["repulsive"]["n"]
@@ -31,7 +36,7 @@ def gradient(sim, p, c=None):
     return g
 
 
-def reference_velocity(sim, c=None):
+def reference_velocity(sim: sb.RunView, c: Gains = None) -> Array:
     """-grad U, saturated at vmax."""
     c = sim.world.controller if c is None else c
     u = -gradient(sim, sim.positions, c)
@@ -42,12 +47,12 @@ def reference_velocity(sim, c=None):
     return u
 
 
-def single_integrator(sim, c=None):
+def single_integrator(sim: sb.RunView, c: Gains = None) -> Array:
     """u = -grad U."""
     return reference_velocity(sim, c)
 
 
-def unicycle(sim, c=None):
+def unicycle(sim: sb.RunView, c: Gains = None) -> Array:
     """u1 = -k1 (v - v_ref), u2 = -k2 atan(tan((theta - theta_ref) / 2))."""
     c = sim.world.controller if c is None else c
     ref = reference_velocity(sim, c)
@@ -58,11 +63,11 @@ def unicycle(sim, c=None):
     return np.column_stack([u1, u2])
 
 
-def law_for(world):
+def law_for(world: sb.World) -> Callable[..., Array]:  # f(sim, c=None)
     return unicycle if world.models[0] == "unicycle" else single_integrator
 
 
-def named_potential_field(params):
+def named_potential_field(params: sb.ControllerParams) -> sb.Law:
     """The factory of {type: student_potential_field, goal, alpha, beta, n, k1, k2, vmax}: the
     built-in's defaults, the law chosen by the robots' model at the first step."""
     c = {"goal": params.point("goal"), "alpha": params.number("alpha", 1.0), "beta": params.number("beta", 1.0),

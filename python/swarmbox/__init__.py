@@ -10,6 +10,10 @@
 
 See docs/python.md.
 """
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any, Dict, Union, cast
+
 from . import _preload  # noqa: F401  (a wheel's libswarmbox, before the extension needs it)
 from ._swarmbox import (  # noqa: F401
     ControllerParams,
@@ -19,7 +23,7 @@ from ._swarmbox import (  # noqa: F401
     Simulation,
     World,
     WorldError,
-    __version__,
+    __version__ as __version__,  # "as": exported to type checkers, though not in __all__
     compare,
     load_world,
     projected_points,
@@ -36,18 +40,30 @@ from ._swarmbox import (  # noqa: F401
 )
 from . import _notebook, _signatures
 from ._notebook import RunSummary, display
+from ._types import ControllerFactory, History, Law, LoadedRun, MetricFunction, RunView, Summary
+
+if TYPE_CHECKING:
+    import os
+    import pathlib
 
 
 __all__ = [
+    "ControllerFactory",
     "ControllerParams",
+    "History",
+    "Law",
     "load_run",
     "LawView",
+    "LoadedRun",
+    "MetricFunction",
     "NumericalBlowUp",
     "Simulation",
     "World",
     "WorldError",
     "Yaml",
     "RunSummary",
+    "RunView",
+    "Summary",
     "compare",
     "display",
     "load_world",
@@ -74,7 +90,7 @@ class Yaml(str):
     __swarmbox_yaml__ = True
 
 
-def load_run(folder):
+def load_run(folder: Union[str, os.PathLike[str]]) -> LoadedRun:
     """A run's folder (what `swarmbox run` or `run(out=...)` wrote) as numpy arrays, the shape
     `Simulation.history()` gives: t (T,), step (T,), positions (T, N, 2), velocities (T, N, 2),
     headings (T, N), speeds (T, N), controls (T, N, 2) for the steps the trajectory holds
@@ -104,20 +120,20 @@ def load_run(folder):
     run["summary"] = json.loads((folder / "summary.json").read_text())
     metrics = folder / "metrics.csv"
     if metrics.exists():
-        table = np.genfromtxt(metrics, delimiter=",", names=True)
+        table: Any = np.genfromtxt(metrics, delimiter=",", names=True)  # structured: a field per column
         run["metrics"] = {name: np.atleast_1d(table[name]) for name in table.dtype.names}
-    return run
+    return cast(LoadedRun, run)  # the keys and arrays checked above
 
 
-def _has_h5py():
+def _has_h5py() -> bool:
     try:
-        import h5py  # noqa: F401
+        import h5py  # type: ignore[import]  # noqa: F401  (h5py has no type stubs: Any to mypy)
     except ImportError:
         return False
     return True
 
 
-def _read_trajectory_h5(path):
+def _read_trajectory_h5(path: pathlib.Path) -> Dict[str, Any]:
     """trajectory.h5 (docs/outputs.md) as load_run's arrays."""
     import numpy as np
 
@@ -144,7 +160,7 @@ def _read_trajectory_h5(path):
         }
 
 
-def _read_trajectory_csv(csv, robots):
+def _read_trajectory_csv(csv: pathlib.Path, robots: int) -> Dict[str, Any]:
     """trajectory.csv, `robots` rows a step, as load_run's arrays."""
     import numpy as np
 

@@ -16,7 +16,7 @@ _folders: "weakref.WeakKeyDictionary[Any, pathlib.Path]" = weakref.WeakKeyDictio
 VIDEO_EMBED_LIMIT = 20 << 20  # a larger video is linked, not copied into the notebook
 
 
-class RunSummary(dict):
+class RunSummary(Dict[str, Any]):
     """summary.json as a dict (what Simulation.run returns), shown in a notebook as its verdicts
     and, when it was written to a folder, that folder's figures and video."""
 
@@ -119,7 +119,7 @@ def display(run: Union[str, "os.PathLike[str]", Dict[str, Any], Any], embed: boo
         from IPython import get_ipython  # type: ignore[import]
         from IPython.display import HTML, display as show  # type: ignore[import]
     except ImportError:
-        get_ipython = None  # type: ignore[assignment]
+        get_ipython = None
     if get_ipython is not None and get_ipython() is not None:
         show(HTML(run_html(summary, folder, embed)))
     else:
@@ -138,8 +138,8 @@ def remember_folders(cls: Any) -> None:
         return os.path.abspath(os.fsdecode(os.fspath(out)))
 
     @functools.wraps(run)
-    def run_and_note(self: Any, *args: Any, **kwargs: Any) -> RunSummary:
-        args = list(args)
+    def run_and_note(self: Any, *given: Any, **kwargs: Any) -> RunSummary:
+        args = list(given)
         if "out" in kwargs and kwargs["out"] is not None:
             kwargs["out"] = as_path(kwargs["out"])
         elif len(args) > 1 and args[1] is not None:

@@ -2,7 +2,7 @@
 import os
 import pathlib
 import sys
-from typing import List, Optional, Sequence
+from typing import Dict, List, Optional, Sequence
 
 
 def program() -> Optional[pathlib.Path]:
@@ -25,7 +25,7 @@ def _package_folders() -> List[str]:
     return list(swarmbox.__path__)
 
 
-def environment(path: pathlib.Path) -> dict:
+def environment(path: pathlib.Path) -> Dict[str, str]:
     """The program's environment: a wheel's program embeds Python for `--plugin laws.py` and
     finds this package on PYTHONPATH (its own search looks beside a build tree or an install)."""
     env = dict(os.environ)

@@ -5,7 +5,7 @@ parsed from that line, with the rest of the docstring as its __doc__."""
 import ast
 import inspect
 import re
-from typing import Any, Callable, List, Optional, Tuple
+from typing import Any, Callable, Dict, List, Optional, Tuple
 
 
 class _Default:
@@ -84,7 +84,7 @@ def wrap(f: Callable[..., Any], owner: str = "") -> Callable[..., Any]:
     return function
 
 
-def install(namespace: dict, classes: List[type], functions: List[str]) -> None:
+def install(namespace: Dict[str, Any], classes: List[type], functions: List[str]) -> None:
     """Gives the classes' public methods, their constructors and the named module functions
     their signatures, in place."""
     for cls in classes:

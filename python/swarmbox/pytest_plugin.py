@@ -10,13 +10,14 @@ fails as a collection error naming its file, line, column and key.
 import importlib.util
 import pathlib
 import sys
+from typing import Any, Dict, Iterator, Optional, Union
 
 import pytest
 
 import swarmbox as sb
 
 
-def pytest_addoption(parser):
+def pytest_addoption(parser: pytest.Parser) -> None:
     group = parser.getgroup("swarmbox")
     group.addoption("--swarmbox-plugin", action="append", default=[], metavar="LAWS.py",
                     help="a Python file registering the laws and metrics the worlds name (repeatable)")
@@ -24,8 +25,8 @@ def pytest_addoption(parser):
                     help="override a key in every world, as swarmbox test --set (repeatable)")
 
 
-def _overrides(config):
-    pairs = {}
+def _overrides(config: pytest.Config) -> Dict[str, Any]:
+    pairs: Dict[str, Any] = {}
     for item in config.getoption("--swarmbox-set"):
         key, sep, value = item.partition("=")
         if not sep or not key:
@@ -34,16 +35,18 @@ def _overrides(config):
     return pairs
 
 
-def pytest_configure(config):
+def pytest_configure(config: pytest.Config) -> None:
     for path in config.getoption("--swarmbox-plugin"):
         file = pathlib.Path(path).resolve()
         spec = importlib.util.spec_from_file_location(file.stem, file)
+        if spec is None or spec.loader is None:
+            raise pytest.UsageError(f"--swarmbox-plugin {path}: not a Python file")
         module = importlib.util.module_from_spec(spec)
         sys.modules.setdefault(file.stem, module)
         spec.loader.exec_module(module)
 
 
-def _has_expectations(path):
+def _has_expectations(path: pathlib.Path) -> bool:
     try:
         with open(path, encoding="utf-8") as f:
             return any(line.startswith("expect:") for line in f)
@@ -51,14 +54,15 @@ def _has_expectations(path):
         return False
 
 
-def pytest_collect_file(parent, file_path):
+def pytest_collect_file(parent: pytest.Collector, file_path: pathlib.Path) -> Optional["WorldFile"]:
     if file_path.suffix in (".yaml", ".yml") and _has_expectations(file_path):
-        return WorldFile.from_parent(parent, path=file_path)
+        world_file: WorldFile = WorldFile.from_parent(parent, path=file_path)
+        return world_file
     return None
 
 
 class WorldFile(pytest.File):
-    def collect(self):
+    def collect(self) -> Iterator["Scenario"]:
         world = sb.load_world(str(self.path), set=_overrides(self.config))
         seeds = world.expect["seeds"] if world.expect else []
         if not seeds:
@@ -72,11 +76,11 @@ class ScenarioFailed(Exception):
 
 
 class Scenario(pytest.Item):
-    def __init__(self, *, seed, **kwargs):
+    def __init__(self, *, seed: Optional[int], **kwargs: Any) -> None:
         super().__init__(**kwargs)
         self.seed = seed
 
-    def runtest(self):
+    def runtest(self) -> None:
         overrides = _overrides(self.config)
         if self.seed is not None:
             overrides["seed"] = self.seed
@@ -85,10 +89,10 @@ class Scenario(pytest.Item):
         if failed:
             raise ScenarioFailed("\n".join(f"{c['check']}: {c['message']}" for c in failed))
 
-    def repr_failure(self, excinfo):
+    def repr_failure(self, excinfo: pytest.ExceptionInfo[BaseException], style: Any = None) -> Union[str, Any]:
         if isinstance(excinfo.value, ScenarioFailed):
             return f"{self.path}{'' if self.seed is None else f'[seed {self.seed}]'}:\n{excinfo.value}"
-        return super().repr_failure(excinfo)
+        return super().repr_failure(excinfo, style)
 
-    def reportinfo(self):
+    def reportinfo(self) -> Any:
         return self.path, 0, f"scenario {self.name}"

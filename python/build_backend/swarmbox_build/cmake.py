@@ -8,10 +8,9 @@ import shutil
 import subprocess
 import sys
 
-# what the wheel holds: the library, the program, the module, its .py copies and stubs
+# what the wheel holds: the library, the program, the module, its .py copies and .pyi stubs
 TARGETS = ["swarmbox", "swarmbox_app", "_swarmbox", "swarmbox_python_files",
            "swarmbox_shell_files"]  # the bash completion and man page: cmake --install installs them
-OPTIONAL_TARGETS = ["swarmbox_python_stubs"]  # only where stubgen (python3-mypy) was found
 
 # A fresh tree is configured so that every $ORIGIN rpath and the program's own search for the
 # package resolve inside the package: prefix = <site>/swarmbox, the package at prefix/../swarmbox.
@@ -55,11 +54,8 @@ def build(source, build_dir):
         raise RuntimeError(f"{build_dir} is a build of {home}, not of {source}")
     if entries.get("SWARMBOX_PYTHON", "ON").upper() in ("OFF", "0", "FALSE", "NO"):
         raise RuntimeError(f"{build_dir} was configured with -DSWARMBOX_PYTHON=OFF: it has no Python module")
-    help_text = subprocess.run(["cmake", "--build", build_dir, "--target", "help"], capture_output=True,
-                               text=True).stdout
-    targets = TARGETS + [t for t in OPTIONAL_TARGETS if re.search(rf"\b{t}\b", help_text)]
     jobs = os.environ.get("CMAKE_BUILD_PARALLEL_LEVEL", str(os.cpu_count() or 1))
-    _run(["cmake", "--build", build_dir, "--parallel", jobs, "--target", *targets])
+    _run(["cmake", "--build", build_dir, "--parallel", jobs, "--target", *TARGETS])
     return entries
 
 

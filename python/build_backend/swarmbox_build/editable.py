@@ -1,6 +1,6 @@
 """What `pip install -e .` installs (PEP 660): a .pth that imports a finder, which serves the
-package's .py files from the source folder and its extension and stubs from the build tree, so
-Python edits take effect at once and C++ edits after `cmake --build DIR`."""
+package's .py files (and its .pyi stubs) from the source folder and its extension from the build
+tree, so Python edits take effect at once and C++ edits after `cmake --build DIR`."""
 import pathlib
 
 FINDER = '''"""swarmbox installed for development (pip install -e): written by python/build_backend."""
