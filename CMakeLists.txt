@@ -124,6 +124,7 @@ add_library(swarmbox SHARED
   src/report/law_description.cpp
   src/report/report_sources.cpp
   src/report/report_notes.cpp
+  src/report/notes_math.cpp
   src/report/report_appendix.cpp
   src/report/report_style.cpp
   src/report/lab_report.cpp

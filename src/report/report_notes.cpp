@@ -1,5 +1,7 @@
 #include "report_notes.hpp"
 
+#include "notes_math.hpp"
+
 #include <cmark.h>
 
 #include <algorithm>
@@ -12,6 +14,7 @@ namespace swarmbox {
 struct Notes::Impl {
   cmark_node* document = nullptr;
   std::vector<std::vector<cmark_node*>> parts;  // top-level blocks, a new part at each heading
+  std::vector<std::string> formulas;             // the notes' $…$ and $$…$$, as MathML
 };
 
 namespace {
@@ -69,7 +72,9 @@ void make_safe(cmark_node* document) {
 }  // namespace
 
 Notes::Notes(const std::string& markdown, std::string file) : file_(std::move(file)), impl_(std::make_unique<Impl>()) {
-  impl_->document = cmark_parse_document(markdown.data(), markdown.size(), CMARK_OPT_SOURCEPOS | CMARK_OPT_SMART);
+  NotesMath math = extract_math(markdown, file_);
+  impl_->formulas = std::move(math.html);
+  impl_->document = cmark_parse_document(math.markdown.data(), math.markdown.size(), CMARK_OPT_SOURCEPOS | CMARK_OPT_SMART);
   if (!impl_->document) throw std::runtime_error(file_ + ": the Markdown parser ran out of memory");
   make_safe(impl_->document);
   for (cmark_node* block = cmark_node_first_child(impl_->document); block; block = cmark_node_next(block)) {
@@ -113,7 +118,7 @@ std::string Notes::part_html(std::size_t p, const std::function<std::string(cons
     html += rendered;
     std::free(rendered);
   }
-  return html;
+  return restore_math(html, impl_->formulas);
 }
 
 }  // namespace swarmbox

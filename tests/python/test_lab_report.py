@@ -243,3 +243,26 @@ def test_a_statistic_over_fewer_seeds_than_ran_says_its_n(binary, tmp_path):
                     "time.duration=10", "--vary", "controller.gain=1,2", "--seeds", "1:3", "--summary-only", "--svg",
                     "-q", "--out", str(tmp_path / "all")], check=True)
     assert "share converged" not in (tmp_path / "all" / "sweep.svg").read_text()
+
+
+# Before (issue 43): notes printed $$…$$ raw, and CommonMark's escapes mangled the TeX (\| → |).
+def test_notes_math_is_rendered_in_the_equations_subset(binary, lab, tmp_path):
+    (tmp_path / "notes.md").write_text(
+        "The rate is $k \\lambda_2$, and the disagreement falls as\n\n"
+        "$$\\|p(t) - \\bar{p}\\| \\le e^{-k \\lambda_2 t} \\|p(0) - \\bar{p}\\|$$\n\n"
+        "It costs $5 and $10 (no formula), a literal \\$ stays, and `$x$` is code.\n\n"
+        "```\n$$not math$$\n```\n")
+    (tmp_path / "r.yaml").write_text("notes: notes.md\n")
+    report(binary, lab, "--config", str(tmp_path / "r.yaml"), "--out", str(tmp_path / "x.html"))
+    page = (tmp_path / "x.html").read_text()
+    assert page.count('<math display="inline">') >= 1 and '<math display="block">' in page
+    assert "\\lambda" not in page and "$$\\|" not in page
+    assert page.count("‖") >= 4  # \| is the norm's bar, kept through the Markdown parser
+    assert "It costs $5 and $10 (no formula), a literal $ stays" in page
+    assert "<code>$x$</code>" in page and "$$not math$$" in page
+
+    (tmp_path / "notes.md").write_text("fine\n\nthen $\\frac{1}{$ and\n")
+    done = report(binary, lab, "--config", str(tmp_path / "r.yaml"), "--out", str(tmp_path / "y.html"), check=False)
+    assert done.returncode == 2
+    assert re.search(r"notes\.md:3:\d+: the formula \$…\$ at notes\.md:3:6: ", done.stderr), done.stderr
+    assert not (tmp_path / "y.html").exists()
