@@ -2,6 +2,8 @@
 // laws described with their world's parameters, a user law's `equation:` checked at load.
 #include <doctest/doctest.h>
 
+#include <map>
+
 #include "support.hpp"
 #include "swarmbox/all.hpp"
 #include "swarmbox/report/law_description.hpp"
@@ -119,6 +121,53 @@ TEST_CASE("a user law's equation: is the report's, checked when the world loads"
     CHECK(has(e.what(), "controller.equation"));
   }
   unregister_controller("report_stand_still");
+}
+
+// a user's law with keys of its own
+struct TwoGains : Controller {
+  explicit TwoGains(const ControllerParams& p) {
+    (void)p.number("delta");
+    (void)p.number("epsilon");
+    (void)p.number("k_v", 1.0);
+    (void)p.numbers("weights");
+  }
+  void compute(const World&, const State&, Controls& u) override { u = Controls(u.size()); }
+};
+
+// Before (issue 43): the table of a user law listed N, Δt, T and physics, not its own delta and epsilon.
+TEST_CASE("a user law's parameter table lists its own keys, under the symbols and units the world names") {
+  register_controller<TwoGains>("report_two_gains");
+  const std::string head = "name: u\ntime: {dt: 0.1, duration: 1}\nphysics: euler\nrobots:\n  - {model: single_integrator, position: [0, 0]}\n";
+  const World w = world_from_yaml(head + "controller: {type: report_two_gains, delta: 0.25, epsilon: 2e-3, k_v: 3, "
+                                         "weights: [1, 2, 3], symbols: {delta: '\\Delta'}, units: {delta: m, k_v: 1/s}}\n",
+                                  "u.yaml");
+  const LawDescription d = describe_law(w);
+  std::map<std::string, ParameterRow> rows;
+  for (const ParameterRow& p : d.parameters) rows[p.meaning] = p;
+  REQUIRE(rows.count("delta"));
+  CHECK(rows["delta"].symbol == "\\Delta");  // the world's own symbol
+  CHECK(rows["delta"].value == "0.25");
+  CHECK(rows["delta"].unit == "m");
+  REQUIRE(rows.count("epsilon"));
+  CHECK(rows["epsilon"].symbol == "\\epsilon");  // a Greek name is its letter
+  CHECK(rows["epsilon"].value == "0.002");
+  CHECK(rows["k_v"].symbol == "k_v");
+  CHECK(rows["k_v"].unit == "1/s");
+  CHECK(rows["weights"].value == "[1, 2, 3]");
+  CHECK_FALSE(rows.count("symbols"));
+  CHECK_FALSE(rows.count("units"));
+  for (const ParameterRow& p : d.parameters) CHECK_NOTHROW(tex_to_mathml(p.symbol.empty() ? "x" : p.symbol));
+  // a unit for a key the law has not, or a symbol outside the subset, is refused at its line
+  for (const std::string& bad : {std::string("units: {gamma: m}"), std::string("symbols: {delta: '\\frac{'}")}) {
+    CAPTURE(bad);
+    try {
+      world_from_yaml(head + "controller: {type: report_two_gains, delta: 1, epsilon: 1, weights: [1], " + bad + "}\n", "u.yaml");
+      FAIL("accepted");
+    } catch (const WorldError& e) {
+      CHECK(has(e.what(), "u.yaml:6"));
+    }
+  }
+  unregister_controller("report_two_gains");
 }
 
 TEST_CASE("a world's report: block is read and located") {

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -281,6 +282,8 @@ struct CustomControllerSpec {
   /// its `distances` key, when it reads as a formation's (one distance, or N×N) [m]: the law drives
   /// a formation, so the formation analysis attaches by default, not a meeting point
   std::vector<double> formation_distances;
+  /// the report's names for its keys, `symbols: {delta: "\\Delta"}` (TeX subset) and `units: {delta: m}`
+  std::map<std::string, std::string> symbols, units;
 };
 
 struct World;

@@ -317,7 +317,7 @@ class Document {
     out += "<p class=\"meta\">" + meta + "</p>\n";
     std::string contents;
     for (std::size_t s = 0; s < in_.sources.size(); ++s)
-      contents += "<li>" + html::escape(in_.sources[s].world.name) + "</li>";
+      contents += "<li>" + html::escape(title_of(s)) + "</li>";
     if (in_.sources.size() > 1) out += "<ol class=\"contents\">" + contents + "</ol>\n";
     return out + "</header>\n";
   }
@@ -326,7 +326,19 @@ class Document {
   LawDescription law_of(std::size_t s) const {
     const ReportSource& src = in_.sources[s];
     LawDescription law = describe_law(src.world);
+    // a sweep over the law itself: the base world's law is not what ran, so neither its title,
+    // its equations nor its own parameters are the section's
+    for (std::size_t k = 0; k < src.swept_keys.size(); ++k) {
+      const std::string& key = src.swept_keys[k];
+      if (key != "controller" && key != "controller.type") continue;
+      const LawDescription setting = describe_law(without_law(src.world));
+      law.title = "swept over its runs, " + key + " = " + (k < src.swept_values.size() ? src.swept_values[k] : "");
+      law.equations.clear();
+      law.parameters = setting.parameters;
+      break;
+    }
     for (const std::string& key : src.swept_keys) {
+      if (key == "controller" || key == "controller.type") continue;
       if (key == "network")
         law.parameters.erase(std::remove_if(law.parameters.begin(), law.parameters.end(), [](const ParameterRow& p) {
                                return p.meaning.find("network") != std::string::npos || p.meaning.find("message") != std::string::npos;
@@ -335,6 +347,11 @@ class Document {
       law.parameters.push_back({"", "swept", "", key + ": " + (k < src.swept_values.size() ? src.swept_values[k] : "")});
     }
     return law;
+  }
+
+  static World without_law(World w) {
+    w.controller = NoController{};
+    return w;
   }
 
   std::string law_block(std::size_t s) const {
@@ -500,7 +517,7 @@ class Document {
 
   std::string source_section(std::size_t s) const {
     const ReportSource& src = in_.sources[s];
-    std::string heading = std::to_string(s + 1) + ". " + src.world.name;
+    const std::string heading = std::to_string(s + 1) + ". " + title_of(s);
     std::string out = "<section class=\"source\">\n<h2>" + html::escape(heading) + "</h2>\n";
     out += "<p class=\"setting\">" + setting_sentence(src) + "</p>\n";
     out += law_block(s);
@@ -517,6 +534,25 @@ class Document {
     }
     out += "</div>\n</section>\n";
     return out;
+  }
+
+  // A section's own title: its world's name, a sweep's keys after it, and its folder when another
+  // section would read the same (two runs of one world, a sweep beside its base run).
+  std::string title_of(std::size_t s) const {
+    const auto plain = [&](std::size_t k) {
+      const ReportSource& src = in_.sources[k];
+      std::string t = src.world.name.empty() ? folder_name(src.folder) : src.world.name;
+      if (src.sweep) {
+        std::string keys;
+        for (const std::string& key : src.swept_keys) keys += (keys.empty() ? "" : ", ") + key;
+        t += ": a sweep of " + (keys.empty() ? std::string("seeds") : keys);
+      }
+      return t;
+    };
+    const std::string mine = plain(s);
+    for (std::size_t k = 0; k < in_.sources.size(); ++k)
+      if (k != s && plain(k) == mine) return mine + " (" + folder_name(in_.sources[s].folder) + ")";
+    return mine;
   }
 
   std::string setting_sentence(const ReportSource& src) const {
@@ -552,7 +588,7 @@ class Document {
       const ReportSource& src = in_.sources[s];
       const std::string tables = src.sweep ? sweep_appendix_html(src) : run_appendix_html(src.summary);
       if (tables.empty()) continue;  // the glance said it all
-      out += "<h3>A." + std::to_string(s + 1) + " " + html::escape(src.world.name) + "</h3>\n<div class=\"tables\">\n" +
+      out += "<h3>A." + std::to_string(s + 1) + " " + html::escape(title_of(s)) + "</h3>\n<div class=\"tables\">\n" +
              tables + "</div>\n";
     }
     if (out.size() == empty) return "";  // a study that kept no run folders: its table said it all

@@ -5,6 +5,12 @@
 #include <cstdlib>
 #include <regex>
 
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cctype>
+
+#include "../world_files/controller_params_impl.hpp"
 #include "swarmbox/controller_params.hpp"
 
 namespace swarmbox {
@@ -192,10 +198,48 @@ LawDescription formation(const FormationSpec& s) {
   return d;
 }
 
+// a key named for a Greek letter is that letter ("delta" → δ), a short one is its own symbol (k, k_v)
+std::string symbol_of(const std::string& key) {
+  static const std::vector<std::string> greek = {
+      "alpha", "beta", "gamma", "delta", "epsilon", "zeta", "eta", "theta", "iota", "kappa", "lambda", "mu",
+      "nu", "xi", "pi", "rho", "sigma", "tau", "upsilon", "phi", "chi", "psi", "omega", "Gamma", "Delta",
+      "Theta", "Lambda", "Xi", "Pi", "Sigma", "Phi", "Psi", "Omega"};
+  const std::string stem = key.substr(0, key.find('_'));
+  const std::string tail = key.size() > stem.size() ? key.substr(stem.size()) : "";
+  const bool simple_tail = tail.empty() || (tail.size() <= 3 && tail.find('_', 1) == std::string::npos);
+  if (std::find(greek.begin(), greek.end(), stem) != greek.end() && simple_tail) return "\\" + stem + tail;
+  if (stem.size() == 1 && std::isalpha(static_cast<unsigned char>(stem[0])) && simple_tail) return key;
+  return "";
+}
+
+// a key's value as the table prints it: numbers at 4 figures, lists and maps compactly
+std::string value_text(const Json& v) {
+  if (v.is_number()) return significant(v.get<double>());
+  if (v.is_boolean()) return v.get<bool>() ? "yes" : "no";
+  if (v.is_string()) return v.get<std::string>();
+  if (v.is_array() && !v.empty() && std::all_of(v.begin(), v.end(), [](const Json& x) { return x.is_number(); })) {
+    std::string out = "[";
+    for (std::size_t k = 0; k < v.size() && k < 6; ++k) out += (k ? ", " : "") + significant(v[k].get<double>());
+    return out + (v.size() > 6 ? ", … (" + std::to_string(v.size()) + " values)]" : "]");
+  }
+  std::string text = v.dump();
+  return text.size() > 40 ? text.substr(0, 37) + "…" : text;
+}
+
 LawDescription custom(const CustomControllerSpec& s) {
   LawDescription d;
   d.title = "the user's law '" + s.type + "'";
   if (!s.equation.empty()) d.equations.push_back(s.equation);
+  // its own keys, as the world gives them, under the symbols and units the user named
+  const Json keys = params_json(s.params);
+  for (auto it = keys.begin(); keys.is_object() && it != keys.end(); ++it) {
+    const std::string& key = it.key();
+    if (key == "type" || key == "equation" || key == "mapping" || key == "symbols" || key == "units") continue;
+    const auto symbol = s.symbols.find(key);
+    const auto unit = s.units.find(key);
+    d.parameters.push_back({symbol != s.symbols.end() ? symbol->second : symbol_of(key), value_text(it.value()),
+                            unit != s.units.end() ? unit->second : "", key});
+  }
   return d;
 }
 

@@ -90,7 +90,7 @@ std::vector<Obstacle> read_obstacles(const YamlSource& src, const YAML::Node& no
 CustomControllerSpec read_custom_controller(const YamlSource& src, const YAML::Node& node, const std::string& type,
                                             ControllerFactory factory, const std::string& path,
                                             std::size_t robot_count) {
-  CustomControllerSpec spec{type, controller_params(src, node, path, type), std::move(factory), {}, "", {}};
+  CustomControllerSpec spec{type, controller_params(src, node, path, type), std::move(factory), {}, "", {}, {}, {}};
   // `equation:` is the report's, whoever the law is: checked here, so a typo fails at its line
   spec.equation = spec.params.text("equation", "");
   if (!spec.equation.empty()) {
@@ -99,6 +99,30 @@ CustomControllerSpec read_custom_controller(const YamlSource& src, const YAML::N
     } catch (const EquationError& e) {
       src.fail(node["equation"], child_path(path, "equation"), std::string("the equation: ") + e.what() +
                                                                  " (at character " + std::to_string(e.offset() + 1) + ")");
+    }
+  }
+  // `symbols:` and `units:` are the report's too: its parameter table names the law's keys by them
+  for (const char* key : {"symbols", "units"}) {
+    if (!spec.params.has(key)) continue;  // (asking makes the key the loader's, not the law's)
+    const YAML::Node map = node[key];
+    const std::string at = child_path(path, key);
+    if (!map.IsMap()) src.fail(map, at, std::string("must map the law's keys to ") + (key[0] == 's' ? "TeX symbols" : "units") +
+                                            ", e.g. {delta: " + (key[0] == 's' ? "\\delta" : "m") + "}, got " + describe(map));
+    for (const auto& entry : map) {
+      const std::string name = read_string(src, entry.first, at);
+      const std::string text = read_string(src, entry.second, child_path(at, name));
+      if (!node[name].IsDefined() || name == "symbols" || name == "units" || name == "type")
+        src.fail(entry.first, child_path(at, name), "names no parameter of the '" + type + "' law's block");
+      if (key[0] == 's') {
+        try {
+          tex_to_mathml(text, false);
+        } catch (const EquationError& e) {
+          src.fail(entry.second, child_path(at, name), std::string("the symbol: ") + e.what());
+        }
+        spec.symbols[name] = text;
+      } else {
+        spec.units[name] = text;
+      }
     }
   }
   std::unique_ptr<Controller> probe;

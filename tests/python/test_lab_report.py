@@ -266,3 +266,24 @@ def test_notes_math_is_rendered_in_the_equations_subset(binary, lab, tmp_path):
     assert done.returncode == 2
     assert re.search(r"notes\.md:3:\d+: the formula \$…\$ at notes\.md:3:6: ", done.stderr), done.stderr
     assert not (tmp_path / "y.html").exists()
+
+
+# Before (issue 43): two runs of one world were two sections of one title; a sweep over whole
+# controller blocks was "The law of Section 1 (…), with Laplacian: swept".
+def test_each_section_has_its_own_title_and_a_swept_law_is_not_the_base_worlds(binary, tmp_path):
+    base = open(world_path("consensus_graph_path.yaml")).read().split("\nsweep:")[0]
+    for name in ("first", "second"):
+        subprocess.run([binary, "run", world_path("consensus_graph_path.yaml"), "--out", str(tmp_path / name), "-q"],
+                       check=True)
+    swept = tmp_path / "swept.yaml"
+    swept.write_text(base + "\nsweep:\n  key: controller\n  values:\n    - {type: consensus, gain: 1}\n"
+                     "    - {type: consensus, gain: 2}\n  labels: [slow, fast]\n")
+    subprocess.run([binary, "sweep", str(swept), "--out", str(tmp_path / "laws"), "-q"], check=True)
+    subprocess.run([binary, "report", "first", "second", "laws", "--out", "r.html", "-q"], cwd=tmp_path, check=True)
+    page = (tmp_path / "r.html").read_text()
+    titles = re.findall(r"<h2>(\d+\. [^<]*)</h2>", page)
+    assert len(titles) == 3 and len({t.split(". ", 1)[1] for t in titles}) == 3, titles
+    assert "(first)" in titles[0] and "(second)" in titles[1] and "a sweep of controller" in titles[2]
+    section = page[page.index(titles[2]):]
+    assert "The law: swept over its runs, controller = slow, fast." in section
+    assert "The law of Section" not in section[:section.index("</section>")]
