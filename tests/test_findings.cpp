@@ -206,3 +206,39 @@ TEST_CASE("a flock that never aligns is said so, and swarmbox test lists it unle
     CHECK(unchecked_outcomes(sim.world(), r).size() == (held ? 0u : 1u));
   }
 }
+
+// Before: "aligned from t = 0 s" for a flock that started at rest and never aligned again (the first
+// crossing of the tolerance, not when it held); the same for consensus and the expectations.
+TEST_CASE("aligned from, and below tolerance from, mean from when it held to the end") {
+  const std::string flock =
+      "name: spread\ntime: {dt: 0.1, duration: 3}\nphysics: euler\nrobots:\n  - model: double_integrator\n"
+      "    radius: 0\n    position: [[0, 0], [1, 0], [2, 0]]\nnetwork: {type: complete}\n"
+      "expect: [{flock: {aligned: {within: 3, tolerance: 1e-3}}}]\n";
+  const std::string meet =
+      "name: drift\ntime: {dt: 0.1, duration: 3}\nphysics: euler\nrobots:\n  - model: single_integrator\n"
+      "    radius: 0\n    position: [[0, 0], [0.0001, 0]]\nnetwork: {type: complete}\n"
+      "expect: [{consensus: {within: 3, tolerance: 1e-3}}]\n";
+  for (const std::string& yaml : {flock, meet}) {
+    const World w = world_from_yaml(yaml, "w.yaml");
+    Simulation sim(w);
+    sim.drive_with("caller's controls");
+    // below tolerance at t = 0, pushed apart for a second, then left alone
+    while (!sim.done()) {
+      Controls u(sim.size());
+      if (sim.state().time < 1.0) u.set(1, {0.5, 0.0});
+      sim.step(u);
+    }
+    const RunResult r = sim.result();
+    if (r.flocking) {
+      CHECK_FALSE(r.flocking->time_aligned);
+      CHECK(finding(r, "flocking")->outcome == "not_aligned");
+    } else {
+      REQUIRE(r.consensus);
+      CHECK_FALSE(r.consensus->time_to_consensus);
+      CHECK(finding(r, "consensus")->outcome == "not_reached");
+    }
+    const std::vector<CheckResult> checks = check_expectations(w, r);
+    REQUIRE(checks.size() == 1);
+    CHECK_FALSE(checks[0].passed);
+  }
+}

@@ -116,7 +116,11 @@ void ConsensusTracker::observe(const State& robots, double robot_clearance, cons
   else if (!touching_since_)
     touching_since_ = s.time;
   last_clearance_ = robot_clearance;
-  if (!outcome_.time_to_consensus && d < spec_.tolerance) outcome_.time_to_consensus = s.time;
+  // from when it stayed below tolerance to the end, not the first crossing
+  if (d >= spec_.tolerance)
+    outcome_.time_to_consensus.reset();
+  else if (!outcome_.time_to_consensus)
+    outcome_.time_to_consensus = s.time;
   if (sampled) {
     outcome_.times.push_back(s.time);
     outcome_.disagreement.push_back(d);

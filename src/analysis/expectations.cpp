@@ -91,7 +91,11 @@ class ExpectationsAnalysis final : public Analysis {
 
  private:
   static void below(CheckEvidence& e, double value, double tolerance, double t) {
-    if (!e.first_below && value < tolerance) e.first_below = t;
+    // from when it stayed below: a value that rises above again starts over
+    if (value >= tolerance)
+      e.first_below.reset();
+    else if (!e.first_below)
+      e.first_below = t;
     e.final_value = value;
   }
   static void statistics(CheckEvidence& e, double v) {

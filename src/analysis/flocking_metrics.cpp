@@ -87,7 +87,11 @@ FlockingTracker::FlockingTracker(const World& world, const FlockingSpec& spec)
 void FlockingTracker::observe(const State& s, const Network& net, double robot_clearance,
                               std::int64_t obstacle_contacts) {
   const double d = velocity_disagreement(s);
-  if (!outcome_.time_aligned && d < spec_.tolerance) outcome_.time_aligned = s.time;
+  // aligned from when it stayed aligned: the first crossing of a flock that spreads again is not it
+  if (d >= spec_.tolerance)
+    outcome_.time_aligned.reset();
+  else if (!outcome_.time_aligned)
+    outcome_.time_aligned = s.time;
   const int pieces = components(net, s.size(), parent_);
   outcome_.max_components = std::max(outcome_.max_components, pieces);
   outcome_.final_components = pieces;

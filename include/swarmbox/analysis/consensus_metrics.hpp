@@ -53,7 +53,7 @@ struct ConsensusOutcome {
   Vec2 initial_centroid, final_centroid;
   /// max_i ‖p_i − centroid of i's group‖ [m]
   double initial_disagreement = 0.0, final_disagreement = 0.0;
-  std::optional<double> time_to_consensus;  ///< first time the disagreement is below the tolerance [s]
+  std::optional<double> time_to_consensus;  ///< since when the disagreement stayed below the tolerance, to the end [s]
   std::optional<double> measured_rate;      ///< −slope of ln(disagreement) over the fit window [1/s]
   double fit_from = 0.0, fit_to = 0.0;      ///< the fit window [s]
   std::vector<double> times, disagreement;  ///< the decay, for the figure

@@ -21,7 +21,7 @@ struct RunResult;
 struct CheckEvidence {
   std::vector<std::optional<double>> first_within;  ///< reach_goal: per checked robot, first time within tolerance [s]
   std::vector<double> final_distance;               ///< reach_goal: per checked robot, at the end [m]
-  std::optional<double> first_below;                ///< consensus, aligned: first time below tolerance [s]
+  std::optional<double> first_below;                ///< consensus, aligned: since when below tolerance, to the end [s]
   double final_value = 0.0;                         ///< consensus, aligned: the measure at the end
   int max_components = 1;                           ///< flock connected: the most pieces the network was in
   std::optional<double> split_at;                   ///< flock connected: when it first split [s]

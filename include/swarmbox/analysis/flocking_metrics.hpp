@@ -28,7 +28,7 @@ struct FlockingOutcome {
   double velocity_error = 0.0;  ///< ‖final mean velocity − prediction‖ [m/s]
   /// max_i ‖v_i − v̄‖ [m/s]
   double initial_velocity_disagreement = 0.0, final_velocity_disagreement = 0.0;
-  std::optional<double> time_aligned;  ///< first time the velocity disagreement is below tolerance [s]
+  std::optional<double> time_aligned;  ///< since when the velocity disagreement stayed below tolerance, to the end [s]
   double cohesion_radius = 0.0;        ///< max_i ‖p_i − p̄‖ at the end [m]
   double min_separation = INFINITY;    ///< smallest centre distance between two robots over the run [m]
   double min_clearance = INFINITY;     ///< the same, surface to surface [m]
