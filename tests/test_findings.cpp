@@ -199,7 +199,7 @@ TEST_CASE("a flock that never aligns is said so, and swarmbox test lists it unle
     const Finding* f = finding(r, "flocking");
     REQUIRE(f);
     CHECK(f->outcome == "not_aligned");
-    CHECK(has(f->shortfall, "the velocities never aligned within "));
+    CHECK(has(f->shortfall, "the velocities are not aligned within "));
     REQUIRE(f->assumptions.size() == 1);
     CHECK(has(f->assumptions[0], "the world's own flocking law did not drive the run (python: zeros did)"));
     check_lines_are_findings(sim.world(), r);
@@ -241,4 +241,17 @@ TEST_CASE("aligned from, and below tolerance from, mean from when it held to the
     REQUIRE(checks.size() == 1);
     CHECK_FALSE(checks[0].passed);
   }
+}
+
+// Before: consensus_graph_two_pairs read "consensus: reached" for two pairs that met apart.
+TEST_CASE("a graph in components has no common point, however each component meets") {
+  const World w = lab_world("consensus_graph_two_pairs.yaml");
+  const RunResult r = simulate(w);
+  const Finding* f = finding(r, "consensus");
+  REQUIRE(f);
+  CHECK(f->outcome == "components_met");
+  CHECK_FALSE(f->achieved);
+  CHECK(has(f->statements.at(0), "consensus: NO common point: the graph at t = 0 has 2 components; each met at its own point"));
+  CHECK_FALSE(has(f->statements.at(0), "reached"));
+  CHECK(has(f->shortfall, "no common point: the graph at t = 0 has 2 components, each met at its own"));
 }

@@ -106,6 +106,27 @@ TEST_CASE("a law is described with its world's own parameters, symbols and units
   }
 }
 
+// Before (issue 43): robotarium/consensus's table and subtitle gave the law's 0.001 m while the run
+// was judged within analysis:'s 0.01 m; the formation's d_ij and go_to_pose's own gains were in no table.
+TEST_CASE("the parameter table gives the tolerance the run was judged by and every law's own parameters") {
+  const auto rows_of = [](const std::string& file) {
+    std::map<std::string, ParameterRow> rows;
+    for (const ParameterRow& p : describe_law(load_world(world_path(file))).parameters) rows[p.meaning] = p;
+    return rows;
+  };
+  auto rows = rows_of("robotarium/consensus.yaml");
+  CHECK(rows["consensus when every robot is within this of the centroid"].value == "0.01");
+  rows = rows_of("robotarium/formation_control.yaml");
+  CHECK(rows["target distances of the listed pairs"].value == "0.5 to 1");
+  CHECK(rows["target distances of the listed pairs"].symbol == "d_{ij}");
+  rows = rows_of("robotarium/leader_follower.yaml");
+  CHECK(rows["target distance of every listed pair"].value == "0.2");
+  rows = rows_of("robotarium/go_to_pose_hybrid.yaml");
+  CHECK(rows.count("linear velocity gain"));
+  CHECK(rows.count("arrived within"));
+  CHECK(rows.count("and heading within"));
+}
+
 TEST_CASE("a user law's equation: is the report's, checked when the world loads") {
   register_controller<StandStill>("report_stand_still");
   const std::string head = "name: u\ntime: {dt: 0.1, duration: 1}\nphysics: euler\nrobots:\n  - {model: single_integrator, position: [0, 0]}\n";

@@ -102,6 +102,16 @@ std::string verdict_text(const ConsensusOutcome& o) {
   } else if (o.nothing_to_agree_on()) {
     out << "consensus: every robot starts where its group meets: nothing to agree on (" << p.explanation << ")";
     return out.str() + measured_where(o);
+  } else if (p.kind == ConsensusPrediction::Kind::per_component) {
+    // a graph in pieces: no common point, whatever each piece does
+    out << "consensus: NO common point: the graph at t = 0 has " << p.groups.size() << " components; ";
+    if (o.time_to_consensus)
+      out << "each met at its own point, the disagreement within each falling from " << o.initial_disagreement
+          << " m below the tolerance " << o.tolerance << " m from t = " << *o.time_to_consensus << " s";
+    else
+      out << "within each, the disagreement went from " << o.initial_disagreement << " to " << o.final_disagreement
+          << " m, above the tolerance " << o.tolerance << " m at the end";
+    out << ". " << prediction_text(o, "") << ", within " << o.point_error << " m (the farthest robot from its own)";
   } else if (o.time_to_consensus) {
     out << "consensus: reached: the disagreement fell from " << o.initial_disagreement << " m below the tolerance "
         << o.tolerance << " m at t = " << *o.time_to_consensus << " s (" << o.final_disagreement
@@ -111,7 +121,7 @@ std::string verdict_text(const ConsensusOutcome& o) {
     out << "consensus: NOT reached within the run: the disagreement went from " << o.initial_disagreement << " to "
         << o.final_disagreement << " m";
     if (o.initial_disagreement > 0.0) out << " (" << 100.0 * o.final_disagreement / o.initial_disagreement << "%)";
-    out << ", never below the tolerance " << o.tolerance << " m. " << prediction_text(o, "");
+    out << ", above the tolerance " << o.tolerance << " m at the end. " << prediction_text(o, "");
     if (predicts_points) out << ", not reached: a robot ends " << o.point_error << " m from it";
   }
   out << ". " << rate_text(o);
@@ -189,6 +199,10 @@ Finding consensus_finding(const ConsensusOutcome& o) {
     why << "the network split at t = " << o.split->at << " s, " << o.split->groups.size() << " groups at the end";
   } else if (o.nothing_to_agree_on()) {
     f.outcome = "nothing_to_agree_on";
+  } else if (o.predicted.kind == ConsensusPrediction::Kind::per_component) {
+    f.outcome = o.time_to_consensus ? "components_met" : "not_reached";
+    why << "no common point: the graph at t = 0 has " << o.predicted.groups.size() << " components"
+        << (o.time_to_consensus ? ", each met at its own" : ", and they did not meet within the run");
   } else if (o.time_to_consensus) {
     f.outcome = "reached";
   } else {

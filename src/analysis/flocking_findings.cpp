@@ -19,7 +19,7 @@ std::string packing_text(const FlockingOutcome& o) {
   else
     out << " (the law's separation did not hold the bodies apart)";
   out << ", so the cohesion radius " << o.cohesion_radius << " m is the bodies' packing";
-  if (!o.time_aligned) out << "; the velocities never aligned within tolerance while the bodies touched";
+  if (!o.time_aligned) out << "; the velocities are not aligned within tolerance at the end, the bodies touching";
   return out.str();
 }
 
@@ -107,8 +107,8 @@ Finding flocking_finding(const FlockingOutcome& o) {
     f.outcome = "aligned";
   } else {
     f.outcome = "not_aligned";
-    why << "the velocities never aligned within " << o.tolerance << " m/s (disagreement "
-        << o.final_velocity_disagreement << " m/s at the end)";
+    why << "the velocities are not aligned within " << o.tolerance << " m/s at the end (disagreement "
+        << o.final_velocity_disagreement << " m/s)";
   }
   f.shortfall = why.str();
   f.achieved = f.shortfall.empty();

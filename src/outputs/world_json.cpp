@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include "../world_files/controller_params_impl.hpp"
@@ -102,7 +103,17 @@ struct ControllerJson {
   Json operator()(const CustomControllerSpec& s) const { return params_json(s.params); }
   Json operator()(const NoController&) const { return Json{{"type", "none"}}; }
   Json operator()(const FormationSpec& s) const {
+    // the distances as the world gives them: one number when every pair shares it, else the matrix
+    const std::size_t n = static_cast<std::size_t>(std::llround(std::sqrt(static_cast<double>(s.distances.size()))));
+    Json distances = s.distances.empty() ? Json(nullptr) : Json(s.distances.front());
+    if (std::any_of(s.distances.begin(), s.distances.end(), [&](double v) { return v != s.distances.front(); })) {
+      distances = Json::array();
+      for (std::size_t i = 0; i < n; ++i)
+        distances.push_back(std::vector<double>(s.distances.begin() + static_cast<std::ptrdiff_t>(i * n),
+                                                s.distances.begin() + static_cast<std::ptrdiff_t>((i + 1) * n)));
+    }
     return Json{{"type", "formation"},
+                {"distances", distances},
                 {"gain", s.gain},
                 {"speed_limit", std::isfinite(s.speed_limit) ? Json(s.speed_limit) : Json("none")},
                 {"tolerance", s.tolerance}};

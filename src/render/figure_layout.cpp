@@ -7,6 +7,7 @@
 #include <map>
 #include <sstream>
 
+#include "swarmbox/analysis/analysis_plan.hpp"
 #include "swarmbox/outputs/world_json.hpp"
 
 namespace swarmbox {
@@ -64,7 +65,14 @@ std::string describe_parameters(const World& w) {
     text = "driven by " + w.driven_by;
     if (const std::string note = unused_law_note(w); !note.empty()) text += " (" + note + ")";
   } else {
-    const Json controller = controller_json(w.controller);
+    Json controller = controller_json(w.controller);
+    // a tolerance is the analysis's criterion: the one it judged by, where analysis: sets its own
+    const AnalysisPlan plan = plan_analyses(w);
+    if (controller.contains("tolerance")) {
+      if (plan.consensus && std::holds_alternative<ConsensusSpec>(w.controller)) controller["tolerance"] = plan.consensus->tolerance;
+      if (plan.flocking && std::holds_alternative<FlockingSpec>(w.controller)) controller["tolerance"] = plan.flocking->tolerance;
+      if (plan.formation && std::holds_alternative<FormationSpec>(w.controller)) controller["tolerance"] = plan.formation->tolerance;
+    }
     text = controller.value("type", std::string("controller"));
     std::string items;
     for (const auto& [key, value] : controller.items()) {

@@ -410,9 +410,11 @@ Figure disagreement_figure(const World& world, const ConsensusOutcome& o, int wi
   axes.set_log_y();
   axes.draw_background(list);
 
-  std::vector<LegendEntry> legend{{"measured max ‖p_i − centroid‖", robot_color(0), LegendEntry::line}};
-  std::vector<Vec2> predicted;  // drawn dashed over the measurement: visible where the two agree
   const ConsensusPrediction& p = o.predicted;
+  const bool components = p.groups.size() > 1;  // the disagreement is each component's, about its own centroid
+  std::vector<LegendEntry> legend{{components ? "measured max ‖p_i − its component's centroid‖" : "measured max ‖p_i − centroid‖",
+                                   robot_color(0), LegendEntry::line}};
+  std::vector<Vec2> predicted;  // drawn dashed over the measurement: visible where the two agree
   std::ostringstream rates;
   rates << std::setprecision(4);
   if (o.split) {
@@ -428,7 +430,8 @@ Figure disagreement_figure(const World& world, const ConsensusOutcome& o, int wi
                           tick_label(p.rate_discrete, 0.001) + " t)",
                       colors::goal, LegendEntry::dashed});
     rates << "measured rate " << *o.measured_rate << " /s over t = " << o.fit_from << "–" << o.fit_to
-          << " s · predicted " << p.rate_discrete << " /s (discrete; k·λ₂ = " << p.rate_continuous << " /s)";
+          << " s · predicted " << p.rate_discrete << " /s (discrete; " << (components ? "the slowest component's k·λ₂ = " : "k·λ₂ = ")
+          << p.rate_continuous << " /s)";
     if (!o.rate_comparable()) rates << "\nnot comparable: " << rate_not_comparable_because(o);
     if (!o.prediction_of.empty()) rates << "\npredicted for comparison: " << o.prediction_of << " did not drive the run";
   } else {

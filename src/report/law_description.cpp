@@ -11,6 +11,7 @@
 #include <cctype>
 
 #include "../world_files/controller_params_impl.hpp"
+#include "swarmbox/analysis/analysis_plan.hpp"
 #include "swarmbox/controller_params.hpp"
 
 namespace swarmbox {
@@ -182,9 +183,18 @@ LawDescription go_to_pose(const GoToPoseSpec& s) {
     d.parameters = {{"\\gamma", significant(s.approach_angle_gain), "1/s", "approach gain"},
                     {"k", significant(s.desired_angle_gain), "1/s", "angle gain"},
                     {"h", significant(s.rotation_error_gain), "", "rotation error gain"}};
+    if (std::isfinite(s.wheel_speed_limit))
+      d.parameters.push_back({"", significant(s.wheel_speed_limit), "rad/s", "wheel speed limit"});
   } else {
     d.equations = {"v = k_v (\\cos \\theta, \\sin \\theta) \\cdot d, \\quad \\omega = 2\\, \\mathrm{wrap}(\\theta_g - \\theta) \\text{ once there}"};
+    d.parameters = {{"k_v", significant(s.linear_velocity_gain), "1/s", "linear velocity gain"},
+                    {"\\omega_{\\max}", significant(s.angular_velocity_limit), "rad/s", "angular velocity limit"},
+                    {"v_{\\max}", significant(s.velocity_magnitude_limit), "m/s", "speed limit"},
+                    {"", significant(s.position_error), "m", "turns to the goal's heading once within"},
+                    {"", significant(s.rotation_error), "rad", "done turning within"}};
   }
+  d.parameters.push_back({"", significant(s.tolerance), "m", "arrived within"});
+  d.parameters.push_back({"", significant(s.heading_tolerance), "rad", "and heading within"});
   return d;
 }
 
@@ -193,6 +203,13 @@ LawDescription formation(const FormationSpec& s) {
   d.title = "distance-based formation";
   d.equations = {"u_i = k \\sum_{j} a_{ij} (\\|p_j - p_i\\|^2 - d_{ij}^2) (p_j - p_i)"};
   d.parameters = {{"k", significant(s.gain), "1/(m²·s)", "gain"}};
+  // the target distances: one number when every listed pair shares it, else their range
+  double lo = INFINITY, hi = 0.0;
+  for (double v : s.distances)
+    if (v > 0.0) lo = std::min(lo, v), hi = std::max(hi, v);
+  if (std::isfinite(lo))
+    d.parameters.push_back({"d_{ij}", lo == hi ? significant(lo) : significant(lo) + " to " + significant(hi), "m",
+                            lo == hi ? "target distance of every listed pair" : "target distances of the listed pairs"});
   if (std::isfinite(s.speed_limit)) d.parameters.push_back({"v_{\\max}", significant(s.speed_limit), "m/s", "speed limit"});
   d.parameters.push_back({"", significant(s.tolerance), "m", "formed within"});
   return d;
@@ -313,6 +330,12 @@ std::string tidy_numbers(const std::string& sentence) {
 }
 
 LawDescription describe_law(const World& world) {
+  // a tolerance is the analysis's criterion: the table gives the one the run was judged by
+  World judged = world;
+  const AnalysisPlan plan = plan_analyses(world);
+  if (auto* c = std::get_if<ConsensusSpec>(&judged.controller); c && plan.consensus) c->tolerance = plan.consensus->tolerance;
+  if (auto* f = std::get_if<FlockingSpec>(&judged.controller); f && plan.flocking) f->tolerance = plan.flocking->tolerance;
+  if (auto* f = std::get_if<FormationSpec>(&judged.controller); f && plan.formation) f->tolerance = plan.formation->tolerance;
   LawDescription d = std::visit(
       [&](const auto& spec) -> LawDescription {
         using T = std::decay_t<decltype(spec)>;
@@ -325,7 +348,7 @@ LawDescription describe_law(const World& world) {
         else if constexpr (std::is_same_v<T, FormationSpec>) return formation(spec);
         else return LawDescription{"no controller: the caller gave every step's controls", {}, {}};
       },
-      world.controller);
+      judged.controller);
   add_setting(d, world);
   return d;
 }
