@@ -255,3 +255,17 @@ TEST_CASE("a graph in components has no common point, however each component mee
   CHECK_FALSE(has(f->statements.at(0), "reached"));
   CHECK(has(f->shortfall, "no common point: the graph at t = 0 has 2 components, each met at its own"));
 }
+
+// Before: "no_collision between walls: no contact (closest clearance −0.1221 m)", the overlap of two
+// robots the check is not about.
+TEST_CASE("a no_collision check that passes gives the clearance of the pairs it checks") {
+  const World w = lab_world("robotarium/consensus.yaml");
+  const RunResult r = simulate(w);
+  REQUIRE(r.collisions.robot_robot > 0);  // the robots overlap (euler), the walls are never touched
+  const std::vector<CheckResult> checks = check_expectations(w, r);
+  REQUIRE_FALSE(checks.empty());
+  CHECK(checks[0].passed);
+  CHECK(has(checks[0].message, "no contact (closest clearance "));
+  CHECK_FALSE(has(checks[0].message, "clearance -"));
+  CHECK(has(checks[0].message, std::to_string(r.collisions.closest_robot_wall.clearance).substr(0, 4)));
+}

@@ -8,6 +8,7 @@
 
 #include "cli.hpp"
 #include "support.hpp"
+#include "swarmbox/render/figures.hpp"
 #include "swarmbox/study/statistics.hpp"
 #include "swarmbox/study/study_outputs.hpp"
 #include "swarmbox/study/sweep.hpp"
@@ -540,6 +541,17 @@ TEST_CASE("the example studies: consensus time falls like 1/N, a short radius fr
       // rate N (all-to-all, k = 1): the time scales as 1/N, give or take the starts' spread
       CHECK(after.mean * n1 == doctest::Approx(before.mean * n0).epsilon(0.15));
     }
+    // Before (issue 43): the subtitle read "n = k/3: over the k that reached it", a template, when
+    // every seed reached it at every point; the table's ± said not what it was
+    bool said = false, template_left = false;
+    for (const VectorItem& item : study_figures(*sweep.study, stats, 1280, 720).front().list.vector_items())
+      if (const auto* t = std::get_if<TextItem>(&item)) {
+        said = said || has(t->text, "mean and 95% interval over n = 3 runs at every point");
+        template_left = template_left || has(t->text, "n = k/");
+      }
+    CHECK(said);
+    CHECK_FALSE(template_left);
+    CHECK(has(study_table_note(*sweep.study), "the mean over the grid point's 3 seeds ± the half-width of its 95% interval"));
   }
   {
     const World w = lab_world("study_flocking_fragmentation.yaml");

@@ -137,7 +137,14 @@ CheckResult no_collision(const World& world, const Expectation& c, const RunResu
   const std::int64_t total = robot_robot + robot_obstacle + robot_wall;
   CheckResult out{c.name, total == 0, ""};
   if (out.passed) {
-    const auto clearance = k.min_clearance();
+    // the closest approach among the pairs the check is about, not another kind's overlap
+    std::optional<double> clearance;
+    const auto consider = [&](bool checked, const ClosestApproach& a) {
+      if (checked && a.measured()) clearance = std::min(clearance.value_or(a.clearance), a.clearance);
+    };
+    consider(c.robots_with_robots, k.closest_robot_robot);
+    consider(c.robots_with_obstacles, k.closest_robot_obstacle);
+    consider(c.robots_with_walls, k.closest_robot_wall);
     out.message = "no contact" + (clearance ? " (closest clearance " + num(*clearance) + " m)" : std::string());
     return out;
   }

@@ -1,4 +1,4 @@
-// The navigation analyses' own words: how each robot's trip to the goal ended (a local minimum of
+// The navigation analyses' own words: how each robot's trip to the goal ended (a minimum of
 // U, stuck against a contact, still moving), and for robots with goals of their own, how many got there.
 #include <algorithm>
 #include <sstream>
@@ -68,7 +68,7 @@ std::vector<std::string> navigation_verdicts(const World& world, const Navigatio
     } else if (r.rest_point) {
       const StationaryPoint& p = *r.rest_point;
       out << "did NOT reach the goal: it came to rest at a "
-          << (std::string(p.kind) == "minimum" ? "local minimum" : p.kind) << " of U at (" << p.position.x << ", "
+          << p.kind << " of U at (" << p.position.x << ", "
           << p.position.y << "), " << p.distance_to_goal
           << " m from the goal, where the repulsion cancels the attraction";
     } else if (r.blocked) {

@@ -426,7 +426,10 @@ int sweep_command(const SweepArgs& args) {
                   << "\nevery run is kept there: once the cause is fixed, the same command with --resume writes them\n";
         return static_cast<int>(kFailure);
       }
-      if (!args.quiet) print_table(study_table(*study, grid_statistics(*study, rows)));
+      if (!args.quiet) {
+        print_table(study_table(*study, grid_statistics(*study, rows)));
+        if (const std::string note = study_table_note(*study); !note.empty()) std::cout << note << "\n";
+      }
     }
     out->commit();
 

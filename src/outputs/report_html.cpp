@@ -112,12 +112,18 @@ std::string run_report_html(const World& world, const RunResult& result, const J
 
 std::string sweep_report_html(const SweepReport& report) {
   std::string body = header_html(report.title, report.subtitle);
-  body += html::section("Sweep", report.header.empty() ? "" : html::table(report.header, report.rows), "sweep");
+  body += html::section("Sweep",
+                        report.header.empty() ? ""
+                                              : html::table(report.header, report.rows) +
+                                                    (report.table_note.empty() ? "" : "<p>" + html::escape(report.table_note) + "</p>\n"),
+                        "sweep");
   body += html::section("Figures", html::figures(report.figures), "figures");
   std::string runs;
   for (const SweepRunLink& r : report.runs) {
     const std::string folder = r.folder.empty() || r.folder.back() == '/' ? r.folder : r.folder + "/";
-    runs += "<li><strong>" + link(folder + "report.html", r.label) + "</strong> (" + link(folder, folder) + ")" +
+    // a run without a folder (--summary-only) is named, not linked to a page that is not there
+    runs += "<li><strong>" + (folder.empty() ? html::escape(r.label) : link(folder + "report.html", r.label)) + "</strong>" +
+            (folder.empty() ? "" : " (" + link(folder, folder) + ")") +
             (r.verdict.empty() ? "" : ": " + html::escape(r.verdict)) + "</li>\n";
   }
   body += html::section("Runs", runs.empty() ? "" : "<ul class=\"lines\">\n" + runs + "</ul>\n", "runs");

@@ -321,9 +321,19 @@ Figure lines_figure(const Study& study, const std::vector<GridPointStats>& stats
   }
   std::ostringstream subtitle;
   subtitle << study.size() << " runs of " << study.base().name;
-  if (study.seeds_per_point() > 1)
+  if (study.seeds_per_point() > 1) {
+    // the n the statistics are over: every seed at every point, or as each short point is marked
+    bool short_point = false;
+    for (const auto& panel : panels)
+      for (const Series& s : panel)
+        for (const Point& p : s.points) short_point = short_point || !p.of.empty();
     subtitle << " · " << study.grid_points() << " grid points × " << study.seeds_per_point()
-             << " seeds · mean and 95% interval (n = k/" << study.seeds_per_point() << ": over the k that reached it)";
+             << " seeds · mean and 95% interval over ";
+    if (short_point)
+      subtitle << "the runs that reached each quantity (n marked where fewer than " << study.seeds_per_point() << ")";
+    else
+      subtitle << "n = " << study.seeds_per_point() << " runs at every point";
+  }
   if (!numeric) subtitle << " · categorical values";
   std::string title = study.kind() == StudyKind::consensus ? "Convergence"
                       : study.kind() == StudyKind::flocking                               ? "Flock"

@@ -237,6 +237,12 @@ std::vector<std::vector<std::string>> study_table(const Study& study, const std:
   return table;
 }
 
+std::string study_table_note(const Study& study) {
+  if (study.seeds_per_point() <= 1) return "";
+  return "Each cell: the mean over the grid point's " + std::to_string(study.seeds_per_point()) +
+         " seeds ± the half-width of its 95% interval; (n) where only n of its runs reached the quantity.";
+}
+
 std::vector<fs::path> write_study_outputs(const Study& study, const std::vector<StudyRow>& rows, const fs::path& folder,
                                           const StudyOutputOptions& options, CancelFlag cancel) {
   std::vector<fs::path> written;
@@ -299,6 +305,7 @@ std::vector<fs::path> write_study_outputs(const Study& study, const std::vector<
   const auto table = study_table(study, stats);
   report.header = table.front();
   report.rows.assign(table.begin() + 1, table.end());
+  report.table_note = study_table_note(study);
   for (const fs::path& f : drawn)
     if (f.extension() == ".png") report.figures.push_back(f.filename().string());
   constexpr std::size_t kLinked = 500;  // a page, not a database: sweep.csv lists them all

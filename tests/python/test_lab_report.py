@@ -183,6 +183,10 @@ def test_a_study_over_seeds_reports_its_means_and_intervals_even_without_run_fol
     assert "robots[0].count = 5, 10, 20, 50, 100, each with 3 seeds" in page
     assert page.count("<tr>") >= 6  # a row per grid point under the header
     assert "Appendix" not in page  # no run folders: nothing more to lay out
+    # the sweep's own page says what a cell holds, and links no run page it did not write
+    own = (study / "report.html").read_text()
+    assert "± the half-width of its 95% interval" in own
+    assert 'href="report.html"' not in own and "()" not in own
 
 
 def test_what_a_student_writes_cannot_run_in_the_page(binary, lab, tmp_path):

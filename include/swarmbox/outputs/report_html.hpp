@@ -30,6 +30,7 @@ struct SweepReport {
   std::string world_yaml;
   std::vector<std::string> header;             ///< the sweep table's columns
   std::vector<std::vector<std::string>> rows;  ///< its rows, as printed
+  std::string table_note;                      ///< what a cell holds (study_table_note)
   std::vector<std::string> figures;            ///< e.g. sweep.png, compare_trajectories.png
   std::vector<SweepRunLink> runs;
 };

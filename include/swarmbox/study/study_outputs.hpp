@@ -46,6 +46,8 @@ std::vector<std::string> headline_metrics(const Study& study);
 /// The table the terminal and report.html show: one line per grid point (mean, and ± the 95%
 /// interval's half width when there are several seeds); the header first.
 std::vector<std::vector<std::string>> study_table(const Study& study, const std::vector<GridPointStats>& stats);
+/// What a cell of that table holds, said under it (over several seeds: mean ± half-width, n); "" for one seed.
+std::string study_table_note(const Study& study);
 
 struct StudyOutputOptions {
   int width = 1280, height = 720;
