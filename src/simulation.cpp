@@ -434,6 +434,19 @@ RunResult Simulation::result() const {
   if (r.flocking) r.flocking->prediction_of = labels.flocking_prediction_of;
   r.findings = findings_of(m.world, r);
   r.warnings = start_warnings(m.world);
+  // bodies that overlap at t = 0: their contacts are the start's, not the law's
+  std::size_t at_start = 0;
+  const PairContacts* first = nullptr;
+  for (const PairContacts& p : r.collisions.pairs)
+    if (p.first_step == 0 && ++at_start == 1) first = &p;
+  if (at_start > 0) {
+    const std::string other = first->pair.kind == PairKind::robot_robot    ? "robot " + std::to_string(first->pair.b)
+                              : first->pair.kind == PairKind::robot_wall ? "a wall"
+                                                                         : "obstacle " + std::to_string(first->pair.b);
+    r.warnings.push_back(std::to_string(at_start) + (at_start == 1 ? " pair of bodies overlaps" : " pairs of bodies overlap") +
+                         " at the start (t = 0), the first robot " + std::to_string(first->pair.a) + " and " + other +
+                         ": those contacts come from the initial positions, not the law; spread the start");
+  }
   for (const std::string& w : m.backend->warnings()) r.warnings.push_back(w);
   return r;
 }

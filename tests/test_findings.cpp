@@ -6,6 +6,7 @@
 #include <string>
 
 #include "support.hpp"
+#include "render/figure_layout.hpp"
 #include "swarmbox/all.hpp"
 #include "swarmbox/analysis/expectations.hpp"
 #include "swarmbox/outputs/summary_json.hpp"
@@ -268,4 +269,18 @@ TEST_CASE("a no_collision check that passes gives the clearance of the pairs it 
   CHECK(has(checks[0].message, "no contact (closest clearance "));
   CHECK_FALSE(has(checks[0].message, "clearance -"));
   CHECK(has(checks[0].message, std::to_string(r.collisions.closest_robot_wall.clearance).substr(0, 4)));
+}
+
+// Before: swarm_navigation's first contact was "at t = 0 s between robots 2 and 166" under "No warnings".
+TEST_CASE("bodies that overlap at the start are warned of, and subtitles list only the terms that act") {
+  const RunResult crowd = simulate(lab_world("swarm_navigation.yaml", {{"time.duration", "0.1"}}));
+  bool warned = false;
+  for (const std::string& w : crowd.warnings) warned = warned || has(w, "overlap at the start (t = 0)");
+  CHECK(warned);
+  for (const std::string& w : simulate(lab_world("consensus_all_to_all_5.yaml")).warnings)
+    CHECK_FALSE(has(w, "at the start (t = 0)"));
+  // the unicycle tracker's gains are no single integrator's; a separation of gain 0 is no term
+  CHECK_FALSE(has(describe_parameters(lab_world("single_integrator_point_obstacle.yaml")), "k₁"));
+  CHECK(has(describe_parameters(lab_world("unicycle_point_obstacle.yaml")), "k₁"));
+  CHECK_FALSE(has(describe_parameters(lab_world("flocking_r1r2_5.yaml")), "separation"));
 }

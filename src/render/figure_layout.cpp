@@ -73,6 +73,11 @@ std::string describe_parameters(const World& w) {
       if (plan.flocking && std::holds_alternative<FlockingSpec>(w.controller)) controller["tolerance"] = plan.flocking->tolerance;
       if (plan.formation && std::holds_alternative<FormationSpec>(w.controller)) controller["tolerance"] = plan.formation->tolerance;
     }
+    // gains of terms that did not act: the unicycle tracker's on single integrators, a separation of gain 0
+    const bool unicycles = std::any_of(w.robots.begin(), w.robots.end(), [](const Robot& r) { return r.model == Model::unicycle; });
+    if (std::holds_alternative<PotentialFieldSpec>(w.controller) && !unicycles) controller.erase("k1"), controller.erase("k2");
+    if (const auto* f = std::get_if<FlockingSpec>(&w.controller); f && f->law == FlockingSpec::Law::reynolds && f->gamma == 0.0)
+      controller.erase("separation");
     text = controller.value("type", std::string("controller"));
     std::string items;
     for (const auto& [key, value] : controller.items()) {
