@@ -49,7 +49,8 @@ std::string table(const std::string& caption, const Row& header, const std::vect
   }
   for (const Row& r : rows) {
     out += "<tr>";
-    const bool label = header.empty() && css != "matrix";  // a key–value table's first cell names the row
+    // a key–value table's first cell names the row (not a matrix's, nor a row of (symbol, value) pairs)
+    const bool label = header.empty() && css != "matrix" && css.find("pairs") == std::string::npos;
     for (std::size_t c = 0; c < r.size(); ++c) out += std::string(c == 0 && label ? "<th>" : "<td>") + r[c] + (c == 0 && label ? "</th>" : "</td>");
     out += "</tr>";
   }
@@ -93,21 +94,27 @@ std::string eigenvalue_cell(const Json& e) {
 std::string eigenvalues_table(const Json& g, const std::string& caption) {
   const Json* values = at(g, {"eigenvalues"});
   if (!values || !values->is_array() || values->empty()) return "";
-  Row header, row;
+  // (λ_k, value) pairs, three to a row: a row of twelve complex values runs past a column of the page
+  constexpr std::size_t kPerRow = 3;
+  std::vector<Row> rows;
   const std::size_t n = values->size();
+  const auto add = [&](const std::string& symbol, const std::string& value) {
+    if (rows.empty() || rows.back().size() == 2 * kPerRow) rows.emplace_back();
+    rows.back().push_back(symbol);
+    rows.back().push_back(value);
+  };
   for (std::size_t k = 0; k < n; ++k) {
     if (n > kMaxEigenvalues && k == kMaxEigenvalues / 2) {
-      header.push_back("…");
-      row.push_back("…");
+      add("…", "");
       k = n - kMaxEigenvalues / 2;
     }
-    header.push_back(symbol_html("\\lambda_{" + std::to_string(k + 1) + "}"));
-    row.push_back(eigenvalue_cell((*values)[k]));
+    add(symbol_html("\\lambda_{" + std::to_string(k + 1) + "}"), eigenvalue_cell((*values)[k]));
   }
+  for (Row& r : rows) r.resize(2 * kPerRow, "");
   std::string note;
   if (const Json* listed = at(g, {"eigenvalues_listed"}); listed && listed->is_string())
     note = "<p class=\"note\">" + html::escape(listed->get<std::string>()) + "</p>";
-  return table(caption, header, {row}, "num") + note;
+  return table(caption, {}, rows, "num pairs") + note;
 }
 
 std::string matrix_table(const Json& m, const std::string& caption) {

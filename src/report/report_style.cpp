@@ -53,7 +53,11 @@ div.equation { margin: 1.2mm 0; text-align: center; break-inside: avoid; }
 math { font-size: 108%; }
 ul.verdicts, ul.warnings { margin: 1mm 0 1.5mm; padding-left: 5mm; }
 ul.warnings li { color: #8a4b00; }
-table.data { border-collapse: collapse; font: 8pt/1.3 "DejaVu Sans", sans-serif; margin: 1.5mm 0; break-inside: avoid; }
+table.data { border-collapse: collapse; font: 8pt/1.3 "DejaVu Sans", sans-serif; margin: 1.5mm 0; break-inside: avoid;
+             max-width: 100%; }
+table.data td { overflow-wrap: break-word; }  /* a long word wraps rather than run past its column */
+table.data td.num, table.num td { overflow-wrap: normal; white-space: nowrap; }  /* never a number */
+table.pairs td:nth-child(odd) { padding-right: 1mm; }
 table.data caption { text-align: left; font-weight: bold; padding-bottom: 0.6mm; caption-side: top; }
 table.results { break-inside: auto; }
 table.data th, table.data td { padding: 0.35mm 2mm 0.35mm 0; border-bottom: 0.4pt solid #ccc; text-align: left; vertical-align: top; }

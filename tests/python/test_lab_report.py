@@ -291,3 +291,16 @@ def test_each_section_has_its_own_title_and_a_swept_law_is_not_the_base_worlds(b
     section = page[page.index(titles[2]):]
     assert "The law: swept over its runs, controller = slow, fast." in section
     assert "The law of Section" not in section[:section.index("</section>")]
+
+
+# Before (issue 43): the appendix's eigenvalues were one row of up to 13 cells, running into the
+# next column of the page.
+def test_appendix_eigenvalues_wrap_three_to_a_row_and_numbers_never_break(binary, lab, tmp_path):
+    report(binary, lab, "--out", str(tmp_path / "x.html"))
+    page = (tmp_path / "x.html").read_text()
+    tables = re.findall(r'<table class="data num pairs"><caption>Eigenvalues.*?</table>', page, re.S)
+    assert tables
+    for t in tables:
+        for row in re.findall(r"<tr>(.*?)</tr>", t, re.S):
+            assert row.count("<td>") <= 6, row
+    assert "white-space: nowrap" in page  # the stylesheet keeps a number on one line
