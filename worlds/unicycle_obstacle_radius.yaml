@@ -19,4 +19,4 @@ sweep:
   values: [0.2, 0.5, 1.0]
   labels: [R = 0.2 m, R = 0.5 m, R = 1.0 m]
 # what the lab states, checked by `swarmbox test worlds/`
-expect: [no_collision]
+expect: [no_collision, {reach_goal: {tolerance: 0.45}}]  # R = 0.2: at rest 0.39 m beyond the goal

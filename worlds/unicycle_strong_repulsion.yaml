@@ -20,4 +20,5 @@ controller:
   k1: 1
   k2: 10
 # what the lab states, checked by `swarmbox test worlds/`
-expect: [no_collision, {min_clearance: {at_least: 2}}]
+# at rest 1.86 m from the goal, where the repulsion balances the attraction
+expect: [no_collision, {min_clearance: {at_least: 2}}, {reach_goal: {tolerance: 1.9}}]

@@ -20,4 +20,4 @@ controller:
   k1: 1
   k2: 10
 # what the lab states, checked by `swarmbox test worlds/`
-expect: [no_collision]
+expect: [no_collision, {reach_goal: {tolerance: 0.35}}]  # the minimum of U, 0.32 m off the goal

@@ -3,6 +3,8 @@
 # followers keep 0.2 m from the robots they hear (the formation law, gain 10, capped at 0.15 m/s;
 # follower 1 hears the leader), all turned into (v, ω) by create_si_to_uni_dynamics(0.8) and kept
 # apart by the unicycle barrier certificate on those inputs.
+# The followers trail a leader that keeps moving, so the formation's pairs are not at 0.2 m at the
+# end (0.2 m off): the formation analysis says "NOT formed", which `swarmbox test` lists as unchecked.
 name: Leader and followers (Robotarium's leader_follower)
 time: {dt: 0.033, duration: 60}
 physics: euler

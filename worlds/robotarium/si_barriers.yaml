@@ -1,6 +1,9 @@
 # Robotarium's si_barriers example (rps/examples/barrier_certificates/si_barriers.py): single
 # integrators on a circle each head for the point across it, and a barrier certificate keeps them
-# 0.17 m apart and inside the arena while they jam and squeeze past each other in the middle.
+# 0.17 m apart and inside the arena. From this symmetric start they jam in the middle and stay there,
+# on a ring 0.29 m from the centre: each robot's goal term is cancelled by its barrier constraints (a
+# deadlock, as any barrier certificate can have), so the arrival analysis says 0 of 8 arrived, which
+# `swarmbox test` lists as unchecked.
 name: Single-integrator barrier certificates (Robotarium's si_barriers)
 time: {dt: 0.033, duration: 15}
 physics: euler

@@ -1,7 +1,9 @@
 # Robotarium's uni_barriers example (rps/examples/barrier_certificates/uni_barriers.py) on
 # GRITSbots: each robot's point 3 cm ahead of its axle goes for the point across the circle through
 # the single-integrator ↔ unicycle map, and the unicycle barrier certificate (Robotarium's r + 2l on
-# the projected points) keeps the axles 0.12 m apart and inside the arena.
+# the projected points) keeps the axles 0.12 m apart and inside the arena. As in si_barriers, the
+# symmetric start jams in the middle (a barrier deadlock): the arrival analysis says 0 of 8 arrived,
+# which `swarmbox test` lists as unchecked.
 name: Unicycle barrier certificates on GRITSbots (Robotarium's uni_barriers)
 time: {dt: 0.033, duration: 15}
 physics: euler
