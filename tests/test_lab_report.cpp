@@ -127,6 +127,22 @@ TEST_CASE("the parameter table gives the tolerance the run was judged by and eve
   CHECK(rows.count("and heading within"));
 }
 
+// Before (issue 43): Olfati-Saber's free flock showed "+ u_i^β + u_i^γ" and their gains, terms that
+// never acted; the Reynolds obstacle term was written with the separation's potential.
+TEST_CASE("a law's equation and table show only the terms that act, each with its own potential") {
+  const LawDescription free = describe_law(load_world(world_path("flocking_olfati_saber_free.yaml")));
+  CHECK_FALSE(has(free.equations.at(0), "u_i^\\beta"));
+  CHECK_FALSE(has(free.equations.at(0), "u_i^\\gamma"));
+  for (const ParameterRow& p : free.parameters) CHECK_FALSE(has(p.meaning, "β-term"));
+  const LawDescription goal = describe_law(load_world(world_path("flocking_olfati_saber_goal.yaml")));
+  CHECK(has(goal.equations.at(0), "u_i^\\gamma"));
+  const LawDescription avoid = describe_law(load_world(world_path("flocking_obstacles_reynolds.yaml")));
+  bool own = false;
+  for (const std::string& eq : avoid.equations) own = own || has(eq, "s_o = -\\nabla U_{o}");
+  CHECK(own);
+  for (const std::string& eq : avoid.equations) CHECK_NOTHROW(tex_to_mathml(eq));
+}
+
 TEST_CASE("a user law's equation: is the report's, checked when the world loads") {
   register_controller<StandStill>("report_stand_still");
   const std::string head = "name: u\ntime: {dt: 0.1, duration: 1}\nphysics: euler\nrobots:\n  - {model: single_integrator, position: [0, 0]}\n";

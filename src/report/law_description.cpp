@@ -49,7 +49,7 @@ bool all_unicycles(const World& w) {
 
 void add_repulsive(std::vector<ParameterRow>& rows, const RepulsiveSpec& r, const std::string& what) {
   if (r.kind == RepulsiveKind::power) {
-    rows.push_back({"n", significant(r.n), "", what + ": power of U_rep = β/(n‖d‖ⁿ)"});
+    rows.push_back({"n", significant(r.n), "", what + ": power of U_rep = 1/(n‖d‖ⁿ)"});
   } else {
     rows.push_back({"\\rho_0", significant(r.influence), "m", what + ": Khatib's influence distance"});
   }
@@ -107,24 +107,30 @@ LawDescription consensus(const ConsensusSpec& s) {
   return d;
 }
 
-LawDescription flocking(const FlockingSpec& s) {
+LawDescription flocking(const World& w, const FlockingSpec& s) {
   LawDescription d;
   if (s.law == FlockingSpec::Law::olfati_saber) {
     const OlfatiSaberSpec& o = s.olfati;
     d.title = "Olfati-Saber's flocking of double integrators";
-    d.equations = {"u_i = \\sum_{j \\in \\mathcal{N}_i} \\phi_\\alpha(\\|p_j - p_i\\|_\\sigma) n_{ij} + \\sum_{j \\in \\mathcal{N}_i} a_{ij}(p) (v_j - v_i) + u_i^\\beta + u_i^\\gamma",
+    // the β-term acts only near obstacles or walls, the γ-term only toward a goal: no term that did not run
+    const bool beta = !w.obstacles.empty() || !s.walls.empty(), gamma = s.goal.has_value();
+    d.equations = {std::string("u_i = \\sum_{j \\in \\mathcal{N}_i} \\phi_\\alpha(\\|p_j - p_i\\|_\\sigma) n_{ij} + \\sum_{j \\in \\mathcal{N}_i} a_{ij}(p) (v_j - v_i)") +
+                       (beta ? " + u_i^\\beta" : "") + (gamma ? " + u_i^\\gamma" : ""),
                    "\\|z\\|_\\sigma = \\frac{1}{\\epsilon} \\left(\\sqrt{1 + \\epsilon \\|z\\|^2} - 1\\right)"};
     d.parameters = {{"d", significant(o.d), "m", "lattice distance"},
                     {"r", significant(o.r), "m", "interaction range"},
                     {"\\epsilon", significant(o.epsilon), "", "σ-norm parameter"},
                     {"a, b", significant(o.a) + ", " + significant(o.b), "", "shape of φ"},
                     {"h_\\alpha", significant(o.h_alpha), "", "bump of the α-net"},
-                    {"h_\\beta", significant(o.h_beta), "", "bump of the β-net"},
-                    {"d'", significant(o.d_obstacle), "m", "distance kept from obstacles"},
-                    {"r'", significant(o.r_obstacle), "m", "range of the β-agents"},
-                    {"c_1^\\alpha, c_2^\\alpha", significant(o.c1_alpha) + ", " + significant(o.c2_alpha), "", "α-term gains"},
-                    {"c_1^\\beta, c_2^\\beta", significant(o.c1_beta) + ", " + significant(o.c2_beta), "", "β-term gains"},
-                    {"c_1^\\gamma, c_2^\\gamma", significant(o.c1_gamma) + ", " + significant(o.c2_gamma), "", "γ-term gains"}};
+                    {"c_1^\\alpha, c_2^\\alpha", significant(o.c1_alpha) + ", " + significant(o.c2_alpha), "", "α-term gains"}};
+    if (beta) {
+      d.parameters.push_back({"h_\\beta", significant(o.h_beta), "", "bump of the β-net"});
+      d.parameters.push_back({"d'", significant(o.d_obstacle), "m", "distance kept from obstacles"});
+      d.parameters.push_back({"r'", significant(o.r_obstacle), "m", "range of the β-agents"});
+      d.parameters.push_back({"c_1^\\beta, c_2^\\beta", significant(o.c1_beta) + ", " + significant(o.c2_beta), "", "β-term gains"});
+    }
+    if (gamma)
+      d.parameters.push_back({"c_1^\\gamma, c_2^\\gamma", significant(o.c1_gamma) + ", " + significant(o.c2_gamma), "", "γ-term gains"});
   } else {
     d.title = "Reynolds flocking of double integrators";
     std::string eq = "u_i =";
@@ -137,11 +143,14 @@ LawDescription flocking(const FlockingSpec& s) {
     if (s.beta != 0.0) term("\\beta \\sum_{j} a_{ij} (p_j - p_i)");
     if (s.gamma != 0.0) term("\\gamma \\sum_{j} a_{ij} s(p_i - p_j)");
     if (s.reference) term("k (v_{\\mathrm{ref}}(t) - v_i)");
-    if (s.avoid) term("\\beta_o \\sum_{o} s(d_o(p_i))");
+    if (s.avoid) term("\\beta_o \\sum_{o} s_o(d_o(p_i))");
     if (s.goal) term("c_1 (g - p_i) - c_2 v_i");
     if (plus.empty()) term("0");
     d.equations.push_back(eq);
-    if (s.gamma != 0.0 || s.avoid) d.equations.push_back("s = -\\nabla U_{\\mathrm{rep}}, \\quad " + repulsive_tex(s.separation));
+    if (s.gamma != 0.0) d.equations.push_back("s = -\\nabla U_{\\mathrm{rep}}, \\quad " + repulsive_tex(s.separation));
+    if (s.avoid)  // the obstacles' own potential, not the separation's
+      d.equations.push_back("s_o = -\\nabla U_{o}, \\quad " +
+                            std::regex_replace(repulsive_tex(s.avoid->potential), std::regex("U_\\{\\\\mathrm\\{rep\\}\\}"), "U_{o}"));
     if (s.reference)
       d.equations.push_back("v_{\\mathrm{ref}}(t) = R \\omega (-\\sin \\omega t, \\cos \\omega t)");
     d.parameters = {{"\\alpha", significant(s.alpha), "1/s", "alignment gain (R1)"},
@@ -153,7 +162,10 @@ LawDescription flocking(const FlockingSpec& s) {
       d.parameters.push_back({"\\omega", significant(s.reference->omega), "rad/s", "reference's angular speed"});
       d.parameters.push_back({"k", significant(s.reference->gain), "1/s", "reference tracking gain"});
     }
-    if (s.avoid) d.parameters.push_back({"\\beta_o", significant(s.avoid->beta), "", "obstacle avoidance gain"});
+    if (s.avoid) {
+      d.parameters.push_back({"\\beta_o", significant(s.avoid->beta), "", "obstacle avoidance gain"});
+      add_repulsive(d.parameters, s.avoid->potential, "obstacles");
+    }
     if (s.goal) {
       d.parameters.push_back({"g", point(s.goal->position), "m", "goal"});
       d.parameters.push_back({"c_1", significant(s.goal->gain), "1/s²", "goal gain"});
@@ -341,7 +353,7 @@ LawDescription describe_law(const World& world) {
         using T = std::decay_t<decltype(spec)>;
         if constexpr (std::is_same_v<T, PotentialFieldSpec>) return potential_field(world, spec);
         else if constexpr (std::is_same_v<T, ConsensusSpec>) return consensus(spec);
-        else if constexpr (std::is_same_v<T, FlockingSpec>) return flocking(spec);
+        else if constexpr (std::is_same_v<T, FlockingSpec>) return flocking(world, spec);
         else if constexpr (std::is_same_v<T, CustomControllerSpec>) return custom(spec);
         else if constexpr (std::is_same_v<T, GoToGoalSpec>) return go_to_goal(spec);
         else if constexpr (std::is_same_v<T, GoToPoseSpec>) return go_to_pose(spec);
