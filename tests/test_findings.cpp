@@ -283,4 +283,6 @@ TEST_CASE("bodies that overlap at the start are warned of, and subtitles list on
   CHECK_FALSE(has(describe_parameters(lab_world("single_integrator_point_obstacle.yaml")), "k₁"));
   CHECK(has(describe_parameters(lab_world("unicycle_point_obstacle.yaml")), "k₁"));
   CHECK_FALSE(has(describe_parameters(lab_world("flocking_r1r2_5.yaml")), "separation"));
+  CHECK_FALSE(has(describe_parameters(lab_world("flocking_olfati_saber_free.yaml")), "c₁β"));  // no obstacles
+  CHECK(has(describe_parameters(lab_world("flocking_olfati_saber_obstacles.yaml")), "c₁β"));
 }

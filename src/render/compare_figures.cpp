@@ -80,10 +80,15 @@ void draw_obstacles(DrawList& list, const World& world, const Axes& axes, bool o
   for (const Obstacle& o : world.obstacles) {
     const Vec2 c = axes.to_pixel(o.center);
     const double r = o.radius * axes.pixels_per_unit();
-    if (!outline_in || o.radius == 0)
+    if (!outline_in) {
       draw_obstacle(list, c, r, o.radius == 0.0);
-    else
+    } else if (o.radius == 0.0) {  // a point obstacle: its ×, in the run's colour as the legend says
+      constexpr double kArm = 6.0;
+      list.line(c - Vec2{kArm, kArm}, c + Vec2{kArm, kArm}, 2.5, color);
+      list.line(c - Vec2{kArm, -kArm}, c + Vec2{kArm, -kArm}, 2.5, color);
+    } else {
       list.circle(c, r, 2.0, color);  // each run's own obstacle, outlined in its colour
+    }
   }
 }
 

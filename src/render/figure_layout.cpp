@@ -78,6 +78,12 @@ std::string describe_parameters(const World& w) {
     if (std::holds_alternative<PotentialFieldSpec>(w.controller) && !unicycles) controller.erase("k1"), controller.erase("k2");
     if (const auto* f = std::get_if<FlockingSpec>(&w.controller); f && f->law == FlockingSpec::Law::reynolds && f->gamma == 0.0)
       controller.erase("separation");
+    if (const auto* f = std::get_if<FlockingSpec>(&w.controller); f && f->law == FlockingSpec::Law::olfati_saber) {
+      if (w.obstacles.empty() && f->walls.empty())
+        for (const char* key : {"h_beta", "d_obstacle", "r_obstacle", "c1_beta", "c2_beta"}) controller.erase(key);
+      if (!f->goal)
+        for (const char* key : {"c1_gamma", "c2_gamma"}) controller.erase(key);
+    }
     text = controller.value("type", std::string("controller"));
     std::string items;
     for (const auto& [key, value] : controller.items()) {

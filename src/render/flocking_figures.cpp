@@ -48,7 +48,14 @@ Figure components_figure(const World& world, const FlockingOutcome& o, int width
   }
   upper.draw_frame(list, font(), "", "components of the network", false);
   lower.draw_frame(list, font(), "time t [s]", "separation [m]");
-  lower.draw_legend(list, font(), legend);
+  // the legend in the corner its lines leave free (the horizontal ones sampled along their length)
+  std::vector<Vec2> drawn = separation;
+  const auto along = [&](double from, double y) {
+    for (int k = 0; k <= 40; ++k) drawn.push_back({from + (t.hi - from) * k / 40.0, y});
+  };
+  if (o.contact_distance > 0.0) along(t.lo, o.contact_distance);
+  if (std::isfinite(o.min_separation_last_quarter)) along(t.lo + 0.75 * (t.hi - t.lo), o.min_separation_last_quarter);
+  lower.draw_legend_clear_of(list, font(), legend, drawn);
   std::ostringstream note;
   note << describe_run(world);  // the network's radius among the rest
   // what the upper panel shows, in words: the outcome, not the setting
