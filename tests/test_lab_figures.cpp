@@ -242,3 +242,28 @@ TEST_CASE("disagreement.png draws the prediction from the initial disagreement a
   CHECK_FALSE(m.consensus->rate_comparable());
   CHECK(has_text(disagreement_figure(moving, *m.consensus, 1280, 720), "not comparable: the network changed"));
 }
+
+// Before (issue 43): go_to_pose's heading panel and end glyphs held each robot's heading from when it
+// stopped moving, so the figures showed headings 0.5–2.3 rad from the ones the robots end with (they
+// turn in place to their goal's heading); a held heading elsewhere was not said to be held.
+TEST_CASE("a pose law's headings are shown as they are; a heading held at rest is said to be held") {
+  const World pose = lab_world("robotarium/go_to_pose_hybrid.yaml");
+  const Record r = recorded_run(pose);
+  REQUIRE(r.heading_series());
+  CHECK_FALSE(holds_heading_at_rest(pose));
+  for (std::size_t i = 0; i < pose.robots.size(); ++i) {
+    const double last = r.heading[r.at(r.samples() - 1, i)];
+    CHECK(shown_headings(r, i, false, holds_heading_at_rest(pose)).back() == doctest::Approx(wrap_angle(last)));
+    CHECK(shown_end_heading(r, i, false) == doctest::Approx(last));
+  }
+  CHECK(has_text(velocities_figure(pose, r, 960, 540), "heading θ(t) in (−π, π] [rad]"));
+  CHECK(has_text(velocities_figure(pose, r, 960, 540), "forward velocity v(t) [m/s]"));
+  const World lab = lab_world("unicycle_point_obstacle.yaml");
+  CHECK(holds_heading_at_rest(lab));
+  CHECK(has_text(velocities_figure(lab, recorded_run(lab), 960, 540), "heading θ(t) in (−π, π], held at rest [rad]"));
+  // robots that repel gather round the predicted point without meeting there: the legend says so
+  const World apart = lab_world("consensus_all_to_all_5_repulsion.yaml");
+  RunResult result;
+  const Record rec = recorded_run(apart, &result);
+  CHECK(has_text(trajectories_figure(apart, rec, 960, 540, &result), "predicted centre (they gather round it, apart)"));
+}

@@ -172,8 +172,8 @@ using Column = Record::Series Record::*;
 
 // One robot's series as the lines a panel draws; headings as the run's own figures show them, held
 // at rest and wrapped, cut where they pass ±π.
-std::vector<std::vector<Vec2>> panel_lines(const Record& r, Column c, std::size_t i, bool heading) {
-  if (heading) return angle_pieces(r.time, shown_headings(r, i));
+std::vector<std::vector<Vec2>> panel_lines(const Record& r, Column c, std::size_t i, bool heading, bool hold) {
+  if (heading) return angle_pieces(r.time, shown_headings(r, i, false, hold));
   std::vector<Vec2> points(r.samples());
   for (std::size_t k = 0; k < r.samples(); ++k) points[k] = {r.time[k], (r.*c)[r.at(k, i)]};
   return {points};
@@ -209,8 +209,9 @@ Figure series_multiples(const std::vector<RunOnDisk>& runs, const std::vector<st
     c.draw_background(list);
     const Record& rec = runs[r].record;
     for (std::size_t i : shown_robots(rec.robots(), kPanelSeries)) {
-      for (const auto& line : panel_lines(rec, top, i, false)) a.draw_line(list, line, 1.6, robot_color(i));
-      for (const auto& line : panel_lines(rec, bottom, i, bottom_is_heading))
+      const bool hold = holds_heading_at_rest(runs[r].world);
+      for (const auto& line : panel_lines(rec, top, i, false, hold)) a.draw_line(list, line, 1.6, robot_color(i));
+      for (const auto& line : panel_lines(rec, bottom, i, bottom_is_heading, hold))
         c.draw_line(list, line, 1.6, robot_color(i));
     }
     const bool left = r % kColumns == 0, last_row = r + kColumns >= runs.size();
@@ -398,7 +399,7 @@ std::vector<Figure> compare_figures(const std::vector<RunOnDisk>& runs, const st
   });
   if (unicycles)
     figures.push_back(series_multiples(runs, labels, width, height, "compare_velocities.png",
-                                       "Speed and heading over time", &Record::speed, "v(t) [m/s]", &Record::heading,
+                                       "Forward velocity and heading over time", &Record::speed, "forward velocity v(t) [m/s]", &Record::heading,
                                        "θ(t) [rad]", true, subtitle));
   else
     figures.push_back(series_multiples(runs, labels, width, height, "compare_velocities.png", "Velocities over time",

@@ -113,8 +113,12 @@ std::vector<LegendEntry> scene_legend(const World& world, const std::vector<std:
   if (has_walls(world))
     entries.push_back({world.arena ? "arena wall" : "wall", mix(colors::obstacle, colors::black, 0.4), LegendEntry::line});
   if (points) entries.push_back({"point obstacle", colors::black, LegendEntry::cross});
+  // a prediction named as one: robots that repel gather round the point without meeting there
   if (result && result->consensus && !result->consensus->predicted.points.empty())
-    entries.push_back({"predicted meeting point", colors::meeting, LegendEntry::diamond});
+    entries.push_back({result->consensus->repulsion ? "predicted centre (they gather round it, apart)"
+                       : result->consensus->predicted.points.size() > 1 ? "predicted meeting points"
+                                                                        : "predicted meeting point",
+                       colors::meeting, LegendEntry::diamond});
   return entries;
 }
 
@@ -128,8 +132,8 @@ void draw_start_and_end(DrawList& list, const World& world, const Record& r, con
   const double theta0 = r.start_heading(i);
   list.arrow(p0, p0 + 3.2 * size * Vec2{std::cos(theta0), -std::sin(theta0)}, 1.8, 8, mix(color, colors::black, 0.3));
   draw_robot(list, model, p0, size, theta0, color, false);
-  // the heading it had when it came to rest, not where a turning law spun it since
-  const double theta1 = r.end_heading(i);
+  // the heading it had when it came to rest, not where a turning law spun it since; a pose law's last
+  const double theta1 = shown_end_heading(r, i, holds_heading_at_rest(world));
   draw_robot(list, model, axes.to_pixel({r.x[last], r.y[last]}), size, theta1, color, true);
   if (model == Model::double_integrator) {
     const Vec2 p1 = axes.to_pixel({r.x[last], r.y[last]});
@@ -155,7 +159,7 @@ Figure two_panel_figure(const World& world, const Record& r, int width, int heig
     bottom_range = value_range(r, robots, bottom);
   } else {
     for (std::size_t i : robots) {
-      headings.push_back(shown_headings(r, i, angles == Angles::unwrapped));
+      headings.push_back(shown_headings(r, i, angles == Angles::unwrapped, holds_heading_at_rest(world)));
       for (double v : headings.back()) bottom_range.include(v);
     }
     if (angles == Angles::wrapped) bottom_range = {-M_PI, M_PI};
@@ -286,9 +290,11 @@ Figure velocities_figure(const World& world, const Record& r, int width, int hei
   const bool unicycles =
       std::all_of(world.robots.begin(), world.robots.end(), [](const Robot& b) { return has_heading(b.model); });
   if (unicycles)
-    return two_panel_figure(world, r, width, height, "velocities.png", "Speed and heading over time", r.speed,
-                            "speed v(t) [m/s]", r.heading,
-                            unwrap_angles ? "heading θ(t), unwrapped [rad]" : "heading θ(t) in (−π, π] [rad]",
+    // v is signed (a unicycle backs up); a heading held at rest is said to be held
+    return two_panel_figure(world, r, width, height, "velocities.png", "Forward velocity and heading over time", r.speed,
+                            "forward velocity v(t) [m/s]", r.heading,
+                            std::string(unwrap_angles ? "heading θ(t), unwrapped" : "heading θ(t) in (−π, π]") +
+                                (holds_heading_at_rest(world) ? ", held at rest" : "") + " [rad]",
                             unwrap_angles ? Angles::unwrapped : Angles::wrapped);
   const bool applied = std::all_of(world.robots.begin(), world.robots.end(),
                                    [](const Robot& b) { return b.model == Model::single_integrator; });

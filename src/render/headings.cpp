@@ -12,14 +12,26 @@ double wrap_angle(double angle) {
   return wrapped <= -kPi ? wrapped + 2 * kPi : wrapped;
 }
 
-std::vector<double> shown_headings(const Record& r, std::size_t robot, bool unwrap) {
+bool holds_heading_at_rest(const World& world) {
+  if (std::holds_alternative<GoToPoseSpec>(world.controller)) return false;
+  for (const GroupController& group : world.group_controllers)
+    if (std::holds_alternative<GoToPoseSpec>(group.spec)) return false;
+  return true;
+}
+
+double shown_end_heading(const Record& r, std::size_t robot, bool hold) {
+  if (hold || !r.heading_series()) return r.end_heading(robot);
+  return r.heading[r.at(r.samples() - 1, robot)];
+}
+
+std::vector<double> shown_headings(const Record& r, std::size_t robot, bool unwrap, bool hold) {
   if (!r.heading_series()) throw std::logic_error("this record keeps no heading series");
   std::vector<double> shown(r.samples());
   double held = 0.0;
   for (std::size_t k = 0; k < r.samples(); ++k) {
     const std::size_t at = r.at(k, robot);
     // at rest the heading stays what it was when the robot stopped (the first sample is its own)
-    if (k == 0 || std::fabs(r.speed[at]) >= kRestSpeed) held = r.heading[at];
+    if (k == 0 || !hold || std::fabs(r.speed[at]) >= kRestSpeed) held = r.heading[at];
     shown[k] = unwrap ? held : wrap_angle(held);
   }
   return shown;

@@ -33,8 +33,9 @@ Range2 world_extent(const World& world, const Record& record);
 Figure trajectories_figure(const World& world, const Record& record, int width, int height,
                            const RunResult* result = nullptr);
 Figure positions_figure(const World& world, const Record& record, int width, int height);
-/// Unicycles: speed and heading, the heading wrapped to (−π, π] unless `unwrap_angles`, and held
-/// while a robot rests (render/headings.hpp); integrators: the velocity components.
+/// Unicycles: the signed forward velocity and the heading, wrapped to (−π, π] unless `unwrap_angles`,
+/// and held while a robot rests (said on its axis) unless its law steers to headings (go_to_pose,
+/// render/headings.hpp); integrators: the velocity components.
 Figure velocities_figure(const World& world, const Record& record, int width, int height, bool unwrap_angles = false);
 /// Potential-field worlds only: U as a colour map with contours, arrows of −∇U, and the paths.
 Figure field_figure(const World& world, const PotentialFieldSpec& spec, const Record& record, int width, int height);
