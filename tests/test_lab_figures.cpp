@@ -267,3 +267,11 @@ TEST_CASE("a pose law's headings are shown as they are; a heading held at rest i
   const Record rec = recorded_run(apart, &result);
   CHECK(has_text(trajectories_figure(apart, rec, 960, 540, &result), "predicted centre (they gather round it, apart)"));
 }
+
+// Before (issue 43): each robot's goal was drawn under its end glyph (an arrival hid it) and had no
+// legend entry; the legend sat on a flock's end positions.
+TEST_CASE("each robot's goal is drawn over its end and named in the legend") {
+  const World w = lab_world("robotarium/go_to_point_si.yaml");
+  const Figure f = trajectories_figure(w, recorded_run(w), 960, 540);
+  CHECK(has_text(f, "each robot's goal"));
+}

@@ -63,6 +63,10 @@ void draw_obstacles_and_goal(DrawList& list, const World& world, const Axes& axe
   for (const Obstacle& o : world.obstacles)
     draw_obstacle(list, axes.to_pixel(o.center), o.radius * axes.pixels_per_unit(), o.radius == 0.0);
   if (const auto goal = goal_of(world)) draw_goal(list, axes.to_pixel(*goal));
+}
+
+// Each robot's own goal, over its end glyph so an arrival shows (drawn after the robots).
+void draw_robot_goals(DrawList& list, const World& world, const Axes& axes) {
   for (const Vec2& g : robot_goals(world)) draw_robot_goal(list, axes.to_pixel(g));
 }
 
@@ -100,6 +104,7 @@ std::vector<LegendEntry> scene_legend(const World& world, const std::vector<std:
   entries.push_back({"start", colors::axis, unicycles ? LegendEntry::hollow_triangle : LegendEntry::ring});
   entries.push_back({"end", colors::axis, unicycles ? LegendEntry::triangle : LegendEntry::disc});
   if (goal_of(world)) entries.push_back({"goal", colors::goal, LegendEntry::target});
+  if (!robot_goals(world).empty()) entries.push_back({"each robot's goal", colors::goal, LegendEntry::cross});
   if (reference) {
     std::ostringstream label;
     label << "reference circle, R = " << reference->radius << " m";
@@ -268,6 +273,7 @@ Figure trajectories_figure(const World& world, const Record& r, int width, int h
   // obstacles over the paths: a path through an obstacle (euler, no repulsion) shows as such
   draw_obstacles_and_goal(list, world, axes);
   for (std::size_t i : robots) draw_start_and_end(list, world, r, axes, i);
+  draw_robot_goals(list, world, axes);
   draw_predicted_points(list, result, axes);
   std::vector<Vec2> final_positions;
   for (std::size_t i = 0; i < r.robots() && r.samples() > 0; ++i)
@@ -276,7 +282,11 @@ Figure trajectories_figure(const World& world, const Record& r, int width, int h
   axes.draw_frame(list, font(), "x [m]", "y [m]");
   std::vector<LegendEntry> legend = scene_legend(world, robots, result, reference);
   add_user_shapes_to_legend(legend, world, true);
-  axes.draw_legend(list, font(), legend);
+  // in the corner the paths and the robots' ends leave free
+  std::vector<Vec2> drawn;
+  for (std::size_t i : robots)
+    for (const Vec2& p : path(r, i)) drawn.push_back(p);
+  axes.draw_legend_clear_of(list, font(), legend, drawn);
   draw_title(list, font(), width, "Trajectories" + robots_note(robots.size(), r.robots()), describe_run(world));
   return fig;
 }
