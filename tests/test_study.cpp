@@ -544,7 +544,8 @@ TEST_CASE("the example studies: consensus time falls like 1/N, a short radius fr
     // Before (issue 43): the subtitle read "n = k/3: over the k that reached it", a template, when
     // every seed reached it at every point; the table's ± said not what it was
     bool said = false, template_left = false;
-    for (const VectorItem& item : study_figures(*sweep.study, stats, 1280, 720).front().list.vector_items())
+    const std::vector<Figure> figures = study_figures(*sweep.study, stats, 1280, 720);  // kept: the loop reads into it
+    for (const VectorItem& item : figures.front().list.vector_items())
       if (const auto* t = std::get_if<TextItem>(&item)) {
         said = said || has(t->text, "mean and 95% interval over n = 3 runs at every point");
         template_left = template_left || has(t->text, "n = k/");
