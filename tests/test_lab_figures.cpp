@@ -246,7 +246,7 @@ TEST_CASE("disagreement.png draws the prediction from the initial disagreement a
 // Before (issue 43): go_to_pose's heading panel and end glyphs held each robot's heading from when it
 // stopped moving, so the figures showed headings 0.5–2.3 rad from the ones the robots end with (they
 // turn in place to their goal's heading); a held heading elsewhere was not said to be held.
-TEST_CASE("a pose law's headings are shown as they are; a heading held at rest is said to be held") {
+TEST_CASE("a pose law's headings are shown as they are, and a heading held at rest is said to be held") {
   const World pose = lab_world("robotarium/go_to_pose_hybrid.yaml");
   const Record r = recorded_run(pose);
   REQUIRE(r.heading_series());
