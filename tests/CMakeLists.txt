@@ -9,6 +9,7 @@ add_executable(swarmbox_tests
   test_world_loader.cpp
   test_number_expressions.cpp
   test_lab_figures.cpp
+  test_figure_print.cpp
   test_backends.cpp
   test_navigation_outcomes.cpp
   test_collision.cpp

@@ -37,10 +37,14 @@ std::vector<std::string> texts(const Figure& f) {
   return out;
 }
 
+// in one text, or across texts drawn one after the other (a title on two lines)
 bool has_text(const Figure& f, const std::string& words) {
-  for (const std::string& t : texts(f))
+  std::string all;
+  for (const std::string& t : texts(f)) {
     if (t.find(words) != std::string::npos) return true;
-  return false;
+    all += t + " ";
+  }
+  return all.find(words) != std::string::npos;
 }
 
 }  // namespace
@@ -106,11 +110,17 @@ TEST_CASE("every figure's subtitle lists the controller's parameters, the networ
   const World field = lab_world("unicycle_point_obstacle.yaml");
   CHECK(describe_parameters(field).find("potential_field: goal (") != std::string::npos);
   CHECK(describe_parameters(field).find("k₂ ") != std::string::npos);
-  // a line too wide for the figure breaks at a " · ", never inside an item
+  // a line too wide for the figure breaks at a " · ", never inside an item; at most two lines, the
+  // run's (one line when a note follows), the figure's own note (the last paragraph) before the parameters between
   const std::vector<std::string> lines = subtitle_lines(font(), 150, "first · second item · third\nnext");
-  CHECK(lines.size() >= 3);
-  CHECK(lines.back() == "next");
+  REQUIRE(lines.size() == 2);
+  CHECK(lines[0].rfind("first", 0) == 0);
+  CHECK(lines[0].substr(lines[0].size() - 3) == "…");
+  CHECK(lines[1] == "next");
   for (const std::string& l : lines) CHECK(l.find("·") != 0);
+  CHECK(subtitle_lines(font(), 1280, "the run\nits parameters\nthe figure's note") ==
+        std::vector<std::string>{"the run", "the figure's note"});
+  CHECK(subtitle_lines(font(), 1280, "the run\nits parameters") == std::vector<std::string>{"the run", "its parameters"});
 }
 
 TEST_CASE("a robot group's label names its robots in legends, and unknown keys are still refused") {

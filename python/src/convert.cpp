@@ -95,6 +95,8 @@ std::vector<Override> overrides_from(const py::object& set) {
 }
 
 OutputOptions output_options(const py::dict& kwargs, OutputOptions o) {
+  std::string size_text;             // read once the dpi is known: inches make pixels at it
+  std::string context = "notebook";  // folds into the font scale, as --context does
   for (const auto& [key, value] : kwargs) {
     const std::string name = py::str(key).cast<std::string>();
     if (name == "every")
@@ -128,9 +130,11 @@ OutputOptions output_options(const py::dict& kwargs, OutputOptions o) {
       o.dpi = value.cast<double>();
     else if (name == "font_scale")
       o.font_scale = value.cast<double>();
+    else if (name == "context")
+      context = value.cast<std::string>();
     else if (name == "size") {
       if (py::isinstance<py::str>(value)) {
-        std::tie(o.width, o.height) = parse_size(value.cast<std::string>());
+        size_text = value.cast<std::string>();
       } else {
         const auto size = value.cast<std::pair<int, int>>();
         o.width = size.first;
@@ -138,9 +142,11 @@ OutputOptions output_options(const py::dict& kwargs, OutputOptions o) {
       }
     } else {
       throw py::type_error("unknown output option '" + name +
-                           "' (every, format, plots, frames, video, fps, speed, size, dpi, font_scale, svg, pdf, unwrap_angles)");
+                           "' (every, format, plots, frames, video, fps, speed, size, dpi, font_scale, context, svg, pdf, unwrap_angles)");
     }
   }
+  if (!size_text.empty()) std::tie(o.width, o.height) = parse_size(size_text, o.dpi);
+  o.font_scale *= context_scale(context);
   if (o.plots) figure_scale(o);  // a size too small for its text at that dpi: refused now, not after the run
   return o;
 }

@@ -123,13 +123,13 @@ class Simulation:
     def run(self, controller: Optional[Callable[[Simulation], Rows]] = None, out: Optional[Path] = None,
             record: bool = False, *, every: int = ..., format: Union[str, List[str]] = ..., plots: bool = ...,
             frames: bool = ..., video: bool = ..., fps: float = ..., speed: float = ...,
-            size: Union[Tuple[int, int], str] = ..., dpi: float = ..., font_scale: float = ..., svg: bool = ...,
+            size: Union[Tuple[int, int], str] = ..., dpi: float = ..., font_scale: float = ..., context: str = ..., svg: bool = ...,
             pdf: bool = ..., unwrap_angles: bool = ...) -> Summary:
         """controller(sim) -> (N, 2) controls."""
     def summary(self) -> Summary: ...
     def write_outputs(self, out: Path, *, every: int = ..., format: Union[str, List[str]] = ..., plots: bool = ...,
                       frames: bool = ..., video: bool = ..., fps: float = ..., speed: float = ...,
-                      size: Union[Tuple[int, int], str] = ..., dpi: float = ..., font_scale: float = ...,
+                      size: Union[Tuple[int, int], str] = ..., dpi: float = ..., font_scale: float = ..., context: str = ...,
                       svg: bool = ..., pdf: bool = ..., unwrap_angles: bool = ...) -> Written: ...
 
 

@@ -66,9 +66,10 @@ class OutputOptions(TypedDict, total=False):
     video: bool
     fps: float
     speed: float
-    size: Union[Tuple[int, int], str]  # (w, h) or "WxH"
+    size: Union[Tuple[int, int], str]  # (w, h) or "WxH" in pixels, or "3.35x2.2in" in inches at the dpi
     dpi: float
     font_scale: float
+    context: str  # "paper", "notebook" (the default) or "talk": the type sizes, as seaborn's contexts
     svg: bool
     pdf: bool
     unwrap_angles: bool

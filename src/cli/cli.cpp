@@ -4,12 +4,14 @@
 #include <algorithm>
 #include <functional>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 #include "commands.hpp"
 #include "completion.hpp"
 #include "python_plugins.hpp"
 #include "../world_files/suggest.hpp"
+#include "swarmbox/outputs/output_options.hpp"
 #include "swarmbox/version.hpp"
 #include "swarmbox/world_files/text_file.hpp"
 
@@ -17,14 +19,22 @@ namespace swarmbox::cli {
 
 namespace {
 
-// --dpi and --font-scale, as every command that draws figures takes them (output_options.hpp)
-void add_figure_options(CLI::App* app, double& dpi, double& font_scale) {
+// --size, --dpi, --font-scale and --context, as every command that draws figures takes them
+// (output_options.hpp); the context's type sizes fold into the font scale once the line is parsed
+void add_figure_options(CLI::App* app, std::string& size, double& dpi, double& font_scale) {
+  app->add_option("--size", size, "figure size WxH in pixels (default 1280x720), or in inches at the dpi: 3.35x2.2in");
   app->add_option("--dpi", dpi, "the figures' pixels per inch: text and lines keep their size in points (matplotlib's 100)")
       ->capture_default_str()
       ->check(CLI::Range(10.0, 2400.0));
   app->add_option("--font-scale", font_scale, "text, lines and markers of the figures this much larger")
       ->capture_default_str()
       ->check(CLI::Range(0.25, 8.0));
+  auto context = std::make_shared<std::string>("notebook");
+  app->add_option("--context", *context,
+                  "the figures' type sizes, as seaborn's contexts: paper (tick labels 7 pt), notebook, talk")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"paper", "notebook", "talk"}));
+  app->parse_complete_callback([context, &font_scale] { font_scale *= context_scale(*context); });
 }
 
 // range checks that say what is wanted (CLI11's own print the limits of a double)
@@ -141,8 +151,7 @@ int run_cli(int argc, const char* const* argv) {
   run_app->add_option("--fps", run.fps, "frames per second of frames and video (up to 240)")
       ->check(positive_number(240.0));
   run_app->add_option("--speed", run.speed, "simulated seconds per video second")->check(positive_number(1e308));
-  run_app->add_option("--size", run.size, "picture size WxH in pixels (default 1280x720)");
-  add_figure_options(run_app, run.dpi, run.font_scale);
+  add_figure_options(run_app, run.size, run.dpi, run.font_scale);
 
   CheckArgs check;
   CLI::App* check_app = app.add_subcommand("check", "validate a world file and exit");
@@ -174,8 +183,7 @@ int run_cli(int argc, const char* const* argv) {
                         "I/N: only runs I, I+N, I+2N, ... (a job array's task); join the shards with swarmbox merge");
   sweep_app->add_flag("--summary-only", sweep.summary_only, "no per-run folders: the study's own files only");
   sweep_app->add_flag("--resume", sweep.resume, "go on with the unfinished study in DIR.partial");
-  sweep_app->add_option("--size", sweep.size, "picture size WxH in pixels (default 1280x720)");
-  add_figure_options(sweep_app, sweep.dpi, sweep.font_scale);
+  add_figure_options(sweep_app, sweep.size, sweep.dpi, sweep.font_scale);
   sweep_app->add_flag("--svg", sweep.svg, "every figure also as SVG");
   sweep_app->add_flag("--pdf", sweep.pdf, "each figure also as PDF (vector, for LaTeX and papers)");
   sweep_app->add_option("--out", sweep.out, "output folder (default: renders/<world file stem>/)");
@@ -189,8 +197,7 @@ int run_cli(int argc, const char* const* argv) {
       app.add_subcommand("merge", "join the folders of a study's shards into the files one whole run writes");
   merge_app->add_option("folders", merge.folders, "the shards' output folders")->required();
   merge_app->add_option("--out", merge.out, "output folder")->required();
-  merge_app->add_option("--size", merge.size, "figure size WxH in pixels (default 1280x720)");
-  add_figure_options(merge_app, merge.dpi, merge.font_scale);
+  add_figure_options(merge_app, merge.size, merge.dpi, merge.font_scale);
   merge_app->add_flag("--svg", merge.svg, "each figure also as SVG");
   merge_app->add_flag("--pdf", merge.pdf, "each figure also as PDF (vector, for LaTeX and papers)");
   merge_app->add_option("--plugin", merge.plugins, "a shared library whose controllers the study's world names");
@@ -203,8 +210,7 @@ int run_cli(int argc, const char* const* argv) {
       ->required();
   compare_app->add_option("--out", compare.out, "output folder")->required();
   compare_app->add_option("--labels", compare.labels, "names of the runs in legends, a,b,... (default: folder names)");
-  compare_app->add_option("--size", compare.size, "figure size WxH in pixels (default 1280x720)");
-  add_figure_options(compare_app, compare.dpi, compare.font_scale);
+  add_figure_options(compare_app, compare.size, compare.dpi, compare.font_scale);
   compare_app->add_flag("--svg", compare.svg, "each figure also as SVG");
   compare_app->add_flag("--pdf", compare.pdf, "each figure also as PDF (vector, for LaTeX and papers)");
   compare_app->add_option("--plugin", compare.plugins, "a shared library whose controllers the runs' worlds name");

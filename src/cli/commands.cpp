@@ -47,7 +47,7 @@ OutputOptions output_options(const RunArgs& args) {
   o.video = args.video;
   o.fps = args.fps;
   o.speed = args.speed;
-  std::tie(o.width, o.height) = parse_size(args.size);
+  std::tie(o.width, o.height) = parse_size(args.size, args.dpi);
   o.dpi = args.dpi;
   o.font_scale = args.font_scale;
   if (o.plots) figure_scale(o);  // a size too small for its text at that dpi: refused before the run

@@ -22,7 +22,7 @@ int compare_command(const CompareArgs& args) {
     const std::vector<std::string> labels =
         args.labels.empty() ? default_labels(runs) : parse_labels(args.labels, runs.size());
     CompareOptions options;
-    std::tie(options.width, options.height) = parse_size(args.size);
+    std::tie(options.width, options.height) = parse_size(args.size, args.dpi);
     options.dpi = args.dpi;
     options.font_scale = args.font_scale;
     figure_scale(options.width, options.height, options.dpi, options.font_scale);  // refused before reading more

@@ -116,7 +116,7 @@ int merge_command(const MergeArgs& args) {
       joined.push_back(row);
     }
     StudyOutputOptions outputs;
-    std::tie(outputs.width, outputs.height) = parse_size(args.size);
+    std::tie(outputs.width, outputs.height) = parse_size(args.size, args.dpi);
     outputs.dpi = args.dpi;
     outputs.font_scale = args.font_scale;
     outputs.svg = args.svg;

@@ -107,7 +107,7 @@ Shard parse_shard(const std::string& text) {
 RunStudyOptions run_options(const SweepArgs& args, const fs::path& folder) {
   RunStudyOptions run;
   run.folder = args.summary_only ? fs::path() : folder;
-  std::tie(run.outputs.width, run.outputs.height) = parse_size(args.size);
+  std::tie(run.outputs.width, run.outputs.height) = parse_size(args.size, args.dpi);
   run.outputs.dpi = args.dpi;
   run.outputs.font_scale = args.font_scale;
   figure_scale(run.outputs);  // a size too small for its text: refused before the first run
@@ -120,7 +120,7 @@ RunStudyOptions run_options(const SweepArgs& args, const fs::path& folder) {
 // What each run's folder is written with. A journal resumes, and shards merge, only with the same:
 // else one study would hold runs with and without folders, or figures of two sizes.
 Json run_outputs_of(const SweepArgs& args) {
-  const auto [width, height] = parse_size(args.size);
+  const auto [width, height] = parse_size(args.size, args.dpi);
   return Json{{"folders", !args.summary_only}, {"size", std::to_string(width) + "x" + std::to_string(height)},
               {"dpi", args.dpi},           {"font_scale", args.font_scale},
               {"svg", args.svg},           {"pdf", args.pdf}};
@@ -404,7 +404,7 @@ int sweep_command(const SweepArgs& args) {
       write_shard(*study, rows, unfinished_description, shard, out->folder());
     } else {
       StudyOutputOptions outputs;
-      std::tie(outputs.width, outputs.height) = parse_size(args.size);
+      std::tie(outputs.width, outputs.height) = parse_size(args.size, args.dpi);
       outputs.dpi = args.dpi;
       outputs.font_scale = args.font_scale;
       outputs.svg = args.svg;

@@ -40,13 +40,22 @@ std::pair<int, int> layout_size(int width, int height, double scale) {
   return {static_cast<int>(std::lround(width / scale)), static_cast<int>(std::lround(height / scale))};
 }
 
+double context_scale(const std::string& context) {
+  // the smallest text figures draw is 13 px (font.hpp's smallest size): 7 pt at 100 dpi
+  if (context == "paper") return 7.0 / (13.0 * 72.0 / 100.0);
+  if (context == "notebook") return 1.0;
+  if (context == "talk") return 1.5;
+  throw std::invalid_argument("--context must be paper, notebook or talk, got '" + context + "'");
+}
+
 double figure_scale(const OutputOptions& o) {
   return figure_scale(o.width, o.height, o.dpi, o.font_scale);
 }
 
 double figure_scale(int width, int height, double dpi, double font_scale) {
   if (!(dpi >= 10.0 && dpi <= 2400.0)) throw std::invalid_argument("dpi must be from 10 to 2400");
-  if (!(font_scale >= 0.25 && font_scale <= 8.0)) throw std::invalid_argument("font scale must be from 0.25 to 8");
+  // --font-scale (0.25 to 8) times the context's (context_scale)
+  if (!(font_scale >= 0.125 && font_scale <= 12.0)) throw std::invalid_argument("font scale must be from 0.25 to 8");
   const double scale = dpi / 100.0 * font_scale;
   // the layout room a figure needs, titles, ticks and labels around a plot box: a scale above 1
   // may not take it under 320 × 180 (a figure of fewer pixels keeps its own at scale 1)

@@ -100,11 +100,11 @@ std::vector<Vec2> predicted_points(const Json& summary) {
 }
 
 Figure overlaid_trajectories(const std::vector<RunOnDisk>& runs, const std::vector<std::string>& labels, int width,
-                             int height, const std::string& subtitle) {
+                             int height, const std::string& subtitle, double right) {
   Figure fig{"compare_trajectories.png", {}};
   DrawList& list = fig.list;
   const Range2 extent = shared_extent(runs);
-  const Axes axes({kLeft, kTop, width - kRight, height - kBottom}, extent.x, extent.y, true);
+  const Axes axes({kLeft, kTop, width - right, height - kBottom}, extent.x, extent.y, true);
   axes.draw_background(list);
   const bool shared = same_obstacles(runs);
   std::vector<LegendEntry> legend;
@@ -135,7 +135,10 @@ Figure overlaid_trajectories(const std::vector<RunOnDisk>& runs, const std::vect
     legend.push_back({"predicted meeting point", colors::meeting, LegendEntry::diamond});
   if (!shared) legend.push_back({"obstacles: each run's, in its colour", colors::obstacle, LegendEntry::ring});
   axes.draw_frame(list, font(), "x [m]", "y [m]");
-  axes.draw_legend(list, font(), legend);
+  if (right > kRight)
+    axes.draw_legend_outside(list, font(), legend);
+  else
+    axes.draw_legend(list, font(), legend);
   draw_title(list, font(), width, "Trajectories of " + runs_of(runs.size()), subtitle);
   return fig;
 }
@@ -226,7 +229,7 @@ Figure series_multiples(const std::vector<RunOnDisk>& runs, const std::vector<st
 // Consensus: the disagreement of each run with its predicted decay; flocking: the velocity
 // disagreement. One log axis.
 Figure disagreement_overlay(const std::vector<RunOnDisk>& runs, const std::vector<std::string>& labels, int width,
-                            int height, const std::string& subtitle, bool consensus) {
+                            int height, const std::string& subtitle, bool consensus, double right) {
   Figure fig{"compare_disagreement.png", {}};
   DrawList& list = fig.list;
   constexpr double kFloor = 1e-16;
@@ -242,7 +245,7 @@ Figure disagreement_overlay(const std::vector<RunOnDisk>& runs, const std::vecto
   }
   if (y.empty()) y = {-1, 1};
   if (!(t.hi > t.lo)) t.hi = t.lo + 1e-9;
-  Axes axes({kLeft, kTop, width - kRight, height - kBottom}, t, {std::floor(y.lo - 0.3), std::ceil(y.hi + 0.3)});
+  Axes axes({kLeft, kTop, width - right, height - kBottom}, t, {std::floor(y.lo - 0.3), std::ceil(y.hi + 0.3)});
   axes.set_log_y();
   axes.draw_background(list);
   std::vector<LegendEntry> legend;
@@ -275,17 +278,20 @@ Figure disagreement_overlay(const std::vector<RunOnDisk>& runs, const std::vecto
           s << ", not comparable";
         else if (c["measured"]["rate"].is_number())
           s << ", measured " << c["measured"]["rate"].get<double>() << "/s";
-        entry += s.str() + ")";
+        if (width >= kRoomyWidth) entry += s.str() + ")";  // in a column, the rates are the summary's
       }
     }
     axes.draw_line(list, curve, 2.2, run_color(r));
     axes.draw_line(list, predicted, 1.6, mix(run_color(r), colors::black, 0.35), Stroke::dashed);
     legend.push_back({entry, run_color(r), LegendEntry::line});
   }
-  if (consensus) legend.push_back({"dashed: each run's predicted decay", colors::axis, LegendEntry::dashed});
+  if (consensus) legend.push_back({"dashed: predicted decay", colors::axis, LegendEntry::dashed});
   axes.draw_frame(list, font(), "time t [s]",
                   consensus ? "disagreement max ‖p_i − centroid‖ [m]" : "velocity disagreement max ‖v_i − v̄‖ [m/s]");
-  axes.draw_legend(list, font(), legend, true, true);  // decays leave the lower left empty
+  if (right > kRight)
+    axes.draw_legend_outside(list, font(), legend);
+  else
+    axes.draw_legend(list, font(), legend, true, true);  // decays leave the lower left empty
   draw_title(list, font(), width,
              consensus ? "Disagreement of " + runs_of(runs.size())
                        : "Velocity disagreement of " + runs_of(runs.size()),
@@ -389,7 +395,9 @@ std::vector<Figure> compare_figures(const std::vector<RunOnDisk>& runs, const st
   const bool share_robots = std::all_of(
       runs.begin(), runs.end(), [&](const RunOnDisk& r) { return r.record.robots() == runs[0].record.robots(); });
   std::vector<Figure> figures;
-  figures.push_back(share_robots ? overlaid_trajectories(runs, labels, width, height, subtitle)
+  figures.push_back(share_robots ? with_legend_beside(width, [&](double right) {
+                                    return overlaid_trajectories(runs, labels, width, height, subtitle, right);
+                                  })
                                  : trajectory_multiples(runs, labels, width, height, subtitle));
   figures.push_back(series_multiples(runs, labels, width, height, "compare_positions.png", "Positions over time",
                                      &Record::x, "x(t) [m]", &Record::y, "y(t) [m]", false, subtitle));
@@ -406,7 +414,9 @@ std::vector<Figure> compare_figures(const std::vector<RunOnDisk>& runs, const st
                                        &Record::vx, "vx(t) [m/s]", &Record::vy, "vy(t) [m/s]", false, subtitle));
   // the disagreement of every run, when they all carry the same analysis, whoever drove them
   if (const std::string shared = shared_analysis(runs); !shared.empty()) {
-    figures.push_back(disagreement_overlay(runs, labels, width, height, subtitle, shared == "consensus"));
+    figures.push_back(with_legend_beside(width, [&](double right) {
+      return disagreement_overlay(runs, labels, width, height, subtitle, shared == "consensus", right);
+    }));
   } else {
     // said, not silently left out: which runs keep the figure from being drawn
     std::string with, without;

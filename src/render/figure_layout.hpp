@@ -18,6 +18,9 @@ inline constexpr double kLeft = 95, kRight = 40, kTop = 84, kBottom = 75;
 
 const Font& font();
 
+/// Layout widths from this one up have room for numbers in legends (a screen's, not a column's) [px].
+inline constexpr int kRoomyWidth = 800;
+
 /// "name · N robots · T s · dt s · physics", then on a second line describe_parameters().
 std::string describe_run(const World& world);
 
@@ -35,6 +38,18 @@ std::vector<Vec2> path(const Record& r, std::size_t robot);
 /// of them (more than kRight leaves room for a legend outside: legend_room).
 std::vector<Axes> stacked_panels(DrawList& list, int width, int height, Range x, const std::vector<Range>& ys,
                                  double right = kRight);
+
+/// A figure `build(right)` draws with its plot `right` px short of the figure's right edge: first
+/// with kRight, its legend in a free corner; where none was free (DrawList::legend_room_wanted),
+/// again with that room, the legend beside the plot (Axes::draw_legend_outside) — while the plot
+/// keeps at least 30% of the width.
+template <class Build>
+auto with_legend_beside(int width, Build build) {
+  auto figure = build(kRight);
+  const double room = figure.list.legend_room_wanted();
+  if (room > kRight && width - room - kLeft > 0.3 * width) return build(room);
+  return figure;
+}
 
 /// Two of them.
 std::pair<Axes, Axes> stacked_axes(DrawList& list, int width, int height, Range x, Range top, Range bottom,

@@ -262,11 +262,27 @@ Figure trajectories_figure(const World& world, const Record& r, int width, int h
   Figure fig{"trajectories.png", {}};
   DrawList& list = fig.list;
   const Range2 extent = world_extent(world, r);
-  const Axes axes({kLeft, kTop, width - kRight, height - kBottom}, extent.x, extent.y, true);
   const auto robots = shown_robots(r.robots(), kMaxPaths);
+  const std::optional<ReferenceCircle> reference = reference_circle(world, r);
+  std::vector<LegendEntry> legend = scene_legend(world, robots, result, reference);
+  add_user_shapes_to_legend(legend, world, true);
+  // the legend in a corner the paths, obstacles and goals leave free; where none does, beside the
+  // plot, which narrows to make room (the scale stays the same on both axes)
+  std::vector<Vec2> drawn;
+  for (std::size_t i : robots)
+    for (const Vec2& p : path(r, i)) drawn.push_back(p);
+  for (const Obstacle& o : world.obstacles)
+    for (const Vec2 d : {Vec2{0, 0}, Vec2{1, 0}, Vec2{-1, 0}, Vec2{0, 1}, Vec2{0, -1}})
+      drawn.push_back(o.center + o.radius * d);
+  for (const Vec2& g : robot_goals(world)) drawn.push_back(g);
+  if (const auto goal = goal_of(world)) drawn.push_back(*goal);
+  double right = kRight;
+  const Axes trial({kLeft, kTop, width - kRight, height - kBottom}, extent.x, extent.y, true);
+  if (!trial.legend_fits_clear_of(font(), legend, drawn) && width - legend_room(font(), legend) - kLeft > 0.3 * width)
+    right = legend_room(font(), legend);
+  const Axes axes({kLeft, kTop, width - right, height - kBottom}, extent.x, extent.y, true);
   axes.draw_background(list);
   const double line_width = robots.size() > 50 ? 1.0 : 2.0;
-  const std::optional<ReferenceCircle> reference = reference_circle(world, r);
   if (reference) draw_reference(list, *reference, axes);
   for (std::size_t i : robots)
     axes.draw_line(list, path(r, i), line_width, with_alpha(robot_color(i), 0.9), robot_stroke(robots.size(), i));
@@ -280,13 +296,10 @@ Figure trajectories_figure(const World& world, const Record& r, int width, int h
     final_positions.push_back({r.x[r.at(r.samples() - 1, i)], r.y[r.at(r.samples() - 1, i)]});
   draw_user_shapes(list, world, [&](Vec2 p) { return axes.to_pixel(p); }, &final_positions);
   axes.draw_frame(list, font(), "x [m]", "y [m]");
-  std::vector<LegendEntry> legend = scene_legend(world, robots, result, reference);
-  add_user_shapes_to_legend(legend, world, true);
-  // in the corner the paths and the robots' ends leave free
-  std::vector<Vec2> drawn;
-  for (std::size_t i : robots)
-    for (const Vec2& p : path(r, i)) drawn.push_back(p);
-  axes.draw_legend_clear_of(list, font(), legend, drawn);
+  if (right > kRight)
+    axes.draw_legend_outside(list, font(), legend);
+  else
+    axes.draw_legend_clear_of(list, font(), legend, drawn);
   draw_title(list, font(), width, "Trajectories" + robots_note(robots.size(), r.robots()), describe_run(world));
   return fig;
 }
@@ -391,9 +404,10 @@ Figure field_figure(const World& world, const PotentialFieldSpec& spec, const Re
   axes.draw_frame(list, font(), "x [m]", "y [m]");
 
   // colour bar
-  const Box bar{box.x1 + 25, box.y0, box.x1 + 43, box.y1};
+  // its title "U" above it, below the plot's top: clear of the subtitle
+  const Box bar{box.x1 + 25, box.y0 + 24, box.x1 + 43, box.y1};
   list.colormap_rectangle({bar.x0, bar.y0}, {bar.x1, bar.y1}, 1, 1, 0, 0, kLevels);
-  const auto ticks = nice_ticks(lo, hi, 6);
+  const auto ticks = nice_ticks(lo, hi, 6, static_cast<std::size_t>(std::max(2.0, bar.height() / 21 + 1)));
   for (double t : ticks) {
     const double y = bar.y1 - bar.height() * (t - lo) / (hi - lo);
     list.line({bar.x1, y}, {bar.x1 + 4, y}, 1.2, colors::axis);
@@ -407,7 +421,8 @@ Figure field_figure(const World& world, const PotentialFieldSpec& spec, const Re
   return fig;
 }
 
-Figure disagreement_figure(const World& world, const ConsensusOutcome& o, int width, int height) {
+// drawn with the plot `right` px short of the right edge (with_legend_beside)
+static Figure disagreement_figure(const World& world, const ConsensusOutcome& o, int width, int height, double right) {
   Figure fig{"disagreement.png", {}};
   DrawList& list = fig.list;
   // log10 of the disagreement, floored where the arithmetic ends
@@ -422,14 +437,14 @@ Figure disagreement_figure(const World& world, const ConsensusOutcome& o, int wi
   const double tolerance = o.tolerance;
   if (tolerance > 0) y.include(std::log10(tolerance));
   const Range t{o.times.empty() ? 0.0 : o.times.front(), o.times.empty() ? 1.0 : std::max(o.times.back(), 1e-9)};
-  Axes axes({kLeft, kTop, width - kRight, height - kBottom}, t, {std::floor(y.lo - 0.3), std::ceil(y.hi + 0.3)});
+  Axes axes({kLeft, kTop, width - right, height - kBottom}, t, {std::floor(y.lo - 0.3), std::ceil(y.hi + 0.3)});
   axes.set_log_y();
   axes.draw_background(list);
 
   const ConsensusPrediction& p = o.predicted;
   const bool components = p.groups.size() > 1;  // the disagreement is each component's, about its own centroid
-  std::vector<LegendEntry> legend{{components ? "measured max ‖p_i − its component's centroid‖" : "measured max ‖p_i − centroid‖",
-                                   robot_color(0), LegendEntry::line}};
+  // what is measured is the axis's title; the legend tells the lines apart
+  std::vector<LegendEntry> legend{{"measured", robot_color(0), LegendEntry::line}};
   std::vector<Vec2> predicted;  // drawn dashed over the measurement: visible where the two agree
   std::ostringstream rates;
   rates << std::setprecision(4);
@@ -460,10 +475,18 @@ Figure disagreement_figure(const World& world, const ConsensusOutcome& o, int wi
     axes.draw_line(list, {{t.lo, ly}, {t.hi, ly}}, 1.2, colors::axis);
     legend.push_back({"tolerance " + tick_label(tolerance, tolerance / 10) + " m", colors::axis, LegendEntry::line});
   }
-  axes.draw_frame(list, font(), "time t [s]", "disagreement [m]");
-  axes.draw_legend(list, font(), legend);
+  axes.draw_frame(list, font(), "time t [s]",
+                  components ? "max ‖p_i − its component's centroid‖ [m]" : "disagreement max ‖p_i − centroid‖ [m]");
+  if (right > kRight)
+    axes.draw_legend_outside(list, font(), legend);
+  else
+    axes.draw_legend(list, font(), legend);
   draw_title(list, font(), width, "Disagreement over time", describe_run(world) + "\n" + rates.str());
   return fig;
+}
+
+Figure disagreement_figure(const World& world, const ConsensusOutcome& o, int width, int height) {
+  return with_legend_beside(width, [&](double right) { return disagreement_figure(world, o, width, height, right); });
 }
 
 std::vector<Figure> all_figures(const World& world, const Record& r, const RunResult& result, int width, int height,

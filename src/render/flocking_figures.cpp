@@ -1,6 +1,7 @@
 // The flocking figures: fragmentation and separation (components.png) and, for Olfati-Saber's
 // law, how close the flock is to an α-lattice (lattice.png).
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 #include "figure_layout.hpp"
@@ -9,7 +10,8 @@
 
 namespace swarmbox {
 
-Figure components_figure(const World& world, const FlockingOutcome& o, int width, int height) {
+// drawn with the plot `right` px short of the right edge (with_legend_beside)
+static Figure components_figure(const World& world, const FlockingOutcome& o, int width, int height, double right) {
   Figure fig{"components.png", {}};
   DrawList& list = fig.list;
   std::vector<Vec2> pieces, separation;
@@ -24,17 +26,22 @@ Figure components_figure(const World& world, const FlockingOutcome& o, int width
   if (o.contact_distance > 0.0) s.include(o.contact_distance);
   const Range t{o.times.front(), std::max(o.times.back(), o.times.front() + 1e-9)};
   // the separation has its own panel and scale: nothing of another size (a cohesion radius) beside it
-  const auto [upper, lower] = stacked_axes(list, width, height, t, {c.lo, c.hi + 1}, s.padded(0.06));
+  const auto [upper, lower] = stacked_axes(list, width, height, t, {c.lo, c.hi + 1}, s.padded(0.06), right);
   upper.draw_line(list, pieces, 2.2, robot_color(0));
   std::vector<LegendEntry> legend;
+  // the numbers where the figure has room for them (summary.json has them all)
+  const bool numbers = width >= kRoomyWidth;
   std::ostringstream closest;
-  closest << "closest pair (min " << o.min_separation << " m, at the end " << o.min_separation_final << " m)";
+  closest << std::setprecision(3) << "closest pair";
+  if (numbers) closest << ": min " << o.min_separation << " m, end " << o.min_separation_final << " m";
   legend.push_back({closest.str(), robot_color(1)});
   if (o.contact_distance > 0.0) {
     // where the bodies touch: a flock resting on this line is packed by contact, not spaced by the law
     lower.draw_line(list, {{t.lo, o.contact_distance}, {t.hi, o.contact_distance}}, 1.2, colors::collision);
     std::ostringstream touch;
-    touch << "bodies touch (2r = " << o.contact_distance << " m)" << (o.packed_since ? ": packed by contact" : "");
+    touch << std::setprecision(3) << "bodies touch";
+    if (numbers) touch << " (2r = " << o.contact_distance << " m)";
+    touch << (o.packed_since ? ": packed by contact" : "");
     legend.push_back({touch.str(), colors::collision});
   }
   lower.draw_line(list, separation, 2.2, robot_color(1));
@@ -43,10 +50,11 @@ Figure components_figure(const World& world, const FlockingOutcome& o, int width
     lower.draw_line(list, {{from, o.min_separation_last_quarter}, {t.hi, o.min_separation_last_quarter}}, 3.0,
                     robot_color(2));
     std::ostringstream quarter;
-    quarter << "min over the last quarter: " << o.min_separation_last_quarter << " m";
+    quarter << std::setprecision(3) << "last quarter's min";
+    if (numbers) quarter << " " << o.min_separation_last_quarter << " m";
     legend.push_back({quarter.str(), robot_color(2)});
   }
-  upper.draw_frame(list, font(), "", "components of the network", false);
+  upper.draw_frame(list, font(), "", "components", false);
   lower.draw_frame(list, font(), "time t [s]", "separation [m]");
   // the legend in the corner its lines leave free (the horizontal ones sampled along their length)
   std::vector<Vec2> drawn = separation;
@@ -55,7 +63,10 @@ Figure components_figure(const World& world, const FlockingOutcome& o, int width
   };
   if (o.contact_distance > 0.0) along(t.lo, o.contact_distance);
   if (std::isfinite(o.min_separation_last_quarter)) along(t.lo + 0.75 * (t.hi - t.lo), o.min_separation_last_quarter);
-  lower.draw_legend_clear_of(list, font(), legend, drawn);
+  if (right > kRight)
+    upper.draw_legend_outside(list, font(), legend);  // beside both panels: room for its rows
+  else
+    lower.draw_legend_clear_of(list, font(), legend, drawn);
   std::ostringstream note;
   note << describe_run(world);  // the network's radius among the rest
   // what the upper panel shows, in words: the outcome, not the setting
@@ -72,6 +83,10 @@ Figure components_figure(const World& world, const FlockingOutcome& o, int width
   }
   draw_title(list, font(), width, "Fragmentation and separation", note.str());
   return fig;
+}
+
+Figure components_figure(const World& world, const FlockingOutcome& o, int width, int height) {
+  return with_legend_beside(width, [&](double right) { return components_figure(world, o, width, height, right); });
 }
 
 Figure lattice_figure(const World& world, const LatticeOutcome& l, int width, int height) {

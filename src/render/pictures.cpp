@@ -3,11 +3,13 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <deque>
 #include <exception>
 #include <memory>
 #include <mutex>
+#include <sstream>
 #include <stdexcept>
 #include <thread>
 
@@ -214,11 +216,29 @@ void render_frames_and_video(const World& world, const Record& record, const Fra
 
 }  // namespace
 
-std::pair<int, int> parse_size(const std::string& text) {
+std::pair<int, int> parse_size(const std::string& text, double dpi) {
   int w = 0, h = 0;
   char x = 0, extra = 0;
+  // inches (matplotlib's figsize): "3.35x2.2in", each side its inches at the dpi, to an even pixel
+  if (text.size() > 2 && text.compare(text.size() - 2, 2, "in") == 0) {
+    double wi = 0, hi = 0;
+    int used = 0;
+    const std::string inches = text.substr(0, text.size() - 2);
+    if (std::sscanf(inches.c_str(), "%lf%c%lf%n", &wi, &x, &hi, &used) != 3 || (x != 'x' && x != 'X') ||
+        used != static_cast<int>(inches.size()) || !(wi > 0) || !(hi > 0))
+      throw std::invalid_argument("--size in inches must look like 3.35x2.2in, got '" + text + "'");
+    const auto pixels = [dpi](double in) { return 2 * static_cast<int>(std::lround(in * dpi / 2)); };
+    w = pixels(wi), h = pixels(hi);
+    if (w < 16 || h < 16 || w > 8192 || h > 8192) {
+      std::ostringstream why;
+      why << "--size " << text << " is " << w << "x" << h << " pixels at " << dpi
+          << " dpi: each side must make from 16 to 8192 pixels";
+      throw std::invalid_argument(why.str());
+    }
+    return {w, h};
+  }
   if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X'))
-    throw std::invalid_argument("--size must look like 1280x720, got '" + text + "'");
+    throw std::invalid_argument("--size must look like 1280x720 (pixels) or 3.35x2.2in (inches), got '" + text + "'");
   if (w < 16 || h < 16 || w > 8192 || h > 8192 || w % 2 || h % 2)
     throw std::invalid_argument("--size " + text + ": width and height must be even numbers from 16 to 8192");
   return {w, h};

@@ -10,6 +10,21 @@ namespace {
 constexpr float kTickFont = 13.0f, kTitleFont = 15.0f;
 constexpr double kTickLength = 5.0;
 
+// The text cut to fit `room` px: before the last " · " that leaves room for " …", else by letters.
+std::string shortened(const Font& font, const std::string& text, double room, float size) {
+  if (font.width(text, size) <= room) return text;
+  const std::string separator = " · ", ellipsis = " …";
+  for (std::size_t cut = text.rfind(separator); cut != std::string::npos && cut > 0; cut = text.rfind(separator, cut - 1))
+    if (font.width(text.substr(0, cut) + ellipsis, size) <= room) return text.substr(0, cut) + ellipsis;
+  std::string kept = text;
+  while (!kept.empty() && font.width(kept + "…", size) > room) {
+    kept.pop_back();
+    while (!kept.empty() && (static_cast<unsigned char>(kept.back()) & 0xC0) == 0x80) kept.pop_back();  // whole letters
+    if (!kept.empty() && (static_cast<unsigned char>(kept.back()) & 0xC0) == 0xC0) kept.pop_back();
+  }
+  return kept + "…";
+}
+
 }  // namespace
 
 void Range::include(double v) {
@@ -36,7 +51,7 @@ Range Range::padded(double fraction) const {
   return {lo - fraction * span, hi + fraction * span};
 }
 
-std::vector<double> nice_ticks(double lo, double hi, int target) {
+std::vector<double> nice_ticks(double lo, double hi, int target, std::size_t at_most) {
   std::vector<double> ticks;
   if (!(hi > lo) || !std::isfinite(lo) || !std::isfinite(hi)) return ticks;
   const double raw = (hi - lo) / std::max(1, target);
@@ -50,9 +65,18 @@ std::vector<double> nice_ticks(double lo, double hi, int target) {
     ticks.clear();
     for (double v = std::ceil(lo / step - 1e-9) * step; v <= hi + 1e-9 * step; v += step)
       ticks.push_back(std::abs(v) < 1e-12 * step ? 0.0 : v);
-    if (ticks.size() >= kMinTicks) break;
+    if (ticks.size() >= std::min(kMinTicks, at_most)) break;
     if (mantissa == 1.0) mantissa = 5.0, magnitude /= 10.0;
     else mantissa = mantissa == 10.0 ? 5.0 : mantissa == 5.0 ? 2.0 : 1.0;
+  }
+  // no more than fit the axis: a larger step of the sequence until they do
+  while (ticks.size() > std::max<std::size_t>(at_most, 1)) {
+    if (mantissa == 10.0) mantissa = 1.0, magnitude *= 10.0;
+    mantissa = mantissa == 1.0 ? 2.0 : mantissa == 2.0 ? 5.0 : 10.0;
+    const double step = mantissa * magnitude;
+    ticks.clear();
+    for (double v = std::ceil(lo / step - 1e-9) * step; v <= hi + 1e-9 * step; v += step)
+      ticks.push_back(std::abs(v) < 1e-12 * step ? 0.0 : v);
   }
   return ticks;
 }
@@ -118,14 +142,17 @@ std::string power_of_ten_label(int k) {
 }
 
 std::vector<double> Axes::y_ticks() const {
-  const auto ticks = nice_ticks(y_.lo, y_.hi, std::max(3, static_cast<int>(box_.height() / 70)));
+  // labels a line and a half of tick text apart at least
+  const auto fit = static_cast<std::size_t>(std::max(1.0, std::floor(box_.height() / (1.6 * kTickFont)) + 1));
+  const auto ticks = nice_ticks(y_.lo, y_.hi, std::max(3, static_cast<int>(box_.height() / 70)), fit);
   if (!log_y_) return ticks;
   // whole powers; over too few decades for four of them, 2 and 5 times them too, then every digit
   const double step = std::max(1.0, ticks.size() > 1 ? std::round(ticks[1] - ticks[0]) : 1.0);
   std::vector<double> powers;
   for (double k = std::ceil(y_.lo / step) * step; k <= y_.hi; k += step) powers.push_back(k);
   for (const std::vector<int>& digits : {std::vector<int>{2, 5}, std::vector<int>{2, 3, 4, 5, 6, 7, 8, 9}}) {
-    if (powers.size() >= 4) break;
+    if (powers.size() >= std::min<std::size_t>(4, fit)) break;
+    const std::vector<double> whole = powers;
     powers.clear();
     for (double k = std::floor(y_.lo); k <= y_.hi; ++k)
       for (int d = 1; d <= 9; ++d) {
@@ -133,6 +160,10 @@ std::vector<double> Axes::y_ticks() const {
         if ((d == 1 || std::find(digits.begin(), digits.end(), d) != digits.end()) && t >= y_.lo && t <= y_.hi)
           powers.push_back(t);
       }
+    if (powers.size() > fit) {  // the digits between do not fit: the powers alone
+      powers = whole;
+      break;
+    }
   }
   return powers;
 }
@@ -173,8 +204,12 @@ void Axes::draw_frame(DrawList& list, const Font& font, const std::string& x_tit
   for (std::size_t k = 0; k < xt.size(); ++k) {
     const Vec2 p = to_pixel({xt[k], y_.lo});
     list.rectangle({std::floor(p.x), y1 + 1}, {std::floor(p.x) + 1, y1 + 1 + kTickLength}, c);
+    // a category's name is shortened to the room between ticks
+    const double spacing = xt.size() > 1 ? (to_pixel({xt[1], y_.lo}).x - to_pixel({xt[0], y_.lo}).x) - 6 : box_.width();
     if (x_tick_labels)
-      font.draw(list, x_categories_.empty() ? tick_label(xt[k], xt.size() > 1 ? xt[1] - xt[0] : 1.0) : x_categories_[k],
+      font.draw(list,
+                x_categories_.empty() ? tick_label(xt[k], xt.size() > 1 ? xt[1] - xt[0] : 1.0)
+                                      : shortened(font, x_categories_[k], spacing, kTickFont),
                 p + Vec2{0, kTickLength + 3}, kTickFont, colors::text, Align::center, VAlign::top);
   }
   // y ticks and labels
@@ -191,9 +226,24 @@ void Axes::draw_frame(DrawList& list, const Font& font, const std::string& x_tit
   if (!x_title.empty())
     font.draw(list, x_title, {0.5 * (box_.x0 + box_.x1), box_.y1 + kTickLength + 24}, kTitleFont, colors::text,
               Align::center, VAlign::top);
-  if (!y_title.empty())
-    font.draw_vertical(list, y_title, {box_.x0 - kTickLength - 18 - widest, 0.5 * (box_.y0 + box_.y1)}, kTitleFont,
-                       colors::text);
+  if (!y_title.empty()) {
+    // a title longer than its panel goes on two lines, broken at the space nearest its middle, the
+    // second nearer the axis; each still longer is shortened
+    const double room = box_.height() + 16, x = box_.x0 - kTickLength - 18 - widest;
+    std::vector<std::string> lines{y_title};
+    if (font.width(y_title, kTitleFont) > room && x - kTitleFont > 4) {
+      std::size_t best = std::string::npos;
+      const auto off_middle = [&](std::size_t at) { return std::abs(2.0 * static_cast<double>(at) - static_cast<double>(y_title.size())); };
+      for (std::size_t at = y_title.find(' '); at != std::string::npos; at = y_title.find(' ', at + 1))
+        if (best == std::string::npos || off_middle(at) < off_middle(best)) best = at;
+      if (best != std::string::npos) lines = {y_title.substr(0, best), y_title.substr(best + 1)};
+    }
+    const double line = kTitleFont * 1.1;
+    for (std::size_t k = 0; k < lines.size(); ++k)
+      font.draw_vertical(list, shortened(font, lines[k], room, kTitleFont),
+                         {x - line * static_cast<double>(lines.size() - 1 - k), 0.5 * (box_.y0 + box_.y1)}, kTitleFont,
+                         colors::text);
+  }
 }
 
 namespace {
@@ -420,13 +470,63 @@ void Axes::draw_legend_outside(DrawList& list, const Font& font, const std::vect
   moved.draw_legend(list, font, entries);
 }
 
+bool plotted_in(const DrawList& list, const Box& box) {
+  const auto enters = [&](Vec2 a, Vec2 b) { return clip_segment(a, b, box); };
+  const auto near = [&](Vec2 c, double r) {
+    return c.x + r > box.x0 && c.x - r < box.x1 && c.y + r > box.y0 && c.y - r < box.y1;
+  };
+  for (const VectorItem& item : list.vector_items()) {
+    if (const auto* l = std::get_if<PolylineItem>(&item)) {
+      for (std::size_t k = 0; k + 1 < l->points.size(); ++k)
+        if (enters(l->points[k], l->points[k + 1])) return true;
+      if (l->points.size() == 1 && near(l->points[0], 0)) return true;
+    } else if (const auto* d = std::get_if<DiscItem>(&item)) {
+      if (near(d->center, d->radius)) return true;
+    } else if (const auto* r = std::get_if<RingItem>(&item)) {
+      if (near(r->center, 0)) return true;
+    } else if (const auto* a = std::get_if<ArrowItem>(&item)) {
+      if (enters(a->from, a->tip)) return true;
+    } else if (const auto* b = std::get_if<BandItem>(&item)) {
+      for (const auto* side : {&b->lower, &b->upper})
+        for (std::size_t k = 0; k + 1 < side->size(); ++k)
+          if (enters((*side)[k], (*side)[k + 1])) return true;
+    }
+  }
+  return false;
+}
+
+bool Axes::legend_clear_at(const DrawList& list, const Font& font, const std::vector<LegendEntry>& entries, bool left,
+                           bool bottom) const {
+  const Box b = legend_box(font, entries, left, bottom);
+  return plotted_in(list, {b.x0 - 1, b.y0 - 1, b.x1 + 1, b.y1 + 1}) == false;
+}
+
+bool Axes::legend_fits_clear(const DrawList& list, const Font& font, const std::vector<LegendEntry>& entries) const {
+  if (entries.empty()) return true;
+  for (const auto& corner : kCorners)
+    if (legend_clear_at(list, font, entries, corner[0], corner[1])) return true;
+  return false;
+}
+
 void Axes::draw_legend(DrawList& list, const Font& font, const std::vector<LegendEntry>& entries, bool left,
                        bool bottom) const {
   if (entries.empty()) return;
+  // the corner asked for unless what is plotted there would be under it: then the first that is free
+  if (!legend_clear_at(list, font, entries, left, bottom)) {
+    bool found = false;
+    for (const auto& corner : kCorners)
+      if (legend_clear_at(list, font, entries, corner[0], corner[1])) {
+        left = corner[0], bottom = corner[1];
+        found = true;
+        break;
+      }
+    if (!found) list.want_legend_room(legend_room(font, entries));
+  }
   constexpr double kRow = kLegendRow, kPad = kLegendPad, kGlyph = kLegendGlyph;
   const Box b = legend_box(font, entries, left, bottom);
   const double w = b.width(), h = b.height();
   const Vec2 lo{b.x0, b.y0};
+  const std::size_t first_item = list.vector_items().size();
   list.rectangle(lo - Vec2{1, 1}, lo + Vec2{w + 1, h + 1}, with_alpha(colors::axis, 0.35));
   list.rectangle(lo, lo + Vec2{w, h}, with_alpha(colors::white, 0.92));
   for (std::size_t i = 0; i < entries.size(); ++i) {
@@ -434,37 +534,72 @@ void Axes::draw_legend(DrawList& list, const Font& font, const std::vector<Legen
     draw_legend_glyph(list, entries[i], row + Vec2{kGlyph / 2 - 2, 0});
     font.draw(list, entries[i].label, row + Vec2{kGlyph + 2, 0}, kTickFont, colors::text, Align::left, VAlign::middle);
   }
+  list.mark_legend(lo - Vec2{1, 1}, lo + Vec2{w + 1, h + 1}, first_item);
 }
 
-std::vector<std::string> subtitle_lines(const Font& font, double width, const std::string& subtitle) {
-  constexpr float kSize = 13.0f;
+namespace {
+
+constexpr float kSubtitleFont = 13.0f, kFigureTitleFont = 20.0f;
+constexpr double kTitleRoom = 40;  // px left and right of a title and its subtitle, together
+
+// A paragraph's lines: broken before a " · " that keeps each inside `room`, a piece wider than it
+// shortened
+std::vector<std::string> wrapped(const Font& font, double room, std::string line) {
   const std::string separator = " · ";
   std::vector<std::string> lines;
+  while (font.width(line, kSubtitleFont) > room) {
+    std::size_t cut = line.rfind(separator);
+    while (cut != std::string::npos && cut > 0 && font.width(line.substr(0, cut), kSubtitleFont) > room)
+      cut = line.rfind(separator, cut - 1);
+    if (cut == std::string::npos || cut == 0) break;
+    lines.push_back(line.substr(0, cut));
+    line = line.substr(cut + separator.size());
+  }
+  if (!line.empty()) lines.push_back(shortened(font, line, room, kSubtitleFont));
+  return lines;
+}
+
+}  // namespace
+
+std::vector<std::string> subtitle_lines(const Font& font, double width, const std::string& subtitle) {
+  const double room = width - kTitleRoom;
+  std::vector<std::vector<std::string>> paragraphs;
   std::size_t start = 0;
   while (start <= subtitle.size()) {
     const std::size_t end = std::min(subtitle.find('\n', start), subtitle.size());
-    // a line wider than the figure breaks before a " · " that keeps it inside
-    std::string line = subtitle.substr(start, end - start);
-    while (font.width(line, kSize) > width - 40) {
-      std::size_t cut = line.rfind(separator);
-      while (cut != std::string::npos && cut > 0 && font.width(line.substr(0, cut), kSize) > width - 40)
-        cut = line.rfind(separator, cut - 1);
-      if (cut == std::string::npos || cut == 0) break;
-      lines.push_back(line.substr(0, cut));
-      line = line.substr(cut + separator.size());
-    }
-    if (!line.empty()) lines.push_back(line);
+    paragraphs.push_back(wrapped(font, room, subtitle.substr(start, end - start)));
     start = end + 1;
   }
+  // the lines go first to the run (the first paragraph), then to the figure's own note (the last),
+  // then to those between (the law's parameters, which the caption and summary.json also give)
+  std::vector<std::size_t> priority;
+  if (!paragraphs.empty()) priority.push_back(0);
+  for (std::size_t p = paragraphs.size(); p-- > 1;) priority.push_back(p);
+  std::vector<std::size_t> kept(paragraphs.size(), 0);  // lines of each paragraph drawn
+  std::size_t left = kMaxSubtitleLines;
+  for (std::size_t p : priority) {
+    // the run takes one line where a note follows it
+    const std::size_t cap = p == 0 && paragraphs.size() > 1 ? 1 : paragraphs[p].size();
+    const std::size_t take = std::min({left, paragraphs[p].size(), cap});
+    // a paragraph cut short ends in "…" on its last line drawn
+    if (take > 0 && take < paragraphs[p].size())
+      paragraphs[p][take - 1] = shortened(font, paragraphs[p][take - 1] + " · …", room, kSubtitleFont);
+    kept[p] = take;
+    left -= take;
+  }
+  std::vector<std::string> lines;
+  for (std::size_t p = 0; p < paragraphs.size(); ++p)
+    lines.insert(lines.end(), paragraphs[p].begin(), paragraphs[p].begin() + static_cast<std::ptrdiff_t>(kept[p]));
   return lines;
 }
 
 void draw_title(DrawList& list, const Font& font, double width, const std::string& title, const std::string& subtitle) {
-  font.draw(list, title, {width / 2, 14}, 20.0f, colors::text, Align::center, VAlign::top);
+  font.draw(list, shortened(font, title, width - kTitleRoom, kFigureTitleFont), {width / 2, 14}, kFigureTitleFont,
+            colors::text, Align::center, VAlign::top);
   const std::vector<std::string> lines = subtitle_lines(font, width, subtitle);
   for (std::size_t k = 0; k < lines.size(); ++k)
-    font.draw(list, lines[k], {width / 2, 40 + 15 * static_cast<double>(k)}, 13.0f, with_alpha(colors::text, 0.75),
-              Align::center, VAlign::top);
+    font.draw(list, lines[k], {width / 2, 40 + 15 * static_cast<double>(k)}, kSubtitleFont,
+              with_alpha(colors::text, 0.75), Align::center, VAlign::top);
 }
 
 }  // namespace swarmbox

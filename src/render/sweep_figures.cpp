@@ -55,6 +55,16 @@ void draw_panel(DrawList& list, const Axes& axes, const std::vector<Series>& pan
   std::size_t measured = 0;
   for (const Series& s : panel) measured += s.prediction ? 0 : 1;
   std::size_t k = 0;
+  std::vector<Box> notes;  // the annotations drawn: a later one that would sit on one is left out
+  const auto note = [&](const std::string& text, Vec2 at, float size, Color color, Align align) {
+    const double w = font().width(text, size);
+    const double x0 = align == Align::right ? at.x - w : at.x;
+    const Box b{x0, at.y - 0.5 * size, x0 + w, at.y + 0.5 * size};
+    for (const Box& o : notes)
+      if (b.x0 < o.x1 && o.x0 < b.x1 && b.y0 < o.y1 && o.y0 < b.y1) return;
+    notes.push_back(b);
+    font().draw(list, text, at, size, color, align, VAlign::middle);
+  };
   for (const Series& s : panel) {
     std::vector<Vec2> present;
     for (const Point& p : s.points)
@@ -106,13 +116,12 @@ void draw_panel(DrawList& list, const Axes& axes, const std::vector<Series>& pan
         list.disc(at, 4.5, s.color);
         if (!p.of.empty()) {  // right of the point, or left of it at the panel's right edge
           const bool room = axes.to_pixel({axes.x_range().hi, 0}).x - at.x > 60;
-          font().draw(list, p.of, at + Vec2{room ? 7.0 : -7.0, -9}, 11, s.color, room ? Align::left : Align::right,
-                      VAlign::middle);
+          note(p.of, at + Vec2{room ? 7.0 : -7.0, -9}, 13, s.color, room ? Align::left : Align::right);
         }
       } else if (!p.missing.empty()) {
         const Vec2 at = axes.to_pixel({p.x + offset, top});
         list.circle(at, 4.5, 1.8, s.color);
-        font().draw(list, p.missing, at + Vec2{7, 0}, 12, s.color, Align::left, VAlign::middle);
+        note(p.missing, at + Vec2{7, 0}, 13, s.color, Align::left);
       }
     }
   }

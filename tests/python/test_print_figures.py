@@ -68,3 +68,4 @@ def test_a_run_with_a_video_keeps_a_filmstrip_of_six_frames_and_their_times(tmp_
             cell = g[row * h // 2:(row + 1) * h // 2, col * w // 3:(col + 1) * w // 3]
             assert (cell < 200).mean() > 0.001
     assert "filmstrip.png" in (out / "report.html").read_text()
+

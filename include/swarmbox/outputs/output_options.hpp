@@ -38,6 +38,12 @@ struct OutputOptions {
   double font_scale = 1.0;  ///< text, lines and markers this much larger (the figure's layout too)
 };
 
+/// The type sizes of a figure's context, as seaborn's contexts set them, against notebook's (the
+/// default: tick labels 13 px at 100 dpi, 9.4 pt): "paper" prints tick labels, legends and notes at
+/// 7 pt and axis titles at 8 (journals' 6–9 pt), "talk" at 1.5 times notebook's. Throws
+/// std::invalid_argument naming the contexts for any other word.
+double context_scale(const std::string& context);
+
 /// The figures' layout scale, dpi/100 · font_scale; throws std::invalid_argument when a scale above
 /// 1 would lay a figure of width × height pixels out under 320 × 180 (its text would not fit).
 double figure_scale(int width, int height, double dpi, double font_scale);

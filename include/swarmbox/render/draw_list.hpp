@@ -4,6 +4,7 @@
 // that shape analytically (distance to its edge): smooth edges at the cost of plain triangles.
 // That is much cheaper on a software rasterizer than multisampling (see BENCHMARKS.md), and the
 // geometry can be tested without OpenGL.
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -45,6 +46,12 @@ class FigureScale {
   double previous_;
 };
 
+/// Where a figure put a legend: its box and the vector items that draw it (layout checks read it).
+struct LegendMark {
+  Vec2 min, max;
+  std::size_t first_item = 0, end_item = 0;  ///< vector_items()[first_item, end_item) are the legend's
+};
+
 class DrawList {
  public:
   /// Device pixels per unit of this list's coordinates (FigureScale::current() when it was made).
@@ -52,6 +59,8 @@ class DrawList {
   void clear() {
     vertices_.clear();
     items_.clear();
+    legends_.clear();
+    legend_room_wanted_ = 0;
   }
   const std::vector<Vertex>& vertices() const { return vertices_; }
   bool empty() const { return vertices_.empty(); }
@@ -61,6 +70,13 @@ class DrawList {
   void keep_vector(bool on) { keep_vector_ = on; }
   bool keeps_vector() const { return keep_vector_; }
   const std::vector<VectorItem>& vector_items() const { return items_; }
+  /// Notes a legend's box; the items drawn since `first_item` are its own.
+  void mark_legend(Vec2 min, Vec2 max, std::size_t first_item) { legends_.push_back({min, max, first_item, items_.size()}); }
+  const std::vector<LegendMark>& legends() const { return legends_; }
+  /// The room a legend that found no free corner wants beside the plot [px] (Axes::draw_legend
+  /// notes it): a figure drawn again with that room puts it there. 0: every legend found one.
+  void want_legend_room(double px) { legend_room_wanted_ = std::max(legend_room_wanted_, px); }
+  double legend_room_wanted() const { return legend_room_wanted_; }
   /// Text's vector item: Font::draw records it, its glyph quads record nothing.
   void record_text(TextItem text);
 
@@ -104,6 +120,8 @@ class DrawList {
 
   std::vector<Vertex> vertices_;
   std::vector<VectorItem> items_;
+  std::vector<LegendMark> legends_;
+  double legend_room_wanted_ = 0;
   bool keep_vector_ = false;
   double device_scale_ = FigureScale::current();
 };

@@ -20,7 +20,9 @@ PicturesWritten write_pictures(const World& world, const Record& record, const F
                                const RunResult& result, const OutputOptions& options,
                                const std::filesystem::path& folder, CancelFlag cancel = {});
 
-/// Parses "WxH"; throws std::invalid_argument unless both are even numbers from 16 to 8192.
-std::pair<int, int> parse_size(const std::string& text);
+/// Parses "WxH" in pixels, or "WxHin" in inches (matplotlib's figsize), which makes each side its
+/// inches × `dpi` pixels, rounded to an even number; throws std::invalid_argument unless both are
+/// even numbers from 16 to 8192.
+std::pair<int, int> parse_size(const std::string& text, double dpi = 100.0);
 
 }  // namespace swarmbox

@@ -1,6 +1,7 @@
 #pragma once
 // A small plotting kit for the figures: axes with nice ticks, grid, labels, clipping of data to the
 // plot box, legends and titles, all drawn into a DrawList.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -32,8 +33,9 @@ struct Box {
   bool contains(Vec2 p) const { return p.x >= x0 && p.x <= x1 && p.y >= y0 && p.y <= y1; }
 };
 
-/// About `target` evenly spaced values at 1, 2 or 5 × 10^k covering [lo, hi].
-std::vector<double> nice_ticks(double lo, double hi, int target);
+/// About `target` evenly spaced values at 1, 2 or 5 × 10^k covering [lo, hi]: at least four, and
+/// at most `at_most` (as many as fit the axis; one at the least).
+std::vector<double> nice_ticks(double lo, double hi, int target, std::size_t at_most = SIZE_MAX);
 /// A tick's text: as many decimals as the spacing needs, "−" for minus.
 std::string tick_label(double value, double spacing);
 
@@ -90,7 +92,13 @@ class Axes {
                             const std::vector<Vec2>& data) const;
   /// A legend outside the box, beside its upper right corner (where a figure left it room: legend_room).
   void draw_legend_outside(DrawList& list, const Font& font, const std::vector<LegendEntry>& entries) const;
-  /// A legend in a corner of the box: upper right unless told left or bottom.
+  /// Whether a legend at that corner would leave everything plotted in the list so far uncovered.
+  bool legend_clear_at(const DrawList& list, const Font& font, const std::vector<LegendEntry>& entries, bool left,
+                       bool bottom) const;
+  /// Whether some corner's legend would (legend_clear_at).
+  bool legend_fits_clear(const DrawList& list, const Font& font, const std::vector<LegendEntry>& entries) const;
+  /// A legend in a corner of the box: upper right unless told left or bottom — or, where that
+  /// would cover what the list already plots, the first corner that would not (when one does not).
   void draw_legend(DrawList& list, const Font& font, const std::vector<LegendEntry>& entries, bool left = false,
                    bool bottom = false) const;
 
@@ -123,13 +131,23 @@ LegendEntry::Kind legend_kind(Stroke stroke);
 /// Draws a legend glyph of the given kind centred at p.
 void draw_legend_glyph(DrawList& list, const LegendEntry& entry, Vec2 p);
 
-/// A subtitle cut into the lines it is drawn as: at each '\n', and before a " · " where a line
-/// would be wider than the figure.
+/// The lines a subtitle is drawn as, at most this many (the room the figures leave above the plot).
+inline constexpr std::size_t kMaxSubtitleLines = 2;
+
+/// A subtitle cut into the lines it is drawn as: paragraphs at each '\n', each broken before a " · "
+/// where a line would be wider than the figure (a piece still wider is shortened, ending in "…").
+/// At most kMaxSubtitleLines: the first paragraph (the run, one line when others follow) and the
+/// last (the figure's own note) come before those between (the law's parameters, which captions and summary.json give); a
+/// paragraph cut short ends in "…".
 std::vector<std::string> subtitle_lines(const Font& font, double width, const std::string& subtitle);
 
-/// The figure's title, centred above everything; the subtitle's lines below it (subtitle_lines).
+/// The figure's title, centred above everything (shortened to the width, ending in "…"); the
+/// subtitle's lines below it (subtitle_lines).
 void draw_title(DrawList& list, const Font& font, double width, const std::string& title,
                 const std::string& subtitle = "");
+
+/// Whether anything the list plots (paths, markers, rings, arrows, bands; its vector items) enters the box.
+bool plotted_in(const DrawList& list, const Box& box);
 
 /// Clips the segment ab to the box; false when nothing of it is inside.
 bool clip_segment(Vec2& a, Vec2& b, const Box& box);
