@@ -128,6 +128,7 @@ add_library(swarmbox SHARED
   src/report/report_appendix.cpp
   src/report/report_style.cpp
   src/report/lab_report.cpp
+  src/report/print_figures.cpp
   src/report/pdf_print.cpp
   src/render/color.cpp
   src/render/image.cpp

@@ -30,7 +30,9 @@ struct PrintSize {
   int height() const { return static_cast<int>(std::lround(height_in * 100 / context_scale(context))); }
 };
 
-const PrintSize kSizes[] = {{3.35, 2.2, "paper"}, {6.9, 3.0, "paper"}, {12.8, 7.2, "notebook"}};
+// and the report's own: a column 3.35 × 2.05 in, the page's width 6.86 × 2.4 in (print_figures.cpp)
+const PrintSize kSizes[] = {{3.35, 2.2, "paper"},  {6.9, 3.0, "paper"},  {12.8, 7.2, "notebook"},
+                            {3.35, 2.05, "paper"}, {6.86, 2.4, "paper"}};
 
 // A run's figures, from a short run of a shipped world.
 std::vector<Figure> run_figures(const std::string& world_file, const std::vector<Override>& overrides, int w, int h) {
@@ -93,9 +95,10 @@ std::vector<TextBox> text_boxes(const DrawList& list) {
   return boxes;
 }
 
+// Two texts read as one closer than 2 px side by side ("1.5" "2" as "1.52"); lines of text may touch.
 bool overlap(const TextBox& a, const TextBox& b) {
-  constexpr double kSlack = 0.5;  // boxes that touch do not collide
-  return a.x0 < b.x1 - kSlack && b.x0 < a.x1 - kSlack && a.y0 < b.y1 - kSlack && b.y0 < a.y1 - kSlack;
+  constexpr double kApart = 2.0, kTouch = 0.5;
+  return a.x0 < b.x1 + kApart && b.x0 < a.x1 + kApart && a.y0 < b.y1 - kTouch && b.y0 < a.y1 - kTouch;
 }
 
 // Whether the segment ab passes through the box (Liang–Barsky).

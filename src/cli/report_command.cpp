@@ -15,6 +15,7 @@
 #include "swarmbox/outputs/output_folder.hpp"
 #include "swarmbox/outputs/atomic_file.hpp"
 #include "swarmbox/report/lab_report.hpp"
+#include "swarmbox/report/print_figures.hpp"
 #include "swarmbox/report/pdf_print.hpp"
 #include "swarmbox/world_files/report_file.hpp"
 #include "swarmbox/world_files/text_file.hpp"
@@ -128,6 +129,8 @@ int report_command(const ReportArgs& args) {
     check_output_file(target, {"a report", inputs, {}, is_report_file}, "--out");
     const std::size_t folders = sources.size();
     input.sources = std::move(sources);
+    PrintFigures print_figures;  // each figure drawn again at the size it prints, as vector
+    input.print_figures = &print_figures;
     const LabReport report = lab_report(input);
     if (target.extension() == ".html") {
       write_file_atomically(target, report.html);
@@ -153,6 +156,8 @@ int report_command(const ReportArgs& args) {
       std::error_code ec;
       fs::remove_all(scratch, ec);
     }
+    if (!args.quiet)
+      for (const std::string& raster : report.raster_figures) std::cerr << "note: " << raster << "\n";
     if (!args.quiet && report.smallest_print_scale < 0.5)
       std::cerr << "note: figures print " << 3.35 << " in wide, at " << static_cast<int>(report.smallest_print_scale * 100 + 0.5)
                 << "% of the size they were drawn for: their text is that much smaller than its size in points. "

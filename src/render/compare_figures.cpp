@@ -332,7 +332,7 @@ Figure metrics_overlay(const std::vector<RunOnDisk>& runs, const std::vector<std
         if (std::isfinite(v[k])) curve.push_back({time[k], v[k]});
       panels[p].draw_line(list, curve, 2.2, run_color(r));
     }
-    const bool last = p + 1 == panels.size();
+    const bool last = bottom_of_column(panels, p);
     panels[p].draw_frame(list, font(), last ? "time t [s]" : "", names[p], last);
     if (p == 0) panels[p].draw_legend(list, font(), legend);
   }

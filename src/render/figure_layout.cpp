@@ -137,16 +137,42 @@ std::vector<Vec2> path(const Record& r, std::size_t robot) {
 
 std::vector<Axes> stacked_panels(DrawList& list, int width, int height, Range x, const std::vector<Range>& ys,
                                  double right) {
-  constexpr double kGap = 24;  // between panels [px]
-  const auto n = static_cast<double>(ys.size());
-  const double panel = (height - kTop - kBottom - kGap * (n - 1)) / n;
+  constexpr double kGap = 24;       // between panels [px]
+  constexpr double kMinPanel = 60;  // a panel's height, below which three or more reflow into columns
+  constexpr double kMinWidth = 160;  // a column's plot, at the least
+  const std::size_t n = ys.size();
+  const auto panel_height = [&](std::size_t columns) {
+    const auto rows = static_cast<double>((n + columns - 1) / columns);
+    return (height - kTop - kBottom - kGap * (rows - 1)) / rows;
+  };
+  const auto panel_width = [&](std::size_t columns) {
+    const auto c = static_cast<double>(columns);
+    return (width - kLeft - right - kLeft * (c - 1)) / c;  // each column its own room for ticks and a title
+  };
+  std::size_t columns = 1;
+  while (n >= 3 && columns < n && panel_height(columns) < kMinPanel && panel_width(columns + 1) >= kMinWidth) ++columns;
+  const double h = panel_height(columns), w = panel_width(columns);
   std::vector<Axes> panels;
-  for (std::size_t k = 0; k < ys.size(); ++k) {
-    const double top = kTop + static_cast<double>(k) * (panel + kGap);
-    panels.emplace_back(Box{kLeft, top, width - right, top + panel}, x, ys[k]);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double top = kTop + static_cast<double>(k / columns) * (h + kGap);
+    const double left = kLeft + static_cast<double>(k % columns) * (w + kLeft);
+    panels.emplace_back(Box{left, top, left + w, top + h}, x, ys[k]);
     panels.back().draw_background(list);
   }
   return panels;
+}
+
+const Axes& row_end(const std::vector<Axes>& panels, std::size_t k) {
+  const Axes* end = &panels[k];
+  for (const Axes& other : panels)
+    if (other.box().y0 == panels[k].box().y0 && other.box().x1 > end->box().x1) end = &other;
+  return *end;
+}
+
+bool bottom_of_column(const std::vector<Axes>& panels, std::size_t k) {
+  for (const Axes& other : panels)
+    if (other.box().x0 == panels[k].box().x0 && other.box().y0 > panels[k].box().y0) return false;
+  return true;
 }
 
 std::pair<Axes, Axes> stacked_axes(DrawList& list, int width, int height, Range x, Range top, Range bottom,

@@ -35,7 +35,9 @@ std::vector<std::size_t> shown_robots(std::size_t n, std::size_t limit);
 std::vector<Vec2> path(const Record& r, std::size_t robot);
 
 /// Panels stacked top to bottom, sharing the x axis, their backgrounds drawn; `right` pixels right
-/// of them (more than kRight leaves room for a legend outside: legend_room).
+/// of them (more than kRight leaves room for a legend outside: legend_room). Three or more that
+/// would be too short reflow into columns, left to right then down, while the columns stay wide
+/// enough (bottom_of_column says which show the x axis).
 std::vector<Axes> stacked_panels(DrawList& list, int width, int height, Range x, const std::vector<Range>& ys,
                                  double right = kRight);
 
@@ -50,6 +52,12 @@ auto with_legend_beside(int width, Build build) {
   if (room > kRight && width - room - kLeft > 0.3 * width) return build(room);
   return figure;
 }
+
+/// Whether no panel lies below panel k: it shows the shared x axis's ticks and title.
+bool bottom_of_column(const std::vector<Axes>& panels, std::size_t k);
+
+/// The rightmost panel of panel k's row: a legend outside goes beside it.
+const Axes& row_end(const std::vector<Axes>& panels, std::size_t k);
 
 /// Two of them.
 std::pair<Axes, Axes> stacked_axes(DrawList& list, int width, int height, Range x, Range top, Range bottom,

@@ -407,7 +407,7 @@ Figure field_figure(const World& world, const PotentialFieldSpec& spec, const Re
   // its title "U" above it, below the plot's top: clear of the subtitle
   const Box bar{box.x1 + 25, box.y0 + 24, box.x1 + 43, box.y1};
   list.colormap_rectangle({bar.x0, bar.y0}, {bar.x1, bar.y1}, 1, 1, 0, 0, kLevels);
-  const auto ticks = nice_ticks(lo, hi, 6, static_cast<std::size_t>(std::max(2.0, bar.height() / 21 + 1)));
+  const auto ticks = ticks_fitting(lo, hi, bar.height(), 6);
   for (double t : ticks) {
     const double y = bar.y1 - bar.height() * (t - lo) / (hi - lo);
     list.line({bar.x1, y}, {bar.x1 + 4, y}, 1.2, colors::axis);
@@ -416,7 +416,7 @@ Figure field_figure(const World& world, const PotentialFieldSpec& spec, const Re
   }
   font().draw(list, "U", {0.5 * (bar.x0 + bar.x1), bar.y0 - 8}, 15, colors::text, Align::center, VAlign::bottom);
   std::ostringstream note;
-  note << describe_run(world) << " · colour clipped at U = " << std::setprecision(3) << hi << " (90th percentile)";
+  note << describe_run(world) << "\ncolour clipped at U = " << std::setprecision(3) << hi << " (90th percentile)";
   draw_title(list, font(), width, "Potential field U and −∇U", note.str());
   return fig;
 }

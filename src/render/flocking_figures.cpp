@@ -71,15 +71,15 @@ static Figure components_figure(const World& world, const FlockingOutcome& o, in
   note << describe_run(world);  // the network's radius among the rest
   // what the upper panel shows, in words: the outcome, not the setting
   if (o.final_components > 1) {
-    note << " · fragmented: " << o.final_components << " groups at the end";
+    note << "\nfragmented: " << o.final_components << " groups at the end";
     if (o.initial_components > 1)
       note << ", " << o.initial_components << " at the start";
     else if (o.fragmented_at)
       note << ", apart from t = " << *o.fragmented_at << " s";
   } else if (o.max_components > 1) {
-    note << " · in up to " << o.max_components << " pieces, whole again at the end";
+    note << "\nin up to " << o.max_components << " pieces, whole again at the end";
   } else {
-    note << " · connected throughout";
+    note << "\nconnected throughout";
   }
   draw_title(list, font(), width, "Fragmentation and separation", note.str());
   return fig;
@@ -114,10 +114,10 @@ Figure lattice_figure(const World& world, const LatticeOutcome& l, int width, in
   const std::vector<Axes> panels = stacked_panels(list, width, height, t, ranges);
   for (std::size_t p = 0; p < panels.size(); ++p) {
     panels[p].draw_line(list, lines[p], 2.2, robot_color(p));
-    panels[p].draw_frame(list, font(), p + 1 == panels.size() ? "time t [s]" : "", titles[p], p + 1 == panels.size());
+    panels[p].draw_frame(list, font(), bottom_of_column(panels, p) ? "time t [s]" : "", titles[p], bottom_of_column(panels, p));
   }
   std::ostringstream note;
-  note << describe_run(world) << " · d = " << l.d << " m, r = " << l.r << " m";
+  note << describe_run(world) << "\nd = " << l.d << " m, r = " << l.r << " m";
   draw_title(list, font(), width,
              "Towards an α-lattice: deviation energy, connectivity, velocity mismatch, obstacle contacts", note.str());
   return fig;

@@ -33,12 +33,12 @@ Figure metrics_figure(const World& world, const std::vector<MetricSeries>& metri
   const std::vector<Axes> panels = stacked_panels(list, width, height, t, ranges);
   for (std::size_t p = 0; p < panels.size(); ++p) {
     panels[p].draw_line(list, lines[p], 2.2, robot_color(p));
-    const bool last = p + 1 == panels.size();
+    const bool last = bottom_of_column(panels, p);
     panels[p].draw_frame(list, font(), last ? "time t [s]" : "", metrics[p].name, last);
   }
   std::ostringstream note;
   note << describe_run(world);
-  if (metrics.size() > shown) note << " · " << metrics.size() - shown << " more in metrics.csv";
+  if (metrics.size() > shown) note << "\n" << metrics.size() - shown << " more in metrics.csv";
   draw_title(list, font(), width, "Metrics over time", note.str());
   return fig;
 }

@@ -81,6 +81,18 @@ std::vector<double> nice_ticks(double lo, double hi, int target, std::size_t at_
   return ticks;
 }
 
+std::vector<double> ticks_fitting(double lo, double hi, double pixels, int target) {
+  // labels a line and a half of tick text apart at least
+  const double apart = 1.6 * kTickFont;
+  auto fit = static_cast<std::size_t>(std::max(1.0, std::floor(pixels / apart) + 1));
+  auto ticks = nice_ticks(lo, hi, target, fit);
+  while (ticks.size() > 1 && (ticks[1] - ticks[0]) / (hi - lo) * pixels < apart) {
+    fit = ticks.size() - 1;
+    ticks = nice_ticks(lo, hi, target, fit);
+  }
+  return ticks;
+}
+
 std::string tick_label(double value, double spacing) {
   const int decimals = std::clamp(static_cast<int>(std::ceil(-std::log10(spacing) - 1e-9)), 0, 8);
   char text[64];
@@ -141,15 +153,36 @@ std::string power_of_ten_label(int k) {
   return s;
 }
 
+std::vector<double> Axes::x_ticks() const {
+  // as few as keep each label 8 px clear of the next
+  const Font& font = Font::standard();
+  std::size_t fit = SIZE_MAX;
+  std::vector<double> ticks = nice_ticks(x_.lo, x_.hi, std::max(3, static_cast<int>(box_.width() / 110)), fit);
+  while (ticks.size() > 1) {
+    const double spacing = ticks[1] - ticks[0];
+    double widest = 0.0;
+    for (double t : ticks) widest = std::max(widest, font.width(tick_label(t, spacing), kTickFont));
+    if (spacing * sx_ >= widest + 8) break;
+    fit = ticks.size() - 1;
+    ticks = nice_ticks(x_.lo, x_.hi, std::max(3, static_cast<int>(box_.width() / 110)), fit);
+  }
+  return ticks;
+}
+
 std::vector<double> Axes::y_ticks() const {
   // labels a line and a half of tick text apart at least
-  const auto fit = static_cast<std::size_t>(std::max(1.0, std::floor(box_.height() / (1.6 * kTickFont)) + 1));
-  const auto ticks = nice_ticks(y_.lo, y_.hi, std::max(3, static_cast<int>(box_.height() / 70)), fit);
+  const auto ticks = ticks_fitting(y_.lo, y_.hi, box_.height(), std::max(3, static_cast<int>(box_.height() / 70)));
   if (!log_y_) return ticks;
   // whole powers; over too few decades for four of them, 2 and 5 times them too, then every digit
   const double step = std::max(1.0, ticks.size() > 1 ? std::round(ticks[1] - ticks[0]) : 1.0);
   std::vector<double> powers;
   for (double k = std::ceil(y_.lo / step) * step; k <= y_.hi; k += step) powers.push_back(k);
+  const auto fit = static_cast<std::size_t>(std::floor(box_.height() / (1.6 * kTickFont)) + 1);
+  const auto crowded = [&](const std::vector<double>& t) {
+    for (std::size_t k = 1; k < t.size(); ++k)
+      if ((t[k] - t[k - 1]) * sy_ < 1.6 * kTickFont) return true;
+    return false;
+  };
   for (const std::vector<int>& digits : {std::vector<int>{2, 5}, std::vector<int>{2, 3, 4, 5, 6, 7, 8, 9}}) {
     if (powers.size() >= std::min<std::size_t>(4, fit)) break;
     const std::vector<double> whole = powers;
@@ -160,7 +193,7 @@ std::vector<double> Axes::y_ticks() const {
         if ((d == 1 || std::find(digits.begin(), digits.end(), d) != digits.end()) && t >= y_.lo && t <= y_.hi)
           powers.push_back(t);
       }
-    if (powers.size() > fit) {  // the digits between do not fit: the powers alone
+    if (crowded(powers)) {  // the digits between do not fit: the powers alone
       powers = whole;
       break;
     }
@@ -183,7 +216,7 @@ Vec2 Axes::to_pixel(Vec2 d) const {
 
 void Axes::draw_background(DrawList& list) const {
   list.rectangle({box_.x0, box_.y0}, {box_.x1, box_.y1}, colors::white);
-  for (double t : nice_ticks(x_.lo, x_.hi, std::max(3, static_cast<int>(box_.width() / 110))))
+  for (double t : x_ticks())
     list.line(to_pixel({t, y_.lo}), to_pixel({t, y_.hi}), 1.0, colors::grid);
   for (double t : y_ticks()) list.line(to_pixel({x_.lo, t}), to_pixel({x_.hi, t}), 1.0, colors::grid);
 }
@@ -200,7 +233,7 @@ void Axes::draw_frame(DrawList& list, const Font& font, const std::string& x_tit
   // x ticks and labels: numbers, or the category names at 0, 1, 2, ...
   std::vector<double> xt;
   for (std::size_t k = 0; k < x_categories_.size(); ++k) xt.push_back(static_cast<double>(k));
-  if (x_categories_.empty()) xt = nice_ticks(x_.lo, x_.hi, std::max(3, static_cast<int>(box_.width() / 110)));
+  if (x_categories_.empty()) xt = x_ticks();
   for (std::size_t k = 0; k < xt.size(); ++k) {
     const Vec2 p = to_pixel({xt[k], y_.lo});
     list.rectangle({std::floor(p.x), y1 + 1}, {std::floor(p.x) + 1, y1 + 1 + kTickLength}, c);
@@ -227,22 +260,30 @@ void Axes::draw_frame(DrawList& list, const Font& font, const std::string& x_tit
     font.draw(list, x_title, {0.5 * (box_.x0 + box_.x1), box_.y1 + kTickLength + 24}, kTitleFont, colors::text,
               Align::center, VAlign::top);
   if (!y_title.empty()) {
-    // a title longer than its panel goes on two lines, broken at the space nearest its middle, the
-    // second nearer the axis; each still longer is shortened
+    // a title longer than its panel goes on as many lines as the room left of the ticks takes,
+    // broken between words, the last nearest the axis; a line still too long is shortened
     const double room = box_.height() + 16, x = box_.x0 - kTickLength - 18 - widest;
-    std::vector<std::string> lines{y_title};
-    if (font.width(y_title, kTitleFont) > room && x - kTitleFont > 4) {
-      std::size_t best = std::string::npos;
-      const auto off_middle = [&](std::size_t at) { return std::abs(2.0 * static_cast<double>(at) - static_cast<double>(y_title.size())); };
-      for (std::size_t at = y_title.find(' '); at != std::string::npos; at = y_title.find(' ', at + 1))
-        if (best == std::string::npos || off_middle(at) < off_middle(best)) best = at;
-      if (best != std::string::npos) lines = {y_title.substr(0, best), y_title.substr(best + 1)};
+    const double line_gap = kTitleFont * 1.25;
+    const auto most = static_cast<std::size_t>(std::max(1.0, std::floor((x - kTitleFont / 2 - 2) / line_gap) + 1));
+    std::vector<std::string> lines;
+    std::string current;
+    for (std::size_t from = 0; from <= y_title.size();) {
+      const std::size_t space = std::min(y_title.find(' ', from), y_title.size());
+      const std::string word = y_title.substr(from, space - from);
+      const std::string joined = current.empty() ? word : current + " " + word;
+      if (!current.empty() && font.width(joined, kTitleFont) > room && lines.size() + 1 < most) {
+        lines.push_back(current);
+        current = word;
+      } else {
+        current = joined;
+      }
+      from = space + 1;
     }
-    const double line = kTitleFont * 1.1;
+    lines.push_back(current);
     for (std::size_t k = 0; k < lines.size(); ++k)
       font.draw_vertical(list, shortened(font, lines[k], room, kTitleFont),
-                         {x - line * static_cast<double>(lines.size() - 1 - k), 0.5 * (box_.y0 + box_.y1)}, kTitleFont,
-                         colors::text);
+                         {x - line_gap * static_cast<double>(lines.size() - 1 - k), 0.5 * (box_.y0 + box_.y1)},
+                         kTitleFont, colors::text);
   }
 }
 
@@ -436,8 +477,9 @@ std::pair<std::size_t, std::size_t> Axes::clearest_corner(const Font& font, cons
   std::size_t best = 0, least = SIZE_MAX;
   for (std::size_t c = 0; c < 4 && least > 0; ++c) {
     Box b = legend_box(font, entries, kCorners[c][0], kCorners[c][1]);
+    const bool inside = b.x0 >= box_.x0 && b.x1 <= box_.x1 && b.y0 >= box_.y0 && b.y1 <= box_.y1;
     b = {b.x0 - 8, b.y0 - 8, b.x1 + 8, b.y1 + 8};  // not even touching: markers have a size
-    std::size_t covered = 0;
+    std::size_t covered = inside ? 0 : data.size() + 1;  // a legend larger than the plot covers all
     for (Vec2 p : data) covered += b.contains(to_pixel(p)) ? 1 : 0;
     if (covered < least) best = c, least = covered;
   }
@@ -498,6 +540,7 @@ bool plotted_in(const DrawList& list, const Box& box) {
 bool Axes::legend_clear_at(const DrawList& list, const Font& font, const std::vector<LegendEntry>& entries, bool left,
                            bool bottom) const {
   const Box b = legend_box(font, entries, left, bottom);
+  if (b.x0 < box_.x0 || b.x1 > box_.x1 || b.y0 < box_.y0 || b.y1 > box_.y1) return false;  // larger than the plot
   return plotted_in(list, {b.x0 - 1, b.y0 - 1, b.x1 + 1, b.y1 + 1}) == false;
 }
 

@@ -320,11 +320,11 @@ Figure lines_figure(const Study& study, const std::vector<GridPointStats>& stats
   for (std::size_t k = 0; k < panels.size(); ++k) {
     if (!numeric) axes[k].set_x_categories(names);
     draw_panel(list, axes[k], panels[k], !numeric);
-    const bool last = k + 1 == panels.size();
+    const bool last = bottom_of_column(axes, k);
     axes[k].draw_frame(list, font(), last ? study.spec().axes[0].key : "", specs[k].y_title, last);
     // one legend for lines that are the same in every panel (the other keys' values)
     if (has_legend(k) && right > kRight)
-      axes[k].draw_legend_outside(list, font(), legend_of(panels[k]));
+      row_end(axes, k).draw_legend_outside(list, font(), legend_of(panels[k]));
     else if (has_legend(k))
       axes[k].draw_legend_clear_of(list, font(), legend_of(panels[k]), data_points(panels[k]));
   }
@@ -411,11 +411,16 @@ void heat_panel(DrawList& list, const Study& study, const std::vector<GridPointS
                     Align::center, VAlign::middle);
     }
   }
-  // the grid's labels: the values themselves, the numbers the user chose
-  for (std::size_t i = 0; i < nx; ++i)
+  // the grid's labels: the values themselves, the numbers the user chose — every k-th where cells
+  // are narrower than their labels (the first always)
+  double widest = 0.0;
+  for (std::size_t i = 0; i < nx; ++i) widest = std::max(widest, font().width(study.value_label(0, i), 13));
+  const auto every_x = static_cast<std::size_t>(std::ceil((widest + 6) / cw));
+  const auto every_y = static_cast<std::size_t>(std::ceil(1.3 * 13 / ch));
+  for (std::size_t i = 0; i < nx; i += std::max<std::size_t>(1, every_x))
     font().draw(list, study.value_label(0, i), {box.x0 + cw * (static_cast<double>(i) + 0.5), box.y1 + 8}, 13,
                 colors::text, Align::center, VAlign::top);
-  for (std::size_t j = 0; j < ny; ++j)
+  for (std::size_t j = 0; j < ny; j += std::max<std::size_t>(1, every_y))
     font().draw(list, study.value_label(1, j), {box.x0 - 8, box.y1 - ch * (static_cast<double>(j) + 0.5)}, 13,
                 colors::text, Align::right, VAlign::middle);
   font().draw(list, study.spec().axes[0].key, {0.5 * (box.x0 + box.x1), box.y1 + 32}, 15, colors::text, Align::center,
@@ -426,7 +431,7 @@ void heat_panel(DrawList& list, const Study& study, const std::vector<GridPointS
   // the colour bar
   const Box bar{box.x1 + 14, box.y0, box.x1 + 28, box.y1};
   list.colormap_rectangle({bar.x0, bar.y0}, {bar.x1, bar.y1}, 1, 1, 0, 0, 0);
-  const std::vector<double> ticks = nice_ticks(values.lo, values.hi, 5);
+  const std::vector<double> ticks = ticks_fitting(values.lo, values.hi, bar.height(), 5);
   for (double t : ticks) {
     if (t < values.lo || t > values.hi) continue;
     const double y = bar.y1 - bar.height() * (t - values.lo) / (values.hi - values.lo);

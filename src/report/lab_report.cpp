@@ -1,5 +1,7 @@
 #include "swarmbox/report/lab_report.hpp"
 
+#include "swarmbox/report/print_figures.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <fstream>
@@ -12,6 +14,7 @@
 #include "report_notes.hpp"
 #include "report_style.hpp"
 #include "swarmbox/report/law_description.hpp"
+#include "swarmbox/report/print_figures.hpp"
 #include "swarmbox/report/tex_mathml.hpp"
 #include "swarmbox/version.hpp"
 
@@ -41,6 +44,9 @@ double png_inches(const std::string& bytes) {
 
 struct PlacedFigure {
   fs::path file;
+  std::string svg;  // drawn again for print (print_figures.hpp); empty: the run's PNG, `raster_because`
+  std::string raster_because;
+  bool wide = false;  // across the page
   std::size_t source = 0;
   std::string what;     // "positions over time"
   std::string context;  // "Consensus on the path P4, N = 4, k = 1" (HTML)
@@ -101,10 +107,10 @@ std::string read_bytes(const fs::path& file) {
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
-std::string data_uri(const fs::path& png) {
-  const std::string bytes = read_bytes(png);
+// The bytes as a data: URI of that media type.
+std::string data_uri_of(const std::string& bytes, const std::string& media_type) {
   static const char* alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out = "data:image/" + std::string(bytes.rfind("\xff\xd8", 0) == 0 ? "jpeg" : "png") + ";base64,";
+  std::string out = "data:" + media_type + ";base64,";
   out.reserve(out.size() + bytes.size() * 4 / 3 + 4);
   std::size_t i = 0;
   for (; i + 2 < bytes.size(); i += 3) {
@@ -121,6 +127,11 @@ std::string data_uri(const fs::path& png) {
     out += '=';
   }
   return out;
+}
+
+std::string data_uri(const fs::path& picture) {
+  const std::string bytes = read_bytes(picture);
+  return data_uri_of(bytes, bytes.rfind("\xff\xd8", 0) == 0 ? "image/jpeg" : "image/png");
 }
 
 // A folder's label in the notes' paths and in errors: its name.
@@ -142,7 +153,11 @@ class Document {
   explicit Document(const LabReportInput& in) : in_(in) {
     for (std::size_t s = 0; s < in.sources.size(); ++s) {
       const ReportSource& src = in.sources[s];
-      for (const std::string& f : src.figures) add_figure(s, src.folder / f, src.world, "");
+      // figures printed a column wide first, two abreast, then those across the page
+      std::vector<std::string> order = src.figures;
+      if (in_.print_figures)
+        std::stable_partition(order.begin(), order.end(), [](const std::string& f) { return !print_size(f).full_width; });
+      for (const std::string& f : order) add_figure(s, src.folder / f, src.world, "");
     }
     if (!in.notes.empty()) {
       notes_ = std::make_unique<Notes>(in.notes, in.notes_file.filename().string());
@@ -161,10 +176,21 @@ class Document {
 
   std::size_t figure_count() const { return figures_.size(); }
 
+  std::vector<std::string> raster_figures() const {
+    std::vector<std::string> out;
+    for (std::size_t i : print_order_) {
+      const PlacedFigure& f = figures_[i];
+      if (in_.print_figures && f.svg.empty())
+        out.push_back("Figure " + std::to_string(f.number) + " (" + folder_name(f.file.parent_path()) + "/" +
+                      f.file.filename().string() + ") is the run's PNG: " + f.raster_because);
+    }
+    return out;
+  }
+
   double smallest_print_scale() const {
     double smallest = 1.0;
     for (const PlacedFigure& f : figures_)
-      if (const double inches = png_inches(read_bytes(f.file)); inches > 0)
+      if (const double inches = f.svg.empty() ? png_inches(read_bytes(f.file)) : 0; inches > 0)
         smallest = std::min(smallest, kFigurePrintWidth / inches);
     return smallest;
   }
@@ -176,6 +202,10 @@ class Document {
     f.file = file;
     f.source = s;
     f.what = what_of(file.filename().string(), world, src.swept_keys);
+    if (in_.print_figures) {
+      f.svg = in_.print_figures->svg(file, f.raster_because);
+      if (!f.svg.empty()) f.wide = print_size(file.filename().string()).full_width;
+    }
     std::string name = html::escape(world.name);
     if (src.sweep && run_label.empty()) {
       std::string labels;
@@ -526,8 +556,9 @@ class Document {
     for (std::size_t i : print_order_) {
       const PlacedFigure& f = figures_[i];
       if (f.source != s) continue;
-      out += "<figure id=\"figure-" + std::to_string(f.number) + "\"><img alt=\"" + html::escape(f.what) + "\" src=\"" +
-             data_uri(f.file) + "\"><figcaption><b>Figure " + std::to_string(f.number) + ":</b> " + html::escape(f.what) +
+      out += "<figure id=\"figure-" + std::to_string(f.number) + "\"" + (f.wide ? " class=\"wide\"" : "") +
+             "><img alt=\"" + html::escape(f.what) + "\" src=\"" +
+             (f.svg.empty() ? data_uri(f.file) : data_uri_of(f.svg, "image/svg+xml")) + "\"><figcaption><b>Figure " + std::to_string(f.number) + ":</b> " + html::escape(f.what) +
              "; " + f.context + ".</figcaption></figure>\n";
       if (const std::string notes = notes_after(f.number); !notes.empty())
         out += "</div>\n" + notes + "<div class=\"figures\">\n";
@@ -650,7 +681,7 @@ std::string last_name(const std::string& author) {
 LabReport lab_report(const LabReportInput& input) {
   if (input.sources.empty()) throw std::invalid_argument("a report needs at least one run or sweep folder");
   const Document doc(input);
-  return {doc.html(), doc.figure_count(), doc.smallest_print_scale()};
+  return {doc.html(), doc.figure_count(), doc.smallest_print_scale(), doc.raster_figures()};
 }
 
 std::string report_file_name(const ReportSpec& spec, const std::vector<ReportSource>& sources,

@@ -68,6 +68,7 @@ table.params td.sym { min-width: 12mm; }
 table.matrix td { text-align: right; padding: 0.2mm 2mm; border: 0; }
 div.figures { display: grid; grid-template-columns: 1fr 1fr; gap: 2.5mm 4mm; margin: 2mm 0; }
 figure { margin: 0; break-inside: avoid; }
+figure.wide { grid-column: 1 / -1; }
 figure img { width: 100%; display: block; }
 figcaption { font: 7.5pt/1.3 "DejaVu Sans", sans-serif; margin-top: 0.8mm; color: #222; }
 div.notes { margin: 1.5mm 0 2mm; }

@@ -237,6 +237,12 @@ std::vector<std::vector<std::string>> study_table(const Study& study, const std:
   return table;
 }
 
+std::string study_compare_subtitle(const Study& study, std::size_t runs) {
+  std::string keys;
+  for (const SweepSpec& a : study.spec().axes) keys += (keys.empty() ? "" : ", ") + a.key;
+  return std::to_string(runs) + " runs of " + study.base().name + ", " + keys + " varied";
+}
+
 std::string study_table_note(const Study& study) {
   if (study.seeds_per_point() <= 1) return "";
   return "Each cell: the mean over the grid point's " + std::to_string(study.seeds_per_point()) +
@@ -286,9 +292,7 @@ std::vector<fs::path> write_study_outputs(const Study& study, const std::vector<
     compare.font_scale = options.font_scale;
     compare.svg = options.svg;
     compare.pdf = options.pdf;
-    std::string keys;
-    for (const SweepSpec& a : study.spec().axes) keys += (keys.empty() ? "" : ", ") + a.key;
-    compare.subtitle = std::to_string(runs.size()) + " runs of " + study.base().name + ", " + keys + " varied";
+    compare.subtitle = study_compare_subtitle(study, runs.size());
     for (const fs::path& f : write_comparison(runs, labels, folder, compare, cancel)) drawn.push_back(f);
   }
   written.insert(written.end(), drawn.begin(), drawn.end());

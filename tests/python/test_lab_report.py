@@ -7,7 +7,7 @@ import subprocess
 
 import pytest
 
-from conftest import SOURCE, world_path
+from conftest import SOURCE, word_sizes, world_path
 
 NOTES = """We compare the four graphs on N = 4 robots from one shared initial condition.
 
@@ -103,10 +103,18 @@ def test_the_consensus_lab_prints_to_at_most_six_a4_pages_with_every_figure(bina
     text = pdf_text(pdf)
     numbers = sorted({int(n) for n in re.findall(r"Figure (\d+):", text)})
     assert numbers == list(range(1, expected + 1))
+    # every figure drawn again for the size it prints, as vector: no raster image in the PDF (the
+    # lab's figures have no frames, filmstrips or photographs)
     listing = subprocess.run([poppler("pdfimages"), "-list", str(pdf)], capture_output=True, text=True,
                              check=True).stdout
     images = [line for line in listing.splitlines()[2:] if line.split()[2] == "image"]
-    assert len(images) >= expected
+    assert images == []
+    assert "is the run's PNG" not in done.stderr
+    # every word of it — tick labels, legends and axis titles too — at least 6 pt high (7 pt type)
+    words = word_sizes(pdf)
+    assert len(words) > 1000
+    small = [(w, round(h, 2)) for w, h in words if h < 6.0]
+    assert not small, small[:10]
 
     first = pdf_text(pdf, 1)
     assert "Consensus over communication graphs" in first

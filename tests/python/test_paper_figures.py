@@ -8,29 +8,15 @@ import subprocess
 
 import pytest
 
-from conftest import world_path
+from conftest import word_sizes, world_path
 
 
-def word_sizes(pdf):
-    """Each word of the PDF with its type size in points, and the page's size (pdftotext -bbox-layout).
-    A word's box is as tall as its type reading across and as wide reading up (a y axis's title):
-    a line of several characters reads the way it is longer, a single character is as tall as its
-    larger side."""
-    html = subprocess.run([shutil.which("pdftotext"), "-bbox-layout", str(pdf), "-"], capture_output=True, text=True,
+def page_size(pdf):
+    """The page's width and height in points."""
+    html = subprocess.run([shutil.which("pdftotext"), "-bbox", str(pdf), "-"], capture_output=True, text=True,
                           check=True).stdout
     page = re.search(r'<page width="([\d.]+)" height="([\d.]+)"', html)
-    number = r'="([\d.]+)"'
-    box = r'xMin' + number + r' yMin' + number + r' xMax' + number + r' yMax' + number
-    words = []
-    for line in re.finditer(r'<line ' + box + r'>(.*?)</line>', html, re.S):
-        lw, lh = float(line.group(3)) - float(line.group(1)), float(line.group(4)) - float(line.group(2))
-        inside = re.findall(r'<word ' + box + r'>([^<]*)</word>', line.group(5))
-        letters = sum(len(w[4]) for w in inside)
-        for x0, y0, x1, y1, text in inside:
-            w, h = float(x1) - float(x0), float(y1) - float(y0)
-            size = max(w, h) if letters == 1 else (w if lh > lw else h)
-            words.append((text, size))
-    return (float(page.group(1)), float(page.group(2))), words
+    return float(page.group(1)), float(page.group(2))
 
 
 @pytest.mark.parametrize("world", ["consensus_all_to_all_5.yaml", "unicycle_two_obstacles.yaml"])
@@ -43,7 +29,7 @@ def test_a_column_wide_paper_pdf_prints_its_type_at_seven_points(tmp_path, binar
     pdfs = sorted(out.glob("*.pdf"))
     assert len(pdfs) >= 4
     for pdf in pdfs:
-        (width, height), words = word_sizes(pdf)
+        (width, height), words = page_size(pdf), word_sizes(pdf)
         # \includegraphics[width=\columnwidth] of it prints at its own size: 3.35 × 2.2 in
         assert width == pytest.approx(3.35 * 72, abs=0.5) and height == pytest.approx(2.2 * 72, abs=0.5), pdf.name
         assert len(words) > 10, pdf.name
@@ -54,3 +40,21 @@ def test_a_column_wide_paper_pdf_prints_its_type_at_seven_points(tmp_path, binar
     # the PNG beside it has the inches' pixels at the dpi
     png = (out / "trajectories.png").read_bytes()
     assert struct.unpack(">II", png[16:24]) == (1006, 660)
+
+
+def test_python_outputs_take_inches_and_the_paper_context(tmp_path):
+    if not shutil.which("pdftotext"):
+        pytest.skip("pdftotext (Debian poppler-utils) reads the words back")
+    import swarmbox as sb
+    world = sb.load_world(world_path("consensus_graph_path.yaml"), set={"time.duration": 2})
+    # the dpi may come after the size: inches make pixels at the dpi, whatever the order
+    sim = sb.Simulation(world, outputs={"size": "3.35x2.2in", "context": "paper", "dpi": 200, "pdf": True})
+    sim.run()
+    sim.write_outputs(str(tmp_path / "run"))
+    png = (tmp_path / "run" / "positions.png").read_bytes()
+    assert struct.unpack(">II", png[16:24]) == (670, 440)
+    words = word_sizes(tmp_path / "run" / "positions.pdf")
+    assert words and min(h for _, h in words) >= 6.0
+    assert max(h for _, h in words) < 13
+    with pytest.raises(ValueError, match="paper, notebook or talk"):
+        sb.Simulation(world, outputs={"context": "poster"})

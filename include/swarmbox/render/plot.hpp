@@ -36,6 +36,9 @@ struct Box {
 /// About `target` evenly spaced values at 1, 2 or 5 × 10^k covering [lo, hi]: at least four, and
 /// at most `at_most` (as many as fit the axis; one at the least).
 std::vector<double> nice_ticks(double lo, double hi, int target, std::size_t at_most = SIZE_MAX);
+/// nice_ticks for an axis `pixels` long: as few as keep neighbouring labels a line and a half of
+/// tick text apart.
+std::vector<double> ticks_fitting(double lo, double hi, double pixels, int target);
 /// A tick's text: as many decimals as the spacing needs, "−" for minus.
 std::string tick_label(double value, double spacing);
 
@@ -103,6 +106,7 @@ class Axes {
                    bool bottom = false) const;
 
  private:
+  std::vector<double> x_ticks() const;
   std::vector<double> y_ticks() const;
   std::pair<std::size_t, std::size_t> clearest_corner(const Font& font, const std::vector<LegendEntry>& entries,
                                                       const std::vector<Vec2>& data) const;

@@ -13,6 +13,8 @@
 
 namespace swarmbox {
 
+class PrintFigures;
+
 /// The page's generator tag: what marks a file as a report swarmbox wrote (and may replace).
 inline constexpr char kReportGenerator[] = "<meta name=\"generator\" content=\"swarmbox report\">";
 
@@ -22,6 +24,8 @@ struct LabReportInput {
   std::string notes;                 ///< the notes' Markdown; empty: none
   std::filesystem::path notes_file;  ///< where it was read (images resolve from its folder)
   std::string date;                  ///< the footer's date (spec.date when given)
+  /// Draws the figures again for the size they print (vector); null: the runs' PNGs as they are
+  PrintFigures* print_figures = nullptr;
 };
 
 struct LabReport {
@@ -29,7 +33,9 @@ struct LabReport {
   std::size_t figure_count = 0;
   /// The smallest share of its own size a figure prints at (its PNG's inches against the half page
   /// it gets): a 1280 px figure at 100 dpi prints at 0.26, its text a quarter of its size in points.
-  double smallest_print_scale = 1.0;
+  double smallest_print_scale = 1.0;  ///< over the figures printed as their PNGs
+  /// "Figure 3 (a2a5/field.png) is the run's PNG: why": those print_figures could not draw again
+  std::vector<std::string> raster_figures;
 };
 
 /// The whole page. Throws std::invalid_argument naming the notes' file, line and column when an

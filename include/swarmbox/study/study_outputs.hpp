@@ -48,6 +48,8 @@ std::vector<std::string> headline_metrics(const Study& study);
 std::vector<std::vector<std::string>> study_table(const Study& study, const std::vector<GridPointStats>& stats);
 /// What a cell of that table holds, said under it (over several seeds: mean ± half-width, n); "" for one seed.
 std::string study_table_note(const Study& study);
+/// The subtitle of a study's compare_*.png: "4 runs of NAME, network varied".
+std::string study_compare_subtitle(const Study& study, std::size_t runs);
 
 struct StudyOutputOptions {
   int width = 1280, height = 720;
