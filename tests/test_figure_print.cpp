@@ -30,9 +30,11 @@ struct PrintSize {
   int height() const { return static_cast<int>(std::lround(height_in * 100 / context_scale(context))); }
 };
 
-// and the report's own: a column 3.35 × 2.05 in, the page's width 6.86 × 2.4 in (print_figures.cpp)
+// and the report's own: a column 3.35 × 2.05 in, the page's width 6.86 × 2.4 in (print_figures.cpp);
+// the smallest and largest a paper's or a screen's figure is, and the other contexts
 const PrintSize kSizes[] = {{3.35, 2.2, "paper"},  {6.9, 3.0, "paper"},  {12.8, 7.2, "notebook"},
-                            {3.35, 2.05, "paper"}, {6.86, 2.4, "paper"}};
+                            {3.35, 2.05, "paper"}, {6.86, 2.4, "paper"},  {3.0, 2.0, "paper"},
+                            {16.0, 9.0, "notebook"}, {6.9, 3.0, "notebook"}, {12.8, 7.2, "talk"}};
 
 // A run's figures, from a short run of a shipped world.
 std::vector<Figure> run_figures(const std::string& world_file, const std::vector<Override>& overrides, int w, int h) {

@@ -132,7 +132,8 @@ Figure overlaid_trajectories(const std::vector<RunOnDisk>& runs, const std::vect
   legend.push_back({"end", colors::axis, LegendEntry::disc});
   if (goal_of(runs[0].world)) legend.push_back({"goal", colors::goal, LegendEntry::target});
   if (!predicted_points(runs[0].summary).empty())
-    legend.push_back({"predicted meeting point", colors::meeting, LegendEntry::diamond});
+    legend.push_back({width < kRoomyWidth ? "predicted point" : "predicted meeting point", colors::meeting,
+                      LegendEntry::diamond});
   if (!shared) legend.push_back({"obstacles: each run's, in its colour", colors::obstacle, LegendEntry::ring});
   axes.draw_frame(list, font(), "x [m]", "y [m]");
   if (right > kRight)
@@ -285,7 +286,8 @@ Figure disagreement_overlay(const std::vector<RunOnDisk>& runs, const std::vecto
     axes.draw_line(list, predicted, 1.6, mix(run_color(r), colors::black, 0.35), Stroke::dashed);
     legend.push_back({entry, run_color(r), LegendEntry::line});
   }
-  if (consensus) legend.push_back({"dashed: predicted decay", colors::axis, LegendEntry::dashed});
+  if (consensus)
+    legend.push_back({width < kRoomyWidth ? "dashed: predicted" : "dashed: each run's predicted decay", colors::axis, LegendEntry::dashed});
   axes.draw_frame(list, font(), "time t [s]",
                   consensus ? "disagreement max ‖p_i − centroid‖ [m]" : "velocity disagreement max ‖v_i − v̄‖ [m/s]");
   if (right > kRight)

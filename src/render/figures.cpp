@@ -93,9 +93,11 @@ void draw_reference(DrawList& list, const ReferenceCircle& c, const Axes& axes) 
   }
 }
 
+// `compact`: the short labels a column's figure has room for (the numbers are the summary's)
 std::vector<LegendEntry> scene_legend(const World& world, const std::vector<std::size_t>& robots,
                                       const RunResult* result = nullptr,
-                                      const std::optional<ReferenceCircle>& reference = std::nullopt) {
+                                      const std::optional<ReferenceCircle>& reference = std::nullopt,
+                                      bool compact = false) {
   std::vector<LegendEntry> entries;
   if (robots.size() <= kLegendRobots)
     for (std::size_t i : robots)
@@ -107,7 +109,8 @@ std::vector<LegendEntry> scene_legend(const World& world, const std::vector<std:
   if (!robot_goals(world).empty()) entries.push_back({"each robot's goal", colors::goal, LegendEntry::cross});
   if (reference) {
     std::ostringstream label;
-    label << "reference circle, R = " << reference->radius << " m";
+    label << "reference circle";
+    if (!compact) label << ", R = " << reference->radius << " m";
     entries.push_back({label.str(), reference_color(), LegendEntry::dashed});
   }
   const bool points =
@@ -120,9 +123,10 @@ std::vector<LegendEntry> scene_legend(const World& world, const std::vector<std:
   if (points) entries.push_back({"point obstacle", colors::black, LegendEntry::cross});
   // a prediction named as one: robots that repel gather round the point without meeting there
   if (result && result->consensus && !result->consensus->predicted.points.empty())
-    entries.push_back({result->consensus->repulsion ? "predicted centre (they gather round it, apart)"
-                       : result->consensus->predicted.points.size() > 1 ? "predicted meeting points"
-                                                                        : "predicted meeting point",
+    entries.push_back({result->consensus->repulsion ? (compact ? "predicted centre (apart)"
+                                                                : "predicted centre (they gather round it, apart)")
+                       : result->consensus->predicted.points.size() > 1 ? (compact ? "predicted points" : "predicted meeting points")
+                                                                        : (compact ? "predicted point" : "predicted meeting point"),
                        colors::meeting, LegendEntry::diamond});
   return entries;
 }
@@ -264,7 +268,7 @@ Figure trajectories_figure(const World& world, const Record& r, int width, int h
   const Range2 extent = world_extent(world, r);
   const auto robots = shown_robots(r.robots(), kMaxPaths);
   const std::optional<ReferenceCircle> reference = reference_circle(world, r);
-  std::vector<LegendEntry> legend = scene_legend(world, robots, result, reference);
+  std::vector<LegendEntry> legend = scene_legend(world, robots, result, reference, width < kRoomyWidth);
   add_user_shapes_to_legend(legend, world, true);
   // the legend in a corner the paths, obstacles and goals leave free; where none does, beside the
   // plot, which narrows to make room (the scale stays the same on both axes)
@@ -457,8 +461,9 @@ static Figure disagreement_figure(const World& world, const ConsensusOutcome& o,
     const double anchor = std::log10(std::max(o.initial_disagreement, kFloor));
     for (double tt : {t.lo, t.hi})
       predicted.push_back({tt, anchor - p.rate_discrete * (tt - o.times.front()) / std::log(10.0)});
-    legend.push_back({std::string(o.prediction_of.empty() ? "predicted" : "predicted for comparison") + " d₀·e^(−" +
-                          tick_label(p.rate_discrete, 0.001) + " t)",
+    // the rate itself where there is room (the subtitle and summary.json give it too)
+    legend.push_back({std::string(o.prediction_of.empty() ? "predicted" : "predicted for comparison") +
+                          (width < kRoomyWidth ? "" : " d₀·e^(−" + tick_label(p.rate_discrete, 0.001) + " t)"),
                       colors::goal, LegendEntry::dashed});
     rates << "measured rate " << *o.measured_rate << " /s over t = " << o.fit_from << "–" << o.fit_to
           << " s · predicted " << p.rate_discrete << " /s (discrete; " << (components ? "the slowest component's k·λ₂ = " : "k·λ₂ = ")
