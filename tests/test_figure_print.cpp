@@ -191,3 +191,23 @@ TEST_CASE("every figure kind at a column, a page and a screen: texts inside, apa
   }
   CHECK(kinds >= 20);
 }
+
+TEST_CASE("trajectories.png rings where each pair first touched, and says so in its legend") {
+  const auto contact_rings = [](const Figure& f) {
+    std::size_t rings = 0;
+    for (const VectorItem& item : f.list.vector_items())
+      if (const auto* r = std::get_if<RingItem>(&item); r && r->color == colors::collision) ++rings;
+    return rings;
+  };
+  const auto legend_says = [](const Figure& f, const std::string& words) {
+    for (const VectorItem& item : f.list.vector_items())
+      if (const auto* t = std::get_if<TextItem>(&item); t && t->text == words) return true;
+    return false;
+  };
+  const std::vector<Figure> touched = run_figures("collision_no_repulsion.yaml", {}, 1280, 720);
+  CHECK(contact_rings(touched[0]) >= 2);  // the mark and its legend glyph
+  CHECK(legend_says(touched[0], "where it touched"));
+  const std::vector<Figure> clear = run_figures("unicycle_two_obstacles.yaml", {{"time.duration", "6"}}, 1280, 720);
+  CHECK(contact_rings(clear[0]) == 0);
+  CHECK_FALSE(legend_says(clear[0], "where it touched"));
+}

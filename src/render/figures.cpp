@@ -144,10 +144,36 @@ void draw_start_and_end(DrawList& list, const World& world, const Record& r, con
   // the heading it had when it came to rest, not where a turning law spun it since; a pose law's last
   const double theta1 = shown_end_heading(r, i, holds_heading_at_rest(world));
   draw_robot(list, model, axes.to_pixel({r.x[last], r.y[last]}), size, theta1, color, true);
-  if (model == Model::double_integrator) {
+  // its velocity at the end, where it still moves: a robot at rest has none to show
+  const bool moving = last < r.vx.size() && std::hypot(double{r.vx[last]}, double{r.vy[last]}) >= kRestSpeed;
+  if (model == Model::double_integrator && moving) {
     const Vec2 p1 = axes.to_pixel({r.x[last], r.y[last]});
     list.arrow(p1, p1 + 3.2 * size * Vec2{std::cos(theta1), -std::sin(theta1)}, 1.8, 8, mix(color, colors::black, 0.3));
   }
+}
+
+// Where each pair first touched (the collision monitor's), a ring in the contact colour round the
+// robot then — the first kMaxContactMarks pairs; how many it drew.
+constexpr std::size_t kMaxContactMarks = 100;
+std::size_t draw_first_contacts(DrawList& list, const World& world, const Record& r, const RunResult* result,
+                                const Axes& axes) {
+  if (!result || r.samples() == 0) return 0;
+  // (kMaxContactMarks is the legend's too)
+  std::size_t drawn = 0;
+  for (const PairContacts& c : result->collisions.pairs) {
+    if (drawn == kMaxContactMarks) break;
+    if (c.pair.a >= r.robots()) continue;
+    // the recorded sample nearest the step it touched at
+    const double t = static_cast<double>(c.first_step) * world.time.dt;
+    const auto after = std::lower_bound(r.time.begin(), r.time.end(), t);
+    std::size_t k = static_cast<std::size_t>(std::min<std::ptrdiff_t>(after - r.time.begin(), static_cast<std::ptrdiff_t>(r.samples()) - 1));
+    if (k > 0 && t - r.time[k - 1] < r.time[k] - t) --k;
+    const std::size_t at = r.at(k, c.pair.a);
+    const double size = robot_glyph_size(world.robots[c.pair.a].radius * axes.pixels_per_unit());
+    list.circle(axes.to_pixel({r.x[at], r.y[at]}), size + 3, 1.6, colors::collision);
+    ++drawn;
+  }
+  return drawn;
 }
 
 // How the bottom panel of a two-panel figure shows headings (unused for other series).
@@ -270,6 +296,11 @@ Figure trajectories_figure(const World& world, const Record& r, int width, int h
   const std::optional<ReferenceCircle> reference = reference_circle(world, r);
   std::vector<LegendEntry> legend = scene_legend(world, robots, result, reference, width < kRoomyWidth);
   add_user_shapes_to_legend(legend, world, true);
+  if (const std::size_t pairs = result ? result->collisions.pairs.size() : 0; pairs > 0)
+    legend.push_back({pairs > kMaxContactMarks ? "first contact (" + std::to_string(kMaxContactMarks) + " of " +
+                                                     std::to_string(pairs) + " pairs)"
+                                               : std::string(pairs == 1 ? "where it touched" : "where each pair first touched"),
+                      colors::collision, LegendEntry::ring});
   // the legend in a corner the paths, obstacles and goals leave free; where none does, beside the
   // plot, which narrows to make room (the scale stays the same on both axes)
   std::vector<Vec2> drawn;
@@ -287,12 +318,13 @@ Figure trajectories_figure(const World& world, const Record& r, int width, int h
   const Axes axes({kLeft, kTop, width - right, height - kBottom}, extent.x, extent.y, true);
   axes.draw_background(list);
   const double line_width = robots.size() > 50 ? 1.0 : 2.0;
-  if (reference) draw_reference(list, *reference, axes);
   for (std::size_t i : robots)
     axes.draw_line(list, path(r, i), line_width, with_alpha(robot_color(i), 0.9), robot_stroke(robots.size(), i));
+  if (reference) draw_reference(list, *reference, axes);  // over the paths that track it, dashed: both show
   // obstacles over the paths: a path through an obstacle (euler, no repulsion) shows as such
   draw_obstacles_and_goal(list, world, axes);
   for (std::size_t i : robots) draw_start_and_end(list, world, r, axes, i);
+  draw_first_contacts(list, world, r, result, axes);
   draw_robot_goals(list, world, axes);
   draw_predicted_points(list, result, axes);
   std::vector<Vec2> final_positions;

@@ -312,3 +312,26 @@ def test_appendix_eigenvalues_wrap_three_to_a_row_and_numbers_never_break(binary
         for row in re.findall(r"<tr>(.*?)</tr>", t, re.S):
             assert row.count("<td>") <= 6, row
     assert "white-space: nowrap" in page  # the stylesheet keeps a number on one line
+
+
+def test_a_run_whose_world_no_longer_gives_its_trajectory_is_printed_as_its_png_and_said_so(binary, tmp_path):
+    run = tmp_path / "path"
+    subprocess.run([binary, "run", world_path("consensus_graph_path.yaml"), "--out", str(run), "-q",
+                    "--set", "time.duration=3"], check=True)
+    page = tmp_path / "page.html"
+    done = subprocess.run([binary, "report", str(run), "--out", str(page)], capture_output=True, text=True, check=True)
+    html = page.read_text()
+    assert "data:image/svg+xml" in html and "data:image/png" not in html, done.stderr
+    assert "is the run's PNG" not in done.stderr
+    # the trajectory edited by hand: the figures drawn again would not be of it
+    csv = run / "trajectory.csv"
+    lines = csv.read_text().splitlines()
+    cells = lines[-1].split(",")
+    cells[3] = str(float(cells[3]) + 0.5)
+    csv.write_text("\n".join(lines[:-1] + [",".join(cells)]) + "\n")
+    page.unlink()
+    done = subprocess.run([binary, "report", str(run), "--out", str(page)], capture_output=True, text=True, check=True)
+    html = page.read_text()
+    assert "data:image/svg+xml" not in html and "data:image/png" in html
+    assert re.search(r"note: Figure 1 \(path/trajectories\.png\) is the run's PNG: running its world again does not "
+                     r"end where its trajectory does", done.stderr), done.stderr
