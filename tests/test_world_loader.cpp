@@ -185,3 +185,18 @@ TEST_CASE("random initial conditions are seeded and reproducible") {
   CHECK(a.robots[0].init.position.x != c.robots[0].init.position.x);
   CHECK(std::abs(mean_x) < 0.3);  // 4 standard errors of the mean
 }
+
+TEST_CASE("a control character in a world file is refused at its line and column") {
+  // a NUL made the YAML reader decode bytes that are not UTF-8, and every output that quotes the
+  // world threw (the fuzzer's crash-ff6b06ea, in tests/fuzz/corpus/control_character.yaml)
+  const std::string base = "time: {dt: 0.1, duration: 1}\nrobots:\n  - {model: single_integrator, position: [[0, 0]]}\n";
+  for (const std::string& bad : {std::string("name: a\x01") + '\0' + "b\n", std::string("name: a\x05") + "b\n",
+                                std::string("name: a\x7f") + "b\n"}) {
+    const WorldError e = world_error_of(bad + base);
+    CHECK(e.line() == 1);
+    CHECK(e.column() == 8);
+    CHECK(e.problem().find("control character") != std::string::npos);
+  }
+  // tabs, newlines and carriage returns are text
+  CHECK_NOTHROW(world_from_yaml("name:\ta\r\n" + base, "t.yaml"));
+}

@@ -119,7 +119,9 @@ void draw_panel(DrawList& list, const Axes& axes, const std::vector<Series>& pan
           note(p.of, at + Vec2{room ? 7.0 : -7.0, -9}, 13, s.color, room ? Align::left : Align::right);
         }
       } else if (!p.missing.empty()) {
-        const Vec2 at = axes.to_pixel({p.x + offset, top});
+        // near the panel's top, the ring wholly inside it however short the panel
+        const Vec2 at{axes.to_pixel({p.x + offset, top}).x,
+                      std::max(axes.to_pixel({p.x + offset, top}).y, axes.box().y0 + 6.0)};
         list.circle(at, 4.5, 1.8, s.color);
         note(p.missing, at + Vec2{7, 0}, 13, s.color, Align::left);
       }

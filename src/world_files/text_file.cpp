@@ -20,6 +20,17 @@ std::string read_text_file(const std::filesystem::path& file, std::size_t limit,
   return text;
 }
 
+ControlCharacter find_control_character(const std::string& text) {
+  int line = 1, column = 1;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7F) return {i + 1, line, column, c};
+    if (c == '\n') ++line, column = 1;
+    else if ((c & 0xC0) != 0x80) ++column;  // a column per character, not per byte
+  }
+  return {};
+}
+
 Utf8Error find_invalid_utf8(const std::string& text) {
   const auto* s = reinterpret_cast<const unsigned char*>(text.data());
   const std::size_t n = text.size();

@@ -636,6 +636,25 @@ nlohmann::json canonical(const YAML::Node& node) {
   }
 }
 
+// Every key and scalar UTF-8 once the YAML read its escapes ("\xA0" is the byte A0): each output
+// quotes them (JSON, HTML, Python)
+void refuse_text_not_utf8(const YAML::Node& node, const std::string& source) {
+  const auto check = [&](const YAML::Node& n) {
+    if (n.IsScalar() && find_invalid_utf8(n.Scalar()).offset)
+      throw WorldError(source, n.Mark().line + 1, n.Mark().column + 1, "",
+                       "this text is not UTF-8 once its escapes are read (a \\x escape is one byte): write the "
+                       "character itself, or \\u and its code point");
+  };
+  check(node);
+  if (node.IsMap())
+    for (const auto& entry : node) {
+      check(entry.first);
+      refuse_text_not_utf8(entry.second, source);
+    }
+  else if (node.IsSequence())
+    for (const auto& item : node) refuse_text_not_utf8(item, source);
+}
+
 std::string sample_identity(YAML::Node root) {
   nlohmann::json j = canonical(root);
   j.erase("seed");
@@ -649,6 +668,12 @@ World load(const std::string& text, const std::string& source, const std::vector
                      "the file is not UTF-8 text (byte " + std::to_string(bad.offset) + "): save it as UTF-8");
   for (const Override& o : overrides)
     if (find_invalid_utf8(o.text()).offset) throw WorldError("--set " + o.key, o.key, "the value is not UTF-8 text");
+  // a control character (NUL included) is no YAML text: the reader takes a NUL for another
+  // encoding and decodes bytes that are not UTF-8
+  if (const ControlCharacter bad = find_control_character(text); bad.offset)
+    throw WorldError(source, bad.line, bad.column, "",
+                     "the file holds a control character (byte " + std::to_string(bad.offset) + ", code " +
+                         std::to_string(bad.code) + "): remove it");
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -662,6 +687,7 @@ World load(const std::string& text, const std::string& source, const std::vector
     throw WorldError(source, 0, 0, "", "a world file must be a mapping of keys (name, time, robots, ...)");
   std::vector<std::pair<std::string, std::string>> replaced;
   for (const Override& o : overrides) replaced.emplace_back(apply_override(root, o), o.text());
+  refuse_text_not_utf8(root, source);
   World world = read_world(YamlSource(source, replaced), root);
   for (const Override& o : overrides) world.sets.push_back(o.text());
   world.yaml = overrides.empty() ? text : effective_yaml(root, source, world.sets);

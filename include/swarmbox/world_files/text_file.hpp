@@ -22,4 +22,13 @@ struct Utf8Error {
 };
 Utf8Error find_invalid_utf8(const std::string& text);
 
+/// The first control character (a byte under 0x20 other than tab, newline and carriage return,
+/// or 0x7F) and where it is; offset 0 (and code 0) when there is none.
+struct ControlCharacter {
+  std::size_t offset = 0;  ///< 1-based byte offset
+  int line = 0, column = 0;
+  int code = 0;
+};
+ControlCharacter find_control_character(const std::string& text);
+
 }  // namespace swarmbox
